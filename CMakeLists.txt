@@ -1,0 +1,21 @@
+cmake_minimum_required(VERSION 3.25)
+project(dqanim VERSION 0.1.0 DESCRIPTION "Rigid-body kinematics with dual quaternions, rendered"
+        LANGUAGES C CXX)
+
+option(DQANIM_WERROR "Treat warnings in dqanim's own targets as errors" ON)
+option(DQANIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DQANIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(DqanimWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(kinematics)
+add_subdirectory(tools)
+
+if(DQANIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,5 @@
+dqanim_add_test(kinematics_test
+  SOURCES
+    quaternion_test.cpp
+  LIBS dqanim::kinematics
+  LABELS kinematics)

@@ -1,0 +1,19 @@
+#pragma once
+/// \file
+/// How subcommands plug into the `dqanim` command line.
+///
+/// Each subcommand has one `add<Name>Command(CLI::App& app, int& exit_code)` that adds its
+/// CLI11 subcommand to `app` and, in the subcommand's callback, runs and stores the process exit
+/// code in `exit_code`. Exit codes: 0 success, 1 a failure while running, 2 unusable input (bad
+/// arguments, bad files), others as a subcommand documents (e.g. `factor` uses 3).
+
+#include <CLI/CLI.hpp>
+
+namespace dqanim::cli {
+
+/// Exit codes shared by every subcommand.
+inline constexpr int kExitSuccess = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+}  // namespace dqanim::cli
