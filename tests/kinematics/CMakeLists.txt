@@ -1,5 +1,10 @@
 dqanim_add_test(kinematics_test
   SOURCES
+    dual_number_test.cpp
+    dual_quaternion_test.cpp
+    homogeneous_matrix_test.cpp
     quaternion_test.cpp
+    screw_test.cpp
+    small_angle_test.cpp
   LIBS dqanim::kinematics
   LABELS kinematics)
