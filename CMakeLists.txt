@@ -5,10 +5,17 @@ project(dqanim VERSION 0.1.0 DESCRIPTION "Rigid-body kinematics with dual quater
 option(DQANIM_WERROR "Treat warnings in dqanim's own targets as errors" ON)
 option(DQANIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DQANIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(DQANIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(DqanimWarnings)
+
+if(DQANIM_SANITIZE)
+  # Whole-program instrumentation: every target, so that no uninstrumented code hides an error.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
