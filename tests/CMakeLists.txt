@@ -14,3 +14,7 @@ function(dqanim_add_test name)
 endfunction()
 
 add_subdirectory(kinematics)
+
+if(DQANIM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

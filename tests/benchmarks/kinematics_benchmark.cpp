@@ -1,0 +1,214 @@
+// Speed of the kinematics core: the dual quaternion product, the point transform, Slerp and
+// ScLerp, with Eigen's Quaternion::slerp and GLM's slerp as baselines in the same process.
+//
+// Every benchmark cycles through the same 1024 seeded random inputs (converted once to Eigen and
+// GLM types), so the branches taken are those of general keys. Slerp baselines are shortest-path,
+// like slerpShortestPath(). After the runs the program prints the ratios the project tracks:
+//   Slerp / min(Eigen slerp, GLM slerp)   (goal ≤ 1.2)
+//   ScLerp / Slerp                        (goal ≤ 3)
+// using the fastest repetition of each benchmark (robust against a busy machine). Run e.g.
+//   build/default/tests/benchmarks/kinematics_benchmark --benchmark_repetitions=5
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <glm/gtc/quaternion.hpp>
+#include <limits>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "kinematics/dual_quaternion.hpp"
+#include "kinematics/interpolation.hpp"
+
+namespace {
+
+using dqanim::DualQuaterniond;
+using dqanim::Quaterniond;
+
+constexpr std::uint32_t kSeed = 20161207;
+constexpr std::size_t kCount = 1024;  // a power of two: the index wraps with a mask
+constexpr std::size_t kMask = kCount - 1;
+
+struct Inputs {
+  std::vector<Quaterniond> p, q;
+  std::vector<Eigen::Quaterniond> eigen_p, eigen_q;
+  std::vector<glm::dquat> glm_p, glm_q;
+  std::vector<DualQuaterniond> dp, dq;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> t;
+
+  Inputs() {
+    std::mt19937 engine(kSeed);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    const auto rotation = [&] {
+      return Quaterniond(normal(engine), normal(engine), normal(engine), normal(engine))
+          .normalized();
+    };
+    const auto vector = [&] {
+      return Eigen::Vector3d(normal(engine), normal(engine), normal(engine));
+    };
+    for (std::size_t i = 0; i < kCount; ++i) {
+      p.push_back(rotation());
+      q.push_back(rotation());
+      eigen_p.push_back(p.back().toEigen());
+      eigen_q.push_back(q.back().toEigen());
+      glm_p.emplace_back(p.back().w(), p.back().x(), p.back().y(), p.back().z());
+      glm_q.emplace_back(q.back().w(), q.back().x(), q.back().y(), q.back().z());
+      dp.push_back(DualQuaterniond::fromRotationTranslation(p.back(), vector()));
+      dq.push_back(DualQuaterniond::fromRotationTranslation(q.back(), vector()));
+      points.push_back(vector());
+      t.push_back(uniform(engine));
+    }
+  }
+};
+
+const Inputs& inputs() {
+  static const Inputs kInputs;
+  return kInputs;
+}
+
+void BM_DualQuaternionProduct(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(in.dp[i] * in.dq[i]);
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_DualQuaternionProduct);
+
+void BM_TransformPoint(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(in.dp[i].transformPoint(in.points[i]));
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_TransformPoint);
+
+void BM_Slerp(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dqanim::slerpShortestPath(in.p[i], in.q[i], in.t[i]));
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_Slerp);
+
+void BM_SlerpPowerForm(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Quaterniond& p = in.p[i];
+    const Quaterniond q = p.dot(in.q[i]) < 0 ? -in.q[i] : in.q[i];
+    benchmark::DoNotOptimize(dqanim::slerpPowerForm(p, q, in.t[i]));
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_SlerpPowerForm);
+
+void BM_NLerp(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dqanim::nlerpShortestPath(in.p[i], in.q[i], in.t[i]));
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_NLerp);
+
+void BM_EigenSlerp(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(in.eigen_p[i].slerp(in.t[i], in.eigen_q[i]));
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_EigenSlerp);
+
+void BM_GlmSlerp(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(glm::slerp(in.glm_p[i], in.glm_q[i], in.t[i]));
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_GlmSlerp);
+
+void BM_ScLerp(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(dqanim::sclerpShortestPath(in.dp[i], in.dq[i], in.t[i]));
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_ScLerp);
+
+// A keyframe track's case: the segment (and its relative log) built once, evaluated often.
+void BM_ScLerpSegmentEvaluate(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::vector<dqanim::ScLerpSegment<double>> segments;
+  for (std::size_t k = 0; k < kCount; ++k) segments.emplace_back(in.dp[k], in.dq[k]);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(segments[i](in.t[i]));
+    i = (i + 1) & kMask;
+  }
+}
+BENCHMARK(BM_ScLerpSegmentEvaluate);
+
+/// Prints as the console reporter does and keeps the fastest CPU time per benchmark.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
+      const std::string name = run.run_name.function_name;
+      const double ns = run.GetAdjustedCPUTime();
+      auto [it, inserted] = fastest_.try_emplace(name, ns);
+      if (!inserted) it->second = std::min(it->second, ns);
+    }
+  }
+
+  double fastest(const std::string& name) const {
+    const auto it = fastest_.find(name);
+    return it == fastest_.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+  }
+
+ private:
+  std::map<std::string, double> fastest_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+
+  const double slerp = reporter.fastest("BM_Slerp");
+  const double eigen = reporter.fastest("BM_EigenSlerp");
+  const double glm_slerp = reporter.fastest("BM_GlmSlerp");
+  const double sclerp = reporter.fastest("BM_ScLerp");
+  const double baseline = std::min(eigen, glm_slerp);
+  std::printf("\nFastest repetition, CPU time per call:\n");
+  std::printf("  Slerp %.2f ns, Eigen slerp %.2f ns, GLM slerp %.2f ns, ScLerp %.2f ns\n", slerp,
+              eigen, glm_slerp, sclerp);
+  std::printf("  Slerp / min(Eigen, GLM) = %.3f   (goal <= 1.2)\n", slerp / baseline);
+  std::printf("  ScLerp / Slerp          = %.3f   (goal <= 3)\n", sclerp / slerp);
+  return 0;
+}
