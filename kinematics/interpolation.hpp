@@ -84,7 +84,7 @@ T sphericalAngle(const Quaternion<T>& p, const Quaternion<T>& q) {
 /// Which formula slerp() evaluates for a pair of keys (exposed so that tests can show which
 /// branch a corner case reaches).
 enum class SlerpMethod {
-  kSine,   ///< the sine form written with sinc(): ⟨P, Q⟩ ≥ 0, i.e. φ ≤ π/2
+  kSine,  ///< the sine form written with sinc(): ⟨P, Q⟩ ≥ 0, i.e. φ ≤ π/2
   kPower,  ///< the power form P (P*Q)^t: ⟨P, Q⟩ < 0, the long way round (antipodal keys included)
 };
 
@@ -97,8 +97,8 @@ SlerpMethod slerpMethod(const Quaternion<T>& p, const Quaternion<T>& q) {
 namespace detail {
 /// The sine form w0 P + w1 Q for unit P, Q with c = ⟨P, Q⟩ (see slerpSineForm()).
 template <class T>
-Quaternion<T> slerpSine(typename Quaternion<T>::Vector4 p,
-                        typename Quaternion<T>::Vector4 q, T c, T t) {
+Quaternion<T> slerpSine(typename Quaternion<T>::Vector4 p, typename Quaternion<T>::Vector4 q, T c,
+                        T t) {
   using std::acos;
   using std::asin;
   using std::cos;
@@ -169,8 +169,9 @@ Quaternion<T> slerpPowerForm(const Quaternion<T>& p, const Quaternion<T>& q,
 ///
 /// Evaluates slerpSineForm() for ⟨P, Q⟩ ≥ 0 (φ ≤ π/2, where both weights lie in [0, 1] for
 /// t ∈ [0, 1], so the result is unit to a few ulps) and slerpPowerForm() for ⟨P, Q⟩ < 0, which
-/// stays unit near and at antipodal keys; slerpMethod() says which. Both are the same curve, so the switch is invisible (they agree to
-/// rounding, see interpolation_test.cpp). Precondition: P, Q unit. Sibling: slerpShortestPath().
+/// stays unit near and at antipodal keys; slerpMethod() says which. Both are the same curve, so the
+/// switch is invisible (they agree to rounding, see interpolation_test.cpp). Precondition: P, Q
+/// unit. Sibling: slerpShortestPath().
 template <class T>
 Quaternion<T> slerp(const Quaternion<T>& p, const Quaternion<T>& q, std::type_identity_t<T> t) {
   if (slerpMethod(p, q) == SlerpMethod::kSine) return slerpSineForm(p, q, t);

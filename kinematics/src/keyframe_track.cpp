@@ -98,9 +98,8 @@ DualQuaterniond KeyframeTrack::poseAt(double t) const {
   const Quaterniond& r0 = poses_[i].rotation();
   const Quaterniond& r1 = poses_[i + 1].rotation();
   // The keys are already sign-adjusted, so the plain forms follow them as chained.
-  const Quaterniond rotation = options_.interpolation == KeyframeInterpolation::kSlerp
-                                   ? slerp(r0, r1, s)
-                                   : nlerp(r0, r1, s);
+  const Quaterniond rotation =
+      options_.interpolation == KeyframeInterpolation::kSlerp ? slerp(r0, r1, s) : nlerp(r0, r1, s);
   const Eigen::Vector3d translation =
       lagrange_ ? (*lagrange_)(t)
                 : Eigen::Vector3d((1.0 - s) * translations_[i] + s * translations_[i + 1]);

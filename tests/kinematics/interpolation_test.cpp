@@ -53,7 +53,8 @@ TEST(NLerp, UnitAndOnTheSlerpGreatCircle) {
     // By symmetry the midpoints of NLerp and Slerp coincide.
     EXPECT_QUAT_NEAR(nlerp(p, q, 0.5), slerp(p, q, 0.5), 1e-15);
     EXPECT_QUAT_NEAR(nlerpShortestPath(p, q, 0.5), slerpShortestPath(p, q, 0.5), 1e-15);
-    EXPECT_QUAT_NEAR(nlerpShortestPath(p, q, 1.0), p.dot(q) < 0 ? -q : q, 2.3e-16);  // the normalization rounds
+    EXPECT_QUAT_NEAR(nlerpShortestPath(p, q, 1.0), p.dot(q) < 0 ? -q : q,
+                     2.3e-16);  // the normalization rounds
   }
 }
 
@@ -463,8 +464,8 @@ TEST(ScLerpCornerCase, KeysOneNanoradianApart) {
   SeededRandom rng;
   for (int n = 0; n < 100; ++n) {
     const DQ p = rng.pose(3);
-    const DQ d = DQ::fromRotationTranslation(
-        Quat::fromAxisAngle(rng.vector().normalized(), 1e-9), rng.vector(1));
+    const DQ d = DQ::fromRotationTranslation(Quat::fromAxisAngle(rng.vector().normalized(), 1e-9),
+                                             rng.vector(1));
     const DQ q = d * p;
     const ScLerpSegment<double> segment(p, q);
     EXPECT_LT(segment.relativeLog().primal.norm(), 0.1);  // below both series thresholds

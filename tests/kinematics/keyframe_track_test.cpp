@@ -24,9 +24,10 @@ std::vector<Keyframe> randomKeys(SeededRandom& rng) {
   return keys;
 }
 
-KeyframeTrackOptions options(KeyframeInterpolation interpolation,
-                             TranslationInterpolation translation = TranslationInterpolation::kLinear,
-                             bool shortest_path = true) {
+KeyframeTrackOptions options(
+    KeyframeInterpolation interpolation,
+    TranslationInterpolation translation = TranslationInterpolation::kLinear,
+    bool shortest_path = true) {
   KeyframeTrackOptions o;
   o.interpolation = interpolation;
   o.translation = translation;
@@ -96,7 +97,8 @@ TEST(KeyframeTrack, ScLerpSegmentsAreScLerpBetweenTheirKeys) {
     }
     // The segment's screw axis, in the parent frame, is the axis of Q_{i+1} Q_i*.
     const Screw<double> screw = track.segmentScrew(i);
-    const Screw<double> direct = toScrew(track.segment(i).end() * track.segment(i).start().conjugated());
+    const Screw<double> direct =
+        toScrew(track.segment(i).end() * track.segment(i).start().conjugated());
     EXPECT_MATRIX_NEAR(screw.direction, direct.direction, 0.0);
     EXPECT_LE(screw.angle, kPi + 1e-12);  // shortest path
   }
@@ -113,8 +115,8 @@ TEST(KeyframeTrack, SlerpRotationWithLinearOrLagrangeTranslation) {
   }
   const LagrangeCurve lagrange(times, points);
   const KeyframeTrack linear(keys, options(KeyframeInterpolation::kSlerp));
-  const KeyframeTrack poly(keys, options(KeyframeInterpolation::kSlerp,
-                                         TranslationInterpolation::kLagrange));
+  const KeyframeTrack poly(
+      keys, options(KeyframeInterpolation::kSlerp, TranslationInterpolation::kLagrange));
   const KeyframeTrack nlerped(keys, options(KeyframeInterpolation::kNLerp));
   for (double t = 0.01; t < 4; t += 0.13) {
     const std::size_t i = linear.segmentAt(t);
@@ -135,7 +137,8 @@ TEST(KeyframeTrack, ShortestPathOffFollowsTheCoefficients) {
   const DQ q1 = -DQ::fromRotation(Quat::fromAxisAngle(Vec3::UnitZ(), kPi / 2));
   ASSERT_LT(q0.primal().dot(q1.primal()), 0.0);
   const std::vector<Keyframe> keys = {{0.0, q0}, {1.0, q1}};
-  for (KeyframeInterpolation mode : {KeyframeInterpolation::kScLerp, KeyframeInterpolation::kSlerp}) {
+  for (KeyframeInterpolation mode :
+       {KeyframeInterpolation::kScLerp, KeyframeInterpolation::kSlerp}) {
     const KeyframeTrack near_way(keys, options(mode, TranslationInterpolation::kLinear, true));
     const KeyframeTrack long_way(keys, options(mode, TranslationInterpolation::kLinear, false));
     // Halfway: a turn by π/4 the short way, by (2π − π/2)/2 = 3π/4 the other way round (−z).
