@@ -1,0 +1,15 @@
+# dqanim::image — images in memory (image.hpp), PNG reading and writing (libspng + zlib) and the
+# image comparison behind `dqanim diff`. No GL: usable by the renderer, the CLI and the tests.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+find_package(ZLIB REQUIRED)
+
+add_library(dqanim_image STATIC
+  png.cpp
+  image_compare.cpp
+)
+add_library(dqanim::image ALIAS dqanim_image)
+target_include_directories(dqanim_image PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dqanim_image PUBLIC dqanim::common PRIVATE PkgConfig::SPNG ZLIB::ZLIB)
+target_compile_features(dqanim_image PUBLIC cxx_std_20)
+dqanim_set_warnings(dqanim_image)
