@@ -14,6 +14,7 @@ function(dqanim_add_test name)
 endfunction()
 
 add_subdirectory(kinematics)
+add_subdirectory(image)
 
 if(DQANIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

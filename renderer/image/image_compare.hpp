@@ -49,11 +49,11 @@ struct PixelCountBound {
 };
 
 struct CompareOptions {
-  std::optional<int> max_delta;              ///< fail if max delta > this (0–255)
-  std::optional<double> mean_delta;          ///< fail if mean delta > this (0–255)
-  std::optional<PixelCountBound> max_pixels;  ///< fail if pixels over threshold > this
-  std::optional<int> threshold;              ///< a pixel counts as over when delta > this (0–255)
-  bool ignore_aa = false;                    ///< skip pixels of a moved anti-aliased edge
+  std::optional<int> max_delta = std::nullopt;     ///< fail if max delta > this (0–255)
+  std::optional<double> mean_delta = std::nullopt;  ///< fail if mean delta > this (0–255)
+  std::optional<PixelCountBound> max_pixels = std::nullopt;  ///< fail if pixels over > this
+  std::optional<int> threshold = std::nullopt;  ///< a pixel is over when delta > this (0–255)
+  bool ignore_aa = false;                       ///< skip pixels of a moved anti-aliased edge
 
   /// True when no bound is set: the comparison is exact.
   bool exact() const { return !max_delta && !mean_delta && !max_pixels && !threshold; }

@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <limits>
@@ -91,6 +92,10 @@ Error decodeError(std::string_view name, int code, std::span<const std::uint8_t>
       return Error{prefix + "the image data is incomplete (the IDAT stream ends early)"};
     case SPNG_ECHUNK_CRC:
       return Error{prefix + "corrupt PNG: a chunk's CRC checksum does not match its data"};
+    case SPNG_EIDAT_STREAM:
+    case SPNG_EZLIB:
+      return Error{prefix + "corrupt PNG: the compressed image data is damaged (" +
+                   spngText(code) + ")"};
     case SPNG_EUSER_WIDTH:
     case SPNG_EUSER_HEIGHT: {
       std::uint32_t width = 0, height = 0;
@@ -170,6 +175,13 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeO
 Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name) {
   const std::string prefix = std::string(name) + ": ";
   if (bytes.empty()) return Error{prefix + "the file is empty (0 bytes), not a PNG"};
+  // The signature is checked here so that a short non-PNG file is called "not a PNG" rather
+  // than "truncated".
+  constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+  if (!std::equal(bytes.begin(), bytes.begin() + std::min<std::size_t>(bytes.size(), 8),
+                  kSignature)) {
+    return decodeError(name, SPNG_ESIGNATURE, bytes);
+  }
 
   SpngContext ctx(spng_ctx_new(0));
   if (!ctx) return Error{prefix + "libspng could not create a context (out of memory)"};
@@ -180,8 +192,9 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
                                static_cast<std::uint32_t>(kMaxPngSide));
   }
   if (rc == 0) {
-    rc = spng_set_chunk_limits(ctx.get(), std::numeric_limits<std::int32_t>::max(),
-                               kMaxAncillaryChunkMemory);
+    // libspng requires chunk size limit <= cache limit; neither applies to IDAT (checked with a
+    // 75 MB single-IDAT file).
+    rc = spng_set_chunk_limits(ctx.get(), kMaxAncillaryChunkMemory, kMaxAncillaryChunkMemory);
   }
   if (rc == 0) rc = spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size());
   if (rc != 0) return Error{prefix + "libspng set-up failed: " + spngText(rc)};
@@ -264,6 +277,13 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
   // still refused as truncated.
   rc = spng_decode_chunks(ctx.get());
   if (rc != 0) return decodeError(name, rc, bytes);
+  // libspng stops at IEND's type without reading its CRC; a file cut inside those last 4 bytes
+  // is truncated too. IEND's chunk is always these 12 bytes (empty data, fixed CRC).
+  constexpr std::uint8_t kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+  if (std::search(bytes.begin(), bytes.end(), std::begin(kIend), std::end(kIend)) ==
+      bytes.end()) {
+    return decodeError(name, SPNG_EOF, bytes);
+  }
 
   if (collapse_grey) {
     image.pixels.resize(pixel_count);

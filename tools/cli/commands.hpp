@@ -16,4 +16,8 @@ inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 
+/// `dqanim diff EXPECTED ACTUAL`: compares PNG files or directories of frames (docs/diff.md).
+/// Exit 0 within tolerance, 1 different, 2 unusable input.
+void addDiffCommand(CLI::App& app, int& exit_code);
+
 }  // namespace dqanim::cli

@@ -1,0 +1,318 @@
+// `dqanim diff EXPECTED ACTUAL`: compares rendered PNG frames with golden images (docs/diff.md).
+// The comparison itself is dqanim::compareImages / compareDirectories (renderer/image), the same
+// code dqanim's own golden tests use; this file parses options and prints.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "renderer/image/image_compare.hpp"
+#include "renderer/image/png.hpp"
+
+namespace dqanim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct DiffArguments {
+  std::string expected;
+  std::string actual;
+  std::optional<int> max_delta;
+  std::optional<double> mean_delta;
+  std::string max_pixels;  // "N" or "P%", empty when not given
+  std::optional<int> threshold;
+  bool ignore_aa = false;
+  std::string diff_output;  // empty when not given
+  bool json = false;
+};
+
+constexpr const char* kDescription =
+    "Compare rendered PNG frames with expected (golden) ones.\n"
+    "\n"
+    "EXPECTED and ACTUAL are two PNG files or two directories; directories are matched by file\n"
+    "name (*.png directly inside, hidden files ignored) and a frame missing from ACTUAL or extra\n"
+    "in it is a failure that names the file.\n"
+    "\n"
+    "Per-pixel delta: both images are read as RGBA (grey and RGB get alpha 255); the delta of a\n"
+    "pixel is the largest absolute difference of its R, G, B and A values, in 0-255 units\n"
+    "(delta 1 = one step of one 8-bit channel). Per image dqanim reports: max delta (and where it\n"
+    "first occurs), mean delta over all pixels, the number and percentage of pixels whose delta\n"
+    "exceeds the threshold, PSNR in dB (inf when identical) and, with --ignore-aa, the number of\n"
+    "anti-aliasing pixels skipped. Images of different sizes always fail.\n"
+    "\n"
+    "Bounds: each bound you give is checked; a bound you do not give is not. With no bound at\n"
+    "all the comparison is exact: any difference fails.\n"
+    "  --max-delta D    fail when some pixel's delta exceeds D\n"
+    "  --mean-delta M   fail when the mean delta exceeds M (e.g. 0.5)\n"
+    "  --threshold T    a pixel counts as different when its delta exceeds T (default 0);\n"
+    "                   giving T alone allows no such pixel\n"
+    "  --max-pixels N   fail when more than N pixels (or P% of them, e.g. 0.1%) exceed the\n"
+    "                   threshold; default 0 when --threshold is given\n"
+    "  --ignore-aa      do not count pixels that differ only because an anti-aliased edge moved\n"
+    "                   (pixelmatch's detector: a pixel between a darker and a brighter\n"
+    "                   neighbour, one of which lies in a flat area in both images); they count\n"
+    "                   as delta 0 in every bound\n"
+    "\n"
+    "Exit status: 0 within tolerance, 1 different (each failure names the file, the measure and\n"
+    "the bound), 2 unusable input (missing, unreadable or not a PNG; bad options; a diff image\n"
+    "that cannot be written).\n"
+    "\n"
+    "--diff OUT.png writes, when the images differ beyond tolerance, EXPECTED's luminance faded\n"
+    "towards white with the pixels over the threshold in red and skipped anti-aliasing pixels\n"
+    "in yellow. For directories OUT is a folder that receives one diff image per failing frame,\n"
+    "under the frame's name.\n"
+    "\n"
+    "--json prints one JSON object on stdout instead of text. Keys: result (\"pass\",\n"
+    "\"different\" or \"error\"), exit_code, expected, actual, mode (\"file\" or \"directory\"),\n"
+    "error (only with result \"error\"), options {max_delta, mean_delta, max_pixels, threshold,\n"
+    "ignore_aa, exact}, images [{name, expected, actual, result, size_mismatch, expected_size,\n"
+    "actual_size, max_delta, max_delta_x, max_delta_y, mean_delta, pixels_over_threshold,\n"
+    "percent_over_threshold, threshold, psnr (null when identical), differing_pixels,\n"
+    "aa_pixels_skipped, failures, diff_image}], missing, extra, failures. See docs/diff.md.\n"
+    "\n"
+    "Examples:\n"
+    "  dqanim diff golden/ out/\n"
+    "      every frame must be identical\n"
+    "  dqanim diff golden/ out/ --max-delta 24 --threshold 4 --max-pixels 0.1% --diff diffs/\n"
+    "      no pixel may differ by more than 24, at most 0.1% of pixels by more than 4; diff\n"
+    "      images of failing frames go to diffs/";
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+std::string measuresText(const ImageComparison& c, int threshold) {
+  if (c.size_mismatch) {
+    return "expected " + std::to_string(c.expected_width) + "×" +
+           std::to_string(c.expected_height) + ", actual " + std::to_string(c.actual_width) +
+           "×" + std::to_string(c.actual_height);
+  }
+  const ImageMeasures& m = c.measures;
+  std::string text = std::to_string(m.width) + "×" + std::to_string(m.height) + ", max delta " +
+                     std::to_string(m.max_delta) + ", mean delta " + formatNumber(m.mean_delta) +
+                     ", " + std::to_string(m.pixels_over_threshold) + " pixels (" +
+                     formatNumber(m.percent_over_threshold) + "%) over threshold " +
+                     std::to_string(threshold) + ", PSNR " +
+                     (std::isinf(m.psnr) ? std::string("inf") : formatNumber(m.psnr) + " dB");
+  if (m.aa_pixels_skipped > 0) {
+    text += ", " + std::to_string(m.aa_pixels_skipped) + " anti-aliasing pixels skipped";
+  }
+  return text;
+}
+
+json imageJson(const std::string& name, const fs::path& expected, const fs::path& actual,
+               const ImageComparison& c, int threshold,
+               const std::optional<fs::path>& diff_path) {
+  json j;
+  j["name"] = name;
+  j["expected"] = expected.string();
+  j["actual"] = actual.string();
+  j["result"] = c.passed() ? "pass" : "different";
+  j["size_mismatch"] = c.size_mismatch;
+  j["expected_size"] = {c.expected_width, c.expected_height};
+  j["actual_size"] = {c.actual_width, c.actual_height};
+  const ImageMeasures& m = c.measures;
+  const bool measured = !c.size_mismatch;
+  auto measure = [&](auto value) { return measured ? json(value) : json(nullptr); };
+  j["max_delta"] = measure(m.max_delta);
+  j["max_delta_x"] = m.max_delta_x >= 0 ? json(m.max_delta_x) : json(nullptr);
+  j["max_delta_y"] = m.max_delta_y >= 0 ? json(m.max_delta_y) : json(nullptr);
+  j["mean_delta"] = measure(m.mean_delta);
+  j["pixels_over_threshold"] = measure(m.pixels_over_threshold);
+  j["percent_over_threshold"] = measure(m.percent_over_threshold);
+  j["threshold"] = threshold;
+  j["psnr"] = measured && !std::isinf(m.psnr) ? json(m.psnr) : json(nullptr);
+  j["differing_pixels"] = measure(m.differing_pixels);
+  j["aa_pixels_skipped"] = measure(m.aa_pixels_skipped);
+  j["failures"] = c.failures;
+  j["diff_image"] = diff_path ? json(diff_path->string()) : json(nullptr);
+  return j;
+}
+
+json optionsJson(const CompareOptions& o) {
+  json j;
+  j["max_delta"] = o.max_delta ? json(*o.max_delta) : json(nullptr);
+  j["mean_delta"] = o.mean_delta ? json(*o.mean_delta) : json(nullptr);
+  j["max_pixels"] = o.max_pixels ? json(o.max_pixels->toString()) : json(nullptr);
+  j["threshold"] = o.threshold ? json(*o.threshold) : json(nullptr);
+  j["ignore_aa"] = o.ignore_aa;
+  j["exact"] = o.exact();
+  return j;
+}
+
+/// Prints the outcome (text or JSON) and returns the exit code.
+class Reporter {
+ public:
+  Reporter(const DiffArguments& args, const CompareOptions& options)
+      : args_(args), options_(options) {
+    out_["expected"] = args.expected;
+    out_["actual"] = args.actual;
+    out_["options"] = optionsJson(options);
+    out_["images"] = json::array();
+    out_["missing"] = json::array();
+    out_["extra"] = json::array();
+    out_["failures"] = json::array();
+  }
+
+  void setMode(const char* mode) { out_["mode"] = mode; }
+
+  int error(const std::string& message) {
+    std::cerr << "dqanim diff: " << message << "\n";
+    if (args_.json) {
+      out_["result"] = "error";
+      out_["exit_code"] = kExitBadInput;
+      out_["error"] = message;
+      std::cout << out_.dump(2) << "\n";
+    }
+    return kExitBadInput;
+  }
+
+  void image(const std::string& name, const fs::path& expected, const fs::path& actual,
+             const ImageComparison& c, const std::optional<fs::path>& diff_path) {
+    const int threshold = options_.effectiveThreshold();
+    out_["images"].push_back(imageJson(name, expected, actual, c, threshold, diff_path));
+    for (const std::string& failure : c.failures) out_["failures"].push_back(name + ": " + failure);
+    if (args_.json) return;
+    std::cout << name << ": " << (c.passed() ? "ok" : "DIFFERENT") << " ("
+              << measuresText(c, threshold) << ")\n";
+    for (const std::string& failure : c.failures) std::cout << "  " << failure << "\n";
+    if (diff_path) std::cout << "  diff image: " << diff_path->string() << "\n";
+  }
+
+  void missing(const std::string& name) {
+    out_["missing"].push_back(name);
+    const std::string message = name + ": missing: in " + args_.expected + " but not in " +
+                                args_.actual;
+    out_["failures"].push_back(message);
+    if (!args_.json) std::cout << message << "\n";
+  }
+
+  void extra(const std::string& name) {
+    out_["extra"].push_back(name);
+    const std::string message = name + ": extra: in " + args_.actual + " but not in " +
+                                args_.expected;
+    out_["failures"].push_back(message);
+    if (!args_.json) std::cout << message << "\n";
+  }
+
+  int finish(bool passed, const std::string& summary) {
+    const int code = passed ? kExitSuccess : kExitFailure;
+    if (args_.json) {
+      out_["result"] = passed ? "pass" : "different";
+      out_["exit_code"] = code;
+      std::cout << out_.dump(2) << "\n";
+    } else {
+      std::cout << "dqanim diff: " << summary << "\n";
+    }
+    return code;
+  }
+
+ private:
+  const DiffArguments& args_;
+  const CompareOptions& options_;
+  json out_;
+};
+
+int runDiff(const DiffArguments& args) {
+  CompareOptions options;
+  options.max_delta = args.max_delta;
+  options.mean_delta = args.mean_delta;
+  options.threshold = args.threshold;
+  options.ignore_aa = args.ignore_aa;
+  Reporter report(args, options);
+  if (!args.max_pixels.empty()) {
+    auto bound = PixelCountBound::parse(args.max_pixels);
+    if (!bound) return report.error("--max-pixels: " + bound.error().message);
+    options.max_pixels = *bound;
+  }
+
+  std::error_code ec;
+  const fs::path expected(args.expected), actual(args.actual);
+  const bool expected_is_dir = fs::is_directory(expected, ec);
+  const bool actual_is_dir = fs::is_directory(actual, ec);
+  if (!fs::exists(expected, ec)) return report.error(args.expected + ": no such file or directory");
+  if (!fs::exists(actual, ec)) return report.error(args.actual + ": no such file or directory");
+  if (expected_is_dir != actual_is_dir) {
+    return report.error("EXPECTED and ACTUAL must both be PNG files or both be directories, but " +
+                        (expected_is_dir ? args.expected : args.actual) + " is a directory and " +
+                        (expected_is_dir ? args.actual : args.expected) + " is not");
+  }
+  std::optional<fs::path> diff_output;
+  if (!args.diff_output.empty()) diff_output = fs::path(args.diff_output);
+
+  if (expected_is_dir) {
+    report.setMode("directory");
+    auto result = compareDirectories(expected, actual, options, diff_output);
+    if (!result) return report.error(result.error().message);
+    for (const FrameComparison& frame : result->frames) {
+      report.image(frame.name, frame.expected_path, frame.actual_path, frame.comparison,
+                   frame.diff_path);
+    }
+    for (const std::string& name : result->missing) report.missing(name);
+    for (const std::string& name : result->extra) report.extra(name);
+    std::string summary = args.expected + " vs " + args.actual + ": " +
+                          std::to_string(result->failedFrames()) + " of " +
+                          std::to_string(result->frames.size()) + " frames differ";
+    if (!result->missing.empty()) summary += ", " + std::to_string(result->missing.size()) + " missing";
+    if (!result->extra.empty()) summary += ", " + std::to_string(result->extra.size()) + " extra";
+    summary += result->passed() ? " — within tolerance" : " — DIFFERENT";
+    return report.finish(result->passed(), summary);
+  }
+
+  report.setMode("file");
+  auto expected_image = readPng(expected);
+  if (!expected_image) return report.error(expected_image.error().message);
+  auto actual_image = readPng(actual);
+  if (!actual_image) return report.error(actual_image.error().message);
+  ImageComparison comparison =
+      compareImages(*expected_image, *actual_image, options,
+                    diff_output ? DiffImageRequest::kMake : DiffImageRequest::kNone);
+  std::optional<fs::path> written;
+  if (diff_output && !comparison.passed() && comparison.diff_image) {
+    auto ok = writePng(*diff_output, *comparison.diff_image);
+    if (!ok) return report.error(ok.error().message);
+    written = diff_output;
+  }
+  report.image(args.actual, expected, actual, comparison, written);
+  return report.finish(comparison.passed(),
+                       args.expected + " vs " + args.actual + ": " +
+                           (comparison.passed() ? "within tolerance" : "DIFFERENT"));
+}
+
+}  // namespace
+
+void addDiffCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<DiffArguments>();
+  CLI::App* sub = app.add_subcommand("diff", kDescription);
+  sub->add_option("EXPECTED", args->expected, "golden PNG file or directory of PNG files")
+      ->required();
+  sub->add_option("ACTUAL", args->actual, "rendered PNG file or directory of PNG files")
+      ->required();
+  sub->add_option("--max-delta", args->max_delta, "largest allowed per-pixel delta (0-255)")
+      ->check(CLI::Range(0, 255));
+  sub->add_option("--mean-delta", args->mean_delta, "largest allowed mean delta (0-255)")
+      ->check(CLI::Range(0.0, 255.0));
+  sub->add_option("--max-pixels", args->max_pixels,
+                  "most pixels allowed over the threshold: a count N or a percentage P%");
+  sub->add_option("--threshold", args->threshold,
+                  "delta above which a pixel counts as different (0-255, default 0)")
+      ->check(CLI::Range(0, 255));
+  sub->add_flag("--ignore-aa", args->ignore_aa,
+                "skip pixels that differ only because an anti-aliased edge moved");
+  sub->add_option("--diff", args->diff_output,
+                  "write a diff image (a folder of them for directories) when images differ");
+  sub->add_flag("--json", args->json, "print the measures as one JSON object on stdout");
+  sub->callback([args, &exit_code] { exit_code = runDiff(*args); });
+}
+
+}  // namespace dqanim::cli
