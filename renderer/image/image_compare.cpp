@@ -28,18 +28,19 @@ struct RgbaView {
 };
 
 void assertConsistent(const Image& image, const char* message) {
-  DQANIM_ASSERT((image.channels == 1 || image.channels == 3 || image.channels == 4) &&
-                    image.width >= 0 && image.height >= 0 &&
-                    image.pixels.size() ==
-                        Image::byteCount(image.width, image.height, image.channels),
-                message);
+  DQANIM_ASSERT(
+      (image.channels == 1 || image.channels == 3 || image.channels == 4) && image.width >= 0 &&
+          image.height >= 0 &&
+          image.pixels.size() == Image::byteCount(image.width, image.height, image.channels),
+      message);
 }
 
 RgbaView toRgba(const Image& image) {
   RgbaView view;
   view.width = image.width;
   view.height = image.height;
-  const std::size_t n = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  const std::size_t n =
+      static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
   view.rgba.resize(n * 4);
   const std::uint8_t* src = image.pixels.data();
   std::uint8_t* dst = view.rgba.data();
@@ -307,14 +308,14 @@ ImageComparison compareImages(const Image& expected, const Image& actual,
                               " exceeds max-delta " + std::to_string(*options.max_delta));
   }
   if (options.mean_delta && m.mean_delta > *options.mean_delta) {
-    result.failures.push_back("mean delta " + formatNumber(m.mean_delta) +
-                              " exceeds mean-delta " + formatNumber(*options.mean_delta));
+    result.failures.push_back("mean delta " + formatNumber(m.mean_delta) + " exceeds mean-delta " +
+                              formatNumber(*options.mean_delta));
   }
   if (options.max_pixels || options.threshold) {
     const PixelCountBound bound = options.max_pixels.value_or(PixelCountBound{});
-    const bool exceeded =
-        bound.percent ? m.percent_over_threshold > bound.value
-                      : static_cast<double>(m.pixels_over_threshold) > bound.value;
+    const bool exceeded = bound.percent
+                              ? m.percent_over_threshold > bound.value
+                              : static_cast<double>(m.pixels_over_threshold) > bound.value;
     if (exceeded) {
       result.failures.push_back(std::to_string(m.pixels_over_threshold) + " pixels (" +
                                 formatPercent(m.percent_over_threshold) +
@@ -330,8 +331,9 @@ bool DirectoryComparison::passed() const {
 }
 
 std::size_t DirectoryComparison::failedFrames() const {
-  return static_cast<std::size_t>(std::count_if(
-      frames.begin(), frames.end(), [](const FrameComparison& f) { return !f.comparison.passed(); }));
+  return static_cast<std::size_t>(
+      std::count_if(frames.begin(), frames.end(),
+                    [](const FrameComparison& f) { return !f.comparison.passed(); }));
 }
 
 Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& directory) {
@@ -357,10 +359,9 @@ Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& direc
   return names;
 }
 
-Result<DirectoryComparison> compareDirectories(const std::filesystem::path& expected_dir,
-                                               const std::filesystem::path& actual_dir,
-                                               const CompareOptions& options,
-                                               const std::optional<std::filesystem::path>& diff_dir) {
+Result<DirectoryComparison> compareDirectories(
+    const std::filesystem::path& expected_dir, const std::filesystem::path& actual_dir,
+    const CompareOptions& options, const std::optional<std::filesystem::path>& diff_dir) {
   auto expected_names = listPngFiles(expected_dir);
   if (!expected_names) return expected_names.error();
   auto actual_names = listPngFiles(actual_dir);

@@ -49,7 +49,7 @@ struct PixelCountBound {
 };
 
 struct CompareOptions {
-  std::optional<int> max_delta = std::nullopt;     ///< fail if max delta > this (0–255)
+  std::optional<int> max_delta = std::nullopt;      ///< fail if max delta > this (0–255)
   std::optional<double> mean_delta = std::nullopt;  ///< fail if mean delta > this (0–255)
   std::optional<PixelCountBound> max_pixels = std::nullopt;  ///< fail if pixels over > this
   std::optional<int> threshold = std::nullopt;  ///< a pixel is over when delta > this (0–255)
@@ -85,7 +85,7 @@ struct ImageComparison {
   bool size_mismatch = false;  ///< the sizes differ: no measures, and one failure that says so
   int expected_width = 0, expected_height = 0;
   int actual_width = 0, actual_height = 0;
-  ImageMeasures measures;      ///< valid when !size_mismatch
+  ImageMeasures measures;  ///< valid when !size_mismatch
   /// Why the comparison failed, one sentence per exceeded bound, e.g. "max delta 37 (first at
   /// x=12, y=40) exceeds max-delta 3". Empty when within tolerance.
   std::vector<std::string> failures;
@@ -129,10 +129,10 @@ bool isAntialiased(const Image& image, int x, int y, const Image& other);
 
 /// One frame of a directory comparison.
 struct FrameComparison {
-  std::string name;                    ///< file name, e.g. "frame_0003.png"
+  std::string name;  ///< file name, e.g. "frame_0003.png"
   std::filesystem::path expected_path;
   std::filesystem::path actual_path;
-  ImageComparison comparison;          ///< diff_image is not kept here (see compareDirectories)
+  ImageComparison comparison;  ///< diff_image is not kept here (see compareDirectories)
   std::optional<std::filesystem::path> diff_path;  ///< where the diff image was written
 };
 
@@ -161,10 +161,9 @@ Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& direc
 /// Errors (unusable input): either directory missing or unreadable, EXPECTED has no PNG files,
 /// any PNG that cannot be read or decoded (the message names the file), or a diff image that
 /// cannot be written.
-Result<DirectoryComparison> compareDirectories(const std::filesystem::path& expected_dir,
-                                               const std::filesystem::path& actual_dir,
-                                               const CompareOptions& options = {},
-                                               const std::optional<std::filesystem::path>&
-                                                   diff_dir = std::nullopt);
+Result<DirectoryComparison> compareDirectories(
+    const std::filesystem::path& expected_dir, const std::filesystem::path& actual_dir,
+    const CompareOptions& options = {},
+    const std::optional<std::filesystem::path>& diff_dir = std::nullopt);
 
 }  // namespace dqanim

@@ -36,21 +36,30 @@ constexpr std::uint64_t kMaxDeflateRatio = 1100;
 
 int spngFilterChoice(PngFilter filter) {
   switch (filter) {
-    case PngFilter::kNone: return SPNG_FILTER_CHOICE_NONE;
-    case PngFilter::kSub: return SPNG_FILTER_CHOICE_SUB;
-    case PngFilter::kUp: return SPNG_FILTER_CHOICE_UP;
-    case PngFilter::kAverage: return SPNG_FILTER_CHOICE_AVG;
-    case PngFilter::kPaeth: return SPNG_FILTER_CHOICE_PAETH;
-    case PngFilter::kAdaptive: return SPNG_FILTER_CHOICE_ALL;
+    case PngFilter::kNone:
+      return SPNG_FILTER_CHOICE_NONE;
+    case PngFilter::kSub:
+      return SPNG_FILTER_CHOICE_SUB;
+    case PngFilter::kUp:
+      return SPNG_FILTER_CHOICE_UP;
+    case PngFilter::kAverage:
+      return SPNG_FILTER_CHOICE_AVG;
+    case PngFilter::kPaeth:
+      return SPNG_FILTER_CHOICE_PAETH;
+    case PngFilter::kAdaptive:
+      return SPNG_FILTER_CHOICE_ALL;
   }
   return SPNG_FILTER_CHOICE_ALL;
 }
 
 int zlibStrategy(PngZlibStrategy strategy) {
   switch (strategy) {
-    case PngZlibStrategy::kDefault: return Z_DEFAULT_STRATEGY;
-    case PngZlibStrategy::kFiltered: return Z_FILTERED;
-    case PngZlibStrategy::kRle: return Z_RLE;
+    case PngZlibStrategy::kDefault:
+      return Z_DEFAULT_STRATEGY;
+    case PngZlibStrategy::kFiltered:
+      return Z_FILTERED;
+    case PngZlibStrategy::kRle:
+      return Z_RLE;
   }
   return Z_DEFAULT_STRATEGY;
 }
@@ -86,16 +95,16 @@ Error decodeError(std::string_view name, int code, std::span<const std::uint8_t>
       return Error{prefix + "not a PNG file (it does not start with the PNG signature)"};
     case SPNG_IO_EOF:
     case SPNG_EOF:
-      return Error{prefix + "the file is truncated (it ends after " +
-                   std::to_string(bytes.size()) + " bytes, before the PNG's end marker IEND)"};
+      return Error{prefix + "the file is truncated (it ends after " + std::to_string(bytes.size()) +
+                   " bytes, before the PNG's end marker IEND)"};
     case SPNG_EIDAT_TOO_SHORT:
       return Error{prefix + "the image data is incomplete (the IDAT stream ends early)"};
     case SPNG_ECHUNK_CRC:
       return Error{prefix + "corrupt PNG: a chunk's CRC checksum does not match its data"};
     case SPNG_EIDAT_STREAM:
     case SPNG_EZLIB:
-      return Error{prefix + "corrupt PNG: the compressed image data is damaged (" +
-                   spngText(code) + ")"};
+      return Error{prefix + "corrupt PNG: the compressed image data is damaged (" + spngText(code) +
+                   ")"};
     case SPNG_EUSER_WIDTH:
     case SPNG_EUSER_HEIGHT: {
       std::uint32_t width = 0, height = 0;
@@ -122,9 +131,15 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeO
   }
   std::uint8_t color_type = 0;
   switch (image.channels) {
-    case 1: color_type = SPNG_COLOR_TYPE_GRAYSCALE; break;
-    case 3: color_type = SPNG_COLOR_TYPE_TRUECOLOR; break;
-    case 4: color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA; break;
+    case 1:
+      color_type = SPNG_COLOR_TYPE_GRAYSCALE;
+      break;
+    case 3:
+      color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+      break;
+    case 4:
+      color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+      break;
     default:
       return Error{"cannot encode a PNG with " + std::to_string(image.channels) +
                    " channels: an Image has 1 (grey), 3 (RGB) or 4 (RGBA) channels"};
@@ -150,8 +165,10 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeO
   out.reserve(expected_bytes / 4 + 1024);
 
   int rc = spng_set_png_stream(ctx.get(), appendToVector, &out);
-  if (rc == 0) rc = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.compression_level);
-  if (rc == 0) rc = spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, spngFilterChoice(options.filter));
+  if (rc == 0)
+    rc = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.compression_level);
+  if (rc == 0)
+    rc = spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, spngFilterChoice(options.filter));
   if (rc == 0) {
     rc = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_STRATEGY, zlibStrategy(options.strategy));
   }
@@ -212,10 +229,18 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
   }
   unsigned samples_per_pixel = 1;
   switch (ihdr.color_type) {
-    case SPNG_COLOR_TYPE_TRUECOLOR: samples_per_pixel = 3; break;
-    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA: samples_per_pixel = 2; break;
-    case SPNG_COLOR_TYPE_TRUECOLOR_ALPHA: samples_per_pixel = 4; break;
-    default: samples_per_pixel = 1; break;
+    case SPNG_COLOR_TYPE_TRUECOLOR:
+      samples_per_pixel = 3;
+      break;
+    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA:
+      samples_per_pixel = 2;
+      break;
+    case SPNG_COLOR_TYPE_TRUECOLOR_ALPHA:
+      samples_per_pixel = 4;
+      break;
+    default:
+      samples_per_pixel = 1;
+      break;
   }
   const std::uint64_t row_bytes =
       (std::uint64_t{ihdr.width} * samples_per_pixel * ihdr.bit_depth + 7) / 8;
@@ -261,8 +286,8 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
   const std::size_t decoded_channels = collapse_grey ? 3 : static_cast<std::size_t>(channels);
   if (decoded_size != pixel_count * decoded_channels) {
     return Error{prefix + "internal error: libspng reports " + std::to_string(decoded_size) +
-                 " bytes for a " + std::to_string(ihdr.width) + "×" +
-                 std::to_string(ihdr.height) + " image"};
+                 " bytes for a " + std::to_string(ihdr.width) + "×" + std::to_string(ihdr.height) +
+                 " image"};
   }
 
   Image image;
@@ -280,8 +305,7 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
   // libspng stops at IEND's type without reading its CRC; a file cut inside those last 4 bytes
   // is truncated too. IEND's chunk is always these 12 bytes (empty data, fixed CRC).
   constexpr std::uint8_t kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-  if (std::search(bytes.begin(), bytes.end(), std::begin(kIend), std::end(kIend)) ==
-      bytes.end()) {
+  if (std::search(bytes.begin(), bytes.end(), std::begin(kIend), std::end(kIend)) == bytes.end()) {
     return decodeError(name, SPNG_EOF, bytes);
   }
 

@@ -5,9 +5,10 @@
 /// Encoding writes as many channels as the Image has (1 → greyscale, 3 → RGB, 4 → RGBA), 8 bits
 /// per channel, no interlacing, and no ancillary chunks (no time stamp, no gamma): the same Image
 /// and options always give the same bytes with the same zlib. The default settings were chosen by
-/// measurement (tests/benchmarks/png_benchmark.cpp; numbers in docs/diff.md): zlib level 3 with
-/// the "up" filter on every row and the Z_RLE strategy... see PngEncodeOptions for what is
-/// tunable.
+/// measurement (tests/benchmarks/png_benchmark.cpp, numbers in docs/diff.md): on a render-like
+/// 640×480 RGB frame, zlib level 3 without row filters and the default strategy was the fastest
+/// of 60 combinations (levels 1, 2, 3, 6 × 5 filters × 3 strategies), 11–16× faster than
+/// libspng's defaults (level 6, adaptive filter, Z_FILTERED) for 1.34× the size.
 ///
 /// Decoding accepts every PNG colour type and bit depth and converts to 8 bits per channel:
 ///   greyscale (1, 2, 4, 8, 16 bit)    → 1 channel (16 bit: the high byte; low depths scaled
@@ -54,9 +55,9 @@ enum class PngFilter { kNone, kSub, kUp, kAverage, kPaeth, kAdaptive };
 enum class PngZlibStrategy { kDefault, kFiltered, kRle };
 
 struct PngEncodeOptions {
-  int compression_level = 3;  ///< zlib level 0 (store) … 9 (smallest, slowest)
-  PngFilter filter = PngFilter::kUp;
-  PngZlibStrategy strategy = PngZlibStrategy::kRle;
+  int compression_level = 3;            ///< zlib level 0 (store) … 9 (smallest, slowest)
+  PngFilter filter = PngFilter::kNone;  ///< row filter (measured: see above)
+  PngZlibStrategy strategy = PngZlibStrategy::kDefault;  ///< zlib strategy
 };
 
 /// Encodes `image` as a PNG file in memory.

@@ -9,3 +9,12 @@ target_link_libraries(kinematics_benchmark PRIVATE dqanim::kinematics benchmark:
 target_compile_features(kinematics_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(kinematics_benchmark)
 # --- end kinematics_benchmark
+
+# --- png_benchmark: PNG encoder settings (renderer/image/png.hpp), time and size against
+# libspng's defaults in the same binary; decoding for reference.
+find_package(benchmark REQUIRED)
+add_executable(png_benchmark png_benchmark.cpp)
+target_link_libraries(png_benchmark PRIVATE dqanim::image benchmark::benchmark)
+target_compile_features(png_benchmark PRIVATE cxx_std_20)
+dqanim_set_warnings(png_benchmark)
+# --- end png_benchmark

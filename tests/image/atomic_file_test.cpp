@@ -69,10 +69,9 @@ TEST(WriteFileAtomically, ReadOnlyDirectoryLeavesNothing) {
   // dropped to user and group 65534 (nobody). The child reports through its exit status:
   // 0 = refused with "Permission denied", 1 = wrongly succeeded, 2 = other message, 3 = setup.
   test::ScratchDir dir;
-  std::filesystem::permissions(dir.path(), std::filesystem::perms::owner_read |
-                                               std::filesystem::perms::owner_exec |
-                                               std::filesystem::perms::others_read |
-                                               std::filesystem::perms::others_exec);
+  std::filesystem::permissions(
+      dir.path(), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec |
+                      std::filesystem::perms::others_read | std::filesystem::perms::others_exec);
   auto attempt = [&]() -> int {
     const auto result = writeFileAtomically(dir / "out.bin", someBytes(5));
     if (result.ok()) return 1;
@@ -118,7 +117,8 @@ TEST(WriteFileAtomically, FailedWriteLeavesNoPartialFileAndKeepsTheOldContent) {
   test::ScratchDir dir;
   const auto old_content = someBytes(10);
   test::writeBytes(dir / "out.bin", old_content);
-  struct sigaction ignore {}, previous {};
+  struct sigaction ignore {
+  }, previous{};
   ignore.sa_handler = SIG_IGN;
   ASSERT_EQ(::sigaction(SIGXFSZ, &ignore, &previous), 0);
   rlimit saved{};

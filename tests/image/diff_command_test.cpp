@@ -157,8 +157,8 @@ TEST_F(DiffCommandTest, DirectoriesWithMissingAndExtraFramesExitOneNamingThem) {
   const CliRun run = diff({path("golden"), path("out")});
   EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
   EXPECT_THAT(run.out, HasSubstr("f0.png: ok"));
-  EXPECT_THAT(run.out, HasSubstr("f1.png: missing: in " + path("golden") + " but not in " +
-                                 path("out")));
+  EXPECT_THAT(run.out,
+              HasSubstr("f1.png: missing: in " + path("golden") + " but not in " + path("out")));
   EXPECT_THAT(run.out, HasSubstr("f2.png: extra: in " + path("out")));
   EXPECT_THAT(run.out, HasSubstr("1 missing, 1 extra"));
 }
@@ -220,11 +220,10 @@ TEST_F(DiffCommandTest, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(j["options"]["exact"], false);
   ASSERT_EQ(j["images"].size(), 1u);
   const auto& image = j["images"][0];
-  for (const char* key :
-       {"name", "expected", "actual", "result", "size_mismatch", "expected_size", "actual_size",
-        "max_delta", "max_delta_x", "max_delta_y", "mean_delta", "pixels_over_threshold",
-        "percent_over_threshold", "threshold", "psnr", "differing_pixels", "aa_pixels_skipped",
-        "failures", "diff_image"}) {
+  for (const char* key : {"name", "expected", "actual", "result", "size_mismatch", "expected_size",
+                          "actual_size", "max_delta", "max_delta_x", "max_delta_y", "mean_delta",
+                          "pixels_over_threshold", "percent_over_threshold", "threshold", "psnr",
+                          "differing_pixels", "aa_pixels_skipped", "failures", "diff_image"}) {
     EXPECT_TRUE(image.contains(key)) << key;
   }
   EXPECT_EQ(image["max_delta"], 9);

@@ -153,7 +153,8 @@ Image withNoise(const Image& expected, int amplitude, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> noise(-amplitude, amplitude);
   Image noisy = expected;
-  for (auto& v : noisy.pixels) v = static_cast<std::uint8_t>(std::clamp(int{v} + noise(rng), 0, 255));
+  for (auto& v : noisy.pixels)
+    v = static_cast<std::uint8_t>(std::clamp(int{v} + noise(rng), 0, 255));
   return noisy;
 }
 

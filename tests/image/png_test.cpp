@@ -21,7 +21,8 @@ Image decodeOk(const std::vector<std::uint8_t>& bytes) {
   return decoded.ok() ? *decoded : Image{};
 }
 
-std::string decodeError(const std::vector<std::uint8_t>& bytes, const std::string& name = "bad.png") {
+std::string decodeError(const std::vector<std::uint8_t>& bytes,
+                        const std::string& name = "bad.png") {
   auto decoded = decodePng(bytes, name);
   EXPECT_FALSE(decoded.ok()) << "decoding unexpectedly succeeded";
   return decoded.ok() ? std::string() : decoded.error().message;
@@ -53,8 +54,8 @@ TEST(PngRoundTrip, EveryFilterStrategyAndLevelIsLossless) {
         auto encoded = encodePng(image, {level, filter, strategy});
         ASSERT_TRUE(encoded.ok()) << encoded.error().message;
         EXPECT_EQ(decodeOk(*encoded), image)
-            << "filter " << static_cast<int>(filter) << " strategy "
-            << static_cast<int>(strategy) << " level " << level;
+            << "filter " << static_cast<int>(filter) << " strategy " << static_cast<int>(strategy)
+            << " level " << level;
       }
     }
   }
@@ -191,8 +192,9 @@ TEST(PngDecode, PaletteAtEveryDepthGivesRgbAndRgbaWithTrns) {
     Image rgb = decodeOk(makePng(2, {{0, last}}, depth, 3, {{"PLTE", plte}}));
     EXPECT_EQ(rgb.channels, 3) << depth;
     const std::uint8_t r = plte[3u * last];
-    EXPECT_EQ(rgb.pixels, (std::vector<std::uint8_t>{10, 20, 30, r, static_cast<std::uint8_t>(r + 10),
-                                                     static_cast<std::uint8_t>(r + 20)}))
+    EXPECT_EQ(rgb.pixels,
+              (std::vector<std::uint8_t>{10, 20, 30, r, static_cast<std::uint8_t>(r + 10),
+                                         static_cast<std::uint8_t>(r + 20)}))
         << depth;
     Image rgba = decodeOk(makePng(2, {{0, last}}, depth, 3, {{"PLTE", plte}, {"tRNS", {0}}}));
     EXPECT_EQ(rgba.channels, 4) << depth;
@@ -348,7 +350,8 @@ void repairCrcs(std::vector<std::uint8_t>& bytes) {
         ::crc32(0, bytes.data() + at + 4, static_cast<uInt>(4 + length)));
     std::vector<std::uint8_t> crc_bytes;
     PngBuilder::putU32(crc_bytes, crc);
-    std::copy(crc_bytes.begin(), crc_bytes.end(), bytes.begin() + static_cast<long>(at + 8 + length));
+    std::copy(crc_bytes.begin(), crc_bytes.end(),
+              bytes.begin() + static_cast<long>(at + 8 + length));
     at += 12 + length;
   }
 }

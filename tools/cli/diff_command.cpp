@@ -94,8 +94,8 @@ std::string formatNumber(double value) {
 std::string measuresText(const ImageComparison& c, int threshold) {
   if (c.size_mismatch) {
     return "expected " + std::to_string(c.expected_width) + "×" +
-           std::to_string(c.expected_height) + ", actual " + std::to_string(c.actual_width) +
-           "×" + std::to_string(c.actual_height);
+           std::to_string(c.expected_height) + ", actual " + std::to_string(c.actual_width) + "×" +
+           std::to_string(c.actual_height);
   }
   const ImageMeasures& m = c.measures;
   std::string text = std::to_string(m.width) + "×" + std::to_string(m.height) + ", max delta " +
@@ -111,8 +111,7 @@ std::string measuresText(const ImageComparison& c, int threshold) {
 }
 
 json imageJson(const std::string& name, const fs::path& expected, const fs::path& actual,
-               const ImageComparison& c, int threshold,
-               const std::optional<fs::path>& diff_path) {
+               const ImageComparison& c, int threshold, const std::optional<fs::path>& diff_path) {
   json j;
   j["name"] = name;
   j["expected"] = expected.string();
@@ -191,16 +190,16 @@ class Reporter {
 
   void missing(const std::string& name) {
     out_["missing"].push_back(name);
-    const std::string message = name + ": missing: in " + args_.expected + " but not in " +
-                                args_.actual;
+    const std::string message =
+        name + ": missing: in " + args_.expected + " but not in " + args_.actual;
     out_["failures"].push_back(message);
     if (!args_.json) std::cout << message << "\n";
   }
 
   void extra(const std::string& name) {
     out_["extra"].push_back(name);
-    const std::string message = name + ": extra: in " + args_.actual + " but not in " +
-                                args_.expected;
+    const std::string message =
+        name + ": extra: in " + args_.actual + " but not in " + args_.expected;
     out_["failures"].push_back(message);
     if (!args_.json) std::cout << message << "\n";
   }
@@ -263,7 +262,8 @@ int runDiff(const DiffArguments& args) {
     std::string summary = args.expected + " vs " + args.actual + ": " +
                           std::to_string(result->failedFrames()) + " of " +
                           std::to_string(result->frames.size()) + " frames differ";
-    if (!result->missing.empty()) summary += ", " + std::to_string(result->missing.size()) + " missing";
+    if (!result->missing.empty())
+      summary += ", " + std::to_string(result->missing.size()) + " missing";
     if (!result->extra.empty()) summary += ", " + std::to_string(result->extra.size()) + " extra";
     summary += result->passed() ? " — within tolerance" : " — DIFFERENT";
     return report.finish(result->passed(), summary);

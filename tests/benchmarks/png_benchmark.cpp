@@ -1,0 +1,182 @@
+// PNG encoder settings, measured: time and size of encoding a 640×480 RGB frame that looks like
+// a render (gradient background, shaded anti-aliased spheres), for zlib levels, filters and
+// strategies, as ratios against libspng's defaults (level 6, adaptive filter, Z_FILTERED) in the
+// same process. Also the decoder, for reference. Built, not run by ctest:
+//   build/default/tests/benchmarks/png_benchmark
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "renderer/image/png.hpp"
+
+namespace dqanim {
+namespace {
+
+/// A synthetic frame: vertical grey-blue gradient, three Lambert-shaded spheres with 4×4
+/// supersampled edges — smooth shading, flat regions and anti-aliased silhouettes, like dqanim's
+/// renders.
+Image renderLikeFrame(int width, int height) {
+  Image image(width, height, 3);
+  struct Sphere {
+    double cx, cy, r, red, green, blue;
+  };
+  const Sphere spheres[] = {
+      {200, 240, 120, 0.9, 0.3, 0.2}, {420, 200, 90, 0.2, 0.6, 0.9}, {500, 360, 60, 0.8, 0.8, 0.3}};
+  const double light[3] = {-0.4, -0.5, 0.77};
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      double rgb[3] = {0, 0, 0};
+      constexpr int kSamples = 4;
+      for (int s = 0; s < kSamples * kSamples; ++s) {
+        const double px = x + (s % kSamples + 0.5) / kSamples;
+        const double py = y + (s / kSamples + 0.5) / kSamples;
+        const double t = py / height;
+        double c[3] = {0.25 + 0.2 * t, 0.28 + 0.2 * t, 0.35 + 0.25 * t};
+        for (const Sphere& sp : spheres) {
+          const double dx = (px - sp.cx) / sp.r, dy = (py - sp.cy) / sp.r;
+          const double d2 = dx * dx + dy * dy;
+          if (d2 >= 1) continue;
+          const double nz = std::sqrt(1 - d2);
+          const double lambert =
+              std::max(0.0, dx * light[0] + dy * light[1] + nz * light[2]) * 0.85 + 0.15;
+          c[0] = sp.red * lambert, c[1] = sp.green * lambert, c[2] = sp.blue * lambert;
+        }
+        for (int k = 0; k < 3; ++k) rgb[k] += c[k];
+      }
+      for (int k = 0; k < 3; ++k) {
+        image.pixel(x, y)[k] = static_cast<std::uint8_t>(
+            std::lround(std::clamp(rgb[k] / (kSamples * kSamples), 0.0, 1.0) * 255));
+      }
+    }
+  }
+  return image;
+}
+
+const Image& frame() {
+  static const Image image = renderLikeFrame(640, 480);
+  return image;
+}
+
+const char* filterName(PngFilter f) {
+  switch (f) {
+    case PngFilter::kNone:
+      return "none";
+    case PngFilter::kSub:
+      return "sub";
+    case PngFilter::kUp:
+      return "up";
+    case PngFilter::kAverage:
+      return "avg";
+    case PngFilter::kPaeth:
+      return "paeth";
+    case PngFilter::kAdaptive:
+      return "adaptive";
+  }
+  return "?";
+}
+
+const char* strategyName(PngZlibStrategy s) {
+  switch (s) {
+    case PngZlibStrategy::kDefault:
+      return "default";
+    case PngZlibStrategy::kFiltered:
+      return "filtered";
+    case PngZlibStrategy::kRle:
+      return "rle";
+  }
+  return "?";
+}
+
+void encode(benchmark::State& state, PngEncodeOptions options) {
+  std::size_t size = 0;
+  for (auto _ : state) {
+    auto encoded = encodePng(frame(), options);
+    if (!encoded) {
+      state.SkipWithError(encoded.error().message.c_str());
+      return;
+    }
+    size = encoded->size();
+    benchmark::DoNotOptimize(encoded->data());
+  }
+  state.counters["bytes"] = static_cast<double>(size);
+}
+
+void decode(benchmark::State& state) {
+  auto encoded = encodePng(frame());
+  for (auto _ : state) {
+    auto image = decodePng(*encoded, "frame.png");
+    benchmark::DoNotOptimize(image->pixels.data());
+  }
+}
+
+/// Prints the usual table, then time and size relative to the baseline run.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      if (run.run_type != Run::RT_Iteration) continue;
+      Row row;
+      row.seconds = run.GetAdjustedRealTime();
+      const auto bytes = run.counters.find("bytes");
+      row.bytes = bytes == run.counters.end() ? 0 : bytes->second.value;
+      rows_.emplace_back(run.benchmark_name(), row);
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    const Row* base = nullptr;
+    for (const auto& [name, row] : rows_) {
+      if (name.find("baseline") != std::string::npos) base = &row;
+    }
+    if (base == nullptr) return;
+    std::printf("\n%-44s %10s %10s %10s\n", "encoder setting (640x480 RGB)", "time", "bytes",
+                "vs base t/size");
+    for (const auto& [name, row] : rows_) {
+      if (row.bytes == 0) continue;
+      std::printf("%-44s %8.3fms %10.0f %6.3f / %5.3f\n", name.c_str(), row.seconds / 1e6,
+                  row.bytes, row.seconds / base->seconds, row.bytes / base->bytes);
+    }
+  }
+
+ private:
+  struct Row {
+    double seconds = 0;  // in the run's time unit (ns)
+    double bytes = 0;
+  };
+  std::vector<std::pair<std::string, Row>> rows_;
+};
+
+}  // namespace
+}  // namespace dqanim
+
+int main(int argc, char** argv) {
+  using namespace dqanim;
+  benchmark::RegisterBenchmark(
+      "encode/baseline_spng_defaults_l6_adaptive_filtered", encode,
+      PngEncodeOptions{6, PngFilter::kAdaptive, PngZlibStrategy::kFiltered});
+  for (int level : {1, 2, 3, 6}) {
+    for (PngFilter filter : {PngFilter::kNone, PngFilter::kSub, PngFilter::kUp, PngFilter::kPaeth,
+                             PngFilter::kAdaptive}) {
+      for (PngZlibStrategy strategy :
+           {PngZlibStrategy::kDefault, PngZlibStrategy::kFiltered, PngZlibStrategy::kRle}) {
+        const std::string name = "encode/l" + std::to_string(level) + "_" + filterName(filter) +
+                                 "_" + strategyName(strategy);
+        benchmark::RegisterBenchmark(name.c_str(), encode,
+                                     PngEncodeOptions{level, filter, strategy});
+      }
+    }
+  }
+  benchmark::RegisterBenchmark("encode/dqanim_default", encode, PngEncodeOptions{});
+  benchmark::RegisterBenchmark("decode/dqanim_default_file", decode);
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
