@@ -1,0 +1,46 @@
+# dqanim::renderer — offscreen OpenGL 3.3 core rendering (OSMesa or EGL, chosen at run time),
+# meshes (assimp and built-in primitives), overlays and the PNG frame-output pipeline.
+# The GL libraries are opened with dlopen() at run time, so the program starts (and reports a clear
+# error) on a machine without libOSMesa or without libEGL; only their headers are needed to build.
+find_package(glm CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_path(DQANIM_OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)  # libosmesa6-dev
+find_path(DQANIM_EGL_INCLUDE_DIR EGL/egl.h REQUIRED)      # libegl-dev
+
+# The GL loader, generated offline by Debian's python3-glad: GL 3.3 core, no extensions, "mx"
+# (multi-context) mode so that every function pointer lives in a GladGLContext owned by one
+# renderer — no global GL state. Entry points are fetched through the active backend's
+# GetProcAddress.
+find_program(DQANIM_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DQANIM_SYSTEM_PYTHON3)
+  message(FATAL_ERROR "dqanim: /usr/bin/python3 is needed to run python3-glad (the GL loader generator)")
+endif()
+set(DQANIM_GLAD_DIR "${CMAKE_CURRENT_BINARY_DIR}/glad")
+add_custom_command(
+  OUTPUT "${DQANIM_GLAD_DIR}/include/glad/gl.h" "${DQANIM_GLAD_DIR}/src/gl.c"
+  COMMAND "${DQANIM_SYSTEM_PYTHON3}" -m glad --quiet --api gl:core=3.3 --extensions= --reproducible
+          --out-path "${DQANIM_GLAD_DIR}" c --mx
+  COMMENT "Generating the OpenGL 3.3 core loader with glad"
+  VERBATIM)
+add_library(dqanim_glad STATIC "${DQANIM_GLAD_DIR}/src/gl.c")
+target_include_directories(dqanim_glad PUBLIC "${DQANIM_GLAD_DIR}/include")
+set_target_properties(dqanim_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_library(dqanim_renderer STATIC
+  gl/gl_context.cpp
+  mesh.cpp
+  mesh_loader.cpp
+  renderer.cpp
+  shaders.cpp
+)
+add_library(dqanim::renderer ALIAS dqanim_renderer)
+target_include_directories(dqanim_renderer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dqanim_renderer
+  PUBLIC glm::glm dqanim_glad Threads::Threads
+  PRIVATE assimp::assimp ${CMAKE_DL_LIBS})
+target_include_directories(dqanim_renderer PRIVATE ${DQANIM_OSMESA_INCLUDE_DIR} ${DQANIM_EGL_INCLUDE_DIR})
+target_compile_features(dqanim_renderer PUBLIC cxx_std_20)
+# GLM: radians everywhere, depth range [-1, 1] (OpenGL), no experimental warnings.
+target_compile_definitions(dqanim_renderer PUBLIC GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+dqanim_set_warnings(dqanim_renderer)

@@ -1,0 +1,819 @@
+// The offscreen renderer (see renderer.hpp).
+#include "renderer/renderer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+#include <numeric>
+#include <unordered_map>
+#include <vector>
+
+#include "renderer/shaders.hpp"
+
+namespace dqanim {
+
+std::vector<DirectionalLight> defaultLights() {
+  // Camera space: x right, y up, −z into the picture; `direction` is the way the light travels.
+  DirectionalLight key;  // from the upper left, slightly behind the camera
+  key.direction = {0.55f, -0.70f, -0.45f};
+  key.intensity = 0.85f;
+  DirectionalLight fill;  // from the right, weaker, a little cooler
+  fill.direction = {-0.80f, -0.15f, -0.55f};
+  fill.intensity = 0.30f;
+  fill.colour = {0.9f, 0.95f, 1.0f};
+  DirectionalLight rim;  // from behind and above, to separate the silhouette from the background
+  rim.direction = {0.0f, -0.55f, 0.85f};
+  rim.intensity = 0.25f;
+  return {key, fill, rim};
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// The reference height for pixel widths (Polyline::width_px, Frame::outline_width_px).
+constexpr float kReferenceHeightPx = 480.0f;
+/// Edges whose face normals differ by more than this are creases (outlined from every side).
+constexpr float kCreaseAngleDeg = 30.0f;
+/// Arrow proportions relative to the shaft radius.
+constexpr float kArrowHeadRadius = 2.6f;
+constexpr float kArrowHeadLength = 7.0f;
+constexpr float kDefaultShaftFraction = 0.025f;
+
+struct Vertex {
+  float position[3];
+  float normal[3];
+  float colour[3];
+};
+
+struct Edge {
+  float p0[3];
+  float p1[3];
+  float n0[3];
+  float n1[3];  // zero at a boundary
+};
+
+struct LineInstance {
+  float p0[3];
+  float p1[3];
+  float colour[4];
+  float width;
+};
+
+struct GpuMesh {
+  GLuint vao = 0, vbo = 0, ebo = 0;
+  GLuint edge_vao = 0, edge_vbo = 0;
+  GLsizei index_count = 0;
+  GLsizei edge_count = 0;
+  Bounds bounds;
+};
+
+/// Positions welded by their exact bits, so that duplicated (flat-shaded) vertices share edges.
+struct PositionKey {
+  std::uint32_t x, y, z;
+  bool operator==(const PositionKey&) const = default;
+};
+struct PositionKeyHash {
+  std::size_t operator()(const PositionKey& k) const {
+    return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349663u) ^
+           (static_cast<std::size_t>(k.z) * 83492791u);
+  }
+};
+
+PositionKey keyOf(const glm::vec3& p) {
+  PositionKey k{};
+  // +0.0f folds −0 into +0 so that they weld.
+  const float x = p.x + 0.0f, y = p.y + 0.0f, z = p.z + 0.0f;
+  std::memcpy(&k.x, &x, 4);
+  std::memcpy(&k.y, &y, 4);
+  std::memcpy(&k.z, &z, 4);
+  return k;
+}
+
+void put(float* out, const glm::vec3& v) {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+}
+
+/// The mesh's edges with the normals of the (up to) two faces that meet there. An edge shared by
+/// more than two faces gets opposite normals, so it always counts as a crease.
+std::vector<Edge> extractEdges(const Mesh& mesh) {
+  std::unordered_map<PositionKey, std::uint32_t, PositionKeyHash> welded;
+  std::vector<std::uint32_t> weld_of(mesh.positions.size());
+  std::vector<glm::vec3> welded_positions;
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    auto [it, inserted] =
+        welded.try_emplace(keyOf(mesh.positions[i]), static_cast<std::uint32_t>(welded.size()));
+    if (inserted) welded_positions.push_back(mesh.positions[i]);
+    weld_of[i] = it->second;
+  }
+  struct Record {
+    std::uint32_t a, b;
+    glm::vec3 n0, n1;
+    int faces;
+  };
+  std::unordered_map<std::uint64_t, std::uint32_t> edge_index;
+  std::vector<Record> records;
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const std::uint32_t w[3] = {weld_of[mesh.indices[t]], weld_of[mesh.indices[t + 1]],
+                                weld_of[mesh.indices[t + 2]]};
+    const glm::vec3 cross = glm::cross(welded_positions[w[1]] - welded_positions[w[0]],
+                                       welded_positions[w[2]] - welded_positions[w[0]]);
+    const float length = glm::length(cross);
+    if (!(length > 0.0f)) continue;  // degenerate triangle: no face normal, no edges
+    const glm::vec3 n = cross / length;
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = std::min(w[e], w[(e + 1) % 3]);
+      const std::uint32_t b = std::max(w[e], w[(e + 1) % 3]);
+      if (a == b) continue;
+      const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | b;
+      auto [it, inserted] = edge_index.try_emplace(key, static_cast<std::uint32_t>(records.size()));
+      if (inserted) {
+        records.push_back({a, b, n, glm::vec3(0.0f), 1});
+      } else {
+        Record& r = records[it->second];
+        if (r.faces == 1) {
+          r.n1 = n;
+        } else {
+          r.n1 = -r.n0;  // non-manifold: always drawn
+        }
+        ++r.faces;
+      }
+    }
+  }
+  std::vector<Edge> edges(records.size());
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    put(edges[i].p0, welded_positions[records[i].a]);
+    put(edges[i].p1, welded_positions[records[i].b]);
+    put(edges[i].n0, records[i].n0);
+    put(edges[i].n1, records[i].n1);
+  }
+  return edges;
+}
+
+/// A draw of one uploaded mesh with everything the mesh shader needs.
+struct DrawItem {
+  const GpuMesh* mesh = nullptr;
+  glm::mat4 world_from_body{1.0f};
+  glm::vec3 colour{1.0f};
+  float opacity = 1.0f;
+  bool outline = false;
+  float specular = 0.25f;
+  float shininess = 48.0f;
+  float depth = 0.0f;  // view depth of the bounds centre, for sorting translucent items
+  std::size_t order = 0;
+};
+
+/// A rotation taking +z to the unit vector d (any one; used for arrows and axis lines).
+glm::mat4 rotationFromZ(const glm::vec3& d) {
+  const glm::vec3 z(0.0f, 0.0f, 1.0f);
+  const float c = glm::dot(z, d);
+  if (c > 0.999999f) return glm::mat4(1.0f);
+  if (c < -0.999999f) return glm::rotate(glm::mat4(1.0f), glm::pi<float>(), glm::vec3(1, 0, 0));
+  const glm::vec3 axis = glm::normalize(glm::cross(z, d));
+  return glm::rotate(glm::mat4(1.0f), std::acos(std::clamp(c, -1.0f, 1.0f)), axis);
+}
+
+struct MeshUniforms {
+  GLint world_from_body, normal_matrix, clip_from_world, colour, opacity, light_count,
+      light_direction, light_colour, ambient, eye, view_direction, orthographic, specular,
+      shininess;
+};
+struct EdgeUniforms {
+  GLint world_from_body, normal_matrix, clip_from_world, eye, view_direction, orthographic,
+      crease_cos, width, viewport, colour, use_vertex_colour;
+};
+struct LineUniforms {
+  GLint clip_from_world, viewport, colour, use_vertex_colour;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  std::unique_ptr<GlContext> context;
+  int width = 0, height = 0, samples = 1;
+  GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
+  GLuint resolve_fbo = 0, resolve_colour = 0, resolve_depth = 0;
+  GLuint mesh_program = 0, edge_program = 0, line_program = 0;
+  MeshUniforms mesh_u{};
+  EdgeUniforms edge_u{};
+  LineUniforms line_u{};
+  GLuint line_vao = 0, line_vbo = 0;
+  std::size_t line_capacity = 0;
+  std::unordered_map<std::uint32_t, GpuMesh> meshes;
+  std::uint32_t next_id = 1;
+  MeshHandle cylinder, cone;  // built-in, for arrows and axis lines
+  RenderTimings timings;
+  std::vector<std::uint8_t> readback;
+
+  const GladGLContext& gl() const { return context->gl(); }
+
+  ~Impl() {
+    if (!context || !context->makeCurrent()) return;
+    const GladGLContext& g = gl();
+    for (auto& [id, m] : meshes) freeMesh(m);
+    g.DeleteVertexArrays(1, &line_vao);
+    g.DeleteBuffers(1, &line_vbo);
+    g.DeleteProgram(mesh_program);
+    g.DeleteProgram(edge_program);
+    g.DeleteProgram(line_program);
+    GLuint fbos[] = {msaa_fbo, resolve_fbo};
+    g.DeleteFramebuffers(2, fbos);
+    GLuint rbs[] = {msaa_colour, msaa_depth, resolve_colour, resolve_depth};
+    g.DeleteRenderbuffers(4, rbs);
+  }
+
+  void freeMesh(GpuMesh& m) const {
+    const GladGLContext& g = gl();
+    GLuint vaos[] = {m.vao, m.edge_vao};
+    g.DeleteVertexArrays(2, vaos);
+    GLuint buffers[] = {m.vbo, m.ebo, m.edge_vbo};
+    g.DeleteBuffers(3, buffers);
+  }
+
+  Result<void> checkGl(const char* where) const {
+    const GLenum error = gl().GetError();
+    if (error != GL_NO_ERROR) {
+      char code[16];
+      std::snprintf(code, sizeof code, "0x%04X", error);
+      return Error{std::string("OpenGL error ") + code + " in " + where + " (" +
+                   context->description() + ")"};
+    }
+    return {};
+  }
+
+  Result<void> createFramebuffers(int requested_samples) {
+    const GladGLContext& g = gl();
+    GLint max_size = 0, max_samples = 0;
+    g.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    g.GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    if (width < 1 || height < 1 || width > max_size || height > max_size) {
+      return Error{"the image size " + std::to_string(width) + "x" + std::to_string(height) +
+                   " is outside 1.." + std::to_string(max_size) + " pixels per side"};
+    }
+    if (requested_samples < 1 || requested_samples > std::max(1, max_samples)) {
+      return Error{"the sample count " + std::to_string(requested_samples) + " is outside 1.." +
+                   std::to_string(std::max(1, max_samples)) + " (GL_MAX_SAMPLES of " +
+                   context->description() + ")"};
+    }
+    const auto make = [&](GLuint& fbo, GLuint& colour, GLuint& depth, int n) -> Result<void> {
+      g.GenFramebuffers(1, &fbo);
+      g.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+      g.GenRenderbuffers(1, &colour);
+      g.BindRenderbuffer(GL_RENDERBUFFER, colour);
+      g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, width, height);
+      g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+      g.GenRenderbuffers(1, &depth);
+      g.BindRenderbuffer(GL_RENDERBUFFER, depth);
+      g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, width, height);
+      g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+      const GLenum status = g.CheckFramebufferStatus(GL_FRAMEBUFFER);
+      if (status != GL_FRAMEBUFFER_COMPLETE) {
+        char code[16];
+        std::snprintf(code, sizeof code, "0x%04X", status);
+        return Error{std::string("the framebuffer with ") + std::to_string(n) +
+                     " samples is incomplete (status " + code + ")"};
+      }
+      return {};
+    };
+    if (requested_samples > 1) {
+      if (auto made = make(msaa_fbo, msaa_colour, msaa_depth, requested_samples); !made) {
+        return made;
+      }
+      GLint actual = 0;
+      g.BindRenderbuffer(GL_RENDERBUFFER, msaa_colour);
+      g.GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &actual);
+      samples = std::max(1, static_cast<int>(actual));
+    } else {
+      samples = 1;
+    }
+    if (auto made = make(resolve_fbo, resolve_colour, resolve_depth, 0); !made) return made;
+    return checkGl("creating the framebuffers");
+  }
+
+  Result<void> createPrograms() {
+    const GladGLContext& g = gl();
+    auto mesh = shaders::buildProgram(g, "mesh", shaders::kMeshVertex, shaders::kMeshFragment);
+    if (!mesh) return mesh.error();
+    mesh_program = *mesh;
+    auto edge = shaders::buildProgram(g, "edge", shaders::kEdgeVertex, shaders::kFlatFragment);
+    if (!edge) return edge.error();
+    edge_program = *edge;
+    auto line = shaders::buildProgram(g, "line", shaders::kLineVertex, shaders::kFlatFragment);
+    if (!line) return line.error();
+    line_program = *line;
+    const auto at = [&](GLuint p, const char* name) { return g.GetUniformLocation(p, name); };
+    mesh_u = {at(mesh_program, "u_world_from_body"), at(mesh_program, "u_normal_matrix"),
+              at(mesh_program, "u_clip_from_world"), at(mesh_program, "u_colour"),
+              at(mesh_program, "u_opacity"),         at(mesh_program, "u_light_count"),
+              at(mesh_program, "u_light_direction"), at(mesh_program, "u_light_colour"),
+              at(mesh_program, "u_ambient"),         at(mesh_program, "u_eye"),
+              at(mesh_program, "u_view_direction"),  at(mesh_program, "u_orthographic"),
+              at(mesh_program, "u_specular"),        at(mesh_program, "u_shininess")};
+    edge_u = {at(edge_program, "u_world_from_body"), at(edge_program, "u_normal_matrix"),
+              at(edge_program, "u_clip_from_world"), at(edge_program, "u_eye"),
+              at(edge_program, "u_view_direction"),  at(edge_program, "u_orthographic"),
+              at(edge_program, "u_crease_cos"),      at(edge_program, "u_width"),
+              at(edge_program, "u_viewport"),        at(edge_program, "u_colour"),
+              at(edge_program, "u_use_vertex_colour")};
+    line_u = {at(line_program, "u_clip_from_world"), at(line_program, "u_viewport"),
+              at(line_program, "u_colour"), at(line_program, "u_use_vertex_colour")};
+
+    g.GenVertexArrays(1, &line_vao);
+    g.GenBuffers(1, &line_vbo);
+    g.BindVertexArray(line_vao);
+    g.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
+    const auto stride = static_cast<GLsizei>(sizeof(LineInstance));
+    g.EnableVertexAttribArray(0);
+    g.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(LineInstance, p0)));
+    g.EnableVertexAttribArray(1);
+    g.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(LineInstance, p1)));
+    g.EnableVertexAttribArray(2);
+    g.VertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(LineInstance, colour)));
+    g.EnableVertexAttribArray(3);
+    g.VertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(LineInstance, width)));
+    for (GLuint a = 0; a < 4; ++a) g.VertexAttribDivisor(a, 1);
+    g.BindVertexArray(0);
+    return checkGl("creating the shaders");
+  }
+
+  Result<MeshHandle> upload(const Mesh& mesh) {
+    if (const std::string problem = validateMesh(mesh); !problem.empty()) {
+      return Error{"mesh \"" + mesh.name + "\" cannot be uploaded: " + problem};
+    }
+    if (mesh.indices.empty()) {
+      return Error{"mesh \"" + mesh.name + "\" cannot be uploaded: it has no triangles"};
+    }
+    if (auto made = context->makeCurrent(); !made) return made.error();
+    const GladGLContext& g = gl();
+    std::vector<Vertex> vertices(mesh.positions.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      put(vertices[i].position, mesh.positions[i]);
+      put(vertices[i].normal, mesh.normals[i]);
+      put(vertices[i].colour, mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[i]);
+    }
+    const std::vector<Edge> edges = extractEdges(mesh);
+    GpuMesh m;
+    m.bounds = mesh.bounds();
+    m.index_count = static_cast<GLsizei>(mesh.indices.size());
+    m.edge_count = static_cast<GLsizei>(edges.size());
+
+    g.GenVertexArrays(1, &m.vao);
+    g.BindVertexArray(m.vao);
+    g.GenBuffers(1, &m.vbo);
+    g.BindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
+                 vertices.data(), GL_STATIC_DRAW);
+    g.GenBuffers(1, &m.ebo);
+    g.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo);
+    g.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+    g.EnableVertexAttribArray(0);
+    g.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(Vertex, position)));
+    g.EnableVertexAttribArray(1);
+    g.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(Vertex, normal)));
+    g.EnableVertexAttribArray(2);
+    g.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(offsetof(Vertex, colour)));
+
+    g.GenVertexArrays(1, &m.edge_vao);
+    g.BindVertexArray(m.edge_vao);
+    g.GenBuffers(1, &m.edge_vbo);
+    g.BindBuffer(GL_ARRAY_BUFFER, m.edge_vbo);
+    g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(Edge)),
+                 edges.data(), GL_STATIC_DRAW);
+    const auto edge_stride = static_cast<GLsizei>(sizeof(Edge));
+    const std::size_t offsets[] = {offsetof(Edge, p0), offsetof(Edge, p1), offsetof(Edge, n0),
+                                   offsetof(Edge, n1)};
+    for (GLuint a = 0; a < 4; ++a) {
+      g.EnableVertexAttribArray(a);
+      g.VertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, edge_stride,
+                            reinterpret_cast<void*>(offsets[a]));
+      g.VertexAttribDivisor(a, 1);
+    }
+    g.BindVertexArray(0);
+    if (auto ok = checkGl("uploading a mesh"); !ok) {
+      freeMesh(m);
+      return Error{"mesh \"" + mesh.name + "\": " + ok.error().message};
+    }
+    const std::uint32_t id = next_id++;
+    meshes.emplace(id, m);
+    return MeshHandle{id};
+  }
+
+  Result<void> render(const Frame& frame, Image& image, PixelFormat format);
+};
+
+Result<Renderer> Renderer::create(int width, int height, int samples, GlBackend backend) {
+  auto context = GlContext::create(backend);
+  if (!context) return context.error();
+  auto impl = std::make_unique<Impl>();
+  impl->context = std::move(*context);
+  impl->width = width;
+  impl->height = height;
+  const auto fail = [&](const Error& e) {
+    return Error{"cannot create the renderer: " + e.message};
+  };
+  if (auto made = impl->createFramebuffers(samples); !made) return fail(made.error());
+  if (auto made = impl->createPrograms(); !made) return fail(made.error());
+  auto cylinder = impl->upload(makeCylinder(1.0f, 1.0f, 24));
+  if (!cylinder) return fail(cylinder.error());
+  impl->cylinder = *cylinder;
+  auto cone = impl->upload(makeCone(1.0f, 1.0f, 24));
+  if (!cone) return fail(cone.error());
+  impl->cone = *cone;
+  return Renderer(std::move(impl));
+}
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+Renderer::~Renderer() = default;
+
+Result<MeshHandle> Renderer::addMesh(const Mesh& mesh) { return impl_->upload(mesh); }
+
+void Renderer::removeMesh(MeshHandle handle) {
+  if (handle == impl_->cylinder || handle == impl_->cone) return;
+  auto it = impl_->meshes.find(handle.id);
+  if (it == impl_->meshes.end() || !impl_->context->makeCurrent()) return;
+  impl_->freeMesh(it->second);
+  impl_->meshes.erase(it);
+}
+
+Bounds Renderer::meshBounds(MeshHandle handle) const {
+  auto it = impl_->meshes.find(handle.id);
+  return it == impl_->meshes.end() ? Bounds{} : it->second.bounds;
+}
+
+Result<Image> Renderer::render(const Frame& frame, PixelFormat format) {
+  Image image;
+  if (auto ok = impl_->render(frame, image, format); !ok) return ok.error();
+  return image;
+}
+
+Result<void> Renderer::renderInto(const Frame& frame, Image& image, PixelFormat format) {
+  return impl_->render(frame, image, format);
+}
+
+int Renderer::width() const { return impl_->width; }
+int Renderer::height() const { return impl_->height; }
+int Renderer::samples() const { return impl_->samples; }
+GlBackend Renderer::backend() const { return impl_->context->backend(); }
+const std::string& Renderer::glDescription() const { return impl_->context->description(); }
+const RenderTimings& Renderer::lastTimings() const { return impl_->timings; }
+
+Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelFormat format) {
+  const Clock::time_point start = Clock::now();
+  if (auto made = context->makeCurrent(); !made) return made.error();
+  const GladGLContext& g = gl();
+  const float pixel_scale = static_cast<float>(height) / kReferenceHeightPx;
+
+  // --- Camera: view from the look-at; projection after the bounds are known.
+  const Camera& camera = frame.camera;
+  const glm::vec3 eye = camera.position;
+  glm::vec3 forward = camera.target - eye;
+  if (glm::length(forward) <= 0.0f) forward = glm::vec3(0.0f, 1.0f, 0.0f);
+  forward = glm::normalize(forward);
+  glm::vec3 up = camera.up;
+  if (glm::length(glm::cross(forward, up)) < 1e-6f * glm::length(up) || glm::length(up) == 0.0f) {
+    // Up parallel to the view: any perpendicular does.
+    up = std::abs(forward.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  }
+  const glm::mat4 view = glm::lookAt(eye, eye + forward, up);
+  const bool orthographic = camera.projection == Camera::Projection::kOrthographic;
+  const auto view_depth = [&](const glm::vec3& p) { return glm::dot(p - eye, forward); };
+
+  // --- Items: the frame's meshes, then arrows, triads and axis lines as cylinders and cones.
+  std::vector<DrawItem> items;
+  items.reserve(frame.meshes.size() + 2 * frame.arrows.size() + 6 * frame.triads.size() +
+                frame.axis_lines.size());
+  for (std::size_t i = 0; i < frame.meshes.size(); ++i) {
+    const MeshInstance& instance = frame.meshes[i];
+    auto it = meshes.find(instance.mesh.id);
+    if (it == meshes.end()) {
+      return Error{"frame mesh " + std::to_string(i) + " refers to mesh handle " +
+                   std::to_string(instance.mesh.id) + ", which this renderer does not hold"};
+    }
+    DrawItem item;
+    item.mesh = &it->second;
+    item.world_from_body = instance.world_from_body;
+    item.colour = instance.colour;
+    item.opacity = std::clamp(instance.opacity, 0.0f, 1.0f);
+    item.outline = instance.outline;
+    item.specular = instance.specular;
+    item.shininess = instance.shininess;
+    items.push_back(item);
+  }
+  const GpuMesh& cylinder_mesh = meshes.at(cylinder.id);
+  const GpuMesh& cone_mesh = meshes.at(cone.id);
+  const auto add_arrow = [&](const glm::vec3& origin, const glm::vec3& vector, glm::vec3 colour,
+                             float opacity, float shaft_radius) {
+    const float length = glm::length(vector);
+    if (!(length > 0.0f)) return;
+    const float r = shaft_radius > 0.0f ? shaft_radius : kDefaultShaftFraction * length;
+    const float head = std::min(kArrowHeadLength * r, 0.5f * length);
+    const glm::vec3 d = vector / length;
+    const glm::mat4 orient = rotationFromZ(d);
+    DrawItem shaft;
+    shaft.mesh = &cylinder_mesh;
+    shaft.world_from_body = glm::translate(glm::mat4(1.0f), origin) * orient *
+                            glm::scale(glm::mat4(1.0f), glm::vec3(r, r, length - head));
+    shaft.colour = colour;
+    shaft.opacity = std::clamp(opacity, 0.0f, 1.0f);
+    items.push_back(shaft);
+    DrawItem tip = shaft;
+    tip.mesh = &cone_mesh;
+    tip.world_from_body =
+        glm::translate(glm::mat4(1.0f), origin + (length - head) * d) * orient *
+        glm::scale(glm::mat4(1.0f), glm::vec3(kArrowHeadRadius * r, kArrowHeadRadius * r, head));
+    items.push_back(tip);
+  };
+  for (const Arrow& a : frame.arrows) {
+    add_arrow(a.origin, a.vector, a.colour, a.opacity, a.shaft_radius);
+  }
+  const glm::vec3 axis_colours[3] = {{0.85f, 0.12f, 0.10f}, {0.10f, 0.62f, 0.15f},
+                                     {0.12f, 0.25f, 0.85f}};
+  for (const AxisTriad& t : frame.triads) {
+    const glm::vec3 origin(t.world_from_frame[3]);
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 basis(t.world_from_frame[k]);
+      const float n = glm::length(basis);
+      if (n > 0.0f) add_arrow(origin, basis * (t.length / n), axis_colours[k], t.opacity,
+                              t.shaft_radius);
+    }
+  }
+  for (const AxisLine& line : frame.axis_lines) {
+    const float n = glm::length(line.direction);
+    if (!(n > 0.0f) || !(line.half_length > 0.0f) || !(line.radius > 0.0f)) continue;
+    const glm::vec3 d = line.direction / n;
+    DrawItem item;
+    item.mesh = &cylinder_mesh;
+    item.world_from_body = glm::translate(glm::mat4(1.0f), line.point - line.half_length * d) *
+                           rotationFromZ(d) *
+                           glm::scale(glm::mat4(1.0f),
+                                      glm::vec3(line.radius, line.radius, 2.0f * line.half_length));
+    item.colour = line.colour;
+    item.opacity = std::clamp(line.opacity, 0.0f, 1.0f);
+    items.push_back(item);
+  }
+
+  // --- Lines: polylines and grids as segments.
+  std::vector<LineInstance> lines;
+  const auto add_segment = [&](const glm::vec3& a, const glm::vec3& b, const glm::vec3& colour,
+                               float opacity, float width_px) {
+    LineInstance s{};
+    put(s.p0, a);
+    put(s.p1, b);
+    s.colour[0] = colour.r;
+    s.colour[1] = colour.g;
+    s.colour[2] = colour.b;
+    s.colour[3] = std::clamp(opacity, 0.0f, 1.0f);
+    s.width = std::max(1.0f, width_px * pixel_scale);
+    lines.push_back(s);
+  };
+  for (const Grid& grid : frame.grids) {
+    const float extent = static_cast<float>(grid.half_count) * grid.spacing;
+    for (int k = -grid.half_count; k <= grid.half_count; ++k) {
+      const float offset = static_cast<float>(k) * grid.spacing;
+      add_segment(grid.origin + offset * grid.u - extent * grid.v,
+                  grid.origin + offset * grid.u + extent * grid.v, grid.colour, grid.opacity,
+                  grid.width_px);
+      add_segment(grid.origin + offset * grid.v - extent * grid.u,
+                  grid.origin + offset * grid.v + extent * grid.u, grid.colour, grid.opacity,
+                  grid.width_px);
+    }
+  }
+  for (const Polyline& p : frame.polylines) {
+    for (std::size_t k = 0; k + 1 < p.points.size(); ++k) {
+      add_segment(p.points[k], p.points[k + 1], p.colour, p.opacity, p.width_px);
+    }
+    if (p.closed && p.points.size() > 2) {
+      add_segment(p.points.back(), p.points.front(), p.colour, p.opacity, p.width_px);
+    }
+  }
+
+  // --- Depth range from the bounds of everything drawn.
+  float min_depth = std::numeric_limits<float>::max();
+  float max_depth = -std::numeric_limits<float>::max();
+  const auto include = [&](const glm::vec3& p) {
+    const float d = view_depth(p);
+    min_depth = std::min(min_depth, d);
+    max_depth = std::max(max_depth, d);
+  };
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    DrawItem& item = items[i];
+    item.order = i;
+    const Bounds& b = item.mesh->bounds;
+    for (int c = 0; c < 8; ++c) {
+      const glm::vec3 corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
+                             (c & 4) ? b.max.z : b.min.z);
+      include(glm::vec3(item.world_from_body * glm::vec4(corner, 1.0f)));
+    }
+    item.depth = view_depth(glm::vec3(item.world_from_body * glm::vec4(b.centre(), 1.0f)));
+  }
+  for (const LineInstance& s : lines) {
+    include(glm::vec3(s.p0[0], s.p0[1], s.p0[2]));
+    include(glm::vec3(s.p1[0], s.p1[1], s.p1[2]));
+  }
+  if (min_depth > max_depth) {  // nothing to draw
+    min_depth = 0.1f;
+    max_depth = 100.0f;
+  }
+  const float margin = 0.01f * std::max(max_depth - min_depth, 1e-3f);
+  float near_plane = camera.near_plane;
+  float far_plane = camera.far_plane;
+  if (!(far_plane > 0.0f)) far_plane = max_depth + margin;
+  if (!(near_plane > 0.0f) && !orthographic) {
+    // Perspective: in front of the eye; never closer than far/10⁴ (24-bit depth precision).
+    near_plane = std::max(min_depth - margin, far_plane * 1e-4f);
+  } else if (camera.near_plane == 0.0f && orthographic) {
+    near_plane = min_depth - margin;  // an orthographic camera may see behind its position
+  }
+  if (!(far_plane > near_plane)) far_plane = near_plane + 1.0f;
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  glm::mat4 projection;
+  if (orthographic) {
+    const float h = 0.5f * camera.ortho_height;
+    projection = glm::ortho(-h * aspect, h * aspect, -h, h, near_plane, far_plane);
+  } else {
+    const float fov = glm::radians(std::clamp(camera.fov_deg, 1e-3f, 179.0f));
+    projection = glm::perspective(fov, aspect, near_plane, far_plane);
+  }
+  const glm::mat4 clip_from_world = projection * view;
+
+  // --- Lights to world space.
+  int light_count = 0;
+  float light_direction[shaders::kMaxLights * 3] = {};
+  float light_colour[shaders::kMaxLights * 3] = {};
+  const glm::mat3 world_from_camera = glm::transpose(glm::mat3(view));
+  for (const DirectionalLight& light : frame.lights) {
+    if (light_count == shaders::kMaxLights) break;
+    if (!(glm::length(light.direction) > 0.0f)) continue;
+    const glm::vec3 d = glm::normalize(light.camera_space ? world_from_camera * light.direction
+                                                          : light.direction);
+    put(light_direction + 3 * light_count, d);
+    put(light_colour + 3 * light_count, light.colour * light.intensity);
+    ++light_count;
+  }
+
+  // --- Draw.
+  const GLuint target_fbo = samples > 1 ? msaa_fbo : resolve_fbo;
+  g.BindFramebuffer(GL_FRAMEBUFFER, target_fbo);
+  g.Viewport(0, 0, width, height);
+  g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  g.DepthMask(GL_TRUE);
+  g.ClearColor(frame.background.r, frame.background.g, frame.background.b, frame.background.a);
+  g.ClearDepth(1.0);
+  g.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  g.Enable(GL_DEPTH_TEST);
+  g.DepthFunc(GL_LEQUAL);
+  g.Disable(GL_CULL_FACE);
+  if (samples > 1) g.Enable(GL_MULTISAMPLE);
+  // Straight alpha for colour; alpha itself accumulates coverage ("over").
+  g.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+  g.UseProgram(mesh_program);
+  g.UniformMatrix4fv(mesh_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
+  g.Uniform1i(mesh_u.light_count, light_count);
+  g.Uniform3fv(mesh_u.light_direction, shaders::kMaxLights, light_direction);
+  g.Uniform3fv(mesh_u.light_colour, shaders::kMaxLights, light_colour);
+  g.Uniform3fv(mesh_u.ambient, 1, glm::value_ptr(frame.ambient));
+  g.Uniform3fv(mesh_u.eye, 1, glm::value_ptr(eye));
+  g.Uniform3fv(mesh_u.view_direction, 1, glm::value_ptr(forward));
+  g.Uniform1i(mesh_u.orthographic, orthographic ? 1 : 0);
+  g.UseProgram(edge_program);
+  g.UniformMatrix4fv(edge_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
+  g.Uniform3fv(edge_u.eye, 1, glm::value_ptr(eye));
+  g.Uniform3fv(edge_u.view_direction, 1, glm::value_ptr(forward));
+  g.Uniform1i(edge_u.orthographic, orthographic ? 1 : 0);
+  g.Uniform1f(edge_u.crease_cos, std::cos(glm::radians(kCreaseAngleDeg)));
+  g.Uniform1f(edge_u.width, std::max(1.0f, frame.outline_width_px * pixel_scale));
+  g.Uniform2f(edge_u.viewport, static_cast<float>(width), static_cast<float>(height));
+  g.Uniform1i(edge_u.use_vertex_colour, 0);
+
+  const auto draw_surface = [&](const DrawItem& item) {
+    g.UseProgram(mesh_program);
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(item.world_from_body)));
+    g.UniformMatrix4fv(mesh_u.world_from_body, 1, GL_FALSE, glm::value_ptr(item.world_from_body));
+    g.UniformMatrix3fv(mesh_u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    g.Uniform3fv(mesh_u.colour, 1, glm::value_ptr(item.colour));
+    g.Uniform1f(mesh_u.opacity, item.opacity);
+    g.Uniform1f(mesh_u.specular, item.specular);
+    g.Uniform1f(mesh_u.shininess, item.shininess);
+    g.BindVertexArray(item.mesh->vao);
+    g.DrawElements(GL_TRIANGLES, item.mesh->index_count, GL_UNSIGNED_INT, nullptr);
+  };
+  const auto draw_edges = [&](const DrawItem& item) {
+    if (!item.outline || item.mesh->edge_count == 0) return;
+    g.UseProgram(edge_program);
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(item.world_from_body)));
+    g.UniformMatrix4fv(edge_u.world_from_body, 1, GL_FALSE, glm::value_ptr(item.world_from_body));
+    g.UniformMatrix3fv(edge_u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
+    const glm::vec4 colour(frame.outline_colour, item.opacity);
+    g.Uniform4fv(edge_u.colour, 1, glm::value_ptr(colour));
+    g.BindVertexArray(item.mesh->edge_vao);
+    g.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, item.mesh->edge_count);
+  };
+
+  // Opaque surfaces pushed back slightly so that outlines on them win the depth test.
+  g.Disable(GL_BLEND);
+  g.PolygonOffset(1.0f, 1.0f);
+  std::vector<const DrawItem*> translucent;
+  for (const DrawItem& item : items) {
+    if (item.opacity >= 1.0f) {
+      g.Enable(GL_POLYGON_OFFSET_FILL);
+      draw_surface(item);
+    } else if (item.opacity > 0.0f) {
+      translucent.push_back(&item);
+    }
+  }
+  g.Disable(GL_POLYGON_OFFSET_FILL);
+  for (const DrawItem& item : items) {
+    if (item.opacity >= 1.0f) draw_edges(item);
+  }
+
+  // Lines (depth tested, blended when translucent).
+  g.Enable(GL_BLEND);
+  if (!lines.empty()) {
+    g.UseProgram(line_program);
+    g.UniformMatrix4fv(line_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
+    g.Uniform2f(line_u.viewport, static_cast<float>(width), static_cast<float>(height));
+    g.Uniform1i(line_u.use_vertex_colour, 1);
+    g.BindVertexArray(line_vao);
+    g.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
+    const auto bytes = static_cast<GLsizeiptr>(lines.size() * sizeof(LineInstance));
+    if (lines.size() > line_capacity) {
+      line_capacity = lines.size();
+      g.BufferData(GL_ARRAY_BUFFER, bytes, lines.data(), GL_STREAM_DRAW);
+    } else {
+      g.BufferSubData(GL_ARRAY_BUFFER, 0, bytes, lines.data());
+    }
+    g.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(lines.size()));
+  }
+
+  // Translucent surfaces, farthest first; each one's depth first so only its front surface shows.
+  std::stable_sort(translucent.begin(), translucent.end(),
+                   [](const DrawItem* a, const DrawItem* b) { return a->depth > b->depth; });
+  for (const DrawItem* item : translucent) {
+    g.Enable(GL_POLYGON_OFFSET_FILL);
+    g.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    g.DepthMask(GL_TRUE);
+    draw_surface(*item);
+    g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    g.DepthMask(GL_FALSE);
+    draw_surface(*item);
+    g.Disable(GL_POLYGON_OFFSET_FILL);
+    draw_edges(*item);
+    g.DepthMask(GL_TRUE);
+  }
+  g.BindVertexArray(0);
+
+  // --- Resolve the samples and finish, so that the draw time includes rasterization.
+  if (samples > 1) {
+    g.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+    g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+    g.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  g.Finish();
+  if (auto ok = checkGl("drawing the frame"); !ok) return ok;
+  const Clock::time_point drawn = Clock::now();
+  timings.draw_s = std::chrono::duration<double>(drawn - start).count();
+
+  // --- Read back, flipping rows (GL's row 0 is the bottom).
+  const int channels = format == PixelFormat::kRgba ? 4 : 3;
+  g.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
+  g.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  const std::size_t row_bytes = static_cast<std::size_t>(width) * channels;
+  readback.resize(row_bytes * static_cast<std::size_t>(height));
+  g.ReadPixels(0, 0, width, height, channels == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE,
+               readback.data());
+  if (auto ok = checkGl("reading the frame back"); !ok) return ok;
+  if (image.width != width || image.height != height || image.channels != channels) {
+    image = Image(width, height, channels);
+  }
+  for (int y = 0; y < height; ++y) {
+    std::memcpy(image.pixels.data() + static_cast<std::size_t>(y) * row_bytes,
+                readback.data() + static_cast<std::size_t>(height - 1 - y) * row_bytes, row_bytes);
+  }
+  timings.readback_s = secondsSince(drawn);
+  return {};
+}
+
+}  // namespace dqanim

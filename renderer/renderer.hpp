@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// The offscreen renderer: draws a Frame (frame.hpp) into an image of a fixed size.
+///
+/// It owns one GL context (gl/gl_context.hpp) and all GL state — framebuffers, shaders, the
+/// uploaded meshes — so several renderers can live in one process. The pipeline per frame:
+/// a multisampled framebuffer (4× by default; Mesa's llvmpipe offers 1 or 4 samples) is cleared to
+/// the background; opaque meshes are drawn with depth test, Blinn–Phong lighting and outlines; then
+/// arrows, axis lines, grids and polylines; then translucent meshes back to front (each one's
+/// depth first, so only its front surface blends); the samples are resolved by a blit into a
+/// single-sample framebuffer and read back, rows flipped (GL counts rows from the bottom).
+///
+/// Determinism: the output depends only on the Frame, the meshes, the size, the sample count and
+/// the GL implementation (no clocks, no random state). Mesa's llvmpipe gives the same pixels for
+/// any LP_NUM_THREADS (tests/renderer checks it).
+///
+/// Threading: a Renderer is used from one thread at a time; render() makes its context current on
+/// the calling thread.
+
+#include <memory>
+#include <string>
+
+#include "common/result.hpp"
+#include "renderer/frame.hpp"
+#include "renderer/gl/gl_context.hpp"
+#include "renderer/image/image.hpp"
+#include "renderer/mesh.hpp"
+
+namespace dqanim {
+
+/// What render() reads back.
+enum class PixelFormat {
+  kRgb,   ///< 3 channels (background alpha dropped)
+  kRgba,  ///< 4 channels; alpha is the frame's background alpha where nothing was drawn
+};
+
+/// Where the time of the last render() went (seconds, wall clock on the calling thread).
+struct RenderTimings {
+  double draw_s = 0.0;      ///< GL commands until the resolved image is complete (glFinish)
+  double readback_s = 0.0;  ///< glReadPixels and the row flip into the Image
+};
+
+class Renderer {
+ public:
+  /// Creates a renderer for width × height images with `samples` samples per pixel (1 = no
+  /// multisampling) on the given backend (kAuto: OSMesa, else EGL).
+  ///
+  /// Errors: no GL context (the message says what was tried and what to install), a size outside
+  /// [1, GL_MAX_RENDERBUFFER_SIZE], more samples than GL_MAX_SAMPLES, an incomplete framebuffer, a
+  /// shader that does not compile. A sample count the driver lacks is rounded up by GL (see
+  /// samples()).
+  static Result<Renderer> create(int width, int height, int samples = 4,
+                                 GlBackend backend = GlBackend::kAuto);
+
+  Renderer(Renderer&&) noexcept;
+  Renderer& operator=(Renderer&&) noexcept;
+  ~Renderer();
+
+  /// Uploads a mesh and returns its handle for MeshInstance::mesh. The renderer computes the mesh's
+  /// outline edges here (once). Errors: an ill-formed mesh (validateMesh()), an empty mesh, a GL
+  /// error.
+  Result<MeshHandle> addMesh(const Mesh& mesh);
+  /// Frees an uploaded mesh; its handle becomes invalid. Unknown handles are ignored.
+  void removeMesh(MeshHandle handle);
+  /// The body-frame bounds of an uploaded mesh (empty for an unknown handle).
+  Bounds meshBounds(MeshHandle handle) const;
+
+  /// Draws the frame and returns the image (top row first).
+  ///
+  /// Errors: a MeshInstance with an unknown handle (naming its index), a GL failure.
+  Result<Image> render(const Frame& frame, PixelFormat format = PixelFormat::kRgb);
+  /// As render(), into an existing image (reusing its memory when the size matches).
+  Result<void> renderInto(const Frame& frame, Image& image, PixelFormat format = PixelFormat::kRgb);
+
+  int width() const;
+  int height() const;
+  /// The sample count the framebuffer actually has (GL may round the requested count up).
+  int samples() const;
+  /// The backend in use (never kAuto).
+  GlBackend backend() const;
+  /// E.g. "OSMesa: OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits)".
+  const std::string& glDescription() const;
+  /// The time split of the last render().
+  const RenderTimings& lastTimings() const;
+
+  struct Impl;
+
+ private:
+  explicit Renderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dqanim

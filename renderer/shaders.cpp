@@ -1,0 +1,187 @@
+// GLSL sources and program building (see shaders.hpp).
+#include "renderer/shaders.hpp"
+
+#include <vector>
+
+namespace dqanim::shaders {
+
+const char* const kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;  // body
+layout(location = 1) in vec3 a_normal;    // body
+layout(location = 2) in vec3 a_colour;    // sRGB
+uniform mat4 u_world_from_body;
+uniform mat3 u_normal_matrix;             // inverse transpose of the upper 3x3
+uniform mat4 u_clip_from_world;
+out vec3 v_position;                      // world
+out vec3 v_normal;                        // world
+out vec3 v_colour;
+void main() {
+  vec4 world = u_world_from_body * vec4(a_position, 1.0);
+  v_position = world.xyz;
+  v_normal = u_normal_matrix * a_normal;
+  v_colour = a_colour;
+  gl_Position = u_clip_from_world * world;
+}
+)";
+
+const char* const kMeshFragment = R"(#version 330 core
+in vec3 v_position;
+in vec3 v_normal;
+in vec3 v_colour;
+uniform vec3 u_colour;             // sRGB
+uniform float u_opacity;
+uniform int u_light_count;
+uniform vec3 u_light_direction[4]; // world, unit, the way the light travels
+uniform vec3 u_light_colour[4];    // linear, times intensity
+uniform vec3 u_ambient;            // linear
+uniform vec3 u_eye;                // world
+uniform vec3 u_view_direction;     // world, unit
+uniform bool u_orthographic;
+uniform float u_specular;
+uniform float u_shininess;
+out vec4 f_colour;
+void main() {
+  vec3 albedo = pow(clamp(u_colour * v_colour, 0.0, 1.0), vec3(2.2));
+  vec3 n = normalize(v_normal);
+  vec3 to_eye = u_orthographic ? -u_view_direction : normalize(u_eye - v_position);
+  if (dot(n, to_eye) < 0.0) n = -n;  // two-sided: open meshes show their back faces lit
+  vec3 lit = u_ambient * albedo;
+  for (int i = 0; i < u_light_count; ++i) {
+    vec3 l = -u_light_direction[i];
+    float diffuse = max(dot(n, l), 0.0);
+    vec3 h = normalize(l + to_eye);
+    float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
+    lit += u_light_colour[i] * (diffuse * albedo + u_specular * specular);
+  }
+  f_colour = vec4(pow(clamp(lit, 0.0, 1.0), vec3(1.0 / 2.2)), u_opacity);
+}
+)";
+
+// Shared by the edge and line programs: the quad corner of a segment from clip c0 to clip c1.
+#define DQANIM_SEGMENT_QUAD                                                                   \
+  "uniform vec2 u_viewport;  // pixels\n"                                                     \
+  "vec4 segmentCorner(vec4 c0, vec4 c1, float width) {\n"                                     \
+  "  // Clip against the near plane z = -w so both ends are in front of the eye.\n"          \
+  "  float d0 = c0.z + c0.w, d1 = c1.z + c1.w;\n"                                             \
+  "  if (d0 < 0.0 && d1 < 0.0) return vec4(2.0, 2.0, 2.0, 1.0);\n"                            \
+  "  if (d0 < 0.0) c0 = mix(c0, c1, d0 / (d0 - d1));\n"                                       \
+  "  if (d1 < 0.0) c1 = mix(c1, c0, d1 / (d1 - d0));\n"                                       \
+  "  vec2 s0 = c0.xy / c0.w * 0.5 * u_viewport, s1 = c1.xy / c1.w * 0.5 * u_viewport;\n"      \
+  "  vec2 d = s1 - s0;\n"                                                                     \
+  "  d = dot(d, d) > 1e-12 ? normalize(d) : vec2(1.0, 0.0);\n"                                \
+  "  vec2 across = vec2(-d.y, d.x);\n"                                                        \
+  "  int corner = gl_VertexID;  // triangle strip 0..3: (end, side)\n"                        \
+  "  bool at_end = corner >= 2;\n"                                                            \
+  "  float side = (corner == 0 || corner == 2) ? -1.0 : 1.0;\n"                               \
+  "  vec4 c = at_end ? c1 : c0;\n"                                                            \
+  "  vec2 offset = 0.5 * width * (side * across + (at_end ? d : -d));  // square caps\n"      \
+  "  c.xy += offset * 2.0 / u_viewport * c.w;\n"                                              \
+  "  return c;\n"                                                                             \
+  "}\n"
+
+const char* const kEdgeVertex =
+    "#version 330 core\n"
+    "layout(location = 0) in vec3 a_p0;  // body, per instance\n"
+    "layout(location = 1) in vec3 a_p1;\n"
+    "layout(location = 2) in vec3 a_n0;  // face normal on one side, body\n"
+    "layout(location = 3) in vec3 a_n1;  // the other side; zero at a boundary\n"
+    "uniform mat4 u_world_from_body;\n"
+    "uniform mat3 u_normal_matrix;\n"
+    "uniform mat4 u_clip_from_world;\n"
+    "uniform vec3 u_eye;\n"
+    "uniform vec3 u_view_direction;\n"
+    "uniform bool u_orthographic;\n"
+    "uniform float u_crease_cos;\n"
+    "uniform float u_width;\n"
+    "out vec4 v_colour;  // unused: edges take u_colour\n" DQANIM_SEGMENT_QUAD
+    "void main() {\n"
+    "  v_colour = vec4(0.0);\n"
+    "  vec3 p0 = (u_world_from_body * vec4(a_p0, 1.0)).xyz;\n"
+    "  vec3 p1 = (u_world_from_body * vec4(a_p1, 1.0)).xyz;\n"
+    "  bool keep = dot(a_n1, a_n1) == 0.0;  // boundary\n"
+    "  if (!keep) {\n"
+    "    vec3 n0 = normalize(u_normal_matrix * a_n0), n1 = normalize(u_normal_matrix * a_n1);\n"
+    "    vec3 view = u_orthographic ? u_view_direction : 0.5 * (p0 + p1) - u_eye;\n"
+    "    keep = dot(n0, n1) < u_crease_cos || (dot(n0, view) < 0.0) != (dot(n1, view) < 0.0);\n"
+    "  }\n"
+    "  if (!keep) { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); return; }\n"
+    "  gl_Position = segmentCorner(u_clip_from_world * vec4(p0, 1.0),\n"
+    "                              u_clip_from_world * vec4(p1, 1.0), u_width);\n"
+    "}\n";
+
+const char* const kLineVertex =
+    "#version 330 core\n"
+    "layout(location = 0) in vec3 a_p0;  // world, per instance\n"
+    "layout(location = 1) in vec3 a_p1;\n"
+    "layout(location = 2) in vec4 a_colour;  // sRGB + alpha\n"
+    "layout(location = 3) in float a_width;  // pixels\n"
+    "uniform mat4 u_clip_from_world;\n"
+    "out vec4 v_colour;\n" DQANIM_SEGMENT_QUAD
+    "void main() {\n"
+    "  v_colour = a_colour;\n"
+    "  gl_Position = segmentCorner(u_clip_from_world * vec4(a_p0, 1.0),\n"
+    "                              u_clip_from_world * vec4(a_p1, 1.0), a_width);\n"
+    "}\n";
+
+// Edges use a uniform colour; lines pass theirs per instance. One fragment shader serves both:
+// u_use_vertex_colour chooses.
+const char* const kFlatFragment = R"(#version 330 core
+in vec4 v_colour;
+uniform vec4 u_colour;
+uniform bool u_use_vertex_colour;
+out vec4 f_colour;
+void main() { f_colour = u_use_vertex_colour ? v_colour : u_colour; }
+)";
+
+namespace {
+
+Result<GLuint> compile(const GladGLContext& gl, const char* name, GLenum stage,
+                       const char* source) {
+  const GLuint shader = gl.CreateShader(stage);
+  gl.ShaderSource(shader, 1, &source, nullptr);
+  gl.CompileShader(shader);
+  GLint ok = GL_FALSE;
+  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    GLint length = 0;
+    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    gl.GetShaderInfoLog(shader, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    gl.DeleteShader(shader);
+    return Error{std::string(name) + (stage == GL_VERTEX_SHADER ? " vertex" : " fragment") +
+                 " shader does not compile: " + log.data()};
+  }
+  return shader;
+}
+
+}  // namespace
+
+Result<GLuint> buildProgram(const GladGLContext& gl, const char* name, const char* vertex,
+                            const char* fragment) {
+  auto vs = compile(gl, name, GL_VERTEX_SHADER, vertex);
+  if (!vs) return vs.error();
+  auto fs = compile(gl, name, GL_FRAGMENT_SHADER, fragment);
+  if (!fs) {
+    gl.DeleteShader(*vs);
+    return fs.error();
+  }
+  const GLuint program = gl.CreateProgram();
+  gl.AttachShader(program, *vs);
+  gl.AttachShader(program, *fs);
+  gl.LinkProgram(program);
+  gl.DeleteShader(*vs);
+  gl.DeleteShader(*fs);
+  GLint ok = GL_FALSE;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    GLint length = 0;
+    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::vector<char> log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+    gl.GetProgramInfoLog(program, static_cast<GLsizei>(log.size()), nullptr, log.data());
+    gl.DeleteProgram(program);
+    return Error{std::string(name) + " shader program does not link: " + log.data()};
+  }
+  return program;
+}
+
+}  // namespace dqanim::shaders

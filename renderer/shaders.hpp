@@ -1,0 +1,34 @@
+#pragma once
+/// \file
+/// The renderer's GLSL 3.30 core shaders (internal to the renderer) and a helper that compiles and
+/// links a program, returning the driver's log on failure.
+///
+/// - mesh: Blinn–Phong with up to kMaxLights directional lights plus ambient, lit in linear RGB
+///   (sRGB colours decoded with γ = 2.2 and encoded back), two-sided normals, per-vertex colour
+///   times the instance colour, opacity as alpha.
+/// - edge: outlines as screen-aligned quads, one instance per mesh edge; an edge is kept when it
+///   is a crease (face normals differ by more than the crease angle), a boundary, or a silhouette
+///   (one face towards the eye, the other away), and collapsed outside the clip volume otherwise.
+/// - line: constant-pixel-width segments (polylines, grids) as screen-aligned quads with square
+///   caps, clipped against the near plane.
+
+#include <string>
+
+#include "common/result.hpp"
+#include "renderer/gl/gl_context.hpp"
+
+namespace dqanim::shaders {
+
+inline constexpr int kMaxLights = 4;
+
+extern const char* const kMeshVertex;
+extern const char* const kMeshFragment;
+extern const char* const kEdgeVertex;
+extern const char* const kLineVertex;
+extern const char* const kFlatFragment;
+
+/// Compiles the two stages and links them; `name` labels errors ("mesh shader: 0:12(3): error …").
+Result<GLuint> buildProgram(const GladGLContext& gl, const char* name, const char* vertex,
+                            const char* fragment);
+
+}  // namespace dqanim::shaders
