@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <map>
 #include <numbers>
 #include <utility>
@@ -14,6 +15,13 @@ namespace dqanim {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
+
+/// cos and sin of 2π i / n with i taken modulo n, so that the seam vertex (i = n) has exactly the
+/// coordinates of the first one and the edges weld there.
+glm::vec2 circlePoint(int i, int n) {
+  const float a = 2.0f * kPi * static_cast<float>(i % n) / static_cast<float>(n);
+  return {std::cos(a), std::sin(a)};
+}
 
 /// Appends one flat quad (a, b, c, d counter-clockwise seen from outside) with its own vertices.
 void addFlatQuad(Mesh& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
@@ -33,8 +41,8 @@ void addDisc(Mesh& m, float radius, float z, bool up, int segments) {
   m.positions.emplace_back(0.0f, 0.0f, z);
   m.normals.push_back(n);
   for (int i = 0; i < segments; ++i) {
-    const float a = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(segments);
-    m.positions.emplace_back(radius * std::cos(a), radius * std::sin(a), z);
+    const glm::vec2 c = circlePoint(i, segments);
+    m.positions.emplace_back(radius * c.x, radius * c.y, z);
     m.normals.push_back(n);
   }
   for (int i = 0; i < segments; ++i) {
@@ -54,14 +62,18 @@ void addFrustumSide(Mesh& m, float r0, float z0, float r1, float z1, int segment
   const float slope = (r0 - r1) / (z1 - z0);
   const auto base = static_cast<std::uint32_t>(m.positions.size());
   for (int i = 0; i <= segments; ++i) {
-    const float a = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(segments);
-    const glm::vec3 n = glm::normalize(glm::vec3(std::cos(a), std::sin(a), slope));
-    m.positions.emplace_back(r0 * std::cos(a), r0 * std::sin(a), z0);
-    m.normals.push_back(n);
-    // For a cone the apex normal uses the middle of the segment so the shading does not twist.
-    const float a_top = r1 > 0.0f ? a : a + kPi / static_cast<float>(segments);
-    m.positions.emplace_back(r1 * std::cos(a_top), r1 * std::sin(a_top), z1);
-    m.normals.push_back(glm::normalize(glm::vec3(std::cos(a_top), std::sin(a_top), slope)));
+    const glm::vec2 c = circlePoint(i, segments);
+    m.positions.emplace_back(r0 * c.x, r0 * c.y, z0);
+    m.normals.push_back(glm::normalize(glm::vec3(c, slope)));
+    if (r1 > 0.0f) {
+      m.positions.emplace_back(r1 * c.x, r1 * c.y, z1);
+      m.normals.push_back(glm::normalize(glm::vec3(c, slope)));
+    } else {
+      // The apex: its normal points along the middle of the segment so the shading does not twist.
+      const float a = 2.0f * kPi * (static_cast<float>(i) + 0.5f) / static_cast<float>(segments);
+      m.positions.emplace_back(0.0f, 0.0f, z1);
+      m.normals.push_back(glm::normalize(glm::vec3(std::cos(a), std::sin(a), slope)));
+    }
   }
   for (int i = 0; i < segments; ++i) {
     const std::uint32_t b0 = base + 2 * static_cast<std::uint32_t>(i);
@@ -147,10 +159,12 @@ Mesh makeSphere(float radius, int segments, int rings) {
   m.name = "sphere";
   for (int r = 0; r <= rings; ++r) {
     const float theta = kPi * static_cast<float>(r) / static_cast<float>(rings);  // from +z
+    // Exact poles (sin π is not 0 in floats), so that the pole vertices weld.
+    const float sin_theta = (r == 0 || r == rings) ? 0.0f : std::sin(theta);
+    const float cos_theta = r == 0 ? 1.0f : (r == rings ? -1.0f : std::cos(theta));
     for (int s = 0; s <= segments; ++s) {
-      const float phi = 2.0f * kPi * static_cast<float>(s) / static_cast<float>(segments);
-      const glm::vec3 n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                        std::cos(theta));
+      const glm::vec2 c = circlePoint(s, segments);
+      const glm::vec3 n(sin_theta * c.x, sin_theta * c.y, cos_theta);
       m.positions.push_back(radius * n);
       m.normals.push_back(n);
     }

@@ -29,6 +29,12 @@ glm::mat4 toGlm(const aiMatrix4x4& m) {
 glm::vec3 diffuseColour(const aiScene& scene, const aiMesh& mesh) {
   if (mesh.mMaterialIndex >= scene.mNumMaterials) return glm::vec3(1.0f);
   const aiMaterial* material = scene.mMaterials[mesh.mMaterialIndex];
+  // assimp invents a grey "DefaultMaterial" for files without materials: keep those white.
+  aiString name;
+  if (material->Get(AI_MATKEY_NAME, name) == aiReturn_SUCCESS &&
+      std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME) {
+    return glm::vec3(1.0f);
+  }
   aiColor4D c(1.0f, 1.0f, 1.0f, 1.0f);
   if (material->Get(AI_MATKEY_BASE_COLOR, c) == aiReturn_SUCCESS ||
       material->Get(AI_MATKEY_COLOR_DIFFUSE, c) == aiReturn_SUCCESS) {

@@ -19,3 +19,5 @@ add_subdirectory(image)
 if(DQANIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+add_subdirectory(renderer)

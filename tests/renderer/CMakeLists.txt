@@ -1,0 +1,27 @@
+# Meshes and pose conversion (no GL).
+dqanim_add_test(renderer_mesh_test
+  SOURCES
+    mesh_test.cpp
+    mesh_loader_test.cpp
+    pose_conversion_test.cpp
+  LIBS dqanim::renderer dqanim::kinematics
+  LABELS renderer)
+target_compile_definitions(renderer_mesh_test PRIVATE
+  DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# A helper the GL tests run as a child process (to vary LP_NUM_THREADS before Mesa starts): it
+# renders a fixed scene and writes the raw pixels to a file.
+add_executable(renderer_probe render_probe.cpp)
+target_link_libraries(renderer_probe PRIVATE dqanim::renderer)
+dqanim_set_warnings(renderer_probe)
+
+# GL contexts and drawing (OSMesa / EGL on llvmpipe; no display needed).
+dqanim_add_test(renderer_gl_test
+  SOURCES
+    gl_context_test.cpp
+    renderer_test.cpp
+  LIBS dqanim::renderer
+  LABELS gl)
+add_dependencies(renderer_gl_test renderer_probe)
+target_compile_definitions(renderer_gl_test PRIVATE
+  DQANIM_RENDER_PROBE="$<TARGET_FILE:renderer_probe>")
