@@ -33,11 +33,12 @@ add_library(dqanim_renderer STATIC
   mesh_loader.cpp
   renderer.cpp
   shaders.cpp
+  output/frame_writer.cpp
 )
 add_library(dqanim::renderer ALIAS dqanim_renderer)
 target_include_directories(dqanim_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dqanim_renderer
-  PUBLIC glm::glm dqanim_glad Threads::Threads
+  PUBLIC glm::glm dqanim_glad dqanim::image dqanim::common Threads::Threads
   PRIVATE assimp::assimp ${CMAKE_DL_LIBS})
 target_include_directories(dqanim_renderer PRIVATE ${DQANIM_OSMESA_INCLUDE_DIR} ${DQANIM_EGL_INCLUDE_DIR})
 target_compile_features(dqanim_renderer PUBLIC cxx_std_20)
