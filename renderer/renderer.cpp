@@ -54,11 +54,13 @@ struct Vertex {
   float colour[3];
 };
 
+/// A mesh edge for outlines, in the body frame. `always` edges (creases, boundaries, edges of
+/// more than two faces) are drawn from every side; the others only where they are silhouettes:
+/// one adjacent face towards the eye, the other away.
 struct Edge {
-  float p0[3];
-  float p1[3];
-  float n0[3];
-  float n1[3];  // zero at a boundary
+  glm::vec3 p0, p1;
+  glm::vec3 n0, n1;  // the adjacent faces' normals (n1 unused when `always`)
+  bool always = false;
 };
 
 struct LineInstance {
@@ -70,9 +72,9 @@ struct LineInstance {
 
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ebo = 0;
-  GLuint edge_vao = 0, edge_vbo = 0;
   GLsizei index_count = 0;
-  GLsizei edge_count = 0;
+  std::vector<Edge> edges;  // CPU side: the silhouette test runs per frame on the CPU
+  bool closed = false;      // every edge has exactly two faces: back faces can be culled
   Bounds bounds;
 };
 
@@ -104,9 +106,9 @@ void put(float* out, const glm::vec3& v) {
   out[2] = v.z;
 }
 
-/// The mesh's edges with the normals of the (up to) two faces that meet there. An edge shared by
-/// more than two faces gets opposite normals, so it always counts as a crease.
-std::vector<Edge> extractEdges(const Mesh& mesh) {
+/// The mesh's edges with the normals of the (up to) two faces that meet there; `closed` tells
+/// whether every edge has exactly two faces.
+std::vector<Edge> extractEdges(const Mesh& mesh, bool& closed) {
   std::unordered_map<PositionKey, std::uint32_t, PositionKeyHash> welded;
   std::vector<std::uint32_t> weld_of(mesh.positions.size());
   std::vector<glm::vec3> welded_positions;
@@ -150,12 +152,18 @@ std::vector<Edge> extractEdges(const Mesh& mesh) {
       }
     }
   }
+  const float crease_cos = std::cos(glm::radians(kCreaseAngleDeg));
+  closed = !records.empty();
   std::vector<Edge> edges(records.size());
   for (std::size_t i = 0; i < records.size(); ++i) {
-    put(edges[i].p0, welded_positions[records[i].a]);
-    put(edges[i].p1, welded_positions[records[i].b]);
-    put(edges[i].n0, records[i].n0);
-    put(edges[i].n1, records[i].n1);
+    const Record& r = records[i];
+    Edge& e = edges[i];
+    e.p0 = welded_positions[r.a];
+    e.p1 = welded_positions[r.b];
+    e.n0 = r.n0;
+    e.n1 = r.n1;
+    e.always = r.faces != 2 || glm::dot(r.n0, r.n1) < crease_cos;
+    closed = closed && r.faces == 2;
   }
   return edges;
 }
@@ -188,10 +196,6 @@ struct MeshUniforms {
       light_direction, light_colour, ambient, eye, view_direction, orthographic, specular,
       shininess;
 };
-struct EdgeUniforms {
-  GLint world_from_body, normal_matrix, clip_from_world, eye, view_direction, orthographic,
-      crease_cos, width, viewport, colour, use_vertex_colour;
-};
 struct LineUniforms {
   GLint clip_from_world, viewport, colour, use_vertex_colour;
 };
@@ -203,9 +207,8 @@ struct Renderer::Impl {
   int width = 0, height = 0, samples = 1;
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
   GLuint resolve_fbo = 0, resolve_colour = 0, resolve_depth = 0;
-  GLuint mesh_program = 0, edge_program = 0, line_program = 0;
+  GLuint mesh_program = 0, line_program = 0;
   MeshUniforms mesh_u{};
-  EdgeUniforms edge_u{};
   LineUniforms line_u{};
   GLuint line_vao = 0, line_vbo = 0;
   std::size_t line_capacity = 0;
@@ -224,7 +227,6 @@ struct Renderer::Impl {
     g.DeleteVertexArrays(1, &line_vao);
     g.DeleteBuffers(1, &line_vbo);
     g.DeleteProgram(mesh_program);
-    g.DeleteProgram(edge_program);
     g.DeleteProgram(line_program);
     GLuint fbos[] = {msaa_fbo, resolve_fbo};
     g.DeleteFramebuffers(2, fbos);
@@ -234,10 +236,9 @@ struct Renderer::Impl {
 
   void freeMesh(GpuMesh& m) const {
     const GladGLContext& g = gl();
-    GLuint vaos[] = {m.vao, m.edge_vao};
-    g.DeleteVertexArrays(2, vaos);
-    GLuint buffers[] = {m.vbo, m.ebo, m.edge_vbo};
-    g.DeleteBuffers(3, buffers);
+    g.DeleteVertexArrays(1, &m.vao);
+    GLuint buffers[] = {m.vbo, m.ebo};
+    g.DeleteBuffers(2, buffers);
   }
 
   Result<void> checkGl(const char* where) const {
@@ -305,9 +306,6 @@ struct Renderer::Impl {
     auto mesh = shaders::buildProgram(g, "mesh", shaders::kMeshVertex, shaders::kMeshFragment);
     if (!mesh) return mesh.error();
     mesh_program = *mesh;
-    auto edge = shaders::buildProgram(g, "edge", shaders::kEdgeVertex, shaders::kFlatFragment);
-    if (!edge) return edge.error();
-    edge_program = *edge;
     auto line = shaders::buildProgram(g, "line", shaders::kLineVertex, shaders::kFlatFragment);
     if (!line) return line.error();
     line_program = *line;
@@ -319,12 +317,6 @@ struct Renderer::Impl {
               at(mesh_program, "u_ambient"),         at(mesh_program, "u_eye"),
               at(mesh_program, "u_view_direction"),  at(mesh_program, "u_orthographic"),
               at(mesh_program, "u_specular"),        at(mesh_program, "u_shininess")};
-    edge_u = {at(edge_program, "u_world_from_body"), at(edge_program, "u_normal_matrix"),
-              at(edge_program, "u_clip_from_world"), at(edge_program, "u_eye"),
-              at(edge_program, "u_view_direction"),  at(edge_program, "u_orthographic"),
-              at(edge_program, "u_crease_cos"),      at(edge_program, "u_width"),
-              at(edge_program, "u_viewport"),        at(edge_program, "u_colour"),
-              at(edge_program, "u_use_vertex_colour")};
     line_u = {at(line_program, "u_clip_from_world"), at(line_program, "u_viewport"),
               at(line_program, "u_colour"), at(line_program, "u_use_vertex_colour")};
 
@@ -332,22 +324,29 @@ struct Renderer::Impl {
     g.GenBuffers(1, &line_vbo);
     g.BindVertexArray(line_vao);
     g.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
-    const auto stride = static_cast<GLsizei>(sizeof(LineInstance));
-    g.EnableVertexAttribArray(0);
-    g.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<void*>(offsetof(LineInstance, p0)));
-    g.EnableVertexAttribArray(1);
-    g.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<void*>(offsetof(LineInstance, p1)));
-    g.EnableVertexAttribArray(2);
-    g.VertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<void*>(offsetof(LineInstance, colour)));
-    g.EnableVertexAttribArray(3);
-    g.VertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride,
-                          reinterpret_cast<void*>(offsetof(LineInstance, width)));
-    for (GLuint a = 0; a < 4; ++a) g.VertexAttribDivisor(a, 1);
+    for (GLuint a = 0; a < 4; ++a) {
+      g.EnableVertexAttribArray(a);
+      g.VertexAttribDivisor(a, 1);
+    }
+    pointLineAttributes(0);
     g.BindVertexArray(0);
     return checkGl("creating the shaders");
+  }
+
+  /// Points the line VAO's per-instance attributes at instance `first` of the line buffer
+  /// (GL 3.3 has no base-instance draws). Precondition: line_vao and line_vbo are bound.
+  void pointLineAttributes(std::size_t first) const {
+    const GladGLContext& g = gl();
+    const auto stride = static_cast<GLsizei>(sizeof(LineInstance));
+    const std::size_t base = first * sizeof(LineInstance);
+    g.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(base + offsetof(LineInstance, p0)));
+    g.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(base + offsetof(LineInstance, p1)));
+    g.VertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(base + offsetof(LineInstance, colour)));
+    g.VertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<void*>(base + offsetof(LineInstance, width)));
   }
 
   Result<MeshHandle> upload(const Mesh& mesh) {
@@ -365,11 +364,10 @@ struct Renderer::Impl {
       put(vertices[i].normal, mesh.normals[i]);
       put(vertices[i].colour, mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[i]);
     }
-    const std::vector<Edge> edges = extractEdges(mesh);
     GpuMesh m;
+    m.edges = extractEdges(mesh, m.closed);
     m.bounds = mesh.bounds();
     m.index_count = static_cast<GLsizei>(mesh.indices.size());
-    m.edge_count = static_cast<GLsizei>(edges.size());
 
     g.GenVertexArrays(1, &m.vao);
     g.BindVertexArray(m.vao);
@@ -393,21 +391,6 @@ struct Renderer::Impl {
     g.VertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride,
                           reinterpret_cast<void*>(offsetof(Vertex, colour)));
 
-    g.GenVertexArrays(1, &m.edge_vao);
-    g.BindVertexArray(m.edge_vao);
-    g.GenBuffers(1, &m.edge_vbo);
-    g.BindBuffer(GL_ARRAY_BUFFER, m.edge_vbo);
-    g.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(Edge)),
-                 edges.data(), GL_STATIC_DRAW);
-    const auto edge_stride = static_cast<GLsizei>(sizeof(Edge));
-    const std::size_t offsets[] = {offsetof(Edge, p0), offsetof(Edge, p1), offsetof(Edge, n0),
-                                   offsetof(Edge, n1)};
-    for (GLuint a = 0; a < 4; ++a) {
-      g.EnableVertexAttribArray(a);
-      g.VertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, edge_stride,
-                            reinterpret_cast<void*>(offsets[a]));
-      g.VertexAttribDivisor(a, 1);
-    }
     g.BindVertexArray(0);
     if (auto ok = checkGl("uploading a mesh"); !ok) {
       freeMesh(m);
@@ -588,6 +571,10 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     s.width = std::max(1.0f, width_px * pixel_scale);
     lines.push_back(s);
   };
+  const auto add_segment_px = [&](const glm::vec3& a, const glm::vec3& b, const glm::vec3& colour,
+                                  float opacity, float width_px) {
+    add_segment(a, b, colour, opacity, width_px / pixel_scale);
+  };
   for (const Grid& grid : frame.grids) {
     const float extent = static_cast<float>(grid.half_count) * grid.spacing;
     for (int k = -grid.half_count; k <= grid.half_count; ++k) {
@@ -698,15 +685,6 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   g.Uniform3fv(mesh_u.eye, 1, glm::value_ptr(eye));
   g.Uniform3fv(mesh_u.view_direction, 1, glm::value_ptr(forward));
   g.Uniform1i(mesh_u.orthographic, orthographic ? 1 : 0);
-  g.UseProgram(edge_program);
-  g.UniformMatrix4fv(edge_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
-  g.Uniform3fv(edge_u.eye, 1, glm::value_ptr(eye));
-  g.Uniform3fv(edge_u.view_direction, 1, glm::value_ptr(forward));
-  g.Uniform1i(edge_u.orthographic, orthographic ? 1 : 0);
-  g.Uniform1f(edge_u.crease_cos, std::cos(glm::radians(kCreaseAngleDeg)));
-  g.Uniform1f(edge_u.width, std::max(1.0f, frame.outline_width_px * pixel_scale));
-  g.Uniform2f(edge_u.viewport, static_cast<float>(width), static_cast<float>(height));
-  g.Uniform1i(edge_u.use_vertex_colour, 0);
 
   const auto draw_surface = [&](const DrawItem& item) {
     g.UseProgram(mesh_program);
@@ -720,43 +698,70 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     g.BindVertexArray(item.mesh->vao);
     g.DrawElements(GL_TRIANGLES, item.mesh->index_count, GL_UNSIGNED_INT, nullptr);
   };
-  const auto draw_edges = [&](const DrawItem& item) {
-    if (!item.outline || item.mesh->edge_count == 0) return;
-    g.UseProgram(edge_program);
-    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(item.world_from_body)));
-    g.UniformMatrix4fv(edge_u.world_from_body, 1, GL_FALSE, glm::value_ptr(item.world_from_body));
-    g.UniformMatrix3fv(edge_u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
-    const glm::vec4 colour(frame.outline_colour, item.opacity);
-    g.Uniform4fv(edge_u.colour, 1, glm::value_ptr(colour));
-    g.BindVertexArray(item.mesh->edge_vao);
-    g.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, item.mesh->edge_count);
+  // Outlines: the edges each outlined item shows this frame, selected on the CPU (cheaper on a
+  // software rasterizer than one GPU instance per edge), appended to `lines` as segments.
+  const float outline_width = std::max(1.0f, frame.outline_width_px * pixel_scale);
+  const auto collect_outline = [&](const DrawItem& item) {
+    if (!item.outline) return;
+    const glm::mat4& m = item.world_from_body;
+    // The silhouette test runs in the body frame: for an affine map A with normals mapped by
+    // A⁻ᵀ, the sign of n·(p − eye) is the same in both frames.
+    const glm::mat4 body_from_world = glm::inverse(m);
+    const glm::vec3 eye_body(body_from_world * glm::vec4(eye, 1.0f));
+    const glm::vec3 forward_body(body_from_world * glm::vec4(forward, 0.0f));
+    for (const Edge& e : item.mesh->edges) {
+      if (!e.always) {
+        const glm::vec3 to_edge = orthographic ? forward_body : 0.5f * (e.p0 + e.p1) - eye_body;
+        if ((glm::dot(e.n0, to_edge) < 0.0f) == (glm::dot(e.n1, to_edge) < 0.0f)) continue;
+      }
+      add_segment_px(glm::vec3(m * glm::vec4(e.p0, 1.0f)), glm::vec3(m * glm::vec4(e.p1, 1.0f)),
+                     frame.outline_colour, item.opacity, outline_width);
+    }
+  };
+  const auto draw_lines = [&](std::size_t first, std::size_t count) {
+    if (count == 0) return;
+    g.UseProgram(line_program);
+    g.BindVertexArray(line_vao);
+    g.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
+    pointLineAttributes(first);
+    g.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(count));
   };
 
-  // Opaque surfaces pushed back slightly so that outlines on them win the depth test.
-  g.Disable(GL_BLEND);
-  g.PolygonOffset(1.0f, 1.0f);
+  // Closed meshes cull their back faces (half the triangles); a mirroring transform flips the
+  // winding, hence the front face per item.
+  const auto set_culling = [&](const DrawItem& item) {
+    if (item.mesh->closed) {
+      g.Enable(GL_CULL_FACE);
+      g.FrontFace(glm::determinant(glm::mat3(item.world_from_body)) < 0.0f ? GL_CW : GL_CCW);
+    } else {
+      g.Disable(GL_CULL_FACE);
+    }
+  };
+
+  // Segments: grids and polylines, then the outlines of opaque items, then one range per
+  // translucent item. All are uploaded at once.
   std::vector<const DrawItem*> translucent;
   for (const DrawItem& item : items) {
     if (item.opacity >= 1.0f) {
-      g.Enable(GL_POLYGON_OFFSET_FILL);
-      draw_surface(item);
+      collect_outline(item);
     } else if (item.opacity > 0.0f) {
       translucent.push_back(&item);
     }
   }
-  g.Disable(GL_POLYGON_OFFSET_FILL);
-  for (const DrawItem& item : items) {
-    if (item.opacity >= 1.0f) draw_edges(item);
+  std::stable_sort(translucent.begin(), translucent.end(),
+                   [](const DrawItem* a, const DrawItem* b) { return a->depth > b->depth; });
+  const std::size_t opaque_lines = lines.size();
+  std::vector<std::pair<std::size_t, std::size_t>> translucent_lines;
+  for (const DrawItem* item : translucent) {
+    const std::size_t first = lines.size();
+    collect_outline(*item);
+    translucent_lines.emplace_back(first, lines.size() - first);
   }
-
-  // Lines (depth tested, blended when translucent).
-  g.Enable(GL_BLEND);
+  g.UseProgram(line_program);
+  g.UniformMatrix4fv(line_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
+  g.Uniform2f(line_u.viewport, static_cast<float>(width), static_cast<float>(height));
+  g.Uniform1i(line_u.use_vertex_colour, 1);
   if (!lines.empty()) {
-    g.UseProgram(line_program);
-    g.UniformMatrix4fv(line_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
-    g.Uniform2f(line_u.viewport, static_cast<float>(width), static_cast<float>(height));
-    g.Uniform1i(line_u.use_vertex_colour, 1);
-    g.BindVertexArray(line_vao);
     g.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
     const auto bytes = static_cast<GLsizeiptr>(lines.size() * sizeof(LineInstance));
     if (lines.size() > line_capacity) {
@@ -765,22 +770,38 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     } else {
       g.BufferSubData(GL_ARRAY_BUFFER, 0, bytes, lines.data());
     }
-    g.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(lines.size()));
   }
 
+  // Opaque surfaces, pushed back slightly so that outlines on them win the depth test.
+  g.Disable(GL_BLEND);
+  g.PolygonOffset(1.0f, 1.0f);
+  g.Enable(GL_POLYGON_OFFSET_FILL);
+  for (const DrawItem& item : items) {
+    if (item.opacity < 1.0f) continue;
+    set_culling(item);
+    draw_surface(item);
+  }
+  g.Disable(GL_POLYGON_OFFSET_FILL);
+  g.Disable(GL_CULL_FACE);
+
+  // Lines and opaque outlines (depth tested, blended where translucent).
+  g.Enable(GL_BLEND);
+  draw_lines(0, opaque_lines);
+
   // Translucent surfaces, farthest first; each one's depth first so only its front surface shows.
-  std::stable_sort(translucent.begin(), translucent.end(),
-                   [](const DrawItem* a, const DrawItem* b) { return a->depth > b->depth; });
-  for (const DrawItem* item : translucent) {
+  for (std::size_t k = 0; k < translucent.size(); ++k) {
+    const DrawItem& item = *translucent[k];
+    set_culling(item);
     g.Enable(GL_POLYGON_OFFSET_FILL);
     g.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     g.DepthMask(GL_TRUE);
-    draw_surface(*item);
+    draw_surface(item);
     g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     g.DepthMask(GL_FALSE);
-    draw_surface(*item);
+    draw_surface(item);
     g.Disable(GL_POLYGON_OFFSET_FILL);
-    draw_edges(*item);
+    g.Disable(GL_CULL_FACE);
+    draw_lines(translucent_lines[k].first, translucent_lines[k].second);
     g.DepthMask(GL_TRUE);
   }
   g.BindVertexArray(0);

@@ -57,7 +57,8 @@ class Renderer {
   ~Renderer();
 
   /// Uploads a mesh and returns its handle for MeshInstance::mesh. The renderer computes the mesh's
-  /// outline edges here (once). Errors: an ill-formed mesh (validateMesh()), an empty mesh, a GL
+  /// outline edges here (once; each frame then picks the creases, boundaries and silhouettes on the
+  /// CPU) and whether it is closed (closed meshes cull back faces). Errors: an ill-formed mesh (validateMesh()), an empty mesh, a GL
   /// error.
   Result<MeshHandle> addMesh(const Mesh& mesh);
   /// Frees an uploaded mesh; its handle becomes invalid. Unknown handles are ignored.

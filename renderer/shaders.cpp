@@ -57,7 +57,7 @@ void main() {
 }
 )";
 
-// Shared by the edge and line programs: the quad corner of a segment from clip c0 to clip c1.
+// The line program's quad corner of a segment from clip c0 to clip c1.
 #define DQANIM_SEGMENT_QUAD                                                                   \
   "uniform vec2 u_viewport;  // pixels\n"                                                     \
   "vec4 segmentCorner(vec4 c0, vec4 c1, float width) {\n"                                     \
@@ -79,36 +79,6 @@ void main() {
   "  return c;\n"                                                                             \
   "}\n"
 
-const char* const kEdgeVertex =
-    "#version 330 core\n"
-    "layout(location = 0) in vec3 a_p0;  // body, per instance\n"
-    "layout(location = 1) in vec3 a_p1;\n"
-    "layout(location = 2) in vec3 a_n0;  // face normal on one side, body\n"
-    "layout(location = 3) in vec3 a_n1;  // the other side; zero at a boundary\n"
-    "uniform mat4 u_world_from_body;\n"
-    "uniform mat3 u_normal_matrix;\n"
-    "uniform mat4 u_clip_from_world;\n"
-    "uniform vec3 u_eye;\n"
-    "uniform vec3 u_view_direction;\n"
-    "uniform bool u_orthographic;\n"
-    "uniform float u_crease_cos;\n"
-    "uniform float u_width;\n"
-    "out vec4 v_colour;  // unused: edges take u_colour\n" DQANIM_SEGMENT_QUAD
-    "void main() {\n"
-    "  v_colour = vec4(0.0);\n"
-    "  vec3 p0 = (u_world_from_body * vec4(a_p0, 1.0)).xyz;\n"
-    "  vec3 p1 = (u_world_from_body * vec4(a_p1, 1.0)).xyz;\n"
-    "  bool keep = dot(a_n1, a_n1) == 0.0;  // boundary\n"
-    "  if (!keep) {\n"
-    "    vec3 n0 = normalize(u_normal_matrix * a_n0), n1 = normalize(u_normal_matrix * a_n1);\n"
-    "    vec3 view = u_orthographic ? u_view_direction : 0.5 * (p0 + p1) - u_eye;\n"
-    "    keep = dot(n0, n1) < u_crease_cos || (dot(n0, view) < 0.0) != (dot(n1, view) < 0.0);\n"
-    "  }\n"
-    "  if (!keep) { gl_Position = vec4(2.0, 2.0, 2.0, 1.0); return; }\n"
-    "  gl_Position = segmentCorner(u_clip_from_world * vec4(p0, 1.0),\n"
-    "                              u_clip_from_world * vec4(p1, 1.0), u_width);\n"
-    "}\n";
-
 const char* const kLineVertex =
     "#version 330 core\n"
     "layout(location = 0) in vec3 a_p0;  // world, per instance\n"
@@ -123,8 +93,8 @@ const char* const kLineVertex =
     "                              u_clip_from_world * vec4(a_p1, 1.0), a_width);\n"
     "}\n";
 
-// Edges use a uniform colour; lines pass theirs per instance. One fragment shader serves both:
-// u_use_vertex_colour chooses.
+// Lines pass their colour per instance (u_use_vertex_colour = true); u_colour is the alternative
+// for a single-coloured batch.
 const char* const kFlatFragment = R"(#version 330 core
 in vec4 v_colour;
 uniform vec4 u_colour;

@@ -6,11 +6,9 @@
 /// - mesh: Blinn–Phong with up to kMaxLights directional lights plus ambient, lit in linear RGB
 ///   (sRGB colours decoded with γ = 2.2 and encoded back), two-sided normals, per-vertex colour
 ///   times the instance colour, opacity as alpha.
-/// - edge: outlines as screen-aligned quads, one instance per mesh edge; an edge is kept when it
-///   is a crease (face normals differ by more than the crease angle), a boundary, or a silhouette
-///   (one face towards the eye, the other away), and collapsed outside the clip volume otherwise.
-/// - line: constant-pixel-width segments (polylines, grids) as screen-aligned quads with square
-///   caps, clipped against the near plane.
+/// - line: constant-pixel-width segments (polylines, grids and the outlines, whose edges the
+///   renderer selects on the CPU: creases, boundaries and silhouettes) as screen-aligned quads with
+///   square caps, one instance per segment, clipped against the near plane.
 
 #include <string>
 
@@ -23,7 +21,6 @@ inline constexpr int kMaxLights = 4;
 
 extern const char* const kMeshVertex;
 extern const char* const kMeshFragment;
-extern const char* const kEdgeVertex;
 extern const char* const kLineVertex;
 extern const char* const kFlatFragment;
 

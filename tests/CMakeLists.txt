@@ -16,8 +16,8 @@ endfunction()
 add_subdirectory(kinematics)
 add_subdirectory(image)
 
-if(DQANIM_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
-endif()
-
 add_subdirectory(renderer)
+
+if(DQANIM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)  # built, not run by ctest
+endif()

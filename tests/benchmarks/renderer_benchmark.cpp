@@ -1,0 +1,297 @@
+// Renderer benchmark (built, not run by ctest): the reference job of docs/performance.md.
+//
+//   build/default/tests/benchmarks/renderer_benchmark [--benchmark_filter=...]
+//
+// Reference job: the helix cube (Example 2.7: rotation about z by t, translation
+// (α cos t − α, α sin t, β t), α = 2, β = 0.5, t ∈ [0, 2π]), 120 frames, 640×480, 4× MSAA, with
+// outlines, ground grid, world axes, the moving frame and the trail so far; PNG frames written
+// (or not: the `NoWrite` variant). Per-frame counters give the time split (pose evaluation, draw,
+// readback, encode, write). The baseline in the same process is stb_image_write's default PNG
+// encoder on the same frame; ratios are printed at the end.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <numbers>
+
+#include "kinematics/dual_quaternion.hpp"
+#include "renderer/output/frame_writer.hpp"
+#include "renderer/pose_conversion.hpp"
+#include "renderer/renderer.hpp"
+
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STB_IMAGE_WRITE_STATIC
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wunused-function"
+#include <stb_image_write.h>
+#pragma GCC diagnostic pop
+
+namespace dqanim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr int kFrames = 120;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+/// The helix pose of Example 2.7 as a unit dual quaternion (T = 2π, so the angle is t).
+DualQuaterniond helixPose(double t) {
+  const double a = 2.0, b = 0.5;
+  return DualQuaterniond::fromRotationTranslation(
+      Quaterniond::fromAxisAngle(Eigen::Vector3d::UnitZ(), t),
+      Eigen::Vector3d(a * std::cos(t) - a, a * std::sin(t), b * t));
+}
+
+/// The scene around the moving body: camera framing the whole helix, grid, world axes.
+Frame baseFrame() {
+  Frame f;
+  f.camera.position = {9.0f, -13.0f, 8.5f};
+  f.camera.target = {-2.0f, 0.0f, 1.4f};
+  f.camera.fov_deg = 38.0f;
+  Grid grid;
+  grid.origin = {-2.0f, 0.0f, -1.0f};
+  grid.half_count = 5;
+  f.grids.push_back(grid);
+  AxisTriad world;
+  world.length = 1.2f;
+  f.triads.push_back(world);
+  return f;
+}
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+/// Renderers by size, alive until main() ends (destroyed before Mesa's own exit handlers run).
+std::map<std::pair<int, int>, std::unique_ptr<Renderer>>& renderers() {
+  static std::map<std::pair<int, int>, std::unique_ptr<Renderer>> cache;
+  return cache;
+}
+
+Renderer& rendererFor(int w, int h) {
+  auto& r = renderers()[{w, h}];
+  if (!r) {
+    auto created = Renderer::create(w, h, 4);
+    if (!created) {
+      std::fprintf(stderr, "%s\n", created.error().message.c_str());
+      std::exit(1);
+    }
+    r = std::make_unique<Renderer>(std::move(*created));
+  }
+  return *r;
+}
+
+/// The whole reference job per iteration: 120 poses, frames, PNGs (when `write`).
+void helixJob(benchmark::State& state, bool write) {
+  Renderer& renderer = rendererFor(640, 480);
+  static MeshHandle cube = *renderer.addMesh(makeCube(2.0f));
+  const auto dir = std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
+  double pose_s = 0, draw_s = 0, readback_s = 0, encode_s = 0, write_s = 0, wait_s = 0;
+  std::uint64_t bytes = 0;
+  for (auto _ : state) {
+    FrameWriterOptions options;
+    options.directory = dir;
+    options.frame_count = kFrames;
+    options.write = write;
+    auto writer = FrameWriter::create(options);
+    if (!writer) {
+      state.SkipWithError(writer.error().message.c_str());
+      return;
+    }
+    Polyline trail;
+    trail.colour = {0.15f, 0.3f, 0.75f};
+    for (int i = 0; i < kFrames; ++i) {
+      const Clock::time_point t0 = Clock::now();
+      const double t = kTwoPi * i / (kFrames - 1);
+      const glm::mat4 pose = toGlm(helixPose(t));
+      const Clock::time_point t1 = Clock::now();
+      pose_s += seconds(t0, t1);
+      Frame f = baseFrame();
+      trail.points.emplace_back(pose[3]);
+      f.polylines.push_back(trail);
+      MeshInstance body;
+      body.mesh = cube;
+      body.world_from_body = pose;
+      f.meshes.push_back(body);
+      AxisTriad moving;
+      moving.world_from_frame = pose;
+      moving.length = 1.6f;
+      f.triads.push_back(moving);
+      Image image = writer->takeRecycledImage();
+      if (auto ok = renderer.renderInto(f, image); !ok) {
+        state.SkipWithError(ok.error().message.c_str());
+        return;
+      }
+      draw_s += renderer.lastTimings().draw_s;
+      readback_s += renderer.lastTimings().readback_s;
+      if (auto ok = writer->submit(i, std::move(image)); !ok) {
+        state.SkipWithError(ok.error().message.c_str());
+        return;
+      }
+    }
+    if (auto ok = writer->finish(); !ok) {
+      state.SkipWithError(ok.error().message.c_str());
+      return;
+    }
+    encode_s += writer->timings().encode_s;
+    write_s += writer->timings().write_s;
+    wait_s += writer->timings().queue_wait_s;
+    bytes += writer->timings().bytes;
+  }
+  const double frames = static_cast<double>(state.iterations()) * kFrames;
+  state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["pose_ms"] = 1e3 * pose_s / frames;
+  state.counters["draw_ms"] = 1e3 * draw_s / frames;
+  state.counters["readback_ms"] = 1e3 * readback_s / frames;
+  state.counters["encode_ms"] = 1e3 * encode_s / frames;
+  state.counters["write_ms"] = 1e3 * write_s / frames;
+  state.counters["queue_wait_ms"] = 1e3 * wait_s / frames;
+  state.counters["png_kB"] = static_cast<double>(bytes) / frames / 1e3;
+}
+
+void BM_HelixJob(benchmark::State& state) { helixJob(state, true); }
+void BM_HelixJobNoWrite(benchmark::State& state) { helixJob(state, false); }
+BENCHMARK(BM_HelixJob)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_HelixJobNoWrite)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+
+/// Steady state: one helix frame per iteration at width × height (range 0, 1), no output.
+void BM_SteadyFrame(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  Renderer& renderer = rendererFor(w, h);
+  auto cube = renderer.addMesh(makeCube(2.0f));
+  Frame f = baseFrame();
+  MeshInstance body;
+  body.mesh = *cube;
+  body.world_from_body = toGlm(helixPose(1.0));
+  f.meshes.push_back(body);
+  Image image;
+  (void)renderer.renderInto(f, image);  // warm-up: shader compilation
+  double draw_s = 0, readback_s = 0;
+  for (auto _ : state) {
+    (void)renderer.renderInto(f, image);
+    draw_s += renderer.lastTimings().draw_s;
+    readback_s += renderer.lastTimings().readback_s;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  state.counters["draw_ms"] = 1e3 * draw_s / n;
+  state.counters["readback_ms"] = 1e3 * readback_s / n;
+  renderer.removeMesh(*cube);
+}
+BENCHMARK(BM_SteadyFrame)->Args({640, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+/// The 81,920-triangle icosphere on the helix path (one frame per iteration), with and without
+/// outlines (range 2).
+void BM_Icosphere81920(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  Renderer& renderer = rendererFor(w, h);
+  static std::map<std::pair<int, int>, MeshHandle> spheres;
+  if (!spheres.count({w, h})) spheres[{w, h}] = *renderer.addMesh(makeIcosphere(1.0f, 6));
+  Frame f = baseFrame();
+  MeshInstance body;
+  body.mesh = spheres[{w, h}];
+  body.outline = state.range(2) != 0;
+  f.meshes.push_back(body);
+  Image image;
+  int i = 0;
+  double draw_s = 0, readback_s = 0;
+  for (auto _ : state) {
+    f.meshes[0].world_from_body = toGlm(helixPose(kTwoPi * (i++ % kFrames) / (kFrames - 1)));
+    (void)renderer.renderInto(f, image);
+    draw_s += renderer.lastTimings().draw_s;
+    readback_s += renderer.lastTimings().readback_s;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  state.counters["draw_ms"] = 1e3 * draw_s / n;
+  state.counters["readback_ms"] = 1e3 * readback_s / n;
+}
+BENCHMARK(BM_Icosphere81920)
+    ->Args({640, 480, 1})
+    ->Args({640, 480, 0})
+    ->Args({1920, 1080, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+/// One rendered 640×480 helix frame, for the encoder comparisons.
+const Image& sampleFrame() {
+  static Image image = [] {
+    Renderer& renderer = rendererFor(640, 480);
+    auto cube = renderer.addMesh(makeCube(2.0f));
+    Frame f = baseFrame();
+    MeshInstance body;
+    body.mesh = *cube;
+    body.world_from_body = toGlm(helixPose(2.0));
+    f.meshes.push_back(body);
+    return *renderer.render(f);
+  }();
+  return image;
+}
+
+void BM_EncodeStbDefault(benchmark::State& state) {  // the baseline
+  const Image& image = sampleFrame();
+  int size = 0;
+  for (auto _ : state) {
+    int length = 0;
+    unsigned char* png = stbi_write_png_to_mem(image.pixels.data(), image.width * 3, image.width,
+                                               image.height, 3, &length);
+    size = length;
+    STBIW_FREE(png);
+  }
+  state.counters["png_kB"] = size / 1e3;
+}
+BENCHMARK(BM_EncodeStbDefault)->Unit(benchmark::kMillisecond);
+
+void BM_EncodeSpng(benchmark::State& state) {  // dqanim's encoder with its defaults
+  const Image& image = sampleFrame();
+  std::size_t size = 0;
+  for (auto _ : state) {
+    auto png = encodePng(image);
+    size = png->size();
+    benchmark::DoNotOptimize(png->data());
+  }
+  state.counters["png_kB"] = static_cast<double>(size) / 1e3;
+}
+BENCHMARK(BM_EncodeSpng)->Unit(benchmark::kMillisecond);
+
+/// Prints the usual table, then ratios against the baselines of the same run.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& run : runs) {
+      times_[run.benchmark_name()] = run.GetAdjustedRealTime();
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    const auto ratio = [&](const char* what, const char* baseline, const char* subject) {
+      auto a = times_.find(baseline), b = times_.find(subject);
+      if (a != times_.end() && b != times_.end() && b->second > 0) {
+        std::printf("%-58s %6.1fx\n", what, a->second / b->second);
+      }
+    };
+    ratio("PNG encoder speed-up over stb_image_write defaults", "BM_EncodeStbDefault",
+          "BM_EncodeSpng");
+    ratio("job speed-up without PNG writing", "BM_HelixJob/min_time:3.000/real_time",
+          "BM_HelixJobNoWrite/min_time:3.000/real_time");
+  }
+
+ private:
+  std::map<std::string, double> times_;
+};
+
+}  // namespace
+}  // namespace dqanim
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  dqanim::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  dqanim::renderers().clear();
+  return 0;
+}
