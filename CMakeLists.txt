@@ -23,6 +23,7 @@ add_subdirectory(common)
 add_subdirectory(kinematics)
 add_subdirectory(renderer/image)
 add_subdirectory(renderer)
+add_subdirectory(scene)
 add_subdirectory(tools)
 
 if(DQANIM_BUILD_TESTS)

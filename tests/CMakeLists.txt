@@ -15,8 +15,8 @@ endfunction()
 
 add_subdirectory(kinematics)
 add_subdirectory(image)
-
 add_subdirectory(renderer)
+add_subdirectory(scene)
 
 if(DQANIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # built, not run by ctest

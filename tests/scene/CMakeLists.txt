@@ -1,0 +1,13 @@
+dqanim_add_test(scene_test
+  SOURCES
+    bad_corpus_test.cpp
+    frame_range_test.cpp
+    image_size_test.cpp
+    json_document_test.cpp
+    scene_file_test.cpp
+    scene_parser_test.cpp
+    suggest_test.cpp
+  LIBS dqanim::scene
+  LABELS scene)
+# The corpus and data files are read from the source tree.
+target_compile_definitions(scene_test PRIVATE DQANIM_SCENE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
