@@ -6,6 +6,7 @@ option(DQANIM_WERROR "Treat warnings in dqanim's own targets as errors" ON)
 option(DQANIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DQANIM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DQANIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DQANIM_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang)" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

@@ -15,3 +15,9 @@ target_include_directories(dqanim_scene PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dqanim_scene PUBLIC dqanim::kinematics nlohmann_json::nlohmann_json)
 target_compile_features(dqanim_scene PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_scene)
+
+# Coverage instrumentation and sanitizers for the fuzz harness (tests/scene/scene_fuzzer.cpp).
+if(DQANIM_BUILD_FUZZERS)
+  target_compile_options(dqanim_scene PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  target_link_options(dqanim_scene PUBLIC -fsanitize=address,undefined)
+endif()

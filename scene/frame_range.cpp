@@ -38,8 +38,7 @@ Result<FrameRange> parseFrameRange(std::string_view text, int frame_count) {
     if (!a.empty() && !parseIndex(a, first)) return Error{bad_form};
     if (!b.empty() && !parseIndex(b, last)) return Error{bad_form};
   }
-  const std::string frames =
-      " (the scene has frames 0 to " + std::to_string(frame_count - 1) + ")";
+  const std::string frames = " (the scene has frames 0 to " + std::to_string(frame_count - 1) + ")";
   for (const std::int64_t index : {first, last}) {
     if (index >= frame_count) {
       return Error{quoted + "frame " + std::to_string(index) + " does not exist" + frames};

@@ -17,7 +17,8 @@ Result<void> checkImageSize(std::int64_t width, std::int64_t height) {
   const std::int64_t bytes = width * height * 4;
   if (bytes > kMaxImageBytes) {
     return Error{std::to_string(width) + "×" + std::to_string(height) + " pixels need " +
-                 std::to_string(bytes) + " bytes a frame (4 bytes a pixel), more than the limit of " +
+                 std::to_string(bytes) +
+                 " bytes a frame (4 bytes a pixel), more than the limit of " +
                  std::to_string(kMaxImageBytes)};
   }
   return {};

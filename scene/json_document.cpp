@@ -284,8 +284,8 @@ Result<json> parseJsonDocument(std::string_view text, std::string_view display_n
           : offset + 1 >= text.size()
               ? "no JSON value (the file is empty or holds only whitespace and comments)"
               : syntaxDetail(builder.error_text_, builder.error_id_);
-      std::string message = name + ":" + std::to_string(at.line) + ":" +
-                            std::to_string(at.column) + ": syntax error: " + detail;
+      std::string message = name + ":" + std::to_string(at.line) + ":" + std::to_string(at.column) +
+                            ": syntax error: " + detail;
       if (!builder.error_pointer_.empty()) {
         message += " (in " + sanitizeForMessage(builder.error_pointer_) + ")";
       }

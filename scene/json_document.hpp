@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// Reading JSON text (with // and /* */ comments) into an nlohmann::ordered_json value (keys in file order), with errors that
-/// name the file, line and column, and with the checks plain nlohmann parsing leaves out:
-/// duplicate keys and nesting depth.
+/// Reading JSON text (with // and /* */ comments) into an nlohmann::ordered_json value (keys in
+/// file order), with errors that name the file, line and column, and with the checks plain nlohmann
+/// parsing leaves out: duplicate keys and nesting depth.
 
 #include <cstddef>
 #include <nlohmann/json.hpp>
@@ -43,6 +43,7 @@ std::string escapeJsonPointerToken(std::string_view token);
 /// second occurrence's), and "NAME: POINTER: nesting deeper than 64 levels" past kMaxJsonDepth
 /// (POINTER is the array or object that is too deep). Never throws (out of memory included: that
 /// becomes an error too).
-Result<nlohmann::ordered_json> parseJsonDocument(std::string_view text, std::string_view display_name);
+Result<nlohmann::ordered_json> parseJsonDocument(std::string_view text,
+                                                 std::string_view display_name);
 
 }  // namespace dqanim::scene

@@ -27,7 +27,8 @@ std::vector<std::size_t> parentsFirstOrder(const Scene& scene) {
     std::size_t j = i;
     while (!placed[j]) {
       chain.push_back(j);
-      DQANIM_ASSERT(chain.size() <= n, "dqanim::scene::parentsFirstOrder(): the parents form a cycle");
+      DQANIM_ASSERT(chain.size() <= n,
+                    "dqanim::scene::parentsFirstOrder(): the parents form a cycle");
       const auto& parent = scene.bodies[j].parent_index;
       if (!parent) break;
       DQANIM_ASSERT(*parent < n, "dqanim::scene::parentsFirstOrder(): parent index out of range");

@@ -233,7 +233,8 @@ class Parser {
       if (s == choices[i]) return i;
     }
     std::string message = "expected " + expected + ", got " + describe(*node);
-    if (const auto match = closestMatch(s, choices)) message += " — did you mean \"" + *match + "\"?";
+    if (const auto match = closestMatch(s, choices))
+      message += " — did you mean \"" + *match + "\"?";
     fail(node.pointer, message);
   }
 
@@ -287,11 +288,10 @@ class Parser {
       fail(node.pointer, "expected a rotation matrix, got one with determinant " +
                              formatNumber(det) + (det < 0 ? " (a reflection)" : ""));
     }
-    const double error =
-        (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    const double error = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     fail(node.pointer, "expected a rotation matrix (max |RᵀR − I| ≤ " +
-                           formatNumber(kUnitTolerance) + "), got one with max |RᵀR − I| = " +
-                           formatNumber(error));
+                           formatNumber(kUnitTolerance) +
+                           "), got one with max |RᵀR − I| = " + formatNumber(error));
   }
 
   // Sections.
@@ -343,9 +343,9 @@ Node Fields::require(std::string_view key) const {
 LoadedScene Parser::parse(const json& root) {
   const Node top{&root, ""};
   if (!root.is_object()) failGot(top, "a JSON object at the top level");
-  const Fields fields(*this, top,
-                      {"output", "time", "camera", "lights", "ambient", "ground", "world_axes",
-                       "bodies"});
+  const Fields fields(
+      *this, top,
+      {"output", "time", "camera", "lights", "ambient", "ground", "world_axes", "bodies"});
   Scene scene;
   if (const auto n = fields.get("output")) scene.output = parseOutput(*n);
   if (const auto n = fields.get("time")) scene.time = parseTime(*n);
@@ -480,9 +480,9 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
 // Bodies and meshes.
 
 BodySpec Parser::parseBody(const Node& node) {
-  const Fields fields(*this, node,
-                      {"name", "mesh", "color", "opacity", "axes", "trail", "ghosts", "parent",
-                       "motion"});
+  const Fields fields(
+      *this, node,
+      {"name", "mesh", "color", "opacity", "axes", "trail", "ghosts", "parent", "motion"});
   BodySpec body;
   body.name = nonEmptyString(fields.require("name"));
   body.mesh = parseMesh(fields.require("mesh"));
@@ -496,8 +496,8 @@ BodySpec Parser::parseBody(const Node& node) {
   return body;
 }
 
-const std::vector<std::string> kPrimitives = {"cube",     "box",  "sphere", "cylinder",
-                                              "cone",     "arrow", "plane"};
+const std::vector<std::string> kPrimitives = {"cube", "box",   "sphere", "cylinder",
+                                              "cone", "arrow", "plane"};
 
 MeshSpec Parser::parseMesh(const Node& node) const {
   if (node->is_string()) return parseMeshFile(node);
@@ -655,8 +655,7 @@ void Parser::resolveParents(Scene& scene, const Node& bodies) const {
 // ---------------------------------------------------------------------------------------------
 // Motions, poses and rotations.
 
-const std::vector<std::string> kMotionTypes = {"helix", "static", "keyframes",
-                                               "motion_polynomial"};
+const std::vector<std::string> kMotionTypes = {"helix", "static", "keyframes", "motion_polynomial"};
 
 MotionSpec Parser::parseMotion(const Node& node) {
   requireObject(node, "a motion object with a \"type\"");
@@ -745,17 +744,16 @@ MotionPolynomialSpec Parser::parseMotionPolynomial(const Fields& fields) const {
   const std::string what = has_coefficients ? "coefficients" : "factors";
   if (!values->is_array()) failGot(values, "an array of " + what);
   if (values->size() < minimum) {
-    failGot(values, has_coefficients
-                        ? "at least 2 coefficients (a polynomial of degree ≥ 1)"
-                        : "at least 1 factor");
+    failGot(values, has_coefficients ? "at least 2 coefficients (a polynomial of degree ≥ 1)"
+                                     : "at least 1 factor");
   }
   if (values->size() > kMaxPolynomialTerms) {
     fail(values.pointer, "expected at most " + std::to_string(kMaxPolynomialTerms) + " " + what +
                              ", got " + std::to_string(values->size()));
   }
   for (std::size_t i = 0; i < values->size(); ++i) {
-    spec.values.push_back(numbers<8>(values.element(i),
-                                     "an array of 8 numbers [w, x, y, z, dw, dx, dy, dz]"));
+    spec.values.push_back(
+        numbers<8>(values.element(i), "an array of 8 numbers [w, x, y, z, dw, dx, dy, dz]"));
   }
   if (const auto n = fields.get("parameter")) {
     const std::string expected = "\"full\" or an array [t0, t1] of 2 numbers";
@@ -780,9 +778,10 @@ MotionPolynomialSpec Parser::parseMotionPolynomial(const Fields& fields) const {
     if (hi < std::numeric_limits<int>::max()) {
       const double v = (*n)->is_number() ? (*n)->get<double>() : -1;
       if (!(v >= 0 && v <= static_cast<double>(hi)) || v != std::floor(v)) {
-        failGot(*n, "an integer in [0, " + std::to_string(hi) + "] (a motion polynomial of degree " +
-                        std::to_string(degree) + " has " + std::to_string(degree) + "! = " +
-                        std::to_string(orders) + " factorization orders)");
+        failGot(*n, "an integer in [0, " + std::to_string(hi) +
+                        "] (a motion polynomial of degree " + std::to_string(degree) + " has " +
+                        std::to_string(degree) + "! = " + std::to_string(orders) +
+                        " factorization orders)");
       }
     }
     spec.order = integer(*n, 0, hi);
@@ -806,9 +805,8 @@ DualQuaterniond Parser::parsePose(const Fields& fields) {
     const Eigen::Matrix4d m = matrix<4>(node, "a 4×4 row-major matrix [R t; 0 0 0 1]");
     const Eigen::RowVector4d last = m.row(3);
     if ((last - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > kUnitTolerance) {
-      fail(node.pointer + "/3",
-           "expected the last row [0, 0, 0, 1] of a rigid transform, got " +
-               describe(json::array({last[0], last[1], last[2], last[3]})));
+      fail(node.pointer + "/3", "expected the last row [0, 0, 0, 1] of a rigid transform, got " +
+                                    describe(json::array({last[0], last[1], last[2], last[3]})));
     }
     checkRotationBlock(node, m.topLeftCorner<3, 3>());
     return fromGraphicsMatrix(m);

@@ -49,8 +49,7 @@ class BadScene : public ::testing::TestWithParam<std::string> {};
 TEST_P(BadScene, IsRefusedWithTheExpectedMessage) {
   const std::string name = GetParam();
   const std::string text = readFile(kBadDir / (name + ".json"));
-  const Result<LoadedScene> result =
-      parseScene(text, "tests/scene/bad/" + name + ".json", kBadDir);
+  const Result<LoadedScene> result = parseScene(text, "tests/scene/bad/" + name + ".json", kBadDir);
   ASSERT_FALSE(result.ok()) << name << " was accepted";
   EXPECT_EQ(result.error().message, expectedMessage(name));
 }

@@ -44,8 +44,8 @@ TEST(ParseFrameRange, ErrorMessages) {
   EXPECT_EQ(errorOf("7:3", 120), "--frames '7:3': the first frame 7 comes after the last 3");
   const std::string form = "expected A:B, A:, :B, : or N (frame numbers from 0)";
   EXPECT_EQ(errorOf("", 120), "--frames '': " + form);
-  for (const char* text : {"-1", "1:-2", "a:b", " 1:2", "1:2 ", "1::2", "+3", "1.5",
-                           "99999999999999999999"}) {
+  for (const char* text :
+       {"-1", "1:-2", "a:b", " 1:2", "1:2 ", "1::2", "+3", "1.5", "99999999999999999999"}) {
     EXPECT_EQ(errorOf(text, 120), "--frames '" + std::string(text) + "': " + form);
   }
   // Large but parseable numbers are refused as missing frames, not wrapped around.

@@ -40,9 +40,11 @@ TEST(ParseImageSize, ErrorMessages) {
                            "6.4x480", "99999999999999999999x1"}) {
     const Result<ImageSize> size = parseImageSize(text);
     ASSERT_FALSE(size.ok()) << text;
-    EXPECT_EQ(size.error().message, "--size '" + std::string(text) + "': expected WxH, e.g. 640x480");
+    EXPECT_EQ(size.error().message,
+              "--size '" + std::string(text) + "': expected WxH, e.g. 640x480");
   }
-  EXPECT_EQ(parseImageSize("0x480").error().message, "--size '0x480': width 0 is not in [1, 16384]");
+  EXPECT_EQ(parseImageSize("0x480").error().message,
+            "--size '0x480': width 0 is not in [1, 16384]");
   EXPECT_EQ(parseImageSize("16384x16384").error().message,
             "--size '16384x16384': 16384×16384 pixels need 1073741824 bytes a frame (4 bytes a "
             "pixel), more than the limit of 268435456");

@@ -21,7 +21,7 @@ TEST(TextPosition, CountsLinesAndCharacters) {
   EXPECT_EQ(textPosition(text, 3).line, 2u);
   EXPECT_EQ(textPosition(text, 3).column, 1u);
   EXPECT_EQ(textPosition(text, 8).line, 3u);
-  EXPECT_EQ(textPosition(text, 8).column, 2u);  // the 'x' after "é"
+  EXPECT_EQ(textPosition(text, 8).column, 2u);     // the 'x' after "é"
   EXPECT_EQ(textPosition(text, 1000).column, 3u);  // past the end: after the last character
 }
 
@@ -30,10 +30,11 @@ TEST(SanitizeForMessage, EscapesControlCharactersAndBrokenUtf8) {
   EXPECT_EQ(sanitizeForMessage("a\nb\tc"), "a\\nb\\tc");
   EXPECT_EQ(sanitizeForMessage(std::string("a\0b", 3)), "a\\u0000b");
   EXPECT_EQ(sanitizeForMessage("\x7F"), "\\u007F");
-  EXPECT_EQ(sanitizeForMessage("\xC3\xA9 \xE2\x80\x94 \xF0\x9F\x98\x80"), "\xC3\xA9 \xE2\x80\x94 \xF0\x9F\x98\x80");
+  EXPECT_EQ(sanitizeForMessage("\xC3\xA9 \xE2\x80\x94 \xF0\x9F\x98\x80"),
+            "\xC3\xA9 \xE2\x80\x94 \xF0\x9F\x98\x80");
   EXPECT_EQ(sanitizeForMessage("\xFF"), "\\xFF");
-  EXPECT_EQ(sanitizeForMessage("\xC3"), "\\xC3");                // truncated sequence
-  EXPECT_EQ(sanitizeForMessage("\xC0\xAF"), "\\xC0\\xAF");       // overlong '/'
+  EXPECT_EQ(sanitizeForMessage("\xC3"), "\\xC3");                    // truncated sequence
+  EXPECT_EQ(sanitizeForMessage("\xC0\xAF"), "\\xC0\\xAF");           // overlong '/'
   EXPECT_EQ(sanitizeForMessage("\xED\xA0\x80"), "\\xED\\xA0\\x80");  // a surrogate
 }
 
@@ -60,8 +61,9 @@ TEST(ParseJsonDocument, KeepsKeysInFileOrder) {
 TEST(ParseJsonDocument, SyntaxErrorsNameLineColumnAndPlace) {
   EXPECT_EQ(errorOf("{\n  \"a\": [1, 2,\n  ]\n}"),
             "a.json:3:3: syntax error: unexpected ']'; expected '[', '{', or a literal (in /a/2)");
-  EXPECT_EQ(errorOf("{\"a\" 1}"), "a.json:1:6: syntax error: unexpected number literal; "
-                                  "expected ':' (in /a)");
+  EXPECT_EQ(errorOf("{\"a\" 1}"),
+            "a.json:1:6: syntax error: unexpected number literal; "
+            "expected ':' (in /a)");
   // nlohmann's "last read" for a bad literal starts at the last string or number it read.
   EXPECT_EQ(errorOf("{} x"),
             "a.json:1:4: syntax error: invalid literal; last read: '{} x'; expected end of input");

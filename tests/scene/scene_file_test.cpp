@@ -15,9 +15,7 @@ Scene sceneWith(double start, double end, int frames) {
   return scene;
 }
 
-TEST(FrameTime, SingleFrameIsAtStart) {
-  EXPECT_EQ(frameTime(sceneWith(1.5, 9, 1), 0), 1.5);
-}
+TEST(FrameTime, SingleFrameIsAtStart) { EXPECT_EQ(frameTime(sceneWith(1.5, 9, 1), 0), 1.5); }
 
 TEST(FrameTime, EvenlySpacedFromStartToEnd) {
   const Scene scene = sceneWith(-1, 3, 5);
@@ -44,8 +42,10 @@ TEST(FrameTime, EmptyIntervalRepeatsTheTime) {
 
 TEST(FrameTimeDeathTest, IndexOutOfRangeAborts) {
   const Scene scene = sceneWith(0, 1, 3);
-  EXPECT_DEATH((void)frameTime(scene, 3), "dqanim::scene::frameTime\\(\\): frame index out of range");
-  EXPECT_DEATH((void)frameTime(scene, -1), "dqanim::scene::frameTime\\(\\): frame index out of range");
+  EXPECT_DEATH((void)frameTime(scene, 3),
+               "dqanim::scene::frameTime\\(\\): frame index out of range");
+  EXPECT_DEATH((void)frameTime(scene, -1),
+               "dqanim::scene::frameTime\\(\\): frame index out of range");
 }
 
 TEST(ParentsFirstOrder, PutsEveryParentBeforeItsChildren) {

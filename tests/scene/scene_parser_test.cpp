@@ -5,11 +5,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
 #include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "kinematics/homogeneous_matrix.hpp"
 #include "support/kinematics_matchers.hpp"
@@ -49,15 +48,15 @@ std::string withMotion(const std::string& motion) {
   return R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion": )" + motion + "}]}";
 }
 // The pose of a static motion.
-DualQuaterniond staticPose(const std::string& pose_fields, std::vector<std::string>* warnings =
-                                                               nullptr) {
+DualQuaterniond staticPose(const std::string& pose_fields,
+                           std::vector<std::string>* warnings = nullptr) {
   const LoadedScene loaded = parsed(withMotion(R"({"type": "static", )" + pose_fields + "}"));
   if (warnings) *warnings = loaded.warnings;
   if (loaded.scene.bodies.empty()) return DualQuaterniond::zero();
   return std::get<StaticSpec>(loaded.scene.bodies[0].motion).pose;
 }
-Quaterniond staticRotation(const std::string& rotation, std::vector<std::string>* warnings =
-                                                            nullptr) {
+Quaterniond staticRotation(const std::string& rotation,
+                           std::vector<std::string>* warnings = nullptr) {
   return staticPose(R"("rotation": )" + rotation, warnings).rotation();
 }
 
@@ -180,8 +179,7 @@ TEST(ParseScene, EveryField) {
   EXPECT_EQ(factors.order, std::optional<int>(1));
   EXPECT_TRUE(factors.linkage);
 
-  const MotionPolynomialSpec& coefficients =
-      std::get<MotionPolynomialSpec>(scene.bodies[3].motion);
+  const MotionPolynomialSpec& coefficients = std::get<MotionPolynomialSpec>(scene.bodies[3].motion);
   EXPECT_EQ(coefficients.form, MotionPolynomialSpec::Form::kCoefficients);
   EXPECT_EQ(coefficients.values.size(), 2u);
   EXPECT_TRUE(coefficients.full);
@@ -247,11 +245,14 @@ TEST(ParseScene, MotionDefaults) {
   EXPECT_EQ(spec.interpolation, Interpolation::kSclerp);
   EXPECT_EQ(spec.translation, TranslationCurve::kLinear);
   EXPECT_TRUE(spec.shortest_path);
-  const Scene nlerp = parsed(withMotion(
-      R"({"type": "keyframes", "interpolation": "nlerp", "translation": "linear", "keys": [{"time": 0}]})"))
-                          .scene;
+  const Scene nlerp =
+      parsed(
+          withMotion(
+              R"({"type": "keyframes", "interpolation": "nlerp", "translation": "linear", "keys": [{"time": 0}]})"))
+          .scene;
   EXPECT_EQ(std::get<KeyframesSpec>(nlerp.bodies[0].motion).interpolation, Interpolation::kNlerp);
-  const Scene perspective = parsed(R"({"camera": {"projection": "perspective", "fov_deg": 60}, "bodies": []})").scene;
+  const Scene perspective =
+      parsed(R"({"camera": {"projection": "perspective", "fov_deg": 60}, "bodies": []})").scene;
   EXPECT_EQ(perspective.camera.fov_deg, 60);
 }
 
@@ -260,13 +261,13 @@ TEST(ParseScene, RotationFormsAgree) {
   const double degrees = 73;
   const Quaterniond expected = Quaterniond::fromAxisAngle(axis, degrees * kPi / 180);
   const Quaterniond from_deg = staticRotation(R"({"axis": [1, -2, 0.5], "angle_deg": 73})");
-  const Quaterniond from_rad =
-      staticRotation(R"({"axis": [2, -4, 1], "angle_rad": )" + nlohmann::json(degrees * kPi / 180).dump() + "}");
+  const Quaterniond from_rad = staticRotation(R"({"axis": [2, -4, 1], "angle_rad": )" +
+                                              nlohmann::json(degrees * kPi / 180).dump() + "}");
   const nlohmann::json q = {expected.w(), expected.x(), expected.y(), expected.z()};
   const Quaterniond from_quaternion = staticRotation(R"({"quaternion": )" + q.dump() + "}");
   const Eigen::Matrix3d m = expected.toRotationMatrix();
-  const nlohmann::json rows = {{m(0, 0), m(0, 1), m(0, 2)}, {m(1, 0), m(1, 1), m(1, 2)},
-                               {m(2, 0), m(2, 1), m(2, 2)}};
+  const nlohmann::json rows = {
+      {m(0, 0), m(0, 1), m(0, 2)}, {m(1, 0), m(1, 1), m(1, 2)}, {m(2, 0), m(2, 1), m(2, 2)}};
   const Quaterniond from_matrix = staticRotation(R"({"matrix": )" + rows.dump() + "}");
   // Rounding only: the quaternion form is divided by its norm (within an ulp of 1).
   EXPECT_QUAT_NEAR(from_deg, expected, 1e-16);
@@ -347,7 +348,8 @@ TEST(ParseScene, DualQuaternionNormalizationWarns) {
 }
 
 TEST(ParseScene, IntegersMayBeWrittenAsIntegralFloats) {
-  const Scene scene = parsed(R"({"output": {"width": 640.0, "height": 4.8e2}, "bodies": []})").scene;
+  const Scene scene =
+      parsed(R"({"output": {"width": 640.0, "height": 4.8e2}, "bodies": []})").scene;
   EXPECT_EQ(scene.output.width, 640);
   EXPECT_EQ(scene.output.height, 480);
 }
@@ -368,8 +370,9 @@ TEST(ParseScene, ErrorsOutsideTheCorpus) {
             R"(a.json: /ambient: expected a number in [0, 1], got "\n")");
   EXPECT_EQ(errorOf(R"({"bodies": [], "camera": {"projection": "orthographic", "fov_deg": 30}})"),
             "a.json: /camera/fov_deg: 'fov_deg' applies only to \"projection\": \"perspective\"");
-  EXPECT_EQ(errorOf(R"({"bodies": [], "camera": {"position": [1e308, 0, 0], "target": [-1e308, 0, 0]}})"),
-            "a.json: /camera/target: the target is too far from the camera position");
+  EXPECT_EQ(
+      errorOf(R"({"bodies": [], "camera": {"position": [1e308, 0, 0], "target": [-1e308, 0, 0]}})"),
+      "a.json: /camera/target: the target is too far from the camera position");
   EXPECT_EQ(errorOf(R"({"bodies": [], "time": {"start": -1e308, "end": 1e308}})"),
             "a.json: /time: the span end − start is too large for a double");
   // Long strings are cut in messages.
@@ -428,9 +431,15 @@ TEST(ParseScene, SurvivesMutatedInput) {
       const std::size_t at = rng() % text.size();
       const char c = alphabet[rng() % alphabet.size()];
       switch (rng() % 3) {
-        case 0: text[at] = c; break;
-        case 1: text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c); break;
-        default: text.erase(at, 1 + rng() % 8); break;
+        case 0:
+          text[at] = c;
+          break;
+        case 1:
+          text.insert(text.begin() + static_cast<std::ptrdiff_t>(at), c);
+          break;
+        default:
+          text.erase(at, 1 + rng() % 8);
+          break;
       }
     }
     check(text);

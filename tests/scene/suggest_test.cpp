@@ -10,10 +10,10 @@ namespace {
 TEST(EditDistance, CountsEditsAndAdjacentSwaps) {
   EXPECT_EQ(editDistance("", ""), 0u);
   EXPECT_EQ(editDistance("color", "color"), 0u);
-  EXPECT_EQ(editDistance("colr", "color"), 1u);   // insertion
-  EXPECT_EQ(editDistance("colour", "color"), 1u); // deletion
-  EXPECT_EQ(editDistance("colir", "color"), 1u);  // substitution
-  EXPECT_EQ(editDistance("cloor", "color"), 1u);  // adjacent swap
+  EXPECT_EQ(editDistance("colr", "color"), 1u);    // insertion
+  EXPECT_EQ(editDistance("colour", "color"), 1u);  // deletion
+  EXPECT_EQ(editDistance("colir", "color"), 1u);   // substitution
+  EXPECT_EQ(editDistance("cloor", "color"), 1u);   // adjacent swap
   EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
   EXPECT_EQ(editDistance("", "abc"), 3u);
   EXPECT_EQ(editDistance("abc", ""), 3u);
@@ -33,8 +33,8 @@ TEST(EditDistance, LongInputsAreBounded) {
 }
 
 TEST(ClosestMatch, SuggestsPlausibleTyposOnly) {
-  const std::vector<std::string> keys = {"name", "mesh", "color", "opacity", "axes", "trail",
-                                         "ghosts", "parent", "motion"};
+  const std::vector<std::string> keys = {"name",  "mesh",   "color",  "opacity", "axes",
+                                         "trail", "ghosts", "parent", "motion"};
   EXPECT_EQ(closestMatch("colr", keys), "color");
   EXPECT_EQ(closestMatch("Color", keys), "color");
   EXPECT_EQ(closestMatch("MOTION", keys), "motion");
