@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/matrix.hpp>
 #include <numeric>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -191,6 +192,79 @@ glm::mat4 rotationFromZ(const glm::vec3& d) {
   return glm::rotate(glm::mat4(1.0f), std::acos(std::clamp(c, -1.0f, 1.0f)), axis);
 }
 
+/// Output rows from this height on are converted on two threads.
+constexpr int kParallelConvertRows = 128;
+/// The largest supersampling factor per axis (16 samples per pixel).
+constexpr int kMaxSupersampleFactor = 4;
+
+/// One output row from `factor` RGBA8 rows (`stride` bytes apart) of factor·width pixels: each
+/// factor × factor block averaged per channel, rounded to nearest ((Σ + n/2) / n with n = factor²,
+/// exact integers), written as `channels` (3: alpha dropped, or 4) bytes per pixel.
+template <int kChannels, int kFactor>
+void averageRowFixed(const std::uint8_t* in, std::size_t stride, int width, std::uint8_t* out) {
+  constexpr unsigned kCount = kFactor * kFactor;
+  for (int x = 0; x < width; ++x) {
+    const std::uint8_t* block = in + static_cast<std::size_t>(x) * kFactor * 4;
+    for (int c = 0; c < kChannels; ++c) {
+      unsigned sum = kCount / 2;
+      for (int j = 0; j < kFactor; ++j) {
+        for (int i = 0; i < kFactor; ++i) sum += block[j * stride + i * 4 + c];
+      }
+      out[static_cast<std::size_t>(x) * kChannels + c] = static_cast<std::uint8_t>(sum / kCount);
+    }
+  }
+}
+
+/// averageRowFixed() for factor 2, faster: vertical pair sums into 16 bits first (vectorizes).
+template <int kChannels>
+void averageRow2(const std::uint8_t* in, std::size_t stride, int width, std::uint8_t* out) {
+  constexpr int kChunk = 64;
+  std::uint16_t sums[kChunk * 8];
+  for (int x0 = 0; x0 < width; x0 += kChunk) {
+    const int n = std::min(kChunk, width - x0);
+    const std::uint8_t* a = in + static_cast<std::size_t>(x0) * 8;
+    const std::uint8_t* b = a + stride;
+    for (int i = 0; i < n * 8; ++i) sums[i] = static_cast<std::uint16_t>(a[i] + b[i]);
+    std::uint8_t* o = out + static_cast<std::size_t>(x0) * kChannels;
+    for (int x = 0; x < n; ++x) {
+      for (int c = 0; c < kChannels; ++c) {
+        o[x * kChannels + c] =
+            static_cast<std::uint8_t>((sums[8 * x + c] + sums[8 * x + 4 + c] + 2) >> 2);
+      }
+    }
+  }
+}
+
+template <int kChannels>
+void averageRowChannels(const std::uint8_t* in, std::size_t stride, int factor, int width,
+                        std::uint8_t* out) {
+  switch (factor) {
+    case 1:
+      if constexpr (kChannels == 4) {
+        std::memcpy(out, in, static_cast<std::size_t>(width) * 4);
+      } else {
+        averageRowFixed<kChannels, 1>(in, stride, width, out);
+      }
+      return;
+    case 2:
+      return averageRow2<kChannels>(in, stride, width, out);
+    case 3:
+      return averageRowFixed<kChannels, 3>(in, stride, width, out);
+    default:
+      return averageRowFixed<kChannels, 4>(in, stride, width, out);
+  }
+}
+
+/// See averageRowFixed(); factor 1 to 4, channels 3 or 4.
+void averageRow(const std::uint8_t* in, std::size_t stride, int factor, int width,
+                std::uint8_t* out, int channels) {
+  if (channels == 4) {
+    averageRowChannels<4>(in, stride, factor, width, out);
+  } else {
+    averageRowChannels<3>(in, stride, factor, width, out);
+  }
+}
+
 struct MeshUniforms {
   GLint world_from_body, normal_matrix, clip_from_world, colour, opacity, light_count,
       light_direction, light_colour, ambient, eye, view_direction, orthographic, specular,
@@ -207,6 +281,9 @@ struct Renderer::Impl {
   int width = 0, height = 0, samples = 1;
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
   GLuint resolve_fbo = 0, resolve_colour = 0, resolve_depth = 0;
+  GLuint ss_fbo = 0, ss_colour = 0, ss_depth = 0;  // supersampling: factor × the size, 1 sample
+  int factor = 1;  // supersampling factor per axis (1 = none)
+  Antialiasing antialiasing = Antialiasing::kSupersample;
   GLuint mesh_program = 0, line_program = 0;
   MeshUniforms mesh_u{};
   LineUniforms line_u{};
@@ -228,10 +305,10 @@ struct Renderer::Impl {
     g.DeleteBuffers(1, &line_vbo);
     g.DeleteProgram(mesh_program);
     g.DeleteProgram(line_program);
-    GLuint fbos[] = {msaa_fbo, resolve_fbo};
-    g.DeleteFramebuffers(2, fbos);
-    GLuint rbs[] = {msaa_colour, msaa_depth, resolve_colour, resolve_depth};
-    g.DeleteRenderbuffers(4, rbs);
+    GLuint fbos[] = {msaa_fbo, resolve_fbo, ss_fbo};
+    g.DeleteFramebuffers(3, fbos);
+    GLuint rbs[] = {msaa_colour, msaa_depth, resolve_colour, resolve_depth, ss_colour, ss_depth};
+    g.DeleteRenderbuffers(6, rbs);
   }
 
   void freeMesh(GpuMesh& m) const {
@@ -252,7 +329,7 @@ struct Renderer::Impl {
     return {};
   }
 
-  Result<void> createFramebuffers(int requested_samples) {
+  Result<void> createFramebuffers(int requested_samples, Antialiasing requested) {
     const GladGLContext& g = gl();
     GLint max_size = 0, max_samples = 0;
     g.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
@@ -261,21 +338,19 @@ struct Renderer::Impl {
       return Error{"the image size " + std::to_string(width) + "x" + std::to_string(height) +
                    " is outside 1.." + std::to_string(max_size) + " pixels per side"};
     }
-    if (requested_samples < 1 || requested_samples > std::max(1, max_samples)) {
-      return Error{"the sample count " + std::to_string(requested_samples) + " is outside 1.." +
-                   std::to_string(std::max(1, max_samples)) + " (GL_MAX_SAMPLES of " +
-                   context->description() + ")"};
-    }
-    const auto make = [&](GLuint& fbo, GLuint& colour, GLuint& depth, int n) -> Result<void> {
+    // A framebuffer of w × h (0: the image size) with n samples (0: single-sampled).
+    const auto make = [&](GLuint& fbo, GLuint& colour, GLuint& depth, int n, int w = 0,
+                          int h = 0) -> Result<void> {
+      if (w == 0) w = width, h = height;
       g.GenFramebuffers(1, &fbo);
       g.BindFramebuffer(GL_FRAMEBUFFER, fbo);
       g.GenRenderbuffers(1, &colour);
       g.BindRenderbuffer(GL_RENDERBUFFER, colour);
-      g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, width, height);
+      g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, w, h);
       g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
       g.GenRenderbuffers(1, &depth);
       g.BindRenderbuffer(GL_RENDERBUFFER, depth);
-      g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, width, height);
+      g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, w, h);
       g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
       const GLenum status = g.CheckFramebufferStatus(GL_FRAMEBUFFER);
       if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -286,7 +361,23 @@ struct Renderer::Impl {
       }
       return {};
     };
-    if (requested_samples > 1) {
+    // Supersampling needs a square sample count and factor × the size within GL's limit.
+    int n = 1;
+    while ((n + 1) * (n + 1) <= requested_samples) ++n;
+    const bool square = n > 1 && n <= kMaxSupersampleFactor && n * n == requested_samples;
+    if (requested == Antialiasing::kSupersample && square && n * width <= max_size &&
+        n * height <= max_size) {
+      factor = n;
+      antialiasing = Antialiasing::kSupersample;
+      if (auto made = make(ss_fbo, ss_colour, ss_depth, 0, n * width, n * height); !made) {
+        return made;
+      }
+      samples = requested_samples;
+    } else if (requested_samples < 1 || requested_samples > std::max(1, max_samples)) {
+      return Error{"the sample count " + std::to_string(requested_samples) + " is outside 1.." +
+                   std::to_string(std::max(1, max_samples)) + " (GL_MAX_SAMPLES of " +
+                   context->description() + ") and is not 4, 9 or 16 for supersampling"};
+    } else if (requested_samples > 1) {
       if (auto made = make(msaa_fbo, msaa_colour, msaa_depth, requested_samples); !made) {
         return made;
       }
@@ -294,8 +385,10 @@ struct Renderer::Impl {
       g.BindRenderbuffer(GL_RENDERBUFFER, msaa_colour);
       g.GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &actual);
       samples = std::max(1, static_cast<int>(actual));
+      antialiasing = Antialiasing::kMultisample;
     } else {
       samples = 1;
+      antialiasing = Antialiasing::kMultisample;
     }
     if (auto made = make(resolve_fbo, resolve_colour, resolve_depth, 0); !made) return made;
     return checkGl("creating the framebuffers");
@@ -402,9 +495,12 @@ struct Renderer::Impl {
   }
 
   Result<void> render(const Frame& frame, Image& image, PixelFormat format);
+  /// Output rows [first, last) of `image` from `readback` (see averageRow()).
+  void convertRows(Image& image, int first, int last) const;
 };
 
-Result<Renderer> Renderer::create(int width, int height, int samples, GlBackend backend) {
+Result<Renderer> Renderer::create(int width, int height, int samples, GlBackend backend,
+                                  Antialiasing antialiasing) {
   auto context = GlContext::create(backend);
   if (!context) return context.error();
   auto impl = std::make_unique<Impl>();
@@ -414,7 +510,7 @@ Result<Renderer> Renderer::create(int width, int height, int samples, GlBackend 
   const auto fail = [&](const Error& e) {
     return Error{"cannot create the renderer: " + e.message};
   };
-  if (auto made = impl->createFramebuffers(samples); !made) return fail(made.error());
+  if (auto made = impl->createFramebuffers(samples, antialiasing); !made) return fail(made.error());
   if (auto made = impl->createPrograms(); !made) return fail(made.error());
   auto cylinder = impl->upload(makeCylinder(1.0f, 1.0f, 24));
   if (!cylinder) return fail(cylinder.error());
@@ -458,6 +554,7 @@ Result<void> Renderer::renderInto(const Frame& frame, Image& image, PixelFormat 
 int Renderer::width() const { return impl_->width; }
 int Renderer::height() const { return impl_->height; }
 int Renderer::samples() const { return impl_->samples; }
+Antialiasing Renderer::antialiasing() const { return impl_->antialiasing; }
 GlBackend Renderer::backend() const { return impl_->context->backend(); }
 const std::string& Renderer::glDescription() const { return impl_->context->description(); }
 const RenderTimings& Renderer::lastTimings() const { return impl_->timings; }
@@ -466,7 +563,10 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   const Clock::time_point start = Clock::now();
   if (auto made = context->makeCurrent(); !made) return made.error();
   const GladGLContext& g = gl();
-  const float pixel_scale = static_cast<float>(height) / kReferenceHeightPx;
+  // Pixel widths are in pixels of the framebuffer drawn into (factor × the image's); no line is
+  // thinner than one image pixel.
+  const float pixel_scale = static_cast<float>(factor * height) / kReferenceHeightPx;
+  const auto min_width = static_cast<float>(factor);
 
   // --- Camera: view from the look-at; projection after the bounds are known.
   const Camera& camera = frame.camera;
@@ -568,7 +668,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     s.colour[1] = colour.g;
     s.colour[2] = colour.b;
     s.colour[3] = std::clamp(opacity, 0.0f, 1.0f);
-    s.width = std::max(1.0f, width_px * pixel_scale);
+    s.width = std::max(min_width, width_px * pixel_scale);
     lines.push_back(s);
   };
   const auto add_segment_px = [&](const glm::vec3& a, const glm::vec3& b, const glm::vec3& colour,
@@ -661,9 +761,9 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   }
 
   // --- Draw.
-  const GLuint target_fbo = samples > 1 ? msaa_fbo : resolve_fbo;
+  const GLuint target_fbo = factor > 1 ? ss_fbo : samples > 1 ? msaa_fbo : resolve_fbo;
   g.BindFramebuffer(GL_FRAMEBUFFER, target_fbo);
-  g.Viewport(0, 0, width, height);
+  g.Viewport(0, 0, factor * width, factor * height);
   g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   g.DepthMask(GL_TRUE);
   g.ClearColor(frame.background.r, frame.background.g, frame.background.b, frame.background.a);
@@ -700,7 +800,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   };
   // Outlines: the edges each outlined item shows this frame, selected on the CPU (cheaper on a
   // software rasterizer than one GPU instance per edge), appended to `lines` as segments.
-  const float outline_width = std::max(1.0f, frame.outline_width_px * pixel_scale);
+  const float outline_width = std::max(min_width, frame.outline_width_px * pixel_scale);
   const auto collect_outline = [&](const DrawItem& item) {
     if (!item.outline) return;
     const glm::mat4& m = item.world_from_body;
@@ -759,7 +859,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   }
   g.UseProgram(line_program);
   g.UniformMatrix4fv(line_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
-  g.Uniform2f(line_u.viewport, static_cast<float>(width), static_cast<float>(height));
+  g.Uniform2f(line_u.viewport, static_cast<float>(factor * width), static_cast<float>(factor * height));
   g.Uniform1i(line_u.use_vertex_colour, 1);
   if (!lines.empty()) {
     g.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
@@ -807,7 +907,8 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   g.BindVertexArray(0);
 
   // --- Resolve the samples and finish, so that the draw time includes rasterization.
-  if (samples > 1) {
+  // (Supersamples are averaged on the CPU while reading back, below.)
+  if (factor == 1 && samples > 1) {
     g.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
     g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
     g.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -817,24 +918,44 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   const Clock::time_point drawn = Clock::now();
   timings.draw_s = std::chrono::duration<double>(drawn - start).count();
 
-  // --- Read back, flipping rows (GL's row 0 is the bottom).
+  // --- Read back as RGBA (Mesa's memcpy path; GL_RGB goes through a generic conversion), then
+  // average the supersamples, drop alpha and flip rows (GL's row 0 is the bottom) in one pass.
   const int channels = format == PixelFormat::kRgba ? 4 : 3;
-  g.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo);
-  g.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  const std::size_t row_bytes = static_cast<std::size_t>(width) * channels;
-  readback.resize(row_bytes * static_cast<std::size_t>(height));
-  g.ReadPixels(0, 0, width, height, channels == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE,
-               readback.data());
-  if (auto ok = checkGl("reading the frame back"); !ok) return ok;
   if (image.width != width || image.height != height || image.channels != channels) {
     image = Image(width, height, channels);
   }
-  for (int y = 0; y < height; ++y) {
-    std::memcpy(image.pixels.data() + static_cast<std::size_t>(y) * row_bytes,
-                readback.data() + static_cast<std::size_t>(height - 1 - y) * row_bytes, row_bytes);
+  const int read_width = factor * width, read_height = factor * height;
+  g.BindFramebuffer(GL_READ_FRAMEBUFFER, factor > 1 ? ss_fbo : resolve_fbo);
+  g.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  readback.resize(static_cast<std::size_t>(read_width) * static_cast<std::size_t>(read_height) * 4);
+  g.ReadPixels(0, 0, read_width, read_height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+  if (auto ok = checkGl("reading the frame back"); !ok) return ok;
+  // Two halves on two threads for large images (llvmpipe's threads are idle by now).
+  const int split = height >= kParallelConvertRows && std::thread::hardware_concurrency() > 1
+                        ? height / 2
+                        : 0;
+  if (split > 0) {
+    std::thread top([&] { convertRows(image, 0, split); });
+    convertRows(image, split, height);
+    top.join();
+  } else {
+    convertRows(image, 0, height);
   }
   timings.readback_s = secondsSince(drawn);
   return {};
+}
+
+void Renderer::Impl::convertRows(Image& image, int first, int last) const {
+  const int channels = image.channels;
+  const std::size_t read_row = static_cast<std::size_t>(factor * width) * 4;
+  for (int y = first; y < last; ++y) {
+    // Output row y (top first) comes from the factor rows starting at GL row factor·(height−1−y).
+    const std::uint8_t* in = readback.data() + static_cast<std::size_t>(factor) *
+                                                   static_cast<std::size_t>(height - 1 - y) *
+                                                   read_row;
+    std::uint8_t* out = image.pixels.data() + static_cast<std::size_t>(y) * width * channels;
+    averageRow(in, read_row, factor, width, out, channels);
+  }
 }
 
 }  // namespace dqanim

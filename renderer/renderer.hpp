@@ -4,11 +4,12 @@
 ///
 /// It owns one GL context (gl/gl_context.hpp) and all GL state — framebuffers, shaders, the
 /// uploaded meshes — so several renderers can live in one process. The pipeline per frame:
-/// a multisampled framebuffer (4× by default; Mesa's llvmpipe offers 1 or 4 samples) is cleared to
-/// the background; opaque meshes are drawn with depth test, Blinn–Phong lighting and outlines; then
+/// the framebuffer (4 samples per pixel by default: 2 × 2 supersampling, or GL multisampling; see
+/// Antialiasing) is cleared to the background; opaque meshes are drawn with depth test, Blinn–Phong lighting and outlines; then
 /// arrows, axis lines, grids and polylines; then translucent meshes back to front (each one's
-/// depth first, so only its front surface blends); the samples are resolved by a blit into a
-/// single-sample framebuffer and read back, rows flipped (GL counts rows from the bottom).
+/// depth first, so only its front surface blends); the image is read back as RGBA and, in one CPU
+/// pass, the samples averaged (supersampling; multisampling resolves with a blit first), alpha
+/// dropped for RGB and the rows flipped (GL counts rows from the bottom).
 ///
 /// Determinism: the output depends only on the Frame, the meshes, the size, the sample count and
 /// the GL implementation (no clocks, no random state). Mesa's llvmpipe gives the same pixels for
@@ -28,6 +29,21 @@
 
 namespace dqanim {
 
+/// How a renderer with more than one sample per pixel takes its samples.
+enum class Antialiasing {
+  /// n × n ordered-grid supersampling for a square sample count n² (4, 9, 16): the frame is drawn
+  /// at n times the width and height with one sample per pixel, and each n × n block is averaged
+  /// on the CPU during readback (exact integer rounding). Shading and line interiors are
+  /// supersampled too. On llvmpipe this is faster than its 4× MSAA (whose resolve blit alone
+  /// costs about 4 ms per 640×480 frame) and much faster for small triangles; see
+  /// docs/performance.md. Other counts, or sizes over GL_MAX_RENDERBUFFER_SIZE / n, use
+  /// kMultisample.
+  kSupersample,
+  /// GL multisampling (llvmpipe: 4 samples, rotated grid; shading once per pixel), resolved by
+  /// glBlitFramebuffer.
+  kMultisample,
+};
+
 /// What render() reads back.
 enum class PixelFormat {
   kRgb,   ///< 3 channels (background alpha dropped)
@@ -43,14 +59,16 @@ struct RenderTimings {
 class Renderer {
  public:
   /// Creates a renderer for width × height images with `samples` samples per pixel (1 = no
-  /// multisampling) on the given backend (kAuto: OSMesa, else EGL).
+  /// antialiasing) on the given backend (kAuto: OSMesa, else EGL), taken as `antialiasing` says
+  /// (see Antialiasing; antialiasing() tells which one is in use).
   ///
   /// Errors: no GL context (the message says what was tried and what to install), a size outside
   /// [1, GL_MAX_RENDERBUFFER_SIZE], more samples than GL_MAX_SAMPLES, an incomplete framebuffer, a
   /// shader that does not compile. A sample count the driver lacks is rounded up by GL (see
   /// samples()).
   static Result<Renderer> create(int width, int height, int samples = 4,
-                                 GlBackend backend = GlBackend::kAuto);
+                                 GlBackend backend = GlBackend::kAuto,
+                                 Antialiasing antialiasing = Antialiasing::kSupersample);
 
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
@@ -75,8 +93,11 @@ class Renderer {
 
   int width() const;
   int height() const;
-  /// The sample count the framebuffer actually has (GL may round the requested count up).
+  /// The samples per pixel actually taken (GL may round a multisample count up).
   int samples() const;
+  /// The antialiasing in use: kSupersample or kMultisample as requested and possible (see
+  /// Antialiasing); kMultisample also for samples() == 1.
+  Antialiasing antialiasing() const;
   /// The backend in use (never kAuto).
   GlBackend backend() const;
   /// E.g. "OSMesa: OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (LLVM 15.0.6, 256 bits)".

@@ -12,14 +12,15 @@ layout(location = 2) in vec3 a_colour;    // sRGB
 uniform mat4 u_world_from_body;
 uniform mat3 u_normal_matrix;             // inverse transpose of the upper 3x3
 uniform mat4 u_clip_from_world;
+uniform vec3 u_colour;                    // sRGB
 out vec3 v_position;                      // world
 out vec3 v_normal;                        // world
-out vec3 v_colour;
+out vec3 v_albedo;                        // linear; per vertex (pow is costly per fragment)
 void main() {
   vec4 world = u_world_from_body * vec4(a_position, 1.0);
   v_position = world.xyz;
   v_normal = u_normal_matrix * a_normal;
-  v_colour = a_colour;
+  v_albedo = pow(clamp(u_colour * a_colour, 0.0, 1.0), vec3(2.2));
   gl_Position = u_clip_from_world * world;
 }
 )";
@@ -27,8 +28,7 @@ void main() {
 const char* const kMeshFragment = R"(#version 330 core
 in vec3 v_position;
 in vec3 v_normal;
-in vec3 v_colour;
-uniform vec3 u_colour;             // sRGB
+in vec3 v_albedo;
 uniform float u_opacity;
 uniform int u_light_count;
 uniform vec3 u_light_direction[4]; // world, unit, the way the light travels
@@ -41,7 +41,7 @@ uniform float u_specular;
 uniform float u_shininess;
 out vec4 f_colour;
 void main() {
-  vec3 albedo = pow(clamp(u_colour * v_colour, 0.0, 1.0), vec3(2.2));
+  vec3 albedo = v_albedo;
   vec3 n = normalize(v_normal);
   vec3 to_eye = u_orthographic ? -u_view_direction : normalize(u_eye - v_position);
   if (dot(n, to_eye) < 0.0) n = -n;  // two-sided: open meshes show their back faces lit

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <tuple>
 
 #include "kinematics/dual_quaternion.hpp"
 #include "renderer/output/frame_writer.hpp"
@@ -64,16 +65,24 @@ double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-/// Renderers by size, alive until main() ends (destroyed before Mesa's own exit handlers run).
-std::map<std::pair<int, int>, std::unique_ptr<Renderer>>& renderers() {
-  static std::map<std::pair<int, int>, std::unique_ptr<Renderer>> cache;
+/// Renderers by size and antialiasing, alive until main() ends (destroyed before Mesa's own exit
+/// handlers run).
+using RendererKey = std::tuple<int, int, Antialiasing>;
+std::map<RendererKey, std::unique_ptr<Renderer>>& renderers() {
+  static std::map<RendererKey, std::unique_ptr<Renderer>> cache;
   return cache;
 }
 
-Renderer& rendererFor(int w, int h) {
-  auto& r = renderers()[{w, h}];
+/// Benchmark argument → antialiasing: 0 = the default (2 × 2 supersampling), 1 = 4× MSAA (the
+/// previous default, the baseline).
+Antialiasing antialiasingArg(std::int64_t arg) {
+  return arg == 0 ? Antialiasing::kSupersample : Antialiasing::kMultisample;
+}
+
+Renderer& rendererFor(int w, int h, Antialiasing aa = Antialiasing::kSupersample) {
+  auto& r = renderers()[{w, h, aa}];
   if (!r) {
-    auto created = Renderer::create(w, h, 4);
+    auto created = Renderer::create(w, h, 4, GlBackend::kAuto, aa);
     if (!created) {
       std::fprintf(stderr, "%s\n", created.error().message.c_str());
       std::exit(1);
@@ -85,8 +94,8 @@ Renderer& rendererFor(int w, int h) {
 
 /// The whole reference job per iteration: 120 poses, frames, PNGs (when `write`).
 void helixJob(benchmark::State& state, bool write) {
-  Renderer& renderer = rendererFor(640, 480);
-  static MeshHandle cube = *renderer.addMesh(makeCube(2.0f));
+  Renderer& renderer = rendererFor(640, 480, antialiasingArg(state.range(0)));
+  const MeshHandle cube = *renderer.addMesh(makeCube(2.0f));
   const auto dir = std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
   double pose_s = 0, draw_s = 0, readback_s = 0, encode_s = 0, write_s = 0, wait_s = 0;
   std::uint64_t bytes = 0;
@@ -140,6 +149,7 @@ void helixJob(benchmark::State& state, bool write) {
     wait_s += writer->timings().queue_wait_s;
     bytes += writer->timings().bytes;
   }
+  renderer.removeMesh(cube);
   const double frames = static_cast<double>(state.iterations()) * kFrames;
   state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
   state.counters["pose_ms"] = 1e3 * pose_s / frames;
@@ -153,13 +163,16 @@ void helixJob(benchmark::State& state, bool write) {
 
 void BM_HelixJob(benchmark::State& state) { helixJob(state, true); }
 void BM_HelixJobNoWrite(benchmark::State& state) { helixJob(state, false); }
-BENCHMARK(BM_HelixJob)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_HelixJobNoWrite)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+// Argument: 0 = 2 × 2 supersampling (default), 1 = 4× MSAA (baseline).
+BENCHMARK(BM_HelixJob)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_HelixJobNoWrite)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->MinTime(3.0);
 
-/// Steady state: one helix frame per iteration at width × height (range 0, 1), no output.
+/// Steady state: one helix frame per iteration at width × height (range 0, 1), no output;
+/// range 2 as antialiasingArg().
 void BM_SteadyFrame(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  Renderer& renderer = rendererFor(w, h);
+  Renderer& renderer = rendererFor(w, h, antialiasingArg(state.range(2)));
   auto cube = renderer.addMesh(makeCube(2.0f));
   Frame f = baseFrame();
   MeshInstance body;
@@ -180,19 +193,25 @@ void BM_SteadyFrame(benchmark::State& state) {
   state.counters["readback_ms"] = 1e3 * readback_s / n;
   renderer.removeMesh(*cube);
 }
-BENCHMARK(BM_SteadyFrame)->Args({640, 480})->Args({1920, 1080})->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_SteadyFrame)
+    ->Args({640, 480, 0})
+    ->Args({640, 480, 1})
+    ->Args({1920, 1080, 0})
+    ->Args({1920, 1080, 1})
+    ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 /// The 81,920-triangle icosphere on the helix path (one frame per iteration), with and without
-/// outlines (range 2).
+/// outlines (range 2); range 3 as antialiasingArg().
 void BM_Icosphere81920(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  Renderer& renderer = rendererFor(w, h);
-  static std::map<std::pair<int, int>, MeshHandle> spheres;
-  if (!spheres.count({w, h})) spheres[{w, h}] = *renderer.addMesh(makeIcosphere(1.0f, 6));
+  const Antialiasing aa = antialiasingArg(state.range(3));
+  Renderer& renderer = rendererFor(w, h, aa);
+  static std::map<RendererKey, MeshHandle> spheres;
+  if (!spheres.count({w, h, aa})) spheres[{w, h, aa}] = *renderer.addMesh(makeIcosphere(1.0f, 6));
   Frame f = baseFrame();
   MeshInstance body;
-  body.mesh = spheres[{w, h}];
+  body.mesh = spheres[{w, h, aa}];
   body.outline = state.range(2) != 0;
   f.meshes.push_back(body);
   Image image;
@@ -210,9 +229,11 @@ void BM_Icosphere81920(benchmark::State& state) {
   state.counters["readback_ms"] = 1e3 * readback_s / n;
 }
 BENCHMARK(BM_Icosphere81920)
-    ->Args({640, 480, 1})
-    ->Args({640, 480, 0})
-    ->Args({1920, 1080, 1})
+    ->Args({640, 480, 1, 0})
+    ->Args({640, 480, 1, 1})
+    ->Args({640, 480, 0, 0})
+    ->Args({1920, 1080, 1, 0})
+    ->Args({1920, 1080, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -276,8 +297,22 @@ class RatioReporter : public benchmark::ConsoleReporter {
     };
     ratio("PNG encoder speed-up over stb_image_write defaults", "BM_EncodeStbDefault",
           "BM_EncodeSpng");
-    ratio("job speed-up without PNG writing", "BM_HelixJob/min_time:3.000/real_time",
-          "BM_HelixJobNoWrite/min_time:3.000/real_time");
+    ratio("job speed-up without PNG writing", "BM_HelixJob/0/min_time:3.000/real_time",
+          "BM_HelixJobNoWrite/0/min_time:3.000/real_time");
+    ratio("job (PNGs): 2x2 supersampling over 4x MSAA", "BM_HelixJob/1/min_time:3.000/real_time",
+          "BM_HelixJob/0/min_time:3.000/real_time");
+    ratio("job (no write): 2x2 supersampling over 4x MSAA",
+          "BM_HelixJobNoWrite/1/min_time:3.000/real_time",
+          "BM_HelixJobNoWrite/0/min_time:3.000/real_time");
+    ratio("steady 640x480: supersampling over MSAA", "BM_SteadyFrame/640/480/1/real_time",
+          "BM_SteadyFrame/640/480/0/real_time");
+    ratio("steady 1920x1080: supersampling over MSAA", "BM_SteadyFrame/1920/1080/1/real_time",
+          "BM_SteadyFrame/1920/1080/0/real_time");
+    ratio("icosphere 640x480: supersampling over MSAA", "BM_Icosphere81920/640/480/1/1/real_time",
+          "BM_Icosphere81920/640/480/1/0/real_time");
+    ratio("icosphere 1920x1080: supersampling over MSAA",
+          "BM_Icosphere81920/1920/1080/1/1/real_time",
+          "BM_Icosphere81920/1920/1080/1/0/real_time");
   }
 
  private:

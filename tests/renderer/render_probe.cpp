@@ -1,17 +1,23 @@
-// Renders testing::everythingFrame() at 96×72 with 4 samples and writes the raw RGB bytes to the
-// file named by argv[1]. The GL tests run it as a child process with different LP_NUM_THREADS.
+// Renders testing::everythingFrame() at 160×120 with 4 samples (argv[2]: "supersample", the
+// default, or "multisample") and writes the raw RGB bytes to the file named by argv[1]. The GL
+// tests run it as a child process with different LP_NUM_THREADS. 160×120 is above the height from
+// which the supersamples are averaged on two threads.
 #include <cstdio>
 #include <fstream>
+#include <string>
 
 #include "renderer/renderer.hpp"
 #include "test_scenes.hpp"
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: renderer_probe OUTPUT.rgb\n");
+  if (argc != 2 && argc != 3) {
+    std::fprintf(stderr, "usage: renderer_probe OUTPUT.rgb [supersample|multisample]\n");
     return 2;
   }
-  auto renderer = dqanim::Renderer::create(96, 72, 4);
+  const bool multisample = argc == 3 && std::string(argv[2]) == "multisample";
+  auto renderer = dqanim::Renderer::create(
+      160, 120, 4, dqanim::GlBackend::kAuto,
+      multisample ? dqanim::Antialiasing::kMultisample : dqanim::Antialiasing::kSupersample);
   if (!renderer) {
     std::fprintf(stderr, "%s\n", renderer.error().message.c_str());
     return 1;

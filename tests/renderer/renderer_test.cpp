@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -20,8 +21,8 @@ namespace {
 constexpr int kSize = 64;
 
 Result<Renderer> makeRenderer(int samples, GlBackend backend = GlBackend::kAuto, int w = kSize,
-                              int h = kSize) {
-  return Renderer::create(w, h, samples, backend);
+                              int h = kSize, Antialiasing aa = Antialiasing::kSupersample) {
+  return Renderer::create(w, h, samples, backend, aa);
 }
 
 #define DQANIM_RENDERER_OR_SKIP(var, ...)                                        \
@@ -216,16 +217,74 @@ TEST(Renderer, FourSamplesGivePartialCoverageOnEdgesWhereOneDoesNot) {
   ASSERT_TRUE(image1.ok());
   EXPECT_EQ(distinctColours(*image1).size(), 2u);  // background and square, nothing between
 
-  DQANIM_RENDERER_OR_SKIP(multi, 4);
-  EXPECT_EQ(multi.samples(), 4);
-  auto plane4 = multi.addMesh(makePlane(3.0f));
-  ASSERT_TRUE(plane4.ok());
-  auto image4 = multi.render(faceOnSquare(*plane4));
-  ASSERT_TRUE(image4.ok());
-  const auto colours = distinctColours(*image4);
-  EXPECT_GE(colours.size(), 4u) << "edge pixels blend 1, 2 or 3 of 4 samples";
-  EXPECT_TRUE(colours.count({51, 102, 153}));
-  EXPECT_TRUE(colours.count({255, 255, 255}));
+  for (const Antialiasing aa : {Antialiasing::kSupersample, Antialiasing::kMultisample}) {
+    SCOPED_TRACE(aa == Antialiasing::kSupersample ? "supersampling" : "multisampling");
+    DQANIM_RENDERER_OR_SKIP(multi, 4, GlBackend::kAuto, kSize, kSize, aa);
+    EXPECT_EQ(multi.samples(), 4);
+    EXPECT_EQ(multi.antialiasing(), aa);
+    auto plane4 = multi.addMesh(makePlane(3.0f));
+    ASSERT_TRUE(plane4.ok());
+    auto image4 = multi.render(faceOnSquare(*plane4));
+    ASSERT_TRUE(image4.ok());
+    const auto colours = distinctColours(*image4);
+    EXPECT_GE(colours.size(), 3u) << "edge pixels blend some of the 4 samples";
+    EXPECT_TRUE(colours.count({51, 102, 153}));
+    EXPECT_TRUE(colours.count({255, 255, 255}));
+  }
+}
+
+/// Mean absolute difference per RGB channel (0–255) between two images of one size.
+double meanAbsoluteDifference(const Image& a, const Image& b) {
+  double sum = 0.0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      for (int c = 0; c < 3; ++c) sum += std::abs(int{a.pixel(x, y)[c]} - int{b.pixel(x, y)[c]});
+    }
+  }
+  return sum / (3.0 * a.width * a.height);
+}
+
+TEST(Renderer, SupersamplingIsAsCloseToA16SampleReferenceAsMultisampling) {
+  // The default 2 × 2 supersampling replaced 4× MSAA for speed; it must not cost quality. Both
+  // are compared with 4 × 4 supersampling (16 samples) on the scene with every feature.
+  constexpr int kW = 160, kH = 120;
+  DQANIM_RENDERER_OR_SKIP(reference, 16, GlBackend::kAuto, kW, kH);
+  DQANIM_RENDERER_OR_SKIP(ss, 4, GlBackend::kAuto, kW, kH, Antialiasing::kSupersample);
+  DQANIM_RENDERER_OR_SKIP(msaa, 4, GlBackend::kAuto, kW, kH, Antialiasing::kMultisample);
+  DQANIM_RENDERER_OR_SKIP(aliased, 1, GlBackend::kAuto, kW, kH);
+  ASSERT_EQ(reference.antialiasing(), Antialiasing::kSupersample);
+  ASSERT_EQ(reference.samples(), 16);
+  const auto draw = [](Renderer& r) {
+    auto cube = r.addMesh(makeCube(2.0f));
+    EXPECT_TRUE(cube.ok());
+    auto image = r.render(testing::everythingFrame(*cube));
+    EXPECT_TRUE(image.ok());
+    return image.ok() ? *image : Image();
+  };
+  const Image ref = draw(reference), a = draw(ss), b = draw(msaa), c = draw(aliased);
+  ASSERT_EQ(ref.pixels.size(), a.pixels.size());
+  const double ss_error = meanAbsoluteDifference(a, ref);
+  const double msaa_error = meanAbsoluteDifference(b, ref);
+  const double aliased_error = meanAbsoluteDifference(c, ref);
+  std::printf("mean |difference| to 16 samples: 2x2 supersampling %.3f, 4x MSAA %.3f, 1 sample "
+              "%.3f\n", ss_error, msaa_error, aliased_error);
+  EXPECT_LT(ss_error, aliased_error * 0.7) << "supersampling must antialias";
+  EXPECT_LE(ss_error, msaa_error * 1.1) << "supersampling must be about as good as MSAA or better";
+}
+
+TEST(Renderer, SampleCountsChooseTheAntialiasing) {
+  DQANIM_RENDERER_OR_SKIP(nine, 9);
+  EXPECT_EQ(nine.samples(), 9);
+  EXPECT_EQ(nine.antialiasing(), Antialiasing::kSupersample);
+  DQANIM_RENDERER_OR_SKIP(one, 1);
+  EXPECT_EQ(one.antialiasing(), Antialiasing::kMultisample);
+  // Not a square: GL multisampling (llvmpipe rounds 2 up to 4).
+  DQANIM_RENDERER_OR_SKIP(two, 2);
+  EXPECT_EQ(two.antialiasing(), Antialiasing::kMultisample);
+  EXPECT_GE(two.samples(), 2);
+  // 2 × the width over GL_MAX_RENDERBUFFER_SIZE (16384 on llvmpipe): falls back to multisampling.
+  DQANIM_RENDERER_OR_SKIP(wide, 4, GlBackend::kAuto, 10000, 1);
+  EXPECT_EQ(wide.antialiasing(), Antialiasing::kMultisample);
 }
 
 TEST(Renderer, OutlinesDarkenTheSilhouette) {
@@ -364,21 +423,27 @@ std::vector<char> readBytes(const std::filesystem::path& path) {
 
 TEST(Renderer, LpNumThreadsDoesNotChangeThePixels) {
   // llvmpipe bins triangles into tiles and each tile is rasterized by one thread in a fixed order,
-  // so the thread count (0 = rasterize on the calling thread) must not change a single byte.
+  // so the thread count (0 = rasterize on the calling thread) must not change a single byte; nor
+  // may the two threads that average the supersamples.
   const auto dir = std::filesystem::temp_directory_path();
-  const auto serial = dir / "dqanim_probe_lp0.rgb";
-  const auto threaded = dir / "dqanim_probe_default.rgb";
-  const auto four = dir / "dqanim_probe_lp4.rgb";
   const std::string probe = DQANIM_RENDER_PROBE;
-  ASSERT_EQ(std::system(("LP_NUM_THREADS=0 '" + probe + "' '" + serial.string() + "'").c_str()), 0);
-  ASSERT_EQ(std::system(("env -u LP_NUM_THREADS '" + probe + "' '" + threaded.string() + "'").c_str()),
-            0);
-  ASSERT_EQ(std::system(("LP_NUM_THREADS=4 '" + probe + "' '" + four.string() + "'").c_str()), 0);
-  const auto a = readBytes(serial), b = readBytes(threaded), c = readBytes(four);
-  ASSERT_EQ(a.size(), 96u * 72u * 3u);
-  EXPECT_TRUE(a == b) << "LP_NUM_THREADS=0 differs from the default";
-  EXPECT_TRUE(a == c) << "LP_NUM_THREADS=0 differs from LP_NUM_THREADS=4";
-  for (const auto& p : {serial, threaded, four}) std::filesystem::remove(p);
+  for (const std::string mode : {"supersample", "multisample"}) {
+    SCOPED_TRACE(mode);
+    const auto serial = dir / ("dqanim_probe_lp0_" + mode + ".rgb");
+    const auto threaded = dir / ("dqanim_probe_default_" + mode + ".rgb");
+    const auto four = dir / ("dqanim_probe_lp4_" + mode + ".rgb");
+    const auto run = [&](const std::string& env, const std::filesystem::path& out) {
+      return std::system((env + " '" + probe + "' '" + out.string() + "' " + mode).c_str());
+    };
+    ASSERT_EQ(run("LP_NUM_THREADS=0", serial), 0);
+    ASSERT_EQ(run("env -u LP_NUM_THREADS", threaded), 0);
+    ASSERT_EQ(run("LP_NUM_THREADS=4", four), 0);
+    const auto a = readBytes(serial), b = readBytes(threaded), c = readBytes(four);
+    ASSERT_EQ(a.size(), 160u * 120u * 3u);
+    EXPECT_TRUE(a == b) << "LP_NUM_THREADS=0 differs from the default";
+    EXPECT_TRUE(a == c) << "LP_NUM_THREADS=0 differs from LP_NUM_THREADS=4";
+    for (const auto& p : {serial, threaded, four}) std::filesystem::remove(p);
+  }
 }
 
 TEST(Renderer, OsmesaAndEglGiveTheSameImageOnLlvmpipe) {
