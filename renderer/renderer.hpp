@@ -53,7 +53,7 @@ enum class PixelFormat {
 /// Where the time of the last render() went (seconds, wall clock on the calling thread).
 struct RenderTimings {
   double draw_s = 0.0;      ///< GL commands until the resolved image is complete (glFinish)
-  double readback_s = 0.0;  ///< glReadPixels and the row flip into the Image
+  double readback_s = 0.0;  ///< glReadPixels, supersample averaging and the row flip into the Image
 };
 
 class Renderer {
