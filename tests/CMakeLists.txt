@@ -17,6 +17,7 @@ add_subdirectory(kinematics)
 add_subdirectory(image)
 add_subdirectory(renderer)
 add_subdirectory(scene)
+add_subdirectory(polynomial)
 
 if(DQANIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # built, not run by ctest

@@ -6,6 +6,8 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(dqanim
   cli/main.cpp
   cli/diff_command.cpp
+  cli/factor_command.cpp
+  cli/factor_io.cpp
 )
 target_include_directories(dqanim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dqanim PRIVATE CLI11::CLI11 dqanim::kinematics)

@@ -20,4 +20,7 @@ inline constexpr int kExitBadInput = 2;
 /// Exit 0 within tolerance, 1 different, 2 unusable input.
 void addDiffCommand(CLI::App& app, int& exit_code);
 
+/// `dqanim factor`: factorizations of motion polynomials into linear rotation factors.
+void addFactorCommand(CLI::App& app, int& exit_code);
+
 }  // namespace dqanim::cli

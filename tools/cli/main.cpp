@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   int exit_code = dqanim::cli::kExitSuccess;
   // Subcommands register here, one line each.
   dqanim::cli::addDiffCommand(app, exit_code);
+  dqanim::cli::addFactorCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

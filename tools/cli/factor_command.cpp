@@ -1,0 +1,145 @@
+// `dqanim factor`: every factorization of a motion polynomial into linear rotation factors
+// (thesis §6.2; docs/motion-polynomials.md).
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/factor_io.hpp"
+#include "kinematics/polynomial/factorization.hpp"
+
+namespace dqanim::cli {
+namespace {
+
+/// `factor` exits 3 when the polynomial is a motion polynomial but not generic and not factorable.
+constexpr int kExitNotGeneric = 3;
+/// The default number of factorizations: all n! up to n = 7, the first 7! = 5040 beyond.
+constexpr std::size_t kDefaultLimit = 5040;
+
+constexpr const char* kHelpFooter = R"(Input (a JSON file, or - / nothing for stdin), one of
+  {"coefficients": [[w,x,y,z,dw,dx,dy,dz], ...]}   ascending powers, c0 first: P = sum c_i t^i
+  {"factors": [[w,x,y,z,dw,dx,dy,dz], ...]}        P = (t - H1)(t - H2)...(t - Hn), expanded first
+and optionally "comment": "...". Numbers are JSON numbers or strings: "-3/7", "2", "0.25", "1e-3".
+Example (thesis Example 6.24):
+  {"coefficients": [[-1,1,0,2,-2,0,-1,-1], [-1,1,-1,-2,0,-1,1,-2], [1,0,0,0,0,0,0,0]]}
+
+Output (--format json, the default) has the stable keys
+  degree             n
+  monic              the coefficients of A_n^-1 P, ascending, 8 numbers each
+  norm_polynomial    P P* of the monic polynomial, ascending (2n+1 numbers)
+  quadratic_factors  [c0, c1] for each distinct factor t^2 + c1 t + c0 of the norm polynomial,
+                     sorted by the real part of its root; indices below refer to this list
+  generic            whether the n quadratic factors are distinct (Def. 6.10)
+  factorizations     [{"order": [...], "factors": [[8], ...], "backward_error": e}, ...]
+                     order: the sequence in which the algorithm divides off the quadratic factors;
+                     order[0] gives the rightmost factor Hn. factors: H1..Hn with
+                     P = (t - H1)...(t - Hn). backward_error: largest coefficient error of the
+                     expanded product relative to the largest coefficient of P.
+and accuracy measures: per factorization quadratic_of_factor, conditioning (|primal(R1)|/|R1| of
+each factor's step, 1 is ideal), rotation_residual, warnings; overall multiplicities,
+study_residual, separation, distance_to_real_axis, ordering_count, warnings.
+By default all n! factorizations for n <= 7, otherwise the first 5040; --limit N gives the first N,
+--order i,j,... the one for that order (0-based indices into quadratic_factors).
+--format text writes the factors the way the thesis does, with small fractions recognised.
+
+Exit codes: 0 success; 2 unusable input (unreadable file, malformed JSON - the message names the
+JSON location such as /coefficients/2/5 -, a bad --order, or not a motion polynomial: off the Study
+quadric, whose norm polynomial's dual part is printed, or a non-invertible leading coefficient);
+3 a motion polynomial that is not generic and cannot be factored (the message says why, e.g. the
+real factor of its primal part). Errors go to stderr; stdout then stays empty.)";
+
+std::string joinNumbers(const std::vector<double>& v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "[";
+  for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << (v[i] == 0.0 ? 0.0 : v[i]);
+  s << "]";
+  return s.str();
+}
+
+struct FactorOptions {
+  std::string file = "-";
+  std::vector<int> order;
+  std::size_t limit = 0;
+  std::string format = "json";
+};
+
+int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err) {
+  const std::string name = options.file == "-" ? "<stdin>" : options.file;
+  std::string text;
+  if (options.file == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  } else {
+    std::ifstream in(options.file, std::ios::binary);
+    if (!in) {
+      err << "dqanim factor: cannot read " << options.file << ": no such file or not readable\n";
+      return kExitBadInput;
+    }
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  Result<FactorInput> input = parseFactorInput(text, options.file);
+  if (!input) {
+    err << "dqanim factor: " << input.error().message << "\n";
+    return kExitBadInput;
+  }
+  const MotionPolynomialAnalysis<double> analysis = analyzeMotionPolynomial(input->polynomial);
+  switch (analysis.status) {
+    case MotionPolynomialStatus::kNotMotionPolynomial:
+      err << "dqanim factor: " << name << ": not a motion polynomial: " << analysis.reason << ".\n"
+          << "dual part of the norm polynomial (ascending): "
+          << joinNumbers(analysis.input_norm.dual.coefficients()) << "\n";
+      return kExitBadInput;
+    case MotionPolynomialStatus::kNotGeneric:
+      err << "dqanim factor: " << name << ": the motion polynomial is not generic and cannot be "
+          << "factored: " << analysis.reason << ".\n";
+      return kExitNotGeneric;
+    case MotionPolynomialStatus::kFactorizable:
+      break;
+  }
+  FactorReport report;
+  report.analysis = &analysis;
+  report.ordering_count = analysis.orderingCount();
+  if (!options.order.empty()) {
+    Result<Factorization<double>> f = factorizeInOrder(analysis, options.order);
+    if (!f) {
+      err << "dqanim factor: --order: " << f.error().message << "\n";
+      return kExitBadInput;
+    }
+    report.factorizations.push_back(std::move(f).value());
+  } else {
+    report.factorizations =
+        factorizeAll(analysis, options.limit > 0 ? options.limit : kDefaultLimit);
+  }
+  out << (options.format == "text" ? formatFactorText(report) : formatFactorJson(report));
+  out.flush();
+  return out ? kExitSuccess : kExitFailure;
+}
+
+}  // namespace
+
+void addFactorCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<FactorOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "factor",
+      "Factor a motion polynomial into linear rotation factors: every one of its n! "
+      "factorizations P = (t - H1)...(t - Hn) (thesis Theorem 6.23), with accuracy measures.");
+  cmd->add_option("file", options->file, "Input JSON file, or - for stdin (the default)");
+  CLI::Option* order =
+      cmd->add_option("--order", options->order,
+                      "Only the factorization for this order: comma-separated 0-based indices "
+                      "into quadratic_factors, the first one divided off first (giving Hn)")
+          ->delimiter(',');
+  cmd->add_option("--limit", options->limit, "At most N factorizations (the first N orders)")
+      ->check(CLI::PositiveNumber)
+      ->excludes(order);
+  cmd->add_option("--format", options->format, "json (default) or text")
+      ->check(CLI::IsMember({"json", "text"}));
+  cmd->footer(kHelpFooter);
+  cmd->callback([options, &exit_code]() { exit_code = runFactor(*options, std::cout, std::cerr); });
+}
+
+}  // namespace dqanim::cli

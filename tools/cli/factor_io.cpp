@@ -1,0 +1,366 @@
+// Input and output of `dqanim factor` (see factor_io.hpp).
+#include "cli/factor_io.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <system_error>
+
+namespace dqanim::cli {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+const char* typeName(const json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "an array";
+  return "an object";
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::optional<std::int64_t> parseInteger(std::string_view s) {
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  std::int64_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
+  return v;
+}
+
+// Parses an array of 8 numbers at `pointer`.
+Result<DualQuaterniond> parseEight(const json& v, const std::string& pointer) {
+  if (!v.is_array() || v.size() != 8) {
+    std::string got = v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v);
+    return Error{pointer + ": expected an array of 8 numbers [w, x, y, z, dw, dx, dy, dz], got " +
+                 got};
+  }
+  Eigen::Matrix<double, 8, 1> c;
+  for (std::size_t i = 0; i < 8; ++i) {
+    const std::string p = pointer + "/" + std::to_string(i);
+    const json& x = v[i];
+    if (x.is_number()) {
+      c[static_cast<Eigen::Index>(i)] = x.get<double>();
+    } else if (x.is_string()) {
+      Result<double> r = parseNumber(x.get<std::string>(), p);
+      if (!r) return r.error();
+      c[static_cast<Eigen::Index>(i)] = *r;
+    } else {
+      return Error{p + ": expected a number or a string like \"-3/7\", got " + typeName(x)};
+    }
+    if (!std::isfinite(c[static_cast<Eigen::Index>(i)])) {
+      return Error{p + ": the number is not finite"};
+    }
+  }
+  return DualQuaterniond::fromCoefficients(c);
+}
+
+Result<std::vector<DualQuaterniond>> parseList(const json& v, const std::string& pointer) {
+  if (!v.is_array() || v.empty()) {
+    return Error{pointer + ": expected a non-empty array of arrays of 8 numbers, got " +
+                 (v.is_array() ? std::string("an empty array") : std::string(typeName(v)))};
+  }
+  std::vector<DualQuaterniond> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    Result<DualQuaterniond> q = parseEight(v[i], pointer + "/" + std::to_string(i));
+    if (!q) return q.error();
+    out.push_back(*q);
+  }
+  return out;
+}
+
+double clean(double x) { return x == 0.0 ? 0.0 : x; }  // no "-0.0" in the output
+
+ordered_json eight(const DualQuaterniond& q) {
+  ordered_json a = ordered_json::array();
+  for (int i = 0; i < 8; ++i) a.push_back(clean(q.coefficients()[i]));
+  return a;
+}
+
+ordered_json finiteOrNull(double x) { return std::isfinite(x) ? ordered_json(clean(x)) : ordered_json(); }
+
+std::string joinInts(const std::vector<int>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v[i]);
+  return s;
+}
+
+std::string shortNumber(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
+}
+
+// c0 + c1 t + … from the highest power, coefficients as small fractions where recognised.
+std::string textPolynomial(const std::vector<double>& c) {
+  std::string out;
+  for (std::size_t i = c.size(); i-- > 0;) {
+    const std::string x = formatExactOrDecimal(c[i]);
+    if (x == "0" && !(i == 0 && out.empty())) continue;
+    const bool negative = x.front() == '-';
+    std::string magnitude = negative ? x.substr(1) : x;
+    if (i > 0 && magnitude == "1") magnitude.clear();
+    std::string term = magnitude;
+    if (i > 0) term += (magnitude.empty() ? "" : " ") + std::string("t") + (i > 1 ? "^" + std::to_string(i) : "");
+    out += out.empty() ? (negative ? "-" : "") + term : (negative ? " - " : " + ") + term;
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<double> parseNumber(const std::string& text, const std::string& pointer) {
+  const auto fail = [&]() {
+    return Error{pointer + ": \"" + text +
+                 "\" is not a number (expected e.g. 2, \"-3/7\", \"0.25\" or \"1e-3\")"};
+  };
+  std::string s = text;
+  s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); }),
+          s.end());
+  if (s.empty()) return fail();
+  const std::size_t slash = s.find('/');
+  if (slash != std::string::npos) {
+    const auto p = parseInteger(std::string_view(s).substr(0, slash));
+    const auto q = parseInteger(std::string_view(s).substr(slash + 1));
+    if (!p || !q) return fail();
+    if (*q == 0) return Error{pointer + ": \"" + text + "\" divides by zero"};
+    // One correctly rounded division (exact operands up to 2^53).
+    return static_cast<double>(*p) / static_cast<double>(*q);
+  }
+  std::string_view v(s);
+  if (v.front() == '+') v.remove_prefix(1);
+  double x = 0.0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+  if (ec != std::errc() || end != v.data() + v.size() || !std::isfinite(x)) return fail();
+  return x;
+}
+
+Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source) {
+  const std::string name = source == "-" ? "<stdin>" : source;
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    return Error{name + ": invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what()};
+  }
+  if (!doc.is_object()) {
+    return Error{name + ": /: expected an object {\"coefficients\": [...]} or {\"factors\": [...]}, got " +
+                 typeName(doc)};
+  }
+  static const std::vector<std::string> kKeys = {"coefficients", "factors", "comment"};
+  for (const auto& [key, value] : doc.items()) {
+    if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
+    std::string best = kKeys.front();
+    for (const std::string& k : kKeys) {
+      if (editDistance(key, k) < editDistance(key, best)) best = k;
+    }
+    return Error{name + ": /" + key + ": unknown key \"" + key + "\"; did you mean \"" + best +
+                 "\"? (accepted: \"coefficients\", \"factors\", \"comment\")"};
+  }
+  if (doc.contains("comment") && !doc["comment"].is_string()) {
+    return Error{name + ": /comment: expected a string, got " + typeName(doc["comment"])};
+  }
+  const bool has_c = doc.contains("coefficients"), has_f = doc.contains("factors");
+  if (has_c == has_f) {
+    return Error{name + ": /: expected exactly one of \"coefficients\" and \"factors\", got " +
+                 (has_c ? std::string("both") : std::string("neither"))};
+  }
+  FactorInput input;
+  if (has_c) {
+    Result<std::vector<DualQuaterniond>> c = parseList(doc["coefficients"], "/coefficients");
+    if (!c) return Error{name + ": " + c.error().message};
+    input.polynomial = DualQuaternionPolynomiald(std::move(c).value());
+  } else {
+    Result<std::vector<DualQuaterniond>> f = parseList(doc["factors"], "/factors");
+    if (!f) return Error{name + ": " + f.error().message};
+    input.factors = std::move(f).value();
+    input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);
+  }
+  return input;
+}
+
+std::optional<std::pair<std::int64_t, std::int64_t>> recognizeFraction(double x,
+                                                                       std::int64_t max_denominator,
+                                                                       double tolerance) {
+  if (!std::isfinite(x) || std::abs(x) > 1e15) return std::nullopt;
+  const double allowed = tolerance * std::max(1.0, std::abs(x));
+  // Convergents h/k of the continued fraction of x: h_n = a_n h_{n−1} + h_{n−2}, same for k.
+  std::int64_t h_prev = 1, h = static_cast<std::int64_t>(std::floor(x));
+  std::int64_t k_prev = 0, k = 1;
+  double rest = x - std::floor(x);
+  std::optional<std::pair<std::int64_t, std::int64_t>> best;
+  if (std::abs(x - static_cast<double>(h)) <= allowed) return std::make_pair(h, std::int64_t{1});
+  for (int iteration = 0; iteration < 64 && rest > 0.0; ++iteration) {
+    const double inv = 1.0 / rest;
+    const double a_real = std::floor(inv);
+    if (a_real > static_cast<double>(max_denominator)) break;
+    const auto a = static_cast<std::int64_t>(a_real);
+    rest = inv - a_real;
+    const std::int64_t h_next = a * h + h_prev, k_next = a * k + k_prev;
+    if (k_next > max_denominator) break;
+    h_prev = h;
+    h = h_next;
+    k_prev = k;
+    k = k_next;
+    if (std::abs(x - static_cast<double>(h) / static_cast<double>(k)) <= allowed) {
+      best = std::make_pair(h, k);
+      break;
+    }
+  }
+  return best;
+}
+
+std::string formatExactOrDecimal(double x) {
+  if (const auto f = recognizeFraction(x, 1000, 1e-9)) {
+    if (f->first == 0) return "0";
+    return f->second == 1 ? std::to_string(f->first)
+                          : std::to_string(f->first) + "/" + std::to_string(f->second);
+  }
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.12g", x);
+  return buffer;
+}
+
+std::string formatThesisStyle(const DualQuaterniond& q) {
+  // Each unit 1, i, j, k carries a dual number a + bε, written "a", "bε" or "(a + bε)".
+  static const char* kUnits[] = {"", "i", "j", "k"};
+  const auto c = q.coefficients();
+  std::string out;
+  for (int u = 0; u < 4; ++u) {
+    const std::string a = formatExactOrDecimal(c[u]);
+    const std::string b = formatExactOrDecimal(c[u + 4]);
+    std::string term;
+    bool negative = false;
+    if (a == "0" && b == "0") continue;
+    if (b == "0") {
+      negative = a.front() == '-';
+      term = negative ? a.substr(1) : a;
+    } else if (a == "0") {
+      negative = b.front() == '-';
+      term = (negative ? b.substr(1) : b) + "ε";
+    } else {
+      term = "(" + a + (b.front() == '-' ? " - " + b.substr(1) : " + " + b) + "ε)";
+    }
+    if (u > 0 && term == "1") term.clear();
+    term += kUnits[u];
+    if (out.empty()) {
+      out = (negative ? "-" : "") + term;
+    } else {
+      out += (negative ? " - " : " + ") + term;
+    }
+  }
+  return out.empty() ? "0" : out;
+}
+
+std::string formatFactorJson(const FactorReport& report) {
+  const MotionPolynomialAnalysis<double>& a = *report.analysis;
+  ordered_json out;
+  out["degree"] = a.degree();
+  ordered_json monic = ordered_json::array();
+  for (const auto& c : a.monic.coefficients()) monic.push_back(eight(c));
+  out["monic"] = monic;
+  ordered_json norm = ordered_json::array();
+  for (double x : a.norm.real.coefficients()) norm.push_back(clean(x));
+  out["norm_polynomial"] = norm;
+  ordered_json quadratics = ordered_json::array(), multiplicities = ordered_json::array();
+  for (const auto& q : a.factors.quadratics) {
+    quadratics.push_back({clean(q.c0), clean(q.c1)});
+    multiplicities.push_back(q.multiplicity);
+  }
+  out["quadratic_factors"] = quadratics;
+  out["generic"] = a.generic;
+  ordered_json factorizations = ordered_json::array();
+  for (const auto& f : report.factorizations) {
+    ordered_json item;
+    item["order"] = f.order;
+    ordered_json factors = ordered_json::array();
+    for (const auto& h : f.factors) factors.push_back(eight(h));
+    item["factors"] = factors;
+    item["backward_error"] = clean(f.backward_error);
+    item["quadratic_of_factor"] = f.quadratic_of_factor;
+    ordered_json conditioning = ordered_json::array();
+    for (double c : f.conditioning) conditioning.push_back(clean(c));
+    item["conditioning"] = conditioning;
+    item["rotation_residual"] = finiteOrNull(f.rotation_residual);
+    item["warnings"] = factorizationWarnings(f);
+    factorizations.push_back(item);
+  }
+  out["factorizations"] = factorizations;
+  // Extra keys (accuracy measures); the keys above are the fixed interface.
+  out["multiplicities"] = multiplicities;
+  out["study_residual"] = clean(a.input_norm.relativeResidual());
+  out["separation"] = finiteOrNull(a.factors.separation);
+  out["distance_to_real_axis"] = finiteOrNull(a.factors.distance_to_real_axis);
+  out["ordering_count"] = report.ordering_count;
+  std::vector<std::string> warnings = a.warnings;
+  for (const auto& f : report.factorizations) {
+    for (const std::string& w : factorizationWarnings(f)) {
+      warnings.push_back("order " + joinInts(f.order) + ": " + w);
+    }
+  }
+  out["warnings"] = warnings;
+  return out.dump(2) + "\n";
+}
+
+std::string formatFactorText(const FactorReport& report) {
+  const MotionPolynomialAnalysis<double>& a = *report.analysis;
+  std::ostringstream s;
+  const int n = a.degree();
+  s << "P(t) =";
+  for (int i = n; i >= 0; --i) {
+    const auto& c = a.monic[static_cast<std::size_t>(i)];
+    if (i == n) {
+      s << " t^" << n;
+      continue;
+    }
+    s << " + (" << formatThesisStyle(c) << ")" << (i > 1 ? " t^" + std::to_string(i) : i == 1 ? " t" : "");
+  }
+  s << "   (monic, degree " << n << ")\n";
+  s << "norm polynomial: " << textPolynomial(a.norm.real.coefficients()) << "\n";
+  s << "quadratic factors:";
+  for (std::size_t j = 0; j < a.factors.quadratics.size(); ++j) {
+    const auto& q = a.factors.quadratics[j];
+    s << (j ? "," : "") << " M" << j << " = t^2";
+    const std::string c1 = formatExactOrDecimal(q.c1), c0 = formatExactOrDecimal(q.c0);
+    if (c1 != "0") s << (c1.front() == '-' ? " - " + c1.substr(1) : " + " + c1) << " t";
+    s << (c0.front() == '-' ? " - " + c0.substr(1) : " + " + c0);
+    if (q.multiplicity > 1) s << " (multiplicity " << q.multiplicity << ")";
+  }
+  s << "\ngeneric: " << (a.generic ? "yes" : "no") << "\n";
+  for (const std::string& w : a.warnings) s << "warning: " << w << "\n";
+  for (std::size_t k = 0; k < report.factorizations.size(); ++k) {
+    const auto& f = report.factorizations[k];
+    s << "\nfactorization " << k + 1 << " of " << report.ordering_count << " (order " << joinInts(f.order)
+      << "): P = ";
+    for (std::size_t i = 0; i < f.factors.size(); ++i) s << "(t - H" << i + 1 << ")";
+    s << ", backward error " << shortNumber(f.backward_error) << "\n";
+    for (std::size_t i = 0; i < f.factors.size(); ++i) {
+      s << "  H" << i + 1 << " = " << formatThesisStyle(f.factors[i]) << "   [M"
+        << f.quadratic_of_factor[i] << ", conditioning " << shortNumber(f.conditioning[i]) << "]\n";
+    }
+    for (const std::string& w : factorizationWarnings(f)) s << "  warning: " << w << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace dqanim::cli

@@ -1,0 +1,69 @@
+#pragma once
+/// \file
+/// Input and output of `dqanim factor`: the JSON input (coefficients or linear factors, numbers as
+/// JSON numbers or exact strings like "-3/7"), the JSON output with stable keys, and the text
+/// output in the thesis's notation with small fractions recognised.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "common/result.hpp"
+#include "kinematics/polynomial/dual_quaternion_polynomial.hpp"
+#include "kinematics/polynomial/factorization.hpp"
+
+namespace dqanim::cli {
+
+/// A parsed `dqanim factor` input.
+struct FactorInput {
+  /// The polynomial to factor (for a "factors" input: their product, expanded).
+  DualQuaternionPolynomiald polynomial;
+  /// The given linear factors H_1…H_n when the input was {"factors": …}; empty otherwise.
+  std::vector<DualQuaterniond> factors;
+};
+
+/// Parses one number of the input at JSON pointer `pointer`: a JSON number, or a string holding an
+/// integer ("5"), a fraction of integers ("-3/7", converted by one correctly rounded division) or
+/// a decimal ("0.25", "1e-3"). Errors name the pointer and what was found.
+Result<double> parseNumber(const std::string& text, const std::string& pointer);
+
+/// Parses the whole input document. `source` names it in messages ("-" is shown as "<stdin>").
+/// Accepted keys: "coefficients" (ascending, c0 first, each [w, x, y, z, dw, dx, dy, dz]) or
+/// "factors" (each [8 numbers], meaning (t − H_1)⋯(t − H_n)), and an optional "comment" string.
+/// Unknown keys are refused with the nearest accepted key as a suggestion.
+Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source);
+
+/// The best fraction p/q with 1 ≤ q ≤ max_denominator (continued-fraction convergents and their
+/// semiconvergents), if |x − p/q| ≤ tolerance·max(1, |x|).
+std::optional<std::pair<std::int64_t, std::int64_t>> recognizeFraction(double x,
+                                                                       std::int64_t max_denominator,
+                                                                       double tolerance);
+
+/// x as a small fraction ("-3/7", "2") when recognizeFraction(x, 1000, 1e-9) finds one, otherwise
+/// with 12 significant digits.
+std::string formatExactOrDecimal(double x);
+
+/// A dual quaternion the way the thesis writes it, e.g. "1 + (-3/7 + 19/49ε)i + (8/7 - 46/49ε)j".
+std::string formatThesisStyle(const DualQuaterniond& q);
+
+/// What the output reports besides the analysis.
+struct FactorReport {
+  const MotionPolynomialAnalysis<double>* analysis = nullptr;
+  std::vector<Factorization<double>> factorizations;
+  /// How many orderings exist in all (factorizations may hold fewer, per --limit / --order).
+  std::size_t ordering_count = 0;
+};
+
+/// The JSON output: keys degree, monic, norm_polynomial, quadratic_factors, generic,
+/// factorizations (each order, factors, backward_error, plus conditioning, quadratic_of_factor,
+/// rotation_residual, warnings), and the extra keys study_residual, multiplicities, separation,
+/// distance_to_real_axis, ordering_count, warnings. Deterministic (same input, same bytes),
+/// two-space indented, ending in a newline.
+std::string formatFactorJson(const FactorReport& report);
+
+/// The text output (thesis notation with fractions recognised), ending in a newline.
+std::string formatFactorText(const FactorReport& report);
+
+}  // namespace dqanim::cli
