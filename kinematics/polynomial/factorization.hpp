@@ -49,10 +49,11 @@ struct FactorizationTolerances {
   /// Coefficients given to 16 digits leave residuals near 1e-15; 1e-9 accepts data rounded to
   /// about 10 digits and refuses anything visibly off the Study quadric.
   T study = T(1e-9);
-  /// A quadratic factor M divides Primar(P) when the primal part of P mod M is below this, relative
-  /// to max|P_i|. If M | Primar(P) then M² | PP* and the computed M is accurate to O(ε) after
-  /// clustering, so the remainder is O(ε); 1e-8 leaves seven digits of margin.
-  T primal_factor = T(1e-8);
+  /// Primar(P) has a real factor when primal_factor_measure is below this. A common root of the
+  /// components is a simple root of their combination g (accurate to O(ε), measure O(ε)), or a
+  /// double one (accurate to O(√ε), but then every component vanishes to second order: O(ε)
+  /// again); 1e-9 leaves six digits of margin and accepts inputs rounded to about 10 digits.
+  T primal_factor = T(1e-9);
   /// Below these a warning is issued (the result is still returned): conditioning of a step,
   /// separation of the quadratic factors, distance of a root from the real axis, primal-factor
   /// measure. 1e-4 means at most about 4 of 16 digits are lost.
@@ -85,8 +86,10 @@ struct MotionPolynomialAnalysis {
   NormPolynomial<T> norm;
   /// Quadratic factors of norm.real, real roots, separation measures.
   NormPolynomialFactors<T> factors;
-  /// Per quadratic factor: |Primar(P mod M)| / max|P_i|, zero iff M divides Primar(P).
-  std::vector<T> primal_factor_measure;
+  /// How close Primar(P) is to having a real factor: the smallest, over the roots w of a fixed
+  /// real combination g of its four component polynomials, of max_c |P1_c(w)| / max_c Σ_k
+  /// |P1_c,k| |w|^k. Zero iff the components share a root (a real factor); +∞ for degree 0.
+  T primal_factor_measure = std::numeric_limits<T>::infinity();
   /// Def. 6.10: n distinct quadratic factors (false with repeated ones, which still factor).
   bool generic = false;
   /// Reduced-accuracy notes (nearly equal factors, nearly real roots, nearly a primal factor).
@@ -338,6 +341,58 @@ MotionPolynomialAnalysis<T> analyzeMotionPolynomial(const DualQuaternionPolynomi
     return a;
   }
   a.factors = normPolynomialQuadraticFactors(a.norm.real, tol.roots);
+  // Real factors of the primal part (Def. 6.10, Lemma 6.18's hypothesis): common roots of its four
+  // real component polynomials are roots of the combination g = Σ r_c P1_c (fixed weights r; g is
+  // monic of degree n because P is). Each root w of g is tested on all four components.
+  {
+    static constexpr double kWeights[4] = {1.0, 0.5377, -0.3431, 0.8719};
+    std::vector<std::vector<T>> comp(4, std::vector<T>(static_cast<std::size_t>(n) + 1));
+    std::vector<T> g(static_cast<std::size_t>(n) + 1, T(0));
+    for (std::size_t k = 0; k <= static_cast<std::size_t>(n); ++k) {
+      const auto c = a.monic[k].primal().coefficients();
+      for (int j = 0; j < 4; ++j) {
+        comp[static_cast<std::size_t>(j)][k] = c[j];
+        g[k] += T(kWeights[j]) * c[j];
+      }
+    }
+    for (const std::complex<T>& w : polynomialRoots(RealPolynomial<T>(g))) {
+      T value(0), size(0);
+      for (const std::vector<T>& cj : comp) {
+        std::complex<T> v(0);
+        T sz(0), power(1);
+        for (std::size_t k = cj.size(); k-- > 0;) v = v * w + cj[k];
+        for (T x : cj) {
+          sz += std::abs(x) * power;
+          power *= std::abs(w);
+        }
+        value = std::max(value, std::abs(v));
+        size = std::max(size, sz);
+      }
+      const T measure = value / size;
+      if (measure < a.primal_factor_measure) {
+        a.primal_factor_measure = measure;
+        const bool real = std::abs(w.imag()) <= tol.roots.real * std::max(T(1), std::abs(w));
+        const std::string factor =
+            real ? detail::formatPolynomial(std::vector<T>{-w.real(), T(1)})
+                 : detail::formatPolynomial(std::vector<T>{std::norm(w), T(-2) * w.real(), T(1)});
+        if (measure <= tol.primal_factor) {
+          a.status = MotionPolynomialStatus::kNotGeneric;
+          a.reason = "the primal part has the real factor " + factor +
+                     " (all four of its components vanish at " +
+                     (real ? detail::formatNumber(w.real())
+                           : detail::formatNumber(w.real()) + " ± " +
+                                 detail::formatNumber(std::abs(w.imag())) + "i") +
+                     "), so there are no or infinitely many factorizations into rotations";
+        }
+      }
+    }
+    if (a.status != MotionPolynomialStatus::kFactorizable) return a;
+    if (a.primal_factor_measure <= tol.warn_conditioning) {
+      a.warnings.push_back("the primal part nearly has a real factor (measure " +
+                           detail::formatNumber(a.primal_factor_measure, 3) +
+                           "): the polynomial is nearly not generic and its factors lose accuracy");
+    }
+  }
   if (!a.factors.real_roots.empty()) {
     a.status = MotionPolynomialStatus::kNotGeneric;
     const T r = a.factors.real_roots.front();
@@ -346,24 +401,6 @@ MotionPolynomialAnalysis<T> analyzeMotionPolynomial(const DualQuaternionPolynomi
                detail::formatPolynomial(std::vector<T>{-r, T(1)}) +
                " (no factorization into rotations exists, or infinitely many)";
     return a;
-  }
-  const T scale = a.monic.maxAbsCoefficient();
-  const DualQuaternionPolynomial<T> primal = a.monic.primalPart();
-  for (const QuadraticFactor<T>& f : a.factors.quadratics) {
-    const RightDivision<T> d = primal.rightDivideByReal(f.polynomial());
-    const T measure = d.remainder.maxAbsCoefficient() / scale;
-    a.primal_factor_measure.push_back(measure);
-    const std::string m = detail::formatPolynomial(std::vector<T>{f.c0, f.c1, T(1)});
-    if (measure <= tol.primal_factor && a.status == MotionPolynomialStatus::kFactorizable) {
-      a.status = MotionPolynomialStatus::kNotGeneric;
-      a.reason = "the primal part has the real factor " + m + " (it divides the primal part to " +
-                 detail::formatNumber(measure, 3) +
-                 " relative), so there are no or infinitely many factorizations into rotations";
-    } else if (measure <= tol.warn_conditioning) {
-      a.warnings.push_back("the quadratic factor " + m + " nearly divides the primal part (measure " +
-                           detail::formatNumber(measure, 3) +
-                           "): the polynomial is nearly not generic and its factors lose accuracy");
-    }
   }
   if (a.status != MotionPolynomialStatus::kFactorizable) return a;
   a.generic = !a.factors.has_repeated;

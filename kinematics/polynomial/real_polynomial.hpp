@@ -185,6 +185,13 @@ struct RootTolerances {
   /// reliably and keeps factors that are genuinely 1e-6 apart separate (they are reported as
   /// nearly equal through the separation measure).
   T cluster = T(1e-6);
+  /// Roots closer than this (relative) are a candidate multiple root, accepted only when the
+  /// polished mean passes `verify`. A k-fold root splits by about ε^{1/k} (1e-4 for k = 4); 1e-3
+  /// covers multiplicities up to 5.
+  T cluster_wide = T(1e-3);
+  /// |p(z)| / Σ|c_i||z|^i below which a merged cluster's mean counts as a true multiple root: an
+  /// accurate k-fold root evaluates to O(ε); two distinct roots d apart leave about (d/2)^k.
+  T verify = T(1e-12);
   /// A conjugate pair whose imaginary part is below this (relative) is a real root. A real root of
   /// a norm polynomial |P1(t)|² is at least double, so rounding moves it off the axis by ≈ √ε.
   T real = T(1e-6);
@@ -331,54 +338,77 @@ NormPolynomialFactors<T> normPolynomialQuadraticFactors(
     }
   }
   std::sort(result.real_roots.begin(), result.real_roots.end());
-  // Clusters (single linkage on the relative distance).
-  std::vector<int> cluster_of(complex_pairs.size(), -1);
-  int clusters = 0;
-  for (std::size_t i = 0; i < complex_pairs.size(); ++i) {
-    if (cluster_of[i] >= 0) continue;
-    cluster_of[i] = clusters;
-    std::vector<std::size_t> stack{i};
-    while (!stack.empty()) {
-      const std::size_t a = stack.back();
-      stack.pop_back();
-      for (std::size_t b = 0; b < complex_pairs.size(); ++b) {
-        if (cluster_of[b] >= 0) continue;
-        const T d = abs(complex_pairs[a] - complex_pairs[b]);
-        if (d <= tolerances.cluster * max(scale(complex_pairs[a]), scale(complex_pairs[b]))) {
-          cluster_of[b] = clusters;
-          stack.push_back(b);
+  // Clusters: single linkage at the wide tolerance; a wide cluster of k pairs is accepted as one
+  // k-fold factor only if its polished mean is verified to be a root (|p(z)| ≤ tolerances.verify
+  // times Σ|c_i||z|^i); otherwise it is split again at the narrow tolerance (unverified).
+  const auto link = [&](const std::vector<std::size_t>& members, T tolerance) {
+    std::vector<std::vector<std::size_t>> groups;
+    std::vector<bool> taken(members.size(), false);
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      if (taken[i]) continue;
+      taken[i] = true;
+      std::vector<std::size_t> group{members[i]};
+      for (std::size_t g = 0; g < group.size(); ++g) {
+        for (std::size_t j = 0; j < members.size(); ++j) {
+          if (taken[j]) continue;
+          const Complex& za = complex_pairs[group[g]];
+          const Complex& zb = complex_pairs[members[j]];
+          if (abs(za - zb) <= tolerance * max(scale(za), scale(zb))) {
+            taken[j] = true;
+            group.push_back(members[j]);
+          }
         }
       }
+      groups.push_back(std::move(group));
     }
-    ++clusters;
+    return groups;
+  };
+  // The mean of a group, polished by Newton on p^{(k−1)} (where a k-fold root is simple).
+  const auto polishedMean = [&](const std::vector<std::size_t>& group) {
+    Complex z(0);
+    for (std::size_t i : group) z += complex_pairs[i];
+    z /= T(group.size());
+    RealPolynomial<T> q = p;
+    for (std::size_t i = 1; i < group.size(); ++i) q = q.derivative();
+    const RealPolynomial<T> dq = q.derivative();
+    T residual = abs(q(z));
+    for (int step = 0; step < 6 && residual > T(0); ++step) {
+      const Complex d = dq(z);
+      if (d == Complex(0)) break;
+      const Complex next = z - q(z) / d;
+      const T next_residual = abs(q(next));
+      if (!(next_residual < residual)) break;
+      z = next;
+      residual = next_residual;
+    }
+    return z;
+  };
+  const auto evaluationScale = [&](const Complex& z) {
+    T sum(0), power(1);
+    for (T c : p.coefficients()) {
+      sum += abs(c) * power;
+      power *= abs(z);
+    }
+    return sum;
+  };
+  std::vector<std::size_t> everything(complex_pairs.size());
+  for (std::size_t i = 0; i < everything.size(); ++i) everything[i] = i;
+  std::vector<std::pair<Complex, int>> merged;  // root, multiplicity
+  for (const auto& wide : link(everything, tolerances.cluster_wide)) {
+    if (wide.size() > 1) {
+      const Complex z = polishedMean(wide);
+      if (abs(p(z)) <= tolerances.verify * evaluationScale(z)) {
+        merged.emplace_back(z, static_cast<int>(wide.size()));
+        continue;
+      }
+    }
+    for (const auto& narrow : link(wide, tolerances.cluster)) {
+      merged.emplace_back(narrow.size() > 1 ? polishedMean(narrow) : complex_pairs[narrow[0]],
+                          static_cast<int>(narrow.size()));
+    }
   }
-  for (int c = 0; c < clusters; ++c) {
-    Complex sum(0);
-    int k = 0;
-    for (std::size_t i = 0; i < complex_pairs.size(); ++i) {
-      if (cluster_of[i] == c) {
-        sum += complex_pairs[i];
-        ++k;
-      }
-    }
-    Complex z = sum / T(k);
-    if (k > 1) {
-      // Newton on p^{(k−1)}, where a root of multiplicity k is simple.
-      RealPolynomial<T> q = p;
-      for (int i = 1; i < k; ++i) q = q.derivative();
-      const RealPolynomial<T> dq = q.derivative();
-      T residual = abs(q(z));
-      for (int step = 0; step < 4 && residual > T(0); ++step) {
-        const Complex d = dq(z);
-        if (d == Complex(0)) break;
-        const Complex next = z - q(z) / d;
-        const T next_residual = abs(q(next));
-        if (!(next_residual < residual)) break;
-        z = next;
-        residual = next_residual;
-      }
-      result.has_repeated = true;
-    }
+  for (const auto& [z, k] : merged) {
+    if (k > 1) result.has_repeated = true;
     QuadraticFactor<T> f;
     f.root = z;
     f.c1 = T(-2) * z.real();

@@ -11,7 +11,7 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
   int exit_code = -1;
   std::string out, err;
 };
@@ -22,7 +22,7 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 /// Runs `dqanim factor ARGS` with `stdin_text` on stdin; captures both streams separately.
-Run runFactor(const std::string& args, const std::string& stdin_text = "") {
+CliRun runFactor(const std::string& args, const std::string& stdin_text = "") {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("dqanim_factor_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -31,7 +31,7 @@ Run runFactor(const std::string& args, const std::string& stdin_text = "") {
   const std::string command = std::string("'") + DQANIM_BINARY + "' factor " + args + " <'" +
                               in.string() + "' >'" + out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(command.c_str());
-  Run r;
+  CliRun r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
@@ -42,7 +42,7 @@ Run runFactor(const std::string& args, const std::string& stdin_text = "") {
 const std::string kExample = std::string("'") + DQANIM_POLYNOMIAL_TEST_DATA + "/example_6_24.json'";
 
 TEST(FactorCli, Example624JsonHasTheFixedKeysAndBothFactorizations) {
-  const Run r = runFactor(kExample);
+  const CliRun r = runFactor(kExample);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -71,7 +71,7 @@ TEST(FactorCli, Example624JsonHasTheFixedKeysAndBothFactorizations) {
 }
 
 TEST(FactorCli, TextFormatWritesTheThesisNotationWithFractions) {
-  const Run r = runFactor(kExample + " --format text");
+  const CliRun r = runFactor(kExample + " --format text");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("norm polynomial: t^4 - 2 t^3 + 5 t^2 - 4 t + 6"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("M0 = t^2 + 2, M1 = t^2 - 2 t + 3"), std::string::npos) << r.out;
@@ -86,7 +86,7 @@ TEST(FactorCli, TextFormatWritesTheThesisNotationWithFractions) {
 }
 
 TEST(FactorCli, OrderAndLimitSelectFactorizations) {
-  Run r = runFactor(kExample + " --order 1,0");
+  CliRun r = runFactor(kExample + " --order 1,0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["factorizations"].size(), 1u);
@@ -108,7 +108,7 @@ TEST(FactorCli, FactorsFromStdinWithExactFractionStrings) {
   const std::string input = R"({"factors": [
       [1, "-3/7", "8/7", "5/7", 0, "19/49", "-46/49", "85/49"],
       [0, "-4/7", "-1/7", "9/7", 0, "30/49", "-3/49", "13/49"]]})";
-  const Run r = runFactor("-", input);
+  const CliRun r = runFactor("-", input);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const std::vector<double> a1 = {-1, 1, -1, -2, 0, -1, 1, -2};
@@ -116,7 +116,7 @@ TEST(FactorCli, FactorsFromStdinWithExactFractionStrings) {
 }
 
 TEST(FactorCli, MalformedInputNamesTheJsonLocation) {
-  Run r = runFactor("-", R"({"coefficients": [[1,0,0,0,0,0,0,0], [1,0,0,0,0,0,0,0], [1,0,0,0,0,true,0,0]]})");
+  CliRun r = runFactor("-", R"({"coefficients": [[1,0,0,0,0,0,0,0], [1,0,0,0,0,0,0,0], [1,0,0,0,0,true,0,0]]})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "dqanim factor: <stdin>: /coefficients/2/5: expected a number or a string like "
@@ -142,19 +142,20 @@ TEST(FactorCli, MalformedInputNamesTheJsonLocation) {
 }
 
 TEST(FactorCli, OffTheStudyQuadricExits2AndPrintsTheDualPart) {
-  const Run r = runFactor("-", R"({"coefficients": [[-1,1,0,2,-1.5,0,-1,-1], [-1,1,-1,-2,0,-1,1,-2], [1,0,0,0,0,0,0,0]]})");
+  const CliRun r = runFactor("-", R"({"coefficients": [[-1,1,0,2,-1.5,0,-1,-1], [-1,1,-1,-2,0,-1,1,-2], [1,0,0,0,0,0,0,0]]})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("not a motion polynomial"), std::string::npos) << r.err;
-  // 2⟨B_0, C_0⟩ changes by 2·(−1)·0.5 = −1 in the t⁰ coefficient.
-  EXPECT_NE(r.err.find("dual part of the norm polynomial (ascending): [-1, 0, 0, 0, 0]"),
+  // C_0 changes by 0.5 (its scalar part), so D_k = Σ_{i+j=k} 2⟨B_i, C_j⟩ changes by 2⟨B_k, 0.5⟩:
+  // −1, −1, +1 for the scalar parts −1, −1, 1 of B_0, B_1, B_2.
+  EXPECT_NE(r.err.find("dual part of the norm polynomial (ascending): [-1, -1, 1, 0, 0]"),
             std::string::npos)
       << r.err;
 }
 
 TEST(FactorCli, NotGenericExits3AndNamesTheRealFactor) {
   // P = (t² + 1)(t − j): the primal part has the real factor t² + 1.
-  const Run r = runFactor("-", R"({"coefficients": [[0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0], [0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0]]})");
+  const CliRun r = runFactor("-", R"({"coefficients": [[0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0], [0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0]]})");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("not generic"), std::string::npos) << r.err;
@@ -162,7 +163,7 @@ TEST(FactorCli, NotGenericExits3AndNamesTheRealFactor) {
 }
 
 TEST(FactorCli, HelpTeachesFormatKeysAndExitCodes) {
-  const Run r = runFactor("--help");
+  const CliRun r = runFactor("--help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* needle : {"\"coefficients\"", "\"factors\"", "-3/7", "quadratic_factors",
                              "backward_error", "Exit codes: 0", "2 unusable input", "3 a motion"}) {

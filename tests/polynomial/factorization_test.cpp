@@ -206,10 +206,43 @@ TEST(Factorization, RealLinearFactorOfThePrimalPartIsRefusedByName) {
                  DualQuaternionPolynomiald::fromLinearFactors(h);
   const auto a = analyzeMotionPolynomial(p);
   ASSERT_EQ(a.status, MotionPolynomialStatus::kNotGeneric);
-  EXPECT_NE(a.reason.find("the norm polynomial has the real root 2, so the primal part has the "
-                          "real factor t - 2"),
+  EXPECT_NE(a.reason.find("the primal part has the real factor t - 2 (all four of its components "
+                          "vanish at 2)"),
             std::string::npos)
       << a.reason;
+}
+
+TEST(Factorization, TripleNormFactorFromARealPrimalFactorIsRefused) {
+  // P = (t² + 1)(t − j): PP* = (t² + 1)³, whose triple root rounding splits by ∛ε ≈ 6e-6; the
+  // real factor is still found exactly through the primal part's components.
+  const auto j = dq(0, 0, 1, 0, 0, 0, 0, 0);
+  const auto p = DualQuaternionPolynomiald::fromReal(RealPolynomiald::quadratic(1.0, 0.0)) *
+                 DualQuaternionPolynomiald::fromLinearFactors(std::vector<DualQuaterniond>{j});
+  const auto a = analyzeMotionPolynomial(p);
+  ASSERT_EQ(a.status, MotionPolynomialStatus::kNotGeneric);
+  EXPECT_NE(a.reason.find("the primal part has the real factor t^2 + 1 "), std::string::npos)
+      << a.reason;
+  EXPECT_LT(a.primal_factor_measure, 1e-14);
+}
+
+TEST(Factorization, TripleRepeatedFactorWithoutRealPrimalFactorIsMergedAndFactors) {
+  SeededRandom random(12);
+  // Three rotation quaternions with the same real part and |h|: PP* = M³.
+  const double h0 = 0.3, len = 0.8;
+  std::vector<DualQuaterniond> h;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d v = random.rotation().vec().normalized() * len;
+    h.emplace_back(Quaterniond(h0, v), Quaterniond::pure(random.vector().cross(v)));
+  }
+  const auto p = DualQuaternionPolynomiald::fromLinearFactors(h);
+  const auto a = analyzeMotionPolynomial(p);
+  ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable) << a.reason;
+  ASSERT_EQ(a.factors.quadratics.size(), 1u);
+  EXPECT_EQ(a.factors.quadratics[0].multiplicity, 3);
+  EXPECT_NEAR(a.factors.quadratics[0].c0, h0 * h0 + len * len, 1e-12);
+  const auto all = factorizeAll(a);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_LT(all[0].backward_error, 1e-10);
 }
 
 TEST(Factorization, OffTheStudyQuadricIsNotAMotionPolynomial) {

@@ -41,7 +41,8 @@ Output (--format json, the default) has the stable keys
                      expanded product relative to the largest coefficient of P.
 and accuracy measures: per factorization quadratic_of_factor, conditioning (|primal(R1)|/|R1| of
 each factor's step, 1 is ideal), rotation_residual, warnings; overall multiplicities,
-study_residual, separation, distance_to_real_axis, ordering_count, warnings.
+study_residual, separation, distance_to_real_axis, primal_factor_measure, ordering_count,
+warnings.
 By default all n! factorizations for n <= 7, otherwise the first 5040; --limit N gives the first N,
 --order i,j,... the one for that order (0-based indices into quadratic_factors).
 --format text writes the factors the way the thesis does, with small fractions recognised.

@@ -101,7 +101,10 @@ ordered_json finiteOrNull(double x) { return std::isfinite(x) ? ordered_json(cle
 
 std::string joinInts(const std::vector<int>& v) {
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + std::to_string(v[i]);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) s += ',';
+    s += std::to_string(v[i]);
+  }
   return s;
 }
 
@@ -121,8 +124,12 @@ std::string textPolynomial(const std::vector<double>& c) {
     std::string magnitude = negative ? x.substr(1) : x;
     if (i > 0 && magnitude == "1") magnitude.clear();
     std::string term = magnitude;
-    if (i > 0) term += (magnitude.empty() ? "" : " ") + std::string("t") + (i > 1 ? "^" + std::to_string(i) : "");
-    out += out.empty() ? (negative ? "-" : "") + term : (negative ? " - " : " + ") + term;
+    if (i > 0) {
+      if (!magnitude.empty()) term += ' ';
+      term += 't';
+      if (i > 1) term.append("^").append(std::to_string(i));
+    }
+    out.append(out.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ")).append(term);
   }
   return out;
 }
@@ -242,9 +249,13 @@ std::string formatExactOrDecimal(double x) {
 }
 
 std::string formatThesisStyle(const DualQuaterniond& q) {
-  // Each unit 1, i, j, k carries a dual number a + bε, written "a", "bε" or "(a + bε)".
+  // Each unit 1, i, j, k carries a dual number a + bε, written "a", "bε" or "(a + bε)"; unit
+  // magnitudes are left out ("ε", "j", "(1 - ε)k").
   static const char* kUnits[] = {"", "i", "j", "k"};
   const auto c = q.coefficients();
+  const auto dualTerm = [](const std::string& magnitude) {
+    return magnitude == "1" ? std::string("ε") : magnitude + "ε";
+  };
   std::string out;
   for (int u = 0; u < 4; ++u) {
     const std::string a = formatExactOrDecimal(c[u]);
@@ -255,22 +266,74 @@ std::string formatThesisStyle(const DualQuaterniond& q) {
     if (b == "0") {
       negative = a.front() == '-';
       term = negative ? a.substr(1) : a;
+      if (u > 0 && term == "1") term.clear();
     } else if (a == "0") {
       negative = b.front() == '-';
-      term = (negative ? b.substr(1) : b) + "ε";
+      term = dualTerm(negative ? b.substr(1) : b);
     } else {
-      term = "(" + a + (b.front() == '-' ? " - " + b.substr(1) : " + " + b) + "ε)";
+      term = "(";
+      term.append(a);
+      term.append(b.front() == '-' ? " - " : " + ");
+      term.append(dualTerm(b.front() == '-' ? b.substr(1) : b));
+      term.append(")");
     }
-    if (u > 0 && term == "1") term.clear();
-    term += kUnits[u];
-    if (out.empty()) {
-      out = (negative ? "-" : "") + term;
-    } else {
-      out += (negative ? " - " : " + ") + term;
-    }
+    term.append(kUnits[u]);
+    out.append(out.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ")).append(term);
   }
   return out.empty() ? "0" : out;
 }
+
+namespace {
+
+// JSON text with arrays of scalars on one line ("[1.0, -2.0]") and everything else indented by
+// two spaces per level; scalars as nlohmann writes them (shortest round-trip form).
+void writeCompact(const ordered_json& j, int indent, std::string& out) {
+  const auto pad = [&](int level) { out.append(static_cast<std::size_t>(2 * level), ' '); };
+  if (j.is_object()) {
+    if (j.empty()) {
+      out += "{}";
+      return;
+    }
+    out += "{\n";
+    std::size_t i = 0;
+    for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+      pad(indent + 1);
+      out += ordered_json(it.key()).dump();
+      out += ": ";
+      writeCompact(it.value(), indent + 1, out);
+      out += i + 1 < j.size() ? ",\n" : "\n";
+    }
+    pad(indent);
+    out += "}";
+  } else if (j.is_array()) {
+    const bool flat = std::all_of(j.begin(), j.end(), [](const ordered_json& e) {
+      return e.is_primitive();
+    });
+    if (j.empty()) {
+      out += "[]";
+    } else if (flat) {
+      out += "[";
+      for (std::size_t i = 0; i < j.size(); ++i) {
+        if (i) out += ", ";
+        out += j[i].dump();
+      }
+      out += "]";
+    } else {
+      out += "[\n";
+      for (std::size_t i = 0; i < j.size(); ++i) {
+        pad(indent + 1);
+        writeCompact(j[i], indent + 1, out);
+        out += i + 1 < j.size() ? ",\n" : "\n";
+      }
+      pad(indent);
+      out += "]";
+    }
+  } else {
+    out += j.dump();
+  }
+}
+
+}  // namespace
 
 std::string formatFactorJson(const FactorReport& report) {
   const MotionPolynomialAnalysis<double>& a = *report.analysis;
@@ -311,6 +374,7 @@ std::string formatFactorJson(const FactorReport& report) {
   out["study_residual"] = clean(a.input_norm.relativeResidual());
   out["separation"] = finiteOrNull(a.factors.separation);
   out["distance_to_real_axis"] = finiteOrNull(a.factors.distance_to_real_axis);
+  out["primal_factor_measure"] = finiteOrNull(a.primal_factor_measure);
   out["ordering_count"] = report.ordering_count;
   std::vector<std::string> warnings = a.warnings;
   for (const auto& f : report.factorizations) {
@@ -319,7 +383,10 @@ std::string formatFactorJson(const FactorReport& report) {
     }
   }
   out["warnings"] = warnings;
-  return out.dump(2) + "\n";
+  std::string text;
+  writeCompact(out, 0, text);
+  text += "\n";
+  return text;
 }
 
 std::string formatFactorText(const FactorReport& report) {
@@ -333,7 +400,9 @@ std::string formatFactorText(const FactorReport& report) {
       s << " t^" << n;
       continue;
     }
-    s << " + (" << formatThesisStyle(c) << ")" << (i > 1 ? " t^" + std::to_string(i) : i == 1 ? " t" : "");
+    s << " + (" << formatThesisStyle(c) << ")";
+    if (i > 1) s << " t^" << i;
+    if (i == 1) s << " t";
   }
   s << "   (monic, degree " << n << ")\n";
   s << "norm polynomial: " << textPolynomial(a.norm.real.coefficients()) << "\n";

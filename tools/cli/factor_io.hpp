@@ -59,7 +59,7 @@ struct FactorReport {
 /// The JSON output: keys degree, monic, norm_polynomial, quadratic_factors, generic,
 /// factorizations (each order, factors, backward_error, plus conditioning, quadratic_of_factor,
 /// rotation_residual, warnings), and the extra keys study_residual, multiplicities, separation,
-/// distance_to_real_axis, ordering_count, warnings. Deterministic (same input, same bytes),
+/// distance_to_real_axis, primal_factor_measure, ordering_count, warnings. Deterministic (same input, same bytes),
 /// two-space indented, ending in a newline.
 std::string formatFactorJson(const FactorReport& report);
 
