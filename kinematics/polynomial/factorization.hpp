@@ -59,6 +59,11 @@ struct FactorizationTolerances {
   /// measure. 1e-4 means at most about 4 of 16 digits are lost.
   T warn_conditioning = T(1e-4);
   T warn_separation = T(1e-4);
+  /// A step refines its H by Newton's method on P(H) = 0 when the dropped division remainder
+  /// exceeds this, relative to max‖P_i‖∞ (see detail::factorStep()). Well-conditioned steps drop
+  /// a few ulps and skip the 8×8 solve; remainders above ~1e-13 would add up to visible backward
+  /// errors at degree 16.
+  T refine = T(3e-14);
   /// Above this backward error a factorization carries a warning (well-conditioned inputs of
   /// degree ≤ 16 stay below 1e-11).
   T warn_backward_error = T(1e-10);
@@ -213,19 +218,39 @@ std::string formatPolynomial(const std::vector<T>& c) {
 /// The 8×8 matrices of x ↦ a x and x ↦ x a on [w, x, y, z, dw, dx, dy, dz] (columns: images of
 /// the basis elements).
 template <class T>
+Eigen::Matrix<T, 4, 4> quaternionLeftMatrix(const Quaternion<T>& a) {
+  // a q = (a0 q0 − a·q, a0 q + q0 a + a × q).
+  Eigen::Matrix<T, 4, 4> m;
+  m << a.w(), -a.x(), -a.y(), -a.z(),  //
+      a.x(), a.w(), -a.z(), a.y(),     //
+      a.y(), a.z(), a.w(), -a.x(),     //
+      a.z(), -a.y(), a.x(), a.w();
+  return m;
+}
+template <class T>
+Eigen::Matrix<T, 4, 4> quaternionRightMatrix(const Quaternion<T>& a) {
+  // q a = (q0 a0 − q·a, q0 a + a0 q + q × a).
+  Eigen::Matrix<T, 4, 4> m;
+  m << a.w(), -a.x(), -a.y(), -a.z(),  //
+      a.x(), a.w(), a.z(), -a.y(),     //
+      a.y(), -a.z(), a.w(), a.x(),     //
+      a.z(), a.y(), -a.x(), a.w();
+  return m;
+}
+/// The 8×8 matrices of x ↦ a x and x ↦ x a on [w, x, y, z, dw, dx, dy, dz]:
+/// a x = (a1 x1, a1 x2 + a2 x1) gives [L(a1) 0; L(a2) L(a1)], and likewise on the right.
+template <class T>
 Eigen::Matrix<T, 8, 8> leftMultiplicationMatrix(const DualQuaternion<T>& a) {
   Eigen::Matrix<T, 8, 8> m;
-  for (int c = 0; c < 8; ++c) {
-    m.col(c) = (a * DualQuaternion<T>::fromCoefficients(Eigen::Matrix<T, 8, 1>::Unit(c))).coefficients();
-  }
+  const Eigen::Matrix<T, 4, 4> l1 = quaternionLeftMatrix(a.primal());
+  m << l1, Eigen::Matrix<T, 4, 4>::Zero(), quaternionLeftMatrix(a.dual()), l1;
   return m;
 }
 template <class T>
 Eigen::Matrix<T, 8, 8> rightMultiplicationMatrix(const DualQuaternion<T>& a) {
   Eigen::Matrix<T, 8, 8> m;
-  for (int c = 0; c < 8; ++c) {
-    m.col(c) = (DualQuaternion<T>::fromCoefficients(Eigen::Matrix<T, 8, 1>::Unit(c)) * a).coefficients();
-  }
+  const Eigen::Matrix<T, 4, 4> r1 = quaternionRightMatrix(a.primal());
+  m << r1, Eigen::Matrix<T, 4, 4>::Zero(), quaternionRightMatrix(a.dual()), r1;
   return m;
 }
 
@@ -233,21 +258,32 @@ Eigen::Matrix<T, 8, 8> rightMultiplicationMatrix(const DualQuaternion<T>& a) {
 /// right evaluation H ↦ Σ A_i H^i (carried through Horner's rule: r ← r H + A_i,
 /// dr ← dr·H + r·dH), and return H + δ. The right zeros of a motion polynomial without real
 /// factors are isolated, so J is invertible there; if the solve fails, H is returned unchanged.
+///
+/// Every map x ↦ Σ a x b on dual quaternions has the block form [X 0; Y X] on (primal, dual)
+/// (left and right multiplications do, and the form is closed under sums and products:
+/// [X 0; Y X][U 0; V U] = [XU 0; YU + XV XU]), so J is carried as the two 4×4 blocks (X, Y) and
+/// solved as X δ1 = −r1, X δ2 = −r2 − Y δ1: three 4×4 products per Horner step, one 4×4 LU.
 template <class T>
 DualQuaternion<T> newtonRightZero(const std::vector<DualQuaternion<T>>& p, const DualQuaternion<T>& h) {
   using DQ = DualQuaternion<T>;
-  const Eigen::Matrix<T, 8, 8> right = rightMultiplicationMatrix(h);
+  using M4 = Eigen::Matrix<T, 4, 4>;
+  const M4 r1 = quaternionRightMatrix(h.primal()), r2 = quaternionRightMatrix(h.dual());
   DQ r = p.back();
-  Eigen::Matrix<T, 8, 8> dr = Eigen::Matrix<T, 8, 8>::Zero();
+  M4 x = M4::Zero(), y = M4::Zero();
   for (std::size_t i = p.size() - 1; i-- > 0;) {
-    dr = (right * dr + leftMultiplicationMatrix(r)).eval();
+    // dr ← R(H) dr + L(r): [R1 0; R2 R1][X 0; Y X] + [L1 0; L2 L1].
+    const M4 x_next = r1.lazyProduct(x) + quaternionLeftMatrix(r.primal());
+    const M4 y_next = r2.lazyProduct(x) + r1.lazyProduct(y) + quaternionLeftMatrix(r.dual());
+    x = x_next;
+    y = y_next;
     r = r * h + p[i];
   }
-  const Eigen::FullPivLU<Eigen::Matrix<T, 8, 8>> lu(dr);
-  if (!lu.isInvertible()) return h;
-  const Eigen::Matrix<T, 8, 1> delta = lu.solve(-r.coefficients());
-  if (!delta.allFinite()) return h;
-  return DQ::fromCoefficients(h.coefficients() + delta);
+  const Eigen::PartialPivLU<M4> lu(x);
+  const Eigen::Matrix<T, 4, 1> d1 = lu.solve(-r.primal().coefficients());
+  const Eigen::Matrix<T, 4, 1> d2 = lu.solve(-r.dual().coefficients() - y * d1);
+  if (!d1.allFinite() || !d2.allFinite()) return h;
+  return DQ(h.primal() + Quaternion<T>::fromCoefficients(d1),
+            h.dual() + Quaternion<T>::fromCoefficients(d2));
 }
 
 /// One step of the algorithm on the monic polynomial p (degree m ≥ 1, ascending, p[m] = 1):
@@ -438,7 +474,9 @@ class Factorizer {
   using DQ = DualQuaternion<T>;
 
   /// Precondition: analysis.status == kFactorizable.
-  explicit Factorizer(const MotionPolynomialAnalysis<T>& analysis) : a_(analysis) {
+  explicit Factorizer(const MotionPolynomialAnalysis<T>& analysis,
+                      const FactorizationTolerances<T>& tolerances = {})
+      : a_(analysis), refine_threshold_(tolerances.refine) {
     DQANIM_ASSERT(analysis.status == MotionPolynomialStatus::kFactorizable,
                   "dqanim::Factorizer::Factorizer(): the polynomial is not factorizable");
     n_ = static_cast<std::size_t>(analysis.degree());
@@ -554,22 +592,24 @@ class Factorizer {
   std::vector<int> order_;
   std::vector<Factorization<T>> out_;
   std::size_t limit_ = 0;
-  T refine_threshold_ = T(1e-14);
+  T refine_threshold_;
 };
 
 /// All factorizations (at most `limit`, lexicographic in the order) of a factorizable analysis.
 template <class T>
 std::vector<Factorization<T>> factorizeAll(
     const MotionPolynomialAnalysis<T>& analysis,
-    std::size_t limit = std::numeric_limits<std::size_t>::max()) {
-  return Factorizer<T>(analysis).all(limit);
+    std::size_t limit = std::numeric_limits<std::size_t>::max(),
+    const FactorizationTolerances<T>& tolerances = {}) {
+  return Factorizer<T>(analysis, tolerances).all(limit);
 }
 
 /// The factorization for one order (see Factorizer::inOrder()).
 template <class T>
 Result<Factorization<T>> factorizeInOrder(const MotionPolynomialAnalysis<T>& analysis,
-                                          const std::vector<int>& order) {
-  return Factorizer<T>(analysis).inOrder(order);
+                                          const std::vector<int>& order,
+                                          const FactorizationTolerances<T>& tolerances = {}) {
+  return Factorizer<T>(analysis, tolerances).inOrder(order);
 }
 
 /// Warnings about one factorization's accuracy (empty when all measures are within tolerances).

@@ -105,11 +105,12 @@ class RealPolynomial {
 
 /// All complex roots of p (degree m ≥ 1 after trimming exact trailing zeros), unordered.
 ///
-/// The eigenvalues of the companion matrix of p/c_m (Eigen::EigenSolver: Hessenberg reduction and
-/// the shifted real QR algorithm), computed for the scaled polynomial p(s·u) with s = |c0/c_m|^{1/m}
-/// (the geometric mean of the root moduli) so that the matrix entries are balanced, then polished
-/// by at most `newton_steps` Newton steps each on the original p (a step is kept only while it
-/// reduces |p|). Multiple roots converge only linearly under Newton and are left as the eigenvalue
+/// The eigenvalues of the companion matrix of p/c_m (Eigen::RealSchur, the shifted real QR
+/// algorithm, started from the companion matrix itself since it is already upper Hessenberg),
+/// computed for the scaled polynomial p(s·u) with s = |c0/c_m|^{1/m} (the geometric mean of the
+/// root moduli) so that the matrix entries are balanced, then polished by at most `newton_steps`
+/// Newton steps each on the original p (a step is kept only while it reduces |p|; it stops once
+/// the step is below 4ε|z|). Multiple roots converge only linearly under Newton and are left as the eigenvalue
 /// solver returned them (spread by about ε^{1/k} for multiplicity k); see
 /// normPolynomialQuadraticFactors() for clustering. Precondition: degree ≥ 1 and c_m ≠ 0.
 template <class T>
@@ -141,22 +142,67 @@ std::vector<std::complex<T>> polynomialRoots(const RealPolynomial<T>& polynomial
     companion(j, k - 1) =
         -p[static_cast<std::size_t>(j + zeros)] / lead * pow(s, T(j - k));
   }
-  Eigen::EigenSolver<Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> solver(companion, false);
-  DQANIM_ASSERT(solver.info() == Eigen::Success,
+  // The Frobenius companion matrix is already upper Hessenberg, so the real Schur form starts from
+  // it directly (no Hessenberg reduction, no Schur vectors).
+  Eigen::RealSchur<Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> schur(k);
+  schur.computeFromHessenberg(companion, companion, false);
+  DQANIM_ASSERT(schur.info() == Eigen::Success,
                 "dqanim::polynomialRoots(): the eigenvalue iteration did not converge");
-  const RealPolynomial<T> dp = p.derivative();
-  for (int j = 0; j < k; ++j) {
-    Complex z = solver.eigenvalues()[j] * s;
-    // Newton polishing on the original polynomial: z ← z − p(z)/p′(z), while |p| decreases.
-    T residual = abs(p(z));
-    for (int step = 0; step < newton_steps && residual > T(0); ++step) {
-      const Complex d = dp(z);
-      if (d == Complex(0)) break;
-      const Complex next = z - p(z) / d;
-      const T next_residual = abs(p(next));
+  const auto& quasi = schur.matrixT();
+  std::vector<Complex> eigenvalues;
+  for (int i = 0; i < k; ++i) {
+    if (i == k - 1 || quasi(i + 1, i) == T(0)) {
+      eigenvalues.emplace_back(quasi(i, i), T(0));
+      continue;
+    }
+    // A 2×2 block [a b; c d]: eigenvalues (a + d)/2 ± sqrt(((a − d)/2)² + bc).
+    const T a = quasi(i, i), b = quasi(i, i + 1), c = quasi(i + 1, i), d = quasi(i + 1, i + 1);
+    const T half = (a - d) / T(2), mean = (a + d) / T(2);
+    const T disc = half * half + b * c;
+    if (disc >= T(0)) {
+      using std::sqrt;
+      const T r = sqrt(disc);
+      eigenvalues.emplace_back(mean + r, T(0));
+      eigenvalues.emplace_back(mean - r, T(0));
+    } else {
+      using std::sqrt;
+      const T r = sqrt(-disc);
+      eigenvalues.emplace_back(mean, r);
+      eigenvalues.emplace_back(mean, -r);
+    }
+    ++i;
+  }
+  for (const Complex& eigenvalue : eigenvalues) {
+    Complex z = eigenvalue * s;
+    // Newton polishing on the original polynomial, p and p′ by one Horner pass:
+    // z ← z − p(z)/p′(z) while |p| decreases and the step is above 4ε|z|.
+    const auto evaluate = [&p](const Complex& x, Complex& derivative) {
+      Complex value(p.leading());
+      derivative = Complex(0);
+      for (std::size_t i = static_cast<std::size_t>(p.degree()); i-- > 0;) {
+        derivative = derivative * x + value;
+        value = value * x + p[i];
+      }
+      return value;
+    };
+    Complex dz;
+    Complex value = evaluate(z, dz);
+    T residual = std::norm(value);
+    for (int step = 0; step < newton_steps && residual > T(0) && dz != Complex(0); ++step) {
+      const Complex delta = value / dz;
+      const Complex next = z - delta;
+      Complex next_dz;
+      const Complex next_value = evaluate(next, next_dz);
+      const T next_residual = std::norm(next_value);
       if (!(next_residual < residual)) break;
       z = next;
+      value = next_value;
+      dz = next_dz;
       residual = next_residual;
+      if (std::norm(delta) <= T(16) * std::numeric_limits<T>::epsilon() *
+                                   std::numeric_limits<T>::epsilon() * std::norm(z)) {
+        break;
+      }
     }
     roots.push_back(z);
   }

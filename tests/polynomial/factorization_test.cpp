@@ -305,6 +305,15 @@ TEST(Factorization, AxisAndAngleOfARotationQuaternion) {
   EXPECT_GT(rotationQuaternionResidual(h + dq(0, 0, 0, 0, 0.1, 0, 0, 0)), 1e-3);
 }
 
+TEST(Factorization, MultiplicationMatricesMatchTheProduct) {
+  SeededRandom random(31);
+  const DualQuaterniond a = random.pose(), x = random.pose();
+  EXPECT_MATRIX_NEAR(detail::leftMultiplicationMatrix(a) * x.coefficients(), (a * x).coefficients(),
+                     1e-15);
+  EXPECT_MATRIX_NEAR(detail::rightMultiplicationMatrix(a) * x.coefficients(), (x * a).coefficients(),
+                     1e-15);
+}
+
 TEST(Factorization, DegreeSixteenBackwardError) {
   SeededRandom random(16);
   const auto h = testing::randomRotationQuaternions(random, 16);
