@@ -25,6 +25,7 @@ add_subdirectory(kinematics)
 add_subdirectory(renderer/image)
 add_subdirectory(renderer)
 add_subdirectory(scene)
+add_subdirectory(scene_render)
 add_subdirectory(tools)
 
 if(DQANIM_BUILD_TESTS)

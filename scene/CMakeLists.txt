@@ -7,6 +7,7 @@ add_library(dqanim_scene STATIC
   image_size.cpp
   json_document.cpp
   scene_file.cpp
+  scene_motion.cpp
   scene_parser.cpp
   suggest.cpp
 )

@@ -57,6 +57,10 @@ struct CameraSettings {
   Projection projection = Projection::kPerspective;
   double fov_deg = 40;       ///< vertical field of view of the perspective camera, in (0, 180)
   double ortho_height = 10;  ///< world-space height of the orthographic view, > 0
+  /// Whether the file gave `position` / `target`. A renderer may frame the motion itself for
+  /// what the file leaves out (the defaults above are then only a fallback).
+  bool position_given = false;
+  bool target_given = false;
 };
 
 /// One directional light.
@@ -167,6 +171,8 @@ struct BodySpec {
   bool axes = false;   ///< draw the body's moving frame
   bool trail = false;  ///< draw the path of the body's origin
   int ghosts = 0;      ///< number of faded earlier copies, ≥ 0
+  /// Draw the screw axis of the current ScLerp segment ("keyframes" with "sclerp" only).
+  bool screw_axis = false;
   std::string parent;  ///< empty: the world
   /// Index of the parent in Scene::bodies (set when `parent` is non-empty).
   std::optional<std::size_t> parent_index;

@@ -419,8 +419,14 @@ CameraSettings Parser::parseCamera(const Node& node) const {
   const Fields fields(*this, node,
                       {"position", "target", "up", "fov_deg", "projection", "ortho_height"});
   CameraSettings camera;
-  if (const auto n = fields.get("position")) camera.position = vector3(*n);
-  if (const auto n = fields.get("target")) camera.target = vector3(*n);
+  if (const auto n = fields.get("position")) {
+    camera.position = vector3(*n);
+    camera.position_given = true;
+  }
+  if (const auto n = fields.get("target")) {
+    camera.target = vector3(*n);
+    camera.target_given = true;
+  }
   if (const auto n = fields.get("up")) camera.up = nonZeroVector(*n, "up vector");
   if (const auto n = fields.get("projection")) {
     camera.projection = choice(*n, {"perspective", "orthographic"}) == 0
@@ -482,7 +488,8 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
 BodySpec Parser::parseBody(const Node& node) {
   const Fields fields(
       *this, node,
-      {"name", "mesh", "color", "opacity", "axes", "trail", "ghosts", "parent", "motion"});
+      {"name", "mesh", "color", "opacity", "axes", "trail", "ghosts", "screw_axis", "parent",
+       "motion"});
   BodySpec body;
   body.name = nonEmptyString(fields.require("name"));
   body.mesh = parseMesh(fields.require("mesh"));
@@ -493,6 +500,14 @@ BodySpec Parser::parseBody(const Node& node) {
   if (const auto n = fields.get("ghosts")) body.ghosts = integer(*n, 0, kMaxGhosts);
   if (const auto n = fields.get("parent")) body.parent = nonEmptyString(*n);
   if (const auto n = fields.get("motion")) body.motion = parseMotion(*n);
+  if (const auto n = fields.get("screw_axis")) {
+    body.screw_axis = boolean(*n);
+    const auto* keys = std::get_if<KeyframesSpec>(&body.motion);
+    if (body.screw_axis && (keys == nullptr || keys->interpolation != Interpolation::kSclerp)) {
+      fail(n->pointer,
+           "'screw_axis' applies only to a \"keyframes\" motion with \"sclerp\" interpolation");
+    }
+  }
   return body;
 }
 

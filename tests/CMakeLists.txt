@@ -18,6 +18,7 @@ add_subdirectory(image)
 add_subdirectory(renderer)
 add_subdirectory(scene)
 add_subdirectory(polynomial)
+add_subdirectory(cli)
 
 if(DQANIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # built, not run by ctest

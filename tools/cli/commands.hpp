@@ -23,4 +23,14 @@ void addDiffCommand(CLI::App& app, int& exit_code);
 /// `dqanim factor`: factorizations of motion polynomials into linear rotation factors.
 void addFactorCommand(CLI::App& app, int& exit_code);
 
+/// `dqanim render [SCENE]`: the scene's PNG frame sequence (docs/cli.md). Exit 0 success, 1 a
+/// failure while running (GL, writes, ffmpeg, interrupted), 2 bad input.
+void addRenderCommand(CLI::App& app, int& exit_code);
+
+/// `dqanim strobe [SCENE]`: one still with N evenly spaced poses and the trails.
+void addStrobeCommand(CLI::App& app, int& exit_code);
+
+/// `dqanim poses SCENE`: every body's world pose at every frame as JSON on stdout.
+void addPosesCommand(CLI::App& app, int& exit_code);
+
 }  // namespace dqanim::cli

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   // Subcommands register here, one line each.
   dqanim::cli::addDiffCommand(app, exit_code);
   dqanim::cli::addFactorCommand(app, exit_code);
+  dqanim::cli::addRenderCommand(app, exit_code);
+  dqanim::cli::addStrobeCommand(app, exit_code);
+  dqanim::cli::addPosesCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,216 @@
+// `dqanim render` and `dqanim strobe` end to end (GL): every example scene renders, existing
+// frames are refused without --force/--resume, --resume completes byte-identically, --no-write
+// writes nothing, SIGINT leaves only complete PNGs, bad input exits 2 with nothing written.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "cli/cli_test_support.hpp"
+#include "renderer/image/png.hpp"
+
+namespace dqanim {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+class RenderCommandTest : public ::testing::Test {
+ protected:
+  test::CliRun run(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
+    return test::runDqanim(args, dir_.path(), dir_.path(), env);
+  }
+  static std::vector<std::string> small(std::vector<std::string> args) {
+    args.insert(args.end(), {"--size", "64x48", "--samples", "1", "-q"});
+    return args;
+  }
+  void put(const std::string& name, const std::string& text) {
+    test::writeBytes(dir_ / name, std::vector<std::uint8_t>(text.begin(), text.end()));
+  }
+  void expectCompleteFrames(const fs::path& dir, int width, int height) {
+    for (const std::string& name : test::fileNames(dir)) {
+      ASSERT_EQ(name.rfind("frame_", 0), 0u) << "unexpected file " << name;
+      auto image = readPng(dir / name);
+      ASSERT_TRUE(image.ok()) << name << ": " << image.error().message;
+      EXPECT_EQ(image->width, width);
+      EXPECT_EQ(image->height, height);
+    }
+  }
+  test::ScratchDir dir_;
+};
+
+class ExampleSceneTest : public RenderCommandTest,
+                         public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(ExampleSceneTest, RendersSmall) {
+  const std::string scene = test::sceneFile(std::string(GetParam()) + ".json");
+  const test::CliRun r = run(small({"render", scene, "--frames", "0:2", "-o", "frames"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(test::fileNames(dir_ / "frames"),
+              ElementsAre("frame_0000.png", "frame_0001.png", "frame_0002.png"));
+  expectCompleteFrames(dir_ / "frames", 64, 48);
+  // Something besides the background was drawn.
+  auto image = readPng(dir_ / "frames" / "frame_0001.png");
+  ASSERT_TRUE(image.ok());
+  int non_white = 0;
+  for (std::uint8_t v : image->pixels) non_white += v < 250;
+  EXPECT_GT(non_white, 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ExampleSceneTest,
+                         ::testing::Values("helix_cube", "sclerp_keyframes",
+                                           "interpolation_compare", "mesh_keyframes",
+                                           "parent_child"));
+
+TEST_F(RenderCommandTest, DefaultSceneAndDirectory) {
+  // No SCENE: scenes/helix_cube.json is found in the source tree; DIR is out/helix_cube/.
+  const test::CliRun r = run(small({"render", "--frames", "3"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(test::fileNames(dir_ / "out" / "helix_cube"), ElementsAre("frame_0003.png"));
+}
+
+TEST_F(RenderCommandTest, RefusesExistingFramesWithoutForceOrResume) {
+  ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "f"})).exit_code, 0);
+  const auto before = test::readBytes(dir_ / "f" / "frame_0000.png");
+  test::CliRun r = run(small({"render", "--frames", "0:1", "-o", "f"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("already holds 2 frames"));
+  EXPECT_THAT(r.err, HasSubstr("--force"));
+  // A range without existing frames is fine (splitting a render over several runs).
+  r = run(small({"render", "--frames", "2:3", "-o", "f"}));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run(small({"render", "--frames", "0:1", "-o", "f", "--force"}));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(test::readBytes(dir_ / "f" / "frame_0000.png"), before);  // deterministic
+  r = run(small({"render", "--frames", "0:1", "-o", "f", "--force", "--resume"}));
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(RenderCommandTest, ResumeCompletesByteIdentically) {
+  ASSERT_EQ(run(small({"render", "--frames", "0:5", "-o", "full"})).exit_code, 0);
+  ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "part"})).exit_code, 0);
+  // A truncated frame and a frame of the wrong size are rendered again.
+  auto bytes = test::readBytes(dir_ / "full" / "frame_0003.png");
+  bytes.resize(bytes.size() / 2);
+  test::writeBytes(dir_ / "part" / "frame_0003.png", bytes);
+  ASSERT_EQ(run({"render", "--frames", "4", "-o", "part", "--size", "32x24", "--samples", "1",
+                 "-q"})
+                .exit_code,
+            0);
+  const test::CliRun r = run(small({"render", "--frames", "0:5", "-o", "part", "--resume"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto names = test::fileNames(dir_ / "full");
+  ASSERT_EQ(test::fileNames(dir_ / "part"), names);
+  for (const std::string& name : names) {
+    EXPECT_EQ(test::readBytes(dir_ / "part" / name), test::readBytes(dir_ / "full" / name)) << name;
+  }
+}
+
+TEST_F(RenderCommandTest, NoWriteWritesNothing) {
+  const test::CliRun r = run({"render", "--frames", "0:2", "--size", "64x48", "--no-write", "--stats"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(test::fileNames(dir_.path()) ==
+              (std::vector<std::string>{"stderr.txt", "stdout.txt"}));
+  EXPECT_THAT(r.out, HasSubstr("pose evaluation:"));
+  EXPECT_THAT(r.out, HasSubstr("readback:"));
+  EXPECT_THAT(r.out, HasSubstr("peak RSS:"));
+  EXPECT_THAT(r.err, HasSubstr("rendered (not written) 3 frames"));
+}
+
+TEST_F(RenderCommandTest, SigintLeavesOnlyCompletePngsAndResumeFinishes) {
+  const std::vector<std::string> args = {"render", "-o", "f", "--size", "64x48", "--samples", "1",
+                                         "-q"};
+  const pid_t pid = test::startDqanim(args, dir_.path(), dir_.path());
+  // Wait for the first frames, then interrupt.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (test::fileNames(dir_ / "f").size() < 3 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGINT);
+  const test::CliRun r = test::finishDqanim(pid, dir_.path());
+  const std::size_t written = test::fileNames(dir_ / "f").size();
+  if (written == 120) {
+    GTEST_SKIP() << "the render finished before the signal arrived";
+  }
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("interrupted by SIGINT"));
+  expectCompleteFrames(dir_ / "f", 64, 48);  // no temporary or partial files
+  std::vector<std::string> resume = args;
+  resume.push_back("--resume");
+  ASSERT_EQ(run(resume).exit_code, 0);
+  ASSERT_EQ(test::fileNames(dir_ / "f").size(), 120u);
+  ASSERT_EQ(run({"render", "-o", "g", "--size", "64x48", "--samples", "1", "-q"}).exit_code, 0);
+  for (const std::string& name : test::fileNames(dir_ / "g")) {
+    EXPECT_EQ(test::readBytes(dir_ / "f" / name), test::readBytes(dir_ / "g" / name)) << name;
+  }
+}
+
+TEST_F(RenderCommandTest, BadInputExitsTwoAndWritesNothing) {
+  put("bad.json", R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "ghosts": -1}]})");
+  test::CliRun r = run({"render", "bad.json", "-o", "f"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "dqanim: bad.json: /bodies/0/ghosts: expected an integer in [0, 1000], got -1\n");
+  EXPECT_FALSE(fs::exists(dir_ / "f"));
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"render", "-o", "f", "--size", "0x10"},
+        std::vector<std::string>{"render", "-o", "f", "--frames", "7:3"},
+        std::vector<std::string>{"render", "-o", "f", "--samples", "2"},
+        std::vector<std::string>{"render", "-o", "f", "--gl", "vulkan"},
+        std::vector<std::string>{"render", "-o", "f", "--video", "x.avi"},
+        std::vector<std::string>{"strobe", "bad.json", "-o", "f/s.png"}}) {
+    r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args[3] << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "f")) << args[3];
+  }
+}
+
+TEST_F(RenderCommandTest, VideoNeedsFfmpeg) {
+  const test::CliRun r =
+      run(small({"render", "--frames", "0:1", "-o", "f", "--video", "v.mp4"}), {"PATH=/nonexistent"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("--video needs ffmpeg, which is not on PATH"));
+  EXPECT_FALSE(fs::exists(dir_ / "f"));
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+}
+
+TEST_F(RenderCommandTest, VideoPipesRawFramesToFfmpeg) {
+  // A stand-in ffmpeg that stores its standard input as the output file (its last argument).
+  fs::create_directories(dir_ / "bin");
+  put("bin/ffmpeg", "#!/bin/sh\nfor last; do :; done\ncat > \"$last\"\n");
+  fs::permissions(dir_ / "bin" / "ffmpeg", fs::perms::owner_all);
+  const test::CliRun r = run(small({"render", "--frames", "0:2", "-o", "f", "--video", "v.gif"}),
+                             {"PATH=" + (dir_ / "bin").string() + ":/usr/bin:/bin"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(dir_ / "v.gif"));
+  EXPECT_EQ(fs::file_size(dir_ / "v.gif"), 3u * 64 * 48 * 3);
+  // The piped bytes are the frames' pixels.
+  auto frame1 = readPng(dir_ / "f" / "frame_0001.png");
+  ASSERT_TRUE(frame1.ok());
+  const auto video = test::readBytes(dir_ / "v.gif");
+  EXPECT_TRUE(std::equal(frame1->pixels.begin(), frame1->pixels.end(),
+                         video.begin() + 64 * 48 * 3));
+}
+
+TEST_F(RenderCommandTest, StrobeWritesOnePng) {
+  const test::CliRun r = run({"strobe", "-n", "4", "--size", "80x60", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(test::fileNames(dir_ / "out"), ElementsAre("helix_cube_strobe.png"));
+  auto image = readPng(dir_ / "out" / "helix_cube_strobe.png");
+  ASSERT_TRUE(image.ok());
+  EXPECT_EQ(image->width, 80);
+  EXPECT_EQ(image->height, 60);
+}
+
+TEST_F(RenderCommandTest, EglBackendWorksOrSkips) {
+  const test::CliRun r = run(small({"render", "--frames", "0", "-o", "f", "--gl", "egl"}));
+  if (r.exit_code == 1 && r.err.find("EGL") != std::string::npos) {
+    GTEST_SKIP() << "no EGL context here: " << r.err;
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expectCompleteFrames(dir_ / "f", 64, 48);
+}
+
+}  // namespace
+}  // namespace dqanim

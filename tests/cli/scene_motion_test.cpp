@@ -1,0 +1,117 @@
+// scene/scene_motion.hpp: motions from scene specs, parents composed, worldPoses().
+#include "scene/scene_motion.hpp"
+
+#include <gtest/gtest.h>
+
+#include "kinematics/helix.hpp"
+#include "kinematics/keyframe_track.hpp"
+#include "scene/scene_parser.hpp"
+
+namespace dqanim::scene {
+namespace {
+
+Scene parse(const std::string& text) {
+  auto loaded = parseScene(text, "test.json", ".");
+  EXPECT_TRUE(loaded.ok()) << (loaded.ok() ? "" : loaded.error().message);
+  return loaded.ok() ? loaded->scene : Scene{};
+}
+
+TEST(SceneMotionTest, HelixIsExample27) {
+  const Scene s = parse(R"({"bodies": [{"name": "c", "mesh": {"primitive": "cube"},
+      "motion": {"type": "helix", "alpha": 2, "beta": 0.5, "T": 3}}]})");
+  auto m = SceneMotion::build(s);
+  ASSERT_TRUE(m.ok());
+  const HelixMotion helix(2, 0.5, 3);
+  for (double t : {0.0, 0.3, 1.7, 2.9}) {
+    EXPECT_EQ(m->worldPoses(t)[0], helix.poseAt(t)) << "t = " << t;
+  }
+}
+
+TEST(SceneMotionTest, ChildWorldPoseIsParentTimesChild) {
+  // Listed child first: the evaluation order must still be parents first.
+  const Scene s = parse(R"({"bodies": [
+      {"name": "child", "parent": "mid", "mesh": {"primitive": "cube"},
+       "motion": {"type": "keyframes", "keys": [{"time": 0, "translation": [1, 0, 0]},
+         {"time": 1, "translation": [0, 2, 0], "rotation": {"axis": [1, 0, 0], "angle_deg": 90}}]}},
+      {"name": "mid", "parent": "root", "mesh": {"primitive": "cube"},
+       "motion": {"type": "static", "translation": [0, 0, 3],
+                  "rotation": {"axis": [0, 1, 0], "angle_deg": 30}}},
+      {"name": "root", "mesh": {"primitive": "cube"}, "motion": {"type": "helix"}}]})");
+  auto m = SceneMotion::build(s);
+  ASSERT_TRUE(m.ok());
+  for (double t : {0.0, 0.25, 0.8}) {
+    const auto poses = m->worldPoses(t);
+    const DualQuaterniond root = m->localMotion(2).poseAt(t);
+    const DualQuaterniond mid = root * m->localMotion(1).poseAt(t);
+    const DualQuaterniond child = mid * m->localMotion(0).poseAt(t);
+    EXPECT_EQ(poses[2], root);
+    EXPECT_EQ(poses[1], mid);
+    EXPECT_EQ(poses[0], child);
+    // The composed motion gives the same numbers.
+    EXPECT_EQ(m->worldMotion(0).poseAt(t), child);
+    // A point of the child lands where the matrices say.
+    const Eigen::Vector3d p(0.5, -1, 2);
+    const Eigen::Vector3d via_parts = root.transformPoint(
+        m->localMotion(1).poseAt(t).transformPoint(m->localMotion(0).poseAt(t).transformPoint(p)));
+    EXPECT_LT((poses[0].transformPoint(p) - via_parts).norm(), 1e-12);
+  }
+  EXPECT_EQ(m->parentIndex(0), 1);
+  EXPECT_EQ(m->parentIndex(2), -1);
+  EXPECT_NE(m->keyframeTrack(0), nullptr);
+  EXPECT_EQ(m->keyframeTrack(1), nullptr);
+}
+
+TEST(SceneMotionTest, KeyframesFollowTheSpecOptions) {
+  const Scene s = parse(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"},
+      "motion": {"type": "keyframes", "interpolation": "nlerp", "translation": "lagrange",
+        "keys": [{"time": 0}, {"time": 1, "translation": [1, 1, 0]},
+                 {"time": 2, "translation": [3, 0, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 170}}]}}]})");
+  auto m = SceneMotion::build(s);
+  ASSERT_TRUE(m.ok());
+  const KeyframeTrack* track = m->keyframeTrack(0);
+  ASSERT_NE(track, nullptr);
+  EXPECT_EQ(track->options().interpolation, KeyframeInterpolation::kNLerp);
+  EXPECT_EQ(track->options().translation, TranslationInterpolation::kLagrange);
+  EXPECT_EQ(m->worldPoses(0.7)[0], track->poseAt(0.7));
+}
+
+TEST(SceneMotionTest, ExtremeValuesGiveFinitePoses) {
+  // Huge and tiny translations, keys 1e-12 apart, antipodal and half-turn keys.
+  const Scene s = parse(R"({"bodies": [
+      {"name": "huge", "mesh": {"primitive": "cube"}, "motion": {"type": "keyframes", "keys": [
+        {"time": 0, "translation": [1e6, -1e6, 1e6]},
+        {"time": 1, "translation": [-1e6, 1e6, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 180}}]}},
+      {"name": "tiny", "mesh": {"primitive": "cube"}, "motion": {"type": "keyframes", "keys": [
+        {"time": 0, "translation": [1e-9, 0, 0]},
+        {"time": 1e-12, "translation": [0, 1e-9, 0], "rotation": {"axis": [1, 0, 0], "angle_deg": 1e-7}}]}},
+      {"name": "antipodal", "mesh": {"primitive": "cube"}, "motion": {"type": "keyframes",
+        "interpolation": "slerp", "shortest_path": false, "keys": [
+        {"time": 0, "rotation": {"quaternion": [1, 0, 0, 0]}},
+        {"time": 1, "rotation": {"quaternion": [-1, 0, 0, 0]}}]}},
+      {"name": "half_turn", "mesh": {"primitive": "cube"}, "motion": {"type": "keyframes",
+        "interpolation": "sclerp", "keys": [
+        {"time": 0}, {"time": 1, "translation": [2, 0, 0], "rotation": {"axis": [0, 1, 0], "angle_deg": 180}}]}}]})");
+  auto m = SceneMotion::build(s);
+  ASSERT_TRUE(m.ok());
+  for (double t : {0.0, 5e-13, 1e-12, 0.5, 1.0}) {
+    for (const DualQuaterniond& q : m->worldPoses(t)) {
+      EXPECT_TRUE(q.coefficients().allFinite()) << "t = " << t << ": " << q;
+      EXPECT_NEAR(q.primal().norm(), 1.0, 1e-9);
+    }
+  }
+}
+
+TEST(SceneMotionTest, MotionErrorsNameTheBody) {
+  Scene s;
+  BodySpec b;
+  b.name = "k";
+  KeyframesSpec keys;  // no keys: refused
+  b.motion = keys;
+  s.bodies.push_back(b);
+  auto m = SceneMotion::build(s);
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().message.rfind("/bodies/0/motion: ", 0), 0u) << m.error().message;
+}
+
+}  // namespace
+}  // namespace dqanim::scene

@@ -1,0 +1,108 @@
+// `dqanim poses SCENE [--frames A:B]`: every body's world pose at every frame, as JSON on stdout.
+// The poses come from dqanim::scene::SceneMotion::worldPoses(), the function `render` draws with.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/scene_support.hpp"
+#include "kinematics/homogeneous_matrix.hpp"
+#include "scene/frame_range.hpp"
+
+namespace dqanim::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+struct PosesArguments {
+  std::string scene;
+  std::string frames;
+};
+
+constexpr const char* kDescription =
+    "Print every body's world pose at every frame as JSON on stdout: exactly the poses that\n"
+    "`dqanim render` draws (world_T_body = world_T_parent * parent_T_body for bodies with a\n"
+    "parent). Frame i of N is at time start + i*(end - start)/(N - 1).\n"
+    "\n"
+    "Output (one frame per line):\n"
+    "  {\"frames\": [\n"
+    "  {\"index\": 0, \"time\": 0.0, \"bodies\": [{\"name\": \"cube\",\n"
+    "    \"dual_quaternion\": [w, x, y, z, dw, dx, dy, dz],\n"
+    "    \"matrix\": [[r00, r01, r02, tx], [r10, r11, r12, ty], [r20, r21, r22, tz], [0, 0, 0, 1]]}]},\n"
+    "  ...]}\n"
+    "dual_quaternion is the unit dual quaternion R + (e/2) T R, primal then dual part, scalar\n"
+    "first; matrix is the same pose row-major in the graphics convention [R t; 0 1]. Bodies are in\n"
+    "the scene file's order. Numbers are printed with enough digits to read back exactly.\n"
+    "\n"
+    "Exit status: 0 success, 2 bad input (unreadable or invalid scene, bad --frames).\n"
+    "\n"
+    "Examples:\n"
+    "  dqanim poses scenes/helix_cube.json > poses.json\n"
+    "  dqanim poses scenes/helix_cube.json --frames 10:12\n"
+    "  dqanim poses scenes/parent_child.json --frames 0 | jq '.frames[0].bodies[1].matrix'";
+
+int runPoses(const PosesArguments& args) {
+  auto input = loadSceneInput(args.scene);
+  if (!input) return kExitBadInput;
+  const scene::Scene& s = input->scene;
+  scene::FrameRange range{0, s.output.frames - 1};
+  if (!args.frames.empty()) {
+    auto parsed = scene::parseFrameRange(args.frames, s.output.frames);
+    if (!parsed) {
+      std::cerr << "dqanim: " << parsed.error().message << "\n";
+      return kExitBadInput;
+    }
+    range = *parsed;
+  }
+  auto motion = buildSceneMotion(*input);
+  if (!motion) return kExitBadInput;
+
+  std::string out = "{\"frames\": [";
+  for (int i = range.first; i <= range.last; ++i) {
+    const double t = scene::frameTime(s, i);
+    const std::vector<DualQuaterniond> poses = motion->worldPoses(t);
+    ordered_json frame;
+    frame["index"] = i;
+    frame["time"] = t;
+    frame["bodies"] = ordered_json::array();
+    for (std::size_t b = 0; b < poses.size(); ++b) {
+      ordered_json body;
+      body["name"] = s.bodies[b].name;
+      const auto c = poses[b].coefficients();
+      body["dual_quaternion"] = ordered_json::array();
+      for (int k = 0; k < 8; ++k) body["dual_quaternion"].push_back(c[k]);
+      const Eigen::Matrix4d m = toGraphicsMatrix(poses[b]);
+      body["matrix"] = ordered_json::array();
+      for (int r = 0; r < 4; ++r) {
+        ordered_json row = ordered_json::array();
+        for (int col = 0; col < 4; ++col) row.push_back(m(r, col));
+        body["matrix"].push_back(std::move(row));
+      }
+      frame["bodies"].push_back(std::move(body));
+    }
+    out += i == range.first ? "\n" : ",\n";
+    out += frame.dump();
+  }
+  out += "\n]}\n";
+  std::cout << out << std::flush;
+  if (!std::cout) {
+    std::cerr << "dqanim: cannot write the poses to standard output\n";
+    return kExitFailure;
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void addPosesCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PosesArguments>();
+  CLI::App* sub = app.add_subcommand("poses", kDescription);
+  sub->add_option("SCENE", args->scene, "scene file (JSON, docs/scene-format.md)")->required();
+  sub->add_option("--frames", args->frames,
+                  "frames A:B, both included, counted from 0 (also A:, :B, N); default all");
+  sub->callback([args, &exit_code] { exit_code = runPoses(*args); });
+}
+
+}  // namespace dqanim::cli

@@ -1,0 +1,166 @@
+// Shared pieces of the scene commands (see scene_support.hpp).
+#include "cli/scene_support.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "renderer/gl/gl_context.hpp"
+#include "scene/image_size.hpp"
+#include "scene/scene_parser.hpp"
+
+namespace dqanim::cli {
+
+namespace fs = std::filesystem;
+
+std::optional<SceneInput> loadSceneInput(const std::string& given) {
+  fs::path path = given.empty() ? fs::path(kDefaultScene) : fs::path(given);
+  std::error_code ec;
+  if (given.empty() && !fs::exists(path, ec)) {
+    const fs::path in_source = fs::path(DQANIM_SOURCE_DIR) / kDefaultScene;
+    if (fs::exists(in_source, ec)) path = in_source;
+  }
+  auto loaded = scene::loadSceneFile(path);
+  if (!loaded) {
+    std::cerr << "dqanim: " << loaded.error().message << "\n";
+    return std::nullopt;
+  }
+  for (const std::string& warning : loaded->warnings) std::cerr << "dqanim: " << warning << "\n";
+  SceneInput input;
+  input.path = path;
+  input.stem = path.stem().string();
+  input.scene = std::move(loaded->scene);
+  return input;
+}
+
+std::optional<scene::SceneMotion> buildSceneMotion(const SceneInput& input) {
+  auto motion = scene::SceneMotion::build(input.scene);
+  if (!motion) {
+    std::cerr << "dqanim: " << input.path.string() << ": " << motion.error().message << "\n";
+    return std::nullopt;
+  }
+  return std::move(*motion);
+}
+
+bool applyOutputOptions(scene::Scene& scene, const std::string& size, int samples) {
+  if (!size.empty()) {
+    auto parsed = scene::parseImageSize(size);
+    if (!parsed) {
+      std::cerr << "dqanim: " << parsed.error().message << "\n";
+      return false;
+    }
+    scene.output.width = parsed->width;
+    scene.output.height = parsed->height;
+  }
+  if (samples > 0) scene.output.samples = samples;
+  return true;
+}
+
+std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string& gl,
+                                     int& exit_code) {
+  GlBackend backend = GlBackend::kAuto;
+  if (!gl.empty()) {
+    auto parsed = parseGlBackend(gl);
+    if (!parsed) {
+      std::cerr << "dqanim: --gl: " << parsed.error().message << "\n";
+      exit_code = kExitBadInput;
+      return std::nullopt;
+    }
+    backend = *parsed;
+  }
+  const scene::OutputSettings& out = input.scene.output;
+  auto renderer = Renderer::create(out.width, out.height, out.samples, backend);
+  if (!renderer) {
+    std::cerr << "dqanim: " << renderer.error().message << "\n";
+    exit_code = kExitFailure;
+    return std::nullopt;
+  }
+  auto meshes = scene::uploadBodyMeshes(*renderer, input.scene);
+  if (!meshes) {
+    std::cerr << "dqanim: " << input.path.string() << ": " << meshes.error().message << "\n";
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
+  return SceneGl{std::move(*renderer), std::move(*meshes)};
+}
+
+namespace {
+volatile std::sig_atomic_t g_signal = 0;
+struct sigaction g_previous_int {};
+struct sigaction g_previous_term {};
+
+extern "C" void onInterrupt(int sig) {
+  g_signal = sig;
+  // The next signal of this kind ends the process (SA_RESETHAND).
+}
+}  // namespace
+
+InterruptGuard::InterruptGuard() {
+  g_signal = 0;
+  struct sigaction action {};
+  action.sa_handler = onInterrupt;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &action, &g_previous_int);
+  sigaction(SIGTERM, &action, &g_previous_term);
+}
+
+InterruptGuard::~InterruptGuard() {
+  sigaction(SIGINT, &g_previous_int, nullptr);
+  sigaction(SIGTERM, &g_previous_term, nullptr);
+}
+
+int InterruptGuard::signal() { return static_cast<int>(g_signal); }
+
+Progress::Progress(int total, bool enabled)
+    : total_(total),
+      active_(enabled && isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_ - std::chrono::seconds(1)) {}
+
+void Progress::update(int done) {
+  if (!active_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (done < total_ && now - last_ < std::chrono::milliseconds(100)) return;
+  last_ = now;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double rate = elapsed > 0 ? done / elapsed : 0.0;
+  const int width = 30;
+  const int filled = total_ > 0 ? width * done / total_ : width;
+  std::string bar(static_cast<std::size_t>(filled), '#');
+  bar.resize(static_cast<std::size_t>(width), '.');
+  char eta[32] = "--:--";
+  if (rate > 0) {
+    const int remaining = static_cast<int>((total_ - done) / rate + 0.5);
+    std::snprintf(eta, sizeof eta, "%d:%02d", remaining / 60, remaining % 60);
+  }
+  std::fprintf(stderr, "\r[%s] %d/%d frames  %.1f frames/s  ETA %s ", bar.c_str(), done, total_,
+               rate, eta);
+  std::fflush(stderr);
+}
+
+void Progress::finish() {
+  if (!active_) return;
+  std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+long long peakRssBytes() {
+  struct rusage usage {};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<long long>(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+std::string formatSeconds(double seconds, int digits) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(digits);
+  out << seconds << " s";
+  return out.str();
+}
+
+}  // namespace dqanim::cli

@@ -1,0 +1,92 @@
+#pragma once
+/// \file
+/// What `render`, `strobe` and `poses` share: finding and loading the scene file, the output
+/// size options, the GL set-up, interrupt handling, progress reporting, peak memory.
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "common/result.hpp"
+#include "renderer/renderer.hpp"
+#include "scene/scene_file.hpp"
+#include "scene/scene_motion.hpp"
+#include "scene_render/scene_meshes.hpp"
+
+namespace dqanim::cli {
+
+/// The scene used when a command is given none.
+inline constexpr const char* kDefaultScene = "scenes/helix_cube.json";
+
+/// A loaded scene as a command needs it.
+struct SceneInput {
+  std::filesystem::path path;  ///< as found (relative to the current directory or absolute)
+  std::string stem;            ///< the file name without extension, e.g. "helix_cube"
+  scene::Scene scene;
+};
+
+/// Finds and loads the scene: `given` as typed; when empty, kDefaultScene relative to the
+/// current directory or, if it is not there, relative to dqanim's source tree. Prints the
+/// parser's warnings and, on failure, its error ("dqanim: " + message) on stderr and returns
+/// nothing (the caller exits with kExitBadInput).
+std::optional<SceneInput> loadSceneInput(const std::string& given);
+
+/// Builds the scene's motions; on failure prints "dqanim: FILE: message" and returns nothing.
+std::optional<scene::SceneMotion> buildSceneMotion(const SceneInput& input);
+
+/// Applies `--size WxH` (when non-empty) and `--samples` (when > 0) to the scene's output
+/// settings. Prints the error and returns false on a bad size.
+bool applyOutputOptions(scene::Scene& scene, const std::string& size, int samples);
+
+/// The GL side of a command: a renderer of the scene's size with every body's mesh uploaded.
+struct SceneGl {
+  Renderer renderer;
+  scene::BodyMeshes meshes;
+};
+/// Creates the renderer (`gl` = "", "auto", "osmesa" or "egl") and uploads the meshes. Prints the
+/// error and sets exit_code (kExitBadInput for a bad --gl value or an unreadable mesh file,
+/// kExitFailure when no GL context can be made) on failure.
+std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string& gl,
+                                     int& exit_code);
+
+/// SIGINT and SIGTERM set a flag instead of killing the process while a guard lives, so that a
+/// render finishes (or drops) the frame in flight and leaves only complete files. A second signal
+/// of the same kind gets the default action (the process ends at once; atomic writes still leave
+/// no partial frame under its final name).
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+  /// The signal received (SIGINT or SIGTERM), or 0.
+  static int signal();
+};
+
+/// A progress bar on stderr when it is a terminal (frames, frames/s, ETA), redrawn at most ten
+/// times a second; nothing otherwise (the caller prints one summary line instead).
+class Progress {
+ public:
+  Progress(int total, bool enabled);
+  void update(int done);
+  /// Ends the bar's line.
+  void finish();
+  bool active() const { return active_; }
+
+ private:
+  int total_;
+  bool active_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+/// The process's peak resident set size in bytes (getrusage ru_maxrss).
+long long peakRssBytes();
+
+/// Seconds as "1.234 s" style text with `digits` decimals.
+std::string formatSeconds(double seconds, int digits = 3);
+
+}  // namespace dqanim::cli

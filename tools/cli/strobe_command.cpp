@@ -1,0 +1,96 @@
+// `dqanim strobe [SCENE] [-n N] [-o FILE.png]`: one still with N evenly spaced poses of every
+// body and the whole trails (for the default scene, the thesis's Figure 1).
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/scene_support.hpp"
+#include "renderer/image/png.hpp"
+#include "scene_render/scene_view.hpp"
+
+namespace dqanim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct StrobeArguments {
+  std::string scene;
+  int count = 7;
+  std::string output;
+  std::string size;
+  int samples = 0;
+  std::string gl;
+  bool quiet = false;
+};
+
+constexpr const char* kDescription =
+    "Render one still of a scene with N evenly spaced poses of every body over the scene's time\n"
+    "range (times start + k*(end - start)/(N - 1), k = 0..N-1), the whole trails of bodies with\n"
+    "\"trail\", the moving frames of bodies with \"axes\" at every pose, and the screw axis of\n"
+    "every ScLerp segment of bodies with \"screw_axis\". Ghosts are not drawn. For the default\n"
+    "scene (Example 2.7) this is the thesis's Figure 1.\n"
+    "\n"
+    "SCENE defaults to scenes/helix_cube.json (current directory, then dqanim's source tree);\n"
+    "FILE defaults to out/<scene file stem>_strobe.png. The PNG is written atomically and\n"
+    "replaces an existing file.\n"
+    "\n"
+    "Exit status: 0 success, 1 a failure while running (no GL context, a write error), 2 bad\n"
+    "input.\n"
+    "\n"
+    "Examples:\n"
+    "  dqanim strobe                          Figure 1 to out/helix_cube_strobe.png\n"
+    "  dqanim strobe scenes/sclerp_keyframes.json -n 9 -o keys.png --size 1200x900";
+
+int runStrobe(const StrobeArguments& args) {
+  auto input = loadSceneInput(args.scene);
+  if (!input) return kExitBadInput;
+  scene::Scene& s = input->scene;
+  if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
+  auto motion = buildSceneMotion(*input);
+  if (!motion) return kExitBadInput;
+  const fs::path file = args.output.empty() ? fs::path("out") / (input->stem + "_strobe.png")
+                                            : fs::path(args.output);
+  int exit_code = kExitSuccess;
+  auto gl = createSceneGl(*input, args.gl, exit_code);
+  if (!gl) return exit_code;
+  const scene::SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
+                              static_cast<double>(s.output.width) / s.output.height);
+  auto image = gl->renderer.render(view.strobe(args.count));
+  if (!image) {
+    std::cerr << "dqanim: " << image.error().message << "\n";
+    return kExitFailure;
+  }
+  std::error_code ec;
+  if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
+  if (auto ok = writePng(file, *image); !ok) {
+    std::cerr << "dqanim: " << ok.error().message << "\n";
+    return kExitFailure;
+  }
+  if (!args.quiet) {
+    std::cerr << "dqanim: wrote " << file.string() << " (" << args.count << " poses, "
+              << s.output.width << "x" << s.output.height << ")\n";
+  }
+  return kExitSuccess;
+}
+
+}  // namespace
+
+void addStrobeCommand(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<StrobeArguments>();
+  CLI::App* sub = app.add_subcommand("strobe", kDescription);
+  sub->add_option("SCENE", args->scene, "scene file (default scenes/helix_cube.json)");
+  sub->add_option("-n,--count", args->count, "number of poses N (default 7)")
+      ->check(CLI::Range(1, 1000));
+  sub->add_option("-o,--output", args->output, "PNG file (default out/<scene stem>_strobe.png)");
+  sub->add_option("--size", args->size, "image size WxH (default: the scene's)");
+  sub->add_option("--samples", args->samples, "multisampling: 1 (off) or 4 (default: the scene's)")
+      ->check(CLI::IsMember({1, 4}));
+  sub->add_option("--gl", args->gl, "GL backend: osmesa or egl (default: OSMesa, else EGL)")
+      ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
+  sub->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
+  sub->callback([args, &exit_code] { exit_code = runStrobe(*args); });
+}
+
+}  // namespace dqanim::cli
