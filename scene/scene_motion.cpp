@@ -1,12 +1,15 @@
 // MotionSpec → Motion, parents composed (see scene_motion.hpp).
 #include "scene/scene_motion.hpp"
 
+#include <cmath>
 #include <type_traits>
 #include <utility>
 #include <variant>
 
 #include "kinematics/helix.hpp"
 #include "kinematics/motions.hpp"
+#include "kinematics/polynomial/factorization.hpp"
+#include "kinematics/polynomial/linkage.hpp"
 
 namespace dqanim::scene {
 namespace {
@@ -33,9 +36,95 @@ KeyframeTrackOptions trackOptions(const KeyframesSpec& spec) {
 
 }  // namespace
 
+Result<std::shared_ptr<const PolynomialMotion>> PolynomialMotion::create(
+    const MotionPolynomialSpec& spec, const TimeRange& time) {
+  std::vector<DualQuaterniond> values;
+  for (const DualQuaternionCoefficients& c : spec.values) {
+    values.push_back(DualQuaterniond::fromCoefficients(c));
+  }
+  const bool given_factors = spec.form == MotionPolynomialSpec::Form::kFactors;
+  const DualQuaternionPolynomiald p = given_factors
+                                          ? DualQuaternionPolynomiald::fromLinearFactors(values)
+                                          : DualQuaternionPolynomiald(values);
+  const MotionPolynomialAnalysis<double> analysis = analyzeMotionPolynomial(p);
+  if (analysis.status != MotionPolynomialStatus::kFactorizable) {
+    return Error{
+        (analysis.status == MotionPolynomialStatus::kNotMotionPolynomial
+             ? std::string("not a motion polynomial: ")
+             : std::string("the motion polynomial has no factorization into rotations: ")) +
+        analysis.reason};
+  }
+  std::vector<DualQuaterniond> factors;
+  if (given_factors && !spec.order) {
+    factors = values;
+  } else {
+    const std::size_t index = spec.order ? static_cast<std::size_t>(*spec.order) : 0;
+    const std::vector<Factorization<double>> all = factorizeAll(analysis, index + 1);
+    if (index >= all.size()) {
+      return Error{"'order' " + std::to_string(index) + " does not exist: the polynomial has " +
+                   std::to_string(analysis.orderingCount()) + " factorizations (0 to " +
+                   std::to_string(analysis.orderingCount() - 1) + ")"};
+    }
+    factors = all[index].factors;
+  }
+  const double span = time.end - time.start;
+  const double period = span > 0 ? span : 1.0;
+  MotionPolynomialMotion motion(p, MotionPolynomialMotion::Parametrization::kWholeMotion, period);
+  return std::shared_ptr<const PolynomialMotion>(
+      new PolynomialMotion(std::move(motion), std::move(factors), spec, time));
+}
+
+PolynomialMotion::PolynomialMotion(MotionPolynomialMotion motion,
+                                   std::vector<DualQuaterniond> factors,
+                                   const MotionPolynomialSpec& spec, const TimeRange& time)
+    : motion_(std::move(motion)),
+      factors_(std::move(factors)),
+      leading_pose_(motion_.poseAtInfinity()),
+      full_(spec.full),
+      parameter_start_(spec.parameter_start),
+      parameter_end_(spec.parameter_end),
+      time_start_(time.start),
+      time_span_(time.end - time.start),
+      linkage_(spec.linkage) {}
+
+std::pair<double, double> PolynomialMotion::homogeneousParameter(double time) const {
+  const double u = time_span_ > 0 ? (time - time_start_) / time_span_ : 0.0;
+  if (!full_) return {std::lerp(parameter_start_, parameter_end_, u), 1.0};
+  // MotionPolynomialMotion's sweep: (a, b) = (c sin πs − r cos πs, sin πs).
+  const double pi = 3.14159265358979323846;
+  return {motion_.center() * std::sin(pi * u) - motion_.radius() * std::cos(pi * u),
+          std::sin(pi * u)};
+}
+
+DualQuaterniond PolynomialMotion::poseAt(double time) const {
+  const double u = time_span_ > 0 ? (time - time_start_) / time_span_ : 0.0;
+  if (!full_) return motion_.poseAtParameter(std::lerp(parameter_start_, parameter_end_, u));
+  return motion_.poseAtSweep(u);
+}
+
+std::vector<DualQuaterniond> PolynomialMotion::linkPoses(double time) const {
+  const auto [a, b] = homogeneousParameter(time);
+  std::vector<DualQuaterniond> poses{leading_pose_};
+  for (const DualQuaterniond& h : factors_) {
+    // a − b H: the linear factor (t − H) times b, the same pose.
+    const DualQuaterniond factor =
+        DualQuaterniond(Quaterniond::real(a), Quaterniond::zero()) - h * b;
+    poses.push_back((poses.back() * factor.normalized()).normalized());
+  }
+  return poses;
+}
+
+std::vector<Line<double>> PolynomialMotion::jointAxes(double time) const {
+  const std::vector<DualQuaterniond> links = linkPoses(time);
+  std::vector<Line<double>> axes;
+  for (std::size_t i = 0; i < factors_.size(); ++i) {
+    axes.push_back(rotationAxis(factors_[i]).transformed(links[i]));
+  }
+  return axes;
+}
+
 Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const TimeRange& time,
                                                  const std::string& pointer) {
-  (void)time;
   return std::visit(
       [&](const auto& s) -> Result<std::shared_ptr<const Motion>> {
         using S = std::decay_t<decltype(s)>;
@@ -55,8 +144,9 @@ Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const T
           return std::shared_ptr<const Motion>(
               std::make_shared<KeyframeTrack>(std::move(keys), trackOptions(s)));
         } else {
-          return Error{pointer +
-                       ": \"motion_polynomial\" motions are not available in this build"};
+          auto motion = PolynomialMotion::create(s, time);
+          if (!motion) return Error{pointer + ": " + motion.error().message};
+          return std::shared_ptr<const Motion>(std::move(*motion));
         }
       },
       spec);
@@ -70,19 +160,24 @@ Result<SceneMotion> SceneMotion::build(const Scene& scene) {
   m.parent_.assign(n, -1);
   m.order_ = parentsFirstOrder(scene);
   for (std::size_t i = 0; i < n; ++i) {
-    auto motion = makeMotion(scene.bodies[i].motion, scene.time,
-                             "/bodies/" + std::to_string(i) + "/motion");
+    auto motion =
+        makeMotion(scene.bodies[i].motion, scene.time, "/bodies/" + std::to_string(i) + "/motion");
     if (!motion) return motion.error();
     m.local_[i] = std::move(*motion);
-    if (scene.bodies[i].parent_index) m.parent_[i] = static_cast<long>(*scene.bodies[i].parent_index);
+    if (scene.bodies[i].parent_index)
+      m.parent_[i] = static_cast<long>(*scene.bodies[i].parent_index);
   }
   for (std::size_t i : m.order_) {
-    m.world_[i] = m.parent_[i] < 0 ? m.local_[i]
-                                   : std::make_shared<ComposedMotion>(
-                                         m.world_[static_cast<std::size_t>(m.parent_[i])],
-                                         m.local_[i]);
+    m.world_[i] = m.parent_[i] < 0
+                      ? m.local_[i]
+                      : std::make_shared<ComposedMotion>(
+                            m.world_[static_cast<std::size_t>(m.parent_[i])], m.local_[i]);
   }
   return m;
+}
+
+const PolynomialMotion* SceneMotion::polynomialMotion(std::size_t i) const {
+  return dynamic_cast<const PolynomialMotion*>(local_[i].get());
 }
 
 const KeyframeTrack* SceneMotion::keyframeTrack(std::size_t i) const {
@@ -94,8 +189,7 @@ std::vector<DualQuaterniond> SceneMotion::worldPoses(double t) const {
   for (std::size_t i : order_) {
     const DualQuaterniond local = local_[i]->poseAt(t);
     // world_T_body = world_T_parent · parent_T_body
-    poses[i] =
-        parent_[i] < 0 ? local : poses[static_cast<std::size_t>(parent_[i])] * local;
+    poses[i] = parent_[i] < 0 ? local : poses[static_cast<std::size_t>(parent_[i])] * local;
   }
   return poses;
 }

@@ -486,10 +486,9 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
 // Bodies and meshes.
 
 BodySpec Parser::parseBody(const Node& node) {
-  const Fields fields(
-      *this, node,
-      {"name", "mesh", "color", "opacity", "axes", "trail", "ghosts", "screw_axis", "parent",
-       "motion"});
+  const Fields fields(*this, node,
+                      {"name", "mesh", "color", "opacity", "axes", "trail", "ghosts", "screw_axis",
+                       "parent", "motion"});
   BodySpec body;
   body.name = nonEmptyString(fields.require("name"));
   body.mesh = parseMesh(fields.require("mesh"));

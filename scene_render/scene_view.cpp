@@ -63,8 +63,8 @@ Camera framePoints(const CameraSettings& settings, const Bounds& bounds,
   camera.ortho_height = static_cast<float>(settings.ortho_height);
   camera.up = toVec3(settings.up);
   const Bounds b = bounds.empty() ? Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
-  const glm::dvec3 target = settings.target_given ? glm::dvec3(toVec3(settings.target))
-                                                  : glm::dvec3(b.centre());
+  const glm::dvec3 target =
+      settings.target_given ? glm::dvec3(toVec3(settings.target)) : glm::dvec3(b.centre());
   camera.target = glm::vec3(target);
   if (settings.position_given) {
     camera.position = toVec3(settings.position);
@@ -167,7 +167,8 @@ SceneView::SceneView(const Scene& scene, const SceneMotion& motion,
 
   // Frame the points the motion reaches (tighter than the corners of their bounds).
   std::vector<glm::vec3> reached;
-  for (std::size_t k = 0; k < bound_times.size(); k += std::max<std::size_t>(1, bound_times.size() / 48)) {
+  for (std::size_t k = 0; k < bound_times.size();
+       k += std::max<std::size_t>(1, bound_times.size() / 48)) {
     const std::vector<DualQuaterniond> poses = motion.worldPoses(bound_times[k]);
     for (std::size_t i = 0; i < n && reached.size() < 200000; ++i) {
       if (mesh_bounds_[i].empty()) continue;
@@ -176,7 +177,8 @@ SceneView::SceneView(const Scene& scene, const SceneMotion& motion,
       }
     }
   }
-  for (const Trail& trail : trails_) reached.insert(reached.end(), trail.points.begin(), trail.points.end());
+  for (const Trail& trail : trails_)
+    reached.insert(reached.end(), trail.points.begin(), trail.points.end());
   if (reached.empty()) reached = corners(bounds_);
   camera_ = framePoints(scene.camera, bounds_, reached, aspect);
 
@@ -239,10 +241,9 @@ void SceneView::addScrewAxis(Frame& frame, std::size_t i, std::size_t segment, d
   const Screw<double> screw = track->segmentScrew(segment);
   // The axis lives in the parent frame; move it to the world.
   const long parent = motion_.parentIndex(i);
-  const DualQuaterniond world_T_parent = parent < 0
-                                             ? DualQuaterniond()
-                                             : motion_.worldMotion(static_cast<std::size_t>(parent))
-                                                   .poseAt(t);
+  const DualQuaterniond world_T_parent =
+      parent < 0 ? DualQuaterniond()
+                 : motion_.worldMotion(static_cast<std::size_t>(parent)).poseAt(t);
   const Eigen::Vector3d direction = world_T_parent.transformVector(screw.direction);
   Eigen::Vector3d point = world_T_parent.transformPoint(screw.pointOnAxis());
   if (screw.angle == 0.0) point = toEigen(near_point);  // pure translation: through the body
@@ -258,6 +259,54 @@ void SceneView::addScrewAxis(Frame& frame, std::size_t i, std::size_t segment, d
   frame.axis_lines.push_back(line);
 }
 
+void SceneView::addLinkage(Frame& frame, std::size_t i, double t,
+                           const DualQuaterniond& pose) const {
+  const PolynomialMotion* polynomial = motion_.polynomialMotion(i);
+  if (polynomial == nullptr || !polynomial->linkage()) return;
+  const long parent = motion_.parentIndex(i);
+  const DualQuaterniond world_T_parent =
+      parent < 0 ? DualQuaterniond()
+                 : motion_.worldMotion(static_cast<std::size_t>(parent)).poseAt(t);
+  std::vector<Line<double>> axes = polynomial->jointAxes(t);
+  for (Line<double>& axis : axes) axis = axis.transformed(world_T_parent);
+  const std::size_t n = axes.size();
+  const glm::vec3 link_colour = 0.45f * colour(scene_.bodies[i].color);
+  // Feet of the common normals: on axis k towards axis k − 1 and towards axis k + 1.
+  auto foot = [&](std::size_t k, std::size_t other) {
+    const Line<double>& a = axes[k];
+    return Eigen::Vector3d(a.point() + a.direction * a.footParameter(axes[other]));
+  };
+  const Eigen::Vector3d body = pose.translation();
+  std::vector<Eigen::Vector3d> path;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d in = k > 0 ? foot(k, k - 1) : (n > 1 ? foot(0, 1) : axes[0].point());
+    Eigen::Vector3d out;
+    if (k + 1 < n) {
+      out = foot(k, k + 1);
+    } else {
+      // The last joint to the end effector: the foot of the perpendicular from the body origin.
+      const Line<double>& a = axes[k];
+      out = a.point() + a.direction * a.direction.dot(body - a.point());
+    }
+    path.push_back(in);
+    path.push_back(out);
+    // Each joint's axis, centred between its feet.
+    AxisLine line;
+    line.point = toVec3(0.5 * (in + out));
+    line.direction = toVec3(axes[k].direction);
+    line.half_length = 0.14f * extent_;
+    line.radius = 0.005f * extent_;
+    line.colour = {0.2f, 0.22f, 0.3f};
+    frame.axis_lines.push_back(line);
+  }
+  path.push_back(body);
+  Polyline links;
+  for (const Eigen::Vector3d& p : path) links.points.push_back(toVec3(p));
+  links.colour = link_colour;
+  links.width_px = 5.0f;
+  frame.polylines.push_back(std::move(links));
+}
+
 Frame SceneView::frameAt(double t) const { return frameAt(t, motion_.worldPoses(t)); }
 
 Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) const {
@@ -270,7 +319,8 @@ Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) co
     if (body.ghosts > 0 && t > start) {
       for (int k = 0; k < body.ghosts; ++k) {
         const double tk = start + (t - start) * k / body.ghosts;
-        const float fade = 0.12f + 0.3f * static_cast<float>(k + 1) / static_cast<float>(body.ghosts);
+        const float fade =
+            0.12f + 0.3f * static_cast<float>(k + 1) / static_cast<float>(body.ghosts);
         MeshInstance g;
         g.mesh = handles_[i];
         g.world_from_body = toGlm(motion_.worldMotion(i).poseAt(tk));
@@ -281,6 +331,7 @@ Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) co
       }
     }
     addBody(f, i, poses[i], opacity);
+    addLinkage(f, i, t, poses[i]);
     const glm::vec3 here = toVec3(poses[i].translation());
     if (!trails_[i].points.empty()) {
       const Trail& trail = trails_[i];
@@ -324,6 +375,7 @@ Frame SceneView::strobe(int count) const {
     const std::vector<DualQuaterniond> poses = motion_.worldPoses(t);
     for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
       addBody(f, i, poses[i], static_cast<float>(scene_.bodies[i].opacity));
+      addLinkage(f, i, t, poses[i]);
     }
   }
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {

@@ -15,6 +15,9 @@
 ///   (evenly spaced over the time already elapsed; none at the first frame), older ones fainter;
 /// - `screw_axis` (ScLerp keyframes): the fixed screw axis of the segment the current time lies in,
 ///   drawn through the point of the axis nearest the body;
+/// - `linkage` (motion polynomials): the open revolute chain of the factorization — each joint
+///   axis as a dark line, each link as a thick polyline along the common normals between
+///   consecutive axes (and along each axis between its two feet), the last link to the body;
 /// - `ground`: a grid under the whole motion, in the plane z = 0 or, when the motion reaches below
 ///   it, in the plane of its lowest point; `world_axes`: the world frame.
 /// Camera: the scene's; a position or target the file does not give is chosen so that the whole
@@ -67,6 +70,7 @@ class SceneView {
   };
   Frame baseFrame() const;
   void addBody(Frame& frame, std::size_t i, const DualQuaterniond& pose, float opacity) const;
+  void addLinkage(Frame& frame, std::size_t i, double t, const DualQuaterniond& pose) const;
   void addScrewAxis(Frame& frame, std::size_t i, std::size_t segment, double t,
                     const glm::vec3& near_point) const;
 
@@ -86,8 +90,8 @@ class SceneView {
 /// target_given is false) from `position` (when position_given is false: from the direction of
 /// the scene's default camera offset (10, −12, 8), at the distance where every corner of the
 /// bounds fits the field of view with a 6% margin on each side; without a given target, the
-/// target is then moved sideways until the corners' image is centred). Orthographic cameras keep their
-/// height. `aspect` = width / height.
+/// target is then moved sideways until the corners' image is centred). Orthographic cameras keep
+/// their height. `aspect` = width / height.
 Camera frameBounds(const CameraSettings& settings, const Bounds& bounds, double aspect);
 
 /// As frameBounds(), fitting `points` (world) instead of the corners of `bounds` (which still

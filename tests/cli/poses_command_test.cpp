@@ -12,8 +12,8 @@
 namespace dqanim {
 namespace {
 
-using ::testing::HasSubstr;
 using nlohmann::json;
+using ::testing::HasSubstr;
 
 class PosesCommandTest : public ::testing::Test {
  protected:
@@ -61,7 +61,9 @@ TEST_F(PosesCommandTest, HelixPosesAreExample27AtTheFrameTimes) {
   }
   // Key order as documented.
   EXPECT_EQ(run.out.rfind("{\"frames\": [", 0), 0u);
-  EXPECT_THAT(run.out, HasSubstr("{\"index\":0,\"time\":0.0,\"bodies\":[{\"name\":\"cube\",\"dual_quaternion\":["));
+  EXPECT_THAT(
+      run.out,
+      HasSubstr("{\"index\":0,\"time\":0.0,\"bodies\":[{\"name\":\"cube\",\"dual_quaternion\":["));
 }
 
 TEST_F(PosesCommandTest, FramesSelectsBothEndsIncluded) {
@@ -101,10 +103,12 @@ TEST_F(PosesCommandTest, ParentsAreComposed) {
 }
 
 TEST_F(PosesCommandTest, BadInputExitsTwo) {
-  put("bad.json", R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "colr": [1, 0, 0]}]})");
+  put("bad.json",
+      R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "colr": [1, 0, 0]}]})");
   test::CliRun run = poses({"bad.json"});
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_EQ(run.err, "dqanim: bad.json: /bodies/0/colr: unknown key 'colr' — did you mean 'color'?\n");
+  EXPECT_EQ(run.err,
+            "dqanim: bad.json: /bodies/0/colr: unknown key 'colr' — did you mean 'color'?\n");
   EXPECT_EQ(run.out, "");
   run = poses({test::sceneFile("helix_cube.json"), "--frames", "5:200"});
   EXPECT_EQ(run.exit_code, 2);

@@ -62,7 +62,8 @@ TEST_P(ExampleSceneTest, RendersSmall) {
 INSTANTIATE_TEST_SUITE_P(Scenes, ExampleSceneTest,
                          ::testing::Values("helix_cube", "sclerp_keyframes",
                                            "interpolation_compare", "mesh_keyframes",
-                                           "parent_child"));
+                                           "parent_child", "motion_polynomial_6_24",
+                                           "bennett_6_24"));
 
 TEST_F(RenderCommandTest, DefaultSceneAndDirectory) {
   // No SCENE: scenes/helix_cube.json is found in the source tree; DIR is out/helix_cube/.
@@ -95,10 +96,10 @@ TEST_F(RenderCommandTest, ResumeCompletesByteIdentically) {
   auto bytes = test::readBytes(dir_ / "full" / "frame_0003.png");
   bytes.resize(bytes.size() / 2);
   test::writeBytes(dir_ / "part" / "frame_0003.png", bytes);
-  ASSERT_EQ(run({"render", "--frames", "4", "-o", "part", "--size", "32x24", "--samples", "1",
-                 "-q"})
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run({"render", "--frames", "4", "-o", "part", "--size", "32x24", "--samples", "1", "-q"})
+          .exit_code,
+      0);
   const test::CliRun r = run(small({"render", "--frames", "0:5", "-o", "part", "--resume"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto names = test::fileNames(dir_ / "full");
@@ -109,7 +110,8 @@ TEST_F(RenderCommandTest, ResumeCompletesByteIdentically) {
 }
 
 TEST_F(RenderCommandTest, NoWriteWritesNothing) {
-  const test::CliRun r = run({"render", "--frames", "0:2", "--size", "64x48", "--no-write", "--stats"});
+  const test::CliRun r =
+      run({"render", "--frames", "0:2", "--size", "64x48", "--no-write", "--stats"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(test::fileNames(dir_.path()) ==
               (std::vector<std::string>{"stderr.txt", "stdout.txt"}));
@@ -120,8 +122,8 @@ TEST_F(RenderCommandTest, NoWriteWritesNothing) {
 }
 
 TEST_F(RenderCommandTest, SigintLeavesOnlyCompletePngsAndResumeFinishes) {
-  const std::vector<std::string> args = {"render", "-o", "f", "--size", "64x48", "--samples", "1",
-                                         "-q"};
+  const std::vector<std::string> args = {"render", "-o",        "f", "--size",
+                                         "64x48",  "--samples", "1", "-q"};
   const pid_t pid = test::startDqanim(args, dir_.path(), dir_.path());
   // Wait for the first frames, then interrupt.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -151,7 +153,8 @@ TEST_F(RenderCommandTest, BadInputExitsTwoAndWritesNothing) {
   put("bad.json", R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "ghosts": -1}]})");
   test::CliRun r = run({"render", "bad.json", "-o", "f"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "dqanim: bad.json: /bodies/0/ghosts: expected an integer in [0, 1000], got -1\n");
+  EXPECT_EQ(r.err,
+            "dqanim: bad.json: /bodies/0/ghosts: expected an integer in [0, 1000], got -1\n");
   EXPECT_FALSE(fs::exists(dir_ / "f"));
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"render", "-o", "f", "--size", "0x10"},
@@ -167,8 +170,8 @@ TEST_F(RenderCommandTest, BadInputExitsTwoAndWritesNothing) {
 }
 
 TEST_F(RenderCommandTest, VideoNeedsFfmpeg) {
-  const test::CliRun r =
-      run(small({"render", "--frames", "0:1", "-o", "f", "--video", "v.mp4"}), {"PATH=/nonexistent"});
+  const test::CliRun r = run(small({"render", "--frames", "0:1", "-o", "f", "--video", "v.mp4"}),
+                             {"PATH=/nonexistent"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("--video needs ffmpeg, which is not on PATH"));
   EXPECT_FALSE(fs::exists(dir_ / "f"));
@@ -189,8 +192,8 @@ TEST_F(RenderCommandTest, VideoPipesRawFramesToFfmpeg) {
   auto frame1 = readPng(dir_ / "f" / "frame_0001.png");
   ASSERT_TRUE(frame1.ok());
   const auto video = test::readBytes(dir_ / "v.gif");
-  EXPECT_TRUE(std::equal(frame1->pixels.begin(), frame1->pixels.end(),
-                         video.begin() + 64 * 48 * 3));
+  EXPECT_TRUE(
+      std::equal(frame1->pixels.begin(), frame1->pixels.end(), video.begin() + 64 * 48 * 3));
 }
 
 TEST_F(RenderCommandTest, StrobeWritesOnePng) {

@@ -101,6 +101,41 @@ TEST(SceneMotionTest, ExtremeValuesGiveFinitePoses) {
   }
 }
 
+TEST(SceneMotionTest, MotionPolynomialLinkageEndsAtThePose) {
+  // Example 6.24; both factorizations end at the pose of P.
+  for (int order : {0, 1}) {
+    const Scene s = parse(R"({"time": {"start": 0, "end": 2}, "bodies": [{"name": "p",
+        "mesh": {"primitive": "cube"}, "motion": {"type": "motion_polynomial",
+        "coefficients": [[-1, 1, 0, 2, -2, 0, -1, -1], [-1, 1, -1, -2, 0, -1, 1, -2],
+                         [1, 0, 0, 0, 0, 0, 0, 0]], "order": )" +
+                          std::to_string(order) + R"(, "linkage": true}}]})");
+    auto m = SceneMotion::build(s);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    const PolynomialMotion* p = m->polynomialMotion(0);
+    ASSERT_NE(p, nullptr);
+    ASSERT_EQ(p->factors().size(), 2u);
+    // "full": the sweep starts and ends at t = ∞, the identity for a monic P.
+    EXPECT_TRUE(m->worldPoses(0)[0].isSamePose(DualQuaterniond(), 1e-12));
+    EXPECT_TRUE(m->worldPoses(2)[0].isSamePose(DualQuaterniond(), 1e-12));
+    for (double t : {0.0, 0.3, 1.0, 1.7, 2.0}) {
+      const DualQuaterniond pose = m->worldPoses(t)[0];
+      EXPECT_TRUE(pose.coefficients().allFinite());
+      EXPECT_TRUE(p->linkPoses(t).back().isSamePose(pose, 1e-12))
+          << "order " << order << ", t " << t;
+      EXPECT_EQ(p->jointAxes(t).size(), 2u);
+    }
+  }
+  const Scene bad = parse(R"({"bodies": [{"name": "p", "mesh": {"primitive": "cube"},
+      "motion": {"type": "motion_polynomial", "coefficients": [[-1, 1, 0, 2, -2, 0, -1, -1],
+        [-1, 1, -1, -2, 0, -1, 1, -2], [1, 0, 0, 0, 0, 0, 0, 0]], "order": 1}},
+      {"name": "q", "mesh": {"primitive": "cube"}, "motion": {"type": "motion_polynomial",
+        "coefficients": [[1, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 1, 0, 0, 0]]}}]})");
+  auto m = SceneMotion::build(bad);
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().message.rfind("/bodies/1/motion: not a motion polynomial", 0), 0u)
+      << m.error().message;
+}
+
 TEST(SceneMotionTest, MotionErrorsNameTheBody) {
   Scene s;
   BodySpec b;

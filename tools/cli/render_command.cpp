@@ -85,7 +85,9 @@ struct Stats {
   int skipped = 0;
 };
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 /// Whether `path` holds a complete frame: a PNG that decodes, of the scene's size.
 std::optional<Image> completeFrame(const fs::path& path, const scene::OutputSettings& out) {
@@ -142,7 +144,8 @@ int runRender(const RenderArguments& args) {
     auto started = VideoPipe::start(args.video, s.output.width, s.output.height, s.output.fps);
     if (!started) {
       std::cerr << "dqanim: " << started.error().message << "\n";
-      return fs::path(args.video).extension() == ".mp4" || fs::path(args.video).extension() == ".gif"
+      return fs::path(args.video).extension() == ".mp4" ||
+                     fs::path(args.video).extension() == ".gif"
                  ? kExitFailure
                  : kExitBadInput;
     }
@@ -268,12 +271,14 @@ int runRender(const RenderArguments& args) {
     return kExitFailure;
   }
   if (!args.quiet) {
-    std::fprintf(stderr, "dqanim: %s %d frames (%dx%d) %s %s in %.2f s (%.1f frames/s)%s%s\n",
-                 write ? "rendered" : "rendered (not written)", stats.rendered, s.output.width,
-                 s.output.height, write ? "to" : "of", write ? dir.string().c_str() : input->path.string().c_str(),
-                 wall, wall > 0 ? stats.rendered / wall : 0.0,
-                 stats.skipped > 0 ? (", kept " + std::to_string(stats.skipped) + " complete").c_str() : "",
-                 video ? (", video " + args.video).c_str() : "");
+    std::fprintf(
+        stderr, "dqanim: %s %d frames (%dx%d) %s %s in %.2f s (%.1f frames/s)%s%s\n",
+        write ? "rendered" : "rendered (not written)", stats.rendered, s.output.width,
+        s.output.height, write ? "to" : "of",
+        write ? dir.string().c_str() : input->path.string().c_str(), wall,
+        wall > 0 ? stats.rendered / wall : 0.0,
+        stats.skipped > 0 ? (", kept " + std::to_string(stats.skipped) + " complete").c_str() : "",
+        video ? (", video " + args.video).c_str() : "");
   }
   return kExitSuccess;
 }
@@ -298,8 +303,7 @@ void addRenderCommand(CLI::App& app, int& exit_code) {
   resume->excludes(force);
   sub->add_flag("--no-write", args->no_write, "render but write nothing (for measuring)");
   sub->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
-  sub->add_flag("--stats", args->stats,
-                "print the time split, frames/s and peak memory on stdout");
+  sub->add_flag("--stats", args->stats, "print the time split, frames/s and peak memory on stdout");
   sub->add_option("--video", args->video, "also write a video FILE.mp4 or FILE.gif (needs ffmpeg)");
   sub->callback([args, &exit_code] { exit_code = runRender(*args); });
 }

@@ -50,8 +50,8 @@ int runStrobe(const StrobeArguments& args) {
   if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
-  const fs::path file = args.output.empty() ? fs::path("out") / (input->stem + "_strobe.png")
-                                            : fs::path(args.output);
+  const fs::path file =
+      args.output.empty() ? fs::path("out") / (input->stem + "_strobe.png") : fs::path(args.output);
   int exit_code = kExitSuccess;
   auto gl = createSceneGl(*input, args.gl, exit_code);
   if (!gl) return exit_code;

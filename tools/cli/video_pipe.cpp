@@ -40,8 +40,9 @@ Result<VideoPipe> VideoPipe::start(const fs::path& output, int width, int height
   }
   const auto ffmpeg = findOnPath("ffmpeg");
   if (!ffmpeg) {
-    return Error{"--video needs ffmpeg, which is not on PATH; install it (Debian: apt-get install "
-                 "ffmpeg) or leave out --video"};
+    return Error{
+        "--video needs ffmpeg, which is not on PATH; install it (Debian: apt-get install "
+        "ffmpeg) or leave out --video"};
   }
   VideoPipe v;
   v.output_ = output;
@@ -61,21 +62,21 @@ Result<VideoPipe> VideoPipe::start(const fs::path& output, int width, int height
   char size[64], rate[64];
   std::snprintf(size, sizeof size, "%dx%d", width, height);
   std::snprintf(rate, sizeof rate, "%.17g", fps);
-  std::vector<std::string> args = {ffmpeg->string(), "-nostdin", "-y", "-loglevel", "error",
-                                   "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-r", rate,
-                                   "-i", "pipe:0"};
+  std::vector<std::string> args = {
+      ffmpeg->string(), "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt",
+      "rgb24",          "-s",       size, "-r",        rate,    "-i", "pipe:0"};
   if (ext == ".gif") {
-    args.insert(args.end(),
-                {"-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse", "-loop",
-                 "0"});
+    args.insert(args.end(), {"-vf", "split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse",
+                             "-loop", "0"});
   } else {
-    args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
-                             "-pix_fmt", "yuv420p", "-movflags", "+faststart"});
+    args.insert(args.end(), {"-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264", "-pix_fmt",
+                             "yuv420p", "-movflags", "+faststart"});
   }
   args.push_back(v.temporary_.string());
 
   int fds[2];
-  if (pipe(fds) != 0) return Error{std::string("--video: cannot create a pipe: ") + std::strerror(errno)};
+  if (pipe(fds) != 0)
+    return Error{std::string("--video: cannot create a pipe: ") + std::strerror(errno)};
   const pid_t pid = fork();
   if (pid < 0) {
     close(fds[0]);
@@ -150,8 +151,8 @@ Result<void> VideoPipe::commit() {
   fs::rename(temporary_, output_, ec);
   if (ec) {
     fs::remove(temporary_, ec);
-    return Error{"--video " + output_.string() + ": cannot rename the video into place: " +
-                 ec.message()};
+    return Error{"--video " + output_.string() +
+                 ": cannot rename the video into place: " + ec.message()};
   }
   return {};
 }
