@@ -46,6 +46,11 @@ std::vector<double> trailTimes(const TimeRange& time) {
   return sampleTimes(time.start, time.end, kTrailSamples);
 }
 
+/// The length of a body's frame arrows: the largest side of its mesh's bounds.
+float bodyAxisLength(const Bounds& b) {
+  return std::max({b.max.x - b.min.x, b.max.y - b.min.y, b.max.z - b.min.z});
+}
+
 }  // namespace
 
 Camera frameBounds(const CameraSettings& settings, const Bounds& bounds, double aspect) {
@@ -131,8 +136,20 @@ SceneView::SceneView(const Scene& scene, const SceneMotion& motion,
       scene.time.end > scene.time.start
           ? sampleTimes(scene.time.start, scene.time.end, kBoundsSamples)
           : std::vector<double>{scene.time.start};
+  // The points of each body that must stay in view: its mesh's bounding-box corners and, with
+  // `axes`, the tips of its frame's arrows (which reach past the mesh).
   std::vector<std::vector<glm::vec3>> mesh_corners(n);
-  for (std::size_t i = 0; i < n; ++i) mesh_corners[i] = corners(mesh_bounds_[i]);
+  for (std::size_t i = 0; i < n; ++i) {
+    mesh_corners[i] = corners(mesh_bounds_[i]);
+    if (scene.bodies[i].axes && !mesh_bounds_[i].empty()) {
+      const float side = bodyAxisLength(mesh_bounds_[i]);
+      for (int k = 0; k < 3; ++k) {
+        glm::vec3 tip(0.0f);
+        tip[k] = side;
+        mesh_corners[i].push_back(tip);
+      }
+    }
+  }
   for (double t : bound_times) {
     const std::vector<DualQuaterniond> poses = motion.worldPoses(t);
     for (std::size_t i = 0; i < n; ++i) {
@@ -160,8 +177,7 @@ SceneView::SceneView(const Scene& scene, const SceneMotion& motion,
   axis_lengths_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const Bounds& b = mesh_bounds_[i];
-    float side = 0.0f;
-    if (!b.empty()) side = std::max({b.max.x - b.min.x, b.max.y - b.min.y, b.max.z - b.min.z});
+    const float side = b.empty() ? 0.0f : bodyAxisLength(b);
     axis_lengths_[i] = side > 0.0f ? side : 0.1f * extent_;
   }
 
