@@ -5,22 +5,9 @@
 #include <string>
 
 #include "kinematics/assert.hpp"
+#include "scene/decimal_digits.hpp"
 
 namespace dqanim::scene {
-
-namespace {
-
-// A decimal number of digits only; false for empty text, signs, spaces or more than 18 digits.
-bool parseIndex(std::string_view text, std::int64_t& value) {
-  if (text.empty() || text.size() > 18) return false;
-  for (const char c : text) {
-    if (c < '0' || c > '9') return false;
-  }
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return ec == std::errc() && end == text.data() + text.size();
-}
-
-}  // namespace
 
 Result<FrameRange> parseFrameRange(std::string_view text, int frame_count) {
   DQANIM_ASSERT(frame_count >= 1, "dqanim::scene::parseFrameRange(): frame_count must be >= 1");
@@ -30,13 +17,13 @@ Result<FrameRange> parseFrameRange(std::string_view text, int frame_count) {
   std::int64_t last = frame_count - 1;
   const std::size_t colon = text.find(':');
   if (colon == std::string_view::npos) {
-    if (!parseIndex(text, first)) return Error{bad_form};
+    if (!parseDecimalDigits(text, first)) return Error{bad_form};
     last = first;
   } else {
     const std::string_view a = text.substr(0, colon);
     const std::string_view b = text.substr(colon + 1);
-    if (!a.empty() && !parseIndex(a, first)) return Error{bad_form};
-    if (!b.empty() && !parseIndex(b, last)) return Error{bad_form};
+    if (!a.empty() && !parseDecimalDigits(a, first)) return Error{bad_form};
+    if (!b.empty() && !parseDecimalDigits(b, last)) return Error{bad_form};
   }
   const std::string frames = " (the scene has frames 0 to " + std::to_string(frame_count - 1) + ")";
   for (const std::int64_t index : {first, last}) {

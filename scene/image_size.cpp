@@ -3,6 +3,8 @@
 #include <charconv>
 #include <string>
 
+#include "scene/decimal_digits.hpp"
+
 namespace dqanim::scene {
 
 Result<void> checkImageSize(std::int64_t width, std::int64_t height) {
@@ -24,26 +26,12 @@ Result<void> checkImageSize(std::int64_t width, std::int64_t height) {
   return {};
 }
 
-namespace {
-
-// A decimal number of digits only; false for empty text, signs, spaces or values above 2^62.
-bool parseDigits(std::string_view text, std::int64_t& value) {
-  if (text.empty() || text.size() > 18) return false;
-  for (const char c : text) {
-    if (c < '0' || c > '9') return false;
-  }
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  return ec == std::errc() && end == text.data() + text.size();
-}
-
-}  // namespace
-
 Result<ImageSize> parseImageSize(std::string_view text) {
   const std::string quoted = "--size '" + std::string(text) + "': ";
   const std::size_t x = text.find_first_of("xX");
   std::int64_t width = 0, height = 0;
-  if (x == std::string_view::npos || !parseDigits(text.substr(0, x), width) ||
-      !parseDigits(text.substr(x + 1), height)) {
+  if (x == std::string_view::npos || !parseDecimalDigits(text.substr(0, x), width) ||
+      !parseDecimalDigits(text.substr(x + 1), height)) {
     return Error{quoted + "expected WxH, e.g. 640x480"};
   }
   if (Result<void> ok = checkImageSize(width, height); !ok) {

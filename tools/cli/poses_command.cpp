@@ -49,15 +49,9 @@ int runPoses(const PosesArguments& args) {
   auto input = loadSceneInput(args.scene);
   if (!input) return kExitBadInput;
   const scene::Scene& s = input->scene;
-  scene::FrameRange range{0, s.output.frames - 1};
-  if (!args.frames.empty()) {
-    auto parsed = scene::parseFrameRange(args.frames, s.output.frames);
-    if (!parsed) {
-      std::cerr << "dqanim: " << parsed.error().message << "\n";
-      return kExitBadInput;
-    }
-    range = *parsed;
-  }
+  const std::optional<scene::FrameRange> selected = selectFrames(args.frames, s.output.frames);
+  if (!selected) return kExitBadInput;
+  const scene::FrameRange range = *selected;
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
 

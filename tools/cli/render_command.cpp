@@ -101,15 +101,9 @@ int runRender(const RenderArguments& args) {
   if (!input) return kExitBadInput;
   scene::Scene& s = input->scene;
   if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
-  scene::FrameRange range{0, s.output.frames - 1};
-  if (!args.frames.empty()) {
-    auto parsed = scene::parseFrameRange(args.frames, s.output.frames);
-    if (!parsed) {
-      std::cerr << "dqanim: " << parsed.error().message << "\n";
-      return kExitBadInput;
-    }
-    range = *parsed;
-  }
+  const std::optional<scene::FrameRange> selected = selectFrames(args.frames, s.output.frames);
+  if (!selected) return kExitBadInput;
+  const scene::FrameRange range = *selected;
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
 

@@ -37,6 +37,16 @@ std::optional<SceneInput> loadSceneInput(const std::string& given) {
   return input;
 }
 
+std::optional<scene::FrameRange> selectFrames(const std::string& text, int frame_count) {
+  if (text.empty()) return scene::FrameRange{0, frame_count - 1};
+  auto parsed = scene::parseFrameRange(text, frame_count);
+  if (!parsed) {
+    std::cerr << "dqanim: " << parsed.error().message << "\n";
+    return std::nullopt;
+  }
+  return *parsed;
+}
+
 std::optional<scene::SceneMotion> buildSceneMotion(const SceneInput& input) {
   auto motion = scene::SceneMotion::build(input.scene);
   if (!motion) {

@@ -12,6 +12,7 @@
 
 #include "common/result.hpp"
 #include "renderer/renderer.hpp"
+#include "scene/frame_range.hpp"
 #include "scene/scene_file.hpp"
 #include "scene/scene_motion.hpp"
 #include "scene_render/scene_meshes.hpp"
@@ -33,6 +34,10 @@ struct SceneInput {
 /// parser's warnings and, on failure, its error ("dqanim: " + message) on stderr and returns
 /// nothing (the caller exits with kExitBadInput).
 std::optional<SceneInput> loadSceneInput(const std::string& given);
+
+/// The frames `--frames` selects (`text` as typed; all frames when empty). Prints the error and
+/// returns nothing on a bad range.
+std::optional<scene::FrameRange> selectFrames(const std::string& text, int frame_count);
 
 /// Builds the scene's motions; on failure prints "dqanim: FILE: message" and returns nothing.
 std::optional<scene::SceneMotion> buildSceneMotion(const SceneInput& input);
