@@ -19,6 +19,7 @@ add_subdirectory(renderer)
 add_subdirectory(scene)
 add_subdirectory(polynomial)
 add_subdirectory(cli)
+add_subdirectory(golden)
 
 if(DQANIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # built, not run by ctest

@@ -1,0 +1,35 @@
+# Golden-image suite: every example scene rendered at 160×120 and compared with tests/golden/<stem>/
+# within the bounds of tolerances.txt (one row per scene, with its reason). A failing test leaves
+# the render in tests/golden/actual/<stem>/ and diff images in tests/golden/diff/<stem>/ of the
+# build folder and prints their paths. `tools/dqanim update-golden` re-renders the goldens.
+set(golden_driver ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh)
+set(golden_selftest ${CMAKE_CURRENT_SOURCE_DIR}/golden_selftest.sh)
+set(golden_out ${CMAKE_CURRENT_BINARY_DIR})
+
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/tolerances.txt)
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/tolerances.txt golden_rows ENCODING UTF-8 REGEX "^[A-Za-z0-9_.-]+[ \t]")
+foreach(row IN LISTS golden_rows)
+  string(REGEX MATCH "^[^ \t]+" stem "${row}")
+  add_test(NAME golden.${stem}
+           COMMAND bash ${golden_driver} check $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}
+                   ${golden_out} ${stem})
+  set_tests_properties(golden.${stem} PROPERTIES LABELS "golden;gl" TIMEOUT 60)
+endforeach()
+
+# The suite catches a real change: a colour 5/255 off, a body moved by 0.05 units.
+add_test(NAME golden.catches_colour_change
+         COMMAND bash ${golden_selftest} catches $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}
+                 ${golden_out} colour_change helix_cube
+                 "s/\"color\": \\[0.87, 0.45, 0.2\\]/\"color\": [0.87, 0.45, 0.22]/")
+add_test(NAME golden.catches_moved_body
+         COMMAND bash ${golden_selftest} catches $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}
+                 ${golden_out} moved_body parent_child "s/\\[1.05, 0, 0.1\\]/[1.1, 0, 0.1]/")
+add_test(NAME golden.update_is_idempotent
+         COMMAND bash ${golden_selftest} idempotent $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}
+                 ${golden_out})
+set_tests_properties(golden.catches_colour_change golden.catches_moved_body
+                     golden.update_is_idempotent PROPERTIES LABELS "golden;gl" TIMEOUT 60)
+add_test(NAME golden.covers_every_scene
+         COMMAND bash ${golden_selftest} covers ${PROJECT_SOURCE_DIR})
+set_tests_properties(golden.covers_every_scene PROPERTIES LABELS golden TIMEOUT 60)
