@@ -28,8 +28,12 @@ add_test(NAME golden.catches_moved_body
 add_test(NAME golden.update_is_idempotent
          COMMAND bash ${golden_selftest} idempotent $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}
                  ${golden_out})
+# ... and lets another rasterizer's rounding through (the stand-in for other Mesa versions/CPUs).
+add_test(NAME golden.softpipe_within_bounds
+         COMMAND bash ${golden_selftest} noise $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}
+                 ${golden_out})
 set_tests_properties(golden.catches_colour_change golden.catches_moved_body
-                     golden.update_is_idempotent PROPERTIES LABELS "golden;gl" TIMEOUT 60)
+                     golden.update_is_idempotent golden.softpipe_within_bounds PROPERTIES LABELS "golden;gl" TIMEOUT 60)
 add_test(NAME golden.covers_every_scene
          COMMAND bash ${golden_selftest} covers ${PROJECT_SOURCE_DIR})
 set_tests_properties(golden.covers_every_scene PROPERTIES LABELS golden TIMEOUT 60)

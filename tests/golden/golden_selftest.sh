@@ -10,6 +10,10 @@
 #       Runs the update twice into OUT_DIR/update/ (which starts empty): the first run adds every
 #       frame of the table, the second changes nothing (same bytes, same modification times) and
 #       says so.
+#   golden_selftest.sh noise DQANIM SOURCE_DIR OUT_DIR
+#       Renders every scene with Mesa's other software rasterizer (GALLIUM_DRIVER=softpipe), the
+#       stand-in for another Mesa version or CPU: every check must pass, and the frames must really
+#       differ from the goldens somewhere (otherwise softpipe was not used and this proves nothing).
 #   golden_selftest.sh covers SOURCE_DIR
 #       Every scenes/*.json has a row in tolerances.txt and every row has its golden frames.
 set -euo pipefail
@@ -69,6 +73,22 @@ idempotent() {
   echo "ok: a second update-golden leaves every byte and modification time as it was"
 }
 
+noise() {
+  local dqanim="$1" source="$2" out="$3/selftest/softpipe" stem status differing=0 golden
+  rm -rf "$out"
+  while read -r stem; do
+    status=0
+    GALLIUM_DRIVER=softpipe bash "$here/golden.sh" check "$dqanim" "$source" "$out" "$stem" ||
+      status=$?
+    [ "$status" -eq 0 ] || fail "$stem: the softpipe render is outside the bounds (exit $status)"
+    for golden in "$source/tests/golden/$stem"/*.png; do
+      cmp -s "$golden" "$out/actual/$stem/${golden##*/}" || differing=$((differing + 1))
+    done
+  done < <(bash "$here/golden.sh" stems "$source")
+  [ "$differing" -gt 0 ] || fail "every softpipe frame equals its golden: GALLIUM_DRIVER=softpipe had no effect"
+  echo "ok: $differing softpipe frames differ from their goldens, all within the bounds"
+}
+
 covers() {
   local source="$1" scene stem stems
   stems="$(bash "$here/golden.sh" stems "$source")"
@@ -93,6 +113,7 @@ mode="${1:-}"
 case "$mode" in
   catches) catches "$@" ;;
   idempotent) idempotent "$@" ;;
+  noise) noise "$@" ;;
   covers) covers "$@" ;;
-  *) echo "usage: golden_selftest.sh catches|idempotent|covers …" >&2; exit 2 ;;
+  *) echo "usage: golden_selftest.sh catches|idempotent|noise|covers …" >&2; exit 2 ;;
 esac
