@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <chrono>
 #include <thread>
 
@@ -194,6 +196,23 @@ TEST_F(RenderCommandTest, VideoPipesRawFramesToFfmpeg) {
   const auto video = test::readBytes(dir_ / "v.gif");
   EXPECT_TRUE(
       std::equal(frame1->pixels.begin(), frame1->pixels.end(), video.begin() + 64 * 48 * 3));
+}
+
+TEST_F(RenderCommandTest, VideoWithRealFfmpegIsAnMp4OfEveryFrame) {
+  // ffmpeg is optional (not in tools/debian-packages.txt); where it is installed, the pipe and
+  // its arguments must give a real video.
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "ffmpeg is not installed (apt-get install ffmpeg to run this test)";
+  }
+  const test::CliRun r = run(small({"render", "--frames", "0:2", "-o", "f", "--video", "v.mp4"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto video = test::readBytes(dir_ / "v.mp4");
+  ASSERT_GT(video.size(), 12u);
+  // An ISO media file starts with its 'ftyp' box.
+  EXPECT_EQ(std::string(video.begin() + 4, video.begin() + 8), "ftyp");
+  for (const fs::directory_entry& e : fs::directory_iterator(dir_.path())) {
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+  }
 }
 
 TEST_F(RenderCommandTest, StrobeWritesOnePng) {
