@@ -169,6 +169,9 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     return Error{name + ": invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what()};
+  } catch (const json::exception& e) {
+    // A number beyond the range of double (e.g. 1e400) throws out_of_range 406, not parse_error.
+    return Error{name + ": invalid JSON: " + e.what()};
   }
   if (!doc.is_object()) {
     return Error{name + ": /: expected an object {\"coefficients\": [...]} or {\"factors\": [...]}, got " +
