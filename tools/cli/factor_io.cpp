@@ -75,10 +75,16 @@ Result<DualQuaterniond> parseEight(const json& v, const std::string& pointer) {
   return DualQuaterniond::fromCoefficients(c);
 }
 
-Result<std::vector<DualQuaterniond>> parseList(const json& v, const std::string& pointer) {
+Result<std::vector<DualQuaterniond>> parseList(const json& v, const std::string& pointer,
+                                               std::size_t max_size) {
   if (!v.is_array() || v.empty()) {
     return Error{pointer + ": expected a non-empty array of arrays of 8 numbers, got " +
                  (v.is_array() ? std::string("an empty array") : std::string(typeName(v)))};
+  }
+  if (v.size() > max_size) {
+    return Error{pointer + ": " + std::to_string(v.size()) + " entries are too many (at most " +
+                 std::to_string(max_size) + ", i.e. degree " + std::to_string(kMaxFactorDegree) +
+                 ")"};
   }
   std::vector<DualQuaterniond> out;
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -197,11 +203,11 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
   }
   FactorInput input;
   if (has_c) {
-    Result<std::vector<DualQuaterniond>> c = parseList(doc["coefficients"], "/coefficients");
+    Result<std::vector<DualQuaterniond>> c = parseList(doc["coefficients"], "/coefficients", kMaxFactorDegree + 1);
     if (!c) return Error{name + ": " + c.error().message};
     input.polynomial = DualQuaternionPolynomiald(std::move(c).value());
   } else {
-    Result<std::vector<DualQuaterniond>> f = parseList(doc["factors"], "/factors");
+    Result<std::vector<DualQuaterniond>> f = parseList(doc["factors"], "/factors", kMaxFactorDegree);
     if (!f) return Error{name + ": " + f.error().message};
     input.factors = std::move(f).value();
     input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);

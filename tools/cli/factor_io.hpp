@@ -16,6 +16,13 @@
 
 namespace dqanim::cli {
 
+/// Highest degree accepted (65 coefficients or 64 factors). The analysis finds the roots of a
+/// norm polynomial of twice the degree through a dense eigenvalue problem (cubic cost): degree 64
+/// takes milliseconds, while an unbounded count lets a small file run arbitrarily long.
+inline constexpr std::size_t kMaxFactorDegree = 64;
+/// Largest input read, in bytes (65 coefficients take a few kilobytes even with exact fractions).
+inline constexpr std::uintmax_t kMaxFactorInputBytes = std::uintmax_t{1} << 20;
+
 /// A parsed `dqanim factor` input.
 struct FactorInput {
   /// The polynomial to factor (for a "factors" input: their product, expanded).
@@ -32,7 +39,8 @@ Result<double> parseNumber(const std::string& text, const std::string& pointer);
 /// Parses the whole input document. `source` names it in messages ("-" is shown as "<stdin>").
 /// Accepted keys: "coefficients" (ascending, c0 first, each [w, x, y, z, dw, dx, dy, dz]) or
 /// "factors" (each [8 numbers], meaning (t − H_1)⋯(t − H_n)), and an optional "comment" string.
-/// Unknown keys are refused with the nearest accepted key as a suggestion.
+/// Unknown keys are refused with the nearest accepted key as a suggestion; more than
+/// kMaxFactorDegree + 1 coefficients (kMaxFactorDegree factors) are refused as too many.
 Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source);
 
 /// The best fraction p/q with 1 ≤ q ≤ max_denominator (continued-fraction convergents and their
