@@ -163,7 +163,14 @@ void addFactorCommand(CLI::App& app, int& exit_code) {
                       "into quadratic_factors, the first one divided off first (giving Hn)")
           ->delimiter(',');
   cmd->add_option("--limit", options->limit, "At most N factorizations (the first N orders)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Validator(
+          [](std::string& value) {
+            return value.find_first_not_of("0123456789") == std::string::npos &&
+                           value.find_first_not_of('0') != std::string::npos
+                       ? std::string()
+                       : "expected a whole number of at least 1, got " + value;
+          },
+          "N >= 1"))
       ->excludes(order);
   cmd->add_option("--format", options->format, "json (default) or text")
       ->check(CLI::IsMember({"json", "text"}));
