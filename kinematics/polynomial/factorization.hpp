@@ -320,7 +320,16 @@ T factorStep(const std::vector<DualQuaternion<T>>& p, T c0, T c1, std::vector<Du
   }
   const T r1_norm = r1.coefficients().norm();
   conditioning = r1_norm > T(0) ? r1.primal().norm() / r1_norm : T(0);
-  h = -(r1.inverted() * r0);
+  if (r1.primal().squaredNorm() > T(0)) {
+    h = -(r1.inverted() * r0);
+  } else {
+    // Primar(R_1) = 0: M divides Primar(p), Lemma 6.18 does not apply. The analysis refuses such
+    // polynomials, but a root cluster it could not resolve (e.g. a 52-fold factor, split by
+    // rounding into 52 apparently distinct ones) gets here: H = 0 with conditioning 0, so the
+    // factorization carries the ill-conditioning warning and its true backward error.
+    conditioning = T(0);
+    h = DQ::zero();
+  }
   q.resize(m);
   T scale(0);
   for (const DQ& a : p) scale = std::max(scale, a.coefficients().cwiseAbs().maxCoeff());
