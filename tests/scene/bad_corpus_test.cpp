@@ -1,5 +1,5 @@
-// The bad-input corpus: every tests/scene/bad/NAME.json must be refused with exactly the message
-// in NAME.expected (see bad/README.md).
+// The scene part of the bad-input corpus: every tests/bad_inputs/scene/NAME.json must be refused
+// by the parser with exactly the message in NAME.expected (tests/bad_inputs/README.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bad_inputs/bad_input_corpus.hpp"
 #include "scene/scene_parser.hpp"
 
 namespace dqanim::scene {
@@ -16,7 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kBadDir = fs::path(DQANIM_SCENE_TEST_DIR) / "bad";
+const fs::path kBadDir =
+    (fs::path(DQANIM_SCENE_TEST_DIR) / ".." / "bad_inputs" / "scene").lexically_normal();
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -25,33 +27,21 @@ std::string readFile(const fs::path& path) {
   return text.str();
 }
 
-std::vector<std::string> corpusNames() {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(kBadDir)) {
-    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::string expectedMessage(const std::string& name) {
-  std::string message = readFile(kBadDir / (name + ".expected"));
-  while (!message.empty() && (message.back() == '\n' || message.back() == '\r')) message.pop_back();
-  const std::string placeholder = "{dir}";
-  for (std::size_t at; (at = message.find(placeholder)) != std::string::npos;) {
-    message.replace(at, placeholder.size(), kBadDir.string());
-  }
-  return message;
-}
+std::vector<std::string> corpusNames() { return test::badInputCaseNames(kBadDir); }
 
 class BadScene : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BadScene, IsRefusedWithTheExpectedMessage) {
   const std::string name = GetParam();
-  const std::string text = readFile(kBadDir / (name + ".json"));
-  const Result<LoadedScene> result = parseScene(text, "tests/scene/bad/" + name + ".json", kBadDir);
+  const test::BadInputCase expected = test::readBadInputCase(kBadDir, name);
+  ASSERT_TRUE(expected.input) << name << " has no input file";
+  EXPECT_EQ(expected.exit_code, 2) << "a bad scene is bad input";
+  const std::string text = readFile(*expected.input);
+  const Result<LoadedScene> result =
+      parseScene(text, "tests/bad_inputs/scene/" + expected.input->filename().string(), kBadDir);
   ASSERT_FALSE(result.ok()) << name << " was accepted";
-  EXPECT_EQ(result.error().message, expectedMessage(name));
+  EXPECT_EQ(result.error().message,
+            test::replaceAll(expected.message, "{dir}", kBadDir.string()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadScene, ::testing::ValuesIn(corpusNames()),

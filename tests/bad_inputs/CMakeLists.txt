@@ -1,0 +1,9 @@
+# The bad-input corpus run through the built binary (tests/bad_inputs/README.md). The scene folder
+# is also read by tests/scene/bad_corpus_test.cpp through the parser.
+dqanim_add_test(bad_input_cli_test
+  SOURCES bad_input_cli_test.cpp
+  LABELS cli bad_inputs)
+target_compile_definitions(bad_input_cli_test PRIVATE
+  DQANIM_BINARY="$<TARGET_FILE:dqanim>"
+  DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(bad_input_cli_test dqanim)

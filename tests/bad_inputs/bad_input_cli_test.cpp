@@ -1,0 +1,172 @@
+// The bad-input corpus through the built `dqanim` binary: for every case of every folder of
+// tests/bad_inputs/ that has a `command` file, dqanim must exit with the expected code, print
+// exactly the expected message on stderr, nothing on stdout, and write no file (README.md there).
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bad_inputs/bad_input_corpus.hpp"
+
+namespace dqanim::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSourceDir = fs::path(DQANIM_SOURCE_DIR);
+const fs::path kCorpusDir = kSourceDir / "tests" / "bad_inputs";
+
+struct CommandRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+/// Every file and directory under `root` (relative paths), following no symbolic links.
+std::set<std::string> listing(const fs::path& root) {
+  std::set<std::string> names;
+  for (const auto& entry : fs::recursive_directory_iterator(root)) {
+    names.insert(entry.path().lexically_relative(root).string());
+  }
+  return names;
+}
+
+/// Runs `binary args…` in `cwd` with stdin from /dev/null, capturing stdout and stderr in files
+/// outside `cwd`. No shell: the arguments are passed as they are.
+CommandRun runIn(const fs::path& cwd, const fs::path& capture_dir,
+                 const std::vector<std::string>& args) {
+  const fs::path out = capture_dir / "stdout", err = capture_dir / "stderr";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int in_fd = ::open("/dev/null", O_RDONLY);
+    const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in_fd < 0 || out_fd < 0 || err_fd < 0 || ::chdir(cwd.c_str()) != 0) ::_exit(127);
+    ::dup2(in_fd, 0);
+    ::dup2(out_fd, 1);
+    ::dup2(err_fd, 2);
+    std::vector<char*> argv;
+    std::string binary = DQANIM_BINARY;
+    argv.push_back(binary.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(binary.c_str(), argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  CommandRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  run.out = readTextFile(out);
+  run.err = readTextFile(err);
+  return run;
+}
+
+struct CaseId {
+  std::string folder, name;
+};
+
+std::vector<CaseId> allCases() {
+  std::vector<CaseId> cases;
+  std::vector<std::string> folders;
+  for (const auto& entry : fs::directory_iterator(kCorpusDir)) {
+    if (entry.is_directory() && readBadInputCommand(entry.path())) {
+      folders.push_back(entry.path().filename().string());
+    }
+  }
+  std::sort(folders.begin(), folders.end());
+  for (const std::string& folder : folders) {
+    for (const std::string& name : badInputCaseNames(kCorpusDir / folder)) {
+      cases.push_back({folder, name});
+    }
+  }
+  return cases;
+}
+
+class BadInput : public ::testing::TestWithParam<CaseId> {};
+
+TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
+  const CaseId id = GetParam();
+  const fs::path folder = kCorpusDir / id.folder;
+  const BadInputCommand command = *readBadInputCommand(folder);
+  const BadInputCase c = readBadInputCase(folder, id.name);
+
+  // A scratch directory as the working directory, with `tests` linking to the source tree so
+  // that inputs are named by their repository paths; whatever the command writes lands in it.
+  const fs::path scratch =
+      fs::temp_directory_path() /
+      ("dqanim_bad_input_" + std::to_string(::getpid()) + "_" + id.folder + "_" + id.name);
+  fs::remove_all(scratch);
+  const fs::path cwd = scratch / "cwd", capture = scratch / "capture";
+  fs::create_directories(cwd);
+  fs::create_directories(capture);
+  fs::create_directory_symlink(kSourceDir / "tests", cwd / "tests");
+
+  const auto substitute = [&](std::string s) {
+    if (c.input) {
+      s = replaceAll(s, "{input}",
+                     (fs::path("tests") / "bad_inputs" / id.folder / c.input->filename()).string());
+    }
+    s = replaceAll(s, "{tmp}", cwd.string());
+    return replaceAll(s, "{dir}", folder.string());
+  };
+  std::vector<std::string> args;
+  std::istringstream words(c.args.value_or(command.args));
+  for (std::string word; words >> word;) args.push_back(substitute(word));
+  ASSERT_FALSE(args.empty());
+  ASSERT_TRUE(c.input || c.args) << id.name << ": neither an input file nor an args line";
+
+  const std::set<std::string> corpus_before = listing(folder);
+  const CommandRun run = runIn(cwd, capture, args);
+
+  std::string expected_err = substitute(c.message) + "\n";
+  const std::string prefix = c.prefix.value_or(command.prefix);
+  if (!prefix.empty()) expected_err = prefix + " " + expected_err;
+  EXPECT_EQ(run.exit_code, c.exit_code) << "stderr: " << run.err;
+  EXPECT_EQ(run.err, expected_err);
+  EXPECT_EQ(run.out, "") << "stdout must stay empty on refusal";
+  EXPECT_EQ(listing(cwd), std::set<std::string>{"tests"}) << "a file was written";
+  EXPECT_EQ(listing(folder), corpus_before) << "a file was written into the corpus";
+  fs::remove_all(scratch);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(allCases()),
+                         [](const ::testing::TestParamInfo<CaseId>& param_info) {
+                           return param_info.param.folder + "_" + param_info.param.name;
+                         });
+
+TEST(BadInputCorpus, EveryInputFileHasItsExpectationAndEveryFolderIsCovered) {
+  for (const auto& entry : fs::directory_iterator(kCorpusDir)) {
+    if (!entry.is_directory()) continue;
+    const fs::path folder = entry.path();
+    std::size_t cases = 0;
+    for (const auto& file : fs::directory_iterator(folder)) {
+      const fs::path& p = file.path();
+      if (!file.is_regular_file() || p.filename() == "command" || p.extension() == ".expected") {
+        continue;
+      }
+      EXPECT_TRUE(fs::exists(folder / (p.stem().string() + ".expected")))
+          << p << " has no .expected file";
+      ++cases;
+    }
+    EXPECT_GE(cases, 10u) << folder;
+    for (const std::string& name : badInputCaseNames(folder)) {
+      EXPECT_NO_THROW(readBadInputCase(folder, name)) << folder / name;
+    }
+  }
+  // The folders run through the binary (the scene folder is checked through the parser by
+  // tests/scene/bad_corpus_test.cpp until a command reads scene files).
+  EXPECT_TRUE(readBadInputCommand(kCorpusDir / "factor"));
+  EXPECT_TRUE(readBadInputCommand(kCorpusDir / "diff"));
+}
+
+}  // namespace
+}  // namespace dqanim::test
