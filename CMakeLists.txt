@@ -17,6 +17,16 @@ if(DQANIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(DQANIM_BUILD_FUZZERS)
+  # Coverage instrumentation for libFuzzer plus ASan and UBSan on every target (clang only); the
+  # harnesses in tests/fuzz link libFuzzer itself.
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DQANIM_BUILD_FUZZERS needs clang (use the `fuzz` preset)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
@@ -31,4 +41,7 @@ add_subdirectory(tools)
 if(DQANIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DQANIM_BUILD_FUZZERS AND NOT DQANIM_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)  # otherwise tests/CMakeLists.txt adds it
 endif()

@@ -17,8 +17,3 @@ target_link_libraries(dqanim_scene PUBLIC dqanim::kinematics nlohmann_json::nloh
 target_compile_features(dqanim_scene PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_scene)
 
-# Coverage instrumentation and sanitizers for the fuzz harness (tests/scene/scene_fuzzer.cpp).
-if(DQANIM_BUILD_FUZZERS)
-  target_compile_options(dqanim_scene PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-  target_link_options(dqanim_scene PUBLIC -fsanitize=address,undefined)
-endif()

@@ -1,0 +1,39 @@
+# libFuzzer harnesses (tests/fuzz/*_fuzzer.cpp).
+#
+# - With DQANIM_BUILD_FUZZERS (the `fuzz` preset, clang): each harness links libFuzzer; the whole
+#   build is instrumented (see the top-level CMakeLists.txt); tools/fuzz.sh runs them.
+# - In the test build: each harness is linked with replay_test.cpp instead, and its seeds and
+#   regression inputs (regressions/<harness>/: what fuzzing found) run as ordinary tests, in the
+#   sanitizer build too.
+find_package(nlohmann_json 3 REQUIRED)
+
+set(DQANIM_FUZZ_HARNESSES scene png factor)
+set(scene_fuzz_libs dqanim::scene)
+set(png_fuzz_libs dqanim::image)
+set(factor_fuzz_libs dqanim::kinematics nlohmann_json::nlohmann_json)
+set(factor_fuzz_sources ${PROJECT_SOURCE_DIR}/tools/cli/factor_io.cpp)
+# Seed directories (relative to the source tree), as tools/fuzz.sh passes them.
+set(scene_fuzz_seeds "tests/scene/good;tests/bad_inputs/scene")
+set(png_fuzz_seeds "tests/fuzz/seeds/png;tests/bad_inputs/diff;tests/bad_inputs/diff/good")
+set(factor_fuzz_seeds "tests/polynomial/data;tests/bad_inputs/factor")
+
+foreach(harness IN LISTS DQANIM_FUZZ_HARNESSES)
+  if(DQANIM_BUILD_FUZZERS)
+    set(target ${harness}_fuzzer)
+    add_executable(${target} ${harness}_fuzzer.cpp ${${harness}_fuzz_sources})
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  else()
+    set(target fuzz_replay_${harness}_test)
+    dqanim_add_test(${target}
+      SOURCES replay_test.cpp ${harness}_fuzzer.cpp ${${harness}_fuzz_sources}
+      LABELS fuzz)
+    string(REPLACE ";" "\\;" dirs "tests/fuzz/regressions/${harness};${${harness}_fuzz_seeds}")
+    target_compile_definitions(${target} PRIVATE DQANIM_REPLAY_DIRS="${dirs}")
+  endif()
+  target_link_libraries(${target} PRIVATE ${${harness}_fuzz_libs})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+  target_compile_definitions(${target} PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_features(${target} PRIVATE cxx_std_20)
+  dqanim_set_warnings(${target})
+endforeach()
