@@ -20,6 +20,9 @@ add_subdirectory(scene)
 add_subdirectory(polynomial)
 add_subdirectory(cli)
 add_subdirectory(golden)
+add_subdirectory(bad_inputs)
+add_subdirectory(fuzz)
+add_subdirectory(stress)
 
 if(DQANIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # built, not run by ctest
