@@ -116,7 +116,8 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
                      (fs::path("tests") / "bad_inputs" / id.folder / c.input->filename()).string());
     }
     s = replaceAll(s, "{tmp}", cwd.string());
-    return replaceAll(s, "{dir}", folder.string());
+    // The folder as the command sees it (through the scratch directory's link).
+    return replaceAll(s, "{dir}", (cwd / "tests" / "bad_inputs" / id.folder).string());
   };
   std::vector<std::string> args;
   std::istringstream words(c.args.value_or(command.args));
@@ -162,10 +163,10 @@ TEST(BadInputCorpus, EveryInputFileHasItsExpectationAndEveryFolderIsCovered) {
       EXPECT_NO_THROW(readBadInputCase(folder, name)) << folder / name;
     }
   }
-  // The folders run through the binary (the scene folder is checked through the parser by
-  // tests/scene/bad_corpus_test.cpp until a command reads scene files).
+  // Every folder runs through the binary.
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "factor"));
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "diff"));
+  EXPECT_TRUE(readBadInputCommand(kCorpusDir / "scene"));
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 ///                   space are put in front of the first line)
 /// `{input}` in arguments stands for the input file's path relative to the repository root
 /// (tests/bad_inputs/<folder>/NAME.<ext>), `{tmp}` for the scratch directory the command runs in
-/// and `{dir}` for the absolute path of the folder; `{dir}` and `{tmp}` are also replaced in
+/// and `{dir}` for the absolute path of the folder as the code under test sees it; `{dir}` and `{tmp}` are also replaced in
 /// messages. The optional file `command` of a folder holds the default `args …` line and a
 /// `prefix …` line.
 
