@@ -47,7 +47,9 @@ long double trueBackwardError(const DualQuaternionPolynomiald& monic,
   const std::vector<DQL> product = expandLong(factors);
   long double error = 0, scale = 0;
   for (std::size_t i = 0; i < monic.coefficients().size(); ++i) {
-    const auto p = monic.coefficients()[i].coefficients().cast<long double>();
+    // coefficients() returns by value: evaluate the cast before the temporary dies.
+    const Eigen::Matrix<long double, 8, 1> p =
+        monic.coefficients()[i].coefficients().cast<long double>();
     scale = std::max(scale, p.cwiseAbs().maxCoeff());
     error = std::max(error, (product[i].coefficients() - p).cwiseAbs().maxCoeff());
   }
@@ -90,8 +92,8 @@ Outcome factorAndCheck(const std::vector<DQ>& exact, const std::string& what) {
     EXPECT_TRUE(std::isfinite(f.backward_error)) << what;
     const long double truth = trueBackwardError(analysis.monic, f.factors);
     // The reported backward error is computed in double: it may miss the true one by rounding in
-    // the expansion (a few ulps of the largest coefficient), never by more.
-    EXPECT_LE(static_cast<double>(truth), f.backward_error + 1e-14)
+    // the expansion (a few ulps, relative to it and to the largest coefficient), never by more.
+    EXPECT_LE(static_cast<double>(truth), f.backward_error * (1 + 1e-12) + 1e-14)
         << what << ": reported " << f.backward_error << ", true " << static_cast<double>(truth);
     const double forward = forwardError(f.factors, exact);
     if (forward < best) {
@@ -143,7 +145,9 @@ TEST(PolynomialStress, NearlyNonGenericPolynomialsAreWarnedOrRefused) {
     const std::string what = "primal factor eta " + std::to_string(eta);
     const Outcome o = factorAndCheck(exact, what);
     expectAccurateOrWarned(o, what);
-    if (eta <= 1e-5) EXPECT_TRUE(o.warned) << what;
+    if (eta <= 1e-5) {
+      EXPECT_TRUE(o.warned) << what;
+    }
   }
 }
 
@@ -189,7 +193,8 @@ TEST(PolynomialStress, RegressionFiftyTwoEqualFactorsDoNotAbortAndAreWarned) {
       EXPECT_TRUE(warned || truth <= 1e-9L) << "n = " << n << ": backward error "
                                             << static_cast<double>(truth) << " without a warning";
       if (std::isfinite(f.backward_error)) {
-        EXPECT_LE(static_cast<double>(truth), f.backward_error + 1e-14) << "n = " << n;
+        EXPECT_LE(static_cast<double>(truth), f.backward_error * (1 + 1e-12) + 1e-14)
+            << "n = " << n;
       }
     }
   }
