@@ -28,7 +28,7 @@ foreach(harness IN LISTS DQANIM_FUZZ_HARNESSES)
     dqanim_add_test(${target}
       SOURCES replay_test.cpp ${harness}_fuzzer.cpp ${${harness}_fuzz_sources}
       LABELS fuzz)
-    string(REPLACE ";" "\\;" dirs "tests/fuzz/regressions/${harness};${${harness}_fuzz_seeds}")
+    string(REPLACE ";" ":" dirs "tests/fuzz/regressions/${harness};${${harness}_fuzz_seeds}")
     target_compile_definitions(${target} PRIVATE DQANIM_REPLAY_DIRS="${dirs}")
   endif()
   target_link_libraries(${target} PRIVATE ${${harness}_fuzz_libs})

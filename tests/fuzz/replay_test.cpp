@@ -20,11 +20,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// DQANIM_REPLAY_DIRS: directories separated by ';' (relative to the source tree).
+/// DQANIM_REPLAY_DIRS: directories separated by ':' (relative to the source tree).
 std::vector<fs::path> inputFiles() {
   std::vector<fs::path> files;
   std::stringstream dirs(DQANIM_REPLAY_DIRS);
-  for (std::string dir; std::getline(dirs, dir, ';');) {
+  for (std::string dir; std::getline(dirs, dir, ':');) {
     const fs::path path = fs::path(DQANIM_SOURCE_DIR) / dir;
     if (!fs::is_directory(path)) continue;
     for (const auto& entry : fs::directory_iterator(path)) {
