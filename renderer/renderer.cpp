@@ -2,6 +2,7 @@
 #include "renderer/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -266,9 +267,14 @@ void averageRow(const std::uint8_t* in, std::size_t stride, int factor, int widt
 }
 
 struct MeshUniforms {
-  GLint world_from_body, normal_matrix, clip_from_world, colour, opacity, light_count,
-      light_direction, light_colour, ambient, eye, view_direction, orthographic, specular,
-      shininess;
+  GLint world_from_body, normal_matrix, clip_from_world, colour, opacity, light_direction,
+      light_colour, ambient, eye, view_direction, orthographic, specular, shininess;
+};
+/// One variant of the mesh program (shaders::meshFragmentSource()).
+struct MeshProgram {
+  GLuint id = 0;
+  MeshUniforms u{};
+  bool frame_uniforms_set = false;  // this frame's camera and lights are loaded
 };
 struct LineUniforms {
   GLint clip_from_world, viewport, colour, use_vertex_colour;
@@ -284,8 +290,9 @@ struct Renderer::Impl {
   GLuint ss_fbo = 0, ss_colour = 0, ss_depth = 0;  // supersampling: factor × the size, 1 sample
   int factor = 1;  // supersampling factor per axis (1 = none)
   Antialiasing antialiasing = Antialiasing::kSupersample;
-  GLuint mesh_program = 0, line_program = 0;
-  MeshUniforms mesh_u{};
+  // Mesh programs by light count and exact specular (index 2·count + exact), built on first use.
+  std::array<MeshProgram, 2 * (shaders::kMaxLights + 1)> mesh_programs{};
+  GLuint line_program = 0;
   LineUniforms line_u{};
   GLuint line_vao = 0, line_vbo = 0;
   std::size_t line_capacity = 0;
@@ -303,7 +310,7 @@ struct Renderer::Impl {
     for (auto& [id, m] : meshes) freeMesh(m);
     g.DeleteVertexArrays(1, &line_vao);
     g.DeleteBuffers(1, &line_vbo);
-    g.DeleteProgram(mesh_program);
+    for (const MeshProgram& p : mesh_programs) g.DeleteProgram(p.id);
     g.DeleteProgram(line_program);
     GLuint fbos[] = {msaa_fbo, resolve_fbo, ss_fbo};
     g.DeleteFramebuffers(3, fbos);
@@ -394,22 +401,35 @@ struct Renderer::Impl {
     return checkGl("creating the framebuffers");
   }
 
+  /// The mesh program for `light_count` lights with the exact or the fast specular term,
+  /// compiled the first time it is asked for.
+  Result<MeshProgram*> meshProgram(int light_count, bool exact_specular) {
+    MeshProgram& p = mesh_programs[static_cast<std::size_t>(2 * light_count + (exact_specular ? 1 : 0))];
+    if (p.id != 0) return &p;
+    const GladGLContext& g = gl();
+    const std::string fragment = shaders::meshFragmentSource(light_count, exact_specular);
+    auto built = shaders::buildProgram(g, "mesh", shaders::kMeshVertex, fragment.c_str());
+    if (!built) return built.error();
+    p.id = *built;
+    const auto at = [&](const char* name) { return g.GetUniformLocation(p.id, name); };
+    p.u = {at("u_world_from_body"), at("u_normal_matrix"),  at("u_clip_from_world"),
+           at("u_colour"),          at("u_opacity"),        at("u_light_direction"),
+           at("u_light_colour"),    at("u_ambient"),        at("u_eye"),
+           at("u_view_direction"),  at("u_orthographic"),   at("u_specular"),
+           at("u_shininess")};
+    return &p;
+  }
+
   Result<void> createPrograms() {
     const GladGLContext& g = gl();
-    auto mesh = shaders::buildProgram(g, "mesh", shaders::kMeshVertex, shaders::kMeshFragment);
-    if (!mesh) return mesh.error();
-    mesh_program = *mesh;
+    // The default lighting's program, so that a shader that does not compile fails create().
+    if (auto mesh = meshProgram(static_cast<int>(defaultLights().size()), false); !mesh) {
+      return mesh.error();
+    }
     auto line = shaders::buildProgram(g, "line", shaders::kLineVertex, shaders::kFlatFragment);
     if (!line) return line.error();
     line_program = *line;
     const auto at = [&](GLuint p, const char* name) { return g.GetUniformLocation(p, name); };
-    mesh_u = {at(mesh_program, "u_world_from_body"), at(mesh_program, "u_normal_matrix"),
-              at(mesh_program, "u_clip_from_world"), at(mesh_program, "u_colour"),
-              at(mesh_program, "u_opacity"),         at(mesh_program, "u_light_count"),
-              at(mesh_program, "u_light_direction"), at(mesh_program, "u_light_colour"),
-              at(mesh_program, "u_ambient"),         at(mesh_program, "u_eye"),
-              at(mesh_program, "u_view_direction"),  at(mesh_program, "u_orthographic"),
-              at(mesh_program, "u_specular"),        at(mesh_program, "u_shininess")};
     line_u = {at(line_program, "u_clip_from_world"), at(line_program, "u_viewport"),
               at(line_program, "u_colour"), at(line_program, "u_use_vertex_colour")};
 
@@ -776,18 +796,30 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   // Straight alpha for colour; alpha itself accumulates coverage ("over").
   g.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
 
-  g.UseProgram(mesh_program);
-  g.UniformMatrix4fv(mesh_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
-  g.Uniform1i(mesh_u.light_count, light_count);
-  g.Uniform3fv(mesh_u.light_direction, shaders::kMaxLights, light_direction);
-  g.Uniform3fv(mesh_u.light_colour, shaders::kMaxLights, light_colour);
-  g.Uniform3fv(mesh_u.ambient, 1, glm::value_ptr(frame.ambient));
-  g.Uniform3fv(mesh_u.eye, 1, glm::value_ptr(eye));
-  g.Uniform3fv(mesh_u.view_direction, 1, glm::value_ptr(forward));
-  g.Uniform1i(mesh_u.orthographic, orthographic ? 1 : 0);
+  for (MeshProgram& p : mesh_programs) p.frame_uniforms_set = false;
+  // The item's program variant with this frame's camera and lights loaded.
+  const auto program_for = [&](const DrawItem& item) -> Result<MeshProgram*> {
+    auto program = meshProgram(light_count, item.shininess < shaders::kMinFastShininess);
+    if (!program) return program.error();
+    MeshProgram& p = **program;
+    g.UseProgram(p.id);
+    if (!p.frame_uniforms_set) {
+      g.UniformMatrix4fv(p.u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
+      g.Uniform3fv(p.u.light_direction, shaders::kMaxLights, light_direction);
+      g.Uniform3fv(p.u.light_colour, shaders::kMaxLights, light_colour);
+      g.Uniform3fv(p.u.ambient, 1, glm::value_ptr(frame.ambient));
+      g.Uniform3fv(p.u.eye, 1, glm::value_ptr(eye));
+      g.Uniform3fv(p.u.view_direction, 1, glm::value_ptr(forward));
+      g.Uniform1i(p.u.orthographic, orthographic ? 1 : 0);
+      p.frame_uniforms_set = true;
+    }
+    return &p;
+  };
 
-  const auto draw_surface = [&](const DrawItem& item) {
-    g.UseProgram(mesh_program);
+  const auto draw_surface = [&](const DrawItem& item) -> Result<void> {
+    auto program = program_for(item);
+    if (!program) return program.error();
+    const MeshUniforms& mesh_u = (*program)->u;
     const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(item.world_from_body)));
     g.UniformMatrix4fv(mesh_u.world_from_body, 1, GL_FALSE, glm::value_ptr(item.world_from_body));
     g.UniformMatrix3fv(mesh_u.normal_matrix, 1, GL_FALSE, glm::value_ptr(normal_matrix));
@@ -797,6 +829,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     g.Uniform1f(mesh_u.shininess, item.shininess);
     g.BindVertexArray(item.mesh->vao);
     g.DrawElements(GL_TRIANGLES, item.mesh->index_count, GL_UNSIGNED_INT, nullptr);
+    return {};
   };
   // Outlines: the edges each outlined item shows this frame, selected on the CPU (cheaper on a
   // software rasterizer than one GPU instance per edge), appended to `lines` as segments.
@@ -879,7 +912,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   for (const DrawItem& item : items) {
     if (item.opacity < 1.0f) continue;
     set_culling(item);
-    draw_surface(item);
+    if (auto ok = draw_surface(item); !ok) return ok;
   }
   g.Disable(GL_POLYGON_OFFSET_FILL);
   g.Disable(GL_CULL_FACE);
@@ -895,10 +928,10 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     g.Enable(GL_POLYGON_OFFSET_FILL);
     g.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     g.DepthMask(GL_TRUE);
-    draw_surface(item);
+    if (auto ok = draw_surface(item); !ok) return ok;
     g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     g.DepthMask(GL_FALSE);
-    draw_surface(item);
+    if (auto ok = draw_surface(item); !ok) return ok;
     g.Disable(GL_POLYGON_OFFSET_FILL);
     g.Disable(GL_CULL_FACE);
     draw_lines(translucent_lines[k].first, translucent_lines[k].second);

@@ -25,12 +25,27 @@ void main() {
 }
 )";
 
-const char* const kMeshFragment = R"(#version 330 core
+std::string meshFragmentSource(int light_count, bool exact_specular) {
+  // The lights are unrolled with constant indices: on llvmpipe a loop over a uniform count with
+  // indexed uniform arrays cost ~15% more per fragment (measured; docs/performance.md).
+  std::string lights;
+  for (int i = 0; i < light_count; ++i) {
+    const std::string k = std::to_string(i);
+    lights += "  lit += light(n, to_eye, albedo, u_light_direction[" + k + "], u_light_colour[" +
+              k + "]);\n";
+  }
+  // Specular c^s: pow() is exp2(s·log2 c), two of llvmpipe's costliest functions per fragment.
+  // For s ≥ kMinFastShininess, log c is taken from its series in u = (c − 1)/(c + 1),
+  // ln c = 2(u + u³/3 + …), with two terms: the error of c^s stays below 0.2/255 over c ∈ [0, 1]
+  // (it is largest where c^s is small; for s = 48 it is below 1e-4/255).
+  const std::string specular =
+      exact_specular ? "pow(c, u_shininess)"
+                     : "exp2(u_shininess * 2.8853900817779268 * (u + u * u * u / 3.0))";
+  return R"(#version 330 core
 in vec3 v_position;
 in vec3 v_normal;
 in vec3 v_albedo;
 uniform float u_opacity;
-uniform int u_light_count;
 uniform vec3 u_light_direction[4]; // world, unit, the way the light travels
 uniform vec3 u_light_colour[4];    // linear, times intensity
 uniform vec3 u_ambient;            // linear
@@ -40,22 +55,33 @@ uniform bool u_orthographic;
 uniform float u_specular;
 uniform float u_shininess;
 out vec4 f_colour;
+// x^(1/2.2) on [0, 1] as a combination of x^(1/4), x^(1/2), x^(3/4) and x (two square roots
+// instead of a pow per channel), fitted for the smallest largest error: 0.11/255.
+vec3 encodeGamma(vec3 x) {
+  vec3 r2 = sqrt(x);
+  vec3 r4 = sqrt(r2);
+  return 0.03350848 * r4 + (1.24076255 - 0.41480529 * r4) * r2 + 0.14095778 * x;
+}
+vec3 light(vec3 n, vec3 to_eye, vec3 albedo, vec3 direction, vec3 colour) {
+  vec3 l = -direction;
+  float diffuse = max(dot(n, l), 0.0);
+  vec3 h = normalize(l + to_eye);
+  float c = max(dot(n, h), 0.0);
+  float u = (c - 1.0) / (c + 1.0);
+  float specular = diffuse > 0.0 ? )" +
+         specular + R"( : 0.0;
+  return colour * (diffuse * albedo + u_specular * specular);
+}
 void main() {
   vec3 albedo = v_albedo;
   vec3 n = normalize(v_normal);
   vec3 to_eye = u_orthographic ? -u_view_direction : normalize(u_eye - v_position);
   if (dot(n, to_eye) < 0.0) n = -n;  // two-sided: open meshes show their back faces lit
   vec3 lit = u_ambient * albedo;
-  for (int i = 0; i < u_light_count; ++i) {
-    vec3 l = -u_light_direction[i];
-    float diffuse = max(dot(n, l), 0.0);
-    vec3 h = normalize(l + to_eye);
-    float specular = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
-    lit += u_light_colour[i] * (diffuse * albedo + u_specular * specular);
-  }
-  f_colour = vec4(pow(clamp(lit, 0.0, 1.0), vec3(1.0 / 2.2)), u_opacity);
+)" + lights + R"(  f_colour = vec4(encodeGamma(clamp(lit, 0.0, 1.0)), u_opacity);
 }
 )";
+}
 
 // The line program's quad corner of a segment from clip c0 to clip c1.
 #define DQANIM_SEGMENT_QUAD                                                                   \

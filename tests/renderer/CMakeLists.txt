@@ -21,6 +21,7 @@ dqanim_add_test(renderer_gl_test
   SOURCES
     gl_context_test.cpp
     renderer_test.cpp
+    shading_test.cpp
   LIBS dqanim::renderer
   LABELS gl)
 add_dependencies(renderer_gl_test renderer_probe)
