@@ -32,6 +32,7 @@ add_library(dqanim_renderer STATIC
   mesh.cpp
   mesh_loader.cpp
   renderer.cpp
+  render_pool.cpp
   shaders.cpp
   output/frame_writer.cpp
 )

@@ -301,6 +301,7 @@ struct Renderer::Impl {
   MeshHandle cylinder, cone;  // built-in, for arrows and axis lines
   RenderTimings timings;
   std::vector<std::uint8_t> readback;
+  int readback_threads = 2;
 
   const GladGLContext& gl() const { return context->gl(); }
 
@@ -520,8 +521,8 @@ struct Renderer::Impl {
 };
 
 Result<Renderer> Renderer::create(int width, int height, int samples, GlBackend backend,
-                                  Antialiasing antialiasing) {
-  auto context = GlContext::create(backend);
+                                  Antialiasing antialiasing, GlLibrary library) {
+  auto context = GlContext::create(backend, library);
   if (!context) return context.error();
   auto impl = std::make_unique<Impl>();
   impl->context = std::move(*context);
@@ -578,6 +579,7 @@ Antialiasing Renderer::antialiasing() const { return impl_->antialiasing; }
 GlBackend Renderer::backend() const { return impl_->context->backend(); }
 const std::string& Renderer::glDescription() const { return impl_->context->description(); }
 const RenderTimings& Renderer::lastTimings() const { return impl_->timings; }
+void Renderer::setReadbackThreads(int threads) { impl_->readback_threads = threads; }
 
 Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelFormat format) {
   const Clock::time_point start = Clock::now();
@@ -964,7 +966,8 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   g.ReadPixels(0, 0, read_width, read_height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
   if (auto ok = checkGl("reading the frame back"); !ok) return ok;
   // Two halves on two threads for large images (llvmpipe's threads are idle by now).
-  const int split = height >= kParallelConvertRows && std::thread::hardware_concurrency() > 1
+  const int split = readback_threads > 1 && height >= kParallelConvertRows &&
+                            std::thread::hardware_concurrency() > 1
                         ? height / 2
                         : 0;
   if (split > 0) {

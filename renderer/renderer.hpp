@@ -66,9 +66,12 @@ class Renderer {
   /// [1, GL_MAX_RENDERBUFFER_SIZE], more samples than GL_MAX_SAMPLES, an incomplete framebuffer, a
   /// shader that does not compile. A sample count the driver lacks is rounded up by GL (see
   /// samples()).
+  /// `library`: the shared or a private copy of the GL library (GlLibrary; RenderPool uses
+  /// private copies so that its renderers rasterize at the same time).
   static Result<Renderer> create(int width, int height, int samples = 4,
                                  GlBackend backend = GlBackend::kAuto,
-                                 Antialiasing antialiasing = Antialiasing::kSupersample);
+                                 Antialiasing antialiasing = Antialiasing::kSupersample,
+                                 GlLibrary library = GlLibrary::kShared);
 
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;
@@ -104,6 +107,10 @@ class Renderer {
   const std::string& glDescription() const;
   /// The time split of the last render().
   const RenderTimings& lastTimings() const;
+  /// Threads that average the samples after readback: 2 (the default) uses a second thread for
+  /// images of 128 rows or more while llvmpipe's threads are idle; 1 keeps it on the calling
+  /// thread (RenderPool's renderers, which already run side by side).
+  void setReadbackThreads(int threads);
 
   struct Impl;
 

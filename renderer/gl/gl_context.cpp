@@ -20,11 +20,21 @@ std::string hex(long value) {
   return buffer;
 }
 
-/// dlopen() of the first library name that loads; the error lists every name and dlerror().
-Result<void*> openLibrary(std::initializer_list<const char*> names) {
+/// dlopen() of the first library name that loads; GlLibrary::kPrivate: dlmopen() into a new link
+/// namespace, so that the library and everything it loads — Mesa, llvmpipe, LLVM — are a separate
+/// copy with their own global state. The error lists every name and dlerror().
+///
+/// A private copy is never unloaded nor reused by a later context: Mesa does not support
+/// dlclose(), and a copy whose first context lived on a thread that has since ended crashed in
+/// LLVM when a new context on another thread compiled its first shader (measured with Mesa 22.3;
+/// see docs/performance.md). Each private context therefore takes a namespace of its own, of
+/// the 16 glibc has.
+Result<void*> openLibrary(std::initializer_list<const char*> names, GlLibrary library) {
   std::string reasons;
   for (const char* name : names) {
-    if (void* handle = dlopen(name, RTLD_NOW | RTLD_LOCAL)) return handle;
+    void* handle = library == GlLibrary::kPrivate ? dlmopen(LM_ID_NEWLM, name, RTLD_NOW | RTLD_LOCAL)
+                                                  : dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    if (handle != nullptr) return handle;
     const char* why = dlerror();
     if (!reasons.empty()) reasons += "; ";
     reasons += why != nullptr ? why : name;
@@ -53,8 +63,8 @@ using OsmesaGetProcAddress = OSMESAproc (*)(const char*);
 
 class OsmesaContext final : public GlContext {
  public:
-  static Result<std::unique_ptr<GlContext>> create() {
-    auto library = openLibrary({"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"});
+  static Result<std::unique_ptr<GlContext>> create(GlLibrary copy) {
+    auto library = openLibrary({"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}, copy);
     if (!library) return Error{"libOSMesa could not be opened (" + library.error().message + ")"};
     OsmesaCreateContextAttribs create_attribs = nullptr;
     OsmesaDestroyContext destroy = nullptr;
@@ -151,8 +161,8 @@ bool hasWord(const char* list, std::string_view word) {
 
 class EglContext final : public GlContext {
  public:
-  static Result<std::unique_ptr<GlContext>> create() {
-    auto library = openLibrary({"libEGL.so.1", "libEGL.so"});
+  static Result<std::unique_ptr<GlContext>> create(GlLibrary copy) {
+    auto library = openLibrary({"libEGL.so.1", "libEGL.so"}, copy);
     if (!library) return Error{"libEGL could not be opened (" + library.error().message + ")"};
     EglFunctions f;
     if (auto found = symbol(*library, "libEGL", "eglGetProcAddress", f.get_proc_address); !found) {
@@ -313,27 +323,27 @@ Result<void> GlContext::loadFunctions(GlBackend backend, GLADuserptrloadfunc loa
   return {};
 }
 
-Result<std::unique_ptr<GlContext>> GlContext::create(GlBackend requested) {
+Result<std::unique_ptr<GlContext>> GlContext::create(GlBackend requested, GlLibrary copy) {
   constexpr const char* kInstall =
       "Install Debian's libosmesa6 (OSMesa), or libegl1, libegl-mesa0 and libgl1-mesa-dri (EGL "
       "with Mesa's llvmpipe software renderer), or choose the other backend with --gl.";
   if (requested == GlBackend::kOsmesa) {
-    auto context = OsmesaContext::create();
+    auto context = OsmesaContext::create(copy);
     if (!context) {
       return Error{"No OpenGL context: OSMesa: " + context.error().message + ". " + kInstall};
     }
     return context;
   }
   if (requested == GlBackend::kEgl) {
-    auto context = EglContext::create();
+    auto context = EglContext::create(copy);
     if (!context) {
       return Error{"No OpenGL context: EGL: " + context.error().message + ". " + kInstall};
     }
     return context;
   }
-  auto osmesa = OsmesaContext::create();
+  auto osmesa = OsmesaContext::create(copy);
   if (osmesa) return osmesa;
-  auto egl = EglContext::create();
+  auto egl = EglContext::create(copy);
   if (egl) return egl;
   return Error{"No OpenGL context could be created; tried OSMesa (" + osmesa.error().message +
                ") and EGL (" + egl.error().message + "). " + kInstall};

@@ -35,6 +35,19 @@ enum class GlBackend {
   kEgl,     ///< libEGL, surfaceless or pbuffer
 };
 
+/// Which copy of the GL library a context runs on.
+enum class GlLibrary {
+  /// The process's one copy, shared by every context (the usual dlopen()).
+  kShared,
+  /// A private copy loaded into a new link namespace (glibc's dlmopen()). llvmpipe rasterizes
+  /// the frames of all contexts of one library copy one after the other (a lock around its
+  /// rasterizer); contexts on private copies rasterize at the same time. Costs one more copy of
+  /// Mesa and LLVM in memory (their code pages are shared with the other copies). Every private
+  /// context takes a new link namespace that stays loaded (glibc has 16 per process); creation
+  /// fails when they are used up.
+  kPrivate,
+};
+
 /// "auto", "osmesa" or "egl".
 std::string_view toString(GlBackend backend);
 
@@ -45,12 +58,14 @@ Result<GlBackend> parseGlBackend(std::string_view text);
 /// One offscreen GL 3.3 core context (see the file comment). Move-only through unique_ptr.
 class GlContext {
  public:
-  /// Creates a context with the requested backend and makes it current on the calling thread.
+  /// Creates a context with the requested backend, on the shared or a private copy of its
+  /// library (see GlLibrary), and makes it current on the calling thread.
   ///
   /// kAuto tries OSMesa, then EGL. On failure the error says what was tried, why each attempt
   /// failed and which Debian packages provide a working backend. The context must offer at least
   /// OpenGL 3.3 core.
-  static Result<std::unique_ptr<GlContext>> create(GlBackend requested);
+  static Result<std::unique_ptr<GlContext>> create(GlBackend requested,
+                                                   GlLibrary library = GlLibrary::kShared);
 
   virtual ~GlContext() = default;
   GlContext(const GlContext&) = delete;

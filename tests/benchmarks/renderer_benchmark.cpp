@@ -20,6 +20,7 @@
 #include "kinematics/dual_quaternion.hpp"
 #include "renderer/output/frame_writer.hpp"
 #include "renderer/pose_conversion.hpp"
+#include "renderer/render_pool.hpp"
 #include "renderer/renderer.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -90,6 +91,46 @@ Renderer& rendererFor(int w, int h, Antialiasing aa = Antialiasing::kSupersample
     r = std::make_unique<Renderer>(std::move(*created));
   }
   return *r;
+}
+
+/// Pools by size (one renderer per core, the default), alive until main() ends.
+std::map<std::pair<int, int>, std::unique_ptr<RenderPool>>& pools() {
+  static std::map<std::pair<int, int>, std::unique_ptr<RenderPool>> cache;
+  return cache;
+}
+
+RenderPool& poolFor(int w, int h) {
+  auto& p = pools()[{w, h}];
+  if (!p) {
+    RenderPoolOptions options;
+    options.width = w;
+    options.height = h;
+    auto created = RenderPool::create(options);
+    if (!created) {
+      std::fprintf(stderr, "%s\n", created.error().message.c_str());
+      std::exit(1);
+    }
+    p = std::make_unique<RenderPool>(std::move(*created));
+  }
+  return *p;
+}
+
+/// The reference job's frame i: base frame, the trail so far, the cube and its moving frame.
+Frame helixFrame(int i, MeshHandle cube, Polyline& trail) {
+  const double t = kTwoPi * i / (kFrames - 1);
+  const glm::mat4 pose = toGlm(helixPose(t));
+  Frame f = baseFrame();
+  trail.points.emplace_back(pose[3]);
+  f.polylines.push_back(trail);
+  MeshInstance body;
+  body.mesh = cube;
+  body.world_from_body = pose;
+  f.meshes.push_back(body);
+  AxisTriad moving;
+  moving.world_from_frame = pose;
+  moving.length = 1.6f;
+  f.triads.push_back(moving);
+  return f;
 }
 
 /// The whole reference job per iteration: 120 poses, frames, PNGs (when `write`).
@@ -168,6 +209,65 @@ BENCHMARK(BM_HelixJob)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTi
 BENCHMARK(BM_HelixJobNoWrite)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->MinTime(3.0);
 
+/// The reference job on a RenderPool (one renderer per core): what `dqanim render` does.
+/// Argument: 1 = PNGs written, 0 = not.
+void BM_HelixJobPool(benchmark::State& state) {
+  RenderPool& pool = poolFor(640, 480);
+  static const MeshHandle cube = *pool.addMesh(makeCube(2.0f));
+  const auto dir = std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
+  double draw_s = 0, readback_s = 0, encode_s = 0;
+  for (auto _ : state) {
+    FrameWriterOptions options;
+    options.directory = dir;
+    options.frame_count = kFrames;
+    options.write = state.range(0) != 0;
+    auto writer = FrameWriter::create(options);
+    if (!writer) {
+      state.SkipWithError(writer.error().message.c_str());
+      return;
+    }
+    const auto consume = [&](RenderedFrame& done) {
+      draw_s += done.timings.draw_s;
+      readback_s += done.timings.readback_s;
+      return writer->submit(static_cast<int>(done.tag), std::move(done.image));
+    };
+    Polyline trail;
+    trail.colour = {0.15f, 0.3f, 0.75f};
+    for (int i = 0; i < kFrames; ++i) {
+      auto done = pool.submit(i, helixFrame(i, cube, trail), writer->takeRecycledImage());
+      if (!done || (*done && !consume(**done))) {
+        state.SkipWithError("render failed");
+        return;
+      }
+    }
+    for (;;) {
+      auto done = pool.next();
+      if (!done) {
+        state.SkipWithError(done.error().message.c_str());
+        return;
+      }
+      if (!*done) break;
+      if (!consume(**done)) {
+        state.SkipWithError("write failed");
+        return;
+      }
+    }
+    if (auto ok = writer->finish(); !ok) {
+      state.SkipWithError(ok.error().message.c_str());
+      return;
+    }
+    encode_s += writer->timings().encode_s;
+  }
+  const double frames = static_cast<double>(state.iterations()) * kFrames;
+  state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
+  state.counters["renderers"] = pool.renderers();
+  state.counters["draw_ms"] = 1e3 * draw_s / frames;
+  state.counters["readback_ms"] = 1e3 * readback_s / frames;
+  state.counters["encode_ms"] = 1e3 * encode_s / frames;
+}
+BENCHMARK(BM_HelixJobPool)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->MinTime(3.0);
+
 /// Steady state: one helix frame per iteration at width × height (range 0, 1), no output;
 /// range 2 as antialiasingArg().
 void BM_SteadyFrame(benchmark::State& state) {
@@ -193,6 +293,38 @@ void BM_SteadyFrame(benchmark::State& state) {
   state.counters["readback_ms"] = 1e3 * readback_s / n;
   renderer.removeMesh(*cube);
 }
+/// Steady state on a RenderPool: the steady frame submitted over and over (throughput with every
+/// renderer busy).
+void BM_SteadyFramePool(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  RenderPool& pool = poolFor(w, h);
+  static std::map<std::pair<int, int>, MeshHandle> cubes;
+  if (!cubes.count({w, h})) cubes[{w, h}] = *pool.addMesh(makeCube(2.0f));
+  Frame f = baseFrame();
+  MeshInstance body;
+  body.mesh = cubes[{w, h}];
+  body.world_from_body = toGlm(helixPose(1.0));
+  f.meshes.push_back(body);
+  std::vector<Image> spare(static_cast<std::size_t>(pool.renderers()) + 1);
+  std::uint64_t n = 0;
+  for (auto _ : state) {
+    Image image = std::move(spare[n % spare.size()]);
+    auto done = pool.submit(n, f, std::move(image));
+    if (done && *done) spare[n % spare.size()] = std::move((*done)->image);
+    ++n;
+  }
+  while (auto done = pool.next()) {
+    if (!*done) break;
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsRate);
+  state.counters["renderers"] = pool.renderers();
+}
+BENCHMARK(BM_SteadyFramePool)
+    ->Args({640, 480})
+    ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 BENCHMARK(BM_SteadyFrame)
     ->Args({640, 480, 0})
     ->Args({640, 480, 1})
@@ -304,6 +436,15 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ratio("job (no write): 2x2 supersampling over 4x MSAA",
           "BM_HelixJobNoWrite/1/min_time:3.000/real_time",
           "BM_HelixJobNoWrite/0/min_time:3.000/real_time");
+    ratio("steady 640x480: pool over one renderer", "BM_SteadyFrame/640/480/0/real_time",
+          "BM_SteadyFramePool/640/480/real_time");
+    ratio("steady 1920x1080: pool over one renderer", "BM_SteadyFrame/1920/1080/0/real_time",
+          "BM_SteadyFramePool/1920/1080/real_time");
+    ratio("job (PNGs): pool over one renderer", "BM_HelixJob/0/min_time:3.000/real_time",
+          "BM_HelixJobPool/1/min_time:3.000/real_time");
+    ratio("job (no write): pool over one renderer",
+          "BM_HelixJobNoWrite/0/min_time:3.000/real_time",
+          "BM_HelixJobPool/0/min_time:3.000/real_time");
     ratio("steady 640x480: supersampling over MSAA", "BM_SteadyFrame/640/480/1/real_time",
           "BM_SteadyFrame/640/480/0/real_time");
     ratio("steady 1920x1080: supersampling over MSAA", "BM_SteadyFrame/1920/1080/1/real_time",
@@ -327,6 +468,7 @@ int main(int argc, char** argv) {
   dqanim::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
+  dqanim::pools().clear();
   dqanim::renderers().clear();
   return 0;
 }

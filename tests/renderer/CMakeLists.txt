@@ -22,6 +22,7 @@ dqanim_add_test(renderer_gl_test
     gl_context_test.cpp
     renderer_test.cpp
     shading_test.cpp
+    render_pool_test.cpp
   LIBS dqanim::renderer
   LABELS gl)
 add_dependencies(renderer_gl_test renderer_probe)

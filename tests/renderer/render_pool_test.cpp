@@ -1,0 +1,142 @@
+// RenderPool: the same bytes as one Renderer, frames back in submission order with their tags,
+// renderers on private library copies, a failing frame's error returned with it.
+#include "renderer/render_pool.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_scenes.hpp"
+
+namespace dqanim {
+namespace {
+
+constexpr int kWidth = 96, kHeight = 72;
+
+/// Frame k of a short sequence: the everything frame with the first cube moved along the helix.
+Frame sequenceFrame(MeshHandle cube, int k) {
+  Frame f = testing::everythingFrame(cube);
+  f.meshes[0].world_from_body = testing::helixPose(0.4f * static_cast<float>(k));
+  return f;
+}
+
+RenderPoolOptions poolOptions(int renderers) {
+  RenderPoolOptions options;
+  options.width = kWidth;
+  options.height = kHeight;
+  options.renderers = renderers;
+  return options;
+}
+
+#define DQANIM_POOL_OR_SKIP(var, renderers)                                        \
+  auto var##_result = RenderPool::create(poolOptions(renderers));                  \
+  if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message; \
+  RenderPool& var = *var##_result
+
+TEST(RenderPool, FramesComeBackInOrderWithTheBytesOfOneRenderer) {
+  auto single = Renderer::create(kWidth, kHeight, 4);
+  if (!single) GTEST_SKIP() << "no GL here: " << single.error().message;
+  const MeshHandle single_cube = *single->addMesh(makeCube(2.0f));
+  DQANIM_POOL_OR_SKIP(pool, 2);
+  ASSERT_EQ(pool.renderers(), 2) << "dlmopen() gave no second copy of the GL library";
+  EXPECT_EQ(pool.privateLibraries(), 2);
+  auto cube = pool.addMesh(makeCube(2.0f));
+  ASSERT_TRUE(cube.ok()) << cube.error().message;
+  EXPECT_EQ(*cube, single_cube);
+
+  constexpr int kFrames = 7;
+  std::vector<RenderedFrame> done;
+  for (int k = 0; k < kFrames; ++k) {
+    auto finished = pool.submit(100 + k, sequenceFrame(*cube, k));
+    ASSERT_TRUE(finished.ok()) << finished.error().message;
+    if (*finished) done.push_back(std::move(**finished));
+    EXPECT_LE(k + 1 - static_cast<int>(done.size()), pool.renderers()) << "at most one per renderer";
+  }
+  for (;;) {
+    auto finished = pool.next();
+    ASSERT_TRUE(finished.ok()) << finished.error().message;
+    if (!*finished) break;
+    done.push_back(std::move(**finished));
+  }
+  ASSERT_EQ(done.size(), static_cast<std::size_t>(kFrames));
+  for (int k = 0; k < kFrames; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(done[k].tag, static_cast<std::uint64_t>(100 + k));
+    auto expected = single->render(sequenceFrame(single_cube, k));
+    ASSERT_TRUE(expected.ok());
+    ASSERT_EQ(done[k].image.width, kWidth);
+    ASSERT_EQ(done[k].image.height, kHeight);
+    EXPECT_TRUE(done[k].image.pixels == expected->pixels) << "not byte-identical";
+    EXPECT_GT(done[k].timings.draw_s, 0.0);
+  }
+  EXPECT_FALSE(done[0].image.pixels == done[1].image.pixels) << "the frames do differ";
+}
+
+TEST(RenderPool, AFailingFrameReturnsItsErrorAndTheOthersStillRender) {
+  DQANIM_POOL_OR_SKIP(pool, 2);
+  auto cube = pool.addMesh(makeCube(2.0f));
+  ASSERT_TRUE(cube.ok());
+  Frame bad = sequenceFrame(*cube, 0);
+  bad.meshes[0].mesh = MeshHandle{999};
+  ASSERT_TRUE(pool.submit(0, sequenceFrame(*cube, 0)).ok());
+  ASSERT_TRUE(pool.submit(1, bad).ok());
+  auto first = pool.submit(2, sequenceFrame(*cube, 2));  // returns frame 0
+  ASSERT_TRUE(first.ok());
+  ASSERT_TRUE(first->has_value());
+  EXPECT_EQ((*first)->tag, 0u);
+  auto second = pool.next();  // frame 1: the error
+  ASSERT_FALSE(second.ok());
+  EXPECT_NE(second.error().message.find("999"), std::string::npos) << second.error().message;
+  auto third = pool.next();
+  ASSERT_TRUE(third.ok());
+  ASSERT_TRUE(third->has_value());
+  EXPECT_EQ((*third)->tag, 2u);
+  auto none = pool.next();
+  ASSERT_TRUE(none.ok());
+  EXPECT_FALSE(none->has_value());
+}
+
+TEST(RenderPool, APoolOfOneUsesTheSharedLibrary) {
+  DQANIM_POOL_OR_SKIP(pool, 1);
+  EXPECT_EQ(pool.renderers(), 1);
+  EXPECT_EQ(pool.privateLibraries(), 0);
+  auto cube = pool.addMesh(makeCube(2.0f));
+  ASSERT_TRUE(cube.ok());
+  for (int k = 0; k < 3; ++k) {
+    auto finished = pool.submit(k, sequenceFrame(*cube, k));
+    ASSERT_TRUE(finished.ok());
+    // One renderer: each submit after the first returns the frame before it.
+    ASSERT_EQ(finished->has_value(), k > 0) << k;
+    if (k > 0) {
+      EXPECT_EQ((*finished)->tag, static_cast<std::uint64_t>(k - 1));
+    }
+  }
+}
+
+TEST(RenderPool, DefaultSizeIsOnePerCoreWithinTheCap) {
+  EXPECT_GE(defaultRenderPoolSize(), 1);
+  EXPECT_LE(defaultRenderPoolSize(), kMaxRenderPoolSize);
+}
+
+}  // namespace
+}  // namespace dqanim
+
+namespace dqanim {
+namespace {
+
+TEST(RenderPool, TheSharedLibraryStillWorksAfterAPoolOfOneOnItEnded) {
+  {
+    DQANIM_POOL_OR_SKIP(pool, 1);
+    auto cube = pool.addMesh(makeCube(2.0f));
+    ASSERT_TRUE(cube.ok());
+    ASSERT_TRUE(pool.submit(0, sequenceFrame(*cube, 0)).ok());
+    ASSERT_TRUE(pool.next().ok());
+  }  // its worker thread has ended
+  auto renderer = Renderer::create(kWidth, kHeight, 4);
+  ASSERT_TRUE(renderer.ok());
+  auto cube = renderer->addMesh(makeCube(2.0f));
+  ASSERT_TRUE(cube.ok());
+  auto image = renderer->render(sequenceFrame(*cube, 1));
+  EXPECT_TRUE(image.ok());
+}
+
+}  // namespace
+}  // namespace dqanim
