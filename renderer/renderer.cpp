@@ -183,6 +183,18 @@ struct DrawItem {
   std::size_t order = 0;
 };
 
+/// Maps the clip space of the whole framebuffer to that of its rows [first, first + rows) of
+/// `total` (GL rows, bottom first): y′ = (y − c·w)/h, with h the band's share of the height and c
+/// its centre in normalized device coordinates. The identity for the whole framebuffer.
+glm::mat4 bandFromImage(int first, int rows, int total) {
+  const float h = static_cast<float>(rows) / static_cast<float>(total);
+  const float c = static_cast<float>(2 * first + rows) / static_cast<float>(total) - 1.0f;
+  glm::mat4 m(1.0f);
+  m[1][1] = 1.0f / h;  // glm: m[column][row]
+  m[3][1] = -c / h;
+  return m;
+}
+
 /// A rotation taking +z to the unit vector d (any one; used for arrows and axis lines).
 glm::mat4 rotationFromZ(const glm::vec3& d) {
   const glm::vec3 z(0.0f, 0.0f, 1.0f);
@@ -195,6 +207,13 @@ glm::mat4 rotationFromZ(const glm::vec3& d) {
 
 /// Output rows from this height on are converted on two threads.
 constexpr int kParallelConvertRows = 128;
+/// Single-sample frames are drawn in bands of rows whose colour and depth fit in this many bytes,
+/// each band cleared, drawn, read back and averaged before the next: the band stays in the
+/// processor's caches, where a whole 2 × 2-supersampled 640×480 frame (9.8 MB) does not. Clear,
+/// readback and averaging were memory-bound. Measured on the 640×480 reference frame (CPU per
+/// frame, one thread): whole frame 7.2 ms, 4 MiB bands 7.4, 2 MiB 6.5, 1 MiB 7.0 (every band
+/// draws the whole frame's geometry again, clipped), 0.5 MiB 7.8; docs/performance.md.
+constexpr std::size_t kBandBytes = std::size_t{2} << 20;
 /// The largest supersampling factor per axis (16 samples per pixel).
 constexpr int kMaxSupersampleFactor = 4;
 
@@ -287,8 +306,10 @@ struct Renderer::Impl {
   int width = 0, height = 0, samples = 1;
   GLuint msaa_fbo = 0, msaa_colour = 0, msaa_depth = 0;
   GLuint resolve_fbo = 0, resolve_colour = 0, resolve_depth = 0;
-  GLuint ss_fbo = 0, ss_colour = 0, ss_depth = 0;  // supersampling: factor × the size, 1 sample
+  // Single-sample drawing (supersampled or not): factor × the width, `band` rows, 1 sample.
+  GLuint ss_fbo = 0, ss_colour = 0, ss_depth = 0;
   int factor = 1;  // supersampling factor per axis (1 = none)
+  int band = 0;    // framebuffer rows drawn at a time (a multiple of factor; see kBandBytes)
   Antialiasing antialiasing = Antialiasing::kSupersample;
   // Mesh programs by light count and exact specular (index 2·count + exact), built on first use.
   std::array<MeshProgram, 2 * (shaders::kMaxLights + 1)> mesh_programs{};
@@ -373,11 +394,19 @@ struct Renderer::Impl {
     int n = 1;
     while ((n + 1) * (n + 1) <= requested_samples) ++n;
     const bool square = n > 1 && n <= kMaxSupersampleFactor && n * n == requested_samples;
+    // Single-sample framebuffers hold one band of rows (kBandBytes); multisampled ones the
+    // whole image (llvmpipe resolves them with a blit).
+    const auto band_rows = [&](int f) {
+      const std::size_t row_bytes = static_cast<std::size_t>(f) * width * 8;  // RGBA8 + depth
+      const auto fit = static_cast<int>(std::max<std::size_t>(1, kBandBytes / row_bytes));
+      return std::min(f * height, std::max(f, fit / f * f));
+    };
     if (requested == Antialiasing::kSupersample && square && n * width <= max_size &&
         n * height <= max_size) {
       factor = n;
       antialiasing = Antialiasing::kSupersample;
-      if (auto made = make(ss_fbo, ss_colour, ss_depth, 0, n * width, n * height); !made) {
+      band = band_rows(n);
+      if (auto made = make(ss_fbo, ss_colour, ss_depth, 0, n * width, band); !made) {
         return made;
       }
       samples = requested_samples;
@@ -394,11 +423,14 @@ struct Renderer::Impl {
       g.GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &actual);
       samples = std::max(1, static_cast<int>(actual));
       antialiasing = Antialiasing::kMultisample;
+      band = height;
+      if (auto made = make(resolve_fbo, resolve_colour, resolve_depth, 0); !made) return made;
     } else {
       samples = 1;
       antialiasing = Antialiasing::kMultisample;
+      band = band_rows(1);
+      if (auto made = make(ss_fbo, ss_colour, ss_depth, 0, width, band); !made) return made;
     }
-    if (auto made = make(resolve_fbo, resolve_colour, resolve_depth, 0); !made) return made;
     return checkGl("creating the framebuffers");
   }
 
@@ -516,8 +548,9 @@ struct Renderer::Impl {
   }
 
   Result<void> render(const Frame& frame, Image& image, PixelFormat format);
-  /// Output rows [first, last) of `image` from `readback` (see averageRow()).
-  void convertRows(Image& image, int first, int last) const;
+  /// Output rows [first, last) of `image` from `readback`, which holds the band of framebuffer
+  /// rows from `band_first` on (see averageRow()).
+  void convertRows(Image& image, int first, int last, int band_first) const;
 };
 
 Result<Renderer> Renderer::create(int width, int height, int samples, GlBackend backend,
@@ -782,22 +815,11 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     ++light_count;
   }
 
-  // --- Draw.
-  const GLuint target_fbo = factor > 1 ? ss_fbo : samples > 1 ? msaa_fbo : resolve_fbo;
-  g.BindFramebuffer(GL_FRAMEBUFFER, target_fbo);
-  g.Viewport(0, 0, factor * width, factor * height);
-  g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  g.DepthMask(GL_TRUE);
-  g.ClearColor(frame.background.r, frame.background.g, frame.background.b, frame.background.a);
-  g.ClearDepth(1.0);
-  g.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  g.Enable(GL_DEPTH_TEST);
-  g.DepthFunc(GL_LEQUAL);
-  g.Disable(GL_CULL_FACE);
-  if (samples > 1) g.Enable(GL_MULTISAMPLE);
-  // Straight alpha for colour; alpha itself accumulates coverage ("over").
-  g.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-
+  // --- Draw, a band of framebuffer rows at a time (kBandBytes): each band is cleared, drawn
+  // with the projection narrowed to its rows, finished, read back and averaged into its image
+  // rows. Multisampled framebuffers are drawn whole (one band).
+  const int full_rows = factor * height;
+  glm::mat4 band_clip_from_world = clip_from_world;
   for (MeshProgram& p : mesh_programs) p.frame_uniforms_set = false;
   // The item's program variant with this frame's camera and lights loaded.
   const auto program_for = [&](const DrawItem& item) -> Result<MeshProgram*> {
@@ -806,7 +828,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     MeshProgram& p = **program;
     g.UseProgram(p.id);
     if (!p.frame_uniforms_set) {
-      g.UniformMatrix4fv(p.u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
+      g.UniformMatrix4fv(p.u.clip_from_world, 1, GL_FALSE, glm::value_ptr(band_clip_from_world));
       g.Uniform3fv(p.u.light_direction, shaders::kMaxLights, light_direction);
       g.Uniform3fv(p.u.light_colour, shaders::kMaxLights, light_colour);
       g.Uniform3fv(p.u.ambient, 1, glm::value_ptr(frame.ambient));
@@ -892,10 +914,6 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     collect_outline(*item);
     translucent_lines.emplace_back(first, lines.size() - first);
   }
-  g.UseProgram(line_program);
-  g.UniformMatrix4fv(line_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(clip_from_world));
-  g.Uniform2f(line_u.viewport, static_cast<float>(factor * width), static_cast<float>(factor * height));
-  g.Uniform1i(line_u.use_vertex_colour, 1);
   if (!lines.empty()) {
     g.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
     const auto bytes = static_cast<GLsizeiptr>(lines.size() * sizeof(LineInstance));
@@ -907,88 +925,120 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     }
   }
 
-  // Opaque surfaces, pushed back slightly so that outlines on them win the depth test.
-  g.Disable(GL_BLEND);
-  g.PolygonOffset(1.0f, 1.0f);
-  g.Enable(GL_POLYGON_OFFSET_FILL);
-  for (const DrawItem& item : items) {
-    if (item.opacity < 1.0f) continue;
-    set_culling(item);
-    if (auto ok = draw_surface(item); !ok) return ok;
-  }
-  g.Disable(GL_POLYGON_OFFSET_FILL);
-  g.Disable(GL_CULL_FACE);
-
-  // Lines and opaque outlines (depth tested, blended where translucent).
-  g.Enable(GL_BLEND);
-  draw_lines(0, opaque_lines);
-
-  // Translucent surfaces, farthest first; each one's depth first so only its front surface shows.
-  for (std::size_t k = 0; k < translucent.size(); ++k) {
-    const DrawItem& item = *translucent[k];
-    set_culling(item);
-    g.Enable(GL_POLYGON_OFFSET_FILL);
-    g.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    g.DepthMask(GL_TRUE);
-    if (auto ok = draw_surface(item); !ok) return ok;
-    g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    g.DepthMask(GL_FALSE);
-    if (auto ok = draw_surface(item); !ok) return ok;
-    g.Disable(GL_POLYGON_OFFSET_FILL);
-    g.Disable(GL_CULL_FACE);
-    draw_lines(translucent_lines[k].first, translucent_lines[k].second);
-    g.DepthMask(GL_TRUE);
-  }
-  g.BindVertexArray(0);
-
-  // --- Resolve the samples and finish, so that the draw time includes rasterization.
-  // (Supersamples are averaged on the CPU while reading back, below.)
-  if (factor == 1 && samples > 1) {
-    g.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
-    g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
-    g.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
-  g.Finish();
-  if (auto ok = checkGl("drawing the frame"); !ok) return ok;
-  const Clock::time_point drawn = Clock::now();
-  timings.draw_s = std::chrono::duration<double>(drawn - start).count();
-
-  // --- Read back as RGBA (Mesa's memcpy path; GL_RGB goes through a generic conversion), then
-  // average the supersamples, drop alpha and flip rows (GL's row 0 is the bottom) in one pass.
   const int channels = format == PixelFormat::kRgba ? 4 : 3;
   if (image.width != width || image.height != height || image.channels != channels) {
     image = Image(width, height, channels);
   }
-  const int read_width = factor * width, read_height = factor * height;
-  g.BindFramebuffer(GL_READ_FRAMEBUFFER, factor > 1 ? ss_fbo : resolve_fbo);
-  g.PixelStorei(GL_PACK_ALIGNMENT, 4);
-  readback.resize(static_cast<std::size_t>(read_width) * static_cast<std::size_t>(read_height) * 4);
-  g.ReadPixels(0, 0, read_width, read_height, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
-  if (auto ok = checkGl("reading the frame back"); !ok) return ok;
-  // Two halves on two threads for large images (llvmpipe's threads are idle by now).
-  const int split = readback_threads > 1 && height >= kParallelConvertRows &&
-                            std::thread::hardware_concurrency() > 1
-                        ? height / 2
-                        : 0;
-  if (split > 0) {
-    std::thread top([&] { convertRows(image, 0, split); });
-    convertRows(image, split, height);
-    top.join();
-  } else {
-    convertRows(image, 0, height);
+  const int read_width = factor * width;
+  readback.resize(static_cast<std::size_t>(read_width) * static_cast<std::size_t>(band) * 4);
+  timings.draw_s = secondsSince(start);  // the frame's preparation, then each band's drawing
+  timings.readback_s = 0.0;
+  const GLuint target_fbo = samples > 1 && factor == 1 ? msaa_fbo : ss_fbo;
+  const int band_rows = target_fbo == msaa_fbo ? full_rows : band;
+  for (int first = 0; first < full_rows; first += band_rows) {
+    const Clock::time_point band_start = Clock::now();
+    const int rows = std::min(band_rows, full_rows - first);
+    band_clip_from_world = bandFromImage(first, rows, full_rows) * clip_from_world;
+    for (MeshProgram& p : mesh_programs) p.frame_uniforms_set = false;
+    g.BindFramebuffer(GL_FRAMEBUFFER, target_fbo);
+    g.Viewport(0, 0, read_width, rows);
+    g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    g.DepthMask(GL_TRUE);
+    g.ClearColor(frame.background.r, frame.background.g, frame.background.b, frame.background.a);
+    g.ClearDepth(1.0);
+    g.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    g.Enable(GL_DEPTH_TEST);
+    g.DepthFunc(GL_LEQUAL);
+    g.Disable(GL_CULL_FACE);
+    if (samples > 1) g.Enable(GL_MULTISAMPLE);
+    // Straight alpha for colour; alpha itself accumulates coverage ("over").
+    g.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    g.UseProgram(line_program);
+    g.UniformMatrix4fv(line_u.clip_from_world, 1, GL_FALSE, glm::value_ptr(band_clip_from_world));
+    g.Uniform2f(line_u.viewport, static_cast<float>(read_width), static_cast<float>(rows));
+    g.Uniform1i(line_u.use_vertex_colour, 1);
+
+    // Opaque surfaces, pushed back slightly so that outlines on them win the depth test.
+    g.Disable(GL_BLEND);
+    g.PolygonOffset(1.0f, 1.0f);
+    g.Enable(GL_POLYGON_OFFSET_FILL);
+    for (const DrawItem& item : items) {
+      if (item.opacity < 1.0f) continue;
+      set_culling(item);
+      if (auto ok = draw_surface(item); !ok) return ok;
+    }
+    g.Disable(GL_POLYGON_OFFSET_FILL);
+    g.Disable(GL_CULL_FACE);
+
+    // Lines and opaque outlines (depth tested, blended where translucent).
+    g.Enable(GL_BLEND);
+    draw_lines(0, opaque_lines);
+
+    // Translucent surfaces, farthest first; each one's depth first so only its front surface shows.
+    for (std::size_t k = 0; k < translucent.size(); ++k) {
+      const DrawItem& item = *translucent[k];
+      set_culling(item);
+      g.Enable(GL_POLYGON_OFFSET_FILL);
+      g.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      g.DepthMask(GL_TRUE);
+      if (auto ok = draw_surface(item); !ok) return ok;
+      g.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      g.DepthMask(GL_FALSE);
+      if (auto ok = draw_surface(item); !ok) return ok;
+      g.Disable(GL_POLYGON_OFFSET_FILL);
+      g.Disable(GL_CULL_FACE);
+      draw_lines(translucent_lines[k].first, translucent_lines[k].second);
+      g.DepthMask(GL_TRUE);
+    }
+    g.BindVertexArray(0);
+
+    // Resolve the samples (multisampling; supersamples are averaged on the CPU below) and finish,
+    // so that the draw time includes rasterization.
+    GLuint read_fbo = ss_fbo;
+    if (target_fbo == msaa_fbo) {
+      g.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
+      g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);
+      g.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      read_fbo = resolve_fbo;
+    }
+    g.Finish();
+    if (auto ok = checkGl("drawing the frame"); !ok) return ok;
+    const Clock::time_point drawn = Clock::now();
+    timings.draw_s += std::chrono::duration<double>(drawn - band_start).count();
+
+    // Read back as RGBA (Mesa's memcpy path; GL_RGB goes through a generic conversion), then
+    // average the supersamples, drop alpha and flip rows (GL's row 0 is the bottom) in one pass.
+    g.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
+    g.PixelStorei(GL_PACK_ALIGNMENT, 4);
+    g.ReadPixels(0, 0, read_width, rows, GL_RGBA, GL_UNSIGNED_BYTE, readback.data());
+    if (auto ok = checkGl("reading the frame back"); !ok) return ok;
+    // Image rows [top, bottom) come from this band (GL rows [first, first + rows)).
+    const int top = height - (first + rows) / factor, bottom = height - first / factor;
+    // Two halves on two threads for tall bands (llvmpipe's threads are idle by now).
+    const int split = readback_threads > 1 && bottom - top >= kParallelConvertRows &&
+                              std::thread::hardware_concurrency() > 1
+                          ? (top + bottom) / 2
+                          : top;
+    if (split > top) {
+      std::thread upper([&] { convertRows(image, top, split, first); });
+      convertRows(image, split, bottom, first);
+      upper.join();
+    } else {
+      convertRows(image, top, bottom, first);
+    }
+    timings.readback_s += secondsSince(drawn);
   }
-  timings.readback_s = secondsSince(drawn);
   return {};
 }
 
-void Renderer::Impl::convertRows(Image& image, int first, int last) const {
+void Renderer::Impl::convertRows(Image& image, int first, int last, int band_first) const {
   const int channels = image.channels;
   const std::size_t read_row = static_cast<std::size_t>(factor * width) * 4;
   for (int y = first; y < last; ++y) {
-    // Output row y (top first) comes from the factor rows starting at GL row factor·(height−1−y).
-    const std::uint8_t* in = readback.data() + static_cast<std::size_t>(factor) *
-                                                   static_cast<std::size_t>(height - 1 - y) *
-                                                   read_row;
+    // Output row y (top first) comes from the factor rows starting at GL row factor·(height−1−y),
+    // row factor·(height−1−y) − band_first of the band in `readback`.
+    const int gl_row = factor * (height - 1 - y) - band_first;
+    const std::uint8_t* in = readback.data() + static_cast<std::size_t>(gl_row) * read_row;
     std::uint8_t* out = image.pixels.data() + static_cast<std::size_t>(y) * width * channels;
     averageRow(in, read_row, factor, width, out, channels);
   }

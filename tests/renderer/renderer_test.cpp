@@ -85,8 +85,12 @@ bool rayHitsBox(const Camera& camera, int x, int y, int w, int h_px, const glm::
   return t1 >= t0 && t1 > 0.0f;
 }
 
-TEST(Renderer, CubeCoversTheSilhouetteOfTheCameraModel) {
-  DQANIM_RENDERER_OR_SKIP(renderer, 1);
+/// The cube test at w × h with one sample per pixel: GL covers exactly the pixels whose centre is
+/// inside the projected faces, computed here by casting a ray per pixel from the camera model.
+void expectCubeCoversItsSilhouette(int w, int h) {
+  auto created = makeRenderer(1, GlBackend::kAuto, w, h);
+  if (!created) GTEST_SKIP() << "no GL here: " << created.error().message;
+  Renderer& renderer = *created;
   auto cube = renderer.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok()) << cube.error().message;
   Frame f = plainFrame();
@@ -102,34 +106,41 @@ TEST(Renderer, CubeCoversTheSilhouetteOfTheCameraModel) {
   auto image = renderer.render(f);
   ASSERT_TRUE(image.ok()) << image.error().message;
 
-  std::vector<bool> expected(kSize * kSize);
+  std::vector<bool> expected(static_cast<std::size_t>(w) * h);
   int expected_count = 0;
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
-      expected[y * kSize + x] = rayHitsBox(f.camera, x, y, kSize, kSize, m.world_from_body, 1.0f);
-      expected_count += expected[y * kSize + x];
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      expected[y * w + x] = rayHitsBox(f.camera, x, y, w, h, m.world_from_body, 1.0f);
+      expected_count += expected[y * w + x];
     }
   }
-  ASSERT_GT(expected_count, 300);  // the cube fills a good part of the picture
-  ASSERT_LT(expected_count, kSize * kSize - 300);
-  // With one sample per pixel GL covers exactly the pixels whose centre is inside the projected
-  // faces. Ties on an edge can go either way (rasterizer fill rules vs. float ray tests), so a
-  // mismatch is allowed only on the expected silhouette's boundary, and only a few of them.
+  ASSERT_GT(expected_count, w * h / 14);  // the cube fills a good part of the picture
+  ASSERT_LT(expected_count, w * h - w * h / 14);
+  // Ties on an edge can go either way (rasterizer fill rules vs. float ray tests), so a mismatch
+  // is allowed only on the expected silhouette's boundary, and only a few of them.
   int mismatches = 0;
-  for (int y = 0; y < kSize; ++y) {
-    for (int x = 0; x < kSize; ++x) {
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
       const bool covered = rgb(*image, x, y) != std::array<std::uint8_t, 3>{51, 102, 153};
-      if (covered == expected[y * kSize + x]) continue;
+      if (covered == expected[y * w + x]) continue;
       ++mismatches;
       bool boundary = false;
       for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
-        const int u = std::clamp(x + dx, 0, kSize - 1), v = std::clamp(y + dy, 0, kSize - 1);
-        boundary |= expected[v * kSize + u] != expected[y * kSize + x];
+        const int u = std::clamp(x + dx, 0, w - 1), v = std::clamp(y + dy, 0, h - 1);
+        boundary |= expected[v * w + u] != expected[y * w + x];
       }
       EXPECT_TRUE(boundary) << "pixel " << x << "," << y << " is off the silhouette's edge";
     }
   }
-  EXPECT_LE(mismatches, 4) << "of " << expected_count << " covered pixels";
+  EXPECT_LE(mismatches, 4 * w / kSize) << "of " << expected_count << " covered pixels";
+}
+
+TEST(Renderer, CubeCoversTheSilhouetteOfTheCameraModel) { expectCubeCoversItsSilhouette(kSize, kSize); }
+
+TEST(Renderer, CubeCoversTheSilhouetteAcrossTheBandsOfALargeFrame) {
+  // 1600×1200 single-sampled is drawn in 3 bands of rows (2 MiB each: renderer.cpp kBandBytes),
+  // each with its own narrowed projection; the silhouette must not notice.
+  expectCubeCoversItsSilhouette(1600, 1200);
 }
 
 TEST(Renderer, OrthographicCubeFromAboveIsAnExactSquare) {
@@ -207,6 +218,45 @@ std::set<std::array<std::uint8_t, 3>> distinctColours(const Image& image) {
     for (int x = 0; x < image.width; ++x) colours.insert(rgb(image, x, y));
   }
   return colours;
+}
+
+TEST(Renderer, BandsLeaveNoSeam) {
+  // A translucent square over the whole 640×480 frame, 2 × 2-supersampled (5 bands of 204
+  // framebuffer rows): a row drawn twice or missed at a band boundary would differ from the rest.
+  auto created = makeRenderer(4, GlBackend::kAuto, 640, 480);
+  if (!created) GTEST_SKIP() << "no GL here: " << created.error().message;
+  Renderer& renderer = *created;
+  auto plane = renderer.addMesh(makePlane(40.0f));
+  ASSERT_TRUE(plane.ok());
+  Frame f = faceOnSquare(*plane);
+  f.meshes[0].opacity = 0.5f;
+  f.meshes[0].world_from_body = glm::mat4(1.0f);
+  Polyline line;  // and a diagonal line crossing every band
+  line.points = {{-4.0f, -3.0f, 0.1f}, {4.0f, 3.0f, 0.1f}};
+  line.width_px = 3.0f;
+  f.polylines.push_back(line);
+  auto image = renderer.render(f);
+  ASSERT_TRUE(image.ok()) << image.error().message;
+  const auto square = rgb(*image, 5, 5);
+  EXPECT_NE(square, (std::array<std::uint8_t, 3>{51, 102, 153}));
+  int line_pixels_per_row_min = 1 << 30, line_pixels_per_row_max = 0;
+  for (int y = 0; y < 480; ++y) {
+    int on_line = 0;
+    for (int x = 0; x < 640; ++x) {
+      const auto c = rgb(*image, x, y);
+      if (c == square) continue;
+      ++on_line;
+      // Everything else is the line, whose image runs through the centre with slope 3/4.
+      const double expected_x = 320.0 + (239.5 - y) * 4.0 / 3.0;
+      EXPECT_LT(std::abs(x - expected_x), 8.0) << x << "," << y;
+    }
+    if (y > 20 && y < 460) {
+      line_pixels_per_row_min = std::min(line_pixels_per_row_min, on_line);
+      line_pixels_per_row_max = std::max(line_pixels_per_row_max, on_line);
+    }
+  }
+  EXPECT_GE(line_pixels_per_row_min, 3) << "the line is unbroken";
+  EXPECT_LE(line_pixels_per_row_max - line_pixels_per_row_min, 2) << "and equally wide everywhere";
 }
 
 TEST(Renderer, FourSamplesGivePartialCoverageOnEdgesWhereOneDoesNot) {
