@@ -61,7 +61,8 @@ struct RenderedFrame {
 
 class RenderPool {
  public:
-  /// Creates the renderers. Each one after the first needs a private copy of the GL library;
+  /// Creates the renderers. Each one needs a private copy of the GL library (OSMesa only: with
+  /// EGL the pool has one renderer);
   /// when glibc cannot load another (no namespace left, or the library refuses), the pool stops
   /// growing and works with the renderers it has (renderers() tells how many). Renderers sharing
   /// one library would only take turns on its rasterizer. Errors: the first renderer cannot be

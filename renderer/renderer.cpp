@@ -170,6 +170,31 @@ std::vector<Edge> extractEdges(const Mesh& mesh, bool& closed) {
   return edges;
 }
 
+/// Framebuffer rows (GL rows, bottom first) that a draw can touch: a band of rows skips the draws
+/// that lie wholly outside it.
+struct RowRange {
+  float lo = -std::numeric_limits<float>::infinity();
+  float hi = std::numeric_limits<float>::infinity();
+  bool overlaps(int first, int rows) const {
+    return hi >= static_cast<float>(first) && lo <= static_cast<float>(first + rows);
+  }
+};
+
+/// The rows of `total` that the images of `points` span, widened by `margin` rows; all rows
+/// when a point is at or behind the eye (its image is unbounded; the near plane clips it).
+template <class Points>
+RowRange rowsOf(const glm::mat4& clip_from_world, const Points& points, int total, float margin) {
+  RowRange r{std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()};
+  for (const glm::vec3& p : points) {
+    const glm::vec4 c = clip_from_world * glm::vec4(p, 1.0f);
+    if (!(c.w > 1e-6f)) return RowRange{};
+    const float row = (c.y / c.w + 1.0f) * 0.5f * static_cast<float>(total);
+    r.lo = std::min(r.lo, row - margin);
+    r.hi = std::max(r.hi, row + margin);
+  }
+  return r;
+}
+
 /// A draw of one uploaded mesh with everything the mesh shader needs.
 struct DrawItem {
   const GpuMesh* mesh = nullptr;
@@ -181,6 +206,7 @@ struct DrawItem {
   float shininess = 48.0f;
   float depth = 0.0f;  // view depth of the bounds centre, for sorting translucent items
   std::size_t order = 0;
+  RowRange rows;  // framebuffer rows its bounds can cover
 };
 
 /// Maps the clip space of the whole framebuffer to that of its rows [first, first + rows) of
@@ -211,8 +237,8 @@ constexpr int kParallelConvertRows = 128;
 /// each band cleared, drawn, read back and averaged before the next: the band stays in the
 /// processor's caches, where a whole 2 × 2-supersampled 640×480 frame (9.8 MB) does not. Clear,
 /// readback and averaging were memory-bound. Measured on the 640×480 reference frame (CPU per
-/// frame, one thread): whole frame 7.2 ms, 4 MiB bands 7.4, 2 MiB 6.5, 1 MiB 7.0 (every band
-/// draws the whole frame's geometry again, clipped), 0.5 MiB 7.8; docs/performance.md.
+/// frame, one thread): whole frame 7.2 ms, 4 MiB bands 7.4, 2 MiB 6.5, 1 MiB 7.0, 0.5 MiB 7.8
+/// (before each band skipped the draws outside it); docs/performance.md.
 constexpr std::size_t kBandBytes = std::size_t{2} << 20;
 /// The largest supersampling factor per axis (16 samples per pixel).
 constexpr int kMaxSupersampleFactor = 4;
@@ -914,14 +940,58 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     collect_outline(*item);
     translucent_lines.emplace_back(first, lines.size() - first);
   }
-  if (!lines.empty()) {
+  const GLuint target_fbo = samples > 1 && factor == 1 ? msaa_fbo : ss_fbo;
+  const int band_rows = target_fbo == msaa_fbo ? full_rows : band;
+  const int band_count = (full_rows + band_rows - 1) / band_rows;
+
+  // Segment groups: the opaque ones (grids, polylines, opaque outlines), then each translucent
+  // item's outlines. With several bands, each band gets its own copy of the segments that can
+  // reach it (in their order), so that no band processes the whole frame's lines again.
+  std::vector<std::pair<std::size_t, std::size_t>> groups{{0, opaque_lines}};
+  groups.insert(groups.end(), translucent_lines.begin(), translucent_lines.end());
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> band_groups(
+      static_cast<std::size_t>(band_count), groups);
+  std::vector<LineInstance> banded;
+  if (band_count > 1) {
+    for (DrawItem& item : items) {
+      const Bounds& b = item.mesh->bounds;
+      std::array<glm::vec3, 8> corners;
+      for (int c = 0; c < 8; ++c) {
+        corners[static_cast<std::size_t>(c)] = glm::vec3(
+            item.world_from_body * glm::vec4((c & 1) ? b.max.x : b.min.x,
+                                             (c & 2) ? b.max.y : b.min.y,
+                                             (c & 4) ? b.max.z : b.min.z, 1.0f));
+      }
+      item.rows = rowsOf(clip_from_world, corners, full_rows, 2.0f);
+    }
+    std::vector<RowRange> segment_rows(lines.size());
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const LineInstance& l = lines[i];
+      const std::array<glm::vec3, 2> ends{glm::vec3(l.p0[0], l.p0[1], l.p0[2]),
+                                          glm::vec3(l.p1[0], l.p1[1], l.p1[2])};
+      segment_rows[i] = rowsOf(clip_from_world, ends, full_rows, 0.5f * l.width + 2.0f);
+    }
+    for (int b = 0; b < band_count; ++b) {
+      const int band_first = b * band_rows;
+      const int rows = std::min(band_rows, full_rows - band_first);
+      for (std::size_t k = 0; k < groups.size(); ++k) {
+        const std::size_t start_index = banded.size();
+        for (std::size_t i = groups[k].first; i < groups[k].first + groups[k].second; ++i) {
+          if (segment_rows[i].overlaps(band_first, rows)) banded.push_back(lines[i]);
+        }
+        band_groups[static_cast<std::size_t>(b)][k] = {start_index, banded.size() - start_index};
+      }
+    }
+  }
+  const std::vector<LineInstance>& uploaded = band_count > 1 ? banded : lines;
+  if (!uploaded.empty()) {
     g.BindBuffer(GL_ARRAY_BUFFER, line_vbo);
-    const auto bytes = static_cast<GLsizeiptr>(lines.size() * sizeof(LineInstance));
-    if (lines.size() > line_capacity) {
-      line_capacity = lines.size();
-      g.BufferData(GL_ARRAY_BUFFER, bytes, lines.data(), GL_STREAM_DRAW);
+    const auto bytes = static_cast<GLsizeiptr>(uploaded.size() * sizeof(LineInstance));
+    if (uploaded.size() > line_capacity) {
+      line_capacity = uploaded.size();
+      g.BufferData(GL_ARRAY_BUFFER, bytes, uploaded.data(), GL_STREAM_DRAW);
     } else {
-      g.BufferSubData(GL_ARRAY_BUFFER, 0, bytes, lines.data());
+      g.BufferSubData(GL_ARRAY_BUFFER, 0, bytes, uploaded.data());
     }
   }
 
@@ -933,11 +1003,10 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   readback.resize(static_cast<std::size_t>(read_width) * static_cast<std::size_t>(band) * 4);
   timings.draw_s = secondsSince(start);  // the frame's preparation, then each band's drawing
   timings.readback_s = 0.0;
-  const GLuint target_fbo = samples > 1 && factor == 1 ? msaa_fbo : ss_fbo;
-  const int band_rows = target_fbo == msaa_fbo ? full_rows : band;
   for (int first = 0; first < full_rows; first += band_rows) {
     const Clock::time_point band_start = Clock::now();
     const int rows = std::min(band_rows, full_rows - first);
+    const auto& band_lines = band_groups[static_cast<std::size_t>(first / band_rows)];
     band_clip_from_world = bandFromImage(first, rows, full_rows) * clip_from_world;
     for (MeshProgram& p : mesh_programs) p.frame_uniforms_set = false;
     g.BindFramebuffer(GL_FRAMEBUFFER, target_fbo);
@@ -963,7 +1032,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     g.PolygonOffset(1.0f, 1.0f);
     g.Enable(GL_POLYGON_OFFSET_FILL);
     for (const DrawItem& item : items) {
-      if (item.opacity < 1.0f) continue;
+      if (item.opacity < 1.0f || !item.rows.overlaps(first, rows)) continue;
       set_culling(item);
       if (auto ok = draw_surface(item); !ok) return ok;
     }
@@ -972,11 +1041,15 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
 
     // Lines and opaque outlines (depth tested, blended where translucent).
     g.Enable(GL_BLEND);
-    draw_lines(0, opaque_lines);
+    draw_lines(band_lines[0].first, band_lines[0].second);
 
     // Translucent surfaces, farthest first; each one's depth first so only its front surface shows.
     for (std::size_t k = 0; k < translucent.size(); ++k) {
       const DrawItem& item = *translucent[k];
+      if (!item.rows.overlaps(first, rows)) {
+        draw_lines(band_lines[k + 1].first, band_lines[k + 1].second);
+        continue;
+      }
       set_culling(item);
       g.Enable(GL_POLYGON_OFFSET_FILL);
       g.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
@@ -987,7 +1060,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
       if (auto ok = draw_surface(item); !ok) return ok;
       g.Disable(GL_POLYGON_OFFSET_FILL);
       g.Disable(GL_CULL_FACE);
-      draw_lines(translucent_lines[k].first, translucent_lines[k].second);
+      draw_lines(band_lines[k + 1].first, band_lines[k + 1].second);
       g.DepthMask(GL_TRUE);
     }
     g.BindVertexArray(0);

@@ -92,6 +92,11 @@ Result<Mesh> buildMesh(const MeshSpec& spec) {
 }
 
 Result<BodyMeshes> uploadBodyMeshes(Renderer& renderer, const Scene& scene) {
+  return uploadBodyMeshes([&](const Mesh& mesh) { return renderer.addMesh(mesh); }, scene);
+}
+
+Result<BodyMeshes> uploadBodyMeshes(const std::function<Result<MeshHandle>(const Mesh&)>& upload,
+                                    const Scene& scene) {
   BodyMeshes out;
   std::map<std::string, std::size_t> uploaded;  // key → first body with it
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -104,7 +109,7 @@ Result<BodyMeshes> uploadBodyMeshes(Renderer& renderer, const Scene& scene) {
     const std::string where = "/bodies/" + std::to_string(i) + "/mesh: ";
     auto mesh = buildMesh(scene.bodies[i].mesh);
     if (!mesh) return Error{where + mesh.error().message};
-    auto handle = renderer.addMesh(*mesh);
+    auto handle = upload(*mesh);
     if (!handle) return Error{where + handle.error().message};
     uploaded.emplace(key, i);
     out.handles.push_back(*handle);

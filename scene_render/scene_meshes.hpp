@@ -4,6 +4,7 @@
 /// docs/scene-format.md says (every primitive centred on the body's origin, axial ones along z),
 /// and uploaded to a Renderer once per distinct spec.
 
+#include <functional>
 #include <vector>
 
 #include "common/result.hpp"
@@ -33,5 +34,8 @@ struct BodyMeshes {
 /// (the same primitive and sizes, or the same file and scale) share one upload. Errors name the
 /// body: "/bodies/3/mesh: …".
 Result<BodyMeshes> uploadBodyMeshes(Renderer& renderer, const Scene& scene);
+/// As above, uploading with `upload` (e.g. RenderPool::addMesh()).
+Result<BodyMeshes> uploadBodyMeshes(const std::function<Result<MeshHandle>(const Mesh&)>& upload,
+                                    const Scene& scene);
 
 }  // namespace dqanim::scene

@@ -162,6 +162,11 @@ bool hasWord(const char* list, std::string_view word) {
 class EglContext final : public GlContext {
  public:
   static Result<std::unique_ptr<GlContext>> create(GlLibrary copy) {
+    if (copy == GlLibrary::kPrivate) {
+      // Debian's libEGL is glvnd's dispatcher, which crashed (SIGSEGV in eglInitialize) when
+      // loaded with dlmopen(); only OSMesa gets private copies.
+      return Error{"EGL has no private library copies (only OSMesa does)"};
+    }
     auto library = openLibrary({"libEGL.so.1", "libEGL.so"}, copy);
     if (!library) return Error{"libEGL could not be opened (" + library.error().message + ")"};
     EglFunctions f;

@@ -44,7 +44,8 @@ enum class GlLibrary {
   /// rasterizer); contexts on private copies rasterize at the same time. Costs one more copy of
   /// Mesa and LLVM in memory (their code pages are shared with the other copies). Every private
   /// context takes a new link namespace that stays loaded (glibc has 16 per process); creation
-  /// fails when they are used up.
+  /// fails when they are used up. OSMesa only: glvnd's libEGL crashed under dlmopen(), so an EGL
+  /// context on a private copy is refused with an error.
   kPrivate,
 };
 

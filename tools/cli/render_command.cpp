@@ -35,6 +35,7 @@ struct RenderArguments {
   bool quiet = false;
   bool stats = false;
   std::string video;
+  int jobs = 0;
 };
 
 constexpr const char* kDescription =
@@ -58,6 +59,9 @@ constexpr const char* kDescription =
     "Interrupting (SIGINT, SIGTERM): the frames in flight are finished or dropped, only complete\n"
     "files remain, and the exit status is 1; `--resume` then finishes the sequence with the same\n"
     "bytes as an uninterrupted render. A second signal ends the process at once.\n"
+    "\n"
+    "Speed: frames are drawn by several renderers at once (--jobs; by default one per core, at\n"
+    "most 4), each with its own copy of the GL library; the bytes are those of one renderer.\n"
     "\n"
     "Output: a progress bar (frames, frames/s, ETA) when stderr is a terminal, one summary line\n"
     "otherwise, nothing with --quiet. --stats adds the time split (pose evaluation, draw,\n"
@@ -148,7 +152,7 @@ int runRender(const RenderArguments& args) {
   }
 
   int exit_code = kExitSuccess;
-  auto gl = createSceneGl(*input, args.gl, exit_code);
+  auto gl = createScenePool(*input, args.gl, args.jobs, exit_code);
   if (!gl) return exit_code;
   const scene::SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
                               static_cast<double>(s.output.width) / s.output.height);
@@ -169,6 +173,38 @@ int runRender(const RenderArguments& args) {
   const Clock::time_point start = Clock::now();
   std::optional<Error> failure;
   int done = 0;
+  // A frame back from the pool (in frame order): to the video, then to the writer.
+  const auto finish_frame = [&](RenderedFrame& frame) -> bool {
+    stats.draw_s += frame.timings.draw_s;
+    stats.readback_s += frame.timings.readback_s;
+    if (video) {
+      const Clock::time_point t0 = Clock::now();
+      if (auto ok = video->write(frame.image); !ok) {
+        failure = ok.error();
+        return false;
+      }
+      stats.video_s += since(t0);
+    }
+    if (auto ok = writer->submit(static_cast<int>(frame.tag), std::move(frame.image)); !ok) {
+      failure = ok.error();
+      return false;
+    }
+    ++stats.rendered;
+    progress.update(++done);
+    return true;
+  };
+  // Finishes every frame in flight (false on a failure).
+  const auto drain = [&]() -> bool {
+    for (;;) {
+      auto next = gl->pool.next();
+      if (!next) {
+        failure = next.error();
+        return false;
+      }
+      if (!*next) return true;
+      if (!finish_frame(**next)) return false;
+    }
+  };
   for (int i = range.first; i <= range.last; ++i) {
     if (InterruptGuard::signal() != 0) break;
     const fs::path frame_path = dir / FrameWriter::frameName(i, s.output.frames);
@@ -178,6 +214,8 @@ int runRender(const RenderArguments& args) {
         if (auto existing = completeFrame(frame_path, s.output)) {
           ++stats.skipped;
           if (video) {
+            // The video takes frames in order: the ones in flight first.
+            if (!drain()) break;
             if (auto ok = video->write(*existing); !ok) {
               failure = ok.error();
               break;
@@ -193,29 +231,23 @@ int runRender(const RenderArguments& args) {
     const std::vector<DualQuaterniond> poses = motion->worldPoses(t);
     stats.pose_s += since(t0);
     t0 = Clock::now();
-    const Frame frame = view.frameAt(t, poses);
+    Frame frame = view.frameAt(t, poses);
     stats.frame_build_s += since(t0);
-    Image image = writer->takeRecycledImage();
-    if (auto ok = gl->renderer.renderInto(frame, image); !ok) {
-      failure = ok.error();
+    auto finished = gl->pool.submit(static_cast<std::uint64_t>(i), std::move(frame),
+                                    writer->takeRecycledImage());
+    if (!finished) {
+      failure = finished.error();
       break;
     }
-    stats.draw_s += gl->renderer.lastTimings().draw_s;
-    stats.readback_s += gl->renderer.lastTimings().readback_s;
-    if (video) {
-      t0 = Clock::now();
-      if (auto ok = video->write(image); !ok) {
-        failure = ok.error();
-        break;
-      }
-      stats.video_s += since(t0);
+    if (*finished && !finish_frame(**finished)) break;
+  }
+  // The frames in flight are finished too (also after an interrupt); after a failure, dropped.
+  if (!failure) {
+    drain();
+  } else {
+    while (auto next = gl->pool.next()) {
+      if (!*next) break;
     }
-    if (auto ok = writer->submit(i, std::move(image)); !ok) {
-      failure = ok.error();
-      break;
-    }
-    ++stats.rendered;
-    progress.update(++done);
   }
   if (auto ok = writer->finish(); !ok && !failure) failure = ok.error();
   const double wall = since(start);
@@ -234,18 +266,20 @@ int runRender(const RenderArguments& args) {
     const double fps = wall > 0 ? stats.rendered / wall : 0.0;
     std::printf(
         "frames: %d rendered, %d kept (--resume), %dx%d, %d samples, %s\n"
+        "renderers: %d at once (%d on private GL library copies)\n"
         "wall: %s, %.2f frames/s\n"
         "pose evaluation: %s\n"
         "frame building: %s\n"
-        "draw: %s\n"
-        "readback: %s\n"
+        "draw: %s (summed over renderers)\n"
+        "readback: %s (summed over renderers)\n"
         "encode: %s (summed over %d writer threads)\n"
         "write: %s (summed over writer threads), %llu bytes\n"
         "queue wait: %s\n"
         "video pipe: %s\n"
         "peak RSS: %.1f MiB\n",
-        stats.rendered, stats.skipped, s.output.width, s.output.height, gl->renderer.samples(),
-        gl->renderer.glDescription().c_str(), formatSeconds(wall).c_str(), fps,
+        stats.rendered, stats.skipped, s.output.width, s.output.height, gl->pool.samples(),
+        gl->pool.glDescription().c_str(), gl->pool.renderers(), gl->pool.privateLibraries(),
+        formatSeconds(wall).c_str(), fps,
         formatSeconds(stats.pose_s, 4).c_str(), formatSeconds(stats.frame_build_s, 4).c_str(),
         formatSeconds(stats.draw_s).c_str(), formatSeconds(stats.readback_s).c_str(),
         formatSeconds(out.encode_s).c_str(), writer->options().threads,
@@ -299,6 +333,9 @@ void addRenderCommand(CLI::App& app, int& exit_code) {
   sub->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   sub->add_flag("--stats", args->stats, "print the time split, frames/s and peak memory on stdout");
   sub->add_option("--video", args->video, "also write a video FILE.mp4 or FILE.gif (needs ffmpeg)");
+  sub->add_option("-j,--jobs", args->jobs,
+                  "renderers drawing at once (default: one per core, at most 4; 1 = one)")
+      ->check(CLI::Range(1, kMaxRenderPoolSize));
   sub->callback([args, &exit_code] { exit_code = runRender(*args); });
 }
 

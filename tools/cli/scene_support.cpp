@@ -70,20 +70,26 @@ bool applyOutputOptions(scene::Scene& scene, const std::string& size, int sample
   return true;
 }
 
+namespace {
+/// `--gl` as a backend; prints the error and sets exit_code on a bad value.
+std::optional<GlBackend> backendOption(const std::string& gl, int& exit_code) {
+  if (gl.empty()) return GlBackend::kAuto;
+  auto parsed = parseGlBackend(gl);
+  if (!parsed) {
+    std::cerr << "dqanim: --gl: " << parsed.error().message << "\n";
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
+  return *parsed;
+}
+}  // namespace
+
 std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string& gl,
                                      int& exit_code) {
-  GlBackend backend = GlBackend::kAuto;
-  if (!gl.empty()) {
-    auto parsed = parseGlBackend(gl);
-    if (!parsed) {
-      std::cerr << "dqanim: --gl: " << parsed.error().message << "\n";
-      exit_code = kExitBadInput;
-      return std::nullopt;
-    }
-    backend = *parsed;
-  }
+  const std::optional<GlBackend> backend = backendOption(gl, exit_code);
+  if (!backend) return std::nullopt;
   const scene::OutputSettings& out = input.scene.output;
-  auto renderer = Renderer::create(out.width, out.height, out.samples, backend);
+  auto renderer = Renderer::create(out.width, out.height, out.samples, *backend);
   if (!renderer) {
     std::cerr << "dqanim: " << renderer.error().message << "\n";
     exit_code = kExitFailure;
@@ -96,6 +102,33 @@ std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string&
     return std::nullopt;
   }
   return SceneGl{std::move(*renderer), std::move(*meshes)};
+}
+
+std::optional<ScenePool> createScenePool(const SceneInput& input, const std::string& gl, int jobs,
+                                         int& exit_code) {
+  const std::optional<GlBackend> backend = backendOption(gl, exit_code);
+  if (!backend) return std::nullopt;
+  const scene::OutputSettings& out = input.scene.output;
+  RenderPoolOptions options;
+  options.width = out.width;
+  options.height = out.height;
+  options.samples = out.samples;
+  options.backend = *backend;
+  options.renderers = jobs;
+  auto pool = RenderPool::create(options);
+  if (!pool) {
+    std::cerr << "dqanim: " << pool.error().message << "\n";
+    exit_code = kExitFailure;
+    return std::nullopt;
+  }
+  auto meshes = scene::uploadBodyMeshes([&](const Mesh& mesh) { return pool->addMesh(mesh); },
+                                        input.scene);
+  if (!meshes) {
+    std::cerr << "dqanim: " << input.path.string() << ": " << meshes.error().message << "\n";
+    exit_code = kExitBadInput;
+    return std::nullopt;
+  }
+  return ScenePool{std::move(*pool), std::move(*meshes)};
 }
 
 namespace {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "common/result.hpp"
+#include "renderer/render_pool.hpp"
 #include "renderer/renderer.hpp"
 #include "scene/frame_range.hpp"
 #include "scene/scene_file.hpp"
@@ -56,6 +57,16 @@ struct SceneGl {
 /// kExitFailure when no GL context can be made) on failure.
 std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string& gl,
                                      int& exit_code);
+
+/// The GL side of `render`: a pool of renderers (renderer/render_pool.hpp) with the meshes.
+struct ScenePool {
+  RenderPool pool;
+  scene::BodyMeshes meshes;
+};
+
+/// As createSceneGl(), with `jobs` renderers (0: one per core, at most kMaxRenderPoolSize).
+std::optional<ScenePool> createScenePool(const SceneInput& input, const std::string& gl, int jobs,
+                                         int& exit_code);
 
 /// SIGINT and SIGTERM set a flag instead of killing the process while a guard lives, so that a
 /// render finishes (or drops) the frame in flight and leaves only complete files. A second signal
