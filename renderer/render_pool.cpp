@@ -131,9 +131,16 @@ Result<RenderPool> RenderPool::create(const RenderPoolOptions& options) {
     // A pool of one needs no private copy; a larger one does for every renderer, so that none
     // shares a rasterizer with the others or with renderers elsewhere in the process.
     const GlLibrary library = wanted == 1 ? GlLibrary::kShared : GlLibrary::kPrivate;
-    s->worker->post([&, s, library] {
+    // The pool fills the cores with renderers; each one's llvmpipe gets the cores left per
+    // renderer, and rasterizes on the renderer's own thread when that is one core or less (no
+    // hand-off to helper threads: 4% more frames/s with two renderers on two cores).
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int per_renderer = cores / wanted;
+    const int rasterizer_threads = per_renderer <= 1 ? 0 : per_renderer;
+    s->worker->post([&, s, library, rasterizer_threads] {
       auto created = Renderer::create(options.width, options.height, options.samples,
-                                      options.backend, options.antialiasing, library);
+                                      options.backend, options.antialiasing, library,
+                                      rasterizer_threads);
       if (!created && k == 0 && library == GlLibrary::kPrivate) {
         // No private copy at all (e.g. dlmopen() unsupported): one renderer on the shared one.
         created = Renderer::create(options.width, options.height, options.samples,

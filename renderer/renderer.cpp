@@ -580,8 +580,9 @@ struct Renderer::Impl {
 };
 
 Result<Renderer> Renderer::create(int width, int height, int samples, GlBackend backend,
-                                  Antialiasing antialiasing, GlLibrary library) {
-  auto context = GlContext::create(backend, library);
+                                  Antialiasing antialiasing, GlLibrary library,
+                                  int rasterizer_threads) {
+  auto context = GlContext::create(backend, library, rasterizer_threads);
   if (!context) return context.error();
   auto impl = std::make_unique<Impl>();
   impl->context = std::move(*context);

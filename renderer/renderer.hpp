@@ -67,11 +67,13 @@ class Renderer {
   /// shader that does not compile. A sample count the driver lacks is rounded up by GL (see
   /// samples()).
   /// `library`: the shared or a private copy of the GL library (GlLibrary; RenderPool uses
-  /// private copies so that its renderers rasterize at the same time).
+  /// private copies so that its renderers rasterize at the same time), with llvmpipe's
+  /// `rasterizer_threads` for a private copy (GlContext::create()).
   static Result<Renderer> create(int width, int height, int samples = 4,
                                  GlBackend backend = GlBackend::kAuto,
                                  Antialiasing antialiasing = Antialiasing::kSupersample,
-                                 GlLibrary library = GlLibrary::kShared);
+                                 GlLibrary library = GlLibrary::kShared,
+                                 int rasterizer_threads = -1);
 
   Renderer(Renderer&&) noexcept;
   Renderer& operator=(Renderer&&) noexcept;

@@ -8,7 +8,9 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace dqanim {
@@ -29,11 +31,28 @@ std::string hex(long value) {
 /// LLVM when a new context on another thread compiled its first shader (measured with Mesa 22.3;
 /// see docs/performance.md). Each private context therefore takes a namespace of its own, of
 /// the 16 glibc has.
-Result<void*> openLibrary(std::initializer_list<const char*> names, GlLibrary library) {
+Result<void*> openLibrary(std::initializer_list<const char*> names, GlLibrary library,
+                          int rasterizer_threads) {
   std::string reasons;
   for (const char* name : names) {
-    void* handle = library == GlLibrary::kPrivate ? dlmopen(LM_ID_NEWLM, name, RTLD_NOW | RTLD_LOCAL)
-                                                  : dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    void* handle = nullptr;
+    if (library == GlLibrary::kShared) {
+      handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    } else {
+      // The namespace's own C library first, so that the copy can have an environment of its
+      // own: llvmpipe reads LP_NUM_THREADS from it when its first context is created. The
+      // process's environment is left alone (and a value the user set there is kept).
+      void* libc = dlmopen(LM_ID_NEWLM, "libc.so.6", RTLD_NOW | RTLD_LOCAL);
+      Lmid_t lmid = LM_ID_NEWLM;
+      if (libc != nullptr && dlinfo(libc, RTLD_DI_LMID, &lmid) == 0) {
+        using SetEnv = int (*)(const char*, const char*, int);
+        auto set_env = reinterpret_cast<SetEnv>(dlsym(libc, "setenv"));
+        if (set_env != nullptr && rasterizer_threads >= 0 && std::getenv("LP_NUM_THREADS") == nullptr) {
+          set_env("LP_NUM_THREADS", std::to_string(rasterizer_threads).c_str(), 1);
+        }
+      }
+      handle = dlmopen(lmid, name, RTLD_NOW | RTLD_LOCAL);
+    }
     if (handle != nullptr) return handle;
     const char* why = dlerror();
     if (!reasons.empty()) reasons += "; ";
@@ -63,8 +82,9 @@ using OsmesaGetProcAddress = OSMESAproc (*)(const char*);
 
 class OsmesaContext final : public GlContext {
  public:
-  static Result<std::unique_ptr<GlContext>> create(GlLibrary copy) {
-    auto library = openLibrary({"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}, copy);
+  static Result<std::unique_ptr<GlContext>> create(GlLibrary copy, int rasterizer_threads) {
+    auto library = openLibrary({"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}, copy,
+                               rasterizer_threads);
     if (!library) return Error{"libOSMesa could not be opened (" + library.error().message + ")"};
     OsmesaCreateContextAttribs create_attribs = nullptr;
     OsmesaDestroyContext destroy = nullptr;
@@ -162,12 +182,12 @@ bool hasWord(const char* list, std::string_view word) {
 class EglContext final : public GlContext {
  public:
   static Result<std::unique_ptr<GlContext>> create(GlLibrary copy) {
-    if (copy == GlLibrary::kPrivate) {
+    if (copy != GlLibrary::kShared) {
       // Debian's libEGL is glvnd's dispatcher, which crashed (SIGSEGV in eglInitialize) when
       // loaded with dlmopen(); only OSMesa gets private copies.
       return Error{"EGL has no private library copies (only OSMesa does)"};
     }
-    auto library = openLibrary({"libEGL.so.1", "libEGL.so"}, copy);
+    auto library = openLibrary({"libEGL.so.1", "libEGL.so"}, copy, -1);
     if (!library) return Error{"libEGL could not be opened (" + library.error().message + ")"};
     EglFunctions f;
     if (auto found = symbol(*library, "libEGL", "eglGetProcAddress", f.get_proc_address); !found) {
@@ -328,12 +348,13 @@ Result<void> GlContext::loadFunctions(GlBackend backend, GLADuserptrloadfunc loa
   return {};
 }
 
-Result<std::unique_ptr<GlContext>> GlContext::create(GlBackend requested, GlLibrary copy) {
+Result<std::unique_ptr<GlContext>> GlContext::create(GlBackend requested, GlLibrary copy,
+                                                     int rasterizer_threads) {
   constexpr const char* kInstall =
       "Install Debian's libosmesa6 (OSMesa), or libegl1, libegl-mesa0 and libgl1-mesa-dri (EGL "
       "with Mesa's llvmpipe software renderer), or choose the other backend with --gl.";
   if (requested == GlBackend::kOsmesa) {
-    auto context = OsmesaContext::create(copy);
+    auto context = OsmesaContext::create(copy, rasterizer_threads);
     if (!context) {
       return Error{"No OpenGL context: OSMesa: " + context.error().message + ". " + kInstall};
     }
@@ -346,7 +367,7 @@ Result<std::unique_ptr<GlContext>> GlContext::create(GlBackend requested, GlLibr
     }
     return context;
   }
-  auto osmesa = OsmesaContext::create(copy);
+  auto osmesa = OsmesaContext::create(copy, rasterizer_threads);
   if (osmesa) return osmesa;
   auto egl = EglContext::create(copy);
   if (egl) return egl;

@@ -65,8 +65,13 @@ class GlContext {
   /// kAuto tries OSMesa, then EGL. On failure the error says what was tried, why each attempt
   /// failed and which Debian packages provide a working backend. The context must offer at least
   /// OpenGL 3.3 core.
+  ///
+  /// `rasterizer_threads` (private copies only; ignored for the shared one, and when the process
+  /// environment sets LP_NUM_THREADS): llvmpipe's LP_NUM_THREADS for the copy — 0 rasterizes on
+  /// the thread that draws — or −1 for llvmpipe's default (one thread per core).
   static Result<std::unique_ptr<GlContext>> create(GlBackend requested,
-                                                   GlLibrary library = GlLibrary::kShared);
+                                                   GlLibrary library = GlLibrary::kShared,
+                                                   int rasterizer_threads = -1);
 
   virtual ~GlContext() = default;
   GlContext(const GlContext&) = delete;

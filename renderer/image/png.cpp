@@ -1,9 +1,12 @@
 #include "renderer/image/png.hpp"
 
+#include "renderer/image/run_deflate.hpp"
+
 #include <fcntl.h>
 #include <spng.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <libdeflate.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -122,6 +125,49 @@ Error decodeError(std::string_view name, int code, std::span<const std::uint8_t>
 
 }  // namespace
 
+namespace {
+
+void putBigEndian(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int k = 3; k >= 0; --k) out.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
+}
+
+/// Appends a chunk: length, type, data, CRC-32 of type and data (PNG specification §5.3).
+void putChunk(std::vector<std::uint8_t>& out, const char (&type)[5],
+              std::span<const std::uint8_t> data) {
+  putBigEndian(out, static_cast<std::uint32_t>(data.size()));
+  const std::size_t type_at = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data.begin(), data.end());
+  const auto crc = libdeflate_crc32(0, out.data() + type_at, 4 + data.size());
+  putBigEndian(out, static_cast<std::uint32_t>(crc));
+}
+
+/// The PNG of `image` (already validated) with runDeflate() for the pixel data: signature, IHDR,
+/// one IDAT, IEND; rows unfiltered (filter byte 0).
+std::vector<std::uint8_t> encodeWithRuns(const Image& image, std::uint8_t color_type) {
+  const std::size_t row = static_cast<std::size_t>(image.width) * image.channels;
+  std::vector<std::uint8_t> scanlines((row + 1) * static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y) {
+    std::uint8_t* out = scanlines.data() + static_cast<std::size_t>(y) * (row + 1);
+    out[0] = 0;  // filter type None
+    std::memcpy(out + 1, image.pixels.data() + static_cast<std::size_t>(y) * row, row);
+  }
+  const std::vector<std::uint8_t> idat =
+      runDeflate(scanlines, static_cast<std::size_t>(image.channels), row + 1);
+  std::vector<std::uint8_t> png = {137, 80, 78, 71, 13, 10, 26, 10};
+  png.reserve(idat.size() + 64);
+  std::vector<std::uint8_t> ihdr;
+  putBigEndian(ihdr, static_cast<std::uint32_t>(image.width));
+  putBigEndian(ihdr, static_cast<std::uint32_t>(image.height));
+  ihdr.insert(ihdr.end(), {8, color_type, 0, 0, 0});  // depth, colour type, deflate, filters, no interlace
+  putChunk(png, "IHDR", ihdr);
+  putChunk(png, "IDAT", idat);
+  putChunk(png, "IEND", {});
+  return png;
+}
+
+}  // namespace
+
 Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeOptions& options) {
   if (image.width <= 0 || image.height <= 0 || image.width > kMaxPngSide ||
       image.height > kMaxPngSide) {
@@ -155,6 +201,8 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeO
     return Error{"cannot encode a PNG: compression level " +
                  std::to_string(options.compression_level) + " is outside 0–9"};
   }
+
+  if (options.compressor == PngCompressor::kRuns) return encodeWithRuns(image, color_type);
 
   SpngContext ctx(spng_ctx_new(SPNG_CTX_ENCODER));
   if (!ctx) return Error{"cannot encode a PNG: libspng could not create a context (out of memory)"};

@@ -54,7 +54,14 @@ enum class PngFilter { kNone, kSub, kUp, kAverage, kPaeth, kAdaptive };
 /// rendered images with flat areas).
 enum class PngZlibStrategy { kDefault, kFiltered, kRle };
 
+/// Which compressor writes the pixel data: zlib (with the level, filter and strategy below), or
+/// runDeflate() (renderer/image/run_deflate.hpp: only pixel and row repeats, fixed codes, no row
+/// filter; the three settings below are ignored): several times faster on rendered frames, for
+/// larger files.
+enum class PngCompressor { kZlib, kRuns };
+
 struct PngEncodeOptions {
+  PngCompressor compressor = PngCompressor::kZlib;
   int compression_level = 3;            ///< zlib level 0 (store) … 9 (smallest, slowest)
   PngFilter filter = PngFilter::kNone;  ///< row filter (measured: see above)
   PngZlibStrategy strategy = PngZlibStrategy::kDefault;  ///< zlib strategy

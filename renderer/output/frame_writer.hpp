@@ -35,7 +35,9 @@ struct FrameWriterOptions {
   int frame_count = 0;    ///< how many frames the sequence has; sets the name width (≥ 4 digits)
   int threads = 0;        ///< encoding threads; 0 = one less than the hardware threads, at least 1
   int queue_capacity = 0; ///< frames that may wait for a worker; 0 = 2 × threads
-  PngEncodeOptions png;   ///< encoder settings (compression level, filter, strategy)
+  /// Encoder settings. Frames default to the run compressor (PngCompressor::kRuns): on the
+  /// reference frame 3.5× faster than zlib level 3 for 2.5× the bytes (docs/performance.md).
+  PngEncodeOptions png{.compressor = PngCompressor::kRuns};
   /// false: submitted frames are dropped, nothing is encoded or written (`--no-write`, to
   /// measure the render alone).
   bool write = true;

@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
   using namespace dqanim;
   benchmark::RegisterBenchmark(
       "encode/baseline_spng_defaults_l6_adaptive_filtered", encode,
-      PngEncodeOptions{6, PngFilter::kAdaptive, PngZlibStrategy::kFiltered});
+      PngEncodeOptions{PngCompressor::kZlib, 6, PngFilter::kAdaptive, PngZlibStrategy::kFiltered});
   for (int level : {1, 2, 3, 6}) {
     for (PngFilter filter : {PngFilter::kNone, PngFilter::kSub, PngFilter::kUp, PngFilter::kPaeth,
                              PngFilter::kAdaptive}) {
@@ -168,11 +168,12 @@ int main(int argc, char** argv) {
         const std::string name = "encode/l" + std::to_string(level) + "_" + filterName(filter) +
                                  "_" + strategyName(strategy);
         benchmark::RegisterBenchmark(name.c_str(), encode,
-                                     PngEncodeOptions{level, filter, strategy});
+                                     PngEncodeOptions{PngCompressor::kZlib, level, filter, strategy});
       }
     }
   }
   benchmark::RegisterBenchmark("encode/dqanim_default", encode, PngEncodeOptions{});
+  benchmark::RegisterBenchmark("encode/runs", encode, PngEncodeOptions{.compressor = PngCompressor::kRuns});
   benchmark::RegisterBenchmark("decode/dqanim_default_file", decode);
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;

@@ -5,6 +5,7 @@ find_package(nlohmann_json 3 REQUIRED)
 dqanim_add_test(image_test
   SOURCES
     png_test.cpp
+    run_deflate_test.cpp
     image_compare_test.cpp
     atomic_file_test.cpp
     allocation_tracker.cpp

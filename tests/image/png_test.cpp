@@ -51,7 +51,7 @@ TEST(PngRoundTrip, EveryFilterStrategyAndLevelIsLossless) {
     for (PngZlibStrategy strategy :
          {PngZlibStrategy::kDefault, PngZlibStrategy::kFiltered, PngZlibStrategy::kRle}) {
       for (int level : {0, 1, 3, 9}) {
-        auto encoded = encodePng(image, {level, filter, strategy});
+        auto encoded = encodePng(image, {PngCompressor::kZlib, level, filter, strategy});
         ASSERT_TRUE(encoded.ok()) << encoded.error().message;
         EXPECT_EQ(decodeOk(*encoded), image)
             << "filter " << static_cast<int>(filter) << " strategy " << static_cast<int>(strategy)

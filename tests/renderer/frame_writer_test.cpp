@@ -95,9 +95,9 @@ TEST(FrameWriter, WritesEveryFrameUnderItsName) {
   EXPECT_EQ(files, kFrames);
   for (int i = 0; i < kFrames; ++i) {
     const auto path = dir / FrameWriter::frameName(i, kFrames);
-    // The file holds exactly the encoder's bytes for frame i (the codec itself is tested with
-    // renderer/image).
-    auto expected = encodePng(testImage(i));
+    // The file holds exactly the encoder's bytes for frame i with the writer's default settings
+    // (the run compressor; the codec itself is tested with renderer/image).
+    auto expected = encodePng(testImage(i), FrameWriterOptions{}.png);
     ASSERT_TRUE(expected.ok());
     EXPECT_EQ(readBytes(path), *expected) << path;
   }

@@ -36,6 +36,7 @@ struct RenderArguments {
   bool stats = false;
   std::string video;
   int jobs = 0;
+  std::string png = "fast";
 };
 
 constexpr const char* kDescription =
@@ -161,6 +162,7 @@ int runRender(const RenderArguments& args) {
   writer_options.directory = dir;
   writer_options.frame_count = s.output.frames;
   writer_options.write = write;
+  writer_options.png.compressor = args.png == "small" ? PngCompressor::kZlib : PngCompressor::kRuns;
   auto writer = FrameWriter::create(writer_options);
   if (!writer) {
     std::cerr << "dqanim: " << writer.error().message << "\n";
@@ -333,6 +335,10 @@ void addRenderCommand(CLI::App& app, int& exit_code) {
   sub->add_flag("-q,--quiet", args->quiet, "print nothing but errors");
   sub->add_flag("--stats", args->stats, "print the time split, frames/s and peak memory on stdout");
   sub->add_option("--video", args->video, "also write a video FILE.mp4 or FILE.gif (needs ffmpeg)");
+  sub->add_option("--png", args->png,
+                  "PNG compression: fast (pixel and row repeats only; the default) or small (zlib, "
+                  "about 2.5x smaller files, 3x slower to encode)")
+      ->check(CLI::IsMember({"fast", "small"}));
   sub->add_option("-j,--jobs", args->jobs,
                   "renderers drawing at once (default: one per core, at most 4; 1 = one)")
       ->check(CLI::Range(1, kMaxRenderPoolSize));
