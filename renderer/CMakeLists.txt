@@ -33,6 +33,7 @@ add_library(dqanim_renderer STATIC
   mesh_loader.cpp
   renderer.cpp
   render_pool.cpp
+  sample_average.cpp
   shaders.cpp
   output/frame_writer.cpp
 )

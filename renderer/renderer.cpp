@@ -14,6 +14,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "renderer/sample_average.hpp"
 #include "renderer/shaders.hpp"
 
 namespace dqanim {
@@ -242,74 +243,6 @@ constexpr int kParallelConvertRows = 128;
 constexpr std::size_t kBandBytes = std::size_t{2} << 20;
 /// The largest supersampling factor per axis (16 samples per pixel).
 constexpr int kMaxSupersampleFactor = 4;
-
-/// One output row from `factor` RGBA8 rows (`stride` bytes apart) of factor·width pixels: each
-/// factor × factor block averaged per channel, rounded to nearest ((Σ + n/2) / n with n = factor²,
-/// exact integers), written as `channels` (3: alpha dropped, or 4) bytes per pixel.
-template <int kChannels, int kFactor>
-void averageRowFixed(const std::uint8_t* in, std::size_t stride, int width, std::uint8_t* out) {
-  constexpr unsigned kCount = kFactor * kFactor;
-  for (int x = 0; x < width; ++x) {
-    const std::uint8_t* block = in + static_cast<std::size_t>(x) * kFactor * 4;
-    for (int c = 0; c < kChannels; ++c) {
-      unsigned sum = kCount / 2;
-      for (int j = 0; j < kFactor; ++j) {
-        for (int i = 0; i < kFactor; ++i) sum += block[j * stride + i * 4 + c];
-      }
-      out[static_cast<std::size_t>(x) * kChannels + c] = static_cast<std::uint8_t>(sum / kCount);
-    }
-  }
-}
-
-/// averageRowFixed() for factor 2, faster: vertical pair sums into 16 bits first (vectorizes).
-template <int kChannels>
-void averageRow2(const std::uint8_t* in, std::size_t stride, int width, std::uint8_t* out) {
-  constexpr int kChunk = 64;
-  std::uint16_t sums[kChunk * 8];
-  for (int x0 = 0; x0 < width; x0 += kChunk) {
-    const int n = std::min(kChunk, width - x0);
-    const std::uint8_t* a = in + static_cast<std::size_t>(x0) * 8;
-    const std::uint8_t* b = a + stride;
-    for (int i = 0; i < n * 8; ++i) sums[i] = static_cast<std::uint16_t>(a[i] + b[i]);
-    std::uint8_t* o = out + static_cast<std::size_t>(x0) * kChannels;
-    for (int x = 0; x < n; ++x) {
-      for (int c = 0; c < kChannels; ++c) {
-        o[x * kChannels + c] =
-            static_cast<std::uint8_t>((sums[8 * x + c] + sums[8 * x + 4 + c] + 2) >> 2);
-      }
-    }
-  }
-}
-
-template <int kChannels>
-void averageRowChannels(const std::uint8_t* in, std::size_t stride, int factor, int width,
-                        std::uint8_t* out) {
-  switch (factor) {
-    case 1:
-      if constexpr (kChannels == 4) {
-        std::memcpy(out, in, static_cast<std::size_t>(width) * 4);
-      } else {
-        averageRowFixed<kChannels, 1>(in, stride, width, out);
-      }
-      return;
-    case 2:
-      return averageRow2<kChannels>(in, stride, width, out);
-    case 3:
-      return averageRowFixed<kChannels, 3>(in, stride, width, out);
-    default:
-      return averageRowFixed<kChannels, 4>(in, stride, width, out);
-  }
-}
-
-/// See averageRowFixed(); factor 1 to 4, channels 3 or 4.
-void averageRow(const std::uint8_t* in, std::size_t stride, int factor, int width,
-                std::uint8_t* out, int channels) {
-  if (channels == 4) {
-    averageRowChannels<4>(in, stride, factor, width, out);
-  } else {
-    averageRowChannels<3>(in, stride, factor, width, out);
-  }
-}
 
 struct MeshUniforms {
   GLint world_from_body, normal_matrix, clip_from_world, colour, opacity, light_direction,

@@ -5,6 +5,7 @@ dqanim_add_test(renderer_mesh_test
     mesh_loader_test.cpp
     pose_conversion_test.cpp
     frame_writer_test.cpp
+    sample_average_test.cpp
   LIBS dqanim::renderer dqanim::kinematics
   LABELS renderer)
 target_compile_definitions(renderer_mesh_test PRIVATE
