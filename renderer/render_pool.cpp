@@ -2,6 +2,7 @@
 #include "renderer/render_pool.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -79,11 +80,9 @@ struct Slot {
   bool private_library = false;
   // The frame in flight: set by submit() before the job is posted, read back after wait().
   bool busy = false;
-  std::uint64_t tag = 0;
   Frame frame;
-  Image image;
+  RenderedFrame done;  // tag set by submit(); image, timings and bytes by the job
   Result<void> result;
-  RenderTimings timings;
 };
 
 }  // namespace
@@ -115,7 +114,7 @@ struct RenderPool::Impl {
     slot.busy = false;
     slot.frame = Frame{};  // drop its vectors now rather than at the next submit
     if (!slot.result) return slot.result.error();
-    return std::optional<RenderedFrame>(RenderedFrame{slot.tag, std::move(slot.image), slot.timings});
+    return std::optional<RenderedFrame>(std::move(slot.done));
   }
 };
 
@@ -213,15 +212,22 @@ Result<std::optional<RenderedFrame>> RenderPool::submit(std::uint64_t tag, Frame
     }
   }
   slot.busy = true;
-  slot.tag = tag;
   slot.frame = std::move(frame);
-  slot.image = std::move(image);
+  slot.done = RenderedFrame{};
+  slot.done.tag = tag;
+  slot.done.image = std::move(image);
   ++impl_->submitted;
   Slot* s = &slot;
-  const PixelFormat format = impl_->options.format;
-  s->worker->post([s, format] {
-    s->result = s->renderer->renderInto(s->frame, s->image, format);
-    s->timings = s->renderer->lastTimings();
+  const RenderPoolOptions* options = &impl_->options;
+  s->worker->post([s, options] {
+    s->result = s->renderer->renderInto(s->frame, s->done.image, options->format);
+    s->done.timings = s->renderer->lastTimings();
+    if (s->result && options->after_render) {
+      const auto t0 = std::chrono::steady_clock::now();
+      s->result = options->after_render(s->done);
+      s->done.after_render_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
   });
   if (!status) return status.error();
   return finished;

@@ -25,9 +25,11 @@
 /// Threading: a RenderPool is used from one thread; its renderers never leave their own threads.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/result.hpp"
 #include "renderer/renderer.hpp"
@@ -40,6 +42,15 @@ inline constexpr int kMaxRenderPoolSize = 4;
 /// One renderer per hardware thread, from 1 to kMaxRenderPoolSize.
 int defaultRenderPoolSize();
 
+/// A finished frame.
+struct RenderedFrame {
+  std::uint64_t tag = 0;   ///< as given to submit()
+  Image image;             ///< top row first, as Renderer::render()
+  RenderTimings timings;   ///< of this frame, on the renderer that drew it
+  std::vector<std::uint8_t> bytes;  ///< what RenderPoolOptions::after_render made (e.g. a PNG)
+  double after_render_s = 0.0;      ///< the time after_render took
+};
+
 struct RenderPoolOptions {
   int width = 640;
   int height = 480;
@@ -50,14 +61,12 @@ struct RenderPoolOptions {
   /// How many renderers; 0 = defaultRenderPoolSize(). 1 is a single renderer on the shared
   /// library on a thread of its own.
   int renderers = 0;
+  /// Optional work on each frame right after it is drawn, on the thread of the renderer that
+  /// drew it (e.g. PNG encoding into RenderedFrame::bytes): it then spreads over the pool's
+  /// threads instead of competing with them from another one. An error becomes the frame's.
+  std::function<Result<void>(RenderedFrame&)> after_render;
 };
 
-/// A finished frame.
-struct RenderedFrame {
-  std::uint64_t tag = 0;   ///< as given to submit()
-  Image image;             ///< top row first, as Renderer::render()
-  RenderTimings timings;   ///< of this frame, on the renderer that drew it
-};
 
 class RenderPool {
  public:

@@ -868,6 +868,19 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   std::stable_sort(translucent.begin(), translucent.end(),
                    [](const DrawItem* a, const DrawItem* b) { return a->depth > b->depth; });
   const std::size_t opaque_lines = lines.size();
+  // The segments drawn after the opaque surfaces, in runs of solid and translucent ones (in
+  // their order): solid runs are drawn without blending, which gives the same pixels (alpha 1
+  // blends to the source exactly) for less work.
+  std::vector<std::pair<std::size_t, std::size_t>> line_runs;
+  std::vector<bool> run_blends;
+  for (std::size_t i = 0; i < opaque_lines; ++i) {
+    const bool blend = lines[i].colour[3] < 1.0f;
+    if (line_runs.empty() || run_blends.back() != blend) {
+      line_runs.emplace_back(i, 0);
+      run_blends.push_back(blend);
+    }
+    ++line_runs.back().second;
+  }
   std::vector<std::pair<std::size_t, std::size_t>> translucent_lines;
   for (const DrawItem* item : translucent) {
     const std::size_t first = lines.size();
@@ -878,10 +891,12 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   const int band_rows = target_fbo == msaa_fbo ? full_rows : band;
   const int band_count = (full_rows + band_rows - 1) / band_rows;
 
-  // Segment groups: the opaque ones (grids, polylines, opaque outlines), then each translucent
-  // item's outlines. With several bands, each band gets its own copy of the segments that can
-  // reach it (in their order), so that no band processes the whole frame's lines again.
-  std::vector<std::pair<std::size_t, std::size_t>> groups{{0, opaque_lines}};
+  // Segment groups: the runs drawn after the opaque surfaces (grids, polylines, opaque outlines),
+  // then each translucent item's outlines. With several bands, each band gets its own copy of
+  // the segments that can reach it (in their order), so that no band processes the whole
+  // frame's lines again.
+  std::vector<std::pair<std::size_t, std::size_t>> groups = line_runs;
+  const std::size_t first_item_group = groups.size();
   groups.insert(groups.end(), translucent_lines.begin(), translucent_lines.end());
   std::vector<std::vector<std::pair<std::size_t, std::size_t>>> band_groups(
       static_cast<std::size_t>(band_count), groups);
@@ -973,15 +988,22 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     g.Disable(GL_POLYGON_OFFSET_FILL);
     g.Disable(GL_CULL_FACE);
 
-    // Lines and opaque outlines (depth tested, blended where translucent).
+    // Lines and opaque outlines (depth tested), each run blended or not.
+    for (std::size_t r = 0; r < line_runs.size(); ++r) {
+      if (run_blends[r]) {
+        g.Enable(GL_BLEND);
+      } else {
+        g.Disable(GL_BLEND);
+      }
+      draw_lines(band_lines[r].first, band_lines[r].second);
+    }
     g.Enable(GL_BLEND);
-    draw_lines(band_lines[0].first, band_lines[0].second);
 
     // Translucent surfaces, farthest first; each one's depth first so only its front surface shows.
     for (std::size_t k = 0; k < translucent.size(); ++k) {
       const DrawItem& item = *translucent[k];
       if (!item.rows.overlaps(first, rows)) {
-        draw_lines(band_lines[k + 1].first, band_lines[k + 1].second);
+        draw_lines(band_lines[first_item_group + k].first, band_lines[first_item_group + k].second);
         continue;
       }
       set_culling(item);
@@ -994,7 +1016,8 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
       if (auto ok = draw_surface(item); !ok) return ok;
       g.Disable(GL_POLYGON_OFFSET_FILL);
       g.Disable(GL_CULL_FACE);
-      draw_lines(band_lines[k + 1].first, band_lines[k + 1].second);
+      draw_lines(band_lines[first_item_group + k].first,
+                 band_lines[first_item_group + k].second);
       g.DepthMask(GL_TRUE);
     }
     g.BindVertexArray(0);

@@ -146,7 +146,10 @@ void putChunk(std::vector<std::uint8_t>& out, const char (&type)[5],
 /// one IDAT, IEND; rows unfiltered (filter byte 0).
 std::vector<std::uint8_t> encodeWithRuns(const Image& image, std::uint8_t color_type) {
   const std::size_t row = static_cast<std::size_t>(image.width) * image.channels;
-  std::vector<std::uint8_t> scanlines((row + 1) * static_cast<std::size_t>(image.height));
+  // Scratch memory kept per thread between frames (fresh pages cost page faults and zeroing).
+  thread_local std::vector<std::uint8_t> scanline_memory;
+  scanline_memory.resize((row + 1) * static_cast<std::size_t>(image.height));
+  const std::span<std::uint8_t> scanlines(scanline_memory);
   for (int y = 0; y < image.height; ++y) {
     std::uint8_t* out = scanlines.data() + static_cast<std::size_t>(y) * (row + 1);
     out[0] = 0;  // filter type None

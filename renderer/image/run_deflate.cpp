@@ -14,6 +14,7 @@ namespace {
 constexpr std::size_t kMinMatch = 3;
 constexpr std::size_t kMaxMatch = 258;
 constexpr std::size_t kWindow = 32768;
+constexpr std::size_t kGoodRun = 32;
 
 /// `count` low bits of `code` in reverse order: deflate sends Huffman codes most significant bit
 /// first into an otherwise least-significant-bit-first stream.
@@ -85,33 +86,34 @@ Bits distanceBits(std::size_t distance) {
           5 + kDistanceExtra[static_cast<std::size_t>(code)]};
 }
 
-/// Least-significant-bit-first output.
+/// Least-significant-bit-first output to memory the caller sized for the worst case (every byte
+/// a 9-bit literal), so that writing needs no capacity checks.
 class BitWriter {
  public:
-  explicit BitWriter(std::vector<std::uint8_t>& out) : out_(out) {}
+  explicit BitWriter(std::uint8_t* at) : at_(at) {}
   void put(Bits b) {
     buffer_ |= static_cast<std::uint64_t>(b.value) << filled_;
     filled_ += b.count;
     if (filled_ >= 32) {
       const auto word = static_cast<std::uint32_t>(buffer_);
-      const std::size_t at = out_.size();
-      out_.resize(at + 4);
-      for (int k = 0; k < 4; ++k) out_[at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(word >> (8 * k));
+      std::memcpy(at_, &word, 4);  // little-endian: the first bits in the first byte
+      at_ += 4;
       buffer_ >>= 32;
       filled_ -= 32;
     }
   }
-  /// Writes the last partial byte (zero-padded).
-  void flush() {
+  /// Writes the last partial byte (zero-padded); returns the end of the output.
+  std::uint8_t* finish() {
     while (filled_ > 0) {
-      out_.push_back(static_cast<std::uint8_t>(buffer_));
+      *at_++ = static_cast<std::uint8_t>(buffer_);
       buffer_ >>= 8;
       filled_ = std::max(0, filled_ - 8);
     }
+    return at_;
   }
 
  private:
-  std::vector<std::uint8_t>& out_;
+  std::uint8_t* at_;
   std::uint64_t buffer_ = 0;
   int filled_ = 0;
 };
@@ -139,11 +141,15 @@ std::vector<std::uint8_t> runDeflate(std::span<const std::uint8_t> data, std::si
                                      std::size_t stride) {
   static_assert(std::endian::native == std::endian::little, "matchLength() assumes little-endian");
   const Tables& t = tables();
-  std::vector<std::uint8_t> out;
-  out.reserve(data.size() / 8 + 64);
-  out.push_back(0x78);  // CMF: deflate, 32 KiB window
-  out.push_back(0x01);  // FLG: no dictionary, (0x7801 % 31 == 0)
-  BitWriter bits(out);
+  // The stream is built in the calling thread's scratch memory, kept between calls (a fresh
+  // worst-case megabyte per frame cost more in page faults and zeroing than the compression),
+  // then copied out at its real size.
+  thread_local std::vector<std::uint8_t> scratch;
+  const std::size_t worst = 2 + data.size() * 9 / 8 + 64;
+  if (scratch.size() < worst) scratch.resize(worst);
+  scratch[0] = 0x78;  // CMF: deflate, 32 KiB window
+  scratch[1] = 0x01;  // FLG: no dictionary, (0x7801 % 31 == 0)
+  BitWriter bits(scratch.data() + 2);
   bits.put({0b011, 3});  // BFINAL = 1, BTYPE = 01 (fixed Huffman codes)
   const Bits pixel_distance = distanceBits(pixel_bytes);
   const bool use_row = stride <= kWindow;
@@ -159,7 +165,10 @@ std::vector<std::uint8_t> runDeflate(std::span<const std::uint8_t> data, std::si
       best = matchLength(p, i, pixel_bytes, limit);
       distance = pixel_distance;
     }
-    if (use_row && i >= stride && best < limit) {
+    // A pixel run of kGoodRun bytes or more is taken as it is: looking for a longer row repeat
+    // too doubled the time spent in flat areas (where both usually reach 258) for ~1% smaller
+    // files.
+    if (use_row && i >= stride && best < kGoodRun && best < limit) {
       const std::size_t up = matchLength(p, i, stride, limit);
       if (up > best) {
         best = up;
@@ -176,7 +185,7 @@ std::vector<std::uint8_t> runDeflate(std::span<const std::uint8_t> data, std::si
     }
   }
   bits.put(t.end_of_block);
-  bits.flush();
+  std::vector<std::uint8_t> out(scratch.data(), bits.finish());
   // libdeflate's Adler-32 is vectorized (zlib's took 40% of the time here).
   const std::uint32_t adler = libdeflate_adler32(1, data.data(), data.size());
   for (int k = 3; k >= 0; --k) out.push_back(static_cast<std::uint8_t>(adler >> (8 * k)));

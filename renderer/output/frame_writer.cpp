@@ -25,6 +25,7 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 struct Job {
   int index = 0;
   Image image;
+  std::optional<std::vector<std::uint8_t>> encoded;  // already a PNG: only written
 };
 
 }  // namespace
@@ -50,7 +51,8 @@ struct FrameWriter::Impl {
       const std::filesystem::path path =
           options.directory / frameName(job->index, options.frame_count);
       const Clock::time_point t0 = Clock::now();
-      auto png = encodePng(job->image, options.png);
+      Result<std::vector<std::uint8_t>> png =
+          job->encoded ? std::move(*job->encoded) : encodePng(job->image, options.png);
       const Clock::time_point t1 = Clock::now();
       Result<void> written;
       if (png) written = writeFileAtomically(path, *png);
@@ -66,7 +68,7 @@ struct FrameWriter::Impl {
         ++timings.frames;
         timings.bytes += png->size();
       }
-      if (recycled.size() < queue.capacity() + workers.size()) {
+      if (!job->encoded && recycled.size() < queue.capacity() + workers.size()) {
         recycled.push_back(std::move(job->image));
       }
     }
@@ -135,7 +137,24 @@ Result<void> FrameWriter::submit(int index, Image image) {
     return {};
   }
   const Clock::time_point t0 = Clock::now();
-  impl_->queue.push(Job{index, std::move(image)});
+  impl_->queue.push(Job{index, std::move(image), std::nullopt});
+  const double waited = seconds(t0, Clock::now());
+  std::lock_guard lock(impl_->mutex);
+  impl_->timings.queue_wait_s += waited;
+  return {};
+}
+
+Result<void> FrameWriter::submitEncoded(int index, std::vector<std::uint8_t> png,
+                                        double encode_s) {
+  {
+    std::lock_guard lock(impl_->mutex);
+    if (impl_->first_error) return *impl_->first_error;
+    impl_->timings.encode_s += encode_s;
+  }
+  if (impl_->finished) return Error{"the frame writer was already finished"};
+  if (!impl_->options.write) return {};
+  const Clock::time_point t0 = Clock::now();
+  impl_->queue.push(Job{index, Image(), std::move(png)});
   const double waited = seconds(t0, Clock::now());
   std::lock_guard lock(impl_->mutex);
   impl_->timings.queue_wait_s += waited;

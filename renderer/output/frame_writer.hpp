@@ -71,6 +71,10 @@ class FrameWriter {
   /// first error a worker met so far (then nothing more is written), naming the file.
   Result<void> submit(int index, Image image);
 
+  /// Queues frame `index` already encoded (`png`, which took `encode_s` seconds, e.g. on a
+  /// RenderPool thread: RenderPoolOptions::after_render) for writing only. As submit() otherwise.
+  Result<void> submitEncoded(int index, std::vector<std::uint8_t> png, double encode_s = 0.0);
+
   /// An image buffer a worker has finished with (or an empty Image): pass it to
   /// Renderer::renderInto() to avoid a fresh allocation per frame.
   Image takeRecycledImage();

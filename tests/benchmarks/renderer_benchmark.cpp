@@ -93,18 +93,27 @@ Renderer& rendererFor(int w, int h, Antialiasing aa = Antialiasing::kSupersample
   return *r;
 }
 
-/// Pools by size (one renderer per core, the default), alive until main() ends.
-std::map<std::pair<int, int>, std::unique_ptr<RenderPool>>& pools() {
-  static std::map<std::pair<int, int>, std::unique_ptr<RenderPool>> cache;
+/// Pools by size and whether they encode PNGs on their threads (as `dqanim render` does; one
+/// renderer per core, the default), alive until main() ends.
+std::map<std::tuple<int, int, bool>, std::unique_ptr<RenderPool>>& pools() {
+  static std::map<std::tuple<int, int, bool>, std::unique_ptr<RenderPool>> cache;
   return cache;
 }
 
-RenderPool& poolFor(int w, int h) {
-  auto& p = pools()[{w, h}];
+RenderPool& poolFor(int w, int h, bool encode = false) {
+  auto& p = pools()[{w, h, encode}];
   if (!p) {
     RenderPoolOptions options;
     options.width = w;
     options.height = h;
+    if (encode) {
+      options.after_render = [](RenderedFrame& frame) -> Result<void> {
+        auto png = encodePng(frame.image, FrameWriterOptions{}.png);
+        if (!png) return png.error();
+        frame.bytes = std::move(*png);
+        return {};
+      };
+    }
     auto created = RenderPool::create(options);
     if (!created) {
       std::fprintf(stderr, "%s\n", created.error().message.c_str());
@@ -209,32 +218,45 @@ BENCHMARK(BM_HelixJob)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTi
 BENCHMARK(BM_HelixJobNoWrite)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->MinTime(3.0);
 
-/// The reference job on a RenderPool (one renderer per core): what `dqanim render` does.
-/// Argument: 1 = PNGs written, 0 = not.
+/// The reference job on a RenderPool (one renderer per core) as `dqanim render` runs it: PNGs
+/// encoded on the renderers' threads, written by the frame writer. Argument: 1 = PNGs written,
+/// 0 = not.
 void BM_HelixJobPool(benchmark::State& state) {
-  RenderPool& pool = poolFor(640, 480);
-  static const MeshHandle cube = *pool.addMesh(makeCube(2.0f));
+  const bool write = state.range(0) != 0;
+  RenderPool& pool = poolFor(640, 480, write);
+  static std::map<bool, MeshHandle> cubes;
+  if (!cubes.count(write)) cubes[write] = *pool.addMesh(makeCube(2.0f));
+  const MeshHandle cube = cubes[write];
   const auto dir = std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
   double draw_s = 0, readback_s = 0, encode_s = 0;
   for (auto _ : state) {
     FrameWriterOptions options;
     options.directory = dir;
     options.frame_count = kFrames;
-    options.write = state.range(0) != 0;
+    options.write = write;
     auto writer = FrameWriter::create(options);
     if (!writer) {
       state.SkipWithError(writer.error().message.c_str());
       return;
     }
+    std::vector<Image> spare;
     const auto consume = [&](RenderedFrame& done) {
       draw_s += done.timings.draw_s;
       readback_s += done.timings.readback_s;
-      return writer->submit(static_cast<int>(done.tag), std::move(done.image));
+      auto ok = writer->submitEncoded(static_cast<int>(done.tag), std::move(done.bytes),
+                                      done.after_render_s);
+      spare.push_back(std::move(done.image));
+      return ok;
     };
     Polyline trail;
     trail.colour = {0.15f, 0.3f, 0.75f};
     for (int i = 0; i < kFrames; ++i) {
-      auto done = pool.submit(i, helixFrame(i, cube, trail), writer->takeRecycledImage());
+      Image image;
+      if (!spare.empty()) {
+        image = std::move(spare.back());
+        spare.pop_back();
+      }
+      auto done = pool.submit(i, helixFrame(i, cube, trail), std::move(image));
       if (!done || (*done && !consume(**done))) {
         state.SkipWithError("render failed");
         return;

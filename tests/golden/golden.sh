@@ -14,7 +14,8 @@
 #   golden.sh stems SOURCE_DIR
 #       The table's scene stems, one per line.
 #
-# Every golden frame is `dqanim render SCENE --size 160x120 --frames i:i` (the scene's samples).
+# Every golden frame is `dqanim render SCENE --size 160x120 --frames i:i --png small` (the
+# scene's samples; zlib keeps the goldens small).
 set -euo pipefail
 
 readonly kSize=160x120
@@ -52,7 +53,7 @@ renderFrames() {
   rm -rf "$dir"
   mkdir -p "$dir"
   for frame in "$@"; do
-    "$dqanim" render "$scene" -o "$dir" --size "$kSize" --frames "$frame:$frame" --force --quiet ||
+    "$dqanim" render "$scene" -o "$dir" --size "$kSize" --frames "$frame:$frame" --png small --force --quiet ||
       die "rendering frame $frame of $scene failed (dqanim render exit $?)"
   done
 }

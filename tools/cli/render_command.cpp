@@ -153,7 +153,20 @@ int runRender(const RenderArguments& args) {
   }
 
   int exit_code = kExitSuccess;
-  auto gl = createScenePool(*input, args.gl, args.jobs, exit_code);
+  PngEncodeOptions png_options;
+  png_options.compressor = args.png == "small" ? PngCompressor::kZlib : PngCompressor::kRuns;
+  // PNGs are encoded on the renderers' threads, right after each frame is drawn: the cores are
+  // then shared by the renderers alone (a separate encoding thread competed with them).
+  std::function<Result<void>(RenderedFrame&)> encode;
+  if (write) {
+    encode = [png_options](RenderedFrame& frame) -> Result<void> {
+      auto png = encodePng(frame.image, png_options);
+      if (!png) return png.error();
+      frame.bytes = std::move(*png);
+      return {};
+    };
+  }
+  auto gl = createScenePool(*input, args.gl, args.jobs, exit_code, encode);
   if (!gl) return exit_code;
   const scene::SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
                               static_cast<double>(s.output.width) / s.output.height);
@@ -162,7 +175,7 @@ int runRender(const RenderArguments& args) {
   writer_options.directory = dir;
   writer_options.frame_count = s.output.frames;
   writer_options.write = write;
-  writer_options.png.compressor = args.png == "small" ? PngCompressor::kZlib : PngCompressor::kRuns;
+  writer_options.png = png_options;
   auto writer = FrameWriter::create(writer_options);
   if (!writer) {
     std::cerr << "dqanim: " << writer.error().message << "\n";
@@ -175,6 +188,7 @@ int runRender(const RenderArguments& args) {
   const Clock::time_point start = Clock::now();
   std::optional<Error> failure;
   int done = 0;
+  std::vector<Image> spare_images;  // images back from the pool, drawn into again
   // A frame back from the pool (in frame order): to the video, then to the writer.
   const auto finish_frame = [&](RenderedFrame& frame) -> bool {
     stats.draw_s += frame.timings.draw_s;
@@ -187,10 +201,14 @@ int runRender(const RenderArguments& args) {
       }
       stats.video_s += since(t0);
     }
-    if (auto ok = writer->submit(static_cast<int>(frame.tag), std::move(frame.image)); !ok) {
+    const int index = static_cast<int>(frame.tag);
+    if (auto ok = write ? writer->submitEncoded(index, std::move(frame.bytes), frame.after_render_s)
+                        : writer->submit(index, Image());
+        !ok) {
       failure = ok.error();
       return false;
     }
+    spare_images.push_back(std::move(frame.image));
     ++stats.rendered;
     progress.update(++done);
     return true;
@@ -235,8 +253,13 @@ int runRender(const RenderArguments& args) {
     t0 = Clock::now();
     Frame frame = view.frameAt(t, poses);
     stats.frame_build_s += since(t0);
+    Image image;
+    if (!spare_images.empty()) {
+      image = std::move(spare_images.back());
+      spare_images.pop_back();
+    }
     auto finished = gl->pool.submit(static_cast<std::uint64_t>(i), std::move(frame),
-                                    writer->takeRecycledImage());
+                                    std::move(image));
     if (!finished) {
       failure = finished.error();
       break;
@@ -274,7 +297,7 @@ int runRender(const RenderArguments& args) {
         "frame building: %s\n"
         "draw: %s (summed over renderers)\n"
         "readback: %s (summed over renderers)\n"
-        "encode: %s (summed over %d writer threads)\n"
+        "encode: %s (summed over the renderers' threads)\n"
         "write: %s (summed over writer threads), %llu bytes\n"
         "queue wait: %s\n"
         "video pipe: %s\n"
@@ -284,7 +307,7 @@ int runRender(const RenderArguments& args) {
         formatSeconds(wall).c_str(), fps,
         formatSeconds(stats.pose_s, 4).c_str(), formatSeconds(stats.frame_build_s, 4).c_str(),
         formatSeconds(stats.draw_s).c_str(), formatSeconds(stats.readback_s).c_str(),
-        formatSeconds(out.encode_s).c_str(), writer->options().threads,
+        formatSeconds(out.encode_s).c_str(),
         formatSeconds(out.write_s).c_str(), static_cast<unsigned long long>(out.bytes),
         formatSeconds(out.queue_wait_s).c_str(), formatSeconds(stats.video_s).c_str(),
         static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0));

@@ -104,8 +104,9 @@ std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string&
   return SceneGl{std::move(*renderer), std::move(*meshes)};
 }
 
-std::optional<ScenePool> createScenePool(const SceneInput& input, const std::string& gl, int jobs,
-                                         int& exit_code) {
+std::optional<ScenePool> createScenePool(
+    const SceneInput& input, const std::string& gl, int jobs, int& exit_code,
+    std::function<Result<void>(RenderedFrame&)> after_render) {
   const std::optional<GlBackend> backend = backendOption(gl, exit_code);
   if (!backend) return std::nullopt;
   const scene::OutputSettings& out = input.scene.output;
@@ -115,6 +116,7 @@ std::optional<ScenePool> createScenePool(const SceneInput& input, const std::str
   options.samples = out.samples;
   options.backend = *backend;
   options.renderers = jobs;
+  options.after_render = std::move(after_render);
   auto pool = RenderPool::create(options);
   if (!pool) {
     std::cerr << "dqanim: " << pool.error().message << "\n";

@@ -64,9 +64,11 @@ struct ScenePool {
   scene::BodyMeshes meshes;
 };
 
-/// As createSceneGl(), with `jobs` renderers (0: one per core, at most kMaxRenderPoolSize).
-std::optional<ScenePool> createScenePool(const SceneInput& input, const std::string& gl, int jobs,
-                                         int& exit_code);
+/// As createSceneGl(), with `jobs` renderers (0: one per core, at most kMaxRenderPoolSize) and
+/// RenderPoolOptions::after_render.
+std::optional<ScenePool> createScenePool(
+    const SceneInput& input, const std::string& gl, int jobs, int& exit_code,
+    std::function<Result<void>(RenderedFrame&)> after_render = {});
 
 /// SIGINT and SIGTERM set a flag instead of killing the process while a guard lives, so that a
 /// render finishes (or drops) the frame in flight and leaves only complete files. A second signal
