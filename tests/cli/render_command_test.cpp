@@ -164,6 +164,9 @@ TEST_F(RenderCommandTest, BadInputExitsTwoAndWritesNothing) {
         std::vector<std::string>{"render", "-o", "f", "--samples", "2"},
         std::vector<std::string>{"render", "-o", "f", "--gl", "vulkan"},
         std::vector<std::string>{"render", "-o", "f", "--video", "x.avi"},
+        std::vector<std::string>{"render", "-o", "f", "--jobs", "0"},
+        std::vector<std::string>{"render", "-o", "f", "-j", "5"},
+        std::vector<std::string>{"render", "-o", "f", "--png", "medium"},
         std::vector<std::string>{"strobe", "bad.json", "-o", "f/s.png"}}) {
     r = run(args);
     EXPECT_EQ(r.exit_code, 2) << args[3] << ": " << r.err;
@@ -232,6 +235,38 @@ TEST_F(RenderCommandTest, EglBackendWorksOrSkips) {
   }
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expectCompleteFrames(dir_ / "f", 64, 48);
+}
+
+TEST_F(RenderCommandTest, JobsGiveTheBytesOfOneRenderer) {
+  // Two renderers on private library copies draw alternate frames; every file must be the one a
+  // single renderer writes. 4 samples at 160×120: several bands per frame as well.
+  const std::vector<std::string> common = {"--frames", "0:5", "--size", "160x120", "-q"};
+  std::vector<std::string> one = {"render", "-o", "one", "-j", "1"};
+  std::vector<std::string> two = {"render", "-o", "two", "--jobs", "2", "--stats"};
+  one.insert(one.end(), common.begin(), common.end());
+  two.insert(two.end(), common.begin(), common.end());
+  ASSERT_EQ(run(one).exit_code, 0);
+  const test::CliRun r = run(two);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("renderers: 2 at once (2 on private GL library copies)"));
+  const std::vector<std::string> names = test::fileNames(dir_ / "one");
+  ASSERT_EQ(names.size(), 6u);
+  EXPECT_EQ(test::fileNames(dir_ / "two"), names);
+  for (const std::string& name : names) {
+    EXPECT_EQ(test::readBytes(dir_ / "one" / name), test::readBytes(dir_ / "two" / name)) << name;
+  }
+}
+
+TEST_F(RenderCommandTest, PngSmallIsZlibWithTheSamePixels) {
+  ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "fast"})).exit_code, 0);
+  ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "small", "--png", "small"})).exit_code, 0);
+  for (const char* name : {"frame_0000.png", "frame_0001.png"}) {
+    auto fast = readPng(dir_ / "fast" / name);
+    auto zlib = readPng(dir_ / "small" / name);
+    ASSERT_TRUE(fast.ok() && zlib.ok());
+    EXPECT_EQ(fast->pixels, zlib->pixels) << name;
+    EXPECT_LT(fs::file_size(dir_ / "small" / name), fs::file_size(dir_ / "fast" / name)) << name;
+  }
 }
 
 }  // namespace
