@@ -129,7 +129,10 @@ Result<RenderPool> RenderPool::create(const RenderPoolOptions& options) {
     std::optional<Error> failure;
     // A pool of one needs no private copy; a larger one does for every renderer, so that none
     // shares a rasterizer with the others or with renderers elsewhere in the process.
-    const GlLibrary library = wanted == 1 ? GlLibrary::kShared : GlLibrary::kPrivate;
+    // (Builds without private copies — sanitizers — share the library: slower, but the pool's
+    // logic is the same and gets tested.)
+    const bool shared = wanted == 1 || !GlContext::privateLibrariesSupported();
+    const GlLibrary library = shared ? GlLibrary::kShared : GlLibrary::kPrivate;
     // The pool fills the cores with renderers; each one's llvmpipe gets the cores left per
     // renderer, and rasterizes on the renderer's own thread when that is one core or less (no
     // hand-off to helper threads: 4% more frames/s with two renderers on two cores).
@@ -160,9 +163,11 @@ Result<RenderPool> RenderPool::create(const RenderPoolOptions& options) {
       if (k == 0) return *failure;
       break;  // no further private copy: work with the renderers there are
     }
-    const bool shared_first = !s->private_library;
+    // A shared first renderer means no private copy could be had: one renderer it is (unless
+    // the build has none at all).
+    const bool stop = !s->private_library && library == GlLibrary::kPrivate;
     impl->slots.push_back(std::move(slot));
-    if (shared_first) break;
+    if (stop) break;
   }
   return RenderPool(std::move(impl));
 }

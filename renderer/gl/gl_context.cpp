@@ -348,8 +348,19 @@ Result<void> GlContext::loadFunctions(GlBackend backend, GLADuserptrloadfunc loa
   return {};
 }
 
+bool GlContext::privateLibrariesSupported() {
+#if defined(__SANITIZE_ADDRESS__)
+  return false;
+#else
+  return true;
+#endif
+}
+
 Result<std::unique_ptr<GlContext>> GlContext::create(GlBackend requested, GlLibrary copy,
                                                      int rasterizer_threads) {
+  if (copy == GlLibrary::kPrivate && !privateLibrariesSupported()) {
+    return Error{"private GL library copies are not available in this build (AddressSanitizer)"};
+  }
   constexpr const char* kInstall =
       "Install Debian's libosmesa6 (OSMesa), or libegl1, libegl-mesa0 and libgl1-mesa-dri (EGL "
       "with Mesa's llvmpipe software renderer), or choose the other backend with --gl.";

@@ -73,6 +73,11 @@ class GlContext {
                                                    GlLibrary library = GlLibrary::kShared,
                                                    int rasterizer_threads = -1);
 
+  /// Whether this build can load private library copies (GlLibrary::kPrivate). Not under
+  /// AddressSanitizer: its allocator replaces malloc in the main link namespace only, and a
+  /// second set of private copies in one process then crashed inside the copies' own libc.
+  static bool privateLibrariesSupported();
+
   virtual ~GlContext() = default;
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;

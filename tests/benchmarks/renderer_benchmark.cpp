@@ -219,10 +219,13 @@ BENCHMARK(BM_HelixJobNoWrite)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Us
     ->MinTime(3.0);
 
 /// The reference job on a RenderPool (one renderer per core) as `dqanim render` runs it: PNGs
-/// encoded on the renderers' threads, written by the frame writer. Argument: 1 = PNGs written,
-/// 0 = not.
+/// encoded on the renderers' threads, written by the frame writer. Argument: 1 = PNGs written
+/// into a fresh directory (a first render; removing the previous iteration's files is not
+/// timed), 2 = PNGs written over the previous iteration's (a re-render with --force: ext4 then
+/// flushes each replaced file's data at the rename), 0 = not written.
 void BM_HelixJobPool(benchmark::State& state) {
   const bool write = state.range(0) != 0;
+  const bool fresh = state.range(0) == 1;
   RenderPool& pool = poolFor(640, 480, write);
   static std::map<bool, MeshHandle> cubes;
   if (!cubes.count(write)) cubes[write] = *pool.addMesh(makeCube(2.0f));
@@ -230,6 +233,11 @@ void BM_HelixJobPool(benchmark::State& state) {
   const auto dir = std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
   double draw_s = 0, readback_s = 0, encode_s = 0;
   for (auto _ : state) {
+    if (fresh) {
+      state.PauseTiming();
+      std::filesystem::remove_all(dir);
+      state.ResumeTiming();
+    }
     FrameWriterOptions options;
     options.directory = dir;
     options.frame_count = kFrames;
@@ -287,7 +295,7 @@ void BM_HelixJobPool(benchmark::State& state) {
   state.counters["readback_ms"] = 1e3 * readback_s / frames;
   state.counters["encode_ms"] = 1e3 * encode_s / frames;
 }
-BENCHMARK(BM_HelixJobPool)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK(BM_HelixJobPool)->Arg(1)->Arg(2)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->MinTime(3.0);
 
 /// Steady state: one helix frame per iteration at width × height (range 0, 1), no output;
@@ -462,8 +470,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
           "BM_SteadyFramePool/640/480/real_time");
     ratio("steady 1920x1080: pool over one renderer", "BM_SteadyFrame/1920/1080/0/real_time",
           "BM_SteadyFramePool/1920/1080/real_time");
-    ratio("job (PNGs): pool over one renderer", "BM_HelixJob/0/min_time:3.000/real_time",
-          "BM_HelixJobPool/1/min_time:3.000/real_time");
+    ratio("job (PNGs, overwriting): pool over one renderer",
+          "BM_HelixJob/0/min_time:3.000/real_time", "BM_HelixJobPool/2/min_time:3.000/real_time");
     ratio("job (no write): pool over one renderer",
           "BM_HelixJobNoWrite/0/min_time:3.000/real_time",
           "BM_HelixJobPool/0/min_time:3.000/real_time");

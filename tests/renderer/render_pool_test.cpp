@@ -37,7 +37,8 @@ TEST(RenderPool, FramesComeBackInOrderWithTheBytesOfOneRenderer) {
   const MeshHandle single_cube = *single->addMesh(makeCube(2.0f));
   DQANIM_POOL_OR_SKIP(pool, 2);
   ASSERT_EQ(pool.renderers(), 2) << "dlmopen() gave no second copy of the GL library";
-  EXPECT_EQ(pool.privateLibraries(), 2);
+  // (Sanitizer builds have no private copies; their renderers share the library.)
+  EXPECT_EQ(pool.privateLibraries(), GlContext::privateLibrariesSupported() ? 2 : 0);
   auto cube = pool.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok()) << cube.error().message;
   EXPECT_EQ(*cube, single_cube);
