@@ -241,6 +241,11 @@ constexpr int kParallelConvertRows = 128;
 /// frame, one thread): whole frame 7.2 ms, 4 MiB bands 7.4, 2 MiB 6.5, 1 MiB 7.0, 0.5 MiB 7.8
 /// (before each band skipped the draws outside it); docs/performance.md.
 constexpr std::size_t kBandBytes = std::size_t{2} << 20;
+/// Frames with more primitives (triangles, and two per line segment) than this are drawn in one
+/// band: each band processes the geometry it overlaps again. Measured (CPU per frame, one
+/// thread, 640×480, 2 × 2 supersampling, an icosphere with grid and axes): 5,120 triangles 7.6 ms
+/// in bands against 8.5 whole, 20,480: 12.0 against 12.3, 81,920: 23.8 against 21.4.
+constexpr std::size_t kBandedPrimitives = 30000;
 /// The largest supersampling factor per axis (16 samples per pixel).
 constexpr int kMaxSupersampleFactor = 4;
 
@@ -267,6 +272,9 @@ struct Renderer::Impl {
   GLuint resolve_fbo = 0, resolve_colour = 0, resolve_depth = 0;
   // Single-sample drawing (supersampled or not): factor × the width, `band` rows, 1 sample.
   GLuint ss_fbo = 0, ss_colour = 0, ss_depth = 0;
+  // The same for the whole image at once, made on first use: frames with much geometry
+  // (kBandedPrimitives) are drawn in one band.
+  GLuint whole_fbo = 0, whole_colour = 0, whole_depth = 0;
   int factor = 1;  // supersampling factor per axis (1 = none)
   int band = 0;    // framebuffer rows drawn at a time (a multiple of factor; see kBandBytes)
   Antialiasing antialiasing = Antialiasing::kSupersample;
@@ -293,10 +301,11 @@ struct Renderer::Impl {
     g.DeleteBuffers(1, &line_vbo);
     for (const MeshProgram& p : mesh_programs) g.DeleteProgram(p.id);
     g.DeleteProgram(line_program);
-    GLuint fbos[] = {msaa_fbo, resolve_fbo, ss_fbo};
-    g.DeleteFramebuffers(3, fbos);
-    GLuint rbs[] = {msaa_colour, msaa_depth, resolve_colour, resolve_depth, ss_colour, ss_depth};
-    g.DeleteRenderbuffers(6, rbs);
+    GLuint fbos[] = {msaa_fbo, resolve_fbo, ss_fbo, whole_fbo};
+    g.DeleteFramebuffers(4, fbos);
+    GLuint rbs[] = {msaa_colour, msaa_depth,  resolve_colour, resolve_depth,
+                    ss_colour,   ss_depth,    whole_colour,   whole_depth};
+    g.DeleteRenderbuffers(8, rbs);
   }
 
   void freeMesh(GpuMesh& m) const {
@@ -317,6 +326,32 @@ struct Renderer::Impl {
     return {};
   }
 
+  /// A framebuffer of w × h (0: the image size) with n samples (0: single-sampled), RGBA8 and
+  /// 24-bit depth.
+  Result<void> makeFramebuffer(GLuint& fbo, GLuint& colour, GLuint& depth, int n, int w = 0,
+                               int h = 0) const {
+    const GladGLContext& g = gl();
+    if (w == 0) w = width, h = height;
+    g.GenFramebuffers(1, &fbo);
+    g.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    g.GenRenderbuffers(1, &colour);
+    g.BindRenderbuffer(GL_RENDERBUFFER, colour);
+    g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, w, h);
+    g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+    g.GenRenderbuffers(1, &depth);
+    g.BindRenderbuffer(GL_RENDERBUFFER, depth);
+    g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, w, h);
+    g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    const GLenum status = g.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      char code[16];
+      std::snprintf(code, sizeof code, "0x%04X", status);
+      return Error{std::string("the framebuffer with ") + std::to_string(n) +
+                   " samples is incomplete (status " + code + ")"};
+    }
+    return {};
+  }
+
   Result<void> createFramebuffers(int requested_samples, Antialiasing requested) {
     const GladGLContext& g = gl();
     GLint max_size = 0, max_samples = 0;
@@ -326,29 +361,8 @@ struct Renderer::Impl {
       return Error{"the image size " + std::to_string(width) + "x" + std::to_string(height) +
                    " is outside 1.." + std::to_string(max_size) + " pixels per side"};
     }
-    // A framebuffer of w × h (0: the image size) with n samples (0: single-sampled).
     const auto make = [&](GLuint& fbo, GLuint& colour, GLuint& depth, int n, int w = 0,
-                          int h = 0) -> Result<void> {
-      if (w == 0) w = width, h = height;
-      g.GenFramebuffers(1, &fbo);
-      g.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-      g.GenRenderbuffers(1, &colour);
-      g.BindRenderbuffer(GL_RENDERBUFFER, colour);
-      g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, w, h);
-      g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-      g.GenRenderbuffers(1, &depth);
-      g.BindRenderbuffer(GL_RENDERBUFFER, depth);
-      g.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, w, h);
-      g.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-      const GLenum status = g.CheckFramebufferStatus(GL_FRAMEBUFFER);
-      if (status != GL_FRAMEBUFFER_COMPLETE) {
-        char code[16];
-        std::snprintf(code, sizeof code, "0x%04X", status);
-        return Error{std::string("the framebuffer with ") + std::to_string(n) +
-                     " samples is incomplete (status " + code + ")"};
-      }
-      return {};
-    };
+                          int h = 0) { return makeFramebuffer(fbo, colour, depth, n, w, h); };
     // Supersampling needs a square sample count and factor × the size within GL's limit.
     int n = 1;
     while ((n + 1) * (n + 1) <= requested_samples) ++n;
@@ -887,8 +901,19 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     collect_outline(*item);
     translucent_lines.emplace_back(first, lines.size() - first);
   }
-  const GLuint target_fbo = samples > 1 && factor == 1 ? msaa_fbo : ss_fbo;
-  const int band_rows = target_fbo == msaa_fbo ? full_rows : band;
+  // Much geometry: one band (every band processes the geometry it overlaps again).
+  std::size_t primitives = 2 * lines.size();
+  for (const DrawItem& item : items) primitives += static_cast<std::size_t>(item.mesh->index_count) / 3;
+  const bool whole = band < full_rows && primitives > kBandedPrimitives;
+  if (whole && whole_fbo == 0) {
+    if (auto made = makeFramebuffer(whole_fbo, whole_colour, whole_depth, 0, factor * width,
+                                    factor * height);
+        !made) {
+      return made;
+    }
+  }
+  const GLuint target_fbo = samples > 1 && factor == 1 ? msaa_fbo : whole ? whole_fbo : ss_fbo;
+  const int band_rows = target_fbo == ss_fbo ? band : full_rows;
   const int band_count = (full_rows + band_rows - 1) / band_rows;
 
   // Segment groups: the runs drawn after the opaque surfaces (grids, polylines, opaque outlines),
@@ -949,7 +974,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     image = Image(width, height, channels);
   }
   const int read_width = factor * width;
-  readback.resize(static_cast<std::size_t>(read_width) * static_cast<std::size_t>(band) * 4);
+  readback.resize(static_cast<std::size_t>(read_width) * static_cast<std::size_t>(band_rows) * 4);
   timings.draw_s = secondsSince(start);  // the frame's preparation, then each band's drawing
   timings.readback_s = 0.0;
   for (int first = 0; first < full_rows; first += band_rows) {
@@ -1024,7 +1049,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
 
     // Resolve the samples (multisampling; supersamples are averaged on the CPU below) and finish,
     // so that the draw time includes rasterization.
-    GLuint read_fbo = ss_fbo;
+    GLuint read_fbo = target_fbo;
     if (target_fbo == msaa_fbo) {
       g.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo);
       g.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo);

@@ -87,7 +87,9 @@ bool rayHitsBox(const Camera& camera, int x, int y, int w, int h_px, const glm::
 
 /// The cube test at w × h with one sample per pixel: GL covers exactly the pixels whose centre is
 /// inside the projected faces, computed here by casting a ray per pixel from the camera model.
-void expectCubeCoversItsSilhouette(int w, int h) {
+/// With `heavy`, an 81,920-triangle icosphere behind the camera (invisible) pushes the frame over
+/// the renderer's geometry limit for banding, so it is drawn whole.
+void expectCubeCoversItsSilhouette(int w, int h, bool heavy = false) {
   auto created = makeRenderer(1, GlBackend::kAuto, w, h);
   if (!created) GTEST_SKIP() << "no GL here: " << created.error().message;
   Renderer& renderer = *created;
@@ -103,6 +105,14 @@ void expectCubeCoversItsSilhouette(int w, int h) {
   m.world_from_body = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0.3f, -0.2f, 0.1f)),
                                   0.5f, glm::vec3(0.2f, 0.3f, 1.0f));
   f.meshes.push_back(m);
+  if (heavy) {
+    auto sphere = renderer.addMesh(makeIcosphere(1.0f, 6));
+    ASSERT_TRUE(sphere.ok());
+    MeshInstance behind;
+    behind.mesh = *sphere;
+    behind.world_from_body = glm::translate(glm::mat4(1.0f), glm::vec3(8.0f, -10.0f, 6.0f));
+    f.meshes.push_back(behind);
+  }
   auto image = renderer.render(f);
   ASSERT_TRUE(image.ok()) << image.error().message;
 
@@ -138,9 +148,14 @@ void expectCubeCoversItsSilhouette(int w, int h) {
 TEST(Renderer, CubeCoversTheSilhouetteOfTheCameraModel) { expectCubeCoversItsSilhouette(kSize, kSize); }
 
 TEST(Renderer, CubeCoversTheSilhouetteAcrossTheBandsOfALargeFrame) {
-  // 1600×1200 single-sampled is drawn in 3 bands of rows (2 MiB each: renderer.cpp kBandBytes),
+  // 1600×1200 single-sampled is drawn in 8 bands of rows (2 MiB each: renderer.cpp kBandBytes),
   // each with its own narrowed projection; the silhouette must not notice.
   expectCubeCoversItsSilhouette(1600, 1200);
+}
+
+TEST(Renderer, CubeCoversTheSilhouetteOfALargeFrameDrawnWhole) {
+  // The same frame with much geometry (behind the camera) is drawn in one band instead.
+  expectCubeCoversItsSilhouette(1600, 1200, true);
 }
 
 TEST(Renderer, OrthographicCubeFromAboveIsAnExactSquare) {
