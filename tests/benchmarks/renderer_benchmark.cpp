@@ -124,10 +124,12 @@ RenderPool& poolFor(int w, int h, bool encode = false) {
   return *p;
 }
 
-/// The reference job's frame i: base frame, the trail so far, the cube and its moving frame.
-Frame helixFrame(int i, MeshHandle cube, Polyline& trail) {
-  const double t = kTwoPi * i / (kFrames - 1);
-  const glm::mat4 pose = toGlm(helixPose(t));
+/// The pose of the reference job's frame i.
+glm::mat4 helixFramePose(int i) { return toGlm(helixPose(kTwoPi * i / (kFrames - 1))); }
+
+/// A reference job frame with the cube at `pose`: base frame, the trail so far (`pose` appended
+/// to it), the cube and its moving frame.
+Frame helixFrame(const glm::mat4& pose, MeshHandle cube, Polyline& trail) {
   Frame f = baseFrame();
   trail.points.emplace_back(pose[3]);
   f.polylines.push_back(trail);
@@ -163,21 +165,9 @@ void helixJob(benchmark::State& state, bool write) {
     trail.colour = {0.15f, 0.3f, 0.75f};
     for (int i = 0; i < kFrames; ++i) {
       const Clock::time_point t0 = Clock::now();
-      const double t = kTwoPi * i / (kFrames - 1);
-      const glm::mat4 pose = toGlm(helixPose(t));
-      const Clock::time_point t1 = Clock::now();
-      pose_s += seconds(t0, t1);
-      Frame f = baseFrame();
-      trail.points.emplace_back(pose[3]);
-      f.polylines.push_back(trail);
-      MeshInstance body;
-      body.mesh = cube;
-      body.world_from_body = pose;
-      f.meshes.push_back(body);
-      AxisTriad moving;
-      moving.world_from_frame = pose;
-      moving.length = 1.6f;
-      f.triads.push_back(moving);
+      const glm::mat4 pose = helixFramePose(i);
+      pose_s += seconds(t0, Clock::now());
+      const Frame f = helixFrame(pose, cube, trail);
       Image image = writer->takeRecycledImage();
       if (auto ok = renderer.renderInto(f, image); !ok) {
         state.SkipWithError(ok.error().message.c_str());
@@ -264,7 +254,7 @@ void BM_HelixJobPool(benchmark::State& state) {
         image = std::move(spare.back());
         spare.pop_back();
       }
-      auto done = pool.submit(i, helixFrame(i, cube, trail), std::move(image));
+      auto done = pool.submit(i, helixFrame(helixFramePose(i), cube, trail), std::move(image));
       if (!done || (*done && !consume(**done))) {
         state.SkipWithError("render failed");
         return;

@@ -13,22 +13,14 @@
 #include <iterator>
 #include <set>
 
+#include "gl_test_support.hpp"
 #include "test_scenes.hpp"
 
 namespace dqanim {
 namespace {
 
-constexpr int kSize = 64;
-
-Result<Renderer> makeRenderer(int samples, GlBackend backend = GlBackend::kAuto, int w = kSize,
-                              int h = kSize, Antialiasing aa = Antialiasing::kSupersample) {
-  return Renderer::create(w, h, samples, backend, aa);
-}
-
-#define DQANIM_RENDERER_OR_SKIP(var, ...)                                        \
-  auto var##_result = makeRenderer(__VA_ARGS__);                                 \
-  if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message; \
-  Renderer& var = *var##_result
+constexpr int kSize = testing::kGlTestSize;
+using testing::makeRenderer;
 
 std::array<std::uint8_t, 3> rgb(const Image& image, int x, int y) {
   const std::uint8_t* p = image.pixel(x, y);

@@ -8,18 +8,14 @@
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "gl_test_support.hpp"
 #include "renderer/renderer.hpp"
 #include "renderer/shaders.hpp"
 
 namespace dqanim {
 namespace {
 
-constexpr int kSize = 64;
-
-#define DQANIM_RENDERER_OR_SKIP(var)                                              \
-  auto var##_result = Renderer::create(kSize, kSize, 4);                          \
-  if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message; \
-  Renderer& var = *var##_result
+constexpr int kSize = testing::kGlTestSize;
 
 /// A square filling the view face-on, lit by ambient light alone (weight 1, no lights).
 Frame ambientSquare(MeshHandle plane, float grey) {
@@ -41,7 +37,7 @@ Frame ambientSquare(MeshHandle plane, float grey) {
 TEST(Shading, AmbientLightReturnsEverySrgbLevelWithinOne) {
   // Decoding (pow 2.2, per vertex) then encoding (the fitted approximation, per fragment) is the
   // identity up to the approximation's 0.11/255 and float rounding: never more than one level.
-  DQANIM_RENDERER_OR_SKIP(renderer);
+  DQANIM_RENDERER_OR_SKIP(renderer, 4);
   auto plane = renderer.addMesh(makePlane(20.0f));
   ASSERT_TRUE(plane.ok());
   int worst = 0, off_by_one = 0;
@@ -80,7 +76,7 @@ Frame litSphere(MeshHandle sphere, float shininess) {
 TEST(Shading, FastSpecularMatchesTheExactPowerAtTheThreshold) {
   // Just below kMinFastShininess the shader takes pow(); at it, the series. c^s hardly changes
   // between the two exponents, so any difference is the approximation's (bound: 0.2/255).
-  DQANIM_RENDERER_OR_SKIP(renderer);
+  DQANIM_RENDERER_OR_SKIP(renderer, 4);
   auto sphere = renderer.addMesh(makeIcosphere(1.0f, 4));
   ASSERT_TRUE(sphere.ok());
   const float s = shaders::kMinFastShininess;
@@ -98,7 +94,7 @@ TEST(Shading, FastSpecularMatchesTheExactPowerAtTheThreshold) {
 
 TEST(Shading, HigherShininessGivesASmallerHighlight) {
   // The fast path keeps Blinn–Phong's behaviour: the highlight shrinks as the exponent grows.
-  DQANIM_RENDERER_OR_SKIP(renderer);
+  DQANIM_RENDERER_OR_SKIP(renderer, 4);
   auto sphere = renderer.addMesh(makeIcosphere(1.0f, 4));
   ASSERT_TRUE(sphere.ok());
   int previous = kSize * kSize;
