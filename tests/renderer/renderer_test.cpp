@@ -203,19 +203,9 @@ TEST(Renderer, NearerBodyHidesAFartherOneWhateverTheOrder) {
 /// A face-on square, lit by ambient light only, so that a fully covered pixel is one exact
 /// colour and the background another.
 Frame faceOnSquare(MeshHandle plane) {
-  Frame f = plainFrame();
-  f.lights.clear();
-  f.ambient = {1.0f, 1.0f, 1.0f};
-  f.camera.position = {0.0f, 0.0f, 10.0f};
-  f.camera.target = {0.0f, 0.0f, 0.0f};
-  f.camera.up = {0.0f, 1.0f, 0.0f};
-  MeshInstance m;
-  m.mesh = plane;
-  m.colour = {1.0f, 1.0f, 1.0f};
-  m.specular = 0.0f;
-  m.outline = false;
-  m.world_from_body = glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(0.0f, 0.0f, 1.0f));
-  f.meshes.push_back(m);
+  Frame f = testing::ambientLitSquare(plane);
+  f.background = plainFrame().background;
+  f.meshes[0].world_from_body = glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(0.0f, 0.0f, 1.0f));
   return f;
 }
 

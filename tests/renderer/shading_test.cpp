@@ -17,21 +17,9 @@ namespace {
 
 constexpr int kSize = testing::kGlTestSize;
 
-/// A square filling the view face-on, lit by ambient light alone (weight 1, no lights).
+/// A square filling the view face-on, lit by ambient light alone.
 Frame ambientSquare(MeshHandle plane, float grey) {
-  Frame f;
-  f.lights.clear();
-  f.ambient = {1.0f, 1.0f, 1.0f};
-  f.camera.position = {0.0f, 0.0f, 10.0f};
-  f.camera.target = {0.0f, 0.0f, 0.0f};
-  f.camera.up = {0.0f, 1.0f, 0.0f};
-  MeshInstance m;
-  m.mesh = plane;
-  m.colour = {grey, grey, grey};
-  m.specular = 0.0f;
-  m.outline = false;
-  f.meshes.push_back(m);
-  return f;
+  return testing::ambientLitSquare(plane, glm::vec3(grey));
 }
 
 TEST(Shading, AmbientLightReturnsEverySrgbLevelWithinOne) {
