@@ -153,6 +153,17 @@ class DualQuaternion {
     const DualNumber<T> n = squaredNorm();
     return abs(n.real - T(1)) <= tolerance && abs(n.dual) <= tolerance;
   }
+  /// As isUnit(), with the Study residual measured against the size of the dual part:
+  /// |2⟨Q1, Q2⟩| ≤ tolerance · max(1, |Q2|). A unit dual quaternion of translation t rounded to
+  /// doubles has a residual of about ε·|t| (|Q2| = |t|/2), which a fixed tolerance refuses once
+  /// t is large enough (1e-9 from |t| ≈ 1e7 on); relative to |Q2| it is ε whatever the size.
+  bool isUnitRelative(T tolerance) const {
+    using std::abs;
+    using std::max;
+    const DualNumber<T> n = squaredNorm();
+    return abs(n.real - T(1)) <= tolerance &&
+           abs(n.dual) <= tolerance * max(T(1), dual_.norm());
+  }
   /// Coefficient-wise comparison (Q and −Q differ here; see isSamePose()).
   bool isApprox(const DualQuaternion& o, T tolerance) const {
     return (coefficients() - o.coefficients()).cwiseAbs().maxCoeff() <= tolerance;

@@ -53,12 +53,14 @@ struct KeyframeTrackOptions {
   bool shortest_path = true;
 };
 
-/// How far from unit a key's pose may be: |Q1|² − 1 and the Study residual 2⟨Q1, Q2⟩ at most
-/// 1e-9 (a loader normalizes user poses, so this only catches poses that were never unit).
+/// How far from unit a key's pose may be: |Q1|² − 1 at most 1e-9 and the Study residual
+/// 2⟨Q1, Q2⟩ at most 1e-9 · max(1, |Q2|) (DualQuaternion::isUnitRelative(): rounding alone gives
+/// a residual that grows with the translation). A loader normalizes user poses, so this only
+/// catches poses that were never unit.
 inline constexpr double kKeyframeUnitTolerance = 1e-9;
 
 /// Checks keys for KeyframeTrack's preconditions: at least one key, finite times that increase
-/// strictly, unit poses (within kKeyframeUnitTolerance). Returns the empty string when they
+/// strictly, unit poses (within kKeyframeUnitTolerance, relative to the dual part). Returns the empty string when they
 /// hold, else a sentence naming the first offending key (for a scene loader to prefix with the
 /// file and location), e.g. "key 2: time 1 is not later than key 1's time 1; key times must
 /// increase strictly".

@@ -889,7 +889,7 @@ DualQuaterniond Parser::parseDualQuaternion(const Node& node) {
   if (!unit.coefficients().allFinite()) {
     fail(node.pointer, "the dual quaternion cannot be normalized (its dual part is too large)");
   }
-  if (!given.isUnit(kUnitTolerance)) {
+  if (!given.isUnitRelative(kUnitTolerance)) {
     const DualNumber<double> n = given.squaredNorm();
     warn(node.pointer, "the dual quaternion is not unit (|Q1|² = " + formatNumber(n.real) +
                            ", Study residual 2⟨Q1, Q2⟩ = " + formatNumber(n.dual) +

@@ -23,7 +23,7 @@ std::string validateKeyframes(std::span<const Keyframe> keys) {
           << "'s time " << keys[i - 1].time << "; key times must increase strictly";
       return out.str();
     }
-    if (!keys[i].pose.isUnit(kKeyframeUnitTolerance)) {
+    if (!keys[i].pose.isUnitRelative(kKeyframeUnitTolerance)) {
       const DualNumberd n = keys[i].pose.squaredNorm();
       out << "key " << i << ": the pose is not a unit dual quaternion (|Q1|^2 = " << n.real
           << ", Study residual " << n.dual << ")";
@@ -41,7 +41,7 @@ KeyframeTrack::KeyframeTrack(std::vector<Keyframe> keys, KeyframeTrackOptions op
                   "dqanim::KeyframeTrack::KeyframeTrack(): key times must be finite");
     DQANIM_ASSERT(i == 0 || keys_[i].time > keys_[i - 1].time,
                   "dqanim::KeyframeTrack::KeyframeTrack(): key times must increase strictly");
-    DQANIM_ASSERT(keys_[i].pose.isUnit(kKeyframeUnitTolerance),
+    DQANIM_ASSERT(keys_[i].pose.isUnitRelative(kKeyframeUnitTolerance),
                   "dqanim::KeyframeTrack::KeyframeTrack(): key poses must be unit");
   }
   const std::size_t n = keys_.size();

@@ -209,6 +209,20 @@ TEST(KeyframeTrack, ValidateKeyframes) {
             "key 0: the pose is not a unit dual quaternion (|Q1|^2 = 4, Study residual 0)");
 }
 
+TEST(KeyframeTrack, TheStudyResidualIsJudgedAgainstTheTranslation) {
+  // A unit pose 1e9 away, rounded to doubles, has a residual of about 1e-7 (ε·|t|): accepted,
+  // as the same pose 1 away is. The same relative defect as a real error (a dual part with a
+  // component along Q1 of 1e-6 of its size) is refused at any size.
+  const Quat r = Quat::fromAxisAngle(Eigen::Vector3d(1, 2, 3).normalized(), 0.7);
+  for (double size : {1.0, 1e9, 1e12}) {
+    SCOPED_TRACE(size);
+    const DQ far = DQ::fromRotationTranslation(r, size * Eigen::Vector3d(0.3, -0.8, 0.52));
+    EXPECT_EQ(validateKeyframes(std::vector<Keyframe>{{0.0, far}}), "");
+    const DQ sheared(far.primal(), far.dual() + far.primal() * (1e-6 * far.dual().norm()));
+    EXPECT_NE(validateKeyframes(std::vector<Keyframe>{{0.0, sheared}}), "");
+  }
+}
+
 TEST(KeyframeTrackDeathTest, PreconditionMessages) {
   const DQ pose;
   EXPECT_DEATH(KeyframeTrack({}), "dqanim::KeyframeTrack::KeyframeTrack\\(\\): no keys");

@@ -190,9 +190,9 @@ TEST(KinematicsStress, HalfTurnKeysInterpolateWithoutNaN) {
 }
 
 TEST(KinematicsStress, HugeAndTinyTranslationsKeepTheirRelativeAccuracy) {
-  // Up to 1e6: kKeyframeUnitTolerance is an absolute 1e-9 on the Study residual, which rounding
-  // alone exceeds from translations of about 1e7 on (validateKeyframes() then refuses the key).
-  for (double scale : {1e6, 1e-9, 1e-12}) {
+  // Up to 1e12: the keys' Study residual is checked relative to |Q2| (an absolute 1e-9 refused
+  // keys from translations of about 1e7 on, where rounding alone exceeds it).
+  for (double scale : {1e6, 1e9, 1e12, 1e-9, 1e-12}) {
     const Vector3 a = scale * Vector3(1, -2, 0.5), b = scale * Vector3(-3, 1, 2);
     const DualQuaterniond p = pose(Vector3(1, 0, 1), 0.3, a);
     const DualQuaterniond q = pose(Vector3(0, 1, 1), 2.5, b);
@@ -202,7 +202,7 @@ TEST(KinematicsStress, HugeAndTinyTranslationsKeepTheirRelativeAccuracy) {
     }
     EXPECT_TRUE(relativelyNear(sclerp(p, q, 0.0).translation(), a, 1e-12)) << scale;
     EXPECT_TRUE(relativelyNear(sclerp(p, q, 1.0).translation(), b, 1e-12)) << scale;
-    // A pure translation 1e6 (or 1e-9) long: ScLerp is the straight line, to rounding.
+    // A pure translation 1e12 (…, 1e-12) long: ScLerp is the straight line, to rounding.
     const DualQuaterniond ta = DualQuaterniond::fromTranslation(a);
     const DualQuaterniond tb = DualQuaterniond::fromTranslation(b);
     EXPECT_TRUE(relativelyNear(sclerp(ta, tb, 0.25).translation(), 0.75 * a + 0.25 * b, 1e-14));
