@@ -144,6 +144,15 @@ Frame helixFrame(const glm::mat4& pose, MeshHandle cube, Polyline& trail) {
   return f;
 }
 
+/// The frame writer of one run of the reference job (writing into `dir`, or nothing).
+Result<FrameWriter> jobWriter(const std::filesystem::path& dir, bool write) {
+  FrameWriterOptions options;
+  options.directory = dir;
+  options.frame_count = kFrames;
+  options.write = write;
+  return FrameWriter::create(options);
+}
+
 /// The whole reference job per iteration: 120 poses, frames, PNGs (when `write`).
 void helixJob(benchmark::State& state, bool write) {
   Renderer& renderer = rendererFor(640, 480, antialiasingArg(state.range(0)));
@@ -152,11 +161,7 @@ void helixJob(benchmark::State& state, bool write) {
   double pose_s = 0, draw_s = 0, readback_s = 0, encode_s = 0, write_s = 0, wait_s = 0;
   std::uint64_t bytes = 0;
   for (auto _ : state) {
-    FrameWriterOptions options;
-    options.directory = dir;
-    options.frame_count = kFrames;
-    options.write = write;
-    auto writer = FrameWriter::create(options);
+    auto writer = jobWriter(dir, write);
     if (!writer) {
       state.SkipWithError(writer.error().message.c_str());
       return;
@@ -228,11 +233,7 @@ void BM_HelixJobPool(benchmark::State& state) {
       std::filesystem::remove_all(dir);
       state.ResumeTiming();
     }
-    FrameWriterOptions options;
-    options.directory = dir;
-    options.frame_count = kFrames;
-    options.write = write;
-    auto writer = FrameWriter::create(options);
+    auto writer = jobWriter(dir, write);
     if (!writer) {
       state.SkipWithError(writer.error().message.c_str());
       return;
