@@ -32,10 +32,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(common)
 add_subdirectory(kinematics)
-add_subdirectory(renderer/image)
+add_subdirectory(image)
 add_subdirectory(renderer)
 add_subdirectory(scene)
-add_subdirectory(scene_render)
+add_subdirectory(preview)
 add_subdirectory(tools)
 
 if(DQANIM_BUILD_TESTS)

@@ -1,5 +1,5 @@
 # dqanim::renderer — offscreen OpenGL 3.3 core rendering (OSMesa or EGL, chosen at run time),
-# meshes (assimp and built-in primitives), overlays and the PNG frame-output pipeline.
+# meshes (assimp and built-in primitives) and drawing a plain Frame; the render pool.
 # The GL libraries are opened with dlopen() at run time, so the program starts (and reports a clear
 # error) on a machine without libOSMesa or without libEGL; only their headers are needed to build.
 find_package(glm CONFIG REQUIRED)
@@ -24,21 +24,23 @@ add_custom_command(
   COMMENT "Generating the OpenGL 3.3 core loader with glad"
   VERBATIM)
 add_library(dqanim_glad STATIC "${DQANIM_GLAD_DIR}/src/gl.c")
-target_include_directories(dqanim_glad PUBLIC "${DQANIM_GLAD_DIR}/include")
+target_include_directories(dqanim_glad PUBLIC $<BUILD_INTERFACE:${DQANIM_GLAD_DIR}/include>
+                                              $<INSTALL_INTERFACE:include>)
 set_target_properties(dqanim_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(dqanim_renderer STATIC
-  gl/gl_context.cpp
-  mesh.cpp
-  mesh_loader.cpp
-  renderer.cpp
-  render_pool.cpp
-  sample_average.cpp
-  shaders.cpp
-  output/frame_writer.cpp
+  src/gl_context.cpp
+  src/mesh.cpp
+  src/mesh_loader.cpp
+  src/renderer.cpp
+  src/render_pool.cpp
+  src/sample_average.cpp
+  src/shaders.cpp
 )
 add_library(dqanim::renderer ALIAS dqanim_renderer)
-target_include_directories(dqanim_renderer PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(dqanim_renderer
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dqanim_renderer
   PUBLIC glm::glm dqanim_glad dqanim::image dqanim::common Threads::Threads
   PRIVATE assimp::assimp ${CMAKE_DL_LIBS})

@@ -1,25 +1,32 @@
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-# The `dqanim` command line. Each subcommand lives in its own tools/cli/<name>_command.cpp and is
-# registered in tools/cli/main.cpp.
-add_executable(dqanim
-  cli/main.cpp
+# dqanim_cli: the command line as a library (options → library calls → messages and exit codes),
+# linked by the `dqanim` binary, the tests and the fuzzers, so that no source is compiled twice.
+# Each subcommand lives in its own cli/<name>_command.cpp and is registered in cli/app.cpp.
+add_library(dqanim_cli STATIC
+  cli/app.cpp
   cli/diff_command.cpp
   cli/factor_command.cpp
   cli/factor_io.cpp
+  cli/frame_range.cpp
   cli/render_command.cpp
   cli/strobe_command.cpp
   cli/poses_command.cpp
   cli/scene_support.cpp
+  cli/size_option.cpp
   cli/video_pipe.cpp
 )
-target_include_directories(dqanim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dqanim PRIVATE CLI11::CLI11 dqanim::kinematics)
-target_link_libraries(dqanim PRIVATE dqanim::image nlohmann_json::nlohmann_json)
-target_link_libraries(dqanim PRIVATE dqanim::scene dqanim::scene_render)
+add_library(dqanim::cli ALIAS dqanim_cli)
+target_include_directories(dqanim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dqanim_cli PUBLIC CLI11::CLI11 dqanim::common dqanim::kinematics dqanim::image
+                                        dqanim::scene dqanim::preview nlohmann_json::nlohmann_json)
 # The default scene is found in the source tree when the current directory has no scenes/.
-target_compile_definitions(dqanim PRIVATE DQANIM_VERSION="${PROJECT_VERSION}"
-                                          DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_features(dqanim PRIVATE cxx_std_20)
+target_compile_definitions(dqanim_cli PRIVATE DQANIM_VERSION="${PROJECT_VERSION}"
+                                              DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_features(dqanim_cli PUBLIC cxx_std_20)
+dqanim_set_warnings(dqanim_cli)
+
+add_executable(dqanim cli/main.cpp)
+target_link_libraries(dqanim PRIVATE dqanim::cli)
 dqanim_set_warnings(dqanim)

@@ -1,9 +1,9 @@
-#include "kinematics/helix.hpp"
+#include "dqanim/kinematics/helix.hpp"
 
 #include <cmath>
 #include <numbers>
 
-#include "kinematics/assert.hpp"
+#include "dqanim/common/assert.hpp"
 
 namespace dqanim {
 

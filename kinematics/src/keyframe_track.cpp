@@ -1,11 +1,11 @@
-#include "kinematics/keyframe_track.hpp"
+#include "dqanim/kinematics/keyframe_track.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
 
-#include "kinematics/assert.hpp"
+#include "dqanim/common/assert.hpp"
 
 namespace dqanim {
 

@@ -1,10 +1,10 @@
-#include "kinematics/lagrange.hpp"
+#include "dqanim/kinematics/lagrange.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
 
-#include "kinematics/assert.hpp"
+#include "dqanim/common/assert.hpp"
 
 namespace dqanim {
 

@@ -1,8 +1,8 @@
-#include "kinematics/motions.hpp"
+#include "dqanim/kinematics/motions.hpp"
 
 #include <utility>
 
-#include "kinematics/assert.hpp"
+#include "dqanim/common/assert.hpp"
 
 namespace dqanim {
 

@@ -10,7 +10,7 @@ target_compile_features(kinematics_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(kinematics_benchmark)
 # --- end kinematics_benchmark
 
-# --- png_benchmark: PNG encoder settings (renderer/image/png.hpp), time and size against
+# --- png_benchmark: PNG encoder settings (image/include/dqanim/image/png.hpp), time and size against
 # libspng's defaults in the same binary; decoding for reference.
 find_package(benchmark REQUIRED)
 add_executable(png_benchmark png_benchmark.cpp)
@@ -23,7 +23,7 @@ dqanim_set_warnings(png_benchmark)
 # output, steady-state frame rates at 640×480 and 1920×1080, an 81,920-triangle icosphere, and
 # the PNG encoder against stb_image_write's defaults (the baseline).
 add_executable(renderer_benchmark renderer_benchmark.cpp)
-target_link_libraries(renderer_benchmark PRIVATE dqanim::renderer dqanim::kinematics
+target_link_libraries(renderer_benchmark PRIVATE dqanim::preview
                       benchmark::benchmark)
 target_include_directories(renderer_benchmark PRIVATE /usr/include/stb)
 dqanim_set_warnings(renderer_benchmark)

@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/dual_quaternion.hpp"
-#include "kinematics/interpolation.hpp"
+#include "dqanim/kinematics/dual_quaternion.hpp"
+#include "dqanim/kinematics/interpolation.hpp"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/image/png.hpp"
+#include "dqanim/image/png.hpp"
 
 namespace dqanim {
 namespace {

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/polynomial/factorization.hpp"
+#include "dqanim/kinematics/polynomial/factorization.hpp"
 
 namespace {
 

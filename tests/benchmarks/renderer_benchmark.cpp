@@ -17,11 +17,11 @@
 #include <numbers>
 #include <tuple>
 
-#include "kinematics/dual_quaternion.hpp"
-#include "renderer/output/frame_writer.hpp"
-#include "renderer/pose_conversion.hpp"
-#include "renderer/render_pool.hpp"
-#include "renderer/renderer.hpp"
+#include "dqanim/kinematics/dual_quaternion.hpp"
+#include "dqanim/image/frame_writer.hpp"
+#include "dqanim/preview/pose_conversion.hpp"
+#include "dqanim/renderer/render_pool.hpp"
+#include "dqanim/renderer/renderer.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC

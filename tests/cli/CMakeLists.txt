@@ -1,5 +1,11 @@
 find_package(nlohmann_json 3 REQUIRED)
 
+# The command line's option parsers (no GL).
+dqanim_add_test(cli_options_test
+  SOURCES frame_range_test.cpp size_option_test.cpp
+  LIBS dqanim::cli
+  LABELS cli)
+
 # Scene → motion glue (no GL).
 dqanim_add_test(scene_motion_test
   SOURCES scene_motion_test.cpp
@@ -9,7 +15,7 @@ dqanim_add_test(scene_motion_test
 # `dqanim poses` end to end (no GL).
 dqanim_add_test(poses_command_test
   SOURCES poses_command_test.cpp
-  LIBS dqanim::kinematics nlohmann_json::nlohmann_json
+  LIBS dqanim::kinematics dqanim::image nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(poses_command_test PRIVATE DQANIM_CLI="$<TARGET_FILE:dqanim>"
                                                       DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -23,3 +29,22 @@ dqanim_add_test(render_command_test
 target_compile_definitions(render_command_test PRIVATE DQANIM_CLI="$<TARGET_FILE:dqanim>"
                                                        DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(render_command_test dqanim)
+
+# `dqanim diff` end to end: runs the built binary and checks exit codes, messages and JSON.
+dqanim_add_test(diff_command_test
+  SOURCES
+    diff_command_test.cpp
+  LIBS dqanim::image nlohmann_json::nlohmann_json
+  LABELS cli)
+target_compile_definitions(diff_command_test PRIVATE DQANIM_CLI="$<TARGET_FILE:dqanim>")
+add_dependencies(diff_command_test dqanim)
+
+# The command-line tests run the built binary.
+dqanim_add_test(polynomial_cli_test
+  SOURCES factor_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  LABELS polynomial cli)
+target_compile_definitions(polynomial_cli_test PRIVATE
+  DQANIM_BINARY="$<TARGET_FILE:dqanim>"
+  DQANIM_POLYNOMIAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/polynomial/data")
+add_dependencies(polynomial_cli_test dqanim)

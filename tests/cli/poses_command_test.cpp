@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_test_support.hpp"
-#include "kinematics/helix.hpp"
-#include "kinematics/homogeneous_matrix.hpp"
+#include "dqanim/kinematics/helix.hpp"
+#include "dqanim/kinematics/homogeneous_matrix.hpp"
 
 namespace dqanim {
 namespace {

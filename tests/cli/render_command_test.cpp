@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "cli/cli_test_support.hpp"
-#include "renderer/image/png.hpp"
+#include "dqanim/image/png.hpp"
 
 namespace dqanim {
 namespace {

@@ -1,11 +1,11 @@
 // scene/scene_motion.hpp: motions from scene specs, parents composed, worldPoses().
-#include "scene/scene_motion.hpp"
+#include "dqanim/scene/scene_motion.hpp"
 
 #include <gtest/gtest.h>
 
-#include "kinematics/helix.hpp"
-#include "kinematics/keyframe_track.hpp"
-#include "scene/scene_parser.hpp"
+#include "dqanim/kinematics/helix.hpp"
+#include "dqanim/kinematics/keyframe_track.hpp"
+#include "dqanim/scene/scene_parser.hpp"
 
 namespace dqanim::scene {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "cli/factor_io.hpp"
-#include "kinematics/polynomial/factorization.hpp"
+#include "dqanim/kinematics/polynomial/factorization.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

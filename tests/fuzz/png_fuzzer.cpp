@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <span>
 
-#include "renderer/image/png.hpp"
+#include "dqanim/image/png.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::span<const std::uint8_t> bytes(data, size);

@@ -1,6 +1,6 @@
 // Tests of common/atomic_file.hpp: the content arrives complete, and no failure leaves a partial
 // file or a stray temporary behind.
-#include "common/atomic_file.hpp"
+#include "dqanim/common/atomic_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

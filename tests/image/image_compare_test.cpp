@@ -1,7 +1,7 @@
-// Tests of renderer/image/image_compare.hpp (issue part 3): identical images, one pixel off,
+// Tests of image/include/dqanim/image/image_compare.hpp (issue part 3): identical images, one pixel off,
 // noise below and above the bounds, a sub-pixel edge shift with and without ignore_aa, different
 // sizes, truncated PNGs, directories with missing and extra frames.
-#include "renderer/image/image_compare.hpp"
+#include "dqanim/image/image_compare.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "image/image_test_support.hpp"
-#include "renderer/image/png.hpp"
+#include "dqanim/image/png.hpp"
 
 namespace dqanim {
 namespace {

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "renderer/image/image.hpp"
+#include "dqanim/image/image.hpp"
 
 namespace dqanim::test {
 

@@ -1,6 +1,6 @@
-// Tests of renderer/image/png.hpp: round trips, every PNG colour type decoded, broken files
+// Tests of image/include/dqanim/image/png.hpp: round trips, every PNG colour type decoded, broken files
 // refused with messages, absurd headers refused before allocating.
-#include "renderer/image/png.hpp"
+#include "dqanim/image/png.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

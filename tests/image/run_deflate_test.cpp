@@ -1,4 +1,4 @@
-// The run compressor (renderer/image/run_deflate.hpp) through PNG encoding: lossless on random,
+// The run compressor (image/include/dqanim/image/run_deflate.hpp) through PNG encoding: lossless on random,
 // flat and mixed images of every channel count, with and without row matches (strides beyond
 // deflate's 32 KiB window), decoded by libspng/zlib; compact on flat images; deterministic.
 #include <gtest/gtest.h>
@@ -6,8 +6,8 @@
 #include <zlib.h>
 
 #include "image/image_test_support.hpp"
-#include "renderer/image/png.hpp"
-#include "renderer/image/run_deflate.hpp"
+#include "dqanim/image/png.hpp"
+#include "dqanim/image/run_deflate.hpp"
 
 namespace dqanim {
 namespace {

@@ -1,4 +1,4 @@
-#include "kinematics/dual_number.hpp"
+#include "dqanim/kinematics/dual_number.hpp"
 
 #include <gtest/gtest.h>
 

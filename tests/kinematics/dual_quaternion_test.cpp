@@ -1,4 +1,4 @@
-#include "kinematics/dual_quaternion.hpp"
+#include "dqanim/kinematics/dual_quaternion.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "kinematics/helix.hpp"
+#include "dqanim/kinematics/helix.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "kinematics/homogeneous_matrix.hpp"
+#include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "support/kinematics_matchers.hpp"
 
 namespace dqanim {

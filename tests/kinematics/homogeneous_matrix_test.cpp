@@ -1,4 +1,4 @@
-#include "kinematics/homogeneous_matrix.hpp"
+#include "dqanim/kinematics/homogeneous_matrix.hpp"
 
 #include <gtest/gtest.h>
 

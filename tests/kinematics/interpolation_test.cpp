@@ -1,4 +1,4 @@
-#include "kinematics/interpolation.hpp"
+#include "dqanim/kinematics/interpolation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "kinematics/keyframe_track.hpp"
+#include "dqanim/kinematics/keyframe_track.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "kinematics/lagrange.hpp"
+#include "dqanim/kinematics/lagrange.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "kinematics/motions.hpp"
+#include "dqanim/kinematics/motions.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <memory>
 #include <numbers>
 
-#include "kinematics/helix.hpp"
+#include "dqanim/kinematics/helix.hpp"
 #include "support/kinematics_matchers.hpp"
 
 namespace dqanim {

@@ -1,4 +1,4 @@
-#include "kinematics/quaternion.hpp"
+#include "dqanim/kinematics/quaternion.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "kinematics/screw.hpp"
+#include "dqanim/kinematics/screw.hpp"
 
 #include <gtest/gtest.h>
 

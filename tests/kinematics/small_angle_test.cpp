@@ -1,4 +1,4 @@
-#include "kinematics/small_angle.hpp"
+#include "dqanim/kinematics/small_angle.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "kinematics/polynomial/dual_quaternion_polynomial.hpp"
+#include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 
 #include <gtest/gtest.h>
 

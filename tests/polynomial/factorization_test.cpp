@@ -1,4 +1,4 @@
-#include "kinematics/polynomial/factorization.hpp"
+#include "dqanim/kinematics/polynomial/factorization.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
-#include "kinematics/polynomial/linkage.hpp"
+#include "dqanim/kinematics/polynomial/linkage.hpp"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "kinematics/polynomial/motion_polynomial_motion.hpp"
+#include "dqanim/kinematics/polynomial/motion_polynomial_motion.hpp"
 #include "polynomial/polynomial_test_support.hpp"
 #include "support/kinematics_matchers.hpp"
 

@@ -1,4 +1,4 @@
-#include "kinematics/polynomial/motion_polynomial_motion.hpp"
+#include "dqanim/kinematics/polynomial/motion_polynomial_motion.hpp"
 
 #include <gtest/gtest.h>
 

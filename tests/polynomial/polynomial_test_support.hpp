@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "kinematics/polynomial/dual_quaternion_polynomial.hpp"
+#include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 #include "support/kinematics_matchers.hpp"
 
 namespace dqanim::testing {

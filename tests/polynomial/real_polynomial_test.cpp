@@ -1,4 +1,4 @@
-#include "kinematics/polynomial/real_polynomial.hpp"
+#include "dqanim/kinematics/polynomial/real_polynomial.hpp"
 
 #include <gtest/gtest.h>
 

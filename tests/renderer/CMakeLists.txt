@@ -3,11 +3,11 @@ dqanim_add_test(renderer_mesh_test
   SOURCES
     mesh_test.cpp
     mesh_loader_test.cpp
-    pose_conversion_test.cpp
-    frame_writer_test.cpp
     sample_average_test.cpp
-  LIBS dqanim::renderer dqanim::kinematics
+  LIBS dqanim::renderer
   LABELS renderer)
+# sample_average.hpp is private to the renderer: its test reads it from the sources.
+target_include_directories(renderer_mesh_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
 target_compile_definitions(renderer_mesh_test PRIVATE
   DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
@@ -26,6 +26,8 @@ dqanim_add_test(renderer_gl_test
     render_pool_test.cpp
   LIBS dqanim::renderer
   LABELS gl)
+# shaders.hpp is private to the renderer: the shading test reads it from the sources.
+target_include_directories(renderer_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
 add_dependencies(renderer_gl_test renderer_probe)
 target_compile_definitions(renderer_gl_test PRIVATE
   DQANIM_RENDER_PROBE="$<TARGET_FILE:renderer_probe>")

@@ -3,8 +3,8 @@
 // be made.
 #include <gtest/gtest.h>
 
-#include "renderer/frame.hpp"
-#include "renderer/renderer.hpp"
+#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/renderer.hpp"
 
 namespace dqanim::testing {
 

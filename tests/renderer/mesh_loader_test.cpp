@@ -1,6 +1,6 @@
 // Mesh files: each format loads with its triangles, bounds, normals and colours; broken files are
 // clear errors that name the file.
-#include "renderer/mesh_loader.hpp"
+#include "dqanim/renderer/mesh_loader.hpp"
 
 #include <gtest/gtest.h>
 

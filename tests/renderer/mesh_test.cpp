@@ -1,5 +1,5 @@
 // Built-in primitives: well formed, closed, outward-facing, with the volumes and counts they claim.
-#include "renderer/mesh.hpp"
+#include "dqanim/renderer/mesh.hpp"
 
 #include <gtest/gtest.h>
 

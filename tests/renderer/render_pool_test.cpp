@@ -1,6 +1,6 @@
 // RenderPool: the same bytes as one Renderer, frames back in submission order with their tags,
 // renderers on private library copies, a failing frame's error returned with it.
-#include "renderer/render_pool.hpp"
+#include "dqanim/renderer/render_pool.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "renderer/renderer.hpp"
+#include "dqanim/renderer/renderer.hpp"
 #include "test_scenes.hpp"
 
 int main(int argc, char** argv) {

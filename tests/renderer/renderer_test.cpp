@@ -1,6 +1,6 @@
 // Drawing: exact background, silhouettes from the camera model, depth, multisampling, overlays,
 // translucency order, determinism (also across LP_NUM_THREADS), both backends, errors.
-#include "renderer/renderer.hpp"
+#include "dqanim/renderer/renderer.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Supersample averaging: the SSSE3 path gives the portable code's bytes for every width (4 at a
 // time plus the rest), both channel counts and every factor; the rounding is to nearest.
-#include "renderer/sample_average.hpp"
+#include "sample_average.hpp"
 
 #include <gtest/gtest.h>
 

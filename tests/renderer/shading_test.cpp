@@ -9,8 +9,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl_test_support.hpp"
-#include "renderer/renderer.hpp"
-#include "renderer/shaders.hpp"
+#include "dqanim/renderer/renderer.hpp"
+#include "shaders.hpp"
 
 namespace dqanim {
 namespace {

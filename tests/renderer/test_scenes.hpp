@@ -3,8 +3,8 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "renderer/frame.hpp"
-#include "renderer/renderer.hpp"
+#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/renderer.hpp"
 
 namespace dqanim::testing {
 

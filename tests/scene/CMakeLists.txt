@@ -1,7 +1,6 @@
 dqanim_add_test(scene_test
   SOURCES
     bad_corpus_test.cpp
-    frame_range_test.cpp
     image_size_test.cpp
     json_document_test.cpp
     scene_file_test.cpp

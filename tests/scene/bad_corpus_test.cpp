@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "bad_inputs/bad_input_corpus.hpp"
-#include "scene/scene_parser.hpp"
+#include "dqanim/scene/scene_parser.hpp"
 
 namespace dqanim::scene {
 namespace {

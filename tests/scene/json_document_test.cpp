@@ -1,4 +1,4 @@
-#include "scene/json_document.hpp"
+#include "dqanim/scene/json_document.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "scene/scene_file.hpp"
+#include "dqanim/scene/scene_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "scene/scene_parser.hpp"
+#include "dqanim/scene/scene_parser.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <random>
 #include <sstream>
 
-#include "kinematics/homogeneous_matrix.hpp"
+#include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "support/kinematics_matchers.hpp"
 
 namespace dqanim::scene {

@@ -1,4 +1,4 @@
-#include "scene/suggest.hpp"
+#include "dqanim/scene/suggest.hpp"
 
 #include <gtest/gtest.h>
 

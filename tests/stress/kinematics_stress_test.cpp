@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/helix.hpp"
-#include "kinematics/interpolation.hpp"
-#include "kinematics/keyframe_track.hpp"
+#include "dqanim/kinematics/helix.hpp"
+#include "dqanim/kinematics/interpolation.hpp"
+#include "dqanim/kinematics/keyframe_track.hpp"
 
 namespace dqanim {
 namespace {

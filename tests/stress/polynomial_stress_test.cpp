@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "kinematics/polynomial/factorization.hpp"
+#include "dqanim/kinematics/polynomial/factorization.hpp"
 
 namespace dqanim {
 namespace {

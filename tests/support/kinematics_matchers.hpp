@@ -9,8 +9,8 @@
 #include <random>
 #include <sstream>
 
-#include "kinematics/dual_quaternion.hpp"
-#include "kinematics/quaternion.hpp"
+#include "dqanim/kinematics/dual_quaternion.hpp"
+#include "dqanim/kinematics/quaternion.hpp"
 
 namespace dqanim::testing {
 

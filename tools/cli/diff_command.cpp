@@ -1,5 +1,5 @@
 // `dqanim diff EXPECTED ACTUAL`: compares rendered PNG frames with golden images (docs/diff.md).
-// The comparison itself is dqanim::compareImages / compareDirectories (renderer/image), the same
+// The comparison itself is dqanim::compareImages / compareDirectories (image/), the same
 // code dqanim's own golden tests use; this file parses options and prints.
 #include <cmath>
 #include <filesystem>
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "renderer/image/image_compare.hpp"
-#include "renderer/image/png.hpp"
+#include "dqanim/image/image_compare.hpp"
+#include "dqanim/image/png.hpp"
 
 namespace dqanim::cli {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/factor_io.hpp"
-#include "kinematics/polynomial/factorization.hpp"
+#include "dqanim/kinematics/polynomial/factorization.hpp"
 
 namespace dqanim::cli {
 namespace {

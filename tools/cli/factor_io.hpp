@@ -10,9 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include "common/result.hpp"
-#include "kinematics/polynomial/dual_quaternion_polynomial.hpp"
-#include "kinematics/polynomial/factorization.hpp"
+#include "dqanim/common/result.hpp"
+#include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
+#include "dqanim/kinematics/polynomial/factorization.hpp"
 
 namespace dqanim::cli {
 

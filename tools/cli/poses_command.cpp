@@ -8,8 +8,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/scene_support.hpp"
-#include "kinematics/homogeneous_matrix.hpp"
-#include "scene/frame_range.hpp"
+#include "dqanim/kinematics/homogeneous_matrix.hpp"
+#include "cli/frame_range.hpp"
 
 namespace dqanim::cli {
 namespace {

@@ -11,10 +11,10 @@
 #include "cli/commands.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
-#include "renderer/image/png.hpp"
-#include "renderer/output/frame_writer.hpp"
-#include "scene/frame_range.hpp"
-#include "scene_render/scene_view.hpp"
+#include "dqanim/image/png.hpp"
+#include "dqanim/image/frame_writer.hpp"
+#include "cli/frame_range.hpp"
+#include "dqanim/preview/scene_view.hpp"
 
 namespace dqanim::cli {
 namespace {

@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "renderer/gl/gl_context.hpp"
-#include "scene/image_size.hpp"
-#include "scene/scene_parser.hpp"
+#include "dqanim/renderer/gl_context.hpp"
+#include "cli/size_option.hpp"
+#include "dqanim/scene/scene_parser.hpp"
 
 namespace dqanim::cli {
 
@@ -39,7 +39,7 @@ std::optional<SceneInput> loadSceneInput(const std::string& given) {
 
 std::optional<scene::FrameRange> selectFrames(const std::string& text, int frame_count) {
   if (text.empty()) return scene::FrameRange{0, frame_count - 1};
-  auto parsed = scene::parseFrameRange(text, frame_count);
+  auto parsed = parseFrameRange(text, frame_count);
   if (!parsed) {
     std::cerr << "dqanim: " << parsed.error().message << "\n";
     return std::nullopt;
@@ -58,7 +58,7 @@ std::optional<scene::SceneMotion> buildSceneMotion(const SceneInput& input) {
 
 bool applyOutputOptions(scene::Scene& scene, const std::string& size, int samples) {
   if (!size.empty()) {
-    auto parsed = scene::parseImageSize(size);
+    auto parsed = parseImageSize(size);
     if (!parsed) {
       std::cerr << "dqanim: " << parsed.error().message << "\n";
       return false;

@@ -7,8 +7,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/scene_support.hpp"
-#include "renderer/image/png.hpp"
-#include "scene_render/scene_view.hpp"
+#include "dqanim/image/png.hpp"
+#include "dqanim/preview/scene_view.hpp"
 
 namespace dqanim::cli {
 namespace {

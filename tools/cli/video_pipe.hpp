@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "common/result.hpp"
-#include "renderer/image/image.hpp"
+#include "dqanim/common/result.hpp"
+#include "dqanim/image/image.hpp"
 
 namespace dqanim::cli {
 

@@ -1,0 +1,21 @@
+# dqanim::image — images in memory (image.hpp), PNG reading and writing (libspng + zlib) and the
+# image comparison behind `dqanim diff`, and the frame-sequence writer (PNG files written
+# atomically on writer threads). No GL: usable by the renderer, the CLI and the tests.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # vectorized Adler-32 and CRC-32
+find_package(ZLIB REQUIRED)
+
+add_library(dqanim_image STATIC
+  src/frame_writer.cpp
+  src/image_compare.cpp
+  src/png.cpp
+  src/run_deflate.cpp
+)
+add_library(dqanim::image ALIAS dqanim_image)
+target_include_directories(dqanim_image PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+find_package(Threads REQUIRED)
+target_link_libraries(dqanim_image PUBLIC dqanim::common Threads::Threads PRIVATE PkgConfig::SPNG PkgConfig::DEFLATE ZLIB::ZLIB)
+target_compile_features(dqanim_image PUBLIC cxx_std_20)
+dqanim_set_warnings(dqanim_image)

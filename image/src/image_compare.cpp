@@ -1,0 +1,415 @@
+#include "dqanim/image/image_compare.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <system_error>
+
+#include "dqanim/common/assert.hpp"
+#include "dqanim/image/png.hpp"
+
+namespace dqanim {
+namespace {
+
+/// An image widened to RGBA, 4 bytes per pixel (grey g → g, g, g, 255; RGB → alpha 255).
+struct RgbaView {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+
+  const std::uint8_t* at(int x, int y) const {
+    return rgba.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                          static_cast<std::size_t>(x)) *
+                             4;
+  }
+};
+
+void assertConsistent(const Image& image, const char* message) {
+  DQANIM_ASSERT(
+      (image.channels == 1 || image.channels == 3 || image.channels == 4) && image.width >= 0 &&
+          image.height >= 0 &&
+          image.pixels.size() == Image::byteCount(image.width, image.height, image.channels),
+      message);
+}
+
+RgbaView toRgba(const Image& image) {
+  RgbaView view;
+  view.width = image.width;
+  view.height = image.height;
+  const std::size_t n =
+      static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  view.rgba.resize(n * 4);
+  const std::uint8_t* src = image.pixels.data();
+  std::uint8_t* dst = view.rgba.data();
+  for (std::size_t i = 0; i < n; ++i, dst += 4) {
+    switch (image.channels) {
+      case 1:
+        dst[0] = dst[1] = dst[2] = src[i];
+        dst[3] = 255;
+        break;
+      case 3:
+        dst[0] = src[3 * i];
+        dst[1] = src[3 * i + 1];
+        dst[2] = src[3 * i + 2];
+        dst[3] = 255;
+        break;
+      default:
+        std::copy_n(src + 4 * i, 4, dst);
+        break;
+    }
+  }
+  return view;
+}
+
+/// Blends a channel over white by alpha a ∈ [0, 1]: 255 + (c − 255)·a (pixelmatch's `blend`).
+double blendOverWhite(double channel, double alpha) { return 255.0 + (channel - 255.0) * alpha; }
+
+/// YIQ luma of an RGBA pixel blended over white: Y = 0.29889531 R + 0.58662247 G + 0.11448223 B
+/// (Kotsarenko & Ramos 2010, the coefficients pixelmatch uses).
+double brightness(const std::uint8_t* p) {
+  double r = p[0], g = p[1], b = p[2];
+  if (p[3] < 255) {
+    const double a = p[3] / 255.0;
+    r = blendOverWhite(r, a);
+    g = blendOverWhite(g, a);
+    b = blendOverWhite(b, a);
+  }
+  return r * 0.29889531 + g * 0.58662247 + b * 0.11448223;
+}
+
+bool sameRgba(const std::uint8_t* a, const std::uint8_t* b) {
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
+}
+
+/// Brightness difference centre − neighbour, exactly 0 when the RGBA values are equal.
+double brightnessDelta(const std::uint8_t* centre, const std::uint8_t* neighbour) {
+  if (sameRgba(centre, neighbour)) return 0.0;
+  return brightness(centre) - brightness(neighbour);
+}
+
+/// 3 or more of the (up to 8) neighbours of (x, y) have exactly its RGBA value; a pixel on the
+/// border starts with one counted (pixelmatch's `hasManySiblings`).
+bool hasManySiblings(const RgbaView& image, int x, int y) {
+  const int x0 = std::max(x - 1, 0), y0 = std::max(y - 1, 0);
+  const int x2 = std::min(x + 1, image.width - 1), y2 = std::min(y + 1, image.height - 1);
+  int equal = (x == x0 || x == x2 || y == y0 || y == y2) ? 1 : 0;
+  const std::uint8_t* centre = image.at(x, y);
+  for (int nx = x0; nx <= x2; ++nx) {
+    for (int ny = y0; ny <= y2; ++ny) {
+      if (nx == x && ny == y) continue;
+      if (sameRgba(centre, image.at(nx, ny))) ++equal;
+      if (equal > 2) return true;
+    }
+  }
+  return false;
+}
+
+/// pixelmatch's `antialiased` (see isAntialiased in the header for the steps).
+bool antialiased(const RgbaView& image, int x, int y, const RgbaView& other) {
+  const int x0 = std::max(x - 1, 0), y0 = std::max(y - 1, 0);
+  const int x2 = std::min(x + 1, image.width - 1), y2 = std::min(y + 1, image.height - 1);
+  int equal = (x == x0 || x == x2 || y == y0 || y == y2) ? 1 : 0;
+  double darkest = 0.0, brightest = 0.0;  // most negative / most positive centre − neighbour
+  int min_x = -1, min_y = -1, max_x = -1, max_y = -1;
+  const std::uint8_t* centre = image.at(x, y);
+  for (int nx = x0; nx <= x2; ++nx) {
+    for (int ny = y0; ny <= y2; ++ny) {
+      if (nx == x && ny == y) continue;
+      const double delta = brightnessDelta(centre, image.at(nx, ny));
+      if (delta == 0.0) {
+        // Step 1: more than 2 equally bright neighbours: not an edge pixel.
+        if (++equal > 2) return false;
+      } else if (delta < darkest) {
+        darkest = delta;
+        min_x = nx, min_y = ny;
+      } else if (delta > brightest) {
+        brightest = delta;
+        max_x = nx, max_y = ny;
+      }
+    }
+  }
+  // Step 2: an edge pixel lies between a brighter and a darker neighbour.
+  if (min_x < 0 || max_x < 0) return false;
+  // Step 3: one of those extremes sits in a flat area in both images.
+  return (hasManySiblings(image, min_x, min_y) && hasManySiblings(other, min_x, min_y)) ||
+         (hasManySiblings(image, max_x, max_y) && hasManySiblings(other, max_x, max_y));
+}
+
+/// A number for messages: up to 6 significant digits, no trailing zeros ("0.5", "12.3457").
+std::string formatNumber(double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+std::string formatPercent(double percent) { return formatNumber(percent) + "%"; }
+
+std::string sizeText(int width, int height) {
+  return std::to_string(width) + "×" + std::to_string(height);
+}
+
+bool endsWithPngCaseInsensitive(const std::string& name) {
+  if (name.size() < 4) return false;
+  std::string tail = name.substr(name.size() - 4);
+  std::transform(tail.begin(), tail.end(), tail.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return tail == ".png";
+}
+
+}  // namespace
+
+Result<PixelCountBound> PixelCountBound::parse(const std::string& text) {
+  const std::string what = "invalid pixel bound \"" + text + "\": ";
+  if (text.empty()) return Error{what + "expected a pixel count N or a percentage P%"};
+  PixelCountBound bound;
+  std::string number = text;
+  if (number.back() == '%') {
+    bound.percent = true;
+    number.pop_back();
+  }
+  double value = 0;
+  const char* begin = number.data();
+  const char* end = number.data() + number.size();
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (number.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
+    return Error{what + "expected a pixel count N or a percentage P%, e.g. 10 or 0.5%"};
+  }
+  if (value < 0) return Error{what + "the bound must not be negative"};
+  if (bound.percent && value > 100) return Error{what + "a percentage must be 0–100"};
+  if (!bound.percent && value != std::floor(value)) {
+    return Error{what + "a pixel count must be a whole number (write P% for a percentage)"};
+  }
+  bound.value = value;
+  return bound;
+}
+
+std::string PixelCountBound::toString() const {
+  return percent ? formatPercent(value) : formatNumber(value);
+}
+
+bool isAntialiased(const Image& image, int x, int y, const Image& other) {
+  assertConsistent(image, "dqanim::isAntialiased(): the image is inconsistent");
+  assertConsistent(other, "dqanim::isAntialiased(): the other image is inconsistent");
+  DQANIM_ASSERT(image.width == other.width && image.height == other.height,
+                "dqanim::isAntialiased(): the images differ in size");
+  DQANIM_ASSERT(x >= 0 && y >= 0 && x < image.width && y < image.height,
+                "dqanim::isAntialiased(): the pixel is outside the image");
+  return antialiased(toRgba(image), x, y, toRgba(other));
+}
+
+ImageComparison compareImages(const Image& expected, const Image& actual,
+                              const CompareOptions& options, DiffImageRequest diff) {
+  assertConsistent(expected, "dqanim::compareImages(): the expected image is inconsistent");
+  assertConsistent(actual, "dqanim::compareImages(): the actual image is inconsistent");
+
+  ImageComparison result;
+  result.expected_width = expected.width;
+  result.expected_height = expected.height;
+  result.actual_width = actual.width;
+  result.actual_height = actual.height;
+  if (expected.width != actual.width || expected.height != actual.height) {
+    result.size_mismatch = true;
+    result.failures.push_back("size differs: expected " +
+                              sizeText(expected.width, expected.height) + ", actual " +
+                              sizeText(actual.width, actual.height));
+    return result;
+  }
+
+  const RgbaView a = toRgba(expected);
+  const RgbaView b = toRgba(actual);
+  const int width = expected.width, height = expected.height;
+  const int threshold = options.effectiveThreshold();
+  const bool use_alpha = expected.channels == 4 || actual.channels == 4;
+  const int psnr_channels = use_alpha ? 4 : 3;
+
+  ImageMeasures& m = result.measures;
+  m.width = width;
+  m.height = height;
+  m.pixel_count = static_cast<std::uint64_t>(width) * static_cast<std::uint64_t>(height);
+
+  if (diff == DiffImageRequest::kMake) result.diff_image = Image(width, height, 3);
+
+  std::uint64_t delta_sum = 0;
+  std::uint64_t squared_error_sum = 0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t* pa = a.at(x, y);
+      const std::uint8_t* pb = b.at(x, y);
+      int delta = 0;
+      for (int c = 0; c < 4; ++c) {
+        const int d = std::abs(int{pa[c]} - int{pb[c]});
+        delta = std::max(delta, d);
+        if (c < psnr_channels) squared_error_sum += static_cast<std::uint64_t>(d * d);
+      }
+      bool skipped = false;
+      if (delta > 0) {
+        ++m.differing_pixels;
+        if (options.ignore_aa && (antialiased(a, x, y, b) || antialiased(b, x, y, a))) {
+          skipped = true;
+          ++m.aa_pixels_skipped;
+          delta = 0;
+        }
+      }
+      delta_sum += static_cast<std::uint64_t>(delta);
+      if (delta > m.max_delta) {
+        m.max_delta = delta;
+        m.max_delta_x = x;
+        m.max_delta_y = y;
+      }
+      const bool over = delta > threshold;
+      if (over) ++m.pixels_over_threshold;
+
+      if (result.diff_image) {
+        std::uint8_t* out = result.diff_image->pixel(x, y);
+        if (over) {
+          out[0] = 255, out[1] = 0, out[2] = 0;
+        } else if (skipped) {
+          out[0] = 255, out[1] = 255, out[2] = 0;
+        } else {
+          // EXPECTED's luminance, faded towards white: v = 255 − 0.3 (255 − Y).
+          const double v = 255.0 - 0.3 * (255.0 - brightness(pa));
+          const auto grey = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
+          out[0] = out[1] = out[2] = grey;
+        }
+      }
+    }
+  }
+
+  if (m.pixel_count > 0) {
+    const double n = static_cast<double>(m.pixel_count);
+    m.mean_delta = static_cast<double>(delta_sum) / n;
+    m.percent_over_threshold = 100.0 * static_cast<double>(m.pixels_over_threshold) / n;
+    // PSNR = 10 log10(255² / MSE), MSE over all compared channel values.
+    const double mse = static_cast<double>(squared_error_sum) / (n * psnr_channels);
+    m.psnr = mse == 0.0 ? std::numeric_limits<double>::infinity()
+                        : 10.0 * std::log10(255.0 * 255.0 / mse);
+  } else {
+    m.psnr = std::numeric_limits<double>::infinity();
+  }
+
+  // The verdict: one sentence per exceeded bound.
+  const std::string where = m.max_delta_x >= 0 ? " (first at x=" + std::to_string(m.max_delta_x) +
+                                                     ", y=" + std::to_string(m.max_delta_y) + ")"
+                                               : "";
+  if (options.exact()) {
+    if (m.max_delta > 0) {
+      result.failures.push_back(
+          "the images differ (exact comparison, no tolerance given): max delta " +
+          std::to_string(m.max_delta) + where + ", " + std::to_string(m.pixels_over_threshold) +
+          " pixels (" + formatPercent(m.percent_over_threshold) + ") differ");
+    }
+    return result;
+  }
+  if (options.max_delta && m.max_delta > *options.max_delta) {
+    result.failures.push_back("max delta " + std::to_string(m.max_delta) + where +
+                              " exceeds max-delta " + std::to_string(*options.max_delta));
+  }
+  if (options.mean_delta && m.mean_delta > *options.mean_delta) {
+    result.failures.push_back("mean delta " + formatNumber(m.mean_delta) + " exceeds mean-delta " +
+                              formatNumber(*options.mean_delta));
+  }
+  if (options.max_pixels || options.threshold) {
+    const PixelCountBound bound = options.max_pixels.value_or(PixelCountBound{});
+    const bool exceeded = bound.percent
+                              ? m.percent_over_threshold > bound.value
+                              : static_cast<double>(m.pixels_over_threshold) > bound.value;
+    if (exceeded) {
+      result.failures.push_back(std::to_string(m.pixels_over_threshold) + " pixels (" +
+                                formatPercent(m.percent_over_threshold) +
+                                ") have delta > threshold " + std::to_string(threshold) +
+                                ", more than max-pixels " + bound.toString());
+    }
+  }
+  return result;
+}
+
+bool DirectoryComparison::passed() const {
+  return missing.empty() && extra.empty() && failedFrames() == 0;
+}
+
+std::size_t DirectoryComparison::failedFrames() const {
+  return static_cast<std::size_t>(
+      std::count_if(frames.begin(), frames.end(),
+                    [](const FrameComparison& f) { return !f.comparison.passed(); }));
+}
+
+Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& directory) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(directory, ec)) {
+    if (!fs::exists(directory, ec)) return Error{directory.string() + ": no such directory"};
+    return Error{directory.string() + ": not a directory"};
+  }
+  std::vector<std::string> names;
+  fs::directory_iterator it(directory, ec);
+  if (ec) return Error{directory.string() + ": cannot list the directory: " + ec.message()};
+  for (; it != fs::directory_iterator(); it.increment(ec)) {
+    if (ec) break;
+    const std::string name = it->path().filename().string();
+    if (name.empty() || name.front() == '.' || !endsWithPngCaseInsensitive(name)) continue;
+    std::error_code type_ec;
+    if (!it->is_regular_file(type_ec)) continue;
+    names.push_back(name);
+  }
+  if (ec) return Error{directory.string() + ": cannot list the directory: " + ec.message()};
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+Result<DirectoryComparison> compareDirectories(
+    const std::filesystem::path& expected_dir, const std::filesystem::path& actual_dir,
+    const CompareOptions& options, const std::optional<std::filesystem::path>& diff_dir) {
+  auto expected_names = listPngFiles(expected_dir);
+  if (!expected_names) return expected_names.error();
+  auto actual_names = listPngFiles(actual_dir);
+  if (!actual_names) return actual_names.error();
+  if (expected_names->empty()) {
+    return Error{expected_dir.string() + ": the directory contains no PNG files to compare"};
+  }
+
+  DirectoryComparison result;
+  std::set_difference(expected_names->begin(), expected_names->end(), actual_names->begin(),
+                      actual_names->end(), std::back_inserter(result.missing));
+  std::set_difference(actual_names->begin(), actual_names->end(), expected_names->begin(),
+                      expected_names->end(), std::back_inserter(result.extra));
+  std::vector<std::string> common;
+  std::set_intersection(expected_names->begin(), expected_names->end(), actual_names->begin(),
+                        actual_names->end(), std::back_inserter(common));
+
+  bool diff_dir_ready = false;
+  for (const std::string& name : common) {
+    FrameComparison frame;
+    frame.name = name;
+    frame.expected_path = expected_dir / name;
+    frame.actual_path = actual_dir / name;
+    auto expected = readPng(frame.expected_path);
+    if (!expected) return expected.error();
+    auto actual = readPng(frame.actual_path);
+    if (!actual) return actual.error();
+    frame.comparison = compareImages(*expected, *actual, options,
+                                     diff_dir ? DiffImageRequest::kMake : DiffImageRequest::kNone);
+    if (diff_dir && !frame.comparison.passed() && frame.comparison.diff_image) {
+      if (!diff_dir_ready) {
+        std::error_code ec;
+        std::filesystem::create_directories(*diff_dir, ec);
+        if (ec) {
+          return Error{"cannot create the diff directory " + diff_dir->string() + ": " +
+                       ec.message()};
+        }
+        diff_dir_ready = true;
+      }
+      const std::filesystem::path out = *diff_dir / name;
+      auto written = writePng(out, *frame.comparison.diff_image);
+      if (!written) return written.error();
+      frame.diff_path = out;
+    }
+    frame.comparison.diff_image.reset();
+    result.frames.push_back(std::move(frame));
+  }
+  return result;
+}
+
+}  // namespace dqanim

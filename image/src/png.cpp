@@ -1,0 +1,420 @@
+#include "dqanim/image/png.hpp"
+
+#include "dqanim/image/run_deflate.hpp"
+
+#include <fcntl.h>
+#include <spng.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <libdeflate.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "dqanim/common/atomic_file.hpp"
+
+namespace dqanim {
+namespace {
+
+/// Owns a libspng context.
+struct SpngContextDeleter {
+  void operator()(spng_ctx* ctx) const { spng_ctx_free(ctx); }
+};
+using SpngContext = std::unique_ptr<spng_ctx, SpngContextDeleter>;
+
+/// Memory libspng may spend on ancillary chunks (text, ICC profiles, EXIF), including what
+/// compressed text chunks inflate to: a cap against decompression bombs. Rendered frames carry
+/// none; real-world files carry a few kilobytes.
+constexpr std::size_t kMaxAncillaryChunkMemory = std::size_t{64} << 20;
+
+/// deflate cannot expand data by more than about 1032:1 (a 258-byte match costs at least two
+/// bits); a little slack on top. Used to refuse headers that promise more pixels than the file
+/// could hold, before allocating for them.
+constexpr std::uint64_t kMaxDeflateRatio = 1100;
+
+int spngFilterChoice(PngFilter filter) {
+  switch (filter) {
+    case PngFilter::kNone:
+      return SPNG_FILTER_CHOICE_NONE;
+    case PngFilter::kSub:
+      return SPNG_FILTER_CHOICE_SUB;
+    case PngFilter::kUp:
+      return SPNG_FILTER_CHOICE_UP;
+    case PngFilter::kAverage:
+      return SPNG_FILTER_CHOICE_AVG;
+    case PngFilter::kPaeth:
+      return SPNG_FILTER_CHOICE_PAETH;
+    case PngFilter::kAdaptive:
+      return SPNG_FILTER_CHOICE_ALL;
+  }
+  return SPNG_FILTER_CHOICE_ALL;
+}
+
+int zlibStrategy(PngZlibStrategy strategy) {
+  switch (strategy) {
+    case PngZlibStrategy::kDefault:
+      return Z_DEFAULT_STRATEGY;
+    case PngZlibStrategy::kFiltered:
+      return Z_FILTERED;
+    case PngZlibStrategy::kRle:
+      return Z_RLE;
+  }
+  return Z_DEFAULT_STRATEGY;
+}
+
+/// libspng's stream callback for the encoder: appends to a byte vector.
+int appendToVector(spng_ctx*, void* user, void* source, std::size_t length) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(user);
+  const auto* begin = static_cast<const std::uint8_t*>(source);
+  out->insert(out->end(), begin, begin + length);
+  return 0;
+}
+
+std::string spngText(int code) { return spng_strerror(code); }
+
+/// Reads the big-endian IHDR width and height straight from the bytes (for messages only).
+bool peekIhdrSize(std::span<const std::uint8_t> bytes, std::uint32_t& width,
+                  std::uint32_t& height) {
+  if (bytes.size() < 24) return false;
+  auto u32 = [&](std::size_t at) {
+    return (std::uint32_t{bytes[at]} << 24) | (std::uint32_t{bytes[at + 1]} << 16) |
+           (std::uint32_t{bytes[at + 2]} << 8) | std::uint32_t{bytes[at + 3]};
+  };
+  width = u32(16);
+  height = u32(20);
+  return true;
+}
+
+/// Turns a libspng decoder error into a sentence naming the file.
+Error decodeError(std::string_view name, int code, std::span<const std::uint8_t> bytes) {
+  const std::string prefix = std::string(name) + ": ";
+  switch (code) {
+    case SPNG_ESIGNATURE:
+      return Error{prefix + "not a PNG file (it does not start with the PNG signature)"};
+    case SPNG_IO_EOF:
+    case SPNG_EOF:
+      return Error{prefix + "the file is truncated (it ends after " + std::to_string(bytes.size()) +
+                   " bytes, before the PNG's end marker IEND)"};
+    case SPNG_EIDAT_TOO_SHORT:
+      return Error{prefix + "the image data is incomplete (the IDAT stream ends early)"};
+    case SPNG_ECHUNK_CRC:
+      return Error{prefix + "corrupt PNG: a chunk's CRC checksum does not match its data"};
+    case SPNG_EIDAT_STREAM:
+    case SPNG_EZLIB:
+      return Error{prefix + "corrupt PNG: the compressed image data is damaged (" + spngText(code) +
+                   ")"};
+    case SPNG_EUSER_WIDTH:
+    case SPNG_EUSER_HEIGHT: {
+      std::uint32_t width = 0, height = 0;
+      std::string size;
+      if (peekIhdrSize(bytes, width, height)) {
+        size = " (" + std::to_string(width) + "×" + std::to_string(height) + ")";
+      }
+      return Error{prefix + "the image is too large" + size + ": at most " +
+                   std::to_string(kMaxPngSide) + " pixels per side are accepted"};
+    }
+    default:
+      return Error{prefix + "corrupt or unsupported PNG: " + spngText(code)};
+  }
+}
+
+}  // namespace
+
+namespace {
+
+void putBigEndian(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int k = 3; k >= 0; --k) out.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
+}
+
+/// Appends a chunk: length, type, data, CRC-32 of type and data (PNG specification §5.3).
+void putChunk(std::vector<std::uint8_t>& out, const char (&type)[5],
+              std::span<const std::uint8_t> data) {
+  putBigEndian(out, static_cast<std::uint32_t>(data.size()));
+  const std::size_t type_at = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data.begin(), data.end());
+  const auto crc = libdeflate_crc32(0, out.data() + type_at, 4 + data.size());
+  putBigEndian(out, static_cast<std::uint32_t>(crc));
+}
+
+/// The PNG of `image` (already validated) with runDeflate() for the pixel data: signature, IHDR,
+/// one IDAT, IEND; rows unfiltered (filter byte 0).
+std::vector<std::uint8_t> encodeWithRuns(const Image& image, std::uint8_t color_type) {
+  const std::size_t row = static_cast<std::size_t>(image.width) * image.channels;
+  // Scratch memory kept per thread between frames (fresh pages cost page faults and zeroing).
+  thread_local std::vector<std::uint8_t> scanline_memory;
+  scanline_memory.resize((row + 1) * static_cast<std::size_t>(image.height));
+  const std::span<std::uint8_t> scanlines(scanline_memory);
+  for (int y = 0; y < image.height; ++y) {
+    std::uint8_t* out = scanlines.data() + static_cast<std::size_t>(y) * (row + 1);
+    out[0] = 0;  // filter type None
+    std::memcpy(out + 1, image.pixels.data() + static_cast<std::size_t>(y) * row, row);
+  }
+  const std::vector<std::uint8_t> idat =
+      runDeflate(scanlines, static_cast<std::size_t>(image.channels), row + 1);
+  std::vector<std::uint8_t> png = {137, 80, 78, 71, 13, 10, 26, 10};
+  png.reserve(idat.size() + 64);
+  std::vector<std::uint8_t> ihdr;
+  putBigEndian(ihdr, static_cast<std::uint32_t>(image.width));
+  putBigEndian(ihdr, static_cast<std::uint32_t>(image.height));
+  ihdr.insert(ihdr.end(), {8, color_type, 0, 0, 0});  // depth, colour type, deflate, filters, no interlace
+  putChunk(png, "IHDR", ihdr);
+  putChunk(png, "IDAT", idat);
+  putChunk(png, "IEND", {});
+  return png;
+}
+
+}  // namespace
+
+Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeOptions& options) {
+  if (image.width <= 0 || image.height <= 0 || image.width > kMaxPngSide ||
+      image.height > kMaxPngSide) {
+    return Error{"cannot encode a PNG of " + std::to_string(image.width) + "×" +
+                 std::to_string(image.height) + " pixels: width and height must be 1 to " +
+                 std::to_string(kMaxPngSide)};
+  }
+  std::uint8_t color_type = 0;
+  switch (image.channels) {
+    case 1:
+      color_type = SPNG_COLOR_TYPE_GRAYSCALE;
+      break;
+    case 3:
+      color_type = SPNG_COLOR_TYPE_TRUECOLOR;
+      break;
+    case 4:
+      color_type = SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
+      break;
+    default:
+      return Error{"cannot encode a PNG with " + std::to_string(image.channels) +
+                   " channels: an Image has 1 (grey), 3 (RGB) or 4 (RGBA) channels"};
+  }
+  const std::size_t expected_bytes = Image::byteCount(image.width, image.height, image.channels);
+  if (image.pixels.size() != expected_bytes) {
+    return Error{"cannot encode a PNG: the Image is " + std::to_string(image.width) + "×" +
+                 std::to_string(image.height) + "×" + std::to_string(image.channels) +
+                 " but holds " + std::to_string(image.pixels.size()) + " bytes instead of " +
+                 std::to_string(expected_bytes)};
+  }
+  if (options.compression_level < 0 || options.compression_level > 9) {
+    return Error{"cannot encode a PNG: compression level " +
+                 std::to_string(options.compression_level) + " is outside 0–9"};
+  }
+
+  if (options.compressor == PngCompressor::kRuns) return encodeWithRuns(image, color_type);
+
+  SpngContext ctx(spng_ctx_new(SPNG_CTX_ENCODER));
+  if (!ctx) return Error{"cannot encode a PNG: libspng could not create a context (out of memory)"};
+
+  std::vector<std::uint8_t> out;
+  // A raw image is an upper bound for a compressed one in practice; reserving a fraction of it
+  // avoids most reallocations without over-committing.
+  out.reserve(expected_bytes / 4 + 1024);
+
+  int rc = spng_set_png_stream(ctx.get(), appendToVector, &out);
+  if (rc == 0)
+    rc = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.compression_level);
+  if (rc == 0)
+    rc = spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, spngFilterChoice(options.filter));
+  if (rc == 0) {
+    rc = spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_STRATEGY, zlibStrategy(options.strategy));
+  }
+  spng_ihdr ihdr{};
+  ihdr.width = static_cast<std::uint32_t>(image.width);
+  ihdr.height = static_cast<std::uint32_t>(image.height);
+  ihdr.bit_depth = 8;
+  ihdr.color_type = color_type;
+  ihdr.compression_method = 0;
+  ihdr.filter_method = 0;
+  ihdr.interlace_method = SPNG_INTERLACE_NONE;
+  if (rc == 0) rc = spng_set_ihdr(ctx.get(), &ihdr);
+  if (rc == 0) {
+    rc = spng_encode_image(ctx.get(), image.pixels.data(), image.pixels.size(), SPNG_FMT_PNG,
+                           SPNG_ENCODE_FINALIZE);
+  }
+  if (rc != 0) return Error{"cannot encode a PNG: " + spngText(rc)};
+  return out;
+}
+
+Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name) {
+  const std::string prefix = std::string(name) + ": ";
+  if (bytes.empty()) return Error{prefix + "the file is empty (0 bytes), not a PNG"};
+  // The signature is checked here so that a short non-PNG file is called "not a PNG" rather
+  // than "truncated".
+  constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
+  if (!std::equal(bytes.begin(), bytes.begin() + std::min<std::size_t>(bytes.size(), 8),
+                  kSignature)) {
+    return decodeError(name, SPNG_ESIGNATURE, bytes);
+  }
+
+  SpngContext ctx(spng_ctx_new(0));
+  if (!ctx) return Error{prefix + "libspng could not create a context (out of memory)"};
+  // Damaged ancillary chunks are errors too (libspng would silently drop them by default).
+  int rc = spng_set_crc_action(ctx.get(), SPNG_CRC_ERROR, SPNG_CRC_ERROR);
+  if (rc == 0) {
+    rc = spng_set_image_limits(ctx.get(), static_cast<std::uint32_t>(kMaxPngSide),
+                               static_cast<std::uint32_t>(kMaxPngSide));
+  }
+  if (rc == 0) {
+    // libspng requires chunk size limit <= cache limit; neither applies to IDAT (checked with a
+    // 75 MB single-IDAT file).
+    rc = spng_set_chunk_limits(ctx.get(), kMaxAncillaryChunkMemory, kMaxAncillaryChunkMemory);
+  }
+  if (rc == 0) rc = spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size());
+  if (rc != 0) return Error{prefix + "libspng set-up failed: " + spngText(rc)};
+
+  spng_ihdr ihdr{};
+  rc = spng_get_ihdr(ctx.get(), &ihdr);
+  if (rc != 0) return decodeError(name, rc, bytes);
+
+  // Refuse absurd sizes before anything is allocated for the pixels.
+  const std::uint64_t pixel_count = std::uint64_t{ihdr.width} * ihdr.height;
+  if (pixel_count > kMaxPngPixels) {
+    return Error{prefix + "the image is too large (" + std::to_string(ihdr.width) + "×" +
+                 std::to_string(ihdr.height) + " = " + std::to_string(pixel_count) +
+                 " pixels): at most " + std::to_string(kMaxPngPixels) + " pixels are accepted"};
+  }
+  unsigned samples_per_pixel = 1;
+  switch (ihdr.color_type) {
+    case SPNG_COLOR_TYPE_TRUECOLOR:
+      samples_per_pixel = 3;
+      break;
+    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA:
+      samples_per_pixel = 2;
+      break;
+    case SPNG_COLOR_TYPE_TRUECOLOR_ALPHA:
+      samples_per_pixel = 4;
+      break;
+    default:
+      samples_per_pixel = 1;
+      break;
+  }
+  const std::uint64_t row_bytes =
+      (std::uint64_t{ihdr.width} * samples_per_pixel * ihdr.bit_depth + 7) / 8;
+  const std::uint64_t raw_bytes = row_bytes * ihdr.height;
+  if (raw_bytes > kMaxDeflateRatio * bytes.size()) {
+    return Error{prefix + "the file is truncated or corrupt: its header promises " +
+                 std::to_string(ihdr.width) + "×" + std::to_string(ihdr.height) +
+                 " pixels, which cannot be compressed into " + std::to_string(bytes.size()) +
+                 " bytes"};
+  }
+
+  spng_trns trns{};
+  rc = spng_get_trns(ctx.get(), &trns);
+  if (rc != 0 && rc != SPNG_ECHUNKAVAIL) return decodeError(name, rc, bytes);
+  const bool has_trns = rc == 0;
+
+  // Output format: see the table in png.hpp.
+  int format = SPNG_FMT_RGB8;
+  int channels = 3;
+  bool collapse_grey = false;  // decode grey as RGB8, then keep one channel
+  switch (ihdr.color_type) {
+    case SPNG_COLOR_TYPE_GRAYSCALE:
+      if (has_trns) {
+        format = SPNG_FMT_RGBA8, channels = 4;
+      } else if (ihdr.bit_depth <= 8) {
+        format = SPNG_FMT_G8, channels = 1;
+      } else {
+        format = SPNG_FMT_RGB8, channels = 1, collapse_grey = true;
+      }
+      break;
+    case SPNG_COLOR_TYPE_TRUECOLOR:
+    case SPNG_COLOR_TYPE_INDEXED:
+      if (has_trns) format = SPNG_FMT_RGBA8, channels = 4;
+      break;
+    default:  // grey + alpha, RGBA
+      format = SPNG_FMT_RGBA8, channels = 4;
+      break;
+  }
+
+  std::size_t decoded_size = 0;
+  rc = spng_decoded_image_size(ctx.get(), format, &decoded_size);
+  if (rc != 0) return decodeError(name, rc, bytes);
+  const std::size_t decoded_channels = collapse_grey ? 3 : static_cast<std::size_t>(channels);
+  if (decoded_size != pixel_count * decoded_channels) {
+    return Error{prefix + "internal error: libspng reports " + std::to_string(decoded_size) +
+                 " bytes for a " + std::to_string(ihdr.width) + "×" + std::to_string(ihdr.height) +
+                 " image"};
+  }
+
+  Image image;
+  image.width = static_cast<int>(ihdr.width);
+  image.height = static_cast<int>(ihdr.height);
+  image.channels = channels;
+  std::vector<std::uint8_t> decoded(decoded_size);
+  rc = spng_decode_image(ctx.get(), decoded.data(), decoded.size(), format,
+                         has_trns ? SPNG_DECODE_TRNS : 0);
+  if (rc != 0) return decodeError(name, rc, bytes);
+  // Read the chunks after the image up to IEND, so that a file cut after its pixel data is
+  // still refused as truncated.
+  rc = spng_decode_chunks(ctx.get());
+  if (rc != 0) return decodeError(name, rc, bytes);
+  // libspng stops at IEND's type without reading its CRC; a file cut inside those last 4 bytes
+  // is truncated too. IEND's chunk is always these 12 bytes (empty data, fixed CRC).
+  constexpr std::uint8_t kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+  if (std::search(bytes.begin(), bytes.end(), std::begin(kIend), std::end(kIend)) == bytes.end()) {
+    return decodeError(name, SPNG_EOF, bytes);
+  }
+
+  if (collapse_grey) {
+    image.pixels.resize(pixel_count);
+    for (std::size_t i = 0; i < pixel_count; ++i) image.pixels[i] = decoded[3 * i];
+  } else {
+    image.pixels = std::move(decoded);
+  }
+  return image;
+}
+
+Result<Image> readPng(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    const int error_number = errno;
+    return Error{name + ": cannot open: " + std::strerror(error_number)};
+  }
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) {
+    const int error_number = errno;
+    return Error{name + ": cannot read: " + std::strerror(error_number)};
+  }
+  if (S_ISDIR(info.st_mode)) return Error{name + ": is a directory, not a PNG file"};
+  if (!S_ISREG(info.st_mode)) return Error{name + ": is not a regular file"};
+  constexpr off_t kMaxFileSize = off_t{1} << 31;
+  if (info.st_size > kMaxFileSize) {
+    return Error{name + ": the file is too large (" + std::to_string(info.st_size) +
+                 " bytes; at most 2 GiB are read)"};
+  }
+
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(info.st_size));
+  std::size_t filled = 0;
+  while (filled < bytes.size()) {
+    const ssize_t got = ::read(fd, bytes.data() + filled, bytes.size() - filled);
+    if (got < 0) {
+      const int error_number = errno;
+      if (error_number == EINTR) continue;
+      return Error{name + ": cannot read: " + std::strerror(error_number)};
+    }
+    if (got == 0) break;  // the file shrank while we read it: decode what is there
+    filled += static_cast<std::size_t>(got);
+  }
+  bytes.resize(filled);
+  return decodePng(bytes, name);
+}
+
+Result<void> writePng(const std::filesystem::path& path, const Image& image,
+                      const PngEncodeOptions& options) {
+  auto encoded = encodePng(image, options);
+  if (!encoded) return Error{"cannot write " + path.string() + ": " + encoded.error().message};
+  return writeFileAtomically(path, *encoded);
+}
+
+}  // namespace dqanim

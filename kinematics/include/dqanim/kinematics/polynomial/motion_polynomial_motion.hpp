@@ -1,0 +1,117 @@
+#pragma once
+/// \file
+/// The rigid motion of a motion polynomial (thesis Def. 6.8, Trditev 6.11 with our factor ½):
+/// at parameter t the pose x ↦ (P1 x P1* + 2 P2 P1*) / (P1 P1*), P(t) = P1 + ε P2, i.e. the unit
+/// dual quaternion P(t) / |P1(t)| (after Study projection against rounding). The motion is closed:
+/// as t → ±∞ the pose tends to that of the leading coefficient A_n (1 for a monic P), so the curve
+/// is a loop over the projective line ℝ ∪ {∞}.
+///
+/// The whole loop is swept by s ∈ [0, 1] through t(s) = c + r tan(π (s − ½)), evaluated
+/// homogeneously as P(c sin πs − r cos πs, sin πs) = Σ A_i a^i b^{n−i}, which is smooth at s = 0 and
+/// s = 1 (both t = ∞) and needs no special case there. The centre c and radius r default to the
+/// mean real part and the mean imaginary part of the norm polynomial's roots, so equal steps in s
+/// spend their time where the motion happens.
+
+#include <cmath>
+#include <complex>
+#include <utility>
+
+#include "dqanim/common/assert.hpp"
+#include "dqanim/kinematics/motion.hpp"
+#include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
+#include "dqanim/kinematics/polynomial/real_polynomial.hpp"
+
+namespace dqanim {
+
+/// A motion polynomial as a Motion.
+///
+/// poseAt(time) follows the parametrization chosen at construction: the polynomial parameter
+/// itself (time = t) or the whole closed motion swept once per `period` (time ↦ s = time/period
+/// modulo 1, then t(s) as above). Class invariant: the polynomial's primal part has no real root
+/// (every finite t is a pose) and its leading coefficient is invertible (t = ∞ is a pose); both
+/// hold for every motion polynomial that factors into rotations.
+class MotionPolynomialMotion : public Motion {
+ public:
+  enum class Parametrization {
+    kParameter,    ///< poseAt(t) is the pose at polynomial parameter t
+    kWholeMotion,  ///< poseAt(time) sweeps ℝ ∪ {∞} once per period, starting and ending at t = ∞
+  };
+
+  /// Precondition: p has an invertible leading coefficient; period > 0.
+  explicit MotionPolynomialMotion(DualQuaternionPolynomiald p,
+                                  Parametrization parametrization = Parametrization::kParameter,
+                                  double period = 1.0)
+      : p_(std::move(p)), parametrization_(parametrization), period_(period) {
+    DQANIM_ASSERT(p_.hasInvertibleLeading(),
+                  "dqanim::MotionPolynomialMotion::MotionPolynomialMotion(): the leading "
+                  "coefficient is not invertible");
+    DQANIM_ASSERT(period > 0.0,
+                  "dqanim::MotionPolynomialMotion::MotionPolynomialMotion(): the period is not "
+                  "positive");
+    const RealPolynomiald norm = p_.normPolynomial().real.trimmed();
+    if (norm.degree() >= 2) {
+      const auto roots = polynomialRoots(norm);
+      double re = 0.0, im = 0.0;
+      for (const auto& z : roots) {
+        re += z.real();
+        im += std::abs(z.imag());
+      }
+      center_ = re / static_cast<double>(roots.size());
+      radius_ = im / static_cast<double>(roots.size());
+      if (!(radius_ > 1e-9)) radius_ = 1.0;
+    }
+  }
+
+  const DualQuaternionPolynomiald& polynomial() const { return p_; }
+
+  /// The pose at the chosen parametrization (see the class doc).
+  DualQuaterniond poseAt(double time) const override {
+    if (parametrization_ == Parametrization::kParameter) return poseAtParameter(time);
+    double s = std::fmod(time / period_, 1.0);
+    if (s < 0.0) s += 1.0;
+    return poseAtSweep(s);
+  }
+
+  /// The pose at parameter t: P(t) / |P1(t)|, Study-projected (Trditev 6.11, factor ½ kept).
+  /// Precondition: P1(t) ≠ 0 (true for all t unless the primal part has the real root t).
+  DualQuaterniond poseAtParameter(double t) const {
+    const DualQuaterniond q = p_(t);
+    DQANIM_ASSERT(q.primal().squaredNorm() > 0.0,
+                  "dqanim::MotionPolynomialMotion::poseAtParameter(): the primal part vanishes "
+                  "at this parameter");
+    return q.normalized();
+  }
+  /// The pose at t = ∞: that of the leading coefficient A_n (the identity for a monic P).
+  DualQuaterniond poseAtInfinity() const { return p_.leading().normalized(); }
+
+  /// The pose at sweep parameter s ∈ [0, 1] (s = 0 and s = 1 are t = ∞; s = ½ is t = centre):
+  /// P evaluated homogeneously at (c sin πs − r cos πs, sin πs). Any real s is accepted (the sweep
+  /// is periodic with period 1 up to the sign of the dual quaternion, which is the same pose).
+  DualQuaterniond poseAtSweep(double s) const {
+    const double a = center_ * std::sin(kPi * s) - radius_ * std::cos(kPi * s);
+    const double b = std::sin(kPi * s);
+    const DualQuaterniond q = p_.evaluateHomogeneous(a, b);
+    DQANIM_ASSERT(q.primal().squaredNorm() > 0.0,
+                  "dqanim::MotionPolynomialMotion::poseAtSweep(): the primal part vanishes at "
+                  "this parameter");
+    return q.normalized();
+  }
+
+  /// The polynomial parameter of sweep parameter s: t(s) = c + r tan(π (s − ½)) (±∞ at the ends).
+  double parameterOfSweep(double s) const { return center_ + radius_ * std::tan(kPi * (s - 0.5)); }
+  /// The inverse of parameterOfSweep(): s(t) = ½ + atan((t − c)/r)/π ∈ (0, 1).
+  double sweepOfParameter(double t) const { return 0.5 + std::atan((t - center_) / radius_) / kPi; }
+
+  double center() const { return center_; }
+  double radius() const { return radius_; }
+
+ private:
+  static constexpr double kPi = 3.14159265358979323846;
+  DualQuaternionPolynomiald p_;
+  Parametrization parametrization_;
+  double period_;
+  double center_ = 0.0;
+  double radius_ = 1.0;
+};
+
+}  // namespace dqanim

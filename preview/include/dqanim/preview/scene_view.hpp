@@ -1,0 +1,102 @@
+#pragma once
+/// \file
+/// A scene seen by the renderer: the renderer Frame of a scene at time t, and the strobe still.
+/// No GL here (the meshes are uploaded by scene_meshes.hpp; this only refers to their handles), so
+/// frames can be built and inspected without a context.
+///
+/// What a frame shows (docs/scene-format.md, "How scenes are drawn"):
+/// - every body's mesh at its world pose (SceneMotion::worldPoses(), the poses `dqanim poses`
+///   prints), in its colour and opacity;
+/// - `axes`: the body's moving frame e′₁, e′₂, e′₃ as red, green, blue arrows as long as the
+///   mesh's largest side;
+/// - `trail`: the path of the body's origin — the part already travelled (scene start up to the
+///   current time) solid, the rest of the path faint;
+/// - `ghosts: N`: N translucent copies at the times start + k·(t − start)/N, k = 0 … N − 1
+///   (evenly spaced over the time already elapsed; none at the first frame), older ones fainter;
+/// - `screw_axis` (ScLerp keyframes): the fixed screw axis of the segment the current time lies in,
+///   drawn through the point of the axis nearest the body;
+/// - `linkage` (motion polynomials): the open revolute chain of the factorization — each joint
+///   axis as a dark line, each link as a thick polyline along the common normals between
+///   consecutive axes (and along each axis between its two feet), the last link to the body;
+/// - `ground`: a grid under the whole motion, in the plane z = 0 or, when the motion reaches below
+///   it, in the plane of its lowest point; `world_axes`: the world frame.
+/// Camera: the scene's; a position or target the file does not give is chosen so that the whole
+/// motion (every body over the whole time range) fills the view (frameBounds()).
+
+#include <cstddef>
+#include <vector>
+
+#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/mesh.hpp"
+#include "dqanim/scene/scene_file.hpp"
+#include "dqanim/scene/scene_motion.hpp"
+
+namespace dqanim::scene {
+
+/// How many points sample a whole trail (plus the exact current point).
+inline constexpr int kTrailSamples = 600;
+/// How many times per body sample the motion for its bounds.
+inline constexpr int kBoundsSamples = 240;
+
+class SceneView {
+ public:
+  /// A view of `scene` moving by `motion`, body i drawn with mesh_handles[i] whose body-frame
+  /// bounds are mesh_bounds[i]; images are `aspect` = width / height. Keeps references to scene
+  /// and motion: they must outlive the view. Precondition: one handle and one bounds per body,
+  /// aspect > 0.
+  SceneView(const Scene& scene, const SceneMotion& motion, std::vector<MeshHandle> mesh_handles,
+            std::vector<Bounds> mesh_bounds, double aspect);
+
+  /// The frame at scene time t (see the file comment).
+  Frame frameAt(double t) const;
+  /// The frame with the world poses `poses` (as SceneMotion::worldPoses(t) gives them) at time t.
+  Frame frameAt(double t, const std::vector<DualQuaterniond>& poses) const;
+
+  /// One still with `count` evenly spaced poses of every body over the scene's time range
+  /// (sampleTimes(start, end, count); the start alone for count = 1), whole trails, the moving
+  /// frames at each pose where `axes` is on, and the screw axis of every ScLerp segment where
+  /// `screw_axis` is on. Ghosts are not drawn. Precondition: count ≥ 1.
+  Frame strobe(int count) const;
+
+  /// The world bounds of every body's mesh over the whole time range (and of its trail).
+  const Bounds& motionBounds() const { return bounds_; }
+  /// The camera every frame uses.
+  const Camera& camera() const { return camera_; }
+
+ private:
+  struct Trail {
+    std::vector<double> times;
+    std::vector<glm::vec3> points;  // world
+  };
+  Frame baseFrame() const;
+  void addBody(Frame& frame, std::size_t i, const DualQuaterniond& pose, float opacity) const;
+  void addLinkage(Frame& frame, std::size_t i, double t, const DualQuaterniond& pose) const;
+  void addScrewAxis(Frame& frame, std::size_t i, std::size_t segment, double t,
+                    const glm::vec3& near_point) const;
+
+  const Scene& scene_;
+  const SceneMotion& motion_;
+  std::vector<MeshHandle> handles_;
+  std::vector<Bounds> mesh_bounds_;
+  std::vector<float> axis_lengths_;
+  std::vector<Trail> trails_;  // empty for bodies without a trail
+  Bounds bounds_;
+  float extent_ = 1.0f;  // largest side of bounds_
+  Camera camera_;
+  Grid grid_;
+};
+
+/// A camera that shows `bounds` whole: looking at `target` (the bounds' centre when
+/// target_given is false) from `position` (when position_given is false: from the direction of
+/// the scene's default camera offset (10, −12, 8), at the distance where every corner of the
+/// bounds fits the field of view with a 6% margin on each side; without a given target, the
+/// target is then moved sideways until the corners' image is centred). Orthographic cameras keep
+/// their height. `aspect` = width / height.
+Camera frameBounds(const CameraSettings& settings, const Bounds& bounds, double aspect);
+
+/// As frameBounds(), fitting `points` (world) instead of the corners of `bounds` (which still
+/// gives the target when the settings have none). Precondition: points is not empty.
+Camera framePoints(const CameraSettings& settings, const Bounds& bounds,
+                   const std::vector<glm::vec3>& points, double aspect);
+
+}  // namespace dqanim::scene

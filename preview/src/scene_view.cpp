@@ -1,0 +1,417 @@
+// A scene's renderer frames (see scene_view.hpp).
+#include "dqanim/preview/scene_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "dqanim/common/assert.hpp"
+#include "dqanim/kinematics/motions.hpp"
+#include "dqanim/preview/pose_conversion.hpp"
+
+namespace dqanim::scene {
+namespace {
+
+glm::vec3 toVec3(const Eigen::Vector3d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+
+Eigen::Vector3d toEigen(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+
+glm::vec3 colour(const Rgb& c) {
+  return {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())};
+}
+
+/// The largest of 1, 2 and 5 times a power of ten that is at most x (x > 0).
+float niceStep(float x) {
+  const float p = std::pow(10.0f, std::floor(std::log10(x)));
+  const float m = x / p;
+  return m >= 5.0f ? 5.0f * p : (m >= 2.0f ? 2.0f * p : p);
+}
+
+/// The corners of a box.
+std::vector<glm::vec3> corners(const Bounds& b) {
+  std::vector<glm::vec3> out;
+  for (int c = 0; c < 8; ++c) {
+    out.emplace_back((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
+                     (c & 4) ? b.max.z : b.min.z);
+  }
+  return out;
+}
+
+/// The sample times of a trail: kTrailSamples over [start, end] (one when start = end).
+std::vector<double> trailTimes(const TimeRange& time) {
+  if (!(time.end > time.start)) return {time.start};
+  return sampleTimes(time.start, time.end, kTrailSamples);
+}
+
+/// The length of a body's frame arrows: the largest side of its mesh's bounds.
+float bodyAxisLength(const Bounds& b) {
+  return std::max({b.max.x - b.min.x, b.max.y - b.min.y, b.max.z - b.min.z});
+}
+
+}  // namespace
+
+Camera frameBounds(const CameraSettings& settings, const Bounds& bounds, double aspect) {
+  const Bounds b = bounds.empty() ? Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
+  return framePoints(settings, b, corners(b), aspect);
+}
+
+Camera framePoints(const CameraSettings& settings, const Bounds& bounds,
+                   const std::vector<glm::vec3>& points, double aspect) {
+  Camera camera;
+  camera.projection = settings.projection == Projection::kOrthographic
+                          ? Camera::Projection::kOrthographic
+                          : Camera::Projection::kPerspective;
+  camera.fov_deg = static_cast<float>(settings.fov_deg);
+  camera.ortho_height = static_cast<float>(settings.ortho_height);
+  camera.up = toVec3(settings.up);
+  const Bounds b = bounds.empty() ? Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
+  const glm::dvec3 target =
+      settings.target_given ? glm::dvec3(toVec3(settings.target)) : glm::dvec3(b.centre());
+  camera.target = glm::vec3(target);
+  if (settings.position_given) {
+    camera.position = toVec3(settings.position);
+    return camera;
+  }
+  // View direction from the default camera offset; the camera sits at target + d·back.
+  glm::dvec3 back = glm::normalize(glm::dvec3(10.0, -12.0, 8.0));
+  glm::dvec3 up = glm::normalize(glm::dvec3(camera.up));
+  if (glm::length(glm::cross(back, up)) < 1e-6) back = glm::normalize(glm::dvec3(1.0, -1.2, 0.0));
+  const glm::dvec3 right = glm::normalize(glm::cross(-back, up));
+  const glm::dvec3 true_up = glm::cross(right, -back);
+  const double tan_v = std::tan(0.5 * settings.fov_deg * M_PI / 180.0);
+  const double tan_h = tan_v * aspect;
+  const double margin = 1.0 / (1.0 - 2.0 * 0.06);
+  // Corner c relative to the target is seen at depth d − c·back; it fits when
+  // |c·right| ≤ tan_h (d − c·back) and |c·up| ≤ tan_v (d − c·back). Then the target moves
+  // sideways so that the points' image is centred, and the distance is fitted again.
+  glm::dvec3 centre = target;
+  double distance = 0.0;
+  for (int pass = 0; pass < 4; ++pass) {
+    distance = 0.0;
+    double radius = 0.0;
+    for (const glm::vec3& point : points) {
+      const glm::dvec3 c = glm::dvec3(point) - centre;
+      radius = std::max(radius, glm::length(c));
+      const double along = glm::dot(c, back);
+      distance = std::max(distance, along + margin * std::abs(glm::dot(c, right)) / tan_h);
+      distance = std::max(distance, along + margin * std::abs(glm::dot(c, true_up)) / tan_v);
+    }
+    distance = std::max({distance, 1.05 * radius, 1e-6});  // never inside the points
+    if (settings.target_given) break;
+    // The image extent of the points from this distance, as tangents of the view angles.
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const glm::vec3& point : points) {
+      const glm::dvec3 c = glm::dvec3(point) - centre;
+      const double depth = std::max(distance - glm::dot(c, back), 1e-9);
+      x0 = std::min(x0, glm::dot(c, right) / depth);
+      x1 = std::max(x1, glm::dot(c, right) / depth);
+      y0 = std::min(y0, glm::dot(c, true_up) / depth);
+      y1 = std::max(y1, glm::dot(c, true_up) / depth);
+    }
+    centre += distance * (0.5 * (x0 + x1) * right + 0.5 * (y0 + y1) * true_up);
+  }
+  const glm::dvec3 target_used = centre;
+  camera.target = glm::vec3(target_used);
+  camera.position = glm::vec3(target_used + distance * back);
+  return camera;
+}
+
+SceneView::SceneView(const Scene& scene, const SceneMotion& motion,
+                     std::vector<MeshHandle> mesh_handles, std::vector<Bounds> mesh_bounds,
+                     double aspect)
+    : scene_(scene),
+      motion_(motion),
+      handles_(std::move(mesh_handles)),
+      mesh_bounds_(std::move(mesh_bounds)) {
+  const std::size_t n = scene.bodies.size();
+  DQANIM_ASSERT(handles_.size() == n && mesh_bounds_.size() == n && motion.bodyCount() == n,
+                "dqanim::scene::SceneView::SceneView(): one mesh and one motion per body");
+  DQANIM_ASSERT(aspect > 0, "dqanim::scene::SceneView::SceneView(): the aspect must be > 0");
+
+  // Bounds of the whole motion: every mesh's corners at sampled times, and the trails.
+  const std::vector<double> bound_times =
+      scene.time.end > scene.time.start
+          ? sampleTimes(scene.time.start, scene.time.end, kBoundsSamples)
+          : std::vector<double>{scene.time.start};
+  // The points of each body that must stay in view: its mesh's bounding-box corners and, with
+  // `axes`, the tips of its frame's arrows (which reach past the mesh).
+  std::vector<std::vector<glm::vec3>> mesh_corners(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    mesh_corners[i] = corners(mesh_bounds_[i]);
+    if (scene.bodies[i].axes && !mesh_bounds_[i].empty()) {
+      const float side = bodyAxisLength(mesh_bounds_[i]);
+      for (int k = 0; k < 3; ++k) {
+        glm::vec3 tip(0.0f);
+        tip[k] = side;
+        mesh_corners[i].push_back(tip);
+      }
+    }
+  }
+  for (double t : bound_times) {
+    const std::vector<DualQuaterniond> poses = motion.worldPoses(t);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (mesh_bounds_[i].empty()) continue;
+      for (const glm::vec3& c : mesh_corners[i]) {
+        bounds_.add(toVec3(poses[i].transformPoint(toEigen(c))));
+      }
+    }
+  }
+  trails_.resize(n);
+  const std::vector<double> times = trailTimes(scene.time);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!scene.bodies[i].trail) continue;
+    trails_[i].times = times;
+    for (double t : times) {
+      const glm::vec3 p = toVec3(motion.worldMotion(i).poseAt(t).translation());
+      trails_[i].points.push_back(p);
+      bounds_.add(p);
+    }
+  }
+  if (bounds_.empty()) bounds_ = Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)};
+  const glm::vec3 size = bounds_.max - bounds_.min;
+  extent_ = std::max({size.x, size.y, size.z, 1e-6f});
+
+  axis_lengths_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Bounds& b = mesh_bounds_[i];
+    const float side = b.empty() ? 0.0f : bodyAxisLength(b);
+    axis_lengths_[i] = side > 0.0f ? side : 0.1f * extent_;
+  }
+
+  // Frame the points the motion reaches (tighter than the corners of their bounds).
+  std::vector<glm::vec3> reached;
+  for (std::size_t k = 0; k < bound_times.size();
+       k += std::max<std::size_t>(1, bound_times.size() / 48)) {
+    const std::vector<DualQuaterniond> poses = motion.worldPoses(bound_times[k]);
+    for (std::size_t i = 0; i < n && reached.size() < 200000; ++i) {
+      if (mesh_bounds_[i].empty()) continue;
+      for (const glm::vec3& c : mesh_corners[i]) {
+        reached.push_back(toVec3(poses[i].transformPoint(toEigen(c))));
+      }
+    }
+  }
+  for (const Trail& trail : trails_)
+    reached.insert(reached.end(), trail.points.begin(), trail.points.end());
+  if (reached.empty()) reached = corners(bounds_);
+  camera_ = framePoints(scene.camera, bounds_, reached, aspect);
+
+  // Ground grid under the whole motion, on multiples of a round spacing: in z = 0, or lower when
+  // the motion reaches below it.
+  const float reach = 0.6f * std::max({size.x, size.y, 1e-6f});
+  grid_.spacing = niceStep(reach / 5.0f);
+  const glm::vec3 centre = bounds_.centre();
+  grid_.origin = {grid_.spacing * std::round(centre.x / grid_.spacing),
+                  grid_.spacing * std::round(centre.y / grid_.spacing),
+                  std::min(0.0f, bounds_.min.z)};
+  grid_.half_count = static_cast<int>(std::ceil(reach / grid_.spacing)) + 1;
+}
+
+Frame SceneView::baseFrame() const {
+  Frame f;
+  f.camera = camera_;
+  f.lights.clear();
+  for (const Light& light : scene_.lights) {
+    DirectionalLight l;
+    l.direction = toVec3(light.direction);
+    l.intensity = static_cast<float>(light.intensity);
+    l.colour = colour(light.color);
+    l.camera_space = false;
+    f.lights.push_back(l);
+  }
+  const float ambient = static_cast<float>(scene_.ambient);
+  f.ambient = {ambient, ambient, ambient};
+  f.background = glm::vec4(colour(scene_.output.background), 1.0f);
+  if (scene_.ground) f.grids.push_back(grid_);
+  if (scene_.world_axes) {
+    AxisTriad world;
+    world.length = niceStep(0.25f * extent_);
+    f.triads.push_back(world);
+  }
+  return f;
+}
+
+void SceneView::addBody(Frame& frame, std::size_t i, const DualQuaterniond& pose,
+                        float opacity) const {
+  const BodySpec& body = scene_.bodies[i];
+  MeshInstance m;
+  m.mesh = handles_[i];
+  m.world_from_body = toGlm(pose);
+  m.colour = colour(body.color);
+  m.opacity = opacity;
+  if (opacity > 0.0f) frame.meshes.push_back(m);
+  if (body.axes) {
+    AxisTriad triad;
+    triad.world_from_frame = m.world_from_body;
+    triad.length = axis_lengths_[i];
+    triad.opacity = std::min(1.0f, 0.25f + opacity);
+    frame.triads.push_back(triad);
+  }
+}
+
+void SceneView::addScrewAxis(Frame& frame, std::size_t i, std::size_t segment, double t,
+                             const glm::vec3& near_point) const {
+  const KeyframeTrack* track = motion_.keyframeTrack(i);
+  const Screw<double> screw = track->segmentScrew(segment);
+  // The axis lives in the parent frame; move it to the world.
+  const long parent = motion_.parentIndex(i);
+  const DualQuaterniond world_T_parent =
+      parent < 0 ? DualQuaterniond()
+                 : motion_.worldMotion(static_cast<std::size_t>(parent)).poseAt(t);
+  const Eigen::Vector3d direction = world_T_parent.transformVector(screw.direction);
+  Eigen::Vector3d point = world_T_parent.transformPoint(screw.pointOnAxis());
+  if (screw.angle == 0.0) point = toEigen(near_point);  // pure translation: through the body
+  // The point of the axis nearest the body, so the drawn piece is centred on it.
+  const Eigen::Vector3d p = toEigen(near_point);
+  point += direction * direction.dot(p - point);
+  AxisLine line;
+  line.point = toVec3(point);
+  line.direction = toVec3(direction);
+  line.half_length = 0.3f * extent_;
+  line.radius = 0.006f * extent_;
+  line.colour = {0.55f, 0.25f, 0.75f};
+  frame.axis_lines.push_back(line);
+}
+
+void SceneView::addLinkage(Frame& frame, std::size_t i, double t,
+                           const DualQuaterniond& pose) const {
+  const PolynomialMotion* polynomial = motion_.polynomialMotion(i);
+  if (polynomial == nullptr || !polynomial->linkage()) return;
+  const long parent = motion_.parentIndex(i);
+  const DualQuaterniond world_T_parent =
+      parent < 0 ? DualQuaterniond()
+                 : motion_.worldMotion(static_cast<std::size_t>(parent)).poseAt(t);
+  std::vector<Line<double>> axes = polynomial->jointAxes(t);
+  for (Line<double>& axis : axes) axis = axis.transformed(world_T_parent);
+  const std::size_t n = axes.size();
+  const glm::vec3 link_colour = 0.45f * colour(scene_.bodies[i].color);
+  // Feet of the common normals: on axis k towards axis k − 1 and towards axis k + 1.
+  auto foot = [&](std::size_t k, std::size_t other) {
+    const Line<double>& a = axes[k];
+    return Eigen::Vector3d(a.point() + a.direction * a.footParameter(axes[other]));
+  };
+  const Eigen::Vector3d body = pose.translation();
+  std::vector<Eigen::Vector3d> path;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Vector3d in = k > 0 ? foot(k, k - 1) : (n > 1 ? foot(0, 1) : axes[0].point());
+    Eigen::Vector3d out;
+    if (k + 1 < n) {
+      out = foot(k, k + 1);
+    } else {
+      // The last joint to the end effector: the foot of the perpendicular from the body origin.
+      const Line<double>& a = axes[k];
+      out = a.point() + a.direction * a.direction.dot(body - a.point());
+    }
+    path.push_back(in);
+    path.push_back(out);
+    // Each joint's axis, centred between its feet.
+    AxisLine line;
+    line.point = toVec3(0.5 * (in + out));
+    line.direction = toVec3(axes[k].direction);
+    line.half_length = 0.14f * extent_;
+    line.radius = 0.005f * extent_;
+    line.colour = {0.2f, 0.22f, 0.3f};
+    frame.axis_lines.push_back(line);
+  }
+  path.push_back(body);
+  Polyline links;
+  for (const Eigen::Vector3d& p : path) links.points.push_back(toVec3(p));
+  links.colour = link_colour;
+  links.width_px = 5.0f;
+  frame.polylines.push_back(std::move(links));
+}
+
+Frame SceneView::frameAt(double t) const { return frameAt(t, motion_.worldPoses(t)); }
+
+Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) const {
+  Frame f = baseFrame();
+  const double start = scene_.time.start;
+  for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
+    const BodySpec& body = scene_.bodies[i];
+    const float opacity = static_cast<float>(body.opacity);
+    // Ghosts: start + k (t − start)/N, k = 0 … N − 1, older ones fainter.
+    if (body.ghosts > 0 && t > start) {
+      for (int k = 0; k < body.ghosts; ++k) {
+        const double tk = start + (t - start) * k / body.ghosts;
+        const float fade =
+            0.12f + 0.3f * static_cast<float>(k + 1) / static_cast<float>(body.ghosts);
+        MeshInstance g;
+        g.mesh = handles_[i];
+        g.world_from_body = toGlm(motion_.worldMotion(i).poseAt(tk));
+        g.colour = colour(body.color);
+        g.opacity = opacity * fade;
+        g.outline = false;
+        if (g.opacity > 0.0f) f.meshes.push_back(g);
+      }
+    }
+    addBody(f, i, poses[i], opacity);
+    addLinkage(f, i, t, poses[i]);
+    const glm::vec3 here = toVec3(poses[i].translation());
+    if (!trails_[i].points.empty()) {
+      const Trail& trail = trails_[i];
+      const auto split = static_cast<std::size_t>(
+          std::upper_bound(trail.times.begin(), trail.times.end(), t) - trail.times.begin());
+      Polyline past;
+      past.points.assign(trail.points.begin(),
+                         trail.points.begin() + static_cast<std::ptrdiff_t>(split));
+      past.points.push_back(here);
+      past.colour = 0.55f * colour(body.color);
+      past.width_px = 2.5f;
+      if (past.points.size() >= 2) f.polylines.push_back(std::move(past));
+      Polyline future;
+      future.points.push_back(here);
+      future.points.insert(future.points.end(),
+                           trail.points.begin() + static_cast<std::ptrdiff_t>(split),
+                           trail.points.end());
+      future.colour = 0.55f * colour(body.color);
+      future.opacity = 0.25f;
+      future.width_px = 1.5f;
+      if (future.points.size() >= 2) f.polylines.push_back(std::move(future));
+    }
+    if (body.screw_axis) {
+      const KeyframeTrack* track = motion_.keyframeTrack(i);
+      if (track != nullptr && track->segmentCount() > 0) {
+        addScrewAxis(f, i, track->segmentAt(t), t, here);
+      }
+    }
+  }
+  return f;
+}
+
+Frame SceneView::strobe(int count) const {
+  DQANIM_ASSERT(count >= 1, "dqanim::scene::SceneView::strobe(): the count must be >= 1");
+  Frame f = baseFrame();
+  const TimeRange& time = scene_.time;
+  const std::vector<double> times = count == 1 || !(time.end > time.start)
+                                        ? std::vector<double>{time.start}
+                                        : sampleTimes(time.start, time.end, count);
+  for (double t : times) {
+    const std::vector<DualQuaterniond> poses = motion_.worldPoses(t);
+    for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
+      addBody(f, i, poses[i], static_cast<float>(scene_.bodies[i].opacity));
+      addLinkage(f, i, t, poses[i]);
+    }
+  }
+  for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
+    const BodySpec& body = scene_.bodies[i];
+    if (!trails_[i].points.empty() && trails_[i].points.size() >= 2) {
+      Polyline trail;
+      trail.points = trails_[i].points;
+      trail.colour = 0.55f * colour(body.color);
+      trail.width_px = 2.5f;
+      f.polylines.push_back(std::move(trail));
+    }
+    const KeyframeTrack* track = motion_.keyframeTrack(i);
+    if (body.screw_axis && track != nullptr) {
+      for (std::size_t s = 0; s < track->segmentCount(); ++s) {
+        const double mid = 0.5 * (track->keys()[s].time + track->keys()[s + 1].time);
+        addScrewAxis(f, i, s, mid, toVec3(motion_.worldMotion(i).poseAt(mid).translation()));
+      }
+    }
+  }
+  return f;
+}
+
+}  // namespace dqanim::scene

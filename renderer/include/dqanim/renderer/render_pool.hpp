@@ -1,0 +1,119 @@
+#pragma once
+/// \file
+/// Several renderers drawing consecutive frames of a sequence at the same time.
+///
+/// Why: with one Renderer, a frame's work is partly serial (vertex processing and binning before
+/// llvmpipe's threads start, the readback and the sample averaging after they stop), and all
+/// contexts on one copy of Mesa take turns on its rasterizer. A RenderPool runs N renderers, each
+/// on its own thread and its own private copy of the GL library (GlLibrary::kPrivate), and deals
+/// the frames out in turn: frame k of the submission order goes to renderer k mod N. On the
+/// 2-core development machine two renderers give 1.7× the frames per second of one
+/// (docs/performance.md).
+///
+/// Finished frames come back in submission order, each with the tag it was submitted with. The
+/// pixels are those of a single Renderer of the same settings (the same code draws every frame;
+/// tests/renderer checks the bytes).
+///
+///   auto pool = RenderPool::create({.width = 640, .height = 480});
+///   MeshHandle cube = *pool->addMesh(makeCube(2.0f));      // uploaded to every renderer
+///   for (int i = 0; i < n; ++i) {
+///     auto done = pool->submit(i, frameAt(i), Image{});    // may return an earlier frame
+///     if (done && *done) consume(**done);
+///   }
+///   while (auto done = pool->next()) { if (!*done) break; consume(**done); }
+///
+/// Threading: a RenderPool is used from one thread; its renderers never leave their own threads.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dqanim/common/result.hpp"
+#include "dqanim/renderer/renderer.hpp"
+
+namespace dqanim {
+
+/// The most renderers a pool makes (each costs a link namespace; glibc has a few).
+inline constexpr int kMaxRenderPoolSize = 4;
+
+/// One renderer per hardware thread, from 1 to kMaxRenderPoolSize.
+int defaultRenderPoolSize();
+
+/// A finished frame.
+struct RenderedFrame {
+  std::uint64_t tag = 0;   ///< as given to submit()
+  Image image;             ///< top row first, as Renderer::render()
+  RenderTimings timings;   ///< of this frame, on the renderer that drew it
+  std::vector<std::uint8_t> bytes;  ///< what RenderPoolOptions::after_render made (e.g. a PNG)
+  double after_render_s = 0.0;      ///< the time after_render took
+};
+
+struct RenderPoolOptions {
+  int width = 640;
+  int height = 480;
+  int samples = 4;
+  GlBackend backend = GlBackend::kAuto;
+  Antialiasing antialiasing = Antialiasing::kSupersample;
+  PixelFormat format = PixelFormat::kRgb;
+  /// How many renderers; 0 = defaultRenderPoolSize(). 1 is a single renderer on the shared
+  /// library on a thread of its own.
+  int renderers = 0;
+  /// Optional work on each frame right after it is drawn, on the thread of the renderer that
+  /// drew it (e.g. PNG encoding into RenderedFrame::bytes): it then spreads over the pool's
+  /// threads instead of competing with them from another one. An error becomes the frame's.
+  std::function<Result<void>(RenderedFrame&)> after_render;
+};
+
+
+class RenderPool {
+ public:
+  /// Creates the renderers. Each one needs a private copy of the GL library (OSMesa only: with
+  /// EGL the pool has one renderer);
+  /// when glibc cannot load another (no namespace left, or the library refuses), the pool stops
+  /// growing and works with the renderers it has (renderers() tells how many). Renderers sharing
+  /// one library would only take turns on its rasterizer. Errors: the first renderer cannot be
+  /// created (Renderer::create()'s message).
+  static Result<RenderPool> create(const RenderPoolOptions& options);
+
+  RenderPool(RenderPool&&) noexcept;
+  RenderPool& operator=(RenderPool&&) noexcept;
+  ~RenderPool();
+
+  /// Uploads the mesh to every renderer; the handle is valid with all of them. Errors: as
+  /// Renderer::addMesh(). Precondition: no frame is in flight (everything submitted was returned).
+  Result<MeshHandle> addMesh(const Mesh& mesh);
+  /// The body-frame bounds of an uploaded mesh (empty for an unknown handle).
+  Bounds meshBounds(MeshHandle handle) const;
+
+  /// Hands `frame` to the next renderer in turn, which draws it into `image` (its memory is reused
+  /// when the size matches). When that renderer still holds an earlier frame — the oldest one not
+  /// yet returned — waits for it and returns it; otherwise returns nothing at once.
+  /// Errors: the returned frame failed to render (Renderer::render()'s message); the frame just
+  /// submitted is still queued.
+  Result<std::optional<RenderedFrame>> submit(std::uint64_t tag, Frame frame, Image image = {});
+  /// The oldest frame not yet returned (waiting for it), or nothing when every submitted frame
+  /// has been returned. Errors: that frame failed to render.
+  Result<std::optional<RenderedFrame>> next();
+
+  /// The renderers at work (1 … the requested count).
+  int renderers() const;
+  /// The renderers on a private copy of the GL library (0 for a pool of one).
+  int privateLibraries() const;
+  int width() const;
+  int height() const;
+  int samples() const;
+  GlBackend backend() const;
+  /// The first renderer's description (all run the same GL implementation).
+  const std::string& glDescription() const;
+
+  struct Impl;
+
+ private:
+  explicit RenderPool(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dqanim

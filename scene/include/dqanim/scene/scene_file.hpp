@@ -1,0 +1,205 @@
+#pragma once
+/// \file
+/// The scene file as plain data: what `parseScene()` / `loadSceneFile()` (scene_parser.hpp) return
+/// after validating a scene JSON file. docs/scene-format.md documents every field; the defaults
+/// below are the ones a file gets when it leaves a field out.
+///
+/// Everything here is already checked: numbers are finite, colours are in [0, 1], sizes are
+/// positive, rotations are unit quaternions, poses are unit dual quaternions, key times increase
+/// strictly, parent names exist and form no cycle, mesh files exist. Motion polynomials are
+/// checked for shape only (8 numbers per coefficient); their algebra is checked where they are
+/// turned into motions.
+///
+/// Conventions are those of kinematics/: quaternions scalar first, poses v ↦ R v + t as
+/// R + (ε/2) T R, 4×4 matrices [R t; 0 1] row-major in files. A body's motion gives
+/// parent_T_body(t) (the world's frame for a body without parent).
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <filesystem>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "dqanim/kinematics/dual_quaternion.hpp"
+#include "dqanim/kinematics/quaternion.hpp"
+
+namespace dqanim::scene {
+
+/// An RGB colour, each channel in [0, 1].
+using Rgb = Eigen::Vector3d;
+
+/// "output": the image sequence.
+struct OutputSettings {
+  int width = 640;   ///< pixels, in [1, kMaxImageSide]
+  int height = 480;  ///< pixels, in [1, kMaxImageSide]
+  int frames = 120;  ///< number of frames N ≥ 1
+  double fps = 30;   ///< frames per second, for videos only (> 0)
+  int samples = 4;   ///< multisampling: 1 (off) or 4
+  Rgb background = Rgb(1, 1, 1);
+};
+
+/// "time": the scene-time interval the frames sample, start ≤ end.
+struct TimeRange {
+  double start = 0;
+  double end = 1;
+};
+
+enum class Projection { kPerspective, kOrthographic };
+
+/// "camera": a look-at camera in world coordinates.
+struct CameraSettings {
+  Eigen::Vector3d position = Eigen::Vector3d(10, -12, 8);
+  Eigen::Vector3d target = Eigen::Vector3d(0, 0, 0);
+  Eigen::Vector3d up = Eigen::Vector3d(0, 0, 1);  ///< not parallel to target − position
+  Projection projection = Projection::kPerspective;
+  double fov_deg = 40;       ///< vertical field of view of the perspective camera, in (0, 180)
+  double ortho_height = 10;  ///< world-space height of the orthographic view, > 0
+  /// Whether the file gave `position` / `target`. A renderer may frame the motion itself for
+  /// what the file leaves out (the defaults above are then only a fallback).
+  bool position_given = false;
+  bool target_given = false;
+};
+
+/// One directional light.
+struct Light {
+  /// The direction the light travels (from the light towards the scene), world coordinates, unit.
+  Eigen::Vector3d direction = Eigen::Vector3d(-0.4, -0.6, -1).normalized();
+  double intensity = 0.8;  ///< ≥ 0
+  Rgb color = Rgb(1, 1, 1);
+};
+
+/// Mesh primitives. All are centred at the body's origin; axial ones run along the body's z axis.
+struct CubeMesh {
+  double size = 2;  ///< edge length: the default is the cube [−1, 1]³ of Example 2.7
+};
+struct BoxMesh {
+  Eigen::Vector3d size = Eigen::Vector3d(1, 1, 1);  ///< edge lengths along x, y, z
+};
+struct SphereMesh {
+  double radius = 1;
+};
+struct CylinderMesh {
+  double radius = 1;
+  double height = 2;  ///< from z = −height/2 to z = +height/2
+};
+struct ConeMesh {
+  double radius = 1;  ///< of the base disk at z = −height/2; the apex is at z = +height/2
+  double height = 2;
+};
+struct ArrowMesh {
+  double length = 2;    ///< from the origin to the tip, along +z
+  double radius = 0.1;  ///< of the shaft; the head's size is the renderer's choice
+};
+struct PlaneMesh {
+  Eigen::Vector2d size = Eigen::Vector2d(10, 10);  ///< a rectangle in the plane z = 0
+};
+/// A mesh file in any format assimp reads. The path is absolute, was resolved relative to the
+/// scene file's directory and named an existing, non-empty, readable regular file when parsed.
+struct FileMesh {
+  std::filesystem::path path;
+  double scale = 1;  ///< uniform scale applied to the file's coordinates, > 0
+};
+using MeshSpec = std::variant<CubeMesh, BoxMesh, SphereMesh, CylinderMesh, ConeMesh, ArrowMesh,
+                              PlaneMesh, FileMesh>;
+
+/// "helix": Example 2.7 with the scene time as t: γ(t) = (α cos t − α, α sin t, β t), rotation
+/// about z by 2πt/T.
+struct HelixSpec {
+  double alpha = 2;
+  double beta = 0.5;
+  double period = 2 * std::numbers::pi;  ///< "T", > 0
+};
+
+/// "static": one constant pose.
+struct StaticSpec {
+  DualQuaterniond pose;  ///< unit
+};
+
+enum class Interpolation { kSclerp, kSlerp, kNlerp };
+enum class TranslationCurve { kLinear, kLagrange };
+
+/// One key of a keyframe track.
+struct Keyframe {
+  double time = 0;
+  /// Unit. Its rotation keeps the sign the file gave (an axis-angle beyond π, a quaternion with
+  /// negative w), which matters when shortest_path is false.
+  DualQuaterniond pose;
+};
+
+/// "keyframes": a track through poses at strictly increasing times; outside the keys the pose
+/// clamps to the first or last key.
+struct KeyframesSpec {
+  Interpolation interpolation = Interpolation::kSclerp;
+  /// How the translation is interpolated for Slerp and NLerp (ScLerp moves along the screw).
+  TranslationCurve translation = TranslationCurve::kLinear;
+  bool shortest_path = true;
+  std::vector<Keyframe> keys;  ///< non-empty, times strictly increasing
+};
+
+/// Eight numbers [w, x, y, z, dw, dx, dy, dz] of a dual quaternion in a motion polynomial.
+using DualQuaternionCoefficients = Eigen::Matrix<double, 8, 1>;
+
+/// "motion_polynomial": P(t) = Σ A_i t^i (coefficients) or P(t) = (t − H1)⋯(t − Hn) (factors).
+struct MotionPolynomialSpec {
+  enum class Form { kCoefficients, kFactors };
+  Form form = Form::kCoefficients;
+  /// Coefficients A_0, A_1, …, A_n in ascending powers (at least 2), or factors H_1, …, H_n in
+  /// product order (at least 1). Only the shape is checked.
+  std::vector<DualQuaternionCoefficients> values;
+  /// true for "parameter": "full" (the whole closed motion, through t = ∞); otherwise the scene
+  /// time start..end maps linearly onto parameter_start..parameter_end.
+  bool full = true;
+  double parameter_start = 0;
+  double parameter_end = 1;
+  /// "order": which factorization to draw (0-based index in the polynomial library's
+  /// enumeration); empty when the file gives none.
+  std::optional<int> order;
+  bool linkage = false;  ///< draw the open revolute chain of the factorization
+};
+
+using MotionSpec = std::variant<HelixSpec, StaticSpec, KeyframesSpec, MotionPolynomialSpec>;
+
+/// One entry of "bodies".
+struct BodySpec {
+  std::string name;  ///< non-empty, unique in the scene
+  MeshSpec mesh = CubeMesh{};
+  Rgb color = Rgb(0.8, 0.8, 0.8);
+  double opacity = 1;  ///< in [0, 1]
+  bool axes = false;   ///< draw the body's moving frame
+  bool trail = false;  ///< draw the path of the body's origin
+  int ghosts = 0;      ///< number of faded earlier copies, ≥ 0
+  /// Draw the screw axis of the current ScLerp segment ("keyframes" with "sclerp" only).
+  bool screw_axis = false;
+  std::string parent;  ///< empty: the world
+  /// Index of the parent in Scene::bodies (set when `parent` is non-empty).
+  std::optional<std::size_t> parent_index;
+  MotionSpec motion = StaticSpec{};
+};
+
+/// A whole, validated scene.
+struct Scene {
+  OutputSettings output;
+  TimeRange time;
+  CameraSettings camera;
+  std::vector<Light> lights = {Light{}};
+  double ambient = 0.3;  ///< in [0, 1]
+  bool ground = false;
+  bool world_axes = false;
+  std::vector<BodySpec> bodies;
+};
+
+/// The scene time of frame i of N: start + i·(end − start)/(N − 1), and start when N = 1.
+///
+/// Computed with std::lerp, so the last frame is exactly `end`. Precondition: 0 ≤ i < N
+/// (scene.output.frames).
+double frameTime(const Scene& scene, int i);
+
+/// The body indices ordered so that every parent comes before its children (bodies without
+/// parent keep their file order first-come). Precondition: the parent links have no cycle (a
+/// parsed scene's never do).
+std::vector<std::size_t> parentsFirstOrder(const Scene& scene);
+
+}  // namespace dqanim::scene

@@ -1,0 +1,125 @@
+#pragma once
+/// \file
+/// From a parsed Scene (scene_file.hpp) to kinematics: each body's MotionSpec becomes a
+/// dqanim::Motion, bodies with a parent are composed with it, and worldPoses() gives every body's
+/// world pose at a scene time. This is the single source of truth for the poses that `dqanim
+/// poses` prints and `dqanim render` draws. No GL.
+///
+/// Frames: a body's own motion gives parent_T_body(t); its world pose is
+///   world_T_body(t) = world_T_parent(t) · parent_T_body(t)
+/// (dual quaternions multiplied in that order, docs/conventions.md), evaluated parents first.
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dqanim/common/result.hpp"
+#include "dqanim/kinematics/dual_quaternion.hpp"
+#include "dqanim/kinematics/keyframe_track.hpp"
+#include "dqanim/kinematics/motion.hpp"
+#include "dqanim/kinematics/polynomial/line.hpp"
+#include "dqanim/kinematics/polynomial/motion_polynomial_motion.hpp"
+#include "dqanim/scene/scene_file.hpp"
+
+namespace dqanim::scene {
+
+/// A "motion_polynomial" body's motion with scene time as its argument, and its linkage.
+///
+/// Scene time u maps to the polynomial as the spec says: "full" sweeps ℝ ∪ {∞} once over the
+/// scene's time range (MotionPolynomialMotion's whole-motion sweep, s = (u − start)/(end − start),
+/// starting and ending at t = ∞), [t0, t1] maps u linearly onto t ∈ [t0, t1]. Either way the pose
+/// is evaluated homogeneously at a pair (a, b) (t = a/b; b = 0 is t = ∞), so no parameter is ever
+/// infinite. The linkage is the factorization P = A_n (t − H_1)⋯(t − H_n) selected by "order"
+/// (index in factorizeAll()'s enumeration; without "order", the given factors of a "factors" spec,
+/// or the first factorization of a "coefficients" spec).
+class PolynomialMotion final : public Motion {
+ public:
+  /// Builds it from the spec. Errors (not a motion polynomial, no factorization, an order beyond
+  /// the factorizations that exist) are sentences without location.
+  static Result<std::shared_ptr<const PolynomialMotion>> create(const MotionPolynomialSpec& spec,
+                                                                const TimeRange& time);
+
+  DualQuaterniond poseAt(double time) const override;
+
+  /// The factors H_1, …, H_n of the drawn factorization (monic P).
+  const std::vector<DualQuaterniond>& factors() const { return factors_; }
+  /// The poses of links 0 … n at scene time u, in the body's parent frame: link 0 is the pose of
+  /// the leading coefficient A_n (the identity for a monic P), link i = link 0 · (a − b H_1)⋯
+  /// (a − b H_i) normalized, so link n is poseAt(u) up to rounding.
+  std::vector<DualQuaterniond> linkPoses(double time) const;
+  /// Joint i's axis (i = 0 … n − 1) at scene time u in the parent frame: the axis of H_{i+1}
+  /// moved by link i.
+  std::vector<Line<double>> jointAxes(double time) const;
+  bool linkage() const { return linkage_; }
+
+ private:
+  PolynomialMotion(MotionPolynomialMotion motion, std::vector<DualQuaterniond> factors,
+                   const MotionPolynomialSpec& spec, const TimeRange& time);
+  /// (a, b) with t = a/b for scene time u.
+  std::pair<double, double> homogeneousParameter(double time) const;
+
+  MotionPolynomialMotion motion_;
+  std::vector<DualQuaterniond> factors_;
+  DualQuaterniond leading_pose_;
+  bool full_;
+  double parameter_start_;
+  double parameter_end_;
+  double time_start_;
+  double time_span_;
+  bool linkage_;
+};
+
+/// Builds the motion parent_T_body(t) of one MotionSpec, with the scene time as its argument.
+///
+/// - HelixSpec → HelixMotion(alpha, beta, period);
+/// - StaticSpec → ConstantMotion(pose);
+/// - KeyframesSpec → KeyframeTrack with the spec's interpolation, translation curve and
+///   shortest_path;
+/// - MotionPolynomialSpec → PolynomialMotion.
+/// `time` is the scene's interval (motions that map scene time onto a parameter need it).
+/// Errors name the body location, e.g. "/bodies/2/motion: …"; `pointer` is that location.
+Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const TimeRange& time,
+                                                 const std::string& pointer);
+
+/// Every body's motion, local and composed, for one scene. Immutable after build(); poses may be
+/// evaluated from several threads at once.
+class SceneMotion {
+ public:
+  /// Builds the motions of every body of `scene` (see makeMotion()). Errors (a motion that
+  /// cannot be built) start with "/bodies/I/motion: ", for the caller to prefix with the file.
+  static Result<SceneMotion> build(const Scene& scene);
+
+  std::size_t bodyCount() const { return local_.size(); }
+  /// parent_T_body(t) of body i (the world's frame when it has no parent).
+  const Motion& localMotion(std::size_t i) const { return *local_[i]; }
+  /// world_T_body(t) of body i: its own motion composed with its ancestors' (a ComposedMotion
+  /// chain for bodies with a parent, the local motion otherwise). Gives exactly the poses of
+  /// worldPoses() (the same products in the same order).
+  const Motion& worldMotion(std::size_t i) const { return *world_[i]; }
+  const std::shared_ptr<const Motion>& worldMotionPtr(std::size_t i) const { return world_[i]; }
+  /// The keyframe track of body i, or null when its motion is not a keyframe track.
+  const KeyframeTrack* keyframeTrack(std::size_t i) const;
+  /// The motion polynomial of body i, or null when its motion is not one.
+  const PolynomialMotion* polynomialMotion(std::size_t i) const;
+  /// The index of body i's parent, or −1 for the world.
+  long parentIndex(std::size_t i) const { return parent_[i]; }
+
+  /// world_T_body(t) of every body, in the scene's body order: each parent's world pose is
+  /// computed once and multiplied on the left of its children's local poses, parents first.
+  /// Precondition: t is not NaN.
+  std::vector<DualQuaterniond> worldPoses(double t) const;
+
+ private:
+  std::vector<std::shared_ptr<const Motion>> local_;
+  std::vector<std::shared_ptr<const Motion>> world_;
+  std::vector<long> parent_;
+  std::vector<std::size_t> order_;  // parents first
+};
+
+/// Every body's world pose at scene time t (SceneMotion::worldPoses()).
+inline std::vector<DualQuaterniond> worldPoses(const SceneMotion& motion, double t) {
+  return motion.worldPoses(t);
+}
+
+}  // namespace dqanim::scene

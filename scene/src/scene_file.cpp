@@ -1,0 +1,47 @@
+#include "dqanim/scene/scene_file.hpp"
+
+#include <cmath>
+
+#include "dqanim/common/assert.hpp"
+
+namespace dqanim::scene {
+
+double frameTime(const Scene& scene, int i) {
+  const int n = scene.output.frames;
+  DQANIM_ASSERT(i >= 0 && i < n, "dqanim::scene::frameTime(): frame index out of range");
+  if (n == 1) return scene.time.start;
+  // start + i·(end − start)/(N − 1); std::lerp(a, b, 1) is exactly b.
+  return std::lerp(scene.time.start, scene.time.end, static_cast<double>(i) / (n - 1));
+}
+
+std::vector<std::size_t> parentsFirstOrder(const Scene& scene) {
+  const std::size_t n = scene.bodies.size();
+  std::vector<std::size_t> order;
+  order.reserve(n);
+  std::vector<bool> placed(n, false);
+  // Place each body after its chain of ancestors, root first. A chain is at most n long when
+  // there is no cycle; the bound keeps a broken precondition from looping forever.
+  std::vector<std::size_t> chain;
+  for (std::size_t i = 0; i < n; ++i) {
+    chain.clear();
+    std::size_t j = i;
+    while (!placed[j]) {
+      chain.push_back(j);
+      DQANIM_ASSERT(chain.size() <= n,
+                    "dqanim::scene::parentsFirstOrder(): the parents form a cycle");
+      const auto& parent = scene.bodies[j].parent_index;
+      if (!parent) break;
+      DQANIM_ASSERT(*parent < n, "dqanim::scene::parentsFirstOrder(): parent index out of range");
+      j = *parent;
+    }
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      if (!placed[*it]) {
+        placed[*it] = true;
+        order.push_back(*it);
+      }
+    }
+  }
+  return order;
+}
+
+}  // namespace dqanim::scene

@@ -1,0 +1,282 @@
+// `dqanim diff` end to end: the built binary's exit codes (0 within tolerance, 1 different,
+// 2 unusable input), its messages and its JSON.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+#include "image/image_test_support.hpp"
+#include "dqanim/image/png.hpp"
+
+namespace dqanim {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      q += "'\\''";
+    } else {
+      q += c;
+    }
+  }
+  q += '\'';
+  return q;
+}
+
+class DiffCommandTest : public ::testing::Test {
+ protected:
+  CliRun diff(const std::vector<std::string>& args) {
+    std::string command = quoted(DQANIM_CLI);
+    command += " diff";
+    for (const auto& a : args) {
+      command += ' ';
+      command += quoted(a);
+    }
+    const auto out = dir_ / "stdout.txt";
+    const auto err = dir_ / "stderr.txt";
+    command += " >";
+    command += quoted(out.string());
+    command += " 2>";
+    command += quoted(err.string());
+    const int status = std::system(command.c_str());
+    CliRun run;
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const auto o = test::readBytes(out), e = test::readBytes(err);
+    run.out.assign(o.begin(), o.end());
+    run.err.assign(e.begin(), e.end());
+    return run;
+  }
+  std::string path(const std::string& name) { return (dir_ / name).string(); }
+  void put(const std::string& name, const Image& image) {
+    std::filesystem::create_directories((dir_ / name).parent_path());
+    ASSERT_TRUE(writePng(dir_ / name, image).ok());
+  }
+  static Image base() { return test::solidImage(16, 12, 3, {40, 50, 60, 255}); }
+  static Image onePixelOff(int amount) {
+    Image image = base();
+    image.pixel(5, 4)[0] = static_cast<std::uint8_t>(40 + amount);
+    return image;
+  }
+  test::ScratchDir dir_;
+};
+
+TEST_F(DiffCommandTest, IdenticalFilesExitZero) {
+  put("a.png", base());
+  put("b.png", base());
+  const CliRun run = diff({path("a.png"), path("b.png")});
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_THAT(run.out, HasSubstr("within tolerance"));
+}
+
+TEST_F(DiffCommandTest, OnePixelOffExitsOneNamingFileMeasureAndBound) {
+  put("a.png", base());
+  put("b.png", onePixelOff(9));
+  const CliRun exact = diff({path("a.png"), path("b.png")});
+  EXPECT_EQ(exact.exit_code, 1) << exact.out << exact.err;
+  EXPECT_THAT(exact.out, HasSubstr(path("b.png") + ": DIFFERENT"));
+  EXPECT_THAT(exact.out, HasSubstr("max delta 9 (first at x=5, y=4)"));
+  EXPECT_THAT(exact.out, HasSubstr("exact comparison"));
+
+  const CliRun bounded = diff({path("a.png"), path("b.png"), "--max-delta", "8"});
+  EXPECT_EQ(bounded.exit_code, 1);
+  EXPECT_THAT(bounded.out, HasSubstr("max delta 9 (first at x=5, y=4) exceeds max-delta 8"));
+
+  EXPECT_EQ(diff({path("a.png"), path("b.png"), "--max-delta", "9"}).exit_code, 0);
+  EXPECT_EQ(diff({path("a.png"), path("b.png"), "--threshold", "9"}).exit_code, 0);
+  EXPECT_EQ(diff({path("a.png"), path("b.png"), "--max-pixels", "1"}).exit_code, 0);
+  // 1 of 16×12 = 192 pixels is 0.52%.
+  EXPECT_EQ(diff({path("a.png"), path("b.png"), "--max-pixels", "0.6%"}).exit_code, 0);
+  const CliRun percent = diff({path("a.png"), path("b.png"), "--max-pixels", "0.5%"});
+  EXPECT_EQ(percent.exit_code, 1);
+  EXPECT_THAT(percent.out, HasSubstr("1 pixels (0.520833%) have delta > threshold 0, more than "
+                                     "max-pixels 0.5%"));
+  EXPECT_EQ(diff({path("a.png"), path("b.png"), "--mean-delta", "0.05"}).exit_code, 0);
+  const CliRun mean = diff({path("a.png"), path("b.png"), "--mean-delta", "0.04"});
+  EXPECT_EQ(mean.exit_code, 1);
+  EXPECT_THAT(mean.out, HasSubstr("exceeds mean-delta 0.04"));
+}
+
+TEST_F(DiffCommandTest, DifferentSizesExitOneStatingBoth) {
+  put("a.png", base());
+  put("b.png", test::solidImage(17, 12, 3, {40, 50, 60, 255}));
+  const CliRun run = diff({path("a.png"), path("b.png"), "--max-delta", "255"});
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(run.out, HasSubstr("size differs: expected 16×12, actual 17×12"));
+}
+
+TEST_F(DiffCommandTest, UnusableInputExitsTwoNamingTheFileAndReason) {
+  put("a.png", base());
+  auto bytes = test::readBytes(dir_ / "a.png");
+  test::writeBytes(dir_ / "cut.png", {bytes.begin(), bytes.begin() + 40});
+  test::writeBytes(dir_ / "text.png", {'h', 'e', 'l', 'l', 'o', '!', '!', '!', '!'});
+  test::writeBytes(dir_ / "empty.png", {});
+
+  const CliRun cut = diff({path("a.png"), path("cut.png")});
+  EXPECT_EQ(cut.exit_code, 2);
+  EXPECT_THAT(cut.err, HasSubstr(path("cut.png") + ": the file is truncated"));
+  const CliRun text = diff({path("text.png"), path("a.png")});
+  EXPECT_EQ(text.exit_code, 2);
+  EXPECT_THAT(text.err, HasSubstr(path("text.png") + ": not a PNG file"));
+  const CliRun empty = diff({path("a.png"), path("empty.png")});
+  EXPECT_EQ(empty.exit_code, 2);
+  EXPECT_THAT(empty.err, HasSubstr("the file is empty"));
+  const CliRun missing = diff({path("a.png"), path("nope.png")});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_THAT(missing.err, HasSubstr(path("nope.png") + ": no such file or directory"));
+  std::filesystem::create_directory(dir_ / "d");
+  const CliRun mixed = diff({path("a.png"), path("d")});
+  EXPECT_EQ(mixed.exit_code, 2);
+  EXPECT_THAT(mixed.err, HasSubstr("both be PNG files or both be directories"));
+}
+
+TEST_F(DiffCommandTest, BadOptionsExitTwo) {
+  put("a.png", base());
+  const CliRun pixels = diff({path("a.png"), path("a.png"), "--max-pixels", "lots"});
+  EXPECT_EQ(pixels.exit_code, 2);
+  EXPECT_THAT(pixels.err, HasSubstr("--max-pixels: invalid pixel bound \"lots\""));
+  EXPECT_EQ(diff({path("a.png"), path("a.png"), "--max-delta", "256"}).exit_code, 2);
+  EXPECT_EQ(diff({path("a.png")}).exit_code, 2);
+}
+
+TEST_F(DiffCommandTest, DirectoriesWithMissingAndExtraFramesExitOneNamingThem) {
+  put("golden/f0.png", base());
+  put("golden/f1.png", base());
+  put("out/f0.png", base());
+  put("out/f2.png", base());
+  const CliRun run = diff({path("golden"), path("out")});
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  EXPECT_THAT(run.out, HasSubstr("f0.png: ok"));
+  EXPECT_THAT(run.out,
+              HasSubstr("f1.png: missing: in " + path("golden") + " but not in " + path("out")));
+  EXPECT_THAT(run.out, HasSubstr("f2.png: extra: in " + path("out")));
+  EXPECT_THAT(run.out, HasSubstr("1 missing, 1 extra"));
+}
+
+TEST_F(DiffCommandTest, DirectoryDiffWritesOneImagePerFailingFrame) {
+  put("golden/f0.png", base());
+  put("golden/f1.png", base());
+  put("out/f0.png", base());
+  put("out/f1.png", onePixelOff(30));
+  const CliRun run = diff({path("golden"), path("out"), "--diff", path("diffs")});
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  EXPECT_EQ(test::directoryEntries(dir_ / "diffs"), std::vector<std::string>{"f1.png"});
+  EXPECT_THAT(run.out, HasSubstr("diff image: " + path("diffs/f1.png")));
+  auto diff_image = readPng(dir_ / "diffs" / "f1.png");
+  ASSERT_TRUE(diff_image.ok());
+  EXPECT_EQ(diff_image->pixel(5, 4)[0], 255);
+  EXPECT_EQ(diff_image->pixel(5, 4)[1], 0);
+}
+
+TEST_F(DiffCommandTest, SingleFileDiffImageIsWrittenOnlyWhenDifferent) {
+  put("a.png", base());
+  put("b.png", onePixelOff(30));
+  EXPECT_EQ(diff({path("a.png"), path("a.png"), "--diff", path("same.png")}).exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "same.png"));
+  EXPECT_EQ(diff({path("a.png"), path("b.png"), "--diff", path("d.png")}).exit_code, 1);
+  auto diff_image = readPng(dir_ / "d.png");
+  ASSERT_TRUE(diff_image.ok());
+  EXPECT_EQ(diff_image->pixel(5, 4)[0], 255);
+  EXPECT_EQ(diff_image->pixel(0, 0)[0], diff_image->pixel(0, 0)[1]) << "faded grey elsewhere";
+}
+
+TEST_F(DiffCommandTest, UnwritableDiffLocationExitsTwoWithoutAPartialFile) {
+  put("a.png", base());
+  put("b.png", onePixelOff(30));
+  test::writeBytes(dir_ / "file", {1});
+  const CliRun run = diff({path("a.png"), path("b.png"), "--diff", path("file/d.png")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr("cannot write " + path("file/d.png")));
+  EXPECT_THAT(run.err, HasSubstr("Not a directory"));
+  EXPECT_EQ(test::directoryEntries(dir_.path()),
+            (std::vector<std::string>{"a.png", "b.png", "file", "stderr.txt", "stdout.txt"}));
+}
+
+TEST_F(DiffCommandTest, JsonHasTheDocumentedKeys) {
+  put("a.png", base());
+  put("b.png", onePixelOff(9));
+  const CliRun run = diff({path("a.png"), path("b.png"), "--threshold", "2", "--json"});
+  EXPECT_EQ(run.exit_code, 1);
+  const auto j = nlohmann::json::parse(run.out);
+  for (const char* key : {"result", "exit_code", "expected", "actual", "mode", "options", "images",
+                          "missing", "extra", "failures"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["result"], "different");
+  EXPECT_EQ(j["exit_code"], 1);
+  EXPECT_EQ(j["mode"], "file");
+  EXPECT_EQ(j["options"]["threshold"], 2);
+  EXPECT_TRUE(j["options"]["max_delta"].is_null());
+  EXPECT_EQ(j["options"]["exact"], false);
+  ASSERT_EQ(j["images"].size(), 1u);
+  const auto& image = j["images"][0];
+  for (const char* key : {"name", "expected", "actual", "result", "size_mismatch", "expected_size",
+                          "actual_size", "max_delta", "max_delta_x", "max_delta_y", "mean_delta",
+                          "pixels_over_threshold", "percent_over_threshold", "threshold", "psnr",
+                          "differing_pixels", "aa_pixels_skipped", "failures", "diff_image"}) {
+    EXPECT_TRUE(image.contains(key)) << key;
+  }
+  EXPECT_EQ(image["max_delta"], 9);
+  EXPECT_EQ(image["max_delta_x"], 5);
+  EXPECT_EQ(image["pixels_over_threshold"], 1);
+  EXPECT_EQ(image["expected_size"], nlohmann::json::array({16, 12}));
+  EXPECT_TRUE(image["psnr"].is_number());
+  EXPECT_EQ(j["failures"].size(), 1u);
+
+  const CliRun same = diff({path("a.png"), path("a.png"), "--json"});
+  EXPECT_EQ(same.exit_code, 0);
+  const auto s = nlohmann::json::parse(same.out);
+  EXPECT_EQ(s["result"], "pass");
+  EXPECT_TRUE(s["images"][0]["psnr"].is_null()) << "identical: PSNR is infinite";
+}
+
+TEST_F(DiffCommandTest, JsonReportsUnusableInputAsError) {
+  put("a.png", base());
+  const CliRun run = diff({path("a.png"), path("nope.png"), "--json"});
+  EXPECT_EQ(run.exit_code, 2);
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["result"], "error");
+  EXPECT_EQ(j["exit_code"], 2);
+  EXPECT_THAT(j["error"].get<std::string>(), HasSubstr("nope.png"));
+}
+
+TEST_F(DiffCommandTest, IgnoreAaFlagReachesTheComparison) {
+  // A vertical edge between two flat areas whose edge column changes shade: anti-aliasing.
+  Image a = test::solidImage(12, 8, 3, {20, 20, 20, 255});
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 6; x < 12; ++x) std::fill_n(a.pixel(x, y), 3, std::uint8_t{220});
+  }
+  Image b = a;
+  for (int y = 0; y < 8; ++y) {
+    std::fill_n(a.pixel(5, y), 3, std::uint8_t{80});
+    std::fill_n(b.pixel(5, y), 3, std::uint8_t{160});
+  }
+  put("a.png", a);
+  put("b.png", b);
+  EXPECT_EQ(diff({path("a.png"), path("b.png")}).exit_code, 1);
+  const CliRun run = diff({path("a.png"), path("b.png"), "--ignore-aa"});
+  EXPECT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_THAT(run.out, HasSubstr("8 anti-aliasing pixels skipped"));
+}
+
+TEST_F(DiffCommandTest, HelpDefinesTheDeltaAndGivesExamples) {
+  const CliRun run = diff({"--help"});
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_THAT(run.out, HasSubstr("largest absolute difference of its R, G, B and A values"));
+  EXPECT_THAT(run.out, HasSubstr("Examples:"));
+  EXPECT_THAT(run.out, HasSubstr("--ignore-aa"));
+  EXPECT_THAT(run.out, Not(HasSubstr("TODO")));
+}
+
+}  // namespace
+}  // namespace dqanim

@@ -1,0 +1,13 @@
+# The module table of docs/layers.txt, checked against every include of the sources and tests.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering.includes_follow_the_table
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${PROJECT_SOURCE_DIR})
+# The check fails, naming file and line, on a tree that breaks the table (fixture_bad/).
+add_test(NAME layering.check_names_the_forbidden_includes
+         COMMAND ${CMAKE_COMMAND} -DPYTHON=${Python3_EXECUTABLE}
+                 -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py
+                 -DFIXTURE=${CMAKE_CURRENT_SOURCE_DIR}/fixture_bad
+                 -DTABLE=${PROJECT_SOURCE_DIR}/docs/layers.txt
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_violations.cmake)
+set_tests_properties(layering.includes_follow_the_table layering.check_names_the_forbidden_includes
+                     PROPERTIES LABELS layering TIMEOUT 60)

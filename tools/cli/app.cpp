@@ -1,0 +1,42 @@
+// The `dqanim` command line: parses arguments with CLI11 and dispatches to the subcommands.
+#include "cli/app.hpp"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.hpp"
+
+namespace dqanim::cli {
+
+int run(int argc, char** argv) {
+  CLI::App app{
+      "dqanim — rigid-body kinematics with quaternions and dual quaternions, rendered offscreen.\n"
+      "Conventions: Hamilton product, scalar-first quaternions, poses Q = R + (e/2) T R as\n"
+      "[w, x, y, z, dw, dx, dy, dz]; 4x4 matrices row-major [R t; 0 1].",
+      "dqanim"};
+  app.set_version_flag("--version", "dqanim " DQANIM_VERSION);
+  app.require_subcommand(0, 1);
+  app.footer("Run `dqanim COMMAND --help` for the options of a command.");
+
+  int exit_code = kExitSuccess;
+  // Subcommands register here, one line each.
+  addDiffCommand(app, exit_code);
+  addFactorCommand(app, exit_code);
+  addRenderCommand(app, exit_code);
+  addStrobeCommand(app, exit_code);
+  addPosesCommand(app, exit_code);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? kExitSuccess : kExitBadInput;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cerr << app.help();
+    return kExitBadInput;
+  }
+  return exit_code;
+}
+
+}  // namespace dqanim::cli

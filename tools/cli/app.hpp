@@ -1,0 +1,12 @@
+#pragma once
+/// \file
+/// The whole `dqanim` command line as one function, so that the binary, the tests and the fuzzers
+/// run the same code.
+
+namespace dqanim::cli {
+
+/// Parses `argv` (argv[0] is the program name), runs the subcommand and returns the exit code
+/// (commands.hpp: 0 success, 1 failure while running, 2 unusable input, 3 not generic).
+int run(int argc, char** argv);
+
+}  // namespace dqanim::cli
