@@ -144,8 +144,7 @@ Result<void> FrameWriter::submit(int index, Image image) {
   return {};
 }
 
-Result<void> FrameWriter::submitEncoded(int index, std::vector<std::uint8_t> png,
-                                        double encode_s) {
+Result<void> FrameWriter::submitEncoded(int index, std::vector<std::uint8_t> png, double encode_s) {
   {
     std::lock_guard lock(impl_->mutex);
     if (impl_->first_error) return *impl_->first_error;

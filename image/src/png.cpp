@@ -1,12 +1,10 @@
 #include "dqanim/image/png.hpp"
 
-#include "dqanim/image/run_deflate.hpp"
-
 #include <fcntl.h>
+#include <libdeflate.h>
 #include <spng.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <libdeflate.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -17,6 +15,7 @@
 #include <string>
 
 #include "dqanim/common/atomic_file.hpp"
+#include "dqanim/image/run_deflate.hpp"
 
 namespace dqanim {
 namespace {
@@ -162,7 +161,8 @@ std::vector<std::uint8_t> encodeWithRuns(const Image& image, std::uint8_t color_
   std::vector<std::uint8_t> ihdr;
   putBigEndian(ihdr, static_cast<std::uint32_t>(image.width));
   putBigEndian(ihdr, static_cast<std::uint32_t>(image.height));
-  ihdr.insert(ihdr.end(), {8, color_type, 0, 0, 0});  // depth, colour type, deflate, filters, no interlace
+  ihdr.insert(ihdr.end(),
+              {8, color_type, 0, 0, 0});  // depth, colour type, deflate, filters, no interlace
   putChunk(png, "IHDR", ihdr);
   putChunk(png, "IDAT", idat);
   putChunk(png, "IEND", {});

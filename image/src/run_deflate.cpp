@@ -38,16 +38,17 @@ Bits fixedLiteral(int s) {
   return {reverseBits(0xC0u + static_cast<std::uint32_t>(s - 280), 8), 8};
 }
 
-constexpr std::array<int, 29> kLengthBase = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,
-                                             15, 17, 19, 23, 27, 31, 35, 43, 51,  59,
+constexpr std::array<int, 29> kLengthBase = {3,  4,  5,  6,   7,   8,   9,   10,  11, 13,
+                                             15, 17, 19, 23,  27,  31,  35,  43,  51, 59,
                                              67, 83, 99, 115, 131, 163, 195, 227, 258};
 constexpr std::array<int, 29> kLengthExtra = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
                                               2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
 constexpr std::array<int, 30> kDistanceBase = {
-    1,   2,   3,   4,   5,   7,    9,    13,   17,   25,   33,   49,    65,    97,    129,
+    1,   2,   3,   4,   5,   7,    9,    13,   17,   25,   33,   49,   65,    97,    129,
     193, 257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-constexpr std::array<int, 30> kDistanceExtra = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
-                                                6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
+constexpr std::array<int, 30> kDistanceExtra = {0, 0, 0,  0,  1,  1,  2,  2,  3,  3,
+                                                4, 4, 5,  5,  6,  6,  7,  7,  8,  8,
+                                                9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
 
 /// Every literal and every match length (3 … 258) as stream bits, computed once.
 struct Tables {
@@ -80,8 +81,8 @@ const Tables& tables() {
 Bits distanceBits(std::size_t distance) {
   int code = 29;
   while (kDistanceBase[static_cast<std::size_t>(code)] > static_cast<int>(distance)) --code;
-  const auto extra =
-      static_cast<std::uint32_t>(distance) - static_cast<std::uint32_t>(kDistanceBase[static_cast<std::size_t>(code)]);
+  const auto extra = static_cast<std::uint32_t>(distance) -
+                     static_cast<std::uint32_t>(kDistanceBase[static_cast<std::size_t>(code)]);
   return {reverseBits(static_cast<std::uint32_t>(code), 5) | (extra << 5),
           5 + kDistanceExtra[static_cast<std::size_t>(code)]};
 }

@@ -47,7 +47,8 @@ Result<void*> openLibrary(std::initializer_list<const char*> names, GlLibrary li
       if (libc != nullptr && dlinfo(libc, RTLD_DI_LMID, &lmid) == 0) {
         using SetEnv = int (*)(const char*, const char*, int);
         auto set_env = reinterpret_cast<SetEnv>(dlsym(libc, "setenv"));
-        if (set_env != nullptr && rasterizer_threads >= 0 && std::getenv("LP_NUM_THREADS") == nullptr) {
+        if (set_env != nullptr && rasterizer_threads >= 0 &&
+            std::getenv("LP_NUM_THREADS") == nullptr) {
           set_env("LP_NUM_THREADS", std::to_string(rasterizer_threads).c_str(), 1);
         }
       }
@@ -83,8 +84,8 @@ using OsmesaGetProcAddress = OSMESAproc (*)(const char*);
 class OsmesaContext final : public GlContext {
  public:
   static Result<std::unique_ptr<GlContext>> create(GlLibrary copy, int rasterizer_threads) {
-    auto library = openLibrary({"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}, copy,
-                               rasterizer_threads);
+    auto library =
+        openLibrary({"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}, copy, rasterizer_threads);
     if (!library) return Error{"libOSMesa could not be opened (" + library.error().message + ")"};
     OsmesaCreateContextAttribs create_attribs = nullptr;
     OsmesaDestroyContext destroy = nullptr;
@@ -98,13 +99,20 @@ class OsmesaContext final : public GlContext {
       if (!found) return found.error();
     }
     // Core profile 3.3 with a 24-bit depth buffer (OSMesa's default depth is 0 bits).
-    const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS,   24,
-                              OSMESA_STENCIL_BITS, 0,
-                              OSMESA_ACCUM_BITS,   0,
-                              OSMESA_PROFILE,      OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3,
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              0,
+                              OSMESA_ACCUM_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
                               0};
     OSMesaContext handle = create_attribs(attributes, nullptr);
     if (handle == nullptr) {
@@ -234,8 +242,8 @@ class EglContext final : public GlContext {
         return failed("eglInitialize() on the default display (no surfaceless platform either)");
       }
     }
-    if (surfaceless && !hasWord(f.query_string(display, EGL_EXTENSIONS),
-                                "EGL_KHR_surfaceless_context")) {
+    if (surfaceless &&
+        !hasWord(f.query_string(display, EGL_EXTENSIONS), "EGL_KHR_surfaceless_context")) {
       surfaceless = false;  // a platform without surfaceless contexts: fall back to a pbuffer
     }
     if (!f.bind_api(EGL_OPENGL_API)) return failed("eglBindAPI(EGL_OPENGL_API)");

@@ -43,8 +43,8 @@ glm::vec3 diffuseColour(const aiScene& scene, const aiMesh& mesh) {
   return glm::vec3(1.0f);
 }
 
-void flatten(const aiScene& scene, const aiNode& node, const glm::mat4& parent_from_file,
-             Mesh& out, bool& any_colour) {
+void flatten(const aiScene& scene, const aiNode& node, const glm::mat4& parent_from_file, Mesh& out,
+             bool& any_colour) {
   const glm::mat4 file_from_node = parent_from_file * toGlm(node.mTransformation);
   const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(file_from_node)));
   for (unsigned k = 0; k < node.mNumMeshes; ++k) {
@@ -105,7 +105,8 @@ Result<Mesh> loadMesh(const std::filesystem::path& path) {
   Assimp::Importer importer;
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, kSmoothingAngleDeg);
   // Drop points and lines after triangulation; keep only triangles.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_GenSmoothNormals | aiProcess_SortByPType |
                          aiProcess_FindDegenerates | aiProcess_ValidateDataStructure;

@@ -6,8 +6,8 @@
 #include <condition_variable>
 #include <functional>
 #include <mutex>
-#include <unordered_map>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 namespace dqanim {
@@ -140,13 +140,13 @@ Result<RenderPool> RenderPool::create(const RenderPoolOptions& options) {
     const int per_renderer = cores / wanted;
     const int rasterizer_threads = per_renderer <= 1 ? 0 : per_renderer;
     s->worker->post([&, s, library, rasterizer_threads] {
-      auto created = Renderer::create(options.width, options.height, options.samples,
-                                      options.backend, options.antialiasing, library,
-                                      rasterizer_threads);
+      auto created =
+          Renderer::create(options.width, options.height, options.samples, options.backend,
+                           options.antialiasing, library, rasterizer_threads);
       if (!created && k == 0 && library == GlLibrary::kPrivate) {
         // No private copy at all (e.g. dlmopen() unsupported): one renderer on the shared one.
-        created = Renderer::create(options.width, options.height, options.samples,
-                                   options.backend, options.antialiasing, GlLibrary::kShared);
+        created = Renderer::create(options.width, options.height, options.samples, options.backend,
+                                   options.antialiasing, GlLibrary::kShared);
         if (created) s->private_library = false;
       } else {
         s->private_library = library == GlLibrary::kPrivate;

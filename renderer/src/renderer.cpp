@@ -88,7 +88,8 @@ struct PositionKey {
 };
 struct PositionKeyHash {
   std::size_t operator()(const PositionKey& k) const {
-    return (static_cast<std::size_t>(k.x) * 73856093u) ^ (static_cast<std::size_t>(k.y) * 19349663u) ^
+    return (static_cast<std::size_t>(k.x) * 73856093u) ^
+           (static_cast<std::size_t>(k.y) * 19349663u) ^
            (static_cast<std::size_t>(k.z) * 83492791u);
   }
 };
@@ -303,8 +304,8 @@ struct Renderer::Impl {
     g.DeleteProgram(line_program);
     GLuint fbos[] = {msaa_fbo, resolve_fbo, ss_fbo, whole_fbo};
     g.DeleteFramebuffers(4, fbos);
-    GLuint rbs[] = {msaa_colour, msaa_depth,  resolve_colour, resolve_depth,
-                    ss_colour,   ss_depth,    whole_colour,   whole_depth};
+    GLuint rbs[] = {msaa_colour, msaa_depth, resolve_colour, resolve_depth,
+                    ss_colour,   ss_depth,   whole_colour,   whole_depth};
     g.DeleteRenderbuffers(8, rbs);
   }
 
@@ -361,8 +362,9 @@ struct Renderer::Impl {
       return Error{"the image size " + std::to_string(width) + "x" + std::to_string(height) +
                    " is outside 1.." + std::to_string(max_size) + " pixels per side"};
     }
-    const auto make = [&](GLuint& fbo, GLuint& colour, GLuint& depth, int n, int w = 0,
-                          int h = 0) { return makeFramebuffer(fbo, colour, depth, n, w, h); };
+    const auto make = [&](GLuint& fbo, GLuint& colour, GLuint& depth, int n, int w = 0, int h = 0) {
+      return makeFramebuffer(fbo, colour, depth, n, w, h);
+    };
     // Supersampling needs a square sample count and factor × the size within GL's limit.
     int n = 1;
     while ((n + 1) * (n + 1) <= requested_samples) ++n;
@@ -410,7 +412,8 @@ struct Renderer::Impl {
   /// The mesh program for `light_count` lights with the exact or the fast specular term,
   /// compiled the first time it is asked for.
   Result<MeshProgram*> meshProgram(int light_count, bool exact_specular) {
-    MeshProgram& p = mesh_programs[static_cast<std::size_t>(2 * light_count + (exact_specular ? 1 : 0))];
+    MeshProgram& p =
+        mesh_programs[static_cast<std::size_t>(2 * light_count + (exact_specular ? 1 : 0))];
     if (p.id != 0) return &p;
     const GladGLContext& g = gl();
     const std::string fragment = shaders::meshFragmentSource(light_count, exact_specular);
@@ -418,10 +421,10 @@ struct Renderer::Impl {
     if (!built) return built.error();
     p.id = *built;
     const auto at = [&](const char* name) { return g.GetUniformLocation(p.id, name); };
-    p.u = {at("u_world_from_body"), at("u_normal_matrix"),  at("u_clip_from_world"),
-           at("u_colour"),          at("u_opacity"),        at("u_light_direction"),
-           at("u_light_colour"),    at("u_ambient"),        at("u_eye"),
-           at("u_view_direction"),  at("u_orthographic"),   at("u_specular"),
+    p.u = {at("u_world_from_body"), at("u_normal_matrix"), at("u_clip_from_world"),
+           at("u_colour"),          at("u_opacity"),       at("u_light_direction"),
+           at("u_light_colour"),    at("u_ambient"),       at("u_eye"),
+           at("u_view_direction"),  at("u_orthographic"),  at("u_specular"),
            at("u_shininess")};
     return &p;
   }
@@ -660,15 +663,15 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   for (const Arrow& a : frame.arrows) {
     add_arrow(a.origin, a.vector, a.colour, a.opacity, a.shaft_radius);
   }
-  const glm::vec3 axis_colours[3] = {{0.85f, 0.12f, 0.10f}, {0.10f, 0.62f, 0.15f},
-                                     {0.12f, 0.25f, 0.85f}};
+  const glm::vec3 axis_colours[3] = {
+      {0.85f, 0.12f, 0.10f}, {0.10f, 0.62f, 0.15f}, {0.12f, 0.25f, 0.85f}};
   for (const AxisTriad& t : frame.triads) {
     const glm::vec3 origin(t.world_from_frame[3]);
     for (int k = 0; k < 3; ++k) {
       const glm::vec3 basis(t.world_from_frame[k]);
       const float n = glm::length(basis);
-      if (n > 0.0f) add_arrow(origin, basis * (t.length / n), axis_colours[k], t.opacity,
-                              t.shaft_radius);
+      if (n > 0.0f)
+        add_arrow(origin, basis * (t.length / n), axis_colours[k], t.opacity, t.shaft_radius);
     }
   }
   for (const AxisLine& line : frame.axis_lines) {
@@ -677,10 +680,9 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
     const glm::vec3 d = line.direction / n;
     DrawItem item;
     item.mesh = &cylinder_mesh;
-    item.world_from_body = glm::translate(glm::mat4(1.0f), line.point - line.half_length * d) *
-                           rotationFromZ(d) *
-                           glm::scale(glm::mat4(1.0f),
-                                      glm::vec3(line.radius, line.radius, 2.0f * line.half_length));
+    item.world_from_body =
+        glm::translate(glm::mat4(1.0f), line.point - line.half_length * d) * rotationFromZ(d) *
+        glm::scale(glm::mat4(1.0f), glm::vec3(line.radius, line.radius, 2.0f * line.half_length));
     item.colour = line.colour;
     item.opacity = std::clamp(line.opacity, 0.0f, 1.0f);
     items.push_back(item);
@@ -782,8 +784,8 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   for (const DirectionalLight& light : frame.lights) {
     if (light_count == shaders::kMaxLights) break;
     if (!(glm::length(light.direction) > 0.0f)) continue;
-    const glm::vec3 d = glm::normalize(light.camera_space ? world_from_camera * light.direction
-                                                          : light.direction);
+    const glm::vec3 d =
+        glm::normalize(light.camera_space ? world_from_camera * light.direction : light.direction);
     put(light_direction + 3 * light_count, d);
     put(light_colour + 3 * light_count, light.colour * light.intensity);
     ++light_count;
@@ -903,7 +905,8 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   }
   // Much geometry: one band (every band processes the geometry it overlaps again).
   std::size_t primitives = 2 * lines.size();
-  for (const DrawItem& item : items) primitives += static_cast<std::size_t>(item.mesh->index_count) / 3;
+  for (const DrawItem& item : items)
+    primitives += static_cast<std::size_t>(item.mesh->index_count) / 3;
   const bool whole = band < full_rows && primitives > kBandedPrimitives;
   if (whole && whole_fbo == 0) {
     if (auto made = makeFramebuffer(whole_fbo, whole_colour, whole_depth, 0, factor * width,
@@ -931,10 +934,10 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
       const Bounds& b = item.mesh->bounds;
       std::array<glm::vec3, 8> corners;
       for (int c = 0; c < 8; ++c) {
-        corners[static_cast<std::size_t>(c)] = glm::vec3(
-            item.world_from_body * glm::vec4((c & 1) ? b.max.x : b.min.x,
-                                             (c & 2) ? b.max.y : b.min.y,
-                                             (c & 4) ? b.max.z : b.min.z, 1.0f));
+        corners[static_cast<std::size_t>(c)] =
+            glm::vec3(item.world_from_body * glm::vec4((c & 1) ? b.max.x : b.min.x,
+                                                       (c & 2) ? b.max.y : b.min.y,
+                                                       (c & 4) ? b.max.z : b.min.z, 1.0f));
       }
       item.rows = rowsOf(clip_from_world, corners, full_rows, 2.0f);
     }
@@ -1041,8 +1044,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
       if (auto ok = draw_surface(item); !ok) return ok;
       g.Disable(GL_POLYGON_OFFSET_FILL);
       g.Disable(GL_CULL_FACE);
-      draw_lines(band_lines[first_item_group + k].first,
-                 band_lines[first_item_group + k].second);
+      draw_lines(band_lines[first_item_group + k].first, band_lines[first_item_group + k].second);
       g.DepthMask(GL_TRUE);
     }
     g.BindVertexArray(0);

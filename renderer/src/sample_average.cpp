@@ -69,7 +69,6 @@ void averageRowChannels(const std::uint8_t* in, std::size_t stride, int factor, 
   }
 }
 
-
 #if defined(__x86_64__)
 /// The 2 × 2 sums (16 bits per channel) of two output pixels from four RGBA pixels of rows a
 /// and b: the shuffle puts the same channel of neighbouring pixels side by side (R0 R1 G0 G1 …),
@@ -96,8 +95,7 @@ __attribute__((target("ssse3"))) void averageRow2Ssse3(const std::uint8_t* in, s
     const std::uint8_t* a = in + static_cast<std::size_t>(x) * 8;
     const std::uint8_t* b = a + stride;
     const __m128i lo = _mm_srli_epi16(_mm_add_epi16(blockSums(a, b, pair, ones), two), 2);
-    const __m128i hi =
-        _mm_srli_epi16(_mm_add_epi16(blockSums(a + 16, b + 16, pair, ones), two), 2);
+    const __m128i hi = _mm_srli_epi16(_mm_add_epi16(blockSums(a + 16, b + 16, pair, ones), two), 2);
     const __m128i rgba = _mm_packus_epi16(lo, hi);
     std::uint8_t* o = out + static_cast<std::size_t>(x) * kChannels;
     if constexpr (kChannels == 4) {

@@ -78,31 +78,32 @@ void main() {
   vec3 to_eye = u_orthographic ? -u_view_direction : normalize(u_eye - v_position);
   if (dot(n, to_eye) < 0.0) n = -n;  // two-sided: open meshes show their back faces lit
   vec3 lit = u_ambient * albedo;
-)" + lights + R"(  f_colour = vec4(encodeGamma(clamp(lit, 0.0, 1.0)), u_opacity);
+)" + lights +
+         R"(  f_colour = vec4(encodeGamma(clamp(lit, 0.0, 1.0)), u_opacity);
 }
 )";
 }
 
 // The line program's quad corner of a segment from clip c0 to clip c1.
-#define DQANIM_SEGMENT_QUAD                                                                   \
-  "uniform vec2 u_viewport;  // pixels\n"                                                     \
-  "vec4 segmentCorner(vec4 c0, vec4 c1, float width) {\n"                                     \
-  "  // Clip against the near plane z = -w so both ends are in front of the eye.\n"          \
-  "  float d0 = c0.z + c0.w, d1 = c1.z + c1.w;\n"                                             \
-  "  if (d0 < 0.0 && d1 < 0.0) return vec4(2.0, 2.0, 2.0, 1.0);\n"                            \
-  "  if (d0 < 0.0) c0 = mix(c0, c1, d0 / (d0 - d1));\n"                                       \
-  "  if (d1 < 0.0) c1 = mix(c1, c0, d1 / (d1 - d0));\n"                                       \
-  "  vec2 s0 = c0.xy / c0.w * 0.5 * u_viewport, s1 = c1.xy / c1.w * 0.5 * u_viewport;\n"      \
-  "  vec2 d = s1 - s0;\n"                                                                     \
-  "  d = dot(d, d) > 1e-12 ? normalize(d) : vec2(1.0, 0.0);\n"                                \
-  "  vec2 across = vec2(-d.y, d.x);\n"                                                        \
-  "  int corner = gl_VertexID;  // triangle strip 0..3: (end, side)\n"                        \
-  "  bool at_end = corner >= 2;\n"                                                            \
-  "  float side = (corner == 0 || corner == 2) ? -1.0 : 1.0;\n"                               \
-  "  vec4 c = at_end ? c1 : c0;\n"                                                            \
-  "  vec2 offset = 0.5 * width * (side * across + (at_end ? d : -d));  // square caps\n"      \
-  "  c.xy += offset * 2.0 / u_viewport * c.w;\n"                                              \
-  "  return c;\n"                                                                             \
+#define DQANIM_SEGMENT_QUAD                                                              \
+  "uniform vec2 u_viewport;  // pixels\n"                                                \
+  "vec4 segmentCorner(vec4 c0, vec4 c1, float width) {\n"                                \
+  "  // Clip against the near plane z = -w so both ends are in front of the eye.\n"      \
+  "  float d0 = c0.z + c0.w, d1 = c1.z + c1.w;\n"                                        \
+  "  if (d0 < 0.0 && d1 < 0.0) return vec4(2.0, 2.0, 2.0, 1.0);\n"                       \
+  "  if (d0 < 0.0) c0 = mix(c0, c1, d0 / (d0 - d1));\n"                                  \
+  "  if (d1 < 0.0) c1 = mix(c1, c0, d1 / (d1 - d0));\n"                                  \
+  "  vec2 s0 = c0.xy / c0.w * 0.5 * u_viewport, s1 = c1.xy / c1.w * 0.5 * u_viewport;\n" \
+  "  vec2 d = s1 - s0;\n"                                                                \
+  "  d = dot(d, d) > 1e-12 ? normalize(d) : vec2(1.0, 0.0);\n"                           \
+  "  vec2 across = vec2(-d.y, d.x);\n"                                                   \
+  "  int corner = gl_VertexID;  // triangle strip 0..3: (end, side)\n"                   \
+  "  bool at_end = corner >= 2;\n"                                                       \
+  "  float side = (corner == 0 || corner == 2) ? -1.0 : 1.0;\n"                          \
+  "  vec4 c = at_end ? c1 : c0;\n"                                                       \
+  "  vec2 offset = 0.5 * width * (side * across + (at_end ? d : -d));  // square caps\n" \
+  "  c.xy += offset * 2.0 / u_viewport * c.w;\n"                                         \
+  "  return c;\n"                                                                        \
   "}\n"
 
 const char* const kLineVertex =

@@ -2,7 +2,6 @@
 
 #include <string>
 
-
 namespace dqanim::scene {
 
 Result<void> checkImageSize(std::int64_t width, std::int64_t height) {

@@ -10,7 +10,7 @@ target_compile_features(kinematics_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(kinematics_benchmark)
 # --- end kinematics_benchmark
 
-# --- png_benchmark: PNG encoder settings (image/include/dqanim/image/png.hpp), time and size against
+# --- png_benchmark: PNG encoder settings (dqanim/image/png.hpp), time and size against
 # libspng's defaults in the same binary; decoding for reference.
 find_package(benchmark REQUIRED)
 add_executable(png_benchmark png_benchmark.cpp)

@@ -167,13 +167,14 @@ int main(int argc, char** argv) {
            {PngZlibStrategy::kDefault, PngZlibStrategy::kFiltered, PngZlibStrategy::kRle}) {
         const std::string name = "encode/l" + std::to_string(level) + "_" + filterName(filter) +
                                  "_" + strategyName(strategy);
-        benchmark::RegisterBenchmark(name.c_str(), encode,
-                                     PngEncodeOptions{PngCompressor::kZlib, level, filter, strategy});
+        benchmark::RegisterBenchmark(
+            name.c_str(), encode, PngEncodeOptions{PngCompressor::kZlib, level, filter, strategy});
       }
     }
   }
   benchmark::RegisterBenchmark("encode/dqanim_default", encode, PngEncodeOptions{});
-  benchmark::RegisterBenchmark("encode/runs", encode, PngEncodeOptions{.compressor = PngCompressor::kRuns});
+  benchmark::RegisterBenchmark("encode/runs", encode,
+                               PngEncodeOptions{.compressor = PngCompressor::kRuns});
   benchmark::RegisterBenchmark("decode/dqanim_default_file", decode);
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;

@@ -118,7 +118,14 @@ void BM_AccuracySweep(benchmark::State& state) {
   }
   state.counters["max_backward_error"] = err;
 }
-BENCHMARK(BM_AccuracySweep)->Arg(2)->Arg(4)->Arg(6)->Arg(8)->Arg(12)->Arg(16)->Iterations(1)
+BENCHMARK(BM_AccuracySweep)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(6)
+    ->Arg(8)
+    ->Arg(12)
+    ->Arg(16)
+    ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
 // Collects real times per benchmark name so that ratios can be printed after the run.
@@ -138,7 +145,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     const double shared = find("BM_AllFactorizationsShared_n6");
     const double scratch = find("BM_AllFactorizationsFromScratch_n6");
     if (shared > 0.0 && scratch > 0.0) {
-      std::printf("ratio from-scratch / shared prefixes, all 720 at n = 6: %.2f\n", scratch / shared);
+      std::printf("ratio from-scratch / shared prefixes, all 720 at n = 6: %.2f\n",
+                  scratch / shared);
     }
   }
 

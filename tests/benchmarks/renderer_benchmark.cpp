@@ -17,8 +17,8 @@
 #include <numbers>
 #include <tuple>
 
-#include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/image/frame_writer.hpp"
+#include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/preview/pose_conversion.hpp"
 #include "dqanim/renderer/render_pool.hpp"
 #include "dqanim/renderer/renderer.hpp"
@@ -210,7 +210,11 @@ void BM_HelixJob(benchmark::State& state) { helixJob(state, true); }
 void BM_HelixJobNoWrite(benchmark::State& state) { helixJob(state, false); }
 // Argument: 0 = 2 × 2 supersampling (default), 1 = 4× MSAA (baseline).
 BENCHMARK(BM_HelixJob)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_HelixJobNoWrite)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK(BM_HelixJobNoWrite)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->MinTime(3.0);
 
 /// The reference job on a RenderPool (one renderer per core) as `dqanim render` runs it: PNGs
@@ -286,7 +290,12 @@ void BM_HelixJobPool(benchmark::State& state) {
   state.counters["readback_ms"] = 1e3 * readback_s / frames;
   state.counters["encode_ms"] = 1e3 * encode_s / frames;
 }
-BENCHMARK(BM_HelixJobPool)->Arg(1)->Arg(2)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK(BM_HelixJobPool)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
     ->MinTime(3.0);
 
 /// Steady state: one helix frame per iteration at width × height (range 0, 1), no output;
@@ -463,8 +472,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
           "BM_SteadyFramePool/1920/1080/real_time");
     ratio("job (PNGs, overwriting): pool over one renderer",
           "BM_HelixJob/0/min_time:3.000/real_time", "BM_HelixJobPool/2/min_time:3.000/real_time");
-    ratio("job (no write): pool over one renderer",
-          "BM_HelixJobNoWrite/0/min_time:3.000/real_time",
+    ratio("job (no write): pool over one renderer", "BM_HelixJobNoWrite/0/min_time:3.000/real_time",
           "BM_HelixJobPool/0/min_time:3.000/real_time");
     ratio("steady 640x480: supersampling over MSAA", "BM_SteadyFrame/640/480/1/real_time",
           "BM_SteadyFrame/640/480/0/real_time");
@@ -473,8 +481,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ratio("icosphere 640x480: supersampling over MSAA", "BM_Icosphere81920/640/480/1/1/real_time",
           "BM_Icosphere81920/640/480/1/0/real_time");
     ratio("icosphere 1920x1080: supersampling over MSAA",
-          "BM_Icosphere81920/1920/1080/1/1/real_time",
-          "BM_Icosphere81920/1920/1080/1/0/real_time");
+          "BM_Icosphere81920/1920/1080/1/1/real_time", "BM_Icosphere81920/1920/1080/1/0/real_time");
   }
 
  private:

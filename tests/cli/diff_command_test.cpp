@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "image/image_test_support.hpp"
 #include "dqanim/image/png.hpp"
+#include "image/image_test_support.hpp"
 
 namespace dqanim {
 namespace {

@@ -23,8 +23,8 @@ std::string slurp(const std::filesystem::path& p) {
 
 /// Runs `dqanim factor ARGS` with `stdin_text` on stdin; captures both streams separately.
 CliRun runFactor(const std::string& args, const std::string& stdin_text = "") {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("dqanim_factor_cli_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dqanim_factor_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto in = dir / "in.json", out = dir / "out.txt", err = dir / "err.txt";
   std::ofstream(in, std::ios::binary) << stdin_text;
@@ -50,7 +50,8 @@ TEST(FactorCli, Example624JsonHasTheFixedKeysAndBothFactorizations) {
   ASSERT_EQ(j["monic"].size(), 3u);
   ASSERT_EQ(j["norm_polynomial"].size(), 5u);
   const std::vector<double> norm = {6, -4, 5, -2, 1};
-  for (std::size_t i = 0; i < 5; ++i) EXPECT_NEAR(j["norm_polynomial"][i].get<double>(), norm[i], 1e-14);
+  for (std::size_t i = 0; i < 5; ++i)
+    EXPECT_NEAR(j["norm_polynomial"][i].get<double>(), norm[i], 1e-14);
   ASSERT_EQ(j["quadratic_factors"].size(), 2u);
   EXPECT_NEAR(j["quadratic_factors"][0][0].get<double>(), 2.0, 1e-14);
   EXPECT_NEAR(j["quadratic_factors"][1][1].get<double>(), -2.0, 1e-14);
@@ -73,7 +74,8 @@ TEST(FactorCli, Example624JsonHasTheFixedKeysAndBothFactorizations) {
 TEST(FactorCli, TextFormatWritesTheThesisNotationWithFractions) {
   const CliRun r = runFactor(kExample + " --format text");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("norm polynomial: t^4 - 2 t^3 + 5 t^2 - 4 t + 6"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("norm polynomial: t^4 - 2 t^3 + 5 t^2 - 4 t + 6"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("M0 = t^2 + 2, M1 = t^2 - 2 t + 3"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("H1 = 1 + (-3/7 + 19/49ε)i + (8/7 - 46/49ε)j + (5/7 + 85/49ε)k"),
             std::string::npos)
@@ -116,11 +118,13 @@ TEST(FactorCli, FactorsFromStdinWithExactFractionStrings) {
 }
 
 TEST(FactorCli, MalformedInputNamesTheJsonLocation) {
-  CliRun r = runFactor("-", R"({"coefficients": [[1,0,0,0,0,0,0,0], [1,0,0,0,0,0,0,0], [1,0,0,0,0,true,0,0]]})");
+  CliRun r = runFactor(
+      "-", R"({"coefficients": [[1,0,0,0,0,0,0,0], [1,0,0,0,0,0,0,0], [1,0,0,0,0,true,0,0]]})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
-  EXPECT_EQ(r.err, "dqanim factor: <stdin>: /coefficients/2/5: expected a number or a string like "
-                   "\"-3/7\", got a boolean\n");
+  EXPECT_EQ(r.err,
+            "dqanim factor: <stdin>: /coefficients/2/5: expected a number or a string like "
+            "\"-3/7\", got a boolean\n");
   r = runFactor("-", R"({"coefficients": [[1,0,0,0,0,0,0]]})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/coefficients/0: expected an array of 8 numbers"), std::string::npos);
@@ -142,7 +146,9 @@ TEST(FactorCli, MalformedInputNamesTheJsonLocation) {
 }
 
 TEST(FactorCli, OffTheStudyQuadricExits2AndPrintsTheDualPart) {
-  const CliRun r = runFactor("-", R"({"coefficients": [[-1,1,0,2,-1.5,0,-1,-1], [-1,1,-1,-2,0,-1,1,-2], [1,0,0,0,0,0,0,0]]})");
+  const CliRun r = runFactor(
+      "-",
+      R"({"coefficients": [[-1,1,0,2,-1.5,0,-1,-1], [-1,1,-1,-2,0,-1,1,-2], [1,0,0,0,0,0,0,0]]})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("not a motion polynomial"), std::string::npos) << r.err;
@@ -155,7 +161,9 @@ TEST(FactorCli, OffTheStudyQuadricExits2AndPrintsTheDualPart) {
 
 TEST(FactorCli, NotGenericExits3AndNamesTheRealFactor) {
   // P = (t² + 1)(t − j): the primal part has the real factor t² + 1.
-  const CliRun r = runFactor("-", R"({"coefficients": [[0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0], [0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0]]})");
+  const CliRun r = runFactor(
+      "-",
+      R"({"coefficients": [[0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0], [0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0]]})");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("not generic"), std::string::npos) << r.err;

@@ -4,9 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include <chrono>
+#include <cstdlib>
 #include <thread>
 
 #include "cli/cli_test_support.hpp"
@@ -259,7 +258,8 @@ TEST_F(RenderCommandTest, JobsGiveTheBytesOfOneRenderer) {
 
 TEST_F(RenderCommandTest, PngSmallIsZlibWithTheSamePixels) {
   ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "fast"})).exit_code, 0);
-  ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "small", "--png", "small"})).exit_code, 0);
+  ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "small", "--png", "small"})).exit_code,
+            0);
   for (const char* name : {"frame_0000.png", "frame_0001.png"}) {
     auto fast = readPng(dir_ / "fast" / name);
     auto zlib = readPng(dir_ / "small" / name);

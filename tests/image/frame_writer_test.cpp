@@ -24,7 +24,8 @@ std::filesystem::path freshDirectory(const std::string& name) {
 Image testImage(int index, int w = 40, int h = 30) {
   Image image(w, h, 3);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    image.pixels[i] = static_cast<std::uint8_t>((i * 7 + static_cast<std::size_t>(index) * 31) % 256);
+    image.pixels[i] =
+        static_cast<std::uint8_t>((i * 7 + static_cast<std::size_t>(index) * 31) % 256);
   }
   return image;
 }
@@ -137,7 +138,8 @@ TEST(FrameWriter, DirectoryThatIsAFileIsAnError) {
   std::ofstream(path) << "not a directory";
   auto writer = FrameWriter::create(options(path, 1));
   ASSERT_FALSE(writer.ok());
-  EXPECT_NE(writer.error().message.find(path.string()), std::string::npos) << writer.error().message;
+  EXPECT_NE(writer.error().message.find(path.string()), std::string::npos)
+      << writer.error().message;
   std::filesystem::remove(path);
 }
 

@@ -1,4 +1,4 @@
-// Tests of image/include/dqanim/image/image_compare.hpp (issue part 3): identical images, one pixel off,
+// Tests of dqanim/image/image_compare.hpp (issue part 3): identical images, one pixel off,
 // noise below and above the bounds, a sub-pixel edge shift with and without ignore_aa, different
 // sizes, truncated PNGs, directories with missing and extra frames.
 #include "dqanim/image/image_compare.hpp"
@@ -8,8 +8,8 @@
 
 #include <cmath>
 
-#include "image/image_test_support.hpp"
 #include "dqanim/image/png.hpp"
+#include "image/image_test_support.hpp"
 
 namespace dqanim {
 namespace {

@@ -1,4 +1,4 @@
-// Tests of image/include/dqanim/image/png.hpp: round trips, every PNG colour type decoded, broken files
+// Tests of dqanim/image/png.hpp: round trips, every PNG colour type decoded, broken files
 // refused with messages, absurd headers refused before allocating.
 #include "dqanim/image/png.hpp"
 

@@ -1,13 +1,13 @@
-// The run compressor (image/include/dqanim/image/run_deflate.hpp) through PNG encoding: lossless on random,
+// The run compressor (dqanim/image/run_deflate.hpp) through PNG encoding: lossless on random,
 // flat and mixed images of every channel count, with and without row matches (strides beyond
 // deflate's 32 KiB window), decoded by libspng/zlib; compact on flat images; deterministic.
-#include <gtest/gtest.h>
+#include "dqanim/image/run_deflate.hpp"
 
+#include <gtest/gtest.h>
 #include <zlib.h>
 
-#include "image/image_test_support.hpp"
 #include "dqanim/image/png.hpp"
-#include "dqanim/image/run_deflate.hpp"
+#include "image/image_test_support.hpp"
 
 namespace dqanim {
 namespace {
@@ -42,7 +42,8 @@ TEST(RunDeflate, PngsAreLosslessForEveryChannelCountAndSize) {
   for (int channels : {1, 3, 4}) {
     for (auto [w, h] : {std::pair{1, 1}, {2, 1}, {7, 3}, {64, 1}, {1, 64}, {160, 120}, {641, 37}}) {
       SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + "x" + std::to_string(channels));
-      for (const Image& image : {test::randomImage(w, h, channels, 11u + w), mixedImage(w, h, channels, 5)}) {
+      for (const Image& image :
+           {test::randomImage(w, h, channels, 11u + w), mixedImage(w, h, channels, 5)}) {
         auto png = encodePng(image, kRuns);
         ASSERT_TRUE(png.ok()) << png.error().message;
         EXPECT_EQ(decoded(*png), image);
@@ -75,7 +76,8 @@ TEST(RunDeflate, TheZlibStreamInflatesWithZlibAndIsDeterministic) {
   std::vector<std::uint8_t> scanlines(stride * 90);
   for (int y = 0; y < 90; ++y) {
     scanlines[y * stride] = 0;
-    std::copy_n(image.pixel(0, y), 200 * 3, scanlines.begin() + static_cast<std::ptrdiff_t>(y * stride + 1));
+    std::copy_n(image.pixel(0, y), 200 * 3,
+                scanlines.begin() + static_cast<std::ptrdiff_t>(y * stride + 1));
   }
   const std::vector<std::uint8_t> stream = runDeflate(scanlines, 3, stride);
   EXPECT_EQ(runDeflate(scanlines, 3, stride), stream);

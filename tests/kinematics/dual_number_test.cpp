@@ -32,10 +32,12 @@ TEST(DualNumber, Arithmetic) {
 
 TEST(DualNumber, FunctionsFollowTheDerivativeRule) {
   for (double a : {0.3, 1.0, 2.5}) {
-    expectDerivativeRule([](D x) { return sqrt(x); }, [](double x) { return std::sqrt(x); }, a, 0.7);
+    expectDerivativeRule([](D x) { return sqrt(x); }, [](double x) { return std::sqrt(x); }, a,
+                         0.7);
     expectDerivativeRule([](D x) { return sin(x); }, [](double x) { return std::sin(x); }, a, -1.3);
     expectDerivativeRule([](D x) { return cos(x); }, [](double x) { return std::cos(x); }, a, 2.0);
-    expectDerivativeRule([](D x) { return tan(x); }, [](double x) { return std::tan(x); }, a / 2, 0.4);
+    expectDerivativeRule([](D x) { return tan(x); }, [](double x) { return std::tan(x); }, a / 2,
+                         0.4);
     expectDerivativeRule([](D x) { return exp(x); }, [](double x) { return std::exp(x); }, a, 0.9);
     expectDerivativeRule([](D x) { return log(x); }, [](double x) { return std::log(x); }, a, 0.9);
     expectDerivativeRule([](D x) { return atan2(x, D(0.8, 0)); },
@@ -47,7 +49,8 @@ TEST(DualNumber, FunctionsFollowTheDerivativeRule) {
 }
 
 TEST(DualNumberDeathTest, PreconditionMessages) {
-  EXPECT_DEATH(D(1, 1) / D(0, 1), "dqanim::DualNumber::operator/\\(\\): the divisor's real part is zero");
+  EXPECT_DEATH(D(1, 1) / D(0, 1),
+               "dqanim::DualNumber::operator/\\(\\): the divisor's real part is zero");
   EXPECT_DEATH(sqrt(D(-1, 0)), "dqanim::sqrt\\(DualNumber\\): the real part is not positive");
 }
 

@@ -147,8 +147,8 @@ TEST(DualQuaternion, NormalizationIsExact) {
 }
 
 TEST(DualQuaternion, StudyResidual) {
-  const DQ on = DQ::fromRotationTranslation(Quaterniond::fromAxisAngle(Vec3(1, 2, 3), 0.7),
-                                            Vec3(1, -2, 0.5));
+  const DQ on =
+      DQ::fromRotationTranslation(Quaterniond::fromAxisAngle(Vec3(1, 2, 3), 0.7), Vec3(1, -2, 0.5));
   EXPECT_NEAR(on.studyResidual(), 0.0, 1e-15);
   const DQ off(on.primal(), on.dual() + on.primal() * 0.5);
   EXPECT_NEAR(off.studyResidual(), 1.0, 1e-15);  // 2⟨Q1, 0.5 Q1⟩ = 1

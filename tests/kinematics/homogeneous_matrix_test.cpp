@@ -54,7 +54,7 @@ TEST(HomogeneousMatrix, Example27MatrixA) {
   for (double t : {0.0, 1.0, 2.0, period}) {
     const double phi = 2 * std::numbers::pi * t / period;
     Mat4 a;
-    a << 1, 0, 0, 0,                                         //
+    a << 1, 0, 0, 0,                                                    //
         alpha * std::cos(t) - alpha, std::cos(phi), -std::sin(phi), 0,  //
         alpha * std::sin(t), std::sin(phi), std::cos(phi), 0,           //
         beta * t, 0, 0, 1;

@@ -85,8 +85,12 @@ TEST(Quaternion, MatrixRoundTripRandom) {
 
 TEST(Quaternion, MatrixRoundTripHalfTurns) {
   // Trace −1: the w pivot is 0, so a trace-only method divides by zero here.
-  const Vec3 axes[] = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), Vec3(1, 1, 0).normalized(),
-                       Vec3(1, -2, 3).normalized(), Vec3(0, 1, 1e-9).normalized()};
+  const Vec3 axes[] = {Vec3::UnitX(),
+                       Vec3::UnitY(),
+                       Vec3::UnitZ(),
+                       Vec3(1, 1, 0).normalized(),
+                       Vec3(1, -2, 3).normalized(),
+                       Vec3(0, 1, 1e-9).normalized()};
   for (const Vec3& axis : axes) {
     const Quaterniond q = Quaterniond::fromAxisAngle(axis, kPi);
     const Eigen::Matrix3d m = q.toRotationMatrix();

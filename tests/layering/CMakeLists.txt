@@ -11,3 +11,10 @@ add_test(NAME layering.check_names_the_forbidden_includes
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_violations.cmake)
 set_tests_properties(layering.includes_follow_the_table layering.check_names_the_forbidden_includes
                      PROPERTIES LABELS layering TIMEOUT 60)
+
+# Every C++ file is formatted by .clang-format.
+find_program(DQANIM_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)
+add_test(NAME style.clang_format_applied
+         COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${DQANIM_CLANG_FORMAT} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+set_tests_properties(style.clang_format_applied PROPERTIES LABELS layering TIMEOUT 120)

@@ -54,7 +54,8 @@ TEST(DualQuaternionPolynomial, SumDifferenceScalarAndFromLinearFactors) {
                                           testing::randomRotationQuaternion(random),
                                           testing::randomRotationQuaternion(random)};
   const DualQuaternionPolynomiald expected = linear(h[0]) * linear(h[1]) * linear(h[2]);
-  EXPECT_LT(DualQuaternionPolynomiald::fromLinearFactors(h).maxCoefficientDifference(expected), 1e-14);
+  EXPECT_LT(DualQuaternionPolynomiald::fromLinearFactors(h).maxCoefficientDifference(expected),
+            1e-14);
 }
 
 TEST(DualQuaternionPolynomial, ConjugateReversesProducts) {
@@ -96,7 +97,8 @@ TEST(DualQuaternionPolynomial, PrimalAndDualParts) {
   const DualQuaternionPolynomiald p = testing::example624();
   EXPECT_DQ_NEAR(p.primalPart()[0], dq(-1, 1, 0, 2, 0, 0, 0, 0), 0.0);
   EXPECT_DQ_NEAR(p.dualPart()[0], dq(-2, 0, -1, -1, 0, 0, 0, 0), 0.0);
-  const DualQuaternionPolynomiald e = DualQuaternionPolynomiald::constant(dq(0, 0, 0, 0, 1, 0, 0, 0));
+  const DualQuaternionPolynomiald e =
+      DualQuaternionPolynomiald::constant(dq(0, 0, 0, 0, 1, 0, 0, 0));
   EXPECT_LT((p.primalPart() + e * p.dualPart()).maxCoefficientDifference(p), 1e-15);
 }
 

@@ -22,7 +22,8 @@ int quadraticIndexOf(const MotionPolynomialAnalysis<double>& a, const DualQuater
   double best_distance = 1e300;
   for (std::size_t j = 0; j < a.factors.quadratics.size(); ++j) {
     const auto& q = a.factors.quadratics[j];
-    const double d = std::abs(q.c1 + 2.0 * h.primal().w()) + std::abs(q.c0 - h.primal().squaredNorm());
+    const double d =
+        std::abs(q.c1 + 2.0 * h.primal().w()) + std::abs(q.c0 - h.primal().squaredNorm());
     if (d < best_distance) {
       best_distance = d;
       best = static_cast<int>(j);
@@ -31,7 +32,8 @@ int quadraticIndexOf(const MotionPolynomialAnalysis<double>& a, const DualQuater
   return best;
 }
 
-double expansionError(const std::vector<DualQuaterniond>& factors, const DualQuaternionPolynomiald& p) {
+double expansionError(const std::vector<DualQuaterniond>& factors,
+                      const DualQuaternionPolynomiald& p) {
   return DualQuaternionPolynomiald::fromLinearFactors(factors).maxCoefficientDifference(p) /
          p.maxAbsCoefficient();
 }
@@ -143,7 +145,8 @@ TEST(Factorization, RandomGenericPolynomialsAllOrderingsReproduceP) {
 
 TEST(Factorization, LimitReturnsTheFirstOrderings) {
   SeededRandom random(7);
-  const auto p = DualQuaternionPolynomiald::fromLinearFactors(testing::randomRotationQuaternions(random, 4));
+  const auto p =
+      DualQuaternionPolynomiald::fromLinearFactors(testing::randomRotationQuaternions(random, 4));
   const auto a = analyzeMotionPolynomial(p);
   ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable);
   const auto all = factorizeAll(a);
@@ -155,8 +158,9 @@ TEST(Factorization, LimitReturnsTheFirstOrderings) {
 
 TEST(Factorization, InOrderRejectsBadOrders) {
   const auto a = analyzeMotionPolynomial(testing::example624());
-  EXPECT_EQ(factorizeInOrder(a, {0}).error().message,
-            "the order has 1 entries but the polynomial has 2 quadratic factors (with multiplicity)");
+  EXPECT_EQ(
+      factorizeInOrder(a, {0}).error().message,
+      "the order has 1 entries but the polynomial has 2 quadratic factors (with multiplicity)");
   EXPECT_EQ(factorizeInOrder(a, {0, 2}).error().message,
             "the order names quadratic factor 2 but there are 2 (indices 0 to 1)");
   EXPECT_EQ(factorizeInOrder(a, {1, 1}).error().message,
@@ -171,7 +175,8 @@ TEST(Factorization, RepeatedQuadraticFactorsStillFactorOncePerDistinctOrdering) 
   const Eigen::Vector3d c = random.vector();
   const DualQuaterniond g2(Quaterniond(g1.primal().w(), v), Quaterniond::pure(c.cross(v)));
   const DualQuaterniond g3 = testing::randomRotationQuaternion(random);
-  const auto p = DualQuaternionPolynomiald::fromLinearFactors(std::vector<DualQuaterniond>{g1, g2, g3});
+  const auto p =
+      DualQuaternionPolynomiald::fromLinearFactors(std::vector<DualQuaterniond>{g1, g2, g3});
   const auto a = analyzeMotionPolynomial(p);
   ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable) << a.reason;
   EXPECT_FALSE(a.generic);
@@ -310,8 +315,8 @@ TEST(Factorization, MultiplicationMatricesMatchTheProduct) {
   const DualQuaterniond a = random.pose(), x = random.pose();
   EXPECT_MATRIX_NEAR(detail::leftMultiplicationMatrix(a) * x.coefficients(), (a * x).coefficients(),
                      1e-15);
-  EXPECT_MATRIX_NEAR(detail::rightMultiplicationMatrix(a) * x.coefficients(), (x * a).coefficients(),
-                     1e-15);
+  EXPECT_MATRIX_NEAR(detail::rightMultiplicationMatrix(a) * x.coefficients(),
+                     (x * a).coefficients(), 1e-15);
 }
 
 TEST(Factorization, DegreeSixteenBackwardError) {

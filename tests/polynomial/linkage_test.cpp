@@ -71,7 +71,8 @@ TEST(Linkage, Example624ClosesIntoABennettLoop) {
 TEST(Linkage, RandomQuadraticMotionsGiveBennettLoops) {
   SeededRandom random(22);
   for (int trial = 0; trial < 5; ++trial) {
-    const auto p = DualQuaternionPolynomiald::fromLinearFactors(testing::randomRotationQuaternions(random, 2));
+    const auto p =
+        DualQuaternionPolynomiald::fromLinearFactors(testing::randomRotationQuaternions(random, 2));
     const auto a = analyzeMotionPolynomial(p);
     ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable);
     const auto f = factorizeAll(a);

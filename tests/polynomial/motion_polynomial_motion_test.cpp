@@ -35,8 +35,10 @@ TEST(MotionPolynomialMotion, PoseIsThePointMapOfTrditev611WithTheFactorOneHalf) 
 
 TEST(MotionPolynomialMotion, SweepCoversTheWholeClosedMotionSmoothly) {
   SeededRandom random;
-  const auto p = DualQuaternionPolynomiald::fromLinearFactors(testing::randomRotationQuaternions(random, 3));
-  const MotionPolynomialMotion motion(p, MotionPolynomialMotion::Parametrization::kWholeMotion, 2.0);
+  const auto p =
+      DualQuaternionPolynomiald::fromLinearFactors(testing::randomRotationQuaternions(random, 3));
+  const MotionPolynomialMotion motion(p, MotionPolynomialMotion::Parametrization::kWholeMotion,
+                                      2.0);
   // Both ends are t = ∞.
   EXPECT_TRUE(motion.poseAtSweep(0.0).isSamePose(motion.poseAtInfinity(), 1e-14));
   EXPECT_TRUE(motion.poseAtSweep(1.0).isSamePose(motion.poseAtInfinity(), 1e-14));

@@ -19,7 +19,7 @@ RealPolynomiald productOfQuadratics(const std::vector<std::complex<double>>& roo
 }
 
 TEST(RealPolynomial, ArithmeticAndEvaluation) {
-  const RealPolynomiald a({1.0, 2.0});       // 1 + 2t
+  const RealPolynomiald a({1.0, 2.0});        // 1 + 2t
   const RealPolynomiald b({-1.0, 0.0, 3.0});  // −1 + 3t²
   const RealPolynomiald c = a * b;            // −1 − 2t + 3t² + 6t³
   ASSERT_EQ(c.degree(), 3);
@@ -69,8 +69,8 @@ TEST(RealPolynomial, RootsOfRandomProductsOfQuadraticsUpToDegree32) {
     for (const auto& q : f.quadratics) product = product * q.polynomial();
     double err = 0.0;
     for (int i = 0; i <= p.degree(); ++i) {
-      err = std::max(err, std::abs(product[static_cast<std::size_t>(i)] -
-                                   p[static_cast<std::size_t>(i)]));
+      err = std::max(
+          err, std::abs(product[static_cast<std::size_t>(i)] - p[static_cast<std::size_t>(i)]));
     }
     EXPECT_LT(err / p.maxAbsCoefficient(), n <= 8 ? 1e-13 : 1e-12) << "n = " << n;
   }
@@ -90,7 +90,8 @@ TEST(RealPolynomial, RepeatedFactorIsMergedAndAccurate) {
 
 TEST(RealPolynomial, NearlyEqualFactorsAreKeptApartAndReportedBySeparation) {
   const std::complex<double> z(0.25, 0.75), z2(0.25 + 1e-5, 0.75), w(-0.5, 1.0);
-  const NormPolynomialFactors<double> f = normPolynomialQuadraticFactors(productOfQuadratics({z, z2, w}));
+  const NormPolynomialFactors<double> f =
+      normPolynomialQuadraticFactors(productOfQuadratics({z, z2, w}));
   ASSERT_EQ(f.quadratics.size(), 3u);
   EXPECT_FALSE(f.has_repeated);
   EXPECT_NEAR(f.separation, 1e-5, 1e-7);
@@ -109,8 +110,8 @@ TEST(RealPolynomial, RealRootsAreDetected) {
 TEST(RealPolynomial, ConjugatePairsAreMatchedByDistanceNotEquality) {
   // Roots with equal real parts and different imaginary parts: pairing by nearest conjugate
   // must not mix z1 with z̄2.
-  const NormPolynomialFactors<double> f = normPolynomialQuadraticFactors(
-      productOfQuadratics({{0.5, 0.5}, {0.5, 1.0}, {0.5, 2.0}}));
+  const NormPolynomialFactors<double> f =
+      normPolynomialQuadraticFactors(productOfQuadratics({{0.5, 0.5}, {0.5, 1.0}, {0.5, 2.0}}));
   ASSERT_EQ(f.quadratics.size(), 3u);
   EXPECT_NEAR(f.quadratics[0].root.imag(), 0.5, 1e-13);
   EXPECT_NEAR(f.quadratics[1].root.imag(), 1.0, 1e-13);

@@ -14,8 +14,8 @@ TEST(PoseConversion, DualQuaternionMovesPointsLikeTransformPoint) {
   const auto r = Quaterniond::fromAxisAngle(Eigen::Vector3d(1.0, -2.0, 0.5), 2.3);
   const auto q = DualQuaterniond::fromRotationTranslation(r, Eigen::Vector3d(0.3, -1.2, 4.0));
   const glm::mat4 m = toGlm(q);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 2, 3),
-                                  Eigen::Vector3d(-4, 0.5, 2)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(-4, 0.5, 2)}) {
     const Eigen::Vector3d expected = q.transformPoint(p);
     const glm::vec4 got = m * glm::vec4(p.x(), p.y(), p.z(), 1.0f);
     EXPECT_NEAR(got.x, expected.x(), 1e-5);

@@ -39,7 +39,7 @@ inline Frame ambientLitSquare(MeshHandle plane, glm::vec3 colour = glm::vec3(1.0
 }  // namespace dqanim::testing
 
 /// `Renderer& var` made by testing::makeRenderer(args…), or the test is skipped with the reason.
-#define DQANIM_RENDERER_OR_SKIP(var, ...)                                                 \
-  auto var##_result = ::dqanim::testing::makeRenderer(__VA_ARGS__);                       \
-  if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message;      \
+#define DQANIM_RENDERER_OR_SKIP(var, ...)                                            \
+  auto var##_result = ::dqanim::testing::makeRenderer(__VA_ARGS__);                  \
+  if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message; \
   ::dqanim::Renderer& var = *var##_result

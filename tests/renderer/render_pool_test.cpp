@@ -26,8 +26,8 @@ RenderPoolOptions poolOptions(int renderers) {
   return options;
 }
 
-#define DQANIM_POOL_OR_SKIP(var, renderers)                                        \
-  auto var##_result = RenderPool::create(poolOptions(renderers));                  \
+#define DQANIM_POOL_OR_SKIP(var, renderers)                                          \
+  auto var##_result = RenderPool::create(poolOptions(renderers));                    \
   if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message; \
   RenderPool& var = *var##_result
 
@@ -49,7 +49,8 @@ TEST(RenderPool, FramesComeBackInOrderWithTheBytesOfOneRenderer) {
     auto finished = pool.submit(100 + k, sequenceFrame(*cube, k));
     ASSERT_TRUE(finished.ok()) << finished.error().message;
     if (*finished) done.push_back(std::move(**finished));
-    EXPECT_LE(k + 1 - static_cast<int>(done.size()), pool.renderers()) << "at most one per renderer";
+    EXPECT_LE(k + 1 - static_cast<int>(done.size()), pool.renderers())
+        << "at most one per renderer";
   }
   for (;;) {
     auto finished = pool.next();

@@ -55,8 +55,8 @@ TEST(Renderer, EmptyFrameIsExactlyTheBackground) {
 
 /// Whether the ray from the camera through the centre of pixel (x, y) (top row first) hits the
 /// box [−h, h]³ placed at world_from_body: the silhouette the camera model predicts.
-bool rayHitsBox(const Camera& camera, int x, int y, int w, int h_px, const glm::mat4& world_from_body,
-                float h) {
+bool rayHitsBox(const Camera& camera, int x, int y, int w, int h_px,
+                const glm::mat4& world_from_body, float h) {
   const glm::vec3 forward = glm::normalize(camera.target - camera.position);
   const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
   const glm::vec3 up = glm::cross(right, forward);
@@ -137,7 +137,9 @@ void expectCubeCoversItsSilhouette(int w, int h, bool heavy = false) {
   EXPECT_LE(mismatches, 4 * w / kSize) << "of " << expected_count << " covered pixels";
 }
 
-TEST(Renderer, CubeCoversTheSilhouetteOfTheCameraModel) { expectCubeCoversItsSilhouette(kSize, kSize); }
+TEST(Renderer, CubeCoversTheSilhouetteOfTheCameraModel) {
+  expectCubeCoversItsSilhouette(kSize, kSize);
+}
 
 TEST(Renderer, CubeCoversTheSilhouetteAcrossTheBandsOfALargeFrame) {
   // 1600×1200 single-sampled is drawn in 8 bands of rows (2 MiB each: renderer.cpp kBandBytes),
@@ -313,8 +315,10 @@ TEST(Renderer, SupersamplingIsAsCloseToA16SampleReferenceAsMultisampling) {
   const double ss_error = meanAbsoluteDifference(a, ref);
   const double msaa_error = meanAbsoluteDifference(b, ref);
   const double aliased_error = meanAbsoluteDifference(c, ref);
-  std::printf("mean |difference| to 16 samples: 2x2 supersampling %.3f, 4x MSAA %.3f, 1 sample "
-              "%.3f\n", ss_error, msaa_error, aliased_error);
+  std::printf(
+      "mean |difference| to 16 samples: 2x2 supersampling %.3f, 4x MSAA %.3f, 1 sample "
+      "%.3f\n",
+      ss_error, msaa_error, aliased_error);
   EXPECT_LT(ss_error, aliased_error * 0.7) << "supersampling must antialias";
   EXPECT_LE(ss_error, msaa_error * 1.1) << "supersampling must be about as good as MSAA or better";
 }
@@ -402,7 +406,8 @@ TEST(Renderer, PolylinesAndGridsDraw) {
   ASSERT_TRUE(image.ok());
   int dark_in_middle_rows = 0;
   for (int x = 0; x < kSize; ++x) {
-    dark_in_middle_rows += rgb(*image, x, kSize / 2)[0] < 200 || rgb(*image, x, kSize / 2 - 1)[0] < 200;
+    dark_in_middle_rows +=
+        rgb(*image, x, kSize / 2)[0] < 200 || rgb(*image, x, kSize / 2 - 1)[0] < 200;
   }
   EXPECT_EQ(dark_in_middle_rows, kSize);
   EXPECT_EQ(rgb(*image, 10, 5)[0], 255);  // far from the line: background

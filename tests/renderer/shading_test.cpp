@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "gl_test_support.hpp"
 #include "dqanim/renderer/renderer.hpp"
+#include "gl_test_support.hpp"
 #include "shaders.hpp"
 
 namespace dqanim {

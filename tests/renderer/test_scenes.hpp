@@ -12,9 +12,9 @@ namespace dqanim::testing {
 /// (α cos t − α, α sin t, β t).
 inline glm::mat4 helixPose(float t) {
   const float a = 2.0f, b = 0.5f;
-  return glm::rotate(glm::translate(glm::mat4(1.0f),
-                                    glm::vec3(a * std::cos(t) - a, a * std::sin(t), b * t)),
-                     t, glm::vec3(0.0f, 0.0f, 1.0f));
+  return glm::rotate(
+      glm::translate(glm::mat4(1.0f), glm::vec3(a * std::cos(t) - a, a * std::sin(t), b * t)), t,
+      glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
 /// Every feature at once: a strobe of outlined cubes, ghosts, a trail, triads, a screw axis, a grid.

@@ -40,8 +40,7 @@ TEST_P(BadScene, IsRefusedWithTheExpectedMessage) {
   const Result<LoadedScene> result =
       parseScene(text, "tests/bad_inputs/scene/" + expected.input->filename().string(), kBadDir);
   ASSERT_FALSE(result.ok()) << name << " was accepted";
-  EXPECT_EQ(result.error().message,
-            test::replaceAll(expected.message, "{dir}", kBadDir.string()));
+  EXPECT_EQ(result.error().message, test::replaceAll(expected.message, "{dir}", kBadDir.string()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadScene, ::testing::ValuesIn(corpusNames()),

@@ -24,7 +24,9 @@ class SeededRandom {
   explicit SeededRandom(std::uint32_t seed = kDefaultSeed) : engine_(seed) {
     ::testing::Test::RecordProperty("seed", static_cast<int>(seed));
   }
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(engine_);
+  }
   /// A rotation uniformly distributed on SO(3) (a normalized Gaussian 4-vector), with sign ±.
   Quaterniond rotation() {
     std::normal_distribution<double> n(0.0, 1.0);
@@ -48,9 +50,10 @@ template <class T>
                                            const Quaternion<T>& b, double tolerance) {
   const double diff = (a.coefficients() - b.coefficients()).cwiseAbs().maxCoeff();
   if (diff <= tolerance) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << a_expr << " = " << a << "\n" << b_expr << " = " << b
-                                       << "\nlargest coefficient difference " << diff
-                                       << " > " << tol_expr << " = " << tolerance;
+  return ::testing::AssertionFailure()
+         << a_expr << " = " << a << "\n"
+         << b_expr << " = " << b << "\nlargest coefficient difference " << diff << " > " << tol_expr
+         << " = " << tolerance;
 }
 
 template <class T>
@@ -59,9 +62,10 @@ template <class T>
                                                const DualQuaternion<T>& b, double tolerance) {
   const double diff = (a.coefficients() - b.coefficients()).cwiseAbs().maxCoeff();
   if (diff <= tolerance) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << a_expr << " = " << a << "\n" << b_expr << " = " << b
-                                       << "\nlargest coefficient difference " << diff
-                                       << " > " << tol_expr << " = " << tolerance;
+  return ::testing::AssertionFailure()
+         << a_expr << " = " << a << "\n"
+         << b_expr << " = " << b << "\nlargest coefficient difference " << diff << " > " << tol_expr
+         << " = " << tolerance;
 }
 
 template <class A, class B>
@@ -71,9 +75,11 @@ template <class A, class B>
   const double diff = (a - b).cwiseAbs().maxCoeff();
   if (diff <= tolerance) return ::testing::AssertionSuccess();
   Eigen::IOFormat fmt(Eigen::FullPrecision, 0, ", ", "\n", "[", "]");
-  return ::testing::AssertionFailure() << a_expr << " =\n" << a.format(fmt) << "\n" << b_expr
-                                       << " =\n" << b.format(fmt) << "\nlargest difference "
-                                       << diff << " > " << tol_expr << " = " << tolerance;
+  return ::testing::AssertionFailure() << a_expr << " =\n"
+                                       << a.format(fmt) << "\n"
+                                       << b_expr << " =\n"
+                                       << b.format(fmt) << "\nlargest difference " << diff << " > "
+                                       << tol_expr << " = " << tolerance;
 }
 
 }  // namespace dqanim::testing

@@ -103,7 +103,9 @@ ordered_json eight(const DualQuaterniond& q) {
   return a;
 }
 
-ordered_json finiteOrNull(double x) { return std::isfinite(x) ? ordered_json(clean(x)) : ordered_json(); }
+ordered_json finiteOrNull(double x) {
+  return std::isfinite(x) ? ordered_json(clean(x)) : ordered_json();
+}
 
 std::string joinInts(const std::vector<int>& v) {
   std::string s;
@@ -180,7 +182,8 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
     return Error{name + ": invalid JSON: " + e.what()};
   }
   if (!doc.is_object()) {
-    return Error{name + ": /: expected an object {\"coefficients\": [...]} or {\"factors\": [...]}, got " +
+    return Error{name +
+                 ": /: expected an object {\"coefficients\": [...]} or {\"factors\": [...]}, got " +
                  typeName(doc)};
   }
   static const std::vector<std::string> kKeys = {"coefficients", "factors", "comment"};
@@ -203,11 +206,13 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
   }
   FactorInput input;
   if (has_c) {
-    Result<std::vector<DualQuaterniond>> c = parseList(doc["coefficients"], "/coefficients", kMaxFactorDegree + 1);
+    Result<std::vector<DualQuaterniond>> c =
+        parseList(doc["coefficients"], "/coefficients", kMaxFactorDegree + 1);
     if (!c) return Error{name + ": " + c.error().message};
     input.polynomial = DualQuaternionPolynomiald(std::move(c).value());
   } else {
-    Result<std::vector<DualQuaterniond>> f = parseList(doc["factors"], "/factors", kMaxFactorDegree);
+    Result<std::vector<DualQuaterniond>> f =
+        parseList(doc["factors"], "/factors", kMaxFactorDegree);
     if (!f) return Error{name + ": " + f.error().message};
     input.factors = std::move(f).value();
     input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);
@@ -315,9 +320,8 @@ void writeCompact(const ordered_json& j, int indent, std::string& out) {
     pad(indent);
     out += "}";
   } else if (j.is_array()) {
-    const bool flat = std::all_of(j.begin(), j.end(), [](const ordered_json& e) {
-      return e.is_primitive();
-    });
+    const bool flat =
+        std::all_of(j.begin(), j.end(), [](const ordered_json& e) { return e.is_primitive(); });
     if (j.empty()) {
       out += "[]";
     } else if (flat) {
@@ -428,8 +432,8 @@ std::string formatFactorText(const FactorReport& report) {
   for (const std::string& w : a.warnings) s << "warning: " << w << "\n";
   for (std::size_t k = 0; k < report.factorizations.size(); ++k) {
     const auto& f = report.factorizations[k];
-    s << "\nfactorization " << k + 1 << " of " << report.ordering_count << " (order " << joinInts(f.order)
-      << "): P = ";
+    s << "\nfactorization " << k + 1 << " of " << report.ordering_count << " (order "
+      << joinInts(f.order) << "): P = ";
     for (std::size_t i = 0; i < f.factors.size(); ++i) s << "(t - H" << i + 1 << ")";
     s << ", backward error " << shortNumber(f.backward_error) << "\n";
     for (std::size_t i = 0; i < f.factors.size(); ++i) {

@@ -11,7 +11,6 @@ namespace dqanim::cli {
 
 using scene::FrameRange;
 
-
 /// Parses a frame range against a scene of `frame_count` frames (numbered 0 to frame_count − 1).
 ///
 /// Accepted forms (decimal, no sign, no spaces): "A:B" (A to B, both included), "A:" (A to the

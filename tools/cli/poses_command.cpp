@@ -7,9 +7,9 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/frame_range.hpp"
 #include "cli/scene_support.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
-#include "cli/frame_range.hpp"
 
 namespace dqanim::cli {
 namespace {

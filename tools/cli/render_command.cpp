@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/frame_range.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
-#include "dqanim/image/png.hpp"
 #include "dqanim/image/frame_writer.hpp"
-#include "cli/frame_range.hpp"
+#include "dqanim/image/png.hpp"
 #include "dqanim/preview/scene_view.hpp"
 
 namespace dqanim::cli {
@@ -258,8 +258,8 @@ int runRender(const RenderArguments& args) {
       image = std::move(spare_images.back());
       spare_images.pop_back();
     }
-    auto finished = gl->pool.submit(static_cast<std::uint64_t>(i), std::move(frame),
-                                    std::move(image));
+    auto finished =
+        gl->pool.submit(static_cast<std::uint64_t>(i), std::move(frame), std::move(image));
     if (!finished) {
       failure = finished.error();
       break;
@@ -304,10 +304,9 @@ int runRender(const RenderArguments& args) {
         "peak RSS: %.1f MiB\n",
         stats.rendered, stats.skipped, s.output.width, s.output.height, gl->pool.samples(),
         gl->pool.glDescription().c_str(), gl->pool.renderers(), gl->pool.privateLibraries(),
-        formatSeconds(wall).c_str(), fps,
-        formatSeconds(stats.pose_s, 4).c_str(), formatSeconds(stats.frame_build_s, 4).c_str(),
-        formatSeconds(stats.draw_s).c_str(), formatSeconds(stats.readback_s).c_str(),
-        formatSeconds(out.encode_s).c_str(),
+        formatSeconds(wall).c_str(), fps, formatSeconds(stats.pose_s, 4).c_str(),
+        formatSeconds(stats.frame_build_s, 4).c_str(), formatSeconds(stats.draw_s).c_str(),
+        formatSeconds(stats.readback_s).c_str(), formatSeconds(out.encode_s).c_str(),
         formatSeconds(out.write_s).c_str(), static_cast<unsigned long long>(out.bytes),
         formatSeconds(out.queue_wait_s).c_str(), formatSeconds(stats.video_s).c_str(),
         static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0));

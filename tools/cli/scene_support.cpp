@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "dqanim/renderer/gl_context.hpp"
 #include "cli/size_option.hpp"
+#include "dqanim/renderer/gl_context.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 
 namespace dqanim::cli {
@@ -104,9 +104,9 @@ std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string&
   return SceneGl{std::move(*renderer), std::move(*meshes)};
 }
 
-std::optional<ScenePool> createScenePool(
-    const SceneInput& input, const std::string& gl, int jobs, int& exit_code,
-    std::function<Result<void>(RenderedFrame&)> after_render) {
+std::optional<ScenePool> createScenePool(const SceneInput& input, const std::string& gl, int jobs,
+                                         int& exit_code,
+                                         std::function<Result<void>(RenderedFrame&)> after_render) {
   const std::optional<GlBackend> backend = backendOption(gl, exit_code);
   if (!backend) return std::nullopt;
   const scene::OutputSettings& out = input.scene.output;
@@ -123,8 +123,8 @@ std::optional<ScenePool> createScenePool(
     exit_code = kExitFailure;
     return std::nullopt;
   }
-  auto meshes = scene::uploadBodyMeshes([&](const Mesh& mesh) { return pool->addMesh(mesh); },
-                                        input.scene);
+  auto meshes =
+      scene::uploadBodyMeshes([&](const Mesh& mesh) { return pool->addMesh(mesh); }, input.scene);
   if (!meshes) {
     std::cerr << "dqanim: " << input.path.string() << ": " << meshes.error().message << "\n";
     exit_code = kExitBadInput;

@@ -10,13 +10,13 @@
 #include <optional>
 #include <string>
 
+#include "cli/frame_range.hpp"
 #include "dqanim/common/result.hpp"
+#include "dqanim/preview/scene_meshes.hpp"
 #include "dqanim/renderer/render_pool.hpp"
 #include "dqanim/renderer/renderer.hpp"
-#include "cli/frame_range.hpp"
 #include "dqanim/scene/scene_file.hpp"
 #include "dqanim/scene/scene_motion.hpp"
-#include "dqanim/preview/scene_meshes.hpp"
 
 namespace dqanim::cli {
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The frame-output pipeline: rendered images go through a bounded queue to worker threads that
-/// encode them as PNG (image/include/dqanim/image/png.hpp) and write each one atomically (temporary name in
+/// encode them as PNG (dqanim/image/png.hpp) and write each one atomically (temporary name in
 /// the same directory, then rename; common/atomic_file.hpp) as `frame_0000.png`, `frame_0001.png`,
 /// … — four digits, more when the frame count needs them. Encoding overlaps with rendering; at
 /// most `queue_capacity` frames wait and one per worker is being encoded, so memory does not grow
@@ -32,9 +32,9 @@ namespace dqanim {
 
 struct FrameWriterOptions {
   std::filesystem::path directory;  ///< created (with parents) when missing
-  int frame_count = 0;    ///< how many frames the sequence has; sets the name width (≥ 4 digits)
-  int threads = 0;        ///< encoding threads; 0 = one less than the hardware threads, at least 1
-  int queue_capacity = 0; ///< frames that may wait for a worker; 0 = 2 × threads
+  int frame_count = 0;     ///< how many frames the sequence has; sets the name width (≥ 4 digits)
+  int threads = 0;         ///< encoding threads; 0 = one less than the hardware threads, at least 1
+  int queue_capacity = 0;  ///< frames that may wait for a worker; 0 = 2 × threads
   /// Encoder settings. Frames default to the run compressor (PngCompressor::kRuns): on the
   /// reference frame 3.5× faster than zlib level 3 for 2.5× the bytes (docs/performance.md).
   PngEncodeOptions png{.compressor = PngCompressor::kRuns};

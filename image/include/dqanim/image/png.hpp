@@ -55,7 +55,7 @@ enum class PngFilter { kNone, kSub, kUp, kAverage, kPaeth, kAdaptive };
 enum class PngZlibStrategy { kDefault, kFiltered, kRle };
 
 /// Which compressor writes the pixel data: zlib (with the level, filter and strategy below), or
-/// runDeflate() (image/include/dqanim/image/run_deflate.hpp: only pixel and row repeats, fixed codes, no row
+/// runDeflate() (dqanim/image/run_deflate.hpp: only pixel and row repeats, fixed codes, no row
 /// filter; the three settings below are ignored): several times faster on rendered frames, for
 /// larger files.
 enum class PngCompressor { kZlib, kRuns };

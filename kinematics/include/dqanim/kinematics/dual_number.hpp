@@ -47,11 +47,17 @@ struct DualNumber {
 };
 
 template <class T>
-DualNumber<T> operator+(T s, const DualNumber<T>& x) { return DualNumber<T>(s) + x; }
+DualNumber<T> operator+(T s, const DualNumber<T>& x) {
+  return DualNumber<T>(s) + x;
+}
 template <class T>
-DualNumber<T> operator-(T s, const DualNumber<T>& x) { return DualNumber<T>(s) - x; }
+DualNumber<T> operator-(T s, const DualNumber<T>& x) {
+  return DualNumber<T>(s) - x;
+}
 template <class T>
-DualNumber<T> operator*(T s, const DualNumber<T>& x) { return {s * x.real, s * x.dual}; }
+DualNumber<T> operator*(T s, const DualNumber<T>& x) {
+  return {s * x.real, s * x.dual};
+}
 
 /// sqrt(a + εb) = sqrt(a) + ε b / (2 sqrt(a)). Precondition: a > 0 (at a = 0 the derivative is
 /// infinite unless b = 0; sqrt(0 + ε0) = 0 is allowed).

@@ -161,8 +161,7 @@ class DualQuaternion {
     using std::abs;
     using std::max;
     const DualNumber<T> n = squaredNorm();
-    return abs(n.real - T(1)) <= tolerance &&
-           abs(n.dual) <= tolerance * max(T(1), dual_.norm());
+    return abs(n.real - T(1)) <= tolerance && abs(n.dual) <= tolerance * max(T(1), dual_.norm());
   }
   /// Coefficient-wise comparison (Q and −Q differ here; see isSamePose()).
   bool isApprox(const DualQuaternion& o, T tolerance) const {
@@ -178,9 +177,7 @@ class DualQuaternion {
   /// The translation t of a unit dual quaternion R + (ε/2) T R: T = 2 Q2 R*  (§4.3).
   Vector3 translation() const { return T(2) * (dual_ * primal_.conjugated()).vec(); }
   /// The translation t′ of the other order, v ↦ R (v + t′): T′ = 2 R* Q2  (Trditev 4.8).
-  Vector3 translationBeforeRotation() const {
-    return T(2) * (primal_.conjugated() * dual_).vec();
-  }
+  Vector3 translationBeforeRotation() const { return T(2) * (primal_.conjugated() * dual_).vec(); }
 
   /// The image R v + t of the point v under a unit dual quaternion; equal to the dual vector part
   /// of Q (1 + εv) Q̄ (Example 4.7), computed as a rotation plus the translation.

@@ -47,7 +47,9 @@ class Quaternion {
   /// The pure quaternion 0 + v (how the thesis embeds points and translations).
   static Quaternion pure(const Vector3& v) { return Quaternion(T(0), v); }
   /// From the coefficient vector (w, x, y, z).
-  static Quaternion fromCoefficients(const Vector4& c) { return Quaternion(c[0], c[1], c[2], c[3]); }
+  static Quaternion fromCoefficients(const Vector4& c) {
+    return Quaternion(c[0], c[1], c[2], c[3]);
+  }
 
   /// Rotation by `angle` (radians, right-handed) about `axis`: cos(φ/2) + e sin(φ/2), e = axis/|axis|.
   ///

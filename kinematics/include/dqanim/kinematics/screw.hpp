@@ -57,8 +57,9 @@ DualQuaternion<T> exp(const DualVector<T>& x) {
   const T a = x.primal.norm();
   const T s = sinc(a);
   const T ab = x.primal.dot(x.dual);
-  return DualQuaternion<T>(Quaternion<T>(cos(a), x.primal * s),
-                           Quaternion<T>(-ab * s, x.dual * s + x.primal * (ab * cosMinusSincOverX2(a))));
+  return DualQuaternion<T>(
+      Quaternion<T>(cos(a), x.primal * s),
+      Quaternion<T>(-ab * s, x.dual * s + x.primal * (ab * cosMinusSincOverX2(a))));
 }
 
 /// log Q = (θ̂/2) Û = A + εB for a unit dual quaternion Q  (Trditev 5.32).

@@ -44,9 +44,9 @@ int defaultRenderPoolSize();
 
 /// A finished frame.
 struct RenderedFrame {
-  std::uint64_t tag = 0;   ///< as given to submit()
-  Image image;             ///< top row first, as Renderer::render()
-  RenderTimings timings;   ///< of this frame, on the renderer that drew it
+  std::uint64_t tag = 0;            ///< as given to submit()
+  Image image;                      ///< top row first, as Renderer::render()
+  RenderTimings timings;            ///< of this frame, on the renderer that drew it
   std::vector<std::uint8_t> bytes;  ///< what RenderPoolOptions::after_render made (e.g. a PNG)
   double after_render_s = 0.0;      ///< the time after_render took
 };
@@ -66,7 +66,6 @@ struct RenderPoolOptions {
   /// threads instead of competing with them from another one. An error becomes the frame's.
   std::function<Result<void>(RenderedFrame&)> after_render;
 };
-
 
 class RenderPool {
  public:

@@ -22,9 +22,9 @@
 #include <string>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/image/image.hpp"
 #include "dqanim/renderer/frame.hpp"
 #include "dqanim/renderer/gl_context.hpp"
-#include "dqanim/image/image.hpp"
 #include "dqanim/renderer/mesh.hpp"
 
 namespace dqanim {

@@ -23,8 +23,8 @@
 #include <utility>
 #include <vector>
 
-#include "dqanim/common/result.hpp"
 #include "dqanim/common/assert.hpp"
+#include "dqanim/common/result.hpp"
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/polynomial/real_polynomial.hpp"
 
@@ -114,13 +114,17 @@ class DualQuaternionPolynomial {
     return DualQuaternionPolynomial(std::move(c));
   }
   DualQuaternionPolynomial operator-() const { return *this * T(-1); }
-  DualQuaternionPolynomial operator-(const DualQuaternionPolynomial& o) const { return *this + (-o); }
+  DualQuaternionPolynomial operator-(const DualQuaternionPolynomial& o) const {
+    return *this + (-o);
+  }
   DualQuaternionPolynomial operator*(T s) const {
     std::vector<DQ> c = c_;
     for (DQ& a : c) a *= s;
     return DualQuaternionPolynomial(std::move(c));
   }
-  friend DualQuaternionPolynomial operator*(T s, const DualQuaternionPolynomial& p) { return p * s; }
+  friend DualQuaternionPolynomial operator*(T s, const DualQuaternionPolynomial& p) {
+    return p * s;
+  }
   /// (Σ A_i t^i)(Σ B_j t^j) = Σ_k (Σ_{i+j=k} A_i B_j) t^k: the order of each product A_i B_j is kept.
   DualQuaternionPolynomial operator*(const DualQuaternionPolynomial& o) const {
     std::vector<DQ> c(c_.size() + o.c_.size() - 1, DQ::zero());
@@ -230,8 +234,9 @@ class DualQuaternionPolynomial {
   /// The same long division as rightDivide() with real multipliers (8 multiplications per term
   /// instead of a dual quaternion product). Precondition: M's leading coefficient is exactly 1.
   RightDivision<T> rightDivideByReal(const RealPolynomial<T>& divisor) const {
-    DQANIM_ASSERT(divisor.leading() == T(1),
-                  "dqanim::DualQuaternionPolynomial::rightDivideByReal(): the divisor is not monic");
+    DQANIM_ASSERT(
+        divisor.leading() == T(1),
+        "dqanim::DualQuaternionPolynomial::rightDivideByReal(): the divisor is not monic");
     const int m = divisor.degree();
     if (degree() < m) return {DualQuaternionPolynomial(), *this};
     std::vector<DQ> r = c_;

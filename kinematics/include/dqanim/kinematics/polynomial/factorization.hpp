@@ -265,7 +265,8 @@ Eigen::Matrix<T, 8, 8> rightMultiplicationMatrix(const DualQuaternion<T>& a) {
 /// [X 0; Y X][U 0; V U] = [XU 0; YU + XV XU]), so J is carried as the two 4×4 blocks (X, Y) and
 /// solved as X δ1 = −r1, X δ2 = −r2 − Y δ1: three 4×4 products per Horner step, one 4×4 LU.
 template <class T>
-DualQuaternion<T> newtonRightZero(const std::vector<DualQuaternion<T>>& p, const DualQuaternion<T>& h) {
+DualQuaternion<T> newtonRightZero(const std::vector<DualQuaternion<T>>& p,
+                                  const DualQuaternion<T>& h) {
   using DQ = DualQuaternion<T>;
   using M4 = Eigen::Matrix<T, 4, 4>;
   const M4 r1 = quaternionRightMatrix(h.primal()), r2 = quaternionRightMatrix(h.dual());
@@ -299,9 +300,9 @@ DualQuaternion<T> newtonRightZero(const std::vector<DualQuaternion<T>>& p, const
 /// the backward error at rounding level for high degrees at the cost of an 8×8 solve, which
 /// well-conditioned steps never pay. Returns the relative remainder finally dropped.
 template <class T>
-T factorStep(const std::vector<DualQuaternion<T>>& p, T c0, T c1, std::vector<DualQuaternion<T>>& work,
-             std::vector<DualQuaternion<T>>& q, DualQuaternion<T>& h, T& conditioning,
-             T refine_threshold) {
+T factorStep(const std::vector<DualQuaternion<T>>& p, T c0, T c1,
+             std::vector<DualQuaternion<T>>& work, std::vector<DualQuaternion<T>>& q,
+             DualQuaternion<T>& h, T& conditioning, T refine_threshold) {
   using DQ = DualQuaternion<T>;
   const std::size_t m = p.size() - 1;
   DQ r1, r0;
@@ -465,7 +466,8 @@ MotionPolynomialAnalysis<T> analyzeMotionPolynomial(const DualQuaternionPolynomi
   if (a.factors.distance_to_real_axis < tol.warn_separation) {
     std::ostringstream w;
     w.precision(3);
-    w << "a root of the norm polynomial is nearly real (distance " << a.factors.distance_to_real_axis
+    w << "a root of the norm polynomial is nearly real (distance "
+      << a.factors.distance_to_real_axis
       << "): a factor is nearly a translation and loses accuracy";
     a.warnings.push_back(w.str());
   }
@@ -521,8 +523,9 @@ class Factorizer {
   Result<Factorization<T>> inOrder(const std::vector<int>& order) {
     std::vector<int> seen(counts_.size(), 0);
     if (order.size() != n_) {
-      return Error{"the order has " + std::to_string(order.size()) + " entries but the polynomial has " +
-                   std::to_string(n_) + " quadratic factors (with multiplicity)"};
+      return Error{"the order has " + std::to_string(order.size()) +
+                   " entries but the polynomial has " + std::to_string(n_) +
+                   " quadratic factors (with multiplicity)"};
     }
     for (int i : order) {
       if (i < 0 || static_cast<std::size_t>(i) >= counts_.size()) {
@@ -531,8 +534,10 @@ class Factorizer {
                      std::to_string(counts_.size() - 1) + ")"};
       }
       if (++seen[static_cast<std::size_t>(i)] > counts_[static_cast<std::size_t>(i)]) {
-        return Error{"the order uses quadratic factor " + std::to_string(i) + " more often than its "
-                     "multiplicity " + std::to_string(counts_[static_cast<std::size_t>(i)])};
+        return Error{"the order uses quadratic factor " + std::to_string(i) +
+                     " more often than its "
+                     "multiplicity " +
+                     std::to_string(counts_[static_cast<std::size_t>(i)])};
       }
     }
     for (std::size_t k = 0; k < n_; ++k) step(k, order[k]);

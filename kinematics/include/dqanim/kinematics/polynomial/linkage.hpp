@@ -128,8 +128,8 @@ FourBarLoop<T> bennettLoopAtInfinity(const std::vector<DualQuaternion<T>>& h,
                                      const std::vector<DualQuaternion<T>>& k) {
   DQANIM_ASSERT(h.size() == 2 && k.size() == 2,
                 "dqanim::bennettLoopAtInfinity(): both factorizations need exactly two factors");
-  return fourBarLoop<T>({rotationAxis(h[0]), rotationAxis(h[1]), rotationAxis(k[1]),
-                         rotationAxis(k[0])});
+  return fourBarLoop<T>(
+      {rotationAxis(h[0]), rotationAxis(h[1]), rotationAxis(k[1]), rotationAxis(k[0])});
 }
 
 }  // namespace dqanim

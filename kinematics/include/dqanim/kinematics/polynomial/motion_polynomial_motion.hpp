@@ -33,7 +33,7 @@ namespace dqanim {
 class MotionPolynomialMotion : public Motion {
  public:
   enum class Parametrization {
-    kParameter,    ///< poseAt(t) is the pose at polynomial parameter t
+    kParameter,  ///< poseAt(t) is the pose at polynomial parameter t
     kWholeMotion,  ///< poseAt(time) sweeps ℝ ∪ {∞} once per period, starting and ending at t = ∞
   };
 

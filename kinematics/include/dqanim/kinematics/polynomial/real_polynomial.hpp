@@ -139,8 +139,7 @@ std::vector<std::complex<T>> polynomialRoots(const RealPolynomial<T>& polynomial
       Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(k, k);
   for (int j = 1; j < k; ++j) companion(j, j - 1) = T(1);
   for (int j = 0; j < k; ++j) {
-    companion(j, k - 1) =
-        -p[static_cast<std::size_t>(j + zeros)] / lead * pow(s, T(j - k));
+    companion(j, k - 1) = -p[static_cast<std::size_t>(j + zeros)] / lead * pow(s, T(j - k));
   }
   // The Frobenius companion matrix is already upper Hessenberg, so the real Schur form starts from
   // it directly (no Hessenberg reduction, no Schur vectors).
@@ -200,7 +199,7 @@ std::vector<std::complex<T>> polynomialRoots(const RealPolynomial<T>& polynomial
       dz = next_dz;
       residual = next_residual;
       if (std::norm(delta) <= T(16) * std::numeric_limits<T>::epsilon() *
-                                   std::numeric_limits<T>::epsilon() * std::norm(z)) {
+                                  std::numeric_limits<T>::epsilon() * std::norm(z)) {
         break;
       }
     }
@@ -213,10 +212,10 @@ std::vector<std::complex<T>> polynomialRoots(const RealPolynomial<T>& polynomial
 /// half-plane and its multiplicity.
 template <class T>
 struct QuadraticFactor {
-  T c0 = T(0);                 ///< the constant coefficient |z|²
-  T c1 = T(0);                 ///< the linear coefficient −2 Re z
-  std::complex<T> root;        ///< z, Im z ≥ 0
-  int multiplicity = 1;        ///< how often the factor divides the norm polynomial
+  T c0 = T(0);           ///< the constant coefficient |z|²
+  T c1 = T(0);           ///< the linear coefficient −2 Re z
+  std::complex<T> root;  ///< z, Im z ≥ 0
+  int multiplicity = 1;  ///< how often the factor divides the norm polynomial
 
   /// t² + c1 t + c0.
   RealPolynomial<T> polynomial() const { return RealPolynomial<T>::quadratic(c0, c1); }
@@ -279,7 +278,8 @@ void refineQuadraticFactors(const RealPolynomial<T>& p, std::vector<QuadraticFac
   const std::size_t m = 2 * n;
   if (n == 0) return;
   const RealPolynomial<T> target = p * (T(1) / p.leading());
-  auto residualOf = [&](const std::vector<QuadraticFactor<T>>& f, Eigen::Matrix<T, Eigen::Dynamic, 1>& r) {
+  auto residualOf = [&](const std::vector<QuadraticFactor<T>>& f,
+                        Eigen::Matrix<T, Eigen::Dynamic, 1>& r) {
     RealPolynomial<T> prod({T(1)});
     for (const QuadraticFactor<T>& q : f) prod = prod * q.polynomial();
     r.resize(static_cast<Eigen::Index>(m));
@@ -305,7 +305,8 @@ void refineQuadraticFactors(const RealPolynomial<T>& p, std::vector<QuadraticFac
       const RealPolynomial<T> q = left[j] * right[j + 1];
       for (std::size_t k = 0; k < m; ++k) {
         jac(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(2 * j)) = q[k];
-        if (k >= 1) jac(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(2 * j + 1)) = q[k - 1];
+        if (k >= 1)
+          jac(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(2 * j + 1)) = q[k - 1];
       }
     }
     const Eigen::Matrix<T, Eigen::Dynamic, 1> delta = jac.partialPivLu().solve(r);
@@ -339,8 +340,8 @@ void refineQuadraticFactors(const RealPolynomial<T>& p, std::vector<QuadraticFac
 /// simple root. Pairs with |Im z| ≤ tolerances.real (relative) become real roots.
 /// Precondition: even degree ≥ 2 after trimming exact trailing zeros.
 template <class T>
-NormPolynomialFactors<T> normPolynomialQuadraticFactors(
-    const RealPolynomial<T>& polynomial, const RootTolerances<T>& tolerances = {}) {
+NormPolynomialFactors<T> normPolynomialQuadraticFactors(const RealPolynomial<T>& polynomial,
+                                                        const RootTolerances<T>& tolerances = {}) {
   using Complex = std::complex<T>;
   using std::abs;
   using std::max;
@@ -462,7 +463,8 @@ NormPolynomialFactors<T> normPolynomialQuadraticFactors(
     f.multiplicity = k;
     result.quadratics.push_back(f);
   }
-  if (!result.has_repeated && 2 * result.quadratics.size() == static_cast<std::size_t>(p.degree())) {
+  if (!result.has_repeated &&
+      2 * result.quadratics.size() == static_cast<std::size_t>(p.degree())) {
     refineQuadraticFactors(p, result.quadratics);
   }
   // Sorted by Re z, then Im z; real parts equal to ~9 digits (relative to the largest root) count
@@ -483,8 +485,7 @@ NormPolynomialFactors<T> normPolynomialQuadraticFactors(
     result.distance_to_real_axis = std::min(result.distance_to_real_axis, zi.imag() / scale(zi));
     for (std::size_t j = i + 1; j < result.quadratics.size(); ++j) {
       const Complex& zj = result.quadratics[j].root;
-      result.separation =
-          std::min(result.separation, abs(zi - zj) / max(scale(zi), scale(zj)));
+      result.separation = std::min(result.separation, abs(zi - zj) / max(scale(zi), scale(zj)));
     }
   }
   return result;
