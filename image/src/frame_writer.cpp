@@ -13,7 +13,7 @@
 #include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/bounded_queue.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -115,7 +115,7 @@ FrameWriter::~FrameWriter() {
 }
 
 std::string FrameWriter::frameName(int index, int frame_count) {
-  DQANIM_ASSERT(index >= 0, "dqanim::FrameWriter::frameName(): the index must be >= 0");
+  DQANIM_ASSERT(index >= 0, "dqanim::image::FrameWriter::frameName(): the index must be >= 0");
   int digits = 4;
   for (long long limit = 10000; limit < frame_count; limit *= 10) ++digits;
   std::string number = std::to_string(index);
@@ -177,4 +177,4 @@ FrameOutputTimings FrameWriter::timings() const {
 
 const FrameWriterOptions& FrameWriter::options() const { return impl_->options; }
 
-}  // namespace dqanim
+}  // namespace dqanim::image

@@ -11,7 +11,7 @@
 #include "dqanim/common/assert.hpp"
 #include "dqanim/image/png.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 namespace {
 
 /// An image widened to RGBA, 4 bytes per pixel (grey g → g, g, g, 255; RGB → alpha 255).
@@ -191,19 +191,19 @@ std::string PixelCountBound::toString() const {
 }
 
 bool isAntialiased(const Image& image, int x, int y, const Image& other) {
-  assertConsistent(image, "dqanim::isAntialiased(): the image is inconsistent");
-  assertConsistent(other, "dqanim::isAntialiased(): the other image is inconsistent");
+  assertConsistent(image, "dqanim::image::isAntialiased(): the image is inconsistent");
+  assertConsistent(other, "dqanim::image::isAntialiased(): the other image is inconsistent");
   DQANIM_ASSERT(image.width == other.width && image.height == other.height,
-                "dqanim::isAntialiased(): the images differ in size");
+                "dqanim::image::isAntialiased(): the images differ in size");
   DQANIM_ASSERT(x >= 0 && y >= 0 && x < image.width && y < image.height,
-                "dqanim::isAntialiased(): the pixel is outside the image");
+                "dqanim::image::isAntialiased(): the pixel is outside the image");
   return antialiased(toRgba(image), x, y, toRgba(other));
 }
 
 ImageComparison compareImages(const Image& expected, const Image& actual,
                               const CompareOptions& options, DiffImageRequest diff) {
-  assertConsistent(expected, "dqanim::compareImages(): the expected image is inconsistent");
-  assertConsistent(actual, "dqanim::compareImages(): the actual image is inconsistent");
+  assertConsistent(expected, "dqanim::image::compareImages(): the expected image is inconsistent");
+  assertConsistent(actual, "dqanim::image::compareImages(): the actual image is inconsistent");
 
   ImageComparison result;
   result.expected_width = expected.width;
@@ -412,4 +412,4 @@ Result<DirectoryComparison> compareDirectories(
   return result;
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::image

@@ -17,7 +17,7 @@
 #include "dqanim/common/atomic_file.hpp"
 #include "dqanim/image/run_deflate.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 namespace {
 
 /// Owns a libspng context.
@@ -417,4 +417,4 @@ Result<void> writePng(const std::filesystem::path& path, const Image& image,
   return writeFileAtomically(path, *encoded);
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::image

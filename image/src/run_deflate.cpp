@@ -8,7 +8,7 @@
 #include <bit>
 #include <cstring>
 
-namespace dqanim {
+namespace dqanim::image {
 namespace {
 
 constexpr std::size_t kMinMatch = 3;
@@ -193,4 +193,4 @@ std::vector<std::uint8_t> runDeflate(std::span<const std::uint8_t> data, std::si
   return out;
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::image

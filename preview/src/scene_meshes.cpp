@@ -10,32 +10,33 @@
 
 #include "dqanim/renderer/mesh_loader.hpp"
 
-namespace dqanim::scene {
+namespace dqanim::preview {
 namespace {
 
-void translateZ(Mesh& mesh, float dz) {
+void translateZ(renderer::Mesh& mesh, float dz) {
   for (glm::vec3& p : mesh.positions) p.z += dz;
 }
 
 /// A key that is equal for specs that give the same mesh (the numbers written exactly).
-std::string meshKey(const MeshSpec& spec) {
+std::string meshKey(const scene::MeshSpec& spec) {
   std::ostringstream key;
   key.precision(17);
   key << spec.index();
   std::visit(
       [&](const auto& s) {
         using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, CubeMesh>) {
+        if constexpr (std::is_same_v<S, scene::CubeMesh>) {
           key << ' ' << s.size;
-        } else if constexpr (std::is_same_v<S, BoxMesh>) {
+        } else if constexpr (std::is_same_v<S, scene::BoxMesh>) {
           key << ' ' << s.size.x() << ' ' << s.size.y() << ' ' << s.size.z();
-        } else if constexpr (std::is_same_v<S, SphereMesh>) {
+        } else if constexpr (std::is_same_v<S, scene::SphereMesh>) {
           key << ' ' << s.radius;
-        } else if constexpr (std::is_same_v<S, CylinderMesh> || std::is_same_v<S, ConeMesh>) {
+        } else if constexpr (std::is_same_v<S, scene::CylinderMesh> ||
+                             std::is_same_v<S, scene::ConeMesh>) {
           key << ' ' << s.radius << ' ' << s.height;
-        } else if constexpr (std::is_same_v<S, ArrowMesh>) {
+        } else if constexpr (std::is_same_v<S, scene::ArrowMesh>) {
           key << ' ' << s.length << ' ' << s.radius;
-        } else if constexpr (std::is_same_v<S, PlaneMesh>) {
+        } else if constexpr (std::is_same_v<S, scene::PlaneMesh>) {
           key << ' ' << s.size.x() << ' ' << s.size.y();
         } else {
           key << ' ' << s.scale << ' ' << s.path.string();
@@ -47,40 +48,43 @@ std::string meshKey(const MeshSpec& spec) {
 
 }  // namespace
 
-Result<Mesh> buildMesh(const MeshSpec& spec) {
+Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec) {
   return std::visit(
-      [](const auto& s) -> Result<Mesh> {
+      [](const auto& s) -> Result<renderer::Mesh> {
         using S = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<S, CubeMesh>) {
-          return makeCube(static_cast<float>(s.size));
-        } else if constexpr (std::is_same_v<S, BoxMesh>) {
-          return makeBox(glm::vec3(s.size.x(), s.size.y(), s.size.z()));
-        } else if constexpr (std::is_same_v<S, SphereMesh>) {
-          return makeSphere(static_cast<float>(s.radius), 48, 24);
-        } else if constexpr (std::is_same_v<S, CylinderMesh>) {
+        if constexpr (std::is_same_v<S, scene::CubeMesh>) {
+          return renderer::makeCube(static_cast<float>(s.size));
+        } else if constexpr (std::is_same_v<S, scene::BoxMesh>) {
+          return renderer::makeBox(glm::vec3(s.size.x(), s.size.y(), s.size.z()));
+        } else if constexpr (std::is_same_v<S, scene::SphereMesh>) {
+          return renderer::makeSphere(static_cast<float>(s.radius), 48, 24);
+        } else if constexpr (std::is_same_v<S, scene::CylinderMesh>) {
           // The renderer's cylinder spans z ∈ [0, h]; the scene's is centred.
-          Mesh m = makeCylinder(static_cast<float>(s.radius), static_cast<float>(s.height), 48);
+          renderer::Mesh m = renderer::makeCylinder(static_cast<float>(s.radius),
+                                                    static_cast<float>(s.height), 48);
           translateZ(m, -0.5f * static_cast<float>(s.height));
           return m;
-        } else if constexpr (std::is_same_v<S, ConeMesh>) {
-          Mesh m = makeCone(static_cast<float>(s.radius), static_cast<float>(s.height), 48);
+        } else if constexpr (std::is_same_v<S, scene::ConeMesh>) {
+          renderer::Mesh m =
+              renderer::makeCone(static_cast<float>(s.radius), static_cast<float>(s.height), 48);
           translateZ(m, -0.5f * static_cast<float>(s.height));
           return m;
-        } else if constexpr (std::is_same_v<S, ArrowMesh>) {
+        } else if constexpr (std::is_same_v<S, scene::ArrowMesh>) {
           const float length = static_cast<float>(s.length);
           const float radius = static_cast<float>(s.radius);
-          return makeArrow(length, radius, 2.5f * radius, std::min(0.3f * length, 6.0f * radius));
-        } else if constexpr (std::is_same_v<S, PlaneMesh>) {
-          Mesh m = makePlane(1.0f);
+          return renderer::makeArrow(length, radius, 2.5f * radius,
+                                     std::min(0.3f * length, 6.0f * radius));
+        } else if constexpr (std::is_same_v<S, scene::PlaneMesh>) {
+          renderer::Mesh m = renderer::makePlane(1.0f);
           for (glm::vec3& p : m.positions) {
             p.x *= static_cast<float>(s.size.x());
             p.y *= static_cast<float>(s.size.y());
           }
           return m;
         } else {
-          auto loaded = loadMesh(s.path);
+          auto loaded = renderer::loadMesh(s.path);
           if (!loaded) return loaded.error();
-          Mesh m = std::move(*loaded);
+          renderer::Mesh m = std::move(*loaded);
           const float scale = static_cast<float>(s.scale);
           if (scale != 1.0f) {
             for (glm::vec3& p : m.positions) p *= scale;
@@ -91,12 +95,14 @@ Result<Mesh> buildMesh(const MeshSpec& spec) {
       spec);
 }
 
-Result<BodyMeshes> uploadBodyMeshes(Renderer& renderer, const Scene& scene) {
-  return uploadBodyMeshes([&](const Mesh& mesh) { return renderer.addMesh(mesh); }, scene);
+Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene) {
+  return uploadBodyMeshes([&](const renderer::Mesh& mesh) { return renderer.addMesh(mesh); },
+                          scene);
 }
 
-Result<BodyMeshes> uploadBodyMeshes(const std::function<Result<MeshHandle>(const Mesh&)>& upload,
-                                    const Scene& scene) {
+Result<BodyMeshes> uploadBodyMeshes(
+    const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
+    const scene::Scene& scene) {
   BodyMeshes out;
   std::map<std::string, std::size_t> uploaded;  // key → first body with it
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -118,4 +124,4 @@ Result<BodyMeshes> uploadBodyMeshes(const std::function<Result<MeshHandle>(const
   return out;
 }
 
-}  // namespace dqanim::scene
+}  // namespace dqanim::preview

@@ -10,7 +10,7 @@
 #include "dqanim/kinematics/motions.hpp"
 #include "dqanim/preview/pose_conversion.hpp"
 
-namespace dqanim::scene {
+namespace dqanim::preview {
 namespace {
 
 glm::vec3 toVec3(const Eigen::Vector3d& v) {
@@ -19,7 +19,7 @@ glm::vec3 toVec3(const Eigen::Vector3d& v) {
 
 Eigen::Vector3d toEigen(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 
-glm::vec3 colour(const Rgb& c) {
+glm::vec3 colour(const scene::Rgb& c) {
   return {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())};
 }
 
@@ -31,7 +31,7 @@ float niceStep(float x) {
 }
 
 /// The corners of a box.
-std::vector<glm::vec3> corners(const Bounds& b) {
+std::vector<glm::vec3> corners(const renderer::Bounds& b) {
   std::vector<glm::vec3> out;
   for (int c = 0; c < 8; ++c) {
     out.emplace_back((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
@@ -41,33 +41,36 @@ std::vector<glm::vec3> corners(const Bounds& b) {
 }
 
 /// The sample times of a trail: kTrailSamples over [start, end] (one when start = end).
-std::vector<double> trailTimes(const TimeRange& time) {
+std::vector<double> trailTimes(const scene::TimeRange& time) {
   if (!(time.end > time.start)) return {time.start};
   return sampleTimes(time.start, time.end, kTrailSamples);
 }
 
 /// The length of a body's frame arrows: the largest side of its mesh's bounds.
-float bodyAxisLength(const Bounds& b) {
+float bodyAxisLength(const renderer::Bounds& b) {
   return std::max({b.max.x - b.min.x, b.max.y - b.min.y, b.max.z - b.min.z});
 }
 
 }  // namespace
 
-Camera frameBounds(const CameraSettings& settings, const Bounds& bounds, double aspect) {
-  const Bounds b = bounds.empty() ? Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
+renderer::Camera frameBounds(const scene::CameraSettings& settings, const renderer::Bounds& bounds,
+                             double aspect) {
+  const renderer::Bounds b =
+      bounds.empty() ? renderer::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
   return framePoints(settings, b, corners(b), aspect);
 }
 
-Camera framePoints(const CameraSettings& settings, const Bounds& bounds,
-                   const std::vector<glm::vec3>& points, double aspect) {
-  Camera camera;
-  camera.projection = settings.projection == Projection::kOrthographic
-                          ? Camera::Projection::kOrthographic
-                          : Camera::Projection::kPerspective;
+renderer::Camera framePoints(const scene::CameraSettings& settings, const renderer::Bounds& bounds,
+                             const std::vector<glm::vec3>& points, double aspect) {
+  renderer::Camera camera;
+  camera.projection = settings.projection == scene::Projection::kOrthographic
+                          ? renderer::Camera::Projection::kOrthographic
+                          : renderer::Camera::Projection::kPerspective;
   camera.fov_deg = static_cast<float>(settings.fov_deg);
   camera.ortho_height = static_cast<float>(settings.ortho_height);
   camera.up = toVec3(settings.up);
-  const Bounds b = bounds.empty() ? Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
+  const renderer::Bounds b =
+      bounds.empty() ? renderer::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
   const glm::dvec3 target =
       settings.target_given ? glm::dvec3(toVec3(settings.target)) : glm::dvec3(b.centre());
   camera.target = glm::vec3(target);
@@ -119,9 +122,9 @@ Camera framePoints(const CameraSettings& settings, const Bounds& bounds,
   return camera;
 }
 
-SceneView::SceneView(const Scene& scene, const SceneMotion& motion,
-                     std::vector<MeshHandle> mesh_handles, std::vector<Bounds> mesh_bounds,
-                     double aspect)
+SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion,
+                     std::vector<renderer::MeshHandle> mesh_handles,
+                     std::vector<renderer::Bounds> mesh_bounds, double aspect)
     : scene_(scene),
       motion_(motion),
       handles_(std::move(mesh_handles)),
@@ -170,13 +173,13 @@ SceneView::SceneView(const Scene& scene, const SceneMotion& motion,
       bounds_.add(p);
     }
   }
-  if (bounds_.empty()) bounds_ = Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)};
+  if (bounds_.empty()) bounds_ = renderer::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)};
   const glm::vec3 size = bounds_.max - bounds_.min;
   extent_ = std::max({size.x, size.y, size.z, 1e-6f});
 
   axis_lengths_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Bounds& b = mesh_bounds_[i];
+    const renderer::Bounds& b = mesh_bounds_[i];
     const float side = b.empty() ? 0.0f : bodyAxisLength(b);
     axis_lengths_[i] = side > 0.0f ? side : 0.1f * extent_;
   }
@@ -209,12 +212,12 @@ SceneView::SceneView(const Scene& scene, const SceneMotion& motion,
   grid_.half_count = static_cast<int>(std::ceil(reach / grid_.spacing)) + 1;
 }
 
-Frame SceneView::baseFrame() const {
-  Frame f;
+renderer::Frame SceneView::baseFrame() const {
+  renderer::Frame f;
   f.camera = camera_;
   f.lights.clear();
-  for (const Light& light : scene_.lights) {
-    DirectionalLight l;
+  for (const scene::Light& light : scene_.lights) {
+    renderer::DirectionalLight l;
     l.direction = toVec3(light.direction);
     l.intensity = static_cast<float>(light.intensity);
     l.colour = colour(light.color);
@@ -226,24 +229,24 @@ Frame SceneView::baseFrame() const {
   f.background = glm::vec4(colour(scene_.output.background), 1.0f);
   if (scene_.ground) f.grids.push_back(grid_);
   if (scene_.world_axes) {
-    AxisTriad world;
+    renderer::AxisTriad world;
     world.length = niceStep(0.25f * extent_);
     f.triads.push_back(world);
   }
   return f;
 }
 
-void SceneView::addBody(Frame& frame, std::size_t i, const DualQuaterniond& pose,
+void SceneView::addBody(renderer::Frame& frame, std::size_t i, const DualQuaterniond& pose,
                         float opacity) const {
-  const BodySpec& body = scene_.bodies[i];
-  MeshInstance m;
+  const scene::BodySpec& body = scene_.bodies[i];
+  renderer::MeshInstance m;
   m.mesh = handles_[i];
   m.world_from_body = toGlm(pose);
   m.colour = colour(body.color);
   m.opacity = opacity;
   if (opacity > 0.0f) frame.meshes.push_back(m);
   if (body.axes) {
-    AxisTriad triad;
+    renderer::AxisTriad triad;
     triad.world_from_frame = m.world_from_body;
     triad.length = axis_lengths_[i];
     triad.opacity = std::min(1.0f, 0.25f + opacity);
@@ -251,7 +254,7 @@ void SceneView::addBody(Frame& frame, std::size_t i, const DualQuaterniond& pose
   }
 }
 
-void SceneView::addScrewAxis(Frame& frame, std::size_t i, std::size_t segment, double t,
+void SceneView::addScrewAxis(renderer::Frame& frame, std::size_t i, std::size_t segment, double t,
                              const glm::vec3& near_point) const {
   const KeyframeTrack* track = motion_.keyframeTrack(i);
   const Screw<double> screw = track->segmentScrew(segment);
@@ -266,7 +269,7 @@ void SceneView::addScrewAxis(Frame& frame, std::size_t i, std::size_t segment, d
   // The point of the axis nearest the body, so the drawn piece is centred on it.
   const Eigen::Vector3d p = toEigen(near_point);
   point += direction * direction.dot(p - point);
-  AxisLine line;
+  renderer::AxisLine line;
   line.point = toVec3(point);
   line.direction = toVec3(direction);
   line.half_length = 0.3f * extent_;
@@ -275,9 +278,9 @@ void SceneView::addScrewAxis(Frame& frame, std::size_t i, std::size_t segment, d
   frame.axis_lines.push_back(line);
 }
 
-void SceneView::addLinkage(Frame& frame, std::size_t i, double t,
+void SceneView::addLinkage(renderer::Frame& frame, std::size_t i, double t,
                            const DualQuaterniond& pose) const {
-  const PolynomialMotion* polynomial = motion_.polynomialMotion(i);
+  const scene::PolynomialMotion* polynomial = motion_.polynomialMotion(i);
   if (polynomial == nullptr || !polynomial->linkage()) return;
   const long parent = motion_.parentIndex(i);
   const DualQuaterniond world_T_parent =
@@ -307,7 +310,7 @@ void SceneView::addLinkage(Frame& frame, std::size_t i, double t,
     path.push_back(in);
     path.push_back(out);
     // Each joint's axis, centred between its feet.
-    AxisLine line;
+    renderer::AxisLine line;
     line.point = toVec3(0.5 * (in + out));
     line.direction = toVec3(axes[k].direction);
     line.half_length = 0.14f * extent_;
@@ -316,20 +319,20 @@ void SceneView::addLinkage(Frame& frame, std::size_t i, double t,
     frame.axis_lines.push_back(line);
   }
   path.push_back(body);
-  Polyline links;
+  renderer::Polyline links;
   for (const Eigen::Vector3d& p : path) links.points.push_back(toVec3(p));
   links.colour = link_colour;
   links.width_px = 5.0f;
   frame.polylines.push_back(std::move(links));
 }
 
-Frame SceneView::frameAt(double t) const { return frameAt(t, motion_.worldPoses(t)); }
+renderer::Frame SceneView::frameAt(double t) const { return frameAt(t, motion_.worldPoses(t)); }
 
-Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) const {
-  Frame f = baseFrame();
+renderer::Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) const {
+  renderer::Frame f = baseFrame();
   const double start = scene_.time.start;
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
-    const BodySpec& body = scene_.bodies[i];
+    const scene::BodySpec& body = scene_.bodies[i];
     const float opacity = static_cast<float>(body.opacity);
     // Ghosts: start + k (t − start)/N, k = 0 … N − 1, older ones fainter.
     if (body.ghosts > 0 && t > start) {
@@ -337,7 +340,7 @@ Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) co
         const double tk = start + (t - start) * k / body.ghosts;
         const float fade =
             0.12f + 0.3f * static_cast<float>(k + 1) / static_cast<float>(body.ghosts);
-        MeshInstance g;
+        renderer::MeshInstance g;
         g.mesh = handles_[i];
         g.world_from_body = toGlm(motion_.worldMotion(i).poseAt(tk));
         g.colour = colour(body.color);
@@ -353,14 +356,14 @@ Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) co
       const Trail& trail = trails_[i];
       const auto split = static_cast<std::size_t>(
           std::upper_bound(trail.times.begin(), trail.times.end(), t) - trail.times.begin());
-      Polyline past;
+      renderer::Polyline past;
       past.points.assign(trail.points.begin(),
                          trail.points.begin() + static_cast<std::ptrdiff_t>(split));
       past.points.push_back(here);
       past.colour = 0.55f * colour(body.color);
       past.width_px = 2.5f;
       if (past.points.size() >= 2) f.polylines.push_back(std::move(past));
-      Polyline future;
+      renderer::Polyline future;
       future.points.push_back(here);
       future.points.insert(future.points.end(),
                            trail.points.begin() + static_cast<std::ptrdiff_t>(split),
@@ -380,10 +383,10 @@ Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) co
   return f;
 }
 
-Frame SceneView::strobe(int count) const {
+renderer::Frame SceneView::strobe(int count) const {
   DQANIM_ASSERT(count >= 1, "dqanim::scene::SceneView::strobe(): the count must be >= 1");
-  Frame f = baseFrame();
-  const TimeRange& time = scene_.time;
+  renderer::Frame f = baseFrame();
+  const scene::TimeRange& time = scene_.time;
   const std::vector<double> times = count == 1 || !(time.end > time.start)
                                         ? std::vector<double>{time.start}
                                         : sampleTimes(time.start, time.end, count);
@@ -395,9 +398,9 @@ Frame SceneView::strobe(int count) const {
     }
   }
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
-    const BodySpec& body = scene_.bodies[i];
+    const scene::BodySpec& body = scene_.bodies[i];
     if (!trails_[i].points.empty() && trails_[i].points.size() >= 2) {
-      Polyline trail;
+      renderer::Polyline trail;
       trail.points = trails_[i].points;
       trail.colour = 0.55f * colour(body.color);
       trail.width_px = 2.5f;
@@ -414,4 +417,4 @@ Frame SceneView::strobe(int count) const {
   return f;
 }
 
-}  // namespace dqanim::scene
+}  // namespace dqanim::preview

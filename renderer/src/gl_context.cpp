@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 std::string hex(long value) {
@@ -394,4 +394,4 @@ Result<std::unique_ptr<GlContext>> GlContext::create(GlBackend requested, GlLibr
                ") and EGL (" + egl.error().message + "). " + kInstall};
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

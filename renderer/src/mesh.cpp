@@ -11,7 +11,7 @@
 
 #include "dqanim/common/assert.hpp"
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 constexpr float kPi = std::numbers::pi_v<float>;
@@ -130,7 +130,7 @@ std::string validateMesh(const Mesh& mesh) {
 }
 
 Mesh makeCube(float size) {
-  DQANIM_ASSERT(size > 0.0f, "dqanim::makeCube(): the size must be positive");
+  DQANIM_ASSERT(size > 0.0f, "dqanim::renderer::makeCube(): the size must be positive");
   Mesh m = makeBox(glm::vec3(size));
   m.name = "cube";
   return m;
@@ -138,7 +138,7 @@ Mesh makeCube(float size) {
 
 Mesh makeBox(const glm::vec3& size) {
   DQANIM_ASSERT(size.x > 0.0f && size.y > 0.0f && size.z > 0.0f,
-                "dqanim::makeBox(): the sizes must be positive");
+                "dqanim::renderer::makeBox(): the sizes must be positive");
   const glm::vec3 h = 0.5f * size;
   Mesh m;
   m.name = "box";
@@ -154,7 +154,7 @@ Mesh makeBox(const glm::vec3& size) {
 
 Mesh makeSphere(float radius, int segments, int rings) {
   DQANIM_ASSERT(radius > 0.0f && segments >= 3 && rings >= 2,
-                "dqanim::makeSphere(): needs radius > 0, segments >= 3 and rings >= 2");
+                "dqanim::renderer::makeSphere(): needs radius > 0, segments >= 3 and rings >= 2");
   Mesh m;
   m.name = "sphere";
   for (int r = 0; r <= rings; ++r) {
@@ -183,7 +183,7 @@ Mesh makeSphere(float radius, int segments, int rings) {
 
 Mesh makeIcosphere(float radius, int subdivisions) {
   DQANIM_ASSERT(radius > 0.0f && subdivisions >= 0 && subdivisions <= 8,
-                "dqanim::makeIcosphere(): needs radius > 0 and 0 <= subdivisions <= 8");
+                "dqanim::renderer::makeIcosphere(): needs radius > 0 and 0 <= subdivisions <= 8");
   const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
   std::vector<glm::vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
                               {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
@@ -224,7 +224,7 @@ Mesh makeIcosphere(float radius, int subdivisions) {
 
 Mesh makeCylinder(float radius, float height, int segments) {
   DQANIM_ASSERT(radius > 0.0f && height > 0.0f && segments >= 3,
-                "dqanim::makeCylinder(): needs radius > 0, height > 0 and segments >= 3");
+                "dqanim::renderer::makeCylinder(): needs radius > 0, height > 0 and segments >= 3");
   Mesh m;
   m.name = "cylinder";
   addFrustumSide(m, radius, 0.0f, radius, height, segments);
@@ -235,7 +235,7 @@ Mesh makeCylinder(float radius, float height, int segments) {
 
 Mesh makeCone(float radius, float height, int segments) {
   DQANIM_ASSERT(radius > 0.0f && height > 0.0f && segments >= 3,
-                "dqanim::makeCone(): needs radius > 0, height > 0 and segments >= 3");
+                "dqanim::renderer::makeCone(): needs radius > 0, height > 0 and segments >= 3");
   Mesh m;
   m.name = "cone";
   addFrustumSide(m, radius, 0.0f, 0.0f, height, segments);
@@ -246,7 +246,7 @@ Mesh makeCone(float radius, float height, int segments) {
 Mesh makeArrow(float length, float shaft_radius, float head_radius, float head_length,
                int segments) {
   DQANIM_ASSERT(length > 0.0f && shaft_radius > 0.0f && head_radius > 0.0f && head_length > 0.0f,
-                "dqanim::makeArrow(): the length and radii must be positive");
+                "dqanim::renderer::makeArrow(): the length and radii must be positive");
   const float head = std::min(head_length, length);
   const float shaft = length - head;
   Mesh m;
@@ -262,7 +262,7 @@ Mesh makeArrow(float length, float shaft_radius, float head_radius, float head_l
 }
 
 Mesh makePlane(float size) {
-  DQANIM_ASSERT(size > 0.0f, "dqanim::makePlane(): the size must be positive");
+  DQANIM_ASSERT(size > 0.0f, "dqanim::renderer::makePlane(): the size must be positive");
   Mesh m;
   m.name = "plane";
   const float h = 0.5f * size;
@@ -270,4 +270,4 @@ Mesh makePlane(float size) {
   return m;
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

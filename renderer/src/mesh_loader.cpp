@@ -14,7 +14,7 @@
 #include <glm/matrix.hpp>
 #include <system_error>
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 /// The largest angle between face normals that is still smoothed when normals are generated.
@@ -131,4 +131,4 @@ Result<Mesh> loadMesh(const std::filesystem::path& path) {
   return mesh;
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

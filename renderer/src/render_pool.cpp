@@ -10,7 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
-namespace dqanim {
+namespace dqanim::renderer {
 
 int defaultRenderPoolSize() {
   const unsigned threads = std::thread::hardware_concurrency();
@@ -203,7 +203,7 @@ Bounds RenderPool::meshBounds(MeshHandle handle) const {
 }
 
 Result<std::optional<RenderedFrame>> RenderPool::submit(std::uint64_t tag, Frame frame,
-                                                        Image image) {
+                                                        image::Image image) {
   std::optional<RenderedFrame> finished;
   Result<void> status;
   Slot& slot = impl_->slotOf(impl_->submitted);
@@ -253,4 +253,4 @@ const std::string& RenderPool::glDescription() const {
   return impl_->slots.front()->renderer->glDescription();
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

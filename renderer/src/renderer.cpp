@@ -17,7 +17,7 @@
 #include "sample_average.hpp"
 #include "shaders.hpp"
 
-namespace dqanim {
+namespace dqanim::renderer {
 
 std::vector<DirectionalLight> defaultLights() {
   // Camera space: x right, y up, −z into the picture; `direction` is the way the light travels.
@@ -523,10 +523,10 @@ struct Renderer::Impl {
     return MeshHandle{id};
   }
 
-  Result<void> render(const Frame& frame, Image& image, PixelFormat format);
+  Result<void> render(const Frame& frame, image::Image& image, PixelFormat format);
   /// Output rows [first, last) of `image` from `readback`, which holds the band of framebuffer
   /// rows from `band_first` on (see averageRow()).
-  void convertRows(Image& image, int first, int last, int band_first) const;
+  void convertRows(image::Image& image, int first, int last, int band_first) const;
 };
 
 Result<Renderer> Renderer::create(int width, int height, int samples, GlBackend backend,
@@ -572,13 +572,13 @@ Bounds Renderer::meshBounds(MeshHandle handle) const {
   return it == impl_->meshes.end() ? Bounds{} : it->second.bounds;
 }
 
-Result<Image> Renderer::render(const Frame& frame, PixelFormat format) {
-  Image image;
+Result<image::Image> Renderer::render(const Frame& frame, PixelFormat format) {
+  image::Image image;
   if (auto ok = impl_->render(frame, image, format); !ok) return ok.error();
   return image;
 }
 
-Result<void> Renderer::renderInto(const Frame& frame, Image& image, PixelFormat format) {
+Result<void> Renderer::renderInto(const Frame& frame, image::Image& image, PixelFormat format) {
   return impl_->render(frame, image, format);
 }
 
@@ -591,7 +591,7 @@ const std::string& Renderer::glDescription() const { return impl_->context->desc
 const RenderTimings& Renderer::lastTimings() const { return impl_->timings; }
 void Renderer::setReadbackThreads(int threads) { impl_->readback_threads = threads; }
 
-Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelFormat format) {
+Result<void> Renderer::Impl::render(const Frame& frame, image::Image& image, PixelFormat format) {
   const Clock::time_point start = Clock::now();
   if (auto made = context->makeCurrent(); !made) return made.error();
   const GladGLContext& g = gl();
@@ -974,7 +974,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
 
   const int channels = format == PixelFormat::kRgba ? 4 : 3;
   if (image.width != width || image.height != height || image.channels != channels) {
-    image = Image(width, height, channels);
+    image = image::Image(width, height, channels);
   }
   const int read_width = factor * width;
   readback.resize(static_cast<std::size_t>(read_width) * static_cast<std::size_t>(band_rows) * 4);
@@ -1088,7 +1088,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, Image& image, PixelForma
   return {};
 }
 
-void Renderer::Impl::convertRows(Image& image, int first, int last, int band_first) const {
+void Renderer::Impl::convertRows(image::Image& image, int first, int last, int band_first) const {
   const int channels = image.channels;
   const std::size_t read_row = static_cast<std::size_t>(factor * width) * 4;
   for (int y = first; y < last; ++y) {
@@ -1101,4 +1101,4 @@ void Renderer::Impl::convertRows(Image& image, int first, int last, int band_fir
   }
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

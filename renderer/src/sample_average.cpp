@@ -8,7 +8,7 @@
 #include <tmmintrin.h>
 #endif
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 /// One output row from `factor` RGBA8 rows (`stride` bytes apart) of factor·width pixels: each
@@ -140,4 +140,4 @@ void averageRow(const std::uint8_t* in, std::size_t stride, int factor, int widt
   averageRowPortable(in, stride, factor, width, out, channels);
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace dqanim {
+namespace dqanim::renderer {
 
 /// One output row from `factor` RGBA8 rows (`stride` bytes apart) of factor·width pixels: each
 /// factor × factor block averaged per channel, rounded to nearest ((Σ + n/2) / n with n = factor²,
@@ -20,4 +20,4 @@ void averageRow(const std::uint8_t* in, std::size_t stride, int factor, int widt
 void averageRowPortable(const std::uint8_t* in, std::size_t stride, int factor, int width,
                         std::uint8_t* out, int channels);
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

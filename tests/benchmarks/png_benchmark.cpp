@@ -20,8 +20,8 @@ namespace {
 /// A synthetic frame: vertical grey-blue gradient, three Lambert-shaded spheres with 4×4
 /// supersampled edges — smooth shading, flat regions and anti-aliased silhouettes, like dqanim's
 /// renders.
-Image renderLikeFrame(int width, int height) {
-  Image image(width, height, 3);
+image::Image renderLikeFrame(int width, int height) {
+  image::Image image(width, height, 3);
   struct Sphere {
     double cx, cy, r, red, green, blue;
   };
@@ -57,45 +57,45 @@ Image renderLikeFrame(int width, int height) {
   return image;
 }
 
-const Image& frame() {
-  static const Image image = renderLikeFrame(640, 480);
+const image::Image& frame() {
+  static const image::Image image = renderLikeFrame(640, 480);
   return image;
 }
 
-const char* filterName(PngFilter f) {
+const char* filterName(image::PngFilter f) {
   switch (f) {
-    case PngFilter::kNone:
+    case image::PngFilter::kNone:
       return "none";
-    case PngFilter::kSub:
+    case image::PngFilter::kSub:
       return "sub";
-    case PngFilter::kUp:
+    case image::PngFilter::kUp:
       return "up";
-    case PngFilter::kAverage:
+    case image::PngFilter::kAverage:
       return "avg";
-    case PngFilter::kPaeth:
+    case image::PngFilter::kPaeth:
       return "paeth";
-    case PngFilter::kAdaptive:
+    case image::PngFilter::kAdaptive:
       return "adaptive";
   }
   return "?";
 }
 
-const char* strategyName(PngZlibStrategy s) {
+const char* strategyName(image::PngZlibStrategy s) {
   switch (s) {
-    case PngZlibStrategy::kDefault:
+    case image::PngZlibStrategy::kDefault:
       return "default";
-    case PngZlibStrategy::kFiltered:
+    case image::PngZlibStrategy::kFiltered:
       return "filtered";
-    case PngZlibStrategy::kRle:
+    case image::PngZlibStrategy::kRle:
       return "rle";
   }
   return "?";
 }
 
-void encode(benchmark::State& state, PngEncodeOptions options) {
+void encode(benchmark::State& state, image::PngEncodeOptions options) {
   std::size_t size = 0;
   for (auto _ : state) {
-    auto encoded = encodePng(frame(), options);
+    auto encoded = image::encodePng(frame(), options);
     if (!encoded) {
       state.SkipWithError(encoded.error().message.c_str());
       return;
@@ -107,9 +107,9 @@ void encode(benchmark::State& state, PngEncodeOptions options) {
 }
 
 void decode(benchmark::State& state) {
-  auto encoded = encodePng(frame());
+  auto encoded = image::encodePng(frame());
   for (auto _ : state) {
-    auto image = decodePng(*encoded, "frame.png");
+    auto image = image::decodePng(*encoded, "frame.png");
     benchmark::DoNotOptimize(image->pixels.data());
   }
 }
@@ -157,24 +157,29 @@ class RatioReporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   using namespace dqanim;
+  using namespace dqanim::image;
   benchmark::RegisterBenchmark(
       "encode/baseline_spng_defaults_l6_adaptive_filtered", encode,
-      PngEncodeOptions{PngCompressor::kZlib, 6, PngFilter::kAdaptive, PngZlibStrategy::kFiltered});
+      image::PngEncodeOptions{image::PngCompressor::kZlib, 6, image::PngFilter::kAdaptive,
+                              image::PngZlibStrategy::kFiltered});
   for (int level : {1, 2, 3, 6}) {
-    for (PngFilter filter : {PngFilter::kNone, PngFilter::kSub, PngFilter::kUp, PngFilter::kPaeth,
-                             PngFilter::kAdaptive}) {
-      for (PngZlibStrategy strategy :
-           {PngZlibStrategy::kDefault, PngZlibStrategy::kFiltered, PngZlibStrategy::kRle}) {
+    for (image::PngFilter filter :
+         {image::PngFilter::kNone, image::PngFilter::kSub, image::PngFilter::kUp,
+          image::PngFilter::kPaeth, image::PngFilter::kAdaptive}) {
+      for (image::PngZlibStrategy strategy :
+           {image::PngZlibStrategy::kDefault, image::PngZlibStrategy::kFiltered,
+            image::PngZlibStrategy::kRle}) {
         const std::string name = "encode/l" + std::to_string(level) + "_" + filterName(filter) +
                                  "_" + strategyName(strategy);
         benchmark::RegisterBenchmark(
-            name.c_str(), encode, PngEncodeOptions{PngCompressor::kZlib, level, filter, strategy});
+            name.c_str(), encode,
+            image::PngEncodeOptions{image::PngCompressor::kZlib, level, filter, strategy});
       }
     }
   }
-  benchmark::RegisterBenchmark("encode/dqanim_default", encode, PngEncodeOptions{});
+  benchmark::RegisterBenchmark("encode/dqanim_default", encode, image::PngEncodeOptions{});
   benchmark::RegisterBenchmark("encode/runs", encode,
-                               PngEncodeOptions{.compressor = PngCompressor::kRuns});
+                               image::PngEncodeOptions{.compressor = image::PngCompressor::kRuns});
   benchmark::RegisterBenchmark("decode/dqanim_default_file", decode);
   benchmark::Initialize(&argc, argv);
   RatioReporter reporter;

@@ -47,16 +47,16 @@ DualQuaterniond helixPose(double t) {
 }
 
 /// The scene around the moving body: camera framing the whole helix, grid, world axes.
-Frame baseFrame() {
-  Frame f;
+renderer::Frame baseFrame() {
+  renderer::Frame f;
   f.camera.position = {9.0f, -13.0f, 8.5f};
   f.camera.target = {-2.0f, 0.0f, 1.4f};
   f.camera.fov_deg = 38.0f;
-  Grid grid;
+  renderer::Grid grid;
   grid.origin = {-2.0f, 0.0f, -1.0f};
   grid.half_count = 5;
   f.grids.push_back(grid);
-  AxisTriad world;
+  renderer::AxisTriad world;
   world.length = 1.2f;
   f.triads.push_back(world);
   return f;
@@ -68,76 +68,78 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 
 /// Renderers by size and antialiasing, alive until main() ends (destroyed before Mesa's own exit
 /// handlers run).
-using RendererKey = std::tuple<int, int, Antialiasing>;
-std::map<RendererKey, std::unique_ptr<Renderer>>& renderers() {
-  static std::map<RendererKey, std::unique_ptr<Renderer>> cache;
+using RendererKey = std::tuple<int, int, renderer::Antialiasing>;
+std::map<RendererKey, std::unique_ptr<renderer::Renderer>>& renderers() {
+  static std::map<RendererKey, std::unique_ptr<renderer::Renderer>> cache;
   return cache;
 }
 
 /// Benchmark argument → antialiasing: 0 = the default (2 × 2 supersampling), 1 = 4× MSAA (the
 /// previous default, the baseline).
-Antialiasing antialiasingArg(std::int64_t arg) {
-  return arg == 0 ? Antialiasing::kSupersample : Antialiasing::kMultisample;
+renderer::Antialiasing antialiasingArg(std::int64_t arg) {
+  return arg == 0 ? renderer::Antialiasing::kSupersample : renderer::Antialiasing::kMultisample;
 }
 
-Renderer& rendererFor(int w, int h, Antialiasing aa = Antialiasing::kSupersample) {
+renderer::Renderer& rendererFor(int w, int h,
+                                renderer::Antialiasing aa = renderer::Antialiasing::kSupersample) {
   auto& r = renderers()[{w, h, aa}];
   if (!r) {
-    auto created = Renderer::create(w, h, 4, GlBackend::kAuto, aa);
+    auto created = renderer::Renderer::create(w, h, 4, renderer::GlBackend::kAuto, aa);
     if (!created) {
       std::fprintf(stderr, "%s\n", created.error().message.c_str());
       std::exit(1);
     }
-    r = std::make_unique<Renderer>(std::move(*created));
+    r = std::make_unique<renderer::Renderer>(std::move(*created));
   }
   return *r;
 }
 
 /// Pools by size and whether they encode PNGs on their threads (as `dqanim render` does; one
 /// renderer per core, the default), alive until main() ends.
-std::map<std::tuple<int, int, bool>, std::unique_ptr<RenderPool>>& pools() {
-  static std::map<std::tuple<int, int, bool>, std::unique_ptr<RenderPool>> cache;
+std::map<std::tuple<int, int, bool>, std::unique_ptr<renderer::RenderPool>>& pools() {
+  static std::map<std::tuple<int, int, bool>, std::unique_ptr<renderer::RenderPool>> cache;
   return cache;
 }
 
-RenderPool& poolFor(int w, int h, bool encode = false) {
+renderer::RenderPool& poolFor(int w, int h, bool encode = false) {
   auto& p = pools()[{w, h, encode}];
   if (!p) {
-    RenderPoolOptions options;
+    renderer::RenderPoolOptions options;
     options.width = w;
     options.height = h;
     if (encode) {
-      options.after_render = [](RenderedFrame& frame) -> Result<void> {
-        auto png = encodePng(frame.image, FrameWriterOptions{}.png);
+      options.after_render = [](renderer::RenderedFrame& frame) -> Result<void> {
+        auto png = image::encodePng(frame.image, image::FrameWriterOptions{}.png);
         if (!png) return png.error();
         frame.bytes = std::move(*png);
         return {};
       };
     }
-    auto created = RenderPool::create(options);
+    auto created = renderer::RenderPool::create(options);
     if (!created) {
       std::fprintf(stderr, "%s\n", created.error().message.c_str());
       std::exit(1);
     }
-    p = std::make_unique<RenderPool>(std::move(*created));
+    p = std::make_unique<renderer::RenderPool>(std::move(*created));
   }
   return *p;
 }
 
 /// The pose of the reference job's frame i.
-glm::mat4 helixFramePose(int i) { return toGlm(helixPose(kTwoPi * i / (kFrames - 1))); }
+glm::mat4 helixFramePose(int i) { return preview::toGlm(helixPose(kTwoPi * i / (kFrames - 1))); }
 
 /// A reference job frame with the cube at `pose`: base frame, the trail so far (`pose` appended
 /// to it), the cube and its moving frame.
-Frame helixFrame(const glm::mat4& pose, MeshHandle cube, Polyline& trail) {
-  Frame f = baseFrame();
+renderer::Frame helixFrame(const glm::mat4& pose, renderer::MeshHandle cube,
+                           renderer::Polyline& trail) {
+  renderer::Frame f = baseFrame();
   trail.points.emplace_back(pose[3]);
   f.polylines.push_back(trail);
-  MeshInstance body;
+  renderer::MeshInstance body;
   body.mesh = cube;
   body.world_from_body = pose;
   f.meshes.push_back(body);
-  AxisTriad moving;
+  renderer::AxisTriad moving;
   moving.world_from_frame = pose;
   moving.length = 1.6f;
   f.triads.push_back(moving);
@@ -145,18 +147,18 @@ Frame helixFrame(const glm::mat4& pose, MeshHandle cube, Polyline& trail) {
 }
 
 /// The frame writer of one run of the reference job (writing into `dir`, or nothing).
-Result<FrameWriter> jobWriter(const std::filesystem::path& dir, bool write) {
-  FrameWriterOptions options;
+Result<image::FrameWriter> jobWriter(const std::filesystem::path& dir, bool write) {
+  image::FrameWriterOptions options;
   options.directory = dir;
   options.frame_count = kFrames;
   options.write = write;
-  return FrameWriter::create(options);
+  return image::FrameWriter::create(options);
 }
 
 /// The whole reference job per iteration: 120 poses, frames, PNGs (when `write`).
 void helixJob(benchmark::State& state, bool write) {
-  Renderer& renderer = rendererFor(640, 480, antialiasingArg(state.range(0)));
-  const MeshHandle cube = *renderer.addMesh(makeCube(2.0f));
+  renderer::Renderer& renderer = rendererFor(640, 480, antialiasingArg(state.range(0)));
+  const renderer::MeshHandle cube = *renderer.addMesh(renderer::makeCube(2.0f));
   const auto dir = std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
   double pose_s = 0, draw_s = 0, readback_s = 0, encode_s = 0, write_s = 0, wait_s = 0;
   std::uint64_t bytes = 0;
@@ -166,14 +168,14 @@ void helixJob(benchmark::State& state, bool write) {
       state.SkipWithError(writer.error().message.c_str());
       return;
     }
-    Polyline trail;
+    renderer::Polyline trail;
     trail.colour = {0.15f, 0.3f, 0.75f};
     for (int i = 0; i < kFrames; ++i) {
       const Clock::time_point t0 = Clock::now();
       const glm::mat4 pose = helixFramePose(i);
       pose_s += seconds(t0, Clock::now());
-      const Frame f = helixFrame(pose, cube, trail);
-      Image image = writer->takeRecycledImage();
+      const renderer::Frame f = helixFrame(pose, cube, trail);
+      image::Image image = writer->takeRecycledImage();
       if (auto ok = renderer.renderInto(f, image); !ok) {
         state.SkipWithError(ok.error().message.c_str());
         return;
@@ -225,10 +227,10 @@ BENCHMARK(BM_HelixJobNoWrite)
 void BM_HelixJobPool(benchmark::State& state) {
   const bool write = state.range(0) != 0;
   const bool fresh = state.range(0) == 1;
-  RenderPool& pool = poolFor(640, 480, write);
-  static std::map<bool, MeshHandle> cubes;
-  if (!cubes.count(write)) cubes[write] = *pool.addMesh(makeCube(2.0f));
-  const MeshHandle cube = cubes[write];
+  renderer::RenderPool& pool = poolFor(640, 480, write);
+  static std::map<bool, renderer::MeshHandle> cubes;
+  if (!cubes.count(write)) cubes[write] = *pool.addMesh(renderer::makeCube(2.0f));
+  const renderer::MeshHandle cube = cubes[write];
   const auto dir = std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
   double draw_s = 0, readback_s = 0, encode_s = 0;
   for (auto _ : state) {
@@ -242,8 +244,8 @@ void BM_HelixJobPool(benchmark::State& state) {
       state.SkipWithError(writer.error().message.c_str());
       return;
     }
-    std::vector<Image> spare;
-    const auto consume = [&](RenderedFrame& done) {
+    std::vector<image::Image> spare;
+    const auto consume = [&](renderer::RenderedFrame& done) {
       draw_s += done.timings.draw_s;
       readback_s += done.timings.readback_s;
       auto ok = writer->submitEncoded(static_cast<int>(done.tag), std::move(done.bytes),
@@ -251,10 +253,10 @@ void BM_HelixJobPool(benchmark::State& state) {
       spare.push_back(std::move(done.image));
       return ok;
     };
-    Polyline trail;
+    renderer::Polyline trail;
     trail.colour = {0.15f, 0.3f, 0.75f};
     for (int i = 0; i < kFrames; ++i) {
-      Image image;
+      image::Image image;
       if (!spare.empty()) {
         image = std::move(spare.back());
         spare.pop_back();
@@ -302,14 +304,14 @@ BENCHMARK(BM_HelixJobPool)
 /// range 2 as antialiasingArg().
 void BM_SteadyFrame(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  Renderer& renderer = rendererFor(w, h, antialiasingArg(state.range(2)));
-  auto cube = renderer.addMesh(makeCube(2.0f));
-  Frame f = baseFrame();
-  MeshInstance body;
+  renderer::Renderer& renderer = rendererFor(w, h, antialiasingArg(state.range(2)));
+  auto cube = renderer.addMesh(renderer::makeCube(2.0f));
+  renderer::Frame f = baseFrame();
+  renderer::MeshInstance body;
   body.mesh = *cube;
-  body.world_from_body = toGlm(helixPose(1.0));
+  body.world_from_body = preview::toGlm(helixPose(1.0));
   f.meshes.push_back(body);
-  Image image;
+  image::Image image;
   (void)renderer.renderInto(f, image);  // warm-up: shader compilation
   double draw_s = 0, readback_s = 0;
   for (auto _ : state) {
@@ -327,18 +329,18 @@ void BM_SteadyFrame(benchmark::State& state) {
 /// renderer busy).
 void BM_SteadyFramePool(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  RenderPool& pool = poolFor(w, h);
-  static std::map<std::pair<int, int>, MeshHandle> cubes;
-  if (!cubes.count({w, h})) cubes[{w, h}] = *pool.addMesh(makeCube(2.0f));
-  Frame f = baseFrame();
-  MeshInstance body;
+  renderer::RenderPool& pool = poolFor(w, h);
+  static std::map<std::pair<int, int>, renderer::MeshHandle> cubes;
+  if (!cubes.count({w, h})) cubes[{w, h}] = *pool.addMesh(renderer::makeCube(2.0f));
+  renderer::Frame f = baseFrame();
+  renderer::MeshInstance body;
   body.mesh = cubes[{w, h}];
-  body.world_from_body = toGlm(helixPose(1.0));
+  body.world_from_body = preview::toGlm(helixPose(1.0));
   f.meshes.push_back(body);
-  std::vector<Image> spare(static_cast<std::size_t>(pool.renderers()) + 1);
+  std::vector<image::Image> spare(static_cast<std::size_t>(pool.renderers()) + 1);
   std::uint64_t n = 0;
   for (auto _ : state) {
-    Image image = std::move(spare[n % spare.size()]);
+    image::Image image = std::move(spare[n % spare.size()]);
     auto done = pool.submit(n, f, std::move(image));
     if (done && *done) spare[n % spare.size()] = std::move((*done)->image);
     ++n;
@@ -367,20 +369,22 @@ BENCHMARK(BM_SteadyFrame)
 /// outlines (range 2); range 3 as antialiasingArg().
 void BM_Icosphere81920(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
-  const Antialiasing aa = antialiasingArg(state.range(3));
-  Renderer& renderer = rendererFor(w, h, aa);
-  static std::map<RendererKey, MeshHandle> spheres;
-  if (!spheres.count({w, h, aa})) spheres[{w, h, aa}] = *renderer.addMesh(makeIcosphere(1.0f, 6));
-  Frame f = baseFrame();
-  MeshInstance body;
+  const renderer::Antialiasing aa = antialiasingArg(state.range(3));
+  renderer::Renderer& renderer = rendererFor(w, h, aa);
+  static std::map<RendererKey, renderer::MeshHandle> spheres;
+  if (!spheres.count({w, h, aa}))
+    spheres[{w, h, aa}] = *renderer.addMesh(renderer::makeIcosphere(1.0f, 6));
+  renderer::Frame f = baseFrame();
+  renderer::MeshInstance body;
   body.mesh = spheres[{w, h, aa}];
   body.outline = state.range(2) != 0;
   f.meshes.push_back(body);
-  Image image;
+  image::Image image;
   int i = 0;
   double draw_s = 0, readback_s = 0;
   for (auto _ : state) {
-    f.meshes[0].world_from_body = toGlm(helixPose(kTwoPi * (i++ % kFrames) / (kFrames - 1)));
+    f.meshes[0].world_from_body =
+        preview::toGlm(helixPose(kTwoPi * (i++ % kFrames) / (kFrames - 1)));
     (void)renderer.renderInto(f, image);
     draw_s += renderer.lastTimings().draw_s;
     readback_s += renderer.lastTimings().readback_s;
@@ -400,14 +404,14 @@ BENCHMARK(BM_Icosphere81920)
     ->UseRealTime();
 
 /// One rendered 640×480 helix frame, for the encoder comparisons.
-const Image& sampleFrame() {
-  static Image image = [] {
-    Renderer& renderer = rendererFor(640, 480);
-    auto cube = renderer.addMesh(makeCube(2.0f));
-    Frame f = baseFrame();
-    MeshInstance body;
+const image::Image& sampleFrame() {
+  static image::Image image = [] {
+    renderer::Renderer& renderer = rendererFor(640, 480);
+    auto cube = renderer.addMesh(renderer::makeCube(2.0f));
+    renderer::Frame f = baseFrame();
+    renderer::MeshInstance body;
     body.mesh = *cube;
-    body.world_from_body = toGlm(helixPose(2.0));
+    body.world_from_body = preview::toGlm(helixPose(2.0));
     f.meshes.push_back(body);
     return *renderer.render(f);
   }();
@@ -415,7 +419,7 @@ const Image& sampleFrame() {
 }
 
 void BM_EncodeStbDefault(benchmark::State& state) {  // the baseline
-  const Image& image = sampleFrame();
+  const image::Image& image = sampleFrame();
   int size = 0;
   for (auto _ : state) {
     int length = 0;
@@ -429,10 +433,10 @@ void BM_EncodeStbDefault(benchmark::State& state) {  // the baseline
 BENCHMARK(BM_EncodeStbDefault)->Unit(benchmark::kMillisecond);
 
 void BM_EncodeSpng(benchmark::State& state) {  // dqanim's encoder with its defaults
-  const Image& image = sampleFrame();
+  const image::Image& image = sampleFrame();
   std::size_t size = 0;
   for (auto _ : state) {
-    auto png = encodePng(image);
+    auto png = image::encodePng(image);
     size = png->size();
     benchmark::DoNotOptimize(png->data());
   }

@@ -58,13 +58,13 @@ class DiffCommandTest : public ::testing::Test {
     return run;
   }
   std::string path(const std::string& name) { return (dir_ / name).string(); }
-  void put(const std::string& name, const Image& image) {
+  void put(const std::string& name, const image::Image& image) {
     std::filesystem::create_directories((dir_ / name).parent_path());
-    ASSERT_TRUE(writePng(dir_ / name, image).ok());
+    ASSERT_TRUE(image::writePng(dir_ / name, image).ok());
   }
-  static Image base() { return test::solidImage(16, 12, 3, {40, 50, 60, 255}); }
-  static Image onePixelOff(int amount) {
-    Image image = base();
+  static image::Image base() { return test::solidImage(16, 12, 3, {40, 50, 60, 255}); }
+  static image::Image onePixelOff(int amount) {
+    image::Image image = base();
     image.pixel(5, 4)[0] = static_cast<std::uint8_t>(40 + amount);
     return image;
   }
@@ -172,7 +172,7 @@ TEST_F(DiffCommandTest, DirectoryDiffWritesOneImagePerFailingFrame) {
   EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
   EXPECT_EQ(test::directoryEntries(dir_ / "diffs"), std::vector<std::string>{"f1.png"});
   EXPECT_THAT(run.out, HasSubstr("diff image: " + path("diffs/f1.png")));
-  auto diff_image = readPng(dir_ / "diffs" / "f1.png");
+  auto diff_image = image::readPng(dir_ / "diffs" / "f1.png");
   ASSERT_TRUE(diff_image.ok());
   EXPECT_EQ(diff_image->pixel(5, 4)[0], 255);
   EXPECT_EQ(diff_image->pixel(5, 4)[1], 0);
@@ -184,7 +184,7 @@ TEST_F(DiffCommandTest, SingleFileDiffImageIsWrittenOnlyWhenDifferent) {
   EXPECT_EQ(diff({path("a.png"), path("a.png"), "--diff", path("same.png")}).exit_code, 0);
   EXPECT_FALSE(std::filesystem::exists(dir_ / "same.png"));
   EXPECT_EQ(diff({path("a.png"), path("b.png"), "--diff", path("d.png")}).exit_code, 1);
-  auto diff_image = readPng(dir_ / "d.png");
+  auto diff_image = image::readPng(dir_ / "d.png");
   ASSERT_TRUE(diff_image.ok());
   EXPECT_EQ(diff_image->pixel(5, 4)[0], 255);
   EXPECT_EQ(diff_image->pixel(0, 0)[0], diff_image->pixel(0, 0)[1]) << "faded grey elsewhere";
@@ -252,11 +252,11 @@ TEST_F(DiffCommandTest, JsonReportsUnusableInputAsError) {
 
 TEST_F(DiffCommandTest, IgnoreAaFlagReachesTheComparison) {
   // A vertical edge between two flat areas whose edge column changes shade: anti-aliasing.
-  Image a = test::solidImage(12, 8, 3, {20, 20, 20, 255});
+  image::Image a = test::solidImage(12, 8, 3, {20, 20, 20, 255});
   for (int y = 0; y < 8; ++y) {
     for (int x = 6; x < 12; ++x) std::fill_n(a.pixel(x, y), 3, std::uint8_t{220});
   }
-  Image b = a;
+  image::Image b = a;
   for (int y = 0; y < 8; ++y) {
     std::fill_n(a.pixel(5, y), 3, std::uint8_t{80});
     std::fill_n(b.pixel(5, y), 3, std::uint8_t{160});

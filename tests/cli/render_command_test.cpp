@@ -33,7 +33,7 @@ class RenderCommandTest : public ::testing::Test {
   void expectCompleteFrames(const fs::path& dir, int width, int height) {
     for (const std::string& name : test::fileNames(dir)) {
       ASSERT_EQ(name.rfind("frame_", 0), 0u) << "unexpected file " << name;
-      auto image = readPng(dir / name);
+      auto image = image::readPng(dir / name);
       ASSERT_TRUE(image.ok()) << name << ": " << image.error().message;
       EXPECT_EQ(image->width, width);
       EXPECT_EQ(image->height, height);
@@ -53,7 +53,7 @@ TEST_P(ExampleSceneTest, RendersSmall) {
               ElementsAre("frame_0000.png", "frame_0001.png", "frame_0002.png"));
   expectCompleteFrames(dir_ / "frames", 64, 48);
   // Something besides the background was drawn.
-  auto image = readPng(dir_ / "frames" / "frame_0001.png");
+  auto image = image::readPng(dir_ / "frames" / "frame_0001.png");
   ASSERT_TRUE(image.ok());
   int non_white = 0;
   for (std::uint8_t v : image->pixels) non_white += v < 250;
@@ -193,7 +193,7 @@ TEST_F(RenderCommandTest, VideoPipesRawFramesToFfmpeg) {
   ASSERT_TRUE(fs::exists(dir_ / "v.gif"));
   EXPECT_EQ(fs::file_size(dir_ / "v.gif"), 3u * 64 * 48 * 3);
   // The piped bytes are the frames' pixels.
-  auto frame1 = readPng(dir_ / "f" / "frame_0001.png");
+  auto frame1 = image::readPng(dir_ / "f" / "frame_0001.png");
   ASSERT_TRUE(frame1.ok());
   const auto video = test::readBytes(dir_ / "v.gif");
   EXPECT_TRUE(
@@ -221,7 +221,7 @@ TEST_F(RenderCommandTest, StrobeWritesOnePng) {
   const test::CliRun r = run({"strobe", "-n", "4", "--size", "80x60", "-q"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(test::fileNames(dir_ / "out"), ElementsAre("helix_cube_strobe.png"));
-  auto image = readPng(dir_ / "out" / "helix_cube_strobe.png");
+  auto image = image::readPng(dir_ / "out" / "helix_cube_strobe.png");
   ASSERT_TRUE(image.ok());
   EXPECT_EQ(image->width, 80);
   EXPECT_EQ(image->height, 60);
@@ -261,8 +261,8 @@ TEST_F(RenderCommandTest, PngSmallIsZlibWithTheSamePixels) {
   ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "small", "--png", "small"})).exit_code,
             0);
   for (const char* name : {"frame_0000.png", "frame_0001.png"}) {
-    auto fast = readPng(dir_ / "fast" / name);
-    auto zlib = readPng(dir_ / "small" / name);
+    auto fast = image::readPng(dir_ / "fast" / name);
+    auto zlib = image::readPng(dir_ / "small" / name);
     ASSERT_TRUE(fast.ok() && zlib.ok());
     EXPECT_EQ(fast->pixels, zlib->pixels) << name;
     EXPECT_LT(fs::file_size(dir_ / "small" / name), fs::file_size(dir_ / "fast" / name)) << name;

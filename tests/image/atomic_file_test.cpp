@@ -11,7 +11,7 @@
 
 #include "image/image_test_support.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 namespace {
 
 using ::testing::HasSubstr;
@@ -152,4 +152,4 @@ TEST(WriteFileAtomically, RelativePathInTheCurrentDirectory) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::image

@@ -11,7 +11,7 @@
 
 #include "dqanim/common/bounded_queue.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 namespace {
 
 std::filesystem::path freshDirectory(const std::string& name) {
@@ -160,4 +160,4 @@ TEST(FrameWriter, AnUnencodableFrameIsAnErrorNamingTheFile) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::image

@@ -11,7 +11,7 @@
 #include "dqanim/image/png.hpp"
 #include "image/image_test_support.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 namespace {
 
 using ::testing::ElementsAre;
@@ -427,4 +427,4 @@ TEST_F(CompareDirectoriesTest, HiddenFilesAreIgnored) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::image

@@ -162,8 +162,8 @@ inline std::vector<std::uint8_t> makePng(
 }
 
 /// Random pixels (seeded).
-inline Image randomImage(int width, int height, int channels, std::uint32_t seed) {
-  Image image(width, height, channels);
+inline image::Image randomImage(int width, int height, int channels, std::uint32_t seed) {
+  image::Image image(width, height, channels);
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> byte(0, 255);
   for (auto& v : image.pixels) v = static_cast<std::uint8_t>(byte(rng));
@@ -171,8 +171,9 @@ inline Image randomImage(int width, int height, int channels, std::uint32_t seed
 }
 
 /// An image filled with one colour (channels taken from `rgba` in order).
-inline Image solidImage(int width, int height, int channels, std::array<std::uint8_t, 4> rgba) {
-  Image image(width, height, channels);
+inline image::Image solidImage(int width, int height, int channels,
+                               std::array<std::uint8_t, 4> rgba) {
+  image::Image image(width, height, channels);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       for (int c = 0; c < channels; ++c) image.pixel(x, y)[c] = rgba[static_cast<std::size_t>(c)];

@@ -8,7 +8,7 @@
 #include "image/allocation_tracker.hpp"
 #include "image/image_test_support.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 namespace {
 
 using test::makePng;
@@ -384,4 +384,4 @@ TEST(PngDecode, RandomlyMutatedFilesNeverCrash) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::image

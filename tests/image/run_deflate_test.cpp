@@ -9,7 +9,7 @@
 #include "dqanim/image/png.hpp"
 #include "image/image_test_support.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 namespace {
 
 const PngEncodeOptions kRuns{.compressor = PngCompressor::kRuns};
@@ -90,4 +90,4 @@ TEST(RunDeflate, TheZlibStreamInflatesWithZlibAndIsDeterministic) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::image

@@ -10,7 +10,7 @@
 namespace dqanim {
 namespace {
 
-using testing::SeededRandom;
+using test::SeededRandom;
 using Vec3 = Eigen::Vector3d;
 using Mat4 = Eigen::Matrix4d;
 using DQ = DualQuaterniond;

@@ -11,7 +11,7 @@
 namespace dqanim {
 namespace {
 
-using testing::SeededRandom;
+using test::SeededRandom;
 using Vec3 = Eigen::Vector3d;
 using Quat = Quaterniond;
 using DQ = DualQuaterniond;

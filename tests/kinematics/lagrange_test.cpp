@@ -11,7 +11,7 @@
 namespace dqanim {
 namespace {
 
-using testing::SeededRandom;
+using test::SeededRandom;
 using Vec3 = Eigen::Vector3d;
 
 /// Def. 5.2 literally: Σ_j x_j Π_{k≠j} (t − t_k)/(t_j − t_k).

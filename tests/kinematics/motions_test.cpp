@@ -12,7 +12,7 @@
 namespace dqanim {
 namespace {
 
-using testing::SeededRandom;
+using test::SeededRandom;
 using Vec3 = Eigen::Vector3d;
 using DQ = DualQuaterniond;
 

@@ -10,7 +10,7 @@
 namespace dqanim {
 namespace {
 
-using testing::SeededRandom;
+using test::SeededRandom;
 using Vec3 = Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 

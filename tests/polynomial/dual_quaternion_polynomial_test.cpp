@@ -10,8 +10,8 @@
 namespace dqanim {
 namespace {
 
-using testing::dq;
-using testing::SeededRandom;
+using test::dq;
+using test::SeededRandom;
 
 DualQuaternionPolynomiald randomPolynomial(SeededRandom& random, int degree) {
   std::vector<DualQuaterniond> c;
@@ -50,9 +50,9 @@ TEST(DualQuaternionPolynomial, SumDifferenceScalarAndFromLinearFactors) {
     EXPECT_DQ_NEAR(d[k], a[k] - bk, 1e-15);
     EXPECT_DQ_NEAR((a * 2.5)[k], a[k] * 2.5, 0.0);
   }
-  const std::vector<DualQuaterniond> h = {testing::randomRotationQuaternion(random),
-                                          testing::randomRotationQuaternion(random),
-                                          testing::randomRotationQuaternion(random)};
+  const std::vector<DualQuaterniond> h = {test::randomRotationQuaternion(random),
+                                          test::randomRotationQuaternion(random),
+                                          test::randomRotationQuaternion(random)};
   const DualQuaternionPolynomiald expected = linear(h[0]) * linear(h[1]) * linear(h[2]);
   EXPECT_LT(DualQuaternionPolynomiald::fromLinearFactors(h).maxCoefficientDifference(expected),
             1e-14);
@@ -86,7 +86,7 @@ TEST(DualQuaternionPolynomial, NormPolynomialIsMultiplicativeAndEqualsPPStar) {
 
 TEST(DualQuaternionPolynomial, StudyResidualVanishesForProductsOfRotationQuaternions) {
   SeededRandom random;
-  const auto h = testing::randomRotationQuaternions(random, 4);
+  const auto h = test::randomRotationQuaternions(random, 4);
   const NormPolynomial<double> n = DualQuaternionPolynomiald::fromLinearFactors(h).normPolynomial();
   EXPECT_LT(n.relativeResidual(), 1e-14);
   // A random polynomial is off the Study quadric and says so.
@@ -94,7 +94,7 @@ TEST(DualQuaternionPolynomial, StudyResidualVanishesForProductsOfRotationQuatern
 }
 
 TEST(DualQuaternionPolynomial, PrimalAndDualParts) {
-  const DualQuaternionPolynomiald p = testing::example624();
+  const DualQuaternionPolynomiald p = test::example624();
   EXPECT_DQ_NEAR(p.primalPart()[0], dq(-1, 1, 0, 2, 0, 0, 0, 0), 0.0);
   EXPECT_DQ_NEAR(p.dualPart()[0], dq(-2, 0, -1, -1, 0, 0, 0, 0), 0.0);
   const DualQuaternionPolynomiald e =
@@ -135,7 +135,7 @@ TEST(DualQuaternionPolynomial, RightDivisionByMonicDualQuaternionPolynomial) {
 TEST(DualQuaternionPolynomial, RightDivisionByRealQuadraticGivesThesisRemainder) {
   // Example 6.24, P mod (t² + 2): R1 = −1 + (1 − ε)i + (ε − 1)j − 2(1 + ε)k,
   // R0 = −3 − 2ε + i − εj + (2 − ε)k (checked by expanding Q M + R).
-  const DualQuaternionPolynomiald p = testing::example624();
+  const DualQuaternionPolynomiald p = test::example624();
   const RightDivision<double> r = p.rightDivideByReal(RealPolynomiald::quadratic(2.0, 0.0));
   EXPECT_DQ_NEAR(r.remainder[1], dq(-1, 1, -1, -2, 0, -1, 1, -2), 1e-15);
   EXPECT_DQ_NEAR(r.remainder[0], dq(-3, 1, 0, 2, -2, 0, -1, -1), 1e-15);
@@ -149,7 +149,7 @@ TEST(DualQuaternionPolynomial, RightDivisionByRealQuadraticGivesThesisRemainder)
 
 TEST(DualQuaternionPolynomial, RightEvaluationVanishesExactlyAtRightFactors) {
   SeededRandom random;
-  const auto h = testing::randomRotationQuaternions(random, 3);
+  const auto h = test::randomRotationQuaternions(random, 3);
   const DualQuaternionPolynomiald p = DualQuaternionPolynomiald::fromLinearFactors(h);
   // (t − H_3) is a right factor: P(H_3) = 0 (Lemma 6.17); H_1 is not (Opomba 6.14).
   EXPECT_LT(p.evaluateRight(h[2]).coefficients().cwiseAbs().maxCoeff(), 1e-13);
@@ -164,14 +164,14 @@ TEST(DualQuaternionPolynomial, RightEvaluationVanishesExactlyAtRightFactors) {
 }
 
 TEST(DualQuaternionPolynomial, HomogeneousEvaluation) {
-  const DualQuaternionPolynomiald p = testing::example624();
+  const DualQuaternionPolynomiald p = test::example624();
   const double t = 0.7;
   EXPECT_DQ_NEAR(p.evaluateHomogeneous(t * 2.0, 2.0), p(t) * 4.0, 1e-14);
   EXPECT_DQ_NEAR(p.evaluateHomogeneous(-3.0, 0.0), p.leading() * 9.0, 0.0);
 }
 
 TEST(DualQuaternionPolynomialDeathTest, RightDivisionRequiresAMonicDivisor) {
-  const DualQuaternionPolynomiald p = testing::example624();
+  const DualQuaternionPolynomiald p = test::example624();
   EXPECT_DEATH(static_cast<void>(p.rightDivide(p * 2.0)),
                "dqanim::DualQuaternionPolynomial::rightDivide\\(\\): the divisor is not monic");
 }

@@ -13,8 +13,8 @@
 namespace dqanim {
 namespace {
 
-using testing::dq;
-using testing::SeededRandom;
+using test::dq;
+using test::SeededRandom;
 
 /// Index of the quadratic factor M = t² − 2 h0 t + |H_1|² of the rotation quaternion h.
 int quadraticIndexOf(const MotionPolynomialAnalysis<double>& a, const DualQuaterniond& h) {
@@ -39,7 +39,7 @@ double expansionError(const std::vector<DualQuaterniond>& factors,
 }
 
 TEST(Factorization, Example624BothFactorizationsExpandToP) {
-  const DualQuaternionPolynomiald p = testing::example624();
+  const DualQuaternionPolynomiald p = test::example624();
   const MotionPolynomialAnalysis<double> a = analyzeMotionPolynomial(p);
   ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable) << a.reason;
   EXPECT_TRUE(a.generic);
@@ -96,7 +96,7 @@ TEST(Factorization, Example624BothFactorizationsExpandToP) {
 TEST(Factorization, RandomGenericPolynomialsAllOrderingsReproduceP) {
   SeededRandom random;
   for (int n = 1; n <= 8; ++n) {
-    const std::vector<DualQuaterniond> h = testing::randomRotationQuaternions(random, n);
+    const std::vector<DualQuaterniond> h = test::randomRotationQuaternions(random, n);
     const DualQuaternionPolynomiald p = DualQuaternionPolynomiald::fromLinearFactors(h);
     const MotionPolynomialAnalysis<double> a = analyzeMotionPolynomial(p);
     ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable) << "n = " << n << ": " << a.reason;
@@ -146,7 +146,7 @@ TEST(Factorization, RandomGenericPolynomialsAllOrderingsReproduceP) {
 TEST(Factorization, LimitReturnsTheFirstOrderings) {
   SeededRandom random(7);
   const auto p =
-      DualQuaternionPolynomiald::fromLinearFactors(testing::randomRotationQuaternions(random, 4));
+      DualQuaternionPolynomiald::fromLinearFactors(test::randomRotationQuaternions(random, 4));
   const auto a = analyzeMotionPolynomial(p);
   ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable);
   const auto all = factorizeAll(a);
@@ -157,7 +157,7 @@ TEST(Factorization, LimitReturnsTheFirstOrderings) {
 }
 
 TEST(Factorization, InOrderRejectsBadOrders) {
-  const auto a = analyzeMotionPolynomial(testing::example624());
+  const auto a = analyzeMotionPolynomial(test::example624());
   EXPECT_EQ(
       factorizeInOrder(a, {0}).error().message,
       "the order has 1 entries but the polynomial has 2 quadratic factors (with multiplicity)");
@@ -170,11 +170,11 @@ TEST(Factorization, InOrderRejectsBadOrders) {
 TEST(Factorization, RepeatedQuadraticFactorsStillFactorOncePerDistinctOrdering) {
   SeededRandom random(11);
   // H_1 and H_2 share M = t² − 2 h0 t + h0² + |h|² but have different axes: PP* = M² N.
-  const DualQuaterniond g1 = testing::randomRotationQuaternion(random);
+  const DualQuaterniond g1 = test::randomRotationQuaternion(random);
   const Eigen::Vector3d v = random.rotation().vec().normalized() * g1.primal().vec().norm();
   const Eigen::Vector3d c = random.vector();
   const DualQuaterniond g2(Quaterniond(g1.primal().w(), v), Quaterniond::pure(c.cross(v)));
-  const DualQuaterniond g3 = testing::randomRotationQuaternion(random);
+  const DualQuaterniond g3 = test::randomRotationQuaternion(random);
   const auto p =
       DualQuaternionPolynomiald::fromLinearFactors(std::vector<DualQuaterniond>{g1, g2, g3});
   const auto a = analyzeMotionPolynomial(p);
@@ -195,7 +195,7 @@ TEST(Factorization, RepeatedQuadraticFactorsStillFactorOncePerDistinctOrdering) 
 TEST(Factorization, RealQuadraticFactorOfThePrimalPartIsRefusedByName) {
   SeededRandom random(3);
   // P = (t² + 1)(t − H): the primal part has the real factor t² + 1.
-  const auto h = testing::randomRotationQuaternion(random);
+  const auto h = test::randomRotationQuaternion(random);
   const auto p = DualQuaternionPolynomiald::fromReal(RealPolynomiald::quadratic(1.0, 0.0)) *
                  DualQuaternionPolynomiald::fromLinearFactors(std::vector<DualQuaterniond>{h});
   const auto a = analyzeMotionPolynomial(p);
@@ -206,7 +206,7 @@ TEST(Factorization, RealQuadraticFactorOfThePrimalPartIsRefusedByName) {
 
 TEST(Factorization, RealLinearFactorOfThePrimalPartIsRefusedByName) {
   SeededRandom random(4);
-  const auto h = testing::randomRotationQuaternions(random, 2);
+  const auto h = test::randomRotationQuaternions(random, 2);
   const auto p = DualQuaternionPolynomiald::fromReal(RealPolynomiald({-2.0, 1.0})) *
                  DualQuaternionPolynomiald::fromLinearFactors(h);
   const auto a = analyzeMotionPolynomial(p);
@@ -251,7 +251,7 @@ TEST(Factorization, TripleRepeatedFactorWithoutRealPrimalFactorIsMergedAndFactor
 }
 
 TEST(Factorization, OffTheStudyQuadricIsNotAMotionPolynomial) {
-  DualQuaternionPolynomiald p = testing::example624();
+  DualQuaternionPolynomiald p = test::example624();
   std::vector<DualQuaterniond> c = p.coefficients();
   c[0] = c[0] + dq(0, 0, 0, 0, 0.5, 0, 0, 0);
   const auto a = analyzeMotionPolynomial(DualQuaternionPolynomiald(c));
@@ -269,7 +269,7 @@ TEST(Factorization, NonInvertibleLeadingCoefficientIsNotAMotionPolynomial) {
 
 TEST(Factorization, NearlyEqualQuadraticFactorsReportReducedAccuracy) {
   SeededRandom random(5);
-  const DualQuaterniond g1 = testing::randomRotationQuaternion(random);
+  const DualQuaterniond g1 = test::randomRotationQuaternion(random);
   // g2 has nearly the quadratic factor of g1 (real parts 1e-5 apart), a different axis.
   const Eigen::Vector3d v = random.rotation().vec().normalized() * g1.primal().vec().norm();
   const DualQuaterniond g2(Quaterniond(g1.primal().w() + 1e-5, v),
@@ -289,7 +289,7 @@ TEST(Factorization, NearlyEqualQuadraticFactorsReportReducedAccuracy) {
 
 TEST(Factorization, AxisAndAngleOfARotationQuaternion) {
   SeededRandom random(9);
-  const DualQuaterniond h = testing::randomRotationQuaternion(random);
+  const DualQuaterniond h = test::randomRotationQuaternion(random);
   const Line<double> axis = rotationAxis(h);
   EXPECT_NEAR(axis.direction.norm(), 1.0, 1e-15);
   EXPECT_NEAR(axis.direction.dot(axis.moment), 0.0, 1e-15);
@@ -321,7 +321,7 @@ TEST(Factorization, MultiplicationMatricesMatchTheProduct) {
 
 TEST(Factorization, DegreeSixteenBackwardError) {
   SeededRandom random(16);
-  const auto h = testing::randomRotationQuaternions(random, 16);
+  const auto h = test::randomRotationQuaternions(random, 16);
   const auto p = DualQuaternionPolynomiald::fromLinearFactors(h);
   const auto a = analyzeMotionPolynomial(p);
   ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable) << a.reason;

@@ -11,7 +11,7 @@
 namespace dqanim {
 namespace {
 
-using testing::SeededRandom;
+using test::SeededRandom;
 
 void expectSameLine(const Line<double>& a, const Line<double>& b, double tolerance) {
   EXPECT_LT(std::min((a.direction - b.direction).norm(), (a.direction + b.direction).norm()),
@@ -21,7 +21,7 @@ void expectSameLine(const Line<double>& a, const Line<double>& b, double toleran
 
 TEST(Linkage, OpenChainEndsAtThePoseOfP) {
   SeededRandom random;
-  const auto h = testing::randomRotationQuaternions(random, 4);
+  const auto h = test::randomRotationQuaternions(random, 4);
   const auto p = DualQuaternionPolynomiald::fromLinearFactors(h);
   const MotionPolynomialMotion motion(p);
   for (double t : {-2.0, 0.3, 5.0}) {
@@ -43,7 +43,7 @@ TEST(Linkage, OpenChainEndsAtThePoseOfP) {
 }
 
 TEST(Linkage, Example624ClosesIntoABennettLoop) {
-  const auto a = analyzeMotionPolynomial(testing::example624());
+  const auto a = analyzeMotionPolynomial(test::example624());
   const auto f = factorizeAll(a);
   ASSERT_EQ(f.size(), 2u);
   const FourBarLoop<double> home = bennettLoopAtInfinity(f[0].factors, f[1].factors);
@@ -72,7 +72,7 @@ TEST(Linkage, RandomQuadraticMotionsGiveBennettLoops) {
   SeededRandom random(22);
   for (int trial = 0; trial < 5; ++trial) {
     const auto p =
-        DualQuaternionPolynomiald::fromLinearFactors(testing::randomRotationQuaternions(random, 2));
+        DualQuaternionPolynomiald::fromLinearFactors(test::randomRotationQuaternions(random, 2));
     const auto a = analyzeMotionPolynomial(p);
     ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable);
     const auto f = factorizeAll(a);

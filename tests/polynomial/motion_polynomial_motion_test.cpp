@@ -10,10 +10,10 @@
 namespace dqanim {
 namespace {
 
-using testing::SeededRandom;
+using test::SeededRandom;
 
 TEST(MotionPolynomialMotion, PoseIsThePointMapOfTrditev611WithTheFactorOneHalf) {
-  const DualQuaternionPolynomiald p = testing::example624();
+  const DualQuaternionPolynomiald p = test::example624();
   const MotionPolynomialMotion motion(p);
   SeededRandom random;
   for (double t : {-2.0, 0.0, 0.5, 3.0}) {
@@ -36,7 +36,7 @@ TEST(MotionPolynomialMotion, PoseIsThePointMapOfTrditev611WithTheFactorOneHalf) 
 TEST(MotionPolynomialMotion, SweepCoversTheWholeClosedMotionSmoothly) {
   SeededRandom random;
   const auto p =
-      DualQuaternionPolynomiald::fromLinearFactors(testing::randomRotationQuaternions(random, 3));
+      DualQuaternionPolynomiald::fromLinearFactors(test::randomRotationQuaternions(random, 3));
   const MotionPolynomialMotion motion(p, MotionPolynomialMotion::Parametrization::kWholeMotion,
                                       2.0);
   // Both ends are t = ∞.
@@ -64,7 +64,7 @@ TEST(MotionPolynomialMotion, SweepCoversTheWholeClosedMotionSmoothly) {
 }
 
 TEST(MotionPolynomialMotionDeathTest, ZeroPeriodIsRefused) {
-  EXPECT_DEATH(MotionPolynomialMotion(testing::example624(),
+  EXPECT_DEATH(MotionPolynomialMotion(test::example624(),
                                       MotionPolynomialMotion::Parametrization::kWholeMotion, 0.0),
                "dqanim::MotionPolynomialMotion::MotionPolynomialMotion\\(\\): the period is not "
                "positive");

@@ -8,7 +8,7 @@
 #include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 #include "support/kinematics_matchers.hpp"
 
-namespace dqanim::testing {
+namespace dqanim::test {
 
 /// A random rotation quaternion H = h0 + h + ε (c × h): real part h0 ∈ [−1, 1], vector part h with
 /// |h| ∈ [0.3, 1.5] in a random direction, axis through a random point c ∈ [−1, 1]³ (so d0 = 0 and
@@ -37,4 +37,4 @@ inline DualQuaternionPolynomiald example624() {
                                     dq(1, 0, 0, 0, 0, 0, 0, 0)});
 }
 
-}  // namespace dqanim::testing
+}  // namespace dqanim::test

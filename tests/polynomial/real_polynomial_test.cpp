@@ -10,7 +10,7 @@
 namespace dqanim {
 namespace {
 
-using testing::SeededRandom;
+using test::SeededRandom;
 
 RealPolynomiald productOfQuadratics(const std::vector<std::complex<double>>& roots) {
   RealPolynomiald p({1.0});

@@ -7,7 +7,7 @@
 
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 
-namespace dqanim {
+namespace dqanim::preview {
 namespace {
 
 TEST(PoseConversion, DualQuaternionMovesPointsLikeTransformPoint) {
@@ -43,4 +43,4 @@ TEST(PoseConversion, RowMajorMatrixMatchesTheGraphicsMatrix) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::preview

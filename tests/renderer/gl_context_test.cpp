@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 void expectWorkingContext(GlContext& context, GlBackend backend) {
@@ -73,4 +73,4 @@ TEST(GlBackendNames, ParseAndPrint) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::renderer

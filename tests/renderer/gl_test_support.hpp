@@ -6,28 +6,29 @@
 #include "dqanim/renderer/frame.hpp"
 #include "dqanim/renderer/renderer.hpp"
 
-namespace dqanim::testing {
+namespace dqanim::test {
 
 /// The GL tests' usual image side.
 inline constexpr int kGlTestSize = 64;
 
-inline Result<Renderer> makeRenderer(int samples, GlBackend backend = GlBackend::kAuto,
-                                     int w = kGlTestSize, int h = kGlTestSize,
-                                     Antialiasing aa = Antialiasing::kSupersample) {
-  return Renderer::create(w, h, samples, backend, aa);
+inline Result<renderer::Renderer> makeRenderer(
+    int samples, renderer::GlBackend backend = renderer::GlBackend::kAuto, int w = kGlTestSize,
+    int h = kGlTestSize, renderer::Antialiasing aa = renderer::Antialiasing::kSupersample) {
+  return renderer::Renderer::create(w, h, samples, backend, aa);
 }
 
 /// A square mesh instance `plane` filling the view face-on (camera on +z looking at the origin),
 /// lit by ambient light alone (weight 1, no lights, no specular, no outline): a covered pixel is
 /// the colour itself.
-inline Frame ambientLitSquare(MeshHandle plane, glm::vec3 colour = glm::vec3(1.0f)) {
-  Frame f;
+inline renderer::Frame ambientLitSquare(renderer::MeshHandle plane,
+                                        glm::vec3 colour = glm::vec3(1.0f)) {
+  renderer::Frame f;
   f.lights.clear();
   f.ambient = {1.0f, 1.0f, 1.0f};
   f.camera.position = {0.0f, 0.0f, 10.0f};
   f.camera.target = {0.0f, 0.0f, 0.0f};
   f.camera.up = {0.0f, 1.0f, 0.0f};
-  MeshInstance m;
+  renderer::MeshInstance m;
   m.mesh = plane;
   m.colour = colour;
   m.specular = 0.0f;
@@ -36,10 +37,10 @@ inline Frame ambientLitSquare(MeshHandle plane, glm::vec3 colour = glm::vec3(1.0
   return f;
 }
 
-}  // namespace dqanim::testing
+}  // namespace dqanim::test
 
-/// `Renderer& var` made by testing::makeRenderer(args…), or the test is skipped with the reason.
+/// `Renderer& var` made by test::makeRenderer(args…), or the test is skipped with the reason.
 #define DQANIM_RENDERER_OR_SKIP(var, ...)                                            \
-  auto var##_result = ::dqanim::testing::makeRenderer(__VA_ARGS__);                  \
+  auto var##_result = ::dqanim::test::makeRenderer(__VA_ARGS__);                     \
   if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message; \
-  ::dqanim::Renderer& var = *var##_result
+  ::dqanim::renderer::Renderer& var = *var##_result

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <glm/geometric.hpp>
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 const std::filesystem::path kAssets = DQANIM_ASSETS_DIR;
@@ -165,4 +165,4 @@ TEST(LoadMesh, CorruptFilesAreErrorsNamingThem) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::renderer

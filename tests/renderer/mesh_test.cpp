@@ -9,7 +9,7 @@
 #include <numbers>
 #include <tuple>
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -162,4 +162,4 @@ TEST(MeshHelpers, ValidateNamesTheProblem) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::renderer

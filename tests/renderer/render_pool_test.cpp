@@ -6,15 +6,15 @@
 
 #include "test_scenes.hpp"
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 constexpr int kWidth = 96, kHeight = 72;
 
 /// Frame k of a short sequence: the everything frame with the first cube moved along the helix.
 Frame sequenceFrame(MeshHandle cube, int k) {
-  Frame f = testing::everythingFrame(cube);
-  f.meshes[0].world_from_body = testing::helixPose(0.4f * static_cast<float>(k));
+  Frame f = test::everythingFrame(cube);
+  f.meshes[0].world_from_body = test::helixPose(0.4f * static_cast<float>(k));
   return f;
 }
 
@@ -119,9 +119,9 @@ TEST(RenderPool, DefaultSizeIsOnePerCoreWithinTheCap) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::renderer
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 TEST(RenderPool, TheSharedLibraryStillWorksAfterAPoolOfOneOnItEnded) {
@@ -141,4 +141,4 @@ TEST(RenderPool, TheSharedLibraryStillWorksAfterAPoolOfOneOnItEnded) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::renderer

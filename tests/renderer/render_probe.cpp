@@ -1,4 +1,4 @@
-// Renders testing::everythingFrame() at 160×120 with 4 samples (argv[2]: "supersample", the
+// Renders test::everythingFrame() at 160×120 with 4 samples (argv[2]: "supersample", the
 // default, or "multisample") and writes the raw RGB bytes to the file named by argv[1]. The GL
 // tests run it as a child process with different LP_NUM_THREADS. 160×120 is above the height from
 // which the supersamples are averaged on two threads.
@@ -15,16 +15,17 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool multisample = argc == 3 && std::string(argv[2]) == "multisample";
-  auto renderer = dqanim::Renderer::create(
-      160, 120, 4, dqanim::GlBackend::kAuto,
-      multisample ? dqanim::Antialiasing::kMultisample : dqanim::Antialiasing::kSupersample);
+  auto renderer = dqanim::renderer::Renderer::create(
+      160, 120, 4, dqanim::renderer::GlBackend::kAuto,
+      multisample ? dqanim::renderer::Antialiasing::kMultisample
+                  : dqanim::renderer::Antialiasing::kSupersample);
   if (!renderer) {
     std::fprintf(stderr, "%s\n", renderer.error().message.c_str());
     return 1;
   }
-  auto cube = renderer->addMesh(dqanim::makeCube(2.0f));
+  auto cube = renderer->addMesh(dqanim::renderer::makeCube(2.0f));
   if (!cube) return 1;
-  auto image = renderer->render(dqanim::testing::everythingFrame(*cube));
+  auto image = renderer->render(dqanim::test::everythingFrame(*cube));
   if (!image) {
     std::fprintf(stderr, "%s\n", image.error().message.c_str());
     return 1;

@@ -16,13 +16,13 @@
 #include "gl_test_support.hpp"
 #include "test_scenes.hpp"
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
-constexpr int kSize = testing::kGlTestSize;
-using testing::makeRenderer;
+constexpr int kSize = test::kGlTestSize;
+using test::makeRenderer;
 
-std::array<std::uint8_t, 3> rgb(const Image& image, int x, int y) {
+std::array<std::uint8_t, 3> rgb(const image::Image& image, int x, int y) {
   const std::uint8_t* p = image.pixel(x, y);
   return {p[0], p[1], p[2]};
 }
@@ -205,13 +205,13 @@ TEST(Renderer, NearerBodyHidesAFartherOneWhateverTheOrder) {
 /// A face-on square, lit by ambient light only, so that a fully covered pixel is one exact
 /// colour and the background another.
 Frame faceOnSquare(MeshHandle plane) {
-  Frame f = testing::ambientLitSquare(plane);
+  Frame f = test::ambientLitSquare(plane);
   f.background = plainFrame().background;
   f.meshes[0].world_from_body = glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(0.0f, 0.0f, 1.0f));
   return f;
 }
 
-std::set<std::array<std::uint8_t, 3>> distinctColours(const Image& image) {
+std::set<std::array<std::uint8_t, 3>> distinctColours(const image::Image& image) {
   std::set<std::array<std::uint8_t, 3>> colours;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) colours.insert(rgb(image, x, y));
@@ -283,7 +283,7 @@ TEST(Renderer, FourSamplesGivePartialCoverageOnEdgesWhereOneDoesNot) {
 }
 
 /// Mean absolute difference per RGB channel (0–255) between two images of one size.
-double meanAbsoluteDifference(const Image& a, const Image& b) {
+double meanAbsoluteDifference(const image::Image& a, const image::Image& b) {
   double sum = 0.0;
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {
@@ -306,11 +306,11 @@ TEST(Renderer, SupersamplingIsAsCloseToA16SampleReferenceAsMultisampling) {
   const auto draw = [](Renderer& r) {
     auto cube = r.addMesh(makeCube(2.0f));
     EXPECT_TRUE(cube.ok());
-    auto image = r.render(testing::everythingFrame(*cube));
+    auto image = r.render(test::everythingFrame(*cube));
     EXPECT_TRUE(image.ok());
-    return image.ok() ? *image : Image();
+    return image.ok() ? *image : image::Image();
   };
-  const Image ref = draw(reference), a = draw(ss), b = draw(msaa), c = draw(aliased);
+  const image::Image ref = draw(reference), a = draw(ss), b = draw(msaa), c = draw(aliased);
   ASSERT_EQ(ref.pixels.size(), a.pixels.size());
   const double ss_error = meanAbsoluteDifference(a, ref);
   const double msaa_error = meanAbsoluteDifference(b, ref);
@@ -455,7 +455,7 @@ TEST(Renderer, RendersAreByteIdenticalAcrossCallsAndRenderers) {
   DQANIM_RENDERER_OR_SKIP(first, 4);
   auto cube = first.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok());
-  const Frame f = testing::everythingFrame(*cube);
+  const Frame f = test::everythingFrame(*cube);
   auto a = first.render(f);
   auto b = first.render(f);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -463,7 +463,7 @@ TEST(Renderer, RendersAreByteIdenticalAcrossCallsAndRenderers) {
   DQANIM_RENDERER_OR_SKIP(second, 4);
   auto cube2 = second.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube2.ok());
-  auto c = second.render(testing::everythingFrame(*cube2));
+  auto c = second.render(test::everythingFrame(*cube2));
   ASSERT_TRUE(c.ok());
   EXPECT_EQ(*a, *c);
 }
@@ -508,8 +508,8 @@ TEST(Renderer, OsmesaAndEglGiveTheSameImageOnLlvmpipe) {
   auto c1 = osmesa->addMesh(makeCube(2.0f));
   auto c2 = egl->addMesh(makeCube(2.0f));
   ASSERT_TRUE(c1.ok() && c2.ok());
-  auto a = osmesa->render(testing::everythingFrame(*c1));
-  auto b = egl->render(testing::everythingFrame(*c2));
+  auto a = osmesa->render(test::everythingFrame(*c1));
+  auto b = egl->render(test::everythingFrame(*c2));
   ASSERT_TRUE(a.ok() && b.ok());
   if (osmesa->glDescription().find("llvmpipe") == std::string::npos ||
       egl->glDescription().find("llvmpipe") == std::string::npos) {
@@ -565,4 +565,4 @@ TEST(Renderer, RemovedMeshIsNoLongerDrawable) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::renderer

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
 TEST(SampleAverage, EveryPathGivesThePortableBytes) {
@@ -46,4 +46,4 @@ TEST(SampleAverage, RoundsToNearest) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::renderer

@@ -12,14 +12,14 @@
 #include "gl_test_support.hpp"
 #include "shaders.hpp"
 
-namespace dqanim {
+namespace dqanim::renderer {
 namespace {
 
-constexpr int kSize = testing::kGlTestSize;
+constexpr int kSize = test::kGlTestSize;
 
 /// A square filling the view face-on, lit by ambient light alone.
 Frame ambientSquare(MeshHandle plane, float grey) {
-  return testing::ambientLitSquare(plane, glm::vec3(grey));
+  return test::ambientLitSquare(plane, glm::vec3(grey));
 }
 
 TEST(Shading, AmbientLightReturnsEverySrgbLevelWithinOne) {
@@ -100,4 +100,4 @@ TEST(Shading, HigherShininessGivesASmallerHighlight) {
 }
 
 }  // namespace
-}  // namespace dqanim
+}  // namespace dqanim::renderer

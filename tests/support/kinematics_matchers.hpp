@@ -12,7 +12,7 @@
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/quaternion.hpp"
 
-namespace dqanim::testing {
+namespace dqanim::test {
 
 /// The seed every randomized kinematics test uses; printed by SeededRandom so a failure can be
 /// reproduced.
@@ -82,12 +82,10 @@ template <class A, class B>
                                        << tol_expr << " = " << tolerance;
 }
 
-}  // namespace dqanim::testing
+}  // namespace dqanim::test
 
 /// EXPECT_QUAT_NEAR(a, b, tol): coefficient-wise, printing both and the difference.
-#define EXPECT_QUAT_NEAR(a, b, tol) \
-  EXPECT_PRED_FORMAT3(::dqanim::testing::quaternionsNear, a, b, tol)
+#define EXPECT_QUAT_NEAR(a, b, tol) EXPECT_PRED_FORMAT3(::dqanim::test::quaternionsNear, a, b, tol)
 #define EXPECT_DQ_NEAR(a, b, tol) \
-  EXPECT_PRED_FORMAT3(::dqanim::testing::dualQuaternionsNear, a, b, tol)
-#define EXPECT_MATRIX_NEAR(a, b, tol) \
-  EXPECT_PRED_FORMAT3(::dqanim::testing::matricesNear, a, b, tol)
+  EXPECT_PRED_FORMAT3(::dqanim::test::dualQuaternionsNear, a, b, tol)
+#define EXPECT_MATRIX_NEAR(a, b, tol) EXPECT_PRED_FORMAT3(::dqanim::test::matricesNear, a, b, tol)

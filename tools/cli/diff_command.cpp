@@ -1,5 +1,5 @@
 // `dqanim diff EXPECTED ACTUAL`: compares rendered PNG frames with golden images (docs/diff.md).
-// The comparison itself is dqanim::compareImages / compareDirectories (image/), the same
+// The comparison itself is dqanim::image::compareImages / compareDirectories (image/), the same
 // code dqanim's own golden tests use; this file parses options and prints.
 #include <cmath>
 #include <filesystem>
@@ -91,13 +91,13 @@ std::string formatNumber(double value) {
   return out.str();
 }
 
-std::string measuresText(const ImageComparison& c, int threshold) {
+std::string measuresText(const image::ImageComparison& c, int threshold) {
   if (c.size_mismatch) {
     return "expected " + std::to_string(c.expected_width) + "×" +
            std::to_string(c.expected_height) + ", actual " + std::to_string(c.actual_width) + "×" +
            std::to_string(c.actual_height);
   }
-  const ImageMeasures& m = c.measures;
+  const image::ImageMeasures& m = c.measures;
   std::string text = std::to_string(m.width) + "×" + std::to_string(m.height) + ", max delta " +
                      std::to_string(m.max_delta) + ", mean delta " + formatNumber(m.mean_delta) +
                      ", " + std::to_string(m.pixels_over_threshold) + " pixels (" +
@@ -111,7 +111,8 @@ std::string measuresText(const ImageComparison& c, int threshold) {
 }
 
 json imageJson(const std::string& name, const fs::path& expected, const fs::path& actual,
-               const ImageComparison& c, int threshold, const std::optional<fs::path>& diff_path) {
+               const image::ImageComparison& c, int threshold,
+               const std::optional<fs::path>& diff_path) {
   json j;
   j["name"] = name;
   j["expected"] = expected.string();
@@ -120,7 +121,7 @@ json imageJson(const std::string& name, const fs::path& expected, const fs::path
   j["size_mismatch"] = c.size_mismatch;
   j["expected_size"] = {c.expected_width, c.expected_height};
   j["actual_size"] = {c.actual_width, c.actual_height};
-  const ImageMeasures& m = c.measures;
+  const image::ImageMeasures& m = c.measures;
   const bool measured = !c.size_mismatch;
   auto measure = [&](auto value) { return measured ? json(value) : json(nullptr); };
   j["max_delta"] = measure(m.max_delta);
@@ -138,7 +139,7 @@ json imageJson(const std::string& name, const fs::path& expected, const fs::path
   return j;
 }
 
-json optionsJson(const CompareOptions& o) {
+json optionsJson(const image::CompareOptions& o) {
   json j;
   j["max_delta"] = o.max_delta ? json(*o.max_delta) : json(nullptr);
   j["mean_delta"] = o.mean_delta ? json(*o.mean_delta) : json(nullptr);
@@ -152,7 +153,7 @@ json optionsJson(const CompareOptions& o) {
 /// Prints the outcome (text or JSON) and returns the exit code.
 class Reporter {
  public:
-  Reporter(const DiffArguments& args, const CompareOptions& options)
+  Reporter(const DiffArguments& args, const image::CompareOptions& options)
       : args_(args), options_(options) {
     out_["expected"] = args.expected;
     out_["actual"] = args.actual;
@@ -177,7 +178,7 @@ class Reporter {
   }
 
   void image(const std::string& name, const fs::path& expected, const fs::path& actual,
-             const ImageComparison& c, const std::optional<fs::path>& diff_path) {
+             const image::ImageComparison& c, const std::optional<fs::path>& diff_path) {
     const int threshold = options_.effectiveThreshold();
     out_["images"].push_back(imageJson(name, expected, actual, c, threshold, diff_path));
     for (const std::string& failure : c.failures) out_["failures"].push_back(name + ": " + failure);
@@ -218,19 +219,19 @@ class Reporter {
 
  private:
   const DiffArguments& args_;
-  const CompareOptions& options_;
+  const image::CompareOptions& options_;
   json out_;
 };
 
 int runDiff(const DiffArguments& args) {
-  CompareOptions options;
+  image::CompareOptions options;
   options.max_delta = args.max_delta;
   options.mean_delta = args.mean_delta;
   options.threshold = args.threshold;
   options.ignore_aa = args.ignore_aa;
   Reporter report(args, options);
   if (!args.max_pixels.empty()) {
-    auto bound = PixelCountBound::parse(args.max_pixels);
+    auto bound = image::PixelCountBound::parse(args.max_pixels);
     if (!bound) return report.error("--max-pixels: " + bound.error().message);
     options.max_pixels = *bound;
   }
@@ -251,9 +252,9 @@ int runDiff(const DiffArguments& args) {
 
   if (expected_is_dir) {
     report.setMode("directory");
-    auto result = compareDirectories(expected, actual, options, diff_output);
+    auto result = image::compareDirectories(expected, actual, options, diff_output);
     if (!result) return report.error(result.error().message);
-    for (const FrameComparison& frame : result->frames) {
+    for (const image::FrameComparison& frame : result->frames) {
       report.image(frame.name, frame.expected_path, frame.actual_path, frame.comparison,
                    frame.diff_path);
     }
@@ -270,16 +271,16 @@ int runDiff(const DiffArguments& args) {
   }
 
   report.setMode("file");
-  auto expected_image = readPng(expected);
+  auto expected_image = image::readPng(expected);
   if (!expected_image) return report.error(expected_image.error().message);
-  auto actual_image = readPng(actual);
+  auto actual_image = image::readPng(actual);
   if (!actual_image) return report.error(actual_image.error().message);
-  ImageComparison comparison =
-      compareImages(*expected_image, *actual_image, options,
-                    diff_output ? DiffImageRequest::kMake : DiffImageRequest::kNone);
+  image::ImageComparison comparison = image::compareImages(
+      *expected_image, *actual_image, options,
+      diff_output ? image::DiffImageRequest::kMake : image::DiffImageRequest::kNone);
   std::optional<fs::path> written;
   if (diff_output && !comparison.passed() && comparison.diff_image) {
-    auto ok = writePng(*diff_output, *comparison.diff_image);
+    auto ok = image::writePng(*diff_output, *comparison.diff_image);
     if (!ok) return report.error(ok.error().message);
     written = diff_output;
   }

@@ -95,8 +95,8 @@ double since(Clock::time_point t0) {
 }
 
 /// Whether `path` holds a complete frame: a PNG that decodes, of the scene's size.
-std::optional<Image> completeFrame(const fs::path& path, const scene::OutputSettings& out) {
-  auto image = readPng(path);
+std::optional<image::Image> completeFrame(const fs::path& path, const scene::OutputSettings& out) {
+  auto image = image::readPng(path);
   if (!image || image->width != out.width || image->height != out.height) return std::nullopt;
   return std::move(*image);
 }
@@ -124,7 +124,7 @@ int runRender(const RenderArguments& args) {
     int existing = 0;
     std::string first_existing;
     for (int i = range.first; i <= range.last; ++i) {
-      const fs::path frame = dir / FrameWriter::frameName(i, s.output.frames);
+      const fs::path frame = dir / image::FrameWriter::frameName(i, s.output.frames);
       if (!fs::exists(frame, ec)) continue;
       if (existing++ == 0) first_existing = frame.string();
     }
@@ -153,14 +153,15 @@ int runRender(const RenderArguments& args) {
   }
 
   int exit_code = kExitSuccess;
-  PngEncodeOptions png_options;
-  png_options.compressor = args.png == "small" ? PngCompressor::kZlib : PngCompressor::kRuns;
+  image::PngEncodeOptions png_options;
+  png_options.compressor =
+      args.png == "small" ? image::PngCompressor::kZlib : image::PngCompressor::kRuns;
   // PNGs are encoded on the renderers' threads, right after each frame is drawn: the cores are
   // then shared by the renderers alone (a separate encoding thread competed with them).
-  std::function<Result<void>(RenderedFrame&)> encode;
+  std::function<Result<void>(renderer::RenderedFrame&)> encode;
   if (write) {
-    encode = [png_options](RenderedFrame& frame) -> Result<void> {
-      auto png = encodePng(frame.image, png_options);
+    encode = [png_options](renderer::RenderedFrame& frame) -> Result<void> {
+      auto png = image::encodePng(frame.image, png_options);
       if (!png) return png.error();
       frame.bytes = std::move(*png);
       return {};
@@ -168,15 +169,15 @@ int runRender(const RenderArguments& args) {
   }
   auto gl = createScenePool(*input, args.gl, args.jobs, exit_code, encode);
   if (!gl) return exit_code;
-  const scene::SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
-                              static_cast<double>(s.output.width) / s.output.height);
+  const preview::SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
+                                static_cast<double>(s.output.width) / s.output.height);
 
-  FrameWriterOptions writer_options;
+  image::FrameWriterOptions writer_options;
   writer_options.directory = dir;
   writer_options.frame_count = s.output.frames;
   writer_options.write = write;
   writer_options.png = png_options;
-  auto writer = FrameWriter::create(writer_options);
+  auto writer = image::FrameWriter::create(writer_options);
   if (!writer) {
     std::cerr << "dqanim: " << writer.error().message << "\n";
     return kExitFailure;
@@ -188,9 +189,9 @@ int runRender(const RenderArguments& args) {
   const Clock::time_point start = Clock::now();
   std::optional<Error> failure;
   int done = 0;
-  std::vector<Image> spare_images;  // images back from the pool, drawn into again
+  std::vector<image::Image> spare_images;  // images back from the pool, drawn into again
   // A frame back from the pool (in frame order): to the video, then to the writer.
-  const auto finish_frame = [&](RenderedFrame& frame) -> bool {
+  const auto finish_frame = [&](renderer::RenderedFrame& frame) -> bool {
     stats.draw_s += frame.timings.draw_s;
     stats.readback_s += frame.timings.readback_s;
     if (video) {
@@ -203,7 +204,7 @@ int runRender(const RenderArguments& args) {
     }
     const int index = static_cast<int>(frame.tag);
     if (auto ok = write ? writer->submitEncoded(index, std::move(frame.bytes), frame.after_render_s)
-                        : writer->submit(index, Image());
+                        : writer->submit(index, image::Image());
         !ok) {
       failure = ok.error();
       return false;
@@ -227,7 +228,7 @@ int runRender(const RenderArguments& args) {
   };
   for (int i = range.first; i <= range.last; ++i) {
     if (InterruptGuard::signal() != 0) break;
-    const fs::path frame_path = dir / FrameWriter::frameName(i, s.output.frames);
+    const fs::path frame_path = dir / image::FrameWriter::frameName(i, s.output.frames);
     if (write && args.resume) {
       std::error_code ec;
       if (fs::exists(frame_path, ec)) {
@@ -251,9 +252,9 @@ int runRender(const RenderArguments& args) {
     const std::vector<DualQuaterniond> poses = motion->worldPoses(t);
     stats.pose_s += since(t0);
     t0 = Clock::now();
-    Frame frame = view.frameAt(t, poses);
+    renderer::Frame frame = view.frameAt(t, poses);
     stats.frame_build_s += since(t0);
-    Image image;
+    image::Image image;
     if (!spare_images.empty()) {
       image = std::move(spare_images.back());
       spare_images.pop_back();
@@ -285,7 +286,7 @@ int runRender(const RenderArguments& args) {
       failure = ok.error();
     }
   }
-  const FrameOutputTimings out = writer->timings();
+  const image::FrameOutputTimings out = writer->timings();
 
   if (args.stats) {
     const double fps = wall > 0 ? stats.rendered / wall : 0.0;
@@ -363,7 +364,7 @@ void addRenderCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"fast", "small"}));
   sub->add_option("-j,--jobs", args->jobs,
                   "renderers drawing at once (default: one per core, at most 4; 1 = one)")
-      ->check(CLI::Range(1, kMaxRenderPoolSize));
+      ->check(CLI::Range(1, renderer::kMaxRenderPoolSize));
   sub->callback([args, &exit_code] { exit_code = runRender(*args); });
 }
 

@@ -72,9 +72,9 @@ bool applyOutputOptions(scene::Scene& scene, const std::string& size, int sample
 
 namespace {
 /// `--gl` as a backend; prints the error and sets exit_code on a bad value.
-std::optional<GlBackend> backendOption(const std::string& gl, int& exit_code) {
-  if (gl.empty()) return GlBackend::kAuto;
-  auto parsed = parseGlBackend(gl);
+std::optional<renderer::GlBackend> backendOption(const std::string& gl, int& exit_code) {
+  if (gl.empty()) return renderer::GlBackend::kAuto;
+  auto parsed = renderer::parseGlBackend(gl);
   if (!parsed) {
     std::cerr << "dqanim: --gl: " << parsed.error().message << "\n";
     exit_code = kExitBadInput;
@@ -86,16 +86,16 @@ std::optional<GlBackend> backendOption(const std::string& gl, int& exit_code) {
 
 std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string& gl,
                                      int& exit_code) {
-  const std::optional<GlBackend> backend = backendOption(gl, exit_code);
+  const std::optional<renderer::GlBackend> backend = backendOption(gl, exit_code);
   if (!backend) return std::nullopt;
   const scene::OutputSettings& out = input.scene.output;
-  auto renderer = Renderer::create(out.width, out.height, out.samples, *backend);
+  auto renderer = renderer::Renderer::create(out.width, out.height, out.samples, *backend);
   if (!renderer) {
     std::cerr << "dqanim: " << renderer.error().message << "\n";
     exit_code = kExitFailure;
     return std::nullopt;
   }
-  auto meshes = scene::uploadBodyMeshes(*renderer, input.scene);
+  auto meshes = preview::uploadBodyMeshes(*renderer, input.scene);
   if (!meshes) {
     std::cerr << "dqanim: " << input.path.string() << ": " << meshes.error().message << "\n";
     exit_code = kExitBadInput;
@@ -104,27 +104,27 @@ std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string&
   return SceneGl{std::move(*renderer), std::move(*meshes)};
 }
 
-std::optional<ScenePool> createScenePool(const SceneInput& input, const std::string& gl, int jobs,
-                                         int& exit_code,
-                                         std::function<Result<void>(RenderedFrame&)> after_render) {
-  const std::optional<GlBackend> backend = backendOption(gl, exit_code);
+std::optional<ScenePool> createScenePool(
+    const SceneInput& input, const std::string& gl, int jobs, int& exit_code,
+    std::function<Result<void>(renderer::RenderedFrame&)> after_render) {
+  const std::optional<renderer::GlBackend> backend = backendOption(gl, exit_code);
   if (!backend) return std::nullopt;
   const scene::OutputSettings& out = input.scene.output;
-  RenderPoolOptions options;
+  renderer::RenderPoolOptions options;
   options.width = out.width;
   options.height = out.height;
   options.samples = out.samples;
   options.backend = *backend;
   options.renderers = jobs;
   options.after_render = std::move(after_render);
-  auto pool = RenderPool::create(options);
+  auto pool = renderer::RenderPool::create(options);
   if (!pool) {
     std::cerr << "dqanim: " << pool.error().message << "\n";
     exit_code = kExitFailure;
     return std::nullopt;
   }
-  auto meshes =
-      scene::uploadBodyMeshes([&](const Mesh& mesh) { return pool->addMesh(mesh); }, input.scene);
+  auto meshes = preview::uploadBodyMeshes(
+      [&](const renderer::Mesh& mesh) { return pool->addMesh(mesh); }, input.scene);
   if (!meshes) {
     std::cerr << "dqanim: " << input.path.string() << ": " << meshes.error().message << "\n";
     exit_code = kExitBadInput;

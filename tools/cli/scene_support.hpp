@@ -49,8 +49,8 @@ bool applyOutputOptions(scene::Scene& scene, const std::string& size, int sample
 
 /// The GL side of a command: a renderer of the scene's size with every body's mesh uploaded.
 struct SceneGl {
-  Renderer renderer;
-  scene::BodyMeshes meshes;
+  renderer::Renderer renderer;
+  preview::BodyMeshes meshes;
 };
 /// Creates the renderer (`gl` = "", "auto", "osmesa" or "egl") and uploads the meshes. Prints the
 /// error and sets exit_code (kExitBadInput for a bad --gl value or an unreadable mesh file,
@@ -60,15 +60,15 @@ std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string&
 
 /// The GL side of `render`: a pool of renderers (renderer/render_pool.hpp) with the meshes.
 struct ScenePool {
-  RenderPool pool;
-  scene::BodyMeshes meshes;
+  renderer::RenderPool pool;
+  preview::BodyMeshes meshes;
 };
 
 /// As createSceneGl(), with `jobs` renderers (0: one per core, at most kMaxRenderPoolSize) and
 /// RenderPoolOptions::after_render.
 std::optional<ScenePool> createScenePool(
     const SceneInput& input, const std::string& gl, int jobs, int& exit_code,
-    std::function<Result<void>(RenderedFrame&)> after_render = {});
+    std::function<Result<void>(renderer::RenderedFrame&)> after_render = {});
 
 /// SIGINT and SIGTERM set a flag instead of killing the process while a guard lives, so that a
 /// render finishes (or drops) the frame in flight and leaves only complete files. A second signal

@@ -55,8 +55,8 @@ int runStrobe(const StrobeArguments& args) {
   int exit_code = kExitSuccess;
   auto gl = createSceneGl(*input, args.gl, exit_code);
   if (!gl) return exit_code;
-  const scene::SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
-                              static_cast<double>(s.output.width) / s.output.height);
+  const preview::SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
+                                static_cast<double>(s.output.width) / s.output.height);
   auto image = gl->renderer.render(view.strobe(args.count));
   if (!image) {
     std::cerr << "dqanim: " << image.error().message << "\n";
@@ -64,7 +64,7 @@ int runStrobe(const StrobeArguments& args) {
   }
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
-  if (auto ok = writePng(file, *image); !ok) {
+  if (auto ok = image::writePng(file, *image); !ok) {
     std::cerr << "dqanim: " << ok.error().message << "\n";
     return kExitFailure;
   }

@@ -115,7 +115,7 @@ VideoPipe::VideoPipe(VideoPipe&& o) noexcept
 
 VideoPipe::~VideoPipe() { abandon(); }
 
-Result<void> VideoPipe::write(const Image& image) {
+Result<void> VideoPipe::write(const image::Image& image) {
   if (fd_ < 0) return Error{"--video: the video is already closed"};
   if (image.width != width_ || image.height != height_ || image.channels != 3) {
     return Error{"--video: a frame has the wrong size or channel count"};

@@ -31,7 +31,7 @@ class VideoPipe {
   ~VideoPipe();
 
   /// Sends one frame (3 channels, the size given to start()).
-  Result<void> write(const Image& image);
+  Result<void> write(const image::Image& image);
   /// Closes the pipe, waits for ffmpeg and renames the video into place.
   Result<void> commit();
   /// Kills ffmpeg and removes the temporary file.

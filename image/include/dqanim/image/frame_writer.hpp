@@ -28,7 +28,7 @@
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/png.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 
 struct FrameWriterOptions {
   std::filesystem::path directory;  ///< created (with parents) when missing
@@ -95,4 +95,4 @@ class FrameWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace dqanim
+}  // namespace dqanim::image

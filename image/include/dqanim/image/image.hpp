@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace dqanim {
+namespace dqanim::image {
 
 struct Image {
   int width = 0;
@@ -31,4 +31,4 @@ struct Image {
   bool operator==(const Image&) const = default;
 };
 
-}  // namespace dqanim
+}  // namespace dqanim::image

@@ -33,7 +33,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 
 /// A bound on the number of pixels over the threshold: an absolute count or a percentage of the
 /// image's pixels.
@@ -166,4 +166,4 @@ Result<DirectoryComparison> compareDirectories(
     const CompareOptions& options = {},
     const std::optional<std::filesystem::path>& diff_dir = std::nullopt);
 
-}  // namespace dqanim
+}  // namespace dqanim::image

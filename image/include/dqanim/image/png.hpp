@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// PNG encoding and decoding (libspng + zlib) for dqanim::Image.
+/// PNG encoding and decoding (libspng + zlib) for dqanim::image::Image.
 ///
 /// Encoding writes as many channels as the Image has (1 → greyscale, 3 → RGB, 4 → RGBA), 8 bits
 /// per channel, no interlacing, and no ancillary chunks (no time stamp, no gamma): the same Image
@@ -36,7 +36,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 
-namespace dqanim {
+namespace dqanim::image {
 
 /// Largest width or height the decoder accepts (and the encoder writes).
 inline constexpr int kMaxPngSide = 32768;
@@ -95,4 +95,4 @@ Result<Image> readPng(const std::filesystem::path& path);
 Result<void> writePng(const std::filesystem::path& path, const Image& image,
                       const PngEncodeOptions& = {});
 
-}  // namespace dqanim
+}  // namespace dqanim::image

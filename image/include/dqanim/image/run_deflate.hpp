@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-namespace dqanim {
+namespace dqanim::image {
 
 /// Compresses `data` (PNG scanlines: each row's filter byte then its pixels, `stride` bytes per
 /// row, `pixel_bytes` per pixel) into a zlib stream. Row-above matches are used only when the
@@ -20,4 +20,4 @@ namespace dqanim {
 std::vector<std::uint8_t> runDeflate(std::span<const std::uint8_t> data, std::size_t pixel_bytes,
                                      std::size_t stride);
 
-}  // namespace dqanim
+}  // namespace dqanim::image

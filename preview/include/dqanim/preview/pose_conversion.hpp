@@ -10,7 +10,7 @@
 
 #include "dqanim/kinematics/dual_quaternion.hpp"
 
-namespace dqanim {
+namespace dqanim::preview {
 
 /// world_from_body as glm::mat4 from the unit dual quaternion Q = R + (ε/2) T R (v ↦ R v + t):
 /// the upper 3×3 is R (Trditev 2.6 / 3.8, from Q.rotation()), the last column is
@@ -40,4 +40,4 @@ inline glm::mat4 fromRowMajor(const std::array<double, 16>& rows) {
   return m;
 }
 
-}  // namespace dqanim
+}  // namespace dqanim::preview

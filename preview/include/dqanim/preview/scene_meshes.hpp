@@ -13,7 +13,7 @@
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/scene_file.hpp"
 
-namespace dqanim::scene {
+namespace dqanim::preview {
 
 /// The mesh of a MeshSpec in body coordinates.
 ///
@@ -22,20 +22,21 @@ namespace dqanim::scene {
 /// their two sizes, arrows get a head of 2.5 × the shaft radius and at most 30% of the length.
 /// Files are read with loadMesh() and scaled by FileMesh::scale. Errors: a file assimp cannot
 /// read or without triangles (loadMesh()'s message).
-Result<Mesh> buildMesh(const MeshSpec& spec);
+Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec);
 
 /// The uploaded mesh of every body, in scene order, and its body-frame bounds.
 struct BodyMeshes {
-  std::vector<MeshHandle> handles;
-  std::vector<Bounds> bounds;
+  std::vector<renderer::MeshHandle> handles;
+  std::vector<renderer::Bounds> bounds;
 };
 
 /// Builds and uploads the mesh of every body of `scene` (buildMesh()); bodies with equal specs
 /// (the same primitive and sizes, or the same file and scale) share one upload. Errors name the
 /// body: "/bodies/3/mesh: …".
-Result<BodyMeshes> uploadBodyMeshes(Renderer& renderer, const Scene& scene);
+Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene);
 /// As above, uploading with `upload` (e.g. RenderPool::addMesh()).
-Result<BodyMeshes> uploadBodyMeshes(const std::function<Result<MeshHandle>(const Mesh&)>& upload,
-                                    const Scene& scene);
+Result<BodyMeshes> uploadBodyMeshes(
+    const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
+    const scene::Scene& scene);
 
-}  // namespace dqanim::scene
+}  // namespace dqanim::preview

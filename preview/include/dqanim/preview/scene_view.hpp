@@ -31,7 +31,7 @@
 #include "dqanim/scene/scene_file.hpp"
 #include "dqanim/scene/scene_motion.hpp"
 
-namespace dqanim::scene {
+namespace dqanim::preview {
 
 /// How many points sample a whole trail (plus the exact current point).
 inline constexpr int kTrailSamples = 600;
@@ -44,46 +44,49 @@ class SceneView {
   /// bounds are mesh_bounds[i]; images are `aspect` = width / height. Keeps references to scene
   /// and motion: they must outlive the view. Precondition: one handle and one bounds per body,
   /// aspect > 0.
-  SceneView(const Scene& scene, const SceneMotion& motion, std::vector<MeshHandle> mesh_handles,
-            std::vector<Bounds> mesh_bounds, double aspect);
+  SceneView(const scene::Scene& scene, const scene::SceneMotion& motion,
+            std::vector<renderer::MeshHandle> mesh_handles,
+            std::vector<renderer::Bounds> mesh_bounds, double aspect);
 
   /// The frame at scene time t (see the file comment).
-  Frame frameAt(double t) const;
+  renderer::Frame frameAt(double t) const;
   /// The frame with the world poses `poses` (as SceneMotion::worldPoses(t) gives them) at time t.
-  Frame frameAt(double t, const std::vector<DualQuaterniond>& poses) const;
+  renderer::Frame frameAt(double t, const std::vector<DualQuaterniond>& poses) const;
 
   /// One still with `count` evenly spaced poses of every body over the scene's time range
   /// (sampleTimes(start, end, count); the start alone for count = 1), whole trails, the moving
   /// frames at each pose where `axes` is on, and the screw axis of every ScLerp segment where
   /// `screw_axis` is on. Ghosts are not drawn. Precondition: count ≥ 1.
-  Frame strobe(int count) const;
+  renderer::Frame strobe(int count) const;
 
   /// The world bounds of every body's mesh over the whole time range (and of its trail).
-  const Bounds& motionBounds() const { return bounds_; }
+  const renderer::Bounds& motionBounds() const { return bounds_; }
   /// The camera every frame uses.
-  const Camera& camera() const { return camera_; }
+  const renderer::Camera& camera() const { return camera_; }
 
  private:
   struct Trail {
     std::vector<double> times;
     std::vector<glm::vec3> points;  // world
   };
-  Frame baseFrame() const;
-  void addBody(Frame& frame, std::size_t i, const DualQuaterniond& pose, float opacity) const;
-  void addLinkage(Frame& frame, std::size_t i, double t, const DualQuaterniond& pose) const;
-  void addScrewAxis(Frame& frame, std::size_t i, std::size_t segment, double t,
+  renderer::Frame baseFrame() const;
+  void addBody(renderer::Frame& frame, std::size_t i, const DualQuaterniond& pose,
+               float opacity) const;
+  void addLinkage(renderer::Frame& frame, std::size_t i, double t,
+                  const DualQuaterniond& pose) const;
+  void addScrewAxis(renderer::Frame& frame, std::size_t i, std::size_t segment, double t,
                     const glm::vec3& near_point) const;
 
-  const Scene& scene_;
-  const SceneMotion& motion_;
-  std::vector<MeshHandle> handles_;
-  std::vector<Bounds> mesh_bounds_;
+  const scene::Scene& scene_;
+  const scene::SceneMotion& motion_;
+  std::vector<renderer::MeshHandle> handles_;
+  std::vector<renderer::Bounds> mesh_bounds_;
   std::vector<float> axis_lengths_;
   std::vector<Trail> trails_;  // empty for bodies without a trail
-  Bounds bounds_;
+  renderer::Bounds bounds_;
   float extent_ = 1.0f;  // largest side of bounds_
-  Camera camera_;
-  Grid grid_;
+  renderer::Camera camera_;
+  renderer::Grid grid_;
 };
 
 /// A camera that shows `bounds` whole: looking at `target` (the bounds' centre when
@@ -92,11 +95,12 @@ class SceneView {
 /// bounds fits the field of view with a 6% margin on each side; without a given target, the
 /// target is then moved sideways until the corners' image is centred). Orthographic cameras keep
 /// their height. `aspect` = width / height.
-Camera frameBounds(const CameraSettings& settings, const Bounds& bounds, double aspect);
+renderer::Camera frameBounds(const scene::CameraSettings& settings, const renderer::Bounds& bounds,
+                             double aspect);
 
 /// As frameBounds(), fitting `points` (world) instead of the corners of `bounds` (which still
 /// gives the target when the settings have none). Precondition: points is not empty.
-Camera framePoints(const CameraSettings& settings, const Bounds& bounds,
-                   const std::vector<glm::vec3>& points, double aspect);
+renderer::Camera framePoints(const scene::CameraSettings& settings, const renderer::Bounds& bounds,
+                             const std::vector<glm::vec3>& points, double aspect);
 
-}  // namespace dqanim::scene
+}  // namespace dqanim::preview

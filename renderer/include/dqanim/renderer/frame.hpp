@@ -20,7 +20,7 @@
 #include <glm/vec4.hpp>
 #include <vector>
 
-namespace dqanim {
+namespace dqanim::renderer {
 
 /// A mesh uploaded to a Renderer (Renderer::addMesh()); only valid with that renderer.
 struct MeshHandle {
@@ -138,4 +138,4 @@ struct Frame {
   std::vector<Grid> grids;
 };
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

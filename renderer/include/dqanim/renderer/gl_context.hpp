@@ -26,7 +26,7 @@
 
 #include "dqanim/common/result.hpp"
 
-namespace dqanim {
+namespace dqanim::renderer {
 
 /// Which offscreen GL implementation to use (`--gl osmesa|egl`; auto when not given).
 enum class GlBackend {
@@ -104,4 +104,4 @@ class GlContext {
   GladGLContext gl_{};
 };
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace dqanim {
+namespace dqanim::renderer {
 
 /// An axis-aligned box [min, max]; empty when min > max in any coordinate.
 struct Bounds {
@@ -86,4 +86,4 @@ Mesh makeArrow(float length, float shaft_radius, float head_radius, float head_l
 /// culling purposes; the renderer lights both sides).
 Mesh makePlane(float size);
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

@@ -16,7 +16,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/renderer/mesh.hpp"
 
-namespace dqanim {
+namespace dqanim::renderer {
 
 /// Loads the mesh file at `path` (see the file comment).
 ///
@@ -24,4 +24,4 @@ namespace dqanim {
 /// cannot parse it (with assimp's reason), or it holds no triangles.
 Result<Mesh> loadMesh(const std::filesystem::path& path);
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

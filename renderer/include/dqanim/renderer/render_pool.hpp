@@ -34,7 +34,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/renderer/renderer.hpp"
 
-namespace dqanim {
+namespace dqanim::renderer {
 
 /// The most renderers a pool makes (each costs a link namespace; glibc has a few).
 inline constexpr int kMaxRenderPoolSize = 4;
@@ -45,7 +45,7 @@ int defaultRenderPoolSize();
 /// A finished frame.
 struct RenderedFrame {
   std::uint64_t tag = 0;            ///< as given to submit()
-  Image image;                      ///< top row first, as Renderer::render()
+  image::Image image;               ///< top row first, as Renderer::render()
   RenderTimings timings;            ///< of this frame, on the renderer that drew it
   std::vector<std::uint8_t> bytes;  ///< what RenderPoolOptions::after_render made (e.g. a PNG)
   double after_render_s = 0.0;      ///< the time after_render took
@@ -92,7 +92,8 @@ class RenderPool {
   /// yet returned — waits for it and returns it; otherwise returns nothing at once.
   /// Errors: the returned frame failed to render (Renderer::render()'s message); the frame just
   /// submitted is still queued.
-  Result<std::optional<RenderedFrame>> submit(std::uint64_t tag, Frame frame, Image image = {});
+  Result<std::optional<RenderedFrame>> submit(std::uint64_t tag, Frame frame,
+                                              image::Image image = {});
   /// The oldest frame not yet returned (waiting for it), or nothing when every submitted frame
   /// has been returned. Errors: that frame failed to render.
   Result<std::optional<RenderedFrame>> next();
@@ -115,4 +116,4 @@ class RenderPool {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer

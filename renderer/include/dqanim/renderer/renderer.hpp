@@ -27,7 +27,7 @@
 #include "dqanim/renderer/gl_context.hpp"
 #include "dqanim/renderer/mesh.hpp"
 
-namespace dqanim {
+namespace dqanim::renderer {
 
 /// How a renderer with more than one sample per pixel takes its samples.
 enum class Antialiasing {
@@ -92,9 +92,10 @@ class Renderer {
   /// Draws the frame and returns the image (top row first).
   ///
   /// Errors: a MeshInstance with an unknown handle (naming its index), a GL failure.
-  Result<Image> render(const Frame& frame, PixelFormat format = PixelFormat::kRgb);
+  Result<image::Image> render(const Frame& frame, PixelFormat format = PixelFormat::kRgb);
   /// As render(), into an existing image (reusing its memory when the size matches).
-  Result<void> renderInto(const Frame& frame, Image& image, PixelFormat format = PixelFormat::kRgb);
+  Result<void> renderInto(const Frame& frame, image::Image& image,
+                          PixelFormat format = PixelFormat::kRgb);
 
   int width() const;
   int height() const;
@@ -121,4 +122,4 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace dqanim
+}  // namespace dqanim::renderer
