@@ -2,6 +2,7 @@
 #include "dqanim/preview/scene_view.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -30,14 +31,10 @@ float niceStep(float x) {
   return m >= 5.0f ? 5.0f * p : (m >= 2.0f ? 2.0f * p : p);
 }
 
-/// The corners of a box.
-std::vector<glm::vec3> corners(const renderer::Bounds& b) {
-  std::vector<glm::vec3> out;
-  for (int c = 0; c < 8; ++c) {
-    out.emplace_back((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
-                     (c & 4) ? b.max.z : b.min.z);
-  }
-  return out;
+/// Bounds::corners() as a list that callers may extend with more points.
+std::vector<glm::vec3> cornerPoints(const renderer::Bounds& b) {
+  const std::array<glm::vec3, 8> c = b.corners();
+  return {c.begin(), c.end()};
 }
 
 /// The sample times of a trail: kTrailSamples over [start, end] (one when start = end).
@@ -57,7 +54,7 @@ renderer::Camera frameBounds(const scene::CameraSettings& settings, const render
                              double aspect) {
   const renderer::Bounds b =
       bounds.empty() ? renderer::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)} : bounds;
-  return framePoints(settings, b, corners(b), aspect);
+  return framePoints(settings, b, cornerPoints(b), aspect);
 }
 
 renderer::Camera framePoints(const scene::CameraSettings& settings, const renderer::Bounds& bounds,
@@ -143,7 +140,7 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   // `axes`, the tips of its frame's arrows (which reach past the mesh).
   std::vector<std::vector<glm::vec3>> mesh_corners(n);
   for (std::size_t i = 0; i < n; ++i) {
-    mesh_corners[i] = corners(mesh_bounds_[i]);
+    mesh_corners[i] = cornerPoints(mesh_bounds_[i]);
     if (scene.bodies[i].axes && !mesh_bounds_[i].empty()) {
       const float side = bodyAxisLength(mesh_bounds_[i]);
       for (int k = 0; k < 3; ++k) {
@@ -198,7 +195,7 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   }
   for (const Trail& trail : trails_)
     reached.insert(reached.end(), trail.points.begin(), trail.points.end());
-  if (reached.empty()) reached = corners(bounds_);
+  if (reached.empty()) reached = cornerPoints(bounds_);
   camera_ = framePoints(scene.camera, bounds_, reached, aspect);
 
   // Ground grid under the whole motion, on multiples of a round spacing: in z = 0, or lower when

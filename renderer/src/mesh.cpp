@@ -96,6 +96,15 @@ void Bounds::add(const Bounds& other) {
   add(other.max);
 }
 
+std::array<glm::vec3, 8> Bounds::corners() const {
+  std::array<glm::vec3, 8> out;
+  for (int c = 0; c < 8; ++c) {
+    out[static_cast<std::size_t>(c)] =
+        glm::vec3((c & 1) ? max.x : min.x, (c & 2) ? max.y : min.y, (c & 4) ? max.z : min.z);
+  }
+  return out;
+}
+
 Bounds Mesh::bounds() const {
   Bounds b;
   for (const glm::vec3& p : positions) b.add(p);

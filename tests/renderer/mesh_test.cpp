@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <map>
@@ -159,6 +160,20 @@ TEST(MeshHelpers, ValidateNamesTheProblem) {
   m = makePlane(1.0f);
   m.normals.pop_back();
   EXPECT_EQ(validateMesh(m), "there is not one normal per vertex");
+}
+
+TEST(MeshHelpers, BoundsCornersRunFromMinToMaxWithXInBitZero) {
+  const Bounds b{glm::vec3(-1.0f, -2.0f, -3.0f), glm::vec3(4.0f, 5.0f, 6.0f)};
+  const std::array<glm::vec3, 8> c = b.corners();
+  EXPECT_EQ(c[0], b.min);
+  EXPECT_EQ(c[7], b.max);
+  EXPECT_EQ(c[1], glm::vec3(4.0f, -2.0f, -3.0f));  // bit 0: x
+  EXPECT_EQ(c[2], glm::vec3(-1.0f, 5.0f, -3.0f));  // bit 1: y
+  EXPECT_EQ(c[4], glm::vec3(-1.0f, -2.0f, 6.0f));  // bit 2: z
+  Bounds around;
+  for (const glm::vec3& p : c) around.add(p);
+  EXPECT_EQ(around.min, b.min);
+  EXPECT_EQ(around.max, b.max);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 /// Primitives are centred and oriented as their docs say; `z` is the long axis of cylinders,
 /// cones and arrows (a z-up scene stands them upright).
 
+#include <array>
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <string>
@@ -30,6 +31,9 @@ struct Bounds {
   /// Grows the box to contain `other`.
   void add(const Bounds& other);
   glm::vec3 centre() const { return 0.5f * (min + max); }
+  /// The eight corners; corner c takes max.x when bit 0 of c is set (else min.x), max.y for bit 1
+  /// and max.z for bit 2, so corners()[0] is min and corners()[7] is max.
+  std::array<glm::vec3, 8> corners() const;
 };
 
 /// An indexed triangle mesh in its body frame (see the file comment).
