@@ -29,9 +29,13 @@ target_include_directories(dqanim_glad PUBLIC $<BUILD_INTERFACE:${DQANIM_GLAD_DI
 set_target_properties(dqanim_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(dqanim_renderer STATIC
+  src/band_drawer.cpp
+  src/frame_plan.cpp
   src/gl_context.cpp
+  src/gl_resources.cpp
   src/mesh.cpp
   src/mesh_loader.cpp
+  src/outline_edges.cpp
   src/renderer.cpp
   src/render_pool.cpp
   src/sample_average.cpp

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Averaging supersamples: the CPU half of 2 × 2 (and 3 × 3, 4 × 4) supersampling, run on each
-/// band of rows the renderer reads back (renderer.cpp).
+/// band of rows the renderer reads back (renderer.cpp, Renderer::Impl::readBand()).
 
 #include <cstddef>
 #include <cstdint>

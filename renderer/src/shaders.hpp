@@ -15,10 +15,9 @@
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/renderer/gl_context.hpp"
+#include "shader_limits.hpp"
 
 namespace dqanim::shaders {
-
-inline constexpr int kMaxLights = 4;
 
 extern const char* const kMeshVertex;
 /// Shininess below this uses the exact pow() for the specular term (see meshFragmentSource()).

@@ -142,7 +142,7 @@ TEST(Renderer, CubeCoversTheSilhouetteOfTheCameraModel) {
 }
 
 TEST(Renderer, CubeCoversTheSilhouetteAcrossTheBandsOfALargeFrame) {
-  // 1600×1200 single-sampled is drawn in 8 bands of rows (2 MiB each: renderer.cpp kBandBytes),
+  // 1600×1200 single-sampled is drawn in 8 bands of rows (2 MiB each: gl_resources.hpp kBandBytes),
   // each with its own narrowed projection; the silhouette must not notice.
   expectCubeCoversItsSilhouette(1600, 1200);
 }
