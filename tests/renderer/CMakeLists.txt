@@ -1,12 +1,15 @@
-# Meshes and pose conversion (no GL).
+# Meshes, outline edges and frame planning (no GL).
 dqanim_add_test(renderer_mesh_test
   SOURCES
+    frame_plan_test.cpp
     mesh_test.cpp
     mesh_loader_test.cpp
+    outline_edges_test.cpp
     sample_average_test.cpp
   LIBS dqanim::renderer
   LABELS renderer)
-# sample_average.hpp is private to the renderer: its test reads it from the sources.
+# sample_average.hpp, outline_edges.hpp and frame_plan.hpp are private to the renderer: their tests
+# read them from the sources.
 target_include_directories(renderer_mesh_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
 target_compile_definitions(renderer_mesh_test PRIVATE
   DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
