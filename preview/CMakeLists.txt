@@ -2,8 +2,12 @@
 # renderer Frame per scene time (bodies, axes, trails, ghosts, screw axes, ground, world axes) or
 # a strobe still, and the render job that turns a scene into PNG frames.
 add_library(dqanim_preview STATIC
+  src/frame_set.cpp
+  src/render_job.cpp
+  src/scene_gl.cpp
   src/scene_meshes.cpp
   src/scene_view.cpp
+  src/strobe.cpp
 )
 add_library(dqanim::preview ALIAS dqanim_preview)
 target_include_directories(dqanim_preview PUBLIC

@@ -19,13 +19,15 @@ target_compile_features(png_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(png_benchmark)
 # --- end png_benchmark
 
-# --- renderer_benchmark: the renderer's reference job (the helix cube of Example 2.7, 120 frames) with and without PNG
+# --- renderer_benchmark: the renderer's reference job (`dqanim render` of scenes/helix_cube.json,
+# the helix cube of Example 2.7, 120 frames, run by preview::RenderJob) with and without PNG
 # output, steady-state frame rates at 640×480 and 1920×1080, an 81,920-triangle icosphere, and
 # the PNG encoder against stb_image_write's defaults (the baseline).
 add_executable(renderer_benchmark renderer_benchmark.cpp)
 target_link_libraries(renderer_benchmark PRIVATE dqanim::preview
                       benchmark::benchmark)
 target_include_directories(renderer_benchmark PRIVATE /usr/include/stb)
+target_compile_definitions(renderer_benchmark PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dqanim_set_warnings(renderer_benchmark)
 target_compile_features(renderer_benchmark PRIVATE cxx_std_20)
 # --- end renderer_benchmark

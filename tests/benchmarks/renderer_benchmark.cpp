@@ -2,26 +2,33 @@
 //
 //   build/default/tests/benchmarks/renderer_benchmark [--benchmark_filter=...]
 //
-// Reference job: the helix cube (Example 2.7: rotation about z by t, translation
-// (α cos t − α, α sin t, β t), α = 2, β = 0.5, t ∈ [0, 2π]), 120 frames, 640×480, 4× MSAA, with
-// outlines, ground grid, world axes, the moving frame and the trail so far; PNG frames written
-// (or not: the `NoWrite` variant). Per-frame counters give the time split (pose evaluation, draw,
-// readback, encode, write). The baseline in the same process is stb_image_write's default PNG
-// encoder on the same frame; ratios are printed at the end.
+// Reference job: `dqanim render` of the default scene scenes/helix_cube.json — the helix cube of
+// Example 2.7 (rotation about z by 2πt/T, translation (α cos t − α, α sin t, β t), α = 2,
+// β = 0.5, T = 2π, t ∈ [0, 4π]), 120 frames, 640×480, 4 samples per pixel, with outlines, ground
+// grid, world axes, the moving frame and the 600-point trail — run by the shipped
+// preview::RenderJob, PNG frames written (or not: the `NoWrite` variant). Per-frame counters give
+// the time split (pose evaluation, draw, readback, encode, write). The steady-state and
+// icosphere cases draw hand-made helix frames on a Renderer or RenderPool directly. The baseline
+// in the same process is stb_image_write's default PNG encoder on the same frame; ratios are
+// printed at the end.
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <numbers>
+#include <string>
 #include <tuple>
 
-#include "dqanim/image/frame_writer.hpp"
+#include "dqanim/image/png.hpp"
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/preview/pose_conversion.hpp"
+#include "dqanim/preview/render_job.hpp"
 #include "dqanim/renderer/render_pool.hpp"
 #include "dqanim/renderer/renderer.hpp"
+#include "dqanim/scene/scene_motion.hpp"
+#include "dqanim/scene/scene_parser.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC
@@ -34,7 +41,9 @@
 namespace dqanim {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+/// The reference job's scene (in the source tree): the helix cube of Example 2.7.
+constexpr const char* kReferenceScene = "scenes/helix_cube.json";
+/// The helix frames of the steady-state benchmarks: the poses of 120 frames over t ∈ [0, 2π].
 constexpr int kFrames = 120;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
@@ -60,10 +69,6 @@ renderer::Frame baseFrame() {
   world.length = 1.2f;
   f.triads.push_back(world);
   return f;
-}
-
-double seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
 }
 
 /// Renderers by size and antialiasing, alive until main() ends (destroyed before Mesa's own exit
@@ -94,27 +99,18 @@ renderer::Renderer& rendererFor(int w, int h,
   return *r;
 }
 
-/// Pools by size and whether they encode PNGs on their threads (as `dqanim render` does; one
-/// renderer per core, the default), alive until main() ends.
-std::map<std::tuple<int, int, bool>, std::unique_ptr<renderer::RenderPool>>& pools() {
-  static std::map<std::tuple<int, int, bool>, std::unique_ptr<renderer::RenderPool>> cache;
+/// Pools by size (one renderer per core, the default), alive until main() ends.
+std::map<std::pair<int, int>, std::unique_ptr<renderer::RenderPool>>& pools() {
+  static std::map<std::pair<int, int>, std::unique_ptr<renderer::RenderPool>> cache;
   return cache;
 }
 
-renderer::RenderPool& poolFor(int w, int h, bool encode = false) {
-  auto& p = pools()[{w, h, encode}];
+renderer::RenderPool& poolFor(int w, int h) {
+  auto& p = pools()[{w, h}];
   if (!p) {
     renderer::RenderPoolOptions options;
     options.width = w;
     options.height = h;
-    if (encode) {
-      options.after_render = [](renderer::RenderedFrame& frame) -> Result<void> {
-        auto png = image::encodePng(frame.image, image::FrameWriterOptions{}.png);
-        if (!png) return png.error();
-        frame.bytes = std::move(*png);
-        return {};
-      };
-    }
     auto created = renderer::RenderPool::create(options);
     if (!created) {
       std::fprintf(stderr, "%s\n", created.error().message.c_str());
@@ -125,87 +121,99 @@ renderer::RenderPool& poolFor(int w, int h, bool encode = false) {
   return *p;
 }
 
-/// The pose of the reference job's frame i.
-glm::mat4 helixFramePose(int i) { return preview::toGlm(helixPose(kTwoPi * i / (kFrames - 1))); }
-
-/// A reference job frame with the cube at `pose`: base frame, the trail so far (`pose` appended
-/// to it), the cube and its moving frame.
-renderer::Frame helixFrame(const glm::mat4& pose, renderer::MeshHandle cube,
-                           renderer::Polyline& trail) {
-  renderer::Frame f = baseFrame();
-  trail.points.emplace_back(pose[3]);
-  f.polylines.push_back(trail);
-  renderer::MeshInstance body;
-  body.mesh = cube;
-  body.world_from_body = pose;
-  f.meshes.push_back(body);
-  renderer::AxisTriad moving;
-  moving.world_from_frame = pose;
-  moving.length = 1.6f;
-  f.triads.push_back(moving);
-  return f;
+/// Reference jobs by renderer count (0: the default, one per core), antialiasing and whether
+/// they write PNGs, alive until main() ends (like the pools: each owns one).
+using JobKey = std::tuple<int, renderer::Antialiasing, bool>;
+std::map<JobKey, std::unique_ptr<preview::RenderJob>>& jobs() {
+  static std::map<JobKey, std::unique_ptr<preview::RenderJob>> cache;
+  return cache;
 }
 
-/// The frame writer of one run of the reference job (writing into `dir`, or nothing).
-Result<image::FrameWriter> jobWriter(const std::filesystem::path& dir, bool write) {
-  image::FrameWriterOptions options;
-  options.directory = dir;
-  options.frame_count = kFrames;
-  options.write = write;
-  return image::FrameWriter::create(options);
+/// The directory the reference job writes into.
+std::filesystem::path jobDirectory() {
+  return std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
 }
 
-/// The whole reference job per iteration: 120 poses, frames, PNGs (when `write`).
-void helixJob(benchmark::State& state, bool write) {
-  renderer::Renderer& renderer = rendererFor(640, 480, antialiasingArg(state.range(0)));
-  const renderer::MeshHandle cube = *renderer.addMesh(renderer::makeCube(2.0f));
-  const auto dir = std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
-  double pose_s = 0, draw_s = 0, readback_s = 0, encode_s = 0, write_s = 0, wait_s = 0;
-  std::uint64_t bytes = 0;
-  for (auto _ : state) {
-    auto writer = jobWriter(dir, write);
-    if (!writer) {
-      state.SkipWithError(writer.error().message.c_str());
-      return;
-    }
-    renderer::Polyline trail;
-    trail.colour = {0.15f, 0.3f, 0.75f};
-    for (int i = 0; i < kFrames; ++i) {
-      const Clock::time_point t0 = Clock::now();
-      const glm::mat4 pose = helixFramePose(i);
-      pose_s += seconds(t0, Clock::now());
-      const renderer::Frame f = helixFrame(pose, cube, trail);
-      image::Image image = writer->takeRecycledImage();
-      if (auto ok = renderer.renderInto(f, image); !ok) {
-        state.SkipWithError(ok.error().message.c_str());
-        return;
-      }
-      draw_s += renderer.lastTimings().draw_s;
-      readback_s += renderer.lastTimings().readback_s;
-      if (auto ok = writer->submit(i, std::move(image)); !ok) {
-        state.SkipWithError(ok.error().message.c_str());
-        return;
-      }
-    }
-    if (auto ok = writer->finish(); !ok) {
-      state.SkipWithError(ok.error().message.c_str());
-      return;
-    }
-    encode_s += writer->timings().encode_s;
-    write_s += writer->timings().write_s;
-    wait_s += writer->timings().queue_wait_s;
-    bytes += writer->timings().bytes;
+/// The reference job as `dqanim render` of the default scene runs it (preview::RenderJob):
+/// `renderers` renderers (0 = one per core), overwriting the previous run's frames (--force) when
+/// `write`, else writing nothing (--no-write). Null, with the reason in `error`, when the scene or
+/// GL cannot be set up.
+preview::RenderJob* jobFor(int renderers, renderer::Antialiasing aa, bool write,
+                           std::string& error) {
+  auto& job = jobs()[{renderers, aa, write}];
+  if (job) return job.get();
+  auto loaded = scene::loadSceneFile(std::filesystem::path(DQANIM_SOURCE_DIR) / kReferenceScene);
+  if (!loaded) {
+    error = loaded.error().message;
+    return nullptr;
   }
-  renderer.removeMesh(cube);
-  const double frames = static_cast<double>(state.iterations()) * kFrames;
+  auto motion = scene::SceneMotion::build(loaded->scene);
+  if (!motion) {
+    error = motion.error().message;
+    return nullptr;
+  }
+  preview::RenderJobOptions options;
+  options.directory = jobDirectory();
+  options.write = write;
+  options.existing = preview::ExistingFramePolicy::kOverwrite;
+  options.jobs = renderers;
+  options.antialiasing = aa;
+  auto created =
+      preview::RenderJob::create(std::move(loaded->scene), std::move(*motion), std::move(options));
+  if (!created) {
+    error = created.error().message;
+    return nullptr;
+  }
+  job = std::make_unique<preview::RenderJob>(std::move(*created));
+  return job.get();
+}
+
+/// Runs `job` once per iteration (removing the previous run's frames first, untimed, when
+/// `fresh`) and sets the counters from its stats (per frame).
+void runJob(benchmark::State& state, preview::RenderJob& job, bool fresh) {
+  preview::RenderJobStats sum;
+  for (auto _ : state) {
+    if (fresh) {
+      state.PauseTiming();
+      std::filesystem::remove_all(jobDirectory());
+      state.ResumeTiming();
+    }
+    auto stats = job.run();
+    if (!stats) {
+      state.SkipWithError(stats.error().message.c_str());
+      return;
+    }
+    sum.pose_s += stats->pose_s;
+    sum.draw_s += stats->draw_s;
+    sum.readback_s += stats->readback_s;
+    sum.encode_s += stats->encode_s;
+    sum.write_s += stats->write_s;
+    sum.queue_wait_s += stats->queue_wait_s;
+    sum.bytes += stats->bytes;
+    sum.renderers = stats->renderers;
+  }
+  const double frames = static_cast<double>(state.iterations()) * job.frames().count();
   state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
-  state.counters["pose_ms"] = 1e3 * pose_s / frames;
-  state.counters["draw_ms"] = 1e3 * draw_s / frames;
-  state.counters["readback_ms"] = 1e3 * readback_s / frames;
-  state.counters["encode_ms"] = 1e3 * encode_s / frames;
-  state.counters["write_ms"] = 1e3 * write_s / frames;
-  state.counters["queue_wait_ms"] = 1e3 * wait_s / frames;
-  state.counters["png_kB"] = static_cast<double>(bytes) / frames / 1e3;
+  state.counters["renderers"] = sum.renderers;
+  state.counters["pose_ms"] = 1e3 * sum.pose_s / frames;
+  state.counters["draw_ms"] = 1e3 * sum.draw_s / frames;
+  state.counters["readback_ms"] = 1e3 * sum.readback_s / frames;
+  state.counters["encode_ms"] = 1e3 * sum.encode_s / frames;
+  state.counters["write_ms"] = 1e3 * sum.write_s / frames;
+  state.counters["queue_wait_ms"] = 1e3 * sum.queue_wait_s / frames;
+  state.counters["png_kB"] = static_cast<double>(sum.bytes) / frames / 1e3;
+}
+
+/// The whole reference job on one renderer (`dqanim render -j 1`): PNGs written over the
+/// previous iteration's (when `write`).
+void helixJob(benchmark::State& state, bool write) {
+  std::string error;
+  preview::RenderJob* job = jobFor(1, antialiasingArg(state.range(0)), write, error);
+  if (!job) {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  runJob(state, *job, false);
 }
 
 void BM_HelixJob(benchmark::State& state) { helixJob(state, true); }
@@ -219,78 +227,20 @@ BENCHMARK(BM_HelixJobNoWrite)
     ->UseRealTime()
     ->MinTime(3.0);
 
-/// The reference job on a RenderPool (one renderer per core) as `dqanim render` runs it: PNGs
-/// encoded on the renderers' threads, written by the frame writer. Argument: 1 = PNGs written
-/// into a fresh directory (a first render; removing the previous iteration's files is not
-/// timed), 2 = PNGs written over the previous iteration's (a re-render with --force: ext4 then
-/// flushes each replaced file's data at the rename), 0 = not written.
+/// The reference job on a pool of one renderer per core, as `dqanim render` runs it by default:
+/// PNGs encoded on the renderers' threads, written by the frame writer. Argument: 1 = PNGs
+/// written into a fresh directory (a first render; removing the previous iteration's files is
+/// not timed), 2 = PNGs written over the previous iteration's (a re-render with --force: ext4
+/// then flushes each replaced file's data at the rename), 0 = not written.
 void BM_HelixJobPool(benchmark::State& state) {
   const bool write = state.range(0) != 0;
-  const bool fresh = state.range(0) == 1;
-  renderer::RenderPool& pool = poolFor(640, 480, write);
-  static std::map<bool, renderer::MeshHandle> cubes;
-  if (!cubes.count(write)) cubes[write] = *pool.addMesh(renderer::makeCube(2.0f));
-  const renderer::MeshHandle cube = cubes[write];
-  const auto dir = std::filesystem::temp_directory_path() / "dqanim_renderer_benchmark";
-  double draw_s = 0, readback_s = 0, encode_s = 0;
-  for (auto _ : state) {
-    if (fresh) {
-      state.PauseTiming();
-      std::filesystem::remove_all(dir);
-      state.ResumeTiming();
-    }
-    auto writer = jobWriter(dir, write);
-    if (!writer) {
-      state.SkipWithError(writer.error().message.c_str());
-      return;
-    }
-    std::vector<image::Image> spare;
-    const auto consume = [&](renderer::RenderedFrame& done) {
-      draw_s += done.timings.draw_s;
-      readback_s += done.timings.readback_s;
-      auto ok = writer->submitEncoded(static_cast<int>(done.tag), std::move(done.bytes),
-                                      done.after_render_s);
-      spare.push_back(std::move(done.image));
-      return ok;
-    };
-    renderer::Polyline trail;
-    trail.colour = {0.15f, 0.3f, 0.75f};
-    for (int i = 0; i < kFrames; ++i) {
-      image::Image image;
-      if (!spare.empty()) {
-        image = std::move(spare.back());
-        spare.pop_back();
-      }
-      auto done = pool.submit(i, helixFrame(helixFramePose(i), cube, trail), std::move(image));
-      if (!done || (*done && !consume(**done))) {
-        state.SkipWithError("render failed");
-        return;
-      }
-    }
-    for (;;) {
-      auto done = pool.next();
-      if (!done) {
-        state.SkipWithError(done.error().message.c_str());
-        return;
-      }
-      if (!*done) break;
-      if (!consume(**done)) {
-        state.SkipWithError("write failed");
-        return;
-      }
-    }
-    if (auto ok = writer->finish(); !ok) {
-      state.SkipWithError(ok.error().message.c_str());
-      return;
-    }
-    encode_s += writer->timings().encode_s;
+  std::string error;
+  preview::RenderJob* job = jobFor(0, renderer::Antialiasing::kSupersample, write, error);
+  if (!job) {
+    state.SkipWithError(error.c_str());
+    return;
   }
-  const double frames = static_cast<double>(state.iterations()) * kFrames;
-  state.counters["fps"] = benchmark::Counter(frames, benchmark::Counter::kIsRate);
-  state.counters["renderers"] = pool.renderers();
-  state.counters["draw_ms"] = 1e3 * draw_s / frames;
-  state.counters["readback_ms"] = 1e3 * readback_s / frames;
-  state.counters["encode_ms"] = 1e3 * encode_s / frames;
+  runJob(state, *job, state.range(0) == 1);
 }
 BENCHMARK(BM_HelixJobPool)
     ->Arg(1)
@@ -500,6 +450,7 @@ int main(int argc, char** argv) {
   dqanim::RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
+  dqanim::jobs().clear();
   dqanim::pools().clear();
   dqanim::renderers().clear();
   return 0;

@@ -1,5 +1,12 @@
-# The preview layer: poses to renderer transforms (no GL).
+# The preview layer without GL: poses to renderer transforms, the frame files of a render.
 dqanim_add_test(preview_test
-  SOURCES pose_conversion_test.cpp
+  SOURCES pose_conversion_test.cpp frame_set_test.cpp
   LIBS dqanim::preview
   LABELS preview)
+
+# The preview layer with GL (skipped where no context can be made): the scene's GL set-up, the
+# strobe still, the render job.
+dqanim_add_test(preview_gl_test
+  SOURCES render_job_test.cpp scene_gl_test.cpp
+  LIBS dqanim::preview
+  LABELS preview gl)

@@ -6,21 +6,19 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "cli/commands.hpp"
-#include "cli/frame_range.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
-#include "dqanim/image/frame_writer.hpp"
 #include "dqanim/image/png.hpp"
-#include "dqanim/preview/scene_view.hpp"
+#include "dqanim/preview/frame_set.hpp"
+#include "dqanim/preview/render_job.hpp"
+#include "dqanim/renderer/render_pool.hpp"
 
 namespace dqanim::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 struct RenderArguments {
   std::string scene;
@@ -80,25 +78,95 @@ constexpr const char* kDescription =
     "  dqanim render --no-write --stats               measure the renderer alone\n"
     "  dqanim render scenes/helix_cube.json --video helix.mp4   also a video (needs ffmpeg)";
 
-struct Stats {
-  double pose_s = 0;
-  double frame_build_s = 0;
-  double draw_s = 0;
-  double readback_s = 0;
-  double video_s = 0;
-  int rendered = 0;
-  int skipped = 0;
-};
-
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
+/// Refuses an output that is a file, or that holds frames of this render without --force or
+/// --resume (printing why; the caller exits with kExitBadInput).
+bool outputUsable(const fs::path& dir, scene::FrameRange range, int frame_count,
+                  const RenderArguments& args) {
+  auto existing = preview::findExistingFrames(dir, range, frame_count);
+  if (!existing) {
+    std::cerr << "dqanim: " << existing.error().message << "\n";
+    return false;
+  }
+  if (existing->count > 0 && !args.force && !args.resume) {
+    std::cerr << "dqanim: " << preview::describeExistingFrames(dir, *existing)
+              << "; use --force to overwrite them or --resume to render only the missing and "
+                 "incomplete ones\n";
+    return false;
+  }
+  return true;
 }
 
-/// Whether `path` holds a complete frame: a PNG that decodes, of the scene's size.
-std::optional<image::Image> completeFrame(const fs::path& path, const scene::OutputSettings& out) {
-  auto image = image::readPng(path);
-  if (!image || image->width != out.width || image->height != out.height) return std::nullopt;
-  return std::move(*image);
+/// Starts `--video FILE` (when given) into `video`. Returns the exit code: kExitSuccess, or after
+/// printing the error kExitFailure (no ffmpeg, a failed start) or kExitBadInput (an extension
+/// other than .mp4 and .gif).
+int startVideo(const std::string& file, const scene::OutputSettings& out,
+               std::optional<VideoPipe>& video) {
+  if (file.empty()) return kExitSuccess;
+  auto started = VideoPipe::start(file, out.width, out.height, out.fps);
+  if (!started) {
+    std::cerr << "dqanim: " << started.error().message << "\n";
+    const fs::path extension = fs::path(file).extension();
+    return extension == ".mp4" || extension == ".gif" ? kExitFailure : kExitBadInput;
+  }
+  video.emplace(std::move(*started));
+  // A failing ffmpeg is reported by the write that finds its pipe closed, not by a signal.
+  std::signal(SIGPIPE, SIG_IGN);
+  return kExitSuccess;
+}
+
+preview::RenderJobOptions jobOptions(const RenderArguments& args, const fs::path& dir,
+                                     scene::FrameRange range, renderer::GlBackend backend) {
+  preview::RenderJobOptions options;
+  options.directory = dir;
+  options.frames = range;
+  options.write = !args.no_write;
+  options.existing = args.resume  ? preview::ExistingFramePolicy::kResume
+                     : args.force ? preview::ExistingFramePolicy::kOverwrite
+                                  : preview::ExistingFramePolicy::kRefuse;
+  options.png = args.png == "small" ? image::PngCompressor::kZlib : image::PngCompressor::kRuns;
+  options.jobs = args.jobs;
+  options.backend = backend;
+  return options;
+}
+
+/// `--stats` on stdout.
+void printStats(const preview::RenderJobStats& stats, const scene::OutputSettings& out) {
+  const double fps = stats.wall_s > 0 ? stats.rendered / stats.wall_s : 0.0;
+  std::printf(
+      "frames: %d rendered, %d kept (--resume), %dx%d, %d samples, %s\n"
+      "renderers: %d at once (%d on private GL library copies)\n"
+      "wall: %s, %.2f frames/s\n"
+      "pose evaluation: %s\n"
+      "frame building: %s\n"
+      "draw: %s (summed over renderers)\n"
+      "readback: %s (summed over renderers)\n"
+      "encode: %s (summed over the renderers' threads)\n"
+      "write: %s (summed over writer threads), %llu bytes\n"
+      "queue wait: %s\n"
+      "video pipe: %s\n"
+      "peak RSS: %.1f MiB\n",
+      stats.rendered, stats.kept, out.width, out.height, stats.samples,
+      stats.gl_description.c_str(), stats.renderers, stats.private_libraries,
+      formatSeconds(stats.wall_s).c_str(), fps, formatSeconds(stats.pose_s, 4).c_str(),
+      formatSeconds(stats.frame_build_s, 4).c_str(), formatSeconds(stats.draw_s).c_str(),
+      formatSeconds(stats.readback_s).c_str(), formatSeconds(stats.encode_s).c_str(),
+      formatSeconds(stats.write_s).c_str(), static_cast<unsigned long long>(stats.bytes),
+      formatSeconds(stats.queue_wait_s).c_str(), formatSeconds(stats.sink_s).c_str(),
+      static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0));
+  std::fflush(stdout);
+}
+
+/// The one summary line on stderr (without --quiet).
+void printSummary(const preview::RenderJobStats& stats, const scene::OutputSettings& out,
+                  const RenderArguments& args, const fs::path& dir, const fs::path& scene_file) {
+  const bool write = !args.no_write;
+  const double wall = stats.wall_s;
+  std::fprintf(stderr, "dqanim: %s %d frames (%dx%d) %s %s in %.2f s (%.1f frames/s)%s%s\n",
+               write ? "rendered" : "rendered (not written)", stats.rendered, out.width, out.height,
+               write ? "to" : "of", write ? dir.string().c_str() : scene_file.string().c_str(),
+               wall, wall > 0 ? stats.rendered / wall : 0.0,
+               stats.kept > 0 ? (", kept " + std::to_string(stats.kept) + " complete").c_str() : "",
+               args.video.empty() ? "" : (", video " + args.video).c_str());
 }
 
 int runRender(const RenderArguments& args) {
@@ -106,179 +174,32 @@ int runRender(const RenderArguments& args) {
   if (!input) return kExitBadInput;
   scene::Scene& s = input->scene;
   if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
-  const std::optional<scene::FrameRange> selected = selectFrames(args.frames, s.output.frames);
-  if (!selected) return kExitBadInput;
-  const scene::FrameRange range = *selected;
+  const std::optional<scene::FrameRange> range = selectFrames(args.frames, s.output.frames);
+  if (!range) return kExitBadInput;
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
-
   const fs::path dir = args.output.empty() ? fs::path("out") / input->stem : fs::path(args.output);
-  const bool write = !args.no_write;
-  std::vector<char> skip(static_cast<std::size_t>(range.count()), 0);
-  if (write) {
-    std::error_code ec;
-    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
-      std::cerr << "dqanim: " << dir.string() << ": exists and is not a directory\n";
-      return kExitBadInput;
-    }
-    int existing = 0;
-    std::string first_existing;
-    for (int i = range.first; i <= range.last; ++i) {
-      const fs::path frame = dir / image::FrameWriter::frameName(i, s.output.frames);
-      if (!fs::exists(frame, ec)) continue;
-      if (existing++ == 0) first_existing = frame.string();
-    }
-    if (existing > 0 && !args.force && !args.resume) {
-      std::cerr << "dqanim: " << dir.string() << " already holds " << existing
-                << (existing == 1 ? " frame" : " frames") << " of this render (" << first_existing
-                << (existing > 1 ? ", ..." : "")
-                << "); use --force to overwrite them or --resume to render only the missing "
-                   "and incomplete ones\n";
-      return kExitBadInput;
-    }
-  }
-
+  if (!args.no_write && !outputUsable(dir, *range, s.output.frames, args)) return kExitBadInput;
   std::optional<VideoPipe> video;
-  if (!args.video.empty()) {
-    auto started = VideoPipe::start(args.video, s.output.width, s.output.height, s.output.fps);
-    if (!started) {
-      std::cerr << "dqanim: " << started.error().message << "\n";
-      return fs::path(args.video).extension() == ".mp4" ||
-                     fs::path(args.video).extension() == ".gif"
-                 ? kExitFailure
-                 : kExitBadInput;
-    }
-    video.emplace(std::move(*started));
-    std::signal(SIGPIPE, SIG_IGN);
-  }
-
-  int exit_code = kExitSuccess;
-  image::PngEncodeOptions png_options;
-  png_options.compressor =
-      args.png == "small" ? image::PngCompressor::kZlib : image::PngCompressor::kRuns;
-  // PNGs are encoded on the renderers' threads, right after each frame is drawn: the cores are
-  // then shared by the renderers alone (a separate encoding thread competed with them).
-  std::function<Result<void>(renderer::RenderedFrame&)> encode;
-  if (write) {
-    encode = [png_options](renderer::RenderedFrame& frame) -> Result<void> {
-      auto png = image::encodePng(frame.image, png_options);
-      if (!png) return png.error();
-      frame.bytes = std::move(*png);
-      return {};
-    };
-  }
-  auto gl = createScenePool(*input, args.gl, args.jobs, exit_code, encode);
-  if (!gl) return exit_code;
-  const preview::SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
-                                static_cast<double>(s.output.width) / s.output.height);
-
-  image::FrameWriterOptions writer_options;
-  writer_options.directory = dir;
-  writer_options.frame_count = s.output.frames;
-  writer_options.write = write;
-  writer_options.png = png_options;
-  auto writer = image::FrameWriter::create(writer_options);
-  if (!writer) {
-    std::cerr << "dqanim: " << writer.error().message << "\n";
-    return kExitFailure;
-  }
+  if (const int code = startVideo(args.video, s.output, video); code != kExitSuccess) return code;
+  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
+  if (!backend) return kExitBadInput;
+  const scene::OutputSettings out = s.output;
+  auto job = preview::RenderJob::create(std::move(s), std::move(*motion),
+                                        jobOptions(args, dir, *range, *backend));
+  if (!job) return reportSceneError(*input, job.error());
 
   InterruptGuard guard;
-  Progress progress(range.count(), !args.quiet);
-  Stats stats;
-  const Clock::time_point start = Clock::now();
-  std::optional<Error> failure;
-  int done = 0;
-  std::vector<image::Image> spare_images;  // images back from the pool, drawn into again
-  // A frame back from the pool (in frame order): to the video, then to the writer.
-  const auto finish_frame = [&](renderer::RenderedFrame& frame) -> bool {
-    stats.draw_s += frame.timings.draw_s;
-    stats.readback_s += frame.timings.readback_s;
-    if (video) {
-      const Clock::time_point t0 = Clock::now();
-      if (auto ok = video->write(frame.image); !ok) {
-        failure = ok.error();
-        return false;
-      }
-      stats.video_s += since(t0);
-    }
-    const int index = static_cast<int>(frame.tag);
-    if (auto ok = write ? writer->submitEncoded(index, std::move(frame.bytes), frame.after_render_s)
-                        : writer->submit(index, image::Image());
-        !ok) {
-      failure = ok.error();
-      return false;
-    }
-    spare_images.push_back(std::move(frame.image));
-    ++stats.rendered;
-    progress.update(++done);
-    return true;
-  };
-  // Finishes every frame in flight (false on a failure).
-  const auto drain = [&]() -> bool {
-    for (;;) {
-      auto next = gl->pool.next();
-      if (!next) {
-        failure = next.error();
-        return false;
-      }
-      if (!*next) return true;
-      if (!finish_frame(**next)) return false;
-    }
-  };
-  for (int i = range.first; i <= range.last; ++i) {
-    if (InterruptGuard::signal() != 0) break;
-    const fs::path frame_path = dir / image::FrameWriter::frameName(i, s.output.frames);
-    if (write && args.resume) {
-      std::error_code ec;
-      if (fs::exists(frame_path, ec)) {
-        if (auto existing = completeFrame(frame_path, s.output)) {
-          ++stats.skipped;
-          if (video) {
-            // The video takes frames in order: the ones in flight first.
-            if (!drain()) break;
-            if (auto ok = video->write(*existing); !ok) {
-              failure = ok.error();
-              break;
-            }
-          }
-          progress.update(++done);
-          continue;
-        }
-      }
-    }
-    const double t = scene::frameTime(s, i);
-    Clock::time_point t0 = Clock::now();
-    const std::vector<DualQuaterniond> poses = motion->worldPoses(t);
-    stats.pose_s += since(t0);
-    t0 = Clock::now();
-    renderer::Frame frame = view.frameAt(t, poses);
-    stats.frame_build_s += since(t0);
-    image::Image image;
-    if (!spare_images.empty()) {
-      image = std::move(spare_images.back());
-      spare_images.pop_back();
-    }
-    auto finished =
-        gl->pool.submit(static_cast<std::uint64_t>(i), std::move(frame), std::move(image));
-    if (!finished) {
-      failure = finished.error();
-      break;
-    }
-    if (*finished && !finish_frame(**finished)) break;
-  }
-  // The frames in flight are finished too (also after an interrupt); after a failure, dropped.
-  if (!failure) {
-    drain();
-  } else {
-    while (auto next = gl->pool.next()) {
-      if (!*next) break;
-    }
-  }
-  if (auto ok = writer->finish(); !ok && !failure) failure = ok.error();
-  const double wall = since(start);
+  Progress progress(range->count(), !args.quiet);
+  preview::RenderJobCallbacks callbacks;
+  callbacks.progress = [&progress](int done, int) { progress.update(done); };
+  callbacks.stop = [] { return InterruptGuard::signal() != 0; };
+  if (video) callbacks.frame_sink = [&video](const image::Image& f) { return video->write(f); };
+  auto ran = job->run(callbacks);
   progress.finish();
   const int sig = InterruptGuard::signal();
+  std::optional<Error> failure;
+  if (!ran) failure = ran.error();
   if (video) {
     if (failure || sig != 0) {
       video->abandon();
@@ -286,53 +207,19 @@ int runRender(const RenderArguments& args) {
       failure = ok.error();
     }
   }
-  const image::FrameOutputTimings out = writer->timings();
-
-  if (args.stats) {
-    const double fps = wall > 0 ? stats.rendered / wall : 0.0;
-    std::printf(
-        "frames: %d rendered, %d kept (--resume), %dx%d, %d samples, %s\n"
-        "renderers: %d at once (%d on private GL library copies)\n"
-        "wall: %s, %.2f frames/s\n"
-        "pose evaluation: %s\n"
-        "frame building: %s\n"
-        "draw: %s (summed over renderers)\n"
-        "readback: %s (summed over renderers)\n"
-        "encode: %s (summed over the renderers' threads)\n"
-        "write: %s (summed over writer threads), %llu bytes\n"
-        "queue wait: %s\n"
-        "video pipe: %s\n"
-        "peak RSS: %.1f MiB\n",
-        stats.rendered, stats.skipped, s.output.width, s.output.height, gl->pool.samples(),
-        gl->pool.glDescription().c_str(), gl->pool.renderers(), gl->pool.privateLibraries(),
-        formatSeconds(wall).c_str(), fps, formatSeconds(stats.pose_s, 4).c_str(),
-        formatSeconds(stats.frame_build_s, 4).c_str(), formatSeconds(stats.draw_s).c_str(),
-        formatSeconds(stats.readback_s).c_str(), formatSeconds(out.encode_s).c_str(),
-        formatSeconds(out.write_s).c_str(), static_cast<unsigned long long>(out.bytes),
-        formatSeconds(out.queue_wait_s).c_str(), formatSeconds(stats.video_s).c_str(),
-        static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0));
-    std::fflush(stdout);
-  }
+  // The figures of a run that got to its frames (also when it failed or was interrupted).
+  if (args.stats && job->stats().wall_s > 0) printStats(job->stats(), out);
   if (failure) {
     std::cerr << "dqanim: " << failure->message << "\n";
-    return kExitFailure;
+    return failure->kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
   }
   if (sig != 0) {
     std::cerr << "dqanim: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " after "
-              << out.frames << " frames written to " << dir.string()
+              << job->stats().written << " frames written to " << dir.string()
               << "; run again with --resume to finish\n";
     return kExitFailure;
   }
-  if (!args.quiet) {
-    std::fprintf(
-        stderr, "dqanim: %s %d frames (%dx%d) %s %s in %.2f s (%.1f frames/s)%s%s\n",
-        write ? "rendered" : "rendered (not written)", stats.rendered, s.output.width,
-        s.output.height, write ? "to" : "of",
-        write ? dir.string().c_str() : input->path.string().c_str(), wall,
-        wall > 0 ? stats.rendered / wall : 0.0,
-        stats.skipped > 0 ? (", kept " + std::to_string(stats.skipped) + " complete").c_str() : "",
-        video ? (", video " + args.video).c_str() : "");
-  }
+  if (!args.quiet) printSummary(job->stats(), out, args, dir, input->path);
   return kExitSuccess;
 }
 

@@ -10,7 +10,6 @@
 
 #include "cli/commands.hpp"
 #include "cli/size_option.hpp"
-#include "dqanim/renderer/gl_context.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 
 namespace dqanim::cli {
@@ -70,67 +69,23 @@ bool applyOutputOptions(scene::Scene& scene, const std::string& size, int sample
   return true;
 }
 
-namespace {
-/// `--gl` as a backend; prints the error and sets exit_code on a bad value.
-std::optional<renderer::GlBackend> backendOption(const std::string& gl, int& exit_code) {
+std::optional<renderer::GlBackend> glBackendOption(const std::string& gl) {
   if (gl.empty()) return renderer::GlBackend::kAuto;
   auto parsed = renderer::parseGlBackend(gl);
   if (!parsed) {
     std::cerr << "dqanim: --gl: " << parsed.error().message << "\n";
-    exit_code = kExitBadInput;
     return std::nullopt;
   }
   return *parsed;
 }
-}  // namespace
 
-std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string& gl,
-                                     int& exit_code) {
-  const std::optional<renderer::GlBackend> backend = backendOption(gl, exit_code);
-  if (!backend) return std::nullopt;
-  const scene::OutputSettings& out = input.scene.output;
-  auto renderer = renderer::Renderer::create(out.width, out.height, out.samples, *backend);
-  if (!renderer) {
-    std::cerr << "dqanim: " << renderer.error().message << "\n";
-    exit_code = kExitFailure;
-    return std::nullopt;
+int reportSceneError(const SceneInput& input, const Error& error) {
+  if (error.kind == ErrorKind::kBadInput) {
+    std::cerr << "dqanim: " << input.path.string() << ": " << error.message << "\n";
+    return kExitBadInput;
   }
-  auto meshes = preview::uploadBodyMeshes(*renderer, input.scene);
-  if (!meshes) {
-    std::cerr << "dqanim: " << input.path.string() << ": " << meshes.error().message << "\n";
-    exit_code = kExitBadInput;
-    return std::nullopt;
-  }
-  return SceneGl{std::move(*renderer), std::move(*meshes)};
-}
-
-std::optional<ScenePool> createScenePool(
-    const SceneInput& input, const std::string& gl, int jobs, int& exit_code,
-    std::function<Result<void>(renderer::RenderedFrame&)> after_render) {
-  const std::optional<renderer::GlBackend> backend = backendOption(gl, exit_code);
-  if (!backend) return std::nullopt;
-  const scene::OutputSettings& out = input.scene.output;
-  renderer::RenderPoolOptions options;
-  options.width = out.width;
-  options.height = out.height;
-  options.samples = out.samples;
-  options.backend = *backend;
-  options.renderers = jobs;
-  options.after_render = std::move(after_render);
-  auto pool = renderer::RenderPool::create(options);
-  if (!pool) {
-    std::cerr << "dqanim: " << pool.error().message << "\n";
-    exit_code = kExitFailure;
-    return std::nullopt;
-  }
-  auto meshes = preview::uploadBodyMeshes(
-      [&](const renderer::Mesh& mesh) { return pool->addMesh(mesh); }, input.scene);
-  if (!meshes) {
-    std::cerr << "dqanim: " << input.path.string() << ": " << meshes.error().message << "\n";
-    exit_code = kExitBadInput;
-    return std::nullopt;
-  }
-  return ScenePool{std::move(*pool), std::move(*meshes)};
+  std::cerr << "dqanim: " << error.message << "\n";
+  return kExitFailure;
 }
 
 namespace {

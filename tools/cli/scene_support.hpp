@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// What `render`, `strobe` and `poses` share: finding and loading the scene file, the output
-/// size options, the GL set-up, interrupt handling, progress reporting, peak memory.
+/// size and GL options, interrupt handling, progress reporting, peak memory. (The GL set-up
+/// itself is the preview library's: preview/scene_gl.hpp.)
 
 #include <atomic>
 #include <chrono>
@@ -12,9 +13,7 @@
 
 #include "cli/frame_range.hpp"
 #include "dqanim/common/result.hpp"
-#include "dqanim/preview/scene_meshes.hpp"
-#include "dqanim/renderer/render_pool.hpp"
-#include "dqanim/renderer/renderer.hpp"
+#include "dqanim/renderer/gl_context.hpp"
 #include "dqanim/scene/scene_file.hpp"
 #include "dqanim/scene/scene_motion.hpp"
 
@@ -47,28 +46,14 @@ std::optional<scene::SceneMotion> buildSceneMotion(const SceneInput& input);
 /// settings. Prints the error and returns false on a bad size.
 bool applyOutputOptions(scene::Scene& scene, const std::string& size, int samples);
 
-/// The GL side of a command: a renderer of the scene's size with every body's mesh uploaded.
-struct SceneGl {
-  renderer::Renderer renderer;
-  preview::BodyMeshes meshes;
-};
-/// Creates the renderer (`gl` = "", "auto", "osmesa" or "egl") and uploads the meshes. Prints the
-/// error and sets exit_code (kExitBadInput for a bad --gl value or an unreadable mesh file,
-/// kExitFailure when no GL context can be made) on failure.
-std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string& gl,
-                                     int& exit_code);
+/// `--gl` (`gl` = "", "auto", "osmesa" or "egl") as a backend; prints "dqanim: --gl: message" and
+/// returns nothing on a bad value (the caller exits with kExitBadInput).
+std::optional<renderer::GlBackend> glBackendOption(const std::string& gl);
 
-/// The GL side of `render`: a pool of renderers (renderer/render_pool.hpp) with the meshes.
-struct ScenePool {
-  renderer::RenderPool pool;
-  preview::BodyMeshes meshes;
-};
-
-/// As createSceneGl(), with `jobs` renderers (0: one per core, at most kMaxRenderPoolSize) and
-/// RenderPoolOptions::after_render.
-std::optional<ScenePool> createScenePool(
-    const SceneInput& input, const std::string& gl, int jobs, int& exit_code,
-    std::function<Result<void>(renderer::RenderedFrame&)> after_render = {});
+/// Prints an error of the scene's GL set-up or rendering (preview/scene_gl.hpp) and returns the
+/// exit code: an ErrorKind::kBadInput error (a mesh) is about the scene file, "dqanim: FILE:
+/// message" and kExitBadInput; any other is "dqanim: message" and kExitFailure.
+int reportSceneError(const SceneInput& input, const Error& error);
 
 /// SIGINT and SIGTERM set a flag instead of killing the process while a guard lives, so that a
 /// render finishes (or drops) the frame in flight and leaves only complete files. A second signal

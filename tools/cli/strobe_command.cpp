@@ -3,12 +3,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/scene_support.hpp"
 #include "dqanim/image/png.hpp"
-#include "dqanim/preview/scene_view.hpp"
+#include "dqanim/preview/strobe.hpp"
 
 namespace dqanim::cli {
 namespace {
@@ -52,16 +53,10 @@ int runStrobe(const StrobeArguments& args) {
   if (!motion) return kExitBadInput;
   const fs::path file =
       args.output.empty() ? fs::path("out") / (input->stem + "_strobe.png") : fs::path(args.output);
-  int exit_code = kExitSuccess;
-  auto gl = createSceneGl(*input, args.gl, exit_code);
-  if (!gl) return exit_code;
-  const preview::SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
-                                static_cast<double>(s.output.width) / s.output.height);
-  auto image = gl->renderer.render(view.strobe(args.count));
-  if (!image) {
-    std::cerr << "dqanim: " << image.error().message << "\n";
-    return kExitFailure;
-  }
+  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
+  if (!backend) return kExitBadInput;
+  auto image = preview::renderStrobe(s, *motion, args.count, *backend);
+  if (!image) return reportSceneError(*input, image.error());
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
   if (auto ok = image::writePng(file, *image); !ok) {

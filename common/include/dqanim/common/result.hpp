@@ -12,10 +12,20 @@
 
 namespace dqanim {
 
+/// Whose fault a failure is, for a caller that answers the two differently (the CLI picks its exit
+/// code by it: 2 for bad input, 1 for a failure while running).
+enum class ErrorKind {
+  kFailure,   ///< something failed while running: no GL context, a write error, …
+  kBadInput,  ///< the input cannot be used: a bad option or value, an unreadable input file
+};
+
 /// A failure that the caller can report: a complete sentence naming what and where, e.g.
 /// "scenes/a.json: /bodies/0/color: expected an array of 3 numbers, got a string".
 struct Error {
   std::string message;
+  /// Set where a caller needs it (e.g. the GL set-up of preview/scene_gl.hpp); most errors are
+  /// failures of the kind their function documents.
+  ErrorKind kind = ErrorKind::kFailure;
 };
 
 template <class T>

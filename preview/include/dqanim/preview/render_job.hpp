@@ -1,0 +1,146 @@
+#pragma once
+/// \file
+/// A render job: frames first…last of a scene drawn by a pool of renderers
+/// (renderer/render_pool.hpp), encoded as PNG on the renderers' threads and written atomically as
+/// DIR/frame_0000.png, … (image/frame_writer.hpp). What `dqanim render` runs, and the benchmarks
+/// measure; a binding would call the same object.
+///
+///   RenderJobOptions options;
+///   options.directory = "out/helix_cube";
+///   auto job = RenderJob::create(std::move(scene), std::move(motion), options);
+///   if (!job) return job.error();                 // ErrorKind says whose fault it is
+///   RenderJobCallbacks callbacks;
+///   callbacks.progress = [](int done, int total) { … };
+///   auto stats = job->run(callbacks);             // may be called again: the same frames
+///
+/// Per frame i: the scene time frameTime(scene, i), the bodies' world poses
+/// (SceneMotion::worldPoses()), the renderer Frame (SceneView::frameAt()), then the pool. Frames
+/// come back in order; each goes to the frame sink (when there is one), then to the writer.
+///
+/// Existing frames (ExistingFramePolicy): refused, overwritten, or kept when complete
+/// (frame_set.hpp) and rendered again otherwise — so a resumed render gives the bytes of an
+/// uninterrupted one.
+///
+/// Stopping: the stop query is asked before each frame is submitted; once it answers true, the
+/// frames in flight are finished and written, nothing more is submitted, and run() returns the
+/// stats with `stopped` set. Only complete files remain. The job installs no signal handlers and
+/// prints nothing: the caller's callbacks do.
+///
+/// Threading: a RenderJob is used from one thread; the callbacks are called on that thread.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "dqanim/common/result.hpp"
+#include "dqanim/image/image.hpp"
+#include "dqanim/image/png.hpp"
+#include "dqanim/renderer/gl_context.hpp"
+#include "dqanim/renderer/renderer.hpp"
+#include "dqanim/scene/frame_range.hpp"
+#include "dqanim/scene/scene_file.hpp"
+#include "dqanim/scene/scene_motion.hpp"
+
+namespace dqanim::preview {
+
+/// What a job does with frames of its range that its directory already holds.
+enum class ExistingFramePolicy {
+  kRefuse,     ///< run() fails (ErrorKind::kBadInput) when any exists
+  kOverwrite,  ///< render every frame and replace the files (`--force`)
+  kResume,     ///< keep the complete ones, render the missing and incomplete ones (`--resume`)
+};
+
+struct RenderJobOptions {
+  /// Where the frames go (created with its parents when missing).
+  std::filesystem::path directory;
+  /// The frames to render, under their own numbers; all of the scene's when empty.
+  std::optional<scene::FrameRange> frames;
+  /// false: render, but encode and write nothing (to measure the renderer alone); the existing
+  /// frames are then neither looked at nor kept.
+  bool write = true;
+  ExistingFramePolicy existing = ExistingFramePolicy::kRefuse;
+  /// kRuns: fast, pixel and row repeats only; kZlib: about 2.5× smaller, 3× slower to encode.
+  image::PngCompressor png = image::PngCompressor::kRuns;
+  /// Renderers drawing at once; 0 = one per hardware thread, at most renderer::kMaxRenderPoolSize.
+  int jobs = 0;
+  renderer::GlBackend backend = renderer::GlBackend::kAuto;
+  renderer::Antialiasing antialiasing = renderer::Antialiasing::kSupersample;
+};
+
+/// What a run may be told and asked while it runs; each is optional.
+struct RenderJobCallbacks {
+  /// After each frame of the range is finished (rendered, or kept): done of total, done rising
+  /// by one from 1 to total (less when the run stops or fails early).
+  std::function<void(int done, int total)> progress;
+  /// Every frame of the range, in frame order, rendered or kept (e.g. a video encoder's pipe).
+  /// An error ends the run with that error.
+  std::function<Result<void>(const image::Image& frame)> frame_sink;
+  /// Asked before each frame is submitted: true stops the run (see the file comment).
+  std::function<bool()> stop;
+};
+
+/// The figures of one run. Times are seconds; "summed" ones add up several threads' time and may
+/// exceed the wall time.
+struct RenderJobStats {
+  int rendered = 0;      ///< frames drawn
+  int kept = 0;          ///< complete frames kept (ExistingFramePolicy::kResume)
+  int written = 0;       ///< frame files written
+  bool stopped = false;  ///< the stop query ended the run before its last frame
+  /// The whole run, from the writer's start to the last file written; 0 when run() failed before
+  /// the first frame (existing frames refused, the writer could not start).
+  double wall_s = 0.0;
+  double pose_s = 0.0;         ///< SceneMotion::worldPoses()
+  double frame_build_s = 0.0;  ///< SceneView::frameAt()
+  double draw_s = 0.0;         ///< summed over the renderers
+  double readback_s = 0.0;     ///< summed over the renderers
+  double encode_s = 0.0;       ///< PNG encoding, summed over the renderers' threads
+  double write_s = 0.0;        ///< file writes, summed over the writer's threads
+  double queue_wait_s = 0.0;   ///< waiting for room in the writer's queue
+  double sink_s = 0.0;         ///< in RenderJobCallbacks::frame_sink
+  std::uint64_t bytes = 0;     ///< PNG bytes written
+  int renderers = 0;           ///< renderers at work
+  int private_libraries = 0;   ///< of them on a private copy of the GL library
+  int samples = 0;             ///< samples per pixel
+  std::string gl_description;  ///< the GL implementation (renderer::RenderPool::glDescription())
+};
+
+class RenderJob {
+ public:
+  /// Sets up the job for `scene` moving by `motion` (SceneMotion::build(scene)): checks the frame
+  /// range, creates the pool of options.jobs renderers of the scene's size and samples, and
+  /// uploads the bodies' meshes (scene_gl.hpp). Mesh files are read from the paths in the scene
+  /// (the scene parser made them absolute). Errors: ErrorKind::kBadInput for a frame range
+  /// outside the scene's frames or a mesh that cannot be built ("/bodies/I/mesh: …", for the
+  /// caller to prefix with the scene file); ErrorKind::kFailure when no GL context can be made.
+  /// Precondition: motion has one body per scene body.
+  static Result<RenderJob> create(scene::Scene scene, scene::SceneMotion motion,
+                                  RenderJobOptions options);
+
+  RenderJob(RenderJob&&) noexcept;
+  RenderJob& operator=(RenderJob&&) noexcept;
+  ~RenderJob();
+
+  /// Renders the range (see the file comment). Errors: existing frames under kRefuse
+  /// (ErrorKind::kBadInput, describeExistingFrames()); a frame that fails to render, encode or be
+  /// written, or a frame sink error (ErrorKind::kFailure). After an error, the frames in flight
+  /// are dropped and only complete files remain; stats() still has the figures so far.
+  Result<RenderJobStats> run(const RenderJobCallbacks& callbacks = {});
+
+  /// The figures of the last run (also of one that failed); zero before the first.
+  const RenderJobStats& stats() const;
+  const scene::Scene& scene() const;
+  const RenderJobOptions& options() const;
+  /// The frames run() renders (options().frames, or all of the scene's).
+  scene::FrameRange frames() const;
+
+  struct Impl;
+
+ private:
+  explicit RenderJob(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dqanim::preview

@@ -1,0 +1,22 @@
+#pragma once
+/// \file
+/// The strobe still of a scene (SceneView::strobe()) rendered once: what `dqanim strobe` writes.
+
+#include "dqanim/common/result.hpp"
+#include "dqanim/image/image.hpp"
+#include "dqanim/renderer/gl_context.hpp"
+#include "dqanim/scene/scene_file.hpp"
+#include "dqanim/scene/scene_motion.hpp"
+
+namespace dqanim::preview {
+
+/// One still of `scene` moving by `motion` with `count` evenly spaced poses of every body
+/// (SceneView::strobe()), at the scene's output size and samples, drawn by a renderer of
+/// `backend` (createSceneGl()). Errors: as createSceneGl() (ErrorKind::kBadInput for a mesh,
+/// kFailure for GL), and the render's own failure (kFailure). Preconditions: count ≥ 1; motion is
+/// SceneMotion::build(scene).
+Result<image::Image> renderStrobe(const scene::Scene& scene, const scene::SceneMotion& motion,
+                                  int count,
+                                  renderer::GlBackend backend = renderer::GlBackend::kAuto);
+
+}  // namespace dqanim::preview

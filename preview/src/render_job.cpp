@@ -1,0 +1,287 @@
+// A scene's frames through a renderer pool into PNG files (see render_job.hpp).
+#include "dqanim/preview/render_job.hpp"
+
+#include <chrono>
+#include <utility>
+#include <vector>
+
+#include "dqanim/common/assert.hpp"
+#include "dqanim/image/frame_writer.hpp"
+#include "dqanim/preview/frame_set.hpp"
+#include "dqanim/preview/scene_gl.hpp"
+#include "dqanim/preview/scene_view.hpp"
+
+namespace dqanim::preview {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct RenderJob::Impl {
+  Impl(scene::Scene scene_in, scene::SceneMotion motion_in, RenderJobOptions options_in,
+       scene::FrameRange range_in, ScenePool gl_in)
+      : scene(std::move(scene_in)),
+        motion(std::move(motion_in)),
+        options(std::move(options_in)),
+        range(range_in),
+        gl(std::move(gl_in)),
+        view(scene, motion, gl.meshes.handles, gl.meshes.bounds,
+             static_cast<double>(scene.output.width) / scene.output.height) {}
+
+  // The view refers to scene and motion: an Impl never moves (RenderJob holds it by pointer).
+  scene::Scene scene;
+  scene::SceneMotion motion;
+  RenderJobOptions options;
+  scene::FrameRange range;
+  ScenePool gl;
+  SceneView view;
+  RenderJobStats stats;
+};
+
+namespace {
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+image::PngEncodeOptions pngOptions(const RenderJobOptions& options) {
+  image::PngEncodeOptions png;
+  png.compressor = options.png;
+  return png;
+}
+
+/// One run() of a job: the frames of the range, submitted in order, each one back from the pool
+/// handed to the sink and the writer.
+class FrameLoop {
+ public:
+  FrameLoop(RenderJob::Impl& job, const RenderJobCallbacks& callbacks, image::FrameWriter& writer)
+      : job_(job),
+        pool_(job.gl.pool),
+        callbacks_(callbacks),
+        writer_(writer),
+        stats_(job.stats),
+        resume_(job.options.write && job.options.existing == ExistingFramePolicy::kResume) {}
+
+  /// Every frame of the range (until the stop query says so or something fails), then the frames
+  /// in flight: finished, or dropped after a failure (the pool is then empty for the next run).
+  /// Returns the failure.
+  std::optional<Error> run() {
+    std::optional<Error> failure;
+    for (int i = job_.range.first; i <= job_.range.last; ++i) {
+      if (callbacks_.stop && callbacks_.stop()) {
+        stats_.stopped = true;
+        break;
+      }
+      Result<bool> kept = resume_ ? keepComplete(i) : Result<bool>(false);
+      if (!kept) {
+        failure = kept.error();
+        break;
+      }
+      if (*kept) continue;
+      if (auto ok = submit(i); !ok) {
+        failure = ok.error();
+        break;
+      }
+    }
+    if (!failure) {
+      if (auto ok = drain(); !ok) failure = ok.error();
+    }
+    if (failure) dropInFlight();
+    return failure;
+  }
+
+ private:
+  /// Keeps frame i when its file is complete (true): the sink still gets it, in frame order.
+  Result<bool> keepComplete(int i) {
+    const fs::path path = framePath(job_.options.directory, i, job_.scene.output.frames);
+    const std::optional<image::Image> existing =
+        readCompleteFrame(path, job_.scene.output.width, job_.scene.output.height);
+    if (!existing) return false;
+    ++stats_.kept;
+    if (callbacks_.frame_sink) {
+      // The frames in flight come before this one.
+      if (auto ok = drain(); !ok) return ok.error();
+      if (auto ok = sink(*existing); !ok) return ok.error();
+    }
+    advance();
+    return true;
+  }
+
+  /// Poses, frame, pool; finishes the frame the pool hands back, if any.
+  Result<void> submit(int i) {
+    const double t = scene::frameTime(job_.scene, i);
+    Clock::time_point t0 = Clock::now();
+    const std::vector<DualQuaterniond> poses = job_.motion.worldPoses(t);
+    stats_.pose_s += since(t0);
+    t0 = Clock::now();
+    renderer::Frame frame = job_.view.frameAt(t, poses);
+    stats_.frame_build_s += since(t0);
+    // Images back from the pool are drawn into again (no allocation per frame).
+    image::Image image;
+    if (!spare_.empty()) {
+      image = std::move(spare_.back());
+      spare_.pop_back();
+    }
+    auto finished = pool_.submit(static_cast<std::uint64_t>(i), std::move(frame), std::move(image));
+    if (!finished) return finished.error();
+    if (*finished) return finish(**finished);
+    return {};
+  }
+
+  /// A frame back from the pool (they come in frame order): to the sink, then to the writer.
+  Result<void> finish(renderer::RenderedFrame& frame) {
+    stats_.draw_s += frame.timings.draw_s;
+    stats_.readback_s += frame.timings.readback_s;
+    if (auto ok = sink(frame.image); !ok) return ok;
+    const int index = static_cast<int>(frame.tag);
+    // Without writing, the writer only counts (nothing was encoded).
+    if (auto ok = job_.options.write
+                      ? writer_.submitEncoded(index, std::move(frame.bytes), frame.after_render_s)
+                      : writer_.submit(index, image::Image());
+        !ok) {
+      return ok;
+    }
+    spare_.push_back(std::move(frame.image));
+    ++stats_.rendered;
+    advance();
+    return {};
+  }
+
+  Result<void> sink(const image::Image& image) {
+    if (!callbacks_.frame_sink) return {};
+    const Clock::time_point t0 = Clock::now();
+    Result<void> ok = callbacks_.frame_sink(image);
+    stats_.sink_s += since(t0);
+    return ok;
+  }
+
+  /// Finishes every frame in flight.
+  Result<void> drain() {
+    for (;;) {
+      auto next = pool_.next();
+      if (!next) return next.error();
+      if (!*next) return {};
+      if (auto ok = finish(**next); !ok) return ok;
+    }
+  }
+
+  /// Waits for the frames in flight and drops them (their errors too).
+  void dropInFlight() {
+    for (;;) {
+      auto next = pool_.next();
+      if (next && !*next) return;
+    }
+  }
+
+  void advance() {
+    ++done_;
+    if (callbacks_.progress) callbacks_.progress(done_, job_.range.count());
+  }
+
+  RenderJob::Impl& job_;
+  renderer::RenderPool& pool_;
+  const RenderJobCallbacks& callbacks_;
+  image::FrameWriter& writer_;
+  RenderJobStats& stats_;
+  const bool resume_;
+  std::vector<image::Image> spare_;
+  int done_ = 0;
+};
+
+/// The stats that do not depend on the run: the pool's.
+RenderJobStats poolStats(const renderer::RenderPool& pool) {
+  RenderJobStats stats;
+  stats.renderers = pool.renderers();
+  stats.private_libraries = pool.privateLibraries();
+  stats.samples = pool.samples();
+  stats.gl_description = pool.glDescription();
+  return stats;
+}
+
+/// The writer's figures into the stats.
+void addWriterStats(const image::FrameOutputTimings& out, RenderJobStats& stats) {
+  stats.encode_s = out.encode_s;
+  stats.write_s = out.write_s;
+  stats.queue_wait_s = out.queue_wait_s;
+  stats.bytes = out.bytes;
+  stats.written = out.frames;
+}
+
+/// The output directory as the options want it: not a file; under kRefuse, without frames of
+/// the range.
+Result<void> checkDirectory(const RenderJobOptions& options, scene::FrameRange range,
+                            int frame_count) {
+  if (!options.write) return {};
+  auto existing = findExistingFrames(options.directory, range, frame_count);
+  if (!existing) return existing.error();
+  if (existing->count > 0 && options.existing == ExistingFramePolicy::kRefuse) {
+    return Error{describeExistingFrames(options.directory, *existing), ErrorKind::kBadInput};
+  }
+  return {};
+}
+
+}  // namespace
+
+Result<RenderJob> RenderJob::create(scene::Scene scene, scene::SceneMotion motion,
+                                    RenderJobOptions options) {
+  DQANIM_ASSERT(motion.bodyCount() == scene.bodies.size(),
+                "dqanim::preview::RenderJob::create(): the motion is not of this scene");
+  const int frame_count = scene.output.frames;
+  const scene::FrameRange range = options.frames.value_or(scene::FrameRange{0, frame_count - 1});
+  if (range.first < 0 || range.last < range.first || range.last >= frame_count) {
+    return Error{"frames " + std::to_string(range.first) + ":" + std::to_string(range.last) +
+                     " are not a range of the scene's frames 0:" + std::to_string(frame_count - 1),
+                 ErrorKind::kBadInput};
+  }
+  ScenePoolOptions pool_options;
+  pool_options.backend = options.backend;
+  pool_options.antialiasing = options.antialiasing;
+  pool_options.renderers = options.jobs;
+  // PNGs are encoded on the renderers' threads, right after each frame is drawn: the cores are
+  // then shared by the renderers alone (a separate encoding thread competed with them).
+  if (options.write) {
+    pool_options.after_render = [png = pngOptions(options)](renderer::RenderedFrame& frame) {
+      auto bytes = image::encodePng(frame.image, png);
+      if (!bytes) return Result<void>(bytes.error());
+      frame.bytes = std::move(*bytes);
+      return Result<void>();
+    };
+  }
+  auto gl = createScenePool(scene, std::move(pool_options));
+  if (!gl) return gl.error();
+  return RenderJob(std::make_unique<Impl>(std::move(scene), std::move(motion), std::move(options),
+                                          range, std::move(*gl)));
+}
+
+RenderJob::RenderJob(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+RenderJob::RenderJob(RenderJob&&) noexcept = default;
+RenderJob& RenderJob::operator=(RenderJob&&) noexcept = default;
+RenderJob::~RenderJob() = default;
+
+Result<RenderJobStats> RenderJob::run(const RenderJobCallbacks& callbacks) {
+  Impl& job = *impl_;
+  const RenderJobOptions& options = job.options;
+  job.stats = poolStats(job.gl.pool);
+  if (auto ok = checkDirectory(options, job.range, job.scene.output.frames); !ok) return ok.error();
+  image::FrameWriterOptions writer_options;
+  writer_options.directory = options.directory;
+  writer_options.frame_count = job.scene.output.frames;
+  writer_options.write = options.write;
+  writer_options.png = pngOptions(options);
+  auto writer = image::FrameWriter::create(writer_options);
+  if (!writer) return writer.error();
+
+  const Clock::time_point start = Clock::now();
+  std::optional<Error> failure = FrameLoop(job, callbacks, *writer).run();
+  if (auto ok = writer->finish(); !ok && !failure) failure = ok.error();
+  job.stats.wall_s = since(start);
+  addWriterStats(writer->timings(), job.stats);
+  if (failure) return *failure;
+  return job.stats;
+}
+
+const RenderJobStats& RenderJob::stats() const { return impl_->stats; }
+const scene::Scene& RenderJob::scene() const { return impl_->scene; }
+const RenderJobOptions& RenderJob::options() const { return impl_->options; }
+scene::FrameRange RenderJob::frames() const { return impl_->range; }
+
+}  // namespace dqanim::preview

@@ -1,0 +1,44 @@
+// The GL side of a scene: renderer or pool, and the bodies' meshes (see scene_gl.hpp).
+#include "dqanim/preview/scene_gl.hpp"
+
+#include <utility>
+
+namespace dqanim::preview {
+namespace {
+
+/// A mesh error as the caller's input error (see the file comment of scene_gl.hpp).
+Error badMesh(const Error& error) { return Error{error.message, ErrorKind::kBadInput}; }
+
+/// A renderer error as a failure while running.
+Error noGl(const Error& error) { return Error{error.message, ErrorKind::kFailure}; }
+
+}  // namespace
+
+Result<SceneGl> createSceneGl(const scene::Scene& scene, renderer::GlBackend backend) {
+  const scene::OutputSettings& out = scene.output;
+  auto renderer = renderer::Renderer::create(out.width, out.height, out.samples, backend);
+  if (!renderer) return noGl(renderer.error());
+  auto meshes = uploadBodyMeshes(*renderer, scene);
+  if (!meshes) return badMesh(meshes.error());
+  return SceneGl{std::move(*renderer), std::move(*meshes)};
+}
+
+Result<ScenePool> createScenePool(const scene::Scene& scene, ScenePoolOptions options) {
+  const scene::OutputSettings& out = scene.output;
+  renderer::RenderPoolOptions pool_options;
+  pool_options.width = out.width;
+  pool_options.height = out.height;
+  pool_options.samples = out.samples;
+  pool_options.backend = options.backend;
+  pool_options.antialiasing = options.antialiasing;
+  pool_options.renderers = options.renderers;
+  pool_options.after_render = std::move(options.after_render);
+  auto pool = renderer::RenderPool::create(pool_options);
+  if (!pool) return noGl(pool.error());
+  auto meshes =
+      uploadBodyMeshes([&](const renderer::Mesh& mesh) { return pool->addMesh(mesh); }, scene);
+  if (!meshes) return badMesh(meshes.error());
+  return ScenePool{std::move(*pool), std::move(*meshes)};
+}
+
+}  // namespace dqanim::preview

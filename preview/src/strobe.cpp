@@ -1,0 +1,18 @@
+// The strobe still (see strobe.hpp).
+#include "dqanim/preview/strobe.hpp"
+
+#include "dqanim/preview/scene_gl.hpp"
+#include "dqanim/preview/scene_view.hpp"
+
+namespace dqanim::preview {
+
+Result<image::Image> renderStrobe(const scene::Scene& scene, const scene::SceneMotion& motion,
+                                  int count, renderer::GlBackend backend) {
+  auto gl = createSceneGl(scene, backend);
+  if (!gl) return gl.error();
+  const SceneView view(scene, motion, gl->meshes.handles, gl->meshes.bounds,
+                       static_cast<double>(scene.output.width) / scene.output.height);
+  return gl->renderer.render(view.strobe(count));
+}
+
+}  // namespace dqanim::preview
