@@ -14,12 +14,11 @@
 namespace dqanim::renderer {
 namespace {
 
-constexpr float kPi = std::numbers::pi_v<float>;
-
 /// cos and sin of 2π i / n with i taken modulo n, so that the seam vertex (i = n) has exactly the
 /// coordinates of the first one and the edges weld there.
 glm::vec2 circlePoint(int i, int n) {
-  const float a = 2.0f * kPi * static_cast<float>(i % n) / static_cast<float>(n);
+  const float a =
+      2.0f * std::numbers::pi_v<float> * static_cast<float>(i % n) / static_cast<float>(n);
   return {std::cos(a), std::sin(a)};
 }
 
@@ -70,7 +69,8 @@ void addFrustumSide(Mesh& m, float r0, float z0, float r1, float z1, int segment
       m.normals.push_back(glm::normalize(glm::vec3(c, slope)));
     } else {
       // The apex: its normal points along the middle of the segment so the shading does not twist.
-      const float a = 2.0f * kPi * (static_cast<float>(i) + 0.5f) / static_cast<float>(segments);
+      const float a = 2.0f * std::numbers::pi_v<float> * (static_cast<float>(i) + 0.5f) /
+                      static_cast<float>(segments);
       m.positions.emplace_back(0.0f, 0.0f, z1);
       m.normals.push_back(glm::normalize(glm::vec3(std::cos(a), std::sin(a), slope)));
     }
@@ -158,7 +158,8 @@ Mesh makeSphere(float radius, int segments, int rings) {
   Mesh m;
   m.name = "sphere";
   for (int r = 0; r <= rings; ++r) {
-    const float theta = kPi * static_cast<float>(r) / static_cast<float>(rings);  // from +z
+    const float theta =
+        std::numbers::pi_v<float> * static_cast<float>(r) / static_cast<float>(rings);  // from +z
     // Exact poles (sin π is not 0 in floats), so that the pole vertices weld.
     const float sin_theta = (r == 0 || r == rings) ? 0.0f : std::sin(theta);
     const float cos_theta = r == 0 ? 1.0f : (r == rings ? -1.0f : std::cos(theta));

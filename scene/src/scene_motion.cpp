@@ -2,6 +2,7 @@
 #include "dqanim/scene/scene_motion.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -91,9 +92,8 @@ std::pair<double, double> PolynomialMotion::homogeneousParameter(double time) co
   const double u = time_span_ > 0 ? (time - time_start_) / time_span_ : 0.0;
   if (!full_) return {std::lerp(parameter_start_, parameter_end_, u), 1.0};
   // MotionPolynomialMotion's sweep: (a, b) = (c sin πs − r cos πs, sin πs).
-  const double pi = 3.14159265358979323846;
-  return {motion_.center() * std::sin(pi * u) - motion_.radius() * std::cos(pi * u),
-          std::sin(pi * u)};
+  const double angle = std::numbers::pi * u;  // πs with s = u
+  return {motion_.center() * std::sin(angle) - motion_.radius() * std::cos(angle), std::sin(angle)};
 }
 
 DualQuaterniond PolynomialMotion::poseAt(double time) const {

@@ -12,7 +12,6 @@ namespace {
 using test::SeededRandom;
 using Vec3 = Eigen::Vector3d;
 using DQ = DualQuaterniond;
-constexpr double kPi = std::numbers::pi;
 
 TEST(DualQuaternion, DefaultIsIdentity) {
   EXPECT_EQ(DQ(), DQ(Quaterniond(1, 0, 0, 0), Quaterniond(0, 0, 0, 0)));
@@ -34,7 +33,7 @@ TEST(DualQuaternion, Example47) {
   // Thesis Example 4.7: rotate v = (α, 0, 0) by 2π/3 about (1,1,1)/√3, then translate by
   // (0, 0, β): Q (1 + εV) Q̄ = 1 + ε(0, 0, α, β).
   const double alpha = 2.5, beta = -1.25;
-  const Quaterniond r = Quaterniond::fromAxisAngle(Vec3(1, 1, 1), 2 * kPi / 3);
+  const Quaterniond r = Quaterniond::fromAxisAngle(Vec3(1, 1, 1), 2 * std::numbers::pi / 3);
   const DQ q = DQ::fromRotationTranslation(r, Vec3(0, 0, beta));
   const DQ point(Quaterniond(), Quaterniond::pure(Vec3(alpha, 0, 0)));
   const DQ image = q * point * q.fullyConjugated();

@@ -13,7 +13,6 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 using Mat4 = Eigen::Matrix4d;
-constexpr double kPi = std::numbers::pi;
 
 TEST(Helix, Example27MatrixA) {
   // A(t) = [1 0 0 0; α cos t − α, cos(2πt/T), −sin(2πt/T), 0; α sin t, sin(2πt/T), cos(2πt/T), 0;
@@ -21,7 +20,7 @@ TEST(Helix, Example27MatrixA) {
   const double alpha = 2, beta = 0.5, period = 7.5;
   const HelixMotion helix(alpha, beta, period);
   for (double t : {0.0, 1.0, 2.0, 3.3, period}) {
-    const double phi = 2 * kPi * t / period;
+    const double phi = 2 * std::numbers::pi * t / period;
     Mat4 a;
     a << 1, 0, 0, 0,                                                    //
         alpha * std::cos(t) - alpha, std::cos(phi), -std::sin(phi), 0,  //

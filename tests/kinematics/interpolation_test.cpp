@@ -16,7 +16,6 @@ using Vec3 = Eigen::Vector3d;
 using Quat = Quaterniond;
 using DQ = DualQuaterniond;
 using LD = long double;
-constexpr double kPi = std::numbers::pi;
 
 /// Unit to the accuracy §5 asks for: |Q|² within 1e-14 of 1.
 constexpr double kUnit = 1e-14;
@@ -191,7 +190,7 @@ TEST(SlerpCornerCase, AntipodalKeysUseThePowerForm) {
       EXPECT_NEAR(a.squaredNorm(), 1.0, kUnit) << t;
       // The long way round from P to −P (the same rotation): a full turn about one axis,
       // ⟨P, Slerp(t)⟩ = cos(tπ).
-      EXPECT_NEAR(p.dot(a), std::cos(t * kPi), 1e-15) << t;
+      EXPECT_NEAR(p.dot(a), std::cos(t * std::numbers::pi), 1e-15) << t;
     }
     EXPECT_QUAT_NEAR(slerp(p, q, 1.0), q, 1e-15);
     // The shortest path flips Q to P: the constant rotation.
@@ -206,11 +205,11 @@ TEST(SlerpCornerCase, NearlyAntipodalKeysStayUnit) {
     // Q = −P turned by `gap` on S³: ⟨P, Q⟩ = −cos(gap).
     const Quat q = -(p * Quat::fromAxisAngle(rng.vector().normalized(), 2 * gap));
     EXPECT_EQ(slerpMethod(p, q), SlerpMethod::kPower);
-    EXPECT_NEAR(sphericalAngle(p, q), kPi - gap, 1e-15);
+    EXPECT_NEAR(sphericalAngle(p, q), std::numbers::pi - gap, 1e-15);
     for (double t : {0.0, 0.1, 0.5, 0.77, 1.0}) {
       const Quat a = slerp(p, q, t);
       EXPECT_NEAR(a.squaredNorm(), 1.0, kUnit) << gap << " " << t;
-      EXPECT_NEAR(sphericalAngle(p, a), t * (kPi - gap), 1e-14) << gap << " " << t;
+      EXPECT_NEAR(sphericalAngle(p, a), t * (std::numbers::pi - gap), 1e-14) << gap << " " << t;
     }
   }
 }
@@ -247,13 +246,13 @@ TEST(SlerpCornerCase, ExactHalfTurns) {
     const Quat q(0, axis);  // the half-turn about `axis`, exactly
     EXPECT_EQ(p.dot(q), 0.0);
     EXPECT_EQ(slerpMethod(p, q), SlerpMethod::kSine);  // ⟨P, Q⟩ ≥ 0 branch
-    EXPECT_NEAR(sphericalAngle(p, q), kPi / 2, 1e-15);
+    EXPECT_NEAR(sphericalAngle(p, q), std::numbers::pi / 2, 1e-15);
     for (double t : {0.0, 0.25, 0.5, 1.0}) {
       const Quat a = slerp(p, q, t);
       const Quat b = slerpShortestPath(p, q, t);
       EXPECT_FALSE(hasNaN(a));
       EXPECT_NEAR(a.squaredNorm(), 1.0, kUnit);
-      EXPECT_QUAT_NEAR(a, Quat::fromAxisAngle(axis, t * kPi), 1e-15);
+      EXPECT_QUAT_NEAR(a, Quat::fromAxisAngle(axis, t * std::numbers::pi), 1e-15);
       EXPECT_QUAT_NEAR(b, a, 1e-15);
     }
     // Between two half-turns about perpendicular axes, and from a half-turn to its negative.
@@ -382,11 +381,11 @@ TEST(ScLerp, ShortestPathFlipsOnThePrimalDot) {
     EXPECT_EQ(segment.end() == -q, negative);
     flipped += negative;
     // The flipped segment turns by at most π, the unflipped one (if the dot is negative) by more.
-    EXPECT_LE(segment.screw().angle, kPi + 1e-12);
+    EXPECT_LE(segment.screw().angle, std::numbers::pi + 1e-12);
     const ScLerpSegment<double> long_way(p, q, /*shortest_path=*/false);
     EXPECT_EQ(long_way.end(), q);
     if (negative) {
-      EXPECT_GT(long_way.screw().angle, kPi);
+      EXPECT_GT(long_way.screw().angle, std::numbers::pi);
     }
     const double t = rng.uniform(0, 1);
     EXPECT_DQ_NEAR(segment(t), sclerpShortestPath(p, q, t), 1e-14);
@@ -481,12 +480,13 @@ TEST(ScLerpCornerCase, KeysOneNanoradianApart) {
 
 TEST(ScLerpCornerCase, ExactHalfTurns) {
   // From the identity to a half-turn about an axis through (0, 1, 0) with a slide of 2.
-  const Screw<double> screw = screwThroughPoint(Vec3::UnitX(), Vec3(0, 1, 0), kPi, 2.0);
+  const Screw<double> screw =
+      screwThroughPoint(Vec3::UnitX(), Vec3(0, 1, 0), std::numbers::pi, 2.0);
   const DQ p;
   const DQ q = fromScrew(screw);
   EXPECT_NEAR(q.primal().w(), 0.0, 1e-16);  // ⟨P1, Q1⟩ = 0: the boundary of the shortest path
   const ScLerpSegment<double> segment(p, q);
-  EXPECT_NEAR(segment.screw().angle, kPi, 1e-15);
+  EXPECT_NEAR(segment.screw().angle, std::numbers::pi, 1e-15);
   for (double t : {0.0, 0.25, 0.5, 1.0}) {
     const DQ s = segment(t);
     EXPECT_FALSE(hasNaN(s));
@@ -497,7 +497,7 @@ TEST(ScLerpCornerCase, ExactHalfTurns) {
     EXPECT_DQ_NEAR(s, fromScrew(expected), 1e-15) << t;
   }
   // Half-turn to half-turn about the same axis, different slides: a pure slide along it.
-  const DQ q2 = fromScrew(screwThroughPoint(Vec3::UnitX(), Vec3(0, 1, 0), kPi, 5.0));
+  const DQ q2 = fromScrew(screwThroughPoint(Vec3::UnitX(), Vec3(0, 1, 0), std::numbers::pi, 5.0));
   EXPECT_MATRIX_NEAR(sclerp(q, q2, 0.5).translation(), (q.translation() + q2.translation()) / 2,
                      1e-15);
 }

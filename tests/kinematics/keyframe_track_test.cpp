@@ -15,7 +15,6 @@ using test::SeededRandom;
 using Vec3 = Eigen::Vector3d;
 using Quat = Quaterniond;
 using DQ = DualQuaterniond;
-constexpr double kPi = std::numbers::pi;
 
 /// Keys at the non-equidistant times 0, 0.5, 2, 2.25, 4 with random poses.
 std::vector<Keyframe> randomKeys(SeededRandom& rng) {
@@ -100,7 +99,7 @@ TEST(KeyframeTrack, ScLerpSegmentsAreScLerpBetweenTheirKeys) {
     const Screw<double> direct =
         toScrew(track.segment(i).end() * track.segment(i).start().conjugated());
     EXPECT_MATRIX_NEAR(screw.direction, direct.direction, 0.0);
-    EXPECT_LE(screw.angle, kPi + 1e-12);  // shortest path
+    EXPECT_LE(screw.angle, std::numbers::pi + 1e-12);  // shortest path
   }
 }
 
@@ -134,7 +133,7 @@ TEST(KeyframeTrack, SlerpRotationWithLinearOrLagrangeTranslation) {
 TEST(KeyframeTrack, ShortestPathOffFollowsTheCoefficients) {
   // Two keys with ⟨Q0, Q1⟩ < 0: a quarter turn about z given with the negative sign.
   const DQ q0;
-  const DQ q1 = -DQ::fromRotation(Quat::fromAxisAngle(Vec3::UnitZ(), kPi / 2));
+  const DQ q1 = -DQ::fromRotation(Quat::fromAxisAngle(Vec3::UnitZ(), std::numbers::pi / 2));
   ASSERT_LT(q0.primal().dot(q1.primal()), 0.0);
   const std::vector<Keyframe> keys = {{0.0, q0}, {1.0, q1}};
   for (KeyframeInterpolation mode :
@@ -142,8 +141,8 @@ TEST(KeyframeTrack, ShortestPathOffFollowsTheCoefficients) {
     const KeyframeTrack near_way(keys, options(mode, TranslationInterpolation::kLinear, true));
     const KeyframeTrack long_way(keys, options(mode, TranslationInterpolation::kLinear, false));
     // Halfway: a turn by π/4 the short way, by (2π − π/2)/2 = 3π/4 the other way round (−z).
-    EXPECT_NEAR(near_way.poseAt(0.5).rotation().angle(), kPi / 4, 1e-15);
-    EXPECT_NEAR(long_way.poseAt(0.5).rotation().angle(), 3 * kPi / 4, 1e-15);
+    EXPECT_NEAR(near_way.poseAt(0.5).rotation().angle(), std::numbers::pi / 4, 1e-15);
+    EXPECT_NEAR(long_way.poseAt(0.5).rotation().angle(), 3 * std::numbers::pi / 4, 1e-15);
     EXPECT_MATRIX_NEAR(near_way.poseAt(0.5).rotation().axis(), Vec3::UnitZ(), 1e-15);
     EXPECT_MATRIX_NEAR(long_way.poseAt(0.5).rotation().axis(), -Vec3::UnitZ(), 1e-15);
   }

@@ -12,7 +12,6 @@ namespace {
 
 using test::SeededRandom;
 using Vec3 = Eigen::Vector3d;
-constexpr double kPi = std::numbers::pi;
 
 TEST(Quaternion, DefaultIsIdentity) {
   const Quaterniond q;
@@ -48,7 +47,7 @@ TEST(Quaternion, RotationByAxisAngleMatchesRodrigues) {
   SeededRandom rng;
   for (int n = 0; n < 200; ++n) {
     const Vec3 axis = rng.vector(2).normalized();
-    const double angle = rng.uniform(-2 * kPi, 2 * kPi);
+    const double angle = rng.uniform(-2 * std::numbers::pi, 2 * std::numbers::pi);
     const Vec3 v = rng.vector(3);
     const Quaterniond q = Quaterniond::fromAxisAngle(axis, angle);
     const Vec3 rodrigues = v * std::cos(angle) + axis.cross(v) * std::sin(angle) +
@@ -63,7 +62,7 @@ TEST(Quaternion, RotationByAxisAngleMatchesRodrigues) {
 TEST(Quaternion, Example47RotatesXToY) {
   // Thesis Example 4.7: the rotation by 2π/3 about (1,1,1)/√3 is 1/2 + i/2 + j/2 + k/2 and maps
   // (α, 0, 0) to (0, α, 0).
-  const Quaterniond r = Quaterniond::fromAxisAngle(Vec3(1, 1, 1), 2 * kPi / 3);
+  const Quaterniond r = Quaterniond::fromAxisAngle(Vec3(1, 1, 1), 2 * std::numbers::pi / 3);
   EXPECT_QUAT_NEAR(r, Quaterniond(0.5, 0.5, 0.5, 0.5), 2.3e-16);  // cos(π/3) rounds up one ulp
   const double alpha = 1.75;
   const Quaterniond image = r * Quaterniond::pure(Vec3(alpha, 0, 0)) * r.conjugated();
@@ -92,7 +91,7 @@ TEST(Quaternion, MatrixRoundTripHalfTurns) {
                        Vec3(1, -2, 3).normalized(),
                        Vec3(0, 1, 1e-9).normalized()};
   for (const Vec3& axis : axes) {
-    const Quaterniond q = Quaterniond::fromAxisAngle(axis, kPi);
+    const Quaterniond q = Quaterniond::fromAxisAngle(axis, std::numbers::pi);
     const Eigen::Matrix3d m = q.toRotationMatrix();
     EXPECT_NEAR(m.trace(), -1.0, 1e-15);
     const Quaterniond back = Quaterniond::fromRotationMatrix(m);
@@ -138,7 +137,7 @@ TEST(Quaternion, LogCornerCases) {
   // Identity: exactly zero, no 0/0.
   EXPECT_EQ(log(Quaterniond()), Vec3::Zero());
   // −1: a rotation by 2π; the documented choice of axis is x.
-  EXPECT_MATRIX_NEAR(log(Quaterniond(-1, 0, 0, 0)), Vec3(kPi, 0, 0), 0.0);
+  EXPECT_MATRIX_NEAR(log(Quaterniond(-1, 0, 0, 0)), Vec3(std::numbers::pi, 0, 0), 0.0);
   // Tiny angle: relative accuracy kept.
   const Quaterniond tiny = Quaterniond::fromAxisAngle(Vec3::UnitZ(), 2e-12);
   EXPECT_NEAR(log(tiny)[2], 1e-12, 1e-28);

@@ -12,7 +12,6 @@ namespace {
 using test::SeededRandom;
 using Vec3 = Eigen::Vector3d;
 using DQ = DualQuaterniond;
-constexpr double kPi = std::numbers::pi;
 
 TEST(Screw, FromScrewMovesPointsLikeAScrew) {
   // A point on the axis only slides; the axis direction is fixed.
@@ -34,7 +33,7 @@ TEST(Screw, RoundTripRandom) {
     EXPECT_NEAR(s.direction.norm(), 1.0, 1e-15);
     EXPECT_NEAR(s.direction.dot(s.moment), 0.0, 1e-13);
     EXPECT_GE(s.angle, 0.0);
-    EXPECT_LE(s.angle, 2 * kPi);
+    EXPECT_LE(s.angle, 2 * std::numbers::pi);
     EXPECT_DQ_NEAR(fromScrew(s), q, 1e-13);
   }
 }
@@ -101,7 +100,7 @@ TEST(Screw, LongWayAroundCornerCase) {
   // Q1 = −1: a rotation by 2π with a translation. log must not produce NaN.
   const DQ q(Quaterniond(-1, 0, 0, 0), Quaterniond(0, 0, 0, -0.5));  // −(1 + ε/2 · (0,0,1))
   const DualVector<double> l = log(q);
-  EXPECT_MATRIX_NEAR(l.primal, Vec3(0, 0, kPi), 1e-15);  // reached the Q1 = −1 branch
+  EXPECT_MATRIX_NEAR(l.primal, Vec3(0, 0, std::numbers::pi), 1e-15);  // reached the Q1 = −1 branch
   EXPECT_DQ_NEAR(exp(l), q, 1e-15);
   const DQ mid = pow(q, 0.5);
   EXPECT_TRUE(mid.isUnit(1e-15));

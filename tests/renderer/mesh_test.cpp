@@ -12,8 +12,6 @@
 namespace dqanim::renderer {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 /// Signed volume Σ a·(b × c)/6 over the triangles: positive when they wind outward.
 double signedVolume(const Mesh& m) {
   double v = 0.0;
@@ -83,7 +81,7 @@ TEST(Primitives, SphereIsSmoothClosedAndNearTheTrueVolume) {
   expectWellFormed(m);
   EXPECT_TRUE(isClosedAndOriented(m));
   // An inscribed polyhedron: slightly less than 4/3 π r³ (1% at this resolution).
-  const double exact = 4.0 / 3.0 * kPi * 1.5 * 1.5 * 1.5;
+  const double exact = 4.0 / 3.0 * std::numbers::pi * 1.5 * 1.5 * 1.5;
   EXPECT_LT(signedVolume(m), exact);
   EXPECT_GT(signedVolume(m), 0.98 * exact);
   for (std::size_t i = 0; i < m.vertexCount(); ++i) {
@@ -108,7 +106,7 @@ TEST(Primitives, IcosphereHas20Times4ToTheNTriangles) {
 TEST(Primitives, CylinderConeArrowAreClosedWithTheirVolumes) {
   const int n = 64;
   // Inscribed regular n-gon area: (n/2) r² sin(2π/n).
-  const double polygon = n / 2.0 * std::sin(2.0 * kPi / n);
+  const double polygon = n / 2.0 * std::sin(2.0 * std::numbers::pi / n);
   const Mesh cylinder = makeCylinder(0.5f, 2.0f, n);
   expectWellFormed(cylinder);
   EXPECT_TRUE(isClosedAndOriented(cylinder));

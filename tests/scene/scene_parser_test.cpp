@@ -18,7 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Vec3 = Eigen::Vector3d;
-constexpr double kPi = std::numbers::pi;
 
 const fs::path kTestDir = fs::path(DQANIM_SCENE_TEST_DIR);
 const fs::path kGoodDir = kTestDir / "good";
@@ -72,7 +71,7 @@ TEST(ParseScene, ContractExample) {
   EXPECT_EQ(scene.output.samples, 4);
   EXPECT_EQ(scene.output.background, Rgb(1, 1, 1));
   EXPECT_EQ(scene.time.start, 0);
-  EXPECT_EQ(scene.time.end, 2 * kPi);
+  EXPECT_EQ(scene.time.end, 2 * std::numbers::pi);
   EXPECT_EQ(scene.camera.position, Vec3(10, -12, 8));
   EXPECT_EQ(scene.camera.target, Vec3(-2, 0, 1.5));
   EXPECT_EQ(scene.camera.up, Vec3(0, 0, 1));
@@ -99,7 +98,7 @@ TEST(ParseScene, ContractExample) {
   const HelixSpec& helix = std::get<HelixSpec>(body.motion);
   EXPECT_EQ(helix.alpha, 2);
   EXPECT_EQ(helix.beta, 0.5);
-  EXPECT_EQ(helix.period, 2 * kPi);
+  EXPECT_EQ(helix.period, 2 * std::numbers::pi);
 }
 
 TEST(ParseScene, EveryField) {
@@ -163,7 +162,7 @@ TEST(ParseScene, EveryField) {
   EXPECT_MATRIX_NEAR(keys.keys[1].pose.translation(), Vec3(1, 0, 0), 1e-16);
   EXPECT_EQ(keys.keys[2].pose, DualQuaterniond(Quaterniond(0, 1, 0, 0), Quaterniond::zero()));
   const DualQuaterniond from_matrix = DualQuaterniond::fromRotationTranslation(
-      Quaterniond::fromAxisAngle(Vec3::UnitZ(), kPi / 2), Vec3(1, 2, 3));
+      Quaterniond::fromAxisAngle(Vec3::UnitZ(), std::numbers::pi / 2), Vec3(1, 2, 3));
   EXPECT_TRUE(keys.keys[3].pose.isSamePose(from_matrix, 1e-15)) << keys.keys[3].pose;
 
   const BodySpec& hand = scene.bodies[2];
@@ -239,7 +238,7 @@ TEST(ParseScene, MotionDefaults) {
   const Scene helix = parsed(withMotion(R"({"type": "helix"})")).scene;
   EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).alpha, 2);
   EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).beta, 0.5);
-  EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).period, 2 * kPi);
+  EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).period, 2 * std::numbers::pi);
   const Scene keys = parsed(withMotion(R"({"type": "keyframes", "keys": [{"time": 0}]})")).scene;
   const KeyframesSpec& spec = std::get<KeyframesSpec>(keys.bodies[0].motion);
   EXPECT_EQ(spec.interpolation, Interpolation::kSclerp);
@@ -259,10 +258,11 @@ TEST(ParseScene, MotionDefaults) {
 TEST(ParseScene, RotationFormsAgree) {
   const Vec3 axis(1, -2, 0.5);
   const double degrees = 73;
-  const Quaterniond expected = Quaterniond::fromAxisAngle(axis, degrees * kPi / 180);
+  const Quaterniond expected = Quaterniond::fromAxisAngle(axis, degrees * std::numbers::pi / 180);
   const Quaterniond from_deg = staticRotation(R"({"axis": [1, -2, 0.5], "angle_deg": 73})");
-  const Quaterniond from_rad = staticRotation(R"({"axis": [2, -4, 1], "angle_rad": )" +
-                                              nlohmann::json(degrees * kPi / 180).dump() + "}");
+  const Quaterniond from_rad =
+      staticRotation(R"({"axis": [2, -4, 1], "angle_rad": )" +
+                     nlohmann::json(degrees * std::numbers::pi / 180).dump() + "}");
   const nlohmann::json q = {expected.w(), expected.x(), expected.y(), expected.z()};
   const Quaterniond from_quaternion = staticRotation(R"({"quaternion": )" + q.dump() + "}");
   const Eigen::Matrix3d m = expected.toRotationMatrix();
@@ -283,12 +283,14 @@ TEST(ParseScene, RotationsKeepTheGivenSign) {
   // 270° about z is the long way round to -90°: w = cos(135°) < 0, kept for shortest_path false.
   const Quaterniond long_way = staticRotation(R"({"axis": [0, 0, 1], "angle_deg": 270})");
   EXPECT_LT(long_way.w(), 0);
-  EXPECT_QUAT_NEAR(long_way, Quaterniond::fromAxisAngle(Vec3::UnitZ(), 1.5 * kPi), 1e-16);
+  EXPECT_QUAT_NEAR(long_way, Quaterniond::fromAxisAngle(Vec3::UnitZ(), 1.5 * std::numbers::pi),
+                   1e-16);
   const Quaterniond negative = staticRotation(R"({"quaternion": [-1, 0, 0, 0]})");
   EXPECT_EQ(negative, Quaterniond(-1, 0, 0, 0));
   // Axes of any length, even tiny, are directions.
   const Quaterniond tiny_axis = staticRotation(R"({"axis": [0, 0, 1e-200], "angle_deg": 90})");
-  EXPECT_QUAT_NEAR(tiny_axis, Quaterniond::fromAxisAngle(Vec3::UnitZ(), kPi / 2), 1e-16);
+  EXPECT_QUAT_NEAR(tiny_axis, Quaterniond::fromAxisAngle(Vec3::UnitZ(), std::numbers::pi / 2),
+                   1e-16);
 }
 
 TEST(ParseScene, HalfTurnMatrix) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -161,11 +162,11 @@ TEST(KinematicsStress, AntipodalKeysAreTheSamePoseAndShortestPathStaysThere) {
 TEST(KinematicsStress, HalfTurnKeysInterpolateWithoutNaN) {
   // Half turns about different axes: ⟨P1, Q1⟩ = 0 exactly, the shortest-path choice is a tie.
   const std::vector<DualQuaterniond> half_turns = {
-      pose(Vector3::UnitX(), M_PI, Vector3(0, 0, 0)),
-      pose(Vector3::UnitY(), M_PI, Vector3(1, 0, 0)),
-      pose(Vector3::UnitZ(), M_PI, Vector3(0, 1e6, 0)),
-      pose(Vector3(1, 1, 1), M_PI, Vector3(0, 0, 1e-9)),
-      pose(Vector3::UnitX(), -M_PI, Vector3(2, 2, 2)),
+      pose(Vector3::UnitX(), std::numbers::pi, Vector3(0, 0, 0)),
+      pose(Vector3::UnitY(), std::numbers::pi, Vector3(1, 0, 0)),
+      pose(Vector3::UnitZ(), std::numbers::pi, Vector3(0, 1e6, 0)),
+      pose(Vector3(1, 1, 1), std::numbers::pi, Vector3(0, 0, 1e-9)),
+      pose(Vector3::UnitX(), -std::numbers::pi, Vector3(2, 2, 2)),
       DualQuaterniond::identity()};
   std::vector<Keyframe> keys;
   for (std::size_t i = 0; i < half_turns.size(); ++i) {
@@ -186,7 +187,7 @@ TEST(KinematicsStress, HalfTurnKeysInterpolateWithoutNaN) {
   // A half turn from the identity reaches the key exactly at the end and passes a quarter turn
   // at the middle.
   const DualQuaterniond mid = sclerp(DualQuaterniond::identity(), half_turns[0], 0.5);
-  EXPECT_NEAR(std::abs(mid.primal().w()), std::cos(M_PI / 4), 1e-15);
+  EXPECT_NEAR(std::abs(mid.primal().w()), std::cos(std::numbers::pi / 4), 1e-15);
 }
 
 TEST(KinematicsStress, HugeAndTinyTranslationsKeepTheirRelativeAccuracy) {
@@ -224,7 +225,7 @@ TEST(KinematicsStress, HelixWithExtremeParametersStaysFiniteAndUnit) {
                         {1e6, 1e-9, -3.0}, {0.0, 0.0, 1.0},   {-1e6, 1e6, 1e-6}};
   for (const Case& c : cases) {
     const HelixMotion helix(c.alpha, c.beta, c.period);
-    for (double t : {0.0, 1e-12, 1e-9, 0.5, 1.0, 2.0 * M_PI, 1e3, 1e6, -1e6}) {
+    for (double t : {0.0, 1e-12, 1e-9, 0.5, 1.0, 2.0 * std::numbers::pi, 1e3, 1e6, -1e6}) {
       const DualQuaterniond q = helix.poseAt(t);
       EXPECT_TRUE(isFiniteUnit(q, q.dual().norm()))
           << c.alpha << ", " << c.beta << ", " << c.period << ", t " << t;
@@ -248,7 +249,8 @@ TEST(KinematicsStress, RandomKeysAtExtremeScalesStayFiniteAndUnit) {
     for (int i = 0; i < 6; ++i) {
       Vector3 axis(u(rng), u(rng), u(rng));
       if (axis.norm() < 1e-3) axis = Vector3::UnitX();
-      DualQuaterniond q = pose(axis, M_PI * u(rng), scale * Vector3(u(rng), u(rng), u(rng)));
+      DualQuaterniond q =
+          pose(axis, std::numbers::pi * u(rng), scale * Vector3(u(rng), u(rng), u(rng)));
       if (i % 2 == 1) q = -q;
       keys.push_back({time, q});
       time += i == 2 ? 1e-12 : 1.0 + u(rng);

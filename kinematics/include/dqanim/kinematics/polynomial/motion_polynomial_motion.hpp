@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <utility>
 
 #include "dqanim/common/assert.hpp"
@@ -88,8 +89,9 @@ class MotionPolynomialMotion : public Motion {
   /// P evaluated homogeneously at (c sin πs − r cos πs, sin πs). Any real s is accepted (the sweep
   /// is periodic with period 1 up to the sign of the dual quaternion, which is the same pose).
   DualQuaterniond poseAtSweep(double s) const {
-    const double a = center_ * std::sin(kPi * s) - radius_ * std::cos(kPi * s);
-    const double b = std::sin(kPi * s);
+    const double angle = std::numbers::pi * s;  // πs
+    const double a = center_ * std::sin(angle) - radius_ * std::cos(angle);
+    const double b = std::sin(angle);
     const DualQuaterniond q = p_.evaluateHomogeneous(a, b);
     DQANIM_ASSERT(q.primal().squaredNorm() > 0.0,
                   "dqanim::MotionPolynomialMotion::poseAtSweep(): the primal part vanishes at "
@@ -98,15 +100,18 @@ class MotionPolynomialMotion : public Motion {
   }
 
   /// The polynomial parameter of sweep parameter s: t(s) = c + r tan(π (s − ½)) (±∞ at the ends).
-  double parameterOfSweep(double s) const { return center_ + radius_ * std::tan(kPi * (s - 0.5)); }
+  double parameterOfSweep(double s) const {
+    return center_ + radius_ * std::tan(std::numbers::pi * (s - 0.5));
+  }
   /// The inverse of parameterOfSweep(): s(t) = ½ + atan((t − c)/r)/π ∈ (0, 1).
-  double sweepOfParameter(double t) const { return 0.5 + std::atan((t - center_) / radius_) / kPi; }
+  double sweepOfParameter(double t) const {
+    return 0.5 + std::atan((t - center_) / radius_) / std::numbers::pi;
+  }
 
   double center() const { return center_; }
   double radius() const { return radius_; }
 
  private:
-  static constexpr double kPi = 3.14159265358979323846;
   DualQuaternionPolynomiald p_;
   Parametrization parametrization_;
   double period_;
