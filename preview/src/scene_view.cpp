@@ -23,6 +23,18 @@ glm::vec3 colour(const scene::Rgb& c) {
   return {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())};
 }
 
+/// The renderer's projection for the scene's: the one place the two enums meet (the scene may
+/// not include the renderer, so it keeps its own).
+renderer::Camera::Projection rendererProjection(scene::Projection projection) {
+  switch (projection) {
+    case scene::Projection::kPerspective:
+      return renderer::Camera::Projection::kPerspective;
+    case scene::Projection::kOrthographic:
+      return renderer::Camera::Projection::kOrthographic;
+  }
+  return renderer::Camera::Projection::kPerspective;
+}
+
 /// The largest of 1, 2 and 5 times a power of ten that is at most x (x > 0).
 float niceStep(float x) {
   const float p = std::pow(10.0f, std::floor(std::log10(x)));
@@ -63,9 +75,7 @@ renderer::Camera frameBounds(const scene::CameraSettings& settings, const render
 renderer::Camera framePoints(const scene::CameraSettings& settings, const renderer::Bounds& bounds,
                              const std::vector<glm::vec3>& points, double aspect) {
   renderer::Camera camera;
-  camera.projection = settings.projection == scene::Projection::kOrthographic
-                          ? renderer::Camera::Projection::kOrthographic
-                          : renderer::Camera::Projection::kPerspective;
+  camera.projection = rendererProjection(settings.projection);
   camera.fov_deg = static_cast<float>(settings.fov_deg);
   camera.ortho_height = static_cast<float>(settings.ortho_height);
   camera.up = toVec3(settings.up);

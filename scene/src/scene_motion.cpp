@@ -13,29 +13,6 @@
 #include "dqanim/kinematics/polynomial/linkage.hpp"
 
 namespace dqanim::scene {
-namespace {
-
-KeyframeTrackOptions trackOptions(const KeyframesSpec& spec) {
-  KeyframeTrackOptions options;
-  switch (spec.interpolation) {
-    case Interpolation::kSclerp:
-      options.interpolation = KeyframeInterpolation::kScLerp;
-      break;
-    case Interpolation::kSlerp:
-      options.interpolation = KeyframeInterpolation::kSlerp;
-      break;
-    case Interpolation::kNlerp:
-      options.interpolation = KeyframeInterpolation::kNLerp;
-      break;
-  }
-  options.translation = spec.translation == TranslationCurve::kLagrange
-                            ? TranslationInterpolation::kLagrange
-                            : TranslationInterpolation::kLinear;
-  options.shortest_path = spec.shortest_path;
-  return options;
-}
-
-}  // namespace
 
 Result<std::shared_ptr<const PolynomialMotion>> PolynomialMotion::create(
     const MotionPolynomialSpec& spec, const TimeRange& time) {
@@ -134,15 +111,11 @@ Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const T
         } else if constexpr (std::is_same_v<S, StaticSpec>) {
           return std::shared_ptr<const Motion>(std::make_shared<ConstantMotion>(s.pose));
         } else if constexpr (std::is_same_v<S, KeyframesSpec>) {
-          std::vector<dqanim::Keyframe> keys;
-          keys.reserve(s.keys.size());
-          for (const Keyframe& k : s.keys) keys.push_back({k.time, k.pose});
           // The parser checked the same preconditions; this keeps a hand-built Scene honest.
-          if (const std::string problem = validateKeyframes(keys); !problem.empty()) {
+          if (const std::string problem = validateKeyframes(s.keys); !problem.empty()) {
             return Error{pointer + ": " + problem};
           }
-          return std::shared_ptr<const Motion>(
-              std::make_shared<KeyframeTrack>(std::move(keys), trackOptions(s)));
+          return std::shared_ptr<const Motion>(std::make_shared<KeyframeTrack>(s.keys, s.options));
         } else {
           auto motion = PolynomialMotion::create(s, time);
           if (!motion) return Error{pointer + ": " + motion.error().message};

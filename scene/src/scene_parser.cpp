@@ -502,7 +502,8 @@ BodySpec Parser::parseBody(const Node& node) {
   if (const auto n = fields.get("screw_axis")) {
     body.screw_axis = boolean(*n);
     const auto* keys = std::get_if<KeyframesSpec>(&body.motion);
-    if (body.screw_axis && (keys == nullptr || keys->interpolation != Interpolation::kSclerp)) {
+    if (body.screw_axis &&
+        (keys == nullptr || keys->options.interpolation != KeyframeInterpolation::kScLerp)) {
       fail(n->pointer,
            "'screw_axis' applies only to a \"keyframes\" motion with \"sclerp\" interpolation");
     }
@@ -706,17 +707,21 @@ MotionSpec Parser::parseMotion(const Node& node) {
 KeyframesSpec Parser::parseKeyframes(const Fields& fields) {
   KeyframesSpec spec;
   if (const auto n = fields.get("interpolation")) {
-    spec.interpolation = static_cast<Interpolation>(choice(*n, {"sclerp", "slerp", "nlerp"}));
+    // The choices in the order of KeyframeInterpolation's enumerators.
+    spec.options.interpolation =
+        static_cast<KeyframeInterpolation>(choice(*n, {"sclerp", "slerp", "nlerp"}));
   }
   if (const auto n = fields.get("translation")) {
-    if (spec.interpolation == Interpolation::kSclerp) {
+    if (spec.options.interpolation == KeyframeInterpolation::kScLerp) {
       fail(n->pointer,
            "'translation' applies only to \"slerp\" and \"nlerp\" interpolation (ScLerp moves "
            "along the screw)");
     }
-    spec.translation = static_cast<TranslationCurve>(choice(*n, {"linear", "lagrange"}));
+    // The choices in the order of TranslationInterpolation's enumerators.
+    spec.options.translation =
+        static_cast<TranslationInterpolation>(choice(*n, {"linear", "lagrange"}));
   }
-  if (const auto n = fields.get("shortest_path")) spec.shortest_path = boolean(*n);
+  if (const auto n = fields.get("shortest_path")) spec.options.shortest_path = boolean(*n);
   const Node keys = fields.require("keys");
   if (!keys->is_array()) failGot(keys, "an array of keys");
   if (keys->empty()) failGot(keys, "at least one key");

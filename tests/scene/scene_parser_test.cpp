@@ -152,9 +152,9 @@ TEST(ParseScene, EveryField) {
   EXPECT_EQ(arm_mesh.path, arm_mesh.path.lexically_normal());
   EXPECT_EQ(arm_mesh.scale, 1);
   const KeyframesSpec& keys = std::get<KeyframesSpec>(arm.motion);
-  EXPECT_EQ(keys.interpolation, Interpolation::kSlerp);
-  EXPECT_EQ(keys.translation, TranslationCurve::kLagrange);
-  EXPECT_FALSE(keys.shortest_path);
+  EXPECT_EQ(keys.options.interpolation, KeyframeInterpolation::kSlerp);
+  EXPECT_EQ(keys.options.translation, TranslationInterpolation::kLagrange);
+  EXPECT_FALSE(keys.options.shortest_path);
   ASSERT_EQ(keys.keys.size(), 4u);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(keys.keys[i].time, i);
   EXPECT_EQ(keys.keys[0].pose, DualQuaterniond::identity());
@@ -241,15 +241,16 @@ TEST(ParseScene, MotionDefaults) {
   EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).period, 2 * std::numbers::pi);
   const Scene keys = parsed(withMotion(R"({"type": "keyframes", "keys": [{"time": 0}]})")).scene;
   const KeyframesSpec& spec = std::get<KeyframesSpec>(keys.bodies[0].motion);
-  EXPECT_EQ(spec.interpolation, Interpolation::kSclerp);
-  EXPECT_EQ(spec.translation, TranslationCurve::kLinear);
-  EXPECT_TRUE(spec.shortest_path);
+  EXPECT_EQ(spec.options.interpolation, KeyframeInterpolation::kScLerp);
+  EXPECT_EQ(spec.options.translation, TranslationInterpolation::kLinear);
+  EXPECT_TRUE(spec.options.shortest_path);
   const Scene nlerp =
       parsed(
           withMotion(
               R"({"type": "keyframes", "interpolation": "nlerp", "translation": "linear", "keys": [{"time": 0}]})"))
           .scene;
-  EXPECT_EQ(std::get<KeyframesSpec>(nlerp.bodies[0].motion).interpolation, Interpolation::kNlerp);
+  EXPECT_EQ(std::get<KeyframesSpec>(nlerp.bodies[0].motion).options.interpolation,
+            KeyframeInterpolation::kNLerp);
   const Scene perspective =
       parsed(R"({"camera": {"projection": "perspective", "fov_deg": 60}, "bodies": []})").scene;
   EXPECT_EQ(perspective.camera.fov_deg, 60);

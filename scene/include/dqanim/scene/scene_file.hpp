@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "dqanim/kinematics/dual_quaternion.hpp"
+#include "dqanim/kinematics/keyframe_track.hpp"
 #include "dqanim/kinematics/quaternion.hpp"
 
 namespace dqanim::scene {
@@ -118,25 +119,16 @@ struct StaticSpec {
   DualQuaterniond pose;  ///< unit
 };
 
-enum class Interpolation { kSclerp, kSlerp, kNlerp };
-enum class TranslationCurve { kLinear, kLagrange };
-
-/// One key of a keyframe track.
-struct Keyframe {
-  double time = 0;
-  /// Unit. Its rotation keeps the sign the file gave (an axis-angle beyond π, a quaternion with
-  /// negative w), which matters when shortest_path is false.
-  DualQuaterniond pose;
-};
-
 /// "keyframes": a track through poses at strictly increasing times; outside the keys the pose
-/// clamps to the first or last key.
+/// clamps to the first or last key. The interpolation, translation curve and shortest_path are
+/// the kinematics' own KeyframeTrackOptions (keyframe_track.hpp), so the file's choices reach
+/// the KeyframeTrack without a translation table.
 struct KeyframesSpec {
-  Interpolation interpolation = Interpolation::kSclerp;
-  /// How the translation is interpolated for Slerp and NLerp (ScLerp moves along the screw).
-  TranslationCurve translation = TranslationCurve::kLinear;
-  bool shortest_path = true;
-  std::vector<Keyframe> keys;  ///< non-empty, times strictly increasing
+  KeyframeTrackOptions options;
+  /// Non-empty, times strictly increasing, poses unit. Each rotation keeps the sign the file gave
+  /// (an axis-angle beyond π, a quaternion with negative w), which matters when
+  /// options.shortest_path is false.
+  std::vector<Keyframe> keys;
 };
 
 /// Eight numbers [w, x, y, z, dw, dx, dy, dz] of a dual quaternion in a motion polynomial.

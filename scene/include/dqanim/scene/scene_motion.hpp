@@ -74,8 +74,7 @@ class PolynomialMotion final : public Motion {
 ///
 /// - HelixSpec → HelixMotion(alpha, beta, period);
 /// - StaticSpec → ConstantMotion(pose);
-/// - KeyframesSpec → KeyframeTrack with the spec's interpolation, translation curve and
-///   shortest_path;
+/// - KeyframesSpec → KeyframeTrack(keys, options);
 /// - MotionPolynomialSpec → PolynomialMotion.
 /// `time` is the scene's interval (motions that map scene time onto a parameter need it).
 /// Errors name the body location, e.g. "/bodies/2/motion: …"; `pointer` is that location.
