@@ -2,6 +2,7 @@
 # atomic file writes and the bounded queue. POSIX and the standard library only; nothing of ours.
 add_library(dqanim_common STATIC
   src/atomic_file.cpp
+  src/number_format.cpp
 )
 add_library(dqanim::common ALIAS dqanim_common)
 target_include_directories(dqanim_common PUBLIC

@@ -4,11 +4,11 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <system_error>
 
 #include "dqanim/common/assert.hpp"
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/image/png.hpp"
 
 namespace dqanim::image {
@@ -139,11 +139,7 @@ bool antialiased(const RgbaView& image, int x, int y, const RgbaView& other) {
 }
 
 /// A number for messages: up to 6 significant digits, no trailing zeros ("0.5", "12.3457").
-std::string formatNumber(double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
+std::string formatNumber(double value) { return formatSignificant(value, 6); }
 
 std::string formatPercent(double percent) { return formatNumber(percent) + "%"; }
 

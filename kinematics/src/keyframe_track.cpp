@@ -2,32 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <utility>
 
 #include "dqanim/common/assert.hpp"
+#include "dqanim/common/number_format.hpp"
 
 namespace dqanim {
 
 std::string validateKeyframes(std::span<const Keyframe> keys) {
   if (keys.empty()) return "a keyframe track needs at least one key";
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    std::ostringstream out;
-    out.precision(17);
-    if (!std::isfinite(keys[i].time)) {
-      out << "key " << i << ": the time is not a finite number";
-      return out.str();
-    }
+    const std::string key = "key " + std::to_string(i);
+    if (!std::isfinite(keys[i].time)) return key + ": the time is not a finite number";
     if (i > 0 && !(keys[i].time > keys[i - 1].time)) {
-      out << "key " << i << ": time " << keys[i].time << " is not later than key " << i - 1
-          << "'s time " << keys[i - 1].time << "; key times must increase strictly";
-      return out.str();
+      return key + ": time " + formatShortest(keys[i].time) + " is not later than key " +
+             std::to_string(i - 1) + "'s time " + formatShortest(keys[i - 1].time) +
+             "; key times must increase strictly";
     }
     if (!keys[i].pose.isUnitRelative(kKeyframeUnitTolerance)) {
       const DualNumberd n = keys[i].pose.squaredNorm();
-      out << "key " << i << ": the pose is not a unit dual quaternion (|Q1|^2 = " << n.real
-          << ", Study residual " << n.dual << ")";
-      return out.str();
+      return key + ": the pose is not a unit dual quaternion (|Q1|^2 = " + formatShortest(n.real) +
+             ", Study residual " + formatShortest(n.dual) + ")";
     }
   }
   return {};

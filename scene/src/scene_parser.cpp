@@ -11,6 +11,7 @@
 #include <optional>
 #include <system_error>
 
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/image_size.hpp"
 #include "dqanim/scene/json_document.hpp"
@@ -31,17 +32,6 @@ struct ParseFailure {
 
 // ---------------------------------------------------------------------------------------------
 // Describing values in messages.
-
-// A number as JSON would write it (shortest round trip), or infinity/NaN.
-std::string formatNumber(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "infinity" : "-infinity";
-  // Integral values as integers ("2", not "2.0"); below 2^53 the conversion is exact.
-  if (v == std::floor(v) && std::abs(v) < 9007199254740992.0) {
-    return std::to_string(static_cast<long long>(v));
-  }
-  return json(v).dump();
-}
 
 constexpr std::size_t kMaxQuotedBytes = 40;
 
@@ -70,7 +60,7 @@ std::string describe(const json& v) {
     case json::value_t::number_unsigned:
       return v.dump();
     case json::value_t::number_float:
-      return formatNumber(v.get<double>());
+      return formatShortest(v.get<double>());
     case json::value_t::string:
       return quoteString(v.get_ref<const std::string&>());
     case json::value_t::array: {
@@ -94,7 +84,8 @@ std::string describe(const json& v) {
 }
 
 std::string describe(const Vec3& v) {
-  return "[" + formatNumber(v[0]) + ", " + formatNumber(v[1]) + ", " + formatNumber(v[2]) + "]";
+  return "[" + formatShortest(v[0]) + ", " + formatShortest(v[1]) + ", " + formatShortest(v[2]) +
+         "]";
 }
 
 std::string quoteKey(std::string_view key) {
@@ -286,12 +277,12 @@ class Parser {
     const double det = r.determinant();
     if (!(det > 0)) {
       fail(node.pointer, "expected a rotation matrix, got one with determinant " +
-                             formatNumber(det) + (det < 0 ? " (a reflection)" : ""));
+                             formatShortest(det) + (det < 0 ? " (a reflection)" : ""));
     }
     const double error = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     fail(node.pointer, "expected a rotation matrix (max |RᵀR − I| ≤ " +
-                           formatNumber(kUnitTolerance) +
-                           "), got one with max |RᵀR − I| = " + formatNumber(error));
+                           formatShortest(kUnitTolerance) +
+                           "), got one with max |RᵀR − I| = " + formatShortest(error));
   }
 
   // Sections.
@@ -403,11 +394,11 @@ TimeRange Parser::parseTime(const Node& node) const {
   if (const auto n = fields.get("end")) {
     time.end = number(*n);
     if (!(time.end >= time.start)) {
-      failGot(*n, "a number ≥ start (" + formatNumber(time.start) + ")");
+      failGot(*n, "a number ≥ start (" + formatShortest(time.start) + ")");
     }
   } else if (!(time.end >= time.start)) {
-    fail(node.pointer + "/start", "expected a number ≤ end (" + formatNumber(time.end) +
-                                      ", the default), got " + formatNumber(time.start));
+    fail(node.pointer + "/start", "expected a number ≤ end (" + formatShortest(time.end) +
+                                      ", the default), got " + formatShortest(time.start));
   }
   if (!std::isfinite(time.end - time.start)) {
     fail(node.pointer, "the span end − start is too large for a double");
@@ -736,7 +727,7 @@ KeyframesSpec Parser::parseKeyframes(const Fields& fields) {
     const Node time = key.require("time");
     keyframe.time = number(time);
     if (i > 0 && !(keyframe.time > spec.keys.back().time)) {
-      failGot(time, "a time greater than " + formatNumber(spec.keys.back().time) +
+      failGot(time, "a time greater than " + formatShortest(spec.keys.back().time) +
                         " (the previous key's: key times increase strictly)");
     }
     keyframe.pose = parsePose(key);
@@ -860,7 +851,7 @@ Quaterniond Parser::parseRotation(const Node& node) {
     if (norm == 0) fail(n.pointer, "the quaternion is zero, not a rotation");
     if (std::abs(norm - 1) > kUnitTolerance) {
       warn(n.pointer,
-           "the quaternion has norm " + formatNumber(norm) + ", not 1; it was normalized");
+           "the quaternion has norm " + formatShortest(norm) + ", not 1; it was normalized");
     }
     return Quaterniond::fromCoefficients(c / norm);
   }
@@ -896,8 +887,8 @@ DualQuaterniond Parser::parseDualQuaternion(const Node& node) {
   }
   if (!given.isUnitRelative(kUnitTolerance)) {
     const DualNumber<double> n = given.squaredNorm();
-    warn(node.pointer, "the dual quaternion is not unit (|Q1|² = " + formatNumber(n.real) +
-                           ", Study residual 2⟨Q1, Q2⟩ = " + formatNumber(n.dual) +
+    warn(node.pointer, "the dual quaternion is not unit (|Q1|² = " + formatShortest(n.real) +
+                           ", Study residual 2⟨Q1, Q2⟩ = " + formatShortest(n.dual) +
                            "); it was normalized");
   }
   return unit;

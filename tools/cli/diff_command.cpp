@@ -7,11 +7,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/image/image_compare.hpp"
 #include "dqanim/image/png.hpp"
 
@@ -84,13 +84,6 @@ constexpr const char* kDescription =
     "      no pixel may differ by more than 24, at most 0.1% of pixels by more than 4; diff\n"
     "      images of failing frames go to diffs/";
 
-std::string formatNumber(double value) {
-  std::ostringstream out;
-  out.precision(6);
-  out << value;
-  return out.str();
-}
-
 std::string measuresText(const image::ImageComparison& c, int threshold) {
   if (c.size_mismatch) {
     return "expected " + std::to_string(c.expected_width) + "×" +
@@ -98,12 +91,13 @@ std::string measuresText(const image::ImageComparison& c, int threshold) {
            std::to_string(c.actual_height);
   }
   const image::ImageMeasures& m = c.measures;
-  std::string text = std::to_string(m.width) + "×" + std::to_string(m.height) + ", max delta " +
-                     std::to_string(m.max_delta) + ", mean delta " + formatNumber(m.mean_delta) +
-                     ", " + std::to_string(m.pixels_over_threshold) + " pixels (" +
-                     formatNumber(m.percent_over_threshold) + "%) over threshold " +
-                     std::to_string(threshold) + ", PSNR " +
-                     (std::isinf(m.psnr) ? std::string("inf") : formatNumber(m.psnr) + " dB");
+  std::string text =
+      std::to_string(m.width) + "×" + std::to_string(m.height) + ", max delta " +
+      std::to_string(m.max_delta) + ", mean delta " + formatSignificant(m.mean_delta, 6) + ", " +
+      std::to_string(m.pixels_over_threshold) + " pixels (" +
+      formatSignificant(m.percent_over_threshold, 6) + "%) over threshold " +
+      std::to_string(threshold) + ", PSNR " +
+      (std::isinf(m.psnr) ? std::string("inf") : formatSignificant(m.psnr, 6) + " dB");
   if (m.aa_pixels_skipped > 0) {
     text += ", " + std::to_string(m.aa_pixels_skipped) + " anti-aliasing pixels skipped";
   }
@@ -131,7 +125,7 @@ json imageJson(const std::string& name, const fs::path& expected, const fs::path
   j["pixels_over_threshold"] = measure(m.pixels_over_threshold);
   j["percent_over_threshold"] = measure(m.percent_over_threshold);
   j["threshold"] = threshold;
-  j["psnr"] = measured && !std::isinf(m.psnr) ? json(m.psnr) : json(nullptr);
+  j["psnr"] = measure(m.psnr);  // identical images: ∞, written as null
   j["differing_pixels"] = measure(m.differing_pixels);
   j["aa_pixels_skipped"] = measure(m.aa_pixels_skipped);
   j["failures"] = c.failures;

@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/factor_io.hpp"
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 
 namespace dqanim::cli {
@@ -55,13 +56,11 @@ quadric, whose norm polynomial's dual part is printed, or a non-invertible leadi
 3 a motion polynomial that is not generic and cannot be factored (the message says why, e.g. the
 real factor of its primal part). Errors go to stderr; stdout then stays empty.)";
 
+/// "[2, 0.5, 0]": the numbers exactly (shortest round trip).
 std::string joinNumbers(const std::vector<double>& v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << (v[i] == 0.0 ? 0.0 : v[i]);
-  s << "]";
-  return s.str();
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out.append(i ? ", " : "").append(formatShortest(v[i]));
+  return out + "]";
 }
 
 /// Up to `limit` bytes of `in` (fewer at its end).

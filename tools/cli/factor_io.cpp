@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
+
+#include "dqanim/common/number_format.hpp"
+#include "dqanim/kinematics/polynomial/polynomial_format.hpp"
 
 namespace dqanim::cli {
 namespace {
@@ -95,16 +97,13 @@ Result<std::vector<DualQuaterniond>> parseList(const json& v, const std::string&
   return out;
 }
 
-double clean(double x) { return x == 0.0 ? 0.0 : x; }  // no "-0.0" in the output
+// No "-0.0" in the output. (NaN and ±∞ need nothing: nlohmann writes them as null.)
+double clean(double x) { return x == 0.0 ? 0.0 : x; }
 
 ordered_json eight(const DualQuaterniond& q) {
   ordered_json a = ordered_json::array();
   for (int i = 0; i < 8; ++i) a.push_back(clean(q.coefficients()[i]));
   return a;
-}
-
-ordered_json finiteOrNull(double x) {
-  return std::isfinite(x) ? ordered_json(clean(x)) : ordered_json();
 }
 
 std::string joinInts(const std::vector<int>& v) {
@@ -116,30 +115,9 @@ std::string joinInts(const std::vector<int>& v) {
   return s;
 }
 
-std::string shortNumber(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", x);
-  return buffer;
-}
-
-// c0 + c1 t + … from the highest power, coefficients as small fractions where recognised.
-std::string textPolynomial(const std::vector<double>& c) {
-  std::string out;
-  for (std::size_t i = c.size(); i-- > 0;) {
-    const std::string x = formatExactOrDecimal(c[i]);
-    if (x == "0" && !(i == 0 && out.empty())) continue;
-    const bool negative = x.front() == '-';
-    std::string magnitude = negative ? x.substr(1) : x;
-    if (i > 0 && magnitude == "1") magnitude.clear();
-    std::string term = magnitude;
-    if (i > 0) {
-      if (!magnitude.empty()) term += ' ';
-      term += 't';
-      if (i > 1) term.append("^").append(std::to_string(i));
-    }
-    out.append(out.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ")).append(term);
-  }
-  return out;
+// A dual quaternion in the thesis's notation with small fractions recognised.
+std::string thesisStyle(const DualQuaterniond& q) {
+  return formatDualQuaternion(q, formatExactOrDecimal);
 }
 
 }  // namespace
@@ -257,44 +235,7 @@ std::string formatExactOrDecimal(double x) {
     return f->second == 1 ? std::to_string(f->first)
                           : std::to_string(f->first) + "/" + std::to_string(f->second);
   }
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.12g", x);
-  return buffer;
-}
-
-std::string formatThesisStyle(const DualQuaterniond& q) {
-  // Each unit 1, i, j, k carries a dual number a + bε, written "a", "bε" or "(a + bε)"; unit
-  // magnitudes are left out ("ε", "j", "(1 - ε)k").
-  static const char* kUnits[] = {"", "i", "j", "k"};
-  const auto c = q.coefficients();
-  const auto dualTerm = [](const std::string& magnitude) {
-    return magnitude == "1" ? std::string("ε") : magnitude + "ε";
-  };
-  std::string out;
-  for (int u = 0; u < 4; ++u) {
-    const std::string a = formatExactOrDecimal(c[u]);
-    const std::string b = formatExactOrDecimal(c[u + 4]);
-    std::string term;
-    bool negative = false;
-    if (a == "0" && b == "0") continue;
-    if (b == "0") {
-      negative = a.front() == '-';
-      term = negative ? a.substr(1) : a;
-      if (u > 0 && term == "1") term.clear();
-    } else if (a == "0") {
-      negative = b.front() == '-';
-      term = dualTerm(negative ? b.substr(1) : b);
-    } else {
-      term = "(";
-      term.append(a);
-      term.append(b.front() == '-' ? " - " : " + ");
-      term.append(dualTerm(b.front() == '-' ? b.substr(1) : b));
-      term.append(")");
-    }
-    term.append(kUnits[u]);
-    out.append(out.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ")).append(term);
-  }
-  return out.empty() ? "0" : out;
+  return formatSignificant(x, 12);
 }
 
 namespace {
@@ -377,7 +318,7 @@ std::string formatFactorJson(const FactorReport& report) {
     ordered_json conditioning = ordered_json::array();
     for (double c : f.conditioning) conditioning.push_back(clean(c));
     item["conditioning"] = conditioning;
-    item["rotation_residual"] = finiteOrNull(f.rotation_residual);
+    item["rotation_residual"] = clean(f.rotation_residual);
     item["warnings"] = factorizationWarnings(f);
     factorizations.push_back(item);
   }
@@ -385,9 +326,9 @@ std::string formatFactorJson(const FactorReport& report) {
   // Extra keys (accuracy measures); the keys above are the fixed interface.
   out["multiplicities"] = multiplicities;
   out["study_residual"] = clean(a.input_norm.relativeResidual());
-  out["separation"] = finiteOrNull(a.factors.separation);
-  out["distance_to_real_axis"] = finiteOrNull(a.factors.distance_to_real_axis);
-  out["primal_factor_measure"] = finiteOrNull(a.primal_factor_measure);
+  out["separation"] = clean(a.factors.separation);
+  out["distance_to_real_axis"] = clean(a.factors.distance_to_real_axis);
+  out["primal_factor_measure"] = clean(a.primal_factor_measure);
   out["ordering_count"] = report.ordering_count;
   std::vector<std::string> warnings = a.warnings;
   for (const auto& f : report.factorizations) {
@@ -413,12 +354,13 @@ std::string formatFactorText(const FactorReport& report) {
       s << " t^" << n;
       continue;
     }
-    s << " + (" << formatThesisStyle(c) << ")";
+    s << " + (" << thesisStyle(c) << ")";
     if (i > 1) s << " t^" << i;
     if (i == 1) s << " t";
   }
   s << "   (monic, degree " << n << ")\n";
-  s << "norm polynomial: " << textPolynomial(a.norm.real.coefficients()) << "\n";
+  s << "norm polynomial: " << formatPolynomial(a.norm.real.coefficients(), formatExactOrDecimal)
+    << "\n";
   s << "quadratic factors:";
   for (std::size_t j = 0; j < a.factors.quadratics.size(); ++j) {
     const auto& q = a.factors.quadratics[j];
@@ -435,10 +377,11 @@ std::string formatFactorText(const FactorReport& report) {
     s << "\nfactorization " << k + 1 << " of " << report.ordering_count << " (order "
       << joinInts(f.order) << "): P = ";
     for (std::size_t i = 0; i < f.factors.size(); ++i) s << "(t - H" << i + 1 << ")";
-    s << ", backward error " << shortNumber(f.backward_error) << "\n";
+    s << ", backward error " << formatSignificant(f.backward_error, 3) << "\n";
     for (std::size_t i = 0; i < f.factors.size(); ++i) {
-      s << "  H" << i + 1 << " = " << formatThesisStyle(f.factors[i]) << "   [M"
-        << f.quadratic_of_factor[i] << ", conditioning " << shortNumber(f.conditioning[i]) << "]\n";
+      s << "  H" << i + 1 << " = " << thesisStyle(f.factors[i]) << "   [M"
+        << f.quadratic_of_factor[i] << ", conditioning " << formatSignificant(f.conditioning[i], 3)
+        << "]\n";
     }
     for (const std::string& w : factorizationWarnings(f)) s << "  warning: " << w << "\n";
   }

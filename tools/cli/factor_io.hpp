@@ -50,11 +50,9 @@ std::optional<std::pair<std::int64_t, std::int64_t>> recognizeFraction(double x,
                                                                        double tolerance);
 
 /// x as a small fraction ("-3/7", "2") when recognizeFraction(x, 1000, 1e-9) finds one, otherwise
-/// with 12 significant digits.
+/// with 12 significant digits (formatSignificant()). The number format of the text output, whose
+/// polynomials and dual quaternions formatPolynomial() / formatDualQuaternion() lay out.
 std::string formatExactOrDecimal(double x);
-
-/// A dual quaternion the way the thesis writes it, e.g. "1 + (-3/7 + 19/49ε)i + (8/7 - 46/49ε)j".
-std::string formatThesisStyle(const DualQuaterniond& q);
 
 /// What the output reports besides the analysis.
 struct FactorReport {

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "dqanim/common/number_format.hpp"
+
 namespace dqanim::cli {
 
 namespace fs = std::filesystem;
@@ -59,9 +61,9 @@ Result<VideoPipe> VideoPipe::start(const fs::path& output, int width, int height
   std::error_code ec;
   if (output.has_parent_path()) fs::create_directories(output.parent_path(), ec);
 
-  char size[64], rate[64];
+  char size[64];
   std::snprintf(size, sizeof size, "%dx%d", width, height);
-  std::snprintf(rate, sizeof rate, "%.17g", fps);
+  const std::string rate = formatShortest(fps);
   std::vector<std::string> args = {
       ffmpeg->string(), "-nostdin", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt",
       "rgb24",          "-s",       size, "-r",        rate,    "-i", "pipe:0"};

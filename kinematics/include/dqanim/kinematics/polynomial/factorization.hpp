@@ -28,14 +28,15 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/common/result.hpp"
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 #include "dqanim/kinematics/polynomial/line.hpp"
+#include "dqanim/kinematics/polynomial/polynomial_format.hpp"
 #include "dqanim/kinematics/polynomial/real_polynomial.hpp"
 
 namespace dqanim {
@@ -186,34 +187,19 @@ T rotationAngle(const DualQuaternion<T>& h, T t) {
 
 namespace detail {
 
-/// x with `digits` significant digits; |x| < 1e-12 prints as 0 (rounding noise in messages).
+/// x with `digits` significant digits (formatSignificant()); |x| < 1e-12 prints as 0 (rounding
+/// noise in messages).
 template <class T>
 std::string formatNumber(T x, int digits = 6) {
   using std::abs;
-  std::ostringstream s;
-  s.precision(digits);
-  s << (abs(x) < T(1e-12) ? T(0) : x);
-  return s.str();
+  return formatSignificant(static_cast<double>(abs(x) < T(1e-12) ? T(0) : x), digits);
 }
 
-/// c0 + c1 t + … written from the highest power, e.g. "t^2 - 2 t + 3" (zero terms dropped).
+/// c0 + c1 t + … written from the highest power, e.g. "t^2 - 2 t + 3", numbers as by
+/// formatNumber() (so noise terms are left out).
 template <class T>
 std::string formatPolynomial(const std::vector<T>& c) {
-  using std::abs;
-  std::string out;
-  for (std::size_t i = c.size(); i-- > 0;) {
-    const T x = abs(c[i]) < T(1e-12) ? T(0) : c[i];
-    if (x == T(0) && !(i == 0 && out.empty())) continue;
-    const bool one = abs(abs(x) - T(1)) < T(1e-12) && i > 0;
-    std::string term = one ? "" : formatNumber(abs(x));
-    if (i > 0) term += std::string(one ? "" : " ") + "t" + (i > 1 ? "^" + std::to_string(i) : "");
-    if (out.empty()) {
-      out = (x < T(0) ? "-" : "") + term;
-    } else {
-      out += (x < T(0) ? " - " : " + ") + term;
-    }
-  }
-  return out;
+  return dqanim::formatPolynomial(c, [](T x) { return formatNumber(x); });
 }
 
 /// The 8×8 matrices of x ↦ a x and x ↦ x a on [w, x, y, z, dw, dx, dy, dz] (columns: images of
@@ -372,12 +358,10 @@ MotionPolynomialAnalysis<T> analyzeMotionPolynomial(const DualQuaternionPolynomi
   const T residual = a.input_norm.relativeResidual();
   if (!(residual <= tol.study)) {
     a.status = MotionPolynomialStatus::kNotMotionPolynomial;
-    std::ostringstream s;
-    s.precision(3);
-    s << "the dual part of the norm polynomial is not zero (largest coefficient " << residual
-      << " relative to its real part, more than " << tol.study
-      << "), so the polynomial does not lie on the Study quadric";
-    a.reason = s.str();
+    a.reason = "the dual part of the norm polynomial is not zero (largest coefficient " +
+               formatSignificant(residual, 3) + " relative to its real part, more than " +
+               formatSignificant(tol.study, 3) +
+               "), so the polynomial does not lie on the Study quadric";
     return a;
   }
   a.monic = std::move(monic).value();
@@ -457,19 +441,14 @@ MotionPolynomialAnalysis<T> analyzeMotionPolynomial(const DualQuaternionPolynomi
         "distinct ordering is factored once, with reduced accuracy");
   }
   if (a.factors.separation < tol.warn_separation) {
-    std::ostringstream w;
-    w.precision(3);
-    w << "two quadratic factors are nearly equal (separation " << a.factors.separation
-      << "): the factorizations lose accuracy";
-    a.warnings.push_back(w.str());
+    a.warnings.push_back("two quadratic factors are nearly equal (separation " +
+                         formatSignificant(a.factors.separation, 3) +
+                         "): the factorizations lose accuracy");
   }
   if (a.factors.distance_to_real_axis < tol.warn_separation) {
-    std::ostringstream w;
-    w.precision(3);
-    w << "a root of the norm polynomial is nearly real (distance "
-      << a.factors.distance_to_real_axis
-      << "): a factor is nearly a translation and loses accuracy";
-    a.warnings.push_back(w.str());
+    a.warnings.push_back("a root of the norm polynomial is nearly real (distance " +
+                         formatSignificant(a.factors.distance_to_real_axis, 3) +
+                         "): a factor is nearly a translation and loses accuracy");
   }
   return a;
 }
@@ -632,18 +611,15 @@ template <class T>
 std::vector<std::string> factorizationWarnings(const Factorization<T>& f,
                                                const FactorizationTolerances<T>& tol = {}) {
   std::vector<std::string> w;
-  std::ostringstream s;
-  s.precision(3);
   if (f.worstConditioning() < tol.warn_conditioning) {
-    s << "a step is ill-conditioned (|primal(R1)|/|R1| = " << f.worstConditioning()
-      << "): the factors may have lost accuracy";
-    w.push_back(s.str());
-    s.str("");
+    w.push_back("a step is ill-conditioned (|primal(R1)|/|R1| = " +
+                formatSignificant(f.worstConditioning(), 3) +
+                "): the factors may have lost accuracy");
   }
   if (!(f.backward_error <= tol.warn_backward_error)) {
-    s << "the expanded product differs from the polynomial by " << f.backward_error
-      << " relative (more than " << tol.warn_backward_error << ")";
-    w.push_back(s.str());
+    w.push_back("the expanded product differs from the polynomial by " +
+                formatSignificant(f.backward_error, 3) + " relative (more than " +
+                formatSignificant(tol.warn_backward_error, 3) + ")");
   }
   return w;
 }

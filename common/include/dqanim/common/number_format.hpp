@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// Numbers as text, for every message and text output of dqanim: the exact form (the shortest
+/// digits that read back as the same double) and the rounded form (a number of significant
+/// digits, like printf's %g).
+///
+/// JSON files are written by nlohmann::json, whose numbers are the same shortest round-trip
+/// digits in the same layout (formatShortest() mirrors it, so a number in a message reads as in
+/// the JSON output) and which writes NaN and ±∞ as null, JSON having neither.
+
+#include <string>
+
+namespace dqanim {
+
+/// The shortest decimal text that reads back as exactly x (std::to_chars' round-trip digits).
+///
+/// Layout: an integral |x| < 2⁵³ as an integer ("2", "-7", "0" for ±0); otherwise, with the
+/// digits d₁d₂…d_k and the decimal exponent e of x = d₁.d₂…d_k · 10^e, plain decimals for
+/// −5 < e < 15 ("0.25", "123.5", "0.0001") and d₁.d₂…d_k e±XX with at least two exponent digits
+/// beyond ("1e-05", "1.5e+20") — nlohmann::json's layout, so that messages show numbers as the
+/// JSON output does. Not finite: "NaN", "infinity", "-infinity" (the words of the scene-format
+/// documentation).
+std::string formatShortest(double x);
+
+/// x rounded to `digits` significant digits with trailing zeros dropped, exactly printf's
+/// "%.*g" (and std::ostream's default output at that precision): formatSignificant(2.0 / 3, 3)
+/// is "0.667", formatSignificant(1234567, 3) "1.23e+06", formatSignificant(0.5, 6) "0.5"; NaN and
+/// ±∞ are "nan", "inf", "-inf". For figures a reader compares (errors, measures, tolerances),
+/// where all digits of a double would be noise. Precondition: 1 ≤ digits ≤ 17 (asserted).
+std::string formatSignificant(double x, int digits);
+
+}  // namespace dqanim
