@@ -138,7 +138,12 @@ TEST(FactorCli, MalformedInputNamesTheJsonLocation) {
       << r.err;
   r = runFactor("-", "{\"coefficients\": [");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("invalid JSON"), std::string::npos);
+  EXPECT_EQ(r.err,
+            "dqanim factor: <stdin>:1:19: syntax error: unexpected end of input; expected '[', "
+            "'{', or a literal (in /coefficients/0)\n");
+  r = runFactor("-", R"({"factors": [[1,0,0,0,0,0,0,0]], "factors": []})");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "dqanim factor: <stdin>: /factors: duplicate key 'factors'\n");
   r = runFactor("/nonexistent/p.json");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");

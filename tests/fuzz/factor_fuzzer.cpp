@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const dqanim::Result<dqanim::cli::FactorInput> input =
       dqanim::cli::parseFactorInput(text, "fuzz.json");
   if (!input.ok()) {
-    if (input.error().message.rfind("fuzz.json: ", 0) != 0) std::abort();
+    // "fuzz.json: /pointer: …" or "fuzz.json:LINE:COL: syntax error: …".
+    if (input.error().message.rfind("fuzz.json:", 0) != 0) std::abort();
     return 0;
   }
   const dqanim::MotionPolynomialAnalysis<double> analysis =

@@ -11,35 +11,21 @@
 
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/kinematics/polynomial/polynomial_format.hpp"
+#include "dqanim/scene/json_document.hpp"
+#include "dqanim/scene/suggest.hpp"
 
 namespace dqanim::cli {
 namespace {
 
-using nlohmann::json;
 using nlohmann::ordered_json;
 
-const char* typeName(const json& v) {
+const char* typeName(const ordered_json& v) {
   if (v.is_null()) return "null";
   if (v.is_boolean()) return "a boolean";
   if (v.is_number()) return "a number";
   if (v.is_string()) return "a string";
   if (v.is_array()) return "an array";
   return "an object";
-}
-
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
 }
 
 std::optional<std::int64_t> parseInteger(std::string_view s) {
@@ -51,7 +37,7 @@ std::optional<std::int64_t> parseInteger(std::string_view s) {
 }
 
 // Parses an array of 8 numbers at `pointer`.
-Result<DualQuaterniond> parseEight(const json& v, const std::string& pointer) {
+Result<DualQuaterniond> parseEight(const ordered_json& v, const std::string& pointer) {
   if (!v.is_array() || v.size() != 8) {
     std::string got = v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v);
     return Error{pointer + ": expected an array of 8 numbers [w, x, y, z, dw, dx, dy, dz], got " +
@@ -60,7 +46,7 @@ Result<DualQuaterniond> parseEight(const json& v, const std::string& pointer) {
   Eigen::Matrix<double, 8, 1> c;
   for (std::size_t i = 0; i < 8; ++i) {
     const std::string p = pointer + "/" + std::to_string(i);
-    const json& x = v[i];
+    const ordered_json& x = v[i];
     if (x.is_number()) {
       c[static_cast<Eigen::Index>(i)] = x.get<double>();
     } else if (x.is_string()) {
@@ -77,7 +63,7 @@ Result<DualQuaterniond> parseEight(const json& v, const std::string& pointer) {
   return DualQuaterniond::fromCoefficients(c);
 }
 
-Result<std::vector<DualQuaterniond>> parseList(const json& v, const std::string& pointer,
+Result<std::vector<DualQuaterniond>> parseList(const ordered_json& v, const std::string& pointer,
                                                std::size_t max_size) {
   if (!v.is_array() || v.empty()) {
     return Error{pointer + ": expected a non-empty array of arrays of 8 numbers, got " +
@@ -150,15 +136,10 @@ Result<double> parseNumber(const std::string& text, const std::string& pointer) 
 
 Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source) {
   const std::string name = source == "-" ? "<stdin>" : source;
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    return Error{name + ": invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what()};
-  } catch (const json::exception& e) {
-    // A number beyond the range of double (e.g. 1e400) throws out_of_range 406, not parse_error.
-    return Error{name + ": invalid JSON: " + e.what()};
-  }
+  // The scenes' reader: comments allowed, duplicate keys refused, errors at line:column.
+  Result<ordered_json> parsed = scene::parseJsonDocument(text, name);
+  if (!parsed) return parsed.error();
+  const ordered_json& doc = *parsed;
   if (!doc.is_object()) {
     return Error{name +
                  ": /: expected an object {\"coefficients\": [...]} or {\"factors\": [...]}, got " +
@@ -167,15 +148,16 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
   static const std::vector<std::string> kKeys = {"coefficients", "factors", "comment"};
   for (const auto& [key, value] : doc.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
-    std::string best = kKeys.front();
-    for (const std::string& k : kKeys) {
-      if (editDistance(key, k) < editDistance(key, best)) best = k;
+    std::string message = name + ": /" +
+                          scene::sanitizeForMessage(scene::escapeJsonPointerToken(key)) +
+                          ": unknown key \"" + scene::sanitizeForMessage(key) + "\"";
+    if (const auto match = scene::closestMatch(key, kKeys)) {
+      message += "; did you mean \"" + *match + "\"?";
     }
-    return Error{name + ": /" + key + ": unknown key \"" + key + "\"; did you mean \"" + best +
-                 "\"? (accepted: \"coefficients\", \"factors\", \"comment\")"};
+    return Error{message + " (accepted: \"coefficients\", \"factors\", \"comment\")"};
   }
-  if (doc.contains("comment") && !doc["comment"].is_string()) {
-    return Error{name + ": /comment: expected a string, got " + typeName(doc["comment"])};
+  if (doc.contains("comment") && !doc.at("comment").is_string()) {
+    return Error{name + ": /comment: expected a string, got " + typeName(doc.at("comment"))};
   }
   const bool has_c = doc.contains("coefficients"), has_f = doc.contains("factors");
   if (has_c == has_f) {
@@ -185,12 +167,12 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
   FactorInput input;
   if (has_c) {
     Result<std::vector<DualQuaterniond>> c =
-        parseList(doc["coefficients"], "/coefficients", kMaxFactorDegree + 1);
+        parseList(doc.at("coefficients"), "/coefficients", kMaxFactorDegree + 1);
     if (!c) return Error{name + ": " + c.error().message};
     input.polynomial = DualQuaternionPolynomiald(std::move(c).value());
   } else {
     Result<std::vector<DualQuaterniond>> f =
-        parseList(doc["factors"], "/factors", kMaxFactorDegree);
+        parseList(doc.at("factors"), "/factors", kMaxFactorDegree);
     if (!f) return Error{name + ": " + f.error().message};
     input.factors = std::move(f).value();
     input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);

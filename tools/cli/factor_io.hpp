@@ -37,9 +37,11 @@ struct FactorInput {
 Result<double> parseNumber(const std::string& text, const std::string& pointer);
 
 /// Parses the whole input document. `source` names it in messages ("-" is shown as "<stdin>").
-/// Accepted keys: "coefficients" (ascending, c0 first, each [w, x, y, z, dw, dx, dy, dz]) or
-/// "factors" (each [8 numbers], meaning (t − H_1)⋯(t − H_n)), and an optional "comment" string.
-/// Unknown keys are refused with the nearest accepted key as a suggestion; more than
+/// The text is read by scene::parseJsonDocument(), like a scene file: comments allowed, a
+/// duplicate key refused, syntax errors as "NAME:LINE:COL: syntax error: …". Accepted keys:
+/// "coefficients" (ascending, c0 first, each [w, x, y, z, dw, dx, dy, dz]) or "factors" (each
+/// [8 numbers], meaning (t − H_1)⋯(t − H_n)), and an optional "comment" string. Unknown keys are
+/// refused, with scene::closestMatch()'s suggestion when one is close; more than
 /// kMaxFactorDegree + 1 coefficients (kMaxFactorDegree factors) are refused as too many.
 Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source);
 
