@@ -1,8 +1,10 @@
 # dqanim::common — the small pieces every module shares: Result<T>/Error, the assertion macro,
-# atomic file writes and the bounded queue. POSIX and the standard library only; nothing of ours.
+# atomic file writes, bounded file reading, number formatting and the bounded queue. POSIX and the
+# standard library only; nothing of ours.
 add_library(dqanim_common STATIC
   src/atomic_file.cpp
   src/number_format.cpp
+  src/read_file.cpp
 )
 add_library(dqanim::common ALIAS dqanim_common)
 target_include_directories(dqanim_common PUBLIC

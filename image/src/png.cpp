@@ -1,20 +1,17 @@
 #include "dqanim/image/png.hpp"
 
-#include <fcntl.h>
 #include <libdeflate.h>
 #include <spng.h>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
 
 #include "dqanim/common/atomic_file.hpp"
+#include "dqanim/common/read_file.hpp"
 #include "dqanim/image/run_deflate.hpp"
 
 namespace dqanim::image {
@@ -35,6 +32,10 @@ constexpr std::size_t kMaxAncillaryChunkMemory = std::size_t{64} << 20;
 /// bits); a little slack on top. Used to refuse headers that promise more pixels than the file
 /// could hold, before allocating for them.
 constexpr std::uint64_t kMaxDeflateRatio = 1100;
+
+/// The largest PNG file read, in bytes: above what kMaxPngPixels of the worst compressible
+/// content need, so that only a wrong path to some huge file is refused for its size.
+constexpr std::uintmax_t kMaxPngFileBytes = std::uintmax_t{1} << 31;
 
 int spngFilterChoice(PngFilter filter) {
   switch (filter) {
@@ -370,44 +371,10 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
 }
 
 Result<Image> readPng(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    const int error_number = errno;
-    return Error{name + ": cannot open: " + std::strerror(error_number)};
-  }
-  struct FdCloser {
-    int fd;
-    ~FdCloser() { ::close(fd); }
-  } closer{fd};
-
-  struct stat info {};
-  if (::fstat(fd, &info) != 0) {
-    const int error_number = errno;
-    return Error{name + ": cannot read: " + std::strerror(error_number)};
-  }
-  if (S_ISDIR(info.st_mode)) return Error{name + ": is a directory, not a PNG file"};
-  if (!S_ISREG(info.st_mode)) return Error{name + ": is not a regular file"};
-  constexpr off_t kMaxFileSize = off_t{1} << 31;
-  if (info.st_size > kMaxFileSize) {
-    return Error{name + ": the file is too large (" + std::to_string(info.st_size) +
-                 " bytes; at most 2 GiB are read)"};
-  }
-
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(info.st_size));
-  std::size_t filled = 0;
-  while (filled < bytes.size()) {
-    const ssize_t got = ::read(fd, bytes.data() + filled, bytes.size() - filled);
-    if (got < 0) {
-      const int error_number = errno;
-      if (error_number == EINTR) continue;
-      return Error{name + ": cannot read: " + std::strerror(error_number)};
-    }
-    if (got == 0) break;  // the file shrank while we read it: decode what is there
-    filled += static_cast<std::size_t>(got);
-  }
-  bytes.resize(filled);
-  return decodePng(bytes, name);
+  const Result<std::string> bytes = readFileBounded(path, kMaxPngFileBytes, "a PNG file");
+  if (!bytes) return bytes.error();
+  return decodePng(std::span(reinterpret_cast<const std::uint8_t*>(bytes->data()), bytes->size()),
+                   path.string());
 }
 
 Result<void> writePng(const std::filesystem::path& path, const Image& image,

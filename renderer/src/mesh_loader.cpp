@@ -1,24 +1,60 @@
 // Mesh files through assimp (see mesh_loader.hpp).
 #include "dqanim/renderer/mesh_loader.hpp"
 
+#include <assimp/DefaultIOSystem.h>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/material.h>
 #include <assimp/mesh.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
-#include <fstream>
+#include <cstdint>
+#include <cstring>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/matrix.hpp>
-#include <system_error>
+#include <string>
+#include <utility>
+
+#include "dqanim/common/read_file.hpp"
 
 namespace dqanim::renderer {
 namespace {
 
 /// The largest angle between face normals that is still smoothed when normals are generated.
 constexpr float kSmoothingAngleDeg = 45.0f;
+
+/// The largest mesh file read, and the largest file it refers to (an OBJ's MTL, a glTF's
+/// buffers), in bytes: far above the meshes a scene shows, far below what fills the memory.
+constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{1} << 30;
+
+/// assimp's file access through readFileBounded(): every file a loader opens is read whole, with
+/// the size limit, and served from memory; the mesh file itself, already read by loadMesh(), is
+/// served from that copy. Writing is refused (loaders only read).
+class BoundedFileSystem final : public Assimp::DefaultIOSystem {
+ public:
+  BoundedFileSystem(std::string main_name, std::string main_bytes)
+      : main_name_(std::move(main_name)), main_bytes_(std::move(main_bytes)) {}
+
+  Assimp::IOStream* Open(const char* file, const char* mode = "rb") override {
+    if (std::strchr(mode, 'w') != nullptr || std::strchr(mode, 'a') != nullptr) return nullptr;
+    if (file == main_name_) return memoryStream(main_bytes_);
+    const Result<std::string> bytes = readFileBounded(file, kMaxMeshFileBytes, "a mesh file");
+    return bytes ? memoryStream(*bytes) : nullptr;
+  }
+
+ private:
+  static Assimp::IOStream* memoryStream(const std::string& bytes) {
+    auto* copy = new std::uint8_t[bytes.size()];
+    std::memcpy(copy, bytes.data(), bytes.size());
+    return new Assimp::MemoryIOStream(copy, bytes.size(), /*own=*/true);
+  }
+
+  std::string main_name_;
+  std::string main_bytes_;
+};
 
 glm::mat4 toGlm(const aiMatrix4x4& m) {
   // assimp's matrices are row-major (a1 a2 a3 a4 is the first row); glm is column-major.
@@ -87,22 +123,14 @@ void flatten(const aiScene& scene, const aiNode& node, const glm::mat4& parent_f
 
 Result<Mesh> loadMesh(const std::filesystem::path& path) {
   const std::string name = path.string();
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) {
-    return Error{name + ": cannot load the mesh: the file does not exist"};
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    return Error{name + ": cannot load the mesh: it is not a regular file"};
-  }
-  if (!std::ifstream(path, std::ios::binary).good()) {
-    return Error{name + ": cannot load the mesh: the file cannot be opened for reading"};
-  }
-  if (std::filesystem::file_size(path, ec) == 0) {
-    return Error{name + ": cannot load the mesh: the file is empty"};
-  }
+  // Read here first, so that a missing, unreadable or oversized file gets a message of ours
+  // rather than assimp's "Unable to open file".
+  Result<std::string> bytes = readFileBounded(path, kMaxMeshFileBytes, "a mesh file");
+  if (!bytes) return bytes.error();
+  if (bytes->empty()) return Error{name + ": cannot load the mesh: the file is empty"};
 
   Assimp::Importer importer;
+  importer.SetIOHandler(new BoundedFileSystem(name, std::move(bytes).value()));  // owned by it
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, kSmoothingAngleDeg);
   // Drop points and lines after triangulation; keep only triangles.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,

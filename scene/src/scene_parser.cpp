@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/common/read_file.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/image_size.hpp"
 #include "dqanim/scene/json_document.hpp"
@@ -920,26 +921,12 @@ Result<LoadedScene> loadSceneFile(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
   const std::string name = sanitizeForMessage(path.string());
   try {
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (!fs::exists(status)) return Error{name + ": cannot open: no such file"};
-    if (fs::is_directory(status)) return Error{name + ": is a directory, not a scene file"};
-    if (!fs::is_regular_file(status)) return Error{name + ": is not a regular file"};
-    const std::uintmax_t size = fs::file_size(path, ec);
-    if (ec) return Error{name + ": cannot read: " + ec.message()};
-    if (size > kMaxSceneFileBytes) {
-      return Error{name + ": is larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
-                   " MiB (" + std::to_string(size) + " bytes), too large for a scene file"};
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{name + ": cannot open for reading"};
-    std::string text(static_cast<std::size_t>(size), '\0');
-    in.read(text.data(), static_cast<std::streamsize>(size));
-    if (in.bad()) return Error{name + ": cannot read"};
-    text.resize(static_cast<std::size_t>(in.gcount()));
+    const Result<std::string> text = readFileBounded(path, kMaxSceneFileBytes, "a scene file");
+    // Its messages start with the raw path; the scene's messages show it sanitized.
+    if (!text) return Error{sanitizeForMessage(text.error().message)};
     fs::path base_dir = path.parent_path();
     if (base_dir.empty()) base_dir = ".";
-    return parseScene(text, path.string(), base_dir);
+    return parseScene(*text, path.string(), base_dir);
   } catch (const std::bad_alloc&) {
     return Error{name + ": out of memory while reading the scene file"};
   } catch (const std::exception& e) {

@@ -147,7 +147,7 @@ TEST(FactorCli, MalformedInputNamesTheJsonLocation) {
   r = runFactor("/nonexistent/p.json");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
-  EXPECT_NE(r.err.find("cannot read /nonexistent/p.json"), std::string::npos);
+  EXPECT_EQ(r.err, "dqanim factor: /nonexistent/p.json: cannot open: No such file or directory\n");
 }
 
 TEST(FactorCli, OffTheStudyQuadricExits2AndPrintsTheDualPart) {

@@ -121,7 +121,8 @@ TEST(LoadMesh, MissingFileIsAnErrorNamingIt) {
   auto m = loadMesh(kAssets / "no_such_mesh.obj");
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message.find("no_such_mesh.obj"), std::string::npos) << m.error().message;
-  EXPECT_NE(m.error().message.find("does not exist"), std::string::npos) << m.error().message;
+  EXPECT_NE(m.error().message.find("cannot open: No such file or directory"), std::string::npos)
+      << m.error().message;
 }
 
 TEST(LoadMesh, DirectoryIsNotReadableAsAMesh) {
@@ -130,7 +131,8 @@ TEST(LoadMesh, DirectoryIsNotReadableAsAMesh) {
   auto m = loadMesh(dir.path() / "folder.obj");
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message.find("folder.obj"), std::string::npos) << m.error().message;
-  EXPECT_NE(m.error().message.find("not a regular file"), std::string::npos) << m.error().message;
+  EXPECT_NE(m.error().message.find("is a directory, not a mesh file"), std::string::npos)
+      << m.error().message;
 }
 
 TEST(LoadMesh, EmptyFileIsAnError) {

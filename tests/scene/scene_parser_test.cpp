@@ -401,7 +401,7 @@ TEST(ParseScene, MeshPathsResolveAgainstTheBaseDirectory) {
 
 TEST(LoadSceneFile, FileErrors) {
   EXPECT_EQ(loadSceneFile(kTestDir / "no_such.json").error().message,
-            (kTestDir / "no_such.json").string() + ": cannot open: no such file");
+            (kTestDir / "no_such.json").string() + ": cannot open: No such file or directory");
   EXPECT_EQ(loadSceneFile(kTestDir / "good").error().message,
             (kTestDir / "good").string() + ": is a directory, not a scene file");
   EXPECT_EQ(loadSceneFile("/dev/null").error().message, "/dev/null: is not a regular file");

@@ -1,18 +1,15 @@
 // `dqanim factor`: every factorization of a motion polynomial into linear rotation factors
 // (thesis §6.2; docs/motion-polynomials.md).
-#include <algorithm>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <unistd.h>
+
 #include <iostream>
-#include <iterator>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/factor_io.hpp"
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/common/read_file.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 
 namespace dqanim::cli {
@@ -63,17 +60,6 @@ std::string joinNumbers(const std::vector<double>& v) {
   return out + "]";
 }
 
-/// Up to `limit` bytes of `in` (fewer at its end).
-std::string readAtMost(std::istream& in, std::size_t limit) {
-  std::string text;
-  char buffer[1 << 16];
-  while (text.size() < limit && in) {
-    in.read(buffer, static_cast<std::streamsize>(std::min(sizeof buffer, limit - text.size())));
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-  }
-  return text;
-}
-
 struct FactorOptions {
   std::string file = "-";
   std::vector<int> order;
@@ -83,33 +69,15 @@ struct FactorOptions {
 
 int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err) {
   const std::string name = options.file == "-" ? "<stdin>" : options.file;
-  std::string text;
-  if (options.file == "-") {
-    text = readAtMost(std::cin, kMaxFactorInputBytes + 1);
-  } else {
-    std::error_code ec;
-    if (std::filesystem::is_directory(options.file, ec)) {
-      err << "dqanim factor: " << options.file << ": is a directory, not a JSON file\n";
-      return kExitBadInput;
-    }
-    std::ifstream in(options.file, std::ios::binary);
-    if (!in) {
-      err << "dqanim factor: cannot read " << options.file << ": no such file or not readable\n";
-      return kExitBadInput;
-    }
-    text = readAtMost(in, kMaxFactorInputBytes + 1);
-    if (in.bad()) {
-      err << "dqanim factor: cannot read " << options.file << ": read error\n";
-      return kExitBadInput;
-    }
-  }
-  if (text.size() > kMaxFactorInputBytes) {
-    err << "dqanim factor: " << name << ": the input is larger than "
-        << (kMaxFactorInputBytes >> 20) << " MiB, far more than any polynomial of degree "
-        << kMaxFactorDegree << " needs\n";
+  const Result<std::string> text =
+      options.file == "-"
+          ? readDescriptorBounded(STDIN_FILENO, kMaxFactorInputBytes, name, "a JSON file")
+          : readFileBounded(options.file, kMaxFactorInputBytes, "a JSON file");
+  if (!text) {
+    err << "dqanim factor: " << text.error().message << "\n";
     return kExitBadInput;
   }
-  Result<FactorInput> input = parseFactorInput(text, options.file);
+  Result<FactorInput> input = parseFactorInput(*text, options.file);
   if (!input) {
     err << "dqanim factor: " << input.error().message << "\n";
     return kExitBadInput;

@@ -86,8 +86,9 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeO
 /// a valid file of that size could need.
 Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name_for_messages);
 
-/// Reads and decodes the PNG file at `path` (see decodePng). Errors name the path: missing,
-/// unreadable, a directory, larger than 2 GiB, or any decodePng error.
+/// Reads the PNG file at `path` with readFileBounded() (at most 2 GiB) and decodes it (see
+/// decodePng). Errors name the path: readFileBounded()'s (missing, unreadable, a directory, not a
+/// regular file, larger than 2 GiB) or any decodePng error.
 Result<Image> readPng(const std::filesystem::path& path);
 
 /// Encodes `image` (see encodePng) and writes it to `path` atomically (see writeFileAtomically:

@@ -20,8 +20,10 @@ namespace dqanim::renderer {
 
 /// Loads the mesh file at `path` (see the file comment).
 ///
-/// Errors, each naming the file: it does not exist, it is not a regular readable file, assimp
-/// cannot parse it (with assimp's reason), or it holds no triangles.
+/// The file, and every file it refers to (an OBJ's MTL, a glTF's buffers), is read with
+/// readFileBounded() (at most 1 GiB each). Errors, each naming the file: readFileBounded()'s (it
+/// cannot be opened, it is a directory or not a regular file, it is too large), it is empty,
+/// assimp cannot parse it (with assimp's reason), or it holds no triangles.
 Result<Mesh> loadMesh(const std::filesystem::path& path);
 
 }  // namespace dqanim::renderer

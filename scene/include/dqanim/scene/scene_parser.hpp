@@ -52,9 +52,10 @@ struct LoadedScene {
 Result<LoadedScene> parseScene(std::string_view text, std::string_view display_name,
                                const std::filesystem::path& base_dir);
 
-/// Reads the file at `path` and parses it with parseScene(text, path.string(), directory of
-/// path). Errors for the file itself read "scenes/a.json: cannot open: No such file or
-/// directory", "scenes/a.json: is a directory, not a scene file", "... is larger than 64 MiB".
+/// Reads the file at `path` with readFileBounded() (at most kMaxSceneFileBytes) and parses it
+/// with parseScene(text, path.string(), directory of path). Errors for the file itself read
+/// "scenes/a.json: cannot open: No such file or directory", "scenes/a.json: is a directory, not a
+/// scene file", "... is larger than 64 MiB (N bytes), the limit for a scene file".
 Result<LoadedScene> loadSceneFile(const std::filesystem::path& path);
 
 }  // namespace dqanim::scene

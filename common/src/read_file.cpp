@@ -1,0 +1,86 @@
+// Reading whole input files with a size limit (see read_file.hpp).
+#include "dqanim/common/read_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace dqanim {
+namespace {
+
+std::string errnoText(int error_number) { return std::strerror(error_number); }
+
+/// "64 MiB", "2 GiB", "1000 bytes": the limit in the largest binary unit that divides it.
+std::string sizeText(std::uintmax_t bytes) {
+  static constexpr const char* kUnits[] = {"GiB", "MiB", "KiB"};
+  for (int u = 0; u < 3; ++u) {
+    const std::uintmax_t unit = std::uintmax_t{1} << (10 * (3 - u));
+    if (bytes >= unit && bytes % unit == 0) return std::to_string(bytes / unit) + " " + kUnits[u];
+  }
+  return std::to_string(bytes) + " bytes";
+}
+
+/// Reads `fd` to its end; `expected` is the size fstat() reported (0 when unknown), reserved up
+/// front so that a regular file is read into one allocation.
+Result<std::string> readToEnd(int fd, std::uintmax_t max_bytes, std::uintmax_t expected,
+                              std::string_view name, std::string_view what) {
+  std::string text;
+  text.reserve(static_cast<std::size_t>(expected));
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(fd, buffer, sizeof buffer);
+    if (got < 0) {
+      const int error_number = errno;
+      if (error_number == EINTR) continue;
+      return Error{std::string(name) + ": cannot read: " + errnoText(error_number)};
+    }
+    if (got == 0) return text;
+    if (static_cast<std::uintmax_t>(got) > max_bytes - text.size()) {
+      return Error{std::string(name) + ": is larger than " + sizeText(max_bytes) +
+                   ", the limit for " + std::string(what)};
+    }
+    text.append(buffer, static_cast<std::size_t>(got));
+  }
+}
+
+}  // namespace
+
+Result<std::string> readDescriptorBounded(int fd, std::uintmax_t max_bytes, std::string_view name,
+                                          std::string_view what) {
+  return readToEnd(fd, max_bytes, 0, name, what);
+}
+
+Result<std::string> readFileBounded(const std::filesystem::path& path, std::uintmax_t max_bytes,
+                                    std::string_view what) {
+  const std::string name = path.string();
+  // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
+    const int error_number = errno;
+    return Error{name + ": cannot open: " + errnoText(error_number)};
+  }
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) {
+    const int error_number = errno;
+    return Error{name + ": cannot read: " + errnoText(error_number)};
+  }
+  if (S_ISDIR(info.st_mode)) return Error{name + ": is a directory, not " + std::string(what)};
+  if (!S_ISREG(info.st_mode)) return Error{name + ": is not a regular file"};
+  const auto size = static_cast<std::uintmax_t>(info.st_size);
+  if (size > max_bytes) {
+    return Error{name + ": is larger than " + sizeText(max_bytes) + " (" + std::to_string(size) +
+                 " bytes), the limit for " + std::string(what)};
+  }
+  // A regular file: O_NONBLOCK changes nothing for its reads, but it is cleared all the same.
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return readToEnd(fd, max_bytes, size, name, what);
+}
+
+}  // namespace dqanim
