@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "dqanim/common/atomic_file.hpp"
@@ -241,17 +242,26 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeO
   return out;
 }
 
-Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name) {
-  const std::string prefix = std::string(name) + ": ";
-  if (bytes.empty()) return Error{prefix + "the file is empty (0 bytes), not a PNG"};
-  // The signature is checked here so that a short non-PNG file is called "not a PNG" rather
-  // than "truncated".
+namespace {
+
+// The steps of decodePng(), in the order it takes them; each returns the error that ends the
+// decoding, naming the file.
+
+/// An empty file, or one that does not start with the PNG signature. Checked before libspng sees
+/// the bytes, so that a short non-PNG file is called "not a PNG" rather than "truncated".
+std::optional<Error> signatureProblem(std::span<const std::uint8_t> bytes, std::string_view name) {
+  if (bytes.empty()) return Error{std::string(name) + ": the file is empty (0 bytes), not a PNG"};
   constexpr std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
   if (!std::equal(bytes.begin(), bytes.begin() + std::min<std::size_t>(bytes.size(), 8),
                   kSignature)) {
     return decodeError(name, SPNG_ESIGNATURE, bytes);
   }
+  return std::nullopt;
+}
 
+/// A libspng decoder over `bytes` with dqanim's limits: damaged ancillary chunks are errors,
+/// sides at most kMaxPngSide, ancillary chunks at most kMaxAncillaryChunkMemory.
+Result<SpngContext> openDecoder(std::span<const std::uint8_t> bytes, const std::string& prefix) {
   SpngContext ctx(spng_ctx_new(0));
   if (!ctx) return Error{prefix + "libspng could not create a context (out of memory)"};
   // Damaged ancillary chunks are errors too (libspng would silently drop them by default).
@@ -267,35 +277,35 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
   }
   if (rc == 0) rc = spng_set_png_buffer(ctx.get(), bytes.data(), bytes.size());
   if (rc != 0) return Error{prefix + "libspng set-up failed: " + spngText(rc)};
+  return ctx;
+}
 
-  spng_ihdr ihdr{};
-  rc = spng_get_ihdr(ctx.get(), &ihdr);
-  if (rc != 0) return decodeError(name, rc, bytes);
+/// Samples per pixel of a PNG colour type (a palette index is one sample).
+unsigned samplesPerPixel(std::uint8_t color_type) {
+  switch (color_type) {
+    case SPNG_COLOR_TYPE_TRUECOLOR:
+      return 3;
+    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA:
+      return 2;
+    case SPNG_COLOR_TYPE_TRUECOLOR_ALPHA:
+      return 4;
+    default:
+      return 1;
+  }
+}
 
-  // Refuse absurd sizes before anything is allocated for the pixels.
+/// Absurd sizes, refused before anything is allocated for the pixels: more than kMaxPngPixels,
+/// or more raw bytes than deflate could have packed into the file (kMaxDeflateRatio).
+std::optional<Error> sizeProblem(const spng_ihdr& ihdr, std::span<const std::uint8_t> bytes,
+                                 const std::string& prefix) {
   const std::uint64_t pixel_count = std::uint64_t{ihdr.width} * ihdr.height;
   if (pixel_count > kMaxPngPixels) {
     return Error{prefix + "the image is too large (" + std::to_string(ihdr.width) + "×" +
                  std::to_string(ihdr.height) + " = " + std::to_string(pixel_count) +
                  " pixels): at most " + std::to_string(kMaxPngPixels) + " pixels are accepted"};
   }
-  unsigned samples_per_pixel = 1;
-  switch (ihdr.color_type) {
-    case SPNG_COLOR_TYPE_TRUECOLOR:
-      samples_per_pixel = 3;
-      break;
-    case SPNG_COLOR_TYPE_GRAYSCALE_ALPHA:
-      samples_per_pixel = 2;
-      break;
-    case SPNG_COLOR_TYPE_TRUECOLOR_ALPHA:
-      samples_per_pixel = 4;
-      break;
-    default:
-      samples_per_pixel = 1;
-      break;
-  }
   const std::uint64_t row_bytes =
-      (std::uint64_t{ihdr.width} * samples_per_pixel * ihdr.bit_depth + 7) / 8;
+      (std::uint64_t{ihdr.width} * samplesPerPixel(ihdr.color_type) * ihdr.bit_depth + 7) / 8;
   const std::uint64_t raw_bytes = row_bytes * ihdr.height;
   if (raw_bytes > kMaxDeflateRatio * bytes.size()) {
     return Error{prefix + "the file is truncated or corrupt: its header promises " +
@@ -303,56 +313,66 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
                  " pixels, which cannot be compressed into " + std::to_string(bytes.size()) +
                  " bytes"};
   }
+  return std::nullopt;
+}
 
+/// What libspng decodes into, and how that becomes the Image's channels (the table in png.hpp).
+struct DecodeFormat {
+  int format = SPNG_FMT_RGB8;  ///< libspng's output format
+  int channels = 3;            ///< the Image's channels
+  bool collapse_grey = false;  ///< decoded as RGB8, of which one channel is kept
+  bool has_trns = false;       ///< a tRNS chunk makes the image RGBA
+};
+
+/// The output format for the file's colour type, bit depth and tRNS chunk.
+Result<DecodeFormat> decodeFormat(spng_ctx* ctx, const spng_ihdr& ihdr, std::string_view name,
+                                  std::span<const std::uint8_t> bytes) {
   spng_trns trns{};
-  rc = spng_get_trns(ctx.get(), &trns);
+  const int rc = spng_get_trns(ctx, &trns);
   if (rc != 0 && rc != SPNG_ECHUNKAVAIL) return decodeError(name, rc, bytes);
-  const bool has_trns = rc == 0;
-
-  // Output format: see the table in png.hpp.
-  int format = SPNG_FMT_RGB8;
-  int channels = 3;
-  bool collapse_grey = false;  // decode grey as RGB8, then keep one channel
+  DecodeFormat f;
+  f.has_trns = rc == 0;
   switch (ihdr.color_type) {
     case SPNG_COLOR_TYPE_GRAYSCALE:
-      if (has_trns) {
-        format = SPNG_FMT_RGBA8, channels = 4;
+      if (f.has_trns) {
+        f.format = SPNG_FMT_RGBA8, f.channels = 4;
       } else if (ihdr.bit_depth <= 8) {
-        format = SPNG_FMT_G8, channels = 1;
+        f.format = SPNG_FMT_G8, f.channels = 1;
       } else {
-        format = SPNG_FMT_RGB8, channels = 1, collapse_grey = true;
+        f.format = SPNG_FMT_RGB8, f.channels = 1, f.collapse_grey = true;
       }
       break;
     case SPNG_COLOR_TYPE_TRUECOLOR:
     case SPNG_COLOR_TYPE_INDEXED:
-      if (has_trns) format = SPNG_FMT_RGBA8, channels = 4;
+      if (f.has_trns) f.format = SPNG_FMT_RGBA8, f.channels = 4;
       break;
     default:  // grey + alpha, RGBA
-      format = SPNG_FMT_RGBA8, channels = 4;
+      f.format = SPNG_FMT_RGBA8, f.channels = 4;
       break;
   }
+  return f;
+}
 
+/// The decoded pixels in format `f`, after reading the file up to IEND (so that a file cut after
+/// its pixel data is still refused as truncated).
+Result<std::vector<std::uint8_t>> decodePixels(spng_ctx* ctx, const spng_ihdr& ihdr,
+                                               const DecodeFormat& f, std::string_view name,
+                                               std::span<const std::uint8_t> bytes) {
   std::size_t decoded_size = 0;
-  rc = spng_decoded_image_size(ctx.get(), format, &decoded_size);
+  int rc = spng_decoded_image_size(ctx, f.format, &decoded_size);
   if (rc != 0) return decodeError(name, rc, bytes);
-  const std::size_t decoded_channels = collapse_grey ? 3 : static_cast<std::size_t>(channels);
+  const std::uint64_t pixel_count = std::uint64_t{ihdr.width} * ihdr.height;
+  const std::size_t decoded_channels = f.collapse_grey ? 3 : static_cast<std::size_t>(f.channels);
   if (decoded_size != pixel_count * decoded_channels) {
-    return Error{prefix + "internal error: libspng reports " + std::to_string(decoded_size) +
-                 " bytes for a " + std::to_string(ihdr.width) + "×" + std::to_string(ihdr.height) +
-                 " image"};
+    return Error{std::string(name) + ": internal error: libspng reports " +
+                 std::to_string(decoded_size) + " bytes for a " + std::to_string(ihdr.width) + "×" +
+                 std::to_string(ihdr.height) + " image"};
   }
-
-  Image image;
-  image.width = static_cast<int>(ihdr.width);
-  image.height = static_cast<int>(ihdr.height);
-  image.channels = channels;
   std::vector<std::uint8_t> decoded(decoded_size);
-  rc = spng_decode_image(ctx.get(), decoded.data(), decoded.size(), format,
-                         has_trns ? SPNG_DECODE_TRNS : 0);
+  rc = spng_decode_image(ctx, decoded.data(), decoded.size(), f.format,
+                         f.has_trns ? SPNG_DECODE_TRNS : 0);
   if (rc != 0) return decodeError(name, rc, bytes);
-  // Read the chunks after the image up to IEND, so that a file cut after its pixel data is
-  // still refused as truncated.
-  rc = spng_decode_chunks(ctx.get());
+  rc = spng_decode_chunks(ctx);
   if (rc != 0) return decodeError(name, rc, bytes);
   // libspng stops at IEND's type without reading its CRC; a file cut inside those last 4 bytes
   // is truncated too. IEND's chunk is always these 12 bytes (empty data, fixed CRC).
@@ -360,12 +380,36 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
   if (std::search(bytes.begin(), bytes.end(), std::begin(kIend), std::end(kIend)) == bytes.end()) {
     return decodeError(name, SPNG_EOF, bytes);
   }
+  return decoded;
+}
 
-  if (collapse_grey) {
+}  // namespace
+
+Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name) {
+  const std::string prefix = std::string(name) + ": ";
+  if (std::optional<Error> problem = signatureProblem(bytes, name)) return *problem;
+  Result<SpngContext> ctx = openDecoder(bytes, prefix);
+  if (!ctx) return ctx.error();
+  spng_ihdr ihdr{};
+  if (const int rc = spng_get_ihdr(ctx->get(), &ihdr); rc != 0) {
+    return decodeError(name, rc, bytes);
+  }
+  if (std::optional<Error> problem = sizeProblem(ihdr, bytes, prefix)) return *problem;
+  const Result<DecodeFormat> format = decodeFormat(ctx->get(), ihdr, name, bytes);
+  if (!format) return format.error();
+  Result<std::vector<std::uint8_t>> decoded = decodePixels(ctx->get(), ihdr, *format, name, bytes);
+  if (!decoded) return decoded.error();
+
+  Image image;
+  image.width = static_cast<int>(ihdr.width);
+  image.height = static_cast<int>(ihdr.height);
+  image.channels = format->channels;
+  if (format->collapse_grey) {
+    const std::size_t pixel_count = std::size_t{ihdr.width} * ihdr.height;
     image.pixels.resize(pixel_count);
-    for (std::size_t i = 0; i < pixel_count; ++i) image.pixels[i] = decoded[3 * i];
+    for (std::size_t i = 0; i < pixel_count; ++i) image.pixels[i] = (*decoded)[3 * i];
   } else {
-    image.pixels = std::move(decoded);
+    image.pixels = std::move(decoded).value();
   }
   return image;
 }
