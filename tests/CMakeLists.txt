@@ -13,6 +13,17 @@ function(dqanim_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Running programs from tests (support/run_cli.hpp): every test that starts the built `dqanim`,
+# or any other program, links this; it is the one place that gives the tests dqanim's path.
+find_package(Threads REQUIRED)
+add_library(dqanim_test_run_cli STATIC support/run_cli.cpp)
+target_include_directories(dqanim_test_run_cli PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(dqanim_test_run_cli PUBLIC Threads::Threads)
+target_compile_definitions(dqanim_test_run_cli PRIVATE DQANIM_CLI="$<TARGET_FILE:dqanim>")
+target_compile_features(dqanim_test_run_cli PUBLIC cxx_std_20)
+dqanim_set_warnings(dqanim_test_run_cli)
+add_dependencies(dqanim_test_run_cli dqanim)
+
 add_subdirectory(kinematics)
 add_subdirectory(image)
 add_subdirectory(renderer)

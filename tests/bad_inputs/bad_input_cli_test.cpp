@@ -1,13 +1,10 @@
 // The bad-input corpus through the built `dqanim` binary: for every case of every folder of
 // tests/bad_inputs/ that has a `command` file, dqanim must exit with the expected code, print
 // exactly the expected message on stderr, nothing on stdout, and write no file (README.md there).
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -15,6 +12,7 @@
 #include <vector>
 
 #include "bad_inputs/bad_input_corpus.hpp"
+#include "support/run_cli.hpp"
 
 namespace dqanim::test {
 namespace {
@@ -24,11 +22,6 @@ namespace fs = std::filesystem;
 const fs::path kSourceDir = fs::path(DQANIM_SOURCE_DIR);
 const fs::path kCorpusDir = kSourceDir / "tests" / "bad_inputs";
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string out, err;
-};
-
 /// Every file and directory under `root` (relative paths), following no symbolic links.
 std::set<std::string> listing(const fs::path& root) {
   std::set<std::string> names;
@@ -36,38 +29,6 @@ std::set<std::string> listing(const fs::path& root) {
     names.insert(entry.path().lexically_relative(root).string());
   }
   return names;
-}
-
-/// Runs `binary args…` in `cwd` with stdin from /dev/null, capturing stdout and stderr in files
-/// outside `cwd`. No shell: the arguments are passed as they are.
-CommandRun runIn(const fs::path& cwd, const fs::path& capture_dir,
-                 const std::vector<std::string>& args) {
-  const fs::path out = capture_dir / "stdout", err = capture_dir / "stderr";
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int in_fd = ::open("/dev/null", O_RDONLY);
-    const int out_fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err_fd = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (in_fd < 0 || out_fd < 0 || err_fd < 0 || ::chdir(cwd.c_str()) != 0) ::_exit(127);
-    ::dup2(in_fd, 0);
-    ::dup2(out_fd, 1);
-    ::dup2(err_fd, 2);
-    std::vector<char*> argv;
-    std::string binary = DQANIM_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(binary.c_str(), argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  CommandRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  run.out = readTextFile(out);
-  run.err = readTextFile(err);
-  return run;
 }
 
 struct CaseId {
@@ -105,9 +66,8 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
       fs::temp_directory_path() /
       ("dqanim_bad_input_" + std::to_string(::getpid()) + "_" + id.folder + "_" + id.name);
   fs::remove_all(scratch);
-  const fs::path cwd = scratch / "cwd", capture = scratch / "capture";
+  const fs::path cwd = scratch / "cwd";
   fs::create_directories(cwd);
-  fs::create_directories(capture);
   fs::create_directory_symlink(kSourceDir / "tests", cwd / "tests");
 
   const auto substitute = [&](std::string s) {
@@ -126,7 +86,7 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
   ASSERT_TRUE(c.input || c.args) << id.name << ": neither an input file nor an args line";
 
   const std::set<std::string> corpus_before = listing(folder);
-  const CommandRun run = runIn(cwd, capture, args);
+  const CliRun run = runCli(args, {.cwd = cwd});
 
   std::string expected_err = substitute(c.message) + "\n";
   const std::string prefix = c.prefix.value_or(command.prefix);

@@ -15,36 +15,28 @@ dqanim_add_test(scene_motion_test
 # `dqanim poses` end to end (no GL).
 dqanim_add_test(poses_command_test
   SOURCES poses_command_test.cpp
-  LIBS dqanim::kinematics dqanim::image nlohmann_json::nlohmann_json
+  LIBS dqanim::kinematics dqanim::image nlohmann_json::nlohmann_json dqanim_test_run_cli
   LABELS cli)
-target_compile_definitions(poses_command_test PRIVATE DQANIM_CLI="$<TARGET_FILE:dqanim>"
-                                                      DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(poses_command_test dqanim)
+target_compile_definitions(poses_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # `dqanim render` and `dqanim strobe` end to end (GL).
 dqanim_add_test(render_command_test
   SOURCES render_command_test.cpp
-  LIBS dqanim::image
+  LIBS dqanim::image dqanim_test_run_cli
   LABELS cli gl)
-target_compile_definitions(render_command_test PRIVATE DQANIM_CLI="$<TARGET_FILE:dqanim>"
-                                                       DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(render_command_test dqanim)
+target_compile_definitions(render_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # `dqanim diff` end to end: runs the built binary and checks exit codes, messages and JSON.
 dqanim_add_test(diff_command_test
   SOURCES
     diff_command_test.cpp
-  LIBS dqanim::image nlohmann_json::nlohmann_json
+  LIBS dqanim::image nlohmann_json::nlohmann_json dqanim_test_run_cli
   LABELS cli)
-target_compile_definitions(diff_command_test PRIVATE DQANIM_CLI="$<TARGET_FILE:dqanim>")
-add_dependencies(diff_command_test dqanim)
 
 # The command-line tests run the built binary.
 dqanim_add_test(polynomial_cli_test
   SOURCES factor_cli_test.cpp
-  LIBS nlohmann_json::nlohmann_json
+  LIBS nlohmann_json::nlohmann_json dqanim_test_run_cli
   LABELS polynomial cli)
 target_compile_definitions(polynomial_cli_test PRIVATE
-  DQANIM_BINARY="$<TARGET_FILE:dqanim>"
   DQANIM_POLYNOMIAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/polynomial/data")
-add_dependencies(polynomial_cli_test dqanim)

@@ -2,12 +2,12 @@
 // 2 unusable input), its messages and its JSON.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
 
 #include "dqanim/image/png.hpp"
 #include "image/image_test_support.hpp"
+#include "support/run_cli.hpp"
 
 namespace dqanim {
 namespace {
@@ -15,47 +15,14 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  q += '\'';
-  return q;
-}
+using test::CliRun;
 
 class DiffCommandTest : public ::testing::Test {
  protected:
   CliRun diff(const std::vector<std::string>& args) {
-    std::string command = quoted(DQANIM_CLI);
-    command += " diff";
-    for (const auto& a : args) {
-      command += ' ';
-      command += quoted(a);
-    }
-    const auto out = dir_ / "stdout.txt";
-    const auto err = dir_ / "stderr.txt";
-    command += " >";
-    command += quoted(out.string());
-    command += " 2>";
-    command += quoted(err.string());
-    const int status = std::system(command.c_str());
-    CliRun run;
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    const auto o = test::readBytes(out), e = test::readBytes(err);
-    run.out.assign(o.begin(), o.end());
-    run.err.assign(e.begin(), e.end());
-    return run;
+    std::vector<std::string> all = {"diff"};
+    all.insert(all.end(), args.begin(), args.end());
+    return test::runCli(all);
   }
   std::string path(const std::string& name) { return (dir_ / name).string(); }
   void put(const std::string& name, const image::Image& image) {
@@ -199,7 +166,7 @@ TEST_F(DiffCommandTest, UnwritableDiffLocationExitsTwoWithoutAPartialFile) {
   EXPECT_THAT(run.err, HasSubstr("cannot write " + path("file/d.png")));
   EXPECT_THAT(run.err, HasSubstr("Not a directory"));
   EXPECT_EQ(test::directoryEntries(dir_.path()),
-            (std::vector<std::string>{"a.png", "b.png", "file", "stderr.txt", "stdout.txt"}));
+            (std::vector<std::string>{"a.png", "b.png", "file"}));
 }
 
 TEST_F(DiffCommandTest, JsonHasTheDocumentedKeys) {

@@ -1,48 +1,26 @@
 // Runs the built `dqanim factor` binary: exit codes, stdout/stderr separation, messages.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include "support/run_cli.hpp"
 
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out, err;
-};
+using dqanim::test::CliRun;
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+/// Runs `dqanim factor ARGS` with `stdin_text` on stdin.
+CliRun runFactor(std::vector<std::string> args, const std::string& stdin_text = "") {
+  args.insert(args.begin(), "factor");
+  return dqanim::test::runCli(args, {.stdin_text = stdin_text});
 }
 
-/// Runs `dqanim factor ARGS` with `stdin_text` on stdin; captures both streams separately.
-CliRun runFactor(const std::string& args, const std::string& stdin_text = "") {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("dqanim_factor_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto in = dir / "in.json", out = dir / "out.txt", err = dir / "err.txt";
-  std::ofstream(in, std::ios::binary) << stdin_text;
-  const std::string command = std::string("'") + DQANIM_BINARY + "' factor " + args + " <'" +
-                              in.string() + "' >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::filesystem::remove_all(dir);
-  return r;
-}
-
-const std::string kExample = std::string("'") + DQANIM_POLYNOMIAL_TEST_DATA + "/example_6_24.json'";
+const std::string kExample = std::string(DQANIM_POLYNOMIAL_TEST_DATA) + "/example_6_24.json";
 
 TEST(FactorCli, Example624JsonHasTheFixedKeysAndBothFactorizations) {
-  const CliRun r = runFactor(kExample);
+  const CliRun r = runFactor({kExample});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -68,11 +46,11 @@ TEST(FactorCli, Example624JsonHasTheFixedKeysAndBothFactorizations) {
   EXPECT_TRUE(j["warnings"].is_array());
   EXPECT_EQ(j["factorizations"][0]["conditioning"].size(), 2u);
   // Deterministic: the same input gives the same bytes.
-  EXPECT_EQ(runFactor(kExample).out, r.out);
+  EXPECT_EQ(runFactor({kExample}).out, r.out);
 }
 
 TEST(FactorCli, TextFormatWritesTheThesisNotationWithFractions) {
-  const CliRun r = runFactor(kExample + " --format text");
+  const CliRun r = runFactor({kExample, "--format", "text"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("norm polynomial: t^4 - 2 t^3 + 5 t^2 - 4 t + 6"), std::string::npos)
       << r.out;
@@ -88,17 +66,17 @@ TEST(FactorCli, TextFormatWritesTheThesisNotationWithFractions) {
 }
 
 TEST(FactorCli, OrderAndLimitSelectFactorizations) {
-  CliRun r = runFactor(kExample + " --order 1,0");
+  CliRun r = runFactor({kExample, "--order", "1,0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["factorizations"].size(), 1u);
   EXPECT_EQ(j["factorizations"][0]["order"], nlohmann::json::array({1, 0}));
-  r = runFactor(kExample + " --limit 1");
+  r = runFactor({kExample, "--limit", "1"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["factorizations"].size(), 1u);
   EXPECT_EQ(j["factorizations"][0]["order"], nlohmann::json::array({0, 1}));
-  r = runFactor(kExample + " --order 0,0");
+  r = runFactor({kExample, "--order", "0,0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("--order: the order uses quadratic factor 0 more often"), std::string::npos)
@@ -110,7 +88,7 @@ TEST(FactorCli, FactorsFromStdinWithExactFractionStrings) {
   const std::string input = R"({"factors": [
       [1, "-3/7", "8/7", "5/7", 0, "19/49", "-46/49", "85/49"],
       [0, "-4/7", "-1/7", "9/7", 0, "30/49", "-3/49", "13/49"]]})";
-  const CliRun r = runFactor("-", input);
+  const CliRun r = runFactor({"-"}, input);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const std::vector<double> a1 = {-1, 1, -1, -2, 0, -1, 1, -2};
@@ -119,32 +97,32 @@ TEST(FactorCli, FactorsFromStdinWithExactFractionStrings) {
 
 TEST(FactorCli, MalformedInputNamesTheJsonLocation) {
   CliRun r = runFactor(
-      "-", R"({"coefficients": [[1,0,0,0,0,0,0,0], [1,0,0,0,0,0,0,0], [1,0,0,0,0,true,0,0]]})");
+      {"-"}, R"({"coefficients": [[1,0,0,0,0,0,0,0], [1,0,0,0,0,0,0,0], [1,0,0,0,0,true,0,0]]})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err,
             "dqanim factor: <stdin>: /coefficients/2/5: expected a number or a string like "
             "\"-3/7\", got a boolean\n");
-  r = runFactor("-", R"({"coefficients": [[1,0,0,0,0,0,0]]})");
+  r = runFactor({"-"}, R"({"coefficients": [[1,0,0,0,0,0,0]]})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/coefficients/0: expected an array of 8 numbers"), std::string::npos);
-  r = runFactor("-", R"({"coefficients": [[1,0,0,0,0,"1/0",0,0]]})");
+  r = runFactor({"-"}, R"({"coefficients": [[1,0,0,0,0,"1/0",0,0]]})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/coefficients/0/5: \"1/0\" divides by zero"), std::string::npos) << r.err;
-  r = runFactor("-", R"({"coefficents": []})");
+  r = runFactor({"-"}, R"({"coefficents": []})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/coefficents: unknown key \"coefficents\"; did you mean \"coefficients\"?"),
             std::string::npos)
       << r.err;
-  r = runFactor("-", "{\"coefficients\": [");
+  r = runFactor({"-"}, "{\"coefficients\": [");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err,
             "dqanim factor: <stdin>:1:19: syntax error: unexpected end of input; expected '[', "
             "'{', or a literal (in /coefficients/0)\n");
-  r = runFactor("-", R"({"factors": [[1,0,0,0,0,0,0,0]], "factors": []})");
+  r = runFactor({"-"}, R"({"factors": [[1,0,0,0,0,0,0,0]], "factors": []})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "dqanim factor: <stdin>: /factors: duplicate key 'factors'\n");
-  r = runFactor("/nonexistent/p.json");
+  r = runFactor({"/nonexistent/p.json"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, "dqanim factor: /nonexistent/p.json: cannot open: No such file or directory\n");
@@ -152,7 +130,7 @@ TEST(FactorCli, MalformedInputNamesTheJsonLocation) {
 
 TEST(FactorCli, OffTheStudyQuadricExits2AndPrintsTheDualPart) {
   const CliRun r = runFactor(
-      "-",
+      {"-"},
       R"({"coefficients": [[-1,1,0,2,-1.5,0,-1,-1], [-1,1,-1,-2,0,-1,1,-2], [1,0,0,0,0,0,0,0]]})");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
@@ -167,7 +145,7 @@ TEST(FactorCli, OffTheStudyQuadricExits2AndPrintsTheDualPart) {
 TEST(FactorCli, NotGenericExits3AndNamesTheRealFactor) {
   // P = (t² + 1)(t − j): the primal part has the real factor t² + 1.
   const CliRun r = runFactor(
-      "-",
+      {"-"},
       R"({"coefficients": [[0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0], [0,0,-1,0,0,0,0,0], [1,0,0,0,0,0,0,0]]})");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(r.out, "");
@@ -176,7 +154,7 @@ TEST(FactorCli, NotGenericExits3AndNamesTheRealFactor) {
 }
 
 TEST(FactorCli, HelpTeachesFormatKeysAndExitCodes) {
-  const CliRun r = runFactor("--help");
+  const CliRun r = runFactor({"--help"});
   EXPECT_EQ(r.exit_code, 0);
   for (const char* needle : {"\"coefficients\"", "\"factors\"", "-3/7", "quadratic_factors",
                              "backward_error", "Exit codes: 0", "2 unusable input", "3 a motion"}) {

@@ -20,7 +20,7 @@ class PosesCommandTest : public ::testing::Test {
   test::CliRun poses(const std::vector<std::string>& args) {
     std::vector<std::string> all = {"poses"};
     all.insert(all.end(), args.begin(), args.end());
-    return test::runDqanim(all, dir_.path(), dir_.path());
+    return test::runCli(all, {.cwd = dir_.path()});
   }
   void put(const std::string& name, const std::string& text) {
     test::writeBytes(dir_ / name, std::vector<std::uint8_t>(text.begin(), text.end()));

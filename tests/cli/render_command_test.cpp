@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <cstdlib>
+#include <csignal>
 #include <thread>
 
 #include "cli/cli_test_support.hpp"
@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 class RenderCommandTest : public ::testing::Test {
  protected:
   test::CliRun run(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
-    return test::runDqanim(args, dir_.path(), dir_.path(), env);
+    return test::runCli(args, {.cwd = dir_.path(), .env = env});
   }
   static std::vector<std::string> small(std::vector<std::string> args) {
     args.insert(args.end(), {"--size", "64x48", "--samples", "1", "-q"});
@@ -114,8 +114,7 @@ TEST_F(RenderCommandTest, NoWriteWritesNothing) {
   const test::CliRun r =
       run({"render", "--frames", "0:2", "--size", "64x48", "--no-write", "--stats"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(test::fileNames(dir_.path()) ==
-              (std::vector<std::string>{"stderr.txt", "stdout.txt"}));
+  EXPECT_TRUE(test::fileNames(dir_.path()).empty());
   EXPECT_THAT(r.out, HasSubstr("pose evaluation:"));
   EXPECT_THAT(r.out, HasSubstr("readback:"));
   EXPECT_THAT(r.out, HasSubstr("peak RSS:"));
@@ -125,14 +124,14 @@ TEST_F(RenderCommandTest, NoWriteWritesNothing) {
 TEST_F(RenderCommandTest, SigintLeavesOnlyCompletePngsAndResumeFinishes) {
   const std::vector<std::string> args = {"render", "-o",        "f", "--size",
                                          "64x48",  "--samples", "1", "-q"};
-  const pid_t pid = test::startDqanim(args, dir_.path(), dir_.path());
+  const auto running = test::startCli(args, {.cwd = dir_.path()});
   // Wait for the first frames, then interrupt.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (test::fileNames(dir_ / "f").size() < 3 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  kill(pid, SIGINT);
-  const test::CliRun r = test::finishDqanim(pid, dir_.path());
+  kill(running->pid(), SIGINT);
+  const test::CliRun r = running->finish();
   const std::size_t written = test::fileNames(dir_ / "f").size();
   if (written == 120) {
     GTEST_SKIP() << "the render finished before the signal arrived";
@@ -203,7 +202,7 @@ TEST_F(RenderCommandTest, VideoPipesRawFramesToFfmpeg) {
 TEST_F(RenderCommandTest, VideoWithRealFfmpegIsAnMp4OfEveryFrame) {
   // ffmpeg is optional (not in tools/debian-packages.txt); where it is installed, the pipe and
   // its arguments must give a real video.
-  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) {
+  if (test::runProgram("/bin/sh", {"-c", "command -v ffmpeg"}).exit_code != 0) {
     GTEST_SKIP() << "ffmpeg is not installed (apt-get install ffmpeg to run this test)";
   }
   const test::CliRun r = run(small({"render", "--frames", "0:2", "-o", "f", "--video", "v.mp4"}));

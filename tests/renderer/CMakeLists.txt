@@ -24,7 +24,7 @@ dqanim_add_test(renderer_gl_test
     renderer_test.cpp
     shading_test.cpp
     render_pool_test.cpp
-  LIBS dqanim::renderer
+  LIBS dqanim::renderer dqanim_test_run_cli
   LABELS gl)
 # shaders.hpp is private to the renderer: the shading test reads it from the sources.
 target_include_directories(renderer_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)

@@ -14,6 +14,7 @@
 #include <set>
 
 #include "gl_test_support.hpp"
+#include "support/run_cli.hpp"
 #include "test_scenes.hpp"
 
 namespace dqanim::renderer {
@@ -485,10 +486,10 @@ TEST(Renderer, LpNumThreadsDoesNotChangeThePixels) {
     const auto threaded = dir / ("dqanim_probe_default_" + mode + ".rgb");
     const auto four = dir / ("dqanim_probe_lp4_" + mode + ".rgb");
     const auto run = [&](const std::string& env, const std::filesystem::path& out) {
-      return std::system((env + " '" + probe + "' '" + out.string() + "' " + mode).c_str());
+      return test::runProgram(probe, {out.string(), mode}, {.env = {env}}).exit_code;
     };
     ASSERT_EQ(run("LP_NUM_THREADS=0", serial), 0);
-    ASSERT_EQ(run("env -u LP_NUM_THREADS", threaded), 0);
+    ASSERT_EQ(run("LP_NUM_THREADS", threaded), 0);  // unset: llvmpipe's default
     ASSERT_EQ(run("LP_NUM_THREADS=4", four), 0);
     const auto a = readBytes(serial), b = readBytes(threaded), c = readBytes(four);
     ASSERT_EQ(a.size(), 160u * 120u * 3u);

@@ -1,0 +1,85 @@
+#pragma once
+/// \file
+/// Running programs from tests, the built `dqanim` above all: arguments passed as they are (no
+/// shell, so no quoting), standard input given as text, standard output and error captured
+/// separately, the exit code. Every test that starts a process goes through here.
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace dqanim::test {
+
+/// What a finished process left.
+struct CliRun {
+  /// The exit status, or 128 + the signal number when a signal ended the process (as shells
+  /// report it); 127 when the program could not be started.
+  int exit_code = -1;
+  std::string out;  ///< everything written to standard output
+  std::string err;  ///< everything written to standard error
+};
+
+/// How to start a process (each member has a default, so that designated initializers may name
+/// only some: `{.cwd = dir}`).
+struct RunOptions {
+  /// The working directory; empty: the test's own.
+  std::filesystem::path cwd{};
+  /// Standard input, written to a pipe that is then closed; an empty text reads as at the end of
+  /// /dev/null.
+  std::string stdin_text{};
+  /// Changes to the test's environment: "NAME=VALUE" sets NAME, "NAME" alone removes it.
+  std::vector<std::string> env{};
+};
+
+/// A process started by startProgram(), its output collected in the background (so that it never
+/// blocks on a full pipe) until finish().
+class RunningProgram {
+ public:
+  RunningProgram(const RunningProgram&) = delete;
+  RunningProgram& operator=(const RunningProgram&) = delete;
+  RunningProgram(RunningProgram&&) = delete;
+  ~RunningProgram();  ///< finishes the process if finish() was not called
+
+  pid_t pid() const { return pid_; }
+
+  /// Waits for the process to end and returns what it wrote and its exit code.
+  CliRun finish();
+
+ private:
+  friend std::unique_ptr<RunningProgram> startProgram(const std::filesystem::path&,
+                                                      const std::vector<std::string>&,
+                                                      const RunOptions&);
+  RunningProgram() = default;
+
+  pid_t pid_ = -1;
+  std::thread collector_;
+  CliRun run_;
+  std::optional<CliRun> finished_;
+};
+
+/// Starts `program ARGS...` (argv[0] is the program's path) with `options`. For tests that act
+/// on the process while it runs (e.g. send it a signal); runProgram() waits for it.
+std::unique_ptr<RunningProgram> startProgram(const std::filesystem::path& program,
+                                             const std::vector<std::string>& args,
+                                             const RunOptions& options = {});
+
+/// Runs `program ARGS...` with `options` and waits for it.
+CliRun runProgram(const std::filesystem::path& program, const std::vector<std::string>& args,
+                  const RunOptions& options = {});
+
+/// The built `dqanim` binary (the test suite's CMake gives its path once, to this library).
+std::filesystem::path cliPath();
+
+/// Runs `dqanim ARGS...` with `options` and waits for it.
+CliRun runCli(const std::vector<std::string>& args, const RunOptions& options = {});
+
+/// Starts `dqanim ARGS...` with `options` (see startProgram()).
+std::unique_ptr<RunningProgram> startCli(const std::vector<std::string>& args,
+                                         const RunOptions& options = {});
+
+}  // namespace dqanim::test
