@@ -11,6 +11,8 @@
 #include <optional>
 #include <system_error>
 
+#include "dqanim/common/number_format.hpp"
+#include "dqanim/common/read_file.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/image_size.hpp"
 #include "dqanim/scene/json_document.hpp"
@@ -31,17 +33,6 @@ struct ParseFailure {
 
 // ---------------------------------------------------------------------------------------------
 // Describing values in messages.
-
-// A number as JSON would write it (shortest round trip), or infinity/NaN.
-std::string formatNumber(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "infinity" : "-infinity";
-  // Integral values as integers ("2", not "2.0"); below 2^53 the conversion is exact.
-  if (v == std::floor(v) && std::abs(v) < 9007199254740992.0) {
-    return std::to_string(static_cast<long long>(v));
-  }
-  return json(v).dump();
-}
 
 constexpr std::size_t kMaxQuotedBytes = 40;
 
@@ -70,7 +61,7 @@ std::string describe(const json& v) {
     case json::value_t::number_unsigned:
       return v.dump();
     case json::value_t::number_float:
-      return formatNumber(v.get<double>());
+      return formatShortest(v.get<double>());
     case json::value_t::string:
       return quoteString(v.get_ref<const std::string&>());
     case json::value_t::array: {
@@ -94,7 +85,8 @@ std::string describe(const json& v) {
 }
 
 std::string describe(const Vec3& v) {
-  return "[" + formatNumber(v[0]) + ", " + formatNumber(v[1]) + ", " + formatNumber(v[2]) + "]";
+  return "[" + formatShortest(v[0]) + ", " + formatShortest(v[1]) + ", " + formatShortest(v[2]) +
+         "]";
 }
 
 std::string quoteKey(std::string_view key) {
@@ -286,12 +278,12 @@ class Parser {
     const double det = r.determinant();
     if (!(det > 0)) {
       fail(node.pointer, "expected a rotation matrix, got one with determinant " +
-                             formatNumber(det) + (det < 0 ? " (a reflection)" : ""));
+                             formatShortest(det) + (det < 0 ? " (a reflection)" : ""));
     }
     const double error = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     fail(node.pointer, "expected a rotation matrix (max |RᵀR − I| ≤ " +
-                           formatNumber(kUnitTolerance) +
-                           "), got one with max |RᵀR − I| = " + formatNumber(error));
+                           formatShortest(kUnitTolerance) +
+                           "), got one with max |RᵀR − I| = " + formatShortest(error));
   }
 
   // Sections.
@@ -403,11 +395,11 @@ TimeRange Parser::parseTime(const Node& node) const {
   if (const auto n = fields.get("end")) {
     time.end = number(*n);
     if (!(time.end >= time.start)) {
-      failGot(*n, "a number ≥ start (" + formatNumber(time.start) + ")");
+      failGot(*n, "a number ≥ start (" + formatShortest(time.start) + ")");
     }
   } else if (!(time.end >= time.start)) {
-    fail(node.pointer + "/start", "expected a number ≤ end (" + formatNumber(time.end) +
-                                      ", the default), got " + formatNumber(time.start));
+    fail(node.pointer + "/start", "expected a number ≤ end (" + formatShortest(time.end) +
+                                      ", the default), got " + formatShortest(time.start));
   }
   if (!std::isfinite(time.end - time.start)) {
     fail(node.pointer, "the span end − start is too large for a double");
@@ -502,7 +494,8 @@ BodySpec Parser::parseBody(const Node& node) {
   if (const auto n = fields.get("screw_axis")) {
     body.screw_axis = boolean(*n);
     const auto* keys = std::get_if<KeyframesSpec>(&body.motion);
-    if (body.screw_axis && (keys == nullptr || keys->interpolation != Interpolation::kSclerp)) {
+    if (body.screw_axis &&
+        (keys == nullptr || keys->options.interpolation != KeyframeInterpolation::kScLerp)) {
       fail(n->pointer,
            "'screw_axis' applies only to a \"keyframes\" motion with \"sclerp\" interpolation");
     }
@@ -706,17 +699,21 @@ MotionSpec Parser::parseMotion(const Node& node) {
 KeyframesSpec Parser::parseKeyframes(const Fields& fields) {
   KeyframesSpec spec;
   if (const auto n = fields.get("interpolation")) {
-    spec.interpolation = static_cast<Interpolation>(choice(*n, {"sclerp", "slerp", "nlerp"}));
+    // The choices in the order of KeyframeInterpolation's enumerators.
+    spec.options.interpolation =
+        static_cast<KeyframeInterpolation>(choice(*n, {"sclerp", "slerp", "nlerp"}));
   }
   if (const auto n = fields.get("translation")) {
-    if (spec.interpolation == Interpolation::kSclerp) {
+    if (spec.options.interpolation == KeyframeInterpolation::kScLerp) {
       fail(n->pointer,
            "'translation' applies only to \"slerp\" and \"nlerp\" interpolation (ScLerp moves "
            "along the screw)");
     }
-    spec.translation = static_cast<TranslationCurve>(choice(*n, {"linear", "lagrange"}));
+    // The choices in the order of TranslationInterpolation's enumerators.
+    spec.options.translation =
+        static_cast<TranslationInterpolation>(choice(*n, {"linear", "lagrange"}));
   }
-  if (const auto n = fields.get("shortest_path")) spec.shortest_path = boolean(*n);
+  if (const auto n = fields.get("shortest_path")) spec.options.shortest_path = boolean(*n);
   const Node keys = fields.require("keys");
   if (!keys->is_array()) failGot(keys, "an array of keys");
   if (keys->empty()) failGot(keys, "at least one key");
@@ -731,7 +728,7 @@ KeyframesSpec Parser::parseKeyframes(const Fields& fields) {
     const Node time = key.require("time");
     keyframe.time = number(time);
     if (i > 0 && !(keyframe.time > spec.keys.back().time)) {
-      failGot(time, "a time greater than " + formatNumber(spec.keys.back().time) +
+      failGot(time, "a time greater than " + formatShortest(spec.keys.back().time) +
                         " (the previous key's: key times increase strictly)");
     }
     keyframe.pose = parsePose(key);
@@ -855,7 +852,7 @@ Quaterniond Parser::parseRotation(const Node& node) {
     if (norm == 0) fail(n.pointer, "the quaternion is zero, not a rotation");
     if (std::abs(norm - 1) > kUnitTolerance) {
       warn(n.pointer,
-           "the quaternion has norm " + formatNumber(norm) + ", not 1; it was normalized");
+           "the quaternion has norm " + formatShortest(norm) + ", not 1; it was normalized");
     }
     return Quaterniond::fromCoefficients(c / norm);
   }
@@ -891,8 +888,8 @@ DualQuaterniond Parser::parseDualQuaternion(const Node& node) {
   }
   if (!given.isUnitRelative(kUnitTolerance)) {
     const DualNumber<double> n = given.squaredNorm();
-    warn(node.pointer, "the dual quaternion is not unit (|Q1|² = " + formatNumber(n.real) +
-                           ", Study residual 2⟨Q1, Q2⟩ = " + formatNumber(n.dual) +
+    warn(node.pointer, "the dual quaternion is not unit (|Q1|² = " + formatShortest(n.real) +
+                           ", Study residual 2⟨Q1, Q2⟩ = " + formatShortest(n.dual) +
                            "); it was normalized");
   }
   return unit;
@@ -924,26 +921,12 @@ Result<LoadedScene> loadSceneFile(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
   const std::string name = sanitizeForMessage(path.string());
   try {
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (!fs::exists(status)) return Error{name + ": cannot open: no such file"};
-    if (fs::is_directory(status)) return Error{name + ": is a directory, not a scene file"};
-    if (!fs::is_regular_file(status)) return Error{name + ": is not a regular file"};
-    const std::uintmax_t size = fs::file_size(path, ec);
-    if (ec) return Error{name + ": cannot read: " + ec.message()};
-    if (size > kMaxSceneFileBytes) {
-      return Error{name + ": is larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
-                   " MiB (" + std::to_string(size) + " bytes), too large for a scene file"};
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Error{name + ": cannot open for reading"};
-    std::string text(static_cast<std::size_t>(size), '\0');
-    in.read(text.data(), static_cast<std::streamsize>(size));
-    if (in.bad()) return Error{name + ": cannot read"};
-    text.resize(static_cast<std::size_t>(in.gcount()));
+    const Result<std::string> text = readFileBounded(path, kMaxSceneFileBytes, "a scene file");
+    // Its messages start with the raw path; the scene's messages show it sanitized.
+    if (!text) return Error{sanitizeForMessage(text.error().message)};
     fs::path base_dir = path.parent_path();
     if (base_dir.empty()) base_dir = ".";
-    return parseScene(text, path.string(), base_dir);
+    return parseScene(*text, path.string(), base_dir);
   } catch (const std::bad_alloc&) {
     return Error{name + ": out of memory while reading the scene file"};
   } catch (const std::exception& e) {

@@ -18,7 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Vec3 = Eigen::Vector3d;
-constexpr double kPi = std::numbers::pi;
 
 const fs::path kTestDir = fs::path(DQANIM_SCENE_TEST_DIR);
 const fs::path kGoodDir = kTestDir / "good";
@@ -72,7 +71,7 @@ TEST(ParseScene, ContractExample) {
   EXPECT_EQ(scene.output.samples, 4);
   EXPECT_EQ(scene.output.background, Rgb(1, 1, 1));
   EXPECT_EQ(scene.time.start, 0);
-  EXPECT_EQ(scene.time.end, 2 * kPi);
+  EXPECT_EQ(scene.time.end, 2 * std::numbers::pi);
   EXPECT_EQ(scene.camera.position, Vec3(10, -12, 8));
   EXPECT_EQ(scene.camera.target, Vec3(-2, 0, 1.5));
   EXPECT_EQ(scene.camera.up, Vec3(0, 0, 1));
@@ -99,7 +98,7 @@ TEST(ParseScene, ContractExample) {
   const HelixSpec& helix = std::get<HelixSpec>(body.motion);
   EXPECT_EQ(helix.alpha, 2);
   EXPECT_EQ(helix.beta, 0.5);
-  EXPECT_EQ(helix.period, 2 * kPi);
+  EXPECT_EQ(helix.period, 2 * std::numbers::pi);
 }
 
 TEST(ParseScene, EveryField) {
@@ -153,9 +152,9 @@ TEST(ParseScene, EveryField) {
   EXPECT_EQ(arm_mesh.path, arm_mesh.path.lexically_normal());
   EXPECT_EQ(arm_mesh.scale, 1);
   const KeyframesSpec& keys = std::get<KeyframesSpec>(arm.motion);
-  EXPECT_EQ(keys.interpolation, Interpolation::kSlerp);
-  EXPECT_EQ(keys.translation, TranslationCurve::kLagrange);
-  EXPECT_FALSE(keys.shortest_path);
+  EXPECT_EQ(keys.options.interpolation, KeyframeInterpolation::kSlerp);
+  EXPECT_EQ(keys.options.translation, TranslationInterpolation::kLagrange);
+  EXPECT_FALSE(keys.options.shortest_path);
   ASSERT_EQ(keys.keys.size(), 4u);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(keys.keys[i].time, i);
   EXPECT_EQ(keys.keys[0].pose, DualQuaterniond::identity());
@@ -163,7 +162,7 @@ TEST(ParseScene, EveryField) {
   EXPECT_MATRIX_NEAR(keys.keys[1].pose.translation(), Vec3(1, 0, 0), 1e-16);
   EXPECT_EQ(keys.keys[2].pose, DualQuaterniond(Quaterniond(0, 1, 0, 0), Quaterniond::zero()));
   const DualQuaterniond from_matrix = DualQuaterniond::fromRotationTranslation(
-      Quaterniond::fromAxisAngle(Vec3::UnitZ(), kPi / 2), Vec3(1, 2, 3));
+      Quaterniond::fromAxisAngle(Vec3::UnitZ(), std::numbers::pi / 2), Vec3(1, 2, 3));
   EXPECT_TRUE(keys.keys[3].pose.isSamePose(from_matrix, 1e-15)) << keys.keys[3].pose;
 
   const BodySpec& hand = scene.bodies[2];
@@ -239,18 +238,19 @@ TEST(ParseScene, MotionDefaults) {
   const Scene helix = parsed(withMotion(R"({"type": "helix"})")).scene;
   EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).alpha, 2);
   EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).beta, 0.5);
-  EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).period, 2 * kPi);
+  EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).period, 2 * std::numbers::pi);
   const Scene keys = parsed(withMotion(R"({"type": "keyframes", "keys": [{"time": 0}]})")).scene;
   const KeyframesSpec& spec = std::get<KeyframesSpec>(keys.bodies[0].motion);
-  EXPECT_EQ(spec.interpolation, Interpolation::kSclerp);
-  EXPECT_EQ(spec.translation, TranslationCurve::kLinear);
-  EXPECT_TRUE(spec.shortest_path);
+  EXPECT_EQ(spec.options.interpolation, KeyframeInterpolation::kScLerp);
+  EXPECT_EQ(spec.options.translation, TranslationInterpolation::kLinear);
+  EXPECT_TRUE(spec.options.shortest_path);
   const Scene nlerp =
       parsed(
           withMotion(
               R"({"type": "keyframes", "interpolation": "nlerp", "translation": "linear", "keys": [{"time": 0}]})"))
           .scene;
-  EXPECT_EQ(std::get<KeyframesSpec>(nlerp.bodies[0].motion).interpolation, Interpolation::kNlerp);
+  EXPECT_EQ(std::get<KeyframesSpec>(nlerp.bodies[0].motion).options.interpolation,
+            KeyframeInterpolation::kNLerp);
   const Scene perspective =
       parsed(R"({"camera": {"projection": "perspective", "fov_deg": 60}, "bodies": []})").scene;
   EXPECT_EQ(perspective.camera.fov_deg, 60);
@@ -259,10 +259,11 @@ TEST(ParseScene, MotionDefaults) {
 TEST(ParseScene, RotationFormsAgree) {
   const Vec3 axis(1, -2, 0.5);
   const double degrees = 73;
-  const Quaterniond expected = Quaterniond::fromAxisAngle(axis, degrees * kPi / 180);
+  const Quaterniond expected = Quaterniond::fromAxisAngle(axis, degrees * std::numbers::pi / 180);
   const Quaterniond from_deg = staticRotation(R"({"axis": [1, -2, 0.5], "angle_deg": 73})");
-  const Quaterniond from_rad = staticRotation(R"({"axis": [2, -4, 1], "angle_rad": )" +
-                                              nlohmann::json(degrees * kPi / 180).dump() + "}");
+  const Quaterniond from_rad =
+      staticRotation(R"({"axis": [2, -4, 1], "angle_rad": )" +
+                     nlohmann::json(degrees * std::numbers::pi / 180).dump() + "}");
   const nlohmann::json q = {expected.w(), expected.x(), expected.y(), expected.z()};
   const Quaterniond from_quaternion = staticRotation(R"({"quaternion": )" + q.dump() + "}");
   const Eigen::Matrix3d m = expected.toRotationMatrix();
@@ -283,12 +284,14 @@ TEST(ParseScene, RotationsKeepTheGivenSign) {
   // 270° about z is the long way round to -90°: w = cos(135°) < 0, kept for shortest_path false.
   const Quaterniond long_way = staticRotation(R"({"axis": [0, 0, 1], "angle_deg": 270})");
   EXPECT_LT(long_way.w(), 0);
-  EXPECT_QUAT_NEAR(long_way, Quaterniond::fromAxisAngle(Vec3::UnitZ(), 1.5 * kPi), 1e-16);
+  EXPECT_QUAT_NEAR(long_way, Quaterniond::fromAxisAngle(Vec3::UnitZ(), 1.5 * std::numbers::pi),
+                   1e-16);
   const Quaterniond negative = staticRotation(R"({"quaternion": [-1, 0, 0, 0]})");
   EXPECT_EQ(negative, Quaterniond(-1, 0, 0, 0));
   // Axes of any length, even tiny, are directions.
   const Quaterniond tiny_axis = staticRotation(R"({"axis": [0, 0, 1e-200], "angle_deg": 90})");
-  EXPECT_QUAT_NEAR(tiny_axis, Quaterniond::fromAxisAngle(Vec3::UnitZ(), kPi / 2), 1e-16);
+  EXPECT_QUAT_NEAR(tiny_axis, Quaterniond::fromAxisAngle(Vec3::UnitZ(), std::numbers::pi / 2),
+                   1e-16);
 }
 
 TEST(ParseScene, HalfTurnMatrix) {
@@ -398,7 +401,7 @@ TEST(ParseScene, MeshPathsResolveAgainstTheBaseDirectory) {
 
 TEST(LoadSceneFile, FileErrors) {
   EXPECT_EQ(loadSceneFile(kTestDir / "no_such.json").error().message,
-            (kTestDir / "no_such.json").string() + ": cannot open: no such file");
+            (kTestDir / "no_such.json").string() + ": cannot open: No such file or directory");
   EXPECT_EQ(loadSceneFile(kTestDir / "good").error().message,
             (kTestDir / "good").string() + ": is a directory, not a scene file");
   EXPECT_EQ(loadSceneFile("/dev/null").error().message, "/dev/null: is not a regular file");

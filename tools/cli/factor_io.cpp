@@ -4,40 +4,28 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
 
+#include "dqanim/common/number_format.hpp"
+#include "dqanim/kinematics/polynomial/polynomial_format.hpp"
+#include "dqanim/scene/json_document.hpp"
+#include "dqanim/scene/suggest.hpp"
+
 namespace dqanim::cli {
 namespace {
 
-using nlohmann::json;
 using nlohmann::ordered_json;
 
-const char* typeName(const json& v) {
+const char* typeName(const ordered_json& v) {
   if (v.is_null()) return "null";
   if (v.is_boolean()) return "a boolean";
   if (v.is_number()) return "a number";
   if (v.is_string()) return "a string";
   if (v.is_array()) return "an array";
   return "an object";
-}
-
-std::size_t editDistance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
 }
 
 std::optional<std::int64_t> parseInteger(std::string_view s) {
@@ -49,7 +37,7 @@ std::optional<std::int64_t> parseInteger(std::string_view s) {
 }
 
 // Parses an array of 8 numbers at `pointer`.
-Result<DualQuaterniond> parseEight(const json& v, const std::string& pointer) {
+Result<DualQuaterniond> parseEight(const ordered_json& v, const std::string& pointer) {
   if (!v.is_array() || v.size() != 8) {
     std::string got = v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v);
     return Error{pointer + ": expected an array of 8 numbers [w, x, y, z, dw, dx, dy, dz], got " +
@@ -58,7 +46,7 @@ Result<DualQuaterniond> parseEight(const json& v, const std::string& pointer) {
   Eigen::Matrix<double, 8, 1> c;
   for (std::size_t i = 0; i < 8; ++i) {
     const std::string p = pointer + "/" + std::to_string(i);
-    const json& x = v[i];
+    const ordered_json& x = v[i];
     if (x.is_number()) {
       c[static_cast<Eigen::Index>(i)] = x.get<double>();
     } else if (x.is_string()) {
@@ -75,7 +63,7 @@ Result<DualQuaterniond> parseEight(const json& v, const std::string& pointer) {
   return DualQuaterniond::fromCoefficients(c);
 }
 
-Result<std::vector<DualQuaterniond>> parseList(const json& v, const std::string& pointer,
+Result<std::vector<DualQuaterniond>> parseList(const ordered_json& v, const std::string& pointer,
                                                std::size_t max_size) {
   if (!v.is_array() || v.empty()) {
     return Error{pointer + ": expected a non-empty array of arrays of 8 numbers, got " +
@@ -95,16 +83,13 @@ Result<std::vector<DualQuaterniond>> parseList(const json& v, const std::string&
   return out;
 }
 
-double clean(double x) { return x == 0.0 ? 0.0 : x; }  // no "-0.0" in the output
+// No "-0.0" in the output. (NaN and ±∞ need nothing: nlohmann writes them as null.)
+double clean(double x) { return x == 0.0 ? 0.0 : x; }
 
 ordered_json eight(const DualQuaterniond& q) {
   ordered_json a = ordered_json::array();
   for (int i = 0; i < 8; ++i) a.push_back(clean(q.coefficients()[i]));
   return a;
-}
-
-ordered_json finiteOrNull(double x) {
-  return std::isfinite(x) ? ordered_json(clean(x)) : ordered_json();
 }
 
 std::string joinInts(const std::vector<int>& v) {
@@ -116,30 +101,9 @@ std::string joinInts(const std::vector<int>& v) {
   return s;
 }
 
-std::string shortNumber(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", x);
-  return buffer;
-}
-
-// c0 + c1 t + … from the highest power, coefficients as small fractions where recognised.
-std::string textPolynomial(const std::vector<double>& c) {
-  std::string out;
-  for (std::size_t i = c.size(); i-- > 0;) {
-    const std::string x = formatExactOrDecimal(c[i]);
-    if (x == "0" && !(i == 0 && out.empty())) continue;
-    const bool negative = x.front() == '-';
-    std::string magnitude = negative ? x.substr(1) : x;
-    if (i > 0 && magnitude == "1") magnitude.clear();
-    std::string term = magnitude;
-    if (i > 0) {
-      if (!magnitude.empty()) term += ' ';
-      term += 't';
-      if (i > 1) term.append("^").append(std::to_string(i));
-    }
-    out.append(out.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ")).append(term);
-  }
-  return out;
+// A dual quaternion in the thesis's notation with small fractions recognised.
+std::string thesisStyle(const DualQuaterniond& q) {
+  return formatDualQuaternion(q, formatExactOrDecimal);
 }
 
 }  // namespace
@@ -172,15 +136,10 @@ Result<double> parseNumber(const std::string& text, const std::string& pointer) 
 
 Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source) {
   const std::string name = source == "-" ? "<stdin>" : source;
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    return Error{name + ": invalid JSON at byte " + std::to_string(e.byte) + ": " + e.what()};
-  } catch (const json::exception& e) {
-    // A number beyond the range of double (e.g. 1e400) throws out_of_range 406, not parse_error.
-    return Error{name + ": invalid JSON: " + e.what()};
-  }
+  // The scenes' reader: comments allowed, duplicate keys refused, errors at line:column.
+  Result<ordered_json> parsed = scene::parseJsonDocument(text, name);
+  if (!parsed) return parsed.error();
+  const ordered_json& doc = *parsed;
   if (!doc.is_object()) {
     return Error{name +
                  ": /: expected an object {\"coefficients\": [...]} or {\"factors\": [...]}, got " +
@@ -189,15 +148,16 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
   static const std::vector<std::string> kKeys = {"coefficients", "factors", "comment"};
   for (const auto& [key, value] : doc.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
-    std::string best = kKeys.front();
-    for (const std::string& k : kKeys) {
-      if (editDistance(key, k) < editDistance(key, best)) best = k;
+    std::string message = name + ": /" +
+                          scene::sanitizeForMessage(scene::escapeJsonPointerToken(key)) +
+                          ": unknown key \"" + scene::sanitizeForMessage(key) + "\"";
+    if (const auto match = scene::closestMatch(key, kKeys)) {
+      message += "; did you mean \"" + *match + "\"?";
     }
-    return Error{name + ": /" + key + ": unknown key \"" + key + "\"; did you mean \"" + best +
-                 "\"? (accepted: \"coefficients\", \"factors\", \"comment\")"};
+    return Error{message + " (accepted: \"coefficients\", \"factors\", \"comment\")"};
   }
-  if (doc.contains("comment") && !doc["comment"].is_string()) {
-    return Error{name + ": /comment: expected a string, got " + typeName(doc["comment"])};
+  if (doc.contains("comment") && !doc.at("comment").is_string()) {
+    return Error{name + ": /comment: expected a string, got " + typeName(doc.at("comment"))};
   }
   const bool has_c = doc.contains("coefficients"), has_f = doc.contains("factors");
   if (has_c == has_f) {
@@ -207,12 +167,12 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
   FactorInput input;
   if (has_c) {
     Result<std::vector<DualQuaterniond>> c =
-        parseList(doc["coefficients"], "/coefficients", kMaxFactorDegree + 1);
+        parseList(doc.at("coefficients"), "/coefficients", kMaxFactorDegree + 1);
     if (!c) return Error{name + ": " + c.error().message};
     input.polynomial = DualQuaternionPolynomiald(std::move(c).value());
   } else {
     Result<std::vector<DualQuaterniond>> f =
-        parseList(doc["factors"], "/factors", kMaxFactorDegree);
+        parseList(doc.at("factors"), "/factors", kMaxFactorDegree);
     if (!f) return Error{name + ": " + f.error().message};
     input.factors = std::move(f).value();
     input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);
@@ -257,44 +217,7 @@ std::string formatExactOrDecimal(double x) {
     return f->second == 1 ? std::to_string(f->first)
                           : std::to_string(f->first) + "/" + std::to_string(f->second);
   }
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.12g", x);
-  return buffer;
-}
-
-std::string formatThesisStyle(const DualQuaterniond& q) {
-  // Each unit 1, i, j, k carries a dual number a + bε, written "a", "bε" or "(a + bε)"; unit
-  // magnitudes are left out ("ε", "j", "(1 - ε)k").
-  static const char* kUnits[] = {"", "i", "j", "k"};
-  const auto c = q.coefficients();
-  const auto dualTerm = [](const std::string& magnitude) {
-    return magnitude == "1" ? std::string("ε") : magnitude + "ε";
-  };
-  std::string out;
-  for (int u = 0; u < 4; ++u) {
-    const std::string a = formatExactOrDecimal(c[u]);
-    const std::string b = formatExactOrDecimal(c[u + 4]);
-    std::string term;
-    bool negative = false;
-    if (a == "0" && b == "0") continue;
-    if (b == "0") {
-      negative = a.front() == '-';
-      term = negative ? a.substr(1) : a;
-      if (u > 0 && term == "1") term.clear();
-    } else if (a == "0") {
-      negative = b.front() == '-';
-      term = dualTerm(negative ? b.substr(1) : b);
-    } else {
-      term = "(";
-      term.append(a);
-      term.append(b.front() == '-' ? " - " : " + ");
-      term.append(dualTerm(b.front() == '-' ? b.substr(1) : b));
-      term.append(")");
-    }
-    term.append(kUnits[u]);
-    out.append(out.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ")).append(term);
-  }
-  return out.empty() ? "0" : out;
+  return formatSignificant(x, 12);
 }
 
 namespace {
@@ -377,7 +300,7 @@ std::string formatFactorJson(const FactorReport& report) {
     ordered_json conditioning = ordered_json::array();
     for (double c : f.conditioning) conditioning.push_back(clean(c));
     item["conditioning"] = conditioning;
-    item["rotation_residual"] = finiteOrNull(f.rotation_residual);
+    item["rotation_residual"] = clean(f.rotation_residual);
     item["warnings"] = factorizationWarnings(f);
     factorizations.push_back(item);
   }
@@ -385,9 +308,9 @@ std::string formatFactorJson(const FactorReport& report) {
   // Extra keys (accuracy measures); the keys above are the fixed interface.
   out["multiplicities"] = multiplicities;
   out["study_residual"] = clean(a.input_norm.relativeResidual());
-  out["separation"] = finiteOrNull(a.factors.separation);
-  out["distance_to_real_axis"] = finiteOrNull(a.factors.distance_to_real_axis);
-  out["primal_factor_measure"] = finiteOrNull(a.primal_factor_measure);
+  out["separation"] = clean(a.factors.separation);
+  out["distance_to_real_axis"] = clean(a.factors.distance_to_real_axis);
+  out["primal_factor_measure"] = clean(a.primal_factor_measure);
   out["ordering_count"] = report.ordering_count;
   std::vector<std::string> warnings = a.warnings;
   for (const auto& f : report.factorizations) {
@@ -413,12 +336,13 @@ std::string formatFactorText(const FactorReport& report) {
       s << " t^" << n;
       continue;
     }
-    s << " + (" << formatThesisStyle(c) << ")";
+    s << " + (" << thesisStyle(c) << ")";
     if (i > 1) s << " t^" << i;
     if (i == 1) s << " t";
   }
   s << "   (monic, degree " << n << ")\n";
-  s << "norm polynomial: " << textPolynomial(a.norm.real.coefficients()) << "\n";
+  s << "norm polynomial: " << formatPolynomial(a.norm.real.coefficients(), formatExactOrDecimal)
+    << "\n";
   s << "quadratic factors:";
   for (std::size_t j = 0; j < a.factors.quadratics.size(); ++j) {
     const auto& q = a.factors.quadratics[j];
@@ -435,10 +359,11 @@ std::string formatFactorText(const FactorReport& report) {
     s << "\nfactorization " << k + 1 << " of " << report.ordering_count << " (order "
       << joinInts(f.order) << "): P = ";
     for (std::size_t i = 0; i < f.factors.size(); ++i) s << "(t - H" << i + 1 << ")";
-    s << ", backward error " << shortNumber(f.backward_error) << "\n";
+    s << ", backward error " << formatSignificant(f.backward_error, 3) << "\n";
     for (std::size_t i = 0; i < f.factors.size(); ++i) {
-      s << "  H" << i + 1 << " = " << formatThesisStyle(f.factors[i]) << "   [M"
-        << f.quadratic_of_factor[i] << ", conditioning " << shortNumber(f.conditioning[i]) << "]\n";
+      s << "  H" << i + 1 << " = " << thesisStyle(f.factors[i]) << "   [M"
+        << f.quadratic_of_factor[i] << ", conditioning " << formatSignificant(f.conditioning[i], 3)
+        << "]\n";
     }
     for (const std::string& w : factorizationWarnings(f)) s << "  warning: " << w << "\n";
   }

@@ -37,9 +37,11 @@ struct FactorInput {
 Result<double> parseNumber(const std::string& text, const std::string& pointer);
 
 /// Parses the whole input document. `source` names it in messages ("-" is shown as "<stdin>").
-/// Accepted keys: "coefficients" (ascending, c0 first, each [w, x, y, z, dw, dx, dy, dz]) or
-/// "factors" (each [8 numbers], meaning (t − H_1)⋯(t − H_n)), and an optional "comment" string.
-/// Unknown keys are refused with the nearest accepted key as a suggestion; more than
+/// The text is read by scene::parseJsonDocument(), like a scene file: comments allowed, a
+/// duplicate key refused, syntax errors as "NAME:LINE:COL: syntax error: …". Accepted keys:
+/// "coefficients" (ascending, c0 first, each [w, x, y, z, dw, dx, dy, dz]) or "factors" (each
+/// [8 numbers], meaning (t − H_1)⋯(t − H_n)), and an optional "comment" string. Unknown keys are
+/// refused, with scene::closestMatch()'s suggestion when one is close; more than
 /// kMaxFactorDegree + 1 coefficients (kMaxFactorDegree factors) are refused as too many.
 Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source);
 
@@ -50,11 +52,9 @@ std::optional<std::pair<std::int64_t, std::int64_t>> recognizeFraction(double x,
                                                                        double tolerance);
 
 /// x as a small fraction ("-3/7", "2") when recognizeFraction(x, 1000, 1e-9) finds one, otherwise
-/// with 12 significant digits.
+/// with 12 significant digits (formatSignificant()). The number format of the text output, whose
+/// polynomials and dual quaternions formatPolynomial() / formatDualQuaternion() lay out.
 std::string formatExactOrDecimal(double x);
-
-/// A dual quaternion the way the thesis writes it, e.g. "1 + (-3/7 + 19/49ε)i + (8/7 - 46/49ε)j".
-std::string formatThesisStyle(const DualQuaterniond& q);
 
 /// What the output reports besides the analysis.
 struct FactorReport {
