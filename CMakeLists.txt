@@ -11,6 +11,7 @@ option(DQANIM_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang)" OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(DqanimWarnings)
+include(DqanimInstall)
 
 if(DQANIM_SANITIZE)
   # Whole-program instrumentation: every target, so that no uninstrumented code hides an error.
@@ -37,6 +38,21 @@ add_subdirectory(renderer)
 add_subdirectory(scene)
 add_subdirectory(preview)
 add_subdirectory(tools)
+
+# The CMake package (find_package(dqanim) after `tools/dqanim install` / `cmake --install`): one
+# export set per module (cmake/DqanimInstall.cmake), the config that loads them on demand, and the
+# example scenes and assets the installed `dqanim` renders (it looks in ../share/dqanim).
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/dqanimConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/dqanimConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dqanim)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/dqanimConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dqanimConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/dqanimConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dqanim)
+install(DIRECTORY scenes assets DESTINATION ${CMAKE_INSTALL_DATADIR}/dqanim
+        PATTERN make_assets.py EXCLUDE)
 
 if(DQANIM_BUILD_TESTS)
   enable_testing()

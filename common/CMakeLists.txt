@@ -8,3 +8,5 @@ target_include_directories(dqanim_common PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_features(dqanim_common PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_common)
+
+dqanim_install_module(common dqanim_common)

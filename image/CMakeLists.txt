@@ -19,3 +19,5 @@ find_package(Threads REQUIRED)
 target_link_libraries(dqanim_image PUBLIC dqanim::common Threads::Threads PRIVATE PkgConfig::SPNG PkgConfig::DEFLATE ZLIB::ZLIB)
 target_compile_features(dqanim_image PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_image)
+
+dqanim_install_module(image dqanim_image)

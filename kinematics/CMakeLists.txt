@@ -5,7 +5,9 @@ add_library(dqanim_kinematics STATIC
   src/helix.cpp
   src/keyframe_track.cpp
   src/lagrange.cpp
+  src/factorization.cpp
   src/motions.cpp
+  src/real_polynomial.cpp
 )
 add_library(dqanim::kinematics ALIAS dqanim_kinematics)
 target_include_directories(dqanim_kinematics PUBLIC
@@ -13,3 +15,5 @@ target_include_directories(dqanim_kinematics PUBLIC
 target_link_libraries(dqanim_kinematics PUBLIC dqanim::common Eigen3::Eigen)
 target_compile_features(dqanim_kinematics PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_kinematics)
+
+dqanim_install_module(kinematics dqanim_kinematics)

@@ -12,3 +12,5 @@ target_link_libraries(dqanim_preview PUBLIC dqanim::common dqanim::kinematics dq
                                             dqanim::renderer dqanim::scene)
 target_compile_features(dqanim_preview PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_preview)
+
+dqanim_install_module(preview dqanim_preview)

@@ -23,12 +23,14 @@ add_custom_command(
           --out-path "${DQANIM_GLAD_DIR}" c --mx
   COMMENT "Generating the OpenGL 3.3 core loader with glad"
   VERBATIM)
+# Private to the renderer: only renderer/src (gl_context.hpp) includes <glad/gl.h>, so the
+# installed package ships the library (dqanim::glad, linked by dqanim::renderer) without headers.
 add_library(dqanim_glad STATIC "${DQANIM_GLAD_DIR}/src/gl.c")
-target_include_directories(dqanim_glad PUBLIC $<BUILD_INTERFACE:${DQANIM_GLAD_DIR}/include>
-                                              $<INSTALL_INTERFACE:include>)
-set_target_properties(dqanim_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(dqanim_glad PUBLIC $<BUILD_INTERFACE:${DQANIM_GLAD_DIR}/include>)
+set_target_properties(dqanim_glad PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME glad)
 
 add_library(dqanim_renderer STATIC
+  src/gl_backend.cpp
   src/gl_context.cpp
   src/mesh.cpp
   src/mesh_loader.cpp
@@ -42,10 +44,12 @@ target_include_directories(dqanim_renderer
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dqanim_renderer
-  PUBLIC glm::glm dqanim_glad dqanim::image dqanim::common Threads::Threads
-  PRIVATE assimp::assimp ${CMAKE_DL_LIBS})
+  PUBLIC glm::glm dqanim::image dqanim::common Threads::Threads
+  PRIVATE dqanim_glad assimp::assimp ${CMAKE_DL_LIBS})
 target_include_directories(dqanim_renderer PRIVATE ${DQANIM_OSMESA_INCLUDE_DIR} ${DQANIM_EGL_INCLUDE_DIR})
 target_compile_features(dqanim_renderer PUBLIC cxx_std_20)
 # GLM: radians everywhere, depth range [-1, 1] (OpenGL), no experimental warnings.
 target_compile_definitions(dqanim_renderer PUBLIC GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 dqanim_set_warnings(dqanim_renderer)
+
+dqanim_install_module(renderer dqanim_renderer dqanim_glad)

@@ -17,3 +17,5 @@ target_link_libraries(dqanim_scene PUBLIC dqanim::common dqanim::kinematics nloh
 target_compile_features(dqanim_scene PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_scene)
 
+
+dqanim_install_module(scene dqanim_scene)

@@ -21,12 +21,18 @@ add_library(dqanim::cli ALIAS dqanim_cli)
 target_include_directories(dqanim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dqanim_cli PUBLIC CLI11::CLI11 dqanim::common dqanim::kinematics dqanim::image
                                         dqanim::scene dqanim::preview nlohmann_json::nlohmann_json)
-# The default scene is found in the source tree when the current directory has no scenes/.
+# The default scene is found, when the current directory has no scenes/, in the installed data
+# (DQANIM_DATA_DIR, relative to the executable's folder: <prefix>/bin/../share/dqanim), then in the
+# source tree.
+file(RELATIVE_PATH dqanim_data_from_bin ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/dqanim)
 target_compile_definitions(dqanim_cli PRIVATE DQANIM_VERSION="${PROJECT_VERSION}"
-                                              DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                              DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                              DQANIM_DATA_DIR="${dqanim_data_from_bin}")
 target_compile_features(dqanim_cli PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_cli)
 
 add_executable(dqanim cli/main.cpp)
 target_link_libraries(dqanim PRIVATE dqanim::cli)
 dqanim_set_warnings(dqanim)
+install(TARGETS dqanim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

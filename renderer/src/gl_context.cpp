@@ -1,5 +1,5 @@
 // The OSMesa and EGL backends of GlContext, both opened with dlopen() (see gl_context.hpp).
-#include "dqanim/renderer/gl_context.hpp"
+#include "gl_context.hpp"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -317,26 +317,6 @@ class EglContext final : public GlContext {
 };
 
 }  // namespace
-
-std::string_view toString(GlBackend backend) {
-  switch (backend) {
-    case GlBackend::kAuto:
-      return "auto";
-    case GlBackend::kOsmesa:
-      return "osmesa";
-    case GlBackend::kEgl:
-      return "egl";
-  }
-  return "auto";
-}
-
-Result<GlBackend> parseGlBackend(std::string_view text) {
-  if (text == "auto") return GlBackend::kAuto;
-  if (text == "osmesa") return GlBackend::kOsmesa;
-  if (text == "egl") return GlBackend::kEgl;
-  return Error{"unknown GL backend \"" + std::string(text) +
-               "\": expected \"osmesa\", \"egl\" or \"auto\""};
-}
 
 Result<void> GlContext::loadFunctions(GlBackend backend, GLADuserptrloadfunc load, void* user) {
   backend_ = backend;

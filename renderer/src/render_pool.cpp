@@ -10,6 +10,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "gl_context.hpp"
+
 namespace dqanim::renderer {
 
 int defaultRenderPoolSize() {

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "dqanim/common/result.hpp"
-#include "dqanim/renderer/gl_context.hpp"
+#include "gl_context.hpp"
 
 namespace dqanim::shaders {
 

@@ -26,8 +26,10 @@ dqanim_add_test(renderer_gl_test
     render_pool_test.cpp
   LIBS dqanim::renderer
   LABELS gl)
-# shaders.hpp is private to the renderer: the shading test reads it from the sources.
+# shaders.hpp and gl_context.hpp are private to the renderer: the GL tests read them from the
+# sources, with the glad loader they include.
 target_include_directories(renderer_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
+target_link_libraries(renderer_gl_test PRIVATE dqanim_glad)
 add_dependencies(renderer_gl_test renderer_probe)
 target_compile_definitions(renderer_gl_test PRIVATE
   DQANIM_RENDER_PROBE="$<TARGET_FILE:renderer_probe>")

@@ -1,6 +1,6 @@
 // Both context backends: each gives GL ≥ 3.3 core where its library exists (skipped, with the
 // reason, where it does not), and the backend names parse.
-#include "dqanim/renderer/gl_context.hpp"
+#include "gl_context.hpp"
 
 #include <gtest/gtest.h>
 

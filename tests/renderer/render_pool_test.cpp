@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gl_context.hpp"
 #include "test_scenes.hpp"
 
 namespace dqanim::renderer {

@@ -10,7 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/size_option.hpp"
-#include "dqanim/renderer/gl_context.hpp"
+#include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 
 namespace dqanim::cli {
@@ -21,8 +21,16 @@ std::optional<SceneInput> loadSceneInput(const std::string& given) {
   fs::path path = given.empty() ? fs::path(kDefaultScene) : fs::path(given);
   std::error_code ec;
   if (given.empty() && !fs::exists(path, ec)) {
+    // The scenes installed beside the binary (<prefix>/bin/../share/dqanim), then the source tree.
+    const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
+    const fs::path installed =
+        (executable.parent_path() / DQANIM_DATA_DIR / kDefaultScene).lexically_normal();
     const fs::path in_source = fs::path(DQANIM_SOURCE_DIR) / kDefaultScene;
-    if (fs::exists(in_source, ec)) path = in_source;
+    if (!executable.empty() && fs::exists(installed, ec)) {
+      path = installed;
+    } else if (fs::exists(in_source, ec)) {
+      path = in_source;
+    }
   }
   auto loaded = scene::loadSceneFile(path);
   if (!loaded) {

@@ -31,7 +31,8 @@ struct SceneInput {
 };
 
 /// Finds and loads the scene: `given` as typed; when empty, kDefaultScene relative to the
-/// current directory or, if it is not there, relative to dqanim's source tree. Prints the
+/// current directory or, if it is not there, in the installed data beside the executable
+/// (<prefix>/share/dqanim) or else in dqanim's source tree. Prints the
 /// parser's warnings and, on failure, its error ("dqanim: " + message) on stderr and returns
 /// nothing (the caller exits with kExitBadInput).
 std::optional<SceneInput> loadSceneInput(const std::string& given);

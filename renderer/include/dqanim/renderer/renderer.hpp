@@ -2,7 +2,7 @@
 /// \file
 /// The offscreen renderer: draws a Frame (frame.hpp) into an image of a fixed size.
 ///
-/// It owns one GL context (gl/gl_context.hpp) and all GL state — framebuffers, shaders, the
+/// It owns one GL context (renderer/src/gl_context.hpp) and all GL state — framebuffers, shaders, the
 /// uploaded meshes — so several renderers can live in one process. The pipeline per frame:
 /// the framebuffer (4 samples per pixel by default: 2 × 2 supersampling, or GL multisampling; see
 /// Antialiasing) is cleared to the background; opaque meshes are drawn with depth test, Blinn–Phong lighting and outlines; then
@@ -24,7 +24,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 #include "dqanim/renderer/frame.hpp"
-#include "dqanim/renderer/gl_context.hpp"
+#include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/mesh.hpp"
 
 namespace dqanim::renderer {

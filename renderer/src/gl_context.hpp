@@ -17,44 +17,20 @@
 /// (Mesa does not support being unloaded).
 ///
 /// A context is used from one thread at a time; makeCurrent() binds it to the calling thread.
+///
+/// Private to the renderer (renderer/src): it exposes glad's GladGLContext, and the installed
+/// headers do not ship glad. The choices a user makes (GlBackend, GlLibrary) are in the public
+/// gl_backend.hpp.
 
 #include <glad/gl.h>
 
 #include <memory>
 #include <string>
-#include <string_view>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/renderer/gl_backend.hpp"
 
 namespace dqanim::renderer {
-
-/// Which offscreen GL implementation to use (`--gl osmesa|egl`; auto when not given).
-enum class GlBackend {
-  kAuto,    ///< OSMesa if it can be created, else EGL
-  kOsmesa,  ///< libOSMesa, core profile 3.3
-  kEgl,     ///< libEGL, surfaceless or pbuffer
-};
-
-/// Which copy of the GL library a context runs on.
-enum class GlLibrary {
-  /// The process's one copy, shared by every context (the usual dlopen()).
-  kShared,
-  /// A private copy loaded into a new link namespace (glibc's dlmopen()). llvmpipe rasterizes
-  /// the frames of all contexts of one library copy one after the other (a lock around its
-  /// rasterizer); contexts on private copies rasterize at the same time. Costs one more copy of
-  /// Mesa and LLVM in memory (their code pages are shared with the other copies). Every private
-  /// context takes a new link namespace that stays loaded (glibc has 16 per process); creation
-  /// fails when they are used up. OSMesa only: glvnd's libEGL crashed under dlmopen(), so an EGL
-  /// context on a private copy is refused with an error.
-  kPrivate,
-};
-
-/// "auto", "osmesa" or "egl".
-std::string_view toString(GlBackend backend);
-
-/// Parses "auto", "osmesa" or "egl" (as given to `--gl`); any other text is an error naming the
-/// accepted values.
-Result<GlBackend> parseGlBackend(std::string_view text);
 
 /// One offscreen GL 3.3 core context (see the file comment). Move-only through unique_ptr.
 class GlContext {

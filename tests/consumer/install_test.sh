@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# The installed package, used from outside the source tree (ctest `install.consumer`).
+#
+#   install_test.sh BUILD_DIR SOURCE_DIR WORK_DIR [CMAKE ARGS...]
+#
+# 1. `cmake --install BUILD_DIR --prefix WORK_DIR/prefix`.
+# 2. tests/consumer/project with find_package(dqanim COMPONENTS kinematics): configures without
+#    looking up glm, assimp, nlohmann_json or pkg-config (none of them is in its CMake cache), and
+#    its ScLerp program runs.
+# 3. The same with a plain find_package(dqanim) while glm, assimp and nlohmann_json cannot be found
+#    (CMAKE_DISABLE_FIND_PACKAGE_*).
+# 4. A plain find_package(dqanim) linking dqanim::preview: renders a frame of the installed
+#    helix_cube.json into a PNG.
+# 5. The installed bin/dqanim, run in WORK_DIR, renders the installed default scene (which the
+#    test first cuts to 3 frames, so that a render of the source tree's copy, 120 frames, fails).
+#
+# CMAKE ARGS (the compiler, sanitizer flags) go to every configure of the consumer. Exit 0 when
+# all steps pass, 77 when no GL context can be made (the test is skipped), 1 otherwise.
+set -euo pipefail
+
+build_dir="$1" source_dir="$2" work="$3"
+shift 3
+cmake_args=("$@")
+prefix="$work/prefix"
+
+say() { printf 'install_test: %s\n' "$*"; }
+fail() { say "FAIL: $*"; exit 1; }
+
+rm -rf "$work"
+mkdir -p "$work"
+say "cmake --install $build_dir --prefix $prefix"
+cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log" || {
+  cat "$work/install.log"
+  fail "cmake --install failed"
+}
+[ -x "$prefix/bin/dqanim" ] || fail "no $prefix/bin/dqanim"
+[ -f "$prefix/share/dqanim/scenes/helix_cube.json" ] || fail "no installed scenes"
+[ ! -e "$prefix/include/glad" ] || fail "glad's headers were installed (they are private)"
+
+# configure NAME ARGS...: configures the consumer project into $work/NAME.
+configure() {
+  local name="$1"
+  shift
+  say "configuring the consumer ($name)"
+  cmake -S "$source_dir/tests/consumer/project" -B "$work/$name" -G Ninja \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" "${cmake_args[@]}" "$@" \
+    >"$work/$name.configure.log" 2>&1 || {
+    cat "$work/$name.configure.log"
+    fail "configuring the consumer ($name) failed"
+  }
+}
+build() {
+  cmake --build "$work/$1" >"$work/$1.build.log" 2>&1 || {
+    cat "$work/$1.build.log"
+    fail "building the consumer ($1) failed"
+  }
+}
+# not_looked_up NAME: none of the GL, mesh, JSON or PNG packages appears in NAME's cache.
+not_looked_up() {
+  local found
+  found="$(grep -E '^(glm|assimp|nlohmann_json)_DIR|^PKG_CONFIG_EXECUTABLE' \
+    "$work/$1/CMakeCache.txt" || true)"
+  [ -z "$found" ] || fail "the kinematics-only consumer ($1) looked up other packages: $found"
+}
+
+configure kinematics -DDQANIM_CONSUMER=kinematics
+not_looked_up kinematics
+build kinematics
+"$work/kinematics/kinematics_consumer" || fail "kinematics_consumer (COMPONENTS kinematics)"
+
+configure kinematics-plain -DDQANIM_CONSUMER=kinematics-plain \
+  -DCMAKE_DISABLE_FIND_PACKAGE_glm=ON -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON
+not_looked_up kinematics-plain
+build kinematics-plain
+"$work/kinematics-plain/kinematics_consumer" || fail "kinematics_consumer (plain find_package)"
+
+configure preview -DDQANIM_CONSUMER=preview
+build preview
+status=0
+"$work/preview/preview_consumer" "$prefix/share/dqanim/scenes/helix_cube.json" \
+  "$work/preview.png" || status=$?
+[ "$status" -ne 77 ] || exit 77
+[ "$status" -eq 0 ] || fail "preview_consumer exited with $status"
+[ -s "$work/preview.png" ] || fail "preview_consumer wrote no PNG"
+
+# The installed binary's default scene is the installed one: cut to 3 frames, it renders 3.
+sed -i 's/"frames": 120/"frames": 3/' "$prefix/share/dqanim/scenes/helix_cube.json"
+grep -q '"frames": 3' "$prefix/share/dqanim/scenes/helix_cube.json" ||
+  fail "could not edit the installed helix_cube.json"
+mkdir -p "$work/run"
+(cd "$work/run" && "$prefix/bin/dqanim" render -o "$work/out" --quiet) ||
+  fail "the installed dqanim render failed"
+(cd "$work/run" && "$prefix/bin/dqanim" render -o "$work/out0" --frames 0:0 --quiet) ||
+  fail "the installed dqanim render --frames 0:0 failed"
+[ -s "$work/out0/frame_0000.png" ] || fail "the installed dqanim wrote no frame_0000.png"
+frames=("$work"/out/frame_*.png)
+[ ${#frames[@]} -eq 3 ] ||
+  fail "the installed dqanim rendered ${#frames[@]} frames, not the installed scene's 3"
+say "ok: installed package configures, links and renders from $prefix"

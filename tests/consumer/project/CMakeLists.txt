@@ -1,0 +1,26 @@
+# A project outside dqanim that uses its installed CMake package, as a user's would
+# (tests/consumer/install_test.sh configures it against a temporary install prefix).
+#
+#   DQANIM_CONSUMER=kinematics        find_package(dqanim COMPONENTS kinematics), links only the
+#                                     kinematics: needs Eigen and nothing else
+#   DQANIM_CONSUMER=kinematics-plain  plain find_package(dqanim), links only the kinematics: the
+#                                     other components' packages are not looked up either
+#   DQANIM_CONSUMER=preview           plain find_package(dqanim), also renders a frame through
+#                                     dqanim::preview (scene, renderer, image)
+cmake_minimum_required(VERSION 3.25)
+project(dqanim_consumer LANGUAGES CXX)
+
+set(DQANIM_CONSUMER kinematics CACHE STRING "kinematics, kinematics-plain or preview")
+if(DQANIM_CONSUMER STREQUAL "kinematics")
+  find_package(dqanim 0.1 REQUIRED COMPONENTS kinematics)
+else()
+  find_package(dqanim 0.1 REQUIRED)
+endif()
+
+add_executable(kinematics_consumer kinematics_consumer.cpp)
+target_link_libraries(kinematics_consumer PRIVATE dqanim::kinematics)
+
+if(DQANIM_CONSUMER STREQUAL "preview")
+  add_executable(preview_consumer preview_consumer.cpp)
+  target_link_libraries(preview_consumer PRIVATE dqanim::preview)
+endif()
