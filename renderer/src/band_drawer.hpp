@@ -14,6 +14,7 @@
 
 #include "dqanim/common/result.hpp"
 #include "frame_plan.hpp"
+#include "gl_context.hpp"
 #include "gl_resources.hpp"
 
 namespace dqanim::renderer {

@@ -17,6 +17,7 @@
 #include "dqanim/renderer/mesh.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "frame_plan.hpp"
+#include "gl_context.hpp"
 #include "shader_limits.hpp"
 
 namespace dqanim::renderer {

@@ -10,6 +10,7 @@
 
 #include "band_drawer.hpp"
 #include "frame_plan.hpp"
+#include "gl_context.hpp"
 #include "gl_resources.hpp"
 #include "sample_average.hpp"
 

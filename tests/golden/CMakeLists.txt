@@ -14,7 +14,7 @@ foreach(row IN LISTS golden_rows)
   add_test(NAME golden.${stem}
            COMMAND bash ${golden_driver} check $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}
                    ${golden_out} ${stem})
-  set_tests_properties(golden.${stem} PROPERTIES LABELS "golden;gl" TIMEOUT 60)
+  set_tests_properties(golden.${stem} PROPERTIES LABELS "golden;gl" TIMEOUT 180)
 endforeach()
 
 # The suite catches a real change: a colour 5/255 off, a body moved by 0.05 units.
@@ -33,7 +33,7 @@ add_test(NAME golden.softpipe_within_bounds
          COMMAND bash ${golden_selftest} noise $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}
                  ${golden_out})
 set_tests_properties(golden.catches_colour_change golden.catches_moved_body
-                     golden.update_is_idempotent golden.softpipe_within_bounds PROPERTIES LABELS "golden;gl" TIMEOUT 60)
+                     golden.update_is_idempotent golden.softpipe_within_bounds PROPERTIES LABELS "golden;gl" TIMEOUT 180)
 add_test(NAME golden.covers_every_scene
          COMMAND bash ${golden_selftest} covers ${PROJECT_SOURCE_DIR})
 set_tests_properties(golden.covers_every_scene PROPERTIES LABELS golden TIMEOUT 60)

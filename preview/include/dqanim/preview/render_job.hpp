@@ -38,7 +38,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/png.hpp"
-#include "dqanim/renderer/gl_context.hpp"
+#include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/frame_range.hpp"
 #include "dqanim/scene/scene_file.hpp"

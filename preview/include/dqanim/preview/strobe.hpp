@@ -4,7 +4,7 @@
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
-#include "dqanim/renderer/gl_context.hpp"
+#include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/scene/scene_file.hpp"
 #include "dqanim/scene/scene_motion.hpp"
 
