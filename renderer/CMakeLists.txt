@@ -29,9 +29,16 @@ target_include_directories(dqanim_glad PUBLIC $<BUILD_INTERFACE:${DQANIM_GLAD_DI
 set_target_properties(dqanim_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_library(dqanim_renderer STATIC
+  src/assimp_import.cpp
   src/gl_context.cpp
+  src/isolated_import.cpp
   src/mesh.cpp
+  src/mesh_file_check.cpp
+  src/mesh_format_check.cpp
   src/mesh_loader.cpp
+  src/mesh_references.cpp
+  src/mesh_transfer.cpp
+  src/regular_file.cpp
   src/renderer.cpp
   src/render_pool.cpp
   src/sample_average.cpp

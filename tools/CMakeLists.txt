@@ -10,6 +10,7 @@ add_library(dqanim_cli STATIC
   cli/factor_command.cpp
   cli/factor_io.cpp
   cli/frame_range.cpp
+  cli/mesh_import_mode.cpp
   cli/render_command.cpp
   cli/strobe_command.cpp
   cli/poses_command.cpp

@@ -3,7 +3,7 @@
 # a bounded time, then prints executions, coverage and findings per harness.
 #
 #   tools/fuzz.sh [SECONDS]      seconds per harness (default 60)
-#   FUZZ_HARNESSES="png factor" tools/fuzz.sh 30    only some of them (scene, png, factor)
+#   FUZZ_HARNESSES="png factor" tools/fuzz.sh 30    only some of them (scene, png, factor, mesh)
 #
 # Each harness starts from its seeds (the example files and the bad-input corpus; see
 # tests/fuzz/CMakeLists.txt) and keeps what it learns in build/fuzz/corpus/<harness>. A crash,
@@ -14,7 +14,7 @@ set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
-harnesses="${FUZZ_HARNESSES:-scene png factor}"
+harnesses="${FUZZ_HARNESSES:-scene png factor mesh}"
 build_dir="$root/build/fuzz"
 
 say() { printf 'fuzz: %s\n' "$*" >&2; }
@@ -71,7 +71,9 @@ for harness in $harnesses; do
   # -timeout: one input longer than 10 s is a hang; -rss_limit_mb: more than 2 GiB is a bug
   # (every parser bounds its allocations far below that); -max_len: enough for every seed.
   set +e
-  (cd "$build_dir" && "$build_dir/tests/fuzz/${harness}_fuzzer" \
+  # Leaks inside Debian's assimp on malformed files are assimp's (tests/fuzz/lsan_assimp.supp).
+  (cd "$build_dir" && LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan_assimp.supp:print_suppressions=0" \
+    "$build_dir/tests/fuzz/${harness}_fuzzer" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$findings/" "$corpus" "${seeds[@]}") >"$log" 2>&1
   status=$?

@@ -46,11 +46,19 @@ std::string meshKey(const scene::MeshSpec& spec) {
   return key.str();
 }
 
+/// The scale as written in messages ("2", "1e+20").
+std::string formatScale(double scale) {
+  std::ostringstream text;
+  text << scale;
+  return text.str();
+}
+
 }  // namespace
 
-Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec) {
+Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
+                                 const renderer::MeshImportOptions& import) {
   return std::visit(
-      [](const auto& s) -> Result<renderer::Mesh> {
+      [&](const auto& s) -> Result<renderer::Mesh> {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, scene::CubeMesh>) {
           return renderer::makeCube(static_cast<float>(s.size));
@@ -82,12 +90,16 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec) {
           }
           return m;
         } else {
-          auto loaded = renderer::loadMesh(s.path);
+          auto loaded = renderer::loadMesh(s.path, import);
           if (!loaded) return loaded.error();
           renderer::Mesh m = std::move(*loaded);
           const float scale = static_cast<float>(s.scale);
           if (scale != 1.0f) {
             for (glm::vec3& p : m.positions) p *= scale;
+            // A mesh within range can leave it scaled (or the scale itself overflow a float).
+            if (const std::string problem = renderer::validateMesh(m); !problem.empty()) {
+              return Error{m.name + ": scaled by " + formatScale(s.scale) + ", " + problem};
+            }
           }
           return m;
         }
@@ -95,14 +107,15 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec) {
       spec);
 }
 
-Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene) {
-  return uploadBodyMeshes([&](const renderer::Mesh& mesh) { return renderer.addMesh(mesh); },
-                          scene);
+Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene,
+                                    const renderer::MeshImportOptions& import) {
+  return uploadBodyMeshes([&](const renderer::Mesh& mesh) { return renderer.addMesh(mesh); }, scene,
+                          import);
 }
 
 Result<BodyMeshes> uploadBodyMeshes(
     const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
-    const scene::Scene& scene) {
+    const scene::Scene& scene, const renderer::MeshImportOptions& import) {
   BodyMeshes out;
   std::map<std::string, std::size_t> uploaded;  // key → first body with it
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -113,7 +126,7 @@ Result<BodyMeshes> uploadBodyMeshes(
       continue;
     }
     const std::string where = "/bodies/" + std::to_string(i) + "/mesh: ";
-    auto mesh = buildMesh(scene.bodies[i].mesh);
+    auto mesh = buildMesh(scene.bodies[i].mesh, import);
     if (!mesh) return Error{where + mesh.error().message};
     auto handle = upload(*mesh);
     if (!handle) return Error{where + handle.error().message};

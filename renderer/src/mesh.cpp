@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <map>
 #include <numbers>
+#include <string>
 #include <utility>
 
 #include "dqanim/common/assert.hpp"
@@ -21,6 +23,28 @@ constexpr float kPi = std::numbers::pi_v<float>;
 glm::vec2 circlePoint(int i, int n) {
   const float a = 2.0f * kPi * static_cast<float>(i % n) / static_cast<float>(n);
   return {std::cos(a), std::sin(a)};
+}
+
+bool isFinite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+/// A float as printf's %g writes it (6 significant digits: "1e+20", "inf", "0.5"); any NaN as
+/// "nan" (printf writes the sign bit, which 0 · inf sets on some machines and not on others).
+std::string formatNumber(float x) {
+  if (std::isnan(x)) return "nan";
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", static_cast<double>(x));
+  return text;
+}
+
+/// "WHAT I (x, y, z)TAIL", the coordinates as formatNumber() writes them.
+std::string vertexProblem(const char* what, std::size_t i, const glm::vec3& v,
+                          const std::string& tail) {
+  std::string text = what;
+  text.append(std::to_string(i)).append(" (").append(formatNumber(v.x)).append(", ");
+  text.append(formatNumber(v.y)).append(", ").append(formatNumber(v.z)).append(")").append(tail);
+  return text;
 }
 
 /// Appends one flat quad (a, b, c, d counter-clockwise seen from outside) with its own vertices.
@@ -125,6 +149,21 @@ std::string validateMesh(const Mesh& mesh) {
   }
   for (std::uint32_t i : mesh.indices) {
     if (i >= mesh.positions.size()) return "an index is out of range";
+  }
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3& p = mesh.positions[i];
+    if (!isFinite(p)) return vertexProblem("vertex ", i, p, " is not finite");
+    if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) > kMaxMeshCoordinate) {
+      return vertexProblem(
+          "vertex ", i, p,
+          " is out of range: coordinates must lie within ±" + formatNumber(kMaxMeshCoordinate));
+    }
+    if (!isFinite(mesh.normals[i])) {
+      return vertexProblem("the normal of vertex ", i, mesh.normals[i], " is not finite");
+    }
+    if (!mesh.colours.empty() && !isFinite(mesh.colours[i])) {
+      return vertexProblem("the colour of vertex ", i, mesh.colours[i], " is not finite");
+    }
   }
   return "";
 }

@@ -1,134 +1,96 @@
-// Mesh files through assimp (see mesh_loader.hpp).
+// Mesh files through assimp, in this process or isolated in a child (see mesh_loader.hpp).
 #include "dqanim/renderer/mesh_loader.hpp"
 
-#include <assimp/material.h>
-#include <assimp/mesh.h>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
+#include <fcntl.h>
+#include <unistd.h>
 
-#include <assimp/Importer.hpp>
-#include <fstream>
-#include <glm/geometric.hpp>
-#include <glm/mat3x3.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/matrix.hpp>
-#include <system_error>
+#include <cerrno>
+#include <new>
+#include <span>
+
+#include "assimp_import.hpp"
+#include "isolated_import.hpp"
+#include "mesh_file_check.hpp"
+#include "mesh_transfer.hpp"
 
 namespace dqanim::renderer {
 namespace {
 
-/// The largest angle between face normals that is still smoothed when normals are generated.
-constexpr float kSmoothingAngleDeg = 45.0f;
-
-glm::mat4 toGlm(const aiMatrix4x4& m) {
-  // assimp's matrices are row-major (a1 a2 a3 a4 is the first row); glm is column-major.
-  return glm::mat4(m.a1, m.b1, m.c1, m.d1, m.a2, m.b2, m.c2, m.d2, m.a3, m.b3, m.c3, m.d3, m.a4,
-                   m.b4, m.c4, m.d4);
+/// The checks and assimp in this process; errors are the reason alone.
+Result<Mesh> importHere(const std::filesystem::path& path) {
+  if (auto checked = checkMeshFile(path); !checked) return checked.error();
+  return importWithAssimp(path);
 }
 
-glm::vec3 diffuseColour(const aiScene& scene, const aiMesh& mesh) {
-  if (mesh.mMaterialIndex >= scene.mNumMaterials) return glm::vec3(1.0f);
-  const aiMaterial* material = scene.mMaterials[mesh.mMaterialIndex];
-  // assimp invents a grey "DefaultMaterial" for files without materials: keep those white.
-  aiString name;
-  if (material->Get(AI_MATKEY_NAME, name) == aiReturn_SUCCESS &&
-      std::string(name.C_Str()) == AI_DEFAULT_MATERIAL_NAME) {
-    return glm::vec3(1.0f);
-  }
-  aiColor4D c(1.0f, 1.0f, 1.0f, 1.0f);
-  if (material->Get(AI_MATKEY_BASE_COLOR, c) == aiReturn_SUCCESS ||
-      material->Get(AI_MATKEY_COLOR_DIFFUSE, c) == aiReturn_SUCCESS) {
-    return glm::clamp(glm::vec3(c.r, c.g, c.b), 0.0f, 1.0f);
-  }
-  return glm::vec3(1.0f);
+/// The checks in this process, assimp in the helper; errors are the reason alone.
+Result<Mesh> importIsolated(const std::filesystem::path& path, const MeshImportOptions& options) {
+  auto size = checkMeshFile(path);
+  if (!size) return size.error();
+  HelperLimits limits;
+  limits.memory_bytes = options.memory_limit_bytes;
+  limits.seconds =
+      options.time_limit_s > 0 ? options.time_limit_s : defaultImportTimeLimitSeconds(*size);
+  // The child cannot hold a larger mesh than its memory limit, so no valid answer is longer.
+  limits.max_answer_bytes =
+      options.memory_limit_bytes > 0 ? options.memory_limit_bytes : kDefaultImportMemoryLimitBytes;
+  limits.announced_size = announcedAnswerSize;
+  auto answer = runImportHelper(options.helper_executable, options.helper_args, path, limits);
+  if (!answer) return answer.error();
+  return decodeMeshAnswer(std::span<const std::uint8_t>(*answer));
 }
 
-void flatten(const aiScene& scene, const aiNode& node, const glm::mat4& parent_from_file, Mesh& out,
-             bool& any_colour) {
-  const glm::mat4 file_from_node = parent_from_file * toGlm(node.mTransformation);
-  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(file_from_node)));
-  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
-    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
-    if ((mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) == 0 || !mesh.HasNormals()) continue;
-    const auto base = static_cast<std::uint32_t>(out.positions.size());
-    const glm::vec3 material_colour = diffuseColour(scene, mesh);
-    const bool vertex_colours = mesh.HasVertexColors(0);
-    if (vertex_colours || material_colour != glm::vec3(1.0f)) any_colour = true;
-    for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
-      const aiVector3D& p = mesh.mVertices[i];
-      const aiVector3D& n = mesh.mNormals[i];
-      out.positions.push_back(glm::vec3(file_from_node * glm::vec4(p.x, p.y, p.z, 1.0f)));
-      const glm::vec3 normal = normal_matrix * glm::vec3(n.x, n.y, n.z);
-      const float length = glm::length(normal);
-      out.normals.push_back(length > 0.0f ? normal / length : glm::vec3(0.0f, 0.0f, 1.0f));
-      if (vertex_colours) {
-        const aiColor4D& c = mesh.mColors[0][i];
-        out.colours.push_back(material_colour * glm::clamp(glm::vec3(c.r, c.g, c.b), 0.0f, 1.0f));
-      } else {
-        out.colours.push_back(material_colour);
-      }
-    }
-    const bool mirrored = glm::determinant(glm::mat3(file_from_node)) < 0.0f;
-    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
-      const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      // A mirroring node transform flips the winding; swap two corners to keep faces outward.
-      out.indices.push_back(base + face.mIndices[0]);
-      out.indices.push_back(base + face.mIndices[mirrored ? 2 : 1]);
-      out.indices.push_back(base + face.mIndices[mirrored ? 1 : 2]);
-    }
+bool writeAll(int fd, const std::vector<std::uint8_t>& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<std::size_t>(n);
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) {
-    flatten(scene, *node.mChildren[c], file_from_node, out, any_colour);
-  }
+  return true;
 }
 
 }  // namespace
 
-Result<Mesh> loadMesh(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status)) {
-    return Error{name + ": cannot load the mesh: the file does not exist"};
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    return Error{name + ": cannot load the mesh: it is not a regular file"};
-  }
-  if (!std::ifstream(path, std::ios::binary).good()) {
-    return Error{name + ": cannot load the mesh: the file cannot be opened for reading"};
-  }
-  if (std::filesystem::file_size(path, ec) == 0) {
-    return Error{name + ": cannot load the mesh: the file is empty"};
-  }
+double defaultImportTimeLimitSeconds(std::uint64_t file_bytes) {
+  return 20.0 + static_cast<double>(file_bytes) / static_cast<double>(std::uint64_t{1} << 20);
+}
 
-  Assimp::Importer importer;
-  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, kSmoothingAngleDeg);
-  // Drop points and lines after triangulation; keep only triangles.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_GenSmoothNormals | aiProcess_SortByPType |
-                         aiProcess_FindDegenerates | aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(name, flags);
-  if (scene == nullptr) {
-    return Error{name + ": cannot load the mesh: " + importer.GetErrorString()};
+Result<Mesh> loadMesh(const std::filesystem::path& path, const MeshImportOptions& options) {
+  const std::string name = path.string();
+  const auto refused = [&](const std::string& reason) {
+    return Error{name + ": could not be imported: " + reason};
+  };
+  try {
+    Result<Mesh> mesh =
+        options.helper_executable.empty() ? importHere(path) : importIsolated(path, options);
+    if (!mesh) return refused(mesh.error().message);
+    mesh->name = name;
+    if (const std::string problem = validateMesh(*mesh); !problem.empty()) return refused(problem);
+    if (mesh->indices.empty()) return refused("it holds no triangles");
+    return mesh;
+  } catch (const std::bad_alloc&) {
+    return refused("there was not enough memory");
   }
-  if (scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
-    return Error{name + ": cannot load the mesh: the file holds no complete scene"};
-  }
-  Mesh mesh;
-  mesh.name = name;
-  bool any_colour = false;
-  flatten(*scene, *scene->mRootNode, glm::mat4(1.0f), mesh, any_colour);
-  if (mesh.indices.empty()) {
-    return Error{name + ": cannot load the mesh: it holds no triangles"};
-  }
-  if (!any_colour) mesh.colours.clear();
-  if (const std::string problem = validateMesh(mesh); !problem.empty()) {
-    return Error{name + ": cannot load the mesh: " + problem};
-  }
-  return mesh;
+}
+
+int serveMeshImport(const std::filesystem::path& path) {
+  // An allocation that fails under the memory limit ends the import at once, with a status the
+  // parent reads as "ran out of the memory limit" (assimp would turn the std::bad_alloc into an
+  // error text, or abort on it).
+  std::set_new_handler([] { ::_exit(kMeshImportOutOfMemoryExit); });
+  // The answer goes to the original stdout; while assimp runs, stdout is /dev/null, so that
+  // nothing else can write into the answer.
+  const int answer_fd = ::fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
+  const int devnull = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (answer_fd < 0 || devnull < 0 || ::dup2(devnull, STDOUT_FILENO) < 0) return 1;
+  ::close(devnull);
+  const Result<Mesh> mesh = importHere(path);
+  const std::vector<std::uint8_t> answer =
+      mesh ? encodeMeshAnswer(*mesh) : encodeRefusalAnswer(mesh.error().message);
+  const bool written = writeAll(answer_fd, answer);
+  ::close(answer_fd);
+  return written ? 0 : 1;
 }
 
 }  // namespace dqanim::renderer

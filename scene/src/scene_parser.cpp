@@ -599,6 +599,13 @@ FileMesh Parser::parseMeshFile(const Node& node) const {
   path = path.lexically_normal();
   const std::string shown = quoteString(given) + " (" + sanitizeForMessage(path.string()) + ")";
   const fs::file_status status = fs::status(path, ec);
+  // status() fails without saying "not found" for a loop or an unreadable parent directory.
+  if (ec == std::errc::too_many_symbolic_link_levels) {
+    fail(node.pointer, "mesh file " + shown + " is a symbolic link loop (it cannot be resolved)");
+  }
+  if (ec && status.type() == fs::file_type::none) {
+    fail(node.pointer, "mesh file " + shown + " cannot be resolved: " + ec.message());
+  }
   if (!fs::exists(status)) fail(node.pointer, "mesh file " + shown + " does not exist");
   if (fs::is_directory(status)) fail(node.pointer, "mesh file " + shown + " is a directory");
   if (!fs::is_regular_file(status)) {

@@ -7,11 +7,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bad_inputs/bad_input_corpus.hpp"
@@ -38,11 +42,20 @@ std::set<std::string> listing(const fs::path& root) {
   return names;
 }
 
-/// Runs `binary args…` in `cwd` with stdin from /dev/null, capturing stdout and stderr in files
-/// outside `cwd`. No shell: the arguments are passed as they are.
-CommandRun runIn(const fs::path& cwd, const fs::path& capture_dir,
+/// A case still running after this long is a hang: it is killed and fails (exit code 128 + 9).
+constexpr auto kCaseTimeLimit = std::chrono::seconds(60);
+
+/// Runs `program args…` (`program` found on PATH unless it has a '/') in `cwd` with stdin from
+/// /dev/null, capturing stdout and stderr in files outside `cwd`, for at most kCaseTimeLimit. No
+/// shell: the arguments are passed as they are.
+CommandRun runIn(const fs::path& cwd, const fs::path& capture_dir, const std::string& program,
                  const std::vector<std::string>& args) {
   const fs::path out = capture_dir / "stdout", err = capture_dir / "stderr";
+  std::vector<std::string> words = {program};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid == 0) {
     const int in_fd = ::open("/dev/null", O_RDONLY);
@@ -52,22 +65,35 @@ CommandRun runIn(const fs::path& cwd, const fs::path& capture_dir,
     ::dup2(in_fd, 0);
     ::dup2(out_fd, 1);
     ::dup2(err_fd, 2);
-    std::vector<char*> argv;
-    std::string binary = DQANIM_BINARY;
-    argv.push_back(binary.data());
-    std::vector<std::string> copy = args;
-    for (std::string& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(binary.c_str(), argv.data());
+    ::execvp(argv[0], argv.data());
     ::_exit(127);
   }
   int status = 0;
-  ::waitpid(pid, &status, 0);
+  const auto deadline = std::chrono::steady_clock::now() + kCaseTimeLimit;
+  bool timed_out = false;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   CommandRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   run.out = readTextFile(out);
   run.err = readTextFile(err);
+  if (timed_out) run.err += "(killed after " + std::to_string(kCaseTimeLimit.count()) + " s)";
   return run;
+}
+
+std::vector<std::string> words(const std::string& line,
+                               const std::function<std::string(std::string)>& substitute) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string word; in >> word;) out.push_back(substitute(word));
+  return out;
 }
 
 struct CaseId {
@@ -105,9 +131,10 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
       fs::temp_directory_path() /
       ("dqanim_bad_input_" + std::to_string(::getpid()) + "_" + id.folder + "_" + id.name);
   fs::remove_all(scratch);
-  const fs::path cwd = scratch / "cwd", capture = scratch / "capture";
+  const fs::path cwd = scratch / "cwd", capture = scratch / "capture", gen = scratch / "gen";
   fs::create_directories(cwd);
   fs::create_directories(capture);
+  fs::create_directories(gen);
   fs::create_directory_symlink(kSourceDir / "tests", cwd / "tests");
 
   const auto substitute = [&](std::string s) {
@@ -116,17 +143,24 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
                      (fs::path("tests") / "bad_inputs" / id.folder / c.input->filename()).string());
     }
     s = replaceAll(s, "{tmp}", cwd.string());
+    s = replaceAll(s, "{gen}", gen.string());
     // The folder as the command sees it (through the scratch directory's link).
     return replaceAll(s, "{dir}", (cwd / "tests" / "bad_inputs" / id.folder).string());
   };
-  std::vector<std::string> args;
-  std::istringstream words(c.args.value_or(command.args));
-  for (std::string word; words >> word;) args.push_back(substitute(word));
+  const std::vector<std::string> args = words(c.args.value_or(command.args), substitute);
   ASSERT_FALSE(args.empty());
   ASSERT_TRUE(c.input || c.args) << id.name << ": neither an input file nor an args line";
+  if (c.setup) {
+    const std::vector<std::string> setup = words(*c.setup, substitute);
+    ASSERT_FALSE(setup.empty());
+    const CommandRun made =
+        runIn(cwd, capture, setup[0], std::vector<std::string>(setup.begin() + 1, setup.end()));
+    ASSERT_EQ(made.exit_code, 0) << "setup: " << made.err;
+    ASSERT_EQ(listing(cwd), std::set<std::string>{"tests"}) << "setup wrote outside {gen}";
+  }
 
   const std::set<std::string> corpus_before = listing(folder);
-  const CommandRun run = runIn(cwd, capture, args);
+  const CommandRun run = runIn(cwd, capture, DQANIM_BINARY, args);
 
   std::string expected_err = substitute(c.message) + "\n";
   const std::string prefix = c.prefix.value_or(command.prefix);
@@ -167,6 +201,7 @@ TEST(BadInputCorpus, EveryInputFileHasItsExpectationAndEveryFolderIsCovered) {
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "factor"));
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "diff"));
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "scene"));
+  EXPECT_TRUE(readBadInputCommand(kCorpusDir / "mesh"));
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 /// Reading the bad-input corpus tests/bad_inputs/<folder>/ (format in tests/bad_inputs/README.md).
 ///
 /// A case NAME is the file NAME.expected plus, usually, one input file NAME.<ext> next to it:
+///   [setup ARG...]  optional: a program run first (in the scratch directory), to make inputs
+///                   that cannot be committed (FIFOs, symbolic link loops, large files) in {gen}
 ///   [args ARG...]   optional: the command line after `dqanim` (overrides the folder's command)
 ///   [prefix TEXT]   optional: overrides the folder's prefix (`prefix` alone: none)
 ///   exit N          the expected exit code
@@ -10,8 +12,9 @@
 ///                   space are put in front of the first line)
 /// `{input}` in arguments stands for the input file's path relative to the repository root
 /// (tests/bad_inputs/<folder>/NAME.<ext>), `{tmp}` for the scratch directory the command runs in
-/// and `{dir}` for the absolute path of the folder as the code under test sees it; `{dir}` and `{tmp}` are also replaced in
-/// messages. The optional file `command` of a folder holds the default `args …` line and a
+/// `{dir}` for the absolute path of the folder as the code under test sees it, and `{gen}` for a
+/// fresh directory outside the scratch directory where `setup` makes its files; `{dir}`, `{tmp}`
+/// and `{gen}` are also replaced in messages. The optional file `command` of a folder holds the default `args …` line and a
 /// `prefix …` line.
 
 #include <algorithm>
@@ -30,6 +33,8 @@ struct BadInputCase {
   std::string name;
   /// The input file NAME.<ext>, if there is one.
   std::optional<std::filesystem::path> input;
+  /// The `setup` line without the keyword, if given.
+  std::optional<std::string> setup;
   /// The `args` line without the keyword, if given.
   std::optional<std::string> args;
   /// The `prefix` line without the keyword, if given.
@@ -88,7 +93,9 @@ inline BadInputCase readBadInputCase(const std::filesystem::path& folder, const 
   bool have_exit = false;
   while (std::getline(lines, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (!have_exit && line.rfind("args ", 0) == 0 && !c.args) {
+    if (!have_exit && line.rfind("setup ", 0) == 0 && !c.setup) {
+      c.setup = line.substr(6);
+    } else if (!have_exit && line.rfind("args ", 0) == 0 && !c.args) {
       c.args = line.substr(5);
     } else if (!have_exit && (line == "prefix" || line.rfind("prefix ", 0) == 0)) {
       c.prefix = line.size() > 7 ? line.substr(7) : std::string();
@@ -99,7 +106,8 @@ inline BadInputCase readBadInputCase(const std::filesystem::path& folder, const 
       message.push_back(line);
     } else {
       throw std::runtime_error(
-          name + ".expected: expected \"args\", \"prefix\" or \"exit N\", got \"" + line + "\"");
+          name + ".expected: expected \"setup\", \"args\", \"prefix\" or \"exit N\", got \"" +
+          line + "\"");
     }
   }
   if (!have_exit) throw std::runtime_error(name + ".expected: no \"exit N\" line");

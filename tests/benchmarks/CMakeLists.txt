@@ -38,3 +38,17 @@ target_link_libraries(polynomial_benchmark PRIVATE dqanim::kinematics benchmark:
 target_compile_features(polynomial_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(polynomial_benchmark)
 # --- end polynomial_benchmark
+
+# --- mesh_import_benchmark: per example mesh, the checks before assimp, the import in this
+# process and the isolated import through `dqanim __import-mesh` (docs/robustness.md).
+find_package(benchmark REQUIRED)
+add_executable(mesh_import_benchmark mesh_import_benchmark.cpp)
+target_link_libraries(mesh_import_benchmark PRIVATE dqanim::renderer benchmark::benchmark)
+# mesh_file_check.hpp is private to the renderer.
+target_include_directories(mesh_import_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
+add_dependencies(mesh_import_benchmark dqanim)
+target_compile_definitions(mesh_import_benchmark PRIVATE
+  DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets" DQANIM_BINARY="$<TARGET_FILE:dqanim>")
+target_compile_features(mesh_import_benchmark PRIVATE cxx_std_20)
+dqanim_set_warnings(mesh_import_benchmark)
+# --- end mesh_import_benchmark

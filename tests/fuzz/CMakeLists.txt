@@ -7,14 +7,16 @@
 #   sanitizer build too.
 find_package(nlohmann_json 3 REQUIRED)
 
-set(DQANIM_FUZZ_HARNESSES scene png factor)
+set(DQANIM_FUZZ_HARNESSES scene png factor mesh)
 set(scene_fuzz_libs dqanim::scene)
 set(png_fuzz_libs dqanim::image)
 set(factor_fuzz_libs dqanim::cli)
+set(mesh_fuzz_libs dqanim::renderer)
 # Seed directories (relative to the source tree), as tools/fuzz.sh passes them.
 set(scene_fuzz_seeds "tests/scene/good;tests/bad_inputs/scene")
 set(png_fuzz_seeds "tests/fuzz/seeds/png;tests/bad_inputs/diff;tests/bad_inputs/diff/good")
 set(factor_fuzz_seeds "tests/polynomial/data;tests/bad_inputs/factor")
+set(mesh_fuzz_seeds "assets;tests/bad_inputs/mesh/meshes")
 
 foreach(harness IN LISTS DQANIM_FUZZ_HARNESSES)
   if(DQANIM_BUILD_FUZZERS)

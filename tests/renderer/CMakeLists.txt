@@ -1,15 +1,27 @@
+# The child the isolated-import tests start: answers as `dqanim __import-mesh` does, or
+# misbehaves on purpose (crash, hang, memory, a lying answer).
+add_executable(mesh_import_probe mesh_import_probe.cpp)
+target_link_libraries(mesh_import_probe PRIVATE dqanim::renderer)
+dqanim_set_warnings(mesh_import_probe)
+
 # Meshes and pose conversion (no GL).
 dqanim_add_test(renderer_mesh_test
   SOURCES
     mesh_test.cpp
+    mesh_file_check_test.cpp
+    mesh_import_test.cpp
     mesh_loader_test.cpp
+    mesh_transfer_test.cpp
     sample_average_test.cpp
   LIBS dqanim::renderer
   LABELS renderer)
-# sample_average.hpp is private to the renderer: its test reads it from the sources.
+# sample_average.hpp, mesh_file_check.hpp and mesh_transfer.hpp are private to the renderer: their
+# tests read them from the sources.
 target_include_directories(renderer_mesh_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
+add_dependencies(renderer_mesh_test mesh_import_probe)
 target_compile_definitions(renderer_mesh_test PRIVATE
-  DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+  DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  DQANIM_MESH_IMPORT_PROBE="$<TARGET_FILE:mesh_import_probe>")
 
 # A helper the GL tests run as a child process (to vary LP_NUM_THREADS before Mesa starts): it
 # renders a fixed scene and writes the raw pixels to a file.

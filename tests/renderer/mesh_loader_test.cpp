@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <glm/geometric.hpp>
+#include <iterator>
 
 namespace dqanim::renderer {
 namespace {
@@ -162,6 +163,54 @@ TEST(LoadMesh, CorruptFilesAreErrorsNamingThem) {
   auto m = loadMesh(dir.file("truncated.glb", truncated));
   ASSERT_FALSE(m.ok());
   EXPECT_NE(m.error().message.find("truncated.glb"), std::string::npos) << m.error().message;
+}
+
+TEST(LoadMesh, RegressionNanVerticesRenderedABlankFrame) {
+  // A NaN (or, beyond float range, an infinite) vertex made the whole frame blank, with exit 0,
+  // other bodies included. It is an error naming the file and the vertex.
+  TempDir dir;
+  const auto nan = dir.file("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  auto m = loadMesh(nan);
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().message.rfind(nan.string() + ": could not be imported: vertex ", 0), 0u)
+      << m.error().message;
+  EXPECT_NE(m.error().message.find("is not finite"), std::string::npos) << m.error().message;
+  const auto huge = dir.file("huge.obj", "v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  m = loadMesh(huge);
+  ASSERT_FALSE(m.ok());
+  EXPECT_NE(m.error().message.find("is not finite"), std::string::npos) << m.error().message;
+}
+
+TEST(LoadMesh, CoordinatesBeyondTheRendersRangeAreRefused) {
+  TempDir dir;
+  const auto far = dir.file("far.obj", "v 0 0 0\nv 1 0 0\nv 0 1 1e20\nf 1 2 3\n");
+  auto m = loadMesh(far);
+  ASSERT_FALSE(m.ok());
+  EXPECT_NE(m.error().message.find("is out of range: coordinates must lie within ±1e+18"),
+            std::string::npos)
+      << m.error().message;
+}
+
+TEST(LoadMesh, RegressionDeeplyNestedGltfNodesOverflowedTheStack) {
+  // 10,000 nested nodes: the flattening recursed once per level and overflowed the stack. It now
+  // walks with an explicit stack, and the node transforms still accumulate: each level moves the
+  // mesh by 0.001 along x.
+  TempDir dir;
+  std::ifstream in(kAssets / "pyramid.gltf");
+  std::string gltf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The asset's keys are sorted: "nodes", "scene" and "scenes" end it. Replace them.
+  const std::size_t nodes_at = gltf.find("\"nodes\"");
+  ASSERT_NE(nodes_at, std::string::npos);
+  gltf.resize(nodes_at);
+  gltf += "\"nodes\": [";
+  constexpr int kDepth = 10000;
+  for (int i = 0; i < kDepth - 1; ++i) {
+    gltf += "{\"translation\": [0.001, 0, 0], \"children\": [" + std::to_string(i + 1) + "]},";
+  }
+  gltf += "{\"mesh\": 0}], \"scene\": 0, \"scenes\": [{\"nodes\": [0]}]}";
+  auto m = loadMesh(dir.file("deep.gltf", gltf));
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  EXPECT_NEAR(m->bounds().centre().x, 0.001f * (kDepth - 1), 1e-2f);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -159,6 +160,28 @@ TEST(MeshHelpers, ValidateNamesTheProblem) {
   m = makePlane(1.0f);
   m.normals.pop_back();
   EXPECT_EQ(validateMesh(m), "there is not one normal per vertex");
+}
+
+TEST(MeshHelpers, ValidateRefusesNonFiniteAndOutOfRangeValues) {
+  Mesh m = makePlane(1.0f);
+  m.positions[1].y = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(validateMesh(m), "vertex 1 (0.5, nan, 0) is not finite");
+  m = makePlane(1.0f);
+  m.positions[2].z = -std::numeric_limits<float>::infinity();
+  EXPECT_EQ(validateMesh(m), "vertex 2 (0.5, 0.5, -inf) is not finite");
+  m = makePlane(1.0f);
+  m.positions[0].x = 2e18f;
+  EXPECT_EQ(validateMesh(m),
+            "vertex 0 (2e+18, -0.5, 0) is out of range: coordinates must lie within ±1e+18");
+  m.positions[0].x = kMaxMeshCoordinate;  // the limit itself is in range
+  EXPECT_EQ(validateMesh(m), "");
+  m = makePlane(1.0f);
+  m.normals[3].x = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(validateMesh(m), "the normal of vertex 3 (inf, 0, 1) is not finite");
+  m = makePlane(1.0f);
+  m.colours.assign(m.positions.size(), glm::vec3(1.0f));
+  m.colours[0].g = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(validateMesh(m), "the colour of vertex 0 (1, nan, 1) is not finite");
 }
 
 }  // namespace

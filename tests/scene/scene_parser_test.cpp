@@ -1,6 +1,7 @@
 #include "dqanim/scene/scene_parser.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -394,6 +395,20 @@ TEST(ParseScene, MeshPathsResolveAgainstTheBaseDirectory) {
                              kTestDir / "data" / "triangle.obj"));
   // The same text with another base directory refers to another file.
   EXPECT_FALSE(parseScene(text, "a.json", kGoodDir).ok());
+}
+
+TEST(ParseScene, RegressionAMeshSymlinkLoopSaidTheFileDidNotExist) {
+  const fs::path dir = fs::temp_directory_path() / ("dqanim_loop_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::create_symlink("loop.obj", dir / "loop.obj");
+  const auto parsed_loop =
+      parseScene(R"({"bodies": [{"name": "b", "mesh": "loop.obj"}]})", "a.json", dir);
+  ASSERT_FALSE(parsed_loop.ok());
+  EXPECT_EQ(parsed_loop.error().message, "a.json: /bodies/0/mesh: mesh file \"loop.obj\" (" +
+                                             (dir / "loop.obj").string() +
+                                             ") is a symbolic link loop (it cannot be resolved)");
+  fs::remove_all(dir);
 }
 
 TEST(LoadSceneFile, FileErrors) {

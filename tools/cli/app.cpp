@@ -3,12 +3,18 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string_view>
 
 #include "cli/commands.hpp"
+#include "cli/mesh_import_mode.hpp"
 
 namespace dqanim::cli {
 
 int run(int argc, char** argv) {
+  // The child of an isolated mesh import (mesh_import_mode.hpp): answers on stdout, prints nothing.
+  if (argc == 3 && std::string_view(argv[1]) == kMeshImportMode) {
+    return renderer::serveMeshImport(argv[2]);
+  }
   CLI::App app{
       "dqanim — rigid-body kinematics with quaternions and dual quaternions, rendered offscreen.\n"
       "Conventions: Hamilton product, scalar-first quaternions, poses Q = R + (e/2) T R as\n"

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/mesh_import_mode.hpp"
 #include "cli/size_option.hpp"
 #include "dqanim/renderer/gl_context.hpp"
 #include "dqanim/scene/scene_parser.hpp"
@@ -95,7 +96,7 @@ std::optional<SceneGl> createSceneGl(const SceneInput& input, const std::string&
     exit_code = kExitFailure;
     return std::nullopt;
   }
-  auto meshes = preview::uploadBodyMeshes(*renderer, input.scene);
+  auto meshes = preview::uploadBodyMeshes(*renderer, input.scene, isolatedMeshImport());
   if (!meshes) {
     std::cerr << "dqanim: " << input.path.string() << ": " << meshes.error().message << "\n";
     exit_code = kExitBadInput;
@@ -123,8 +124,9 @@ std::optional<ScenePool> createScenePool(
     exit_code = kExitFailure;
     return std::nullopt;
   }
-  auto meshes = preview::uploadBodyMeshes(
-      [&](const renderer::Mesh& mesh) { return pool->addMesh(mesh); }, input.scene);
+  auto meshes =
+      preview::uploadBodyMeshes([&](const renderer::Mesh& mesh) { return pool->addMesh(mesh); },
+                                input.scene, isolatedMeshImport());
   if (!meshes) {
     std::cerr << "dqanim: " << input.path.string() << ": " << meshes.error().message << "\n";
     exit_code = kExitBadInput;

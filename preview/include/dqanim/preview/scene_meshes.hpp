@@ -10,6 +10,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/renderer/frame.hpp"
 #include "dqanim/renderer/mesh.hpp"
+#include "dqanim/renderer/mesh_loader.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/scene_file.hpp"
 
@@ -20,9 +21,12 @@ namespace dqanim::preview {
 /// Primitives come from renderer/mesh.hpp and are moved to the scene's placement: cylinders and
 /// cones run from z = −height/2 to +height/2 (the renderer's start at z = 0), planes are scaled to
 /// their two sizes, arrows get a head of 2.5 × the shaft radius and at most 30% of the length.
-/// Files are read with loadMesh() and scaled by FileMesh::scale. Errors: a file assimp cannot
-/// read or without triangles (loadMesh()'s message).
-Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec);
+/// Files are read with loadMesh() (with `import`: in this process by default, isolated in a child
+/// when it names a helper) and scaled by FileMesh::scale. Errors: loadMesh()'s ("FILE: could not
+/// be imported: …"), or a mesh that the scale puts out of range ("FILE: scaled by 1e+20, vertex 0
+/// (1e+20, 1e+20, 1e+20) is out of range: coordinates must lie within ±1e+18"; validateMesh()).
+Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
+                                 const renderer::MeshImportOptions& import = {});
 
 /// The uploaded mesh of every body, in scene order, and its body-frame bounds.
 struct BodyMeshes {
@@ -30,13 +34,15 @@ struct BodyMeshes {
   std::vector<renderer::Bounds> bounds;
 };
 
-/// Builds and uploads the mesh of every body of `scene` (buildMesh()); bodies with equal specs
-/// (the same primitive and sizes, or the same file and scale) share one upload. Errors name the
-/// body: "/bodies/3/mesh: …".
-Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene);
+/// Builds and uploads the mesh of every body of `scene` (buildMesh() with `import`); bodies with
+/// equal specs (the same primitive and sizes, or the same file and scale) share one upload. Errors
+/// name the body: "/bodies/3/mesh: …". The first body whose mesh fails ends it: no mesh is
+/// silently left out (a mesh with a NaN vertex used to blank the whole frame).
+Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene,
+                                    const renderer::MeshImportOptions& import = {});
 /// As above, uploading with `upload` (e.g. RenderPool::addMesh()).
 Result<BodyMeshes> uploadBodyMeshes(
     const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
-    const scene::Scene& scene);
+    const scene::Scene& scene, const renderer::MeshImportOptions& import = {});
 
 }  // namespace dqanim::preview

@@ -49,8 +49,19 @@ struct Mesh {
   void append(const Mesh& other);
 };
 
+/// The largest magnitude a position coordinate may have, in the units of the mesh (body frame).
+///
+/// Why 1e18: the renderer works in float and squares differences of positions (edge lengths,
+/// face normals of the outline edges, the camera's framing). With |x| ≤ 1e18 such a square stays
+/// below 3 · (2e18)² = 1.2e37, well inside FLT_MAX ≈ 3.4e38; a tetrahedron scaled to 1e20 rendered
+/// a blank frame and blanked the other bodies with it (measured). No real mesh comes near it.
+inline constexpr float kMaxMeshCoordinate = 1e18f;
+
 /// Whether the mesh is well formed: indices a multiple of three and in range, one normal per
-/// position, colours empty or one per position. Returns the first problem found, or "".
+/// position, colours empty or one per position, every position, normal and colour finite and every
+/// position coordinate within ±kMaxMeshCoordinate. Returns the first problem found, or "", e.g.
+/// "vertex 0 (nan, 0, 0) is not finite" or "vertex 2 (1e+20, 0, 0) is out of range: coordinates
+/// must lie within ±1e+18".
 std::string validateMesh(const Mesh& mesh);
 
 /// The cube [−size/2, size/2]³ (the thesis's cube [−1, 1]³ is makeCube(2)): 24 vertices, flat
