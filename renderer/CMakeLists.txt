@@ -30,13 +30,19 @@ target_include_directories(dqanim_glad PUBLIC $<BUILD_INTERFACE:${DQANIM_GLAD_DI
 set_target_properties(dqanim_glad PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME glad)
 
 add_library(dqanim_renderer STATIC
+  src/assimp_import.cpp
   src/band_drawer.cpp
   src/frame_plan.cpp
   src/gl_backend.cpp
   src/gl_context.cpp
   src/gl_resources.cpp
+  src/isolated_import.cpp
   src/mesh.cpp
+  src/mesh_file_check.cpp
+  src/mesh_format_check.cpp
   src/mesh_loader.cpp
+  src/mesh_references.cpp
+  src/mesh_transfer.cpp
   src/outline_edges.cpp
   src/renderer.cpp
   src/render_pool.cpp

@@ -66,4 +66,21 @@ std::string formatSignificant(double x, int digits) {
   return buffer;
 }
 
+std::string formatByteSize(std::uint64_t bytes) {
+  static constexpr const char* kUnits[] = {"GiB", "MiB", "KiB"};
+  for (int u = 0; u < 3; ++u) {
+    const std::uint64_t unit = std::uint64_t{1} << (10 * (3 - u));
+    if (bytes >= unit && bytes % unit == 0) return std::to_string(bytes / unit) + " " + kUnits[u];
+  }
+  for (int u = 0; u < 2; ++u) {
+    const std::uint64_t unit = std::uint64_t{1} << (10 * (3 - u));
+    if (bytes >= unit) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.1f %s", static_cast<double>(bytes) / unit, kUnits[u]);
+      return text;
+    }
+  }
+  return std::to_string(bytes) + " bytes";
+}
+
 }  // namespace dqanim

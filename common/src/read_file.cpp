@@ -8,20 +8,12 @@
 #include <cerrno>
 #include <cstring>
 
+#include "dqanim/common/number_format.hpp"
+
 namespace dqanim {
 namespace {
 
 std::string errnoText(int error_number) { return std::strerror(error_number); }
-
-/// "64 MiB", "2 GiB", "1000 bytes": the limit in the largest binary unit that divides it.
-std::string sizeText(std::uintmax_t bytes) {
-  static constexpr const char* kUnits[] = {"GiB", "MiB", "KiB"};
-  for (int u = 0; u < 3; ++u) {
-    const std::uintmax_t unit = std::uintmax_t{1} << (10 * (3 - u));
-    if (bytes >= unit && bytes % unit == 0) return std::to_string(bytes / unit) + " " + kUnits[u];
-  }
-  return std::to_string(bytes) + " bytes";
-}
 
 /// Reads `fd` to its end; `expected` is the size fstat() reported (0 when unknown), reserved up
 /// front so that a regular file is read into one allocation.
@@ -39,7 +31,7 @@ Result<std::string> readToEnd(int fd, std::uintmax_t max_bytes, std::uintmax_t e
     }
     if (got == 0) return text;
     if (static_cast<std::uintmax_t>(got) > max_bytes - text.size()) {
-      return Error{std::string(name) + ": is larger than " + sizeText(max_bytes) +
+      return Error{std::string(name) + ": is larger than " + formatByteSize(max_bytes) +
                    ", the limit for " + std::string(what)};
     }
     text.append(buffer, static_cast<std::size_t>(got));
@@ -75,8 +67,8 @@ Result<std::string> readFileBounded(const std::filesystem::path& path, std::uint
   if (!S_ISREG(info.st_mode)) return Error{name + ": is not a regular file"};
   const auto size = static_cast<std::uintmax_t>(info.st_size);
   if (size > max_bytes) {
-    return Error{name + ": is larger than " + sizeText(max_bytes) + " (" + std::to_string(size) +
-                 " bytes), the limit for " + std::string(what)};
+    return Error{name + ": is larger than " + formatByteSize(max_bytes) + " (" +
+                 std::to_string(size) + " bytes), the limit for " + std::string(what)};
   }
   // A regular file: O_NONBLOCK changes nothing for its reads, but it is cleared all the same.
   ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);

@@ -236,6 +236,7 @@ Result<RenderJob> RenderJob::create(scene::Scene scene, scene::SceneMotion motio
   pool_options.backend = options.backend;
   pool_options.antialiasing = options.antialiasing;
   pool_options.renderers = options.jobs;
+  pool_options.mesh_import = options.mesh_import;
   // PNGs are encoded on the renderers' threads, right after each frame is drawn: the cores are
   // then shared by the renderers alone (a separate encoding thread competed with them).
   if (options.write) {

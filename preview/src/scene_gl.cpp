@@ -14,16 +14,22 @@ Error noGl(const Error& error) { return Error{error.message, ErrorKind::kFailure
 
 }  // namespace
 
-Result<SceneGl> createSceneGl(const scene::Scene& scene, renderer::GlBackend backend) {
+Result<SceneGl> createSceneGl(const scene::Scene& scene, renderer::GlBackend backend,
+                              const renderer::MeshImportOptions& import) {
+  auto built = buildBodyMeshes(scene, import);
+  if (!built) return badMesh(built.error());
   const scene::OutputSettings& out = scene.output;
   auto renderer = renderer::Renderer::create(out.width, out.height, out.samples, backend);
   if (!renderer) return noGl(renderer.error());
-  auto meshes = uploadBodyMeshes(*renderer, scene);
+  auto meshes = uploadSceneMeshes(
+      [&](const renderer::Mesh& mesh) { return renderer->addMesh(mesh); }, *built);
   if (!meshes) return badMesh(meshes.error());
   return SceneGl{std::move(*renderer), std::move(*meshes)};
 }
 
 Result<ScenePool> createScenePool(const scene::Scene& scene, ScenePoolOptions options) {
+  auto built = buildBodyMeshes(scene, options.mesh_import);
+  if (!built) return badMesh(built.error());
   const scene::OutputSettings& out = scene.output;
   renderer::RenderPoolOptions pool_options;
   pool_options.width = out.width;
@@ -36,7 +42,7 @@ Result<ScenePool> createScenePool(const scene::Scene& scene, ScenePoolOptions op
   auto pool = renderer::RenderPool::create(pool_options);
   if (!pool) return noGl(pool.error());
   auto meshes =
-      uploadBodyMeshes([&](const renderer::Mesh& mesh) { return pool->addMesh(mesh); }, scene);
+      uploadSceneMeshes([&](const renderer::Mesh& mesh) { return pool->addMesh(mesh); }, *built);
   if (!meshes) return badMesh(meshes.error());
   return ScenePool{std::move(*pool), std::move(*meshes)};
 }

@@ -13,6 +13,11 @@
 namespace dqanim::preview {
 namespace {
 
+/// "/bodies/3/mesh: ", the start of a message about body 3's mesh.
+std::string bodyMeshPointer(std::size_t body) {
+  return "/bodies/" + std::to_string(body) + "/mesh: ";
+}
+
 void translateZ(renderer::Mesh& mesh, float dz) {
   for (glm::vec3& p : mesh.positions) p.z += dz;
 }
@@ -46,11 +51,19 @@ std::string meshKey(const scene::MeshSpec& spec) {
   return key.str();
 }
 
+/// The scale as written in messages ("2", "1e+20").
+std::string formatScale(double scale) {
+  std::ostringstream text;
+  text << scale;
+  return text.str();
+}
+
 }  // namespace
 
-Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec) {
+Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
+                                 const renderer::MeshImportOptions& import) {
   return std::visit(
-      [](const auto& s) -> Result<renderer::Mesh> {
+      [&](const auto& s) -> Result<renderer::Mesh> {
         using S = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<S, scene::CubeMesh>) {
           return renderer::makeCube(static_cast<float>(s.size));
@@ -82,12 +95,16 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec) {
           }
           return m;
         } else {
-          auto loaded = renderer::loadMesh(s.path);
+          auto loaded = renderer::loadMesh(s.path, import);
           if (!loaded) return loaded.error();
           renderer::Mesh m = std::move(*loaded);
           const float scale = static_cast<float>(s.scale);
           if (scale != 1.0f) {
             for (glm::vec3& p : m.positions) p *= scale;
+            // A mesh within range can leave it scaled (or the scale itself overflow a float).
+            if (const std::string problem = renderer::validateMesh(m); !problem.empty()) {
+              return Error{m.name + ": scaled by " + formatScale(s.scale) + ", " + problem};
+            }
           }
           return m;
         }
@@ -95,33 +112,58 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec) {
       spec);
 }
 
-Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene) {
-  return uploadBodyMeshes([&](const renderer::Mesh& mesh) { return renderer.addMesh(mesh); },
-                          scene);
+Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene,
+                                    const renderer::MeshImportOptions& import) {
+  return uploadBodyMeshes([&](const renderer::Mesh& mesh) { return renderer.addMesh(mesh); }, scene,
+                          import);
+}
+
+Result<SceneMeshes> buildBodyMeshes(const scene::Scene& scene,
+                                    const renderer::MeshImportOptions& import) {
+  SceneMeshes out;
+  std::map<std::string, std::size_t> built;  // key → index in out.meshes
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const std::string key = meshKey(scene.bodies[i].mesh);
+    if (const auto it = built.find(key); it != built.end()) {
+      out.of_body.push_back(it->second);
+      continue;
+    }
+    auto mesh = buildMesh(scene.bodies[i].mesh, import);
+    if (!mesh) return Error{bodyMeshPointer(i) + mesh.error().message};
+    built.emplace(key, out.meshes.size());
+    out.of_body.push_back(out.meshes.size());
+    out.meshes.push_back(std::move(*mesh));
+  }
+  return out;
+}
+
+Result<BodyMeshes> uploadSceneMeshes(
+    const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
+    const SceneMeshes& meshes) {
+  std::vector<renderer::MeshHandle> handles;
+  for (std::size_t m = 0; m < meshes.meshes.size(); ++m) {
+    auto handle = upload(meshes.meshes[m]);
+    if (!handle) {
+      const auto first = std::find(meshes.of_body.begin(), meshes.of_body.end(), m);
+      const auto body = static_cast<std::size_t>(first - meshes.of_body.begin());
+      return Error{bodyMeshPointer(body) + handle.error().message};
+    }
+    handles.push_back(*handle);
+  }
+  BodyMeshes out;
+  for (const std::size_t m : meshes.of_body) {
+    out.handles.push_back(handles[m]);
+    out.bounds.push_back(meshes.meshes[m].bounds());
+  }
+  return out;
 }
 
 Result<BodyMeshes> uploadBodyMeshes(
     const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
-    const scene::Scene& scene) {
-  BodyMeshes out;
-  std::map<std::string, std::size_t> uploaded;  // key → first body with it
-  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
-    const std::string key = meshKey(scene.bodies[i].mesh);
-    if (const auto it = uploaded.find(key); it != uploaded.end()) {
-      out.handles.push_back(out.handles[it->second]);
-      out.bounds.push_back(out.bounds[it->second]);
-      continue;
-    }
-    const std::string where = "/bodies/" + std::to_string(i) + "/mesh: ";
-    auto mesh = buildMesh(scene.bodies[i].mesh);
-    if (!mesh) return Error{where + mesh.error().message};
-    auto handle = upload(*mesh);
-    if (!handle) return Error{where + handle.error().message};
-    uploaded.emplace(key, i);
-    out.handles.push_back(*handle);
-    out.bounds.push_back(mesh->bounds());
-  }
-  return out;
+    const scene::Scene& scene, const renderer::MeshImportOptions& import) {
+  auto meshes = buildBodyMeshes(scene, import);
+  if (!meshes) return meshes.error();
+  return uploadSceneMeshes(upload, *meshes);
 }
 
 }  // namespace dqanim::preview

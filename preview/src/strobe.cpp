@@ -7,8 +7,9 @@
 namespace dqanim::preview {
 
 Result<image::Image> renderStrobe(const scene::Scene& scene, const scene::SceneMotion& motion,
-                                  int count, renderer::GlBackend backend) {
-  auto gl = createSceneGl(scene, backend);
+                                  int count, renderer::GlBackend backend,
+                                  const renderer::MeshImportOptions& import) {
+  auto gl = createSceneGl(scene, backend, import);
   if (!gl) return gl.error();
   const SceneView view(scene, motion, gl->meshes.handles, gl->meshes.bounds,
                        static_cast<double>(scene.output.width) / scene.output.height);

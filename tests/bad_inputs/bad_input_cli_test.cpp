@@ -5,10 +5,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bad_inputs/bad_input_corpus.hpp"
@@ -29,6 +33,32 @@ std::set<std::string> listing(const fs::path& root) {
     names.insert(entry.path().lexically_relative(root).string());
   }
   return names;
+}
+
+/// A case still running after this long is a hang: it is killed and fails.
+constexpr double kCaseTimeLimitSeconds = 60;
+/// A case's address-space limit: a runaway allocation fails the case instead of taking the
+/// machine. dqanim's own limits are far below it; its mesh-import child has its own 4 GiB.
+constexpr std::uint64_t kCaseMemoryLimitBytes = std::uint64_t{8} << 30;
+
+/// `program` as execve() needs it: as given when it has a '/', else the first match on PATH.
+fs::path findProgram(const std::string& program) {
+  if (program.find('/') != std::string::npos) return program;
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path != nullptr ? path : "/usr/bin:/bin");
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const fs::path candidate = fs::path(dir) / program;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return program;
+}
+
+std::vector<std::string> words(const std::string& line,
+                               const std::function<std::string(std::string)>& substitute) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string word; in >> word;) out.push_back(substitute(word));
+  return out;
 }
 
 struct CaseId {
@@ -66,8 +96,9 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
       fs::temp_directory_path() /
       ("dqanim_bad_input_" + std::to_string(::getpid()) + "_" + id.folder + "_" + id.name);
   fs::remove_all(scratch);
-  const fs::path cwd = scratch / "cwd";
+  const fs::path cwd = scratch / "cwd", gen = scratch / "gen";
   fs::create_directories(cwd);
+  fs::create_directories(gen);
   fs::create_directory_symlink(kSourceDir / "tests", cwd / "tests");
 
   const auto substitute = [&](std::string s) {
@@ -76,17 +107,30 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
                      (fs::path("tests") / "bad_inputs" / id.folder / c.input->filename()).string());
     }
     s = replaceAll(s, "{tmp}", cwd.string());
+    s = replaceAll(s, "{gen}", gen.string());
     // The folder as the command sees it (through the scratch directory's link).
     return replaceAll(s, "{dir}", (cwd / "tests" / "bad_inputs" / id.folder).string());
   };
-  std::vector<std::string> args;
-  std::istringstream words(c.args.value_or(command.args));
-  for (std::string word; words >> word;) args.push_back(substitute(word));
+  const std::vector<std::string> args = words(c.args.value_or(command.args), substitute);
   ASSERT_FALSE(args.empty());
   ASSERT_TRUE(c.input || c.args) << id.name << ": neither an input file nor an args line";
+  if (c.setup) {
+    const std::vector<std::string> setup = words(*c.setup, substitute);
+    ASSERT_FALSE(setup.empty());
+    const CliRun made =
+        runProgram(findProgram(setup[0]), std::vector<std::string>(setup.begin() + 1, setup.end()),
+                   {.cwd = cwd, .time_limit_s = kCaseTimeLimitSeconds});
+    ASSERT_EQ(made.exit_code, 0) << "setup: " << made.err;
+    ASSERT_EQ(listing(cwd), std::set<std::string>{"tests"}) << "setup wrote outside {gen}";
+  }
 
   const std::set<std::string> corpus_before = listing(folder);
-  const CliRun run = runCli(args, {.cwd = cwd});
+  const RunOptions limits{.cwd = cwd,
+                          .time_limit_s = kCaseTimeLimitSeconds,
+                          .memory_limit_bytes = kCaseMemoryLimitBytes};
+  const CliRun run = runCli(args, limits);
+  ASSERT_FALSE(run.timed_out) << id.name << ": still running after " << kCaseTimeLimitSeconds
+                              << " s (a hang)";
 
   std::string expected_err = substitute(c.message) + "\n";
   const std::string prefix = c.prefix.value_or(command.prefix);
@@ -127,6 +171,7 @@ TEST(BadInputCorpus, EveryInputFileHasItsExpectationAndEveryFolderIsCovered) {
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "factor"));
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "diff"));
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "scene"));
+  EXPECT_TRUE(readBadInputCommand(kCorpusDir / "mesh"));
 }
 
 }  // namespace

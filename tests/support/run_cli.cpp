@@ -3,13 +3,17 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <stdexcept>
+
+#include "dqanim/common/sanitizers.hpp"
 
 extern char** environ;
 
@@ -89,10 +93,27 @@ RunningProgram::~RunningProgram() {
 
 CliRun RunningProgram::finish() {
   if (finished_) return *finished_;
-  if (collector_.joinable()) collector_.join();
   int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+  if (time_limit_s_ > 0) {
+    // Wait before joining the collector: a hanging process keeps its pipes open.
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(time_limit_s_);
+    pid_t done = 0;
+    while ((done = ::waitpid(pid_, &status, WNOHANG)) == 0 &&
+           std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (done == 0) {
+      ::kill(pid_, SIGKILL);
+      run_.timed_out = true;
+      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      }
+    }
+  } else {
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
   }
+  if (collector_.joinable()) collector_.join();
   run_.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   finished_ = run_;
   return run_;
@@ -110,6 +131,7 @@ std::unique_ptr<RunningProgram> startProgram(const std::filesystem::path& progra
   std::vector<std::string> env_strings = environment(options.env);
   std::vector<char*> argv = pointers(argv_strings), envp = pointers(env_strings);
   const std::string cwd = options.cwd.string();
+  const rlim_t memory_limit = kSanitizerShadowMemory ? 0 : options.memory_limit_bytes;
   int in[2], out[2], err[2];
   makePipe(in);
   makePipe(out);
@@ -123,6 +145,10 @@ std::unique_ptr<RunningProgram> startProgram(const std::filesystem::path& progra
       ::_exit(127);
     }
     std::signal(SIGPIPE, SIG_DFL);
+    if (memory_limit != 0) {
+      const rlimit limit{memory_limit, memory_limit};
+      if (::setrlimit(RLIMIT_AS, &limit) != 0) ::_exit(127);
+    }
     ::execve(argv[0], argv.data(), envp.data());
     ::_exit(127);
   }
@@ -138,6 +164,7 @@ std::unique_ptr<RunningProgram> startProgram(const std::filesystem::path& progra
   }
   ::fcntl(in[1], F_SETFL, O_NONBLOCK);
   started->pid_ = pid;
+  started->time_limit_s_ = options.time_limit_s;
   started->collector_ =
       std::thread(collect, in[1], out[0], err[0], options.stdin_text, std::ref(started->run_));
   return started;

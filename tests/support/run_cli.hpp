@@ -6,6 +6,7 @@
 
 #include <sys/types.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -20,6 +21,9 @@ struct CliRun {
   /// The exit status, or 128 + the signal number when a signal ended the process (as shells
   /// report it); 127 when the program could not be started.
   int exit_code = -1;
+  /// Whether the process was killed for running past RunOptions::time_limit_s (exit_code is then
+  /// 128 + SIGKILL).
+  bool timed_out = false;
   std::string out;  ///< everything written to standard output
   std::string err;  ///< everything written to standard error
 };
@@ -34,6 +38,13 @@ struct RunOptions {
   std::string stdin_text{};
   /// Changes to the test's environment: "NAME=VALUE" sets NAME, "NAME" alone removes it.
   std::vector<std::string> env{};
+  /// Wall-clock seconds after which the process is killed (SIGKILL) and CliRun::timed_out set, so
+  /// that a hang fails fast; 0: no limit.
+  double time_limit_s = 0;
+  /// The process's address-space limit (RLIMIT_AS) in bytes, so that runaway memory fails fast
+  /// instead of taking the machine; 0: the test's own. Not applied in AddressSanitizer builds,
+  /// whose shadow memory needs terabytes of address space.
+  std::uint64_t memory_limit_bytes = 0;
 };
 
 /// A process started by startProgram(), its output collected in the background (so that it never
@@ -57,6 +68,7 @@ class RunningProgram {
   RunningProgram() = default;
 
   pid_t pid_ = -1;
+  double time_limit_s_ = 0;
   std::thread collector_;
   CliRun run_;
   std::optional<CliRun> finished_;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
 #include "dqanim/image/png.hpp"
@@ -126,6 +127,7 @@ preview::RenderJobOptions jobOptions(const RenderArguments& args, const fs::path
   options.png = args.png == "small" ? image::PngCompressor::kZlib : image::PngCompressor::kRuns;
   options.jobs = args.jobs;
   options.backend = backend;
+  options.mesh_import = isolatedMeshImport();
   return options;
 }
 

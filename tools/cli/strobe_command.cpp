@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/strobe.hpp"
@@ -55,7 +56,7 @@ int runStrobe(const StrobeArguments& args) {
       args.output.empty() ? fs::path("out") / (input->stem + "_strobe.png") : fs::path(args.output);
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return kExitBadInput;
-  auto image = preview::renderStrobe(s, *motion, args.count, *backend);
+  auto image = preview::renderStrobe(s, *motion, args.count, *backend, isolatedMeshImport());
   if (!image) return reportSceneError(*input, image.error());
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);

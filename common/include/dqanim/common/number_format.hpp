@@ -8,6 +8,7 @@
 /// digits in the same layout (formatShortest() mirrors it, so a number in a message reads as in
 /// the JSON output) and which writes NaN and ±∞ as null, JSON having neither.
 
+#include <cstdint>
 #include <string>
 
 namespace dqanim {
@@ -28,5 +29,9 @@ std::string formatShortest(double x);
 /// ±∞ are "nan", "inf", "-inf". For figures a reader compares (errors, measures, tolerances),
 /// where all digits of a double would be noise. Precondition: 1 ≤ digits ≤ 17 (asserted).
 std::string formatSignificant(double x, int digits);
+
+/// A size in bytes for messages: in the largest binary unit that divides it ("2 GiB", "64 MiB",
+/// "16 KiB"), else with one decimal in GiB or MiB ("3.7 GiB"), else in bytes ("1000 bytes").
+std::string formatByteSize(std::uint64_t bytes);
 
 }  // namespace dqanim

@@ -39,6 +39,7 @@
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
+#include "dqanim/renderer/mesh_loader.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/frame_range.hpp"
 #include "dqanim/scene/scene_file.hpp"
@@ -68,6 +69,9 @@ struct RenderJobOptions {
   int jobs = 0;
   renderer::GlBackend backend = renderer::GlBackend::kAuto;
   renderer::Antialiasing antialiasing = renderer::Antialiasing::kSupersample;
+  /// How mesh files are imported (in this process by default; the command line isolates them in a
+  /// child process: renderer/mesh_loader.hpp).
+  renderer::MeshImportOptions mesh_import;
 };
 
 /// What a run may be told and asked while it runs; each is optional.

@@ -26,10 +26,12 @@ struct SceneGl {
   BodyMeshes meshes;
 };
 
-/// Creates the renderer (renderer::Renderer::create() with scene.output's width, height and
-/// samples) and uploads the bodies' meshes. Errors: see the file comment.
+/// Builds the bodies' meshes (buildBodyMeshes() with `import`), then creates the renderer
+/// (renderer::Renderer::create() with scene.output's width, height and samples) and uploads them:
+/// a bad mesh is refused before any GL starts. Errors: see the file comment.
 Result<SceneGl> createSceneGl(const scene::Scene& scene,
-                              renderer::GlBackend backend = renderer::GlBackend::kAuto);
+                              renderer::GlBackend backend = renderer::GlBackend::kAuto,
+                              const renderer::MeshImportOptions& import = {});
 
 /// How createScenePool() sets up its pool (the size and samples are the scene's).
 struct ScenePoolOptions {
@@ -39,6 +41,8 @@ struct ScenePoolOptions {
   int renderers = 0;
   /// renderer::RenderPoolOptions::after_render (e.g. PNG encoding on the renderers' threads).
   std::function<Result<void>(renderer::RenderedFrame&)> after_render;
+  /// How mesh files are imported (in this process by default; see renderer/mesh_loader.hpp).
+  renderer::MeshImportOptions mesh_import;
 };
 
 /// A pool of renderers (renderer/render_pool.hpp) with every body's mesh uploaded to each.
