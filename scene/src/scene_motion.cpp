@@ -2,6 +2,7 @@
 #include "dqanim/scene/scene_motion.hpp"
 
 #include <cmath>
+#include <optional>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -46,50 +47,94 @@ Result<std::shared_ptr<const PolynomialMotion>> PolynomialMotion::create(
   const DualQuaternionPolynomiald p = given_factors
                                           ? DualQuaternionPolynomiald::fromLinearFactors(values)
                                           : DualQuaternionPolynomiald(values);
-  const MotionPolynomialAnalysis<double> analysis = analyzeMotionPolynomial(p);
-  if (analysis.status != MotionPolynomialStatus::kFactorizable) {
+  if (given_factors && !p.allFinite()) {
     return Error{
-        (analysis.status == MotionPolynomialStatus::kNotMotionPolynomial
-             ? std::string("not a motion polynomial: ")
-             : std::string("the motion polynomial has no factorization into rotations: ")) +
-        analysis.reason};
+        "the product (t - H1)...(t - Hn) of the factors has coefficients beyond the range of "
+        "double"};
+  }
+  // The analysis normalises P (zero leading coefficients dropped, powers of two that keep the
+  // motion): the same function and the same refusals as `dqanim factor`.
+  const MotionPolynomialAnalysis<double> analysis = analyzeMotionPolynomial(p);
+  switch (analysis.status) {
+    case MotionPolynomialStatus::kFactorizable:
+      break;
+    case MotionPolynomialStatus::kNotMotionPolynomial:
+      return Error{"not a motion polynomial: " + analysis.reason};
+    case MotionPolynomialStatus::kNotGeneric:
+      return Error{"the motion polynomial has no factorization into rotations: " + analysis.reason};
+    case MotionPolynomialStatus::kOutOfRange:
+      return Error{"the motion polynomial cannot be analysed in double precision: " +
+                   analysis.reason};
   }
   std::vector<DualQuaterniond> factors;
+  double backward_error = 0.0;
   if (given_factors && !spec.order) {
     factors = values;
   } else {
+    // The index-th order directly (no enumeration of the orders before it, whatever the index).
     const std::size_t index = spec.order ? static_cast<std::size_t>(*spec.order) : 0;
-    const std::vector<Factorization<double>> all = factorizeAll(analysis, index + 1);
-    if (index >= all.size()) {
+    const std::optional<std::vector<int>> order = orderAtIndex(analysis, index);
+    if (!order) {
       return Error{"'order' " + std::to_string(index) + " does not exist: the polynomial has " +
                    std::to_string(analysis.orderingCount()) + " factorizations (0 to " +
                    std::to_string(analysis.orderingCount() - 1) + ")"};
     }
-    factors = all[index].factors;
+    Result<Factorization<double>> f = factorizeInOrder(analysis, *order);
+    if (!f) return f.error();
+    backward_error = f->backward_error;
+    factors = std::move(f)->factors;
+  }
+  // The joint axes need finite rotation quaternions (a non-zero vector part); a polynomial too
+  // badly conditioned for double (a root cluster the analysis could not resolve, overflow in a
+  // step) leaves none. The motion itself needs no factors: without a linkage they are dropped.
+  bool usable = std::isfinite(backward_error);
+  for (const DualQuaterniond& h : factors) {
+    usable = usable && h.coefficients().allFinite() && h.primal().vec().cwiseAbs().maxCoeff() > 0.0;
+  }
+  if (!usable) {
+    if (spec.linkage) {
+      return Error{
+          "the factorization for the linkage failed numerically (the polynomial is too badly "
+          "conditioned for double precision)"};
+    }
+    factors.clear();
   }
   const double span = time.end - time.start;
   const double period = span > 0 ? span : 1.0;
-  MotionPolynomialMotion motion(p, MotionPolynomialMotion::Parametrization::kWholeMotion, period);
-  return std::shared_ptr<const PolynomialMotion>(
-      new PolynomialMotion(std::move(motion), std::move(factors), spec, time));
+  MotionPolynomialMotion motion(analysis.normalized.polynomial,
+                                MotionPolynomialMotion::Parametrization::kWholeMotion, period);
+  return std::shared_ptr<const PolynomialMotion>(new PolynomialMotion(
+      std::move(motion), std::move(factors), analysis.parameterExponent(), spec, time));
 }
 
 PolynomialMotion::PolynomialMotion(MotionPolynomialMotion motion,
-                                   std::vector<DualQuaterniond> factors,
+                                   std::vector<DualQuaterniond> factors, int parameter_exponent,
                                    const MotionPolynomialSpec& spec, const TimeRange& time)
     : motion_(std::move(motion)),
       factors_(std::move(factors)),
       leading_pose_(motion_.poseAtInfinity()),
       full_(spec.full),
-      parameter_start_(spec.parameter_start),
-      parameter_end_(spec.parameter_end),
+      parameter_start_(std::ldexp(spec.parameter_start, -parameter_exponent)),
+      parameter_end_(std::ldexp(spec.parameter_end, -parameter_exponent)),
       time_start_(time.start),
       time_span_(time.end - time.start),
-      linkage_(spec.linkage) {}
+      linkage_(spec.linkage) {
+  // K_i = H_i / 2^σ: the factors of the motion's polynomial, whose parameter is u = t / 2^σ.
+  for (const DualQuaterniond& h : factors_) {
+    scaled_factors_.push_back(scaledByPowerOfTwo(h, -parameter_exponent));
+  }
+}
 
 std::pair<double, double> PolynomialMotion::homogeneousParameter(double time) const {
   const double u = time_span_ > 0 ? (time - time_start_) / time_span_ : 0.0;
-  if (!full_) return {std::lerp(parameter_start_, parameter_end_, u), 1.0};
+  if (!full_) {
+    // (t, 1), scaled by a power of two for |t| > 1 so that a − b K cannot overflow.
+    const double t = std::lerp(parameter_start_, parameter_end_, u);
+    if (!std::isfinite(t)) return {1.0, 0.0};  // t = ∞
+    if (std::abs(t) <= 1.0) return {t, 1.0};
+    const int k = std::ilogb(t) + 1;
+    return {std::ldexp(t, -k), std::ldexp(1.0, -k)};
+  }
   // MotionPolynomialMotion's sweep: (a, b) = (c sin πs − r cos πs, sin πs).
   const double pi = 3.14159265358979323846;
   return {motion_.center() * std::sin(pi * u) - motion_.radius() * std::cos(pi * u),
@@ -105,11 +150,11 @@ DualQuaterniond PolynomialMotion::poseAt(double time) const {
 std::vector<DualQuaterniond> PolynomialMotion::linkPoses(double time) const {
   const auto [a, b] = homogeneousParameter(time);
   std::vector<DualQuaterniond> poses{leading_pose_};
-  for (const DualQuaterniond& h : factors_) {
-    // a − b H: the linear factor (t − H) times b, the same pose.
+  for (const DualQuaterniond& k : scaled_factors_) {
+    // a − b K: the linear factor (u − K) times b, the same pose (u = t / 2^σ, K = H / 2^σ).
     const DualQuaterniond factor =
-        DualQuaterniond(Quaterniond::real(a), Quaterniond::zero()) - h * b;
-    poses.push_back((poses.back() * factor.normalized()).normalized());
+        DualQuaterniond(Quaterniond::real(a), Quaterniond::zero()) - k * b;
+    poses.push_back((poses.back() * MotionPolynomialMotion::unitPose(factor)).normalized());
   }
   return poses;
 }
@@ -117,8 +162,9 @@ std::vector<DualQuaterniond> PolynomialMotion::linkPoses(double time) const {
 std::vector<Line<double>> PolynomialMotion::jointAxes(double time) const {
   const std::vector<DualQuaterniond> links = linkPoses(time);
   std::vector<Line<double>> axes;
-  for (std::size_t i = 0; i < factors_.size(); ++i) {
-    axes.push_back(rotationAxis(factors_[i]).transformed(links[i]));
+  for (std::size_t i = 0; i < scaled_factors_.size(); ++i) {
+    // The axis of K_i is that of H_i (direction and moment are divided by |vector part|).
+    axes.push_back(rotationAxis(scaled_factors_[i]).transformed(links[i]));
   }
   return axes;
 }

@@ -48,3 +48,10 @@ target_compile_definitions(polynomial_cli_test PRIVATE
   DQANIM_BINARY="$<TARGET_FILE:dqanim>"
   DQANIM_POLYNOMIAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/polynomial/data")
 add_dependencies(polynomial_cli_test dqanim)
+
+# The polynomial entry points under stress (the numerics of tests/stress/polynomial_stress_test.cpp
+# through `dqanim factor` in process and through scenes; here because it includes the CLI).
+dqanim_add_test(polynomial_entry_stress_test
+  SOURCES polynomial_entry_stress_test.cpp
+  LIBS dqanim::cli dqanim::scene nlohmann_json::nlohmann_json
+  LABELS stress)

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -168,6 +170,79 @@ TEST(FactorCli, NotGenericExits3AndNamesTheRealFactor) {
   EXPECT_EQ(r.out, "");
   EXPECT_NE(r.err.find("not generic"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the primal part has the real factor t^2 + 1"), std::string::npos) << r.err;
+}
+
+const std::string kExample624 =
+    R"({"coefficients": [[-1,1,0,2,-2,0,-1,-1], [-1,1,-1,-2,0,-1,1,-2], [1,0,0,0,0,0,0,0]]})";
+
+/// Example 6.24 with every number followed by `exponent` ("e300": each multiplied by 1e300).
+std::string example624Times(const std::string& exponent) {
+  std::string out;
+  for (std::size_t i = 0; i < kExample624.size(); ++i) {
+    out += kExample624[i];
+    const bool digit = std::isdigit(static_cast<unsigned char>(kExample624[i]));
+    if (digit && !std::isdigit(static_cast<unsigned char>(kExample624[i + 1]))) out += exponent;
+  }
+  return out;
+}
+
+// Was: "dqanim::normPolynomialQuadraticFactors(): odd root count" (abort): t² + 1e310 overflows.
+TEST(FactorCli, RegressionTPlus1e155iIsFactoredAsARotationAboutI) {
+  const CliRun r = runFactor("-", R"({"coefficients": [[0,1e155,0,0,0,0,0,0],[1,0,0,0,0,0,0,0]]})");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["factorizations"][0]["factors"][0],
+            nlohmann::json::array({0.0, -1e155, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0}));
+  // The norm polynomial is reported in u = t / 2^515 (t² + 1e310 is beyond double).
+  EXPECT_EQ(j["parameter_scale"].get<double>(), std::ldexp(1.0, 515));
+  EXPECT_EQ(j["norm_polynomial"].size(), 3u);
+  EXPECT_NE(runFactor(kExample).out.find("\"parameter_scale\": 1.0,"), std::string::npos)
+      << "ordinary inputs keep parameter_scale 1";
+}
+
+// Was: × 1e300 exited 3 ("the real factor t") and × 1e-300 exited 2 ("a zero primal part").
+TEST(FactorCli, RegressionExample624TimesHugeOrTinyConstantsGivesTheSameFactorizations) {
+  const nlohmann::json expected = nlohmann::json::parse(runFactor("-", kExample624).out);
+  for (const std::string exponent : {"e300", "e-300", "e150"}) {
+    const CliRun r = runFactor("-", example624Times(exponent));
+    ASSERT_EQ(r.exit_code, 0) << exponent << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["factorizations"].size(), 2u) << exponent;
+    for (std::size_t k = 0; k < 2; ++k) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        for (std::size_t c = 0; c < 8; ++c) {
+          EXPECT_NEAR(j["factorizations"][k]["factors"][i][c].get<double>(),
+                      expected["factorizations"][k]["factors"][i][c].get<double>(), 1e-14)
+              << exponent;
+        }
+      }
+    }
+  }
+}
+
+// Was: the zero leading coefficient was dropped here but aborted a scene (now one function).
+TEST(FactorCli, RegressionZeroLeadingCoefficientsAreDroppedLikeInScenes) {
+  const CliRun r = runFactor(
+      "-", R"({"coefficients": [[-1,1,0,2,-2,0,-1,-1], [-1,1,-1,-2,0,-1,1,-2], [1,0,0,0,0,0,0,0],
+                               [0,0,0,0,0,0,0,0]]})");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, runFactor("-", kExample624).out);
+}
+
+// Was: exit 1 without a message.
+TEST(FactorCli, RegressionWritingToAFullStdoutIsReported) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("dqanim_factor_cli_full_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto err = dir / "err.txt";
+  const std::string command = std::string("'") + DQANIM_BINARY + "' factor " + kExample +
+                              " >/dev/full 2>'" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  EXPECT_EQ(slurp(err), "dqanim: writing to standard output failed: No space left on device\n");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(FactorCli, HelpTeachesFormatKeysAndExitCodes) {

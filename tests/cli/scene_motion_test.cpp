@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
 #include "dqanim/kinematics/helix.hpp"
 #include "dqanim/kinematics/keyframe_track.hpp"
 #include "dqanim/scene/scene_parser.hpp"
@@ -134,6 +139,127 @@ TEST(SceneMotionTest, MotionPolynomialLinkageEndsAtThePose) {
   ASSERT_FALSE(m.ok());
   EXPECT_EQ(m.error().message.rfind("/bodies/1/motion: not a motion polynomial", 0), 0u)
       << m.error().message;
+}
+
+/// One body with the given "motion_polynomial" fields (after "type").
+Scene polynomialScene(const std::string& fields) {
+  return parse(R"({"time": {"start": 0, "end": 2}, "bodies": [{"name": "p",
+      "mesh": {"primitive": "cube"}, "motion": {"type": "motion_polynomial", )" +
+               fields + "}}]}");
+}
+
+const char* const kExample624Coefficients =
+    R"([[-1, 1, 0, 2, -2, 0, -1, -1], [-1, 1, -1, -2, 0, -1, 1, -2], [1, 0, 0, 0, 0, 0, 0, 0]])";
+
+/// Example 6.24's coefficients times `factor`, as JSON with round-trip digits.
+std::string example624Times(double factor) {
+  const double c[3][8] = {
+      {-1, 1, 0, 2, -2, 0, -1, -1}, {-1, 1, -1, -2, 0, -1, 1, -2}, {1, 0, 0, 0, 0, 0, 0, 0}};
+  std::string out = "[";
+  for (int i = 0; i < 3; ++i) {
+    out += i ? ", [" : "[";
+    for (int k = 0; k < 8; ++k) {
+      char number[32];
+      std::snprintf(number, sizeof number, "%.17g", c[i][k] * factor);
+      out += (k ? ", " : "") + std::string(number);
+    }
+    out += "]";
+  }
+  return out + "]";
+}
+
+/// Every world pose, link pose and joint axis at a few times is finite; returns the poses.
+std::vector<DualQuaterniond> finitePoses(const SceneMotion& m) {
+  std::vector<DualQuaterniond> poses;
+  for (double t : {0.0, 0.3, 1.0, 1.7, 2.0}) {
+    const DualQuaterniond pose = m.worldPoses(t)[0];
+    EXPECT_TRUE(pose.coefficients().allFinite()) << t;
+    EXPECT_TRUE(pose.isUnit(1e-12)) << t;
+    poses.push_back(pose);
+    if (const PolynomialMotion* p = m.polynomialMotion(0); p != nullptr && p->linkage()) {
+      EXPECT_TRUE(p->linkPoses(t).back().isSamePose(pose, 1e-9)) << t;
+      for (const Line<double>& axis : p->jointAxes(t)) {
+        EXPECT_TRUE(axis.direction.allFinite() && axis.moment.allFinite()) << t;
+      }
+    }
+  }
+  return poses;
+}
+
+// Was: "dqanim::MotionPolynomialMotion::MotionPolynomialMotion(): the leading coefficient is not
+// invertible" (abort): `factor` dropped a zero leading coefficient, the scene did not.
+TEST(SceneMotionTest, RegressionZeroLeadingCoefficientIsDroppedAsByFactor) {
+  const std::string padded = std::string(kExample624Coefficients);
+  const std::string with_zero =
+      padded.substr(0, padded.size() - 1) + ", [0, 0, 0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0, 0, 0]]";
+  auto plain = SceneMotion::build(polynomialScene(std::string("\"coefficients\": ") +
+                                                  kExample624Coefficients + ", \"linkage\": true"));
+  auto zero =
+      SceneMotion::build(polynomialScene("\"coefficients\": " + with_zero + ", \"linkage\": true"));
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  ASSERT_TRUE(zero.ok()) << zero.error().message;
+  const std::vector<DualQuaterniond> a = finitePoses(*plain), b = finitePoses(*zero);
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].coefficients(), b[i].coefficients());
+}
+
+// Was: "order" k enumerated the first k + 1 factorizations: 2147483647 with 13 factors threw
+// std::bad_alloc, 2000000 took 28 s and 2.3 GB.
+TEST(SceneMotionTest, RegressionAHugeOrderIsDecodedNotEnumerated) {
+  // H_k = k/8 + i + (k/4) j + 0.5 k about an axis through (0, k/8, 0): distinct quadratic
+  // factors, every number exact in binary (so the product is on the Study quadric to rounding).
+  std::string factors = "[";
+  for (int k = 0; k < 13; ++k) {
+    const double a = k / 8.0;
+    const double h[8] = {a, 1.0, k / 4.0, 0.5, 0.0, a * 0.5, 0.0, -a};  // d = (0, a, 0) × h
+    factors += k ? ", [" : "[";
+    for (int c = 0; c < 8; ++c) factors += (c ? ", " : "") + std::to_string(h[c]);
+    factors += "]";
+  }
+  factors += "]";
+  for (const char* order : {"2147483647", "2000000", "0"}) {
+    auto m = SceneMotion::build(polynomialScene("\"factors\": " + factors +
+                                                ", \"order\": " + order + ", \"linkage\": true"));
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    ASSERT_EQ(m->polynomialMotion(0)->factors().size(), 13u);
+    finitePoses(*m);
+  }
+}
+
+// Was: aborts in the root finder ("odd root count") for coefficients whose squares overflow.
+TEST(SceneMotionTest, RegressionHugeAndTinyPolynomialsMoveAsTheirUnscaledSelves) {
+  // t + 2^515 i: a rotation about i, whatever the size of the number.
+  auto huge = SceneMotion::build(polynomialScene(
+      R"("coefficients": [[0, 1e155, 0, 0, 0, 0, 0, 0], [1, 0, 0, 0, 0, 0, 0, 0]], "linkage": true)"));
+  ASSERT_TRUE(huge.ok()) << huge.error().message;
+  for (const DualQuaterniond& pose : finitePoses(*huge)) {
+    EXPECT_LT(pose.translation().norm(), 1e-12);
+    EXPECT_LT(std::abs(pose.primal().y()) + std::abs(pose.primal().z()), 1e-12);
+  }
+  EXPECT_EQ(huge->polynomialMotion(0)->factors()[0].coefficients()[1], -1e155);
+  // A power of two times Example 6.24 is the same motion, to the last digit.
+  auto plain = SceneMotion::build(
+      polynomialScene(std::string("\"coefficients\": ") + kExample624Coefficients));
+  auto tiny = SceneMotion::build(
+      polynomialScene("\"coefficients\": " + example624Times(std::ldexp(1.0, -1000))));
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  ASSERT_TRUE(tiny.ok()) << tiny.error().message;
+  const std::vector<DualQuaterniond> a = finitePoses(*plain), b = finitePoses(*tiny);
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].coefficients(), b[i].coefficients());
+  // A parameter range far beyond where P(t) is representable.
+  auto wide = SceneMotion::build(
+      polynomialScene(std::string("\"coefficients\": ") + kExample624Coefficients +
+                      R"(, "parameter": [-1e300, 1e300], "linkage": true)"));
+  ASSERT_TRUE(wide.ok()) << wide.error().message;
+  finitePoses(*wide);
+}
+
+TEST(SceneMotionTest, FactorsWhoseProductOverflowsAreRefused) {
+  auto m = SceneMotion::build(polynomialScene(
+      R"("factors": [[0, 1e200, 0, 0, 0, 0, 0, 0], [0, 0, 1e200, 0, 0, 0, 0, 0]])"));
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().message,
+            "/bodies/0/motion: the product (t - H1)...(t - Hn) of the factors has coefficients "
+            "beyond the range of double");
 }
 
 TEST(SceneMotionTest, MotionErrorsNameTheBody) {

@@ -4,6 +4,7 @@ dqanim_add_test(polynomial_test
     factorization_test.cpp
     linkage_test.cpp
     motion_polynomial_motion_test.cpp
+    normalization_test.cpp
     real_polynomial_test.cpp
   LIBS dqanim::kinematics
   LABELS polynomial)

@@ -156,6 +156,60 @@ TEST(Factorization, LimitReturnsTheFirstOrderings) {
   EXPECT_TRUE(factorizeAll(a, 0).empty());
 }
 
+TEST(Factorization, OrderAtIndexIsTheEnumerationsOrderWithoutEnumerating) {
+  SeededRandom random(7);
+  const auto a = analyzeMotionPolynomial(
+      DualQuaternionPolynomiald::fromLinearFactors(test::randomRotationQuaternions(random, 4)));
+  ASSERT_EQ(a.status, MotionPolynomialStatus::kFactorizable);
+  const auto all = factorizeAll(a);
+  ASSERT_EQ(all.size(), 24u);
+  for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(orderAtIndex(a, i).value(), all[i].order);
+  EXPECT_FALSE(orderAtIndex(a, all.size()).has_value());
+  // Only the multiplicities decide the enumeration: {2, 1, 3} against the lexicographic
+  // permutations of the multiset (std::next_permutation), 6!/(2! 1! 3!) = 60 of them.
+  MotionPolynomialAnalysis<double> m;
+  m.monic = DualQuaternionPolynomiald(std::vector<DualQuaterniond>(7, DualQuaterniond()));
+  for (int k : {2, 1, 3}) {
+    QuadraticFactor<double> q;
+    q.multiplicity = k;
+    m.factors.quadratics.push_back(q);
+  }
+  std::vector<int> permutation = {0, 0, 1, 2, 2, 2};
+  std::size_t index = 0;
+  do {
+    EXPECT_EQ(orderAtIndex(m, index).value(), permutation) << "index " << index;
+    ++index;
+  } while (std::next_permutation(permutation.begin(), permutation.end()));
+  EXPECT_EQ(index, 60u);
+  EXPECT_EQ(m.orderingCount(), 60u);
+  EXPECT_FALSE(orderAtIndex(m, 60).has_value());
+}
+
+// Was: a scene's "order" k computed the first k + 1 factorizations (and reserved room for them):
+// 2147483647 with 13 factors threw bad_alloc, 2·10⁶ took 28 s and 2.3 GB.
+TEST(Factorization, RegressionAHugeOrderIndexIsDecodedNotEnumerated) {
+  MotionPolynomialAnalysis<double> m;
+  m.monic = DualQuaternionPolynomiald(std::vector<DualQuaterniond>(14, DualQuaterniond()));
+  m.factors.quadratics.resize(13);
+  for (std::size_t index :
+       {std::size_t{0}, std::size_t{2000000}, std::size_t{2147483647}, std::size_t{6227020799}}) {
+    const std::vector<int> order = orderAtIndex(m, index).value();
+    ASSERT_EQ(order.size(), 13u);
+    // The order's Lehmer code read as a factorial-base number is the index.
+    std::vector<int> remaining(13);
+    std::iota(remaining.begin(), remaining.end(), 0);
+    std::size_t decoded = 0;
+    for (std::size_t position = 0; position < order.size(); ++position) {
+      const auto it = std::find(remaining.begin(), remaining.end(), order[position]);
+      ASSERT_NE(it, remaining.end());
+      decoded = decoded * (13 - position) + static_cast<std::size_t>(it - remaining.begin());
+      remaining.erase(it);
+    }
+    EXPECT_EQ(decoded, index);
+  }
+  EXPECT_FALSE(orderAtIndex(m, 6227020800).has_value());  // 13!
+}
+
 TEST(Factorization, InOrderRejectsBadOrders) {
   const auto a = analyzeMotionPolynomial(test::example624());
   EXPECT_EQ(

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "polynomial/polynomial_test_support.hpp"
 #include "support/kinematics_matchers.hpp"
@@ -61,6 +62,24 @@ TEST(MotionPolynomialMotion, SweepCoversTheWholeClosedMotionSmoothly) {
                                               .norm());
   }
   EXPECT_LT(largest_jump, 0.2);
+}
+
+// A direct evaluation of P(1e300) overflows and |P1(t)|² of a polynomial of size 2^-600
+// underflows (which aborted in DualQuaternion::normalized()); neither happens now.
+TEST(MotionPolynomialMotion, HugeParametersAndTinyPolynomialsGiveTheirPoses) {
+  const MotionPolynomialMotion motion(test::example624());
+  for (double t : {1e300, -1e300, 1.7e308, 1e200, 1e20}) {
+    const DualQuaterniond pose = motion.poseAtParameter(t);
+    EXPECT_TRUE(pose.coefficients().allFinite()) << t;
+    EXPECT_TRUE(pose.isSamePose(motion.poseAtInfinity(), 1e-12)) << t;
+  }
+  EXPECT_TRUE(motion.poseAtParameter(std::numeric_limits<double>::infinity())
+                  .isSamePose(motion.poseAtInfinity(), 0.0));
+  const MotionPolynomialMotion tiny(test::example624() * std::ldexp(1.0, -600));
+  for (double t : {-2.0, 0.0, 0.5, 3.0, 1e30}) {
+    EXPECT_TRUE(tiny.poseAtParameter(t).isSamePose(motion.poseAtParameter(t), 0.0)) << t;
+  }
+  EXPECT_TRUE(tiny.poseAtInfinity().isSamePose(DualQuaterniond(), 0.0));
 }
 
 TEST(MotionPolynomialMotionDeathTest, ZeroPeriodIsRefused) {

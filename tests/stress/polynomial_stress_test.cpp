@@ -56,6 +56,16 @@ long double trueBackwardError(const DualQuaternionPolynomiald& monic,
   return error / scale;
 }
 
+/// The backward error as factorization.hpp defines it: of the factors K_i = H_i / 2^σ against the
+/// monic polynomial in the analysis's parameter u = t / 2^σ (σ = 0: the monic P and the H_i).
+long double trueBackwardError(const MotionPolynomialAnalysis<double>& analysis,
+                              const std::vector<DQ>& factors) {
+  std::vector<DQ> scaled;
+  for (const DQ& h : factors)
+    scaled.push_back(scaledByPowerOfTwo(h, -analysis.parameterExponent()));
+  return trueBackwardError(analysis.scaled, scaled);
+}
+
 /// The distance of computed factors H_1..H_n from the exact ones (largest coefficient error).
 double forwardError(const std::vector<DQ>& computed, const std::vector<DQ>& exact) {
   double e = 0;
@@ -90,7 +100,7 @@ Outcome factorAndCheck(const std::vector<DQ>& exact, const std::string& what) {
   double best = std::numeric_limits<double>::infinity();
   for (const Factorization<double>& f : all) {
     EXPECT_TRUE(std::isfinite(f.backward_error)) << what;
-    const long double truth = trueBackwardError(analysis.monic, f.factors);
+    const long double truth = trueBackwardError(analysis, f.factors);
     // The reported backward error is computed in double: it may miss the true one by rounding in
     // the expansion (a few ulps, relative to it and to the largest coefficient), never by more.
     EXPECT_LE(static_cast<double>(truth), f.backward_error * (1 + 1e-12) + 1e-14)
@@ -188,7 +198,7 @@ TEST(PolynomialStress, RegressionFiftyTwoEqualFactorsDoNotAbortAndAreWarned) {
         analyzeMotionPolynomial(DualQuaternionPolynomiald::fromLinearFactors(exact));
     if (analysis.status != MotionPolynomialStatus::kFactorizable) continue;
     for (const Factorization<double>& f : factorizeAll(analysis, 4)) {
-      const long double truth = trueBackwardError(analysis.monic, f.factors);
+      const long double truth = trueBackwardError(analysis, f.factors);
       const bool warned = !analysis.warnings.empty() || !factorizationWarnings(f).empty();
       EXPECT_TRUE(warned || truth <= 1e-9L) << "n = " << n << ": backward error "
                                             << static_cast<double>(truth) << " without a warning";

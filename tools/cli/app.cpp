@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <new>
 
 #include "cli/commands.hpp"
 
@@ -31,6 +32,11 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? kExitSuccess : kExitBadInput;
+  } catch (const std::bad_alloc& e) {
+    // The commands bound what they allocate from their inputs; this is the last line, so that
+    // running out of memory is a message and exit code 1, not an abort.
+    std::cerr << "dqanim: out of memory: " << e.what() << "\n";
+    return kExitFailure;
   }
   if (app.get_subcommands().empty()) {
     std::cerr << app.help();

@@ -1,7 +1,10 @@
 // `dqanim factor`: every factorization of a motion polynomial into linear rotation factors
 // (thesis §6.2; docs/motion-polynomials.md).
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -21,6 +24,12 @@ namespace {
 constexpr int kExitNotGeneric = 3;
 /// The default number of factorizations: all n! up to n = 7, the first 7! = 5040 beyond.
 constexpr std::size_t kDefaultLimit = 5040;
+/// The most factors H_i one run computes, over all its factorizations (--limit N of degree n asks
+/// for N·n). Each factor costs about 1.5 KB between the computation, the JSON tree and its text
+/// (measured: all 40320 factorizations of degree 8, 322560 factors, peak at 473 MB), so 350000
+/// keep a run near 0.5 GB: all 8! factorizations of degree 8 fit, the default 5040 fit at every
+/// degree up to kMaxFactorDegree, and n! (12! ≈ 4.8e8) can no longer exhaust memory.
+constexpr std::size_t kMaxFactorsComputed = 350'000;
 
 constexpr const char* kHelpFooter = R"(Input (a JSON file, or - / nothing for stdin), one of
   {"coefficients": [[w,x,y,z,dw,dx,dy,dz], ...]}   ascending powers, c0 first: P = sum c_i t^i
@@ -51,9 +60,16 @@ By default all n! factorizations for n <= 7, otherwise the first 5040; --limit N
 
 Exit codes: 0 success; 2 unusable input (unreadable file, malformed JSON - the message names the
 JSON location such as /coefficients/2/5 -, a bad --order, or not a motion polynomial: off the Study
-quadric, whose norm polynomial's dual part is printed, or a non-invertible leading coefficient);
-3 a motion polynomial that is not generic and cannot be factored (the message says why, e.g. the
-real factor of its primal part). Errors go to stderr; stdout then stays empty.)";
+quadric, whose norm polynomial's dual part is printed, or a non-invertible leading coefficient;
+coefficients whose sizes put the monic polynomial, its norm polynomial or its roots beyond double
+precision; a --limit asking for more than 350000 factors H_i in all); 1 a failure while running
+(a factorization whose factors overflow, writing the output); 3 a motion polynomial that is not
+generic and cannot be factored (the message says why, e.g. the real factor of its primal part).
+Errors go to stderr; stdout then stays empty.
+Zero leading coefficients are dropped. P and c P (c a real number) give the same output. When the
+roots are much smaller than 1 (below 2^-8) or the norm polynomial would leave the range of double,
+the analysis runs in u = t / parameter_scale (a power of two, 1 otherwise): norm_polynomial and
+quadratic_factors are then in u, monic and the factors always in t.)";
 
 std::string joinNumbers(const std::vector<double>& v) {
   std::ostringstream s;
@@ -118,20 +134,45 @@ int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err
   const MotionPolynomialAnalysis<double> analysis = analyzeMotionPolynomial(input->polynomial);
   switch (analysis.status) {
     case MotionPolynomialStatus::kNotMotionPolynomial:
-      err << "dqanim factor: " << name << ": not a motion polynomial: " << analysis.reason << ".\n"
-          << "dual part of the norm polynomial (ascending): "
-          << joinNumbers(analysis.input_norm.dual.coefficients()) << "\n";
+      err << "dqanim factor: " << name << ": not a motion polynomial: " << analysis.reason << ".\n";
+      if (analysis.parameterExponent() == 0) {
+        err << "dual part of the norm polynomial (ascending): "
+            << joinNumbers(analysis.input_norm.dual.coefficients()) << "\n";
+      } else {
+        // The residual was judged in u, where the coefficients are balanced.
+        const NormalizedMotionPolynomial<double>& n = analysis.normalized;
+        err << "dual part of the norm polynomial of P(2^" << n.parameter_exponent << " u) / 2^"
+            << n.coefficient_exponent + n.polynomial.degree() * n.parameter_exponent
+            << " (ascending in u): " << joinNumbers(analysis.normalized_norm.dual.coefficients())
+            << "\n";
+      }
       return kExitBadInput;
     case MotionPolynomialStatus::kNotGeneric:
       err << "dqanim factor: " << name << ": the motion polynomial is not generic and cannot be "
           << "factored: " << analysis.reason << ".\n";
       return kExitNotGeneric;
+    case MotionPolynomialStatus::kOutOfRange:
+      err << "dqanim factor: " << name
+          << ": cannot be factored in double precision: " << analysis.reason << ".\n";
+      return kExitBadInput;
     case MotionPolynomialStatus::kFactorizable:
       break;
   }
   FactorReport report;
   report.analysis = &analysis;
   report.ordering_count = analysis.orderingCount();
+  const std::size_t limit = options.limit > 0 ? options.limit : kDefaultLimit;
+  const std::size_t per_factorization = static_cast<std::size_t>(std::max(1, analysis.degree()));
+  if (options.order.empty() &&
+      std::min(limit, report.ordering_count) > kMaxFactorsComputed / per_factorization) {
+    const std::size_t most = kMaxFactorsComputed / per_factorization;
+    err << "dqanim factor: --limit: " << limit << " factorizations of this degree-"
+        << analysis.degree() << " polynomial (it has " << report.ordering_count
+        << ") exceed what one run computes: at most " << kMaxFactorsComputed
+        << " factors H_i in all, i.e. " << most << " factorizations; ask for fewer (--limit "
+        << most << " or less) or for one (--order)\n";
+    return kExitBadInput;
+  }
   if (!options.order.empty()) {
     Result<Factorization<double>> f = factorizeInOrder(analysis, options.order);
     if (!f) {
@@ -140,12 +181,35 @@ int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err
     }
     report.factorizations.push_back(std::move(f).value());
   } else {
-    report.factorizations =
-        factorizeAll(analysis, options.limit > 0 ? options.limit : kDefaultLimit);
+    report.factorizations = factorizeAll(analysis, limit);
   }
-  out << (options.format == "text" ? formatFactorText(report) : formatFactorJson(report));
+  // Numbers beyond double cannot be written (JSON has no ∞): a factorization whose factors or
+  // expanded product overflowed (backward error +∞) is a numeric failure, not a result.
+  for (const Factorization<double>& f : report.factorizations) {
+    const bool finite = std::isfinite(f.backward_error) &&
+                        std::all_of(f.factors.begin(), f.factors.end(),
+                                    [](const auto& h) { return h.coefficients().allFinite(); });
+    if (!finite) {
+      std::string order;
+      for (int i : f.order) order += (order.empty() ? "" : ",") + std::to_string(i);
+      err << "dqanim factor: " << name << ": the factorization for order " << order
+          << " failed numerically: its factors or their product exceed the range of double (the "
+             "polynomial is too badly conditioned for double precision)\n";
+      return kExitFailure;
+    }
+  }
+  const std::string output =
+      options.format == "text" ? formatFactorText(report) : formatFactorJson(report);
+  errno = 0;
+  out << output;
   out.flush();
-  return out ? kExitSuccess : kExitFailure;
+  if (!out) {
+    const int error = errno;
+    err << "dqanim: writing to standard output failed: "
+        << (error != 0 ? std::strerror(error) : "the stream reported an error") << "\n";
+    return kExitFailure;
+  }
+  return kExitSuccess;
 }
 
 }  // namespace

@@ -216,6 +216,11 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
     if (!f) return Error{name + ": " + f.error().message};
     input.factors = std::move(f).value();
     input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);
+    if (!input.polynomial.allFinite()) {
+      return Error{name +
+                   ": /factors: the product (t - H1)...(t - Hn) of the factors has "
+                   "coefficients beyond the range of double"};
+    }
   }
   return input;
 }
@@ -384,11 +389,13 @@ std::string formatFactorJson(const FactorReport& report) {
   out["factorizations"] = factorizations;
   // Extra keys (accuracy measures); the keys above are the fixed interface.
   out["multiplicities"] = multiplicities;
-  out["study_residual"] = clean(a.input_norm.relativeResidual());
+  out["study_residual"] = clean(a.normalized_norm.relativeResidual());
   out["separation"] = finiteOrNull(a.factors.separation);
   out["distance_to_real_axis"] = finiteOrNull(a.factors.distance_to_real_axis);
   out["primal_factor_measure"] = finiteOrNull(a.primal_factor_measure);
   out["ordering_count"] = report.ordering_count;
+  // norm_polynomial and quadratic_factors are in u = t / parameter_scale (a power of two).
+  out["parameter_scale"] = std::ldexp(1.0, a.parameterExponent());
   std::vector<std::string> warnings = a.warnings;
   for (const auto& f : report.factorizations) {
     for (const std::string& w : factorizationWarnings(f)) {
@@ -418,6 +425,10 @@ std::string formatFactorText(const FactorReport& report) {
     if (i == 1) s << " t";
   }
   s << "   (monic, degree " << n << ")\n";
+  if (a.parameterExponent() != 0) {
+    s << "parameter: t = 2^" << a.parameterExponent()
+      << " u (the norm polynomial and the quadratic factors below are in u, written t)\n";
+  }
   s << "norm polynomial: " << textPolynomial(a.norm.real.coefficients()) << "\n";
   s << "quadratic factors:";
   for (std::size_t j = 0; j < a.factors.quadratics.size(); ++j) {

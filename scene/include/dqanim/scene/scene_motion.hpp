@@ -42,7 +42,8 @@ class PolynomialMotion final : public Motion {
 
   DualQuaterniond poseAt(double time) const override;
 
-  /// The factors H_1, …, H_n of the drawn factorization (monic P).
+  /// The factors H_1, …, H_n of the drawn factorization (monic P); empty when there is no
+  /// linkage and the factorization failed numerically (the motion does not need it).
   const std::vector<DualQuaterniond>& factors() const { return factors_; }
   /// The poses of links 0 … n at scene time u, in the body's parent frame: link 0 is the pose of
   /// the leading coefficient A_n (the identity for a monic P), link i = link 0 · (a − b H_1)⋯
@@ -55,12 +56,14 @@ class PolynomialMotion final : public Motion {
 
  private:
   PolynomialMotion(MotionPolynomialMotion motion, std::vector<DualQuaterniond> factors,
-                   const MotionPolynomialSpec& spec, const TimeRange& time);
-  /// (a, b) with t = a/b for scene time u.
+                   int parameter_exponent, const MotionPolynomialSpec& spec, const TimeRange& time);
+  /// (a, b) with u = a/b for scene time `time` (u = t / 2^σ the parameter of motion_).
   std::pair<double, double> homogeneousParameter(double time) const;
 
+  /// The motion of the normalized polynomial R(u), u = t / 2^σ (normalizeMotionPolynomial()).
   MotionPolynomialMotion motion_;
-  std::vector<DualQuaterniond> factors_;
+  std::vector<DualQuaterniond> factors_;         ///< H_i, in the file's parameter t
+  std::vector<DualQuaterniond> scaled_factors_;  ///< K_i = H_i / 2^σ, factors of R's monic form
   DualQuaterniond leading_pose_;
   bool full_;
   double parameter_start_;

@@ -33,6 +33,34 @@ namespace dqanim {
 template <class T>
 class DualQuaternionPolynomial;
 
+/// 2^k Q, entry by entry with std::ldexp: exact unless an entry leaves the range of T (overflow
+/// to ±∞, or underflow into the subnormals or to zero). Every arithmetic operation commutes with
+/// such a scaling, so code that scales its operands by powers of two computes the same digits.
+template <class T>
+DualQuaternion<T> scaledByPowerOfTwo(const DualQuaternion<T>& q, int k) {
+  return DualQuaternion<T>::fromCoefficients(
+      q.coefficients().unaryExpr([k](T x) { return static_cast<T>(std::ldexp(x, k)); }));
+}
+
+/// The binary exponent e of the largest |entry| of q's primal part (2^e ≤ max |q1_c| < 2^(e+1)),
+/// or of the whole q when the primal part is zero; 0 for q = 0.
+template <class T>
+int largestExponent(const DualQuaternion<T>& q) {
+  T m = q.primal().coefficients().cwiseAbs().maxCoeff();
+  if (m == T(0)) m = q.coefficients().cwiseAbs().maxCoeff();
+  return m == T(0) ? 0 : static_cast<int>(std::ilogb(m));
+}
+
+/// Q⁻¹ (Trditev 4.5) computed on 2^(−e) Q with e = largestExponent(Q), then scaled back: the same
+/// digits as Q.inverted() wherever that is representable, and no spurious "zero primal part" when
+/// |Q1|² underflows (|Q1| below about 1e-154). Precondition: Q1 ≠ 0. The result may overflow (a
+/// primal part tiny against the dual part); callers check it is finite.
+template <class T>
+DualQuaternion<T> invertedScaled(const DualQuaternion<T>& q) {
+  const int e = largestExponent(q);
+  return scaledByPowerOfTwo(scaledByPowerOfTwo(q, -e).inverted(), -e);
+}
+
 /// The norm polynomial PP* = N + ε D of a dual quaternion polynomial: N is real (the primal part,
 /// Σ over i+j=k of ⟨B_i, B_j⟩-type sums, i.e. |Primar(P)(t)|²) and D is the Study residual
 /// polynomial, zero exactly when P lies on the Study quadric (Def. 6.5, 6.6).
@@ -184,20 +212,30 @@ class DualQuaternionPolynomial {
   }
 
   /// Whether the leading coefficient is invertible in DH, i.e. its primal part is non-zero
-  /// (Trditev 4.5; the zero divisors are exactly ε Q2).
-  bool hasInvertibleLeading() const { return c_.back().primal().squaredNorm() > T(0); }
+  /// (Trditev 4.5; the zero divisors are exactly ε Q2). Tested entry by entry, so a primal part
+  /// whose squared norm underflows still counts as non-zero.
+  bool hasInvertibleLeading() const {
+    return c_.back().primal().coefficients().cwiseAbs().maxCoeff() > T(0);
+  }
+  /// Whether all 8 entries of every coefficient are finite.
+  bool allFinite() const {
+    return std::all_of(c_.begin(), c_.end(),
+                       [](const DQ& a) { return a.coefficients().allFinite(); });
+  }
 
   /// A_n⁻¹ P: the monic polynomial parametrizing the same motion (Def. 6.7, §6.1).
   ///
   /// Refused (an Error naming the reason) when A_n's primal part is zero, since then A_n has no
-  /// inverse (Trditev 4.5). The leading coefficient of the result is set to exactly 1 + ε0.
+  /// inverse (Trditev 4.5). The leading coefficient of the result is set to exactly 1 + ε0. A_n⁻¹
+  /// is computed by invertedScaled(), so a tiny A_n is inverted without underflow; the result
+  /// can still overflow when the other coefficients are too large against A_n (see allFinite()).
   Result<DualQuaternionPolynomial> monic() const {
     if (!hasInvertibleLeading()) {
       return Error{"the leading coefficient A_" + std::to_string(degree()) +
                    " has a zero primal part, so it is not invertible and the polynomial cannot be "
                    "made monic"};
     }
-    const DQ inv = c_.back().inverted();
+    const DQ inv = invertedScaled(c_.back());
     std::vector<DQ> c = c_;
     for (DQ& a : c) a = inv * a;
     c.back() = DQ();

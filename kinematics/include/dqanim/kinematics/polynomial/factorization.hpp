@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,6 +37,7 @@
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 #include "dqanim/kinematics/polynomial/line.hpp"
+#include "dqanim/kinematics/polynomial/normalization.hpp"
 #include "dqanim/kinematics/polynomial/real_polynomial.hpp"
 
 namespace dqanim {
@@ -75,6 +77,10 @@ enum class MotionPolynomialStatus {
   kFactorizable,         ///< generic, or repeated factors without a real factor of the primal part
   kNotMotionPolynomial,  ///< zero, non-invertible leading coefficient, or off the Study quadric
   kNotGeneric,           ///< a real root / real factor of the primal part: no or ∞ factorizations
+  /// Beyond floating point: a coefficient is not finite, the monic polynomial or its norm
+  /// polynomial is not representable, or the roots cannot be computed (their sizes differ too
+  /// much, or the eigenvalue iteration does not converge).
+  kOutOfRange,
 };
 
 /// Everything known about a motion polynomial before factoring it.
@@ -83,14 +89,24 @@ struct MotionPolynomialAnalysis {
   MotionPolynomialStatus status = MotionPolynomialStatus::kFactorizable;
   /// A sentence when status ≠ kFactorizable (names the real factor, the residual, …).
   std::string reason;
-  /// A_n⁻¹ P (valid when the leading coefficient is invertible).
+  /// The input after normalizeMotionPolynomial(): R(u) = 2^{−E−nσ} P(2^σ u), zero leading
+  /// coefficients dropped. The same motion as P with the parameter u = t / 2^σ.
+  NormalizedMotionPolynomial<T> normalized;
+  /// A_n⁻¹ P in the input's parameter t (valid when the leading coefficient is invertible).
   DualQuaternionPolynomial<T> monic;
-  /// The norm polynomial of the *input* P (before normalization): its dual part is the Study
-  /// residual that decided kNotMotionPolynomial.
+  /// The monic polynomial the roots and factors are computed from, in u = t / 2^σ:
+  /// Q(u) = 2^{−nσ} monic(2^σ u) = R_n⁻¹ R(u). Equal to monic when σ = parameterExponent() = 0.
+  DualQuaternionPolynomial<T> scaled;
+  /// The norm polynomial of the input P (zero leading coefficients dropped), in t. Computed from
+  /// normalized_norm by exact powers of two, so it has the digits of P's own norm polynomial and
+  /// entries beyond the range of T are ±∞ rather than NaN.
   NormPolynomial<T> input_norm;
-  /// The norm polynomial of the monic polynomial (real part N; dual part the residual left).
+  /// The norm polynomial of the normalized input R (in u, coefficients times 2^{−2E}): its
+  /// relative Study residual decided kNotMotionPolynomial (for σ = 0 it is input_norm's, exactly).
+  NormPolynomial<T> normalized_norm;
+  /// The norm polynomial of `scaled` (real part N; dual part the residual left), in u.
   NormPolynomial<T> norm;
-  /// Quadratic factors of norm.real, real roots, separation measures.
+  /// Quadratic factors of norm.real (in u), real roots, separation measures.
   NormPolynomialFactors<T> factors;
   /// How close Primar(P) is to having a real factor: the smallest, over the roots w of a fixed
   /// real combination g of its four component polynomials, of max_c |P1_c(w)| / max_c Σ_k
@@ -102,6 +118,8 @@ struct MotionPolynomialAnalysis {
   std::vector<std::string> warnings;
 
   int degree() const { return monic.degree(); }
+  /// σ: norm and factors are in the parameter u = t / 2^σ (0 for all but extreme inputs).
+  int parameterExponent() const { return normalized.parameter_exponent; }
   /// How many distinct orderings exist: n! / Π multiplicity!, saturated at SIZE_MAX.
   std::size_t orderingCount() const {
     long double count = 1;
@@ -130,7 +148,9 @@ struct Factorization {
   std::vector<int> quadratic_of_factor;
   /// For H_i: the conditioning |Primar(R_1)| / |R_1| of the step that produced it.
   std::vector<T> conditioning;
-  /// max_k ‖(Π(t − H_i))_k − P_k‖∞ / max_k ‖P_k‖∞ (monic P).
+  /// max_k ‖(Π(u − K_i))_k − Q_k‖∞ / max_k ‖Q_k‖∞ for the monic polynomial Q the analysis works
+  /// on (the monic P itself when its parameter exponent σ is 0) and K_i = H_i / 2^σ. +∞ when a
+  /// factor is not finite.
   T backward_error = T(0);
   /// max over i of rotationQuaternionResidual(H_i).
   T rotation_residual = T(0);
@@ -206,7 +226,12 @@ std::string formatPolynomial(const std::vector<T>& c) {
     if (x == T(0) && !(i == 0 && out.empty())) continue;
     const bool one = abs(abs(x) - T(1)) < T(1e-12) && i > 0;
     std::string term = one ? "" : formatNumber(abs(x));
-    if (i > 0) term += std::string(one ? "" : " ") + "t" + (i > 1 ? "^" + std::to_string(i) : "");
+    if (i > 0) {
+      // Appended piece by piece: `"^" + std::to_string(i)` trips a false -Wrestrict of GCC 12.
+      if (!one) term += ' ';
+      term += 't';
+      if (i > 1) term.append("^").append(std::to_string(i));
+    }
     if (out.empty()) {
       out = (x < T(0) ? "-" : "") + term;
     } else {
@@ -319,10 +344,22 @@ T factorStep(const std::vector<DualQuaternion<T>>& p, T c0, T c1,
     r1 = work[1];
     r0 = work[0];
   }
-  const T r1_norm = r1.coefficients().norm();
-  conditioning = r1_norm > T(0) ? r1.primal().norm() / r1_norm : T(0);
-  if (r1.primal().squaredNorm() > T(0)) {
-    h = -(r1.inverted() * r0);
+  {
+    // |Primar(R_1)| / |R_1| is scale-free: computed on 2^{−e} R_1 so that neither norm overflows.
+    const DQ r1_scaled = scaledByPowerOfTwo(r1, -largestExponent(r1));
+    const T r1_norm = r1_scaled.coefficients().norm();
+    conditioning = r1_norm > T(0) ? r1_scaled.primal().norm() / r1_norm : T(0);
+  }
+  const bool finite = r1.coefficients().allFinite() && r0.coefficients().allFinite();
+  if (finite && r1.primal().coefficients().cwiseAbs().maxCoeff() > T(0)) {
+    // invertedScaled(): the same digits as inverted(), without underflow of |Primar(R_1)|².
+    h = -(invertedScaled(r1) * r0);
+  } else if (!finite) {
+    // An earlier step of a badly conditioned polynomial overflowed: no H can be computed. H = 0
+    // with conditioning 0; the backward error, computed from the factors themselves, says how bad
+    // the factorization is (+∞ when their product overflows).
+    conditioning = T(0);
+    h = DQ::zero();
   } else {
     // Primar(R_1) = 0: M divides Primar(p), Lemma 6.18 does not apply. The analysis refuses such
     // polynomials, but a root cluster it could not resolve (e.g. a 52-fold factor, split by
@@ -345,111 +382,200 @@ T factorStep(const std::vector<DualQuaternion<T>>& p, T c0, T c1,
   return dropped;
 }
 
+/// Sets the refusal `status` and `reason` of `a`; returns false, so a step can end with
+/// `return refuse(…)`.
+template <class T>
+bool refuse(MotionPolynomialAnalysis<T>& a, MotionPolynomialStatus status, std::string reason) {
+  a.status = status;
+  a.reason = std::move(reason);
+  return false;
+}
+
+/// The norm polynomial of the input P from that of its normalisation R(u) = 2^{−E−nσ} P(2^σ u):
+/// N_P(t) = 2^{2E+2nσ} N_R(t / 2^σ), so coefficient k is 2^{2E+σ(2n−k)} times R's (exact; ±∞
+/// where it leaves the range).
+template <class T>
+NormPolynomial<T> inputNorm(const NormalizedMotionPolynomial<T>& normalized,
+                            const NormPolynomial<T>& r_norm) {
+  const int two_n = 2 * normalized.polynomial.degree();
+  const auto back = [&](const RealPolynomial<T>& r) {
+    std::vector<T> c = r.coefficients();
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      c[k] = std::ldexp(c[k], 2 * normalized.coefficient_exponent +
+                                  normalized.parameter_exponent * (two_n - static_cast<int>(k)));
+    }
+    return RealPolynomial<T>(std::move(c));
+  };
+  return {back(r_norm.real), back(r_norm.dual)};
+}
+
+/// The first steps of analyzeMotionPolynomial(): normalisation, the zero polynomial, the
+/// leading coefficient, the Study condition (judged on the balanced R), the monic polynomial in u
+/// (`scaled`) and in t (`monic`) and the norm polynomial of `scaled`. False when P is refused.
+template <class T>
+bool analyzeMonicForm(const DualQuaternionPolynomial<T>& input,
+                      const FactorizationTolerances<T>& tol, MotionPolynomialAnalysis<T>& a) {
+  using Status = MotionPolynomialStatus;
+  Result<NormalizedMotionPolynomial<T>> normalized = normalizeMotionPolynomial(input);
+  if (!normalized) return refuse(a, Status::kOutOfRange, normalized.error().message);
+  a.normalized = std::move(normalized).value();
+  const DualQuaternionPolynomial<T>& p = a.normalized.polynomial;
+  const int sigma = a.parameterExponent();
+  a.normalized_norm = p.normPolynomial();
+  a.input_norm = inputNorm(a.normalized, a.normalized_norm);
+  if (p.maxAbsCoefficient() == T(0)) {
+    return refuse(a, Status::kNotMotionPolynomial, "the polynomial is zero");
+  }
+  Result<DualQuaternionPolynomial<T>> monic = p.monic();
+  if (!monic) return refuse(a, Status::kNotMotionPolynomial, monic.error().message);
+  const T residual = a.normalized_norm.relativeResidual();
+  if (!(residual <= tol.study)) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "the dual part of the norm polynomial is not zero (";
+    if (sigma != 0) {
+      s << "in the parameter u = t / 2^" << sigma << ", which balances the coefficients, its ";
+    }
+    s << "largest coefficient " << (sigma != 0 ? "is " : "") << residual << " relative to "
+      << (sigma != 0 ? "the" : "its") << " real part, more than " << tol.study
+      << "), so the polynomial does not lie on the Study quadric";
+    return refuse(a, Status::kNotMotionPolynomial, s.str());
+  }
+  a.scaled = std::move(monic).value();
+  const int n = a.scaled.degree();
+  const std::string monic_name = "the monic polynomial A_" + std::to_string(n) + "⁻¹ P";
+  if (!a.scaled.allFinite()) {
+    return refuse(a, Status::kOutOfRange,
+                  monic_name +
+                      " is beyond the range of floating point: the primal part of the leading "
+                      "coefficient is too small against its dual part");
+  }
+  // The monic polynomial in t: B_i = 2^{σ(n−i)} Q_i.
+  std::vector<DualQuaternion<T>> b = a.scaled.coefficients();
+  for (int i = 0; i <= n; ++i) {
+    b[static_cast<std::size_t>(i)] =
+        scaledByPowerOfTwo(b[static_cast<std::size_t>(i)], sigma * (n - i));
+  }
+  a.monic = DualQuaternionPolynomial<T>(std::move(b));
+  if (!a.monic.allFinite()) {
+    return refuse(a, Status::kOutOfRange,
+                  "the coefficients of " + monic_name +
+                      " exceed the range of floating point (its roots have moduli near 2^" +
+                      std::to_string(sigma) + " and its degree is " + std::to_string(n) + ")");
+  }
+  a.norm = a.scaled.normPolynomial();
+  const std::vector<T>& norm = a.norm.real.coefficients();
+  if (!std::all_of(norm.begin(), norm.end(), [](const T& x) { return std::isfinite(x); })) {
+    // One change of parameter balances roots of one size; these differ by hundreds of orders of
+    // magnitude, and the squares of the large ones overflow.
+    return refuse(a, Status::kOutOfRange,
+                  "the norm polynomial of the monic polynomial exceeds the range of floating "
+                  "point: the sizes of its roots (of its factors) differ too much to be balanced "
+                  "by one scale of t");
+  }
+  return true;
+}
+
+/// Real factors of the primal part (Def. 6.10, Lemma 6.18's hypothesis): common roots of its four
+/// real component polynomials are roots of the combination g = Σ r_c P1_c (fixed weights r; g is
+/// monic of degree n because P is). Each root w of g is tested on all four components; sets
+/// primal_factor_measure, refuses a real factor (named in the input's parameter t = 2^σ u) and
+/// warns about a near one. False when P is refused.
+template <class T>
+bool analyzePrimalFactors(const FactorizationTolerances<T>& tol, MotionPolynomialAnalysis<T>& a) {
+  static constexpr double kWeights[4] = {1.0, 0.5377, -0.3431, 0.8719};
+  const int n = a.scaled.degree();
+  std::vector<std::vector<T>> comp(4, std::vector<T>(static_cast<std::size_t>(n) + 1));
+  std::vector<T> g(static_cast<std::size_t>(n) + 1, T(0));
+  for (std::size_t k = 0; k <= static_cast<std::size_t>(n); ++k) {
+    const auto c = a.scaled[k].primal().coefficients();
+    for (int j = 0; j < 4; ++j) {
+      comp[static_cast<std::size_t>(j)][k] = c[j];
+      g[k] += T(kWeights[j]) * c[j];
+    }
+  }
+  Result<std::vector<std::complex<T>>> g_roots = polynomialRoots(RealPolynomial<T>(g));
+  if (!g_roots) {
+    return refuse(a, MotionPolynomialStatus::kOutOfRange,
+                  "the roots of the primal part could not be computed: " + g_roots.error().message);
+  }
+  for (const std::complex<T>& w : *g_roots) {
+    T value(0), size(0);
+    for (const std::vector<T>& cj : comp) {
+      std::complex<T> v(0);
+      T sz(0), power(1);
+      for (std::size_t k = cj.size(); k-- > 0;) v = v * w + cj[k];
+      for (T x : cj) {
+        sz += std::abs(x) * power;
+        power *= std::abs(w);
+      }
+      value = std::max(value, std::abs(v));
+      size = std::max(size, sz);
+    }
+    const T measure = value / size;
+    if (!(measure < a.primal_factor_measure)) continue;
+    a.primal_factor_measure = measure;
+    if (measure > tol.primal_factor) continue;
+    const bool real = std::abs(w.imag()) <= tol.roots.real * std::max(T(1), std::abs(w));
+    const int sigma = a.parameterExponent();
+    const std::complex<T> wt(std::ldexp(w.real(), sigma), std::ldexp(w.imag(), sigma));
+    const std::string factor =
+        real ? formatPolynomial(std::vector<T>{-wt.real(), T(1)})
+             : formatPolynomial(std::vector<T>{std::norm(wt), T(-2) * wt.real(), T(1)});
+    refuse(a, MotionPolynomialStatus::kNotGeneric,
+           "the primal part has the real factor " + factor +
+               " (all four of its components vanish at " +
+               (real ? formatNumber(wt.real())
+                     : formatNumber(wt.real()) + " ± " + formatNumber(std::abs(wt.imag())) + "i") +
+               "), so there are no or infinitely many factorizations into rotations");
+  }
+  if (a.status != MotionPolynomialStatus::kFactorizable) return false;
+  if (a.primal_factor_measure <= tol.warn_conditioning) {
+    a.warnings.push_back("the primal part nearly has a real factor (measure " +
+                         formatNumber(a.primal_factor_measure, 3) +
+                         "): the polynomial is nearly not generic and its factors lose accuracy");
+  }
+  return true;
+}
+
 }  // namespace detail
 
 /// Analyses P: Study condition, monic form, quadratic factors of the norm polynomial, real roots,
 /// real factors of the primal part, repeated factors, and warnings (thesis Def. 6.6, 6.10).
 ///
-/// The result's status says whether P can be factored; `reason` is a complete sentence otherwise.
-/// A polynomial of degree 0 is factorizable with the single empty factorization.
+/// The input is first normalised (normalizeMotionPolynomial(): finite entries, zero leading
+/// coefficients dropped, coefficients scaled by a power of two, the parameter too when the sizes
+/// of the coefficients demand it), so any finite input is analysed without overflow or underflow
+/// and c·P gives the results of P for every real c ≠ 0. The result's status says whether P can be
+/// factored; `reason` is a complete sentence otherwise (its numbers are in the input's parameter
+/// t). A polynomial of degree 0 is factorizable with the single empty factorization.
 template <class T>
 MotionPolynomialAnalysis<T> analyzeMotionPolynomial(const DualQuaternionPolynomial<T>& input,
                                                     const FactorizationTolerances<T>& tol = {}) {
   MotionPolynomialAnalysis<T> a;
-  const DualQuaternionPolynomial<T> p = input.trimmed();
-  a.input_norm = p.normPolynomial();
-  if (p.maxAbsCoefficient() == T(0)) {
-    a.status = MotionPolynomialStatus::kNotMotionPolynomial;
-    a.reason = "the polynomial is zero";
-    return a;
-  }
-  Result<DualQuaternionPolynomial<T>> monic = p.monic();
-  if (!monic) {
-    a.status = MotionPolynomialStatus::kNotMotionPolynomial;
-    a.reason = monic.error().message;
-    return a;
-  }
-  const T residual = a.input_norm.relativeResidual();
-  if (!(residual <= tol.study)) {
-    a.status = MotionPolynomialStatus::kNotMotionPolynomial;
-    std::ostringstream s;
-    s.precision(3);
-    s << "the dual part of the norm polynomial is not zero (largest coefficient " << residual
-      << " relative to its real part, more than " << tol.study
-      << "), so the polynomial does not lie on the Study quadric";
-    a.reason = s.str();
-    return a;
-  }
-  a.monic = std::move(monic).value();
-  a.norm = a.monic.normPolynomial();
-  const int n = a.monic.degree();
-  if (n == 0) {
+  if (!detail::analyzeMonicForm(input, tol, a)) return a;
+  if (a.scaled.degree() == 0) {
     a.generic = true;
     return a;
   }
-  a.factors = normPolynomialQuadraticFactors(a.norm.real, tol.roots);
-  // Real factors of the primal part (Def. 6.10, Lemma 6.18's hypothesis): common roots of its four
-  // real component polynomials are roots of the combination g = Σ r_c P1_c (fixed weights r; g is
-  // monic of degree n because P is). Each root w of g is tested on all four components.
-  {
-    static constexpr double kWeights[4] = {1.0, 0.5377, -0.3431, 0.8719};
-    std::vector<std::vector<T>> comp(4, std::vector<T>(static_cast<std::size_t>(n) + 1));
-    std::vector<T> g(static_cast<std::size_t>(n) + 1, T(0));
-    for (std::size_t k = 0; k <= static_cast<std::size_t>(n); ++k) {
-      const auto c = a.monic[k].primal().coefficients();
-      for (int j = 0; j < 4; ++j) {
-        comp[static_cast<std::size_t>(j)][k] = c[j];
-        g[k] += T(kWeights[j]) * c[j];
-      }
-    }
-    for (const std::complex<T>& w : polynomialRoots(RealPolynomial<T>(g))) {
-      T value(0), size(0);
-      for (const std::vector<T>& cj : comp) {
-        std::complex<T> v(0);
-        T sz(0), power(1);
-        for (std::size_t k = cj.size(); k-- > 0;) v = v * w + cj[k];
-        for (T x : cj) {
-          sz += std::abs(x) * power;
-          power *= std::abs(w);
-        }
-        value = std::max(value, std::abs(v));
-        size = std::max(size, sz);
-      }
-      const T measure = value / size;
-      if (measure < a.primal_factor_measure) {
-        a.primal_factor_measure = measure;
-        const bool real = std::abs(w.imag()) <= tol.roots.real * std::max(T(1), std::abs(w));
-        const std::string factor =
-            real ? detail::formatPolynomial(std::vector<T>{-w.real(), T(1)})
-                 : detail::formatPolynomial(std::vector<T>{std::norm(w), T(-2) * w.real(), T(1)});
-        if (measure <= tol.primal_factor) {
-          a.status = MotionPolynomialStatus::kNotGeneric;
-          a.reason = "the primal part has the real factor " + factor +
-                     " (all four of its components vanish at " +
-                     (real ? detail::formatNumber(w.real())
-                           : detail::formatNumber(w.real()) + " ± " +
-                                 detail::formatNumber(std::abs(w.imag())) + "i") +
-                     "), so there are no or infinitely many factorizations into rotations";
-        }
-      }
-    }
-    if (a.status != MotionPolynomialStatus::kFactorizable) return a;
-    if (a.primal_factor_measure <= tol.warn_conditioning) {
-      a.warnings.push_back("the primal part nearly has a real factor (measure " +
-                           detail::formatNumber(a.primal_factor_measure, 3) +
-                           "): the polynomial is nearly not generic and its factors lose accuracy");
-    }
-  }
-  if (!a.factors.real_roots.empty()) {
-    a.status = MotionPolynomialStatus::kNotGeneric;
-    const T r = a.factors.real_roots.front();
-    a.reason = "the norm polynomial has the real root " + detail::formatNumber(r) +
-               ", so the primal part has the real factor " +
-               detail::formatPolynomial(std::vector<T>{-r, T(1)}) +
-               " (no factorization into rotations exists, or infinitely many)";
+  Result<NormPolynomialFactors<T>> factors = normPolynomialQuadraticFactors(a.norm.real, tol.roots);
+  if (!factors) {
+    detail::refuse(
+        a, MotionPolynomialStatus::kOutOfRange,
+        "the roots of the norm polynomial could not be computed: " + factors.error().message);
     return a;
   }
-  if (a.status != MotionPolynomialStatus::kFactorizable) return a;
+  a.factors = std::move(factors).value();
+  if (!detail::analyzePrimalFactors(tol, a)) return a;
+  if (!a.factors.real_roots.empty()) {
+    const T r = std::ldexp(a.factors.real_roots.front(), a.parameterExponent());  // in t
+    detail::refuse(a, MotionPolynomialStatus::kNotGeneric,
+                   "the norm polynomial has the real root " + detail::formatNumber(r) +
+                       ", so the primal part has the real factor " +
+                       detail::formatPolynomial(std::vector<T>{-r, T(1)}) +
+                       " (no factorization into rotations exists, or infinitely many)");
+    return a;
+  }
   a.generic = !a.factors.has_repeated;
   if (a.factors.has_repeated) {
     a.warnings.push_back(
@@ -492,10 +618,12 @@ class Factorizer {
     DQANIM_ASSERT(analysis.status == MotionPolynomialStatus::kFactorizable,
                   "dqanim::Factorizer::Factorizer(): the polynomial is not factorizable");
     n_ = static_cast<std::size_t>(analysis.degree());
-    scale_ = analysis.monic.maxAbsCoefficient();
+    sigma_ = analysis.parameterExponent();
+    scale_ = analysis.scaled.maxAbsCoefficient();
     quotients_.resize(n_ + 1);
     products_.resize(n_ + 1);
-    quotients_[0] = analysis.monic.coefficients();
+    // The steps work on Q(u) (the monic polynomial in u = t / 2^σ); leaf() scales the factors.
+    quotients_[0] = analysis.scaled.coefficients();
     products_[0] = {DQ()};
     factors_.resize(n_);
     conditioning_.resize(n_);
@@ -503,7 +631,8 @@ class Factorizer {
     for (const auto& q : analysis.factors.quadratics) counts_.push_back(q.multiplicity);
   }
 
-  /// The first `limit` factorizations in lexicographic order of their orders.
+  /// The first `limit` factorizations in lexicographic order of their orders. Memory grows with
+  /// the number computed (about 100 n bytes each); callers bound `limit` (n! grows fast).
   std::vector<Factorization<T>> all(std::size_t limit = std::numeric_limits<std::size_t>::max()) {
     out_.clear();
     limit_ = limit;
@@ -511,7 +640,8 @@ class Factorizer {
       if (n_ == 0) {
         out_.push_back({});
       } else {
-        out_.reserve(std::min(limit_, a_.orderingCount()));
+        // Reserved up to a modest count only: a large limit must not allocate before computing.
+        out_.reserve(std::min({limit_, a_.orderingCount(), std::size_t{5040}}));
         descend(0);
       }
     }
@@ -571,13 +701,21 @@ class Factorizer {
     const std::vector<DQ>& product = products_[n_];
     const std::vector<DQ>& p = quotients_[0];
     T err(0);
+    bool finite = true;
     for (std::size_t i = 0; i < p.size(); ++i) {
+      finite = finite && product[i].coefficients().allFinite();
       err = std::max(err, (product[i].coefficients() - p[i].coefficients()).cwiseAbs().maxCoeff());
     }
     f.backward_error = err / scale_;
     for (const DQ& h : factors_) {
       f.rotation_residual = std::max(f.rotation_residual, rotationQuaternionResidual(h));
     }
+    if (sigma_ != 0) {
+      for (DQ& h : f.factors) h = scaledByPowerOfTwo(h, sigma_);  // H_i = 2^σ K_i
+    }
+    for (const DQ& h : f.factors) finite = finite && h.coefficients().allFinite();
+    // A step that met overflow leaves ∞ or NaN (which max() above can hide): reported as +∞.
+    if (!finite) f.backward_error = std::numeric_limits<T>::infinity();
     return f;
   }
 
@@ -597,6 +735,7 @@ class Factorizer {
 
   const MotionPolynomialAnalysis<T>& a_;
   std::size_t n_ = 0;
+  int sigma_ = 0;
   T scale_ = T(1);
   std::vector<int> counts_;
   std::vector<std::vector<DQ>> quotients_;  // quotients_[k]: P after k steps (degree n − k)
@@ -625,6 +764,57 @@ Result<Factorization<T>> factorizeInOrder(const MotionPolynomialAnalysis<T>& ana
                                           const std::vector<int>& order,
                                           const FactorizationTolerances<T>& tolerances = {}) {
   return Factorizer<T>(analysis, tolerances).inOrder(order);
+}
+
+namespace detail {
+
+/// The number of distinct orderings of a multiset with these multiplicities,
+/// (Σ m_j)! / Π m_j!, saturated at SIZE_MAX (exact below it: each partial product is a product of
+/// binomial coefficients, an integer).
+inline std::size_t orderingCountOf(const std::vector<int>& multiplicities) {
+  constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max();
+  std::size_t count = 1, k = 0;
+  for (int m : multiplicities) {
+    for (int j = 1; j <= m; ++j) {
+      ++k;
+      // count ← count · k / j, exact (count · k is divisible by j); saturate before overflow.
+      if (count > kMax / k) return kMax;
+      count = count * k / static_cast<std::size_t>(j);
+    }
+  }
+  return count;
+}
+
+}  // namespace detail
+
+/// The order at position `index` of factorizeAll()'s enumeration (lexicographic over the distinct
+/// orderings of the multiset of quadratic factors), found without enumerating the ones before it:
+/// at each position the smallest factor j whose block of orderings (those continuing with j, a
+/// multinomial count) contains the index. O(n² m) time for m distinct factors, O(n + m) memory,
+/// for any index. Empty when index ≥ the number of orderings (analysis.orderingCount()).
+template <class T>
+std::optional<std::vector<int>> orderAtIndex(const MotionPolynomialAnalysis<T>& analysis,
+                                             std::size_t index) {
+  std::vector<int> counts;
+  for (const auto& q : analysis.factors.quadratics) counts.push_back(q.multiplicity);
+  if (index >= detail::orderingCountOf(counts)) return std::nullopt;
+  std::vector<int> order;
+  const std::size_t n = static_cast<std::size_t>(analysis.degree());
+  order.reserve(n);
+  for (std::size_t position = 0; position < n; ++position) {
+    for (std::size_t j = 0; j < counts.size(); ++j) {
+      if (counts[j] == 0) continue;
+      --counts[j];
+      const std::size_t block = detail::orderingCountOf(counts);
+      if (index < block) {
+        order.push_back(static_cast<int>(j));
+        break;
+      }
+      index -= block;
+      ++counts[j];
+    }
+  }
+  return order;
 }
 
 /// Warnings about one factorization's accuracy (empty when all measures are within tolerances).

@@ -15,8 +15,10 @@
 #include <cmath>
 #include <complex>
 #include <utility>
+#include <vector>
 
 #include "dqanim/common/assert.hpp"
+#include "dqanim/common/result.hpp"
 #include "dqanim/kinematics/motion.hpp"
 #include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 #include "dqanim/kinematics/polynomial/real_polynomial.hpp"
@@ -37,7 +39,9 @@ class MotionPolynomialMotion : public Motion {
     kWholeMotion,  ///< poseAt(time) sweeps ℝ ∪ {∞} once per period, starting and ending at t = ∞
   };
 
-  /// Precondition: p has an invertible leading coefficient; period > 0.
+  /// Precondition: p has an invertible leading coefficient; period > 0. For a user's polynomial
+  /// pass normalizeMotionPolynomial()'s (the same poses, in its parameter u = t / 2^σ): then no
+  /// evaluation overflows or underflows.
   explicit MotionPolynomialMotion(DualQuaternionPolynomiald p,
                                   Parametrization parametrization = Parametrization::kParameter,
                                   double period = 1.0)
@@ -49,8 +53,12 @@ class MotionPolynomialMotion : public Motion {
                   "dqanim::MotionPolynomialMotion::MotionPolynomialMotion(): the period is not "
                   "positive");
     const RealPolynomiald norm = p_.normPolynomial().real.trimmed();
-    if (norm.degree() >= 2) {
-      const auto roots = polynomialRoots(norm);
+    // Without roots (a numeric failure of the root finder) the sweep keeps c = 0, r = 1: still the
+    // whole motion, only spread differently over s.
+    const auto found = norm.degree() >= 2 ? polynomialRoots(norm)
+                                          : Result<std::vector<std::complex<double>>>(Error{});
+    if (found) {
+      const std::vector<std::complex<double>>& roots = *found;
       double re = 0.0, im = 0.0;
       for (const auto& z : roots) {
         re += z.real();
@@ -73,16 +81,27 @@ class MotionPolynomialMotion : public Motion {
   }
 
   /// The pose at parameter t: P(t) / |P1(t)|, Study-projected (Trditev 6.11, factor ½ kept).
-  /// Precondition: P1(t) ≠ 0 (true for all t unless the primal part has the real root t).
+  /// For |t| > 1 evaluated homogeneously at (2^{−k} t, 2^{−k}) with 2^{k−1} ≤ |t| < 2^k, which is
+  /// 2^{−kn} P(t) with the same digits but cannot overflow for any finite t and degree.
+  /// t = ±∞ is the point t = ∞ of the closed motion, poseAtInfinity() (NaN gives the same rather
+  /// than a NaN pose). Precondition: P1(t) ≠ 0 (true for all t unless the primal part has the
+  /// real root t).
   DualQuaterniond poseAtParameter(double t) const {
-    const DualQuaterniond q = p_(t);
-    DQANIM_ASSERT(q.primal().squaredNorm() > 0.0,
+    if (!std::isfinite(t)) return poseAtInfinity();
+    DualQuaterniond q;
+    if (std::abs(t) > 1.0) {
+      const int k = std::ilogb(t) + 1;
+      q = p_.evaluateHomogeneous(std::ldexp(t, -k), std::ldexp(1.0, -k));
+    } else {
+      q = p_(t);
+    }
+    DQANIM_ASSERT(q.primal().coefficients().cwiseAbs().maxCoeff() > 0.0,
                   "dqanim::MotionPolynomialMotion::poseAtParameter(): the primal part vanishes "
                   "at this parameter");
-    return q.normalized();
+    return unitPose(q);
   }
   /// The pose at t = ∞: that of the leading coefficient A_n (the identity for a monic P).
-  DualQuaterniond poseAtInfinity() const { return p_.leading().normalized(); }
+  DualQuaterniond poseAtInfinity() const { return unitPose(p_.leading()); }
 
   /// The pose at sweep parameter s ∈ [0, 1] (s = 0 and s = 1 are t = ∞; s = ½ is t = centre):
   /// P evaluated homogeneously at (c sin πs − r cos πs, sin πs). Any real s is accepted (the sweep
@@ -91,10 +110,10 @@ class MotionPolynomialMotion : public Motion {
     const double a = center_ * std::sin(kPi * s) - radius_ * std::cos(kPi * s);
     const double b = std::sin(kPi * s);
     const DualQuaterniond q = p_.evaluateHomogeneous(a, b);
-    DQANIM_ASSERT(q.primal().squaredNorm() > 0.0,
+    DQANIM_ASSERT(q.primal().coefficients().cwiseAbs().maxCoeff() > 0.0,
                   "dqanim::MotionPolynomialMotion::poseAtSweep(): the primal part vanishes at "
                   "this parameter");
-    return q.normalized();
+    return unitPose(q);
   }
 
   /// The polynomial parameter of sweep parameter s: t(s) = c + r tan(π (s − ½)) (±∞ at the ends).
@@ -104,6 +123,13 @@ class MotionPolynomialMotion : public Motion {
 
   double center() const { return center_; }
   double radius() const { return radius_; }
+
+  /// q normalized (q / |q1|, Study-projected) after scaling q by 2^{−e}, e the exponent of its
+  /// largest primal entry: the same digits as q.normalized() wherever |q1|² is representable, and
+  /// no underflow to a "zero" primal part (or overflow) otherwise. Precondition: q1 ≠ 0.
+  static DualQuaterniond unitPose(const DualQuaterniond& q) {
+    return scaledByPowerOfTwo(q, -largestExponent(q)).normalized();
+  }
 
  private:
   static constexpr double kPi = 3.14159265358979323846;

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "dqanim/common/assert.hpp"
+#include "dqanim/common/result.hpp"
 
 namespace dqanim {
 
@@ -112,16 +113,24 @@ class RealPolynomial {
 /// Newton steps each on the original p (a step is kept only while it reduces |p|; it stops once
 /// the step is below 4ε|z|). Multiple roots converge only linearly under Newton and are left as the eigenvalue
 /// solver returned them (spread by about ε^{1/k} for multiplicity k); see
-/// normPolynomialQuadraticFactors() for clustering. Precondition: degree ≥ 1 and c_m ≠ 0.
+/// normPolynomialQuadraticFactors() for clustering. Precondition: degree ≥ 1 after trimming.
+/// Errors (numeric failures, returned rather than asserted because a user's polynomial reaches
+/// here): a coefficient that is not finite, coefficients whose ratios leave the range of T (the
+/// scaled companion matrix is not finite), an eigenvalue iteration that does not converge, or a
+/// root that is not finite.
 template <class T>
-std::vector<std::complex<T>> polynomialRoots(const RealPolynomial<T>& polynomial,
-                                             int newton_steps = 4) {
+Result<std::vector<std::complex<T>>> polynomialRoots(const RealPolynomial<T>& polynomial,
+                                                     int newton_steps = 4) {
   using Complex = std::complex<T>;
   using std::abs;
   using std::pow;
   const RealPolynomial<T> p = polynomial.trimmed();
   const int m = p.degree();
   DQANIM_ASSERT(m >= 1, "dqanim::polynomialRoots(): the polynomial is constant");
+  for (const T& c : p.coefficients()) {
+    using std::isfinite;
+    if (!isfinite(c)) return Error{"a coefficient of the polynomial is not finite"};
+  }
   std::vector<Complex> roots;
   roots.reserve(static_cast<std::size_t>(m));
   // Roots at zero (c0 = c1 = … = 0) are split off exactly.
@@ -141,12 +150,16 @@ std::vector<std::complex<T>> polynomialRoots(const RealPolynomial<T>& polynomial
   for (int j = 0; j < k; ++j) {
     companion(j, k - 1) = -p[static_cast<std::size_t>(j + zeros)] / lead * pow(s, T(j - k));
   }
+  if (!companion.allFinite() || !(s > T(0)) || !(s < std::numeric_limits<T>::infinity())) {
+    return Error{"the ratios of the polynomial's coefficients leave the range of floating point"};
+  }
   // The Frobenius companion matrix is already upper Hessenberg, so the real Schur form starts from
   // it directly (no Hessenberg reduction, no Schur vectors).
   Eigen::RealSchur<Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> schur(k);
   schur.computeFromHessenberg(companion, companion, false);
-  DQANIM_ASSERT(schur.info() == Eigen::Success,
-                "dqanim::polynomialRoots(): the eigenvalue iteration did not converge");
+  if (schur.info() != Eigen::Success) {
+    return Error{"the eigenvalue iteration for the roots did not converge"};
+  }
   const auto& quasi = schur.matrixT();
   std::vector<Complex> eigenvalues;
   for (int i = 0; i < k; ++i) {
@@ -173,6 +186,12 @@ std::vector<std::complex<T>> polynomialRoots(const RealPolynomial<T>& polynomial
   }
   for (const Complex& eigenvalue : eigenvalues) {
     Complex z = eigenvalue * s;
+    {
+      using std::isfinite;
+      if (!isfinite(z.real()) || !isfinite(z.imag())) {
+        return Error{"a root of the polynomial is beyond the range of floating point"};
+      }
+    }
     // Newton polishing on the original polynomial, p and p′ by one Horner pass:
     // z ← z − p(z)/p′(z) while |p| decreases and the step is above 4ε|z|.
     const auto evaluate = [&p](const Complex& x, Complex& derivative) {
@@ -338,17 +357,20 @@ void refineQuadraticFactors(const RealPolynomial<T>& p, std::vector<QuadraticFac
 /// multiplicity k at their mean (the mean of a split multiple root is accurate to O(ε), its members
 /// only to O(ε^{1/k})), then polish the merged z by Newton on the (k−1)-th derivative, where it is a
 /// simple root. Pairs with |Im z| ≤ tolerances.real (relative) become real roots.
-/// Precondition: even degree ≥ 2 after trimming exact trailing zeros.
+/// Precondition: even degree ≥ 2 after trimming exact trailing zeros. Errors: those of
+/// polynomialRoots() (the roots are finite afterwards, so every root finds a partner).
 template <class T>
-NormPolynomialFactors<T> normPolynomialQuadraticFactors(const RealPolynomial<T>& polynomial,
-                                                        const RootTolerances<T>& tolerances = {}) {
+Result<NormPolynomialFactors<T>> normPolynomialQuadraticFactors(
+    const RealPolynomial<T>& polynomial, const RootTolerances<T>& tolerances = {}) {
   using Complex = std::complex<T>;
   using std::abs;
   using std::max;
   const RealPolynomial<T> p = polynomial.trimmed();
   DQANIM_ASSERT(p.degree() >= 2 && p.degree() % 2 == 0,
                 "dqanim::normPolynomialQuadraticFactors(): the degree is not even and positive");
-  std::vector<Complex> roots = polynomialRoots(p);
+  Result<std::vector<Complex>> found = polynomialRoots(p);
+  if (!found) return found.error();
+  std::vector<Complex> roots = std::move(found).value();
   // Pairing: largest |Im| first, each with the unpaired root nearest to its conjugate.
   std::sort(roots.begin(), roots.end(),
             [](const Complex& a, const Complex& b) { return abs(a.imag()) > abs(b.imag()); });
