@@ -22,14 +22,17 @@ namespace {
 using T = double;
 }  // namespace
 
-std::vector<std::complex<double>> polynomialRoots(const RealPolynomiald& polynomial,
-                                                  int newton_steps) {
+Result<std::vector<std::complex<double>>> polynomialRoots(const RealPolynomiald& polynomial,
+                                                          int newton_steps) {
   using Complex = std::complex<T>;
   using std::abs;
   using std::pow;
   const RealPolynomial<T> p = polynomial.trimmed();
   const int m = p.degree();
   DQANIM_ASSERT(m >= 1, "dqanim::polynomialRoots(): the polynomial is constant");
+  for (const T& c : p.coefficients()) {
+    if (!std::isfinite(c)) return Error{"a coefficient of the polynomial is not finite"};
+  }
   std::vector<Complex> roots;
   roots.reserve(static_cast<std::size_t>(m));
   // Roots at zero (c0 = c1 = … = 0) are split off exactly.
@@ -49,12 +52,16 @@ std::vector<std::complex<double>> polynomialRoots(const RealPolynomiald& polynom
   for (int j = 0; j < k; ++j) {
     companion(j, k - 1) = -p[static_cast<std::size_t>(j + zeros)] / lead * pow(s, T(j - k));
   }
+  if (!companion.allFinite() || !(s > T(0)) || !(s < std::numeric_limits<T>::infinity())) {
+    return Error{"the ratios of the polynomial's coefficients leave the range of floating point"};
+  }
   // The Frobenius companion matrix is already upper Hessenberg, so the real Schur form starts from
   // it directly (no Hessenberg reduction, no Schur vectors).
   Eigen::RealSchur<Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>> schur(k);
   schur.computeFromHessenberg(companion, companion, false);
-  DQANIM_ASSERT(schur.info() == Eigen::Success,
-                "dqanim::polynomialRoots(): the eigenvalue iteration did not converge");
+  if (schur.info() != Eigen::Success) {
+    return Error{"the eigenvalue iteration for the roots did not converge"};
+  }
   const auto& quasi = schur.matrixT();
   std::vector<Complex> eigenvalues;
   for (int i = 0; i < k; ++i) {
@@ -81,6 +88,9 @@ std::vector<std::complex<double>> polynomialRoots(const RealPolynomiald& polynom
   }
   for (const Complex& eigenvalue : eigenvalues) {
     Complex z = eigenvalue * s;
+    if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) {
+      return Error{"a root of the polynomial is beyond the range of floating point"};
+    }
     // Newton polishing on the original polynomial, p and p′ by one Horner pass:
     // z ← z − p(z)/p′(z) while |p| decreases and the step is above 4ε|z|.
     const auto evaluate = [&p](const Complex& x, Complex& derivative) {
@@ -174,7 +184,7 @@ void refineQuadraticFactors(const RealPolynomiald& p, std::vector<QuadraticFacto
   }
 }
 
-NormPolynomialFactors<double> normPolynomialQuadraticFactors(
+Result<NormPolynomialFactors<double>> normPolynomialQuadraticFactors(
     const RealPolynomiald& polynomial, const RootTolerances<double>& tolerances) {
   using Complex = std::complex<T>;
   using std::abs;
@@ -182,7 +192,9 @@ NormPolynomialFactors<double> normPolynomialQuadraticFactors(
   const RealPolynomial<T> p = polynomial.trimmed();
   DQANIM_ASSERT(p.degree() >= 2 && p.degree() % 2 == 0,
                 "dqanim::normPolynomialQuadraticFactors(): the degree is not even and positive");
-  std::vector<Complex> roots = polynomialRoots(p);
+  Result<std::vector<Complex>> found = polynomialRoots(p);
+  if (!found) return found.error();
+  std::vector<Complex> roots = std::move(found).value();
   // Pairing: largest |Im| first, each with the unpaired root nearest to its conjugate.
   std::sort(roots.begin(), roots.end(),
             [](const Complex& a, const Complex& b) { return abs(a.imag()) > abs(b.imag()); });

@@ -86,6 +86,12 @@ Result<std::vector<DualQuaterniond>> parseList(const ordered_json& v, const std:
 // No "-0.0" in the output. (NaN and ±∞ need nothing: nlohmann writes them as null.)
 double clean(double x) { return x == 0.0 ? 0.0 : x; }
 
+/// A measure as JSON: null when it is not finite (JSON has no ∞; an overflowing factorization's
+/// measures are +∞).
+ordered_json finiteOrNull(double x) {
+  return std::isfinite(x) ? ordered_json(clean(x)) : ordered_json();
+}
+
 ordered_json eight(const DualQuaterniond& q) {
   ordered_json a = ordered_json::array();
   for (int i = 0; i < 8; ++i) a.push_back(clean(q.coefficients()[i]));
@@ -176,6 +182,11 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
     if (!f) return Error{name + ": " + f.error().message};
     input.factors = std::move(f).value();
     input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);
+    if (!input.polynomial.allFinite()) {
+      return Error{name +
+                   ": /factors: the product (t - H1)...(t - Hn) of the factors has "
+                   "coefficients beyond the range of double"};
+    }
   }
   return input;
 }
@@ -300,18 +311,20 @@ std::string formatFactorJson(const FactorReport& report) {
     ordered_json conditioning = ordered_json::array();
     for (double c : f.conditioning) conditioning.push_back(clean(c));
     item["conditioning"] = conditioning;
-    item["rotation_residual"] = clean(f.rotation_residual);
+    item["rotation_residual"] = finiteOrNull(f.rotation_residual);
     item["warnings"] = factorizationWarnings(f);
     factorizations.push_back(item);
   }
   out["factorizations"] = factorizations;
   // Extra keys (accuracy measures); the keys above are the fixed interface.
   out["multiplicities"] = multiplicities;
-  out["study_residual"] = clean(a.input_norm.relativeResidual());
-  out["separation"] = clean(a.factors.separation);
-  out["distance_to_real_axis"] = clean(a.factors.distance_to_real_axis);
-  out["primal_factor_measure"] = clean(a.primal_factor_measure);
+  out["study_residual"] = clean(a.normalized_norm.relativeResidual());
+  out["separation"] = finiteOrNull(a.factors.separation);
+  out["distance_to_real_axis"] = finiteOrNull(a.factors.distance_to_real_axis);
+  out["primal_factor_measure"] = finiteOrNull(a.primal_factor_measure);
   out["ordering_count"] = report.ordering_count;
+  // norm_polynomial and quadratic_factors are in u = t / parameter_scale (a power of two).
+  out["parameter_scale"] = std::ldexp(1.0, a.parameterExponent());
   std::vector<std::string> warnings = a.warnings;
   for (const auto& f : report.factorizations) {
     for (const std::string& w : factorizationWarnings(f)) {
@@ -341,6 +354,10 @@ std::string formatFactorText(const FactorReport& report) {
     if (i == 1) s << " t";
   }
   s << "   (monic, degree " << n << ")\n";
+  if (a.parameterExponent() != 0) {
+    s << "parameter: t = 2^" << a.parameterExponent()
+      << " u (the norm polynomial and the quadratic factors below are in u, written t)\n";
+  }
   s << "norm polynomial: " << formatPolynomial(a.norm.real.coefficients(), formatExactOrDecimal)
     << "\n";
   s << "quadratic factors:";

@@ -29,8 +29,10 @@ int main() {
       std::abs(w - std::cos(pi / 8)) < 1e-12 && (t - Eigen::Vector3d(0, 0, 0.5)).norm() < 1e-12;
 
   // t² − 3t + 2 = (t − 1)(t − 2).
-  const std::vector<std::complex<double>> roots =
+  const dqanim::Result<std::vector<std::complex<double>>> found =
       dqanim::polynomialRoots(dqanim::RealPolynomiald({2.0, -3.0, 1.0}));
+  if (!found) return 1;
+  const std::vector<std::complex<double>>& roots = *found;
   double low = 10, high = -10;
   for (const std::complex<double>& z : roots) {
     low = std::min(low, z.real());

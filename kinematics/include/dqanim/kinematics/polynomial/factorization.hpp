@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,7 @@
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 #include "dqanim/kinematics/polynomial/line.hpp"
+#include "dqanim/kinematics/polynomial/normalization.hpp"
 #include "dqanim/kinematics/polynomial/real_polynomial.hpp"
 
 namespace dqanim {
@@ -79,6 +81,10 @@ enum class MotionPolynomialStatus {
   kFactorizable,         ///< generic, or repeated factors without a real factor of the primal part
   kNotMotionPolynomial,  ///< zero, non-invertible leading coefficient, or off the Study quadric
   kNotGeneric,           ///< a real root / real factor of the primal part: no or ∞ factorizations
+  /// Beyond floating point: a coefficient is not finite, the monic polynomial or its norm
+  /// polynomial is not representable, or the roots cannot be computed (their sizes differ too
+  /// much, or the eigenvalue iteration does not converge).
+  kOutOfRange,
 };
 
 /// Everything known about a motion polynomial before factoring it.
@@ -87,14 +93,24 @@ struct MotionPolynomialAnalysis {
   MotionPolynomialStatus status = MotionPolynomialStatus::kFactorizable;
   /// A sentence when status ≠ kFactorizable (names the real factor, the residual, …).
   std::string reason;
-  /// A_n⁻¹ P (valid when the leading coefficient is invertible).
+  /// The input after normalizeMotionPolynomial(): R(u) = 2^{−E−nσ} P(2^σ u), zero leading
+  /// coefficients dropped. The same motion as P with the parameter u = t / 2^σ.
+  NormalizedMotionPolynomial<T> normalized;
+  /// A_n⁻¹ P in the input's parameter t (valid when the leading coefficient is invertible).
   DualQuaternionPolynomial<T> monic;
-  /// The norm polynomial of the *input* P (before normalization): its dual part is the Study
-  /// residual that decided kNotMotionPolynomial.
+  /// The monic polynomial the roots and factors are computed from, in u = t / 2^σ:
+  /// Q(u) = 2^{−nσ} monic(2^σ u) = R_n⁻¹ R(u). Equal to monic when σ = parameterExponent() = 0.
+  DualQuaternionPolynomial<T> scaled;
+  /// The norm polynomial of the input P (zero leading coefficients dropped), in t. Computed from
+  /// normalized_norm by exact powers of two, so it has the digits of P's own norm polynomial and
+  /// entries beyond the range of T are ±∞ rather than NaN.
   NormPolynomial<T> input_norm;
-  /// The norm polynomial of the monic polynomial (real part N; dual part the residual left).
+  /// The norm polynomial of the normalized input R (in u, coefficients times 2^{−2E}): its
+  /// relative Study residual decided kNotMotionPolynomial (for σ = 0 it is input_norm's, exactly).
+  NormPolynomial<T> normalized_norm;
+  /// The norm polynomial of `scaled` (real part N; dual part the residual left), in u.
   NormPolynomial<T> norm;
-  /// Quadratic factors of norm.real, real roots, separation measures.
+  /// Quadratic factors of norm.real (in u), real roots, separation measures.
   NormPolynomialFactors<T> factors;
   /// How close Primar(P) is to having a real factor: the smallest, over the roots w of a fixed
   /// real combination g of its four component polynomials, of max_c |P1_c(w)| / max_c Σ_k
@@ -106,6 +122,8 @@ struct MotionPolynomialAnalysis {
   std::vector<std::string> warnings;
 
   int degree() const { return monic.degree(); }
+  /// σ: norm and factors are in the parameter u = t / 2^σ (0 for all but extreme inputs).
+  int parameterExponent() const { return normalized.parameter_exponent; }
   /// How many distinct orderings exist: n! / Π multiplicity!, saturated at SIZE_MAX.
   std::size_t orderingCount() const {
     long double count = 1;
@@ -134,7 +152,9 @@ struct Factorization {
   std::vector<int> quadratic_of_factor;
   /// For H_i: the conditioning |Primar(R_1)| / |R_1| of the step that produced it.
   std::vector<T> conditioning;
-  /// max_k ‖(Π(t − H_i))_k − P_k‖∞ / max_k ‖P_k‖∞ (monic P).
+  /// max_k ‖(Π(u − K_i))_k − Q_k‖∞ / max_k ‖Q_k‖∞ for the monic polynomial Q the analysis works
+  /// on (the monic P itself when its parameter exponent σ is 0) and K_i = H_i / 2^σ. +∞ when a
+  /// factor is not finite.
   T backward_error = T(0);
   /// max over i of rotationQuaternionResidual(H_i).
   T rotation_residual = T(0);
@@ -234,8 +254,12 @@ Eigen::Matrix<T, 8, 8> rightMultiplicationMatrix(const DualQuaternion<T>& a) {
 /// Analyses P: Study condition, monic form, quadratic factors of the norm polynomial, real roots,
 /// real factors of the primal part, repeated factors, and warnings (thesis Def. 6.6, 6.10).
 ///
-/// The result's status says whether P can be factored; `reason` is a complete sentence otherwise.
-/// A polynomial of degree 0 is factorizable with the single empty factorization.
+/// The input is first normalised (normalizeMotionPolynomial(): finite entries, zero leading
+/// coefficients dropped, coefficients scaled by a power of two, the parameter too when the sizes
+/// of the coefficients demand it), so any finite input is analysed without overflow or underflow
+/// and c·P gives the results of P for every real c ≠ 0. The result's status says whether P can be
+/// factored; `reason` is a complete sentence otherwise (its numbers are in the input's parameter
+/// t). A polynomial of degree 0 is factorizable with the single empty factorization.
 MotionPolynomialAnalysis<double> analyzeMotionPolynomial(
     const DualQuaternionPolynomiald& input, const FactorizationTolerances<double>& tol = {});
 
@@ -257,6 +281,14 @@ std::vector<Factorization<double>> factorizeAll(
 Result<Factorization<double>> factorizeInOrder(
     const MotionPolynomialAnalysis<double>& analysis, const std::vector<int>& order,
     const FactorizationTolerances<double>& tolerances = {});
+
+/// The order at position `index` of factorizeAll()'s enumeration (lexicographic over the distinct
+/// orderings of the multiset of quadratic factors), found without enumerating the ones before it:
+/// at each position the smallest factor j whose block of orderings (those continuing with j, a
+/// multinomial count) contains the index. O(n² m) time for m distinct factors, O(n + m) memory,
+/// for any index. Empty when index ≥ the number of orderings (analysis.orderingCount()).
+std::optional<std::vector<int>> orderAtIndex(const MotionPolynomialAnalysis<double>& analysis,
+                                             std::size_t index);
 
 /// Warnings about one factorization's accuracy (empty when all measures are within tolerances).
 std::vector<std::string> factorizationWarnings(const Factorization<double>& f,

@@ -28,6 +28,8 @@
 #include <utility>
 #include <vector>
 
+#include "dqanim/common/result.hpp"
+
 namespace dqanim {
 
 template <class T>
@@ -113,9 +115,13 @@ using RealPolynomiald = RealPolynomial<double>;
 /// Newton steps each on the original p (a step is kept only while it reduces |p|; it stops once
 /// the step is below 4ε|z|). Multiple roots converge only linearly under Newton and are left as the eigenvalue
 /// solver returned them (spread by about ε^{1/k} for multiplicity k); see
-/// normPolynomialQuadraticFactors() for clustering. Precondition: degree ≥ 1 and c_m ≠ 0.
-std::vector<std::complex<double>> polynomialRoots(const RealPolynomiald& polynomial,
-                                                  int newton_steps = 4);
+/// normPolynomialQuadraticFactors() for clustering. Precondition: degree ≥ 1 after trimming.
+/// Errors (numeric failures, returned rather than asserted because a user's polynomial reaches
+/// here): a coefficient that is not finite, coefficients whose ratios leave the range of double
+/// (the scaled companion matrix is not finite), an eigenvalue iteration that does not converge, or
+/// a root that is not finite.
+Result<std::vector<std::complex<double>>> polynomialRoots(const RealPolynomiald& polynomial,
+                                                          int newton_steps = 4);
 
 /// One monic quadratic factor t² + c1 t + c0 of a norm polynomial, with its root in the upper
 /// half-plane and its multiplicity.
@@ -191,8 +197,9 @@ void refineQuadraticFactors(const RealPolynomiald& p, std::vector<QuadraticFacto
 /// multiplicity k at their mean (the mean of a split multiple root is accurate to O(ε), its members
 /// only to O(ε^{1/k})), then polish the merged z by Newton on the (k−1)-th derivative, where it is a
 /// simple root. Pairs with |Im z| ≤ tolerances.real (relative) become real roots.
-/// Precondition: even degree ≥ 2 after trimming exact trailing zeros.
-NormPolynomialFactors<double> normPolynomialQuadraticFactors(
+/// Precondition: even degree ≥ 2 after trimming exact trailing zeros. Errors: those of
+/// polynomialRoots() (the roots are finite afterwards, so every root finds a partner).
+Result<NormPolynomialFactors<double>> normPolynomialQuadraticFactors(
     const RealPolynomiald& polynomial, const RootTolerances<double>& tolerances = {});
 
 }  // namespace dqanim
