@@ -6,6 +6,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <set>
 
 #include "dqanim/common/assert.hpp"
 #include "dqanim/kinematics/motions.hpp"
@@ -171,14 +172,21 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   }
   trails_.resize(n);
   const std::vector<double> times = trailTimes(scene.time);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!scene.bodies[i].trail) continue;
-    trails_[i].times = times;
-    for (double t : times) {
-      const glm::vec3 p = toVec3(motion.worldMotion(i).poseAt(t).translation());
-      trails_[i].points.push_back(p);
-      bounds_.add(p);
+  const bool any_trail = std::any_of(scene.bodies.begin(), scene.bodies.end(),
+                                     [](const scene::BodySpec& b) { return b.trail; });
+  // Time outside, bodies inside: worldPoses() composes every parent chain once per time, where
+  // worldMotion(i).poseAt() walks body i's whole chain (quadratic for a long chain).
+  for (std::size_t k = 0; any_trail && k < times.size(); ++k) {
+    const std::vector<DualQuaterniond> poses = motion.worldPoses(times[k]);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!scene.bodies[i].trail) continue;
+      if (k == 0) trails_[i].times = times;
+      trails_[i].points.push_back(toVec3(poses[i].translation()));
     }
+  }
+  // Added to the bounds body by body, in the order they had when each trail was built alone.
+  for (const Trail& trail : trails_) {
+    for (const glm::vec3& p : trail.points) bounds_.add(p);
   }
   if (bounds_.empty()) bounds_ = renderer::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)};
   const glm::vec3 size = bounds_.max - bounds_.min;
@@ -286,13 +294,12 @@ void SceneView::addScrewAxis(renderer::Frame& frame, std::size_t i, std::size_t 
 }
 
 void SceneView::addLinkage(renderer::Frame& frame, std::size_t i, double t,
-                           const DualQuaterniond& pose) const {
+                           const std::vector<DualQuaterniond>& poses) const {
   const scene::PolynomialMotion* polynomial = motion_.polynomialMotion(i);
   if (polynomial == nullptr || !polynomial->linkage()) return;
   const long parent = motion_.parentIndex(i);
   const DualQuaterniond world_T_parent =
-      parent < 0 ? DualQuaterniond()
-                 : motion_.worldMotion(static_cast<std::size_t>(parent)).poseAt(t);
+      parent < 0 ? DualQuaterniond() : poses[static_cast<std::size_t>(parent)];
   std::vector<Line<double>> axes = polynomial->jointAxes(t);
   for (Line<double>& axis : axes) axis = axis.transformed(world_T_parent);
   const std::size_t n = axes.size();
@@ -302,7 +309,7 @@ void SceneView::addLinkage(renderer::Frame& frame, std::size_t i, double t,
     const Line<double>& a = axes[k];
     return Eigen::Vector3d(a.point() + a.direction * a.footParameter(axes[other]));
   };
-  const Eigen::Vector3d body = pose.translation();
+  const Eigen::Vector3d body = poses[i].translation();
   std::vector<Eigen::Vector3d> path;
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::Vector3d in = k > 0 ? foot(k, k - 1) : (n > 1 ? foot(0, 1) : axes[0].point());
@@ -335,21 +342,44 @@ void SceneView::addLinkage(renderer::Frame& frame, std::size_t i, double t,
 
 renderer::Frame SceneView::frameAt(double t) const { return frameAt(t, motion_.worldPoses(t)); }
 
+std::vector<std::vector<DualQuaterniond>> SceneView::ghostPoses(double t) const {
+  const std::size_t n = scene_.bodies.size();
+  std::vector<std::vector<DualQuaterniond>> out(n);
+  const double start = scene_.time.start;
+  if (!(t > start)) return out;
+  std::set<int> counts;
+  for (const scene::BodySpec& body : scene_.bodies) {
+    if (body.ghosts > 0) counts.insert(body.ghosts);
+  }
+  // One worldPoses() per ghost time (bodies with the same ghost count share them), rather than
+  // worldMotion(i).poseAt() per body and ghost, which walks body i's whole parent chain.
+  for (const int count : counts) {
+    for (int k = 0; k < count; ++k) {
+      const std::vector<DualQuaterniond> poses =
+          motion_.worldPoses(start + (t - start) * k / count);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (scene_.bodies[i].ghosts == count) out[i].push_back(poses[i]);
+      }
+    }
+  }
+  return out;
+}
+
 renderer::Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) const {
   renderer::Frame f = baseFrame();
   const double start = scene_.time.start;
+  const std::vector<std::vector<DualQuaterniond>> ghost_poses = ghostPoses(t);
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
     const scene::BodySpec& body = scene_.bodies[i];
     const float opacity = static_cast<float>(body.opacity);
     // Ghosts: start + k (t − start)/N, k = 0 … N − 1, older ones fainter.
     if (body.ghosts > 0 && t > start) {
       for (int k = 0; k < body.ghosts; ++k) {
-        const double tk = start + (t - start) * k / body.ghosts;
         const float fade =
             0.12f + 0.3f * static_cast<float>(k + 1) / static_cast<float>(body.ghosts);
         renderer::MeshInstance g;
         g.mesh = handles_[i];
-        g.world_from_body = toGlm(motion_.worldMotion(i).poseAt(tk));
+        g.world_from_body = toGlm(ghost_poses[i][static_cast<std::size_t>(k)]);
         g.colour = colour(body.color);
         g.opacity = opacity * fade;
         g.outline = false;
@@ -357,7 +387,7 @@ renderer::Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>&
       }
     }
     addBody(f, i, poses[i], opacity);
-    addLinkage(f, i, t, poses[i]);
+    addLinkage(f, i, t, poses);
     const glm::vec3 here = toVec3(poses[i].translation());
     if (!trails_[i].points.empty()) {
       const Trail& trail = trails_[i];
@@ -401,7 +431,7 @@ renderer::Frame SceneView::strobe(int count) const {
     const std::vector<DualQuaterniond> poses = motion_.worldPoses(t);
     for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
       addBody(f, i, poses[i], static_cast<float>(scene_.bodies[i].opacity));
-      addLinkage(f, i, t, poses[i]);
+      addLinkage(f, i, t, poses);
     }
   }
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {

@@ -297,7 +297,9 @@ class Parser {
   MotionSpec parseMotion(const Node& node);
   KeyframesSpec parseKeyframes(const Fields& fields);
   MotionPolynomialSpec parseMotionPolynomial(const Fields& fields) const;
+  /// A pose in any of its forms (parsePoseForm()), its translation within ±kMaxPoseCoordinate.
   DualQuaterniond parsePose(const Fields& fields);
+  DualQuaterniond parsePoseForm(const Fields& fields);
   Quaterniond parseRotation(const Node& node);
   DualQuaterniond parseDualQuaternion(const Node& node);
   void resolveParents(Scene& scene, const Node& bodies) const;
@@ -809,6 +811,18 @@ MotionPolynomialSpec Parser::parseMotionPolynomial(const Fields& fields) const {
 }
 
 DualQuaterniond Parser::parsePose(const Fields& fields) {
+  const DualQuaterniond pose = parsePoseForm(fields);
+  const Vec3 t = pose.translation();
+  if (!t.allFinite() || t.cwiseAbs().maxCoeff() > kMaxPoseCoordinate) {
+    const std::string what = t.allFinite() ? describe(t) + " is out of range"
+                                           : std::string("is beyond the range of a double");
+    fail(fields.node().pointer, "the translation " + what + ": coordinates must lie within ±" +
+                                    formatShortest(kMaxPoseCoordinate));
+  }
+  return pose;
+}
+
+DualQuaterniond Parser::parsePoseForm(const Fields& fields) {
   const bool has_parts = fields.has("translation") || fields.has("rotation");
   const bool has_dual_quaternion = fields.has("dual_quaternion");
   const bool has_matrix4 = fields.has("matrix4");

@@ -54,3 +54,12 @@ target_compile_definitions(mesh_import_benchmark PRIVATE
 target_compile_features(mesh_import_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(mesh_import_benchmark)
 # --- end mesh_import_benchmark
+
+# --- scene_view_benchmark: the scene view of a long parent chain (bounds, trails, a frame with
+# ghosts) against the per-body chain evaluation it replaced, side by side.
+find_package(benchmark REQUIRED)
+add_executable(scene_view_benchmark scene_view_benchmark.cpp)
+target_link_libraries(scene_view_benchmark PRIVATE dqanim::preview benchmark::benchmark)
+target_compile_features(scene_view_benchmark PRIVATE cxx_std_20)
+dqanim_set_warnings(scene_view_benchmark)
+# --- end scene_view_benchmark

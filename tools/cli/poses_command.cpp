@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/frame_range.hpp"
@@ -45,6 +46,31 @@ constexpr const char* kDescription =
     "  dqanim poses scenes/helix_cube.json --frames 10:12\n"
     "  dqanim poses scenes/parent_child.json --frames 0 | jq '.frames[0].bodies[1].matrix'";
 
+/// One line of the output: frame `index` at `time` with the bodies' world poses.
+ordered_json frameJson(const scene::Scene& s, int index, double time,
+                       const std::vector<DualQuaterniond>& poses) {
+  ordered_json frame;
+  frame["index"] = index;
+  frame["time"] = time;
+  frame["bodies"] = ordered_json::array();
+  for (std::size_t b = 0; b < poses.size(); ++b) {
+    ordered_json body;
+    body["name"] = s.bodies[b].name;
+    const auto c = poses[b].coefficients();
+    body["dual_quaternion"] = ordered_json::array();
+    for (int k = 0; k < 8; ++k) body["dual_quaternion"].push_back(c[k]);
+    const Eigen::Matrix4d m = toGraphicsMatrix(poses[b]);
+    body["matrix"] = ordered_json::array();
+    for (int r = 0; r < 4; ++r) {
+      ordered_json row = ordered_json::array();
+      for (int col = 0; col < 4; ++col) row.push_back(m(r, col));
+      body["matrix"].push_back(std::move(row));
+    }
+    frame["bodies"].push_back(std::move(body));
+  }
+  return frame;
+}
+
 int runPoses(const PosesArguments& args) {
   auto input = loadSceneInput(args.scene);
   if (!input) return kExitBadInput;
@@ -55,34 +81,26 @@ int runPoses(const PosesArguments& args) {
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
 
+  // Streamed: the output of 10,000 bodies × 10⁶ frames is hundreds of GB, so it is written a
+  // chunk at a time (kFlushBytes) and never held whole; a write error ends the command at once.
+  constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
   std::string out = "{\"frames\": [";
+  const auto flush = [&out] {
+    std::cout.write(out.data(), static_cast<std::streamsize>(out.size()));
+    std::cout.flush();
+    out.clear();
+    return static_cast<bool>(std::cout);
+  };
   for (int i = range.first; i <= range.last; ++i) {
     const double t = scene::frameTime(s, i);
-    const std::vector<DualQuaterniond> poses = motion->worldPoses(t);
-    ordered_json frame;
-    frame["index"] = i;
-    frame["time"] = t;
-    frame["bodies"] = ordered_json::array();
-    for (std::size_t b = 0; b < poses.size(); ++b) {
-      ordered_json body;
-      body["name"] = s.bodies[b].name;
-      const auto c = poses[b].coefficients();
-      body["dual_quaternion"] = ordered_json::array();
-      for (int k = 0; k < 8; ++k) body["dual_quaternion"].push_back(c[k]);
-      const Eigen::Matrix4d m = toGraphicsMatrix(poses[b]);
-      body["matrix"] = ordered_json::array();
-      for (int r = 0; r < 4; ++r) {
-        ordered_json row = ordered_json::array();
-        for (int col = 0; col < 4; ++col) row.push_back(m(r, col));
-        body["matrix"].push_back(std::move(row));
-      }
-      frame["bodies"].push_back(std::move(body));
-    }
     out += i == range.first ? "\n" : ",\n";
-    out += frame.dump();
+    out += frameJson(s, i, t, motion->worldPoses(t)).dump();
+    if (out.size() >= kFlushBytes && !flush()) break;
   }
-  out += "\n]}\n";
-  std::cout << out << std::flush;
+  if (std::cout) {
+    out += "\n]}\n";
+    flush();
+  }
   if (!std::cout) {
     std::cerr << "dqanim: cannot write the poses to standard output\n";
     return kExitFailure;

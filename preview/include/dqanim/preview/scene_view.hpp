@@ -72,8 +72,12 @@ class SceneView {
   renderer::Frame baseFrame() const;
   void addBody(renderer::Frame& frame, std::size_t i, const DualQuaterniond& pose,
                float opacity) const;
+  /// The world poses of every body's ghosts in the frame at `t` (ghostPoses(t)[i][k] at
+  /// start + k (t − start) / ghosts), empty for bodies without ghosts and for t ≤ start.
+  std::vector<std::vector<DualQuaterniond>> ghostPoses(double t) const;
+  /// Body i's linkage at `t`, the bodies' world poses at `t` being `poses`.
   void addLinkage(renderer::Frame& frame, std::size_t i, double t,
-                  const DualQuaterniond& pose) const;
+                  const std::vector<DualQuaterniond>& poses) const;
   void addScrewAxis(renderer::Frame& frame, std::size_t i, std::size_t segment, double t,
                     const glm::vec3& near_point) const;
 

@@ -29,6 +29,13 @@
 
 namespace dqanim::scene {
 
+/// The largest |coordinate| of a pose's translation given in a scene (a static pose, a key): 1e18,
+/// the mesh coordinate limit of the renderer (renderer::kMaxMeshCoordinate, whose reason applies:
+/// the renderer works in float and squares differences of positions). A larger translation, or a
+/// dual_quaternion whose dual part is so large that the translation 2 Q2 Q1* overflows, drew a
+/// blank frame and printed null poses; it is refused.
+inline constexpr double kMaxPoseCoordinate = 1e18;
+
 /// An RGB colour, each channel in [0, 1].
 using Rgb = Eigen::Vector3d;
 

@@ -1,0 +1,101 @@
+// The scene view without GL (preview/scene_view.hpp): what a frame holds, checked against the
+// scene's motion evaluated directly.
+#include "dqanim/preview/scene_view.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "dqanim/kinematics/motions.hpp"
+#include "dqanim/preview/pose_conversion.hpp"
+#include "dqanim/scene/scene_parser.hpp"
+
+namespace dqanim::test {
+namespace {
+
+using preview::kTrailSamples;
+using preview::SceneView;
+using preview::toGlm;
+
+/// A chain of three helical bodies, each the parent of the next, all with trails and ghosts (the
+/// last with a different ghost count).
+constexpr const char* kChain = R"({
+  "time": {"start": 0, "end": 2},
+  "bodies": [
+    {"name": "a", "mesh": {"primitive": "cube"}, "trail": true, "ghosts": 3,
+     "motion": {"type": "helix", "alpha": 0.7, "beta": 0.2}},
+    {"name": "b", "parent": "a", "mesh": {"primitive": "cube"}, "trail": true, "ghosts": 3,
+     "motion": {"type": "helix", "alpha": -0.4, "beta": 0.5}},
+    {"name": "c", "parent": "b", "mesh": {"primitive": "cube"}, "trail": true, "ghosts": 5,
+     "motion": {"type": "helix", "alpha": 1.1, "beta": -0.3}}
+  ]
+})";
+
+struct ChainView {
+  scene::Scene scene;
+  scene::SceneMotion motion;
+};
+
+ChainView chain() {
+  auto loaded = scene::parseScene(kChain, "chain.json", ".");
+  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
+  auto motion = scene::SceneMotion::build(loaded->scene);
+  EXPECT_TRUE(motion.ok()) << motion.error().message;
+  return {loaded->scene, std::move(*motion)};
+}
+
+std::vector<renderer::MeshHandle> handles(std::size_t n) {
+  std::vector<renderer::MeshHandle> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back({static_cast<std::uint32_t>(i + 1)});
+  return out;
+}
+
+std::vector<renderer::Bounds> unitBounds(std::size_t n) {
+  return std::vector<renderer::Bounds>(n, renderer::Bounds{glm::vec3(-0.5f), glm::vec3(0.5f)});
+}
+
+// The ghosts and trails are computed from worldPoses() for all bodies at once (linear in the
+// length of a parent chain); each must be exactly the body's own composed motion at its time.
+TEST(SceneView, GhostsOfAParentChainAreTheBodiesWorldPosesAtTheGhostTimes) {
+  const ChainView c = chain();
+  const SceneView view(c.scene, c.motion, handles(3), unitBounds(3), 4.0 / 3.0);
+  const double t = 1.5;
+  const renderer::Frame f = view.frameAt(t);
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int ghosts = c.scene.bodies[i].ghosts;
+    for (int k = 0; k < ghosts; ++k, ++next) {
+      ASSERT_LT(next, f.meshes.size());
+      const double tk = t * k / ghosts;  // start + (t − start) k / N with start = 0
+      EXPECT_EQ(f.meshes[next].world_from_body, toGlm(c.motion.worldMotion(i).poseAt(tk)))
+          << "body " << i << " ghost " << k;
+      EXPECT_EQ(f.meshes[next].mesh, (renderer::MeshHandle{static_cast<std::uint32_t>(i + 1)}));
+    }
+    ASSERT_LT(next, f.meshes.size());
+    EXPECT_EQ(f.meshes[next].world_from_body, toGlm(c.motion.worldMotion(i).poseAt(t)));
+    ++next;  // the body itself, after its ghosts
+  }
+  EXPECT_EQ(next, f.meshes.size());
+}
+
+TEST(SceneView, TrailsOfAParentChainFollowTheBodiesOrigins) {
+  const ChainView c = chain();
+  const SceneView view(c.scene, c.motion, handles(3), unitBounds(3), 4.0 / 3.0);
+  const renderer::Frame f = view.strobe(1);
+  ASSERT_EQ(f.polylines.size(), 3u);
+  const std::vector<double> times = sampleTimes(0.0, 2.0, kTrailSamples);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::vector<glm::vec3>& points = f.polylines[i].points;
+    ASSERT_EQ(points.size(), times.size()) << "body " << i;
+    for (std::size_t k = 0; k < times.size(); k += 97) {
+      const Eigen::Vector3d p = c.motion.worldMotion(i).poseAt(times[k]).translation();
+      EXPECT_EQ(points[k], glm::vec3(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                     static_cast<float>(p.z())))
+          << "body " << i << " sample " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dqanim::test
