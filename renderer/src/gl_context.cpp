@@ -118,8 +118,7 @@ class OsmesaContext final : public GlContext {
     if (handle == nullptr) {
       return Error{"OSMesaCreateContextAttribs() refused a 3.3 core context with 24 depth bits"};
     }
-    std::unique_ptr<OsmesaContext> context(
-        new OsmesaContext(handle, destroy, make_current, get_proc));
+    std::unique_ptr<OsmesaContext> context(new OsmesaContext(handle, destroy, make_current));
     if (auto made = context->makeCurrent(); !made) return made.error();
     if (auto loaded = context->loadFunctions(GlBackend::kOsmesa, &OsmesaContext::load,
                                              reinterpret_cast<void*>(get_proc));
@@ -142,9 +141,8 @@ class OsmesaContext final : public GlContext {
  private:
   static constexpr int kSide = 4;
 
-  OsmesaContext(OSMesaContext handle, OsmesaDestroyContext destroy, OsmesaMakeCurrent make_current,
-                OsmesaGetProcAddress get_proc)
-      : handle_(handle), destroy_(destroy), make_current_(make_current), get_proc_(get_proc) {}
+  OsmesaContext(OSMesaContext handle, OsmesaDestroyContext destroy, OsmesaMakeCurrent make_current)
+      : handle_(handle), destroy_(destroy), make_current_(make_current) {}
 
   static GLADapiproc load(void* user, const char* name) {
     return reinterpret_cast<GLADapiproc>(reinterpret_cast<OsmesaGetProcAddress>(user)(name));
@@ -153,7 +151,6 @@ class OsmesaContext final : public GlContext {
   OSMesaContext handle_;
   OsmesaDestroyContext destroy_;
   OsmesaMakeCurrent make_current_;
-  OsmesaGetProcAddress get_proc_;
   std::array<std::uint8_t, kSide * kSide * 4> buffer_{};
 };
 

@@ -7,13 +7,15 @@
 #   sanitizer build too.
 find_package(nlohmann_json 3 REQUIRED)
 
-set(DQANIM_FUZZ_HARNESSES scene png factor mesh)
+set(DQANIM_FUZZ_HARNESSES scene scene_motion png factor mesh)
 set(scene_fuzz_libs dqanim::scene)
+set(scene_motion_fuzz_libs dqanim::preview)
 set(png_fuzz_libs dqanim::image)
 set(factor_fuzz_libs dqanim::cli)
 set(mesh_fuzz_libs dqanim::renderer)
 # Seed directories (relative to the source tree), as tools/fuzz.sh passes them.
 set(scene_fuzz_seeds "tests/scene/good;tests/bad_inputs/scene")
+set(scene_motion_fuzz_seeds "scenes;tests/scene/good;tests/bad_inputs/scene")
 set(png_fuzz_seeds "tests/fuzz/seeds/png;tests/bad_inputs/diff;tests/bad_inputs/diff/good")
 set(factor_fuzz_seeds "tests/polynomial/data;tests/bad_inputs/factor")
 set(mesh_fuzz_seeds "assets;tests/bad_inputs/mesh/meshes")
