@@ -231,12 +231,13 @@ renderer::Frame SceneView::baseFrame() const {
   renderer::Frame f;
   f.camera = camera_;
   f.lights.clear();
+  if (scene_.lights.empty() && scene_.default_lights) f.lights = renderer::defaultLights();
   for (const scene::Light& light : scene_.lights) {
     renderer::DirectionalLight l;
     l.direction = toVec3(light.direction);
     l.intensity = static_cast<float>(light.intensity);
     l.colour = colour(light.color);
-    l.camera_space = false;
+    l.camera_space = light.camera_space;
     f.lights.push_back(l);
   }
   const float ambient = static_cast<float>(scene_.ambient);

@@ -21,8 +21,11 @@ std::vector<DirectionalLight> defaultLights() {
   DirectionalLight key;  // from the upper left, slightly behind the camera
   key.direction = {0.55f, -0.70f, -0.45f};
   key.intensity = 0.85f;
-  DirectionalLight fill;  // from the right, weaker, a little cooler
-  fill.direction = {-0.80f, -0.15f, -0.55f};
+  // From the lower right, weaker, a little cooler: it reaches the faces the key light misses
+  // (those whose normals point down or right in the picture), so every face the camera sees is
+  // lit by one of the two.
+  DirectionalLight fill;
+  fill.direction = {-0.60f, 0.35f, -0.72f};
   fill.intensity = 0.30f;
   fill.colour = {0.9f, 0.95f, 1.0f};
   DirectionalLight rim;  // from behind and above, to separate the silhouette from the background

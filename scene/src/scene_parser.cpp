@@ -344,7 +344,10 @@ LoadedScene Parser::parse(const json& root) {
   if (const auto n = fields.get("output")) scene.output = parseOutput(*n);
   if (const auto n = fields.get("time")) scene.time = parseTime(*n);
   if (const auto n = fields.get("camera")) scene.camera = parseCamera(*n);
-  if (const auto n = fields.get("lights")) scene.lights = parseLights(*n);
+  if (const auto n = fields.get("lights")) {
+    scene.lights = parseLights(*n);
+    scene.default_lights = false;
+  }
   if (const auto n = fields.get("ambient")) scene.ambient = unitInterval(*n);
   if (const auto n = fields.get("ground")) scene.ground = boolean(*n);
   if (const auto n = fields.get("world_axes")) scene.world_axes = boolean(*n);
@@ -465,12 +468,14 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
   }
   std::vector<Light> lights;
   for (std::size_t i = 0; i < node->size(); ++i) {
-    const Fields fields(*this, node.element(i), {"direction", "intensity", "color"});
+    const Fields fields(*this, node.element(i), {"direction", "intensity", "color", "space"});
     Light light;
     const Vec3 direction = nonZeroVector(fields.require("direction"), "direction");
     light.direction = direction / direction.stableNorm();
     if (const auto n = fields.get("intensity")) light.intensity = nonNegative(*n);
     if (const auto n = fields.get("color")) light.color = color(*n);
+    if (const auto n = fields.get("space"))
+      light.camera_space = choice(*n, {"world", "camera"}) == 1;
     lights.push_back(light);
   }
   return lights;

@@ -77,8 +77,11 @@ TEST(SceneDefaults, AreTheDocumentedOnes) {
   EXPECT_EQ(scene.output.height, 480);
   EXPECT_EQ(scene.output.frames, 120);
   EXPECT_EQ(scene.output.samples, 4);
-  ASSERT_EQ(scene.lights.size(), 1u);
-  EXPECT_NEAR(scene.lights[0].direction.norm(), 1, 1e-15);
+  // No lights: the renderer's camera-relative rig (renderer::defaultLights()).
+  EXPECT_TRUE(scene.lights.empty());
+  EXPECT_TRUE(scene.default_lights);
+  EXPECT_NEAR(Light{}.direction.norm(), 1, 1e-15);
+  EXPECT_FALSE(Light{}.camera_space);
   EXPECT_EQ(scene.ambient, 0.3);
   const BodySpec body;
   EXPECT_TRUE(std::holds_alternative<CubeMesh>(body.mesh));

@@ -127,6 +127,9 @@ TEST(ParseScene, EveryField) {
   EXPECT_EQ(scene.lights[1].direction, Vec3(1, 0, 0));
   EXPECT_EQ(scene.lights[1].intensity, Light{}.intensity);
   EXPECT_EQ(scene.lights[1].color, Rgb(1, 1, 1));
+  EXPECT_FALSE(scene.lights[0].camera_space);
+  EXPECT_TRUE(scene.lights[1].camera_space);
+  EXPECT_FALSE(scene.default_lights);
   EXPECT_EQ(scene.ambient, 0.15);
   EXPECT_TRUE(scene.ground);
   EXPECT_TRUE(scene.world_axes);
@@ -213,9 +216,8 @@ TEST(ParseScene, DefaultsWhenFieldsAreLeftOut) {
   EXPECT_EQ(scene.time.end, 1);
   EXPECT_EQ(scene.camera.position, defaults.camera.position);
   EXPECT_EQ(scene.camera.fov_deg, 40);
-  ASSERT_EQ(scene.lights.size(), 1u);
-  EXPECT_EQ(scene.lights[0].direction, Light{}.direction);
-  EXPECT_EQ(scene.lights[0].intensity, 0.8);
+  EXPECT_TRUE(scene.lights.empty());
+  EXPECT_TRUE(scene.default_lights);
   EXPECT_EQ(scene.ambient, 0.3);
   EXPECT_FALSE(scene.ground);
   EXPECT_FALSE(scene.world_axes);

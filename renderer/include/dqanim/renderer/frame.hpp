@@ -55,7 +55,8 @@ struct DirectionalLight {
 };
 
 /// The default lights: a key light from the upper left behind the camera, a weaker fill from
-/// the right and a faint rim from behind, all camera-relative so that any view is lit.
+/// the lower right and a faint rim from behind, all camera-relative, so that every face the camera
+/// sees is lit by the key or the fill, from any camera position.
 std::vector<DirectionalLight> defaultLights();
 
 /// A placed mesh: a body at a pose, a ghost, one pose of a strobe.

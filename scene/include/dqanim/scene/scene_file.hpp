@@ -77,6 +77,9 @@ struct Light {
   Eigen::Vector3d direction = Eigen::Vector3d(-0.4, -0.6, -1).normalized();
   double intensity = 0.8;  ///< ≥ 0
   Rgb color = Rgb(1, 1, 1);
+  /// true: `direction` is in camera coordinates (x right, y up, −z into the picture) and the
+  /// light moves with the camera (`"space": "camera"`); false: world coordinates.
+  bool camera_space = false;
 };
 
 /// Mesh primitives. All are centred at the body's origin; axial ones run along the body's z axis.
@@ -183,7 +186,13 @@ struct Scene {
   OutputSettings output;
   TimeRange time;
   CameraSettings camera;
-  std::vector<Light> lights = {Light{}};
+  /// The scene's lights. Empty with default_lights: the renderer's camera-relative rig
+  /// (renderer::defaultLights(): a key light from the upper left, a fill from the right, a rim
+  /// from behind), which lights what the camera sees from any position.
+  std::vector<Light> lights;
+  /// Whether an empty `lights` means the default rig (the file left `lights` out) rather than
+  /// none (`"lights": []`, ambient only).
+  bool default_lights = true;
   double ambient = 0.3;  ///< in [0, 1]
   bool ground = false;
   bool world_axes = false;
