@@ -4,6 +4,7 @@
 add_library(dqanim_common STATIC
   src/atomic_file.cpp
   src/number_format.cpp
+  src/output_path.cpp
   src/read_file.cpp
   src/regular_file.cpp
 )

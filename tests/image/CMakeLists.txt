@@ -7,6 +7,7 @@ dqanim_add_test(image_test
     run_deflate_test.cpp
     image_compare_test.cpp
     atomic_file_test.cpp
+    output_path_test.cpp
     frame_writer_test.cpp
     allocation_tracker.cpp
   LIBS dqanim::image ZLIB::ZLIB
