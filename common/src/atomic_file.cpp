@@ -26,6 +26,11 @@ std::atomic<unsigned long> temporary_counter{0};
 
 Result<void> writeFileAtomically(const std::filesystem::path& path,
                                  std::span<const std::uint8_t> bytes) {
+  return writeFileAtomically(path, bytes, WriteCall());
+}
+
+Result<void> writeFileAtomically(const std::filesystem::path& path,
+                                 std::span<const std::uint8_t> bytes, const WriteCall& write) {
   if (path.empty()) return Error{"cannot write a file: the path is empty"};
   if (!path.has_filename()) {
     return Error{"cannot write " + path.string() + ": the path names a directory, not a file"};
@@ -68,7 +73,7 @@ Result<void> writeFileAtomically(const std::filesystem::path& path,
   const std::uint8_t* data = bytes.data();
   std::size_t remaining = bytes.size();
   while (remaining > 0) {
-    const ssize_t written = ::write(fd, data, remaining);
+    const ssize_t written = write ? write(path, fd, data, remaining) : ::write(fd, data, remaining);
     if (written < 0) {
       const int error_number = errno;
       if (error_number == EINTR) continue;

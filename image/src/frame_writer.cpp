@@ -55,7 +55,7 @@ struct FrameWriter::Impl {
           job->encoded ? std::move(*job->encoded) : encodePng(job->image, options.png);
       const Clock::time_point t1 = Clock::now();
       Result<void> written;
-      if (png) written = writeFileAtomically(path, *png);
+      if (png) written = writeFileAtomically(path, *png, options.write_call);
       const Clock::time_point t2 = Clock::now();
       std::lock_guard lock(mutex);
       timings.encode_s += seconds(t0, t1);

@@ -263,11 +263,17 @@ Result<RenderJobStats> RenderJob::run(const RenderJobCallbacks& callbacks) {
   const RenderJobOptions& options = job.options;
   job.stats = poolStats(job.gl.pool);
   if (auto ok = checkDirectory(options, job.range, job.scene.output.frames); !ok) return ok.error();
+  if (options.write && options.existing != ExistingFramePolicy::kRefuse) {
+    auto removed = removeStaleTemporaries(options.directory, job.range, job.scene.output.frames);
+    if (!removed) return removed.error();
+    job.stats.stale_temporaries_removed = *removed;
+  }
   image::FrameWriterOptions writer_options;
   writer_options.directory = options.directory;
   writer_options.frame_count = job.scene.output.frames;
   writer_options.write = options.write;
   writer_options.png = pngOptions(options);
+  writer_options.write_call = options.write_call;
   auto writer = image::FrameWriter::create(writer_options);
   if (!writer) return writer.error();
 

@@ -9,6 +9,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+
 #include "image/image_test_support.hpp"
 
 namespace dqanim::image {
@@ -131,6 +133,30 @@ TEST(WriteFileAtomically, FailedWriteLeavesNoPartialFileAndKeepsTheOldContent) {
   ::sigaction(SIGXFSZ, &previous, nullptr);
   ASSERT_FALSE(result.ok());
   EXPECT_THAT(result.error().message, HasSubstr("File too large"));
+  EXPECT_EQ(test::directoryEntries(dir.path()), std::vector<std::string>{"out.bin"});
+  EXPECT_EQ(test::readBytes(dir / "out.bin"), old_content);
+}
+
+TEST(WriteFileAtomically, InjectedFullDiskLeavesNoTemporaryAndKeepsTheOldContent) {
+  // The test seam: the first write(2) writes part of the bytes, the next fails with ENOSPC.
+  test::ScratchDir dir;
+  const auto old_content = someBytes(10);
+  test::writeBytes(dir / "out.bin", old_content);
+  int calls = 0;
+  std::filesystem::path seen;
+  const WriteCall full = [&](const std::filesystem::path& destination, int fd, const void* data,
+                             std::size_t size) -> ssize_t {
+    seen = destination;
+    if (calls++ == 0) return ::write(fd, data, size / 3);
+    errno = ENOSPC;
+    return -1;
+  };
+  const auto result = writeFileAtomically(dir / "out.bin", someBytes(5000), full);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(seen, dir / "out.bin");
+  EXPECT_THAT(result.error().message, StartsWith("cannot write " + (dir / "out.bin").string()));
+  EXPECT_THAT(result.error().message, HasSubstr("No space left on device"));
   EXPECT_EQ(test::directoryEntries(dir.path()), std::vector<std::string>{"out.bin"});
   EXPECT_EQ(test::readBytes(dir / "out.bin"), old_content);
 }

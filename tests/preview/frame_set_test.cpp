@@ -51,6 +51,34 @@ TEST(FrameSet, DirectoryThatIsAFileIsBadInput) {
   EXPECT_EQ(existing.error().message, (dir / "file").string() + ": exists and is not a directory");
 }
 
+TEST(FrameSet, FrameTemporariesAreNamedAsTheAtomicWriteNamesThem) {
+  long pid = 0;
+  EXPECT_TRUE(isFrameTemporary(".frame_0007.png.4242.3.tmp", 7, 120, &pid));
+  EXPECT_EQ(pid, 4242);
+  EXPECT_TRUE(isFrameTemporary(".frame_00007.png.1.0.tmp", 7, 12001, nullptr));
+  EXPECT_FALSE(isFrameTemporary(".frame_0007.png.4242.3.tmp", 7, 12001, nullptr));
+  EXPECT_FALSE(isFrameTemporary(".frame_0007.png.4242.3.tmp", 8, 120, nullptr));
+  EXPECT_FALSE(isFrameTemporary(".frame_0007.png.4242.tmp", 7, 120, nullptr));
+  EXPECT_FALSE(isFrameTemporary(".frame_0007.png.42a.3.tmp", 7, 120, nullptr));
+  EXPECT_FALSE(isFrameTemporary("frame_0007.png.4242.3.tmp", 7, 120, nullptr));
+  EXPECT_FALSE(isFrameTemporary(".frame_0007.png.4242.3.tmpx", 7, 120, nullptr));
+}
+
+TEST(FrameSet, DanglingLinkAndFileParentAreBadInput) {
+  test::ScratchDir dir;
+  test::writeBytes(dir / "file", {1});
+  fs::create_symlink(dir / "nowhere", dir / "dangling");
+  auto existing = findExistingFrames(dir / "dangling", {0, 0}, 1);
+  ASSERT_FALSE(existing.ok());
+  EXPECT_EQ(existing.error().kind, ErrorKind::kBadInput);
+  EXPECT_EQ(existing.error().message, (dir / "dangling").string() +
+                                          ": is a dangling symbolic link (to " +
+                                          (dir / "nowhere").string() + ")");
+  existing = findExistingFrames(dir / "file" / "sub", {0, 0}, 1);
+  ASSERT_FALSE(existing.ok());
+  EXPECT_EQ(existing.error().kind, ErrorKind::kBadInput);
+}
+
 TEST(FrameSet, CompleteFrameDecodesAndHasTheSize) {
   test::ScratchDir dir;
   const image::Image image = test::randomImage(8, 6, 3, 7);

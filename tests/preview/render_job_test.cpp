@@ -6,7 +6,12 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -256,6 +261,91 @@ TEST_F(RenderJobTest, FrameSinkErrorEndsTheRunWithIt) {
   ASSERT_TRUE(again.ok()) << again.error().message;
   EXPECT_EQ(again->rendered, 4);  // no frame of the failed run came back
   EXPECT_EQ(test::directoryEntries(frames()), kAllFrames);
+}
+
+/// A write(2) that fails the file `failing` with ENOSPC after writing half of its first chunk, as
+/// a disk that fills up in the middle of that frame does; every other file is written.
+WriteCall diskFullAt(const std::string& failing, std::shared_ptr<int> failures) {
+  return [failing, failures](const fs::path& destination, int fd, const void* data,
+                             std::size_t size) -> ssize_t {
+    if (destination.filename() != failing) return ::write(fd, data, size);
+    if ((*failures)++ == 0 && size > 1) return ::write(fd, data, size / 2);
+    errno = ENOSPC;
+    return -1;
+  };
+}
+
+TEST_F(RenderJobTest, FullDiskFailsNamingTheFrameLeavesCompleteFramesAndResumeFinishes) {
+  RenderJobOptions clean_options;
+  clean_options.directory = dir_ / "clean";
+  DQANIM_JOB_OR_SKIP(clean, clean_options);
+  ASSERT_TRUE(clean->run().ok());
+  const auto clean_bytes = [&] {
+    std::vector<std::vector<std::uint8_t>> bytes;
+    for (const std::string& name : kAllFrames)
+      bytes.push_back(test::readBytes(dir_ / "clean" / name));
+    return bytes;
+  }();
+
+  RenderJobOptions options;
+  auto failures = std::make_shared<int>(0);
+  options.write_call = diskFullAt("frame_0002.png", failures);
+  DQANIM_JOB_OR_SKIP(full, options);
+  auto failed = full->run();
+  ASSERT_FALSE(failed.ok());
+  EXPECT_EQ(failed.error().kind, ErrorKind::kFailure);
+  EXPECT_THAT(failed.error().message,
+              HasSubstr("cannot write " + (frames() / "frame_0002.png").string()));
+  EXPECT_THAT(failed.error().message, HasSubstr("No space left on device"));
+  EXPECT_GE(*failures, 2);  // the partial write, then the failing one
+  // The frames before the failing one are complete, the failing one and its temporary are gone
+  // (a frame after it may have been written by another writer thread, complete).
+  const std::vector<std::string> left = test::directoryEntries(frames());
+  EXPECT_THAT(left, ::testing::IsSupersetOf({"frame_0000.png", "frame_0001.png"}));
+  EXPECT_THAT(left, ::testing::Not(::testing::Contains("frame_0002.png")));
+  expectCompleteFrames();
+  for (const std::string& name : left) EXPECT_EQ(name.rfind("frame_", 0), 0u) << name;
+
+  // Space freed: resuming finishes with the bytes of the clean render.
+  options.write_call = {};
+  options.existing = ExistingFramePolicy::kResume;
+  DQANIM_JOB_OR_SKIP(resumed, options);
+  auto stats = resumed->run();
+  ASSERT_TRUE(stats.ok()) << stats.error().message;
+  EXPECT_GE(stats->kept, 2);
+  EXPECT_EQ(test::directoryEntries(frames()), kAllFrames);
+  EXPECT_TRUE(frameBytes() == clean_bytes);
+}
+
+TEST_F(RenderJobTest, ResumeRemovesTheStaleTemporariesOfItsRangeOnly) {
+  // A process that has ended: its PID is free (until reused; a test run does not wrap PIDs).
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ASSERT_GT(dead, 0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string dead_pid = std::to_string(dead), own_pid = std::to_string(::getpid());
+  fs::create_directories(frames());
+  const std::vector<std::string> stale = {".frame_0002.png." + dead_pid + ".0.tmp",
+                                          ".frame_0001.png." + own_pid + ".7.tmp"};
+  const std::vector<std::string> kept = {
+      ".frame_0001.png.1.3.tmp",                 // PID 1 runs: a live render's file
+      ".frame_0003.png." + dead_pid + ".0.tmp",  // outside the range
+      ".frame_01.png." + dead_pid + ".0.tmp",    // not a name of this sequence
+      ".frame_0002.png." + dead_pid + ".x.tmp",  // not a temporary's name
+      "notes.tmp"};
+  for (const auto& name : stale) test::writeBytes(frames() / name, {1, 2});
+  for (const auto& name : kept) test::writeBytes(frames() / name, {1, 2});
+  RenderJobOptions options;
+  options.frames = scene::FrameRange{0, 2};
+  options.existing = ExistingFramePolicy::kResume;
+  DQANIM_JOB_OR_SKIP(job, options);
+  auto stats = job->run();
+  ASSERT_TRUE(stats.ok()) << stats.error().message;
+  EXPECT_EQ(stats->stale_temporaries_removed, 2);
+  std::vector<std::string> expected = kept;
+  expected.insert(expected.end(), {"frame_0000.png", "frame_0001.png", "frame_0002.png"});
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(test::directoryEntries(frames()), expected);
 }
 
 TEST(RenderJob, RangeOutsideTheSceneIsBadInput) {

@@ -10,8 +10,11 @@
 /// destination holds either its old content or the complete new content, never a prefix; after a
 /// power loss a just-written file may be empty or missing and must be regenerated.
 
+#include <sys/types.h>
+
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 
 #include "dqanim/common/result.hpp"
@@ -35,5 +38,21 @@ namespace dqanim {
 /// Precondition: none; an empty `path` is reported as an error.
 Result<void> writeFileAtomically(const std::filesystem::path& path,
                                  std::span<const std::uint8_t> bytes);
+
+/// The write(2) of the bytes to the temporary file: `destination` is the file being written
+/// (`path` above), `fd` the temporary's descriptor. Same contract as write(2): the number of
+/// bytes written, or -1 with errno set.
+///
+/// A test seam for faults no test can cause at will: a replacement that fails a chosen file's
+/// write with ENOSPC is a full disk at exactly that file (tests/preview/render_job_test.cpp,
+/// tests/image/atomic_file_test.cpp). Production code passes none.
+using WriteCall = std::function<ssize_t(const std::filesystem::path& destination, int fd,
+                                        const void* data, std::size_t size)>;
+
+/// writeFileAtomically() with its write(2) calls made by `write` (::write when empty). Every
+/// failure of `write` is handled as a failing write(2) is: the temporary file is removed and the
+/// error names `path` and errno's text.
+Result<void> writeFileAtomically(const std::filesystem::path& path,
+                                 std::span<const std::uint8_t> bytes, const WriteCall& write);
 
 }  // namespace dqanim

@@ -24,6 +24,7 @@
 #include <memory>
 #include <string>
 
+#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/png.hpp"
@@ -41,6 +42,9 @@ struct FrameWriterOptions {
   /// false: submitted frames are dropped, nothing is encoded or written (`--no-write`, to
   /// measure the render alone).
   bool write = true;
+  /// The write(2) of each frame's bytes (common/atomic_file.hpp: WriteCall); ::write when empty.
+  /// A test seam: the tests of a full disk fail a chosen frame's write with ENOSPC.
+  WriteCall write_call;
 };
 
 /// Seconds spent per stage, summed over all frames (encode and write are summed over the worker

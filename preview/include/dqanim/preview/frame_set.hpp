@@ -29,8 +29,10 @@ struct ExistingFrames {
 };
 
 /// Which frames of `range` (of a sequence of `frame_count`) already exist in `directory`. A
-/// directory that does not exist holds none. Errors (ErrorKind::kBadInput): `directory` exists
-/// and is not a directory ("DIR: exists and is not a directory").
+/// directory that does not exist holds none. Errors (ErrorKind::kBadInput): `directory` cannot be
+/// the frame directory (checkOutputDirectory(), common/output_path.hpp: "DIR: exists and is not
+/// a directory", "DIR: is a dangling symbolic link (to T)", "DIR: cannot be created: P is not a
+/// directory (it is a regular file)", …).
 Result<ExistingFrames> findExistingFrames(const std::filesystem::path& directory,
                                           scene::FrameRange range, int frame_count);
 
@@ -38,6 +40,20 @@ Result<ExistingFrames> findExistingFrames(const std::filesystem::path& directory
 /// ellipsis only for more than one frame; "frame" for one). Precondition: existing.count > 0.
 std::string describeExistingFrames(const std::filesystem::path& directory,
                                    const ExistingFrames& existing);
+
+/// Whether `name` is the name of a temporary file the atomic write of frame `index` of a sequence
+/// of `frame_count` creates (common/atomic_file.hpp): ".frame_0007.png.PID.N.tmp"; its PID in
+/// `*pid` when it is.
+bool isFrameTemporary(const std::string& name, int index, int frame_count, long* pid);
+
+/// Removes the temporary files of frames of `range` that a render killed in the middle of a write
+/// (SIGKILL, a power loss) left in `directory`: every regular file named as isFrameTemporary()
+/// says whose PID is not a running process (kill(PID, 0) fails with ESRCH) or is this process
+/// (whose writes have not started yet when a render begins). A render of another range, or of
+/// this one in a live process, keeps its files. Returns how many were removed; a directory that
+/// does not exist holds none. Errors: a file that cannot be removed (ErrorKind::kFailure).
+Result<int> removeStaleTemporaries(const std::filesystem::path& directory, scene::FrameRange range,
+                                   int frame_count);
 
 /// The frame at `path` when it is complete (a PNG that decodes, width × height pixels), else
 /// nothing (missing, truncated, not a PNG, another size).

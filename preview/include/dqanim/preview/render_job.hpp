@@ -19,7 +19,12 @@
 ///
 /// Existing frames (ExistingFramePolicy): refused, overwritten, or kept when complete
 /// (frame_set.hpp) and rendered again otherwise — so a resumed render gives the bytes of an
-/// uninterrupted one.
+/// uninterrupted one. Resuming and overwriting first remove the temporary files of the range's
+/// frames that a killed render left (removeStaleTemporaries()).
+///
+/// A failing write (a full disk): run() returns the error, which names the frame; the frames in
+/// flight are dropped, the failed frame's temporary file is removed, and the frames written
+/// before it are complete files. A later run with kResume finishes the sequence.
 ///
 /// Stopping: the stop query is asked before each frame is submitted; once it answers true, the
 /// frames in flight are finished and written, nothing more is submitted, and run() returns the
@@ -35,6 +40,7 @@
 #include <optional>
 #include <string>
 
+#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/png.hpp"
@@ -72,6 +78,9 @@ struct RenderJobOptions {
   /// How mesh files are imported (in this process by default; the command line isolates them in a
   /// child process: renderer/mesh_loader.hpp).
   renderer::MeshImportOptions mesh_import;
+  /// The write(2) of each frame file's bytes (common/atomic_file.hpp: WriteCall); ::write when
+  /// empty. A test seam: the full-disk tests fail a chosen frame's write with ENOSPC.
+  WriteCall write_call;
 };
 
 /// What a run may be told and asked while it runs; each is optional.
@@ -89,8 +98,11 @@ struct RenderJobCallbacks {
 /// The figures of one run. Times are seconds; "summed" ones add up several threads' time and may
 /// exceed the wall time.
 struct RenderJobStats {
-  int rendered = 0;      ///< frames drawn
-  int kept = 0;          ///< complete frames kept (ExistingFramePolicy::kResume)
+  int rendered = 0;  ///< frames drawn
+  int kept = 0;      ///< complete frames kept (ExistingFramePolicy::kResume)
+  /// Temporary files of frames of the range left by a killed render and removed at the start
+  /// (kResume and kOverwrite; removeStaleTemporaries(), frame_set.hpp).
+  int stale_temporaries_removed = 0;
   int written = 0;       ///< frame files written
   bool stopped = false;  ///< the stop query ended the run before its last frame
   /// The whole run, from the writer's start to the last file written; 0 when run() failed before
