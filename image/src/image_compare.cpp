@@ -1,7 +1,10 @@
 #include "dqanim/image/image_compare.hpp"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -9,6 +12,7 @@
 
 #include "dqanim/common/assert.hpp"
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/common/regular_file.hpp"
 #include "dqanim/image/png.hpp"
 
 namespace dqanim::image {
@@ -332,6 +336,72 @@ std::size_t DirectoryComparison::failedFrames() const {
                     [](const FrameComparison& f) { return !f.comparison.passed(); }));
 }
 
+namespace {
+
+/// What the entry `path` (not a regular file, nor a link to one) is, for the message that
+/// refuses it: "is a dangling symbolic link (to T)", "is not a regular file (a FIFO)", …
+std::string notARegularFile(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) == 0 && S_ISLNK(st.st_mode)) {
+    struct stat target {};
+    if (::stat(path.c_str(), &target) != 0) {
+      if (errno == ELOOP) return "is a symbolic link loop";
+      std::error_code ec;
+      const std::filesystem::path to = std::filesystem::read_symlink(path, ec);
+      return "is a dangling symbolic link (to " + (ec ? std::string("?") : to.string()) + ")";
+    }
+    return "is a symbolic link to " + describeFileType(target.st_mode) + ", not a regular file";
+  }
+  return "is not a regular file (" + describeFileType(st.st_mode) + ")";
+}
+
+/// Writes the diff images of the failing frames of `result` into `diff_dir` (created when
+/// missing), reading each failing pair again. All or nothing: after a failure the images written
+/// so far and the folders created are removed again.
+Result<void> writeDiffImages(DirectoryComparison& result, const CompareOptions& options,
+                             const std::filesystem::path& diff_dir) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> written;
+  std::vector<fs::path> created;  // the folders that did not exist, the deepest last
+  for (fs::path p = diff_dir; !p.empty(); p = p.parent_path()) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(p, ec))) break;
+    created.insert(created.begin(), p);
+    if (p == p.parent_path()) break;
+  }
+  auto undo = [&](Error error) -> Result<void> {
+    std::error_code ec;
+    for (const fs::path& path : written) fs::remove(path, ec);
+    for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ec);
+    return error;
+  };
+  for (FrameComparison& frame : result.frames) {
+    if (frame.comparison.passed() || frame.comparison.size_mismatch) continue;
+    if (written.empty()) {
+      std::error_code ec;
+      fs::create_directories(diff_dir, ec);
+      if (ec) {
+        return undo(
+            Error{"cannot create the diff directory " + diff_dir.string() + ": " + ec.message()});
+      }
+    }
+    auto expected = readPng(frame.expected_path);
+    if (!expected) return undo(expected.error());
+    auto actual = readPng(frame.actual_path);
+    if (!actual) return undo(actual.error());
+    const ImageComparison again =
+        compareImages(*expected, *actual, options, DiffImageRequest::kMake);
+    if (!again.diff_image) continue;
+    const fs::path out = diff_dir / frame.name;
+    if (auto ok = writePng(out, *again.diff_image); !ok) return undo(ok.error());
+    written.push_back(out);
+    frame.diff_path = out;
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& directory) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -347,7 +417,8 @@ Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& direc
     const std::string name = it->path().filename().string();
     if (name.empty() || name.front() == '.' || !endsWithPngCaseInsensitive(name)) continue;
     std::error_code type_ec;
-    if (!it->is_regular_file(type_ec)) continue;
+    if (!it->is_regular_file(type_ec))
+      return Error{it->path().string() + ": " + notARegularFile(it->path())};
     names.push_back(name);
   }
   if (ec) return Error{directory.string() + ": cannot list the directory: " + ec.message()};
@@ -375,7 +446,7 @@ Result<DirectoryComparison> compareDirectories(
   std::set_intersection(expected_names->begin(), expected_names->end(), actual_names->begin(),
                         actual_names->end(), std::back_inserter(common));
 
-  bool diff_dir_ready = false;
+  // Every pair first, so that an unusable file is reported before anything is written.
   for (const std::string& name : common) {
     FrameComparison frame;
     frame.name = name;
@@ -385,25 +456,11 @@ Result<DirectoryComparison> compareDirectories(
     if (!expected) return expected.error();
     auto actual = readPng(frame.actual_path);
     if (!actual) return actual.error();
-    frame.comparison = compareImages(*expected, *actual, options,
-                                     diff_dir ? DiffImageRequest::kMake : DiffImageRequest::kNone);
-    if (diff_dir && !frame.comparison.passed() && frame.comparison.diff_image) {
-      if (!diff_dir_ready) {
-        std::error_code ec;
-        std::filesystem::create_directories(*diff_dir, ec);
-        if (ec) {
-          return Error{"cannot create the diff directory " + diff_dir->string() + ": " +
-                       ec.message()};
-        }
-        diff_dir_ready = true;
-      }
-      const std::filesystem::path out = *diff_dir / name;
-      auto written = writePng(out, *frame.comparison.diff_image);
-      if (!written) return written.error();
-      frame.diff_path = out;
-    }
-    frame.comparison.diff_image.reset();
+    frame.comparison = compareImages(*expected, *actual, options, DiffImageRequest::kNone);
     result.frames.push_back(std::move(frame));
+  }
+  if (diff_dir) {
+    if (auto ok = writeDiffImages(result, options, *diff_dir); !ok) return ok.error();
   }
   return result;
 }

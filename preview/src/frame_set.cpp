@@ -73,6 +73,19 @@ bool stalePid(long pid) {
 
 }  // namespace
 
+std::optional<int> frameIndex(const std::string& name, int frame_count) {
+  constexpr std::string_view kPrefix = "frame_", kSuffix = ".png";
+  if (name.size() <= kPrefix.size() + kSuffix.size() || name.rfind(kPrefix, 0) != 0 ||
+      name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0) {
+    return {};
+  }
+  const auto index = parseNumber(
+      std::string_view(name).substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size()));
+  if (!index || *index > std::numeric_limits<int>::max()) return {};
+  if (image::FrameWriter::frameName(static_cast<int>(*index), frame_count) != name) return {};
+  return static_cast<int>(*index);
+}
+
 bool isFrameTemporary(const std::string& name, int index, int frame_count, long* pid) {
   // "." + frame name + "." + PID + "." + counter + ".tmp", as writeFileAtomically() names them.
   // Appended piece by piece: GCC 12's -Wrestrict misfires on "." + std::string + ".".

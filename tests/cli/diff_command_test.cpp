@@ -2,6 +2,7 @@
 // 2 unusable input), its messages and its JSON.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <nlohmann/json.hpp>
 
@@ -167,6 +168,86 @@ TEST_F(DiffCommandTest, UnwritableDiffLocationExitsTwoWithoutAPartialFile) {
   EXPECT_THAT(run.err, HasSubstr("Not a directory"));
   EXPECT_EQ(test::directoryEntries(dir_.path()),
             (std::vector<std::string>{"a.png", "b.png", "file"}));
+}
+
+TEST_F(DiffCommandTest, RegressionDiffOverTheGoldenIsRefusedAndTheGoldenKept) {
+  // `dqanim diff gold.png act.png --diff gold.png` overwrote the golden image.
+  put("gold.png", base());
+  put("act.png", onePixelOff(30));
+  const auto golden = test::readBytes(dir_ / "gold.png");
+  std::filesystem::create_symlink(dir_ / "gold.png", dir_ / "link.png");
+  for (const std::string& out : {path("gold.png"), path("link.png"), path("./x/../gold.png")}) {
+    const CliRun run = diff({path("gold.png"), path("act.png"), "--diff", out});
+    EXPECT_EQ(run.exit_code, 2) << out;
+    EXPECT_EQ(run.err, "dqanim diff: --diff " + out + ": is EXPECTED (" + path("gold.png") +
+                           "); an output never replaces an input\n");
+    EXPECT_EQ(run.out, "");
+  }
+  EXPECT_EQ(test::readBytes(dir_ / "gold.png"), golden);
+  EXPECT_EQ(test::directoryEntries(dir_.path()),
+            (std::vector<std::string>{"act.png", "gold.png", "link.png"}));
+}
+
+TEST_F(DiffCommandTest, RegressionDirectoryDiffValidatesEveryFrameBeforeWritingDiffImages) {
+  // A failing f0 and a truncated f1: the diff image of f0 was written, then the command exited 2.
+  put("golden/f0.png", base());
+  put("golden/f1.png", base());
+  put("out/f0.png", onePixelOff(30));
+  put("out/f1.png", base());
+  auto bytes = test::readBytes(dir_ / "out" / "f1.png");
+  bytes.resize(bytes.size() / 2);
+  test::writeBytes(dir_ / "out" / "f1.png", bytes);
+  const CliRun run = diff({path("golden"), path("out"), "--diff", path("diffs/deeper")});
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_THAT(run.err, HasSubstr(path("out/f1.png") + ": "));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "diffs"));
+}
+
+TEST_F(DiffCommandTest, RegressionDanglingLinkAndFifoInActualAreNamedNotMissing) {
+  put("golden/f0.png", base());
+  put("golden/f1.png", base());
+  put("out/f0.png", base());
+  std::filesystem::create_symlink(dir_ / "nowhere", dir_ / "out" / "f1.png");
+  CliRun run = diff({path("golden"), path("out"), "--diff", path("diffs")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "dqanim diff: " + path("out/f1.png") + ": is a dangling symbolic link (to " +
+                         path("nowhere") + ")\n");
+  std::filesystem::remove(dir_ / "out" / "f1.png");
+  ASSERT_EQ(::mkfifo((dir_ / "out" / "f1.png").c_str(), 0600), 0);
+  run = diff({path("golden"), path("out")});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "dqanim diff: " + path("out/f1.png") + ": is not a regular file (a FIFO)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "diffs"));
+}
+
+TEST_F(DiffCommandTest, DiffDirectoryThatIsOrHoldsAnInputIsRefused) {
+  put("golden/f0.png", base());
+  put("out/f0.png", onePixelOff(30));
+  const auto actual = test::readBytes(dir_ / "out" / "f0.png");
+  for (const auto& [out, what] :
+       {std::pair{path("out"), "ACTUAL directory (" + path("out") + ")"},
+        std::pair{path("."), "EXPECTED directory (" + path("golden") + ")"}}) {
+    const CliRun run = diff({path("golden"), path("out"), "--diff", out});
+    EXPECT_EQ(run.exit_code, 2) << out;
+    EXPECT_EQ(run.err, "dqanim diff: --diff " + out + ": is or contains the " + what +
+                           "; an output never replaces an input\n");
+  }
+  EXPECT_EQ(test::readBytes(dir_ / "out" / "f0.png"), actual);
+  EXPECT_EQ(test::directoryEntries(dir_ / "out"), std::vector<std::string>{"f0.png"});
+}
+
+TEST_F(DiffCommandTest, DiffImageThatCannotBeWrittenLeavesNoneOfTheOthers) {
+  // f0's diff image is written, f1's cannot be (a directory stands at its name): the command
+  // exits 2 and removes f0's again, so that exit 2 leaves no output.
+  put("golden/f0.png", base());
+  put("golden/f1.png", base());
+  put("out/f0.png", onePixelOff(30));
+  put("out/f1.png", onePixelOff(30));
+  std::filesystem::create_directories(dir_ / "diffs" / "f1.png");
+  const CliRun run = diff({path("golden"), path("out"), "--diff", path("diffs")});
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_THAT(run.err, HasSubstr("cannot write " + path("diffs/f1.png")));
+  EXPECT_EQ(test::directoryEntries(dir_ / "diffs"), std::vector<std::string>{"f1.png"});
 }
 
 TEST_F(DiffCommandTest, JsonHasTheDocumentedKeys) {

@@ -3,6 +3,8 @@
 // writes nothing, SIGINT leaves only complete PNGs, bad input exits 2 with nothing written.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
@@ -108,6 +110,23 @@ TEST_F(RenderCommandTest, ResumeCompletesByteIdentically) {
   for (const std::string& name : names) {
     EXPECT_EQ(test::readBytes(dir_ / "part" / name), test::readBytes(dir_ / "full" / name)) << name;
   }
+}
+
+TEST_F(RenderCommandTest, RegressionResumeRemovesTheTemporariesOfAKilledRender) {
+  // A render killed by SIGKILL in the middle of a write leaves .frame_NNNN.png.PID.N.tmp, which
+  // --resume never removed.
+  ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "f"})).exit_code, 0);
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ASSERT_GT(dead, 0);
+  ::waitpid(dead, nullptr, 0);
+  put("f/.frame_0002.png." + std::to_string(dead) + ".0.tmp", "partial");
+  put("f/.frame_0003.png.1.4.tmp", "a live process's");  // PID 1 runs
+  const test::CliRun r = run(small({"render", "--frames", "0:3", "-o", "f", "--resume"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(test::fileNames(dir_ / "f"),
+              ElementsAre(".frame_0003.png.1.4.tmp", "frame_0000.png", "frame_0001.png",
+                          "frame_0002.png", "frame_0003.png"));
 }
 
 TEST_F(RenderCommandTest, NoWriteWritesNothing) {

@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/common/output_path.hpp"
 #include "dqanim/image/image_compare.hpp"
 #include "dqanim/image/png.hpp"
 
@@ -61,13 +62,16 @@ constexpr const char* kDescription =
     "                   as delta 0 in every bound\n"
     "\n"
     "Exit status: 0 within tolerance, 1 different (each failure names the file, the measure and\n"
-    "the bound), 2 unusable input (missing, unreadable or not a PNG; bad options; a diff image\n"
-    "that cannot be written).\n"
+    "the bound), 2 unusable input (missing, unreadable or not a PNG; a dangling symbolic link or\n"
+    "a FIFO where a frame should be; bad options; a --diff that is an input; a diff image that\n"
+    "cannot be written). Nothing is written on exit 2.\n"
     "\n"
     "--diff OUT.png writes, when the images differ beyond tolerance, EXPECTED's luminance faded\n"
     "towards white with the pixels over the threshold in red and skipped anti-aliasing pixels\n"
     "in yellow. For directories OUT is a folder that receives one diff image per failing frame,\n"
-    "under the frame's name.\n"
+    "under the frame's name, written after every frame was read. OUT must not be EXPECTED or\n"
+    "ACTUAL (nor, for directories, either one's folder or a folder above it): an output never\n"
+    "replaces an input.\n"
     "\n"
     "--json prints one JSON object on stdout instead of text. Keys: result (\"pass\",\n"
     "\"different\" or \"error\"), exit_code, expected, actual, mode (\"file\" or \"directory\"),\n"
@@ -217,6 +221,28 @@ class Reporter {
   json out_;
 };
 
+/// Refuses a --diff OUT that would replace or hold an input: for files, OUT is EXPECTED or ACTUAL
+/// (by identity: common/output_path.hpp); for directories, OUT cannot be a directory, or it is
+/// EXPECTED's or ACTUAL's directory or one above it.
+Result<void> diffOutputUsable(const DiffArguments& args, const fs::path& out, bool directories) {
+  const std::pair<const char*, const std::string*> inputs[] = {{"EXPECTED", &args.expected},
+                                                               {"ACTUAL", &args.actual}};
+  for (const auto& [role, path] : inputs) {
+    const bool clash = directories ? isSameOrAncestor(out, *path) : sameFile(out, *path);
+    if (!clash) continue;
+    return Error{"--diff " + out.string() + ": " +
+                 (directories ? std::string("is or contains the ") + role + " directory"
+                              : std::string("is ") + role) +
+                 " (" + *path + "); an output never replaces an input"};
+  }
+  if (directories) {
+    if (auto ok = checkOutputDirectory(out); !ok) {
+      return Error{"--diff: " + ok.error().message};
+    }
+  }
+  return {};
+}
+
 int runDiff(const DiffArguments& args) {
   image::CompareOptions options;
   options.max_delta = args.max_delta;
@@ -243,6 +269,11 @@ int runDiff(const DiffArguments& args) {
   }
   std::optional<fs::path> diff_output;
   if (!args.diff_output.empty()) diff_output = fs::path(args.diff_output);
+  if (diff_output) {
+    if (auto usable = diffOutputUsable(args, *diff_output, expected_is_dir); !usable) {
+      return report.error(usable.error().message);
+    }
+  }
 
   if (expected_is_dir) {
     report.setMode("directory");

@@ -11,6 +11,7 @@
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
+#include "dqanim/common/output_path.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/render_job.hpp"
@@ -49,7 +50,13 @@ constexpr const char* kDescription =
     "Existing frames: when DIR already holds any of the frames to render, dqanim refuses\n"
     "(exit 2) unless --force (render and overwrite them) or --resume (keep every frame that is\n"
     "complete - a valid PNG of the scene's size - and render the others again). Files are\n"
-    "written atomically: a frame is either complete or absent.\n"
+    "written atomically: a frame is either complete or absent. --resume and --force first\n"
+    "remove the temporary files (.frame_NNNN.png.PID.N.tmp) of frames to render that a killed\n"
+    "render left, when process PID is no longer running.\n"
+    "\n"
+    "DIR is checked before rendering starts: it must be a directory or creatable as one (not a\n"
+    "file, a dangling symbolic link, or under a file), not the scene file's own folder, and no\n"
+    "frame of it may be the scene file or a mesh file (exit 2).\n"
     "\n"
     "--frames A:B renders frames A through B, both included, counted from 0 (also A:, :B, N),\n"
     "under their own numbers, so a long render splits across processes or machines:\n"
@@ -68,8 +75,10 @@ constexpr const char* kDescription =
     "readback, PNG encode, write), frames/s and peak memory on stdout.\n"
     "\n"
     "Exit status: 0 success, 1 a failure while running (no GL context, a write error such as a\n"
-    "full disk, ffmpeg missing or failing, interrupted), 2 bad input (invalid scene, bad option,\n"
-    "existing frames without --force/--resume).\n"
+    "full disk - the message names the frame; the frames before it are complete and --resume\n"
+    "finishes the sequence -, ffmpeg missing or failing, interrupted, standard output not\n"
+    "writable with --stats), 2 bad input (invalid scene, bad option, an unusable DIR, existing\n"
+    "frames without --force/--resume).\n"
     "\n"
     "Examples:\n"
     "  dqanim render                                  the default scene to out/helix_cube/\n"
@@ -79,13 +88,49 @@ constexpr const char* kDescription =
     "  dqanim render --no-write --stats               measure the renderer alone\n"
     "  dqanim render scenes/helix_cube.json --video helix.mp4   also a video (needs ffmpeg)";
 
-/// Refuses an output that is a file, or that holds frames of this render without --force or
-/// --resume (printing why; the caller exits with kExitBadInput).
+/// The input a frame of `range` in `dir` would replace, with that frame's path: a frame path is
+/// the directory entry DIR/frame_NNNN.png, so an input is compared by its folder (identity) and
+/// its name, both as given and with its symbolic links resolved.
+std::optional<std::pair<fs::path, const InputFile*>> frameOverInput(
+    const fs::path& dir, scene::FrameRange range, int frame_count,
+    const std::vector<InputFile>& inputs) {
+  for (const InputFile& input : inputs) {
+    std::error_code ec;
+    const fs::path resolved = fs::canonical(input.path, ec);
+    for (const fs::path& path : {input.path, ec ? input.path : resolved}) {
+      const std::optional<int> index = preview::frameIndex(path.filename().string(), frame_count);
+      if (!index || *index < range.first || *index > range.last) continue;
+      const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+      if (sameFile(folder, dir))
+        return std::pair{preview::framePath(dir, *index, frame_count), &input};
+    }
+  }
+  return std::nullopt;
+}
+
+/// Refuses (printing why; the caller exits with kExitBadInput) an output directory that cannot
+/// be one (a file, a dangling symbolic link, under a file: checkOutputDirectory()), that is the
+/// scene file's own folder, whose frames would replace an input, or that holds frames of this
+/// render without --force or --resume. All of it before GL starts.
 bool outputUsable(const fs::path& dir, scene::FrameRange range, int frame_count,
-                  const RenderArguments& args) {
+                  const RenderArguments& args, const SceneInput& input) {
   auto existing = preview::findExistingFrames(dir, range, frame_count);
   if (!existing) {
     std::cerr << "dqanim: " << existing.error().message << "\n";
+    return false;
+  }
+  const std::vector<InputFile> inputs = sceneInputFiles(input);
+  const fs::path scene_folder = input.path.has_parent_path() ? input.path.parent_path() : ".";
+  if (sameFile(dir, scene_folder)) {
+    std::cerr << "dqanim: -o " << dir.string() << ": is the folder of the scene file ("
+              << input.path.string() << "); frames go to a folder of their own\n";
+    return false;
+  }
+  if (auto clash = frameOverInput(dir, range, frame_count, inputs)) {
+    std::cerr << "dqanim: "
+              << outputIsInputMessage("-o", dir, *clash->second,
+                                      "its frame " + clash->first.string() + " would replace")
+              << "\n";
     return false;
   }
   if (existing->count > 0 && !args.force && !args.resume) {
@@ -181,7 +226,9 @@ int runRender(const RenderArguments& args) {
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
   const fs::path dir = args.output.empty() ? fs::path("out") / input->stem : fs::path(args.output);
-  if (!args.no_write && !outputUsable(dir, *range, s.output.frames, args)) return kExitBadInput;
+  if (!args.no_write && !outputUsable(dir, *range, s.output.frames, args, *input)) {
+    return kExitBadInput;
+  }
   std::optional<VideoPipe> video;
   if (const int code = startVideo(args.video, s.output, video); code != kExitSuccess) return code;
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);

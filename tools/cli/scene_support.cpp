@@ -7,9 +7,11 @@
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <variant>
 
 #include "cli/commands.hpp"
 #include "cli/size_option.hpp"
+#include "dqanim/common/output_path.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 
@@ -43,6 +45,41 @@ std::optional<SceneInput> loadSceneInput(const std::string& given) {
   input.stem = path.stem().string();
   input.scene = std::move(loaded->scene);
   return input;
+}
+
+std::vector<InputFile> sceneInputFiles(const SceneInput& input) {
+  std::vector<InputFile> inputs = {{input.path, "the scene file"}};
+  for (std::size_t i = 0; i < input.scene.bodies.size(); ++i) {
+    if (const auto* file = std::get_if<scene::FileMesh>(&input.scene.bodies[i].mesh)) {
+      inputs.push_back({file->path, "the mesh file of /bodies/" + std::to_string(i)});
+    }
+  }
+  return inputs;
+}
+
+const InputFile* inputNamed(const std::vector<InputFile>& inputs, const fs::path& output) {
+  for (const InputFile& input : inputs) {
+    if (sameFile(output, input.path)) return &input;
+  }
+  return nullptr;
+}
+
+std::string outputIsInputMessage(const std::string& option, const fs::path& output,
+                                 const InputFile& input, const std::string& detail) {
+  return option + " " + output.string() + ": " + (detail.empty() ? "is" : detail) + " " +
+         input.what + " (" + input.path.string() + "); an output never replaces an input";
+}
+
+bool outputFileUsable(const fs::path& file, const std::vector<InputFile>& inputs) {
+  if (auto usable = checkOutputFile(file); !usable) {
+    std::cerr << "dqanim: " << usable.error().message << "\n";
+    return false;
+  }
+  if (const InputFile* input = inputNamed(inputs, file)) {
+    std::cerr << "dqanim: " << outputIsInputMessage("-o", file, *input) << "\n";
+    return false;
+  }
+  return true;
 }
 
 std::optional<scene::FrameRange> selectFrames(const std::string& text, int frame_count) {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/frame_range.hpp"
 #include "dqanim/common/result.hpp"
@@ -35,6 +36,29 @@ struct SceneInput {
 /// parser's warnings and, on failure, its error ("dqanim: " + message) on stderr and returns
 /// nothing (the caller exits with kExitBadInput).
 std::optional<SceneInput> loadSceneInput(const std::string& given);
+
+/// One file a scene command reads, for the check that no output replaces it.
+struct InputFile {
+  std::filesystem::path path;
+  std::string what;  ///< "the scene file", "the mesh file of /bodies/2"
+};
+
+/// The files `input` reads: the scene file and every body's mesh file.
+std::vector<InputFile> sceneInputFiles(const SceneInput& input);
+
+/// The input that `output` names (common/output_path.hpp: sameFile()), or nothing.
+const InputFile* inputNamed(const std::vector<InputFile>& inputs,
+                            const std::filesystem::path& output);
+
+/// "OPTION PATH: is WHAT (INPUT); an output never replaces an input": the message of an output
+/// path that is an input (`detail` replaces "is WHAT" when given).
+std::string outputIsInputMessage(const std::string& option, const std::filesystem::path& output,
+                                 const InputFile& input, const std::string& detail = "");
+
+/// Checks `-o FILE` of a command that writes one file (creating its parents) before any work:
+/// it must pass checkOutputFile() and be none of `inputs`. Prints "dqanim: …" and returns false
+/// otherwise (the caller exits with kExitBadInput).
+bool outputFileUsable(const std::filesystem::path& file, const std::vector<InputFile>& inputs);
 
 /// The frames `--frames` selects (`text` as typed; all frames when empty). Prints the error and
 /// returns nothing on a bad range.

@@ -36,10 +36,11 @@ constexpr const char* kDescription =
     "\n"
     "SCENE defaults to scenes/helix_cube.json (current directory, then dqanim's source tree);\n"
     "FILE defaults to out/<scene file stem>_strobe.png. The PNG is written atomically and\n"
-    "replaces an existing file.\n"
+    "replaces an existing file, but never the scene file or one of its mesh files; FILE is\n"
+    "checked (not a directory, its parent a directory or creatable) before rendering starts.\n"
     "\n"
     "Exit status: 0 success, 1 a failure while running (no GL context, a write error), 2 bad\n"
-    "input.\n"
+    "input (including a FILE that is an input, a directory, or under a file).\n"
     "\n"
     "Examples:\n"
     "  dqanim strobe                          Figure 1 to out/helix_cube_strobe.png\n"
@@ -54,6 +55,7 @@ int runStrobe(const StrobeArguments& args) {
   if (!motion) return kExitBadInput;
   const fs::path file =
       args.output.empty() ? fs::path("out") / (input->stem + "_strobe.png") : fs::path(args.output);
+  if (!outputFileUsable(file, sceneInputFiles(*input))) return kExitBadInput;
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return kExitBadInput;
   auto image = preview::renderStrobe(s, *motion, args.count, *backend, isolatedMeshImport());

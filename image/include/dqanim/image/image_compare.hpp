@@ -150,17 +150,23 @@ struct DirectoryComparison {
 /// The PNG files of a directory, by file name, sorted: regular files (or links to them) directly
 /// inside `directory` whose name ends in ".png" (any case) and does not start with "." (hidden
 /// files, e.g. the temporaries of an interrupted atomic write, are ignored).
-/// Errors: the directory is missing or unreadable.
+/// Errors: the directory is missing or unreadable; an entry with such a name is not a regular
+/// file nor a link to one ("DIR/NAME: is a dangling symbolic link (to TARGET)", "DIR/NAME: is
+/// not a regular file (a FIFO)", "… (a directory)", "DIR/NAME: is a symbolic link loop"), so
+/// that it is named as what it is instead of counting as missing or extra.
 Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& directory);
 
 /// Compares every PNG of `expected_dir` with the file of the same name in `actual_dir`
 /// (listPngFiles); missing and extra files are failures of the directory comparison.
-/// When `diff_dir` is given, it is created if needed and, for every frame that fails (and has
-/// equal sizes), the diff image is written there under the frame's file name (atomically).
+/// Every pair is read and compared first; only then, when `diff_dir` is given, it is created if
+/// needed and, for every frame that fails (and has equal sizes), the pair is read again and the
+/// diff image written there under the frame's file name (atomically). So an unusable file anywhere
+/// is reported with nothing written, and a diff image that cannot be written removes the ones
+/// written before it (and the folders created for them): an error leaves no output.
 /// Images are read one pair at a time (memory stays at one pair plus one diff image).
 /// Errors (unusable input): either directory missing or unreadable, EXPECTED has no PNG files,
-/// any PNG that cannot be read or decoded (the message names the file), or a diff image that
-/// cannot be written.
+/// any PNG that cannot be read or decoded (the message names the file), an entry that is not a
+/// regular file (listPngFiles()), or a diff image that cannot be written.
 Result<DirectoryComparison> compareDirectories(
     const std::filesystem::path& expected_dir, const std::filesystem::path& actual_dir,
     const CompareOptions& options = {},

@@ -22,6 +22,10 @@ namespace dqanim::preview {
 /// directory / image::FrameWriter::frameName(index, frame_count).
 std::filesystem::path framePath(const std::filesystem::path& directory, int index, int frame_count);
 
+/// The index of the frame that `name` names in a sequence of `frame_count` ("frame_0007.png": 7),
+/// when it is exactly the name image::FrameWriter::frameName() gives that frame; else nothing.
+std::optional<int> frameIndex(const std::string& name, int frame_count);
+
 /// The frames of a range whose files exist (complete or not).
 struct ExistingFrames {
   int count = 0;
