@@ -16,6 +16,7 @@ add_library(dqanim_cli STATIC
   cli/poses_command.cpp
   cli/scene_support.cpp
   cli/size_option.cpp
+  cli/standard_streams.cpp
   cli/video_pipe.cpp
 )
 add_library(dqanim::cli ALIAS dqanim_cli)

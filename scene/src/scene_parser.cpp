@@ -89,10 +89,18 @@ std::string describe(const Vec3& v) {
          "]";
 }
 
+// A key or a body name in single quotes, cut like a quoted value (kMaxQuotedBytes, "…").
 std::string quoteKey(std::string_view key) {
+  std::size_t cut = key.size();
+  if (cut > kMaxQuotedBytes) {
+    cut = kMaxQuotedBytes;
+    // Do not split a UTF-8 sequence.
+    while (cut > 0 && (static_cast<unsigned char>(key[cut]) & 0xC0) == 0x80) --cut;
+  }
   // Appended piece by piece: GCC 12's -Wrestrict misfires on "'" + std::string + "'".
   std::string out(1, '\'');
-  out += sanitizeForMessage(key);
+  out += sanitizeForMessage(key.substr(0, cut));
+  if (cut < key.size()) out += "…";
   out += '\'';
   return out;
 }

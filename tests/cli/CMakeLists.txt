@@ -40,3 +40,10 @@ dqanim_add_test(polynomial_cli_test
   LABELS polynomial cli)
 target_compile_definitions(polynomial_cli_test PRIVATE
   DQANIM_POLYNOMIAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/polynomial/data")
+
+# Standard output errors and cut message lines of every command (no GL).
+dqanim_add_test(standard_streams_test
+  SOURCES standard_streams_test.cpp
+  LIBS dqanim::cli dqanim::image dqanim_test_run_cli
+  LABELS cli)
+target_compile_definitions(standard_streams_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -129,6 +129,16 @@ TEST_F(RenderCommandTest, RegressionResumeRemovesTheTemporariesOfAKilledRender) 
                           "frame_0002.png", "frame_0003.png"));
 }
 
+TEST_F(RenderCommandTest, RegressionStatsToAFullDiskExitsOne) {
+  // Exit 0 before: the figures were lost without a word.
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+  const test::CliRun r = test::runCli({"render", "--frames", "0", "--size", "32x24", "--samples",
+                                       "1", "--no-write", "--stats", "-q"},
+                                      {.cwd = dir_.path(), .stdout_path = "/dev/full"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "dqanim: cannot write to standard output: No space left on device\n");
+}
+
 TEST_F(RenderCommandTest, NoWriteWritesNothing) {
   const test::CliRun r =
       run({"render", "--frames", "0:2", "--size", "64x48", "--no-write", "--stats"});

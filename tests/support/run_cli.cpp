@@ -131,6 +131,7 @@ std::unique_ptr<RunningProgram> startProgram(const std::filesystem::path& progra
   std::vector<std::string> env_strings = environment(options.env);
   std::vector<char*> argv = pointers(argv_strings), envp = pointers(env_strings);
   const std::string cwd = options.cwd.string();
+  const std::string stdout_path = options.stdout_path.string();
   const rlim_t memory_limit = kSanitizerShadowMemory ? 0 : options.memory_limit_bytes;
   int in[2], out[2], err[2];
   makePipe(in);
@@ -143,6 +144,11 @@ std::unique_ptr<RunningProgram> startProgram(const std::filesystem::path& progra
     if ((!cwd.empty() && ::chdir(cwd.c_str()) != 0) || ::dup2(in[0], 0) < 0 ||
         ::dup2(out[1], 1) < 0 || ::dup2(err[1], 2) < 0) {
       ::_exit(127);
+    }
+    if (!stdout_path.empty()) {
+      const int fd = ::open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+      if (fd < 0 || ::dup2(fd, 1) < 0) ::_exit(127);
+      ::close(fd);
     }
     std::signal(SIGPIPE, SIG_DFL);
     if (memory_limit != 0) {

@@ -45,6 +45,10 @@ struct RunOptions {
   /// instead of taking the machine; 0: the test's own. Not applied in AddressSanitizer builds,
   /// whose shadow memory needs terabytes of address space.
   std::uint64_t memory_limit_bytes = 0;
+  /// A file standard output goes to instead of the pipe (opened for writing, created when
+  /// missing), e.g. "/dev/full" to make every write fail with ENOSPC; CliRun::out stays empty.
+  /// Empty: captured.
+  std::filesystem::path stdout_path{};
 };
 
 /// A process started by startProgram(), its output collected in the background (so that it never

@@ -2,19 +2,19 @@
 #include "cli/app.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstring>
 #include <iostream>
 #include <string_view>
 
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
+#include "cli/standard_streams.hpp"
 
 namespace dqanim::cli {
 
-int run(int argc, char** argv) {
-  // The child of an isolated mesh import (mesh_import_mode.hpp): answers on stdout, prints nothing.
-  if (argc == 3 && std::string_view(argv[1]) == kMeshImportMode) {
-    return renderer::serveMeshImport(argv[2]);
-  }
+namespace {
+
+int runCommand(int argc, char** argv) {
   CLI::App app{
       "dqanim — rigid-body kinematics with quaternions and dual quaternions, rendered offscreen.\n"
       "Conventions: Hamilton product, scalar-first quaternions, poses Q = R + (e/2) T R as\n"
@@ -41,6 +41,23 @@ int run(int argc, char** argv) {
   if (app.get_subcommands().empty()) {
     std::cerr << app.help();
     return kExitBadInput;
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  // The child of an isolated mesh import (mesh_import_mode.hpp): answers on stdout, prints nothing.
+  if (argc == 3 && std::string_view(argv[1]) == kMeshImportMode) {
+    return renderer::serveMeshImport(argv[2]);
+  }
+  StandardStreams streams;
+  int exit_code = runCommand(argc, argv);
+  // Output that did not arrive is a failure of every command (help and --version included).
+  if (const int error = streams.finishStandardOutput(); error != 0) {
+    std::cerr << "dqanim: cannot write to standard output: " << std::strerror(error) << "\n";
+    if (exit_code == kExitSuccess) exit_code = kExitFailure;
   }
   return exit_code;
 }

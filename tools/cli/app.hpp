@@ -6,7 +6,10 @@
 namespace dqanim::cli {
 
 /// Parses `argv` (argv[0] is the program name), runs the subcommand and returns the exit code
-/// (commands.hpp: 0 success, 1 failure while running, 2 unusable input, 3 not generic).
+/// (commands.hpp: 0 success, 1 failure while running, 2 unusable input, 3 not generic). Standard
+/// output and error go through cli/standard_streams.hpp: a failed write to standard output makes
+/// exit code 0 a 1, with "dqanim: cannot write to standard output: REASON" on stderr; lines on
+/// stderr are cut at kMaxMessageLineBytes.
 int run(int argc, char** argv);
 
 }  // namespace dqanim::cli

@@ -47,7 +47,8 @@ By default all n! factorizations for n <= 7, otherwise the first 5040; --limit N
 --order i,j,... the one for that order (0-based indices into quadratic_factors).
 --format text writes the factors the way the thesis does, with small fractions recognised.
 
-Exit codes: 0 success; 2 unusable input (unreadable file, malformed JSON - the message names the
+Exit codes: 0 success; 1 standard output cannot be written (e.g. a full disk: "dqanim: cannot
+write to standard output: REASON"); 2 unusable input (unreadable file, malformed JSON - the message names the
 JSON location such as /coefficients/2/5 -, a bad --order, or not a motion polynomial: off the Study
 quadric, whose norm polynomial's dual part is printed, or a non-invertible leading coefficient);
 3 a motion polynomial that is not generic and cannot be factored (the message says why, e.g. the

@@ -38,7 +38,8 @@ constexpr const char* kDescription =
     "in\n"
     "the scene file's order. Numbers are printed with enough digits to read back exactly.\n"
     "\n"
-    "Exit status: 0 success, 2 bad input (unreadable or invalid scene, bad --frames).\n"
+    "Exit status: 0 success, 1 standard output cannot be written (e.g. a full disk), 2 bad\n"
+    "input (unreadable or invalid scene, bad --frames).\n"
     "\n"
     "Examples:\n"
     "  dqanim poses scenes/helix_cube.json > poses.json\n"
@@ -83,11 +84,8 @@ int runPoses(const PosesArguments& args) {
   }
   out += "\n]}\n";
   std::cout << out << std::flush;
-  if (!std::cout) {
-    std::cerr << "dqanim: cannot write the poses to standard output\n";
-    return kExitFailure;
-  }
-  return kExitSuccess;
+  // A failed write is reported once, by cli::run() (standard_streams.hpp).
+  return std::cout ? kExitSuccess : kExitFailure;
 }
 
 }  // namespace

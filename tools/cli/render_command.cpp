@@ -1,4 +1,5 @@
 // `dqanim render [SCENE]`: the scene's frames as a PNG sequence (and optionally a video).
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -176,31 +177,38 @@ preview::RenderJobOptions jobOptions(const RenderArguments& args, const fs::path
   return options;
 }
 
-/// `--stats` on stdout.
+/// printf-style text (the figures of --stats and the summary line).
+template <typename... Args>
+std::string format(const char* pattern, Args... args) {
+  const int size = std::snprintf(nullptr, 0, pattern, args...);
+  std::string text(static_cast<std::size_t>(std::max(size, 0)) + 1, '\0');
+  std::snprintf(text.data(), text.size(), pattern, args...);
+  text.pop_back();
+  return text;
+}
+
+/// `--stats` on stdout (through std::cout, whose write errors cli::run() reports).
 void printStats(const preview::RenderJobStats& stats, const scene::OutputSettings& out) {
   const double fps = stats.wall_s > 0 ? stats.rendered / stats.wall_s : 0.0;
-  std::printf(
-      "frames: %d rendered, %d kept (--resume), %dx%d, %d samples, %s\n"
-      "renderers: %d at once (%d on private GL library copies)\n"
-      "wall: %s, %.2f frames/s\n"
-      "pose evaluation: %s\n"
-      "frame building: %s\n"
-      "draw: %s (summed over renderers)\n"
-      "readback: %s (summed over renderers)\n"
-      "encode: %s (summed over the renderers' threads)\n"
-      "write: %s (summed over writer threads), %llu bytes\n"
-      "queue wait: %s\n"
-      "video pipe: %s\n"
-      "peak RSS: %.1f MiB\n",
-      stats.rendered, stats.kept, out.width, out.height, stats.samples,
-      stats.gl_description.c_str(), stats.renderers, stats.private_libraries,
-      formatSeconds(stats.wall_s).c_str(), fps, formatSeconds(stats.pose_s, 4).c_str(),
-      formatSeconds(stats.frame_build_s, 4).c_str(), formatSeconds(stats.draw_s).c_str(),
-      formatSeconds(stats.readback_s).c_str(), formatSeconds(stats.encode_s).c_str(),
-      formatSeconds(stats.write_s).c_str(), static_cast<unsigned long long>(stats.bytes),
-      formatSeconds(stats.queue_wait_s).c_str(), formatSeconds(stats.sink_s).c_str(),
-      static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0));
-  std::fflush(stdout);
+  std::cout << format("frames: %d rendered, %d kept (--resume), %dx%d, %d samples, ",
+                      stats.rendered, stats.kept, out.width, out.height, stats.samples)
+            << stats.gl_description << "\n"
+            << format("renderers: %d at once (%d on private GL library copies)\n", stats.renderers,
+                      stats.private_libraries)
+            << "wall: " << formatSeconds(stats.wall_s) << format(", %.2f frames/s\n", fps)
+            << "pose evaluation: " << formatSeconds(stats.pose_s, 4) << "\n"
+            << "frame building: " << formatSeconds(stats.frame_build_s, 4) << "\n"
+            << "draw: " << formatSeconds(stats.draw_s) << " (summed over renderers)\n"
+            << "readback: " << formatSeconds(stats.readback_s) << " (summed over renderers)\n"
+            << "encode: " << formatSeconds(stats.encode_s)
+            << " (summed over the renderers' threads)\n"
+            << "write: " << formatSeconds(stats.write_s) << " (summed over writer threads), "
+            << stats.bytes << " bytes\n"
+            << "queue wait: " << formatSeconds(stats.queue_wait_s) << "\n"
+            << "video pipe: " << formatSeconds(stats.sink_s) << "\n"
+            << format("peak RSS: %.1f MiB\n",
+                      static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0))
+            << std::flush;
 }
 
 /// The one summary line on stderr (without --quiet).
@@ -208,12 +216,12 @@ void printSummary(const preview::RenderJobStats& stats, const scene::OutputSetti
                   const RenderArguments& args, const fs::path& dir, const fs::path& scene_file) {
   const bool write = !args.no_write;
   const double wall = stats.wall_s;
-  std::fprintf(stderr, "dqanim: %s %d frames (%dx%d) %s %s in %.2f s (%.1f frames/s)%s%s\n",
-               write ? "rendered" : "rendered (not written)", stats.rendered, out.width, out.height,
-               write ? "to" : "of", write ? dir.string().c_str() : scene_file.string().c_str(),
-               wall, wall > 0 ? stats.rendered / wall : 0.0,
-               stats.kept > 0 ? (", kept " + std::to_string(stats.kept) + " complete").c_str() : "",
-               args.video.empty() ? "" : (", video " + args.video).c_str());
+  std::cerr << "dqanim: " << (write ? "rendered" : "rendered (not written)") << " "
+            << stats.rendered << format(" frames (%dx%d) ", out.width, out.height)
+            << (write ? "to " + dir.string() : "of " + scene_file.string())
+            << format(" in %.2f s (%.1f frames/s)", wall, wall > 0 ? stats.rendered / wall : 0.0)
+            << (stats.kept > 0 ? ", kept " + std::to_string(stats.kept) + " complete" : "")
+            << (args.video.empty() ? "" : ", video " + args.video) << "\n";
 }
 
 int runRender(const RenderArguments& args) {
