@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <regex>
 #include <thread>
 
 #include "cli/cli_test_support.hpp"
@@ -137,6 +138,73 @@ TEST_F(RenderCommandTest, RegressionStatsToAFullDiskExitsOne) {
                                       {.cwd = dir_.path(), .stdout_path = "/dev/full"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "dqanim: cannot write to standard output: No space left on device\n");
+}
+
+/// A tmpfs of `size` mounted on `dir` for the scope (unmounted by the destructor); mounted() is
+/// false where the machine does not allow it (not root, no CAP_SYS_ADMIN, a container).
+class SmallFileSystem {
+ public:
+  SmallFileSystem(const fs::path& dir, const std::string& size) : dir_(dir) {
+    fs::create_directories(dir);
+    const test::CliRun r = test::runProgram(
+        "/bin/mount", {"-t", "tmpfs", "-o", "size=" + size, "tmpfs", dir.string()});
+    mounted_ = r.exit_code == 0;
+    why_ = r.err;
+  }
+  ~SmallFileSystem() {
+    if (mounted_) test::runProgram("/bin/umount", {"-l", dir_.string()});
+  }
+  bool mounted() const { return mounted_; }
+  const std::string& why() const { return why_; }
+  /// Makes room: the same file system, grown to `size`.
+  bool grow(const std::string& size) {
+    return test::runProgram("/bin/mount", {"-o", "remount,size=" + size, dir_.string()})
+               .exit_code == 0;
+  }
+
+ private:
+  fs::path dir_;
+  bool mounted_ = false;
+  std::string why_;
+};
+
+TEST_F(RenderCommandTest, FullDiskExitsOneNamingTheFrameAndResumeFinishesByteIdentically) {
+  // A 64 KiB tmpfs holds 5 frames of 160x120 (about 9 KB each); the sixth fills it.
+  if (!fs::exists("/bin/mount")) GTEST_SKIP() << "no /bin/mount here";
+  SmallFileSystem disk(dir_ / "disk", "64k");
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here: " << disk.why();
+  const std::vector<std::string> args = {"render", "--size", "160x120", "--samples",
+                                         "1",      "-q",     "-j",      "1"};
+  std::vector<std::string> full = args, resume = args, clean = args;
+  full.insert(full.end(), {"-o", (dir_ / "disk" / "f").string()});
+  const test::CliRun r = run(full);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, ::testing::MatchesRegex("dqanim: cannot write .*/disk/f/frame_[0-9]+\\.png: "
+                                             ".*No space left on device\n"));
+  // Only complete frames, no temporary file.
+  const std::vector<std::string> left = test::fileNames(dir_ / "disk" / "f");
+  ASSERT_FALSE(left.empty());
+  EXPECT_LT(left.size(), 120u);
+  expectCompleteFrames(dir_ / "disk" / "f", 160, 120);
+  // The frame named in the message is not there (with one writer thread it is the first one
+  // missing; more threads may have finished a smaller later frame).
+  std::smatch named;
+  ASSERT_TRUE(std::regex_search(r.err, named, std::regex("frame_[0-9]+\\.png")));
+  EXPECT_THAT(left, ::testing::Not(::testing::Contains(named.str())));
+
+  ASSERT_TRUE(disk.grow("16m"));
+  resume.insert(resume.end(), {"-o", (dir_ / "disk" / "f").string(), "--resume"});
+  const test::CliRun resumed = run(resume);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  clean.insert(clean.end(), {"-o", (dir_ / "clean").string()});
+  ASSERT_EQ(run(clean).exit_code, 0);
+  const std::vector<std::string> names = test::fileNames(dir_ / "clean");
+  ASSERT_EQ(names.size(), 120u);
+  EXPECT_EQ(test::fileNames(dir_ / "disk" / "f"), names);
+  for (const std::string& name : names) {
+    EXPECT_EQ(test::readBytes(dir_ / "disk" / "f" / name), test::readBytes(dir_ / "clean" / name))
+        << name;
+  }
 }
 
 TEST_F(RenderCommandTest, NoWriteWritesNothing) {
