@@ -172,6 +172,7 @@ TEST(BadInputCorpus, EveryInputFileHasItsExpectationAndEveryFolderIsCovered) {
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "diff"));
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "scene"));
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "mesh"));
+  EXPECT_TRUE(readBadInputCommand(kCorpusDir / "output"));
 }
 
 }  // namespace
