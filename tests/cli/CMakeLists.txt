@@ -46,3 +46,10 @@ dqanim_add_test(polynomial_entry_stress_test
   SOURCES polynomial_entry_stress_test.cpp
   LIBS dqanim::cli dqanim::scene nlohmann_json::nlohmann_json
   LABELS stress)
+
+# Standard output errors and cut message lines of every command (no GL).
+dqanim_add_test(standard_streams_test
+  SOURCES standard_streams_test.cpp
+  LIBS dqanim::cli dqanim::image dqanim_test_run_cli
+  LABELS cli)
+target_compile_definitions(standard_streams_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,20 +2,26 @@
 #include "cli/app.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cstring>
 #include <iostream>
 #include <new>
 #include <string_view>
 
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
+#include "cli/standard_streams.hpp"
 
 namespace dqanim::cli {
 
-int run(int argc, char** argv) {
-  // The child of an isolated mesh import (mesh_import_mode.hpp): answers on stdout, prints nothing.
-  if (argc == 3 && std::string_view(argv[1]) == kMeshImportMode) {
-    return renderer::serveMeshImport(argv[2]);
-  }
+namespace {
+
+// The buffers std::cout and std::cerr start with (static initialisation; <iostream> constructs
+// the streams first). A caller that redirected them (a test capturing a command's output) keeps
+// its buffers: StandardStreams writes to the descriptors themselves.
+std::streambuf* const kInitialOut = std::cout.rdbuf();
+std::streambuf* const kInitialErr = std::cerr.rdbuf();
+
+int runCommand(int argc, char** argv) {
   CLI::App app{
       "dqanim — rigid-body kinematics with quaternions and dual quaternions, rendered offscreen.\n"
       "Conventions: Hamilton product, scalar-first quaternions, poses Q = R + (e/2) T R as\n"
@@ -47,6 +53,28 @@ int run(int argc, char** argv) {
   if (app.get_subcommands().empty()) {
     std::cerr << app.help();
     return kExitBadInput;
+  }
+  return exit_code;
+}
+
+}  // namespace
+
+int run(int argc, char** argv) {
+  // The child of an isolated mesh import (mesh_import_mode.hpp): answers on stdout, prints nothing.
+  if (argc == 3 && std::string_view(argv[1]) == kMeshImportMode) {
+    return renderer::serveMeshImport(argv[2]);
+  }
+  if (std::cout.rdbuf() != kInitialOut || std::cerr.rdbuf() != kInitialErr) {
+    const int exit_code = runCommand(argc, argv);
+    std::cout.flush();
+    return !std::cout && exit_code == kExitSuccess ? kExitFailure : exit_code;
+  }
+  StandardStreams streams;
+  int exit_code = runCommand(argc, argv);
+  // Output that did not arrive is a failure of every command (help and --version included).
+  if (const int error = streams.finishStandardOutput(); error != 0) {
+    std::cerr << "dqanim: cannot write to standard output: " << std::strerror(error) << "\n";
+    if (exit_code == kExitSuccess) exit_code = kExitFailure;
   }
   return exit_code;
 }

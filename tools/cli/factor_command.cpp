@@ -3,10 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -65,7 +63,8 @@ JSON location such as /coefficients/2/5 -, a bad --order, or not a motion polyno
 quadric, whose norm polynomial's dual part is printed, or a non-invertible leading coefficient;
 coefficients whose sizes put the monic polynomial, its norm polynomial or its roots beyond double
 precision; a --limit asking for more than 350000 factors H_i in all); 1 a failure while running
-(a factorization whose factors overflow, writing the output); 3 a motion polynomial that is not
+(a factorization whose factors overflow; standard output cannot be written, e.g. a full disk:
+"dqanim: cannot write to standard output: REASON"); 3 a motion polynomial that is not
 generic and cannot be factored (the message says why, e.g. the real factor of its primal part).
 Errors go to stderr; stdout then stays empty.
 Zero leading coefficients are dropped. P and c P (c a real number) give the same output. When the
@@ -171,16 +170,10 @@ int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err
   }
   const std::string output =
       options.format == "text" ? formatFactorText(report) : formatFactorJson(report);
-  errno = 0;
   out << output;
   out.flush();
-  if (!out) {
-    const int error = errno;
-    err << "dqanim: writing to standard output failed: "
-        << (error != 0 ? std::strerror(error) : "the stream reported an error") << "\n";
-    return kExitFailure;
-  }
-  return kExitSuccess;
+  // A failed write to standard output is reported once, by cli::run() (standard_streams.hpp).
+  return out ? kExitSuccess : kExitFailure;
 }
 
 }  // namespace

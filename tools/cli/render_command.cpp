@@ -1,4 +1,5 @@
 // `dqanim render [SCENE]`: the scene's frames as a PNG sequence (and optionally a video).
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
+#include "dqanim/common/output_path.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/render_job.hpp"
@@ -49,7 +51,13 @@ constexpr const char* kDescription =
     "Existing frames: when DIR already holds any of the frames to render, dqanim refuses\n"
     "(exit 2) unless --force (render and overwrite them) or --resume (keep every frame that is\n"
     "complete - a valid PNG of the scene's size - and render the others again). Files are\n"
-    "written atomically: a frame is either complete or absent.\n"
+    "written atomically: a frame is either complete or absent. --resume and --force first\n"
+    "remove the temporary files (.frame_NNNN.png.PID.N.tmp) of frames to render that a killed\n"
+    "render left, when process PID is no longer running.\n"
+    "\n"
+    "DIR is checked before rendering starts: it must be a directory or creatable as one (not a\n"
+    "file, a dangling symbolic link, or under a file), not the scene file's own folder, and no\n"
+    "frame of it may be the scene file or a mesh file (exit 2).\n"
     "\n"
     "--frames A:B renders frames A through B, both included, counted from 0 (also A:, :B, N),\n"
     "under their own numbers, so a long render splits across processes or machines:\n"
@@ -68,8 +76,10 @@ constexpr const char* kDescription =
     "readback, PNG encode, write), frames/s and peak memory on stdout.\n"
     "\n"
     "Exit status: 0 success, 1 a failure while running (no GL context, a write error such as a\n"
-    "full disk, ffmpeg missing or failing, interrupted), 2 bad input (invalid scene, bad option,\n"
-    "existing frames without --force/--resume).\n"
+    "full disk - the message names the frame; the frames before it are complete and --resume\n"
+    "finishes the sequence -, ffmpeg missing or failing, interrupted, standard output not\n"
+    "writable with --stats), 2 bad input (invalid scene, bad option, an unusable DIR, existing\n"
+    "frames without --force/--resume).\n"
     "\n"
     "Examples:\n"
     "  dqanim render                                  the default scene to out/helix_cube/\n"
@@ -79,13 +89,49 @@ constexpr const char* kDescription =
     "  dqanim render --no-write --stats               measure the renderer alone\n"
     "  dqanim render scenes/helix_cube.json --video helix.mp4   also a video (needs ffmpeg)";
 
-/// Refuses an output that is a file, or that holds frames of this render without --force or
-/// --resume (printing why; the caller exits with kExitBadInput).
+/// The input a frame of `range` in `dir` would replace, with that frame's path: a frame path is
+/// the directory entry DIR/frame_NNNN.png, so an input is compared by its folder (identity) and
+/// its name, both as given and with its symbolic links resolved.
+std::optional<std::pair<fs::path, const InputFile*>> frameOverInput(
+    const fs::path& dir, scene::FrameRange range, int frame_count,
+    const std::vector<InputFile>& inputs) {
+  for (const InputFile& input : inputs) {
+    std::error_code ec;
+    const fs::path resolved = fs::canonical(input.path, ec);
+    for (const fs::path& path : {input.path, ec ? input.path : resolved}) {
+      const std::optional<int> index = preview::frameIndex(path.filename().string(), frame_count);
+      if (!index || *index < range.first || *index > range.last) continue;
+      const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+      if (sameFile(folder, dir))
+        return std::pair{preview::framePath(dir, *index, frame_count), &input};
+    }
+  }
+  return std::nullopt;
+}
+
+/// Refuses (printing why; the caller exits with kExitBadInput) an output directory that cannot
+/// be one (a file, a dangling symbolic link, under a file: checkOutputDirectory()), that is the
+/// scene file's own folder, whose frames would replace an input, or that holds frames of this
+/// render without --force or --resume. All of it before GL starts.
 bool outputUsable(const fs::path& dir, scene::FrameRange range, int frame_count,
-                  const RenderArguments& args) {
+                  const RenderArguments& args, const SceneInput& input) {
   auto existing = preview::findExistingFrames(dir, range, frame_count);
   if (!existing) {
     std::cerr << "dqanim: " << existing.error().message << "\n";
+    return false;
+  }
+  const std::vector<InputFile> inputs = sceneInputFiles(input);
+  const fs::path scene_folder = input.path.has_parent_path() ? input.path.parent_path() : ".";
+  if (sameFile(dir, scene_folder)) {
+    std::cerr << "dqanim: -o " << dir.string() << ": is the folder of the scene file ("
+              << input.path.string() << "); frames go to a folder of their own\n";
+    return false;
+  }
+  if (auto clash = frameOverInput(dir, range, frame_count, inputs)) {
+    std::cerr << "dqanim: "
+              << outputIsInputMessage("-o", dir, *clash->second,
+                                      "its frame " + clash->first.string() + " would replace")
+              << "\n";
     return false;
   }
   if (existing->count > 0 && !args.force && !args.resume) {
@@ -131,31 +177,38 @@ preview::RenderJobOptions jobOptions(const RenderArguments& args, const fs::path
   return options;
 }
 
-/// `--stats` on stdout.
+/// printf-style text (the figures of --stats and the summary line).
+template <typename... Args>
+std::string format(const char* pattern, Args... args) {
+  const int size = std::snprintf(nullptr, 0, pattern, args...);
+  std::string text(static_cast<std::size_t>(std::max(size, 0)) + 1, '\0');
+  std::snprintf(text.data(), text.size(), pattern, args...);
+  text.pop_back();
+  return text;
+}
+
+/// `--stats` on stdout (through std::cout, whose write errors cli::run() reports).
 void printStats(const preview::RenderJobStats& stats, const scene::OutputSettings& out) {
   const double fps = stats.wall_s > 0 ? stats.rendered / stats.wall_s : 0.0;
-  std::printf(
-      "frames: %d rendered, %d kept (--resume), %dx%d, %d samples, %s\n"
-      "renderers: %d at once (%d on private GL library copies)\n"
-      "wall: %s, %.2f frames/s\n"
-      "pose evaluation: %s\n"
-      "frame building: %s\n"
-      "draw: %s (summed over renderers)\n"
-      "readback: %s (summed over renderers)\n"
-      "encode: %s (summed over the renderers' threads)\n"
-      "write: %s (summed over writer threads), %llu bytes\n"
-      "queue wait: %s\n"
-      "video pipe: %s\n"
-      "peak RSS: %.1f MiB\n",
-      stats.rendered, stats.kept, out.width, out.height, stats.samples,
-      stats.gl_description.c_str(), stats.renderers, stats.private_libraries,
-      formatSeconds(stats.wall_s).c_str(), fps, formatSeconds(stats.pose_s, 4).c_str(),
-      formatSeconds(stats.frame_build_s, 4).c_str(), formatSeconds(stats.draw_s).c_str(),
-      formatSeconds(stats.readback_s).c_str(), formatSeconds(stats.encode_s).c_str(),
-      formatSeconds(stats.write_s).c_str(), static_cast<unsigned long long>(stats.bytes),
-      formatSeconds(stats.queue_wait_s).c_str(), formatSeconds(stats.sink_s).c_str(),
-      static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0));
-  std::fflush(stdout);
+  std::cout << format("frames: %d rendered, %d kept (--resume), %dx%d, %d samples, ",
+                      stats.rendered, stats.kept, out.width, out.height, stats.samples)
+            << stats.gl_description << "\n"
+            << format("renderers: %d at once (%d on private GL library copies)\n", stats.renderers,
+                      stats.private_libraries)
+            << "wall: " << formatSeconds(stats.wall_s) << format(", %.2f frames/s\n", fps)
+            << "pose evaluation: " << formatSeconds(stats.pose_s, 4) << "\n"
+            << "frame building: " << formatSeconds(stats.frame_build_s, 4) << "\n"
+            << "draw: " << formatSeconds(stats.draw_s) << " (summed over renderers)\n"
+            << "readback: " << formatSeconds(stats.readback_s) << " (summed over renderers)\n"
+            << "encode: " << formatSeconds(stats.encode_s)
+            << " (summed over the renderers' threads)\n"
+            << "write: " << formatSeconds(stats.write_s) << " (summed over writer threads), "
+            << stats.bytes << " bytes\n"
+            << "queue wait: " << formatSeconds(stats.queue_wait_s) << "\n"
+            << "video pipe: " << formatSeconds(stats.sink_s) << "\n"
+            << format("peak RSS: %.1f MiB\n",
+                      static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0))
+            << std::flush;
 }
 
 /// The one summary line on stderr (without --quiet).
@@ -163,12 +216,12 @@ void printSummary(const preview::RenderJobStats& stats, const scene::OutputSetti
                   const RenderArguments& args, const fs::path& dir, const fs::path& scene_file) {
   const bool write = !args.no_write;
   const double wall = stats.wall_s;
-  std::fprintf(stderr, "dqanim: %s %d frames (%dx%d) %s %s in %.2f s (%.1f frames/s)%s%s\n",
-               write ? "rendered" : "rendered (not written)", stats.rendered, out.width, out.height,
-               write ? "to" : "of", write ? dir.string().c_str() : scene_file.string().c_str(),
-               wall, wall > 0 ? stats.rendered / wall : 0.0,
-               stats.kept > 0 ? (", kept " + std::to_string(stats.kept) + " complete").c_str() : "",
-               args.video.empty() ? "" : (", video " + args.video).c_str());
+  std::cerr << "dqanim: " << (write ? "rendered" : "rendered (not written)") << " "
+            << stats.rendered << format(" frames (%dx%d) ", out.width, out.height)
+            << (write ? "to " + dir.string() : "of " + scene_file.string())
+            << format(" in %.2f s (%.1f frames/s)", wall, wall > 0 ? stats.rendered / wall : 0.0)
+            << (stats.kept > 0 ? ", kept " + std::to_string(stats.kept) + " complete" : "")
+            << (args.video.empty() ? "" : ", video " + args.video) << "\n";
 }
 
 int runRender(const RenderArguments& args) {
@@ -181,7 +234,9 @@ int runRender(const RenderArguments& args) {
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
   const fs::path dir = args.output.empty() ? fs::path("out") / input->stem : fs::path(args.output);
-  if (!args.no_write && !outputUsable(dir, *range, s.output.frames, args)) return kExitBadInput;
+  if (!args.no_write && !outputUsable(dir, *range, s.output.frames, args, *input)) {
+    return kExitBadInput;
+  }
   std::optional<VideoPipe> video;
   if (const int code = startVideo(args.video, s.output, video); code != kExitSuccess) return code;
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
