@@ -3,6 +3,7 @@
 # standard library only; nothing of ours.
 add_library(dqanim_common STATIC
   src/atomic_file.cpp
+  src/content_hash.cpp
   src/number_format.cpp
   src/output_path.cpp
   src/read_file.cpp

@@ -4,6 +4,7 @@
 add_library(dqanim_preview STATIC
   src/frame_set.cpp
   src/render_job.cpp
+  src/render_manifest.cpp
   src/scene_gl.cpp
   src/scene_meshes.cpp
   src/scene_view.cpp

@@ -35,6 +35,8 @@ struct RenderJob::Impl {
   ScenePool gl;
   SceneView view;
   RenderJobStats stats;
+  /// Whether run() keeps the complete frames (kResume, or kRefuse over this render's own frames).
+  bool resume = false;
 };
 
 namespace {
@@ -59,7 +61,7 @@ class FrameLoop {
         callbacks_(callbacks),
         writer_(writer),
         stats_(job.stats),
-        resume_(job.options.write && job.options.existing == ExistingFramePolicy::kResume) {}
+        resume_(job.resume) {}
 
   /// Every frame of the range (until the stop query says so or something fails), then the frames
   /// in flight: finished, or dropped after a failure (the pool is then empty for the next run).
@@ -206,20 +208,58 @@ void addWriterStats(const image::FrameOutputTimings& out, RenderJobStats& stats)
   stats.written = out.frames;
 }
 
-/// The output directory as the options want it: not a file; under kRefuse, without frames of
-/// the range.
-Result<void> checkDirectory(const RenderJobOptions& options, scene::FrameRange range,
-                            int frame_count) {
-  if (!options.write) return {};
+}  // namespace
+
+Result<bool> keepsExistingFrames(const RenderJobOptions& options, scene::FrameRange range,
+                                 int frame_count) {
+  if (!options.write) return false;
   auto existing = findExistingFrames(options.directory, range, frame_count);
   if (!existing) return existing.error();
-  if (existing->count > 0 && options.existing == ExistingFramePolicy::kRefuse) {
+  const bool resume = options.existing == ExistingFramePolicy::kResume;
+  if (options.existing == ExistingFramePolicy::kOverwrite) return resume;
+  std::optional<RenderIdentity> found;
+  if (options.identity) {
+    auto manifest = readManifest(options.directory);
+    if (!manifest) return manifest.error();
+    found = *manifest;
+  }
+  if (found && *found != *options.identity) {
+    // Frames of another render anywhere in the sequence, not only in the range: a part rendered
+    // now would replace the manifest that names them.
+    auto any =
+        findExistingFrames(options.directory, scene::FrameRange{0, frame_count - 1}, frame_count);
+    if (!any) return any.error();
+    existing = any;
+  }
+  if (existing->count == 0) return resume;
+  if (found && *found != *options.identity) {
+    const std::string frames =
+        std::to_string(existing->count) + (existing->count == 1 ? " frame" : " frames");
+    return Error{options.directory.string() + " holds " + frames + " of another render (" +
+                     existing->first.string() + (existing->count > 1 ? ", ..." : "") +
+                     "): " + describeDifference(*found, *options.identity),
+                 ErrorKind::kBadInput};
+  }
+  if (found) return true;  // this render's own frames: keep the complete ones
+  if (!resume) {
     return Error{describeExistingFrames(options.directory, *existing), ErrorKind::kBadInput};
   }
-  return {};
+  return true;
 }
 
-}  // namespace
+bool framesUpToDate(const RenderJobOptions& options, scene::FrameRange range, int frame_count,
+                    int width, int height) {
+  DQANIM_ASSERT(options.identity.has_value(),
+                "dqanim::preview::framesUpToDate(): the options have no identity");
+  const auto manifest = readManifest(options.directory);
+  if (!manifest || !*manifest || **manifest != *options.identity) return false;
+  for (int i = range.first; i <= range.last; ++i) {
+    if (!readCompleteFrame(framePath(options.directory, i, frame_count), width, height)) {
+      return false;
+    }
+  }
+  return true;
+}
 
 Result<RenderJob> RenderJob::create(scene::Scene scene, scene::SceneMotion motion,
                                     RenderJobOptions options) {
@@ -262,8 +302,10 @@ Result<RenderJobStats> RenderJob::run(const RenderJobCallbacks& callbacks) {
   Impl& job = *impl_;
   const RenderJobOptions& options = job.options;
   job.stats = poolStats(job.gl.pool);
-  if (auto ok = checkDirectory(options, job.range, job.scene.output.frames); !ok) return ok.error();
-  if (options.write && options.existing != ExistingFramePolicy::kRefuse) {
+  auto resume = keepsExistingFrames(options, job.range, job.scene.output.frames);
+  if (!resume) return resume.error();
+  job.resume = *resume;
+  if (options.write && (job.resume || options.existing == ExistingFramePolicy::kOverwrite)) {
     auto removed = removeStaleTemporaries(options.directory, job.range, job.scene.output.frames);
     if (!removed) return removed.error();
     job.stats.stale_temporaries_removed = *removed;
@@ -276,6 +318,10 @@ Result<RenderJobStats> RenderJob::run(const RenderJobCallbacks& callbacks) {
   writer_options.write_call = options.write_call;
   auto writer = image::FrameWriter::create(writer_options);
   if (!writer) return writer.error();
+  // Before the frames: an interrupted render leaves frames its re-run recognises.
+  if (options.write && options.identity) {
+    if (auto ok = writeManifest(options.directory, *options.identity); !ok) return ok.error();
+  }
 
   const Clock::time_point start = Clock::now();
   std::optional<Error> failure = FrameLoop(job, callbacks, *writer).run();

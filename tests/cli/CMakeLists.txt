@@ -15,14 +15,14 @@ dqanim_add_test(scene_motion_test
 # `dqanim poses` end to end (no GL).
 dqanim_add_test(poses_command_test
   SOURCES poses_command_test.cpp
-  LIBS dqanim::kinematics dqanim::image nlohmann_json::nlohmann_json dqanim_test_run_cli
+  LIBS dqanim::kinematics dqanim::image dqanim::preview nlohmann_json::nlohmann_json dqanim_test_run_cli
   LABELS cli)
 target_compile_definitions(poses_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # `dqanim render` and `dqanim strobe` end to end (GL).
 dqanim_add_test(render_command_test
   SOURCES render_command_test.cpp
-  LIBS dqanim::image dqanim_test_run_cli
+  LIBS dqanim::image dqanim::preview dqanim_test_run_cli
   LABELS cli gl)
 target_compile_definitions(render_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -6,18 +6,22 @@
 #include <string>
 #include <vector>
 
+#include "dqanim/preview/render_manifest.hpp"
 #include "image/image_test_support.hpp"
 #include "support/run_cli.hpp"
 
 namespace dqanim::test {
 
-/// The names of the files in `dir`, sorted (empty when it does not exist).
+/// The names of the files in `dir`, sorted (empty when it does not exist), without a render's
+/// manifest (preview::kManifestName), which every written render leaves beside its frames and
+/// RenderManifest tests check on their own.
 inline std::vector<std::string> fileNames(const std::filesystem::path& dir) {
   std::vector<std::string> names;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) return names;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    names.push_back(entry.path().filename().string());
+    const std::string name = entry.path().filename().string();
+    if (name != preview::kManifestName) names.push_back(name);
   }
   std::sort(names.begin(), names.end());
   return names;

@@ -79,6 +79,8 @@ TEST_F(RenderCommandTest, DefaultSceneAndDirectory) {
 TEST_F(RenderCommandTest, RefusesExistingFramesWithoutForceOrResume) {
   ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "f"})).exit_code, 0);
   const auto before = test::readBytes(dir_ / "f" / "frame_0000.png");
+  // Without the manifest nothing says whose frames these are (another program, an older dqanim).
+  fs::remove(dir_ / "f" / preview::kManifestName);
   test::CliRun r = run(small({"render", "--frames", "0:1", "-o", "f"}));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("already holds 2 frames"));
@@ -93,6 +95,69 @@ TEST_F(RenderCommandTest, RefusesExistingFramesWithoutForceOrResume) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
+// The README's first command, run twice: the second run finds its own frames complete (the
+// manifest beside them names this scene and these options) and renders nothing.
+TEST_F(RenderCommandTest, ReRunOfTheSameSceneAndOptionsRendersNothing) {
+  ASSERT_EQ(run(small({"render", "--frames", "0:3", "-o", "f"})).exit_code, 0);
+  const auto frame = test::readBytes(dir_ / "f" / "frame_0002.png");
+  const auto manifest = test::readBytes(dir_ / "f" / preview::kManifestName);
+  const auto written = fs::last_write_time(dir_ / "f" / "frame_0002.png");
+  test::CliRun r =
+      test::runCli({"render", "--frames", "0:3", "-o", "f", "--size", "64x48", "--samples", "1"},
+                   {.cwd = dir_.path()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "dqanim: f already holds the 4 frames of this scene and these options; nothing to "
+            "render\n");
+  EXPECT_EQ(fs::last_write_time(dir_ / "f" / "frame_0002.png"), written);  // not rewritten
+  EXPECT_EQ(test::readBytes(dir_ / "f" / preview::kManifestName), manifest);
+  EXPECT_EQ(test::readBytes(dir_ / "f" / "frame_0002.png"), frame);
+}
+
+// Missing and damaged frames of this render are rendered again, byte for byte as the first time;
+// the complete ones are kept.
+TEST_F(RenderCommandTest, ReRunRendersMissingAndDamagedFramesByteIdentically) {
+  ASSERT_EQ(run(small({"render", "--frames", "0:5", "-o", "f"})).exit_code, 0);
+  const auto frame1 = test::readBytes(dir_ / "f" / "frame_0001.png");
+  const auto frame4 = test::readBytes(dir_ / "f" / "frame_0004.png");
+  fs::remove(dir_ / "f" / "frame_0001.png");
+  test::writeBytes(dir_ / "f" / "frame_0004.png",
+                   std::vector<std::uint8_t>(frame4.begin(), frame4.begin() + 60));
+  const test::CliRun r =
+      test::runCli({"render", "--frames", "0:5", "-o", "f", "--size", "64x48", "--samples", "1"},
+                   {.cwd = dir_.path()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("rendered 2 frames"));
+  EXPECT_THAT(r.err, HasSubstr("kept 4 complete"));
+  EXPECT_EQ(test::readBytes(dir_ / "f" / "frame_0001.png"), frame1);
+  EXPECT_EQ(test::readBytes(dir_ / "f" / "frame_0004.png"), frame4);
+}
+
+// Frames of another scene or other options are refused, naming what changed, until --force.
+TEST_F(RenderCommandTest, ReRunWithOtherOptionsOrAnotherSceneIsRefusedNamingTheDifference) {
+  ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "f"})).exit_code, 0);
+  const auto before = test::readBytes(dir_ / "f" / "frame_0000.png");
+  test::CliRun r = test::runCli(
+      {"render", "--frames", "0:1", "-o", "f", "--size", "80x60", "--samples", "1", "-q"},
+      {.cwd = dir_.path()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "dqanim: f holds 2 frames of another render (f/frame_0000.png, ...): the size was "
+            "64x48, now 80x60; use --force to replace them\n");
+  r = run(
+      small({"render", test::sceneFile("sclerp_keyframes.json"), "--frames", "0:1", "-o", "f"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("the scene file or one of its meshes changed"));
+  r = run(small({"render", "--frames", "0:1", "-o", "f", "--png", "small", "--resume"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("--png was fast, now small"));
+  EXPECT_EQ(test::readBytes(dir_ / "f" / "frame_0000.png"), before);  // nothing written
+  r = run(small({"render", test::sceneFile("sclerp_keyframes.json"), "--frames", "0:1", "-o", "f",
+                 "--force"}));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(test::readBytes(dir_ / "f" / "frame_0000.png"), before);
+}
+
 TEST_F(RenderCommandTest, ResumeCompletesByteIdentically) {
   ASSERT_EQ(run(small({"render", "--frames", "0:5", "-o", "full"})).exit_code, 0);
   ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "part"})).exit_code, 0);
@@ -101,9 +166,10 @@ TEST_F(RenderCommandTest, ResumeCompletesByteIdentically) {
   bytes.resize(bytes.size() / 2);
   test::writeBytes(dir_ / "part" / "frame_0003.png", bytes);
   ASSERT_EQ(
-      run({"render", "--frames", "4", "-o", "part", "--size", "32x24", "--samples", "1", "-q"})
+      run({"render", "--frames", "4", "-o", "other", "--size", "32x24", "--samples", "1", "-q"})
           .exit_code,
       0);
+  fs::copy_file(dir_ / "other" / "frame_0004.png", dir_ / "part" / "frame_0004.png");
   const test::CliRun r = run(small({"render", "--frames", "0:5", "-o", "part", "--resume"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto names = test::fileNames(dir_ / "full");

@@ -12,10 +12,13 @@
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
+#include "dqanim/common/content_hash.hpp"
 #include "dqanim/common/output_path.hpp"
+#include "dqanim/common/read_file.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/render_job.hpp"
+#include "dqanim/renderer/mesh_loader.hpp"
 #include "dqanim/renderer/render_pool.hpp"
 
 namespace dqanim::cli {
@@ -48,9 +51,14 @@ constexpr const char* kDescription =
     "SCENE defaults to scenes/helix_cube.json (looked up in the current directory, then in\n"
     "dqanim's source tree); DIR defaults to out/<scene file stem>/ in the current directory.\n"
     "\n"
-    "Existing frames: when DIR already holds any of the frames to render, dqanim refuses\n"
-    "(exit 2) unless --force (render and overwrite them) or --resume (keep every frame that is\n"
-    "complete - a valid PNG of the scene's size - and render the others again). Files are\n"
+    "Re-running: every render leaves a manifest DIR/.dqanim-render (dqanim version, a\n"
+    "fingerprint of the scene file and its meshes, size, samples, frame count, --png). Run\n"
+    "again with the same scene and options, dqanim keeps the complete frames and renders only\n"
+    "the missing or damaged ones - none: it says so and exits 0 at once. Frames of another\n"
+    "scene or other options are refused (exit 2, naming what changed) unless --force.\n"
+    "Existing frames without a manifest: dqanim refuses (exit 2) unless --force (render and\n"
+    "overwrite them) or --resume (keep every frame that is complete - a valid PNG of the\n"
+    "scene's size - and render the others again). Files are\n"
     "written atomically: a frame is either complete or absent. --resume and --force first\n"
     "remove the temporary files (.frame_NNNN.png.PID.N.tmp) of frames to render that a killed\n"
     "render left, when process PID is no longer running.\n"
@@ -113,8 +121,9 @@ std::optional<std::pair<fs::path, const InputFile*>> frameOverInput(
 /// be one (a file, a dangling symbolic link, under a file: checkOutputDirectory()), that is the
 /// scene file's own folder, whose frames would replace an input, or that holds frames of this
 /// render without --force or --resume. All of it before GL starts.
-bool outputUsable(const fs::path& dir, scene::FrameRange range, int frame_count,
-                  const RenderArguments& args, const SceneInput& input) {
+bool outputUsable(const preview::RenderJobOptions& options, scene::FrameRange range,
+                  int frame_count, const SceneInput& input) {
+  const fs::path& dir = options.directory;
   auto existing = preview::findExistingFrames(dir, range, frame_count);
   if (!existing) {
     std::cerr << "dqanim: " << existing.error().message << "\n";
@@ -134,10 +143,13 @@ bool outputUsable(const fs::path& dir, scene::FrameRange range, int frame_count,
               << "\n";
     return false;
   }
-  if (existing->count > 0 && !args.force && !args.resume) {
-    std::cerr << "dqanim: " << preview::describeExistingFrames(dir, *existing)
-              << "; use --force to overwrite them or --resume to render only the missing and "
-                 "incomplete ones\n";
+  if (auto keeps = preview::keepsExistingFrames(options, range, frame_count); !keeps) {
+    const bool another = keeps.error().message.find(" of another render ") != std::string::npos;
+    std::cerr << "dqanim: " << keeps.error().message
+              << (another ? "; use --force to replace them"
+                          : "; use --force to overwrite them or --resume to render only the "
+                            "missing and incomplete ones")
+              << "\n";
     return false;
   }
   return true;
@@ -224,6 +236,38 @@ void printSummary(const preview::RenderJobStats& stats, const scene::OutputSetti
             << (args.video.empty() ? "" : ", video " + args.video) << "\n";
 }
 
+/// What makes this render's frames (preview/render_manifest.hpp): the version, a fingerprint of
+/// the scene file and of every mesh file it names, and the options that change the frames.
+Result<preview::RenderIdentity> renderIdentity(const SceneInput& input,
+                                               const preview::RenderJobOptions& options) {
+  ContentHash hash;
+  for (const InputFile& file : sceneInputFiles(input)) {
+    // The same limit as the mesh import's: a file it would refuse is refused there anyway.
+    auto bytes = readFileBounded(file.path, renderer::kMaxMeshFileBytes, "an input file");
+    if (!bytes) return bytes.error();
+    hash.add(file.path.filename().string());
+    hash.add(*bytes);
+  }
+  const scene::OutputSettings& out = input.scene.output;
+  preview::RenderIdentity id;
+  id.dqanim_version = DQANIM_VERSION;
+  id.scene = hash.text();
+  id.width = out.width;
+  id.height = out.height;
+  id.samples = out.samples;
+  id.frames = out.frames;
+  id.png = options.png == image::PngCompressor::kZlib ? "small" : "fast";
+  id.antialiasing =
+      options.antialiasing == renderer::Antialiasing::kSupersample ? "supersample" : "multisample";
+  return id;
+}
+
+void printUpToDate(const fs::path& dir, int frames) {
+  std::cerr << "dqanim: " << dir.string() << " already holds the " << frames
+            << (frames == 1 ? " frame" : " frames")
+            << " of this scene and these options; nothing to render\n";
+}
+
 int runRender(const RenderArguments& args) {
   auto input = loadSceneInput(args.scene);
   if (!input) return kExitBadInput;
@@ -234,16 +278,29 @@ int runRender(const RenderArguments& args) {
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
   const fs::path dir = args.output.empty() ? fs::path("out") / input->stem : fs::path(args.output);
-  if (!args.no_write && !outputUsable(dir, *range, s.output.frames, args, *input)) {
-    return kExitBadInput;
+  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
+  if (!backend) return kExitBadInput;
+  preview::RenderJobOptions options = jobOptions(args, dir, *range, *backend);
+  if (!args.no_write) {
+    auto identity = renderIdentity(*input, options);
+    if (!identity) {
+      std::cerr << "dqanim: " << identity.error().message << "\n";
+      return kExitBadInput;
+    }
+    options.identity = std::move(*identity);
+    if (!outputUsable(options, *range, s.output.frames, *input)) return kExitBadInput;
+    // The same scene and options again: nothing to render (a video still needs every frame).
+    if (args.video.empty() && options.existing != preview::ExistingFramePolicy::kOverwrite &&
+        preview::framesUpToDate(options, *range, s.output.frames, s.output.width,
+                                s.output.height)) {
+      if (!args.quiet) printUpToDate(dir, range->count());
+      return kExitSuccess;
+    }
   }
   std::optional<VideoPipe> video;
   if (const int code = startVideo(args.video, s.output, video); code != kExitSuccess) return code;
-  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
-  if (!backend) return kExitBadInput;
   const scene::OutputSettings out = s.output;
-  auto job = preview::RenderJob::create(std::move(s), std::move(*motion),
-                                        jobOptions(args, dir, *range, *backend));
+  auto job = preview::RenderJob::create(std::move(s), std::move(*motion), std::move(options));
   if (!job) return reportSceneError(*input, job.error());
 
   InterruptGuard guard;

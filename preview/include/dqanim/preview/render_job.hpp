@@ -44,6 +44,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/png.hpp"
+#include "dqanim/preview/render_manifest.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
 #include "dqanim/renderer/renderer.hpp"
@@ -75,6 +76,12 @@ struct RenderJobOptions {
   int jobs = 0;
   renderer::GlBackend backend = renderer::GlBackend::kAuto;
   renderer::Antialiasing antialiasing = renderer::Antialiasing::kSupersample;
+  /// What makes these frames (render_manifest.hpp). Set: run() writes it into the directory as
+  /// the manifest, and existing frames are judged by the manifest there — under kRefuse, frames
+  /// whose manifest equals it are this render's and run() renders only the missing or incomplete
+  /// ones (as kResume); under kRefuse and kResume, a manifest that differs is refused
+  /// (ErrorKind::kBadInput, naming the difference). Empty: no manifest is read or written.
+  std::optional<RenderIdentity> identity;
   /// How mesh files are imported (in this process by default; the command line isolates them in a
   /// child process: renderer/mesh_loader.hpp).
   renderer::MeshImportOptions mesh_import;
@@ -122,6 +129,23 @@ struct RenderJobStats {
   int samples = 0;             ///< samples per pixel
   std::string gl_description;  ///< the GL implementation (renderer::RenderPool::glDescription())
 };
+
+/// Whether a run with `options` keeps the complete frames of `range` that the directory holds
+/// (true) or renders every frame (false), as run() decides before it starts. Errors
+/// (ErrorKind::kBadInput): the directory is a file; it holds frames of the range under kRefuse
+/// and no manifest says they are this render's (describeExistingFrames()); under kRefuse or
+/// kResume, a manifest that differs from options.identity while the directory holds frames of the
+/// sequence ("DIR holds N frames of another render (FIRST, ...): the size was 640x480, now
+/// 320x240"). For a caller that checks before GL starts.
+Result<bool> keepsExistingFrames(const RenderJobOptions& options, scene::FrameRange range,
+                                 int frame_count);
+
+/// Whether the frames of `range` in `options.directory` are already this render's and complete:
+/// the manifest there equals options.identity (which must be set) and every frame of the range is
+/// a complete PNG of width × height (readCompleteFrame()). Then run() would render nothing, and a
+/// command can stop before starting GL. False when anything is missing, damaged or different.
+bool framesUpToDate(const RenderJobOptions& options, scene::FrameRange range, int frame_count,
+                    int width, int height);
 
 class RenderJob {
  public:

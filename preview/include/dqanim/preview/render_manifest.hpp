@@ -1,0 +1,65 @@
+#pragma once
+/// \file
+/// The manifest of a render: a small file beside the frames (kManifestName) that says what made
+/// them — the dqanim version, a fingerprint of the scene file and the mesh files it uses, and the
+/// options that change the pixels or the bytes (size, samples, frame count, PNG compressor,
+/// antialiasing). With it a second `dqanim render` of the same scene and options knows the frames
+/// are its own: it renders only the missing or damaged ones (none: it is done at once), and it
+/// refuses frames of another scene or options, naming the difference, unless told `--force`.
+///
+/// Format: text, one "key value" line each, in this order:
+///     dqanim-render-manifest 1
+///     dqanim_version 0.1.0
+///     scene fnv1a64:0123456789abcdef
+///     size 640x480
+///     samples 4
+///     frames 120
+///     png fast
+///     antialiasing supersample
+/// The frame range is not part of it: renders of parts of the same sequence share one manifest.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "dqanim/common/result.hpp"
+
+namespace dqanim::preview {
+
+/// The manifest's file name in the frame directory (a dot file: listings of frames skip it).
+inline constexpr const char* kManifestName = ".dqanim-render";
+
+/// What made a render's frames.
+struct RenderIdentity {
+  std::string dqanim_version;
+  std::string scene;  ///< ContentHash text of the scene file and its mesh files
+  int width = 0;
+  int height = 0;
+  int samples = 0;
+  int frames = 0;            ///< the scene's frame count (frame names depend on it)
+  std::string png;           ///< "fast" or "small"
+  std::string antialiasing;  ///< "supersample" or "multisample"
+
+  bool operator==(const RenderIdentity&) const = default;
+};
+
+/// The manifest text of `identity` (see the file comment).
+std::string encodeManifest(const RenderIdentity& identity);
+
+/// The identity a manifest text gives. Errors: not a manifest of this format ("line 3: expected
+/// 'scene …'").
+Result<RenderIdentity> decodeManifest(std::string_view text);
+
+/// How `now` differs from `was`, for a message: "the scene or its meshes changed", "the size was
+/// 640x480, now 320x240", … joined with "; "; empty when they are equal.
+std::string describeDifference(const RenderIdentity& was, const RenderIdentity& now);
+
+/// The manifest in `directory`, or nothing when there is none. A manifest that cannot be read or
+/// decoded counts as none of this render (an error naming the file, ErrorKind::kBadInput).
+Result<std::optional<RenderIdentity>> readManifest(const std::filesystem::path& directory);
+
+/// Writes the manifest of `identity` into `directory` (which exists), atomically.
+Result<void> writeManifest(const std::filesystem::path& directory, const RenderIdentity& identity);
+
+}  // namespace dqanim::preview
