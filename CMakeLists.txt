@@ -32,6 +32,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(common)
+add_subdirectory(policy)
 add_subdirectory(kinematics)
 add_subdirectory(image)
 add_subdirectory(renderer)

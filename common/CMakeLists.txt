@@ -1,11 +1,12 @@
 # dqanim::common — the small pieces every module shares: Result<T>/Error, the assertion macro,
-# atomic file writes, bounded file reading, regular-file opening, number formatting and the bounded queue. POSIX and the
+# atomic file writes, bounded file reading, regular-file opening, number formatting, did-you-mean and the bounded queue. POSIX and the
 # standard library only; nothing of ours.
 add_library(dqanim_common STATIC
   src/atomic_file.cpp
   src/number_format.cpp
   src/read_file.cpp
   src/regular_file.cpp
+  src/suggest.cpp
 )
 add_library(dqanim::common ALIAS dqanim_common)
 target_include_directories(dqanim_common PUBLIC

@@ -16,7 +16,7 @@ add_library(dqanim::image ALIAS dqanim_image)
 target_include_directories(dqanim_image PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 find_package(Threads REQUIRED)
-target_link_libraries(dqanim_image PUBLIC dqanim::common Threads::Threads PRIVATE PkgConfig::SPNG PkgConfig::DEFLATE ZLIB::ZLIB)
+target_link_libraries(dqanim_image PUBLIC dqanim::common dqanim::policy Threads::Threads PRIVATE PkgConfig::SPNG PkgConfig::DEFLATE ZLIB::ZLIB)
 target_compile_features(dqanim_image PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_image)
 

@@ -2,6 +2,7 @@
 # renderer Frame per scene time (bodies, axes, trails, ghosts, screw axes, ground, world axes) or
 # a strobe still, and the render job that turns a scene into PNG frames.
 add_library(dqanim_preview STATIC
+  src/frame_budget.cpp
   src/frame_set.cpp
   src/render_job.cpp
   src/scene_gl.cpp
@@ -12,7 +13,7 @@ add_library(dqanim_preview STATIC
 add_library(dqanim::preview ALIAS dqanim_preview)
 target_include_directories(dqanim_preview PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(dqanim_preview PUBLIC dqanim::common dqanim::kinematics dqanim::image
+target_link_libraries(dqanim_preview PUBLIC dqanim::common dqanim::policy dqanim::kinematics dqanim::image
                                             dqanim::renderer dqanim::scene)
 target_compile_features(dqanim_preview PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_preview)

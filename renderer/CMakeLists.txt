@@ -54,7 +54,7 @@ target_include_directories(dqanim_renderer
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dqanim_renderer
-  PUBLIC glm::glm dqanim::image dqanim::common Threads::Threads
+  PUBLIC glm::glm dqanim::image dqanim::policy dqanim::common Threads::Threads
   PRIVATE dqanim_glad assimp::assimp ${CMAKE_DL_LIBS})
 target_include_directories(dqanim_renderer PRIVATE ${DQANIM_OSMESA_INCLUDE_DIR} ${DQANIM_EGL_INCLUDE_DIR})
 target_compile_features(dqanim_renderer PUBLIC cxx_std_20)

@@ -8,12 +8,11 @@ add_library(dqanim_scene STATIC
   src/scene_file.cpp
   src/scene_motion.cpp
   src/scene_parser.cpp
-  src/suggest.cpp
 )
 add_library(dqanim::scene ALIAS dqanim_scene)
 target_include_directories(dqanim_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(dqanim_scene PUBLIC dqanim::common dqanim::kinematics nlohmann_json::nlohmann_json)
+target_link_libraries(dqanim_scene PUBLIC dqanim::common dqanim::policy dqanim::kinematics nlohmann_json::nlohmann_json)
 target_compile_features(dqanim_scene PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_scene)
 

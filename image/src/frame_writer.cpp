@@ -7,6 +7,7 @@
 #include <mutex>
 #include <optional>
 #include <system_error>
+#include <new>
 #include <thread>
 #include <vector>
 
@@ -51,11 +52,20 @@ struct FrameWriter::Impl {
       const std::filesystem::path path =
           options.directory / frameName(job->index, options.frame_count);
       const Clock::time_point t0 = Clock::now();
-      Result<std::vector<std::uint8_t>> png =
-          job->encoded ? std::move(*job->encoded) : encodePng(job->image, options.png);
+      // An allocation failure on this thread would end the process (std::terminate): it becomes
+      // the frame's error.
+      Result<std::vector<std::uint8_t>> png = Error{"out of memory encoding the frame"};
+      try {
+        png = job->encoded ? std::move(*job->encoded) : encodePng(job->image, options.png);
+      } catch (const std::bad_alloc&) {
+      }
       const Clock::time_point t1 = Clock::now();
       Result<void> written;
-      if (png) written = writeFileAtomically(path, *png);
+      try {
+        if (png) written = writeFileAtomically(path, *png);
+      } catch (const std::bad_alloc&) {
+        written = Error{path.string() + ": out of memory writing the frame"};
+      }
       const Clock::time_point t2 = Clock::now();
       std::lock_guard lock(mutex);
       timings.encode_s += seconds(t0, t1);

@@ -355,9 +355,38 @@ Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& direc
   return names;
 }
 
+namespace {
+std::string kindText(const PngInfo& info) {
+  const char* channels = info.channels == 1 ? "grey" : info.channels == 3 ? "RGB" : "RGBA";
+  return std::to_string(info.width) + "×" + std::to_string(info.height) + " " + channels;
+}
+}  // namespace
+
+std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
+                              DiffImageRequest diff) {
+  std::uint64_t bytes = expected.imageBytes() + actual.imageBytes();
+  if (expected.width == actual.width && expected.height == actual.height) {
+    const std::uint64_t pixels = std::uint64_t(expected.width) * std::uint64_t(expected.height);
+    bytes += 8 * pixels;                                   // both widened to RGBA
+    if (diff == DiffImageRequest::kMake) bytes += 3 * pixels;  // the RGB diff image
+  }
+  return bytes;
+}
+
+Result<void> checkComparisonMemory(const PngFile& expected, const PngFile& actual,
+                                   DiffImageRequest diff, const policy::Policy& policy) {
+  const auto ok = policy.check(
+      policy::Limit::kDiffBytes, comparisonBytes(expected.info, actual.info, diff),
+      "comparing " + kindText(expected.info) + " with " + kindText(actual.info));
+  if (ok) return {};
+  return Error{expected.path.string() + " vs " + actual.path.string() + ": " + ok.error().message,
+               ErrorKind::kBadInput};
+}
+
 Result<DirectoryComparison> compareDirectories(
     const std::filesystem::path& expected_dir, const std::filesystem::path& actual_dir,
-    const CompareOptions& options, const std::optional<std::filesystem::path>& diff_dir) {
+    const CompareOptions& options, const std::optional<std::filesystem::path>& diff_dir,
+    const policy::Policy& policy) {
   auto expected_names = listPngFiles(expected_dir);
   if (!expected_names) return expected_names.error();
   auto actual_names = listPngFiles(actual_dir);
@@ -381,12 +410,19 @@ Result<DirectoryComparison> compareDirectories(
     frame.name = name;
     frame.expected_path = expected_dir / name;
     frame.actual_path = actual_dir / name;
-    auto expected = readPng(frame.expected_path);
+    const DiffImageRequest request = diff_dir ? DiffImageRequest::kMake : DiffImageRequest::kNone;
+    auto expected_file = openPng(frame.expected_path, policy);
+    if (!expected_file) return expected_file.error();
+    auto actual_file = openPng(frame.actual_path, policy);
+    if (!actual_file) return actual_file.error();
+    if (auto ok = checkComparisonMemory(*expected_file, *actual_file, request, policy); !ok) {
+      return ok.error();
+    }
+    auto expected = decodePng(*expected_file, policy);
     if (!expected) return expected.error();
-    auto actual = readPng(frame.actual_path);
+    auto actual = decodePng(*actual_file, policy);
     if (!actual) return actual.error();
-    frame.comparison = compareImages(*expected, *actual, options,
-                                     diff_dir ? DiffImageRequest::kMake : DiffImageRequest::kNone);
+    frame.comparison = compareImages(*expected, *actual, options, request);
     if (diff_dir && !frame.comparison.passed() && frame.comparison.diff_image) {
       if (!diff_dir_ready) {
         std::error_code ec;

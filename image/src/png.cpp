@@ -294,15 +294,16 @@ unsigned samplesPerPixel(std::uint8_t color_type) {
   }
 }
 
-/// Absurd sizes, refused before anything is allocated for the pixels: more than kMaxPngPixels,
-/// or more raw bytes than deflate could have packed into the file (kMaxDeflateRatio).
+/// Absurd sizes, refused before anything is allocated for the pixels: more than the policy's
+/// `png_pixels`, or more raw bytes than deflate could have packed into the file
+/// (kMaxDeflateRatio).
 std::optional<Error> sizeProblem(const spng_ihdr& ihdr, std::span<const std::uint8_t> bytes,
-                                 const std::string& prefix) {
+                                 const std::string& prefix, const policy::Policy& policy) {
   const std::uint64_t pixel_count = std::uint64_t{ihdr.width} * ihdr.height;
-  if (pixel_count > kMaxPngPixels) {
-    return Error{prefix + "the image is too large (" + std::to_string(ihdr.width) + "×" +
-                 std::to_string(ihdr.height) + " = " + std::to_string(pixel_count) +
-                 " pixels): at most " + std::to_string(kMaxPngPixels) + " pixels are accepted"};
+  if (auto ok = policy.check(policy::Limit::kPngPixels, pixel_count,
+                             std::to_string(ihdr.width) + "×" + std::to_string(ihdr.height));
+      !ok) {
+    return Error{prefix + ok.error().message, ErrorKind::kBadInput};
   }
   const std::uint64_t row_bytes =
       (std::uint64_t{ihdr.width} * samplesPerPixel(ihdr.color_type) * ihdr.bit_depth + 7) / 8;
@@ -385,18 +386,50 @@ Result<std::vector<std::uint8_t>> decodePixels(spng_ctx* ctx, const spng_ihdr& i
 
 }  // namespace
 
-Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name) {
+namespace {
+
+/// A decoder over `bytes` that has read the chunks before the image data: the header, the sizes
+/// judged, the output format chosen.
+struct OpenedDecoder {
+  SpngContext ctx;
+  spng_ihdr ihdr{};
+  DecodeFormat format;
+};
+
+Result<OpenedDecoder> openAndJudge(std::span<const std::uint8_t> bytes, std::string_view name,
+                                   const policy::Policy& policy) {
   const std::string prefix = std::string(name) + ": ";
   if (std::optional<Error> problem = signatureProblem(bytes, name)) return *problem;
   Result<SpngContext> ctx = openDecoder(bytes, prefix);
   if (!ctx) return ctx.error();
-  spng_ihdr ihdr{};
-  if (const int rc = spng_get_ihdr(ctx->get(), &ihdr); rc != 0) {
+  OpenedDecoder out{std::move(*ctx), {}, {}};
+  if (const int rc = spng_get_ihdr(out.ctx.get(), &out.ihdr); rc != 0) {
     return decodeError(name, rc, bytes);
   }
-  if (std::optional<Error> problem = sizeProblem(ihdr, bytes, prefix)) return *problem;
-  const Result<DecodeFormat> format = decodeFormat(ctx->get(), ihdr, name, bytes);
+  if (std::optional<Error> problem = sizeProblem(out.ihdr, bytes, prefix, policy)) return *problem;
+  const Result<DecodeFormat> format = decodeFormat(out.ctx.get(), out.ihdr, name, bytes);
   if (!format) return format.error();
+  out.format = *format;
+  return out;
+}
+
+}  // namespace
+
+Result<PngInfo> inspectPng(std::span<const std::uint8_t> bytes, std::string_view name,
+                           const policy::Policy& policy) {
+  Result<OpenedDecoder> opened = openAndJudge(bytes, name, policy);
+  if (!opened) return opened.error();
+  return PngInfo{static_cast<int>(opened->ihdr.width), static_cast<int>(opened->ihdr.height),
+                 opened->format.channels};
+}
+
+Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name,
+                        const policy::Policy& policy) {
+  Result<OpenedDecoder> opened = openAndJudge(bytes, name, policy);
+  if (!opened) return opened.error();
+  const spng_ihdr& ihdr = opened->ihdr;
+  const DecodeFormat* format = &opened->format;
+  SpngContext* ctx = &opened->ctx;
   Result<std::vector<std::uint8_t>> decoded = decodePixels(ctx->get(), ihdr, *format, name, bytes);
   if (!decoded) return decoded.error();
 
@@ -414,11 +447,28 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
   return image;
 }
 
-Result<Image> readPng(const std::filesystem::path& path) {
+namespace {
+std::span<const std::uint8_t> byteSpan(const std::string& bytes) {
+  return {reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()};
+}
+}  // namespace
+
+Result<PngFile> openPng(const std::filesystem::path& path, const policy::Policy& policy) {
+  Result<std::string> bytes = readFileBounded(path, kMaxPngFileBytes, "a PNG file");
+  if (!bytes) return bytes.error();
+  const Result<PngInfo> info = inspectPng(byteSpan(*bytes), path.string(), policy);
+  if (!info) return info.error();
+  return PngFile{path, std::move(*bytes), *info};
+}
+
+Result<Image> decodePng(const PngFile& file, const policy::Policy& policy) {
+  return decodePng(byteSpan(file.bytes), file.path.string(), policy);
+}
+
+Result<Image> readPng(const std::filesystem::path& path, const policy::Policy& policy) {
   const Result<std::string> bytes = readFileBounded(path, kMaxPngFileBytes, "a PNG file");
   if (!bytes) return bytes.error();
-  return decodePng(std::span(reinterpret_cast<const std::uint8_t*>(bytes->data()), bytes->size()),
-                   path.string());
+  return decodePng(byteSpan(*bytes), path.string(), policy);
 }
 
 Result<void> writePng(const std::filesystem::path& path, const Image& image,

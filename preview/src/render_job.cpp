@@ -7,6 +7,7 @@
 
 #include "dqanim/common/assert.hpp"
 #include "dqanim/image/frame_writer.hpp"
+#include "dqanim/preview/frame_budget.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/scene_gl.hpp"
 #include "dqanim/preview/scene_view.hpp"
@@ -192,6 +193,10 @@ RenderJobStats poolStats(const renderer::RenderPool& pool) {
   RenderJobStats stats;
   stats.renderers = pool.renderers();
   stats.private_libraries = pool.privateLibraries();
+  stats.requested_renderers = pool.requestedRenderers();
+  stats.renderers_fitting_memory = pool.renderersFittingMemory();
+  stats.renderer_bytes = pool.rendererBytes();
+  stats.usable_memory_bytes = pool.memoryFigures().usable();
   stats.samples = pool.samples();
   stats.gl_description = pool.glDescription();
   return stats;
@@ -232,6 +237,7 @@ Result<RenderJob> RenderJob::create(scene::Scene scene, scene::SceneMotion motio
                      " are not a range of the scene's frames 0:" + std::to_string(frame_count - 1),
                  ErrorKind::kBadInput};
   }
+  if (auto ok = checkFrameBudget(scene, options.policy); !ok) return ok.error();
   ScenePoolOptions pool_options;
   pool_options.backend = options.backend;
   pool_options.antialiasing = options.antialiasing;

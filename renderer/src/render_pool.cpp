@@ -1,14 +1,23 @@
 // Several renderers on their own threads and library copies (see render_pool.hpp).
 #include "dqanim/renderer/render_pool.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <exception>
+#include <fstream>
 #include <functional>
 #include <mutex>
+#include <sstream>
+#include <string_view>
 #include <thread>
+#include <utility>
 #include <unordered_map>
 #include <vector>
+
+#include "dqanim/policy/policy.hpp"
 
 #include "gl_context.hpp"
 
@@ -17,6 +26,51 @@ namespace dqanim::renderer {
 int defaultRenderPoolSize() {
   const unsigned threads = std::thread::hardware_concurrency();
   return std::clamp(static_cast<int>(threads), 1, kMaxRenderPoolSize);
+}
+
+namespace {
+/// The number of kB after `key` in a /proc file of "Key:   N kB" lines, in bytes; empty when absent.
+std::optional<std::uint64_t> procKilobytes(const char* file, std::string_view key) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(key, 0) != 0) continue;
+    std::istringstream fields(line.substr(key.size()));
+    std::uint64_t kb = 0;
+    if (fields >> kb) return kb * 1024;
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+MemoryFigures currentMemoryFigures() {
+  MemoryFigures figures;
+  if (const auto available = procKilobytes("/proc/meminfo", "MemAvailable:")) {
+    figures.available_bytes = *available;
+  }
+  struct rlimit limit {};
+  if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    const std::uint64_t used = procKilobytes("/proc/self/status", "VmSize:").value_or(0);
+    const auto cap = static_cast<std::uint64_t>(limit.rlim_cur);
+    figures.address_space_left_bytes = cap > used ? cap - used : 0;
+  }
+  return figures;
+}
+
+std::uint64_t rendererMemoryBytes(int width, int height, int samples) {
+  const auto pixels = policy::saturatingProduct(static_cast<std::uint64_t>(std::max(width, 0)),
+                                                static_cast<std::uint64_t>(std::max(height, 0)));
+  const auto s = static_cast<std::uint64_t>(std::max(samples, 1));
+  // Per pixel: 8 s (whole framebuffer) + 8 (resolve, s > 1) + 4 s (readback) + 4 + 4 (frame, PNG).
+  const std::uint64_t per_pixel = 12 * s + (s > 1 ? 8 : 0) + 8;
+  const std::uint64_t images = policy::saturatingProduct(pixels, per_pixel);
+  return images > UINT64_MAX - kRendererBaseBytes ? UINT64_MAX : images + kRendererBaseBytes;
+}
+
+int renderersThatFit(int wanted, std::uint64_t per_renderer_bytes, const MemoryFigures& figures) {
+  DQANIM_ASSERT(wanted >= 1, "dqanim::renderer::renderersThatFit(): wanted must be >= 1");
+  const std::uint64_t fit = figures.usable() / std::max<std::uint64_t>(per_renderer_bytes, 1);
+  return static_cast<int>(std::clamp<std::uint64_t>(fit, 1, static_cast<std::uint64_t>(wanted)));
 }
 
 namespace {
@@ -44,10 +98,18 @@ class Worker {
     job_ = std::move(job);
     wake_.notify_all();
   }
-  /// Waits until every posted job has run.
+  /// Waits until every posted job has run. An exception a job threw (std::bad_alloc) is thrown
+  /// here, on the caller's thread, instead of ending the process on the worker's.
   void wait() {
     std::unique_lock<std::mutex> lock(mutex_);
     idle_.wait(lock, [&] { return !job_ && !running_; });
+    if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+  }
+  /// wait() that drops a job's exception (for destructors).
+  void waitQuietly() noexcept {
+    std::unique_lock<std::mutex> lock(mutex_);
+    idle_.wait(lock, [&] { return !job_ && !running_; });
+    failure_ = nullptr;
   }
 
  private:
@@ -60,8 +122,14 @@ class Worker {
       job_ = nullptr;
       running_ = true;
       lock.unlock();
-      job();
+      std::exception_ptr failure;
+      try {
+        job();
+      } catch (...) {
+        failure = std::current_exception();
+      }
       lock.lock();
+      if (failure && !failure_) failure_ = failure;
       running_ = false;
       idle_.notify_all();
     }
@@ -72,6 +140,7 @@ class Worker {
   std::function<void()> job_;
   bool running_ = false;
   bool stop_ = false;
+  std::exception_ptr failure_;  // the first exception of a job, until wait() throws it
   std::thread thread_;  // last: starts after the members it uses exist
 };
 
@@ -93,14 +162,19 @@ struct RenderPool::Impl {
   RenderPoolOptions options;
   std::vector<std::unique_ptr<Slot>> slots;
   std::unordered_map<std::uint32_t, Bounds> bounds;
+  int requested = 1;                // renderers asked for
+  int fitting = 1;                  // renderers that fit in memory
+  std::uint64_t renderer_bytes = 0;  // rendererMemoryBytes() of the options
+  MemoryFigures figures;
   std::uint64_t submitted = 0;  // frames handed out
   std::uint64_t returned = 0;   // frames given back; those in between are in flight
 
   ~Impl() {
     for (auto& slot : slots) {
       Slot* s = slot.get();
+      s->worker->waitQuietly();
       s->worker->post([s] { s->renderer.reset(); });
-      s->worker->wait();
+      s->worker->waitQuietly();
     }
   }
 
@@ -123,8 +197,13 @@ struct RenderPool::Impl {
 Result<RenderPool> RenderPool::create(const RenderPoolOptions& options) {
   auto impl = std::make_unique<Impl>();
   impl->options = options;
-  const int wanted = options.renderers > 0 ? std::min(options.renderers, kMaxRenderPoolSize)
-                                           : defaultRenderPoolSize();
+  const int requested = options.renderers > 0 ? std::min(options.renderers, kMaxRenderPoolSize)
+                                              : defaultRenderPoolSize();
+  impl->requested = requested;
+  impl->figures = options.memory ? *options.memory : currentMemoryFigures();
+  impl->renderer_bytes = rendererMemoryBytes(options.width, options.height, options.samples);
+  impl->fitting = renderersThatFit(requested, impl->renderer_bytes, impl->figures);
+  const int wanted = impl->fitting;
   for (int k = 0; k < wanted; ++k) {
     auto slot = std::make_unique<Slot>();
     Slot* s = slot.get();
@@ -243,6 +322,10 @@ Result<std::optional<RenderedFrame>> RenderPool::submit(std::uint64_t tag, Frame
 Result<std::optional<RenderedFrame>> RenderPool::next() { return impl_->collectOldest(); }
 
 int RenderPool::renderers() const { return static_cast<int>(impl_->slots.size()); }
+int RenderPool::requestedRenderers() const { return impl_->requested; }
+int RenderPool::renderersFittingMemory() const { return impl_->fitting; }
+std::uint64_t RenderPool::rendererBytes() const { return impl_->renderer_bytes; }
+const MemoryFigures& RenderPool::memoryFigures() const { return impl_->figures; }
 int RenderPool::privateLibraries() const {
   return static_cast<int>(std::count_if(impl_->slots.begin(), impl_->slots.end(),
                                         [](const auto& s) { return s->private_library; }));

@@ -12,15 +12,18 @@ Result<void> checkImageSize(std::int64_t width, std::int64_t height) {
   if (height < 1 || height > kMaxImageSide) {
     return Error{"height " + std::to_string(height) + " is not in " + range};
   }
-  // Both factors are ≤ 2^14, so the product (≤ 2^30) cannot overflow 64 bits.
-  const std::int64_t bytes = width * height * 4;
-  if (bytes > kMaxImageBytes) {
-    return Error{std::to_string(width) + "×" + std::to_string(height) + " pixels need " +
-                 std::to_string(bytes) +
-                 " bytes a frame (4 bytes a pixel), more than the limit of " +
-                 std::to_string(kMaxImageBytes)};
-  }
   return {};
+}
+
+Result<void> checkImagePixels(std::int64_t width, std::int64_t height, int samples,
+                              const policy::Policy& policy) {
+  const auto w = static_cast<std::uint64_t>(std::max<std::int64_t>(width, 0));
+  const auto h = static_cast<std::uint64_t>(std::max<std::int64_t>(height, 0));
+  const auto s = static_cast<std::uint64_t>(std::max(samples, 1));
+  const std::uint64_t pixels = policy::saturatingProduct(policy::saturatingProduct(w, h), s);
+  return policy.check(policy::Limit::kImagePixels, pixels,
+                      std::to_string(width) + "×" + std::to_string(height) + " at " +
+                          std::to_string(samples) + (samples == 1 ? " sample" : " samples"));
 }
 
 }  // namespace dqanim::scene

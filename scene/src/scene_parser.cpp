@@ -145,8 +145,8 @@ class Fields {
 
 class Parser {
  public:
-  Parser(std::string display_name, std::filesystem::path base_dir)
-      : name_(std::move(display_name)), base_dir_(std::move(base_dir)) {}
+  Parser(std::string display_name, std::filesystem::path base_dir, const policy::Policy& policy)
+      : name_(std::move(display_name)), base_dir_(std::move(base_dir)), policy_(policy) {}
 
   LoadedScene parse(const json& root);
 
@@ -301,9 +301,20 @@ class Parser {
   Quaterniond parseRotation(const Node& node);
   DualQuaterniond parseDualQuaternion(const Node& node);
   void resolveParents(Scene& scene, const Node& bodies) const;
+  /// The mesh draws of one frame, Σ (1 + ghosts), against the policy's `draws_per_frame`.
+  void checkDraws(const Scene& scene, const std::string& pointer) const {
+    std::uint64_t draws = 0;
+    for (const BodySpec& body : scene.bodies) draws += 1 + static_cast<std::uint64_t>(body.ghosts);
+    if (auto ok = policy_.check(policy::Limit::kDrawsPerFrame, draws,
+                                std::to_string(scene.bodies.size()) + " bodies with their ghosts");
+        !ok) {
+      fail(pointer, ok.error().message);
+    }
+  }
 
   std::string name_;
   std::filesystem::path base_dir_;
+  const policy::Policy& policy_;
   std::vector<std::string> warnings_;
 };
 
@@ -365,6 +376,7 @@ LoadedScene Parser::parse(const json& root) {
     }
   }
   resolveParents(scene, bodies);
+  checkDraws(scene, bodies.pointer);
   return LoadedScene{std::move(scene), std::move(warnings_)};
 }
 
@@ -383,6 +395,10 @@ OutputSettings Parser::parseOutput(const Node& node) const {
       failGot(*n, "1 or 4");
     }
     out.samples = static_cast<int>((*n)->get<double>());
+  }
+  if (Result<void> pixels = checkImagePixels(out.width, out.height, out.samples, policy_);
+      !pixels) {
+    fail(node.pointer, pixels.error().message);
   }
   if (const auto n = fields.get("background")) out.background = color(*n);
   return out;
@@ -765,9 +781,14 @@ MotionPolynomialSpec Parser::parseMotionPolynomial(const Fields& fields) const {
     failGot(values, has_coefficients ? "at least 2 coefficients (a polynomial of degree ≥ 1)"
                                      : "at least 1 factor");
   }
-  if (values->size() > kMaxPolynomialTerms) {
-    fail(values.pointer, "expected at most " + std::to_string(kMaxPolynomialTerms) + " " + what +
-                             ", got " + std::to_string(values->size()));
+  // Degree n: n + 1 coefficients or n factors.
+  const std::uint64_t most = policy_.get(policy::Limit::kPolynomialDegree) + (has_coefficients ? 1 : 0);
+  if (values->size() > most) {
+    fail(values.pointer,
+         policy::limitExceeded(policy::Limit::kPolynomialDegree,
+                               values->size() - (has_coefficients ? 1 : 0),
+                               policy_.get(policy::Limit::kPolynomialDegree),
+                               "the degree of " + std::to_string(values->size()) + " " + what));
   }
   for (std::size_t i = 0; i < values->size(); ++i) {
     spec.values.push_back(
@@ -905,7 +926,8 @@ DualQuaterniond Parser::parseDualQuaternion(const Node& node) {
 }  // namespace
 
 Result<LoadedScene> parseScene(std::string_view text, std::string_view display_name,
-                               const std::filesystem::path& base_dir) {
+                               const std::filesystem::path& base_dir,
+                               const policy::Policy& policy) {
   const std::string name = sanitizeForMessage(display_name);
   try {
     Result<json> document = parseJsonDocument(text, name);
@@ -913,7 +935,7 @@ Result<LoadedScene> parseScene(std::string_view text, std::string_view display_n
     std::error_code ec;
     std::filesystem::path base = std::filesystem::absolute(base_dir, ec);
     if (ec) base = base_dir;
-    Parser parser(name, base);
+    Parser parser(name, base, policy);
     return parser.parse(*document);
   } catch (const ParseFailure& failure) {
     return Error{failure.message};
@@ -924,7 +946,7 @@ Result<LoadedScene> parseScene(std::string_view text, std::string_view display_n
   }
 }
 
-Result<LoadedScene> loadSceneFile(const std::filesystem::path& path) {
+Result<LoadedScene> loadSceneFile(const std::filesystem::path& path, const policy::Policy& policy) {
   namespace fs = std::filesystem;
   const std::string name = sanitizeForMessage(path.string());
   try {
@@ -933,7 +955,7 @@ Result<LoadedScene> loadSceneFile(const std::filesystem::path& path) {
     if (!text) return Error{sanitizeForMessage(text.error().message)};
     fs::path base_dir = path.parent_path();
     if (base_dir.empty()) base_dir = ".";
-    return parseScene(*text, path.string(), base_dir);
+    return parseScene(*text, path.string(), base_dir, policy);
   } catch (const std::bad_alloc&) {
     return Error{name + ": out of memory while reading the scene file"};
   } catch (const std::exception& e) {

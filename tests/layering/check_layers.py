@@ -16,12 +16,12 @@ import re
 import sys
 
 MODULE_DIRS = {
-    "common": "common", "kinematics": "kinematics", "image": "image", "renderer": "renderer",
+    "common": "common", "policy": "policy", "kinematics": "kinematics", "image": "image", "renderer": "renderer",
     "scene": "scene", "preview": "preview", "cli": "tools/cli",
 }
 # tests/<folder> → the module whose rules its files follow
 TEST_MODULES = {
-    "kinematics": "kinematics", "polynomial": "kinematics", "stress": "kinematics",
+    "policy": "policy", "kinematics": "kinematics", "polynomial": "kinematics", "stress": "kinematics",
     "image": "image", "renderer": "renderer", "scene": "scene", "preview": "preview",
     "cli": "cli", "bad_inputs": "cli", "fuzz": "cli", "benchmarks": "cli", "golden": "cli",
 }

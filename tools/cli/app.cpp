@@ -10,12 +10,24 @@
 #include "cli/mesh_import_mode.hpp"
 
 namespace dqanim::cli {
+namespace {
+policy::Policy g_policy;  // set once by run(), before any command runs
+}  // namespace
+
+const policy::Policy& commandPolicy() { return g_policy; }
 
 int run(int argc, char** argv) {
   // The child of an isolated mesh import (mesh_import_mode.hpp): answers on stdout, prints nothing.
   if (argc == 3 && std::string_view(argv[1]) == kMeshImportMode) {
     return renderer::serveMeshImport(argv[2]);
   }
+  // The user's resource policy (docs/robustness.md, "Resource policy").
+  auto loaded = policy::loadPolicy(policy::processEnvironment());
+  if (!loaded) {
+    std::cerr << "dqanim: " << loaded.error().message << "\n";
+    return kExitBadInput;
+  }
+  g_policy = *loaded;
   CLI::App app{
       "dqanim — rigid-body kinematics with quaternions and dual quaternions, rendered offscreen.\n"
       "Conventions: Hamilton product, scalar-first quaternions, poses Q = R + (e/2) T R as\n"

@@ -9,12 +9,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dqanim/policy/policy.hpp"
+
 namespace dqanim::cli {
 
 /// Exit codes shared by every subcommand.
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
+
+/// The resource policy of this run: the built-in defaults, then DQANIM_POLICY and the
+/// DQANIM_LIMIT_ variables (policy::loadPolicy(), read by cli::run() before the command line is
+/// parsed; a bad policy is exit 2 naming the file or variable).
+const policy::Policy& commandPolicy();
 
 /// `dqanim diff EXPECTED ACTUAL`: compares PNG files or directories of frames (docs/diff.md).
 /// Exit 0 within tolerance, 1 different, 2 unusable input.

@@ -60,6 +60,10 @@ constexpr const char* kDescription =
     "                   neighbour, one of which lies in a flat area in both images); they count\n"
     "                   as delta 0 in every bound\n"
     "\n"
+    "Limits: at most 268435456 pixels a PNG and 2147483648 bytes a comparison (both images\n"
+    "decoded and widened to RGBA, and the diff image); DQANIM_POLICY=FILE or\n"
+    "DQANIM_LIMIT_<NAME>=N raise them (docs/robustness.md, \"Resource policy\").\n"
+    "\n"
     "Exit status: 0 within tolerance, 1 different (each failure names the file, the measure and\n"
     "the bound), 2 unusable input (missing, unreadable or not a PNG; bad options; a diff image\n"
     "that cannot be written).\n"
@@ -246,7 +250,8 @@ int runDiff(const DiffArguments& args) {
 
   if (expected_is_dir) {
     report.setMode("directory");
-    auto result = image::compareDirectories(expected, actual, options, diff_output);
+    auto result =
+        image::compareDirectories(expected, actual, options, diff_output, commandPolicy());
     if (!result) return report.error(result.error().message);
     for (const image::FrameComparison& frame : result->frames) {
       report.image(frame.name, frame.expected_path, frame.actual_path, frame.comparison,
@@ -265,13 +270,22 @@ int runDiff(const DiffArguments& args) {
   }
 
   report.setMode("file");
-  auto expected_image = image::readPng(expected);
+  const policy::Policy& limits = commandPolicy();
+  const image::DiffImageRequest request =
+      diff_output ? image::DiffImageRequest::kMake : image::DiffImageRequest::kNone;
+  auto expected_file = image::openPng(expected, limits);
+  if (!expected_file) return report.error(expected_file.error().message);
+  auto actual_file = image::openPng(actual, limits);
+  if (!actual_file) return report.error(actual_file.error().message);
+  if (auto ok = image::checkComparisonMemory(*expected_file, *actual_file, request, limits); !ok) {
+    return report.error(ok.error().message);
+  }
+  auto expected_image = image::decodePng(*expected_file, limits);
   if (!expected_image) return report.error(expected_image.error().message);
-  auto actual_image = image::readPng(actual);
+  auto actual_image = image::decodePng(*actual_file, limits);
   if (!actual_image) return report.error(actual_image.error().message);
-  image::ImageComparison comparison = image::compareImages(
-      *expected_image, *actual_image, options,
-      diff_output ? image::DiffImageRequest::kMake : image::DiffImageRequest::kNone);
+  image::ImageComparison comparison =
+      image::compareImages(*expected_image, *actual_image, options, request);
   std::optional<fs::path> written;
   if (diff_output && !comparison.passed() && comparison.diff_image) {
     auto ok = image::writePng(*diff_output, *comparison.diff_image);

@@ -26,12 +26,12 @@ namespace {
 constexpr int kExitNotGeneric = 3;
 /// The default number of factorizations: all n! up to n = 7, the first 7! = 5040 beyond.
 constexpr std::size_t kDefaultLimit = 5040;
-/// The most factors H_i one run computes, over all its factorizations (--limit N of degree n asks
-/// for N·n). Each factor costs about 1.5 KB between the computation, the JSON tree and its text
-/// (measured: all 40320 factorizations of degree 8, 322560 factors, peak at 473 MB), so 350000
-/// keep a run near 0.5 GB: all 8! factorizations of degree 8 fit, the default 5040 fit at every
-/// degree up to kMaxFactorDegree, and n! (12! ≈ 4.8e8) can no longer exhaust memory.
-constexpr std::size_t kMaxFactorsComputed = 350'000;
+// The most factors H_i one run computes, over all its factorizations (--limit N of degree n asks
+// for N·n), is the resource policy's `factors_computed` (350,000 by default). Each factor costs
+// about 1.5 KB between the computation, the JSON tree and its text (measured: all 40320
+// factorizations of degree 8, 322560 factors, peak at 473 MB), so 350000 keep a run near 0.5 GB:
+// all 8! factorizations of degree 8 fit, the default 5040 fit at every degree up to 64, and n!
+// (12! ≈ 4.8e8) can no longer exhaust memory.
 
 constexpr const char* kHelpFooter = R"(Input (a JSON file, or - / nothing for stdin), one of
   {"coefficients": [[w,x,y,z,dw,dx,dy,dz], ...]}   ascending powers, c0 first: P = sum c_i t^i
@@ -97,7 +97,7 @@ int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err
     err << "dqanim factor: " << text.error().message << "\n";
     return kExitBadInput;
   }
-  Result<FactorInput> input = parseFactorInput(*text, options.file);
+  Result<FactorInput> input = parseFactorInput(*text, options.file, commandPolicy());
   if (!input) {
     err << "dqanim factor: " << input.error().message << "\n";
     return kExitBadInput;
@@ -134,14 +134,17 @@ int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err
   report.ordering_count = analysis.orderingCount();
   const std::size_t limit = options.limit > 0 ? options.limit : kDefaultLimit;
   const std::size_t per_factorization = static_cast<std::size_t>(std::max(1, analysis.degree()));
+  const std::uint64_t max_factors = commandPolicy().get(policy::Limit::kFactorsComputed);
   if (options.order.empty() &&
-      std::min(limit, report.ordering_count) > kMaxFactorsComputed / per_factorization) {
-    const std::size_t most = kMaxFactorsComputed / per_factorization;
+      std::min(limit, report.ordering_count) > max_factors / per_factorization) {
+    const std::uint64_t most = max_factors / per_factorization;
     err << "dqanim factor: --limit: " << limit << " factorizations of this degree-"
         << analysis.degree() << " polynomial (it has " << report.ordering_count
-        << ") exceed what one run computes: at most " << kMaxFactorsComputed
-        << " factors H_i in all, i.e. " << most << " factorizations; ask for fewer (--limit "
-        << most << " or less) or for one (--order)\n";
+        << ") exceed what one run computes: at most " << max_factors
+        << " factors H_i in all (factors_computed), i.e. " << most
+        << " factorizations; ask for fewer (--limit " << most
+        << " or less) or for one (--order), or "
+        << policy::raiseHint(policy::Limit::kFactorsComputed) << "\n";
     return kExitBadInput;
   }
   if (!options.order.empty()) {

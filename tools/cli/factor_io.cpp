@@ -64,15 +64,16 @@ Result<DualQuaterniond> parseEight(const ordered_json& v, const std::string& poi
 }
 
 Result<std::vector<DualQuaterniond>> parseList(const ordered_json& v, const std::string& pointer,
-                                               std::size_t max_size) {
+                                               std::size_t max_size, std::uint64_t max_degree) {
   if (!v.is_array() || v.empty()) {
     return Error{pointer + ": expected a non-empty array of arrays of 8 numbers, got " +
                  (v.is_array() ? std::string("an empty array") : std::string(typeName(v)))};
   }
   if (v.size() > max_size) {
     return Error{pointer + ": " + std::to_string(v.size()) + " entries are too many (at most " +
-                 std::to_string(max_size) + ", i.e. degree " + std::to_string(kMaxFactorDegree) +
-                 ")"};
+                 std::to_string(max_size) + ", i.e. degree " + std::to_string(max_degree) +
+                 ", the limit polynomial_degree; " +
+                 policy::raiseHint(policy::Limit::kPolynomialDegree) + ")"};
   }
   std::vector<DualQuaterniond> out;
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -140,8 +141,10 @@ Result<double> parseNumber(const std::string& text, const std::string& pointer) 
   return x;
 }
 
-Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source) {
+Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source,
+                                     const policy::Policy& policy) {
   const std::string name = source == "-" ? "<stdin>" : source;
+  const std::uint64_t max_degree = policy.get(policy::Limit::kPolynomialDegree);
   // The scenes' reader: comments allowed, duplicate keys refused, errors at line:column.
   Result<ordered_json> parsed = scene::parseJsonDocument(text, name);
   if (!parsed) return parsed.error();
@@ -173,12 +176,12 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
   FactorInput input;
   if (has_c) {
     Result<std::vector<DualQuaterniond>> c =
-        parseList(doc.at("coefficients"), "/coefficients", kMaxFactorDegree + 1);
+        parseList(doc.at("coefficients"), "/coefficients", max_degree + 1, max_degree);
     if (!c) return Error{name + ": " + c.error().message};
     input.polynomial = DualQuaternionPolynomiald(std::move(c).value());
   } else {
     Result<std::vector<DualQuaterniond>> f =
-        parseList(doc.at("factors"), "/factors", kMaxFactorDegree);
+        parseList(doc.at("factors"), "/factors", max_degree, max_degree);
     if (!f) return Error{name + ": " + f.error().message};
     input.factors = std::move(f).value();
     input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);

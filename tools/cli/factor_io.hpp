@@ -13,13 +13,16 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
+#include "dqanim/policy/policy.hpp"
 
 namespace dqanim::cli {
 
 /// Highest degree accepted (65 coefficients or 64 factors). The analysis finds the roots of a
 /// norm polynomial of twice the degree through a dense eigenvalue problem (cubic cost): degree 64
 /// takes milliseconds, while an unbounded count lets a small file run arbitrarily long.
-inline constexpr std::size_t kMaxFactorDegree = 64;
+/// The resource policy's default `polynomial_degree`; parseFactorInput() takes the policy's value.
+inline constexpr std::size_t kMaxFactorDegree =
+    policy::defaultLimit(policy::Limit::kPolynomialDegree);
 /// Largest input read, in bytes (65 coefficients take a few kilobytes even with exact fractions).
 inline constexpr std::uintmax_t kMaxFactorInputBytes = std::uintmax_t{1} << 20;
 
@@ -43,7 +46,9 @@ Result<double> parseNumber(const std::string& text, const std::string& pointer);
 /// [8 numbers], meaning (t − H_1)⋯(t − H_n)), and an optional "comment" string. Unknown keys are
 /// refused, with scene::closestMatch()'s suggestion when one is close; more than
 /// kMaxFactorDegree + 1 coefficients (kMaxFactorDegree factors) are refused as too many.
-Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source);
+/// The degree limit is the policy's `polynomial_degree`.
+Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source,
+                                     const policy::Policy& policy = {});
 
 /// The best fraction p/q with 1 ≤ q ≤ max_denominator (continued-fraction convergents and their
 /// semiconvergents), if |x − p/q| ≤ tolerance·max(1, |x|).

@@ -38,6 +38,9 @@ constexpr const char* kDescription =
     "in\n"
     "the scene file's order. Numbers are printed with enough digits to read back exactly.\n"
     "\n"
+    "Limit: frames x bodies at most 100000000 poses (DQANIM_POLICY=FILE or\n"
+    "DQANIM_LIMIT_POSES=N raise it; docs/robustness.md, \"Resource policy\").\n"
+    "\n"
     "Exit status: 0 success, 2 bad input (unreadable or invalid scene, bad --frames).\n"
     "\n"
     "Examples:\n"
@@ -52,6 +55,16 @@ int runPoses(const PosesArguments& args) {
   const std::optional<scene::FrameRange> selected = selectFrames(args.frames, s.output.frames);
   if (!selected) return kExitBadInput;
   const scene::FrameRange range = *selected;
+  const auto frame_count = static_cast<std::uint64_t>(range.last - range.first + 1);
+  if (auto ok = commandPolicy().check(
+          policy::Limit::kPoses, policy::saturatingProduct(frame_count, s.bodies.size()),
+          std::to_string(frame_count) + " frames × " + std::to_string(s.bodies.size()) + " bodies");
+      !ok) {
+    std::cerr << "dqanim: " << input->path.string() << ": "
+              << (args.frames.empty() ? std::string() : "--frames " + args.frames + ": ")
+              << ok.error().message << "\n";
+    return kExitBadInput;
+  }
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
 

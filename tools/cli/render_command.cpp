@@ -11,6 +11,7 @@
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/render_job.hpp"
@@ -62,6 +63,11 @@ constexpr const char* kDescription =
     "\n"
     "Speed: frames are drawn by several renderers at once (--jobs; by default one per core, at\n"
     "most 4), each with its own copy of the GL library; the bytes are those of one renderer.\n"
+    "Fewer renderers run when they would not fit in memory (MemAvailable, RLIMIT_AS).\n"
+    "\n"
+    "Limits: width x height x samples at most 268435456 pixels to draw, at most 1000000 mesh\n"
+    "draws (bodies and ghosts) and 3000000 trail points a frame (DQANIM_POLICY=FILE or\n"
+    "DQANIM_LIMIT_<NAME>=N raise them; docs/robustness.md, \"Resource policy\").\n"
     "\n"
     "Output: a progress bar (frames, frames/s, ETA) when stderr is a terminal, one summary line\n"
     "otherwise, nothing with --quiet. --stats adds the time split (pose evaluation, draw,\n"
@@ -128,6 +134,7 @@ preview::RenderJobOptions jobOptions(const RenderArguments& args, const fs::path
   options.jobs = args.jobs;
   options.backend = backend;
   options.mesh_import = isolatedMeshImport();
+  options.policy = commandPolicy();
   return options;
 }
 
@@ -146,7 +153,8 @@ void printStats(const preview::RenderJobStats& stats, const scene::OutputSetting
       "write: %s (summed over writer threads), %llu bytes\n"
       "queue wait: %s\n"
       "video pipe: %s\n"
-      "peak RSS: %.1f MiB\n",
+      "peak RSS: %.1f MiB\n"
+      "renderer memory: %s each (estimate), %s usable, %d of %d requested renderers fit\n",
       stats.rendered, stats.kept, out.width, out.height, stats.samples,
       stats.gl_description.c_str(), stats.renderers, stats.private_libraries,
       formatSeconds(stats.wall_s).c_str(), fps, formatSeconds(stats.pose_s, 4).c_str(),
@@ -154,7 +162,11 @@ void printStats(const preview::RenderJobStats& stats, const scene::OutputSetting
       formatSeconds(stats.readback_s).c_str(), formatSeconds(stats.encode_s).c_str(),
       formatSeconds(stats.write_s).c_str(), static_cast<unsigned long long>(stats.bytes),
       formatSeconds(stats.queue_wait_s).c_str(), formatSeconds(stats.sink_s).c_str(),
-      static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0));
+      static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0),
+      formatByteSize(stats.renderer_bytes).c_str(),
+      stats.usable_memory_bytes == UINT64_MAX ? "unbounded"
+                                              : formatByteSize(stats.usable_memory_bytes).c_str(),
+      stats.renderers_fitting_memory, stats.requested_renderers);
   std::fflush(stdout);
 }
 

@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/size_option.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
+#include "dqanim/scene/image_size.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 
 namespace dqanim::cli {
@@ -32,7 +33,7 @@ std::optional<SceneInput> loadSceneInput(const std::string& given) {
       path = in_source;
     }
   }
-  auto loaded = scene::loadSceneFile(path);
+  auto loaded = scene::loadSceneFile(path, commandPolicy());
   if (!loaded) {
     std::cerr << "dqanim: " << loaded.error().message << "\n";
     return std::nullopt;
@@ -65,6 +66,21 @@ std::optional<scene::SceneMotion> buildSceneMotion(const SceneInput& input) {
 }
 
 bool applyOutputOptions(scene::Scene& scene, const std::string& size, int samples) {
+  if (!applySizeOptions(scene, size, samples)) return false;
+  if (size.empty() && samples <= 0) return true;  // the parser judged the scene's own output
+  const scene::OutputSettings& out = scene.output;
+  auto ok = scene::checkImagePixels(out.width, out.height, out.samples, commandPolicy());
+  if (!ok) {
+    std::string option = size.empty() ? "" : "--size " + size;
+    if (samples > 0) option += (option.empty() ? "" : " ") + std::string("--samples ") +
+                               std::to_string(samples);
+    std::cerr << "dqanim: " << option << ": " << ok.error().message << "\n";
+    return false;
+  }
+  return true;
+}
+
+bool applySizeOptions(scene::Scene& scene, const std::string& size, int samples) {
   if (!size.empty()) {
     auto parsed = parseImageSize(size);
     if (!parsed) {

@@ -45,7 +45,11 @@ std::optional<scene::SceneMotion> buildSceneMotion(const SceneInput& input);
 
 /// Applies `--size WxH` (when non-empty) and `--samples` (when > 0) to the scene's output
 /// settings. Prints the error and returns false on a bad size.
+/// Then, when either was given, checks width × height × samples against the resource policy's
+/// `image_pixels`, naming the options ("dqanim: --size 16384x4096: 16384×4096 at 4 samples is …").
 bool applyOutputOptions(scene::Scene& scene, const std::string& size, int samples);
+/// applyOutputOptions() without the policy check.
+bool applySizeOptions(scene::Scene& scene, const std::string& size, int samples);
 
 /// `--gl` (`gl` = "", "auto", "osmesa" or "egl") as a backend; prints "dqanim: --gl: message" and
 /// returns nothing on a bad value (the caller exits with kExitBadInput).

@@ -10,6 +10,7 @@
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "dqanim/image/png.hpp"
+#include "dqanim/preview/frame_budget.hpp"
 #include "dqanim/preview/strobe.hpp"
 
 namespace dqanim::cli {
@@ -38,6 +39,10 @@ constexpr const char* kDescription =
     "FILE defaults to out/<scene file stem>_strobe.png. The PNG is written atomically and\n"
     "replaces an existing file.\n"
     "\n"
+    "Limits: bodies x N at most 1000000 mesh draws, width x height x samples at most\n"
+    "268435456 pixels (DQANIM_POLICY=FILE or DQANIM_LIMIT_<NAME>=N raise them;\n"
+    "docs/robustness.md, \"Resource policy\").\n"
+    "\n"
     "Exit status: 0 success, 1 a failure while running (no GL context, a write error), 2 bad\n"
     "input.\n"
     "\n"
@@ -50,13 +55,23 @@ int runStrobe(const StrobeArguments& args) {
   if (!input) return kExitBadInput;
   scene::Scene& s = input->scene;
   if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
+  if (auto ok = commandPolicy().check(policy::Limit::kDrawsPerFrame,
+                                      preview::meshDraws(s, args.count),
+                                      std::to_string(s.bodies.size()) + " bodies × " +
+                                          std::to_string(args.count) + " poses");
+      !ok) {
+    std::cerr << "dqanim: " << input->path.string() << ": -n " << args.count << ": "
+              << ok.error().message << "\n";
+    return kExitBadInput;
+  }
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
   const fs::path file =
       args.output.empty() ? fs::path("out") / (input->stem + "_strobe.png") : fs::path(args.output);
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return kExitBadInput;
-  auto image = preview::renderStrobe(s, *motion, args.count, *backend, isolatedMeshImport());
+  auto image = preview::renderStrobe(s, *motion, args.count, *backend, isolatedMeshImport(),
+                                     commandPolicy());
   if (!image) return reportSceneError(*input, image.error());
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);

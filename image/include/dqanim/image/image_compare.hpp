@@ -32,6 +32,8 @@
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
+#include "dqanim/image/png.hpp"
+#include "dqanim/policy/policy.hpp"
 
 namespace dqanim::image {
 
@@ -161,9 +163,26 @@ Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& direc
 /// Errors (unusable input): either directory missing or unreadable, EXPECTED has no PNG files,
 /// any PNG that cannot be read or decoded (the message names the file), or a diff image that
 /// cannot be written.
+/// Every pair is judged by the policy's `diff_bytes` (checkComparisonMemory()) before either image
+/// is decoded, and each PNG by its `png_pixels`.
 Result<DirectoryComparison> compareDirectories(
     const std::filesystem::path& expected_dir, const std::filesystem::path& actual_dir,
     const CompareOptions& options = {},
-    const std::optional<std::filesystem::path>& diff_dir = std::nullopt);
+    const std::optional<std::filesystem::path>& diff_dir = std::nullopt,
+    const policy::Policy& policy = {});
+
+/// The bytes compareImages() holds for two images of these kinds: both decoded images, and for
+/// equal sizes both widened to RGBA (4 bytes a pixel each) and the RGB diff image when `diff` is
+/// kMake. (Decoding a 16-bit grey file briefly needs 3 bytes a pixel more; that is within the
+/// widened copies it precedes.)
+std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
+                              DiffImageRequest diff);
+
+/// Refuses a comparison of `expected` with `actual` that would hold more than the policy's
+/// `diff_bytes` (kind kBadInput): "EXPECTED vs ACTUAL: comparing 16384×16384 RGBA with
+/// 16384×16384 RGBA is 4294967296 bytes to compare, above the limit of 2147483648 (diff_bytes);
+/// raise it …". Call it before decoding either file.
+Result<void> checkComparisonMemory(const PngFile& expected, const PngFile& actual,
+                                   DiffImageRequest diff, const policy::Policy& policy);
 
 }  // namespace dqanim::image

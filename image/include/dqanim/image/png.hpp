@@ -22,7 +22,7 @@
 /// are ignored (pixels are taken as stored).
 ///
 /// The decoder is meant to survive any byte string (it will be fuzzed): it refuses images wider
-/// or taller than kMaxPngSide or with more than kMaxPngPixels pixels, and images whose pixel
+/// or taller than kMaxPngSide or with more pixels than the policy's `png_pixels`, and images whose pixel
 /// data could not possibly fit in the file (deflate expands at most ~1032:1), before allocating
 /// the pixel buffer; CRCs and the zlib checksum are verified; a file that ends before IEND is
 /// refused as truncated.
@@ -30,19 +30,22 @@
 #include <cstdint>
 #include <filesystem>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
+#include "dqanim/policy/policy.hpp"
 
 namespace dqanim::image {
 
 /// Largest width or height the decoder accepts (and the encoder writes).
 inline constexpr int kMaxPngSide = 32768;
-/// Largest number of pixels (width × height) the decoder accepts: 2^28, i.e. at most 1 GiB of
-/// RGBA pixels.
-inline constexpr std::uint64_t kMaxPngPixels = std::uint64_t{1} << 28;
+/// Largest number of pixels (width × height) the decoder accepts by default: the resource
+/// policy's `png_pixels` (dqanim/policy/policy.hpp), 2^28, i.e. at most 1 GiB of RGBA pixels. A
+/// Policy passed to the functions below may raise or lower it.
+inline constexpr std::uint64_t kMaxPngPixels = policy::defaultLimit(policy::Limit::kPngPixels);
 
 /// The PNG row filter the encoder applies (PNG specification §9). kAdaptive lets the encoder pick
 /// the filter per row (libspng's heuristic: smallest sum of absolute differences), which is
@@ -81,15 +84,48 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeO
 /// `name_for_messages` (usually the file's path) starts every error message, e.g.
 /// "golden/a.png: the file is truncated (it ends inside the IDAT chunk)".
 /// Errors: empty input, not a PNG (wrong signature), truncated, bad CRC or zlib checksum, invalid
-/// header or chunk, dimensions beyond kMaxPngSide/kMaxPngPixels, pixel data larger than the file
-/// could hold. Never crashes and never allocates more than a small multiple of the pixel buffer
-/// a valid file of that size could need.
-Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name_for_messages);
+/// header or chunk, dimensions beyond kMaxPngSide or the policy's `png_pixels` (kind kBadInput:
+/// "NAME: W×H is N pixels, above the limit of L (png_pixels); raise it …"), pixel data larger
+/// than the file could hold. Never crashes and never allocates more than a small multiple of the
+/// pixel buffer a valid file of that size could need.
+Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name_for_messages,
+                        const policy::Policy& policy = {});
+
+/// What decodePng() would make of a file, known from its chunks before the image data: the size
+/// and the channels of the Image (the table above).
+struct PngInfo {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  /// The bytes of the decoded Image: width × height × channels.
+  std::uint64_t imageBytes() const {
+    return std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(channels);
+  }
+};
+
+/// The PngInfo of a PNG file held in memory, allocating nothing for its pixels. Errors: those of
+/// decodePng() that its header and the chunks before the image data show.
+Result<PngInfo> inspectPng(std::span<const std::uint8_t> bytes, std::string_view name_for_messages,
+                           const policy::Policy& policy = {});
+
+/// A PNG file read into memory but not decoded, with what decoding it gives: a caller judges the
+/// memory of several images (image_compare.hpp) before decoding any.
+struct PngFile {
+  std::filesystem::path path;
+  std::string bytes;
+  PngInfo info;
+};
+
+/// Reads the PNG file at `path` with readFileBounded() (at most 2 GiB) and inspects it
+/// (inspectPng()). Errors as readPng().
+Result<PngFile> openPng(const std::filesystem::path& path, const policy::Policy& policy = {});
+/// Decodes an opened file (decodePng() of its bytes, named by its path).
+Result<Image> decodePng(const PngFile& file, const policy::Policy& policy = {});
 
 /// Reads the PNG file at `path` with readFileBounded() (at most 2 GiB) and decodes it (see
 /// decodePng). Errors name the path: readFileBounded()'s (missing, unreadable, a directory, not a
 /// regular file, larger than 2 GiB) or any decodePng error.
-Result<Image> readPng(const std::filesystem::path& path);
+Result<Image> readPng(const std::filesystem::path& path, const policy::Policy& policy = {});
 
 /// Encodes `image` (see encodePng) and writes it to `path` atomically (see writeFileAtomically:
 /// temporary file + rename, no partial file on error).

@@ -38,6 +38,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/png.hpp"
+#include "dqanim/policy/policy.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
 #include "dqanim/renderer/renderer.hpp"
@@ -72,6 +73,9 @@ struct RenderJobOptions {
   /// How mesh files are imported (in this process by default; the command line isolates them in a
   /// child process: renderer/mesh_loader.hpp).
   renderer::MeshImportOptions mesh_import;
+  /// The resource policy the scene's frames are judged by before the pool is made
+  /// (checkFrameBudget(): image pixels, mesh draws and trail points of one frame).
+  policy::Policy policy;
 };
 
 /// What a run may be told and asked while it runs; each is optional.
@@ -107,6 +111,10 @@ struct RenderJobStats {
   std::uint64_t bytes = 0;     ///< PNG bytes written
   int renderers = 0;           ///< renderers at work
   int private_libraries = 0;   ///< of them on a private copy of the GL library
+  int requested_renderers = 0;       ///< renderers asked for (RenderJobOptions::jobs or default)
+  int renderers_fitting_memory = 0;  ///< of them, how many fit in memory (renderersThatFit())
+  std::uint64_t renderer_bytes = 0;  ///< the memory estimate of one renderer
+  std::uint64_t usable_memory_bytes = 0;  ///< the memory the pool was sized by (UINT64_MAX: no bound)
   int samples = 0;             ///< samples per pixel
   std::string gl_description;  ///< the GL implementation (renderer::RenderPool::glDescription())
 };

@@ -4,6 +4,7 @@
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
+#include "dqanim/policy/policy.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
 #include "dqanim/scene/scene_file.hpp"
@@ -14,11 +15,13 @@ namespace dqanim::preview {
 /// One still of `scene` moving by `motion` with `count` evenly spaced poses of every body
 /// (SceneView::strobe()), at the scene's output size and samples, drawn by a renderer of
 /// `backend`, its meshes imported as `import` says (createSceneGl()). Errors: as createSceneGl() (ErrorKind::kBadInput for a mesh,
-/// kFailure for GL), and the render's own failure (kFailure). Preconditions: count ≥ 1; motion is
+/// kFailure for GL), the frame beyond `policy` (checkFrameBudget() with the strobe's count:
+/// kBadInput, before GL starts), and the render's own failure (kFailure). Preconditions: count ≥ 1; motion is
 /// SceneMotion::build(scene).
 Result<image::Image> renderStrobe(const scene::Scene& scene, const scene::SceneMotion& motion,
                                   int count,
                                   renderer::GlBackend backend = renderer::GlBackend::kAuto,
-                                  const renderer::MeshImportOptions& import = {});
+                                  const renderer::MeshImportOptions& import = {},
+                                  const policy::Policy& policy = {});
 
 }  // namespace dqanim::preview

@@ -37,21 +37,26 @@
 #include <vector>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/policy/policy.hpp"
 #include "dqanim/renderer/mesh.hpp"
 
 namespace dqanim::renderer {
 
-/// The largest mesh file opened (1 GiB). A binary STL of that size has 21 million triangles;
-/// assimp needed about 25 bytes of address space per byte of a binary STL (measured), so a
-/// larger file cannot import within the default memory limit anyway, and the checks' pass over the
-/// file stays under a few seconds.
-inline constexpr std::uint64_t kMaxMeshFileBytes = std::uint64_t{1} << 30;
+/// The largest mesh file opened (1 GiB): the resource policy's `mesh_file_bytes`
+/// (dqanim/policy/policy.hpp, with its reason). A binary STL of that size has 21 million
+/// triangles; assimp needed about 25 bytes of address space per byte of a binary STL (measured),
+/// so a larger file cannot import within the default memory limit anyway, and the checks' pass
+/// over the file stays under a few seconds.
+inline constexpr std::uint64_t kMaxMeshFileBytes =
+    policy::defaultLimit(policy::Limit::kMeshFileBytes);
 
 /// The most elements (vertices, faces, …) one element of a PLY header, or one count of an OFF
 /// header, may declare: 50 million. assimp allocates for the declared count before reading, at
 /// dozens of bytes per vertex, so 50 million vertices already exceed the default 4 GiB memory
 /// limit; a file declaring more cannot be imported and is refused before anything is allocated.
-inline constexpr std::uint64_t kMaxDeclaredMeshElements = 50'000'000;
+/// The resource policy's `mesh_elements`.
+inline constexpr std::uint64_t kMaxDeclaredMeshElements =
+    policy::defaultLimit(policy::Limit::kMeshElements);
 
 /// The default address-space limit (RLIMIT_AS) of an isolated import: 4 GiB, or less when the
 /// process already has a lower hard limit (`ulimit -v`), which the child inherits. A

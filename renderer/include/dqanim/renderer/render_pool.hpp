@@ -24,6 +24,7 @@
 ///
 /// Threading: a RenderPool is used from one thread; its renderers never leave their own threads.
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -42,6 +43,41 @@ inline constexpr int kMaxRenderPoolSize = 4;
 /// One renderer per hardware thread, from 1 to kMaxRenderPoolSize.
 int defaultRenderPoolSize();
 
+/// The memory a pool may use, as the system reports it: the lower of the two bounds limits it.
+struct MemoryFigures {
+  /// MemAvailable of /proc/meminfo (what can be allocated without swapping); UINT64_MAX unknown.
+  std::uint64_t available_bytes = UINT64_MAX;
+  /// RLIMIT_AS minus the address space in use (VmSize of /proc/self/status); UINT64_MAX when
+  /// unlimited.
+  std::uint64_t address_space_left_bytes = UINT64_MAX;
+  /// The smaller of the two.
+  std::uint64_t usable() const { return std::min(available_bytes, address_space_left_bytes); }
+};
+
+/// This process's MemoryFigures, read now.
+MemoryFigures currentMemoryFigures();
+
+/// Address space and memory of one renderer apart from its images: a private copy of the GL
+/// library (libLLVM and Mesa mapped again), llvmpipe's threads and shader caches. Measured at
+/// about 150 MB of address space per private copy; 256 MiB leaves room.
+inline constexpr std::uint64_t kRendererBaseBytes = std::uint64_t{256} << 20;
+
+/// An upper bound on the bytes one renderer holds for width × height frames at `samples` samples
+/// per pixel: kRendererBaseBytes, plus
+///   a whole-frame framebuffer, samples × w × h × 8 bytes (RGBA8 + 24-bit depth: GL multisampling,
+///   or a supersampled frame drawn whole), and its single-sample resolve target w × h × 8 when
+///   samples > 1;
+///   the readback of a whole frame, samples × w × h × 4;
+///   the frame it draws into, w × h × 4, and its encoded PNG, at most about as much again.
+/// Banded frames need far less (2 MiB of framebuffer); the bound is what the worst frame may take.
+/// Saturates instead of overflowing.
+std::uint64_t rendererMemoryBytes(int width, int height, int samples);
+
+/// How many renderers of `per_renderer_bytes` each fit in `figures`: ⌊usable / per_renderer⌋,
+/// clamped to [1, wanted] (one renderer always runs; a frame too large even for it fails with an
+/// out-of-memory error instead). Precondition: wanted ≥ 1.
+int renderersThatFit(int wanted, std::uint64_t per_renderer_bytes, const MemoryFigures& figures);
+
 /// A finished frame.
 struct RenderedFrame {
   std::uint64_t tag = 0;            ///< as given to submit()
@@ -59,8 +95,11 @@ struct RenderPoolOptions {
   Antialiasing antialiasing = Antialiasing::kSupersample;
   PixelFormat format = PixelFormat::kRgb;
   /// How many renderers; 0 = defaultRenderPoolSize(). 1 is a single renderer on the shared
-  /// library on a thread of its own.
+  /// library on a thread of its own. Fewer are made when they would not fit in memory
+  /// (renderersThatFit() of rendererMemoryBytes() and `memory`).
   int renderers = 0;
+  /// The memory figures the pool sizes itself by; empty: currentMemoryFigures().
+  std::optional<MemoryFigures> memory;
   /// Optional work on each frame right after it is drawn, on the thread of the renderer that
   /// drew it (e.g. PNG encoding into RenderedFrame::bytes): it then spreads over the pool's
   /// threads instead of competing with them from another one. An error becomes the frame's.
@@ -100,6 +139,14 @@ class RenderPool {
 
   /// The renderers at work (1 … the requested count).
   int renderers() const;
+  /// The renderers asked for (RenderPoolOptions::renderers, or the default), before memory and
+  /// library copies limited them.
+  int requestedRenderers() const;
+  /// The renderers that fit in memory (renderersThatFit()), the estimate per renderer
+  /// (rendererMemoryBytes()) and the figures it was judged by.
+  int renderersFittingMemory() const;
+  std::uint64_t rendererBytes() const;
+  const MemoryFigures& memoryFigures() const;
   /// The renderers on a private copy of the GL library (0 for a pool of one).
   int privateLibraries() const;
   int width() const;

@@ -1,26 +1,31 @@
 #pragma once
 /// \file
-/// Limits on image sizes, shared by the scene file ("output": width, height) and the command line
-/// (`--size WxH`): a size is refused before anything allocates a pixel.
+/// Limits on image sizes, shared by the scene file ("output": width, height, samples) and the
+/// command line (`--size WxH`, `--samples`): a size is refused before anything allocates a pixel.
 
 #include <cstdint>
 #include <string_view>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/policy/policy.hpp"
 
 namespace dqanim::scene {
 
-/// The largest width or height accepted, in pixels.
+/// The largest width or height accepted, in pixels (GL's renderbuffer size on llvmpipe; a format
+/// limit, not a resource one).
 inline constexpr std::int64_t kMaxImageSide = 16384;
-/// The largest RGBA frame accepted, in bytes (width · height · 4): 256 MiB, i.e. 8192 × 8192.
-inline constexpr std::int64_t kMaxImageBytes = std::int64_t{1} << 28;
 
-/// Checks 1 ≤ width, height ≤ kMaxImageSide and width · height · 4 ≤ kMaxImageBytes.
+/// Checks 1 ≤ width, height ≤ kMaxImageSide.
 ///
-/// The error is a sentence without location, e.g. "width 0 is not in [1, 16384]" or
-/// "16384×16384 pixels need 1073741824 bytes a frame (4 bytes a pixel), more than the limit of
-/// 268435456"; callers put the file/option in front. Never overflows (64-bit arithmetic on
-/// values already bounded by kMaxImageSide).
+/// The error is a sentence without location, e.g. "width 0 is not in [1, 16384]"; callers put the
+/// file/option in front.
 Result<void> checkImageSize(std::int64_t width, std::int64_t height);
+
+/// Checks width × height × samples (the pixels a frame draws, samples per pixel included: 4 is
+/// 2 × 2 supersampling) against the policy's `image_pixels`. The error (kind kBadInput) reads
+/// "16384×16384 at 4 samples is 1073741824 pixels to draw, above the limit of 268435456
+/// (image_pixels); raise it …"; callers put the file/option in front. Never overflows.
+Result<void> checkImagePixels(std::int64_t width, std::int64_t height, int samples,
+                              const policy::Policy& policy);
 
 }  // namespace dqanim::scene

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/policy/policy.hpp"
 #include "dqanim/scene/scene_file.hpp"
 
 namespace dqanim::scene {
@@ -31,7 +32,6 @@ inline constexpr int kMaxGhosts = 1000;
 inline constexpr std::size_t kMaxBodies = 10'000;
 inline constexpr std::size_t kMaxLights = 8;
 inline constexpr std::size_t kMaxKeys = 100'000;
-inline constexpr std::size_t kMaxPolynomialTerms = 64;
 /// How far a given quaternion's norm may be from 1 before normalizing it draws a warning, how
 /// far a given dual quaternion may be from unit (|Q1|² − 1 and its Study residual), and how close
 /// a given 3×3 block must be to a rotation (max |RᵀR − I|), and a matrix4's last row to
@@ -49,13 +49,21 @@ struct LoadedScene {
 /// `display_name` starts every message (normally the path as the user typed it); mesh paths are
 /// resolved against `base_dir` (the scene file's directory; a relative base_dir is taken relative
 /// to the current directory) and must name existing, non-empty, readable regular files.
+///
+/// The resource policy (dqanim/policy/policy.hpp) bounds what the scene asks for: "output"'s
+/// width × height × samples (`image_pixels`), the mesh draws of one frame, Σ over the bodies of
+/// 1 + ghosts (`draws_per_frame`), and a motion polynomial's degree (`polynomial_degree`); beyond a
+/// limit the error names the pointer ("/output", "/bodies", "/bodies/0/motion/coefficients"), the
+/// value, the limit and how to raise it.
 Result<LoadedScene> parseScene(std::string_view text, std::string_view display_name,
-                               const std::filesystem::path& base_dir);
+                               const std::filesystem::path& base_dir,
+                               const policy::Policy& policy = {});
 
 /// Reads the file at `path` with readFileBounded() (at most kMaxSceneFileBytes) and parses it
 /// with parseScene(text, path.string(), directory of path). Errors for the file itself read
 /// "scenes/a.json: cannot open: No such file or directory", "scenes/a.json: is a directory, not a
 /// scene file", "... is larger than 64 MiB (N bytes), the limit for a scene file".
-Result<LoadedScene> loadSceneFile(const std::filesystem::path& path);
+Result<LoadedScene> loadSceneFile(const std::filesystem::path& path,
+                                  const policy::Policy& policy = {});
 
 }  // namespace dqanim::scene

@@ -1,25 +1,13 @@
 #pragma once
 /// \file
-/// "Did you mean …?" for misspelt keys and names.
+/// "Did you mean …?" for misspelt keys and names, under the scene module's names: the functions
+/// are common's (dqanim/common/suggest.hpp), shared with the resource policy.
 
-#include <cstddef>
-#include <optional>
-#include <string>
-#include <string_view>
-#include <vector>
+#include "dqanim/common/suggest.hpp"
 
 namespace dqanim::scene {
 
-/// The optimal-string-alignment edit distance between a and b: the fewest insertions, deletions,
-/// substitutions and swaps of two adjacent bytes turning a into b. Comparison is case-sensitive
-/// and bytewise. Cost O(|a|·|b|); inputs longer than 256 bytes are compared by their first 256.
-std::size_t editDistance(std::string_view a, std::string_view b);
-
-/// The candidate closest to `word` by editDistance() (ties: the earlier candidate), when it is
-/// close enough to be a plausible typo: distance ≤ max(1, |word| / 3) (so "colr" → "color",
-/// "backgound" → "background", but nothing for "xyz"). Case differences alone ("Color") always
-/// match. Empty when no candidate is close enough.
-std::optional<std::string> closestMatch(std::string_view word,
-                                        const std::vector<std::string>& candidates);
+using dqanim::closestMatch;
+using dqanim::editDistance;
 
 }  // namespace dqanim::scene

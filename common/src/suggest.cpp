@@ -1,9 +1,11 @@
-#include "dqanim/scene/suggest.hpp"
+// Edit distance and "did you mean" (see suggest.hpp).
+#include "dqanim/common/suggest.hpp"
 
 #include <algorithm>
 #include <cctype>
+#include <vector>
 
-namespace dqanim::scene {
+namespace dqanim {
 
 namespace {
 constexpr std::size_t kMaxCompared = 256;
@@ -56,4 +58,4 @@ std::optional<std::string> closestMatch(std::string_view word,
   return best;
 }
 
-}  // namespace dqanim::scene
+}  // namespace dqanim
