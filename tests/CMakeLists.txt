@@ -25,6 +25,7 @@ dqanim_set_warnings(dqanim_test_run_cli)
 add_dependencies(dqanim_test_run_cli dqanim)
 
 add_subdirectory(common)
+add_subdirectory(policy)
 add_subdirectory(kinematics)
 add_subdirectory(image)
 add_subdirectory(renderer)

@@ -5,9 +5,9 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <system_error>
-#include <new>
 #include <thread>
 #include <vector>
 

@@ -367,7 +367,7 @@ std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
   std::uint64_t bytes = expected.imageBytes() + actual.imageBytes();
   if (expected.width == actual.width && expected.height == actual.height) {
     const std::uint64_t pixels = std::uint64_t(expected.width) * std::uint64_t(expected.height);
-    bytes += 8 * pixels;                                   // both widened to RGBA
+    bytes += 8 * pixels;                                       // both widened to RGBA
     if (diff == DiffImageRequest::kMake) bytes += 3 * pixels;  // the RGB diff image
   }
   return bytes;
@@ -375,18 +375,19 @@ std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
 
 Result<void> checkComparisonMemory(const PngFile& expected, const PngFile& actual,
                                    DiffImageRequest diff, const policy::Policy& policy) {
-  const auto ok = policy.check(
-      policy::Limit::kDiffBytes, comparisonBytes(expected.info, actual.info, diff),
-      "comparing " + kindText(expected.info) + " with " + kindText(actual.info));
+  const auto ok =
+      policy.check(policy::Limit::kDiffBytes, comparisonBytes(expected.info, actual.info, diff),
+                   "comparing " + kindText(expected.info) + " with " + kindText(actual.info));
   if (ok) return {};
   return Error{expected.path.string() + " vs " + actual.path.string() + ": " + ok.error().message,
                ErrorKind::kBadInput};
 }
 
-Result<DirectoryComparison> compareDirectories(
-    const std::filesystem::path& expected_dir, const std::filesystem::path& actual_dir,
-    const CompareOptions& options, const std::optional<std::filesystem::path>& diff_dir,
-    const policy::Policy& policy) {
+Result<DirectoryComparison> compareDirectories(const std::filesystem::path& expected_dir,
+                                               const std::filesystem::path& actual_dir,
+                                               const CompareOptions& options,
+                                               const std::optional<std::filesystem::path>& diff_dir,
+                                               const policy::Policy& policy) {
   auto expected_names = listPngFiles(expected_dir);
   if (!expected_names) return expected_names.error();
   auto actual_names = listPngFiles(actual_dir);

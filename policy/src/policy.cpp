@@ -117,8 +117,8 @@ std::string limitExceeded(Limit limit, std::uint64_t value, std::uint64_t maximu
   const LimitInfo& info = limitInfo(limit);
   const std::string amount = value == UINT64_MAX ? "more than 2^64" : std::to_string(value);
   return std::string(what) + " is " + amount + " " + std::string(info.counts) +
-         ", above the limit of " + std::to_string(maximum) + " (" + std::string(info.name) +
-         "); " + raiseHint(limit);
+         ", above the limit of " + std::to_string(maximum) + " (" + std::string(info.name) + "); " +
+         raiseHint(limit);
 }
 
 Result<void> Policy::check(Limit limit, std::uint64_t value, std::string_view what) const {

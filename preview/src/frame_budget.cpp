@@ -35,15 +35,14 @@ Result<void> checkFrameBudget(const scene::Scene& scene, const policy::Policy& p
     return Error{"/output: " + ok.error().message, ErrorKind::kBadInput};
   }
   const std::string bodies = std::to_string(scene.bodies.size()) + " bodies";
-  const std::string what = strobe_count
-                               ? bodies + " × " + std::to_string(*strobe_count) + " poses"
-                               : bodies + " with their ghosts";
+  const std::string what = strobe_count ? bodies + " × " + std::to_string(*strobe_count) + " poses"
+                                        : bodies + " with their ghosts";
   if (auto ok = policy.check(policy::Limit::kDrawsPerFrame, meshDraws(scene, strobe_count), what);
       !ok) {
     return Error{"/bodies: " + ok.error().message, ErrorKind::kBadInput};
   }
-  if (auto ok = policy.check(policy::Limit::kTrailPoints, trailPoints(scene),
-                             "the trails of " + bodies);
+  if (auto ok =
+          policy.check(policy::Limit::kTrailPoints, trailPoints(scene), "the trails of " + bodies);
       !ok) {
     return Error{"/bodies: " + ok.error().message, ErrorKind::kBadInput};
   }

@@ -13,12 +13,11 @@
 #include <sstream>
 #include <string_view>
 #include <thread>
-#include <utility>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "dqanim/policy/policy.hpp"
-
 #include "gl_context.hpp"
 
 namespace dqanim::renderer {
@@ -141,7 +140,7 @@ class Worker {
   bool running_ = false;
   bool stop_ = false;
   std::exception_ptr failure_;  // the first exception of a job, until wait() throws it
-  std::thread thread_;  // last: starts after the members it uses exist
+  std::thread thread_;          // last: starts after the members it uses exist
 };
 
 /// One renderer with its worker and the frame it holds.
@@ -162,8 +161,8 @@ struct RenderPool::Impl {
   RenderPoolOptions options;
   std::vector<std::unique_ptr<Slot>> slots;
   std::unordered_map<std::uint32_t, Bounds> bounds;
-  int requested = 1;                // renderers asked for
-  int fitting = 1;                  // renderers that fit in memory
+  int requested = 1;                 // renderers asked for
+  int fitting = 1;                   // renderers that fit in memory
   std::uint64_t renderer_bytes = 0;  // rendererMemoryBytes() of the options
   MemoryFigures figures;
   std::uint64_t submitted = 0;  // frames handed out

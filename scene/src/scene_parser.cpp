@@ -782,7 +782,8 @@ MotionPolynomialSpec Parser::parseMotionPolynomial(const Fields& fields) const {
                                      : "at least 1 factor");
   }
   // Degree n: n + 1 coefficients or n factors.
-  const std::uint64_t most = policy_.get(policy::Limit::kPolynomialDegree) + (has_coefficients ? 1 : 0);
+  const std::uint64_t most =
+      policy_.get(policy::Limit::kPolynomialDegree) + (has_coefficients ? 1 : 0);
   if (values->size() > most) {
     fail(values.pointer,
          policy::limitExceeded(policy::Limit::kPolynomialDegree,

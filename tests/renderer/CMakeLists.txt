@@ -14,6 +14,7 @@ dqanim_add_test(renderer_mesh_test
     mesh_loader_test.cpp
     mesh_transfer_test.cpp
     outline_edges_test.cpp
+    pool_sizing_test.cpp
     sample_average_test.cpp
   LIBS dqanim::renderer
   LABELS renderer)

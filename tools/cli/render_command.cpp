@@ -11,7 +11,6 @@
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
-#include "dqanim/common/number_format.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/render_job.hpp"
@@ -138,6 +137,13 @@ preview::RenderJobOptions jobOptions(const RenderArguments& args, const fs::path
   return options;
 }
 
+/// Bytes as "4.25 GiB".
+std::string gibibytes(std::uint64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f GiB", static_cast<double>(bytes) / (1u << 30));
+  return text;
+}
+
 /// `--stats` on stdout.
 void printStats(const preview::RenderJobStats& stats, const scene::OutputSettings& out) {
   const double fps = stats.wall_s > 0 ? stats.rendered / stats.wall_s : 0.0;
@@ -163,9 +169,9 @@ void printStats(const preview::RenderJobStats& stats, const scene::OutputSetting
       formatSeconds(stats.write_s).c_str(), static_cast<unsigned long long>(stats.bytes),
       formatSeconds(stats.queue_wait_s).c_str(), formatSeconds(stats.sink_s).c_str(),
       static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0),
-      formatByteSize(stats.renderer_bytes).c_str(),
+      gibibytes(stats.renderer_bytes).c_str(),
       stats.usable_memory_bytes == UINT64_MAX ? "unbounded"
-                                              : formatByteSize(stats.usable_memory_bytes).c_str(),
+                                              : gibibytes(stats.usable_memory_bytes).c_str(),
       stats.renderers_fitting_memory, stats.requested_renderers);
   std::fflush(stdout);
 }

@@ -72,8 +72,8 @@ bool applyOutputOptions(scene::Scene& scene, const std::string& size, int sample
   auto ok = scene::checkImagePixels(out.width, out.height, out.samples, commandPolicy());
   if (!ok) {
     std::string option = size.empty() ? "" : "--size " + size;
-    if (samples > 0) option += (option.empty() ? "" : " ") + std::string("--samples ") +
-                               std::to_string(samples);
+    if (samples > 0)
+      option += (option.empty() ? "" : " ") + std::string("--samples ") + std::to_string(samples);
     std::cerr << "dqanim: " << option << ": " << ok.error().message << "\n";
     return false;
   }

@@ -55,10 +55,9 @@ int runStrobe(const StrobeArguments& args) {
   if (!input) return kExitBadInput;
   scene::Scene& s = input->scene;
   if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
-  if (auto ok = commandPolicy().check(policy::Limit::kDrawsPerFrame,
-                                      preview::meshDraws(s, args.count),
-                                      std::to_string(s.bodies.size()) + " bodies × " +
-                                          std::to_string(args.count) + " poses");
+  if (auto ok = commandPolicy().check(
+          policy::Limit::kDrawsPerFrame, preview::meshDraws(s, args.count),
+          std::to_string(s.bodies.size()) + " bodies × " + std::to_string(args.count) + " poses");
       !ok) {
     std::cerr << "dqanim: " << input->path.string() << ": -n " << args.count << ": "
               << ok.error().message << "\n";

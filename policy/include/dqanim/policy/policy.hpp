@@ -76,7 +76,8 @@ inline constexpr std::array<LimitInfo, kLimitCount> kLimits{{
      "each point is copied into the frame and becomes a line segment of several vertices in each "
      "renderer: 3 million (5,000 bodies with trails of 600 points) is ~0.5 GB per frame"},
     {Limit::kPoses, "poses", 100'000'000, "poses (frames × bodies)",
-     "`poses` prints ~250 bytes a pose: 10^8 poses are ~25 GB of JSON and minutes of work; "
+     "`poses` prints ~400 bytes a pose (measured): 10^8 poses are ~40 GB of JSON and minutes of "
+     "work; "
      "10,000 bodies × 10^6 frames (10^10) would be terabytes"},
     {Limit::kMeshFileBytes, "mesh_file_bytes", std::uint64_t{1} << 30, "bytes",
      "a binary STL of 1 GiB has 21 million triangles; assimp needs about 25 bytes of address "
@@ -101,7 +102,9 @@ inline constexpr std::array<LimitInfo, kLimitCount> kLimits{{
 }};
 
 /// The information of `limit`.
-constexpr const LimitInfo& limitInfo(Limit limit) { return kLimits[static_cast<std::size_t>(limit)]; }
+constexpr const LimitInfo& limitInfo(Limit limit) {
+  return kLimits[static_cast<std::size_t>(limit)];
+}
 /// The built-in default of `limit`.
 constexpr std::uint64_t defaultLimit(Limit limit) { return limitInfo(limit).default_value; }
 

@@ -100,21 +100,22 @@ struct RenderJobStats {
   /// The whole run, from the writer's start to the last file written; 0 when run() failed before
   /// the first frame (existing frames refused, the writer could not start).
   double wall_s = 0.0;
-  double pose_s = 0.0;         ///< SceneMotion::worldPoses()
-  double frame_build_s = 0.0;  ///< SceneView::frameAt()
-  double draw_s = 0.0;         ///< summed over the renderers
-  double readback_s = 0.0;     ///< summed over the renderers
-  double encode_s = 0.0;       ///< PNG encoding, summed over the renderers' threads
-  double write_s = 0.0;        ///< file writes, summed over the writer's threads
-  double queue_wait_s = 0.0;   ///< waiting for room in the writer's queue
-  double sink_s = 0.0;         ///< in RenderJobCallbacks::frame_sink
-  std::uint64_t bytes = 0;     ///< PNG bytes written
-  int renderers = 0;           ///< renderers at work
-  int private_libraries = 0;   ///< of them on a private copy of the GL library
+  double pose_s = 0.0;               ///< SceneMotion::worldPoses()
+  double frame_build_s = 0.0;        ///< SceneView::frameAt()
+  double draw_s = 0.0;               ///< summed over the renderers
+  double readback_s = 0.0;           ///< summed over the renderers
+  double encode_s = 0.0;             ///< PNG encoding, summed over the renderers' threads
+  double write_s = 0.0;              ///< file writes, summed over the writer's threads
+  double queue_wait_s = 0.0;         ///< waiting for room in the writer's queue
+  double sink_s = 0.0;               ///< in RenderJobCallbacks::frame_sink
+  std::uint64_t bytes = 0;           ///< PNG bytes written
+  int renderers = 0;                 ///< renderers at work
+  int private_libraries = 0;         ///< of them on a private copy of the GL library
   int requested_renderers = 0;       ///< renderers asked for (RenderJobOptions::jobs or default)
   int renderers_fitting_memory = 0;  ///< of them, how many fit in memory (renderersThatFit())
   std::uint64_t renderer_bytes = 0;  ///< the memory estimate of one renderer
-  std::uint64_t usable_memory_bytes = 0;  ///< the memory the pool was sized by (UINT64_MAX: no bound)
+  std::uint64_t usable_memory_bytes =
+      0;                       ///< the memory the pool was sized by (UINT64_MAX: no bound)
   int samples = 0;             ///< samples per pixel
   std::string gl_description;  ///< the GL implementation (renderer::RenderPool::glDescription())
 };
