@@ -24,9 +24,11 @@ TEST(ParseImageSize, ErrorMessages) {
   }
   EXPECT_EQ(parseImageSize("0x480").error().message,
             "--size '0x480': width 0 is not in [1, 16384]");
-  EXPECT_EQ(parseImageSize("16384x16384").error().message,
-            "--size '16384x16384': 16384×16384 pixels need 1073741824 bytes a frame (4 bytes a "
-            "pixel), more than the limit of 268435456");
+  // The sides alone: the pixels to draw (with the samples) are the resource policy's, checked by
+  // applyOutputOptions() (tests/bad_inputs/policy/render_size_option_16384x16384).
+  EXPECT_TRUE(parseImageSize("16384x16384").ok());
+  EXPECT_EQ(parseImageSize("16385x1").error().message,
+            "--size '16385x1': width 16385 is not in [1, 16384]");
 }
 
 }  // namespace

@@ -65,6 +65,33 @@ Image slantedEdge(double x0) {
 
 // ---- identical -----------------------------------------------------------------------------
 
+TEST(ComparisonMemory, CountsDecodedWidenedAndDiffImages) {
+  const PngInfo rgba{16384, 16384, 4}, grey{32768, 8192, 1}, small{64, 48, 3};
+  // Two 16384² RGBA images: 1 GiB each decoded, 1 GiB each widened.
+  EXPECT_EQ(comparisonBytes(rgba, rgba, DiffImageRequest::kNone), std::uint64_t{4} << 30);
+  // 32768 × 8192 grey: 0.25 GiB each, 1 GiB each widened, 0.75 GiB of diff image.
+  EXPECT_EQ(comparisonBytes(grey, grey, DiffImageRequest::kMake), 3489660928u);
+  // Sizes that differ are not widened.
+  EXPECT_EQ(comparisonBytes(small, grey, DiffImageRequest::kMake), 64u * 48 * 3 + 32768u * 8192);
+}
+
+TEST(ComparisonMemory, TheLimitIsExactAndNamesBothFiles) {
+  PngFile a{"a.png", {}, {64, 48, 3}}, b{"b.png", {}, {64, 48, 4}};
+  const std::uint64_t need = comparisonBytes(a.info, b.info, DiffImageRequest::kMake);
+  EXPECT_EQ(need, 64u * 48 * (3 + 4 + 8 + 3));
+  policy::Policy p;
+  p.set(policy::Limit::kDiffBytes, need);
+  EXPECT_TRUE(checkComparisonMemory(a, b, DiffImageRequest::kMake, p).ok());
+  p.set(policy::Limit::kDiffBytes, need - 1);
+  const Result<void> refused = checkComparisonMemory(a, b, DiffImageRequest::kMake, p);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().kind, ErrorKind::kBadInput);
+  EXPECT_EQ(refused.error().message,
+            "a.png vs b.png: comparing 64×48 RGB with 64×48 RGBA is 55296 bytes to compare, above "
+            "the limit of 55295 (diff_bytes); raise it with DQANIM_POLICY or "
+            "DQANIM_LIMIT_DIFF_BYTES (docs/robustness.md, \"Resource policy\")");
+}
+
 TEST(CompareImages, IdenticalImagesPassExactlyWithZeroMeasures) {
   const Image image = test::randomImage(40, 30, 3, 1);
   const ImageComparison c = compareImages(image, image);

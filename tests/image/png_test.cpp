@@ -309,6 +309,29 @@ std::size_t largestAllocationWhileDecoding(const std::vector<std::uint8_t>& byte
   return largest;
 }
 
+TEST(PngDecode, ThePolicyPixelLimitIsExactAndSettable) {
+  const Image image = test::randomImage(40, 25, 3, 11);  // 1000 pixels
+  auto encoded = encodePng(image);
+  ASSERT_TRUE(encoded.ok());
+  policy::Policy at;
+  at.set(policy::Limit::kPngPixels, 1000);
+  EXPECT_TRUE(decodePng(*encoded, "a.png", at).ok());
+  const auto info = inspectPng(*encoded, "a.png", at);
+  ASSERT_TRUE(info.ok());
+  EXPECT_EQ(info->width, 40);
+  EXPECT_EQ(info->channels, 3);
+  EXPECT_EQ(info->imageBytes(), 3000u);
+  policy::Policy under;
+  under.set(policy::Limit::kPngPixels, 999);
+  const auto refused = decodePng(*encoded, "a.png", under);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().kind, ErrorKind::kBadInput);
+  EXPECT_EQ(refused.error().message,
+            "a.png: 40×25 is 1000 pixels, above the limit of 999 (png_pixels); raise it with "
+            "DQANIM_POLICY or DQANIM_LIMIT_PNG_PIXELS (docs/robustness.md, \"Resource policy\")");
+  EXPECT_FALSE(inspectPng(*encoded, "a.png", under).ok());
+}
+
 TEST(PngDecode, AbsurdDimensionsAreRefusedBeforeAllocating) {
   constexpr std::size_t kSmall = 1 << 20;  // 1 MiB: far below any of these images' pixel buffers
   std::string message;
@@ -328,7 +351,7 @@ TEST(PngDecode, AbsurdDimensionsAreRefusedBeforeAllocating) {
     PngBuilder png;  // 30000 × 30000 = 9·10^8 pixels > 2^28
     png.ihdr(30000, 30000, 8, 6).idat(std::vector<std::uint8_t>(100)).iend();
     EXPECT_LT(largestAllocationWhileDecoding(png.bytes(), message), kSmall);
-    EXPECT_THAT(message, HasSubstr("900000000 pixels): at most 268435456"));
+    EXPECT_THAT(message, HasSubstr("900000000 pixels, above the limit of 268435456 (png_pixels)"));
   }
   {
     PngBuilder png;  // 16384² = 2^28 pixels: allowed by size, but a 100-byte file cannot hold it
