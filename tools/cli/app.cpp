@@ -15,6 +15,8 @@ namespace dqanim::cli {
 
 namespace {
 
+policy::Policy g_policy;  // set once by runCommand(), before any command runs
+
 // The buffers std::cout and std::cerr start with (static initialisation; <iostream> constructs
 // the streams first). A caller that redirected them (a test capturing a command's output) keeps
 // its buffers: StandardStreams writes to the descriptors themselves.
@@ -22,6 +24,13 @@ std::streambuf* const kInitialOut = std::cout.rdbuf();
 std::streambuf* const kInitialErr = std::cerr.rdbuf();
 
 int runCommand(int argc, char** argv) {
+  // The user's resource policy (docs/robustness.md, "Resource policy").
+  auto loaded = policy::loadPolicy(policy::processEnvironment());
+  if (!loaded) {
+    std::cerr << "dqanim: " << loaded.error().message << "\n";
+    return kExitBadInput;
+  }
+  g_policy = *loaded;
   CLI::App app{
       "dqanim — rigid-body kinematics with quaternions and dual quaternions, rendered offscreen.\n"
       "Conventions: Hamilton product, scalar-first quaternions, poses Q = R + (e/2) T R as\n"
@@ -58,6 +67,8 @@ int runCommand(int argc, char** argv) {
 }
 
 }  // namespace
+
+const policy::Policy& commandPolicy() { return g_policy; }
 
 int run(int argc, char** argv) {
   // The child of an isolated mesh import (mesh_import_mode.hpp): answers on stdout, prints nothing.

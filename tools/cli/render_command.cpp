@@ -13,6 +13,7 @@
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
 #include "dqanim/common/content_hash.hpp"
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/image/png.hpp"
@@ -78,6 +79,11 @@ constexpr const char* kDescription =
     "\n"
     "Speed: frames are drawn by several renderers at once (--jobs; by default one per core, at\n"
     "most 4), each with its own copy of the GL library; the bytes are those of one renderer.\n"
+    "Fewer renderers run when they would not fit in memory (MemAvailable, RLIMIT_AS).\n"
+    "\n"
+    "Limits: width x height x samples at most 268435456 pixels to draw, at most 1000000 mesh\n"
+    "draws (bodies and ghosts) and 3000000 trail points a frame (DQANIM_POLICY=FILE or\n"
+    "DQANIM_LIMIT_<NAME>=N raise them; docs/robustness.md, \"Resource policy\").\n"
     "\n"
     "Output: a progress bar (frames, frames/s, ETA) when stderr is a terminal, one summary line\n"
     "otherwise, nothing with --quiet. --stats adds the time split (pose evaluation, draw,\n"
@@ -186,6 +192,7 @@ preview::RenderJobOptions jobOptions(const RenderArguments& args, const fs::path
   options.jobs = args.jobs;
   options.backend = backend;
   options.mesh_import = isolatedMeshImport();
+  options.policy = commandPolicy();
   return options;
 }
 
@@ -220,6 +227,11 @@ void printStats(const preview::RenderJobStats& stats, const scene::OutputSetting
             << "video pipe: " << formatSeconds(stats.sink_s) << "\n"
             << format("peak RSS: %.1f MiB\n",
                       static_cast<double>(peakRssBytes()) / (1024.0 * 1024.0))
+            << "renderer memory: " << formatByteSize(stats.renderer_bytes) << " each (estimate), "
+            << (stats.usable_memory_bytes == UINT64_MAX ? std::string("unbounded")
+                                                        : formatByteSize(stats.usable_memory_bytes))
+            << format(" usable, %d of %d requested renderers fit\n", stats.renderers_fitting_memory,
+                      stats.requested_renderers)
             << std::flush;
 }
 

@@ -44,6 +44,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/png.hpp"
+#include "dqanim/policy/policy.hpp"
 #include "dqanim/preview/render_manifest.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
@@ -88,6 +89,9 @@ struct RenderJobOptions {
   /// The write(2) of each frame file's bytes (common/atomic_file.hpp: WriteCall); ::write when
   /// empty. A test seam: the full-disk tests fail a chosen frame's write with ENOSPC.
   WriteCall write_call;
+  /// The resource policy the scene's frames are judged by before the pool is made
+  /// (checkFrameBudget(): image pixels, mesh draws and trail points of one frame).
+  policy::Policy policy;
 };
 
 /// What a run may be told and asked while it runs; each is optional.
@@ -115,17 +119,22 @@ struct RenderJobStats {
   /// The whole run, from the writer's start to the last file written; 0 when run() failed before
   /// the first frame (existing frames refused, the writer could not start).
   double wall_s = 0.0;
-  double pose_s = 0.0;         ///< SceneMotion::worldPoses()
-  double frame_build_s = 0.0;  ///< SceneView::frameAt()
-  double draw_s = 0.0;         ///< summed over the renderers
-  double readback_s = 0.0;     ///< summed over the renderers
-  double encode_s = 0.0;       ///< PNG encoding, summed over the renderers' threads
-  double write_s = 0.0;        ///< file writes, summed over the writer's threads
-  double queue_wait_s = 0.0;   ///< waiting for room in the writer's queue
-  double sink_s = 0.0;         ///< in RenderJobCallbacks::frame_sink
-  std::uint64_t bytes = 0;     ///< PNG bytes written
-  int renderers = 0;           ///< renderers at work
-  int private_libraries = 0;   ///< of them on a private copy of the GL library
+  double pose_s = 0.0;               ///< SceneMotion::worldPoses()
+  double frame_build_s = 0.0;        ///< SceneView::frameAt()
+  double draw_s = 0.0;               ///< summed over the renderers
+  double readback_s = 0.0;           ///< summed over the renderers
+  double encode_s = 0.0;             ///< PNG encoding, summed over the renderers' threads
+  double write_s = 0.0;              ///< file writes, summed over the writer's threads
+  double queue_wait_s = 0.0;         ///< waiting for room in the writer's queue
+  double sink_s = 0.0;               ///< in RenderJobCallbacks::frame_sink
+  std::uint64_t bytes = 0;           ///< PNG bytes written
+  int renderers = 0;                 ///< renderers at work
+  int private_libraries = 0;         ///< of them on a private copy of the GL library
+  int requested_renderers = 0;       ///< renderers asked for (RenderJobOptions::jobs or default)
+  int renderers_fitting_memory = 0;  ///< of them, how many fit in memory (renderersThatFit())
+  std::uint64_t renderer_bytes = 0;  ///< the memory estimate of one renderer
+  std::uint64_t usable_memory_bytes =
+      0;                       ///< the memory the pool was sized by (UINT64_MAX: no bound)
   int samples = 0;             ///< samples per pixel
   std::string gl_description;  ///< the GL implementation (renderer::RenderPool::glDescription())
 };
