@@ -38,6 +38,7 @@ add_subdirectory(bad_inputs)
 add_subdirectory(fuzz)
 add_subdirectory(stress)
 add_subdirectory(layering)
+add_subdirectory(docs)
 add_subdirectory(consumer)
 
 if(DQANIM_BUILD_BENCHMARKS)

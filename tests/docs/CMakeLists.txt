@@ -1,0 +1,14 @@
+# The documentation matches the program: every option of every subcommand's --help is in
+# docs/cli.md, and every option docs/cli.md names is in --help.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs.cli_options_match_help
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_docs.py
+                 $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}/docs/cli.md)
+# The checker names both kinds of mismatch (fixture_cli.md lacks --video and invents --bogus).
+add_test(NAME docs.cli_check_names_the_mismatches
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_docs.py
+                 $<TARGET_FILE:dqanim> ${CMAKE_CURRENT_SOURCE_DIR}/fixture_cli.md)
+set_tests_properties(docs.cli_check_names_the_mismatches PROPERTIES
+  PASS_REGULAR_EXPRESSION "render: --video: in --help, not in .*fixture_cli.md.*render: --bogus: in .*fixture_cli.md, not in --help")
+set_tests_properties(docs.cli_options_match_help docs.cli_check_names_the_mismatches
+                     PROPERTIES LABELS docs TIMEOUT 60)
