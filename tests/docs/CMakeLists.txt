@@ -1,5 +1,5 @@
 # The documentation matches the program: every option of every subcommand's --help is in
-# docs/cli.md, and every option docs/cli.md names is in --help.
+# docs/cli.md, and every option docs/cli.md names is in --help; every scene example runs.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs.cli_options_match_help
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_cli_docs.py
@@ -10,5 +10,10 @@ add_test(NAME docs.cli_check_names_the_mismatches
                  $<TARGET_FILE:dqanim> ${CMAKE_CURRENT_SOURCE_DIR}/fixture_cli.md)
 set_tests_properties(docs.cli_check_names_the_mismatches PROPERTIES
   PASS_REGULAR_EXPRESSION "render: --video: in --help, not in .*fixture_cli.md.*render: --bogus: in .*fixture_cli.md, not in --help")
+# Every scene, motion and mesh example of README.md and docs/*.md parses and builds its motion.
+add_test(NAME docs.scene_examples_run_as_written
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.py
+                 $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.cli_options_match_help docs.cli_check_names_the_mismatches
+                     docs.scene_examples_run_as_written
                      PROPERTIES LABELS docs TIMEOUT 60)
