@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "dqanim/common/assert.hpp"
@@ -143,9 +144,22 @@ std::pair<std::vector<LineRun>, std::vector<LineRange>> planOutlines(FramePlan& 
       plan.translucent.push_back(i);
     }
   }
-  std::stable_sort(
-      plan.translucent.begin(), plan.translucent.end(),
-      [&](std::size_t a, std::size_t b) { return plan.items[a].depth > plan.items[b].depth; });
+  // Back to front by the depth of each item's centre; items at the same depth (two bodies
+  // centred at one point) by what they look like, so that the order of the bodies in the scene
+  // never decides the picture. Only items alike in depth, colour, opacity and pose keep their
+  // order, and those draw alike.
+  const auto looks = [](const DrawItem& item) {
+    const glm::mat4& m = item.world_from_body;
+    return std::tuple(item.colour.r, item.colour.g, item.colour.b, item.opacity, m[0][0], m[0][1],
+                      m[0][2], m[1][0], m[1][1], m[1][2], m[2][0], m[2][1], m[2][2]);
+  };
+  std::stable_sort(plan.translucent.begin(), plan.translucent.end(),
+                   [&](std::size_t a, std::size_t b) {
+                     const DrawItem& x = plan.items[a];
+                     const DrawItem& y = plan.items[b];
+                     if (x.depth != y.depth) return x.depth > y.depth;
+                     return looks(x) < looks(y);
+                   });
   std::vector<LineRun> runs = lineRuns(plan.lines, plan.lines.size());
   std::vector<LineRange> translucent_lines;
   for (const std::size_t i : plan.translucent) {

@@ -177,6 +177,25 @@ TEST(FramePlan, TranslucentItemsAreOrderedBackToFront) {
   }
 }
 
+// Two translucent bodies centred at one point: the order of the bodies in the frame must not
+// decide which is drawn first (they are ordered by what they look like).
+TEST(FramePlan, TranslucentItemsAtOneDepthAreOrderedTheSameWhateverTheirOrder) {
+  Frame f = lookingAlongY();
+  MeshInstance red = cubeAt({0.0f, 0.0f, 0.0f}, 0.5f);
+  red.colour = {0.9f, 0.2f, 0.2f};
+  MeshInstance blue = cubeAt({0.0f, 0.0f, 0.0f}, 0.5f);
+  blue.colour = {0.2f, 0.3f, 0.9f};
+  f.meshes = {red, blue};
+  const FramePlan forward = plan(f);
+  f.meshes = {blue, red};
+  const FramePlan backward = plan(f);
+  ASSERT_EQ(forward.translucent.size(), 2u);
+  ASSERT_EQ(backward.translucent.size(), 2u);
+  // The same body first both times: item 1 (blue) of the first frame, item 0 of the second.
+  EXPECT_EQ(forward.items[forward.translucent[0]].colour, blue.colour);
+  EXPECT_EQ(backward.items[backward.translucent[0]].colour, blue.colour);
+}
+
 TEST(FramePlan, TranslucentOutlinesFollowTheOpaqueSegmentsInDrawingOrder) {
   Frame f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, -5.0f, 0.0f}, 0.5f));  // nearer, drawn last
