@@ -56,6 +56,14 @@ std::vector<double> trailTimes(const scene::TimeRange& time) {
   return sampleTimes(time.start, time.end, kTrailSamples);
 }
 
+/// The body's material on a mesh instance (the renderer's defaults where the scene gives none).
+void applyMaterial(const scene::BodySpec& body, renderer::MeshInstance& m) {
+  if (body.specular) m.specular = static_cast<float>(*body.specular);
+  if (body.shininess) m.shininess = static_cast<float>(*body.shininess);
+  m.outline = body.outline;
+  if (body.outline_color) m.outline_colour = colour(*body.outline_color);
+}
+
 /// The length of a body's frame arrows: the largest side of its mesh's bounds.
 float bodyAxisLength(const renderer::Bounds& b) {
   return std::max({b.max.x - b.min.x, b.max.y - b.min.y, b.max.z - b.min.z});
@@ -260,6 +268,7 @@ void SceneView::addBody(renderer::Frame& frame, std::size_t i, const DualQuatern
   m.world_from_body = toGlm(pose);
   m.colour = colour(body.color);
   m.opacity = opacity;
+  applyMaterial(body, m);
   if (opacity > 0.0f) frame.meshes.push_back(m);
   if (body.axes) {
     renderer::AxisTriad triad;
@@ -383,7 +392,8 @@ renderer::Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>&
         g.world_from_body = toGlm(ghost_poses[i][static_cast<std::size_t>(k)]);
         g.colour = colour(body.color);
         g.opacity = opacity * fade;
-        g.outline = false;
+        applyMaterial(body, g);
+        g.outline = false;  // ghosts are faint copies, without edges
         if (g.opacity > 0.0f) f.meshes.push_back(g);
       }
     }

@@ -371,6 +371,7 @@ Result<std::vector<DrawItem>> drawItems(const Frame& frame, const PlanMeshes& me
     item.colour = instance.colour;
     item.opacity = std::clamp(instance.opacity, 0.0f, 1.0f);
     item.outline = instance.outline;
+    item.outline_colour = instance.outline_colour;
     item.specular = instance.specular;
     item.shininess = instance.shininess;
     items.push_back(item);
@@ -430,8 +431,8 @@ void appendOutline(const DrawItem& item, const CameraPlan& camera, const glm::ve
   const glm::vec3 forward_body(body_from_world * glm::vec4(camera.forward, 0.0f));
   for (const Edge& e : item.shape->edges) {
     if (!showsAsOutline(e, eye_body, forward_body, camera.orthographic)) continue;
-    lines.push_back(
-        segment(transformPoint(m, e.p0), transformPoint(m, e.p1), colour, item.opacity, width));
+    lines.push_back(segment(transformPoint(m, e.p0), transformPoint(m, e.p1),
+                            item.outline_colour.value_or(colour), item.opacity, width));
   }
 }
 

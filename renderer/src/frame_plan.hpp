@@ -22,6 +22,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -112,6 +113,7 @@ struct DrawItem {
   glm::vec3 colour{1.0f};
   float opacity = 1.0f;  ///< clamped to [0, 1]
   bool outline = false;
+  std::optional<glm::vec3> outline_colour;  ///< empty: the frame's
   float specular = 0.25f;
   float shininess = 48.0f;
   float depth = 0.0f;  ///< view depth of the bounds' centre, for sorting translucent items

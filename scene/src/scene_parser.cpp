@@ -509,14 +509,24 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
 // Bodies and meshes.
 
 BodySpec Parser::parseBody(const Node& node) {
-  const Fields fields(*this, node,
-                      {"name", "mesh", "color", "opacity", "axes", "trail", "ghosts", "screw_axis",
-                       "parent", "motion"});
+  const Fields fields(
+      *this, node,
+      {"name", "mesh", "color", "opacity", "specular", "shininess", "outline", "outline_color",
+       "axes", "trail", "ghosts", "screw_axis", "parent", "motion"});
   BodySpec body;
   body.name = nonEmptyString(fields.require("name"));
   body.mesh = parseMesh(fields.require("mesh"));
   if (const auto n = fields.get("color")) body.color = color(*n);
   if (const auto n = fields.get("opacity")) body.opacity = unitInterval(*n);
+  if (const auto n = fields.get("specular")) body.specular = unitInterval(*n);
+  if (const auto n = fields.get("shininess")) {
+    if (!(*n)->is_number() || !((*n)->get<double>() >= 1 && (*n)->get<double>() <= 1000)) {
+      failGot(*n, "a number in [1, 1000]");
+    }
+    body.shininess = (*n)->get<double>();
+  }
+  if (const auto n = fields.get("outline")) body.outline = boolean(*n);
+  if (const auto n = fields.get("outline_color")) body.outline_color = color(*n);
   if (const auto n = fields.get("axes")) body.axes = boolean(*n);
   if (const auto n = fields.get("trail")) body.trail = boolean(*n);
   if (const auto n = fields.get("ghosts")) body.ghosts = integer(*n, 0, kMaxGhosts);

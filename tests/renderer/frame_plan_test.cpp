@@ -196,6 +196,21 @@ TEST(FramePlan, TranslucentItemsAtOneDepthAreOrderedTheSameWhateverTheirOrder) {
   EXPECT_EQ(backward.items[backward.translucent[0]].colour, blue.colour);
 }
 
+// A body's outline colour replaces the frame's for its edges only.
+TEST(FramePlan, ABodysOutlineColourIsUsedForItsEdges) {
+  Frame f = lookingAlongY();
+  f.meshes.push_back(cubeAt({-2.0f, 0.0f, 0.0f}));
+  MeshInstance blue_edges = cubeAt({2.0f, 0.0f, 0.0f});
+  blue_edges.outline_colour = glm::vec3(0.1f, 0.3f, 0.9f);
+  f.meshes.push_back(blue_edges);
+  const FramePlan p = plan(f);
+  ASSERT_EQ(p.lines.size(), 24u);  // 12 creases each, the first cube's first
+  for (std::size_t i = 0; i < p.lines.size(); ++i) {
+    const glm::vec3 c(p.lines[i].colour[0], p.lines[i].colour[1], p.lines[i].colour[2]);
+    EXPECT_EQ(c, i < 12 ? f.outline_colour : glm::vec3(0.1f, 0.3f, 0.9f)) << "segment " << i;
+  }
+}
+
 TEST(FramePlan, TranslucentOutlinesFollowTheOpaqueSegmentsInDrawingOrder) {
   Frame f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, -5.0f, 0.0f}, 0.5f));  // nearer, drawn last

@@ -237,6 +237,23 @@ TEST(ParseScene, DefaultsWhenFieldsAreLeftOut) {
   EXPECT_TRUE(empty_sections.bodies.empty());
 }
 
+TEST(ParseScene, MaterialsOfABody) {
+  const LoadedScene loaded = parsed(R"({"bodies": [
+      {"name": "a", "mesh": {"primitive": "cube"}, "specular": 0, "shininess": 200,
+       "outline": false, "outline_color": [0.1, 0.3, 0.9]},
+      {"name": "b", "mesh": {"primitive": "cube"}}]})");
+  const BodySpec& a = loaded.scene.bodies[0];
+  EXPECT_EQ(a.specular, 0.0);
+  EXPECT_EQ(a.shininess, 200.0);
+  EXPECT_FALSE(a.outline);
+  EXPECT_EQ(a.outline_color, Rgb(0.1, 0.3, 0.9));
+  const BodySpec& b = loaded.scene.bodies[1];  // the renderer's defaults
+  EXPECT_FALSE(b.specular.has_value());
+  EXPECT_FALSE(b.shininess.has_value());
+  EXPECT_TRUE(b.outline);
+  EXPECT_FALSE(b.outline_color.has_value());
+}
+
 TEST(ParseScene, MotionDefaults) {
   const Scene helix = parsed(withMotion(R"({"type": "helix"})")).scene;
   EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).alpha, 2);

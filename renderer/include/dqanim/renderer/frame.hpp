@@ -18,6 +18,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <optional>
 #include <vector>
 
 namespace dqanim::renderer {
@@ -65,8 +66,10 @@ struct MeshInstance {
   glm::mat4 world_from_body{1.0f};  ///< the body's pose (any affine transform; scales allowed)
   glm::vec3 colour{0.89f, 0.56f, 0.21f};  ///< multiplies the mesh's per-vertex colours (white
                                           ///< when it has none); use white to keep file colours
-  float opacity = 1.0f;     ///< 1 opaque; less: blended over what is behind (front surface only)
-  bool outline = true;      ///< draw dark crease, boundary and silhouette edges
+  float opacity = 1.0f;  ///< 1 opaque; less: blended over what is behind (front surface only)
+  bool outline = true;   ///< draw dark crease, boundary and silhouette edges
+  /// The colour of those edges; empty: Frame::outline_colour.
+  std::optional<glm::vec3> outline_colour;
   float specular = 0.25f;   ///< Blinn–Phong specular weight (0 = matte)
   float shininess = 48.0f;  ///< Blinn–Phong exponent
 };

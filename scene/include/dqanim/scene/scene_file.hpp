@@ -170,6 +170,13 @@ struct BodySpec {
   MeshSpec mesh = CubeMesh{};
   Rgb color = Rgb(0.8, 0.8, 0.8);
   double opacity = 1;  ///< in [0, 1]
+  /// The material: Blinn–Phong specular weight in [0, 1] (0 matte) and exponent in [1, 1000],
+  /// the dark edges on or off and their colour. Empty: the renderer's defaults (0.25, 48, the
+  /// frame's outline colour).
+  std::optional<double> specular;
+  std::optional<double> shininess;
+  bool outline = true;
+  std::optional<Rgb> outline_color;
   bool axes = false;   ///< draw the body's moving frame
   bool trail = false;  ///< draw the path of the body's origin
   int ghosts = 0;      ///< number of faded earlier copies, ≥ 0
