@@ -124,7 +124,9 @@ TEST_F(DiffCommandTest, DirectoriesWithMissingAndExtraFramesExitOneNamingThem) {
   put("out/f2.png", base());
   const CliRun run = diff({path("golden"), path("out")});
   EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
-  EXPECT_THAT(run.out, HasSubstr("f0.png: ok"));
+  // The frame within the bounds has no line of its own, unless --verbose.
+  EXPECT_THAT(run.out, Not(HasSubstr("f0.png")));
+  EXPECT_THAT(diff({path("golden"), path("out"), "--verbose"}).out, HasSubstr("f0.png: ok ("));
   EXPECT_THAT(run.out,
               HasSubstr("f1.png: missing: in " + path("golden") + " but not in " + path("out")));
   EXPECT_THAT(run.out, HasSubstr("f2.png: extra: in " + path("out")));

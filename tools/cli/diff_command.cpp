@@ -32,6 +32,7 @@ struct DiffArguments {
   bool ignore_aa = false;
   std::string diff_output;  // empty when not given
   bool json = false;
+  bool verbose = false;  // directories: a line for every frame, not only the failing ones
 };
 
 constexpr const char* kDescription =
@@ -180,12 +181,14 @@ class Reporter {
     return kExitBadInput;
   }
 
+  /// One comparison: into the JSON, and as a line unless it passed and `quiet_when_passed`.
   void image(const std::string& name, const fs::path& expected, const fs::path& actual,
-             const image::ImageComparison& c, const std::optional<fs::path>& diff_path) {
+             const image::ImageComparison& c, const std::optional<fs::path>& diff_path,
+             bool quiet_when_passed = false) {
     const int threshold = options_.effectiveThreshold();
     out_["images"].push_back(imageJson(name, expected, actual, c, threshold, diff_path));
     for (const std::string& failure : c.failures) out_["failures"].push_back(name + ": " + failure);
-    if (args_.json) return;
+    if (args_.json || (quiet_when_passed && c.passed())) return;
     std::cout << name << ": " << (c.passed() ? "ok" : "DIFFERENT") << " ("
               << measuresText(c, threshold) << ")\n";
     for (const std::string& failure : c.failures) std::cout << "  " << failure << "\n";
@@ -286,8 +289,9 @@ int runDiff(const DiffArguments& args) {
         image::compareDirectories(expected, actual, options, diff_output, commandPolicy());
     if (!result) return report.error(result.error().message);
     for (const image::FrameComparison& frame : result->frames) {
+      // A folder of 120 frames prints its failing frames and the summary, unless --verbose.
       report.image(frame.name, frame.expected_path, frame.actual_path, frame.comparison,
-                   frame.diff_path);
+                   frame.diff_path, !args.verbose);
     }
     for (const std::string& name : result->missing) report.missing(name);
     for (const std::string& name : result->extra) report.extra(name);
@@ -353,6 +357,8 @@ void addDiffCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--diff", args->diff_output,
                   "write a diff image (a folder of them for directories) when images differ");
   sub->add_flag("--json", args->json, "print the measures as one JSON object on stdout");
+  sub->add_flag("--verbose", args->verbose,
+                "directories: print a line for every frame, also those within the bounds");
   sub->callback([args, &exit_code] { exit_code = runDiff(*args); });
 }
 
