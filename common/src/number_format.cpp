@@ -66,6 +66,12 @@ std::string formatSignificant(double x, int digits) {
   return buffer;
 }
 
+std::string countText(std::uint64_t count, std::string_view singular, std::string_view plural) {
+  std::string out = std::to_string(count) + " ";
+  if (count == 1) return out.append(singular);
+  return plural.empty() ? out.append(singular).append("s") : out.append(plural);
+}
+
 std::string formatByteSize(std::uint64_t bytes) {
   static constexpr const char* kUnits[] = {"GiB", "MiB", "KiB"};
   for (int u = 0; u < 3; ++u) {

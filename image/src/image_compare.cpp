@@ -298,8 +298,10 @@ ImageComparison compareImages(const Image& expected, const Image& actual,
     if (m.max_delta > 0) {
       result.failures.push_back(
           "the images differ (exact comparison, no tolerance given): max delta " +
-          std::to_string(m.max_delta) + where + ", " + std::to_string(m.pixels_over_threshold) +
-          " pixels (" + formatPercent(m.percent_over_threshold) + ") differ");
+          std::to_string(m.max_delta) + where + ", " +
+          countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
+          formatPercent(m.percent_over_threshold) +
+          (m.pixels_over_threshold == 1 ? ") differs" : ") differ"));
     }
     return result;
   }
@@ -317,10 +319,11 @@ ImageComparison compareImages(const Image& expected, const Image& actual,
                               ? m.percent_over_threshold > bound.value
                               : static_cast<double>(m.pixels_over_threshold) > bound.value;
     if (exceeded) {
-      result.failures.push_back(std::to_string(m.pixels_over_threshold) + " pixels (" +
-                                formatPercent(m.percent_over_threshold) +
-                                ") have delta > threshold " + std::to_string(threshold) +
-                                ", more than max-pixels " + bound.toString());
+      result.failures.push_back(
+          countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
+          formatPercent(m.percent_over_threshold) +
+          (m.pixels_over_threshold == 1 ? ") has" : ") have") + " delta > threshold " +
+          std::to_string(threshold) + ", more than max-pixels " + bound.toString());
     }
   }
   return result;

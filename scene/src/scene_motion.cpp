@@ -8,6 +8,7 @@
 #include <utility>
 #include <variant>
 
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/kinematics/helix.hpp"
 #include "dqanim/kinematics/motions.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
@@ -54,7 +55,7 @@ Result<std::shared_ptr<const PolynomialMotion>> PolynomialMotion::create(
     const std::optional<std::vector<int>> order = orderAtIndex(analysis, index);
     if (!order) {
       return Error{"'order' " + std::to_string(index) + " does not exist: the polynomial has " +
-                   std::to_string(analysis.orderingCount()) + " factorizations (0 to " +
+                   countText(analysis.orderingCount(), "factorization") + " (0 to " +
                    std::to_string(analysis.orderingCount() - 1) + ")"};
     }
     Result<Factorization<double>> f = factorizeInOrder(analysis, *order);

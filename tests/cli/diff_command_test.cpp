@@ -67,7 +67,7 @@ TEST_F(DiffCommandTest, OnePixelOffExitsOneNamingFileMeasureAndBound) {
   EXPECT_EQ(diff({path("a.png"), path("b.png"), "--max-pixels", "0.6%"}).exit_code, 0);
   const CliRun percent = diff({path("a.png"), path("b.png"), "--max-pixels", "0.5%"});
   EXPECT_EQ(percent.exit_code, 1);
-  EXPECT_THAT(percent.out, HasSubstr("1 pixels (0.520833%) have delta > threshold 0, more than "
+  EXPECT_THAT(percent.out, HasSubstr("1 pixel (0.520833%) has delta > threshold 0, more than "
                                      "max-pixels 0.5%"));
   EXPECT_EQ(diff({path("a.png"), path("b.png"), "--mean-delta", "0.05"}).exit_code, 0);
   const CliRun mean = diff({path("a.png"), path("b.png"), "--mean-delta", "0.04"});

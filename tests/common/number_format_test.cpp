@@ -16,6 +16,14 @@ TEST(FormatShortest, IntegersWithoutAFractionAndOthersRoundTrip) {
   EXPECT_EQ(formatShortest(std::numeric_limits<double>::quiet_NaN()), "NaN");
 }
 
+TEST(CountText, SingularForOneAndPluralOtherwise) {
+  EXPECT_EQ(countText(1, "frame"), "1 frame");
+  EXPECT_EQ(countText(0, "frame"), "0 frames");
+  EXPECT_EQ(countText(120, "frame"), "120 frames");
+  EXPECT_EQ(countText(1, "body", "bodies"), "1 body");
+  EXPECT_EQ(countText(2, "body", "bodies"), "2 bodies");
+}
+
 TEST(FormatByteSize, WholeUnitsFirstThenOneDecimalThenBytes) {
   EXPECT_EQ(formatByteSize(std::uint64_t{4} << 30), "4 GiB");
   EXPECT_EQ(formatByteSize(std::uint64_t{64} << 20), "64 MiB");

@@ -142,7 +142,7 @@ TEST(CompareImages, OnePixelOffByOneFailsExactComparisonAndSaysWhere) {
   ASSERT_EQ(c.failures.size(), 1u);
   EXPECT_EQ(c.failures[0],
             "the images differ (exact comparison, no tolerance given): max delta 1 (first at "
-            "x=3, y=2), 1 pixels (1.25%) differ");
+            "x=3, y=2), 1 pixel (1.25%) differs");
 }
 
 TEST(CompareImages, OnePixelOffPassesWithAMatchingBound) {
@@ -157,7 +157,7 @@ TEST(CompareImages, OnePixelOffPassesWithAMatchingBound) {
   EXPECT_EQ(c.failures[0], "max delta 6 (first at x=9, y=7) exceeds max-delta 5");
   const ImageComparison t = compareImages(expected, actual, {.threshold = 5});
   ASSERT_EQ(t.failures.size(), 1u);
-  EXPECT_EQ(t.failures[0], "1 pixels (1.25%) have delta > threshold 5, more than max-pixels 0");
+  EXPECT_EQ(t.failures[0], "1 pixel (1.25%) has delta > threshold 5, more than max-pixels 0");
 }
 
 TEST(CompareImages, DeltaIsTheLargestChannelDifference) {

@@ -104,7 +104,7 @@ std::string measuresText(const image::ImageComparison& c, int threshold) {
   std::string text =
       std::to_string(m.width) + "×" + std::to_string(m.height) + ", max delta " +
       std::to_string(m.max_delta) + ", mean delta " + formatSignificant(m.mean_delta, 6) + ", " +
-      std::to_string(m.pixels_over_threshold) + " pixels (" +
+      countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
       formatSignificant(m.percent_over_threshold, 6) + "%) over threshold " +
       std::to_string(threshold) + ", PSNR " +
       (std::isinf(m.psnr) ? std::string("inf") : formatSignificant(m.psnr, 6) + " dB");
@@ -297,7 +297,8 @@ int runDiff(const DiffArguments& args) {
     for (const std::string& name : result->extra) report.extra(name);
     std::string summary = args.expected + " vs " + args.actual + ": " +
                           std::to_string(result->failedFrames()) + " of " +
-                          std::to_string(result->frames.size()) + " frames differ";
+                          countText(result->frames.size(), "frame") +
+                          (result->failedFrames() == 1 ? " differs" : " differ");
     if (!result->missing.empty())
       summary += ", " + std::to_string(result->missing.size()) + " missing";
     if (!result->extra.empty()) summary += ", " + std::to_string(result->extra.size()) + " extra";

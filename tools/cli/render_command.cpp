@@ -241,7 +241,8 @@ void printSummary(const preview::RenderJobStats& stats, const scene::OutputSetti
   const bool write = !args.no_write;
   const double wall = stats.wall_s;
   std::cerr << "dqanim: " << (write ? "rendered" : "rendered (not written)") << " "
-            << stats.rendered << format(" frames (%dx%d) ", out.width, out.height)
+            << countText(static_cast<std::uint64_t>(stats.rendered), "frame")
+            << format(" (%dx%d) ", out.width, out.height)
             << (write ? "to " + dir.string() : "of " + scene_file.string())
             << format(" in %.2f s (%.1f frames/s)", wall, wall > 0 ? stats.rendered / wall : 0.0)
             << (stats.kept > 0 ? ", kept " + std::to_string(stats.kept) + " complete" : "")
@@ -341,8 +342,8 @@ int runRender(const RenderArguments& args) {
   }
   if (sig != 0) {
     std::cerr << "dqanim: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " after "
-              << job->stats().written << " frames written to " << dir.string()
-              << "; run again with --resume to finish\n";
+              << countText(static_cast<std::uint64_t>(job->stats().written), "frame")
+              << " written to " << dir.string() << "; run again with --resume to finish\n";
     return kExitFailure;
   }
   if (!args.quiet) printSummary(job->stats(), out, args, dir, input->path);

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/frame_budget.hpp"
 #include "dqanim/preview/strobe.hpp"
@@ -81,8 +82,9 @@ int runStrobe(const StrobeArguments& args) {
     return kExitFailure;
   }
   if (!args.quiet) {
-    std::cerr << "dqanim: wrote " << file.string() << " (" << args.count << " poses, "
-              << s.output.width << "x" << s.output.height << ")\n";
+    std::cerr << "dqanim: wrote " << file.string() << " ("
+              << countText(static_cast<std::uint64_t>(args.count), "pose") << ", " << s.output.width
+              << "x" << s.output.height << ")\n";
   }
   return kExitSuccess;
 }

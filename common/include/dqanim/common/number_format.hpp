@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace dqanim {
 
@@ -29,6 +30,10 @@ std::string formatShortest(double x);
 /// ±∞ are "nan", "inf", "-inf". For figures a reader compares (errors, measures, tolerances),
 /// where all digits of a double would be noise. Precondition: 1 ≤ digits ≤ 17 (asserted).
 std::string formatSignificant(double x, int digits);
+
+/// "1 frame", "3 frames", "0 frames": `count` and the noun in the number it needs. `plural`
+/// defaults to `singular` + "s" ("bodies" must be given).
+std::string countText(std::uint64_t count, std::string_view singular, std::string_view plural = {});
 
 /// A size in bytes for messages: in the largest binary unit that divides it ("2 GiB", "64 MiB",
 /// "16 KiB"), else with one decimal in GiB or MiB ("3.7 GiB"), else in bytes ("1000 bytes").
