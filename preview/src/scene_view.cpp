@@ -138,6 +138,23 @@ renderer::Camera framePoints(const scene::CameraSettings& settings, const render
   return camera;
 }
 
+void fitOrthoHeight(renderer::Camera& camera, const std::vector<glm::vec3>& points, double aspect) {
+  const glm::dvec3 target(camera.target);
+  const glm::dvec3 back = glm::normalize(glm::dvec3(camera.position) - target);
+  glm::dvec3 up = glm::normalize(glm::dvec3(camera.up));
+  if (glm::length(glm::cross(back, up)) < 1e-9) return;  // the renderer replaces such an up
+  const glm::dvec3 right = glm::normalize(glm::cross(-back, up));
+  const glm::dvec3 true_up = glm::cross(right, -back);
+  double half = 0.0;  // half the height the points need around the target
+  for (const glm::vec3& point : points) {
+    const glm::dvec3 c = glm::dvec3(point) - target;
+    half = std::max({half, std::abs(glm::dot(c, true_up)), std::abs(glm::dot(c, right)) / aspect});
+  }
+  // The same 6% margin on each side as the perspective framing.
+  const double margin = 1.0 / (1.0 - 2.0 * 0.06);
+  if (half > 0.0) camera.ortho_height = static_cast<float>(2.0 * half * margin);
+}
+
 SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion,
                      std::vector<renderer::MeshHandle> mesh_handles,
                      std::vector<renderer::Bounds> mesh_bounds, double aspect)
@@ -221,8 +238,14 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   }
   for (const Trail& trail : trails_)
     reached.insert(reached.end(), trail.points.begin(), trail.points.end());
+  const std::vector<glm::vec3> overlays = overlayPoints(bound_times);
+  reached.insert(reached.end(), overlays.begin(), overlays.end());
   if (reached.empty()) reached = cornerPoints(bounds_);
   camera_ = framePoints(scene.camera, bounds_, reached, aspect);
+  if (scene.camera.projection == scene::Projection::kOrthographic &&
+      !scene.camera.ortho_height_given) {
+    fitOrthoHeight(camera_, reached, aspect);
+  }
 
   // Ground grid under the whole motion, on multiples of a round spacing: in z = 0, or lower when
   // the motion reaches below it.
@@ -233,6 +256,42 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
                   grid_.spacing * std::round(centre.y / grid_.spacing),
                   std::min(0.0f, bounds_.min.z)};
   grid_.half_count = static_cast<int>(std::ceil(reach / grid_.spacing)) + 1;
+}
+
+std::vector<glm::vec3> SceneView::overlayPoints(const std::vector<double>& times) const {
+  renderer::Frame f;
+  if (scene_.world_axes) {
+    const float length = niceStep(0.25f * extent_);
+    f.polylines.push_back({{glm::vec3(0.0f), glm::vec3(length, 0.0f, 0.0f),
+                            glm::vec3(0.0f, length, 0.0f), glm::vec3(0.0f, 0.0f, length)}});
+  }
+  for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
+    const KeyframeTrack* track = motion_.keyframeTrack(i);
+    if (!scene_.bodies[i].screw_axis || track == nullptr) continue;
+    for (std::size_t s = 0; s < track->segmentCount(); ++s) {
+      const double mid = 0.5 * (track->keys()[s].time + track->keys()[s + 1].time);
+      addScrewAxis(f, i, s, mid, toVec3(motion_.worldMotion(i).poseAt(mid).translation()));
+    }
+  }
+  const bool any_linkage =
+      std::any_of(scene_.bodies.begin(), scene_.bodies.end(), [this](const scene::BodySpec& body) {
+        return std::get_if<scene::MotionPolynomialSpec>(&body.motion) != nullptr;
+      });
+  for (std::size_t k = 0; any_linkage && k < times.size();
+       k += std::max<std::size_t>(1, times.size() / 48)) {
+    const std::vector<DualQuaterniond> poses = motion_.worldPoses(times[k]);
+    for (std::size_t i = 0; i < scene_.bodies.size(); ++i) addLinkage(f, i, times[k], poses);
+  }
+  std::vector<glm::vec3> points;
+  for (const renderer::Polyline& line : f.polylines) {
+    points.insert(points.end(), line.points.begin(), line.points.end());
+  }
+  for (const renderer::AxisLine& line : f.axis_lines) {
+    const glm::vec3 d = line.half_length * glm::normalize(line.direction);
+    points.push_back(line.point - d);
+    points.push_back(line.point + d);
+  }
+  return points;
 }
 
 renderer::Frame SceneView::baseFrame() const {

@@ -468,6 +468,7 @@ CameraSettings Parser::parseCamera(const Node& node) const {
       fail(n->pointer, "'ortho_height' applies only to \"projection\": \"orthographic\"");
     }
     camera.ortho_height = positive(*n);
+    camera.ortho_height_given = true;
   }
   const Vec3 view = camera.target - camera.position;
   const std::string target_pointer = node.pointer + "/target";

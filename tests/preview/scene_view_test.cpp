@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 #include <string>
 #include <vector>
 
@@ -94,6 +96,46 @@ TEST(SceneView, TrailsOfAParentChainFollowTheBodiesOrigins) {
                                      static_cast<float>(p.z())))
           << "body " << i << " sample " << k;
     }
+  }
+}
+
+/// Where `p` appears in the view of `camera` (a perspective camera), as normalised device
+/// coordinates: inside the picture when both lie in [−1, 1].
+glm::vec2 ndc(const renderer::Camera& camera, double aspect, const glm::vec3& p) {
+  const glm::mat4 view = glm::lookAt(camera.position, camera.target, camera.up);
+  const glm::mat4 projection =
+      glm::perspective(glm::radians(camera.fov_deg), static_cast<float>(aspect), 0.01f, 1e4f);
+  const glm::vec4 clip = projection * view * glm::vec4(p, 1.0f);
+  return glm::vec2(clip) / clip.w;
+}
+
+// The world axes are drawn at the origin; a motion far from it used to be framed alone, with the
+// world axes outside the picture.
+TEST(SceneView, FramingTakesInTheWorldAxesAndTheScrewAxes) {
+  auto loaded = scene::parseScene(R"({"world_axes": true, "bodies": [{"name": "b",
+      "mesh": {"primitive": "cube", "size": 1}, "screw_axis": true,
+      "motion": {"type": "keyframes", "keys": [
+        {"time": 0, "translation": [10, 10, 0]},
+        {"time": 1, "translation": [12, 10, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}}]}}]})",
+                                  "far.json", ".");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto motion = scene::SceneMotion::build(loaded->scene);
+  ASSERT_TRUE(motion.ok());
+  const double aspect = 4.0 / 3.0;
+  const SceneView view(loaded->scene, *motion, handles(1), unitBounds(1), aspect);
+  const glm::vec2 origin = ndc(view.camera(), aspect, glm::vec3(0.0f));
+  EXPECT_LT(std::abs(origin.x), 1.0f);
+  EXPECT_LT(std::abs(origin.y), 1.0f);
+  // Both ends of the screw axis of the segment (0.3 of the scene's size each way).
+  const renderer::Frame f = view.frameAt(0.5);
+  ASSERT_EQ(f.axis_lines.size(), 1u);
+  const renderer::AxisLine& axis = f.axis_lines[0];
+  for (const float side : {-1.0f, 1.0f}) {
+    const glm::vec2 end =
+        ndc(view.camera(), aspect,
+            axis.point + side * axis.half_length * glm::normalize(axis.direction));
+    EXPECT_LT(std::abs(end.x), 1.0f) << side;
+    EXPECT_LT(std::abs(end.y), 1.0f) << side;
   }
 }
 

@@ -38,6 +38,10 @@ inline constexpr int kTrailSamples = 600;
 /// How many times per body sample the motion for its bounds.
 inline constexpr int kBoundsSamples = 240;
 
+/// Sets an orthographic camera's ortho_height so that `points` fit around its target with the
+/// framing's 6% margin (its position and target stay).
+void fitOrthoHeight(renderer::Camera& camera, const std::vector<glm::vec3>& points, double aspect);
+
 class SceneView {
  public:
   /// A view of `scene` moving by `motion`, body i drawn with mesh_handles[i] whose body-frame
@@ -72,6 +76,9 @@ class SceneView {
   renderer::Frame baseFrame() const;
   void addBody(renderer::Frame& frame, std::size_t i, const DualQuaterniond& pose,
                float opacity) const;
+  /// The points the overlays reach that the framing must take in (the world axes, every screw
+  /// axis, the linkages at `times`), drawn with the sizes of the frames.
+  std::vector<glm::vec3> overlayPoints(const std::vector<double>& times) const;
   /// The world poses of every body's ghosts in the frame at `t` (ghostPoses(t)[i][k] at
   /// start + k (t − start) / ghosts), empty for bodies without ghosts and for t ≤ start.
   std::vector<std::vector<DualQuaterniond>> ghostPoses(double t) const;

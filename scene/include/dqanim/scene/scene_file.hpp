@@ -69,6 +69,7 @@ struct CameraSettings {
   /// what the file leaves out (the defaults above are then only a fallback).
   bool position_given = false;
   bool target_given = false;
+  bool ortho_height_given = false;  ///< false: an orthographic view is fitted to the motion
 };
 
 /// One directional light.

@@ -1,0 +1,114 @@
+// Automatic framing takes in everything drawn (GL): bodies over the whole time range, trails,
+// body and world axes, screw axes and linkages, for perspective and orthographic cameras. The
+// test renders sampled frames of scenes whose overlays reach far out, and of every example scene,
+// and requires the image border to be background. The ground grid is left out: it is meant to
+// reach past the picture.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "dqanim/preview/scene_gl.hpp"
+#include "dqanim/preview/scene_view.hpp"
+#include "dqanim/scene/scene_motion.hpp"
+#include "dqanim/scene/scene_parser.hpp"
+
+namespace dqanim::preview {
+namespace {
+
+constexpr int kWidth = 160, kHeight = 120;
+
+/// Pixels of the image border that differ from the background by more than 24 in a channel.
+int drawnBorderPixels(const image::Image& image, const glm::vec3& background) {
+  int drawn = 0;
+  const auto differs = [&](int x, int y) {
+    const std::uint8_t* p = image.pixels.data() + (static_cast<std::size_t>(y) * image.width + x) *
+                                                      static_cast<std::size_t>(image.channels);
+    for (int c = 0; c < 3; ++c) {
+      if (std::abs(p[c] - static_cast<int>(background[c] * 255.0f + 0.5f)) > 24) return true;
+    }
+    return false;
+  };
+  for (int x = 0; x < image.width; ++x) drawn += differs(x, 0) + differs(x, image.height - 1);
+  for (int y = 1; y + 1 < image.height; ++y) drawn += differs(0, y) + differs(image.width - 1, y);
+  return drawn;
+}
+
+/// Renders frames 0, 1/4, 1/2, 3/4 and the last of `s` (without its ground) and expects no drawn
+/// border pixel; false (skipped) without GL.
+bool expectFramed(scene::Scene s, const std::string& what) {
+  s.ground = false;
+  s.output.width = kWidth;
+  s.output.height = kHeight;
+  s.output.samples = 1;
+  auto motion = scene::SceneMotion::build(s);
+  EXPECT_TRUE(motion.ok()) << what;
+  if (!motion) return true;
+  auto gl = createSceneGl(s);
+  if (!gl) return false;
+  const SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
+                       static_cast<double>(kWidth) / kHeight);
+  const glm::vec3 background(s.output.background.x(), s.output.background.y(),
+                             s.output.background.z());
+  const int last = s.output.frames - 1;
+  for (const int i : {0, last / 4, last / 2, 3 * last / 4, last}) {
+    auto image = gl->renderer.render(view.frameAt(scene::frameTime(s, i)));
+    EXPECT_TRUE(image.ok()) << what;
+    if (!image) continue;
+    EXPECT_EQ(drawnBorderPixels(*image, background), 0) << what << ", frame " << i;
+  }
+  return true;
+}
+
+scene::Scene parsed(const std::string& text) {
+  auto loaded = scene::parseScene(text, "t.json", ".");
+  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
+  return loaded.ok() ? loaded->scene : scene::Scene{};
+}
+
+// A keyframed body far from the world origin: the world axes (at the origin) and the screw axes
+// (0.3 of the scene's size each way) reached out of the picture before.
+constexpr const char* kFarFromTheOrigin = R"({
+  "output": {"frames": 9}, "world_axes": true,
+  "bodies": [{"name": "b", "mesh": {"primitive": "cube", "size": 1}, "axes": true,
+    "screw_axis": true, "trail": true,
+    "motion": {"type": "keyframes", "keys": [
+      {"time": 0, "translation": [10, 10, 0]},
+      {"time": 1, "translation": [12, 10, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
+      {"time": 2, "translation": [12, 13, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 60}}]}}]})";
+
+TEST(Framing, OverlaysFarFromTheMotionStayInThePicture) {
+  if (!expectFramed(parsed(kFarFromTheOrigin), "far from the origin")) GTEST_SKIP() << "no GL";
+}
+
+// An orthographic camera without ortho_height is fitted: a motion 40 units wide was cut by the
+// default height of 10.
+TEST(Framing, AnOrthographicViewWithoutItsHeightIsFitted) {
+  const scene::Scene s = parsed(R"({
+    "output": {"frames": 5}, "camera": {"projection": "orthographic"},
+    "bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "trail": true,
+      "motion": {"type": "keyframes", "keys": [{"time": 0, "translation": [-20, 0, 0]},
+                                               {"time": 1, "translation": [20, 5, 3]}]}}]})");
+  if (!expectFramed(s, "orthographic")) GTEST_SKIP() << "no GL";
+}
+
+class ExampleFraming : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ExampleFraming, NothingDrawnTouchesTheBorder) {
+  const std::filesystem::path file =
+      std::filesystem::path(DQANIM_SOURCE_DIR) / "scenes" / (std::string(GetParam()) + ".json");
+  auto loaded = scene::loadSceneFile(file);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  if (!expectFramed(loaded->scene, GetParam())) GTEST_SKIP() << "no GL";
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ExampleFraming,
+                         ::testing::Values("helix_cube", "sclerp_keyframes",
+                                           "interpolation_compare", "mesh_keyframes",
+                                           "parent_child", "motion_polynomial_6_24",
+                                           "bennett_6_24"));
+
+}  // namespace
+}  // namespace dqanim::preview
