@@ -8,10 +8,19 @@
 #include <type_traits>
 #include <variant>
 
+#include "dqanim/preview/pose_conversion.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
 
 namespace dqanim::preview {
 namespace {
+
+/// Moves `mesh` by body_T_mesh (its vertices and normals into the body frame).
+void placeInBody(renderer::Mesh& mesh, const DualQuaterniond& body_T_mesh) {
+  const glm::mat4 m = toGlm(body_T_mesh);
+  const glm::mat3 rotation(m);
+  for (glm::vec3& p : mesh.positions) p = glm::vec3(m * glm::vec4(p, 1.0f));
+  for (glm::vec3& n : mesh.normals) n = rotation * n;
+}
 
 /// "/bodies/3/mesh: ", the start of a message about body 3's mesh.
 std::string bodyMeshPointer(std::size_t body) {
@@ -123,13 +132,22 @@ Result<SceneMeshes> buildBodyMeshes(const scene::Scene& scene,
   SceneMeshes out;
   std::map<std::string, std::size_t> built;  // key → index in out.meshes
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
-    const std::string key = meshKey(scene.bodies[i].mesh);
+    const scene::BodySpec& body = scene.bodies[i];
+    const bool offset = body.mesh_offset.coefficients() != DualQuaterniond().coefficients();
+    std::string key = meshKey(body.mesh);
+    if (offset) {
+      std::ostringstream text;
+      text.precision(17);
+      for (int k = 0; k < 8; ++k) text << ' ' << body.mesh_offset.coefficients()[k];
+      key += " offset" + text.str();
+    }
     if (const auto it = built.find(key); it != built.end()) {
       out.of_body.push_back(it->second);
       continue;
     }
-    auto mesh = buildMesh(scene.bodies[i].mesh, import);
+    auto mesh = buildMesh(body.mesh, import);
     if (!mesh) return Error{bodyMeshPointer(i) + mesh.error().message};
+    if (offset) placeInBody(*mesh, body.mesh_offset);
     built.emplace(key, out.meshes.size());
     out.of_body.push_back(out.meshes.size());
     out.meshes.push_back(std::move(*mesh));

@@ -512,11 +512,15 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
 BodySpec Parser::parseBody(const Node& node) {
   const Fields fields(
       *this, node,
-      {"name", "mesh", "color", "opacity", "specular", "shininess", "outline", "outline_color",
-       "axes", "trail", "ghosts", "screw_axis", "parent", "motion"});
+      {"name", "mesh", "mesh_offset", "color", "opacity", "specular", "shininess", "outline",
+       "outline_color", "axes", "trail", "ghosts", "screw_axis", "parent", "motion"});
   BodySpec body;
   body.name = nonEmptyString(fields.require("name"));
   body.mesh = parseMesh(fields.require("mesh"));
+  if (const auto n = fields.get("mesh_offset")) {
+    body.mesh_offset =
+        parsePose(Fields(*this, *n, {"translation", "rotation", "dual_quaternion", "matrix4"}));
+  }
   if (const auto n = fields.get("color")) body.color = color(*n);
   if (const auto n = fields.get("opacity")) body.opacity = unitInterval(*n);
   if (const auto n = fields.get("specular")) body.specular = unitInterval(*n);

@@ -34,5 +34,27 @@ TEST(BuildMesh, RegressionAScaleBeyondTheRenderersRangeRenderedABlankFrame) {
   EXPECT_TRUE(buildMesh(scene::FileMesh{kTetrahedron, 1e17}).ok());
 }
 
+// A link that rotates about its end: its mesh moved along it in the body frame. Bodies with the
+// same mesh but other offsets get meshes of their own; the same offset shares one.
+TEST(BuildBodyMeshes, TheMeshOffsetPlacesTheMeshInTheBodyFrame) {
+  scene::BodySpec link;
+  link.mesh = scene::BoxMesh{Eigen::Vector3d(2.0, 0.5, 0.5)};
+  scene::BodySpec moved_link = link;
+  moved_link.mesh_offset = DualQuaterniond::fromRotationTranslation(
+      Quaterniond::fromAxisAngle(Eigen::Vector3d(0, 0, 1), 0.0), Eigen::Vector3d(1, 0, 0));
+  scene::Scene s;
+  s.bodies = {link, moved_link, moved_link};  // names do not matter to the meshes
+  const auto meshes = buildBodyMeshes(s);
+  ASSERT_TRUE(meshes.ok()) << meshes.error().message;
+  ASSERT_EQ(meshes->meshes.size(), 2u);
+  EXPECT_EQ(meshes->of_body, (std::vector<std::size_t>{0, 1, 1}));
+  const renderer::Bounds plain = meshes->meshes[0].bounds();
+  const renderer::Bounds moved = meshes->meshes[1].bounds();
+  EXPECT_EQ(plain.min.x, -1.0f);
+  EXPECT_EQ(moved.min.x, 0.0f);  // the link starts at the body's origin, its joint
+  EXPECT_EQ(moved.max.x, 2.0f);
+  EXPECT_EQ(moved.min.y, plain.min.y);
+}
+
 }  // namespace
 }  // namespace dqanim::preview

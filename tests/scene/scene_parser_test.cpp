@@ -254,6 +254,17 @@ TEST(ParseScene, MaterialsOfABody) {
   EXPECT_FALSE(b.outline_color.has_value());
 }
 
+TEST(ParseScene, AMeshOffsetIsAPoseInAnyForm) {
+  const LoadedScene loaded = parsed(R"({"bodies": [
+      {"name": "a", "mesh": {"primitive": "cube"}, "mesh_offset": {"translation": [1, 0, 0]}},
+      {"name": "b", "mesh": {"primitive": "cube"},
+       "mesh_offset": {"dual_quaternion": [1, 0, 0, 0, 0, 0.5, 0, 0]}},
+      {"name": "c", "mesh": {"primitive": "cube"}}]})");
+  EXPECT_MATRIX_NEAR(loaded.scene.bodies[0].mesh_offset.translation(), Vec3(1, 0, 0), 1e-15);
+  EXPECT_MATRIX_NEAR(loaded.scene.bodies[1].mesh_offset.translation(), Vec3(1, 0, 0), 1e-15);
+  EXPECT_EQ(loaded.scene.bodies[2].mesh_offset.coefficients(), DualQuaterniond().coefficients());
+}
+
 TEST(ParseScene, MotionDefaults) {
   const Scene helix = parsed(withMotion(R"({"type": "helix"})")).scene;
   EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).alpha, 2);

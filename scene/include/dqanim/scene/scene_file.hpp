@@ -169,6 +169,9 @@ using MotionSpec = std::variant<HelixSpec, StaticSpec, KeyframesSpec, MotionPoly
 struct BodySpec {
   std::string name;  ///< non-empty, unique in the scene
   MeshSpec mesh = CubeMesh{};
+  /// Where the mesh sits in the body frame (body_T_mesh): a link that rotates about its end has
+  /// its mesh moved along it. Identity by default.
+  DualQuaterniond mesh_offset;
   Rgb color = Rgb(0.8, 0.8, 0.8);
   double opacity = 1;  ///< in [0, 1]
   /// The material: Blinn–Phong specular weight in [0, 1] (0 matte) and exponent in [1, 1000],
