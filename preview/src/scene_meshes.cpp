@@ -53,7 +53,7 @@ std::string meshKey(const scene::MeshSpec& spec) {
         } else if constexpr (std::is_same_v<S, scene::PlaneMesh>) {
           key << ' ' << s.size.x() << ' ' << s.size.y();
         } else {
-          key << ' ' << s.scale << ' ' << s.path.string();
+          key << ' ' << s.scale << ' ' << s.y_up << ' ' << s.path.string();
         }
       },
       spec);
@@ -107,6 +107,11 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
           auto loaded = renderer::loadMesh(s.path, import);
           if (!loaded) return loaded.error();
           renderer::Mesh m = std::move(*loaded);
+          if (s.y_up) {
+            // +90° about x: the file's up (y) becomes z, its z becomes −y.
+            for (glm::vec3& p : m.positions) p = glm::vec3(p.x, -p.z, p.y);
+            for (glm::vec3& n : m.normals) n = glm::vec3(n.x, -n.z, n.y);
+          }
           const float scale = static_cast<float>(s.scale);
           if (scale != 1.0f) {
             for (glm::vec3& p : m.positions) p *= scale;

@@ -561,9 +561,10 @@ MeshSpec Parser::parseMesh(const Node& node) const {
   const bool has_file = node->contains("file");
   if (has_primitive && has_file) fail(node.pointer, "give 'primitive' or 'file', not both");
   if (has_file) {
-    const Fields fields(*this, node, {"file", "scale"});
+    const Fields fields(*this, node, {"file", "scale", "up"});
     FileMesh mesh = parseMeshFile(fields.require("file"));
     if (const auto n = fields.get("scale")) mesh.scale = positive(*n);
+    if (const auto n = fields.get("up")) mesh.y_up = choice(*n, {"z", "y"}) == 1;
     return mesh;
   }
   if (!has_primitive) {

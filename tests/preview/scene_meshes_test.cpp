@@ -34,6 +34,20 @@ TEST(BuildMesh, RegressionAScaleBeyondTheRenderersRangeRenderedABlankFrame) {
   EXPECT_TRUE(buildMesh(scene::FileMesh{kTetrahedron, 1e17}).ok());
 }
 
+// A y-up file turned so that its up is z: the tetrahedron's vertices (x, y, z) become (x, −z, y).
+TEST(BuildMesh, AYUpFileIsTurnedSoThatItsUpIsZ) {
+  const auto plain = buildMesh(scene::FileMesh{kTetrahedron, 1.0});
+  scene::FileMesh y_up{kTetrahedron, 1.0};
+  y_up.y_up = true;
+  const auto turned = buildMesh(y_up);
+  ASSERT_TRUE(plain.ok() && turned.ok());
+  ASSERT_EQ(plain->positions.size(), turned->positions.size());
+  for (std::size_t i = 0; i < plain->positions.size(); ++i) {
+    const glm::vec3& p = plain->positions[i];
+    EXPECT_EQ(turned->positions[i], glm::vec3(p.x, -p.z, p.y)) << i;
+  }
+}
+
 // A link that rotates about its end: its mesh moved along it in the body frame. Bodies with the
 // same mesh but other offsets get meshes of their own; the same offset shares one.
 TEST(BuildBodyMeshes, TheMeshOffsetPlacesTheMeshInTheBodyFrame) {

@@ -265,6 +265,23 @@ TEST(ParseScene, AMeshOffsetIsAPoseInAnyForm) {
   EXPECT_EQ(loaded.scene.bodies[2].mesh_offset.coefficients(), DualQuaterniond().coefficients());
 }
 
+TEST(ParseScene, AMeshFileSaysWhichAxisIsUp) {
+  const LoadedScene loaded = parsed(R"({"bodies": [
+      {"name": "a", "mesh": {"file": "../data/triangle.obj", "up": "y"}},
+      {"name": "b", "mesh": {"file": "../data/triangle.obj", "up": "z"}},
+      {"name": "c", "mesh": "../data/triangle.obj"}]})");
+  EXPECT_TRUE(std::get<FileMesh>(loaded.scene.bodies[0].mesh).y_up);
+  EXPECT_FALSE(std::get<FileMesh>(loaded.scene.bodies[1].mesh).y_up);
+  EXPECT_FALSE(std::get<FileMesh>(loaded.scene.bodies[2].mesh).y_up);
+  const auto x_up = parseScene(
+      R"({"bodies": [{"name": "a", "mesh": {"file": "../data/triangle.obj", "up": "x"}}]})",
+      "t.json", kGoodDir);
+  ASSERT_FALSE(x_up.ok());
+  EXPECT_EQ(x_up.error().message,
+            "t.json: /bodies/0/mesh/up: expected one of \"z\" or \"y\", got \"x\" — did you mean "
+            "\"z\"?");
+}
+
 TEST(ParseScene, MotionDefaults) {
   const Scene helix = parsed(withMotion(R"({"type": "helix"})")).scene;
   EXPECT_EQ(std::get<HelixSpec>(helix.bodies[0].motion).alpha, 2);

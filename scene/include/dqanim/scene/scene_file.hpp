@@ -113,6 +113,9 @@ struct PlaneMesh {
 struct FileMesh {
   std::filesystem::path path;
   double scale = 1;  ///< uniform scale applied to the file's coordinates, > 0
+  /// The file's up axis: true for y-up files (glTF's convention, and of many exporters), which
+  /// are turned +90° about x so that their up is dqanim's z; false: z-up, used as they are.
+  bool y_up = false;
 };
 using MeshSpec = std::variant<CubeMesh, BoxMesh, SphereMesh, CylinderMesh, ConeMesh, ArrowMesh,
                               PlaneMesh, FileMesh>;
