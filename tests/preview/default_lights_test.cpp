@@ -4,10 +4,7 @@
 
 #include <string>
 
-#include "dqanim/preview/scene_gl.hpp"
-#include "dqanim/preview/scene_view.hpp"
-#include "dqanim/scene/scene_motion.hpp"
-#include "dqanim/scene/scene_parser.hpp"
+#include "preview/scene_render_support.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -21,20 +18,11 @@ std::string cubeScene(const std::string& position, const std::string& lights) {
          R"("bodies": [{"name": "cube", "mesh": {"primitive": "cube"}, "color": [0.8, 0.8, 0.8]}]})";
 }
 
-/// The scene's single frame.
+/// The scene's first frame.
 std::optional<image::Image> render(const std::string& text) {
-  auto loaded = scene::parseScene(text, "t.json", ".");
-  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
-  if (!loaded) return std::nullopt;
-  const scene::Scene& s = loaded->scene;
-  auto motion = scene::SceneMotion::build(s);
-  EXPECT_TRUE(motion.ok());
-  auto gl = createSceneGl(s);
-  if (!gl) return std::nullopt;
-  const SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds, 200.0 / 150.0);
-  auto image = gl->renderer.render(view.frameAt(0.0));
-  EXPECT_TRUE(image.ok());
-  return image ? std::optional<image::Image>(std::move(*image)) : std::nullopt;
+  auto frames = renderFrames(parseSceneText(text), {0.0});
+  if (!frames || frames->empty()) return std::nullopt;
+  return std::move(frames->front());
 }
 
 int luminance(const image::Image& image, std::size_t pixel) {

@@ -10,10 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "dqanim/preview/scene_gl.hpp"
-#include "dqanim/preview/scene_view.hpp"
-#include "dqanim/scene/scene_motion.hpp"
-#include "dqanim/scene/scene_parser.hpp"
+#include "preview/scene_render_support.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -43,29 +40,18 @@ bool expectFramed(scene::Scene s, const std::string& what) {
   s.output.width = kWidth;
   s.output.height = kHeight;
   s.output.samples = 1;
-  auto motion = scene::SceneMotion::build(s);
-  EXPECT_TRUE(motion.ok()) << what;
-  if (!motion) return true;
-  auto gl = createSceneGl(s);
-  if (!gl) return false;
-  const SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds,
-                       static_cast<double>(kWidth) / kHeight);
   const glm::vec3 background(s.output.background.x(), s.output.background.y(),
                              s.output.background.z());
   const int last = s.output.frames - 1;
-  for (const int i : {0, last / 4, last / 2, 3 * last / 4, last}) {
-    auto image = gl->renderer.render(view.frameAt(scene::frameTime(s, i)));
-    EXPECT_TRUE(image.ok()) << what;
-    if (!image) continue;
-    EXPECT_EQ(drawnBorderPixels(*image, background), 0) << what << ", frame " << i;
+  const std::vector<int> indices = {0, last / 4, last / 2, 3 * last / 4, last};
+  std::vector<double> times;
+  for (const int i : indices) times.push_back(scene::frameTime(s, i));
+  const auto frames = renderFrames(s, times);
+  if (!frames) return false;
+  for (std::size_t k = 0; k < frames->size(); ++k) {
+    EXPECT_EQ(drawnBorderPixels((*frames)[k], background), 0) << what << ", frame " << indices[k];
   }
   return true;
-}
-
-scene::Scene parsed(const std::string& text) {
-  auto loaded = scene::parseScene(text, "t.json", ".");
-  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
-  return loaded.ok() ? loaded->scene : scene::Scene{};
 }
 
 // A keyframed body far from the world origin: the world axes (at the origin) and the screw axes
@@ -80,13 +66,14 @@ constexpr const char* kFarFromTheOrigin = R"({
       {"time": 2, "translation": [12, 13, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 60}}]}}]})";
 
 TEST(Framing, OverlaysFarFromTheMotionStayInThePicture) {
-  if (!expectFramed(parsed(kFarFromTheOrigin), "far from the origin")) GTEST_SKIP() << "no GL";
+  if (!expectFramed(parseSceneText(kFarFromTheOrigin), "far from the origin"))
+    GTEST_SKIP() << "no GL";
 }
 
 // An orthographic camera without ortho_height is fitted: a motion 40 units wide was cut by the
 // default height of 10.
 TEST(Framing, AnOrthographicViewWithoutItsHeightIsFitted) {
-  const scene::Scene s = parsed(R"({
+  const scene::Scene s = parseSceneText(R"({
     "output": {"frames": 5}, "camera": {"projection": "orthographic"},
     "bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "trail": true,
       "motion": {"type": "keyframes", "keys": [{"time": 0, "translation": [-20, 0, 0]},

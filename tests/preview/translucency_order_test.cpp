@@ -8,10 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "dqanim/preview/scene_gl.hpp"
-#include "dqanim/preview/scene_view.hpp"
-#include "dqanim/scene/scene_motion.hpp"
-#include "dqanim/scene/scene_parser.hpp"
+#include "preview/scene_render_support.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -40,23 +37,10 @@ std::string scene(const std::vector<int>& order) {
 
 /// The frames of the scene at its five frame times.
 std::optional<std::vector<image::Image>> render(const std::string& text) {
-  auto loaded = scene::parseScene(text, "t.json", ".");
-  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
-  if (!loaded) return std::nullopt;
-  const scene::Scene& s = loaded->scene;
-  auto motion = scene::SceneMotion::build(s);
-  EXPECT_TRUE(motion.ok());
-  auto gl = createSceneGl(s);
-  if (!gl) return std::nullopt;
-  const SceneView view(s, *motion, gl->meshes.handles, gl->meshes.bounds, 160.0 / 120.0);
-  std::vector<image::Image> frames;
-  for (int i = 0; i < s.output.frames; ++i) {
-    auto image = gl->renderer.render(view.frameAt(scene::frameTime(s, i)));
-    EXPECT_TRUE(image.ok());
-    if (!image) return std::nullopt;
-    frames.push_back(std::move(*image));
-  }
-  return frames;
+  const scene::Scene s = parseSceneText(text);
+  std::vector<double> times;
+  for (int i = 0; i < s.output.frames; ++i) times.push_back(scene::frameTime(s, i));
+  return renderFrames(s, times);
 }
 
 TEST(TranslucencyOrder, BodiesInAnotherOrderDrawTheSamePicture) {
