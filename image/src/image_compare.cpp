@@ -200,6 +200,66 @@ bool isAntialiased(const Image& image, int x, int y, const Image& other) {
   return antialiased(toRgba(image), x, y, toRgba(other));
 }
 
+namespace {
+
+/// Mean delta, percentage over the threshold and PSNR from the sums of the pixel loop.
+void finishMeasures(std::uint64_t delta_sum, std::uint64_t squared_error_sum, int psnr_channels,
+                    ImageMeasures& m) {
+  if (m.pixel_count > 0) {
+    const double n = static_cast<double>(m.pixel_count);
+    m.mean_delta = static_cast<double>(delta_sum) / n;
+    m.percent_over_threshold = 100.0 * static_cast<double>(m.pixels_over_threshold) / n;
+    // PSNR = 10 log10(255² / MSE), MSE over all compared channel values.
+    const double mse = static_cast<double>(squared_error_sum) / (n * psnr_channels);
+    m.psnr = mse == 0.0 ? std::numeric_limits<double>::infinity()
+                        : 10.0 * std::log10(255.0 * 255.0 / mse);
+  } else {
+    m.psnr = std::numeric_limits<double>::infinity();
+  }
+}
+
+/// The verdict into result.failures: one sentence per exceeded bound.
+void appendVerdict(const CompareOptions& options, int threshold, ImageComparison& result) {
+  const ImageMeasures& m = result.measures;
+  const std::string where = m.max_delta_x >= 0 ? " (first at x=" + std::to_string(m.max_delta_x) +
+                                                     ", y=" + std::to_string(m.max_delta_y) + ")"
+                                               : "";
+  if (options.exact()) {
+    if (m.max_delta > 0) {
+      result.failures.push_back(
+          "the images differ (exact comparison, no tolerance given): max delta " +
+          std::to_string(m.max_delta) + where + ", " +
+          countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
+          formatPercent(m.percent_over_threshold) +
+          (m.pixels_over_threshold == 1 ? ") differs" : ") differ"));
+    }
+    return;
+  }
+  if (options.max_delta && m.max_delta > *options.max_delta) {
+    result.failures.push_back("max delta " + std::to_string(m.max_delta) + where +
+                              " exceeds max-delta " + std::to_string(*options.max_delta));
+  }
+  if (options.mean_delta && m.mean_delta > *options.mean_delta) {
+    result.failures.push_back("mean delta " + formatNumber(m.mean_delta) + " exceeds mean-delta " +
+                              formatNumber(*options.mean_delta));
+  }
+  if (options.max_pixels || options.threshold) {
+    const PixelCountBound bound = options.max_pixels.value_or(PixelCountBound{});
+    const bool exceeded = bound.percent
+                              ? m.percent_over_threshold > bound.value
+                              : static_cast<double>(m.pixels_over_threshold) > bound.value;
+    if (exceeded) {
+      result.failures.push_back(
+          countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
+          formatPercent(m.percent_over_threshold) +
+          (m.pixels_over_threshold == 1 ? ") has" : ") have") + " delta > threshold " +
+          std::to_string(threshold) + ", more than max-pixels " + bound.toString());
+    }
+  }
+}
+
+}  // namespace
+
 ImageComparison compareImages(const Image& expected, const Image& actual,
                               const CompareOptions& options, DiffImageRequest diff) {
   assertConsistent(expected, "dqanim::image::compareImages(): the expected image is inconsistent");
@@ -278,54 +338,8 @@ ImageComparison compareImages(const Image& expected, const Image& actual,
     }
   }
 
-  if (m.pixel_count > 0) {
-    const double n = static_cast<double>(m.pixel_count);
-    m.mean_delta = static_cast<double>(delta_sum) / n;
-    m.percent_over_threshold = 100.0 * static_cast<double>(m.pixels_over_threshold) / n;
-    // PSNR = 10 log10(255² / MSE), MSE over all compared channel values.
-    const double mse = static_cast<double>(squared_error_sum) / (n * psnr_channels);
-    m.psnr = mse == 0.0 ? std::numeric_limits<double>::infinity()
-                        : 10.0 * std::log10(255.0 * 255.0 / mse);
-  } else {
-    m.psnr = std::numeric_limits<double>::infinity();
-  }
-
-  // The verdict: one sentence per exceeded bound.
-  const std::string where = m.max_delta_x >= 0 ? " (first at x=" + std::to_string(m.max_delta_x) +
-                                                     ", y=" + std::to_string(m.max_delta_y) + ")"
-                                               : "";
-  if (options.exact()) {
-    if (m.max_delta > 0) {
-      result.failures.push_back(
-          "the images differ (exact comparison, no tolerance given): max delta " +
-          std::to_string(m.max_delta) + where + ", " +
-          countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
-          formatPercent(m.percent_over_threshold) +
-          (m.pixels_over_threshold == 1 ? ") differs" : ") differ"));
-    }
-    return result;
-  }
-  if (options.max_delta && m.max_delta > *options.max_delta) {
-    result.failures.push_back("max delta " + std::to_string(m.max_delta) + where +
-                              " exceeds max-delta " + std::to_string(*options.max_delta));
-  }
-  if (options.mean_delta && m.mean_delta > *options.mean_delta) {
-    result.failures.push_back("mean delta " + formatNumber(m.mean_delta) + " exceeds mean-delta " +
-                              formatNumber(*options.mean_delta));
-  }
-  if (options.max_pixels || options.threshold) {
-    const PixelCountBound bound = options.max_pixels.value_or(PixelCountBound{});
-    const bool exceeded = bound.percent
-                              ? m.percent_over_threshold > bound.value
-                              : static_cast<double>(m.pixels_over_threshold) > bound.value;
-    if (exceeded) {
-      result.failures.push_back(
-          countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
-          formatPercent(m.percent_over_threshold) +
-          (m.pixels_over_threshold == 1 ? ") has" : ") have") + " delta > threshold " +
-          std::to_string(threshold) + ", more than max-pixels " + bound.toString());
-    }
-  }
+  finishMeasures(delta_sum, squared_error_sum, psnr_channels, m);
+  appendVerdict(options, threshold, result);
   return result;
 }
 

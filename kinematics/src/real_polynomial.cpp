@@ -184,22 +184,22 @@ void refineQuadraticFactors(const RealPolynomiald& p, std::vector<QuadraticFacto
   }
 }
 
-Result<NormPolynomialFactors<double>> normPolynomialQuadraticFactors(
-    const RealPolynomiald& polynomial, const RootTolerances<double>& tolerances) {
-  using Complex = std::complex<T>;
+namespace {
+
+using Complex = std::complex<T>;
+
+/// max(1, |z|): the scale root tolerances are relative to.
+T rootScale(const Complex& z) { return std::max(T(1), std::abs(z)); }
+
+/// The roots of a real polynomial paired with their conjugates: largest |Im| first, each with the
+/// unpaired root nearest to its conjugate; each pair averaged into its upper half-plane
+/// representative z = (z_a + z̄_b)/2.
+std::vector<Complex> conjugatePairs(std::vector<Complex> roots) {
   using std::abs;
-  using std::max;
-  const RealPolynomial<T> p = polynomial.trimmed();
-  DQANIM_ASSERT(p.degree() >= 2 && p.degree() % 2 == 0,
-                "dqanim::normPolynomialQuadraticFactors(): the degree is not even and positive");
-  Result<std::vector<Complex>> found = polynomialRoots(p);
-  if (!found) return found.error();
-  std::vector<Complex> roots = std::move(found).value();
-  // Pairing: largest |Im| first, each with the unpaired root nearest to its conjugate.
   std::sort(roots.begin(), roots.end(),
             [](const Complex& a, const Complex& b) { return abs(a.imag()) > abs(b.imag()); });
   std::vector<bool> used(roots.size(), false);
-  std::vector<Complex> pairs;  // upper half-plane representatives
+  std::vector<Complex> pairs;
   for (std::size_t i = 0; i < roots.size(); ++i) {
     if (used[i]) continue;
     used[i] = true;
@@ -219,88 +219,145 @@ Result<NormPolynomialFactors<double>> normPolynomialQuadraticFactors(
     if (z.imag() < T(0)) z = std::conj(z);
     pairs.push_back(z);
   }
-  auto scale = [](const Complex& a) { return max(T(1), abs(a)); };
+  return pairs;
+}
+
+/// Single-linkage groups of `members` (indices into `z`) whose roots lie within `tolerance`
+/// (relative) of one another.
+std::vector<std::vector<std::size_t>> linkClusters(const std::vector<std::size_t>& members,
+                                                   const std::vector<Complex>& z, T tolerance) {
+  std::vector<std::vector<std::size_t>> groups;
+  std::vector<bool> taken(members.size(), false);
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    if (taken[i]) continue;
+    taken[i] = true;
+    std::vector<std::size_t> group{members[i]};
+    for (std::size_t g = 0; g < group.size(); ++g) {
+      for (std::size_t j = 0; j < members.size(); ++j) {
+        if (taken[j]) continue;
+        const Complex& za = z[group[g]];
+        const Complex& zb = z[members[j]];
+        if (std::abs(za - zb) <= tolerance * std::max(rootScale(za), rootScale(zb))) {
+          taken[j] = true;
+          group.push_back(members[j]);
+        }
+      }
+    }
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
+/// The mean of a group of roots of p, polished by Newton on p^{(k−1)} (where a k-fold root is
+/// simple).
+Complex polishedMean(const RealPolynomial<T>& p, const std::vector<Complex>& z,
+                     const std::vector<std::size_t>& group) {
+  Complex mean(0);
+  for (std::size_t i : group) mean += z[i];
+  mean /= T(group.size());
+  RealPolynomial<T> q = p;
+  for (std::size_t i = 1; i < group.size(); ++i) q = q.derivative();
+  const RealPolynomial<T> dq = q.derivative();
+  T residual = std::abs(q(mean));
+  for (int step = 0; step < 6 && residual > T(0); ++step) {
+    const Complex d = dq(mean);
+    if (d == Complex(0)) break;
+    const Complex next = mean - q(mean) / d;
+    const T next_residual = std::abs(q(next));
+    if (!(next_residual < residual)) break;
+    mean = next;
+    residual = next_residual;
+  }
+  return mean;
+}
+
+/// Σ |c_i| |z|^i: the size |p(z)| is judged against.
+T evaluationScale(const RealPolynomial<T>& p, const Complex& z) {
+  T sum(0), power(1);
+  for (T c : p.coefficients()) {
+    sum += std::abs(c) * power;
+    power *= std::abs(z);
+  }
+  return sum;
+}
+
+/// The complex pairs merged into factors with multiplicities: single linkage at the wide
+/// tolerance; a wide cluster of k pairs is accepted as one k-fold factor only if its polished mean
+/// is verified to be a root (|p(z)| ≤ tolerances.verify · Σ|c_i||z|^i); otherwise it is split
+/// again at the narrow tolerance (unverified).
+std::vector<std::pair<Complex, int>> mergeClusters(const RealPolynomial<T>& p,
+                                                   const std::vector<Complex>& pairs,
+                                                   const RootTolerances<T>& tolerances) {
+  std::vector<std::size_t> everything(pairs.size());
+  for (std::size_t i = 0; i < everything.size(); ++i) everything[i] = i;
+  std::vector<std::pair<Complex, int>> merged;  // root, multiplicity
+  for (const auto& wide : linkClusters(everything, pairs, tolerances.cluster_wide)) {
+    if (wide.size() > 1) {
+      const Complex z = polishedMean(p, pairs, wide);
+      if (std::abs(p(z)) <= tolerances.verify * evaluationScale(p, z)) {
+        merged.emplace_back(z, static_cast<int>(wide.size()));
+        continue;
+      }
+    }
+    for (const auto& narrow : linkClusters(wide, pairs, tolerances.cluster)) {
+      merged.emplace_back(narrow.size() > 1 ? polishedMean(p, pairs, narrow) : pairs[narrow[0]],
+                          static_cast<int>(narrow.size()));
+    }
+  }
+  return merged;
+}
+
+/// Sorts the quadratic factors by Re z, then Im z, and sets the separation measures. Real parts
+/// equal to ~9 digits (relative to the largest root) count as equal, so that rounding does not
+/// decide the order of factors with equal real parts; the rounded key keeps the comparison a
+/// strict weak ordering.
+void sortAndMeasure(NormPolynomialFactors<T>& result) {
+  T largest(1);
+  for (const QuadraticFactor<T>& f : result.quadratics) {
+    largest = std::max(largest, std::abs(f.root));
+  }
+  const T grid = T(1e-9) * largest;
+  std::sort(result.quadratics.begin(), result.quadratics.end(),
+            [grid](const QuadraticFactor<T>& a, const QuadraticFactor<T>& b) {
+              const long long ka = std::llround(a.root.real() / grid);
+              const long long kb = std::llround(b.root.real() / grid);
+              if (ka != kb) return ka < kb;
+              return a.root.imag() < b.root.imag();
+            });
+  for (std::size_t i = 0; i < result.quadratics.size(); ++i) {
+    const Complex& zi = result.quadratics[i].root;
+    result.distance_to_real_axis =
+        std::min(result.distance_to_real_axis, zi.imag() / rootScale(zi));
+    for (std::size_t j = i + 1; j < result.quadratics.size(); ++j) {
+      const Complex& zj = result.quadratics[j].root;
+      result.separation =
+          std::min(result.separation, std::abs(zi - zj) / std::max(rootScale(zi), rootScale(zj)));
+    }
+  }
+}
+
+}  // namespace
+
+Result<NormPolynomialFactors<double>> normPolynomialQuadraticFactors(
+    const RealPolynomiald& polynomial, const RootTolerances<double>& tolerances) {
+  const RealPolynomial<T> p = polynomial.trimmed();
+  DQANIM_ASSERT(p.degree() >= 2 && p.degree() % 2 == 0,
+                "dqanim::normPolynomialQuadraticFactors(): the degree is not even and positive");
+  Result<std::vector<Complex>> found = polynomialRoots(p);
+  if (!found) return found.error();
+  const std::vector<Complex> pairs = conjugatePairs(std::move(found).value());
   NormPolynomialFactors<T> result;
   // Real roots.
   std::vector<Complex> complex_pairs;
   for (const Complex& z : pairs) {
-    if (z.imag() <= tolerances.real * scale(z)) {
+    if (z.imag() <= tolerances.real * rootScale(z)) {
       result.real_roots.push_back(z.real());
     } else {
       complex_pairs.push_back(z);
     }
   }
   std::sort(result.real_roots.begin(), result.real_roots.end());
-  // Clusters: single linkage at the wide tolerance; a wide cluster of k pairs is accepted as one
-  // k-fold factor only if its polished mean is verified to be a root (|p(z)| ≤ tolerances.verify
-  // times Σ|c_i||z|^i); otherwise it is split again at the narrow tolerance (unverified).
-  const auto link = [&](const std::vector<std::size_t>& members, T tolerance) {
-    std::vector<std::vector<std::size_t>> groups;
-    std::vector<bool> taken(members.size(), false);
-    for (std::size_t i = 0; i < members.size(); ++i) {
-      if (taken[i]) continue;
-      taken[i] = true;
-      std::vector<std::size_t> group{members[i]};
-      for (std::size_t g = 0; g < group.size(); ++g) {
-        for (std::size_t j = 0; j < members.size(); ++j) {
-          if (taken[j]) continue;
-          const Complex& za = complex_pairs[group[g]];
-          const Complex& zb = complex_pairs[members[j]];
-          if (abs(za - zb) <= tolerance * max(scale(za), scale(zb))) {
-            taken[j] = true;
-            group.push_back(members[j]);
-          }
-        }
-      }
-      groups.push_back(std::move(group));
-    }
-    return groups;
-  };
-  // The mean of a group, polished by Newton on p^{(k−1)} (where a k-fold root is simple).
-  const auto polishedMean = [&](const std::vector<std::size_t>& group) {
-    Complex z(0);
-    for (std::size_t i : group) z += complex_pairs[i];
-    z /= T(group.size());
-    RealPolynomial<T> q = p;
-    for (std::size_t i = 1; i < group.size(); ++i) q = q.derivative();
-    const RealPolynomial<T> dq = q.derivative();
-    T residual = abs(q(z));
-    for (int step = 0; step < 6 && residual > T(0); ++step) {
-      const Complex d = dq(z);
-      if (d == Complex(0)) break;
-      const Complex next = z - q(z) / d;
-      const T next_residual = abs(q(next));
-      if (!(next_residual < residual)) break;
-      z = next;
-      residual = next_residual;
-    }
-    return z;
-  };
-  const auto evaluationScale = [&](const Complex& z) {
-    T sum(0), power(1);
-    for (T c : p.coefficients()) {
-      sum += abs(c) * power;
-      power *= abs(z);
-    }
-    return sum;
-  };
-  std::vector<std::size_t> everything(complex_pairs.size());
-  for (std::size_t i = 0; i < everything.size(); ++i) everything[i] = i;
-  std::vector<std::pair<Complex, int>> merged;  // root, multiplicity
-  for (const auto& wide : link(everything, tolerances.cluster_wide)) {
-    if (wide.size() > 1) {
-      const Complex z = polishedMean(wide);
-      if (abs(p(z)) <= tolerances.verify * evaluationScale(z)) {
-        merged.emplace_back(z, static_cast<int>(wide.size()));
-        continue;
-      }
-    }
-    for (const auto& narrow : link(wide, tolerances.cluster)) {
-      merged.emplace_back(narrow.size() > 1 ? polishedMean(narrow) : complex_pairs[narrow[0]],
-                          static_cast<int>(narrow.size()));
-    }
-  }
-  for (const auto& [z, k] : merged) {
+  for (const auto& [z, k] : mergeClusters(p, complex_pairs, tolerances)) {
     if (k > 1) result.has_repeated = true;
     QuadraticFactor<T> f;
     f.root = z;
@@ -313,27 +370,7 @@ Result<NormPolynomialFactors<double>> normPolynomialQuadraticFactors(
       2 * result.quadratics.size() == static_cast<std::size_t>(p.degree())) {
     refineQuadraticFactors(p, result.quadratics);
   }
-  // Sorted by Re z, then Im z; real parts equal to ~9 digits (relative to the largest root) count
-  // as equal, so that rounding does not decide the order of factors with equal real parts. The
-  // rounded key keeps the comparison a strict weak ordering.
-  T largest(1);
-  for (const QuadraticFactor<T>& f : result.quadratics) largest = max(largest, abs(f.root));
-  const T grid = T(1e-9) * largest;
-  std::sort(result.quadratics.begin(), result.quadratics.end(),
-            [grid](const QuadraticFactor<T>& a, const QuadraticFactor<T>& b) {
-              const long long ka = std::llround(a.root.real() / grid);
-              const long long kb = std::llround(b.root.real() / grid);
-              if (ka != kb) return ka < kb;
-              return a.root.imag() < b.root.imag();
-            });
-  for (std::size_t i = 0; i < result.quadratics.size(); ++i) {
-    const Complex& zi = result.quadratics[i].root;
-    result.distance_to_real_axis = std::min(result.distance_to_real_axis, zi.imag() / scale(zi));
-    for (std::size_t j = i + 1; j < result.quadratics.size(); ++j) {
-      const Complex& zj = result.quadratics[j].root;
-      result.separation = std::min(result.separation, abs(zi - zj) / max(scale(zi), scale(zj)));
-    }
-  }
+  sortAndMeasure(result);
   return result;
 }
 
