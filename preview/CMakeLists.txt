@@ -4,6 +4,7 @@
 add_library(dqanim_preview STATIC
   src/frame_budget.cpp
   src/frame_set.cpp
+  src/ground_shadow.cpp
   src/render_job.cpp
   src/render_manifest.cpp
   src/scene_gl.cpp

@@ -11,6 +11,7 @@
 #include "dqanim/common/assert.hpp"
 #include "dqanim/kinematics/motions.hpp"
 #include "dqanim/preview/pose_conversion.hpp"
+#include "ground_shadow.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -67,6 +68,12 @@ void applyMaterial(const scene::BodySpec& body, renderer::MeshInstance& m) {
 /// The length of a body's frame arrows: the largest side of its mesh's bounds.
 float bodyAxisLength(const renderer::Bounds& b) {
   return std::max({b.max.x - b.min.x, b.max.y - b.min.y, b.max.z - b.min.z});
+}
+
+/// The height of the ground plane (the grid's and the shadows'): z = 0, or the lowest point of
+/// the motion when it reaches below.
+float groundLevel(const renderer::Bounds& motion_bounds) {
+  return std::min(0.0f, motion_bounds.min.z);
 }
 
 }  // namespace
@@ -236,6 +243,14 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
       }
     }
   }
+  if (scene.ground_shadow) {
+    // The contact shadows: the bodies' points straight down on the ground plane.
+    const float ground_z = groundLevel(bounds_);
+    const std::size_t body_points = reached.size();
+    for (std::size_t k = 0; k < body_points; ++k) {
+      reached.push_back({reached[k].x, reached[k].y, ground_z});
+    }
+  }
   for (const Trail& trail : trails_)
     reached.insert(reached.end(), trail.points.begin(), trail.points.end());
   const std::vector<glm::vec3> overlays = overlayPoints(bound_times);
@@ -253,8 +268,7 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   grid_.spacing = niceStep(reach / 5.0f);
   const glm::vec3 centre = bounds_.centre();
   grid_.origin = {grid_.spacing * std::round(centre.x / grid_.spacing),
-                  grid_.spacing * std::round(centre.y / grid_.spacing),
-                  std::min(0.0f, bounds_.min.z)};
+                  grid_.spacing * std::round(centre.y / grid_.spacing), groundLevel(bounds_)};
   grid_.half_count = static_cast<int>(std::ceil(reach / grid_.spacing)) + 1;
 }
 
@@ -329,6 +343,10 @@ void SceneView::addBody(renderer::Frame& frame, std::size_t i, const DualQuatern
   m.opacity = opacity;
   applyMaterial(body, m);
   if (opacity > 0.0f) frame.meshes.push_back(m);
+  if (scene_.ground_shadow && opacity > 0.0f) {
+    frame.meshes.push_back(
+        groundShadow(m, grid_.origin.z, 2e-3f * extent_, colour(scene_.output.background)));
+  }
   if (body.axes) {
     renderer::AxisTriad triad;
     triad.world_from_frame = m.world_from_body;

@@ -114,16 +114,20 @@ void BandDrawer::resolve() const {
 }
 
 Result<MeshProgram*> BandDrawer::programFor(const DrawItem& item, const BandPlan& band) {
-  auto program = programs_.get(g_, plan_.lights.count, item.shininess < shaders::kMinFastShininess);
+  auto program =
+      item.lit ? programs_.get(g_, plan_.lights.count, item.shininess < shaders::kMinFastShininess)
+               : programs_.getUnlit(g_);
   if (!program) return program.error();
   MeshProgram& p = **program;
   g_.UseProgram(p.id);
   if (!p.frame_uniforms_set) {
     const CameraPlan& camera = plan_.camera;
+    // Unlit: no lights and an ambient of one give the item's colour as it is.
+    const glm::vec3 ambient = item.lit ? plan_.ambient : glm::vec3(1.0f);
     g_.UniformMatrix4fv(p.u.clip_from_world, 1, GL_FALSE, glm::value_ptr(band.clip_from_world));
     g_.Uniform3fv(p.u.light_direction, shaders::kMaxLights, plan_.lights.direction.data());
     g_.Uniform3fv(p.u.light_colour, shaders::kMaxLights, plan_.lights.colour.data());
-    g_.Uniform3fv(p.u.ambient, 1, glm::value_ptr(plan_.ambient));
+    g_.Uniform3fv(p.u.ambient, 1, glm::value_ptr(ambient));
     g_.Uniform3fv(p.u.eye, 1, glm::value_ptr(camera.eye));
     g_.Uniform3fv(p.u.view_direction, 1, glm::value_ptr(camera.forward));
     g_.Uniform1i(p.u.orthographic, camera.orthographic ? 1 : 0);

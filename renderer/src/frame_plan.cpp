@@ -374,6 +374,7 @@ Result<std::vector<DrawItem>> drawItems(const Frame& frame, const PlanMeshes& me
     item.outline_colour = instance.outline_colour;
     item.specular = instance.specular;
     item.shininess = instance.shininess;
+    item.lit = instance.lit;
     items.push_back(item);
   }
   for (const Arrow& a : frame.arrows) {

@@ -116,6 +116,7 @@ struct DrawItem {
   std::optional<glm::vec3> outline_colour;  ///< empty: the frame's
   float specular = 0.25f;
   float shininess = 48.0f;
+  bool lit = true;     ///< false: the unlit program (MeshInstance::lit)
   float depth = 0.0f;  ///< view depth of the bounds' centre, for sorting translucent items
   RowRange rows;       ///< framebuffer rows its bounds can cover (every row with one band)
 };

@@ -142,6 +142,15 @@ void releaseFramebuffers(const GladGLContext& g, Framebuffers& fbs) {
 Result<MeshProgram*> MeshPrograms::get(const GladGLContext& g, int light_count,
                                        bool exact_specular) {
   MeshProgram& p = variants_[static_cast<std::size_t>(2 * light_count + (exact_specular ? 1 : 0))];
+  return build(g, p, light_count, exact_specular);
+}
+
+Result<MeshProgram*> MeshPrograms::getUnlit(const GladGLContext& g) {
+  return build(g, unlit_, 0, false);
+}
+
+Result<MeshProgram*> MeshPrograms::build(const GladGLContext& g, MeshProgram& p, int light_count,
+                                         bool exact_specular) {
   if (p.id != 0) return &p;
   const std::string fragment = shaders::meshFragmentSource(light_count, exact_specular);
   auto built = shaders::buildProgram(g, "mesh", shaders::kMeshVertex, fragment.c_str());
@@ -158,6 +167,7 @@ Result<MeshProgram*> MeshPrograms::get(const GladGLContext& g, int light_count,
 
 void MeshPrograms::forgetFrameUniforms() {
   for (MeshProgram& p : variants_) p.frame_uniforms_set = false;
+  unlit_.frame_uniforms_set = false;
 }
 
 void MeshPrograms::release(const GladGLContext& g) {
@@ -165,6 +175,8 @@ void MeshPrograms::release(const GladGLContext& g) {
     g.DeleteProgram(p.id);
     p = {};
   }
+  g.DeleteProgram(unlit_.id);
+  unlit_ = {};
 }
 
 Result<void> createLinePipeline(const GladGLContext& g, LinePipeline& out,

@@ -83,12 +83,19 @@ class MeshPrograms {
   /// The program for `light_count` (0 … kMaxLights) lights with the exact or the fast specular
   /// term. Errors: the shader does not compile or link (the driver's log).
   Result<MeshProgram*> get(const GladGLContext& g, int light_count, bool exact_specular);
+  /// The program for unlit items (MeshInstance::lit false): the variant without lights, kept
+  /// apart because its ambient is 1 (the item's colour as it is) where the frame's is not.
+  Result<MeshProgram*> getUnlit(const GladGLContext& g);
   /// Marks every variant's camera and lights as stale (a new band or frame).
   void forgetFrameUniforms();
   void release(const GladGLContext& g);
 
  private:
+  Result<MeshProgram*> build(const GladGLContext& g, MeshProgram& p, int light_count,
+                             bool exact_specular);
+
   std::array<MeshProgram, 2 * (shaders::kMaxLights + 1)> variants_{};  // index 2·count + exact
+  MeshProgram unlit_;
 };
 
 struct LineUniforms {

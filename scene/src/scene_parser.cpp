@@ -356,9 +356,9 @@ Node Fields::require(std::string_view key) const {
 LoadedScene Parser::parse(const json& root) {
   const Node top{&root, ""};
   if (!root.is_object()) failGot(top, "a JSON object at the top level");
-  const Fields fields(
-      *this, top,
-      {"output", "time", "camera", "lights", "ambient", "ground", "world_axes", "bodies"});
+  const Fields fields(*this, top,
+                      {"output", "time", "camera", "lights", "ambient", "ground", "ground_shadow",
+                       "world_axes", "bodies"});
   Scene scene;
   if (const auto n = fields.get("output")) scene.output = parseOutput(*n);
   if (const auto n = fields.get("time")) scene.time = parseTime(*n);
@@ -369,6 +369,7 @@ LoadedScene Parser::parse(const json& root) {
   }
   if (const auto n = fields.get("ambient")) scene.ambient = unitInterval(*n);
   if (const auto n = fields.get("ground")) scene.ground = boolean(*n);
+  if (const auto n = fields.get("ground_shadow")) scene.ground_shadow = boolean(*n);
   if (const auto n = fields.get("world_axes")) scene.world_axes = boolean(*n);
 
   const Node bodies = fields.require("bodies");

@@ -132,6 +132,7 @@ TEST(ParseScene, EveryField) {
   EXPECT_FALSE(scene.default_lights);
   EXPECT_EQ(scene.ambient, 0.15);
   EXPECT_TRUE(scene.ground);
+  EXPECT_TRUE(scene.ground_shadow);
   EXPECT_TRUE(scene.world_axes);
   ASSERT_EQ(scene.bodies.size(), 8u);
 
@@ -220,6 +221,7 @@ TEST(ParseScene, DefaultsWhenFieldsAreLeftOut) {
   EXPECT_TRUE(scene.default_lights);
   EXPECT_EQ(scene.ambient, 0.3);
   EXPECT_FALSE(scene.ground);
+  EXPECT_FALSE(scene.ground_shadow);
   EXPECT_FALSE(scene.world_axes);
   const BodySpec& body = scene.bodies[0];
   EXPECT_EQ(std::get<CubeMesh>(body.mesh).size, 2);
@@ -416,7 +418,9 @@ TEST(ParseScene, ErrorsOutsideTheCorpus) {
   // Keys in pointers are escaped; messages keep them readable.
   EXPECT_EQ(errorOf(R"({"a/b": 1, "bodies": []})"),
             "a.json: /a~1b: unknown key 'a/b' (expected one of: output, time, camera, lights, "
-            "ambient, ground, world_axes, bodies)");
+            "ambient, ground, ground_shadow, world_axes, bodies)");
+  EXPECT_EQ(errorOf(R"({"bodies": [], "ground_shadow": 1})"),
+            "a.json: /ground_shadow: expected true or false, got 1");
   EXPECT_EQ(errorOf(R"({"bodies": [], "ambient": "\n"})"),
             R"(a.json: /ambient: expected a number in [0, 1], got "\n")");
   EXPECT_EQ(errorOf(R"({"bodies": [], "camera": {"projection": "orthographic", "fov_deg": 30}})"),

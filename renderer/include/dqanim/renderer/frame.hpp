@@ -72,6 +72,9 @@ struct MeshInstance {
   std::optional<glm::vec3> outline_colour;
   float specular = 0.25f;   ///< Blinn–Phong specular weight (0 = matte)
   float shininess = 48.0f;  ///< Blinn–Phong exponent
+  /// false: drawn flat in `colour` (times the mesh's colours), without lights or ambient — a
+  /// shadow, a marker. Normals are then not used, but the transform must still be invertible.
+  bool lit = true;
 };
 
 /// A polyline of constant screen width: a trail, a link between joints, grid lines. Occluded by

@@ -209,6 +209,9 @@ struct Scene {
   bool default_lights = true;
   double ambient = 0.3;  ///< in [0, 1]
   bool ground = false;
+  /// Whether each body casts a contact shadow straight down onto the ground plane (the plane of
+  /// the ground grid, drawn or not).
+  bool ground_shadow = false;
   bool world_axes = false;
   std::vector<BodySpec> bodies;
 };
