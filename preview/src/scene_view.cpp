@@ -65,9 +65,11 @@ void applyMaterial(const scene::BodySpec& body, renderer::MeshInstance& m) {
   if (body.outline_color) m.outline_colour = colour(*body.outline_color);
 }
 
-/// The length of a body's frame arrows: the largest side of its mesh's bounds.
-float bodyAxisLength(const renderer::Bounds& b) {
-  return std::max({b.max.x - b.min.x, b.max.y - b.min.y, b.max.z - b.min.z});
+/// How far a mesh reaches from its body's origin along the body's axes: the largest |coordinate|
+/// of its bounds (0 for an empty mesh).
+float meshReach(const renderer::Bounds& b) {
+  if (b.empty()) return 0.0f;
+  return std::max({-b.min.x, -b.min.y, -b.min.z, b.max.x, b.max.y, b.max.z, 0.0f});
 }
 
 /// The height of the ground plane (the grid's and the shadows'): z = 0, or the lowest point of
@@ -180,19 +182,9 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
           ? sampleTimes(scene.time.start, scene.time.end, kBoundsSamples)
           : std::vector<double>{scene.time.start};
   // The points of each body that must stay in view: its mesh's bounding-box corners and, with
-  // `axes`, the tips of its frame's arrows (which reach past the mesh).
+  // `axes`, the tips of its frame's arrows (added by fitAxes(), which sizes them to the scene).
   std::vector<std::vector<glm::vec3>> mesh_corners(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    mesh_corners[i] = cornerPoints(mesh_bounds_[i]);
-    if (scene.bodies[i].axes && !mesh_bounds_[i].empty()) {
-      const float side = bodyAxisLength(mesh_bounds_[i]);
-      for (int k = 0; k < 3; ++k) {
-        glm::vec3 tip(0.0f);
-        tip[k] = side;
-        mesh_corners[i].push_back(tip);
-      }
-    }
-  }
+  for (std::size_t i = 0; i < n; ++i) mesh_corners[i] = cornerPoints(mesh_bounds_[i]);
   for (double t : bound_times) {
     const std::vector<DualQuaterniond> poses = motion.worldPoses(t);
     for (std::size_t i = 0; i < n; ++i) {
@@ -224,12 +216,7 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   const glm::vec3 size = bounds_.max - bounds_.min;
   extent_ = std::max({size.x, size.y, size.z, 1e-6f});
 
-  axis_lengths_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const renderer::Bounds& b = mesh_bounds_[i];
-    const float side = b.empty() ? 0.0f : bodyAxisLength(b);
-    axis_lengths_[i] = side > 0.0f ? side : 0.1f * extent_;
-  }
+  fitAxes(bound_times, mesh_corners);
 
   // Frame the points the motion reaches (tighter than the corners of their bounds).
   std::vector<glm::vec3> reached;
@@ -263,8 +250,9 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   }
 
   // Ground grid under the whole motion, on multiples of a round spacing: in z = 0, or lower when
-  // the motion reaches below it.
-  const float reach = 0.6f * std::max({size.x, size.y, 1e-6f});
+  // the motion reaches below it. Its size takes in the frames' arrows.
+  const glm::vec3 covered = bounds_.max - bounds_.min;
+  const float reach = 0.6f * std::max({covered.x, covered.y, 1e-6f});
   grid_.spacing = niceStep(reach / 5.0f);
   const glm::vec3 centre = bounds_.centre();
   grid_.origin = {grid_.spacing * std::round(centre.x / grid_.spacing),
@@ -272,10 +260,47 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   grid_.half_count = static_cast<int>(std::ceil(reach / grid_.spacing)) + 1;
 }
 
+float SceneView::axisLength(std::size_t i) const {
+  const scene::BodySpec& body = scene_.bodies[i];
+  if (body.axes_length) return static_cast<float>(*body.axes_length);
+  if (scene_.axes_length) return static_cast<float>(*scene_.axes_length);
+  return std::max(kAxesShareOfExtent * extent_, kAxesOverMeshReach * meshReach(mesh_bounds_[i]));
+}
+
+float SceneView::worldAxisLength() const {
+  if (scene_.axes_length) return static_cast<float>(*scene_.axes_length);
+  return niceStep(0.25f * extent_);
+}
+
+void SceneView::fitAxes(const std::vector<double>& times,
+                        std::vector<std::vector<glm::vec3>>& mesh_corners) {
+  const std::size_t n = scene_.bodies.size();
+  axis_lengths_.assign(n, 0.0f);
+  std::vector<std::size_t> with_axes;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!scene_.bodies[i].axes) continue;
+    axis_lengths_[i] = axisLength(i);
+    with_axes.push_back(i);
+    for (int k = 0; k < 3; ++k) {
+      glm::vec3 tip(0.0f);
+      tip[k] = axis_lengths_[i];
+      mesh_corners[i].push_back(tip);
+    }
+  }
+  for (std::size_t k = 0; !with_axes.empty() && k < times.size(); ++k) {
+    const std::vector<DualQuaterniond> poses = motion_.worldPoses(times[k]);
+    for (const std::size_t i : with_axes) {
+      for (std::size_t c = mesh_corners[i].size() - 3; c < mesh_corners[i].size(); ++c) {
+        bounds_.add(toVec3(poses[i].transformPoint(toEigen(mesh_corners[i][c]))));
+      }
+    }
+  }
+}
+
 std::vector<glm::vec3> SceneView::overlayPoints(const std::vector<double>& times) const {
   renderer::Frame f;
   if (scene_.world_axes) {
-    const float length = niceStep(0.25f * extent_);
+    const float length = worldAxisLength();
     f.polylines.push_back({{glm::vec3(0.0f), glm::vec3(length, 0.0f, 0.0f),
                             glm::vec3(0.0f, length, 0.0f), glm::vec3(0.0f, 0.0f, length)}});
   }
@@ -327,7 +352,7 @@ renderer::Frame SceneView::baseFrame() const {
   if (scene_.ground) f.grids.push_back(grid_);
   if (scene_.world_axes) {
     renderer::AxisTriad world;
-    world.length = niceStep(0.25f * extent_);
+    world.length = worldAxisLength();
     f.triads.push_back(world);
   }
   return f;

@@ -191,6 +191,12 @@ class Parser {
     }
     return node->get<double>();
   }
+  /// A length in scene units: positive and within the coordinates a pose may have.
+  double length(const Node& node) const {
+    const double v = positive(node);
+    if (v > kMaxPoseCoordinate) failGot(node, "a positive number ≤ 1e18");
+    return v;
+  }
   double nonNegative(const Node& node) const {
     if (!node->is_number() || !(node->get<double>() >= 0) || !std::isfinite(node->get<double>())) {
       failGot(node, "a number ≥ 0");
@@ -358,7 +364,7 @@ LoadedScene Parser::parse(const json& root) {
   if (!root.is_object()) failGot(top, "a JSON object at the top level");
   const Fields fields(*this, top,
                       {"output", "time", "camera", "lights", "ambient", "ground", "ground_shadow",
-                       "world_axes", "bodies"});
+                       "world_axes", "axes_length", "bodies"});
   Scene scene;
   if (const auto n = fields.get("output")) scene.output = parseOutput(*n);
   if (const auto n = fields.get("time")) scene.time = parseTime(*n);
@@ -371,6 +377,7 @@ LoadedScene Parser::parse(const json& root) {
   if (const auto n = fields.get("ground")) scene.ground = boolean(*n);
   if (const auto n = fields.get("ground_shadow")) scene.ground_shadow = boolean(*n);
   if (const auto n = fields.get("world_axes")) scene.world_axes = boolean(*n);
+  if (const auto n = fields.get("axes_length")) scene.axes_length = length(*n);
 
   const Node bodies = fields.require("bodies");
   if (!bodies->is_array()) failGot(bodies, "an array of bodies");
@@ -511,10 +518,10 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
 // Bodies and meshes.
 
 BodySpec Parser::parseBody(const Node& node) {
-  const Fields fields(
-      *this, node,
-      {"name", "mesh", "mesh_offset", "color", "opacity", "specular", "shininess", "outline",
-       "outline_color", "axes", "trail", "ghosts", "screw_axis", "parent", "motion"});
+  const Fields fields(*this, node,
+                      {"name", "mesh", "mesh_offset", "color", "opacity", "specular", "shininess",
+                       "outline", "outline_color", "axes", "axes_length", "trail", "ghosts",
+                       "screw_axis", "parent", "motion"});
   BodySpec body;
   body.name = nonEmptyString(fields.require("name"));
   body.mesh = parseMesh(fields.require("mesh"));
@@ -534,6 +541,7 @@ BodySpec Parser::parseBody(const Node& node) {
   if (const auto n = fields.get("outline")) body.outline = boolean(*n);
   if (const auto n = fields.get("outline_color")) body.outline_color = color(*n);
   if (const auto n = fields.get("axes")) body.axes = boolean(*n);
+  if (const auto n = fields.get("axes_length")) body.axes_length = length(*n);
   if (const auto n = fields.get("trail")) body.trail = boolean(*n);
   if (const auto n = fields.get("ghosts")) body.ghosts = integer(*n, 0, kMaxGhosts);
   if (const auto n = fields.get("parent")) body.parent = nonEmptyString(*n);

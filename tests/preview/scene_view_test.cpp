@@ -139,5 +139,45 @@ TEST(SceneView, FramingTakesInTheWorldAxesAndTheScrewAxes) {
   }
 }
 
+/// The lengths of a frame's triads at t = 0: the world axes first when drawn, then each body's.
+std::vector<float> triadLengths(const std::string& text, const std::vector<renderer::Bounds>& b) {
+  auto loaded = scene::parseScene(text, "axes.json", ".");
+  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
+  if (!loaded) return {};
+  auto motion = scene::SceneMotion::build(loaded->scene);
+  EXPECT_TRUE(motion.ok());
+  const SceneView view(loaded->scene, *motion, handles(b.size()), b, 4.0 / 3.0);
+  std::vector<float> out;
+  for (const renderer::AxisTriad& t : view.frameAt(0.0).triads) out.push_back(t.length);
+  return out;
+}
+
+// A small body moving far: its arrows are sized to the scene (a tenth of the motion's size), not
+// to its mesh, which would make them as small as the body. A large body's arrows come out of it.
+TEST(SceneView, FrameArrowsAreSizedToTheSceneAndComeOutOfTheirMesh) {
+  const std::string bodies = R"("bodies": [
+      {"name": "small", "mesh": {"primitive": "sphere", "radius": 0.05}, "axes": true,
+       "motion": {"type": "keyframes", "keys": [{"time": 0, "translation": [0, 0, 0]},
+                                                {"time": 1, "translation": [20, 0, 0]}]}},
+      {"name": "large", "mesh": {"primitive": "box", "size": [3, 1, 1]}, "axes": true}]})";
+  const std::vector<renderer::Bounds> b = {
+      {glm::vec3(-0.05f), glm::vec3(0.05f)},
+      {glm::vec3(-1.5f, -0.5f, -0.5f), glm::vec3(1.5f, 0.5f, 0.5f)}};
+  const std::vector<float> lengths = triadLengths("{" + bodies, b);
+  ASSERT_EQ(lengths.size(), 2u);
+  // The motion spans x from −1.5 (the large box) to 20.05 (the small sphere at the end).
+  EXPECT_NEAR(lengths[0], preview::kAxesShareOfExtent * 21.55f, 1e-3f);
+  EXPECT_NEAR(lengths[1], preview::kAxesOverMeshReach * 1.5f, 1e-5f);
+  // The scene's length applies to every arrow, the world axes too; a body's own wins.
+  std::string own = bodies;
+  own.replace(own.find(R"("axes": true})"), 13, R"("axes": true, "axes_length": 0.5})");
+  const std::vector<float> set =
+      triadLengths(R"({"world_axes": true, "axes_length": 2.5, )" + own, b);
+  ASSERT_EQ(set.size(), 3u);
+  EXPECT_EQ(set[0], 2.5f);
+  EXPECT_EQ(set[1], 2.5f);
+  EXPECT_EQ(set[2], 0.5f);
+}
+
 }  // namespace
 }  // namespace dqanim::test

@@ -418,7 +418,11 @@ TEST(ParseScene, ErrorsOutsideTheCorpus) {
   // Keys in pointers are escaped; messages keep them readable.
   EXPECT_EQ(errorOf(R"({"a/b": 1, "bodies": []})"),
             "a.json: /a~1b: unknown key 'a/b' (expected one of: output, time, camera, lights, "
-            "ambient, ground, ground_shadow, world_axes, bodies)");
+            "ambient, ground, ground_shadow, world_axes, axes_length, bodies)");
+  EXPECT_EQ(errorOf(R"({"bodies": [], "axes_length": 0})"),
+            "a.json: /axes_length: expected a positive number, got 0");
+  EXPECT_EQ(errorOf(R"({"bodies": [], "axes_length": 1e19})"),
+            "a.json: /axes_length: expected a positive number ≤ 1e18, got 1e+19");
   EXPECT_EQ(errorOf(R"({"bodies": [], "ground_shadow": 1})"),
             "a.json: /ground_shadow: expected true or false, got 1");
   EXPECT_EQ(errorOf(R"({"bodies": [], "ambient": "\n"})"),

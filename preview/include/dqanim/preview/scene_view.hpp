@@ -37,6 +37,11 @@ namespace dqanim::preview {
 inline constexpr int kTrailSamples = 600;
 /// How many times per body sample the motion for its bounds.
 inline constexpr int kBoundsSamples = 240;
+/// The default length of a body's frame arrows as a share of the motion's size (the largest side
+/// of the bounds of every mesh over the time span and of the trails)...
+inline constexpr float kAxesShareOfExtent = 0.1f;
+/// ... and at least this many times the farthest its mesh reaches from its origin along its axes.
+inline constexpr float kAxesOverMeshReach = 2.0f;
 
 /// Sets an orthographic camera's ortho_height so that `points` fit around its target with the
 /// framing's 6% margin (its position and target stay).
@@ -74,6 +79,15 @@ class SceneView {
     std::vector<glm::vec3> points;  // world
   };
   renderer::Frame baseFrame() const;
+  /// The length of body i's frame arrows: its own `axes_length`, else the scene's, else the
+  /// larger of kAxesShareOfExtent of the motion's size and kAxesOverMeshReach times the farthest
+  /// its mesh reaches from its origin along its axes (so that the tips come out of the mesh).
+  float axisLength(std::size_t i) const;
+  /// The world axes' length: the scene's `axes_length`, else a round quarter of the motion's size.
+  float worldAxisLength() const;
+  /// Sizes every body's frame arrows (axis_lengths_), adds their tips to its points that must
+  /// stay in view (`mesh_corners`) and, posed at `times`, to the motion's bounds.
+  void fitAxes(const std::vector<double>& times, std::vector<std::vector<glm::vec3>>& mesh_corners);
   void addBody(renderer::Frame& frame, std::size_t i, const DualQuaterniond& pose,
                float opacity) const;
   /// The points the overlays reach that the framing must take in (the world axes, every screw

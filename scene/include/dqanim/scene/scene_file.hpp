@@ -184,7 +184,10 @@ struct BodySpec {
   std::optional<double> shininess;
   bool outline = true;
   std::optional<Rgb> outline_color;
-  bool axes = false;   ///< draw the body's moving frame
+  bool axes = false;  ///< draw the body's moving frame
+  /// The length of its frame's arrows, scene units; empty: Scene::axes_length or the default
+  /// (preview::SceneView::axisLength()).
+  std::optional<double> axes_length;
   bool trail = false;  ///< draw the path of the body's origin
   int ghosts = 0;      ///< number of faded earlier copies, ≥ 0
   /// Draw the screw axis of the current ScLerp segment ("keyframes" with "sclerp" only).
@@ -213,6 +216,9 @@ struct Scene {
   /// the ground grid, drawn or not).
   bool ground_shadow = false;
   bool world_axes = false;
+  /// The length of every frame arrow (the bodies' axes and the world axes), scene units, in
+  /// (0, kMaxPoseCoordinate]; empty: sized to the scene (preview::SceneView).
+  std::optional<double> axes_length;
   std::vector<BodySpec> bodies;
 };
 
