@@ -26,7 +26,8 @@ dqanim_set_warnings(png_benchmark)
 add_executable(renderer_benchmark renderer_benchmark.cpp)
 target_link_libraries(renderer_benchmark PRIVATE dqanim::preview
                       benchmark::benchmark)
-target_include_directories(renderer_benchmark PRIVATE /usr/include/stb)
+target_include_directories(renderer_benchmark PRIVATE /usr/include/stb
+                           ${PROJECT_SOURCE_DIR}/preview/src)
 target_compile_definitions(renderer_benchmark PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dqanim_set_warnings(renderer_benchmark)
 target_compile_features(renderer_benchmark PRIVATE cxx_std_20)

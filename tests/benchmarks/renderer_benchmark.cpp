@@ -29,6 +29,7 @@
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/scene_motion.hpp"
 #include "dqanim/scene/scene_parser.hpp"
+#include "ground_shadow.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_STATIC
@@ -304,6 +305,40 @@ void BM_SteadyFramePool(benchmark::State& state) {
 BENCHMARK(BM_SteadyFramePool)
     ->Args({640, 480})
     ->Args({1920, 1080})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+/// The cost of a contact shadow ("ground_shadow"): the steady frame without (range 2 = 0, the
+/// baseline) and with the cube's shadow (1), 2 × 2 supersampling.
+void BM_SteadyFrameShadow(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  renderer::Renderer& renderer = rendererFor(w, h, renderer::Antialiasing::kSupersample);
+  auto cube = renderer.addMesh(renderer::makeCube(2.0f));
+  renderer::Frame f = baseFrame();
+  renderer::MeshInstance body;
+  body.mesh = *cube;
+  body.world_from_body = preview::toGlm(helixPose(1.0));
+  f.meshes.push_back(body);
+  if (state.range(2) != 0) {
+    f.meshes.push_back(preview::groundShadow(body, 0.0f, 0.02f, glm::vec3(f.background)));
+  }
+  image::Image image;
+  (void)renderer.renderInto(f, image);  // warm-up: shader compilation
+  double draw_s = 0;
+  for (auto _ : state) {
+    (void)renderer.renderInto(f, image);
+    draw_s += renderer.lastTimings().draw_s;
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  state.counters["draw_ms"] = 1e3 * draw_s / n;
+  renderer.removeMesh(*cube);
+}
+BENCHMARK(BM_SteadyFrameShadow)
+    ->Args({640, 480, 0})
+    ->Args({640, 480, 1})
+    ->Args({1920, 1080, 0})
+    ->Args({1920, 1080, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
