@@ -1,6 +1,7 @@
 # dqanim::image — images in memory (image.hpp), PNG reading and writing (libspng + zlib) and the
 # image comparison behind `dqanim diff`, and the frame-sequence writer (PNG files written
-# atomically on writer threads). No GL: usable by the renderer, the CLI and the tests.
+# atomically on writer threads), and text drawn into images (stb_truetype with DejaVu Sans built
+# in). No GL: usable by the renderer, the CLI and the tests.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # vectorized Adler-32 and CRC-32
@@ -11,6 +12,8 @@ add_library(dqanim_image STATIC
   src/image_compare.cpp
   src/png.cpp
   src/run_deflate.cpp
+  src/text.cpp
+  src/embedded_font.cpp
 )
 add_library(dqanim::image ALIAS dqanim_image)
 target_include_directories(dqanim_image PUBLIC
@@ -19,5 +22,20 @@ find_package(Threads REQUIRED)
 target_link_libraries(dqanim_image PUBLIC dqanim::common dqanim::policy Threads::Threads PRIVATE PkgConfig::SPNG PkgConfig::DEFLATE ZLIB::ZLIB)
 target_compile_features(dqanim_image PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_image)
+
+# The font text is drawn with, embedded into the library (src/embedded_font.cpp) so that labels do
+# not depend on the fonts of the machine that renders. Debian's fonts-dejavu-core installs it; the
+# header-only rasteriser is libstb-dev's <stb/stb_truetype.h>.
+find_file(DQANIM_FONT_FILE DejaVuSans.ttf
+          PATHS /usr/share/fonts/truetype/dejavu NO_DEFAULT_PATH REQUIRED
+          DOC "The TrueType font embedded into dqanim::image (DejaVu Sans)")
+find_path(DQANIM_STB_INCLUDE_DIR stb/stb_truetype.h REQUIRED
+          DOC "The directory holding stb/stb_truetype.h (libstb-dev)")
+file(SHA256 "${DQANIM_FONT_FILE}" DQANIM_FONT_SHA256)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${DQANIM_FONT_FILE}")
+set_source_files_properties(src/embedded_font.cpp PROPERTIES
+  OBJECT_DEPENDS "${DQANIM_FONT_FILE}"
+  COMPILE_DEFINITIONS "DQANIM_FONT_FILE=\"${DQANIM_FONT_FILE}\";DQANIM_FONT_SHA256=\"${DQANIM_FONT_SHA256}\"")
+target_include_directories(dqanim_image SYSTEM PRIVATE ${DQANIM_STB_INCLUDE_DIR})
 
 dqanim_install_module(image dqanim_image)

@@ -2,7 +2,9 @@
 # renderer Frame per scene time (bodies, axes, trails, ghosts, screw axes, ground, world axes) or
 # a strobe still, and the render job that turns a scene into PNG frames.
 add_library(dqanim_preview STATIC
+  src/contact_sheet.cpp
   src/frame_budget.cpp
+  src/frame_label.cpp
   src/frame_set.cpp
   src/render_job.cpp
   src/render_manifest.cpp

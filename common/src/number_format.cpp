@@ -58,6 +58,21 @@ std::string formatShortest(double x) {
   return out;
 }
 
+std::string formatFixed(double x, int decimals) {
+  DQANIM_ASSERT(decimals >= 0 && decimals <= 17,
+                "dqanim::formatFixed(): decimals must be in [0, 17]");
+  if (!std::isfinite(x)) return formatShortest(x);
+  // 1e308 with 17 decimals needs 309 + 1 + 17 characters.
+  char buffer[400];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::fixed, decimals);
+  DQANIM_ASSERT(result.ec == std::errc(), "dqanim::formatFixed(): std::to_chars failed");
+  std::string out(buffer, static_cast<std::size_t>(result.ptr - buffer));
+  // "-0.00": a negative number that rounds to zero reads as zero.
+  if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);
+  return out;
+}
+
 std::string formatSignificant(double x, int digits) {
   DQANIM_ASSERT(digits >= 1 && digits <= 17,
                 "dqanim::formatSignificant(): digits is not in [1, 17]");

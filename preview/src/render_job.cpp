@@ -8,6 +8,7 @@
 #include "dqanim/common/assert.hpp"
 #include "dqanim/image/frame_writer.hpp"
 #include "dqanim/preview/frame_budget.hpp"
+#include "dqanim/preview/frame_label.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/scene_gl.hpp"
 #include "dqanim/preview/scene_view.hpp"
@@ -19,11 +20,12 @@ using Clock = std::chrono::steady_clock;
 
 struct RenderJob::Impl {
   Impl(scene::Scene scene_in, scene::SceneMotion motion_in, RenderJobOptions options_in,
-       scene::FrameRange range_in, ScenePool gl_in)
+       std::vector<int> order_in, ScenePool gl_in)
       : scene(std::move(scene_in)),
         motion(std::move(motion_in)),
         options(std::move(options_in)),
-        range(range_in),
+        order(std::move(order_in)),
+        range{order.front(), order.back()},
         gl(std::move(gl_in)),
         view(scene, motion, gl.meshes.handles, gl.meshes.bounds,
              static_cast<double>(scene.output.width) / scene.output.height) {}
@@ -32,6 +34,7 @@ struct RenderJob::Impl {
   scene::Scene scene;
   scene::SceneMotion motion;
   RenderJobOptions options;
+  std::vector<int> order;  // the frames run() renders, in order
   scene::FrameRange range;
   ScenePool gl;
   SceneView view;
@@ -69,7 +72,7 @@ class FrameLoop {
   /// Returns the failure.
   std::optional<Error> run() {
     std::optional<Error> failure;
-    for (int i = job_.range.first; i <= job_.range.last; ++i) {
+    for (const int i : job_.order) {
       if (callbacks_.stop && callbacks_.stop()) {
         stats_.stopped = true;
         break;
@@ -177,7 +180,7 @@ class FrameLoop {
 
   void advance() {
     ++done_;
-    if (callbacks_.progress) callbacks_.progress(done_, job_.range.count());
+    if (callbacks_.progress) callbacks_.progress(done_, static_cast<int>(job_.order.size()));
   }
 
   RenderJob::Impl& job_;
@@ -211,6 +214,55 @@ void addWriterStats(const image::FrameOutputTimings& out, RenderJobStats& stats)
   stats.queue_wait_s = out.queue_wait_s;
   stats.bytes = out.bytes;
   stats.written = out.frames;
+}
+
+/// The frames a job renders: options.frame_list, else the range, else every frame. Errors
+/// (kBadInput): a range or list outside the scene's frames, a list that does not increase, a list
+/// with write on.
+Result<std::vector<int>> frameOrder(const RenderJobOptions& options, int frame_count) {
+  const std::string frames_text = "0:" + std::to_string(frame_count - 1);
+  if (!options.frame_list.empty()) {
+    if (options.write) {
+      return Error{"a frame list is rendered without writing files", ErrorKind::kBadInput};
+    }
+    const std::vector<int>& list = options.frame_list;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      if (list[k] < 0 || list[k] >= frame_count || (k > 0 && list[k] <= list[k - 1])) {
+        return Error{"frame list element " + std::to_string(k) + " (" + std::to_string(list[k]) +
+                         ") is not an increasing frame number of the scene's frames " +
+                         frames_text,
+                     ErrorKind::kBadInput};
+      }
+    }
+    return list;
+  }
+  const scene::FrameRange range = options.frames.value_or(scene::FrameRange{0, frame_count - 1});
+  if (range.first < 0 || range.last < range.first || range.last >= frame_count) {
+    return Error{"frames " + std::to_string(range.first) + ":" + std::to_string(range.last) +
+                     " are not a range of the scene's frames " + frames_text,
+                 ErrorKind::kBadInput};
+  }
+  std::vector<int> order;
+  for (int i = range.first; i <= range.last; ++i) order.push_back(i);
+  return order;
+}
+
+/// What each renderer does to a frame it drew: the scene's label over it, then (when writing) the
+/// PNG. PNGs are encoded on the renderers' threads, right after each frame is drawn: the cores
+/// are then shared by the renderers alone (a separate encoding thread competed with them).
+std::function<Result<void>(renderer::RenderedFrame&)> afterRender(const scene::Scene& scene,
+                                                                   const RenderJobOptions& options) {
+  std::optional<FrameLabel> label;
+  if (scene.label) label.emplace(scene);
+  if (!label && !options.write) return {};
+  return [label, write = options.write, png = pngOptions(options)](renderer::RenderedFrame& frame) {
+    if (label) label->draw(frame.image, label->frameLines(static_cast<int>(frame.tag)));
+    if (!write) return Result<void>();
+    auto bytes = image::encodePng(frame.image, png);
+    if (!bytes) return Result<void>(bytes.error());
+    frame.bytes = std::move(*bytes);
+    return Result<void>();
+  };
 }
 
 }  // namespace
@@ -270,33 +322,19 @@ Result<RenderJob> RenderJob::create(scene::Scene scene, scene::SceneMotion motio
                                     RenderJobOptions options) {
   DQANIM_ASSERT(motion.bodyCount() == scene.bodies.size(),
                 "dqanim::preview::RenderJob::create(): the motion is not of this scene");
-  const int frame_count = scene.output.frames;
-  const scene::FrameRange range = options.frames.value_or(scene::FrameRange{0, frame_count - 1});
-  if (range.first < 0 || range.last < range.first || range.last >= frame_count) {
-    return Error{"frames " + std::to_string(range.first) + ":" + std::to_string(range.last) +
-                     " are not a range of the scene's frames 0:" + std::to_string(frame_count - 1),
-                 ErrorKind::kBadInput};
-  }
+  auto order = frameOrder(options, scene.output.frames);
+  if (!order) return order.error();
   if (auto ok = checkFrameBudget(scene, options.policy); !ok) return ok.error();
   ScenePoolOptions pool_options;
   pool_options.backend = options.backend;
   pool_options.antialiasing = options.antialiasing;
   pool_options.renderers = options.jobs;
   pool_options.mesh_import = options.mesh_import;
-  // PNGs are encoded on the renderers' threads, right after each frame is drawn: the cores are
-  // then shared by the renderers alone (a separate encoding thread competed with them).
-  if (options.write) {
-    pool_options.after_render = [png = pngOptions(options)](renderer::RenderedFrame& frame) {
-      auto bytes = image::encodePng(frame.image, png);
-      if (!bytes) return Result<void>(bytes.error());
-      frame.bytes = std::move(*bytes);
-      return Result<void>();
-    };
-  }
+  pool_options.after_render = afterRender(scene, options);
   auto gl = createScenePool(scene, std::move(pool_options));
   if (!gl) return gl.error();
   return RenderJob(std::make_unique<Impl>(std::move(scene), std::move(motion), std::move(options),
-                                          range, std::move(*gl)));
+                                          std::move(*order), std::move(*gl)));
 }
 
 RenderJob::RenderJob(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

@@ -2,6 +2,7 @@
 #include "dqanim/preview/strobe.hpp"
 
 #include "dqanim/preview/frame_budget.hpp"
+#include "dqanim/preview/frame_label.hpp"
 #include "dqanim/preview/scene_gl.hpp"
 #include "dqanim/preview/scene_view.hpp"
 
@@ -16,7 +17,12 @@ Result<image::Image> renderStrobe(const scene::Scene& scene, const scene::SceneM
   if (!gl) return gl.error();
   const SceneView view(scene, motion, gl->meshes.handles, gl->meshes.bounds,
                        static_cast<double>(scene.output.width) / scene.output.height);
-  return gl->renderer.render(view.strobe(count));
+  auto image = gl->renderer.render(view.strobe(count));
+  if (image && scene.label) {
+    const FrameLabel label(scene);
+    label.draw(*image, label.strobeLines(count));
+  }
+  return image;
 }
 
 }  // namespace dqanim::preview

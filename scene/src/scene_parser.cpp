@@ -299,6 +299,8 @@ class Parser {
   TimeRange parseTime(const Node& node) const;
   CameraSettings parseCamera(const Node& node) const;
   std::vector<Light> parseLights(const Node& node) const;
+  LabelSettings parseLabel(const Node& node) const;
+  std::string labelText(const Node& node) const;
   BodySpec parseBody(const Node& node);
   MeshSpec parseMesh(const Node& node) const;
   FileMesh parseMeshFile(const Node& node) const;
@@ -358,7 +360,8 @@ LoadedScene Parser::parse(const json& root) {
   if (!root.is_object()) failGot(top, "a JSON object at the top level");
   const Fields fields(
       *this, top,
-      {"output", "time", "camera", "lights", "ambient", "ground", "world_axes", "bodies"});
+      {"output", "time", "camera", "lights", "ambient", "ground", "world_axes", "label",
+       "bodies"});
   Scene scene;
   if (const auto n = fields.get("output")) scene.output = parseOutput(*n);
   if (const auto n = fields.get("time")) scene.time = parseTime(*n);
@@ -370,6 +373,7 @@ LoadedScene Parser::parse(const json& root) {
   if (const auto n = fields.get("ambient")) scene.ambient = unitInterval(*n);
   if (const auto n = fields.get("ground")) scene.ground = boolean(*n);
   if (const auto n = fields.get("world_axes")) scene.world_axes = boolean(*n);
+  if (const auto n = fields.get("label")) scene.label = parseLabel(*n);
 
   const Node bodies = fields.require("bodies");
   if (!bodies->is_array()) failGot(bodies, "an array of bodies");
@@ -504,6 +508,49 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
     lights.push_back(light);
   }
   return lights;
+}
+
+LabelSettings Parser::parseLabel(const Node& node) const {
+  const Fields fields(*this, node, {"text", "time", "frame", "corner", "size_px", "color"});
+  LabelSettings label;
+  if (const auto n = fields.get("text")) label.text = labelText(*n);
+  if (const auto n = fields.get("time")) label.time = boolean(*n);
+  if (const auto n = fields.get("frame")) label.frame = boolean(*n);
+  if (const auto n = fields.get("corner")) {
+    label.corner = static_cast<LabelCorner>(
+        choice(*n, {"top_left", "top_right", "bottom_left", "bottom_right"}));
+  }
+  if (const auto n = fields.get("size_px")) {
+    if (!(*n)->is_number() || !((*n)->get<double>() >= kMinLabelSize &&
+                                (*n)->get<double>() <= kMaxLabelSize)) {
+      failGot(*n, "a number of pixels in [" + formatShortest(kMinLabelSize) + ", " +
+                      formatShortest(kMaxLabelSize) + "]");
+    }
+    label.size_px = (*n)->get<double>();
+  }
+  if (const auto n = fields.get("color")) label.color = color(*n);
+  if (label.text.empty() && !label.time && !label.frame) {
+    fail(node.pointer, "the label shows nothing: give it a 'text', or set 'time' or 'frame'");
+  }
+  return label;
+}
+
+// A title: one line of at most kMaxLabelTextBytes, no control characters (a line break would
+// have to be laid out; a tab has no glyph).
+std::string Parser::labelText(const Node& node) const {
+  const std::string expected =
+      "a string of at most " + std::to_string(kMaxLabelTextBytes) + " bytes";
+  if (!node->is_string()) failGot(node, expected);
+  const std::string& text = node->get_ref<const std::string&>();
+  if (text.size() > kMaxLabelTextBytes) {
+    fail(node.pointer, "expected " + expected + ", got one of " + std::to_string(text.size()));
+  }
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {
+      failGot(node, "one line of text without control characters");
+    }
+  }
+  return text;
 }
 
 // ---------------------------------------------------------------------------------------------

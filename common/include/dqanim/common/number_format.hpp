@@ -31,6 +31,12 @@ std::string formatShortest(double x);
 /// where all digits of a double would be noise. Precondition: 1 ≤ digits ≤ 17 (asserted).
 std::string formatSignificant(double x, int digits);
 
+/// x with exactly `decimals` digits after the point ("1.25", "0.050", "3" for 0 decimals), rounded
+/// to nearest (std::to_chars, so whatever the C locale says); a result that rounds to zero is
+/// written without a minus sign ("0.00" for -0.001). For values shown on a scale, such as a frame
+/// label's times. Not finite: as formatShortest(). Precondition: 0 ≤ decimals ≤ 17 (asserted).
+std::string formatFixed(double x, int decimals);
+
 /// "1 frame", "3 frames", "0 frames": `count` and the noun in the number it needs. `plural`
 /// defaults to `singular` + "s" ("bodies" must be given).
 std::string countText(std::uint64_t count, std::string_view singular, std::string_view plural = {});

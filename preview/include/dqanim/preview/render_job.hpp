@@ -14,8 +14,10 @@
 ///   auto stats = job->run(callbacks);             // may be called again: the same frames
 ///
 /// Per frame i: the scene time frameTime(scene, i), the bodies' world poses
-/// (SceneMotion::worldPoses()), the renderer Frame (SceneView::frameAt()), then the pool. Frames
-/// come back in order; each goes to the frame sink (when there is one), then to the writer.
+/// (SceneMotion::worldPoses()), the renderer Frame (SceneView::frameAt()), then the pool; on the
+/// renderer's thread, the scene's label (frame_label.hpp) is drawn over the read-back image and
+/// the PNG encoded. Frames come back in order; each goes to the frame sink (when there is one),
+/// then to the writer.
 ///
 /// Existing frames (ExistingFramePolicy): refused, overwritten, or kept when complete
 /// (frame_set.hpp) and rendered again otherwise — so a resumed render gives the bytes of an
@@ -39,6 +41,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/result.hpp"
@@ -67,6 +70,11 @@ struct RenderJobOptions {
   std::filesystem::path directory;
   /// The frames to render, under their own numbers; all of the scene's when empty.
   std::optional<scene::FrameRange> frames;
+  /// When not empty, only these frames are rendered, in this order (e.g. a contact sheet's
+  /// tiles): increasing frame numbers of the scene, replacing `frames`. Only with write = false
+  /// (the frames go to the frame sink; a sparse set of files would defeat the existing-frame
+  /// checks).
+  std::vector<int> frame_list;
   /// false: render, but encode and write nothing (to measure the renderer alone); the existing
   /// frames are then neither looked at nor kept.
   bool write = true;
@@ -159,7 +167,7 @@ bool framesUpToDate(const RenderJobOptions& options, scene::FrameRange range, in
 class RenderJob {
  public:
   /// Sets up the job for `scene` moving by `motion` (SceneMotion::build(scene)): checks the frame
-  /// range, creates the pool of options.jobs renderers of the scene's size and samples, and
+  /// range (or list), creates the pool of options.jobs renderers of the scene's size and samples, and
   /// uploads the bodies' meshes (scene_gl.hpp). Mesh files are read from the paths in the scene
   /// (the scene parser made them absolute). Errors: ErrorKind::kBadInput for a frame range
   /// outside the scene's frames or a mesh that cannot be built ("/bodies/I/mesh: …", for the
@@ -182,7 +190,8 @@ class RenderJob {
   const RenderJobStats& stats() const;
   const scene::Scene& scene() const;
   const RenderJobOptions& options() const;
-  /// The frames run() renders (options().frames, or all of the scene's).
+  /// The frames run() renders (options().frames, or all of the scene's; for a frame list, its
+  /// first to its last).
   scene::FrameRange frames() const;
 
   struct Impl;

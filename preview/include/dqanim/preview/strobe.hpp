@@ -13,7 +13,8 @@
 namespace dqanim::preview {
 
 /// One still of `scene` moving by `motion` with `count` evenly spaced poses of every body
-/// (SceneView::strobe()), at the scene's output size and samples, drawn by a renderer of
+/// (SceneView::strobe()) and the scene's label (FrameLabel::strobeLines(): the title, the time
+/// span, the pose count), at the scene's output size and samples, drawn by a renderer of
 /// `backend`, its meshes imported as `import` says (createSceneGl()). Errors: as createSceneGl() (ErrorKind::kBadInput for a mesh,
 /// kFailure for GL), the frame beyond `policy` (checkFrameBudget() with the strobe's count:
 /// kBadInput, before GL starts), and the render's own failure (kFailure). Preconditions: count ≥ 1; motion is

@@ -195,6 +195,29 @@ struct BodySpec {
   MotionSpec motion = StaticSpec{};
 };
 
+/// The corner of the image a label sits in.
+enum class LabelCorner { kTopLeft, kTopRight, kBottomLeft, kBottomRight };
+
+/// "label": a caption drawn over every frame — a title and the frame's time and number
+/// (preview/frame_label.hpp lays it out, image/text.hpp draws it). At least one of the three parts
+/// is shown.
+struct LabelSettings {
+  std::string text;   ///< the title, on the first line; empty for none (UTF-8, no control chars)
+  bool time = true;   ///< "t = 1.25 s"
+  bool frame = false;  ///< "frame 12 of 120" (the number of its file, counted from 0)
+  LabelCorner corner = LabelCorner::kTopLeft;
+  /// The font size in pixels of a 480-pixel-high image, scaled with the image's height like the
+  /// renderer's `_px` widths; in [kMinLabelSize, kMaxLabelSize].
+  double size_px = 16;
+  /// The text colour; none: dark grey on a light background, near white on a dark one.
+  std::optional<Rgb> color;
+};
+
+/// The range of LabelSettings::size_px, and the longest title in bytes.
+inline constexpr double kMinLabelSize = 4;
+inline constexpr double kMaxLabelSize = 160;
+inline constexpr std::size_t kMaxLabelTextBytes = 256;
+
 /// A whole, validated scene.
 struct Scene {
   OutputSettings output;
@@ -210,6 +233,8 @@ struct Scene {
   double ambient = 0.3;  ///< in [0, 1]
   bool ground = false;
   bool world_axes = false;
+  /// The label drawn over every frame; none without a "label" key.
+  std::optional<LabelSettings> label;
   std::vector<BodySpec> bodies;
 };
 
