@@ -15,6 +15,7 @@ add_library(dqanim_cli STATIC
   cli/strobe_command.cpp
   cli/poses_command.cpp
   cli/scene_support.cpp
+  cli/sheet_option.cpp
   cli/size_option.cpp
   cli/standard_streams.cpp
   cli/video_pipe.cpp

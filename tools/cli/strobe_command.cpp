@@ -1,5 +1,6 @@
 // `dqanim strobe [SCENE] [-n N] [-o FILE.png]`: one still with N evenly spaced poses of every
-// body and the whole trails (for the default scene, the thesis's Figure 1).
+// body and the whole trails (for the default scene, the thesis's Figure 1); with `--sheet CxR`,
+// a contact sheet of C x R frames instead.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -9,8 +10,10 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
+#include "cli/sheet_option.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/image/png.hpp"
+#include "dqanim/preview/contact_sheet.hpp"
 #include "dqanim/preview/frame_budget.hpp"
 #include "dqanim/preview/strobe.hpp"
 
@@ -26,6 +29,7 @@ struct StrobeArguments {
   std::string size;
   int samples = 0;
   std::string gl;
+  std::string sheet;
   bool quiet = false;
 };
 
@@ -40,6 +44,17 @@ constexpr const char* kDescription =
     "FILE defaults to out/<scene file stem>_strobe.png. The PNG is written atomically and\n"
     "replaces an existing file, but never the scene file or one of its mesh files; FILE is\n"
     "checked (not a directory, its parent a directory or creatable) before rendering starts.\n"
+    "A scene's \"label\" is drawn with its title, the time span (\"time\") and the pose count\n"
+    "(\"frame\").\n"
+    "\n"
+    "--sheet CxR writes a contact sheet instead: C x R frames evenly spaced over the scene's\n"
+    "frames (the first and the last included; at most as many as the scene has), left to right\n"
+    "and top to bottom, each with its frame number and time under it and the label's title on\n"
+    "top. Tiles are rendered as `dqanim render` renders those frames, at --size WxH (the tile\n"
+    "size) or by default at the scene's size made smaller so that the sheet is at most 1920\n"
+    "pixels wide; the sheet is C*w + 6*(C+1) pixels wide. FILE defaults to\n"
+    "out/<scene file stem>_sheet.png. C and R are 1 to 100; the sheet's pixels count against\n"
+    "image_pixels and png_pixels.\n"
     "\n"
     "Limits: bodies x N at most 1000000 mesh draws, width x height x samples at most\n"
     "268435456 pixels (DQANIM_POLICY=FILE or DQANIM_LIMIT_<NAME>=N raise them;\n"
@@ -50,9 +65,70 @@ constexpr const char* kDescription =
     "\n"
     "Examples:\n"
     "  dqanim strobe                          Figure 1 to out/helix_cube_strobe.png\n"
-    "  dqanim strobe scenes/sclerp_keyframes.json -n 9 -o keys.png --size 1200x900";
+    "  dqanim strobe scenes/sclerp_keyframes.json -n 9 -o keys.png --size 1200x900\n"
+    "  dqanim strobe --sheet 4x3              12 frames to out/helix_cube_sheet.png";
+
+/// Writes the still or sheet to `file` (creating its parents); the exit code.
+int writeImage(const fs::path& file, const image::Image& image) {
+  std::error_code ec;
+  if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
+  if (auto ok = image::writePng(file, image); !ok) {
+    std::cerr << "dqanim: " << ok.error().message << "\n";
+    return kExitFailure;
+  }
+  return kExitSuccess;
+}
+
+/// The tile size (--size, else defaultSheetTile()) into the scene, and the sheet checked against
+/// the frames and the policy. Prints the error and returns false.
+bool planTiles(scene::Scene& s, const StrobeArguments& args, preview::SheetGrid grid) {
+  if (!applyOutputOptions(s, args.size, args.samples)) return false;
+  if (args.size.empty()) {
+    const preview::TileSize tile = preview::defaultSheetTile(grid, s.output.width, s.output.height);
+    s.output.width = tile.width;
+    s.output.height = tile.height;
+  }
+  const bool title = s.label && !s.label->text.empty();
+  const preview::SheetLayout layout =
+      preview::planSheet(grid, {s.output.width, s.output.height}, title);
+  if (auto ok = preview::checkSheet(layout, s.output.frames, commandPolicy()); !ok) {
+    std::cerr << "dqanim: --sheet " << args.sheet << ": " << ok.error().message << "\n";
+    return false;
+  }
+  return true;
+}
+
+int runSheet(const StrobeArguments& args) {
+  auto grid = parseSheetGrid(args.sheet);
+  if (!grid) {
+    std::cerr << "dqanim: " << grid.error().message << "\n";
+    return kExitBadInput;
+  }
+  auto input = loadSceneInput(args.scene);
+  if (!input || !planTiles(input->scene, args, *grid)) return kExitBadInput;
+  auto motion = buildSceneMotion(*input);
+  if (!motion) return kExitBadInput;
+  const fs::path file =
+      args.output.empty() ? fs::path("out") / (input->stem + "_sheet.png") : fs::path(args.output);
+  if (!outputFileUsable(file, sceneInputFiles(*input))) return kExitBadInput;
+  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
+  if (!backend) return kExitBadInput;
+  preview::ContactSheetOptions options;
+  options.backend = *backend;
+  options.mesh_import = isolatedMeshImport();
+  options.policy = commandPolicy();
+  auto sheet = preview::renderContactSheet(input->scene, std::move(*motion), *grid, options);
+  if (!sheet) return reportSceneError(*input, sheet.error());
+  if (const int code = writeImage(file, *sheet); code != kExitSuccess) return code;
+  if (!args.quiet) {
+    std::cerr << "dqanim: wrote " << file.string() << " (" << grid->columns << "x" << grid->rows
+              << " frames, " << sheet->width << "x" << sheet->height << ")\n";
+  }
+  return kExitSuccess;
+}
 
 int runStrobe(const StrobeArguments& args) {
+  if (!args.sheet.empty()) return runSheet(args);
   auto input = loadSceneInput(args.scene);
   if (!input) return kExitBadInput;
   scene::Scene& s = input->scene;
@@ -75,12 +151,7 @@ int runStrobe(const StrobeArguments& args) {
   auto image = preview::renderStrobe(s, *motion, args.count, *backend, isolatedMeshImport(),
                                      commandPolicy());
   if (!image) return reportSceneError(*input, image.error());
-  std::error_code ec;
-  if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
-  if (auto ok = image::writePng(file, *image); !ok) {
-    std::cerr << "dqanim: " << ok.error().message << "\n";
-    return kExitFailure;
-  }
+  if (const int code = writeImage(file, *image); code != kExitSuccess) return code;
   if (!args.quiet) {
     std::cerr << "dqanim: wrote " << file.string() << " ("
               << countText(static_cast<std::uint64_t>(args.count), "pose") << ", " << s.output.width
@@ -95,10 +166,15 @@ void addStrobeCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<StrobeArguments>();
   CLI::App* sub = app.add_subcommand("strobe", kDescription);
   sub->add_option("SCENE", args->scene, "scene file (default scenes/helix_cube.json)");
-  sub->add_option("-n,--count", args->count, "number of poses N (default 7)")
-      ->check(CLI::Range(1, 1000));
-  sub->add_option("-o,--output", args->output, "PNG file (default out/<scene stem>_strobe.png)");
-  sub->add_option("--size", args->size, "image size WxH (default: the scene's)");
+  CLI::Option* count = sub->add_option("-n,--count", args->count, "number of poses N (default 7)")
+                           ->check(CLI::Range(1, 1000));
+  sub->add_option("-o,--output", args->output,
+                  "PNG file (default out/<scene stem>_strobe.png, or _sheet.png with --sheet)");
+  sub->add_option("--size", args->size,
+                  "image size WxH (default: the scene's); with --sheet, the tile size");
+  sub->add_option("--sheet", args->sheet,
+                  "a contact sheet of C x R frames (CxR, e.g. 4x3) instead of the still")
+      ->excludes(count);
   sub->add_option("--samples", args->samples, "multisampling: 1 (off) or 4 (default: the scene's)")
       ->check(CLI::IsMember({1, 4}));
   sub->add_option("--gl", args->gl, "GL backend: osmesa or egl (default: OSMesa, else EGL)")
