@@ -543,7 +543,8 @@ std::string Parser::labelText(const Node& node) const {
   if (!node->is_string()) failGot(node, expected);
   const std::string& text = node->get_ref<const std::string&>();
   if (text.size() > kMaxLabelTextBytes) {
-    fail(node.pointer, "expected " + expected + ", got one of " + std::to_string(text.size()));
+    fail(node.pointer,
+         "expected " + expected + ", got one of " + std::to_string(text.size()) + " bytes");
   }
   for (const char c : text) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F) {

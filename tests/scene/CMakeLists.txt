@@ -4,6 +4,7 @@ dqanim_add_test(scene_test
     image_size_test.cpp
     json_document_test.cpp
     scene_file_test.cpp
+    scene_label_test.cpp
     scene_parser_test.cpp
     suggest_test.cpp
   LIBS dqanim::scene

@@ -416,7 +416,7 @@ TEST(ParseScene, ErrorsOutsideTheCorpus) {
   // Keys in pointers are escaped; messages keep them readable.
   EXPECT_EQ(errorOf(R"({"a/b": 1, "bodies": []})"),
             "a.json: /a~1b: unknown key 'a/b' (expected one of: output, time, camera, lights, "
-            "ambient, ground, world_axes, bodies)");
+            "ambient, ground, world_axes, label, bodies)");
   EXPECT_EQ(errorOf(R"({"bodies": [], "ambient": "\n"})"),
             R"(a.json: /ambient: expected a number in [0, 1], got "\n")");
   EXPECT_EQ(errorOf(R"({"bodies": [], "camera": {"projection": "orthographic", "fov_deg": 30}})"),
