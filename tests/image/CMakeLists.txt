@@ -9,6 +9,7 @@ dqanim_add_test(image_test
     atomic_file_test.cpp
     output_path_test.cpp
     frame_writer_test.cpp
+    text_test.cpp
     allocation_tracker.cpp
   LIBS dqanim::image ZLIB::ZLIB
   LABELS image)
