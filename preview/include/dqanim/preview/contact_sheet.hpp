@@ -53,7 +53,8 @@ std::vector<int> sheetFrames(int frame_count, int tiles);
 
 /// The default tile size for a scene of width × height: the scene's size, made smaller (keeping
 /// its aspect, each side at least 1) when the sheet would otherwise be wider than
-/// kSheetDefaultMaxWidth. A 4 × 3 sheet of a 640 × 480 scene has tiles of 474 × 356.
+/// kSheetDefaultMaxWidth. A 4 × 3 sheet of a 640 × 480 scene has tiles of 472 × 354 (a sheet of
+/// 1918 × 1198).
 struct TileSize {
   int width = 0;
   int height = 0;
