@@ -10,8 +10,8 @@ target_compile_definitions(preview_test PRIVATE DQANIM_ASSETS_DIR="${PROJECT_SOU
 # The preview layer with GL (skipped where no context can be made): the scene's GL set-up, the
 # strobe still, the render job.
 dqanim_add_test(preview_gl_test
-  SOURCES default_lights_test.cpp framing_test.cpp render_job_test.cpp scene_gl_test.cpp
-    translucency_order_test.cpp
+  SOURCES default_lights_test.cpp framing_test.cpp label_render_test.cpp render_job_test.cpp
+    scene_gl_test.cpp translucency_order_test.cpp
   LIBS dqanim::preview
   LABELS preview gl)
 target_compile_definitions(preview_gl_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
