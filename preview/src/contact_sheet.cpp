@@ -14,19 +14,38 @@ namespace dqanim::preview {
 
 namespace {
 
-/// Draws `text` centred in `box` at `size`, made smaller when it would not fit the box's width
-/// with two pixels to spare on each side.
-void drawCentred(image::Image& image, const std::string& text, image::PixelBox box, float size) {
-  const image::Font& font = image::Font::dejaVuSans();
-  image::TextMetrics m = image::measureText(font, text, size);
-  const int room = box.x1 - box.x0 - 4;
-  if (m.advance > room && room > 0) {
-    size *= static_cast<float>(room) / static_cast<float>(m.advance);
-    m = image::measureText(font, text, size);
+/// Two pixels to spare on each side of a caption.
+constexpr int kCaptionSpare = 4;
+
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (const std::string& part : parts) {
+    if (!out.empty()) out += " \u00B7 ";
+    out += part;
   }
-  const int x = box.x0 + (box.x1 - box.x0 - m.advance) / 2;
-  const int baseline = box.y0 + (box.y1 - box.y0 - m.ascent - m.descent) / 2 + m.ascent;
-  image::drawText(image, font, text, {x, baseline}, size, kSheetText);
+  return out;
+}
+
+/// Draws `lines` centred in `box` at `size`, made smaller when the widest would not fit the box's
+/// width with kCaptionSpare pixels to spare.
+void drawCentred(image::Image& image, const std::vector<std::string>& lines, image::PixelBox box,
+                 float size) {
+  const image::Font& font = image::Font::dejaVuSans();
+  int widest = 0;
+  for (const std::string& line : lines) {
+    widest = std::max(widest, image::measureText(font, line, size).advance);
+  }
+  const int room = box.x1 - box.x0 - kCaptionSpare;
+  if (widest > room && room > 0) size *= static_cast<float>(room) / static_cast<float>(widest);
+  const image::TextMetrics blank = image::measureText(font, "", size);
+  const int height = static_cast<int>(lines.size()) * blank.line_height;
+  int baseline = box.y0 + (box.y1 - box.y0 - height) / 2 +
+                 (blank.line_height - blank.ascent - blank.descent) / 2 + blank.ascent;
+  for (const std::string& line : lines) {
+    const int x = box.x0 + (box.x1 - box.x0 - image::measureText(font, line, size).advance) / 2;
+    image::drawText(image, font, line, {x, baseline}, size, kSheetText);
+    baseline += blank.line_height;
+  }
 }
 
 /// Copies `tile` (RGB, the layout's tile size) into its place on the sheet.
@@ -77,12 +96,13 @@ float captionSize(int tile_height) {
   return std::clamp(static_cast<float>(tile_height) / 24.0f, 10.0f, 18.0f);
 }
 
-SheetLayout planSheet(SheetGrid grid, TileSize tile, bool title) {
+SheetLayout planSheet(SheetGrid grid, TileSize tile, bool title, int caption_lines) {
   SheetLayout layout;
   layout.grid = grid;
   layout.tile = tile;
   layout.caption_size = captionSize(tile.height);
-  layout.caption_height = static_cast<int>(std::lround(1.7 * layout.caption_size));
+  layout.caption_height =
+      caption_lines * static_cast<int>(std::lround(1.7 * layout.caption_size));
   if (title) {
     layout.title_size = 1.4f * layout.caption_size;
     layout.title_height = static_cast<int>(std::lround(1.8 * layout.title_size));
@@ -121,44 +141,68 @@ Result<void> checkSheet(const SheetLayout& layout, int frame_count, const policy
   return {};
 }
 
-std::string sheetCaption(const scene::Scene& scene, int frame) {
+std::vector<std::string> sheetCaption(const scene::Scene& scene, int frame) {
   const int decimals = labelTimeDecimals(scene.time, scene.output.frames);
-  return "frame " + std::to_string(frame) + " \u00B7 t = " +
-         formatFixed(scene::frameTime(scene, frame), decimals) + " s";
+  return {"frame " + std::to_string(frame),
+          "t = " + formatFixed(scene::frameTime(scene, frame), decimals) + " s"};
+}
+
+Result<SheetPlan> planContactSheet(const scene::Scene& scene, SheetGrid grid,
+                                   const policy::Policy& policy) {
+  SheetPlan plan;
+  plan.title = scene.label ? scene.label->text : std::string();
+  const TileSize tile{scene.output.width, scene.output.height};
+  if (grid.tiles() > scene.output.frames) {
+    return checkSheet(planSheet(grid, tile, false), scene.output.frames, policy).error();
+  }
+  plan.frames = sheetFrames(scene.output.frames, grid.tiles());
+  int widest = 0;
+  for (const int frame : plan.frames) {
+    plan.captions.push_back(sheetCaption(scene, frame));
+    widest = std::max(widest, image::measureText(image::Font::dejaVuSans(),
+                                                 joined(plan.captions.back()),
+                                                 captionSize(tile.height))
+                                  .advance);
+  }
+  const bool one_line = widest <= tile.width - kCaptionSpare;
+  if (one_line) {
+    for (std::vector<std::string>& caption : plan.captions) caption = {joined(caption)};
+  }
+  plan.layout = planSheet(grid, tile, !plan.title.empty(), one_line ? 1 : 2);
+  if (auto ok = checkSheet(plan.layout, scene.output.frames, policy); !ok) return ok.error();
+  return plan;
 }
 
 Result<image::Image> renderContactSheet(scene::Scene scene, scene::SceneMotion motion,
                                         SheetGrid grid, const ContactSheetOptions& options) {
-  const std::string title = scene.label ? scene.label->text : std::string();
-  const SheetLayout layout =
-      planSheet(grid, {scene.output.width, scene.output.height}, !title.empty());
-  if (auto ok = checkSheet(layout, scene.output.frames, options.policy); !ok) return ok.error();
+  auto plan = planContactSheet(scene, grid, options.policy);
+  if (!plan) return plan.error();
   RenderJobOptions job_options;
   job_options.write = false;
-  job_options.frame_list = sheetFrames(scene.output.frames, grid.tiles());
+  job_options.frame_list = plan->frames;
   job_options.jobs = options.jobs;
   job_options.backend = options.backend;
   job_options.mesh_import = options.mesh_import;
   job_options.policy = options.policy;
-  std::vector<std::string> captions;
-  for (const int frame : job_options.frame_list) captions.push_back(sheetCaption(scene, frame));
   scene.label.reset();  // the captions say it under each tile
   auto job = RenderJob::create(std::move(scene), std::move(motion), std::move(job_options));
   if (!job) return job.error();
 
+  const SheetLayout& layout = plan->layout;
   image::Image sheet = blankSheet(layout);
   int k = 0;
   RenderJobCallbacks callbacks;
   callbacks.frame_sink = [&](const image::Image& tile) {
     placeTile(sheet, layout.tileBox(k), tile);
-    drawCentred(sheet, captions[static_cast<std::size_t>(k)], layout.captionBox(k),
+    drawCentred(sheet, plan->captions[static_cast<std::size_t>(k)], layout.captionBox(k),
                 layout.caption_size);
     ++k;
     return Result<void>();
   };
   if (auto stats = job->run(callbacks); !stats) return stats.error();
-  if (!title.empty()) {
-    drawCentred(sheet, title, {0, kSheetGap / 2, layout.width, layout.title_height + kSheetGap / 2},
+  if (!plan->title.empty()) {
+    drawCentred(sheet, {plan->title},
+                {0, kSheetGap / 2, layout.width, layout.title_height + kSheetGap / 2},
                 layout.title_size);
   }
   return sheet;

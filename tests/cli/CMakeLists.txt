@@ -2,7 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The command line's option parsers (no GL).
 dqanim_add_test(cli_options_test
-  SOURCES frame_range_test.cpp size_option_test.cpp
+  SOURCES frame_range_test.cpp sheet_option_test.cpp size_option_test.cpp
   LIBS dqanim::cli
   LABELS cli)
 
@@ -19,9 +19,9 @@ dqanim_add_test(poses_command_test
   LABELS cli)
 target_compile_definitions(poses_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# `dqanim render` and `dqanim strobe` end to end (GL).
+# `dqanim render` and `dqanim strobe` (still and --sheet) end to end (GL).
 dqanim_add_test(render_command_test
-  SOURCES render_command_test.cpp
+  SOURCES render_command_test.cpp strobe_sheet_test.cpp
   LIBS dqanim::image dqanim::preview dqanim_test_run_cli
   LABELS cli gl)
 target_compile_definitions(render_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -185,7 +185,33 @@ TEST(ContactSheet, CaptionsSayTheFrameAndItsTime) {
   scene::Scene s;
   s.output.frames = 101;
   s.time.end = 1;
-  EXPECT_EQ(sheetCaption(s, 25), "frame 25 · t = 0.25 s");
+  EXPECT_THAT(sheetCaption(s, 25), ElementsAre("frame 25", "t = 0.25 s"));
+}
+
+TEST(ContactSheet, NarrowTilesGetTwoLineCaptions) {
+  scene::Scene s;
+  s.output.frames = 120;
+  s.output.width = 320;
+  s.output.height = 240;
+  auto wide = planContactSheet(s, {2, 2});
+  ASSERT_TRUE(wide.ok());
+  EXPECT_THAT(wide->frames, ElementsAre(0, 40, 79, 119));
+  EXPECT_THAT(wide->captions[1], ElementsAre("frame 40 · t = 0.336 s"));
+  EXPECT_EQ(wide->layout.caption_height, 17);
+  EXPECT_EQ(wide->title, "");
+  s.output.width = 64;
+  s.output.height = 48;
+  s.label = scene::LabelSettings{};
+  s.label->text = "Title";
+  auto narrow = planContactSheet(s, {2, 2});
+  ASSERT_TRUE(narrow.ok());
+  EXPECT_THAT(narrow->captions[3], ElementsAre("frame 119", "t = 1.000 s"));
+  EXPECT_EQ(narrow->layout.caption_height, 2 * 17);
+  EXPECT_EQ(narrow->title, "Title");
+  EXPECT_GT(narrow->layout.title_height, 0);
+  auto too_many = planContactSheet(s, {11, 11});
+  ASSERT_FALSE(too_many);
+  EXPECT_EQ(too_many.error().message, "121 tiles, but the scene has 120 frames");
 }
 
 }  // namespace

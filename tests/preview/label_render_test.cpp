@@ -152,7 +152,11 @@ TEST(ContactSheetRender, TilesAreTheFramesInTimeOrderWithCaptions) {
   auto sheet = renderContactSheet(s, *motion, {2, 2}, options);
   if (!sheet && sheet.error().kind == ErrorKind::kFailure) GTEST_SKIP() << sheet.error().message;
   ASSERT_TRUE(sheet.ok()) << sheet.error().message;
-  const SheetLayout layout = planSheet({2, 2}, {240, 180}, true);
+  auto plan = planContactSheet(s, {2, 2});
+  ASSERT_TRUE(plan.ok());
+  const SheetLayout& layout = plan->layout;
+  EXPECT_EQ(layout.caption_height, 17) << "one line of 10 px";
+  EXPECT_GT(layout.title_height, 0);
   ASSERT_EQ(sheet->width, 2 * 240 + 3 * kSheetGap);
   ASSERT_EQ(sheet->height, layout.title_height + 2 * (180 + layout.caption_height) + 3 * kSheetGap);
   // The tiles are the frames without the label, as RenderJob renders them.

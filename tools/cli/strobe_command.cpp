@@ -88,10 +88,7 @@ bool planTiles(scene::Scene& s, const StrobeArguments& args, preview::SheetGrid 
     s.output.width = tile.width;
     s.output.height = tile.height;
   }
-  const bool title = s.label && !s.label->text.empty();
-  const preview::SheetLayout layout =
-      preview::planSheet(grid, {s.output.width, s.output.height}, title);
-  if (auto ok = preview::checkSheet(layout, s.output.frames, commandPolicy()); !ok) {
+  if (auto ok = preview::planContactSheet(s, grid, commandPolicy()); !ok) {
     std::cerr << "dqanim: --sheet " << args.sheet << ": " << ok.error().message << "\n";
     return false;
   }

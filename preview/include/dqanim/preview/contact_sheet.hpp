@@ -6,14 +6,18 @@
 /// are the bytes `dqanim render` gives for those frames at the tile size (without the scene's
 /// label: the captions say what it would).
 ///
+///   auto plan = planContactSheet(scene, {4, 3});       // to check before GL starts
+///   auto sheet = renderContactSheet(scene, motion, {4, 3});
+///
 /// Which frames: tile k of n = C·R shows frame round(k·(N − 1)/(n − 1)) of the scene's N frames
 /// (sheetFrames()), so the first tile is frame 0 and the last frame N − 1; n ≤ N, which makes the
 /// frames distinct.
 ///
 /// Layout (SheetLayout), in pixels, for tiles of w × h (the scene's output size when rendered):
-/// a gap of kSheetGap around and between the cells; each cell is the tile with a caption band of
-/// captionHeight() under it, "frame 12 · t = 0.63 s" centred in it; when the scene's label has a
-/// title, a title band of titleHeight() across the top. The sheet is therefore
+/// a gap of kSheetGap around and between the cells; each cell is the tile with a caption band
+/// under it, "frame 12 · t = 0.63 s" centred in it (on two lines, "frame 12" over "t = 0.63 s",
+/// when the widest caption is wider than a tile; made smaller when even a line is); when the
+/// scene's label has a title, a title band across the top. The sheet is therefore
 ///   width  = C·w + (C + 1)·gap,
 ///   height = R·(h + caption) + (R + 1)·gap (+ title band),
 /// on a light grey (kSheetBackground), the text in dark grey.
@@ -78,20 +82,34 @@ struct SheetLayout {
 };
 
 /// The caption font size for tiles `tile_height` pixels high: tile_height / 24, from 10 to 18
-/// pixels; the band is round(1.7 × that) high.
+/// pixels; the band is round(1.7 × that) high a line.
 float captionSize(int tile_height);
-/// The layout of `grid` with tiles of `tile`, with a title band when `title` is true.
-SheetLayout planSheet(SheetGrid grid, TileSize tile, bool title);
+/// The layout of `grid` with tiles of `tile`, captions of `caption_lines` lines (1 or 2), and a
+/// title band when `title` is true.
+SheetLayout planSheet(SheetGrid grid, TileSize tile, bool title, int caption_lines = 1);
 
 /// Whether a sheet may be made: its tiles no more than the scene's frames, its pixels within the
 /// policy's `image_pixels` and `png_pixels` (the sheet is one image, written as one PNG). Errors
 /// (kBadInput) for a caller to prefix with the option: "12 tiles, but the scene has 10 frames";
-/// "the sheet is 9702×7254 = 70378308 pixels, above the limit … (png_pixels) …".
+/// "the sheet, 9702×7254, is 70378308 pixels, above the limit … (png_pixels) …".
 Result<void> checkSheet(const SheetLayout& layout, int frame_count, const policy::Policy& policy);
 
-/// The caption under a tile showing frame i: "frame 12 · t = 0.63 s" (the time with the decimals
-/// of a frame label, labelTimeDecimals()).
-std::string sheetCaption(const scene::Scene& scene, int frame);
+/// The caption under a tile showing frame i, as its two parts: "frame 12" and "t = 0.63 s" (the
+/// time with the decimals of a frame label, labelTimeDecimals()); on one line they are joined by
+/// " · ". Precondition: 0 ≤ frame < the scene's frames.
+std::vector<std::string> sheetCaption(const scene::Scene& scene, int frame);
+
+/// Everything about the sheet of `scene` (tiles at its output size) but the pixels: the frames,
+/// the captions (one or two lines each, as the layout has), the title (the label's text) and the
+/// layout. Errors: checkSheet()'s.
+struct SheetPlan {
+  std::vector<int> frames;
+  std::vector<std::vector<std::string>> captions;
+  std::string title;
+  SheetLayout layout;
+};
+Result<SheetPlan> planContactSheet(const scene::Scene& scene, SheetGrid grid,
+                                   const policy::Policy& policy = {});
 
 struct ContactSheetOptions {
   renderer::GlBackend backend = renderer::GlBackend::kAuto;
@@ -102,8 +120,8 @@ struct ContactSheetOptions {
 
 /// The contact sheet of `scene` moving by `motion`, tiles at the scene's output size and samples
 /// (set them to the tile size first, e.g. to defaultSheetTile()). The sheet's title is the
-/// label's text; the tiles have no label. Errors: checkSheet()'s, RenderJob::create()'s and
-/// run()'s. Precondition: motion is SceneMotion::build(scene).
+/// label's text; the tiles have no label. Errors: planContactSheet()'s, RenderJob::create()'s
+/// and run()'s. Precondition: motion is SceneMotion::build(scene).
 Result<image::Image> renderContactSheet(scene::Scene scene, scene::SceneMotion motion,
                                         SheetGrid grid, const ContactSheetOptions& options = {});
 
