@@ -28,14 +28,15 @@ struct PlacedGlyph {
 
 /// Where the glyphs of `utf8` go at `scale` (font units to pixels); `end_x` gets the pen position
 /// after the last one. Kerning pairs of the font's kern or GPOS table apply.
-std::vector<PlacedGlyph> placeGlyphs(const stbtt_fontinfo& info, std::string_view utf8,
-                                     float scale, float& end_x) {
+std::vector<PlacedGlyph> placeGlyphs(const stbtt_fontinfo& info, std::string_view utf8, float scale,
+                                     float& end_x) {
   std::vector<PlacedGlyph> placed;
   float x = 0;
   int previous = 0;
   for (const char32_t c : decodeUtf8(utf8)) {
     const int glyph = stbtt_FindGlyphIndex(&info, static_cast<int>(c));
-    if (previous != 0) x += scale * static_cast<float>(stbtt_GetGlyphKernAdvance(&info, previous, glyph));
+    if (previous != 0)
+      x += scale * static_cast<float>(stbtt_GetGlyphKernAdvance(&info, previous, glyph));
     placed.push_back({glyph, x});
     int advance = 0, left_bearing = 0;
     stbtt_GetGlyphHMetrics(&info, glyph, &advance, &left_bearing);
@@ -81,7 +82,7 @@ void blendPixel(std::uint8_t* px, int channels, Rgb8 color, unsigned a) {
 }
 
 /// The assertion messages name the function (drawText, blendBox).
-#define DQANIM_REQUIRE_COLOUR(image, function)              \
+#define DQANIM_REQUIRE_COLOUR(image, function)                  \
   DQANIM_ASSERT((image).channels == 3 || (image).channels == 4, \
                 "dqanim::image::" function "(): the image must be RGB or RGBA")
 
@@ -176,8 +177,11 @@ std::u32string decodeUtf8(std::string_view utf8) {
     const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(utf8[k]); };
     const unsigned lead = byte(i);
     // Sequence length and the smallest code point it may encode (shorter forms are overlong).
-    const int length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xE ? 3
-                                       : (lead >> 3) == 0x1E ? 4 : 0;
+    const int length = lead < 0x80           ? 1
+                       : (lead >> 5) == 0x6  ? 2
+                       : (lead >> 4) == 0xE  ? 3
+                       : (lead >> 3) == 0x1E ? 4
+                                             : 0;
     const char32_t minimum = length == 2 ? 0x80 : length == 3 ? 0x800 : 0x10000;
     bool valid = length > 0 && i + static_cast<std::size_t>(length) <= utf8.size();
     char32_t c = length == 1 ? lead : lead & (0x7Fu >> length);

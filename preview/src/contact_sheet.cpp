@@ -101,8 +101,7 @@ SheetLayout planSheet(SheetGrid grid, TileSize tile, bool title, int caption_lin
   layout.grid = grid;
   layout.tile = tile;
   layout.caption_size = captionSize(tile.height);
-  layout.caption_height =
-      caption_lines * static_cast<int>(std::lround(1.7 * layout.caption_size));
+  layout.caption_height = caption_lines * static_cast<int>(std::lround(1.7 * layout.caption_size));
   if (title) {
     layout.title_size = 1.4f * layout.caption_size;
     layout.title_height = static_cast<int>(std::lround(1.8 * layout.title_size));
@@ -133,8 +132,8 @@ Result<void> checkSheet(const SheetLayout& layout, int frame_count, const policy
                  ErrorKind::kBadInput};
   }
   const std::uint64_t pixels = static_cast<std::uint64_t>(layout.width) * layout.height;
-  const std::string what = "the sheet, " + std::to_string(layout.width) + "×" +
-                           std::to_string(layout.height) + ",";
+  const std::string what =
+      "the sheet, " + std::to_string(layout.width) + "×" + std::to_string(layout.height) + ",";
   for (const policy::Limit limit : {policy::Limit::kImagePixels, policy::Limit::kPngPixels}) {
     if (auto ok = policy.check(limit, pixels, what); !ok) return ok;
   }
@@ -159,10 +158,10 @@ Result<SheetPlan> planContactSheet(const scene::Scene& scene, SheetGrid grid,
   int widest = 0;
   for (const int frame : plan.frames) {
     plan.captions.push_back(sheetCaption(scene, frame));
-    widest = std::max(widest, image::measureText(image::Font::dejaVuSans(),
-                                                 joined(plan.captions.back()),
-                                                 captionSize(tile.height))
-                                  .advance);
+    widest =
+        std::max(widest, image::measureText(image::Font::dejaVuSans(), joined(plan.captions.back()),
+                                            captionSize(tile.height))
+                             .advance);
   }
   const bool one_line = widest <= tile.width - kCaptionSpare;
   if (one_line) {

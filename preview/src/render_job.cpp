@@ -229,8 +229,7 @@ Result<std::vector<int>> frameOrder(const RenderJobOptions& options, int frame_c
     for (std::size_t k = 0; k < list.size(); ++k) {
       if (list[k] < 0 || list[k] >= frame_count || (k > 0 && list[k] <= list[k - 1])) {
         return Error{"frame list element " + std::to_string(k) + " (" + std::to_string(list[k]) +
-                         ") is not an increasing frame number of the scene's frames " +
-                         frames_text,
+                         ") is not an increasing frame number of the scene's frames " + frames_text,
                      ErrorKind::kBadInput};
       }
     }
@@ -251,7 +250,7 @@ Result<std::vector<int>> frameOrder(const RenderJobOptions& options, int frame_c
 /// PNG. PNGs are encoded on the renderers' threads, right after each frame is drawn: the cores
 /// are then shared by the renderers alone (a separate encoding thread competed with them).
 std::function<Result<void>(renderer::RenderedFrame&)> afterRender(const scene::Scene& scene,
-                                                                   const RenderJobOptions& options) {
+                                                                  const RenderJobOptions& options) {
   std::optional<FrameLabel> label;
   if (scene.label) label.emplace(scene);
   if (!label && !options.write) return {};

@@ -360,8 +360,7 @@ LoadedScene Parser::parse(const json& root) {
   if (!root.is_object()) failGot(top, "a JSON object at the top level");
   const Fields fields(
       *this, top,
-      {"output", "time", "camera", "lights", "ambient", "ground", "world_axes", "label",
-       "bodies"});
+      {"output", "time", "camera", "lights", "ambient", "ground", "world_axes", "label", "bodies"});
   Scene scene;
   if (const auto n = fields.get("output")) scene.output = parseOutput(*n);
   if (const auto n = fields.get("time")) scene.time = parseTime(*n);
@@ -521,8 +520,8 @@ LabelSettings Parser::parseLabel(const Node& node) const {
         choice(*n, {"top_left", "top_right", "bottom_left", "bottom_right"}));
   }
   if (const auto n = fields.get("size_px")) {
-    if (!(*n)->is_number() || !((*n)->get<double>() >= kMinLabelSize &&
-                                (*n)->get<double>() <= kMaxLabelSize)) {
+    if (!(*n)->is_number() ||
+        !((*n)->get<double>() >= kMinLabelSize && (*n)->get<double>() <= kMaxLabelSize)) {
       failGot(*n, "a number of pixels in [" + formatShortest(kMinLabelSize) + ", " +
                       formatShortest(kMaxLabelSize) + "]");
     }

@@ -15,8 +15,8 @@ TEST(ParseSheetGrid, ParsesCxR) {
 }
 
 TEST(ParseSheetGrid, ErrorMessagesNameTheOption) {
-  for (const char* text : {"", "4", "4x", "x3", "0x3", "4x0", "101x1", "1x101", "1000000x1",
-                           "-4x3", "4x3x2", "4 x 3", "4.0x3", "99999999999999999999x1"}) {
+  for (const char* text : {"", "4", "4x", "x3", "0x3", "4x0", "101x1", "1x101", "1000000x1", "-4x3",
+                           "4x3x2", "4 x 3", "4.0x3", "99999999999999999999x1"}) {
     const Result<preview::SheetGrid> grid = parseSheetGrid(text);
     ASSERT_FALSE(grid.ok()) << text;
     EXPECT_EQ(grid.error().message,

@@ -50,8 +50,7 @@ TEST_F(StrobeSheetTest, WritesCxRTilesInTimeOrder) {
   ASSERT_EQ(run({"render", "--frames", "0", "--size", "64x48", "--samples", "1", "-q", "-o", "f"})
                 .exit_code,
             0);
-  ASSERT_EQ(run({"render", "--frames", "119", "--size", "64x48", "--samples", "1", "-q", "-o",
-                 "f"})
+  ASSERT_EQ(run({"render", "--frames", "119", "--size", "64x48", "--samples", "1", "-q", "-o", "f"})
                 .exit_code,
             0);
   auto first = image::readPng(dir_ / "f" / "frame_0000.png");

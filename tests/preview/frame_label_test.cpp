@@ -13,7 +13,8 @@ namespace {
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-scene::Scene labelled(scene::LabelSettings label, int frames = 120, double end = 12.566370614359172) {
+scene::Scene labelled(scene::LabelSettings label, int frames = 120,
+                      double end = 12.566370614359172) {
   scene::Scene s;
   s.output.frames = frames;
   s.time.end = end;
@@ -38,8 +39,7 @@ TEST(FrameLabel, LinesAreTheTitleThenTheParts) {
               ElementsAre("t = 6.3 s"));
   EXPECT_THAT(FrameLabel(labelled(titled("Only", false, false))).frameLines(60),
               ElementsAre("Only"));
-  EXPECT_THAT(FrameLabel(labelled(titled("", false, true))).strobeLines(1),
-              ElementsAre("1 pose"));
+  EXPECT_THAT(FrameLabel(labelled(titled("", false, true))).strobeLines(1), ElementsAre("1 pose"));
 }
 
 TEST(FrameLabel, TimesHaveTheDecimalsThatTellFramesApart) {
@@ -125,8 +125,7 @@ TEST(ContactSheet, FramesAreEvenlySpacedFirstAndLastIncluded) {
   EXPECT_THAT(sheetFrames(4, 4), ElementsAre(0, 1, 2, 3));
   EXPECT_THAT(sheetFrames(10, 3), ElementsAre(0, 5, 9));  // 4.5 rounds up
   EXPECT_THAT(sheetFrames(7, 1), ElementsAre(0));
-  EXPECT_THAT(sheetFrames(120, 12),
-              ElementsAre(0, 11, 22, 32, 43, 54, 65, 76, 87, 97, 108, 119));
+  EXPECT_THAT(sheetFrames(120, 12), ElementsAre(0, 11, 22, 32, 43, 54, 65, 76, 87, 97, 108, 119));
   // Distinct and increasing whenever the tiles are at most the frames.
   for (int n = 1; n <= 40; ++n) {
     for (int tiles = 1; tiles <= n; ++tiles) {

@@ -10,12 +10,11 @@ namespace dqanim::cli {
 Result<preview::SheetGrid> parseSheetGrid(std::string_view text) {
   std::string message = "--sheet '";
   message += text;
-  message += "': expected CxR, columns and rows from 1 to " + std::to_string(kMaxSheetSide) +
-             ", e.g. 4x3";
+  message +=
+      "': expected CxR, columns and rows from 1 to " + std::to_string(kMaxSheetSide) + ", e.g. 4x3";
   const std::size_t x = text.find_first_of("xX");
   std::int64_t columns = 0, rows = 0;
-  if (x == std::string_view::npos ||
-      !scene::parseDecimalDigits(text.substr(0, x), columns) ||
+  if (x == std::string_view::npos || !scene::parseDecimalDigits(text.substr(0, x), columns) ||
       !scene::parseDecimalDigits(text.substr(x + 1), rows) || columns < 1 ||
       columns > kMaxSheetSide || rows < 1 || rows > kMaxSheetSide) {
     return Error{message, ErrorKind::kBadInput};

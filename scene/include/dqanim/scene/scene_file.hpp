@@ -202,8 +202,8 @@ enum class LabelCorner { kTopLeft, kTopRight, kBottomLeft, kBottomRight };
 /// (preview/frame_label.hpp lays it out, image/text.hpp draws it). At least one of the three parts
 /// is shown.
 struct LabelSettings {
-  std::string text;   ///< the title, on the first line; empty for none (UTF-8, no control chars)
-  bool time = true;   ///< "t = 1.25 s"
+  std::string text;    ///< the title, on the first line; empty for none (UTF-8, no control chars)
+  bool time = true;    ///< "t = 1.25 s"
   bool frame = false;  ///< "frame 12 of 120" (the number of its file, counted from 0)
   LabelCorner corner = LabelCorner::kTopLeft;
   /// The font size in pixels of a 480-pixel-high image, scaled with the image's height like the
