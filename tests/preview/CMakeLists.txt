@@ -1,8 +1,8 @@
 # The preview layer without GL: poses to renderer transforms, the frame files of a render, body
 # meshes from scene specs.
 dqanim_add_test(preview_test
-  SOURCES pose_conversion_test.cpp frame_budget_test.cpp frame_set_test.cpp scene_meshes_test.cpp
-    scene_view_test.cpp
+  SOURCES pose_conversion_test.cpp frame_budget_test.cpp frame_label_test.cpp frame_set_test.cpp
+    scene_meshes_test.cpp scene_view_test.cpp
   LIBS dqanim::preview
   LABELS preview)
 target_compile_definitions(preview_test PRIVATE DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -10,7 +10,8 @@ target_compile_definitions(preview_test PRIVATE DQANIM_ASSETS_DIR="${PROJECT_SOU
 # The preview layer with GL (skipped where no context can be made): the scene's GL set-up, the
 # strobe still, the render job.
 dqanim_add_test(preview_gl_test
-  SOURCES default_lights_test.cpp framing_test.cpp ground_shadow_test.cpp render_job_test.cpp
+  SOURCES default_lights_test.cpp framing_test.cpp ground_shadow_test.cpp label_render_test.cpp
+    render_job_test.cpp
     scene_gl_test.cpp translucency_order_test.cpp
   LIBS dqanim::preview
   LABELS preview gl)
