@@ -2,6 +2,7 @@
 # renderer Frame per scene time (bodies, axes, trails, ghosts, screw axes, ground, world axes) or
 # a strobe still, and the render job that turns a scene into PNG frames.
 add_library(dqanim_preview STATIC
+  src/camera_fit.cpp
   src/frame_budget.cpp
   src/frame_set.cpp
   src/render_job.cpp
@@ -9,6 +10,7 @@ add_library(dqanim_preview STATIC
   src/scene_gl.cpp
   src/scene_meshes.cpp
   src/scene_view.cpp
+  src/scene_view_camera.cpp
   src/strobe.cpp
 )
 add_library(dqanim::preview ALIAS dqanim_preview)

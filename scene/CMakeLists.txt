@@ -3,6 +3,7 @@
 find_package(nlohmann_json 3.11 REQUIRED)
 
 add_library(dqanim_scene STATIC
+  src/camera_motion.cpp
   src/image_size.cpp
   src/json_document.cpp
   src/scene_file.cpp

@@ -15,12 +15,6 @@
 namespace dqanim::preview {
 namespace {
 
-glm::vec3 toVec3(const Eigen::Vector3d& v) {
-  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
-}
-
-Eigen::Vector3d toEigen(const glm::vec3& v) { return {v.x, v.y, v.z}; }
-
 glm::vec3 colour(const scene::Rgb& c) {
   return {static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z())};
 }
@@ -174,15 +168,15 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
           : std::vector<double>{scene.time.start};
   // The points of each body that must stay in view: its mesh's bounding-box corners and, with
   // `axes`, the tips of its frame's arrows (which reach past the mesh).
-  std::vector<std::vector<glm::vec3>> mesh_corners(n);
+  mesh_corners_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    mesh_corners[i] = cornerPoints(mesh_bounds_[i]);
+    mesh_corners_[i] = cornerPoints(mesh_bounds_[i]);
     if (scene.bodies[i].axes && !mesh_bounds_[i].empty()) {
       const float side = bodyAxisLength(mesh_bounds_[i]);
       for (int k = 0; k < 3; ++k) {
         glm::vec3 tip(0.0f);
         tip[k] = side;
-        mesh_corners[i].push_back(tip);
+        mesh_corners_[i].push_back(tip);
       }
     }
   }
@@ -190,7 +184,7 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
     const std::vector<DualQuaterniond> poses = motion.worldPoses(t);
     for (std::size_t i = 0; i < n; ++i) {
       if (mesh_bounds_[i].empty()) continue;
-      for (const glm::vec3& c : mesh_corners[i]) {
+      for (const glm::vec3& c : mesh_corners_[i]) {
         bounds_.add(toVec3(poses[i].transformPoint(toEigen(c))));
       }
     }
@@ -231,7 +225,7 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
     const std::vector<DualQuaterniond> poses = motion.worldPoses(bound_times[k]);
     for (std::size_t i = 0; i < n && reached.size() < 200000; ++i) {
       if (mesh_bounds_[i].empty()) continue;
-      for (const glm::vec3& c : mesh_corners[i]) {
+      for (const glm::vec3& c : mesh_corners_[i]) {
         reached.push_back(toVec3(poses[i].transformPoint(toEigen(c))));
       }
     }
@@ -241,11 +235,7 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   const std::vector<glm::vec3> overlays = overlayPoints(bound_times);
   reached.insert(reached.end(), overlays.begin(), overlays.end());
   if (reached.empty()) reached = cornerPoints(bounds_);
-  camera_ = framePoints(scene.camera, bounds_, reached, aspect);
-  if (scene.camera.projection == scene::Projection::kOrthographic &&
-      !scene.camera.ortho_height_given) {
-    fitOrthoHeight(camera_, reached, aspect);
-  }
+  frameCamera(reached, aspect);
 
   // Ground grid under the whole motion, on multiples of a round spacing: in z = 0, or lower when
   // the motion reaches below it.
@@ -294,9 +284,9 @@ std::vector<glm::vec3> SceneView::overlayPoints(const std::vector<double>& times
   return points;
 }
 
-renderer::Frame SceneView::baseFrame() const {
+renderer::Frame SceneView::baseFrame(const renderer::Camera& camera) const {
   renderer::Frame f;
-  f.camera = camera_;
+  f.camera = camera;
   f.lights.clear();
   if (scene_.lights.empty() && scene_.default_lights) f.lights = renderer::defaultLights();
   for (const scene::Light& light : scene_.lights) {
@@ -435,7 +425,7 @@ std::vector<std::vector<DualQuaterniond>> SceneView::ghostPoses(double t) const 
 }
 
 renderer::Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) const {
-  renderer::Frame f = baseFrame();
+  renderer::Frame f = baseFrame(cameraAt(t, poses));
   const double start = scene_.time.start;
   const std::vector<std::vector<DualQuaterniond>> ghost_poses = ghostPoses(t);
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
@@ -492,7 +482,7 @@ renderer::Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>&
 
 renderer::Frame SceneView::strobe(int count) const {
   DQANIM_ASSERT(count >= 1, "dqanim::scene::SceneView::strobe(): the count must be >= 1");
-  renderer::Frame f = baseFrame();
+  renderer::Frame f = baseFrame(camera_);
   const scene::TimeRange& time = scene_.time;
   const std::vector<double> times = count == 1 || !(time.end > time.start)
                                         ? std::vector<double>{time.start}

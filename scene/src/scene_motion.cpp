@@ -193,6 +193,11 @@ Result<SceneMotion> SceneMotion::build(const Scene& scene) {
                       : std::make_shared<ComposedMotion>(
                             m.world_[static_cast<std::size_t>(m.parent_[i])], m.local_[i]);
   }
+  if (scene.camera.motion) {
+    auto camera = makeMotion(*scene.camera.motion, scene.time, "/camera/motion");
+    if (!camera) return camera.error();
+    m.camera_ = std::move(*camera);
+  }
   return m;
 }
 

@@ -85,8 +85,14 @@ std::string describe(const json& v) {
 }
 
 std::string describe(const Vec3& v) {
-  return "[" + formatShortest(v[0]) + ", " + formatShortest(v[1]) + ", " + formatShortest(v[2]) +
-         "]";
+  // Appended piece by piece: GCC 12's -Wrestrict misfires on "[" + std::string + … once inlined.
+  std::string out(1, '[');
+  for (int i = 0; i < 3; ++i) {
+    if (i > 0) out += ", ";
+    out += formatShortest(v[i]);
+  }
+  out += ']';
+  return out;
 }
 
 // A key or a body name in single quotes, cut like a quoted value (kMaxQuotedBytes, "…").
@@ -111,6 +117,13 @@ std::string joinQuoted(const std::vector<std::string>& words) {
     out += (i == 0 ? "" : i + 1 == words.size() ? " or " : ", ") + json(words[i]).dump();
   }
   return out;
+}
+
+// Every body's index by its name (names are unique once parsed).
+std::map<std::string, std::size_t> bodyIndices(const Scene& scene) {
+  std::map<std::string, std::size_t> index_of;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) index_of.emplace(scene.bodies[i].name, i);
+  return index_of;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -297,7 +310,12 @@ class Parser {
   // Sections.
   OutputSettings parseOutput(const Node& node) const;
   TimeRange parseTime(const Node& node) const;
-  CameraSettings parseCamera(const Node& node) const;
+  CameraSettings parseCamera(const Node& node);
+  /// The keys that move the camera: follow, follow_rotation, look_at, motion.
+  void parseCameraMotion(const Fields& fields, CameraSettings& camera);
+  /// The static checks of the camera rig: a target apart from the position, an up vector not
+  /// along the view (left to the frames when the camera looks at a moving body).
+  void checkCameraRig(const Node& node, const CameraSettings& camera) const;
   std::vector<Light> parseLights(const Node& node) const;
   BodySpec parseBody(const Node& node);
   MeshSpec parseMesh(const Node& node) const;
@@ -311,6 +329,11 @@ class Parser {
   Quaterniond parseRotation(const Node& node);
   DualQuaterniond parseDualQuaternion(const Node& node);
   void resolveParents(Scene& scene, const Node& bodies) const;
+  /// The index of the body named `name` (at `pointer`), with a did-you-mean when there is none.
+  /// `index_of` maps every body name to its index.
+  std::size_t bodyIndex(const Scene& scene, const std::map<std::string, std::size_t>& index_of,
+                        const std::string& name, const std::string& pointer) const;
+  void resolveCameraBodies(Scene& scene, const Node& camera) const;
   /// The mesh draws of one frame, Σ (1 + ghosts), against the policy's `draws_per_frame`.
   void checkDraws(const Scene& scene, const std::string& pointer) const {
     std::uint64_t draws = 0;
@@ -389,6 +412,7 @@ LoadedScene Parser::parse(const json& root) {
     }
   }
   resolveParents(scene, bodies);
+  if (const auto n = fields.get("camera")) resolveCameraBodies(scene, *n);
   checkDraws(scene, bodies.pointer);
   return LoadedScene{std::move(scene), std::move(warnings_)};
 }
@@ -436,9 +460,10 @@ TimeRange Parser::parseTime(const Node& node) const {
   return time;
 }
 
-CameraSettings Parser::parseCamera(const Node& node) const {
+CameraSettings Parser::parseCamera(const Node& node) {
   const Fields fields(*this, node,
-                      {"position", "target", "up", "fov_deg", "projection", "ortho_height"});
+                      {"position", "target", "up", "fov_deg", "projection", "ortho_height",
+                       "follow", "follow_rotation", "look_at", "motion"});
   CameraSettings camera;
   if (const auto n = fields.get("position")) {
     camera.position = vector3(*n);
@@ -470,6 +495,46 @@ CameraSettings Parser::parseCamera(const Node& node) const {
     camera.ortho_height = positive(*n);
     camera.ortho_height_given = true;
   }
+  parseCameraMotion(fields, camera);
+  checkCameraRig(node, camera);
+  return camera;
+}
+
+void Parser::parseCameraMotion(const Fields& fields, CameraSettings& camera) {
+  const Node& node = fields.node();
+  if (fields.has("follow") && fields.has("motion")) {
+    fail(node.pointer,
+         "give 'follow' or 'motion', not both (a followed camera rides with the body's motion)");
+  }
+  if (fields.has("follow") && fields.has("look_at")) {
+    fail(node.pointer,
+         "give 'follow' or 'look_at', not both (a followed camera looks at its 'target' in the "
+         "body's frame, whose origin is [0, 0, 0])");
+  }
+  if (const auto n = fields.get("follow")) camera.follow = nonEmptyString(*n);
+  if (const auto n = fields.get("follow_rotation")) {
+    if (camera.follow.empty()) fail(n->pointer, "'follow_rotation' applies only with 'follow'");
+    camera.follow_rotation = boolean(*n);
+  }
+  if (const auto n = fields.get("look_at")) {
+    if (fields.has("target")) {
+      fail(node.pointer + "/target",
+           "give 'target' or 'look_at', not both (the camera looks at the body's origin)");
+    }
+    camera.look_at = nonEmptyString(*n);
+  }
+  if (const auto n = fields.get("motion")) {
+    camera.motion = parseMotion(*n);
+    const auto* polynomial = std::get_if<MotionPolynomialSpec>(&*camera.motion);
+    if (polynomial != nullptr && polynomial->linkage) {
+      fail(n->pointer + "/linkage", "the camera's motion draws no linkage");
+    }
+  }
+}
+
+void Parser::checkCameraRig(const Node& node, const CameraSettings& camera) const {
+  // A camera that looks at a body has a target that moves; it is checked by no frame here.
+  if (!camera.look_at.empty()) return;
   const Vec3 view = camera.target - camera.position;
   const std::string target_pointer = node.pointer + "/target";
   if (!allFinite(view)) fail(target_pointer, "the target is too far from the camera position");
@@ -482,7 +547,6 @@ CameraSettings Parser::parseCamera(const Node& node) const {
     fail(node.pointer + "/up", "the up vector " + describe(camera.up) +
                                    " is parallel to the viewing direction " + describe(view));
   }
-  return camera;
 }
 
 std::vector<Light> Parser::parseLights(const Node& node) const {
@@ -663,28 +727,40 @@ FileMesh Parser::parseMeshFile(const Node& node) const {
   return mesh;
 }
 
+std::size_t Parser::bodyIndex(const Scene& scene,
+                              const std::map<std::string, std::size_t>& index_of,
+                              const std::string& name, const std::string& pointer) const {
+  if (const auto it = index_of.find(name); it != index_of.end()) return it->second;
+  std::vector<std::string> names;  // in file order, for the suggestion
+  for (const BodySpec& body : scene.bodies) names.push_back(body.name);
+  std::string message = "no body is named " + quoteKey(name);
+  if (const auto match = closestMatch(name, names)) {
+    message += " — did you mean " + quoteKey(*match) + "?";
+  }
+  fail(pointer, message);
+}
+
+void Parser::resolveCameraBodies(Scene& scene, const Node& camera) const {
+  CameraSettings& settings = scene.camera;
+  const std::map<std::string, std::size_t> index_of = bodyIndices(scene);
+  if (!settings.follow.empty()) {
+    settings.follow_index = bodyIndex(scene, index_of, settings.follow, camera.pointer + "/follow");
+  }
+  if (!settings.look_at.empty()) {
+    settings.look_at_index =
+        bodyIndex(scene, index_of, settings.look_at, camera.pointer + "/look_at");
+  }
+}
+
 void Parser::resolveParents(Scene& scene, const Node& bodies) const {
   const std::size_t n = scene.bodies.size();
-  std::vector<std::string> names;
-  std::map<std::string, std::size_t> index_of;
-  for (std::size_t i = 0; i < n; ++i) {
-    names.push_back(scene.bodies[i].name);
-    index_of.emplace(scene.bodies[i].name, i);
-  }
+  const std::map<std::string, std::size_t> index_of = bodyIndices(scene);
   for (std::size_t i = 0; i < n; ++i) {
     BodySpec& body = scene.bodies[i];
     if (body.parent.empty()) continue;
     const std::string pointer = bodies.pointer + "/" + std::to_string(i) + "/parent";
     if (body.parent == body.name) fail(pointer, "a body cannot be its own parent");
-    const auto it = index_of.find(body.parent);
-    if (it == index_of.end()) {
-      std::string message = "no body is named " + quoteKey(body.parent);
-      if (const auto match = closestMatch(body.parent, names)) {
-        message += " — did you mean " + quoteKey(*match) + "?";
-      }
-      fail(pointer, message);
-    }
-    body.parent_index = it->second;
+    body.parent_index = bodyIndex(scene, index_of, body.parent, pointer);
   }
   // Cycles: follow each parent chain, colouring bodies in progress (1) and finished (2).
   std::vector<int> state(n, 0);

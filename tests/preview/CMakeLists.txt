@@ -1,7 +1,8 @@
 # The preview layer without GL: poses to renderer transforms, the frame files of a render, body
 # meshes from scene specs.
 dqanim_add_test(preview_test
-  SOURCES pose_conversion_test.cpp frame_budget_test.cpp frame_set_test.cpp scene_meshes_test.cpp
+  SOURCES pose_conversion_test.cpp frame_budget_test.cpp frame_set_test.cpp moving_camera_test.cpp
+    scene_meshes_test.cpp
     scene_view_test.cpp
   LIBS dqanim::preview
   LABELS preview)

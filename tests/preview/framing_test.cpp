@@ -81,6 +81,42 @@ TEST(Framing, AnOrthographicViewWithoutItsHeightIsFitted) {
   if (!expectFramed(s, "orthographic")) GTEST_SKIP() << "no GL";
 }
 
+// A camera that looks at a body or moves on a motion, its distance fitted: everything each frame
+// draws (bodies, arrows, trails, world axes) stays in the picture while the camera turns.
+TEST(Framing, AMovingCameraKeepsEverythingDrawnInThePicture) {
+  for (const std::string camera :
+       {R"({"look_at": "cube"})", R"({"motion": {"type": "helix", "alpha": 0, "beta": 0}})",
+        R"({"look_at": "cube", "motion": {"type": "helix", "alpha": 2, "beta": 0.2}})",
+        R"({"look_at": "cube", "projection": "orthographic"})"}) {
+    const std::string text =
+        R"({"output": {"frames": 9}, "time": {"start": 0, "end": 6.283185307179586},
+          "world_axes": true, "camera": )" +
+        camera + R"(, "bodies": [
+          {"name": "cube", "mesh": {"primitive": "cube"}, "axes": true, "trail": true,
+           "motion": {"type": "helix", "alpha": 3, "beta": 0.8}},
+          {"name": "post", "mesh": {"primitive": "cylinder", "radius": 0.5, "height": 6}}]})";
+    if (!expectFramed(parseSceneText(text), camera)) GTEST_SKIP() << "no GL";
+  }
+}
+
+// A following camera frames its body (and the bodies hanging from it) alone, in its frame.
+TEST(Framing, AFollowingCameraKeepsItsBodyInThePicture) {
+  for (const std::string camera :
+       {R"({"follow": "cube"})", R"({"follow": "cube", "follow_rotation": true})",
+        R"({"follow": "cube", "projection": "orthographic"})"}) {
+    const std::string text =
+        R"({"output": {"frames": 9}, "time": {"start": 0, "end": 6.283185307179586},
+          "camera": )" +
+        camera + R"(, "bodies": [
+          {"name": "cube", "mesh": {"primitive": "cube"}, "axes": true,
+           "motion": {"type": "helix", "alpha": 3, "beta": 0.8}},
+          {"name": "mast", "parent": "cube", "mesh": {"primitive": "arrow", "length": 3},
+           "motion": {"type": "static", "translation": [0, 0, 1],
+                      "rotation": {"axis": [1, 0, 0], "angle_deg": 30}}}]})";
+    if (!expectFramed(parseSceneText(text), camera)) GTEST_SKIP() << "no GL";
+  }
+}
+
 class ExampleFraming : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ExampleFraming, NothingDrawnTouchesTheBorder) {
@@ -94,8 +130,8 @@ TEST_P(ExampleFraming, NothingDrawnTouchesTheBorder) {
 INSTANTIATE_TEST_SUITE_P(Scenes, ExampleFraming,
                          ::testing::Values("helix_cube", "sclerp_keyframes",
                                            "interpolation_compare", "mesh_keyframes",
-                                           "parent_child", "motion_polynomial_6_24",
-                                           "bennett_6_24"));
+                                           "parent_child", "motion_polynomial_6_24", "bennett_6_24",
+                                           "follow_helix"));
 
 }  // namespace
 }  // namespace dqanim::preview

@@ -1,6 +1,7 @@
 dqanim_add_test(scene_test
   SOURCES
     bad_corpus_test.cpp
+    camera_motion_test.cpp
     image_size_test.cpp
     json_document_test.cpp
     scene_file_test.cpp

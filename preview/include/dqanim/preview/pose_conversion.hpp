@@ -5,8 +5,10 @@
 /// kinematics/homogeneous_matrix.hpp) to glm::mat4 (column-major storage, column vectors).
 /// Convert once per pose at the boundary; the rest of the renderer sees only glm.
 
+#include <Eigen/Core>
 #include <array>
 #include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 
 #include "dqanim/kinematics/dual_quaternion.hpp"
 
@@ -29,6 +31,14 @@ glm::mat4 toGlm(const DualQuaternion<T>& q) {
   m[3][2] = static_cast<float>(t[2]);
   return m;
 }
+
+/// A point or direction in float for the renderer (rounded once).
+inline glm::vec3 toVec3(const Eigen::Vector3d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+
+/// A renderer point or direction in double (exactly).
+inline Eigen::Vector3d toEigen(const glm::vec3& v) { return {v.x, v.y, v.z}; }
 
 /// glm::mat4 from 16 numbers in row-major order (the graphics convention of dqanim's files:
 /// row 0 is (r00, r01, r02, tx), …, row 3 is (0, 0, 0, 1)). Any affine matrix is accepted as is.

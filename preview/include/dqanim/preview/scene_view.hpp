@@ -21,13 +21,18 @@
 /// - `ground`: a grid under the whole motion, in the plane z = 0 or, when the motion reaches below
 ///   it, in the plane of its lowest point; `world_axes`: the world frame.
 /// Camera: the scene's; a position or target the file does not give is chosen so that the whole
-/// motion (every body over the whole time range) fills the view (frameBounds()).
+/// motion (every body over the whole time range) fills the view (frameBounds()). A moving camera
+/// (`follow`, `look_at`, a camera `motion`) is framed once for the whole time range and placed
+/// at each frame's time (cameraAt(), docs/scene-format.md, "Camera motion").
 
 #include <cstddef>
+#include <cstdint>
+#include <map>
 #include <vector>
 
 #include "dqanim/renderer/frame.hpp"
 #include "dqanim/renderer/mesh.hpp"
+#include "dqanim/scene/camera_motion.hpp"
 #include "dqanim/scene/scene_file.hpp"
 #include "dqanim/scene/scene_motion.hpp"
 
@@ -57,7 +62,12 @@ class SceneView {
   /// The frame with the world poses `poses` (as SceneMotion::worldPoses(t) gives them) at time t.
   renderer::Frame frameAt(double t, const std::vector<DualQuaterniond>& poses) const;
 
-  /// One still with `count` evenly spaced poses of every body over the scene's time range
+  /// The camera of the frame at scene time t, the bodies' world poses at t being `poses`: camera()
+  /// for a camera that does not move, else the framed rig placed at t (scene::placeCamera()).
+  renderer::Camera cameraAt(double t, const std::vector<DualQuaterniond>& poses) const;
+
+  /// One still, seen by camera() (a moving camera's at the start time), with `count` evenly
+  /// spaced poses of every body over the scene's time range
   /// (sampleTimes(start, end, count); the start alone for count = 1), whole trails, the moving
   /// frames at each pose where `axes` is on, and the screw axis of every ScLerp segment where
   /// `screw_axis` is on. Ghosts are not drawn. Precondition: count ≥ 1.
@@ -65,7 +75,8 @@ class SceneView {
 
   /// The world bounds of every body's mesh over the whole time range (and of its trail).
   const renderer::Bounds& motionBounds() const { return bounds_; }
-  /// The camera every frame uses.
+  /// The camera of the first frame (time start): the one every frame uses when the camera does
+  /// not move, and the strobe's.
   const renderer::Camera& camera() const { return camera_; }
 
  private:
@@ -73,7 +84,25 @@ class SceneView {
     std::vector<double> times;
     std::vector<glm::vec3> points;  // world
   };
-  renderer::Frame baseFrame() const;
+  renderer::Frame baseFrame(const renderer::Camera& camera) const;
+  /// Sets camera_ (and for a moving camera lens_ and rig_) from the scene's camera, `reached`
+  /// being the points of the whole motion that the static framing takes in.
+  void frameCamera(const std::vector<glm::vec3>& reached, double aspect);
+  /// A following camera: framed in the rig frame on the followed body and its descendants.
+  void frameFollowingCamera(double aspect);
+  /// A camera on a motion or looking at a body: the distance (perspective) or the height
+  /// (orthographic) that keeps everything drawn in view at every fit time, when not given.
+  void fitMovingCamera(double aspect);
+  /// The times a moving camera is fitted at: every frame's for at most kBoundsSamples frames,
+  /// else kBoundsSamples evenly spaced ones.
+  std::vector<double> cameraFitTimes() const;
+  /// Every point the frame `f` draws (mesh bounds' corners, arrow tips, line points), the ground
+  /// grid excepted; body_of_mesh maps each mesh handle's id to a body drawn with it.
+  std::vector<glm::vec3> drawnPoints(
+      const renderer::Frame& f, const std::map<std::uint32_t, std::size_t>& body_of_mesh) const;
+  /// The followed body's and its descendants' corners and arrow tips at the fit times, in the
+  /// rig frame.
+  std::vector<glm::vec3> followedPoints() const;
   void addBody(renderer::Frame& frame, std::size_t i, const DualQuaterniond& pose,
                float opacity) const;
   /// The points the overlays reach that the framing must take in (the world axes, every screw
@@ -92,11 +121,16 @@ class SceneView {
   const scene::SceneMotion& motion_;
   std::vector<renderer::MeshHandle> handles_;
   std::vector<renderer::Bounds> mesh_bounds_;
+  /// Body frame: each body's mesh corners and, with `axes`, the tips of its arrows.
+  std::vector<std::vector<glm::vec3>> mesh_corners_;
   std::vector<float> axis_lengths_;
   std::vector<Trail> trails_;  // empty for bodies without a trail
   renderer::Bounds bounds_;
   float extent_ = 1.0f;  // largest side of bounds_
   renderer::Camera camera_;
+  // A moving camera: its projection and sizes, and its position, target and up in the rig frame.
+  renderer::Camera lens_;
+  scene::CameraPlacement rig_;
   renderer::Grid grid_;
 };
 

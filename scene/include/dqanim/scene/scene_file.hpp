@@ -57,21 +57,6 @@ struct TimeRange {
 
 enum class Projection { kPerspective, kOrthographic };
 
-/// "camera": a look-at camera in world coordinates.
-struct CameraSettings {
-  Eigen::Vector3d position = Eigen::Vector3d(10, -12, 8);
-  Eigen::Vector3d target = Eigen::Vector3d(0, 0, 0);
-  Eigen::Vector3d up = Eigen::Vector3d(0, 0, 1);  ///< not parallel to target − position
-  Projection projection = Projection::kPerspective;
-  double fov_deg = 40;       ///< vertical field of view of the perspective camera, in (0, 180)
-  double ortho_height = 10;  ///< world-space height of the orthographic view, > 0
-  /// Whether the file gave `position` / `target`. A renderer may frame the motion itself for
-  /// what the file leaves out (the defaults above are then only a fallback).
-  bool position_given = false;
-  bool target_given = false;
-  bool ortho_height_given = false;  ///< false: an orthographic view is fitted to the motion
-};
-
 /// One directional light.
 struct Light {
   /// The direction the light travels (from the light towards the scene), world coordinates, unit.
@@ -167,6 +152,38 @@ struct MotionPolynomialSpec {
 };
 
 using MotionSpec = std::variant<HelixSpec, StaticSpec, KeyframesSpec, MotionPolynomialSpec>;
+
+/// "camera": a look-at camera. Without `follow` or `motion` its position, target and up are
+/// world coordinates; with them they are coordinates of the camera rig's frame, which moves
+/// (docs/scene-format.md, "Camera motion").
+struct CameraSettings {
+  Eigen::Vector3d position = Eigen::Vector3d(10, -12, 8);
+  Eigen::Vector3d target = Eigen::Vector3d(0, 0, 0);
+  Eigen::Vector3d up = Eigen::Vector3d(0, 0, 1);  ///< not parallel to target − position
+  Projection projection = Projection::kPerspective;
+  double fov_deg = 40;       ///< vertical field of view of the perspective camera, in (0, 180)
+  double ortho_height = 10;  ///< world-space height of the orthographic view, > 0
+  /// Whether the file gave `position` / `target`. A renderer may frame the motion itself for
+  /// what the file leaves out (the defaults above are then only a fallback).
+  bool position_given = false;
+  bool target_given = false;
+  bool ortho_height_given = false;  ///< false: an orthographic view is fitted to the motion
+  /// "follow": the name of the body the camera rig rides with (empty: none) and its index in
+  /// Scene::bodies. The rig frame is the body's origin with the world's axes, or the body's own
+  /// frame when follow_rotation is true.
+  std::string follow;
+  std::optional<std::size_t> follow_index;
+  bool follow_rotation = false;
+  /// "look_at": the name of the body whose origin the camera looks at in every frame (empty:
+  /// none; `target` is then not given) and its index in Scene::bodies.
+  std::string look_at;
+  std::optional<std::size_t> look_at_index;
+  /// "motion": world_T_rig(t), the motion that carries the camera rig; never with `follow`.
+  std::optional<MotionSpec> motion;
+
+  /// Whether the camera moves: it follows a body, looks at one or rides on a motion.
+  bool moves() const { return follow_index || look_at_index || motion; }
+};
 
 /// One entry of "bodies".
 struct BodySpec {

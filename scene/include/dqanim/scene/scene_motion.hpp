@@ -88,8 +88,9 @@ Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const T
 /// evaluated from several threads at once.
 class SceneMotion {
  public:
-  /// Builds the motions of every body of `scene` (see makeMotion()). Errors (a motion that
-  /// cannot be built) start with "/bodies/I/motion: ", for the caller to prefix with the file.
+  /// Builds the motions of every body of `scene` (see makeMotion()), and the camera's when it
+  /// has one. Errors (a motion that cannot be built) start with "/bodies/I/motion: " or
+  /// "/camera/motion: ", for the caller to prefix with the file.
   static Result<SceneMotion> build(const Scene& scene);
 
   std::size_t bodyCount() const { return local_.size(); }
@@ -106,6 +107,9 @@ class SceneMotion {
   const PolynomialMotion* polynomialMotion(std::size_t i) const;
   /// The index of body i's parent, or −1 for the world.
   long parentIndex(std::size_t i) const { return parent_[i]; }
+  /// world_T_rig(t) of the camera's `motion`, or null when the camera has none
+  /// (camera_motion.hpp places the camera with it).
+  const Motion* cameraMotion() const { return camera_.get(); }
 
   /// world_T_body(t) of every body, in the scene's body order: each parent's world pose is
   /// computed once and multiplied on the left of its children's local poses, parents first.
@@ -117,6 +121,7 @@ class SceneMotion {
   std::vector<std::shared_ptr<const Motion>> world_;
   std::vector<long> parent_;
   std::vector<std::size_t> order_;  // parents first
+  std::shared_ptr<const Motion> camera_;
 };
 
 /// Every body's world pose at scene time t (SceneMotion::worldPoses()).

@@ -1,0 +1,162 @@
+// A scene view's camera: framed once for the whole time range, placed at each frame's time when
+// it moves (see scene_view.hpp and docs/scene-format.md, "Camera motion").
+#include <algorithm>
+#include <glm/geometric.hpp>
+#include <map>
+
+#include "dqanim/kinematics/motions.hpp"
+#include "dqanim/preview/camera_fit.hpp"
+#include "dqanim/preview/pose_conversion.hpp"
+#include "dqanim/preview/scene_view.hpp"
+
+namespace dqanim::preview {
+namespace {
+
+bool orthographic(const scene::CameraSettings& settings) {
+  return settings.projection == scene::Projection::kOrthographic;
+}
+
+/// Whether body i is `root` or hangs from it through its parents.
+bool isDescendant(const scene::Scene& scene, std::size_t i, std::size_t root) {
+  for (std::optional<std::size_t> j = i; j; j = scene.bodies[*j].parent_index) {
+    if (*j == root) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+renderer::Camera SceneView::cameraAt(double t, const std::vector<DualQuaterniond>& poses) const {
+  if (!scene_.camera.moves()) return camera_;
+  return placedCamera(lens_, scene::placeCamera(scene_.camera, rig_, motion_, t, poses));
+}
+
+void SceneView::frameCamera(const std::vector<glm::vec3>& reached, double aspect) {
+  const scene::CameraSettings& settings = scene_.camera;
+  if (settings.follow_index) {
+    frameFollowingCamera(aspect);
+  } else {
+    // The framing of a camera that does not move; a moving one starts from it, in the rig frame.
+    camera_ = framePoints(settings, bounds_, reached, aspect);
+    if (orthographic(settings) && !settings.ortho_height_given) {
+      fitOrthoHeight(camera_, reached, aspect);
+    }
+    if (!settings.moves()) return;
+    lens_ = camera_;
+    rig_ = {toEigen(camera_.position), toEigen(camera_.target), settings.up};
+    fitMovingCamera(aspect);
+  }
+  const double start = scene_.time.start;
+  camera_ = cameraAt(start, motion_.worldPoses(start));
+}
+
+void SceneView::frameFollowingCamera(double aspect) {
+  const scene::CameraSettings& settings = scene_.camera;
+  std::vector<glm::vec3> points = followedPoints();
+  renderer::Bounds bounds;
+  for (const glm::vec3& p : points) bounds.add(p);
+  if (points.empty()) {  // nothing to frame: a unit cube around the body's origin
+    bounds = renderer::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)};
+    const std::array<glm::vec3, 8> corners = bounds.corners();
+    points.assign(corners.begin(), corners.end());
+  }
+  // Framed once in the rig frame, which moves with the body: no zoom over time.
+  lens_ = framePoints(settings, bounds, points, aspect);
+  if (orthographic(settings) && !settings.ortho_height_given) {
+    fitOrthoHeight(lens_, points, aspect);
+  }
+  rig_ = {toEigen(lens_.position), toEigen(lens_.target), settings.up};
+}
+
+std::vector<glm::vec3> SceneView::followedPoints() const {
+  const std::size_t followed = *scene_.camera.follow_index;
+  std::vector<std::size_t> bodies;
+  for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
+    if (!mesh_bounds_[i].empty() && isDescendant(scene_, i, followed)) bodies.push_back(i);
+  }
+  std::vector<glm::vec3> points;
+  for (const double t : cameraFitTimes()) {
+    const std::vector<DualQuaterniond> poses = motion_.worldPoses(t);
+    // rig_T_world = world_T_rig⁻¹, the conjugate Q* of a unit dual quaternion.
+    const DualQuaterniond rig_T_world =
+        scene::cameraRigPose(scene_.camera, motion_, t, poses).conjugated();
+    for (const std::size_t i : bodies) {
+      const DualQuaterniond rig_T_body = rig_T_world * poses[i];
+      for (const glm::vec3& c : mesh_corners_[i]) {
+        points.push_back(toVec3(rig_T_body.transformPoint(toEigen(c))));
+      }
+    }
+  }
+  return points;
+}
+
+void SceneView::fitMovingCamera(double aspect) {
+  const scene::CameraSettings& settings = scene_.camera;
+  const bool ortho = orthographic(settings);
+  if (ortho ? settings.ortho_height_given : settings.position_given) return;
+  // Perspective: the eye slides along the static framing's line of sight, target + s·offset,
+  // with the smallest s that fits every fit time. Orthographic: the largest height any needs.
+  const Eigen::Vector3d target = rig_.target;
+  const Eigen::Vector3d offset = rig_.position - rig_.target;
+  std::map<std::uint32_t, std::size_t> body_of_mesh;  // bodies sharing a mesh share its bounds
+  for (std::size_t i = 0; i < handles_.size(); ++i) body_of_mesh.emplace(handles_[i].id, i);
+  double scale = 0.0;
+  double height = 0.0;
+  for (const double t : cameraFitTimes()) {
+    const std::vector<DualQuaterniond> poses = motion_.worldPoses(t);
+    const std::vector<glm::vec3> points = drawnPoints(frameAt(t, poses), body_of_mesh);
+    if (ortho) {
+      height = std::max(height, fittedOrthoHeight(cameraAt(t, poses), points, aspect));
+      continue;
+    }
+    scale = std::max(scale, smallestFittingScale([&](double s) {
+                       scene::CameraPlacement rig = rig_;
+                       rig.position = target + s * offset;
+                       const scene::CameraPlacement placed =
+                           scene::placeCamera(settings, rig, motion_, t, poses);
+                       return inView(placedCamera(lens_, placed), points, aspect);
+                     }));
+  }
+  if (ortho && height > 0.0) lens_.ortho_height = static_cast<float>(height);
+  if (!ortho) rig_.position = target + scale * offset;
+}
+
+std::vector<double> SceneView::cameraFitTimes() const {
+  const scene::TimeRange& time = scene_.time;
+  if (!(time.end > time.start)) return {time.start};
+  if (scene_.output.frames > kBoundsSamples) {
+    return sampleTimes(time.start, time.end, kBoundsSamples);
+  }
+  std::vector<double> times;
+  for (int i = 0; i < scene_.output.frames; ++i) times.push_back(scene::frameTime(scene_, i));
+  return times;
+}
+
+std::vector<glm::vec3> SceneView::drawnPoints(
+    const renderer::Frame& f, const std::map<std::uint32_t, std::size_t>& body_of_mesh) const {
+  std::vector<glm::vec3> points;
+  for (const renderer::MeshInstance& m : f.meshes) {
+    for (const glm::vec3& c : mesh_bounds_[body_of_mesh.at(m.mesh.id)].corners()) {
+      points.push_back(glm::vec3(m.world_from_body * glm::vec4(c, 1.0f)));
+    }
+  }
+  for (const renderer::AxisTriad& triad : f.triads) {
+    points.push_back(glm::vec3(triad.world_from_frame[3]));
+    for (int k = 0; k < 3; ++k) {
+      glm::vec4 tip(0.0f, 0.0f, 0.0f, 1.0f);
+      tip[k] = triad.length;
+      points.push_back(glm::vec3(triad.world_from_frame * tip));
+    }
+  }
+  for (const renderer::Polyline& line : f.polylines) {
+    points.insert(points.end(), line.points.begin(), line.points.end());
+  }
+  for (const renderer::AxisLine& line : f.axis_lines) {
+    const glm::vec3 d = line.half_length * glm::normalize(line.direction);
+    points.push_back(line.point - d);
+    points.push_back(line.point + d);
+  }
+  return points;
+}
+
+}  // namespace dqanim::preview
