@@ -482,7 +482,7 @@ renderer::Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>&
 
 renderer::Frame SceneView::strobe(int count) const {
   DQANIM_ASSERT(count >= 1, "dqanim::scene::SceneView::strobe(): the count must be >= 1");
-  renderer::Frame f = baseFrame(camera_);
+  renderer::Frame f = baseFrame(strobe_camera_);
   const scene::TimeRange& time = scene_.time;
   const std::vector<double> times = count == 1 || !(time.end > time.start)
                                         ? std::vector<double>{time.start}

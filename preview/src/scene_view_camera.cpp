@@ -33,21 +33,35 @@ renderer::Camera SceneView::cameraAt(double t, const std::vector<DualQuaterniond
 
 void SceneView::frameCamera(const std::vector<glm::vec3>& reached, double aspect) {
   const scene::CameraSettings& settings = scene_.camera;
+  frameStrobeCamera(reached, aspect);
   if (settings.follow_index) {
     frameFollowingCamera(aspect);
   } else {
     // The framing of a camera that does not move; a moving one starts from it, in the rig frame.
+    camera_ = strobe_camera_;
+    if (!settings.moves()) return;
     camera_ = framePoints(settings, bounds_, reached, aspect);
     if (orthographic(settings) && !settings.ortho_height_given) {
       fitOrthoHeight(camera_, reached, aspect);
     }
-    if (!settings.moves()) return;
     lens_ = camera_;
     rig_ = {toEigen(camera_.position), toEigen(camera_.target), settings.up};
     fitMovingCamera(aspect);
   }
   const double start = scene_.time.start;
   camera_ = cameraAt(start, motion_.worldPoses(start));
+}
+
+void SceneView::frameStrobeCamera(const std::vector<glm::vec3>& reached, double aspect) {
+  // As if the camera did not move: rig coordinates (with follow or motion) are not world ones.
+  scene::CameraSettings fixed = scene_.camera;
+  const bool rig_coordinates = fixed.follow_index || fixed.motion;
+  fixed.position_given = fixed.position_given && !rig_coordinates;
+  fixed.target_given = fixed.target_given && !rig_coordinates;
+  strobe_camera_ = framePoints(fixed, bounds_, reached, aspect);
+  if (orthographic(fixed) && !fixed.ortho_height_given) {
+    fitOrthoHeight(strobe_camera_, reached, aspect);
+  }
 }
 
 void SceneView::frameFollowingCamera(double aspect) {

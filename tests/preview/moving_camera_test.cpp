@@ -205,6 +205,27 @@ TEST(MovingCamera, AFixedCameraIsTheSameInEveryFrame) {
   }
 }
 
+// A strobe shows the whole motion: its camera does not move, framed as without the camera keys
+// (rig coordinates left to the framing, a look_at camera's world position kept).
+TEST(MovingCamera, AStrobeIsSeenByTheFixedFraming) {
+  const Viewed fixed = viewed(helixScene(R"({"fov_deg": 30})"));
+  const SceneView fixed_view = viewOf(fixed);
+  EXPECT_EQ(fixed_view.strobeCamera().position, fixed_view.camera().position);
+  EXPECT_EQ(fixed_view.strobeCamera().target, fixed_view.camera().target);
+  for (const std::string camera :
+       {R"({"fov_deg": 30, "follow": "cube", "position": [1, 2, 3]})",
+        R"({"fov_deg": 30, "look_at": "cube"})",
+        R"({"fov_deg": 30, "target": [5, 5, 5], "motion": {"type": "helix"}})"}) {
+    const Viewed v = viewed(helixScene(camera));
+    const SceneView view = viewOf(v);
+    EXPECT_EQ(view.strobeCamera().position, fixed_view.camera().position) << camera;
+    EXPECT_EQ(view.strobeCamera().target, fixed_view.camera().target) << camera;
+    EXPECT_EQ(view.strobe(3).camera.position, fixed_view.camera().position) << camera;
+  }
+  const Viewed placed = viewed(helixScene(R"({"look_at": "cube", "position": [20, -20, 10]})"));
+  EXPECT_EQ(viewOf(placed).strobeCamera().position, glm::vec3(20.0f, -20.0f, 10.0f));
+}
+
 TEST(CameraFit, SmallestFittingScaleBisectsToTheThreshold) {
   for (const double threshold : {3.7, 0.013, 1.0, 1.5e5}) {
     const double s = preview::smallestFittingScale([&](double x) { return x >= threshold; });

@@ -66,8 +66,7 @@ class SceneView {
   /// for a camera that does not move, else the framed rig placed at t (scene::placeCamera()).
   renderer::Camera cameraAt(double t, const std::vector<DualQuaterniond>& poses) const;
 
-  /// One still, seen by camera() (a moving camera's at the start time), with `count` evenly
-  /// spaced poses of every body over the scene's time range
+  /// One still, seen by strobeCamera(), with `count` evenly spaced poses of every body over the scene's time range
   /// (sampleTimes(start, end, count); the start alone for count = 1), whole trails, the moving
   /// frames at each pose where `axes` is on, and the screw axis of every ScLerp segment where
   /// `screw_axis` is on. Ghosts are not drawn. Precondition: count ≥ 1.
@@ -76,8 +75,12 @@ class SceneView {
   /// The world bounds of every body's mesh over the whole time range (and of its trail).
   const renderer::Bounds& motionBounds() const { return bounds_; }
   /// The camera of the first frame (time start): the one every frame uses when the camera does
-  /// not move, and the strobe's.
+  /// not move.
   const renderer::Camera& camera() const { return camera_; }
+  /// The strobe's camera: camera() when the camera does not move; else the framing of the whole
+  /// motion as if it did not (a `position` or `target` in rig coordinates, with `follow` or
+  /// `motion`, is left to the framing), with the camera's projection, field of view and up.
+  const renderer::Camera& strobeCamera() const { return strobe_camera_; }
 
  private:
   struct Trail {
@@ -88,6 +91,8 @@ class SceneView {
   /// Sets camera_ (and for a moving camera lens_ and rig_) from the scene's camera, `reached`
   /// being the points of the whole motion that the static framing takes in.
   void frameCamera(const std::vector<glm::vec3>& reached, double aspect);
+  /// Sets strobe_camera_ (see strobeCamera()).
+  void frameStrobeCamera(const std::vector<glm::vec3>& reached, double aspect);
   /// A following camera: framed in the rig frame on the followed body and its descendants.
   void frameFollowingCamera(double aspect);
   /// A camera on a motion or looking at a body: the distance (perspective) or the height
@@ -128,6 +133,7 @@ class SceneView {
   renderer::Bounds bounds_;
   float extent_ = 1.0f;  // largest side of bounds_
   renderer::Camera camera_;
+  renderer::Camera strobe_camera_;
   // A moving camera: its projection and sizes, and its position, target and up in the rig frame.
   renderer::Camera lens_;
   scene::CameraPlacement rig_;
