@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -46,6 +47,10 @@ void checkView(const dqanim::scene::Scene& scene, const dqanim::scene::SceneMoti
       scene, motion, handles, bounds,
       static_cast<double>(scene.output.width) / scene.output.height);
   const dqanim::renderer::Frame frame = view.frameAt(scene.time.end);
+  // A moving camera is placed at every frame: finite, like the poses that carry it.
+  for (const glm::vec3& p : {frame.camera.position, frame.camera.target, frame.camera.up}) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) std::abort();
+  }
   for (const auto& mesh : frame.meshes) {
     for (int c = 0; c < 4; ++c) {
       for (int r = 0; r < 4; ++r) {
@@ -65,7 +70,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const dqanim::scene::Scene& scene = loaded->scene;
   const auto motion = dqanim::scene::SceneMotion::build(scene);
   if (!motion.ok()) {
-    if (motion.error().message.rfind("/bodies/", 0) != 0) std::abort();
+    const std::string& message = motion.error().message;
+    if (message.rfind("/bodies/", 0) != 0 && message.rfind("/camera/motion: ", 0) != 0) {
+      std::abort();
+    }
     return 0;
   }
   checkPoses(scene, *motion);
