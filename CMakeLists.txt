@@ -42,7 +42,8 @@ add_subdirectory(tools)
 
 # The CMake package (find_package(dqanim) after `tools/dqanim install` / `cmake --install`): one
 # export set per module (cmake/DqanimInstall.cmake), the config that loads them on demand, and the
-# example scenes and assets the installed `dqanim` renders (it looks in ../share/dqanim).
+# example scenes and assets the installed `dqanim` renders (it looks in ../share/dqanim), and the
+# scene schema they name.
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/dqanimConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/dqanimConfig.cmake
@@ -54,6 +55,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dqanimConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dqanim)
 install(DIRECTORY scenes assets DESTINATION ${CMAKE_INSTALL_DATADIR}/dqanim
         PATTERN make_assets.py EXCLUDE)
+# The scenes' "$schema" is ../docs/scene.schema.json, beside them when installed too.
+install(FILES docs/scene.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/dqanim/docs)
 
 if(DQANIM_BUILD_TESTS)
   enable_testing()

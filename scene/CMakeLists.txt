@@ -7,6 +7,7 @@ add_library(dqanim_scene STATIC
   src/json_document.cpp
   src/scene_file.cpp
   src/scene_motion.cpp
+  src/scene_keys.cpp
   src/scene_parser.cpp
 )
 add_library(dqanim::scene ALIAS dqanim_scene)

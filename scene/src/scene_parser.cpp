@@ -16,6 +16,7 @@
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/image_size.hpp"
 #include "dqanim/scene/json_document.hpp"
+#include "dqanim/scene/scene_keys.hpp"
 #include "dqanim/scene/suggest.hpp"
 
 namespace dqanim::scene {
@@ -134,10 +135,11 @@ bool allFinite(const Vec3& v) { return v.allFinite(); }
 
 class Parser;
 
-// The keys of one JSON object, checked against the keys it may have.
+// The keys of one JSON object, checked against the keys its kind of object may have (the table of
+// scene_keys.cpp, which docs/scene.schema.json agrees with).
 class Fields {
  public:
-  Fields(const Parser& parser, Node node, std::vector<std::string> allowed);
+  Fields(const Parser& parser, Node node, SceneObject object);
   bool has(std::string_view key) const { return node_->contains(std::string(key)); }
   std::optional<Node> get(std::string_view key) const {
     if (!has(key)) return std::nullopt;
@@ -328,9 +330,10 @@ class Parser {
   std::vector<std::string> warnings_;
 };
 
-Fields::Fields(const Parser& parser, Node node, std::vector<std::string> allowed)
+Fields::Fields(const Parser& parser, Node node, SceneObject object)
     : parser_(parser), node_(std::move(node)) {
   parser_.requireObject(node_);
+  const std::vector<std::string>& allowed = sceneKeys(object);
   for (const auto& [key, value] : node_->items()) {
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     std::string message = "unknown key " + quoteKey(key);
@@ -356,9 +359,11 @@ Node Fields::require(std::string_view key) const {
 LoadedScene Parser::parse(const json& root) {
   const Node top{&root, ""};
   if (!root.is_object()) failGot(top, "a JSON object at the top level");
-  const Fields fields(
-      *this, top,
-      {"output", "time", "camera", "lights", "ambient", "ground", "world_axes", "bodies"});
+  const Fields fields(*this, top, SceneObject::kScene);
+  // "$schema" names a JSON schema for editors (docs/scene.schema.json); its value is not used.
+  if (const auto n = fields.get("$schema"); n && !(*n)->is_string()) {
+    failGot(*n, "a string (the path or URL of a JSON schema)");
+  }
   Scene scene;
   if (const auto n = fields.get("output")) scene.output = parseOutput(*n);
   if (const auto n = fields.get("time")) scene.time = parseTime(*n);
@@ -394,7 +399,7 @@ LoadedScene Parser::parse(const json& root) {
 }
 
 OutputSettings Parser::parseOutput(const Node& node) const {
-  const Fields fields(*this, node, {"width", "height", "frames", "fps", "samples", "background"});
+  const Fields fields(*this, node, SceneObject::kOutput);
   OutputSettings out;
   if (const auto n = fields.get("width")) out.width = integer(*n, 1, kMaxImageSide);
   if (const auto n = fields.get("height")) out.height = integer(*n, 1, kMaxImageSide);
@@ -418,7 +423,7 @@ OutputSettings Parser::parseOutput(const Node& node) const {
 }
 
 TimeRange Parser::parseTime(const Node& node) const {
-  const Fields fields(*this, node, {"start", "end"});
+  const Fields fields(*this, node, SceneObject::kTime);
   TimeRange time;
   if (const auto n = fields.get("start")) time.start = number(*n);
   if (const auto n = fields.get("end")) {
@@ -437,8 +442,7 @@ TimeRange Parser::parseTime(const Node& node) const {
 }
 
 CameraSettings Parser::parseCamera(const Node& node) const {
-  const Fields fields(*this, node,
-                      {"position", "target", "up", "fov_deg", "projection", "ortho_height"});
+  const Fields fields(*this, node, SceneObject::kCamera);
   CameraSettings camera;
   if (const auto n = fields.get("position")) {
     camera.position = vector3(*n);
@@ -493,7 +497,7 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
   }
   std::vector<Light> lights;
   for (std::size_t i = 0; i < node->size(); ++i) {
-    const Fields fields(*this, node.element(i), {"direction", "intensity", "color", "space"});
+    const Fields fields(*this, node.element(i), SceneObject::kLight);
     Light light;
     const Vec3 direction = nonZeroVector(fields.require("direction"), "direction");
     light.direction = direction / direction.stableNorm();
@@ -510,16 +514,12 @@ std::vector<Light> Parser::parseLights(const Node& node) const {
 // Bodies and meshes.
 
 BodySpec Parser::parseBody(const Node& node) {
-  const Fields fields(
-      *this, node,
-      {"name", "mesh", "mesh_offset", "color", "opacity", "specular", "shininess", "outline",
-       "outline_color", "axes", "trail", "ghosts", "screw_axis", "parent", "motion"});
+  const Fields fields(*this, node, SceneObject::kBody);
   BodySpec body;
   body.name = nonEmptyString(fields.require("name"));
   body.mesh = parseMesh(fields.require("mesh"));
   if (const auto n = fields.get("mesh_offset")) {
-    body.mesh_offset =
-        parsePose(Fields(*this, *n, {"translation", "rotation", "dual_quaternion", "matrix4"}));
+    body.mesh_offset = parsePose(Fields(*this, *n, SceneObject::kPose));
   }
   if (const auto n = fields.get("color")) body.color = color(*n);
   if (const auto n = fields.get("opacity")) body.opacity = unitInterval(*n);
@@ -561,7 +561,7 @@ MeshSpec Parser::parseMesh(const Node& node) const {
   const bool has_file = node->contains("file");
   if (has_primitive && has_file) fail(node.pointer, "give 'primitive' or 'file', not both");
   if (has_file) {
-    const Fields fields(*this, node, {"file", "scale", "up"});
+    const Fields fields(*this, node, SceneObject::kMeshFile);
     FileMesh mesh = parseMeshFile(fields.require("file"));
     if (const auto n = fields.get("scale")) mesh.scale = positive(*n);
     if (const auto n = fields.get("up")) mesh.y_up = choice(*n, {"z", "y"}) == 1;
@@ -572,13 +572,13 @@ MeshSpec Parser::parseMesh(const Node& node) const {
   }
   switch (choice(node.child("primitive"), kPrimitives)) {
     case 0: {
-      const Fields fields(*this, node, {"primitive", "size"});
+      const Fields fields(*this, node, SceneObject::kMeshCube);
       CubeMesh mesh;
       if (const auto n = fields.get("size")) mesh.size = positive(*n);
       return mesh;
     }
     case 1: {
-      const Fields fields(*this, node, {"primitive", "size"});
+      const Fields fields(*this, node, SceneObject::kMeshBox);
       BoxMesh mesh;
       if (const auto n = fields.get("size")) {
         mesh.size = numbers<3>(*n, "an array of 3 positive numbers");
@@ -587,34 +587,34 @@ MeshSpec Parser::parseMesh(const Node& node) const {
       return mesh;
     }
     case 2: {
-      const Fields fields(*this, node, {"primitive", "radius"});
+      const Fields fields(*this, node, SceneObject::kMeshSphere);
       SphereMesh mesh;
       if (const auto n = fields.get("radius")) mesh.radius = positive(*n);
       return mesh;
     }
     case 3: {
-      const Fields fields(*this, node, {"primitive", "radius", "height"});
+      const Fields fields(*this, node, SceneObject::kMeshCylinder);
       CylinderMesh mesh;
       if (const auto n = fields.get("radius")) mesh.radius = positive(*n);
       if (const auto n = fields.get("height")) mesh.height = positive(*n);
       return mesh;
     }
     case 4: {
-      const Fields fields(*this, node, {"primitive", "radius", "height"});
+      const Fields fields(*this, node, SceneObject::kMeshCone);
       ConeMesh mesh;
       if (const auto n = fields.get("radius")) mesh.radius = positive(*n);
       if (const auto n = fields.get("height")) mesh.height = positive(*n);
       return mesh;
     }
     case 5: {
-      const Fields fields(*this, node, {"primitive", "length", "radius"});
+      const Fields fields(*this, node, SceneObject::kMeshArrow);
       ArrowMesh mesh;
       if (const auto n = fields.get("length")) mesh.length = positive(*n);
       if (const auto n = fields.get("radius")) mesh.radius = positive(*n);
       return mesh;
     }
     default: {
-      const Fields fields(*this, node, {"primitive", "size"});
+      const Fields fields(*this, node, SceneObject::kMeshPlane);
       PlaneMesh mesh;
       if (const auto n = fields.get("size")) {
         mesh.size = numbers<2>(*n, "an array of 2 positive numbers");
@@ -725,7 +725,7 @@ MotionSpec Parser::parseMotion(const Node& node) {
   }
   switch (choice(node.child("type"), kMotionTypes)) {
     case 0: {
-      const Fields fields(*this, node, {"type", "alpha", "beta", "T"});
+      const Fields fields(*this, node, SceneObject::kMotionHelix);
       HelixSpec helix;
       if (const auto n = fields.get("alpha")) helix.alpha = number(*n);
       if (const auto n = fields.get("beta")) helix.beta = number(*n);
@@ -733,18 +733,15 @@ MotionSpec Parser::parseMotion(const Node& node) {
       return helix;
     }
     case 1: {
-      const Fields fields(*this, node,
-                          {"type", "translation", "rotation", "dual_quaternion", "matrix4"});
+      const Fields fields(*this, node, SceneObject::kMotionStatic);
       return StaticSpec{parsePose(fields)};
     }
     case 2: {
-      const Fields fields(*this, node,
-                          {"type", "interpolation", "translation", "shortest_path", "keys"});
+      const Fields fields(*this, node, SceneObject::kMotionKeyframes);
       return parseKeyframes(fields);
     }
     default: {
-      const Fields fields(*this, node,
-                          {"type", "coefficients", "factors", "parameter", "order", "linkage"});
+      const Fields fields(*this, node, SceneObject::kMotionPolynomial);
       return parseMotionPolynomial(fields);
     }
   }
@@ -776,8 +773,7 @@ KeyframesSpec Parser::parseKeyframes(const Fields& fields) {
                            std::to_string(keys->size()));
   }
   for (std::size_t i = 0; i < keys->size(); ++i) {
-    const Fields key(*this, keys.element(i),
-                     {"time", "translation", "rotation", "dual_quaternion", "matrix4"});
+    const Fields key(*this, keys.element(i), SceneObject::kKey);
     Keyframe keyframe;
     const Node time = key.require("time");
     keyframe.time = number(time);
@@ -906,7 +902,7 @@ Quaterniond Parser::parseRotation(const Node& node) {
                 "a rotation {\"axis\": [x, y, z], \"angle_deg\": a}, {\"axis\": [x, y, z], "
                 "\"angle_rad\": a}, {\"quaternion\": [w, x, y, z]} or {\"matrix\": [[…], […], "
                 "[…]]}");
-  const Fields fields(*this, node, {"axis", "angle_deg", "angle_rad", "quaternion", "matrix"});
+  const Fields fields(*this, node, SceneObject::kRotation);
   const bool has_axis_angle =
       fields.has("axis") || fields.has("angle_deg") || fields.has("angle_rad");
   const bool has_quaternion = fields.has("quaternion");

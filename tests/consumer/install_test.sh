@@ -35,6 +35,7 @@ cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log" || {
 }
 [ -x "$prefix/bin/dqanim" ] || fail "no $prefix/bin/dqanim"
 [ -f "$prefix/share/dqanim/scenes/helix_cube.json" ] || fail "no installed scenes"
+[ -f "$prefix/share/dqanim/docs/scene.schema.json" ] || fail "no installed scene schema (the scenes name it)"
 [ ! -e "$prefix/include/glad" ] || fail "glad's headers were installed (they are private)"
 
 # configure NAME ARGS...: configures the consumer project into $work/NAME.

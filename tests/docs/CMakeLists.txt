@@ -14,6 +14,13 @@ set_tests_properties(docs.cli_check_names_the_mismatches PROPERTIES
 add_test(NAME docs.scene_examples_run_as_written
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_examples.py
                  $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR})
+# docs/scene.schema.json is a valid Draft 2020-12 schema, every example scene (scenes/,
+# tests/scene/good/, README.md and docs/*.md) validates against it, and bad scenes are refused
+# by the schema and the parser alike (python3-jsonschema; the keys' agreement with the parser is
+# tests/scene/scene_keys_test.cpp).
+add_test(NAME docs.scenes_match_schema
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_schema.py
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:dqanim>)
 set_tests_properties(docs.cli_options_match_help docs.cli_check_names_the_mismatches
-                     docs.scene_examples_run_as_written
+                     docs.scene_examples_run_as_written docs.scenes_match_schema
                      PROPERTIES LABELS docs TIMEOUT 60)

@@ -4,6 +4,7 @@ dqanim_add_test(scene_test
     image_size_test.cpp
     json_document_test.cpp
     scene_file_test.cpp
+    scene_keys_test.cpp
     scene_parser_test.cpp
     suggest_test.cpp
   LIBS dqanim::scene
@@ -11,3 +12,6 @@ dqanim_add_test(scene_test
 # The corpus (tests/bad_inputs/scene) and data files are read from the source tree.
 target_compile_definitions(scene_test PRIVATE DQANIM_SCENE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+# The schema the key table is compared with (scene_keys_test.cpp).
+target_compile_definitions(scene_test PRIVATE
+  DQANIM_SCENE_SCHEMA="${PROJECT_SOURCE_DIR}/docs/scene.schema.json")

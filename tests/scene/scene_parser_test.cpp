@@ -412,11 +412,28 @@ TEST(ParseScene, SingleFrameAndEmptyTimeRange) {
   EXPECT_EQ(frameTime(scene, 0), 3);
 }
 
+// "$schema" names a schema for editors: any string is accepted and changes nothing.
+TEST(ParseScene, ASchemaKeyIsAnyStringAndIgnored) {
+  const std::string body = R"("bodies": [{"name": "b", "mesh": {"primitive": "cube"}}])";
+  const LoadedScene plain = parsed("{" + body + "}");
+  for (const char* schema :
+       {R"("../docs/scene.schema.json")", R"("")", R"("https://example.org/scene.schema.json")"}) {
+    const LoadedScene loaded = parsed("{\"$schema\": " + std::string(schema) + ", " + body + "}");
+    EXPECT_TRUE(loaded.warnings.empty()) << schema;
+    ASSERT_EQ(loaded.scene.bodies.size(), plain.scene.bodies.size()) << schema;
+    EXPECT_EQ(loaded.scene.bodies[0].name, "b") << schema;
+  }
+  EXPECT_EQ(errorOf("{\"$schema\": null, " + body + "}"),
+            "a.json: /$schema: expected a string (the path or URL of a JSON schema), got null");
+  EXPECT_EQ(errorOf("{\"schema\": \"s.json\", " + body + "}"),
+            "a.json: /schema: unknown key 'schema' — did you mean '$schema'?");
+}
+
 TEST(ParseScene, ErrorsOutsideTheCorpus) {
   // Keys in pointers are escaped; messages keep them readable.
   EXPECT_EQ(errorOf(R"({"a/b": 1, "bodies": []})"),
-            "a.json: /a~1b: unknown key 'a/b' (expected one of: output, time, camera, lights, "
-            "ambient, ground, world_axes, bodies)");
+            "a.json: /a~1b: unknown key 'a/b' (expected one of: $schema, output, time, camera, "
+            "lights, ambient, ground, world_axes, bodies)");
   EXPECT_EQ(errorOf(R"({"bodies": [], "ambient": "\n"})"),
             R"(a.json: /ambient: expected a number in [0, 1], got "\n")");
   EXPECT_EQ(errorOf(R"({"bodies": [], "camera": {"projection": "orthographic", "fov_deg": 30}})"),
