@@ -1,12 +1,16 @@
 // The keys of every JSON object a scene file may contain: the one list of each, used by the parser
-// (scene_parser.cpp reads each object through Fields(…, sceneKeys(SceneObject::k…)), which refuses
-// any other key) and checked against docs/scene.schema.json by tests/scene/scene_keys_test.cpp.
+// (scene_parser.cpp reads each object through Fields(…, SceneObject::k…), which refuses any other
+// key with a did-you-mean and lists these in this order) and checked against
+// docs/scene.schema.json by tests/scene/scene_keys_test.cpp.
 //
-// To add a key: add it to its object's row below (one line), read it in scene_parser.cpp, add one
+// To add a key: add one line to its object's list below, read the key in scene_parser.cpp, add one
 // property with a "description" to the schema object of the row's name (`$defs/<name>`; the
-// schema's root for "scene") and document it in docs/scene-format.md. The test fails, naming the
-// key and the side it is missing from, until the table and the schema agree.
+// schema's root for "scene") and give it a row in docs/scene-format.md. Until the table and the
+// schema agree the test fails, naming the key and the side it is missing from.
 #include "dqanim/scene/scene_keys.hpp"
+
+#include <initializer_list>
+#include <span>
 
 #include "dqanim/common/assert.hpp"
 
@@ -14,48 +18,178 @@ namespace dqanim::scene {
 
 namespace {
 
-// The keys of a pose in any of its forms, shared by "mesh_offset", a static motion and a key.
-std::vector<std::string> withPoseKeys(std::vector<std::string> keys) {
-  for (const char* key : {"translation", "rotation", "dual_quaternion", "matrix4"}) {
-    keys.emplace_back(key);
-  }
-  return keys;
+using Keys = std::span<const std::string_view>;
+
+// One key per line, so that adding a key adds one line (clang-format would pack them).
+// clang-format off
+// The top level ("scene").
+constexpr std::string_view kSceneKeys[] = {
+    "$schema",
+    "output",
+    "time",
+    "camera",
+    "lights",
+    "ambient",
+    "ground",
+    "world_axes",
+    "bodies",
+};
+constexpr std::string_view kOutputKeys[] = {
+    "width",
+    "height",
+    "frames",
+    "fps",
+    "samples",
+    "background",
+};
+constexpr std::string_view kTimeKeys[] = {
+    "start",
+    "end",
+};
+constexpr std::string_view kCameraKeys[] = {
+    "position",
+    "target",
+    "up",
+    "fov_deg",
+    "projection",
+    "ortho_height",
+};
+// An element of "lights".
+constexpr std::string_view kLightKeys[] = {
+    "direction",
+    "intensity",
+    "color",
+    "space",
+};
+// An element of "bodies".
+constexpr std::string_view kBodyKeys[] = {
+    "name",
+    "mesh",
+    "mesh_offset",
+    "color",
+    "opacity",
+    "specular",
+    "shininess",
+    "outline",
+    "outline_color",
+    "axes",
+    "trail",
+    "ghosts",
+    "screw_axis",
+    "parent",
+    "motion",
+};
+// A pose in any of its forms: a "mesh_offset", and with "type" a static motion, with "time" a key.
+constexpr std::string_view kPoseKeys[] = {
+    "translation",
+    "rotation",
+    "dual_quaternion",
+    "matrix4",
+};
+constexpr std::string_view kRotationKeys[] = {
+    "axis",
+    "angle_deg",
+    "angle_rad",
+    "quaternion",
+    "matrix",
+};
+constexpr std::string_view kMeshFileKeys[] = {
+    "file",
+    "scale",
+    "up",
+};
+// Each primitive takes "primitive" and its own fields only.
+constexpr std::string_view kCubeKeys[] = {
+    "primitive",
+    "size",
+};
+constexpr std::string_view kBoxKeys[] = {
+    "primitive",
+    "size",
+};
+constexpr std::string_view kSphereKeys[] = {
+    "primitive",
+    "radius",
+};
+constexpr std::string_view kCylinderKeys[] = {
+    "primitive",
+    "radius",
+    "height",
+};
+constexpr std::string_view kConeKeys[] = {
+    "primitive",
+    "radius",
+    "height",
+};
+constexpr std::string_view kArrowKeys[] = {
+    "primitive",
+    "length",
+    "radius",
+};
+constexpr std::string_view kPlaneKeys[] = {
+    "primitive",
+    "size",
+};
+// Each motion takes "type" and the keys of its type.
+constexpr std::string_view kHelixKeys[] = {
+    "type",
+    "alpha",
+    "beta",
+    "T",
+};
+constexpr std::string_view kStaticKeys[] = {  // and kPoseKeys
+    "type",
+};
+constexpr std::string_view kKeyframesKeys[] = {
+    "type",
+    "interpolation",
+    "translation",
+    "shortest_path",
+    "keys",
+};
+constexpr std::string_view kKeyKeys[] = {  // and kPoseKeys
+    "time",
+};
+constexpr std::string_view kMotionPolynomialKeys[] = {
+    "type",
+    "coefficients",
+    "factors",
+    "parameter",
+    "order",
+    "linkage",
+};
+// clang-format on
+
+std::vector<std::string> keys(std::initializer_list<Keys> lists) {
+  std::vector<std::string> out;
+  for (const Keys list : lists) out.insert(out.end(), list.begin(), list.end());
+  return out;
 }
 
 std::vector<SceneKeySet> makeKeySets() {
   using O = SceneObject;
   return {
-      {O::kScene,
-       "scene",
-       {"$schema", "output", "time", "camera", "lights", "ambient", "ground", "world_axes",
-        "bodies"}},
-      {O::kOutput, "output", {"width", "height", "frames", "fps", "samples", "background"}},
-      {O::kTime, "time", {"start", "end"}},
-      {O::kCamera, "camera", {"position", "target", "up", "fov_deg", "projection", "ortho_height"}},
-      {O::kLight, "light", {"direction", "intensity", "color", "space"}},
-      {O::kBody,
-       "body",
-       {"name", "mesh", "mesh_offset", "color", "opacity", "specular", "shininess", "outline",
-        "outline_color", "axes", "trail", "ghosts", "screw_axis", "parent", "motion"}},
-      {O::kPose, "pose", withPoseKeys({})},
-      {O::kRotation, "rotation", {"axis", "angle_deg", "angle_rad", "quaternion", "matrix"}},
-      {O::kMeshFile, "mesh_file", {"file", "scale", "up"}},
-      {O::kMeshCube, "mesh_cube", {"primitive", "size"}},
-      {O::kMeshBox, "mesh_box", {"primitive", "size"}},
-      {O::kMeshSphere, "mesh_sphere", {"primitive", "radius"}},
-      {O::kMeshCylinder, "mesh_cylinder", {"primitive", "radius", "height"}},
-      {O::kMeshCone, "mesh_cone", {"primitive", "radius", "height"}},
-      {O::kMeshArrow, "mesh_arrow", {"primitive", "length", "radius"}},
-      {O::kMeshPlane, "mesh_plane", {"primitive", "size"}},
-      {O::kMotionHelix, "motion_helix", {"type", "alpha", "beta", "T"}},
-      {O::kMotionStatic, "motion_static", withPoseKeys({"type"})},
-      {O::kMotionKeyframes,
-       "motion_keyframes",
-       {"type", "interpolation", "translation", "shortest_path", "keys"}},
-      {O::kKey, "key", withPoseKeys({"time"})},
-      {O::kMotionPolynomial,
-       "motion_polynomial",
-       {"type", "coefficients", "factors", "parameter", "order", "linkage"}},
+      {O::kScene, "scene", keys({kSceneKeys})},
+      {O::kOutput, "output", keys({kOutputKeys})},
+      {O::kTime, "time", keys({kTimeKeys})},
+      {O::kCamera, "camera", keys({kCameraKeys})},
+      {O::kLight, "light", keys({kLightKeys})},
+      {O::kBody, "body", keys({kBodyKeys})},
+      {O::kPose, "pose", keys({kPoseKeys})},
+      {O::kRotation, "rotation", keys({kRotationKeys})},
+      {O::kMeshFile, "mesh_file", keys({kMeshFileKeys})},
+      {O::kMeshCube, "mesh_cube", keys({kCubeKeys})},
+      {O::kMeshBox, "mesh_box", keys({kBoxKeys})},
+      {O::kMeshSphere, "mesh_sphere", keys({kSphereKeys})},
+      {O::kMeshCylinder, "mesh_cylinder", keys({kCylinderKeys})},
+      {O::kMeshCone, "mesh_cone", keys({kConeKeys})},
+      {O::kMeshArrow, "mesh_arrow", keys({kArrowKeys})},
+      {O::kMeshPlane, "mesh_plane", keys({kPlaneKeys})},
+      {O::kMotionHelix, "motion_helix", keys({kHelixKeys})},
+      {O::kMotionStatic, "motion_static", keys({kStaticKeys, kPoseKeys})},
+      {O::kMotionKeyframes, "motion_keyframes", keys({kKeyframesKeys})},
+      {O::kKey, "key", keys({kKeyKeys, kPoseKeys})},
+      {O::kMotionPolynomial, "motion_polynomial", keys({kMotionPolynomialKeys})},
   };
 }
 

@@ -152,16 +152,20 @@ def main():
             pointer = "".join(f"/{p}" for p in error.absolute_path)
             failures.append(f"{where}: {pointer}: {error.message}")
     with tempfile.TemporaryDirectory() as scratch:
+        refused = 0
         for what, value in BAD:
             if validator.is_valid(value):
                 failures.append(f"BAD '{what}': the schema accepts {json.dumps(value)}")
+            else:
+                refused += 1
             if dqanim:
-                refused, message = refused_by_parser(dqanim, value, scratch)
-                if not refused:
+                parser_refused, message = refused_by_parser(dqanim, value, scratch)
+                if not parser_refused:
                     failures.append(f"BAD '{what}': the parser does not refuse it ({message})")
     for failure in failures:
         print(failure)
-    print(f"{validated} scenes validated, {len(BAD)} bad scenes refused, {len(failures)} failures")
+    print(f"{validated} scenes validated, {refused} of {len(BAD)} bad scenes refused by the schema, "
+          f"{len(failures)} failures")
     return 1 if failures or validated == 0 else 0
 
 

@@ -3,12 +3,12 @@
 /// The keys each kind of JSON object in a scene file may have: one table (scene/src/
 /// scene_keys.cpp), read by the parser, which refuses any other key with a did-you-mean, and
 /// compared with the properties of docs/scene.schema.json by tests/scene/scene_keys_test.cpp, so
-/// that the parser and the schema editors use accept the same keys.
+/// that the parser and the schema that editors use accept the same keys.
 ///
-/// Adding a key to an object is one line in the table plus one property in the schema object of
-/// the same name (`$defs/<name>`, the schema's root for "scene"), and its row in
-/// docs/scene-format.md. A new kind of object is a SceneObject enumerator, a table row and a
-/// closed `$defs` entry of the row's name.
+/// Adding a key to an object is one line in its key list in scene_keys.cpp plus one property in
+/// the schema object of the row's name (`$defs/<name>`, the schema's root for "scene"), and its
+/// row in docs/scene-format.md. A new kind of object is a SceneObject enumerator, a key list and a
+/// row in scene_keys.cpp, and a closed `$defs` entry of the row's name.
 
 #include <string>
 #include <string_view>
