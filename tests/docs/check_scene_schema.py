@@ -164,8 +164,8 @@ def main():
                     failures.append(f"BAD '{what}': the parser does not refuse it ({message})")
     for failure in failures:
         print(failure)
-    print(f"{validated} scenes validated, {refused} of {len(BAD)} bad scenes refused by the schema, "
-          f"{len(failures)} failures")
+    print(f"{validated} scenes validated, {refused} of {len(BAD)} bad scenes refused by the "
+          f"schema, {len(failures)} failures")
     return 1 if failures or validated == 0 else 0
 
 
