@@ -12,6 +12,8 @@ dqanim_add_test(scene_test
 # The corpus (tests/bad_inputs/scene) and data files are read from the source tree.
 target_compile_definitions(scene_test PRIVATE DQANIM_SCENE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
-# The schema the key table is compared with (scene_keys_test.cpp).
+# The schema the key table is compared with, and the parser that reads the keys
+# (scene_keys_test.cpp).
 target_compile_definitions(scene_test PRIVATE
-  DQANIM_SCENE_SCHEMA="${PROJECT_SOURCE_DIR}/docs/scene.schema.json")
+  DQANIM_SCENE_SCHEMA="${PROJECT_SOURCE_DIR}/docs/scene.schema.json"
+  DQANIM_SCENE_PARSER_SOURCE="${PROJECT_SOURCE_DIR}/scene/src/scene_parser.cpp")

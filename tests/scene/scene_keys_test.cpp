@@ -10,13 +10,15 @@
 //      so the schema refuses the keys the parser refuses;
 //   3. every closed object anywhere in the schema is a row's object (none escapes check 1);
 //   4. the properties an open part of the schema names (a mixin, a dispatcher on "type", a
-//      condition) are keys of some row.
+//      condition) are keys of some row;
+//   5. scene_parser.cpp names every key of the table (a key it never reads would be ignored).
 // Each mismatch is one message naming the key, the object and the side it is missing from.
 #include "dqanim/scene/scene_keys.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -196,6 +198,20 @@ TEST(SceneKeys, TheTableHasOneRowPerObjectInOrderWithDistinctNamesAndKeys) {
 TEST(SceneKeys, TheSchemaAndTheParserAgreeOnEveryObjectsKeys) {
   const std::vector<std::string> mismatches = keyMismatches(loadSchema(), sceneKeySets());
   EXPECT_TRUE(mismatches.empty()) << joined(mismatches);
+}
+
+// A key in the table that scene_parser.cpp never names would be accepted and silently ignored.
+TEST(SceneKeys, TheParserReadsEveryKeyOfTheTable) {
+  std::ifstream in(DQANIM_SCENE_PARSER_SOURCE);
+  ASSERT_TRUE(in) << "cannot open " << DQANIM_SCENE_PARSER_SOURCE;
+  const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const SceneKeySet& row : sceneKeySets()) {
+    for (const std::string& key : row.keys) {
+      EXPECT_NE(source.find('"' + key + '"'), std::string::npos)
+          << "key '" << key << "' of '" << row.name << "' is in " << kTable
+          << " but scene/src/scene_parser.cpp never reads it";
+    }
+  }
 }
 
 // The check can fail, both ways: a key only in the schema, a key only in the table.
