@@ -31,6 +31,7 @@ constexpr std::string_view kSceneKeys[] = {
     "lights",
     "ambient",
     "ground",
+    "ground_shadow",
     "world_axes",
     "bodies",
 };

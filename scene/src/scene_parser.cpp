@@ -374,6 +374,7 @@ LoadedScene Parser::parse(const json& root) {
   }
   if (const auto n = fields.get("ambient")) scene.ambient = unitInterval(*n);
   if (const auto n = fields.get("ground")) scene.ground = boolean(*n);
+  if (const auto n = fields.get("ground_shadow")) scene.ground_shadow = boolean(*n);
   if (const auto n = fields.get("world_axes")) scene.world_axes = boolean(*n);
 
   const Node bodies = fields.require("bodies");
