@@ -33,6 +33,7 @@ constexpr std::string_view kSceneKeys[] = {
     "ground",
     "ground_shadow",
     "world_axes",
+    "axes_length",
     "bodies",
 };
 constexpr std::string_view kOutputKeys[] = {
@@ -74,6 +75,7 @@ constexpr std::string_view kBodyKeys[] = {
     "outline",
     "outline_color",
     "axes",
+    "axes_length",
     "trail",
     "ghosts",
     "screw_axis",
