@@ -9,6 +9,12 @@ add_library(dqanim_scene STATIC
   src/scene_file.cpp
   src/scene_motion.cpp
   src/scene_keys.cpp
+  src/parse_body.cpp
+  src/parse_camera.cpp
+  src/parse_label.cpp
+  src/parse_motion.cpp
+  src/parse_pose.cpp
+  src/parser_support.cpp
   src/scene_parser.cpp
 )
 add_library(dqanim::scene ALIAS dqanim_scene)

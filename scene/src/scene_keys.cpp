@@ -1,9 +1,9 @@
 // The keys of every JSON object a scene file may contain: the one list of each, used by the parser
-// (scene_parser.cpp reads each object through Fields(…, SceneObject::k…), which refuses any other
-// key with a did-you-mean and lists these in this order) and checked against
+// (scene_parser.cpp and parse_*.cpp read each object through Fields(…, SceneObject::k…), which
+// refuses any other key with a did-you-mean and lists these in this order) and checked against
 // docs/scene.schema.json by tests/scene/scene_keys_test.cpp.
 //
-// To add a key: add one line to its object's list below, read the key in scene_parser.cpp, add one
+// To add a key: add one line to its object's list below, read the key in the parser, add one
 // property with a "description" to the schema object of the row's name (`$defs/<name>`; the
 // schema's root for "scene") and give it a row in docs/scene-format.md. Until the table and the
 // schema agree the test fails, naming the key and the side it is missing from.

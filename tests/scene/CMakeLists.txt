@@ -18,4 +18,4 @@ target_compile_definitions(scene_test PRIVATE DQANIM_SCENE_TEST_DIR="${CMAKE_CUR
 # (scene_keys_test.cpp).
 target_compile_definitions(scene_test PRIVATE
   DQANIM_SCENE_SCHEMA="${PROJECT_SOURCE_DIR}/docs/scene.schema.json"
-  DQANIM_SCENE_PARSER_SOURCE="${PROJECT_SOURCE_DIR}/scene/src/scene_parser.cpp")
+  DQANIM_SCENE_SOURCE_DIR="${PROJECT_SOURCE_DIR}/scene/src")

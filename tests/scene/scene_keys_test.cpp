@@ -11,12 +11,14 @@
 //   3. every closed object anywhere in the schema is a row's object (none escapes check 1);
 //   4. the properties an open part of the schema names (a mixin, a dispatcher on "type", a
 //      condition) are keys of some row;
-//   5. scene_parser.cpp names every key of the table (a key it never reads would be ignored).
+//   5. the parser (scene_parser.cpp, parse_*.cpp) names every key of the table (a key it never
+//      reads would be ignored).
 // Each mismatch is one message naming the key, the object and the side it is missing from.
 #include "dqanim/scene/scene_keys.hpp"
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -200,16 +202,23 @@ TEST(SceneKeys, TheSchemaAndTheParserAgreeOnEveryObjectsKeys) {
   EXPECT_TRUE(mismatches.empty()) << joined(mismatches);
 }
 
-// A key in the table that scene_parser.cpp never names would be accepted and silently ignored.
+// A key in the table that the parser never names would be accepted and silently ignored.
 TEST(SceneKeys, TheParserReadsEveryKeyOfTheTable) {
-  std::ifstream in(DQANIM_SCENE_PARSER_SOURCE);
-  ASSERT_TRUE(in) << "cannot open " << DQANIM_SCENE_PARSER_SOURCE;
-  const std::string source((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The parser's sources: scene_parser.cpp and one parse_<object>.cpp per kind of object.
+  std::string source;
+  for (const auto& entry : std::filesystem::directory_iterator(DQANIM_SCENE_SOURCE_DIR)) {
+    const std::string file = entry.path().filename().string();
+    if (file != "scene_parser.cpp" && file.rfind("parse_", 0) != 0) continue;
+    std::ifstream in(entry.path());
+    ASSERT_TRUE(in) << "cannot open " << entry.path();
+    source.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_FALSE(source.empty()) << "no parser sources in " << DQANIM_SCENE_SOURCE_DIR;
   for (const SceneKeySet& row : sceneKeySets()) {
     for (const std::string& key : row.keys) {
       EXPECT_NE(source.find('"' + key + '"'), std::string::npos)
           << "key '" << key << "' of '" << row.name << "' is in " << kTable
-          << " but scene/src/scene_parser.cpp never reads it";
+          << " but the parser (scene/src/scene_parser.cpp, parse_*.cpp) never reads it";
     }
   }
 }

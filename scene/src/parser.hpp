@@ -1,0 +1,290 @@
+#pragma once
+// The scene parser's insides, shared by its source files (scene_parser.cpp: the top level, the
+// output, time, lights and the links between bodies; parse_camera.cpp, parse_label.cpp,
+// parse_body.cpp, parse_motion.cpp, parse_pose.cpp: one kind of object each; parser_support.cpp:
+// how values are described in messages, and the keys of an object). Private to the scene library.
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <new>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include "dqanim/common/number_format.hpp"
+#include "dqanim/common/read_file.hpp"
+#include "dqanim/kinematics/homogeneous_matrix.hpp"
+#include "dqanim/scene/image_size.hpp"
+#include "dqanim/scene/json_document.hpp"
+#include "dqanim/scene/scene_keys.hpp"
+#include "dqanim/scene/scene_parser.hpp"
+#include "dqanim/scene/suggest.hpp"
+
+namespace dqanim::scene::parsing {
+
+using json = nlohmann::ordered_json;
+using Vec3 = Eigen::Vector3d;
+
+// The first problem found; thrown inside this file only and turned into an Error by parseScene(),
+// so the schema walk reads as a list of checks instead of a chain of early returns.
+struct ParseFailure {
+  std::string message;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Describing values in messages (parser_support.cpp).
+
+/// A string value in double quotes, escaped, cut at kMaxQuotedBytes ("…").
+std::string quoteString(const std::string& s);
+/// What a value is, for "got …": the value itself when short, else its kind.
+std::string describe(const json& v);
+std::string describe(const Vec3& v);
+/// A key or a body name in single quotes, cut like a quoted value (kMaxQuotedBytes, "…").
+std::string quoteKey(std::string_view key);
+/// Words in single quotes, separated by commas.
+std::string joinQuoted(const std::vector<std::string>& words);
+/// Every body's index by its name (names are unique once parsed).
+std::map<std::string, std::size_t> bodyIndices(const Scene& scene);
+
+// ---------------------------------------------------------------------------------------------
+// A value and its JSON pointer.
+
+struct Node {
+  const json* value;
+  std::string pointer;
+
+  const json& operator*() const { return *value; }
+  const json* operator->() const { return value; }
+  Node child(std::string_view key) const {
+    return Node{&value->at(std::string(key)), pointer + "/" + escapeJsonPointerToken(key)};
+  }
+  Node element(std::size_t i) const {
+    return Node{&(*value)[i], pointer + "/" + std::to_string(i)};
+  }
+};
+
+inline bool allFinite(const Vec3& v) { return v.allFinite(); }
+
+class Parser;
+
+// The keys of one JSON object, checked against the keys its kind of object may have (the table of
+// scene_keys.cpp, which docs/scene.schema.json agrees with).
+class Fields {
+ public:
+  Fields(const Parser& parser, Node node, SceneObject object);
+  bool has(std::string_view key) const { return node_->contains(std::string(key)); }
+  std::optional<Node> get(std::string_view key) const {
+    if (!has(key)) return std::nullopt;
+    return node_.child(key);
+  }
+  Node require(std::string_view key) const;
+  const Node& node() const { return node_; }
+
+ private:
+  const Parser& parser_;
+  Node node_;
+};
+
+class Parser {
+ public:
+  Parser(std::string display_name, std::filesystem::path base_dir, const policy::Policy& policy)
+      : name_(std::move(display_name)), base_dir_(std::move(base_dir)), policy_(policy) {}
+
+  LoadedScene parse(const json& root);
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
+    throw ParseFailure{prefix(pointer) + message};
+  }
+  [[noreturn]] void failGot(const Node& node, const std::string& expected) const {
+    fail(node.pointer, "expected " + expected + ", got " + describe(*node));
+  }
+  void warn(const std::string& pointer, const std::string& message) {
+    warnings_.push_back(prefix(pointer) + message);
+  }
+
+  // Requires an object; `expected` names what it should be in the message.
+  void requireObject(const Node& node, const std::string& expected = "an object") const {
+    if (!node->is_object()) failGot(node, expected);
+  }
+
+ private:
+  std::string prefix(const std::string& pointer) const {
+    return pointer.empty() ? name_ + ": " : name_ + ": " + sanitizeForMessage(pointer) + ": ";
+  }
+
+  // Scalars.
+  double number(const Node& node) const {
+    if (!node->is_number()) failGot(node, "a number");
+    const double v = node->get<double>();
+    if (!std::isfinite(v)) failGot(node, "a finite number");
+    return v;
+  }
+  double positive(const Node& node) const {
+    if (!node->is_number() || !(node->get<double>() > 0) || !std::isfinite(node->get<double>())) {
+      failGot(node, "a positive number");
+    }
+    return node->get<double>();
+  }
+  /// A length in scene units: positive and within the coordinates a pose may have.
+  double length(const Node& node) const {
+    const double v = positive(node);
+    if (v > kMaxPoseCoordinate) failGot(node, "a positive number ≤ 1e18");
+    return v;
+  }
+  double nonNegative(const Node& node) const {
+    if (!node->is_number() || !(node->get<double>() >= 0) || !std::isfinite(node->get<double>())) {
+      failGot(node, "a number ≥ 0");
+    }
+    return node->get<double>();
+  }
+  double unitInterval(const Node& node) const {
+    if (!node->is_number() || !(node->get<double>() >= 0 && node->get<double>() <= 1)) {
+      failGot(node, "a number in [0, 1]");
+    }
+    return node->get<double>();
+  }
+  int integer(const Node& node, long long lo, long long hi) const {
+    const std::string expected =
+        "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (!node->is_number()) failGot(node, expected);
+    const double v = node->get<double>();
+    // Integers, and numbers written with a fraction or exponent that are integral (640.0, 1e3).
+    if (!(v >= static_cast<double>(lo) && v <= static_cast<double>(hi)) || v != std::floor(v)) {
+      failGot(node, expected);
+    }
+    return static_cast<int>(v);
+  }
+  bool boolean(const Node& node) const {
+    if (!node->is_boolean()) failGot(node, "true or false");
+    return node->get<bool>();
+  }
+  std::string nonEmptyString(const Node& node) const {
+    if (!node->is_string() || node->get_ref<const std::string&>().empty()) {
+      failGot(node, "a non-empty string");
+    }
+    return node->get<std::string>();
+  }
+  // One of `choices`; the index of the match.
+  std::size_t choice(const Node& node, const std::vector<std::string>& choices) const {
+    const std::string expected = "one of " + joinQuoted(choices);
+    if (!node->is_string()) failGot(node, expected);
+    const std::string& s = node->get_ref<const std::string&>();
+    for (std::size_t i = 0; i < choices.size(); ++i) {
+      if (s == choices[i]) return i;
+    }
+    std::string message = "expected " + expected + ", got " + describe(*node);
+    if (const auto match = closestMatch(s, choices))
+      message += " — did you mean \"" + *match + "\"?";
+    fail(node.pointer, message);
+  }
+
+  // Fixed-size arrays of numbers.
+  template <int N>
+  Eigen::Matrix<double, N, 1> numbers(const Node& node, const std::string& expected) const {
+    if (!node->is_array() || node->size() != static_cast<std::size_t>(N)) failGot(node, expected);
+    Eigen::Matrix<double, N, 1> out;
+    for (int i = 0; i < N; ++i) {
+      const json& e = (*node)[static_cast<std::size_t>(i)];
+      if (!e.is_number() || !std::isfinite(e.get<double>())) failGot(node, expected);
+      out[i] = e.get<double>();
+    }
+    return out;
+  }
+  Vec3 vector3(const Node& node) const { return numbers<3>(node, "an array of 3 numbers"); }
+  Vec3 nonZeroVector(const Node& node, const std::string& noun) const {
+    const Vec3 v = vector3(node);
+    if (v.cwiseAbs().maxCoeff() == 0) fail(node.pointer, "the " + noun + " is zero");
+    return v;
+  }
+  Rgb color(const Node& node) const {
+    const std::string expected = "an array of 3 numbers in [0, 1]";
+    if (!node->is_array() || node->size() != 3) failGot(node, expected);
+    Rgb out;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const json& e = (*node)[i];
+      if (!e.is_number() || !(e.get<double>() >= 0 && e.get<double>() <= 1)) {
+        failGot(node, expected);
+      }
+      out[static_cast<Eigen::Index>(i)] = e.get<double>();
+    }
+    return out;
+  }
+  template <int N>
+  Eigen::Matrix<double, N, N> matrix(const Node& node, const std::string& expected) const {
+    if (!node->is_array() || node->size() != static_cast<std::size_t>(N)) failGot(node, expected);
+    Eigen::Matrix<double, N, N> m;
+    for (int r = 0; r < N; ++r) {
+      const Node row = node.element(static_cast<std::size_t>(r));
+      m.row(r) = numbers<N>(row, "an array of " + std::to_string(N) + " numbers (row " +
+                                     std::to_string(r) + " of " + expected + ")")
+                     .transpose();
+    }
+    return m;
+  }
+  void checkRotationBlock(const Node& node, const Eigen::Matrix3d& r) const {
+    if (isRotationMatrix(r, kUnitTolerance)) return;
+    const double det = r.determinant();
+    if (!(det > 0)) {
+      fail(node.pointer, "expected a rotation matrix, got one with determinant " +
+                             formatShortest(det) + (det < 0 ? " (a reflection)" : ""));
+    }
+    const double error = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    fail(node.pointer, "expected a rotation matrix (max |RᵀR − I| ≤ " +
+                           formatShortest(kUnitTolerance) +
+                           "), got one with max |RᵀR − I| = " + formatShortest(error));
+  }
+
+  // Sections.
+  OutputSettings parseOutput(const Node& node) const;
+  TimeRange parseTime(const Node& node) const;
+  CameraSettings parseCamera(const Node& node);
+  /// The keys that move the camera: follow, follow_rotation, look_at, motion.
+  void parseCameraMotion(const Fields& fields, CameraSettings& camera);
+  /// The static checks of the camera rig: a target apart from the position, an up vector not
+  /// along the view (left to the frames when the camera looks at a moving body).
+  void checkCameraRig(const Node& node, const CameraSettings& camera) const;
+  std::vector<Light> parseLights(const Node& node) const;
+  LabelSettings parseLabel(const Node& node) const;
+  std::string labelText(const Node& node) const;
+  BodySpec parseBody(const Node& node);
+  MeshSpec parseMesh(const Node& node) const;
+  FileMesh parseMeshFile(const Node& node) const;
+  MotionSpec parseMotion(const Node& node);
+  KeyframesSpec parseKeyframes(const Fields& fields);
+  MotionPolynomialSpec parseMotionPolynomial(const Fields& fields) const;
+  /// A pose in any of its forms (parsePoseForm()), its translation within ±kMaxPoseCoordinate.
+  DualQuaterniond parsePose(const Fields& fields);
+  DualQuaterniond parsePoseForm(const Fields& fields);
+  Quaterniond parseRotation(const Node& node);
+  DualQuaterniond parseDualQuaternion(const Node& node);
+  void resolveParents(Scene& scene, const Node& bodies) const;
+  /// The index of the body named `name` (at `pointer`), with a did-you-mean when there is none.
+  /// `index_of` maps every body name to its index.
+  std::size_t bodyIndex(const Scene& scene, const std::map<std::string, std::size_t>& index_of,
+                        const std::string& name, const std::string& pointer) const;
+  void resolveCameraBodies(Scene& scene, const Node& camera) const;
+  /// The mesh draws of one frame, Σ (1 + ghosts), against the policy's `draws_per_frame`.
+  void checkDraws(const Scene& scene, const std::string& pointer) const {
+    std::uint64_t draws = 0;
+    for (const BodySpec& body : scene.bodies) draws += 1 + static_cast<std::uint64_t>(body.ghosts);
+    if (auto ok = policy_.check(policy::Limit::kDrawsPerFrame, draws,
+                                std::to_string(scene.bodies.size()) + " bodies with their ghosts");
+        !ok) {
+      fail(pointer, ok.error().message);
+    }
+  }
+
+  std::string name_;
+  std::filesystem::path base_dir_;
+  const policy::Policy& policy_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace dqanim::scene::parsing
