@@ -312,6 +312,11 @@ std::vector<glm::vec3> SceneView::overlayPoints(const std::vector<double>& times
     for (std::size_t i = 0; i < scene_.bodies.size(); ++i) addLinkage(f, i, times[k], poses);
   }
   std::vector<glm::vec3> points;
+  appendLinePoints(f, points);
+  return points;
+}
+
+void SceneView::appendLinePoints(const renderer::Frame& f, std::vector<glm::vec3>& points) {
   for (const renderer::Polyline& line : f.polylines) {
     points.insert(points.end(), line.points.begin(), line.points.end());
   }
@@ -320,7 +325,6 @@ std::vector<glm::vec3> SceneView::overlayPoints(const std::vector<double>& times
     points.push_back(line.point - d);
     points.push_back(line.point + d);
   }
-  return points;
 }
 
 renderer::Frame SceneView::baseFrame(const renderer::Camera& camera) const {

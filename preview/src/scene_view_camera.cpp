@@ -162,14 +162,7 @@ std::vector<glm::vec3> SceneView::drawnPoints(
       points.push_back(glm::vec3(triad.world_from_frame * tip));
     }
   }
-  for (const renderer::Polyline& line : f.polylines) {
-    points.insert(points.end(), line.points.begin(), line.points.end());
-  }
-  for (const renderer::AxisLine& line : f.axis_lines) {
-    const glm::vec3 d = line.half_length * glm::normalize(line.direction);
-    points.push_back(line.point - d);
-    points.push_back(line.point + d);
-  }
+  appendLinePoints(f, points);
   return points;
 }
 

@@ -127,6 +127,8 @@ class SceneView {
   /// The points the overlays reach that the framing must take in (the world axes, every screw
   /// axis, the linkages at `times`), drawn with the sizes of the frames.
   std::vector<glm::vec3> overlayPoints(const std::vector<double>& times) const;
+  /// Appends the points of `f`'s polylines and both ends of its axis lines.
+  static void appendLinePoints(const renderer::Frame& f, std::vector<glm::vec3>& points);
   /// The world poses of every body's ghosts in the frame at `t` (ghostPoses(t)[i][k] at
   /// start + k (t − start) / ghosts), empty for bodies without ghosts and for t ≤ start.
   std::vector<std::vector<DualQuaterniond>> ghostPoses(double t) const;
