@@ -9,6 +9,7 @@ find_package(ZLIB REQUIRED)
 add_library(dqanim_image STATIC
   src/frame_writer.cpp
   src/image_compare.cpp
+  src/perceptual_metrics.cpp
   src/png.cpp
   src/run_deflate.cpp
 )
@@ -19,5 +20,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(dqanim_image PUBLIC dqanim::common dqanim::policy Threads::Threads PRIVATE PkgConfig::SPNG PkgConfig::DEFLATE ZLIB::ZLIB)
 target_compile_features(dqanim_image PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_image)
+# pixelmatch's counts depend on each product being rounded on its own, as in JavaScript: no fused
+# multiply-add (which -march settings with FMA would otherwise allow).
+set_source_files_properties(src/perceptual_metrics.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 dqanim_install_module(image dqanim_image)

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <system_error>
 
@@ -14,22 +15,52 @@
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/regular_file.hpp"
 #include "dqanim/image/png.hpp"
+#include "rgba_view.hpp"
 
 namespace dqanim::image {
+
+namespace detail {
+
+RgbaView toRgba(const Image& image) {
+  RgbaView view;
+  view.width = image.width;
+  view.height = image.height;
+  if (image.channels == 4) {
+    view.data = image.pixels.data();
+    return view;
+  }
+  const std::size_t n =
+      static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  view.storage.resize(n * 4);
+  const std::uint8_t* src = image.pixels.data();
+  std::uint8_t* dst = view.storage.data();
+  if (image.channels == 1) {
+    for (std::size_t i = 0; i < n; ++i, dst += 4) {
+      dst[0] = dst[1] = dst[2] = src[i];
+      dst[3] = 255;
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i, dst += 4, src += 3) {
+      dst[0] = src[0];
+      dst[1] = src[1];
+      dst[2] = src[2];
+      dst[3] = 255;
+    }
+  }
+  view.data = view.storage.data();
+  return view;
+}
+
+}  // namespace detail
+
 namespace {
 
-/// An image widened to RGBA, 4 bytes per pixel (grey g → g, g, g, 255; RGB → alpha 255).
-struct RgbaView {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgba;
-
-  const std::uint8_t* at(int x, int y) const {
-    return rgba.data() + (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                          static_cast<std::size_t>(x)) *
-                             4;
-  }
-};
+using detail::antialiasedBy;
+using detail::brightnessOverWhite;
+using detail::drawDiffPixel;
+using detail::RgbaView;
+using detail::sameRgba;
+using detail::toRgba;
 
 void assertConsistent(const Image& image, const char* message) {
   DQANIM_ASSERT(
@@ -39,107 +70,17 @@ void assertConsistent(const Image& image, const char* message) {
       message);
 }
 
-RgbaView toRgba(const Image& image) {
-  RgbaView view;
-  view.width = image.width;
-  view.height = image.height;
-  const std::size_t n =
-      static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-  view.rgba.resize(n * 4);
-  const std::uint8_t* src = image.pixels.data();
-  std::uint8_t* dst = view.rgba.data();
-  for (std::size_t i = 0; i < n; ++i, dst += 4) {
-    switch (image.channels) {
-      case 1:
-        dst[0] = dst[1] = dst[2] = src[i];
-        dst[3] = 255;
-        break;
-      case 3:
-        dst[0] = src[3 * i];
-        dst[1] = src[3 * i + 1];
-        dst[2] = src[3 * i + 2];
-        dst[3] = 255;
-        break;
-      default:
-        std::copy_n(src + 4 * i, 4, dst);
-        break;
-    }
-  }
-  return view;
-}
-
-/// Blends a channel over white by alpha a ∈ [0, 1]: 255 + (c − 255)·a (pixelmatch's `blend`).
-double blendOverWhite(double channel, double alpha) { return 255.0 + (channel - 255.0) * alpha; }
-
-/// YIQ luma of an RGBA pixel blended over white: Y = 0.29889531 R + 0.58662247 G + 0.11448223 B
-/// (Kotsarenko & Ramos 2010, the coefficients pixelmatch uses).
-double brightness(const std::uint8_t* p) {
-  double r = p[0], g = p[1], b = p[2];
-  if (p[3] < 255) {
-    const double a = p[3] / 255.0;
-    r = blendOverWhite(r, a);
-    g = blendOverWhite(g, a);
-    b = blendOverWhite(b, a);
-  }
-  return r * 0.29889531 + g * 0.58662247 + b * 0.11448223;
-}
-
-bool sameRgba(const std::uint8_t* a, const std::uint8_t* b) {
-  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
-}
-
-/// Brightness difference centre − neighbour, exactly 0 when the RGBA values are equal.
-double brightnessDelta(const std::uint8_t* centre, const std::uint8_t* neighbour) {
+/// Brightness difference centre − neighbour over white, exactly 0 when the RGBA values are equal
+/// (the channel-delta metric's detector; pixelmatch ≤ 6).
+double brightnessDeltaOverWhite(const RgbaView& image, int x, int y, int nx, int ny) {
+  const std::uint8_t* centre = image.at(x, y);
+  const std::uint8_t* neighbour = image.at(nx, ny);
   if (sameRgba(centre, neighbour)) return 0.0;
-  return brightness(centre) - brightness(neighbour);
+  return brightnessOverWhite(centre) - brightnessOverWhite(neighbour);
 }
 
-/// 3 or more of the (up to 8) neighbours of (x, y) have exactly its RGBA value; a pixel on the
-/// border starts with one counted (pixelmatch's `hasManySiblings`).
-bool hasManySiblings(const RgbaView& image, int x, int y) {
-  const int x0 = std::max(x - 1, 0), y0 = std::max(y - 1, 0);
-  const int x2 = std::min(x + 1, image.width - 1), y2 = std::min(y + 1, image.height - 1);
-  int equal = (x == x0 || x == x2 || y == y0 || y == y2) ? 1 : 0;
-  const std::uint8_t* centre = image.at(x, y);
-  for (int nx = x0; nx <= x2; ++nx) {
-    for (int ny = y0; ny <= y2; ++ny) {
-      if (nx == x && ny == y) continue;
-      if (sameRgba(centre, image.at(nx, ny))) ++equal;
-      if (equal > 2) return true;
-    }
-  }
-  return false;
-}
-
-/// pixelmatch's `antialiased` (see isAntialiased in the header for the steps).
 bool antialiased(const RgbaView& image, int x, int y, const RgbaView& other) {
-  const int x0 = std::max(x - 1, 0), y0 = std::max(y - 1, 0);
-  const int x2 = std::min(x + 1, image.width - 1), y2 = std::min(y + 1, image.height - 1);
-  int equal = (x == x0 || x == x2 || y == y0 || y == y2) ? 1 : 0;
-  double darkest = 0.0, brightest = 0.0;  // most negative / most positive centre − neighbour
-  int min_x = -1, min_y = -1, max_x = -1, max_y = -1;
-  const std::uint8_t* centre = image.at(x, y);
-  for (int nx = x0; nx <= x2; ++nx) {
-    for (int ny = y0; ny <= y2; ++ny) {
-      if (nx == x && ny == y) continue;
-      const double delta = brightnessDelta(centre, image.at(nx, ny));
-      if (delta == 0.0) {
-        // Step 1: more than 2 equally bright neighbours: not an edge pixel.
-        if (++equal > 2) return false;
-      } else if (delta < darkest) {
-        darkest = delta;
-        min_x = nx, min_y = ny;
-      } else if (delta > brightest) {
-        brightest = delta;
-        max_x = nx, max_y = ny;
-      }
-    }
-  }
-  // Step 2: an edge pixel lies between a brighter and a darker neighbour.
-  if (min_x < 0 || max_x < 0) return false;
-  // Step 3: one of those extremes sits in a flat area in both images.
-  return (hasManySiblings(image, min_x, min_y) && hasManySiblings(other, min_x, min_y)) ||
-         (hasManySiblings(image, max_x, max_y) && hasManySiblings(other, max_x, max_y));
+  return antialiasedBy(image, x, y, other, brightnessDeltaOverWhite);
 }
 
 /// A number for messages: up to 6 significant digits, no trailing zeros ("0.5", "12.3457").
@@ -160,6 +101,24 @@ bool endsWithPngCaseInsensitive(const std::string& name) {
 }
 
 }  // namespace
+
+const char* metricName(Metric metric) {
+  switch (metric) {
+    case Metric::kYiq:
+      return "yiq";
+    case Metric::kSsim:
+      return "ssim";
+    case Metric::kDelta:
+      break;
+  }
+  return "delta";
+}
+
+double CompareOptions::effectiveYiqThreshold() const {
+  return yiq_threshold.value_or(kDefaultYiqThreshold);
+}
+
+double CompareOptions::effectiveMinSsim() const { return min_ssim.value_or(kDefaultMinSsim); }
 
 Result<PixelCountBound> PixelCountBound::parse(const std::string& text) {
   const std::string what = "invalid pixel bound \"" + text + "\": ";
@@ -203,6 +162,13 @@ bool isAntialiased(const Image& image, int x, int y, const Image& other) {
 namespace {
 
 /// Mean delta, percentage over the threshold and PSNR from the sums of the pixel loop.
+/// SSIM for messages: 6 decimals, so that 0.999999 does not print as 1.
+std::string formatSsim(double ssim) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6f", ssim);
+  return text;
+}
+
 void finishMeasures(std::uint64_t delta_sum, std::uint64_t squared_error_sum, int psnr_channels,
                     ImageMeasures& m) {
   if (m.pixel_count > 0) {
@@ -243,19 +209,80 @@ void appendVerdict(const CompareOptions& options, int threshold, ImageComparison
     result.failures.push_back("mean delta " + formatNumber(m.mean_delta) + " exceeds mean-delta " +
                               formatNumber(*options.mean_delta));
   }
-  if (options.max_pixels || options.threshold) {
+  const bool yiq = options.metric == Metric::kYiq;
+  if (yiq || options.max_pixels || options.threshold) {
     const PixelCountBound bound = options.max_pixels.value_or(PixelCountBound{});
     const bool exceeded = bound.percent
                               ? m.percent_over_threshold > bound.value
                               : static_cast<double>(m.pixels_over_threshold) > bound.value;
     if (exceeded) {
-      result.failures.push_back(
+      std::string sentence =
           countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
           formatPercent(m.percent_over_threshold) +
-          (m.pixels_over_threshold == 1 ? ") has" : ") have") + " delta > threshold " +
-          std::to_string(threshold) + ", more than max-pixels " + bound.toString());
+          (m.pixels_over_threshold == 1 ? ") has" : ") have");
+      if (yiq) {
+        sentence += " YIQ difference > threshold ";
+        sentence += formatNumber(options.effectiveYiqThreshold());
+      } else {
+        sentence += " delta > threshold ";
+        sentence += std::to_string(threshold);
+      }
+      sentence += ", more than max-pixels ";
+      sentence += bound.toString();
+      result.failures.push_back(std::move(sentence));
     }
   }
+  if (options.metric == Metric::kSsim && m.ssim && *m.ssim < options.effectiveMinSsim()) {
+    result.failures.push_back("mean SSIM " + formatSsim(*m.ssim) + " is below min-ssim " +
+                              formatNumber(options.effectiveMinSsim()));
+  }
+}
+
+/// The channel-delta pixel loop: every measure but PSNR's final division into `m`, and the diff
+/// image when given. With `ignore_aa` differing anti-aliasing pixels count as delta 0.
+void measureChannelDeltas(const RgbaView& a, const RgbaView& b, int threshold, bool ignore_aa,
+                          int psnr_channels, Image* diff_image, ImageMeasures& m) {
+  std::uint64_t delta_sum = 0;
+  std::uint64_t squared_error_sum = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      const std::uint8_t* pa = a.at(x, y);
+      const std::uint8_t* pb = b.at(x, y);
+      int delta = 0;
+      if (!sameRgba(pa, pb)) {
+        for (int c = 0; c < 4; ++c) {
+          const int d = std::abs(int{pa[c]} - int{pb[c]});
+          delta = std::max(delta, d);
+          if (c < psnr_channels) squared_error_sum += static_cast<std::uint64_t>(d * d);
+        }
+      }
+      bool skipped = false;
+      if (delta > 0) {
+        ++m.differing_pixels;
+        if (ignore_aa && (antialiased(a, x, y, b) || antialiased(b, x, y, a))) {
+          skipped = true;
+          ++m.aa_pixels_skipped;
+          delta = 0;
+        }
+      }
+      delta_sum += static_cast<std::uint64_t>(delta);
+      if (delta > m.max_delta) {
+        m.max_delta = delta;
+        m.max_delta_x = x;
+        m.max_delta_y = y;
+      }
+      const bool over = delta > threshold;
+      if (over) ++m.pixels_over_threshold;
+      if (diff_image) {
+        drawDiffPixel(diff_image->pixel(x, y),
+                      over      ? detail::DiffPixel::kOver
+                      : skipped ? detail::DiffPixel::kAntialiasing
+                                : detail::DiffPixel::kSame,
+                      pa);
+      }
+    }
+  }
+  finishMeasures(delta_sum, squared_error_sum, psnr_channels, m);
 }
 
 }  // namespace
@@ -292,53 +319,23 @@ ImageComparison compareImages(const Image& expected, const Image& actual,
 
   if (diff == DiffImageRequest::kMake) result.diff_image = Image(width, height, 3);
 
-  std::uint64_t delta_sum = 0;
-  std::uint64_t squared_error_sum = 0;
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const std::uint8_t* pa = a.at(x, y);
-      const std::uint8_t* pb = b.at(x, y);
-      int delta = 0;
-      for (int c = 0; c < 4; ++c) {
-        const int d = std::abs(int{pa[c]} - int{pb[c]});
-        delta = std::max(delta, d);
-        if (c < psnr_channels) squared_error_sum += static_cast<std::uint64_t>(d * d);
-      }
-      bool skipped = false;
-      if (delta > 0) {
-        ++m.differing_pixels;
-        if (options.ignore_aa && (antialiased(a, x, y, b) || antialiased(b, x, y, a))) {
-          skipped = true;
-          ++m.aa_pixels_skipped;
-          delta = 0;
-        }
-      }
-      delta_sum += static_cast<std::uint64_t>(delta);
-      if (delta > m.max_delta) {
-        m.max_delta = delta;
-        m.max_delta_x = x;
-        m.max_delta_y = y;
-      }
-      const bool over = delta > threshold;
-      if (over) ++m.pixels_over_threshold;
-
-      if (result.diff_image) {
-        std::uint8_t* out = result.diff_image->pixel(x, y);
-        if (over) {
-          out[0] = 255, out[1] = 0, out[2] = 0;
-        } else if (skipped) {
-          out[0] = 255, out[1] = 255, out[2] = 0;
-        } else {
-          // EXPECTED's luminance, faded towards white: v = 255 − 0.3 (255 − Y).
-          const double v = 255.0 - 0.3 * (255.0 - brightness(pa));
-          const auto grey = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
-          out[0] = out[1] = out[2] = grey;
-        }
-      }
+  // Under kYiq the channel measures are the raw ones; the pixel count, the skipped anti-aliasing
+  // pixels and the diff image are pixelmatch's.
+  const bool yiq = options.metric == Metric::kYiq;
+  Image* diff_image = result.diff_image ? &*result.diff_image : nullptr;
+  measureChannelDeltas(a, b, threshold, options.ignore_aa && !yiq, psnr_channels,
+                       yiq ? nullptr : diff_image, m);
+  if (yiq) {
+    const YiqCount count =
+        detail::countYiq(a, b, options.effectiveYiqThreshold(), options.ignore_aa, diff_image);
+    m.pixels_over_threshold = count.differing;
+    m.aa_pixels_skipped = count.aa_skipped;
+    if (m.pixel_count > 0) {
+      m.percent_over_threshold =
+          100.0 * static_cast<double>(m.pixels_over_threshold) / static_cast<double>(m.pixel_count);
     }
   }
-
-  finishMeasures(delta_sum, squared_error_sum, psnr_channels, m);
+  if (options.metric == Metric::kSsim) m.ssim = detail::meanSsim(a, b);
   appendVerdict(options, threshold, result);
   return result;
 }
@@ -450,22 +447,24 @@ std::string kindText(const PngInfo& info) {
 }
 }  // namespace
 
-std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
-                              DiffImageRequest diff) {
+std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual, DiffImageRequest diff,
+                              Metric metric) {
   std::uint64_t bytes = expected.imageBytes() + actual.imageBytes();
   if (expected.width == actual.width && expected.height == actual.height) {
     const std::uint64_t pixels = std::uint64_t(expected.width) * std::uint64_t(expected.height);
     bytes += 8 * pixels;                                       // both widened to RGBA
     if (diff == DiffImageRequest::kMake) bytes += 3 * pixels;  // the RGB diff image
+    if (metric == Metric::kSsim) bytes += 8 * pixels;          // both lumas (32 bits)
   }
   return bytes;
 }
 
 Result<void> checkComparisonMemory(const PngFile& expected, const PngFile& actual,
-                                   DiffImageRequest diff, const policy::Policy& policy) {
-  const auto ok =
-      policy.check(policy::Limit::kDiffBytes, comparisonBytes(expected.info, actual.info, diff),
-                   "comparing " + kindText(expected.info) + " with " + kindText(actual.info));
+                                   DiffImageRequest diff, const policy::Policy& policy,
+                                   Metric metric) {
+  const auto ok = policy.check(
+      policy::Limit::kDiffBytes, comparisonBytes(expected.info, actual.info, diff, metric),
+      "comparing " + kindText(expected.info) + " with " + kindText(actual.info));
   if (ok) return {};
   return Error{expected.path.string() + " vs " + actual.path.string() + ": " + ok.error().message,
                ErrorKind::kBadInput};
@@ -504,7 +503,9 @@ Result<DirectoryComparison> compareDirectories(const std::filesystem::path& expe
     if (!expected_file) return expected_file.error();
     auto actual_file = openPng(frame.actual_path, policy);
     if (!actual_file) return actual_file.error();
-    if (auto ok = checkComparisonMemory(*expected_file, *actual_file, request, policy); !ok) {
+    if (auto ok =
+            checkComparisonMemory(*expected_file, *actual_file, request, policy, options.metric);
+        !ok) {
       return ok.error();
     }
     auto expected = decodePng(*expected_file, policy);

@@ -319,12 +319,111 @@ TEST_F(DiffCommandTest, IgnoreAaFlagReachesTheComparison) {
   EXPECT_THAT(run.out, HasSubstr("8 anti-aliasing pixels skipped"));
 }
 
+TEST_F(DiffCommandTest, JsonOptionsNameTheMetricAndTheMaxPixelsGiven) {
+  put("a.png", base());
+  put("b.png", onePixelOff(9));
+  const CliRun run = diff({path("a.png"), path("b.png"), "--max-pixels", "0.5%", "--json"});
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["options"]["metric"], "delta");
+  EXPECT_TRUE(j["options"]["min_ssim"].is_null());
+  EXPECT_EQ(j["options"]["max_pixels"], "0.5%");
+  EXPECT_FALSE(j["images"][0].contains("ssim")) << "only computed under --metric ssim";
+}
+
+TEST_F(DiffCommandTest, MetricYiqCountsPixelmatchsDifferencesWithItsThreshold) {
+  put("a.png", base());
+  put("b.png", onePixelOff(60));  // red 40 → 100: YIQ delta ≈ 574, above 0.1's 352
+  put("c.png", onePixelOff(9));   // red 40 → 49: YIQ delta ≈ 13, below 0.1
+  const CliRun run = diff({path("a.png"), path("b.png"), "--metric", "yiq", "--json"});
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["options"]["metric"], "yiq");
+  EXPECT_TRUE(j["options"]["threshold"].is_null());
+  EXPECT_EQ(j["options"]["exact"], false);
+  const auto& image = j["images"][0];
+  EXPECT_EQ(image["threshold"], 0.1);
+  EXPECT_EQ(image["pixels_over_threshold"], 1);
+  EXPECT_EQ(image["max_delta"], 60);
+  EXPECT_THAT(j["failures"][0].get<std::string>(),
+              HasSubstr("1 pixel (0.520833%) has YIQ difference > threshold 0.1, more than "
+                        "max-pixels 0"));
+
+  EXPECT_EQ(diff({path("a.png"), path("c.png"), "--metric", "yiq"}).exit_code, 0);
+  const CliRun strict =
+      diff({path("a.png"), path("c.png"), "--metric", "yiq", "--threshold", "0.01"});
+  EXPECT_EQ(strict.exit_code, 1);
+  EXPECT_THAT(strict.out, HasSubstr("over YIQ threshold 0.01"));
+  const CliRun loose =
+      diff({path("a.png"), path("b.png"), "--metric", "yiq", "--threshold", "0.5", "--json"});
+  EXPECT_EQ(loose.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(loose.out)["options"]["threshold"], 0.5);
+  EXPECT_EQ(diff({path("a.png"), path("b.png"), "--metric", "yiq", "--max-pixels", "1"}).exit_code,
+            0);
+}
+
+TEST_F(DiffCommandTest, MetricSsimReportsItAndMinSsimDecidesTheExitCode) {
+  put("a.png", test::randomImage(40, 30, 3, 11));
+  image::Image changed = test::randomImage(40, 30, 3, 11);
+  for (int x = 0; x < 40; ++x) changed.pixel(x, 15)[1] = 0;
+  put("b.png", changed);
+  const CliRun run = diff({path("a.png"), path("b.png"), "--metric", "ssim", "--json"});
+  const auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["options"]["metric"], "ssim");
+  EXPECT_EQ(j["options"]["min_ssim"], 0.99);
+  ASSERT_TRUE(j["images"][0].contains("ssim")) << run.out;
+  const double ssim = j["images"][0]["ssim"];
+  EXPECT_GT(ssim, 0.5);
+  EXPECT_LT(ssim, 0.99);
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_THAT(j["failures"][0].get<std::string>(), HasSubstr("is below min-ssim 0.99"));
+
+  EXPECT_EQ(diff({path("a.png"), path("b.png"), "--metric", "ssim", "--min-ssim", "0.5"}).exit_code,
+            0);
+  const CliRun fails =
+      diff({path("a.png"), path("b.png"), "--metric", "ssim", "--min-ssim", "0.999"});
+  EXPECT_EQ(fails.exit_code, 1);
+  EXPECT_THAT(fails.out, HasSubstr("SSIM 0."));
+  const CliRun same = diff({path("a.png"), path("a.png"), "--metric", "ssim", "--json"});
+  EXPECT_EQ(same.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(same.out)["images"][0]["ssim"], 1.0);
+}
+
+TEST_F(DiffCommandTest, BadMetricValuesExitTwoNamingTheOption) {
+  put("a.png", base());
+  const std::string a = path("a.png");
+  const auto expectRefused = [&](std::vector<std::string> extra, const std::string& message) {
+    std::vector<std::string> args = {a, a};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliRun run = diff(args);
+    EXPECT_EQ(run.exit_code, 2) << run.out;
+    EXPECT_THAT(run.err, HasSubstr(message));
+    EXPECT_EQ(run.out, "");
+  };
+  expectRefused(
+      {"--metric", "yqi"},
+      "--metric: unknown metric \"yqi\" (did you mean yiq?); expected delta, yiq or ssim");
+  expectRefused({"--threshold", "0.5"},
+                "--threshold 0.5: under --metric delta the threshold is a whole channel delta");
+  expectRefused({"--threshold", "300"}, "--threshold 300:");
+  expectRefused({"--metric", "yiq", "--threshold", "2"},
+                "--threshold 2: under --metric yiq the threshold is a YIQ colour distance from 0 "
+                "to 1");
+  expectRefused({"--min-ssim", "0.9"},
+                "--min-ssim: bounds the mean SSIM, which only --metric "
+                "ssim computes");
+  expectRefused({"--metric", "ssim", "--min-ssim", "1.5"},
+                "--min-ssim 1.5: the mean SSIM lies between -1 and 1");
+  expectRefused({"--metric", "ssim", "--min-ssim", "high"}, "--min-ssim");
+}
+
 TEST_F(DiffCommandTest, HelpDefinesTheDeltaAndGivesExamples) {
   const CliRun run = diff({"--help"});
   EXPECT_EQ(run.exit_code, 0);
   EXPECT_THAT(run.out, HasSubstr("largest absolute difference of its R, G, B and A values"));
   EXPECT_THAT(run.out, HasSubstr("Examples:"));
   EXPECT_THAT(run.out, HasSubstr("--ignore-aa"));
+  EXPECT_THAT(run.out, HasSubstr("--metric yiq"));
+  EXPECT_THAT(run.out, HasSubstr("--metric ssim"));
   EXPECT_THAT(run.out, Not(HasSubstr("TODO")));
 }
 

@@ -2,17 +2,21 @@
 // The comparison itself is dqanim::image::compareImages / compareDirectories (image/), the same
 // code dqanim's own golden tests use; this file parses options and prints.
 #include <cmath>
+#include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
+#include "dqanim/common/suggest.hpp"
 #include "dqanim/image/image_compare.hpp"
 #include "dqanim/image/png.hpp"
 
@@ -27,9 +31,11 @@ struct DiffArguments {
   std::string actual;
   std::optional<int> max_delta;
   std::optional<double> mean_delta;
-  std::string max_pixels;  // "N" or "P%", empty when not given
-  std::optional<int> threshold;
+  std::string max_pixels;           // "N" or "P%", empty when not given
+  std::optional<double> threshold;  // a whole number 0-255 (delta, ssim) or 0-1 (yiq)
   bool ignore_aa = false;
+  std::string metric = "delta";
+  std::optional<double> min_ssim;
   std::string diff_output;  // empty when not given
   bool json = false;
   bool verbose = false;  // directories: a line for every frame, not only the failing ones
@@ -53,7 +59,8 @@ constexpr const char* kDescription =
     "all the comparison is exact: any difference fails.\n"
     "  --max-delta D    fail when some pixel's delta exceeds D\n"
     "  --mean-delta M   fail when the mean delta exceeds M (e.g. 0.5)\n"
-    "  --threshold T    a pixel counts as different when its delta exceeds T (default 0);\n"
+    "  --threshold T    a pixel counts as different when its delta exceeds T (default 0;\n"
+    "                   under --metric yiq a YIQ threshold 0-1, default 0.1);\n"
     "                   giving T alone allows no such pixel\n"
     "  --max-pixels N   fail when more than N pixels (or P% of them, e.g. 0.1%) exceed the\n"
     "                   threshold; default 0 when --threshold is given\n"
@@ -61,6 +68,26 @@ constexpr const char* kDescription =
     "                   (pixelmatch's detector: a pixel between a darker and a brighter\n"
     "                   neighbour, one of which lies in a flat area in both images); they count\n"
     "                   as delta 0 in every bound\n"
+    "\n"
+    "Metrics (--metric): what decides that a pixel, or an image, differs.\n"
+    "  delta (default)  the channel delta above; --threshold T is a delta 0-255. Every changed\n"
+    "                   step of every channel counts: for golden frames of the same renderer.\n"
+    "  yiq              pixelmatch's perceptual colour distance (the YIQ difference of\n"
+    "                   Kotsarenko and Ramos, 0.5053 dY^2 + 0.299 dI^2 + 0.1957 dQ^2, translucent\n"
+    "                   pixels blended over pixelmatch 7's checkerboard): a pixel differs when it\n"
+    "                   exceeds 35215*T^2, T = --threshold from 0 to 1 (default 0.1, "
+    "pixelmatch's).\n"
+    "                   The count is exactly pixelmatch 7.2's for the same images and threshold;\n"
+    "                   --ignore-aa is pixelmatch's default (includeAA: false). Fails when more\n"
+    "                   than --max-pixels (default 0) pixels differ; --max-delta and --mean-delta\n"
+    "                   still bound the raw channel delta. For suites written against pixelmatch\n"
+    "                   or odiff, and where colour changes the eye barely sees should pass.\n"
+    "  ssim             also the mean SSIM of the luma (0.299 R + 0.587 G + 0.114 B over white),\n"
+    "                   8x8 windows, K1 0.01, K2 0.03, L 255: 1 when the luma is the same, lower\n"
+    "                   the less alike the local structure. Fails when below --min-ssim S\n"
+    "                   (default 0.99); delta bounds given beside it are checked too. For frames\n"
+    "                   of another rasterizer or resampled frames, where many pixels move a\n"
+    "                   little but the picture keeps its shapes.\n"
     "\n"
     "Limits: at most 268435456 pixels a PNG and 2147483648 bytes a comparison (both images\n"
     "decoded and widened to RGBA, and the diff image); DQANIM_POLICY=FILE or\n"
@@ -82,19 +109,38 @@ constexpr const char* kDescription =
     "--json prints one JSON object on stdout instead of text. Keys: result (\"pass\",\n"
     "\"different\" or \"error\"), exit_code, expected, actual, mode (\"file\" or \"directory\"),\n"
     "error (only with result \"error\"), options {max_delta, mean_delta, max_pixels, threshold,\n"
-    "ignore_aa, exact}, images [{name, expected, actual, result, size_mismatch, expected_size,\n"
-    "actual_size, max_delta, max_delta_x, max_delta_y, mean_delta, pixels_over_threshold,\n"
-    "percent_over_threshold, threshold, psnr (null when identical), differing_pixels,\n"
-    "aa_pixels_skipped, failures, diff_image}], missing, extra, failures. See docs/diff.md.\n"
+    "ignore_aa, exact, metric, min_ssim}, images [{name, expected, actual, result,\n"
+    "size_mismatch, expected_size, actual_size, max_delta, max_delta_x, max_delta_y, mean_delta,\n"
+    "pixels_over_threshold, percent_over_threshold, threshold, psnr (null when identical),\n"
+    "differing_pixels, aa_pixels_skipped, ssim (--metric ssim only), failures, diff_image}],\n"
+    "missing, extra, failures. See docs/diff.md.\n"
     "\n"
     "Examples:\n"
     "  dqanim diff golden/ out/\n"
     "      every frame must be identical\n"
     "  dqanim diff golden/ out/ --max-delta 24 --threshold 4 --max-pixels 0.1% --diff diffs/\n"
     "      no pixel may differ by more than 24, at most 0.1% of pixels by more than 4; diff\n"
-    "      images of failing frames go to diffs/";
+    "      images of failing frames go to diffs/\n"
+    "  dqanim diff golden.png out.png --metric yiq --ignore-aa --max-pixels 20\n"
+    "      pixelmatch's verdict at its default threshold 0.1, allowing 20 differing pixels\n"
+    "  dqanim diff golden/ out/ --metric ssim --min-ssim 0.995\n"
+    "      every frame's mean SSIM at least 0.995";
 
-std::string measuresText(const image::ImageComparison& c, int threshold) {
+/// The threshold of the pixel count, as printed and in the JSON: the channel delta's (an integer)
+/// or, under --metric yiq, the YIQ threshold.
+json thresholdJson(const image::CompareOptions& o) {
+  if (o.metric == image::Metric::kYiq) return json(o.effectiveYiqThreshold());
+  return json(o.effectiveThreshold());
+}
+
+std::string thresholdText(const image::CompareOptions& o) {
+  if (o.metric == image::Metric::kYiq) {
+    return "YIQ threshold " + formatSignificant(o.effectiveYiqThreshold(), 6);
+  }
+  return "threshold " + std::to_string(o.effectiveThreshold());
+}
+
+std::string measuresText(const image::ImageComparison& c, const image::CompareOptions& options) {
   if (c.size_mismatch) {
     return "expected " + std::to_string(c.expected_width) + "×" +
            std::to_string(c.expected_height) + ", actual " + std::to_string(c.actual_width) + "×" +
@@ -105,9 +151,14 @@ std::string measuresText(const image::ImageComparison& c, int threshold) {
       std::to_string(m.width) + "×" + std::to_string(m.height) + ", max delta " +
       std::to_string(m.max_delta) + ", mean delta " + formatSignificant(m.mean_delta, 6) + ", " +
       countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
-      formatSignificant(m.percent_over_threshold, 6) + "%) over threshold " +
-      std::to_string(threshold) + ", PSNR " +
-      (std::isinf(m.psnr) ? std::string("inf") : formatSignificant(m.psnr, 6) + " dB");
+      formatSignificant(m.percent_over_threshold, 6) + "%) over " + thresholdText(options) +
+      ", PSNR " + (std::isinf(m.psnr) ? std::string("inf") : formatSignificant(m.psnr, 6) + " dB");
+  if (m.ssim) {
+    char ssim[32];
+    std::snprintf(ssim, sizeof ssim, "%.6f", *m.ssim);
+    text += ", SSIM ";
+    text += ssim;
+  }
   if (m.aa_pixels_skipped > 0) {
     text += ", " + std::to_string(m.aa_pixels_skipped) + " anti-aliasing pixels skipped";
   }
@@ -115,7 +166,7 @@ std::string measuresText(const image::ImageComparison& c, int threshold) {
 }
 
 json imageJson(const std::string& name, const fs::path& expected, const fs::path& actual,
-               const image::ImageComparison& c, int threshold,
+               const image::ImageComparison& c, const image::CompareOptions& options,
                const std::optional<fs::path>& diff_path) {
   json j;
   j["name"] = name;
@@ -134,10 +185,11 @@ json imageJson(const std::string& name, const fs::path& expected, const fs::path
   j["mean_delta"] = measure(m.mean_delta);
   j["pixels_over_threshold"] = measure(m.pixels_over_threshold);
   j["percent_over_threshold"] = measure(m.percent_over_threshold);
-  j["threshold"] = threshold;
+  j["threshold"] = thresholdJson(options);
   j["psnr"] = measure(m.psnr);  // identical images: ∞, written as null
   j["differing_pixels"] = measure(m.differing_pixels);
   j["aa_pixels_skipped"] = measure(m.aa_pixels_skipped);
+  if (m.ssim) j["ssim"] = *m.ssim;  // only where computed (--metric ssim)
   j["failures"] = c.failures;
   j["diff_image"] = diff_path ? json(diff_path->string()) : json(nullptr);
   return j;
@@ -148,9 +200,15 @@ json optionsJson(const image::CompareOptions& o) {
   j["max_delta"] = o.max_delta ? json(*o.max_delta) : json(nullptr);
   j["mean_delta"] = o.mean_delta ? json(*o.mean_delta) : json(nullptr);
   j["max_pixels"] = o.max_pixels ? json(o.max_pixels->toString()) : json(nullptr);
-  j["threshold"] = o.threshold ? json(*o.threshold) : json(nullptr);
+  if (o.metric == image::Metric::kYiq) {
+    j["threshold"] = o.yiq_threshold ? json(*o.yiq_threshold) : json(nullptr);
+  } else {
+    j["threshold"] = o.threshold ? json(*o.threshold) : json(nullptr);
+  }
   j["ignore_aa"] = o.ignore_aa;
   j["exact"] = o.exact();
+  j["metric"] = image::metricName(o.metric);
+  j["min_ssim"] = o.metric == image::Metric::kSsim ? json(o.effectiveMinSsim()) : json(nullptr);
   return j;
 }
 
@@ -158,7 +216,7 @@ json optionsJson(const image::CompareOptions& o) {
 class Reporter {
  public:
   Reporter(const DiffArguments& args, const image::CompareOptions& options)
-      : args_(args), options_(options) {
+      : args_(args), options_(&options) {
     out_["expected"] = args.expected;
     out_["actual"] = args.actual;
     out_["options"] = optionsJson(options);
@@ -169,6 +227,12 @@ class Reporter {
   }
 
   void setMode(const char* mode) { out_["mode"] = mode; }
+
+  /// The options once they are parsed and valid (until then the JSON shows none given).
+  void setOptions(const image::CompareOptions& options) {
+    options_ = &options;
+    out_["options"] = optionsJson(options);
+  }
 
   int error(const std::string& message) {
     std::cerr << "dqanim diff: " << message << "\n";
@@ -185,12 +249,11 @@ class Reporter {
   void image(const std::string& name, const fs::path& expected, const fs::path& actual,
              const image::ImageComparison& c, const std::optional<fs::path>& diff_path,
              bool quiet_when_passed = false) {
-    const int threshold = options_.effectiveThreshold();
-    out_["images"].push_back(imageJson(name, expected, actual, c, threshold, diff_path));
+    out_["images"].push_back(imageJson(name, expected, actual, c, *options_, diff_path));
     for (const std::string& failure : c.failures) out_["failures"].push_back(name + ": " + failure);
     if (args_.json || (quiet_when_passed && c.passed())) return;
     std::cout << name << ": " << (c.passed() ? "ok" : "DIFFERENT") << " ("
-              << measuresText(c, threshold) << ")\n";
+              << measuresText(c, *options_) << ")\n";
     for (const std::string& failure : c.failures) std::cout << "  " << failure << "\n";
     if (diff_path) std::cout << "  diff image: " << diff_path->string() << "\n";
   }
@@ -225,7 +288,7 @@ class Reporter {
 
  private:
   const DiffArguments& args_;
-  const image::CompareOptions& options_;
+  const image::CompareOptions* options_;
   json out_;
 };
 
@@ -251,18 +314,111 @@ Result<void> diffOutputUsable(const DiffArguments& args, const fs::path& out, bo
   return {};
 }
 
-int runDiff(const DiffArguments& args) {
+/// The metric named by --metric: "delta", "yiq" or "ssim".
+Result<image::Metric> parseMetric(const std::string& name) {
+  for (const image::Metric metric :
+       {image::Metric::kDelta, image::Metric::kYiq, image::Metric::kSsim}) {
+    if (name == image::metricName(metric)) return metric;
+  }
+  std::string message = "--metric: unknown metric \"" + name + "\"";
+  if (auto near = closestMatch(name, {"delta", "yiq", "ssim"})) {
+    message += " (did you mean ";
+    message += *near;
+    message += "?)";
+  }
+  message += "; expected delta, yiq or ssim";
+  return Error{message};
+}
+
+/// The metric's reading of --threshold: a whole channel delta 0-255 (delta, ssim) or pixelmatch's
+/// YIQ threshold 0-1 (yiq).
+Result<void> applyThreshold(double threshold, image::CompareOptions& options) {
+  const std::string given = "--threshold " + formatSignificant(threshold, 6) + ": ";
+  if (options.metric == image::Metric::kYiq) {
+    if (!(threshold >= 0.0 && threshold <= 1.0)) {
+      return Error{given +
+                   "under --metric yiq the threshold is a YIQ colour distance from 0 to 1 "
+                   "(pixelmatch's threshold; default 0.1)"};
+    }
+    options.yiq_threshold = threshold;
+    return {};
+  }
+  if (!(threshold >= 0.0 && threshold <= 255.0) || threshold != std::floor(threshold)) {
+    return Error{given + "under --metric " + image::metricName(options.metric) +
+                 " the threshold is a whole channel delta from 0 to 255"};
+  }
+  options.threshold = static_cast<int>(threshold);
+  return {};
+}
+
+/// CompareOptions from the arguments; the errors name the option.
+Result<image::CompareOptions> compareOptions(const DiffArguments& args) {
   image::CompareOptions options;
   options.max_delta = args.max_delta;
   options.mean_delta = args.mean_delta;
-  options.threshold = args.threshold;
   options.ignore_aa = args.ignore_aa;
-  Reporter report(args, options);
+  auto metric = parseMetric(args.metric);
+  if (!metric) return metric.error();
+  options.metric = *metric;
+  if (args.threshold) {
+    if (auto ok = applyThreshold(*args.threshold, options); !ok) return ok.error();
+  }
+  if (args.min_ssim) {
+    if (options.metric != image::Metric::kSsim) {
+      return Error{
+          "--min-ssim: bounds the mean SSIM, which only --metric ssim computes (add "
+          "--metric ssim)"};
+    }
+    if (!(*args.min_ssim >= -1.0 && *args.min_ssim <= 1.0)) {
+      return Error{"--min-ssim " + formatSignificant(*args.min_ssim, 6) +
+                   ": the mean SSIM lies between -1 and 1"};
+    }
+    options.min_ssim = args.min_ssim;
+  }
   if (!args.max_pixels.empty()) {
     auto bound = image::PixelCountBound::parse(args.max_pixels);
-    if (!bound) return report.error("--max-pixels: " + bound.error().message);
+    if (!bound) return Error{"--max-pixels: " + bound.error().message};
     options.max_pixels = *bound;
   }
+  return options;
+}
+
+/// Both files decoded side by side (decoding is most of the time of a comparison); the first
+/// error in the order EXPECTED, ACTUAL. An exception on the decoding thread (std::bad_alloc) is
+/// rethrown here, after the join.
+Result<std::pair<image::Image, image::Image>> decodeBoth(const image::PngFile& expected,
+                                                         const image::PngFile& actual,
+                                                         const policy::Policy& limits) {
+  std::optional<Result<image::Image>> decoded_actual;
+  std::exception_ptr decoder_failure;
+  std::thread decoder([&] {
+    try {
+      decoded_actual.emplace(image::decodePng(actual, limits));
+    } catch (...) {
+      decoder_failure = std::current_exception();
+    }
+  });
+  std::optional<Result<image::Image>> decoded_expected;
+  try {
+    decoded_expected.emplace(image::decodePng(expected, limits));
+  } catch (...) {
+    decoder.join();
+    throw;
+  }
+  decoder.join();
+  if (decoder_failure) std::rethrow_exception(decoder_failure);
+  if (!*decoded_expected) return decoded_expected->error();
+  if (!*decoded_actual) return decoded_actual->error();
+  return std::pair(std::move(**decoded_expected), std::move(**decoded_actual));
+}
+
+int runDiff(const DiffArguments& args) {
+  const image::CompareOptions given;
+  Reporter report(args, given);
+  auto parsed = compareOptions(args);
+  if (!parsed) return report.error(parsed.error().message);
+  const image::CompareOptions& options = *parsed;
+  report.setOptions(options);
 
   std::error_code ec;
   const fs::path expected(args.expected), actual(args.actual);
@@ -314,15 +470,17 @@ int runDiff(const DiffArguments& args) {
   if (!expected_file) return report.error(expected_file.error().message);
   auto actual_file = image::openPng(actual, limits);
   if (!actual_file) return report.error(actual_file.error().message);
-  if (auto ok = image::checkComparisonMemory(*expected_file, *actual_file, request, limits); !ok) {
+  if (auto ok = image::checkComparisonMemory(*expected_file, *actual_file, request, limits,
+                                             options.metric);
+      !ok) {
     return report.error(ok.error().message);
   }
-  auto expected_image = image::decodePng(*expected_file, limits);
-  if (!expected_image) return report.error(expected_image.error().message);
-  auto actual_image = image::decodePng(*actual_file, limits);
-  if (!actual_image) return report.error(actual_image.error().message);
+  auto images = decodeBoth(*expected_file, *actual_file, limits);
+  if (!images) return report.error(images.error().message);
+  const image::Image& expected_image = images->first;
+  const image::Image& actual_image = images->second;
   image::ImageComparison comparison =
-      image::compareImages(*expected_image, *actual_image, options, request);
+      image::compareImages(expected_image, actual_image, options, request);
   std::optional<fs::path> written;
   if (diff_output && !comparison.passed() && comparison.diff_image) {
     auto ok = image::writePng(*diff_output, *comparison.diff_image);
@@ -351,8 +509,12 @@ void addDiffCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--max-pixels", args->max_pixels,
                   "most pixels allowed over the threshold: a count N or a percentage P%");
   sub->add_option("--threshold", args->threshold,
-                  "delta above which a pixel counts as different (0-255, default 0)")
-      ->check(CLI::Range(0, 255));
+                  "a pixel counts as different above this: its channel delta (0-255, default 0) "
+                  "or, with --metric yiq, its YIQ distance (0-1, default 0.1)");
+  sub->add_option("--metric", args->metric,
+                  "what decides a pixel or an image differs: delta (default), yiq or ssim");
+  sub->add_option("--min-ssim", args->min_ssim,
+                  "with --metric ssim: smallest allowed mean SSIM (-1 to 1, default 0.99)");
   sub->add_flag("--ignore-aa", args->ignore_aa,
                 "skip pixels that differ only because an anti-aliased edge moved");
   sub->add_option("--diff", args->diff_output,

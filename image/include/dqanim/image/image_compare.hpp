@@ -32,6 +32,7 @@
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
+#include "dqanim/image/perceptual_metrics.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/policy/policy.hpp"
 
@@ -50,18 +51,45 @@ struct PixelCountBound {
   std::string toString() const;
 };
 
+/// What decides whether a pixel differs (`dqanim diff --metric`).
+enum class Metric {
+  kDelta,  ///< the channel delta (the file comment): the default
+  kYiq,    ///< pixelmatch 7.2's YIQ colour distance (perceptual_metrics.hpp)
+  kSsim,   ///< channel delta as kDelta, and the mean SSIM bounded by min_ssim
+};
+
+/// "delta", "yiq" or "ssim".
+const char* metricName(Metric metric);
+
 struct CompareOptions {
   std::optional<int> max_delta = std::nullopt;      ///< fail if max delta > this (0–255)
   std::optional<double> mean_delta = std::nullopt;  ///< fail if mean delta > this (0–255)
   std::optional<PixelCountBound> max_pixels = std::nullopt;  ///< fail if pixels over > this
   std::optional<int> threshold = std::nullopt;  ///< a pixel is over when delta > this (0–255)
   bool ignore_aa = false;                       ///< skip pixels of a moved anti-aliased edge
+  Metric metric = Metric::kDelta;
+  /// kYiq: a pixel is over when its YIQ distance > 35215 · t² (t in 0–1; kDefaultYiqThreshold
+  /// when not set). Unused by the other metrics.
+  std::optional<double> yiq_threshold = std::nullopt;
+  /// kSsim: fail if the mean SSIM < this (kDefaultMinSsim when not set). Unused otherwise.
+  std::optional<double> min_ssim = std::nullopt;
 
-  /// True when no bound is set: the comparison is exact.
-  bool exact() const { return !max_delta && !mean_delta && !max_pixels && !threshold; }
-  /// The threshold in effect for the pixel count: `threshold` or 0.
+  /// True when the metric is kDelta and no bound is set: the comparison is exact.
+  bool exact() const {
+    return metric == Metric::kDelta && !max_delta && !mean_delta && !max_pixels && !threshold;
+  }
+  /// The threshold in effect for the channel-delta pixel count: `threshold` or 0.
   int effectiveThreshold() const { return threshold.value_or(0); }
+  /// kYiq's threshold in effect: `yiq_threshold` or 0.1.
+  double effectiveYiqThreshold() const;
+  /// kSsim's bound in effect: `min_ssim` or kDefaultMinSsim.
+  double effectiveMinSsim() const;
 };
+
+/// The bound on the mean SSIM under Metric::kSsim when none is given. 0.99: in dqanim's renders a
+/// 5/255 colour change or a body moved by 0.05 units (the changes the golden tolerances must
+/// catch) lowers the mean SSIM below it, while llvmpipe's rounding drift does not reach 0.999.
+inline constexpr double kDefaultMinSsim = 0.99;
 
 /// The measures of one image pair of equal size (see the file comment for their definitions).
 struct ImageMeasures {
@@ -77,6 +105,7 @@ struct ImageMeasures {
   double psnr = 0;                    ///< dB; +infinity when the images are identical
   std::uint64_t aa_pixels_skipped = 0;
   std::uint64_t differing_pixels = 0;  ///< pixels with raw delta > 0 (before skipping AA pixels)
+  std::optional<double> ssim;          ///< the mean SSIM, computed under Metric::kSsim only
 };
 
 /// Whether compareImages should also produce the diff image.
@@ -178,17 +207,19 @@ Result<DirectoryComparison> compareDirectories(
     const policy::Policy& policy = {});
 
 /// The bytes compareImages() holds for two images of these kinds: both decoded images, and for
-/// equal sizes both widened to RGBA (4 bytes a pixel each) and the RGB diff image when `diff` is
-/// kMake. (Decoding a 16-bit grey file briefly needs 3 bytes a pixel more; that is within the
+/// equal sizes both widened to RGBA (4 bytes a pixel each; an RGBA image is in fact not copied),
+/// the RGB diff image when `diff` is kMake and, under Metric::kSsim, both lumas (4 bytes a pixel
+/// each). (Decoding a 16-bit grey file briefly needs 3 bytes a pixel more; that is within the
 /// widened copies it precedes.)
-std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
-                              DiffImageRequest diff);
+std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual, DiffImageRequest diff,
+                              Metric metric = Metric::kDelta);
 
 /// Refuses a comparison of `expected` with `actual` that would hold more than the policy's
 /// `diff_bytes` (kind kBadInput): "EXPECTED vs ACTUAL: comparing 16384×16384 RGBA with
 /// 16384×16384 RGBA is 4294967296 bytes to compare, above the limit of 2147483648 (diff_bytes);
 /// raise it …". Call it before decoding either file.
 Result<void> checkComparisonMemory(const PngFile& expected, const PngFile& actual,
-                                   DiffImageRequest diff, const policy::Policy& policy);
+                                   DiffImageRequest diff, const policy::Policy& policy,
+                                   Metric metric = Metric::kDelta);
 
 }  // namespace dqanim::image
