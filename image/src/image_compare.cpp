@@ -19,40 +19,6 @@
 
 namespace dqanim::image {
 
-namespace detail {
-
-RgbaView toRgba(const Image& image) {
-  RgbaView view;
-  view.width = image.width;
-  view.height = image.height;
-  if (image.channels == 4) {
-    view.data = image.pixels.data();
-    return view;
-  }
-  const std::size_t n =
-      static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-  view.storage.resize(n * 4);
-  const std::uint8_t* src = image.pixels.data();
-  std::uint8_t* dst = view.storage.data();
-  if (image.channels == 1) {
-    for (std::size_t i = 0; i < n; ++i, dst += 4) {
-      dst[0] = dst[1] = dst[2] = src[i];
-      dst[3] = 255;
-    }
-  } else {
-    for (std::size_t i = 0; i < n; ++i, dst += 4, src += 3) {
-      dst[0] = src[0];
-      dst[1] = src[1];
-      dst[2] = src[2];
-      dst[3] = 255;
-    }
-  }
-  view.data = view.storage.data();
-  return view;
-}
-
-}  // namespace detail
-
 namespace {
 
 using detail::antialiasedBy;
@@ -73,8 +39,8 @@ void assertConsistent(const Image& image, const char* message) {
 /// Brightness difference centre − neighbour over white, exactly 0 when the RGBA values are equal
 /// (the channel-delta metric's detector; pixelmatch ≤ 6).
 double brightnessDeltaOverWhite(const RgbaView& image, int x, int y, int nx, int ny) {
-  const std::uint8_t* centre = image.at(x, y);
-  const std::uint8_t* neighbour = image.at(nx, ny);
+  const detail::Rgba centre = image.at(x, y);
+  const detail::Rgba neighbour = image.at(nx, ny);
   if (sameRgba(centre, neighbour)) return 0.0;
   return brightnessOverWhite(centre) - brightnessOverWhite(neighbour);
 }
@@ -245,9 +211,10 @@ void measureChannelDeltas(const RgbaView& a, const RgbaView& b, int threshold, b
   std::uint64_t delta_sum = 0;
   std::uint64_t squared_error_sum = 0;
   for (int y = 0; y < a.height; ++y) {
-    for (int x = 0; x < a.width; ++x) {
-      const std::uint8_t* pa = a.at(x, y);
-      const std::uint8_t* pb = b.at(x, y);
+    // Equal pixels add nothing to any measure: only the diff image needs every pixel.
+    detail::visitRow(a, b, y, diff_image != nullptr, [&](int x) {
+      const detail::Rgba pa = a.at(x, y);
+      const detail::Rgba pb = b.at(x, y);
       int delta = 0;
       if (!sameRgba(pa, pb)) {
         for (int c = 0; c < 4; ++c) {
@@ -280,7 +247,7 @@ void measureChannelDeltas(const RgbaView& a, const RgbaView& b, int threshold, b
                                 : detail::DiffPixel::kSame,
                       pa);
       }
-    }
+    });
   }
   finishMeasures(delta_sum, squared_error_sum, psnr_channels, m);
 }
@@ -447,24 +414,24 @@ std::string kindText(const PngInfo& info) {
 }
 }  // namespace
 
-std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual, DiffImageRequest diff,
-                              Metric metric) {
+std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
+                              DiffImageRequest diff) {
   std::uint64_t bytes = expected.imageBytes() + actual.imageBytes();
   if (expected.width == actual.width && expected.height == actual.height) {
     const std::uint64_t pixels = std::uint64_t(expected.width) * std::uint64_t(expected.height);
-    bytes += 8 * pixels;                                       // both widened to RGBA
+    // Working memory, 8 bytes a pixel: the two 32-bit lumas of --metric ssim (and the bound the
+    // RGBA-widened copies needed when the comparison still made them).
+    bytes += 8 * pixels;
     if (diff == DiffImageRequest::kMake) bytes += 3 * pixels;  // the RGB diff image
-    if (metric == Metric::kSsim) bytes += 8 * pixels;          // both lumas (32 bits)
   }
   return bytes;
 }
 
 Result<void> checkComparisonMemory(const PngFile& expected, const PngFile& actual,
-                                   DiffImageRequest diff, const policy::Policy& policy,
-                                   Metric metric) {
-  const auto ok = policy.check(
-      policy::Limit::kDiffBytes, comparisonBytes(expected.info, actual.info, diff, metric),
-      "comparing " + kindText(expected.info) + " with " + kindText(actual.info));
+                                   DiffImageRequest diff, const policy::Policy& policy) {
+  const auto ok =
+      policy.check(policy::Limit::kDiffBytes, comparisonBytes(expected.info, actual.info, diff),
+                   "comparing " + kindText(expected.info) + " with " + kindText(actual.info));
   if (ok) return {};
   return Error{expected.path.string() + " vs " + actual.path.string() + ": " + ok.error().message,
                ErrorKind::kBadInput};
@@ -503,9 +470,7 @@ Result<DirectoryComparison> compareDirectories(const std::filesystem::path& expe
     if (!expected_file) return expected_file.error();
     auto actual_file = openPng(frame.actual_path, policy);
     if (!actual_file) return actual_file.error();
-    if (auto ok =
-            checkComparisonMemory(*expected_file, *actual_file, request, policy, options.metric);
-        !ok) {
+    if (auto ok = checkComparisonMemory(*expected_file, *actual_file, request, policy); !ok) {
       return ok.error();
     }
     auto expected = decodePng(*expected_file, policy);

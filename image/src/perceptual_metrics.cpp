@@ -37,7 +37,7 @@ struct ChannelDifferences {
   double r, g, b;
 };
 
-inline ChannelDifferences channelDifferences(const std::uint8_t* p1, const std::uint8_t* p2,
+inline ChannelDifferences channelDifferences(const detail::Rgba& p1, const detail::Rgba& p2,
                                              std::size_t k) {
   const int a1 = p1[3], a2 = p2[3];
   if (a1 < 255 || a2 < 255) {
@@ -51,7 +51,7 @@ inline ChannelDifferences channelDifferences(const std::uint8_t* p1, const std::
           static_cast<double>(p1[2] - p2[2])};
 }
 
-inline double colorDeltaAt(const std::uint8_t* p1, const std::uint8_t* p2, std::size_t k) {
+inline double colorDeltaAt(const detail::Rgba& p1, const detail::Rgba& p2, std::size_t k) {
   const ChannelDifferences d = channelDifferences(p1, p2, k);
   // y = 0.29889531 dr + 0.58662247 dg + 0.11448223 db
   const double y = d.r * 0.29889531 + d.g * 0.58662247 + d.b * 0.11448223;
@@ -68,8 +68,8 @@ inline double colorDeltaAt(const std::uint8_t* p1, const std::uint8_t* p2, std::
 /// and a neighbour, both blended over the centre's checkerboard when either is translucent;
 /// exactly 0 for equal RGBA values.
 double brightnessDelta72(const RgbaView& image, int x, int y, int nx, int ny) {
-  const std::uint8_t* centre = image.at(x, y);
-  const std::uint8_t* neighbour = image.at(nx, ny);
+  const detail::Rgba centre = image.at(x, y);
+  const detail::Rgba neighbour = image.at(nx, ny);
   if (detail::sameRgba(centre, neighbour)) return 0.0;
   const ChannelDifferences d = channelDifferences(centre, neighbour, 4 * image.index(x, y));
   return d.r * 0.29889531 + d.g * 0.58662247 + d.b * 0.11448223;
@@ -84,12 +84,12 @@ YiqCount countRows(const RgbaView& a, const RgbaView& b, double max_delta, bool 
                    Image* diff_image, int y0, int y1) {
   YiqCount count;
   for (int y = y0; y < y1; ++y) {
-    for (int x = 0; x < a.width; ++x) {
+    detail::visitRow(a, b, y, diff_image != nullptr, [&](int x) {
       const std::size_t i = a.index(x, y);
+      const detail::Rgba pa = a.rgba(i), pb = b.rgba(i);
       detail::DiffPixel kind = detail::DiffPixel::kSame;
       // Equal pixels are delta 0 without computing it, as in pixelmatch.
-      if (a.word(i) != b.word(i) &&
-          std::abs(colorDeltaAt(a.data + 4 * i, b.data + 4 * i, 4 * i)) > max_delta) {
+      if (pa != pb && std::abs(colorDeltaAt(pa, pb, 4 * i)) > max_delta) {
         if (ignore_aa && (antialiased72(a, x, y, b) || antialiased72(b, x, y, a))) {
           ++count.aa_skipped;
           kind = detail::DiffPixel::kAntialiasing;
@@ -98,8 +98,8 @@ YiqCount countRows(const RgbaView& a, const RgbaView& b, double max_delta, bool 
           kind = detail::DiffPixel::kOver;
         }
       }
-      if (diff_image) detail::drawDiffPixel(diff_image->pixel(x, y), kind, a.data + 4 * i);
-    }
+      if (diff_image) detail::drawDiffPixel(diff_image->pixel(x, y), kind, pa);
+    });
   }
   return count;
 }
@@ -133,7 +133,7 @@ std::vector<std::int32_t> scaledLuma(const RgbaView& view) {
       static_cast<std::size_t>(view.width) * static_cast<std::size_t>(view.height);
   std::vector<std::int32_t> luma(n);  // at most 255 · 255000 = 65025000
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* p = view.data + 4 * i;
+    const detail::Rgba p = view.rgba(i);
     const std::int64_t yc = 299 * std::int64_t{p[0]} + 587 * std::int64_t{p[1]} + 114 * p[2];
     luma[i] = static_cast<std::int32_t>(yc * p[3] + kLumaScale * (255 - p[3]));
   }
@@ -174,8 +174,10 @@ double windowSsim(const WindowSums& s, std::int64_t n) {
 
 double yiqColorDelta(const std::uint8_t* first_rgba, const std::uint8_t* second_rgba,
                      std::size_t pixel_index) {
-  if (detail::sameRgba(first_rgba, second_rgba)) return 0.0;
-  return colorDeltaAt(first_rgba, second_rgba, 4 * pixel_index);
+  const detail::Rgba a{first_rgba[0], first_rgba[1], first_rgba[2], first_rgba[3]};
+  const detail::Rgba b{second_rgba[0], second_rgba[1], second_rgba[2], second_rgba[3]};
+  if (a == b) return 0.0;
+  return colorDeltaAt(a, b, 4 * pixel_index);
 }
 
 namespace detail {

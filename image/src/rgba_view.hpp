@@ -5,6 +5,7 @@
 /// The two differ only in the brightness difference the detector compares (see antialiasedBy).
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -15,45 +16,75 @@
 
 namespace dqanim::image::detail {
 
-/// An image widened to RGBA, 4 bytes per pixel (grey g → g, g, g, 255; RGB → alpha 255). An
-/// RGBA image is viewed in place (no copy); other images are widened into `storage`.
+/// One pixel as RGBA.
+using Rgba = std::array<std::uint8_t, 4>;
+
+/// An image read as RGBA (grey g → g, g, g, 255; RGB → alpha 255) in place: pixels are widened
+/// as they are read, never copied (a widened copy of a 1920×1080 frame is 8 MB to allocate and
+/// fault in, more than the comparison itself costs).
 struct RgbaView {
   int width = 0;
   int height = 0;
-  const std::uint8_t* data = nullptr;  ///< width · height · 4 bytes, rows top to bottom
-  std::vector<std::uint8_t> storage;   ///< the widened copy (empty for an RGBA image)
-
-  RgbaView() = default;
-  RgbaView(const RgbaView&) = delete;
-  RgbaView& operator=(const RgbaView&) = delete;
-  RgbaView(RgbaView&&) = default;
-  RgbaView& operator=(RgbaView&&) = default;
+  int channels = 4;                    ///< 1, 3 or 4
+  const std::uint8_t* data = nullptr;  ///< width · height · channels bytes, rows top to bottom
 
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
            static_cast<std::size_t>(x);
   }
-  const std::uint8_t* at(int x, int y) const { return data + index(x, y) * 4; }
-  /// The pixel as one 32-bit word (pixelmatch's `a32[i]`), for equality tests.
-  std::uint32_t word(std::size_t i) const {
-    std::uint32_t w;
-    std::memcpy(&w, data + i * 4, 4);
-    return w;
+  /// Pixel i (row-major) as RGBA.
+  Rgba rgba(std::size_t i) const {
+    switch (channels) {
+      case 4: {
+        const std::uint8_t* p = data + 4 * i;
+        return {p[0], p[1], p[2], p[3]};
+      }
+      case 3: {
+        const std::uint8_t* p = data + 3 * i;
+        return {p[0], p[1], p[2], 255};
+      }
+      default:
+        return {data[i], data[i], data[i], 255};
+    }
   }
+  Rgba at(int x, int y) const { return rgba(index(x, y)); }
 };
 
-/// `image` as RGBA: in place when it has 4 channels, else widened.
-/// Precondition: the image is consistent (checked by the callers).
-RgbaView toRgba(const Image& image);
+/// `image` viewed as RGBA. Precondition: the image is consistent (checked by the callers).
+inline RgbaView toRgba(const Image& image) {
+  return RgbaView{image.width, image.height, image.channels, image.pixels.data()};
+}
 
-inline bool sameRgba(const std::uint8_t* a, const std::uint8_t* b) {
-  return std::memcmp(a, b, 4) == 0;
+inline bool sameRgba(const Rgba& a, const Rgba& b) { return a == b; }
+
+/// Calls visit(x) for the pixels of row y that can differ between `a` and `b`: every pixel when
+/// `every_pixel` or the two channel counts differ; otherwise only the pixels of the runs of 32
+/// whose bytes differ (memcmp), so that the identical parts of two frames cost a memory compare.
+/// Skipping is exact for any measure that equal pixels leave unchanged.
+template <class Visit>
+void visitRow(const RgbaView& a, const RgbaView& b, int y, bool every_pixel, Visit visit) {
+  if (every_pixel || a.channels != b.channels) {
+    for (int x = 0; x < a.width; ++x) visit(x);
+    return;
+  }
+  constexpr int kRun = 32;
+  const std::size_t c = static_cast<std::size_t>(a.channels);
+  const std::uint8_t* row_a = a.data + a.index(0, y) * c;
+  const std::uint8_t* row_b = b.data + b.index(0, y) * c;
+  for (int x = 0; x < a.width; x += kRun) {
+    const int end = std::min(x + kRun, a.width);
+    const std::size_t offset = static_cast<std::size_t>(x) * c;
+    if (std::memcmp(row_a + offset, row_b + offset, static_cast<std::size_t>(end - x) * c) == 0) {
+      continue;
+    }
+    for (int i = x; i < end; ++i) visit(i);
+  }
 }
 
 /// YIQ luma of an RGBA pixel blended over white, the brightness of the channel-delta metric's
 /// detector and of the diff image's background: each channel 255 + (c − 255)·a/255 (pixelmatch
 /// ≤ 6's `blend`), then Y = 0.29889531 R + 0.58662247 G + 0.11448223 B (Kotsarenko & Ramos 2010).
-inline double brightnessOverWhite(const std::uint8_t* p) {
+inline double brightnessOverWhite(const Rgba& p) {
   double r = p[0], g = p[1], b = p[2];
   if (p[3] < 255) {
     const double a = p[3] / 255.0;
@@ -68,7 +99,7 @@ inline double brightnessOverWhite(const std::uint8_t* p) {
 /// skipped anti-aliasing pixel, else EXPECTED's luminance faded towards white,
 /// v = 255 − 0.3 (255 − Y) with Y = brightnessOverWhite(expected_rgba).
 enum class DiffPixel { kSame, kOver, kAntialiasing };
-inline void drawDiffPixel(std::uint8_t* out, DiffPixel kind, const std::uint8_t* expected_rgba) {
+inline void drawDiffPixel(std::uint8_t* out, DiffPixel kind, const Rgba& expected_rgba) {
   if (kind == DiffPixel::kOver) {
     out[0] = 255, out[1] = 0, out[2] = 0;
   } else if (kind == DiffPixel::kAntialiasing) {
@@ -86,7 +117,7 @@ inline bool hasManySiblings(const RgbaView& image, int x, int y) {
   const int x0 = std::max(x - 1, 0), y0 = std::max(y - 1, 0);
   const int x2 = std::min(x + 1, image.width - 1), y2 = std::min(y + 1, image.height - 1);
   int equal = (x == x0 || x == x2 || y == y0 || y == y2) ? 1 : 0;
-  const std::uint8_t* centre = image.at(x, y);
+  const Rgba centre = image.at(x, y);
   for (int nx = x0; nx <= x2; ++nx) {
     for (int ny = y0; ny <= y2; ++ny) {
       if (nx == x && ny == y) continue;

@@ -470,9 +470,7 @@ int runDiff(const DiffArguments& args) {
   if (!expected_file) return report.error(expected_file.error().message);
   auto actual_file = image::openPng(actual, limits);
   if (!actual_file) return report.error(actual_file.error().message);
-  if (auto ok = image::checkComparisonMemory(*expected_file, *actual_file, request, limits,
-                                             options.metric);
-      !ok) {
+  if (auto ok = image::checkComparisonMemory(*expected_file, *actual_file, request, limits); !ok) {
     return report.error(ok.error().message);
   }
   auto images = decodeBoth(*expected_file, *actual_file, limits);

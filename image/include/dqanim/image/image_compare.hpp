@@ -207,19 +207,17 @@ Result<DirectoryComparison> compareDirectories(
     const policy::Policy& policy = {});
 
 /// The bytes compareImages() holds for two images of these kinds: both decoded images, and for
-/// equal sizes both widened to RGBA (4 bytes a pixel each; an RGBA image is in fact not copied),
-/// the RGB diff image when `diff` is kMake and, under Metric::kSsim, both lumas (4 bytes a pixel
-/// each). (Decoding a 16-bit grey file briefly needs 3 bytes a pixel more; that is within the
-/// widened copies it precedes.)
-std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual, DiffImageRequest diff,
-                              Metric metric = Metric::kDelta);
+/// equal sizes 8 bytes a pixel of working memory (the two 32-bit lumas of Metric::kSsim; the
+/// images themselves are read in place) and the RGB diff image when `diff` is kMake. (Decoding a
+/// 16-bit grey file briefly needs 3 bytes a pixel more; that is within the working memory.)
+std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
+                              DiffImageRequest diff);
 
 /// Refuses a comparison of `expected` with `actual` that would hold more than the policy's
 /// `diff_bytes` (kind kBadInput): "EXPECTED vs ACTUAL: comparing 16384×16384 RGBA with
 /// 16384×16384 RGBA is 4294967296 bytes to compare, above the limit of 2147483648 (diff_bytes);
 /// raise it …". Call it before decoding either file.
 Result<void> checkComparisonMemory(const PngFile& expected, const PngFile& actual,
-                                   DiffImageRequest diff, const policy::Policy& policy,
-                                   Metric metric = Metric::kDelta);
+                                   DiffImageRequest diff, const policy::Policy& policy);
 
 }  // namespace dqanim::image
