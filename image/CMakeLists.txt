@@ -11,6 +11,7 @@ add_library(dqanim_image STATIC
   src/image_compare.cpp
   src/perceptual_metrics.cpp
   src/png.cpp
+  src/png_fast_decode.cpp
   src/run_deflate.cpp
 )
 add_library(dqanim::image ALIAS dqanim_image)

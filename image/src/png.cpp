@@ -15,6 +15,7 @@
 #include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/image/run_deflate.hpp"
+#include "png_fast_decode.hpp"
 
 namespace dqanim::image {
 namespace {
@@ -455,13 +456,24 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
   const spng_ihdr& ihdr = opened->ihdr;
   const DecodeFormat* format = &opened->format;
   SpngContext* ctx = &opened->ctx;
-  Result<std::vector<std::uint8_t>> decoded = decodePixels(ctx->get(), ihdr, *format, name, bytes);
-  if (!decoded) return decoded.error();
-
   Image image;
   image.width = static_cast<int>(ihdr.width);
   image.height = static_cast<int>(ihdr.height);
   image.channels = format->channels;
+  // dqanim's own frames (8-bit RGB or RGBA, nothing but IHDR, IDAT and IEND) take the fast path;
+  // everything else, and every irregular file, is decoded and judged by libspng.
+  if (ihdr.bit_depth == 8 && ihdr.interlace_method == SPNG_INTERLACE_NONE && !format->has_trns &&
+      (ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR ||
+       ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA)) {
+    if (auto fast = detail::decodePngFast(bytes, ihdr.width, ihdr.height, format->channels,
+                                          reserveWithHugePages)) {
+      image.pixels = std::move(*fast);
+      return image;
+    }
+  }
+  Result<std::vector<std::uint8_t>> decoded = decodePixels(ctx->get(), ihdr, *format, name, bytes);
+  if (!decoded) return decoded.error();
+
   if (format->collapse_grey) {
     const std::size_t pixel_count = std::size_t{ihdr.width} * ihdr.height;
     image.pixels.resize(pixel_count);

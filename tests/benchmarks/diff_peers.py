@@ -61,6 +61,7 @@ def main():
         a, b = args.pair if args.pair else render_pair(dqanim, scratch)
         tools = [
             ("dqanim yiq", [dqanim, "diff", a, b, "--metric", "yiq", "--ignore-aa"]),
+            ("dqanim yiq AA", [dqanim, "diff", a, b, "--metric", "yiq"]),
             ("dqanim delta", [dqanim, "diff", a, b, "--threshold", "2", "--ignore-aa"]),
             ("dqanim ssim", [dqanim, "diff", a, b, "--metric", "ssim"]),
         ]
@@ -94,9 +95,10 @@ def main():
             median = statistics.median(t)
             print(f"{name:<14} {1000 * median:>10.1f} {1000 * min(t):>7.1f}–{1000 * max(t):<8.1f}"
                   f" {median / reference:>12.2f}")
-        print("outputs (last line of each):")
+        print("what each reported (the counts of the yiq tools should agree with pixelmatch's):")
         for name, text in outputs.items():
-            print(f"  {name}: {text.splitlines()[-1] if text else ''}")
+            lines = [line for line in text.splitlines() if any(ch.isdigit() for ch in line)]
+            print(f"  {name}: {lines[0] if lines else text}")
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     return 0
