@@ -419,8 +419,8 @@ std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
   std::uint64_t bytes = expected.imageBytes() + actual.imageBytes();
   if (expected.width == actual.width && expected.height == actual.height) {
     const std::uint64_t pixels = std::uint64_t(expected.width) * std::uint64_t(expected.height);
-    // Working memory, 8 bytes a pixel: the two 32-bit lumas of --metric ssim (and the bound the
-    // RGBA-widened copies needed when the comparison still made them).
+    // Working memory, 8 bytes a pixel: an upper bound (the images are read in place; this is
+    // what the RGBA-widened copies needed when the comparison still made them).
     bytes += 8 * pixels;
     if (diff == DiffImageRequest::kMake) bytes += 3 * pixels;  // the RGB diff image
   }

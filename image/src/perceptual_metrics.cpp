@@ -120,24 +120,15 @@ void assertComparable(const Image& expected, const Image& actual, const char* fu
 
 // ---- SSIM ----
 
-/// 128-bit integers for the exact variance numerators N Σ x² − (Σ x)² (up to ~1.8e19).
-__extension__ typedef __int128 Int128;
-
 /// Luma scaled by 255000 so that it is an integer: with Yc = 299 R + 587 G + 114 B,
 ///     255000 · Y = Yc · a + 255000 · (255 − a)
 /// (Y = 0.299 R + 0.587 G + 0.114 B of the channels blended over white, c·a/255 + 255 (1 − a/255)).
 constexpr std::int64_t kLumaScale = 255000;
 
-std::vector<std::int32_t> scaledLuma(const RgbaView& view) {
-  const std::size_t n =
-      static_cast<std::size_t>(view.width) * static_cast<std::size_t>(view.height);
-  std::vector<std::int32_t> luma(n);  // at most 255 · 255000 = 65025000
-  for (std::size_t i = 0; i < n; ++i) {
-    const detail::Rgba p = view.rgba(i);
-    const std::int64_t yc = 299 * std::int64_t{p[0]} + 587 * std::int64_t{p[1]} + 114 * p[2];
-    luma[i] = static_cast<std::int32_t>(yc * p[3] + kLumaScale * (255 - p[3]));
-  }
-  return luma;
+std::int64_t scaledLuma(const RgbaView& view, std::size_t i) {
+  const detail::Rgba p = view.rgba(i);
+  const std::int64_t yc = 299 * std::int64_t{p[0]} + 587 * std::int64_t{p[1]} + 114 * p[2];
+  return yc * p[3] + kLumaScale * (255 - p[3]);  // at most 255 · 255000 = 65025000
 }
 
 /// Σx, Σy, Σx², Σy², Σxy over a column of a window, or over a window.
@@ -160,14 +151,56 @@ double windowSsim(const WindowSums& s, std::int64_t n) {
   const double my = static_cast<double>(s.y) / (nd * scale);
   double vx = 0, vy = 0, cov = 0;
   if (n > 1) {
-    // σ² = (N Σ Y² − (Σ Y)²) / (N (N − 1)), numerators exact in 128 bits.
+    // σ² = (N Σ Y² − (Σ Y)²) / (N (N − 1)) from the exact integer sums, in double: the
+    // numerators (up to ~1.8e19) carry an absolute error of a few thousand units of 1/255000²,
+    // below 1e-10 in luma² (C2 is 58.5). Equal images give bit-identical terms, so SSIM 1.
     const double denominator = nd * (nd - 1) * scale * scale;
-    vx = static_cast<double>(Int128{n} * s.xx - Int128{s.x} * s.x) / denominator;
-    vy = static_cast<double>(Int128{n} * s.yy - Int128{s.y} * s.y) / denominator;
-    cov = static_cast<double>(Int128{n} * s.xy - Int128{s.x} * s.y) / denominator;
+    const double sx = static_cast<double>(s.x), sy = static_cast<double>(s.y);
+    vx = (nd * static_cast<double>(s.xx) - sx * sx) / denominator;
+    vy = (nd * static_cast<double>(s.yy) - sy * sy) / denominator;
+    cov = (nd * static_cast<double>(s.xy) - sx * sy) / denominator;
   }
   // SSIM = (2 μx μy + C1)(2 σxy + C2) / ((μx² + μy² + C1)(σx² + σy² + C2))
   return ((2 * mx * my + kC1) * (2 * cov + kC2)) / ((mx * mx + my * my + kC1) * (vx + vy + kC2));
+}
+
+/// The image and window sizes of a mean SSIM.
+struct SsimGeometry {
+  int width, height;
+  int ww, wh;  ///< the window: min(8, width) × min(8, height)
+};
+
+/// The sum of the SSIM of the windows whose top row is in [top_begin, top_end).
+double ssimBand(const RgbaView& a, const RgbaView& b, const SsimGeometry& g, int top_begin,
+                int top_end) {
+  const std::int64_t n = std::int64_t{g.ww} * g.wh;
+  // columns[c]: the sums of column c over the rows of the current band of windows.
+  std::vector<WindowSums> columns(static_cast<std::size_t>(g.width));
+  const auto addRow = [&](int row, int sign) {
+    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(g.width);
+    for (int c = 0; c < g.width; ++c) {
+      const std::size_t i = base + static_cast<std::size_t>(c);
+      const std::int64_t x = scaledLuma(a, i), y = scaledLuma(b, i);
+      columns[c].add(WindowSums{x, y, x * x, y * y, x * y}, sign);
+    }
+  };
+  for (int row = top_begin; row < top_begin + g.wh; ++row) addRow(row, +1);
+  double total = 0;
+  for (int top = top_begin; top < top_end; ++top) {
+    if (top > top_begin) {
+      addRow(top - 1, -1);
+      addRow(top - 1 + g.wh, +1);
+    }
+    WindowSums sums;
+    for (int c = 0; c < g.ww; ++c) sums.add(columns[c], +1);
+    for (int left = 0;; ++left) {
+      total += windowSsim(sums, n);
+      if (left + g.ww == g.width) break;
+      sums.add(columns[left + g.ww], +1);
+      sums.add(columns[left], -1);
+    }
+  }
+  return total;
 }
 
 }  // namespace
@@ -202,34 +235,20 @@ YiqCount countYiq(const RgbaView& a, const RgbaView& b, double threshold, bool i
 double meanSsim(const RgbaView& a, const RgbaView& b) {
   const int width = a.width, height = a.height;
   if (width == 0 || height == 0) return 1.0;
-  const int ww = std::min(kSsimWindow, width), wh = std::min(kSsimWindow, height);
-  const std::int64_t n = std::int64_t{ww} * wh;
-  const std::vector<std::int32_t> la = scaledLuma(a), lb = scaledLuma(b);
-  // columns[c]: the sums of column c over the rows of the current band of windows.
-  std::vector<WindowSums> columns(static_cast<std::size_t>(width));
-  const auto addRow = [&](int row, int sign) {
-    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(width);
-    for (int c = 0; c < width; ++c) {
-      const std::int64_t x = la[base + c], y = lb[base + c];
-      columns[c].add(WindowSums{x, y, x * x, y * y, x * y}, sign);
-    }
-  };
-  for (int row = 0; row < wh; ++row) addRow(row, +1);
+  const SsimGeometry g{width, height, std::min(kSsimWindow, width), std::min(kSsimWindow, height)};
+  const int tops = height - g.wh + 1;  // rows of windows
+  const std::uint64_t windows = std::uint64_t(tops) * std::uint64_t(width - g.ww + 1);
   double total = 0;
-  std::uint64_t windows = 0;
-  for (int top = 0;; ++top) {
-    WindowSums sums;
-    for (int c = 0; c < ww; ++c) sums.add(columns[c], +1);
-    for (int left = 0;; ++left) {
-      total += windowSsim(sums, n);
-      ++windows;
-      if (left + ww == width) break;
-      sums.add(columns[left + ww], +1);
-      sums.add(columns[left], -1);
-    }
-    if (top + wh == height) break;
-    addRow(top, -1);
-    addRow(top + wh, +1);
+  if (windows < kThreadedPixels || tops < 2 || std::thread::hardware_concurrency() < 2) {
+    total = ssimBand(a, b, g, 0, tops);
+  } else {
+    // Two bands of window rows, each with its own column sums; the sum of the two halves is
+    // independent of the split up to the rounding of one addition.
+    double first = 0;
+    std::thread worker([&] { first = ssimBand(a, b, g, 0, tops / 2); });
+    const double second = ssimBand(a, b, g, tops / 2, tops);
+    worker.join();
+    total = first + second;
   }
   return total / static_cast<double>(windows);
 }

@@ -86,9 +86,11 @@ struct CompareOptions {
   double effectiveMinSsim() const;
 };
 
-/// The bound on the mean SSIM under Metric::kSsim when none is given. 0.99: in dqanim's renders a
-/// 5/255 colour change or a body moved by 0.05 units (the changes the golden tolerances must
-/// catch) lowers the mean SSIM below it, while llvmpipe's rounding drift does not reach 0.999.
+/// The bound on the mean SSIM under Metric::kSsim when none is given. 0.99, from dqanim's golden
+/// frames (160×120): rendered by another rasterizer (Mesa softpipe instead of llvmpipe) they keep
+/// an SSIM of 0.9998 or more, while one frame of motion (1/120 of the scene) lowers it to
+/// 0.92–0.98. SSIM is blind to colour changes that keep the structure: every channel + 5/255
+/// gives 0.998–0.9995, blue + 5/255 alone 0.99997 — bound those with the channel delta.
 inline constexpr double kDefaultMinSsim = 0.99;
 
 /// The measures of one image pair of equal size (see the file comment for their definitions).
@@ -207,8 +209,10 @@ Result<DirectoryComparison> compareDirectories(
     const policy::Policy& policy = {});
 
 /// The bytes compareImages() holds for two images of these kinds: both decoded images, and for
-/// equal sizes 8 bytes a pixel of working memory (the two 32-bit lumas of Metric::kSsim; the
-/// images themselves are read in place) and the RGB diff image when `diff` is kMake. (Decoding a
+/// equal sizes 8 bytes a pixel of working memory (an upper bound: the comparison reads both images
+/// in place and SSIM keeps only per-column sums; the bound is that of the RGBA copies the
+/// comparison made before, kept so that the limits read as documented) and the RGB diff image
+/// when `diff` is kMake. (Decoding a
 /// 16-bit grey file briefly needs 3 bytes a pixel more; that is within the working memory.)
 std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
                               DiffImageRequest diff);
