@@ -10,8 +10,9 @@ anti-aliasing detection on (the same question asked of each):
 
     dqanim yiq      dqanim diff A B --metric yiq --ignore-aa          (pixelmatch's count)
     pixelmatch      node pixelmatch/bin/pixelmatch A B '' 0.1 false   (pngjs decoding, pixelmatch 7.2)
-    odiff           @odiff/linux-x64/odiff A B --threshold 0.1 --antialiasing  (the native binary,
-                    without the node wrapper of odiff-bin)
+    odiff           @odiff/linux-x64/odiff A B --threshold 0.1 --antialiasing  (the native binary)
+    odiff-bin       node_modules/.bin/odiff, the same through odiff-bin's node launcher (what
+                    `npx odiff` runs)
 
 and, for reference, dqanim's other metrics (delta, ssim). The tools run round-robin (one run of
 each, then the next round) so that a load change on the machine touches all of them alike; the
@@ -47,11 +48,40 @@ def time_once(command):
     return elapsed, run
 
 
+def measure(tools, runs, a, b):
+    """Times every tool `runs` times, round-robin, and prints the table."""
+    times = {name: [] for name, _ in tools}
+    outputs = {}
+    for name, command in tools:  # one warm-up run each (page cache, node's compile cache)
+        _, run = time_once(command)
+        outputs[name] = (run.stdout + run.stderr).decode(errors="replace").strip()
+    for _ in range(runs):
+        for name, command in tools:
+            elapsed, _ = time_once(command)
+            times[name].append(elapsed)
+
+    print(f"pair: {a} vs {b}; {runs} runs each, round-robin; {os.cpu_count()} CPUs")
+    reference = statistics.median(times["dqanim yiq"])
+    print(f"{'tool':<14} {'median ms':>10} {'min–max ms':>16} {'× dqanim yiq':>13}")
+    for name, _ in tools:
+        t = times[name]
+        median = statistics.median(t)
+        print(f"{name:<14} {1000 * median:>10.1f} {1000 * min(t):>7.1f}–{1000 * max(t):<8.1f}"
+              f" {median / reference:>12.2f}")
+    print("what each reported (the counts of the yiq tools should agree with pixelmatch's):")
+    for name, text in outputs.items():
+        lines = [line for line in text.splitlines() if "pixels" in line]
+        if lines:
+            print(f"  {name}: {lines[0]}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default=os.path.join(ROOT, "build", "default"))
     parser.add_argument("--runs", type=int, default=9)
     parser.add_argument("--pair", nargs=2, metavar=("A.png", "B.png"))
+    parser.add_argument("--rounds", type=int, default=1,
+                        help="repeat the whole measurement, printing each table")
     args = parser.parse_args()
 
     dqanim = os.path.join(args.build, "tools", "dqanim")
@@ -64,6 +94,9 @@ def main():
             ("dqanim yiq AA", [dqanim, "diff", a, b, "--metric", "yiq"]),
             ("dqanim delta", [dqanim, "diff", a, b, "--threshold", "2", "--ignore-aa"]),
             ("dqanim ssim", [dqanim, "diff", a, b, "--metric", "ssim"]),
+            # The start of the binary alone (dynamic loading, most of it libassimp's relocations):
+            # the part of every dqanim command that is not the comparison.
+            ("dqanim start", [dqanim, "--version"]),
         ]
         pixelmatch = os.path.join(modules, "pixelmatch", "bin", "pixelmatch")
         node = shutil.which("node")
@@ -72,33 +105,18 @@ def main():
         else:
             print(f"pixelmatch: not installed in {modules} (tools/install-npm-peers.sh); skipped")
         odiff = os.path.join(modules, "@odiff", "linux-x64", "odiff")
+        launcher = os.path.join(modules, ".bin", "odiff")
         if os.path.exists(odiff):
             tools.append(("odiff", [odiff, a, b, "--threshold", "0.1", "--antialiasing"]))
         else:
             print(f"odiff: not installed in {modules} (tools/install-npm-peers.sh); skipped")
+        if os.path.exists(launcher):
+            tools.append(("odiff-bin", [launcher, a, b, "--threshold", "0.1", "--antialiasing"]))
 
-        times = {name: [] for name, _ in tools}
-        outputs = {}
-        for name, command in tools:  # one warm-up run each (page cache, node's compile cache)
-            _, run = time_once(command)
-            outputs[name] = (run.stdout + run.stderr).decode(errors="replace").strip()
-        for _ in range(args.runs):
-            for name, command in tools:
-                elapsed, _ = time_once(command)
-                times[name].append(elapsed)
-
-        print(f"pair: {a} vs {b}; {args.runs} runs each, round-robin; {os.cpu_count()} CPUs")
-        reference = statistics.median(times["dqanim yiq"])
-        print(f"{'tool':<14} {'median ms':>10} {'min–max ms':>16} {'× dqanim yiq':>13}")
-        for name, _ in tools:
-            t = times[name]
-            median = statistics.median(t)
-            print(f"{name:<14} {1000 * median:>10.1f} {1000 * min(t):>7.1f}–{1000 * max(t):<8.1f}"
-                  f" {median / reference:>12.2f}")
-        print("what each reported (the counts of the yiq tools should agree with pixelmatch's):")
-        for name, text in outputs.items():
-            lines = [line for line in text.splitlines() if any(ch.isdigit() for ch in line)]
-            print(f"  {name}: {lines[0] if lines else text}")
+        for round_index in range(args.rounds):
+            if args.rounds > 1:
+                print(f"--- round {round_index + 1} of {args.rounds}")
+            measure(tools, args.runs, a, b)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
     return 0
