@@ -88,6 +88,10 @@ Result<std::vector<std::uint8_t>> encodePng(const Image& image, const PngEncodeO
 /// "NAME: W×H is N pixels, above the limit of L (png_pixels); raise it …"), pixel data larger
 /// than the file could hold. Never crashes and never allocates more than a small multiple of the
 /// pixel buffer a valid file of that size could need.
+/// Speed: 8-bit RGB/RGBA files without interlacing and with no chunk but IHDR, IDAT and IEND (the
+/// files dqanim writes) are inflated by libdeflate in one call and unfiltered in place, ~4× faster
+/// than libspng's zlib; every other file, and any such file with an irregularity, is decoded by
+/// libspng (same pixels, and its errors are the only ones).
 Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view name_for_messages,
                         const policy::Policy& policy = {});
 
