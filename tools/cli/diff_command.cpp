@@ -90,7 +90,7 @@ constexpr const char* kDescription =
     "                   little but the picture keeps its shapes.\n"
     "\n"
     "Limits: at most 268435456 pixels a PNG and 2147483648 bytes a comparison (both images\n"
-    "decoded and widened to RGBA, and the diff image); DQANIM_POLICY=FILE or\n"
+    "decoded, 8 bytes a pixel of working memory, and the diff image); DQANIM_POLICY=FILE or\n"
     "DQANIM_LIMIT_<NAME>=N raise them (docs/robustness.md, \"Resource policy\").\n"
     "\n"
     "Exit status: 0 within tolerance, 1 different (each failure names the file, the measure and\n"
@@ -507,8 +507,8 @@ void addDiffCommand(CLI::App& app, int& exit_code) {
   sub->add_option("--max-pixels", args->max_pixels,
                   "most pixels allowed over the threshold: a count N or a percentage P%");
   sub->add_option("--threshold", args->threshold,
-                  "a pixel counts as different above this: its channel delta (0-255, default 0) "
-                  "or, with --metric yiq, its YIQ distance (0-1, default 0.1)");
+                  "a pixel differs above this: channel delta 0-255 (default 0), or with "
+                  "--metric yiq YIQ distance 0-1 (default 0.1)");
   sub->add_option("--metric", args->metric,
                   "what decides a pixel or an image differs: delta (default), yiq or ssim");
   sub->add_option("--min-ssim", args->min_ssim,
