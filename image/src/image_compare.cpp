@@ -258,6 +258,8 @@ ImageComparison compareImages(const Image& expected, const Image& actual,
                               const CompareOptions& options, DiffImageRequest diff) {
   assertConsistent(expected, "dqanim::image::compareImages(): the expected image is inconsistent");
   assertConsistent(actual, "dqanim::image::compareImages(): the actual image is inconsistent");
+  DQANIM_ASSERT(options.effectiveYiqThreshold() >= 0.0 && options.effectiveYiqThreshold() <= 1.0,
+                "dqanim::image::compareImages(): yiq_threshold is outside [0, 1]");
 
   ImageComparison result;
   result.expected_width = expected.width;

@@ -239,16 +239,21 @@ double meanSsim(const RgbaView& a, const RgbaView& b) {
   const int tops = height - g.wh + 1;  // rows of windows
   const std::uint64_t windows = std::uint64_t(tops) * std::uint64_t(width - g.ww + 1);
   double total = 0;
-  if (windows < kThreadedPixels || tops < 2 || std::thread::hardware_concurrency() < 2) {
+  if (windows < kThreadedPixels || tops < 2) {
     total = ssimBand(a, b, g, 0, tops);
   } else {
-    // Two bands of window rows, each with its own column sums; the sum of the two halves is
-    // independent of the split up to the rounding of one addition.
+    // Two bands of window rows, each with its own column sums, added in this order whether or
+    // not a second thread computes the first: the result does not depend on the machine.
     double first = 0;
-    std::thread worker([&] { first = ssimBand(a, b, g, 0, tops / 2); });
-    const double second = ssimBand(a, b, g, tops / 2, tops);
-    worker.join();
-    total = first + second;
+    if (std::thread::hardware_concurrency() >= 2) {
+      std::thread worker([&] { first = ssimBand(a, b, g, 0, tops / 2); });
+      const double second = ssimBand(a, b, g, tops / 2, tops);
+      worker.join();
+      total = first + second;
+    } else {
+      first = ssimBand(a, b, g, 0, tops / 2);
+      total = first + ssimBand(a, b, g, tops / 2, tops);
+    }
   }
   return total / static_cast<double>(windows);
 }

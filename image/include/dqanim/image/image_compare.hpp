@@ -23,6 +23,15 @@
 /// checked; when none of max_delta, mean_delta, max_pixels and threshold is set, the comparison is
 /// exact (as if max_delta = 0): any difference fails. Setting threshold or max_pixels enables the
 /// pixel-count check (threshold defaults to 0, max_pixels to 0 pixels).
+///
+/// Metrics (CompareOptions::metric, `dqanim diff --metric`): kDelta is all of the above. kYiq
+/// replaces the pixel count and the anti-aliasing pixels skipped by pixelmatch 7.2's
+/// (countYiqDifferences() in perceptual_metrics.hpp, threshold yiq_threshold, default 0.1) and
+/// always checks it (max_pixels default 0); max delta, mean delta, PSNR and differing_pixels are
+/// then the raw channel measures (no pixel skipped), and the max_delta / mean_delta bounds apply
+/// when set. kSsim adds the mean SSIM (meanSsim()) to the kDelta measures and fails when it is below
+/// min_ssim (default kDefaultMinSsim); the delta bounds that are set are checked too, and it is
+/// never exact. Precondition: yiq_threshold in [0, 1] (DQANIM_ASSERT).
 
 #include <cstdint>
 #include <filesystem>
