@@ -23,6 +23,15 @@
 /// checked; when none of max_delta, mean_delta, max_pixels and threshold is set, the comparison is
 /// exact (as if max_delta = 0): any difference fails. Setting threshold or max_pixels enables the
 /// pixel-count check (threshold defaults to 0, max_pixels to 0 pixels).
+///
+/// Metrics (CompareOptions::metric, `dqanim diff --metric`): kDelta is all of the above. kYiq
+/// replaces the pixel count and the anti-aliasing pixels skipped by pixelmatch 7.2's
+/// (countYiqDifferences() in perceptual_metrics.hpp, threshold yiq_threshold, default 0.1) and
+/// always checks it (max_pixels default 0); max delta, mean delta, PSNR and differing_pixels are
+/// then the raw channel measures (no pixel skipped), and the max_delta / mean_delta bounds apply
+/// when set. kSsim adds the mean SSIM (meanSsim()) to the kDelta measures and fails when it is below
+/// min_ssim (default kDefaultMinSsim); the delta bounds that are set are checked too, and it is
+/// never exact. Precondition: yiq_threshold in [0, 1] (DQANIM_ASSERT).
 
 #include <cstdint>
 #include <filesystem>
@@ -32,6 +41,7 @@
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
+#include "dqanim/image/perceptual_metrics.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/policy/policy.hpp"
 
@@ -50,18 +60,47 @@ struct PixelCountBound {
   std::string toString() const;
 };
 
+/// What decides whether a pixel differs (`dqanim diff --metric`).
+enum class Metric {
+  kDelta,  ///< the channel delta (the file comment): the default
+  kYiq,    ///< pixelmatch 7.2's YIQ colour distance (perceptual_metrics.hpp)
+  kSsim,   ///< channel delta as kDelta, and the mean SSIM bounded by min_ssim
+};
+
+/// "delta", "yiq" or "ssim".
+const char* metricName(Metric metric);
+
 struct CompareOptions {
   std::optional<int> max_delta = std::nullopt;      ///< fail if max delta > this (0–255)
   std::optional<double> mean_delta = std::nullopt;  ///< fail if mean delta > this (0–255)
   std::optional<PixelCountBound> max_pixels = std::nullopt;  ///< fail if pixels over > this
   std::optional<int> threshold = std::nullopt;  ///< a pixel is over when delta > this (0–255)
   bool ignore_aa = false;                       ///< skip pixels of a moved anti-aliased edge
+  Metric metric = Metric::kDelta;
+  /// kYiq: a pixel is over when its YIQ distance > 35215 · t² (t in 0–1; kDefaultYiqThreshold
+  /// when not set). Unused by the other metrics.
+  std::optional<double> yiq_threshold = std::nullopt;
+  /// kSsim: fail if the mean SSIM < this (kDefaultMinSsim when not set). Unused otherwise.
+  std::optional<double> min_ssim = std::nullopt;
 
-  /// True when no bound is set: the comparison is exact.
-  bool exact() const { return !max_delta && !mean_delta && !max_pixels && !threshold; }
-  /// The threshold in effect for the pixel count: `threshold` or 0.
+  /// True when the metric is kDelta and no bound is set: the comparison is exact.
+  bool exact() const {
+    return metric == Metric::kDelta && !max_delta && !mean_delta && !max_pixels && !threshold;
+  }
+  /// The threshold in effect for the channel-delta pixel count: `threshold` or 0.
   int effectiveThreshold() const { return threshold.value_or(0); }
+  /// kYiq's threshold in effect: `yiq_threshold` or 0.1.
+  double effectiveYiqThreshold() const;
+  /// kSsim's bound in effect: `min_ssim` or kDefaultMinSsim.
+  double effectiveMinSsim() const;
 };
+
+/// The bound on the mean SSIM under Metric::kSsim when none is given. 0.99, from dqanim's golden
+/// frames (160×120): rendered by another rasterizer (Mesa softpipe instead of llvmpipe) they keep
+/// an SSIM of 0.9998 or more, while one frame of motion (1/120 of the scene) lowers it to
+/// 0.92–0.98. SSIM is blind to colour changes that keep the structure: every channel + 5/255
+/// gives 0.998–0.9995, blue + 5/255 alone 0.99997 — bound those with the channel delta.
+inline constexpr double kDefaultMinSsim = 0.99;
 
 /// The measures of one image pair of equal size (see the file comment for their definitions).
 struct ImageMeasures {
@@ -77,6 +116,7 @@ struct ImageMeasures {
   double psnr = 0;                    ///< dB; +infinity when the images are identical
   std::uint64_t aa_pixels_skipped = 0;
   std::uint64_t differing_pixels = 0;  ///< pixels with raw delta > 0 (before skipping AA pixels)
+  std::optional<double> ssim;          ///< the mean SSIM, computed under Metric::kSsim only
 };
 
 /// Whether compareImages should also produce the diff image.
@@ -178,9 +218,11 @@ Result<DirectoryComparison> compareDirectories(
     const policy::Policy& policy = {});
 
 /// The bytes compareImages() holds for two images of these kinds: both decoded images, and for
-/// equal sizes both widened to RGBA (4 bytes a pixel each) and the RGB diff image when `diff` is
-/// kMake. (Decoding a 16-bit grey file briefly needs 3 bytes a pixel more; that is within the
-/// widened copies it precedes.)
+/// equal sizes 8 bytes a pixel of working memory (an upper bound: the comparison reads both images
+/// in place and SSIM keeps only per-column sums; the bound is that of the RGBA copies the
+/// comparison made before, kept so that the limits read as documented) and the RGB diff image
+/// when `diff` is kMake. (Decoding a
+/// 16-bit grey file briefly needs 3 bytes a pixel more; that is within the working memory.)
 std::uint64_t comparisonBytes(const PngInfo& expected, const PngInfo& actual,
                               DiffImageRequest diff);
 
