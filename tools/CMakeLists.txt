@@ -14,6 +14,7 @@ add_library(dqanim_cli STATIC
   cli/render_command.cpp
   cli/strobe_command.cpp
   cli/poses_command.cpp
+  cli/process_start.cpp
   cli/scene_support.cpp
   cli/sheet_option.cpp
   cli/size_option.cpp

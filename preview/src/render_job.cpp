@@ -1,6 +1,7 @@
 // A scene's frames through a renderer pool into PNG files (see render_job.hpp).
 #include "dqanim/preview/render_job.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <utility>
 #include <vector>
@@ -29,6 +30,16 @@ struct RenderJob::Impl {
         gl(std::move(gl_in)),
         view(scene, motion, gl.meshes.handles, gl.meshes.bounds,
              static_cast<double>(scene.output.width) / scene.output.height) {}
+
+  /// A shared pool outlives the job: the job's meshes leave it (each handle once).
+  ~Impl() {
+    if (!options.pool) return;
+    std::vector<renderer::MeshHandle> handles = gl.meshes.handles;
+    std::sort(handles.begin(), handles.end(),
+              [](renderer::MeshHandle a, renderer::MeshHandle b) { return a.id < b.id; });
+    handles.erase(std::unique(handles.begin(), handles.end()), handles.end());
+    for (const renderer::MeshHandle handle : handles) gl.pool->removeMesh(handle);
+  }
 
   // The view refers to scene and motion: an Impl never moves (RenderJob holds it by pointer).
   scene::Scene scene;
@@ -61,7 +72,7 @@ class FrameLoop {
  public:
   FrameLoop(RenderJob::Impl& job, const RenderJobCallbacks& callbacks, image::FrameWriter& writer)
       : job_(job),
-        pool_(job.gl.pool),
+        pool_(*job.gl.pool),
         callbacks_(callbacks),
         writer_(writer),
         stats_(job.stats),
@@ -135,6 +146,7 @@ class FrameLoop {
 
   /// A frame back from the pool (they come in frame order): to the sink, then to the writer.
   Result<void> finish(renderer::RenderedFrame& frame) {
+    if (stats_.rendered == 0) noteFirstFrame(frame);
     stats_.draw_s += frame.timings.draw_s;
     stats_.readback_s += frame.timings.readback_s;
     if (auto ok = sink(frame.image); !ok) return ok;
@@ -178,6 +190,14 @@ class FrameLoop {
     }
   }
 
+  void noteFirstFrame(const renderer::RenderedFrame& frame) {
+    JobStartup& startup = stats_.startup;
+    startup.first_frame_s = since(start_);
+    startup.first_draw_s = frame.timings.draw_s;
+    startup.first_compile_s = frame.timings.compile_s;
+    startup.first_after_render_s = frame.after_render_s;
+  }
+
   void advance() {
     ++done_;
     if (callbacks_.progress) callbacks_.progress(done_, static_cast<int>(job_.order.size()));
@@ -189,6 +209,7 @@ class FrameLoop {
   image::FrameWriter& writer_;
   RenderJobStats& stats_;
   const bool resume_;
+  const Clock::time_point start_ = Clock::now();
   std::vector<image::Image> spare_;
   int done_ = 0;
 };
@@ -204,6 +225,7 @@ RenderJobStats poolStats(const renderer::RenderPool& pool) {
   stats.usable_memory_bytes = pool.memoryFigures().usable();
   stats.samples = pool.samples();
   stats.gl_description = pool.glDescription();
+  stats.startup.renderer = pool.startupTimings();
   return stats;
 }
 
@@ -329,7 +351,8 @@ Result<RenderJob> RenderJob::create(scene::Scene scene, scene::SceneMotion motio
   pool_options.antialiasing = options.antialiasing;
   pool_options.renderers = options.jobs;
   pool_options.mesh_import = options.mesh_import;
-  pool_options.after_render = afterRender(scene, options);
+  pool_options.frames = static_cast<int>(order->size());
+  pool_options.pool = options.pool;
   auto gl = createScenePool(scene, std::move(pool_options));
   if (!gl) return gl.error();
   return RenderJob(std::make_unique<Impl>(std::move(scene), std::move(motion), std::move(options),
@@ -344,7 +367,9 @@ RenderJob::~RenderJob() = default;
 Result<RenderJobStats> RenderJob::run(const RenderJobCallbacks& callbacks) {
   Impl& job = *impl_;
   const RenderJobOptions& options = job.options;
-  job.stats = poolStats(job.gl.pool);
+  job.gl.pool->setAfterRender(afterRender(job.scene, options));
+  job.stats = poolStats(*job.gl.pool);
+  job.stats.startup.pool = job.gl.timings;
   auto resume = keepsExistingFrames(options, job.range, job.scene.output.frames);
   if (!resume) return resume.error();
   job.resume = *resume;
@@ -370,6 +395,9 @@ Result<RenderJobStats> RenderJob::run(const RenderJobCallbacks& callbacks) {
   std::optional<Error> failure = FrameLoop(job, callbacks, *writer).run();
   if (auto ok = writer->finish(); !ok && !failure) failure = ok.error();
   job.stats.wall_s = since(start);
+  // The renderers that had started by the end (the later ones join while the job runs).
+  job.stats.renderers = job.gl.pool->renderers();
+  job.stats.private_libraries = job.gl.pool->privateLibraries();
   addWriterStats(writer->timings(), job.stats);
   if (failure) return *failure;
   return job.stats;

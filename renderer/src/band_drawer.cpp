@@ -47,6 +47,7 @@ void BandDrawer::begin(const BandPlan& band) const {
   if (target_.multisample) g_.Enable(GL_MULTISAMPLE);
   // Straight alpha for colour; alpha itself accumulates coverage ("over").
   g_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  if (lines_.program == 0) return;  // a frame without lines: the program is not compiled
   g_.UseProgram(lines_.program);
   g_.UniformMatrix4fv(lines_.u.clip_from_world, 1, GL_FALSE, glm::value_ptr(band.clip_from_world));
   g_.Uniform2f(lines_.u.viewport, static_cast<float>(target_.width), static_cast<float>(band.rows));

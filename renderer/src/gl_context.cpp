@@ -7,6 +7,7 @@
 #include <dlfcn.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +21,10 @@ std::string hex(long value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "0x%lX", value);
   return buffer;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 /// dlopen() of the first library name that loads; GlLibrary::kPrivate: dlmopen() into a new link
@@ -84,8 +89,10 @@ using OsmesaGetProcAddress = OSMESAproc (*)(const char*);
 class OsmesaContext final : public GlContext {
  public:
   static Result<std::unique_ptr<GlContext>> create(GlLibrary copy, int rasterizer_threads) {
+    const auto opening = std::chrono::steady_clock::now();
     auto library =
         openLibrary({"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}, copy, rasterizer_threads);
+    const double library_s = secondsSince(opening);
     if (!library) return Error{"libOSMesa could not be opened (" + library.error().message + ")"};
     OsmesaCreateContextAttribs create_attribs = nullptr;
     OsmesaDestroyContext destroy = nullptr;
@@ -119,6 +126,7 @@ class OsmesaContext final : public GlContext {
       return Error{"OSMesaCreateContextAttribs() refused a 3.3 core context with 24 depth bits"};
     }
     std::unique_ptr<OsmesaContext> context(new OsmesaContext(handle, destroy, make_current));
+    context->setLibraryLoadSeconds(library_s);
     if (auto made = context->makeCurrent(); !made) return made.error();
     if (auto loaded = context->loadFunctions(GlBackend::kOsmesa, &OsmesaContext::load,
                                              reinterpret_cast<void*>(get_proc));
@@ -192,7 +200,9 @@ class EglContext final : public GlContext {
       // loaded with dlmopen(); only OSMesa gets private copies.
       return Error{"EGL has no private library copies (only OSMesa does)"};
     }
+    const auto opening = std::chrono::steady_clock::now();
     auto library = openLibrary({"libEGL.so.1", "libEGL.so"}, copy, -1);
+    const double library_s = secondsSince(opening);
     if (!library) return Error{"libEGL could not be opened (" + library.error().message + ")"};
     EglFunctions f;
     if (auto found = symbol(*library, "libEGL", "eglGetProcAddress", f.get_proc_address); !found) {
@@ -272,6 +282,7 @@ class EglContext final : public GlContext {
       }
     }
     std::unique_ptr<EglContext> context(new EglContext(f, display, handle, surface, surfaceless));
+    context->setLibraryLoadSeconds(library_s);
     if (auto made = context->makeCurrent(); !made) return made.error();
     if (auto loaded = context->loadFunctions(GlBackend::kEgl, &EglContext::load,
                                              reinterpret_cast<void*>(f.get_proc_address));

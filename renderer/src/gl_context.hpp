@@ -68,13 +68,18 @@ class GlContext {
   const std::string& description() const { return description_; }
   /// The GL function table of this context (valid while it is current).
   const GladGLContext& gl() const { return gl_; }
+  /// The wall time create() spent opening the GL library (dlopen()/dlmopen(): Mesa, llvmpipe and
+  /// LLVM mapped and relocated), seconds. Most of a renderer's start-up (docs/performance.md).
+  double libraryLoadSeconds() const { return library_load_s_; }
 
  protected:
   GlContext() = default;
   /// Loads the function table through `load` and fills description(); fails below GL 3.3.
   Result<void> loadFunctions(GlBackend backend, GLADuserptrloadfunc load, void* user);
+  void setLibraryLoadSeconds(double seconds) { library_load_s_ = seconds; }
 
  private:
+  double library_load_s_ = 0.0;
   GlBackend backend_ = GlBackend::kAuto;
   std::string description_;
   GladGLContext gl_{};

@@ -2,6 +2,7 @@
 #include "gl_resources.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 
@@ -152,8 +153,10 @@ Result<MeshProgram*> MeshPrograms::getUnlit(const GladGLContext& g) {
 Result<MeshProgram*> MeshPrograms::build(const GladGLContext& g, MeshProgram& p, int light_count,
                                          bool exact_specular) {
   if (p.id != 0) return &p;
+  const auto start = std::chrono::steady_clock::now();
   const std::string fragment = shaders::meshFragmentSource(light_count, exact_specular);
   auto built = shaders::buildProgram(g, "mesh", shaders::kMeshVertex, fragment.c_str());
+  compile_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!built) return built.error();
   p.id = *built;
   const auto at = [&](const char* name) { return g.GetUniformLocation(p.id, name); };

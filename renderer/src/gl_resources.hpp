@@ -89,6 +89,8 @@ class MeshPrograms {
   /// Marks every variant's camera and lights as stale (a new band or frame).
   void forgetFrameUniforms();
   void release(const GladGLContext& g);
+  /// The wall time spent compiling and linking variants so far, seconds.
+  double compileSeconds() const { return compile_s_; }
 
  private:
   Result<MeshProgram*> build(const GladGLContext& g, MeshProgram& p, int light_count,
@@ -96,6 +98,7 @@ class MeshPrograms {
 
   std::array<MeshProgram, 2 * (shaders::kMaxLights + 1)> variants_{};  // index 2·count + exact
   MeshProgram unlit_;
+  double compile_s_ = 0.0;
 };
 
 struct LineUniforms {

@@ -4,11 +4,15 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
+#include <deque>
 #include <exception>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <string_view>
@@ -143,11 +147,18 @@ class Worker {
   std::thread thread_;          // last: starts after the members it uses exist
 };
 
+/// Where a slot's renderer is in its life.
+enum class SlotState { kStarting, kReady, kFailed };
+
 /// One renderer with its worker and the frame it holds.
 struct Slot {
   std::unique_ptr<Worker> worker = std::make_unique<Worker>();
-  std::optional<Renderer> renderer;  // created, used and destroyed on the worker's thread
-  bool private_library = false;
+  std::optional<Renderer> renderer;          // created, used and destroyed on the worker's thread
+  std::atomic<bool> private_library{false};  // written by the creation job
+  /// Set by the creation job, on the worker's thread, as its last step.
+  std::atomic<SlotState> state{SlotState::kStarting};
+  /// In the rotation (the pool's thread only): ready, and given the meshes added meanwhile.
+  bool active = false;
   // The frame in flight: set by submit() before the job is posted, read back after wait().
   bool busy = false;
   Frame frame;
@@ -155,18 +166,60 @@ struct Slot {
   Result<void> result;
 };
 
+/// Makes the renderer of `s` (a job on its worker's thread).
+void createRenderer(Slot& s, const RenderPoolOptions& options, GlLibrary library,
+                    int rasterizer_threads, bool in_pool, std::optional<Error>& failure) {
+  auto created = Renderer::create(options.width, options.height, options.samples, options.backend,
+                                  options.antialiasing, library, rasterizer_threads);
+  s.private_library = created && library == GlLibrary::kPrivate;
+  if (!created) {
+    failure = created.error();
+    s.state.store(SlotState::kFailed, std::memory_order_release);
+    return;
+  }
+  s.renderer.emplace(std::move(*created));
+  if (in_pool) s.renderer->setReadbackThreads(1);  // the pool already fills the cores
+  s.state.store(SlotState::kReady, std::memory_order_release);
+}
+
+/// llvmpipe's threads for each of `renderers` renderers: the cores left per renderer, or 0 (draw
+/// on the renderer's own thread, no hand-off to helper threads: 4% more frames/s with two
+/// renderers on two cores) when that is one core or less.
+int rasterizerThreads(int renderers) {
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int per_renderer = cores / renderers;
+  return per_renderer <= 1 ? 0 : per_renderer;
+}
+
+/// A mesh the pool was given and the handle every renderer must give it.
+struct AddedMesh {
+  std::shared_ptr<const Mesh> mesh;
+  MeshHandle handle;
+};
+
 }  // namespace
+
+int usefulRenderers(int wanted, int frames, int width, int height, int samples) {
+  DQANIM_ASSERT(wanted >= 1, "dqanim::renderer::usefulRenderers(): wanted must be >= 1");
+  if (frames <= 0) return wanted;
+  const double work = static_cast<double>(frames) * std::max(width, 1) * std::max(height, 1) *
+                      std::max(samples, 1) * kSecondsPerSample;
+  const double extra = std::floor(work / (kStartUpsBeforeAnotherRenderer * kRendererStartSeconds));
+  return static_cast<int>(std::clamp(1.0 + extra, 1.0, static_cast<double>(wanted)));
+}
 
 struct RenderPool::Impl {
   RenderPoolOptions options;
-  std::vector<std::unique_ptr<Slot>> slots;
+  std::vector<std::unique_ptr<Slot>> slots;  // [0] active from create() on; others may start
+  std::deque<Slot*> in_flight;               // the frames not yet returned, oldest first
+  std::size_t turn = 0;                      // where the search for an idle renderer starts
+  /// Every mesh added while a renderer was still starting, for it to catch up on.
+  std::vector<AddedMesh> added;
   std::unordered_map<std::uint32_t, Bounds> bounds;
   int requested = 1;                 // renderers asked for
   int fitting = 1;                   // renderers that fit in memory
   std::uint64_t renderer_bytes = 0;  // rendererMemoryBytes() of the options
   MemoryFigures figures;
-  std::uint64_t submitted = 0;  // frames handed out
-  std::uint64_t returned = 0;   // frames given back; those in between are in flight
 
   ~Impl() {
     for (auto& slot : slots) {
@@ -177,78 +230,123 @@ struct RenderPool::Impl {
     }
   }
 
-  Slot& slotOf(std::uint64_t sequence) {
-    return *slots[static_cast<std::size_t>(sequence % slots.size())];
+  bool starting(const Slot& s) const {
+    return !s.active && s.state.load(std::memory_order_acquire) == SlotState::kStarting;
+  }
+
+  /// Puts the slots whose renderer finished starting into the rotation, after uploading the
+  /// meshes added meanwhile (in order, so that their handles agree with the others'). A renderer
+  /// that gives another handle is left out.
+  void promoteStarted() {
+    for (auto& slot : slots) {
+      Slot& s = *slot;
+      if (s.active || s.state.load(std::memory_order_acquire) != SlotState::kReady) continue;
+      s.worker->waitQuietly();
+      bool agreed = true;
+      s.worker->post([&] {
+        for (const AddedMesh& m : added) {
+          auto handle = s.renderer->addMesh(*m.mesh);
+          if (!handle || !(*handle == m.handle)) agreed = false;
+        }
+      });
+      s.worker->waitQuietly();
+      if (!agreed) {
+        s.state.store(SlotState::kFailed, std::memory_order_release);
+        continue;
+      }
+      s.active = true;
+    }
+    if (std::none_of(slots.begin(), slots.end(), [&](const auto& s) { return starting(*s); })) {
+      added.clear();  // nobody left to catch up
+    }
+  }
+
+  /// An active renderer without a frame, taking turns; nullptr when all are busy.
+  Slot* idleSlot() {
+    for (std::size_t k = 0; k < slots.size(); ++k) {
+      Slot& s = *slots[(turn + k) % slots.size()];
+      if (s.active && !s.busy) {
+        turn = (turn + k + 1) % slots.size();
+        return &s;
+      }
+    }
+    return nullptr;
   }
 
   /// Waits for the oldest frame in flight and gives it back.
   Result<std::optional<RenderedFrame>> collectOldest() {
-    if (returned == submitted) return std::optional<RenderedFrame>{};
-    Slot& slot = slotOf(returned++);
+    if (in_flight.empty()) return std::optional<RenderedFrame>{};
+    Slot& slot = *in_flight.front();
+    in_flight.pop_front();
     slot.worker->wait();
     slot.busy = false;
     slot.frame = Frame{};  // drop its vectors now rather than at the next submit
     if (!slot.result) return slot.result.error();
     return std::optional<RenderedFrame>(std::move(slot.done));
   }
+
+  /// The first renderer, ready when this returns. Errors: it cannot be created.
+  Result<void> startFirst(int wanted);
+  /// Renderers 2 … wanted, started on their own threads without waiting.
+  void startOthers(int wanted);
 };
+
+Result<void> RenderPool::Impl::startFirst(int wanted) {
+  // A pool of one needs no private copy; a larger one does for every renderer, so that none
+  // shares a rasterizer with the others or with renderers elsewhere in the process.
+  // (Builds without private copies — sanitizers — share the library: slower, but the pool's
+  // logic is the same and gets tested.)
+  const bool shared = wanted == 1 || !GlContext::privateLibrariesSupported();
+  const GlLibrary library = shared ? GlLibrary::kShared : GlLibrary::kPrivate;
+  auto slot = std::make_unique<Slot>();
+  Slot* s = slot.get();
+  std::optional<Error> failure;
+  s->worker->post([&, s] {
+    createRenderer(*s, options, library, rasterizerThreads(wanted), wanted > 1, failure);
+    if (failure && library == GlLibrary::kPrivate) {
+      // No private copy at all (e.g. dlmopen() unsupported): one renderer on the shared one.
+      failure.reset();
+      s->state.store(SlotState::kStarting);
+      createRenderer(*s, options, GlLibrary::kShared, -1, false, failure);
+    }
+  });
+  s->worker->wait();
+  if (failure) return *failure;
+  s->active = true;
+  slots.push_back(std::move(slot));
+  return {};
+}
+
+void RenderPool::Impl::startOthers(int wanted) {
+  // A shared first renderer means no private copy could be had: one renderer it is (unless the
+  // build has none at all).
+  if (!slots.front()->private_library && GlContext::privateLibrariesSupported()) return;
+  const bool shared = !GlContext::privateLibrariesSupported();
+  for (int k = 1; k < wanted; ++k) {
+    auto slot = std::make_unique<Slot>();
+    Slot* s = slot.get();
+    s->worker->post([this, s, shared, wanted] {
+      std::optional<Error> failure;  // a renderer that cannot start is left out
+      createRenderer(*s, options, shared ? GlLibrary::kShared : GlLibrary::kPrivate,
+                     rasterizerThreads(wanted), true, failure);
+    });
+    slots.push_back(std::move(slot));
+  }
+}
 
 Result<RenderPool> RenderPool::create(const RenderPoolOptions& options) {
   auto impl = std::make_unique<Impl>();
   impl->options = options;
-  const int requested = options.renderers > 0 ? std::min(options.renderers, kMaxRenderPoolSize)
-                                              : defaultRenderPoolSize();
+  const int requested = options.renderers > 0
+                            ? std::min(options.renderers, kMaxRenderPoolSize)
+                            : usefulRenderers(defaultRenderPoolSize(), options.frames,
+                                              options.width, options.height, options.samples);
   impl->requested = requested;
   impl->figures = options.memory ? *options.memory : currentMemoryFigures();
   impl->renderer_bytes = rendererMemoryBytes(options.width, options.height, options.samples);
   impl->fitting = renderersThatFit(requested, impl->renderer_bytes, impl->figures);
-  const int wanted = impl->fitting;
-  for (int k = 0; k < wanted; ++k) {
-    auto slot = std::make_unique<Slot>();
-    Slot* s = slot.get();
-    std::optional<Error> failure;
-    // A pool of one needs no private copy; a larger one does for every renderer, so that none
-    // shares a rasterizer with the others or with renderers elsewhere in the process.
-    // (Builds without private copies — sanitizers — share the library: slower, but the pool's
-    // logic is the same and gets tested.)
-    const bool shared = wanted == 1 || !GlContext::privateLibrariesSupported();
-    const GlLibrary library = shared ? GlLibrary::kShared : GlLibrary::kPrivate;
-    // The pool fills the cores with renderers; each one's llvmpipe gets the cores left per
-    // renderer, and rasterizes on the renderer's own thread when that is one core or less (no
-    // hand-off to helper threads: 4% more frames/s with two renderers on two cores).
-    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    const int per_renderer = cores / wanted;
-    const int rasterizer_threads = per_renderer <= 1 ? 0 : per_renderer;
-    s->worker->post([&, s, library, rasterizer_threads] {
-      auto created =
-          Renderer::create(options.width, options.height, options.samples, options.backend,
-                           options.antialiasing, library, rasterizer_threads);
-      if (!created && k == 0 && library == GlLibrary::kPrivate) {
-        // No private copy at all (e.g. dlmopen() unsupported): one renderer on the shared one.
-        created = Renderer::create(options.width, options.height, options.samples, options.backend,
-                                   options.antialiasing, GlLibrary::kShared);
-        if (created) s->private_library = false;
-      } else {
-        s->private_library = library == GlLibrary::kPrivate;
-      }
-      if (!created) {
-        failure = created.error();
-        return;
-      }
-      s->renderer.emplace(std::move(*created));
-      if (wanted > 1) s->renderer->setReadbackThreads(1);  // the pool already fills the cores
-    });
-    s->worker->wait();
-    if (failure) {
-      if (k == 0) return *failure;
-      break;  // no further private copy: work with the renderers there are
-    }
-    // A shared first renderer means no private copy could be had: one renderer it is (unless
-    // the build has none at all).
-    const bool stop = !s->private_library && library == GlLibrary::kPrivate;
-    impl->slots.push_back(std::move(slot));
-    if (stop) break;
-  }
+  if (auto ok = impl->startFirst(impl->fitting); !ok) return ok.error();
+  impl->startOthers(impl->fitting);
   return RenderPool(std::move(impl));
 }
 
@@ -258,12 +356,17 @@ RenderPool& RenderPool::operator=(RenderPool&&) noexcept = default;
 RenderPool::~RenderPool() = default;
 
 Result<MeshHandle> RenderPool::addMesh(const Mesh& mesh) {
-  std::vector<Result<MeshHandle>> handles(impl_->slots.size(), MeshHandle{});
-  for (std::size_t k = 0; k < impl_->slots.size(); ++k) {
-    Slot* s = impl_->slots[k].get();
+  impl_->promoteStarted();
+  std::vector<Slot*> active;
+  for (auto& slot : impl_->slots) {
+    if (slot->active) active.push_back(slot.get());
+  }
+  std::vector<Result<MeshHandle>> handles(active.size(), MeshHandle{});
+  for (std::size_t k = 0; k < active.size(); ++k) {
+    Slot* s = active[k];
     s->worker->post([s, &mesh, &out = handles[k]] { out = s->renderer->addMesh(mesh); });
   }
-  for (auto& slot : impl_->slots) slot->worker->wait();
+  for (Slot* s : active) s->worker->wait();
   for (const auto& handle : handles) {
     if (!handle) return handle.error();
   }
@@ -273,8 +376,27 @@ Result<MeshHandle> RenderPool::addMesh(const Mesh& mesh) {
       return Error{"the renderers of the pool gave one mesh different handles"};
     }
   }
+  if (std::any_of(impl_->slots.begin(), impl_->slots.end(),
+                  [&](const auto& s) { return impl_->starting(*s); })) {
+    impl_->added.push_back({std::make_shared<const Mesh>(mesh), *handles.front()});
+  }
   impl_->bounds[handles.front()->id] = mesh.bounds();
   return *handles.front();
+}
+
+void RenderPool::removeMesh(MeshHandle handle) {
+  waitUntilStarted();  // so that no renderer catches up on the mesh later
+  for (auto& slot : impl_->slots) {
+    Slot* s = slot.get();
+    if (!s->active) continue;
+    s->worker->post([s, handle] { s->renderer->removeMesh(handle); });
+    s->worker->wait();
+  }
+  impl_->bounds.erase(handle.id);
+}
+
+void RenderPool::setAfterRender(std::function<Result<void>(RenderedFrame&)> after_render) {
+  impl_->options.after_render = std::move(after_render);
 }
 
 Bounds RenderPool::meshBounds(MeshHandle handle) const {
@@ -286,23 +408,26 @@ Result<std::optional<RenderedFrame>> RenderPool::submit(std::uint64_t tag, Frame
                                                         image::Image image) {
   std::optional<RenderedFrame> finished;
   Result<void> status;
-  Slot& slot = impl_->slotOf(impl_->submitted);
-  if (slot.busy) {
-    // Its earlier frame is the oldest in flight (frames go round the slots in order).
+  impl_->promoteStarted();
+  Slot* slot = impl_->idleSlot();
+  if (slot == nullptr) {
+    // Every ready renderer holds a frame: the oldest one's renderer takes this one.
+    Slot* oldest_slot = impl_->in_flight.front();
     auto oldest = impl_->collectOldest();
     if (oldest) {
       finished = std::move(*oldest);
     } else {
       status = oldest.error();
     }
+    slot = oldest_slot;
   }
-  slot.busy = true;
-  slot.frame = std::move(frame);
-  slot.done = RenderedFrame{};
-  slot.done.tag = tag;
-  slot.done.image = std::move(image);
-  ++impl_->submitted;
-  Slot* s = &slot;
+  slot->busy = true;
+  slot->frame = std::move(frame);
+  slot->done = RenderedFrame{};
+  slot->done.tag = tag;
+  slot->done.image = std::move(image);
+  impl_->in_flight.push_back(slot);
+  Slot* s = slot;
   const RenderPoolOptions* options = &impl_->options;
   s->worker->post([s, options] {
     s->result = s->renderer->renderInto(s->frame, s->done.image, options->format);
@@ -320,14 +445,29 @@ Result<std::optional<RenderedFrame>> RenderPool::submit(std::uint64_t tag, Frame
 
 Result<std::optional<RenderedFrame>> RenderPool::next() { return impl_->collectOldest(); }
 
-int RenderPool::renderers() const { return static_cast<int>(impl_->slots.size()); }
+void RenderPool::waitUntilStarted() {
+  for (auto& slot : impl_->slots) {
+    if (!slot->active && !slot->busy) slot->worker->waitQuietly();
+  }
+  impl_->promoteStarted();
+}
+
+int RenderPool::renderers() const {
+  return static_cast<int>(
+      std::count_if(impl_->slots.begin(), impl_->slots.end(), [](const auto& s) {
+        return s->state.load(std::memory_order_acquire) != SlotState::kFailed;
+      }));
+}
+const StartupTimings& RenderPool::startupTimings() const {
+  return impl_->slots.front()->renderer->startupTimings();
+}
 int RenderPool::requestedRenderers() const { return impl_->requested; }
 int RenderPool::renderersFittingMemory() const { return impl_->fitting; }
 std::uint64_t RenderPool::rendererBytes() const { return impl_->renderer_bytes; }
 const MemoryFigures& RenderPool::memoryFigures() const { return impl_->figures; }
 int RenderPool::privateLibraries() const {
   return static_cast<int>(std::count_if(impl_->slots.begin(), impl_->slots.end(),
-                                        [](const auto& s) { return s->private_library; }));
+                                        [](const auto& s) { return s->private_library.load(); }));
 }
 int RenderPool::width() const { return impl_->slots.front()->renderer->width(); }
 int RenderPool::height() const { return impl_->slots.front()->renderer->height(); }

@@ -59,6 +59,7 @@ struct Renderer::Impl {
   std::uint32_t next_id = 1;
   MeshHandle cylinder, cone;  // built-in, for arrows and axis lines
   RenderTimings timings;
+  StartupTimings startup;
   std::vector<std::uint8_t> readback;  // one band, RGBA
   int readback_threads = 2;
 
@@ -73,13 +74,13 @@ struct Renderer::Impl {
     releaseFramebuffers(g, framebuffers);
   }
 
-  Result<void> createPrograms() {
-    // The default lighting's program, so that a shader that does not compile fails create().
-    if (auto mesh = mesh_programs.get(gl(), static_cast<int>(defaultLights().size()), false);
-        !mesh) {
-      return mesh.error();
-    }
-    return createLinePipeline(gl(), lines, context->description());
+  /// The line program and its buffer, made by the first frame that draws lines.
+  Result<void> ensureLinePipeline(const FramePlan& plan) {
+    if (lines.program != 0 || plan.uploadedLines().empty()) return {};
+    const Clock::time_point start = Clock::now();
+    auto made = createLinePipeline(gl(), lines, context->description());
+    timings.compile_s += secondsSince(start);
+    return made;
   }
 
   Result<MeshHandle> upload(const Mesh& mesh) {
@@ -121,27 +122,33 @@ struct Renderer::Impl {
 Result<Renderer> Renderer::create(int width, int height, int samples, GlBackend backend,
                                   Antialiasing antialiasing, GlLibrary library,
                                   int rasterizer_threads) {
+  Clock::time_point step = Clock::now();
   auto context = GlContext::create(backend, library, rasterizer_threads);
   if (!context) return context.error();
   auto impl = std::make_unique<Impl>();
+  impl->startup.library_s = (*context)->libraryLoadSeconds();
+  impl->startup.context_s = secondsSince(step) - impl->startup.library_s;
   impl->context = std::move(*context);
   impl->width = width;
   impl->height = height;
   const auto fail = [&](const Error& e) {
     return Error{"cannot create the renderer: " + e.message};
   };
+  step = Clock::now();
   if (auto made = createFramebuffers(impl->gl(), impl->framebuffers, width, height, samples,
                                      antialiasing, impl->context->description());
       !made) {
     return fail(made.error());
   }
-  if (auto made = impl->createPrograms(); !made) return fail(made.error());
+  impl->startup.framebuffers_s = secondsSince(step);
+  step = Clock::now();
   auto cylinder = impl->upload(makeCylinder(1.0f, 1.0f, 24));
   if (!cylinder) return fail(cylinder.error());
   impl->cylinder = *cylinder;
   auto cone = impl->upload(makeCone(1.0f, 1.0f, 24));
   if (!cone) return fail(cone.error());
   impl->cone = *cone;
+  impl->startup.meshes_s = secondsSince(step);
   return Renderer(std::move(impl));
 }
 
@@ -176,6 +183,7 @@ Antialiasing Renderer::antialiasing() const { return impl_->framebuffers.antiali
 GlBackend Renderer::backend() const { return impl_->context->backend(); }
 const std::string& Renderer::glDescription() const { return impl_->context->description(); }
 const RenderTimings& Renderer::lastTimings() const { return impl_->timings; }
+const StartupTimings& Renderer::startupTimings() const { return impl_->startup; }
 void Renderer::setReadbackThreads(int threads) { impl_->readback_threads = threads; }
 
 Result<void> Renderer::Impl::render(const Frame& frame, image::Image& image, PixelFormat format) {
@@ -189,6 +197,9 @@ Result<void> Renderer::Impl::render(const Frame& frame, image::Image& image, Pix
   const FramePlan& plan = *planned;
   auto target = targetFor(plan);
   if (!target) return target.error();
+  timings.compile_s = 0.0;
+  const double compiled_before = mesh_programs.compileSeconds();
+  if (auto ok = ensureLinePipeline(plan); !ok) return ok;
   uploadLines(g, lines, plan.uploadedLines());
 
   const int channels = format == PixelFormat::kRgba ? 4 : 3;
@@ -213,6 +224,7 @@ Result<void> Renderer::Impl::render(const Frame& frame, image::Image& image, Pix
     if (auto ok = readBand(band, drawer.readFramebuffer(), image); !ok) return ok;
     timings.readback_s += secondsSince(drawn);
   }
+  timings.compile_s += mesh_programs.compileSeconds() - compiled_before;
   return {};
 }
 

@@ -41,8 +41,8 @@ TEST(SceneGl, UploadsEqualMeshesOnce) {
   EXPECT_EQ(gl->renderer.height(), 60);
   auto pool = createScenePool(s, oneRenderer());
   ASSERT_TRUE(pool.ok()) << pool.error().message;
-  EXPECT_EQ(pool->pool.renderers(), 1);
-  EXPECT_EQ(pool->pool.width(), 80);
+  EXPECT_EQ(pool->pool->renderers(), 1);
+  EXPECT_EQ(pool->pool->width(), 80);
   EXPECT_EQ(pool->meshes.handles.size(), 2u);
 }
 

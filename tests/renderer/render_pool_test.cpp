@@ -37,6 +37,7 @@ TEST(RenderPool, FramesComeBackInOrderWithTheBytesOfOneRenderer) {
   if (!single) GTEST_SKIP() << "no GL here: " << single.error().message;
   const MeshHandle single_cube = *single->addMesh(makeCube(2.0f));
   DQANIM_POOL_OR_SKIP(pool, 2);
+  pool.waitUntilStarted();
   ASSERT_EQ(pool.renderers(), 2) << "dlmopen() gave no second copy of the GL library";
   // (Sanitizer builds have no private copies; their renderers share the library.)
   EXPECT_EQ(pool.privateLibraries(), GlContext::privateLibrariesSupported() ? 2 : 0);
@@ -77,6 +78,8 @@ TEST(RenderPool, AFailingFrameReturnsItsErrorAndTheOthersStillRender) {
   DQANIM_POOL_OR_SKIP(pool, 2);
   auto cube = pool.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok());
+  pool.waitUntilStarted();  // both renderers take turns from the first frame
+  ASSERT_EQ(pool.renderers(), 2);
   Frame bad = sequenceFrame(*cube, 0);
   bad.meshes[0].mesh = MeshHandle{999};
   ASSERT_TRUE(pool.submit(0, sequenceFrame(*cube, 0)).ok());
@@ -95,6 +98,60 @@ TEST(RenderPool, AFailingFrameReturnsItsErrorAndTheOthersStillRender) {
   auto none = pool.next();
   ASSERT_TRUE(none.ok());
   EXPECT_FALSE(none->has_value());
+}
+
+TEST(RenderPool, ARendererStillStartingJoinsWithTheMeshesAddedMeanwhile) {
+  auto single = Renderer::create(kWidth, kHeight, 4);
+  if (!single) GTEST_SKIP() << "no GL here: " << single.error().message;
+  const MeshHandle single_cube = *single->addMesh(makeCube(2.0f));
+  // Submitted at once: the second renderer is still starting while the first draws.
+  DQANIM_POOL_OR_SKIP(pool, 2);
+  auto cube = pool.addMesh(makeCube(2.0f));
+  ASSERT_TRUE(cube.ok()) << cube.error().message;
+  EXPECT_EQ(*cube, single_cube);
+  constexpr int kFrames = 40;
+  std::vector<RenderedFrame> done;
+  for (int k = 0; k < kFrames; ++k) {
+    auto finished = pool.submit(k, sequenceFrame(*cube, k % 7));
+    ASSERT_TRUE(finished.ok()) << finished.error().message;
+    if (*finished) done.push_back(std::move(**finished));
+  }
+  for (;;) {
+    auto finished = pool.next();
+    ASSERT_TRUE(finished.ok()) << finished.error().message;
+    if (!*finished) break;
+    done.push_back(std::move(**finished));
+  }
+  ASSERT_EQ(done.size(), static_cast<std::size_t>(kFrames));
+  for (int k = 0; k < kFrames; ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(done[k].tag, static_cast<std::uint64_t>(k)) << "in submission order";
+    auto expected = single->render(sequenceFrame(single_cube, k % 7));
+    ASSERT_TRUE(expected.ok());
+    EXPECT_TRUE(done[k].image.pixels == expected->pixels) << "not byte-identical";
+  }
+  // By now the second renderer has joined (40 frames take far longer than its start).
+  pool.waitUntilStarted();
+  EXPECT_EQ(pool.renderers(), 2);
+  auto later = pool.addMesh(makeCube(1.0f));  // after it joined: uploaded to both at once
+  ASSERT_TRUE(later.ok()) << later.error().message;
+}
+
+TEST(RenderPool, ShortJobsGetOneRendererByDefault) {
+  // 0.15 s to start a renderer against 3.7 ns a sample: a second one from about 0.375 s of work.
+  EXPECT_EQ(usefulRenderers(2, 1, 640, 480, 4), 1);
+  EXPECT_EQ(usefulRenderers(2, 24, 160, 120, 4), 1);
+  EXPECT_EQ(usefulRenderers(2, 30, 640, 480, 4), 1);
+  EXPECT_EQ(usefulRenderers(2, 120, 640, 480, 4), 2);
+  EXPECT_EQ(usefulRenderers(4, 120, 640, 480, 4), 2);
+  EXPECT_EQ(usefulRenderers(4, 1000, 1920, 1080, 4), 4);
+  EXPECT_EQ(usefulRenderers(2, 0, 640, 480, 4), 2) << "frames not known: as many as wanted";
+  RenderPoolOptions one_frame = poolOptions(0);
+  one_frame.frames = 1;
+  auto pool = RenderPool::create(one_frame);
+  if (!pool) GTEST_SKIP() << "no GL here: " << pool.error().message;
+  EXPECT_EQ(pool->renderers(), 1);
+  EXPECT_EQ(pool->requestedRenderers(), 1);
 }
 
 TEST(RenderPool, APoolOfOneUsesTheSharedLibrary) {

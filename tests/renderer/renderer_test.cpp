@@ -354,7 +354,7 @@ TEST(Renderer, OutlinesDarkenTheSilhouette) {
     m.outline = outline;
     f.meshes = {m};
     auto image = renderer.render(f);
-    EXPECT_TRUE(image.ok());
+    EXPECT_TRUE(image.ok()) << image.error().message;
     int dark = 0;
     for (int y = 0; y < kSize; ++y) {
       for (int x = 0; x < kSize; ++x) dark += rgb(*image, x, y)[0] < 60;

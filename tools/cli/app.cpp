@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
+#include "cli/process_start.hpp"
 #include "cli/standard_streams.hpp"
 
 namespace dqanim::cli {
@@ -71,6 +72,7 @@ int runCommand(int argc, char** argv) {
 const policy::Policy& commandPolicy() { return g_policy; }
 
 int run(int argc, char** argv) {
+  noteProcessStart();
   // The child of an isolated mesh import (mesh_import_mode.hpp): answers on stdout, prints nothing.
   if (argc == 3 && std::string_view(argv[1]) == kMeshImportMode) {
     return renderer::serveMeshImport(argv[2]);

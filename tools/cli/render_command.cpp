@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
+#include "cli/process_start.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
 #include "dqanim/common/content_hash.hpp"
@@ -206,8 +207,35 @@ std::string format(const char* pattern, Args... args) {
   return text;
 }
 
+/// When the render job was created and run, in seconds since main() (process_start.hpp).
+struct JobClock {
+  double created_at = 0.0;  ///< RenderJob::create() called: the scene was read and checked
+  double run_at = 0.0;      ///< RenderJob::run() called
+};
+
+/// The start-up lines of --stats: where the time until the first frame went.
+std::string startupText(const preview::JobStartup& s, const JobClock& clock) {
+  const renderer::StartupTimings& r = s.renderer;
+  const double first_at = clock.run_at + s.first_frame_s;
+  return format(
+             "start-up: first frame back %.3f s after main(), which began after %.3f s of "
+             "CPU (exec, libraries)\n",
+             first_at, processStart().cpu_before_main_s) +
+         format("  scene read and checked: %.3f s\n", clock.created_at) +
+         format("  meshes built: %.3f s, uploaded: %.3f s\n", s.pool.meshes_s, s.pool.upload_s) +
+         format(
+             "  first renderer: %.3f s (GL library %.3f, context %.3f, framebuffers %.3f, "
+             "built-in meshes %.3f)\n",
+             s.pool.pool_s, r.library_s, r.context_s, r.framebuffers_s, r.meshes_s) +
+         format(
+             "  first frame: %.3f s (draw %.3f with programs compiled %.3f and llvmpipe's "
+             "shader JIT; label and PNG %.3f)\n",
+             s.first_frame_s, s.first_draw_s, s.first_compile_s, s.first_after_render_s);
+}
+
 /// `--stats` on stdout (through std::cout, whose write errors cli::run() reports).
-void printStats(const preview::RenderJobStats& stats, const scene::OutputSettings& out) {
+void printStats(const preview::RenderJobStats& stats, const scene::OutputSettings& out,
+                const JobClock& clock) {
   const double fps = stats.wall_s > 0 ? stats.rendered / stats.wall_s : 0.0;
   std::cout << format("frames: %d rendered, %d kept (--resume), %dx%d, %d samples, ",
                       stats.rendered, stats.kept, out.width, out.height, stats.samples)
@@ -232,7 +260,7 @@ void printStats(const preview::RenderJobStats& stats, const scene::OutputSetting
                                                         : formatByteSize(stats.usable_memory_bytes))
             << format(" usable, %d of %d requested renderers fit\n", stats.renderers_fitting_memory,
                       stats.requested_renderers)
-            << std::flush;
+            << startupText(stats.startup, clock) << std::flush;
 }
 
 /// The one summary line on stderr (without --quiet).
@@ -313,6 +341,8 @@ int runRender(const RenderArguments& args) {
   std::optional<VideoPipe> video;
   if (const int code = startVideo(args.video, s.output, video); code != kExitSuccess) return code;
   const scene::OutputSettings out = s.output;
+  JobClock clock;
+  clock.created_at = secondsSinceMain();
   auto job = preview::RenderJob::create(std::move(s), std::move(*motion), std::move(options));
   if (!job) return reportSceneError(*input, job.error());
 
@@ -322,6 +352,7 @@ int runRender(const RenderArguments& args) {
   callbacks.progress = [&progress](int done, int) { progress.update(done); };
   callbacks.stop = [] { return InterruptGuard::signal() != 0; };
   if (video) callbacks.frame_sink = [&video](const image::Image& f) { return video->write(f); };
+  clock.run_at = secondsSinceMain();
   auto ran = job->run(callbacks);
   progress.finish();
   const int sig = InterruptGuard::signal();
@@ -335,7 +366,7 @@ int runRender(const RenderArguments& args) {
     }
   }
   // The figures of a run that got to its frames (also when it failed or was interrupted).
-  if (args.stats && job->stats().wall_s > 0) printStats(job->stats(), out);
+  if (args.stats && job->stats().wall_s > 0) printStats(job->stats(), out, clock);
   if (failure) {
     std::cerr << "dqanim: " << failure->message << "\n";
     return failure->kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;

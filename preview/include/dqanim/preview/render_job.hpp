@@ -49,6 +49,7 @@
 #include "dqanim/image/png.hpp"
 #include "dqanim/policy/policy.hpp"
 #include "dqanim/preview/render_manifest.hpp"
+#include "dqanim/preview/scene_gl.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
 #include "dqanim/renderer/renderer.hpp"
@@ -81,7 +82,9 @@ struct RenderJobOptions {
   ExistingFramePolicy existing = ExistingFramePolicy::kRefuse;
   /// kRuns: fast, pixel and row repeats only; kZlib: about 2.5× smaller, 3× slower to encode.
   image::PngCompressor png = image::PngCompressor::kRuns;
-  /// Renderers drawing at once; 0 = one per hardware thread, at most renderer::kMaxRenderPoolSize.
+  /// Renderers drawing at once; 0 = as many as the job can use: one per hardware thread, at most
+  /// renderer::kMaxRenderPoolSize, but fewer for short jobs (renderer::usefulRenderers(): a
+  /// renderer costs about 0.15 s to start, so a one-frame job gets one).
   int jobs = 0;
   renderer::GlBackend backend = renderer::GlBackend::kAuto;
   renderer::Antialiasing antialiasing = renderer::Antialiasing::kSupersample;
@@ -97,6 +100,11 @@ struct RenderJobOptions {
   /// The write(2) of each frame file's bytes (common/atomic_file.hpp: WriteCall); ::write when
   /// empty. A test seam: the full-disk tests fail a chosen frame's write with ENOSPC.
   WriteCall write_call;
+  /// A pool to draw with instead of making one, shared by several jobs in turn (`dqanim golden
+  /// check` renders a whole suite on one): it must draw the scene's size and samples. The job
+  /// uploads its meshes to it and removes them when it is destroyed; `jobs`, `backend` and
+  /// `antialiasing` are then the pool's. Jobs sharing a pool must not run at the same time.
+  std::shared_ptr<renderer::RenderPool> pool;
   /// The resource policy the scene's frames are judged by before the pool is made
   /// (checkFrameBudget(): image pixels, mesh draws and trail points of one frame).
   policy::Policy policy;
@@ -112,6 +120,18 @@ struct RenderJobCallbacks {
   std::function<Result<void>(const image::Image& frame)> frame_sink;
   /// Asked before each frame is submitted: true stops the run (see the file comment).
   std::function<bool()> stop;
+};
+
+/// Where the time before the first frame went (seconds, wall clock): RenderJob::create(), then
+/// the first frame of run(). Before the job, the process itself started (the caller's to
+/// measure: `dqanim render --stats` adds the time before main() and the scene's reading).
+struct JobStartup {
+  ScenePoolTimings pool;  ///< meshes built, the pool until its first renderer was ready, uploads
+  renderer::StartupTimings renderer;  ///< of the first renderer, within pool.pool_s
+  double first_frame_s = 0.0;    ///< run()'s start until the first frame came back from the pool
+  double first_draw_s = 0.0;     ///< that frame's draw, with llvmpipe's JIT of its shader variants
+  double first_compile_s = 0.0;  ///< of first_draw_s: the programs it was the first to need
+  double first_after_render_s = 0.0;  ///< its label and PNG encoding
 };
 
 /// The figures of one run. Times are seconds; "summed" ones add up several threads' time and may
@@ -145,6 +165,7 @@ struct RenderJobStats {
       0;                       ///< the memory the pool was sized by (UINT64_MAX: no bound)
   int samples = 0;             ///< samples per pixel
   std::string gl_description;  ///< the GL implementation (renderer::RenderPool::glDescription())
+  JobStartup startup;          ///< where the time before the first frame went
 };
 
 /// Whether a run with `options` keeps the complete frames of `range` that the directory holds

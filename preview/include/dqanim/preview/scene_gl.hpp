@@ -11,6 +11,7 @@
 /// - ErrorKind::kFailure: no GL context (or renderer) can be made: Renderer::create()'s message.
 
 #include <functional>
+#include <memory>
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/preview/scene_meshes.hpp"
@@ -43,16 +44,30 @@ struct ScenePoolOptions {
   std::function<Result<void>(renderer::RenderedFrame&)> after_render;
   /// How mesh files are imported (in this process by default; see renderer/mesh_loader.hpp).
   renderer::MeshImportOptions mesh_import;
+  /// The frames the pool will draw (renderer::RenderPoolOptions::frames; 0: not known).
+  int frames = 0;
+  /// A pool to upload to instead of making one (several scenes drawn by one pool: `dqanim golden
+  /// check`); it must draw the scene's size and samples. backend, antialiasing, renderers,
+  /// after_render and frames are then unused.
+  std::shared_ptr<renderer::RenderPool> pool;
+};
+
+/// Where createScenePool() spent its time (seconds, wall clock).
+struct ScenePoolTimings {
+  double meshes_s = 0.0;  ///< building the bodies' meshes (importing mesh files)
+  double pool_s = 0.0;    ///< renderer::RenderPool::create(): until its first renderer was ready
+  double upload_s = 0.0;  ///< uploading the meshes
 };
 
 /// A pool of renderers (renderer/render_pool.hpp) with every body's mesh uploaded to each.
 struct ScenePool {
-  renderer::RenderPool pool;
+  std::shared_ptr<renderer::RenderPool> pool;  ///< made for the scene, or the one it was given
   BodyMeshes meshes;
+  ScenePoolTimings timings;
 };
 
-/// As createSceneGl(), with a renderer::RenderPool made by `options`. Errors: see the file
-/// comment.
+/// As createSceneGl(), with a renderer::RenderPool made by `options` (or options.pool). Errors:
+/// see the file comment; a given pool of another size or sample count is ErrorKind::kFailure.
 Result<ScenePool> createScenePool(const scene::Scene& scene, ScenePoolOptions options = {});
 
 }  // namespace dqanim::preview

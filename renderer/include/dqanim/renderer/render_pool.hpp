@@ -78,6 +78,25 @@ std::uint64_t rendererMemoryBytes(int width, int height, int samples);
 /// out-of-memory error instead). Precondition: wanted ≥ 1.
 int renderersThatFit(int wanted, std::uint64_t per_renderer_bytes, const MemoryFigures& figures);
 
+/// What one more renderer costs before it draws its first frame: a private copy of the GL library
+/// mapped and relocated, its context, programs and llvmpipe's first JIT — 0.1–0.2 s of a core on
+/// the development machine (`dqanim render --stats`, "start-up"; docs/performance.md).
+inline constexpr double kRendererStartSeconds = 0.15;
+/// A frame's cost on one renderer per sample drawn (width × height × samples), from the steady
+/// 640×480 frame at 4 samples: 4.5 ms for 1.2 million samples (docs/performance.md).
+inline constexpr double kSecondsPerSample = 3.7e-9;
+/// The least work, in units of kRendererStartSeconds, that one renderer would take for the job
+/// before a pool starts another: two renderers finish a long job about 1.6× sooner, so a second
+/// one pays for its start-up once the job takes one renderer about 2.5 start-ups or more.
+inline constexpr double kStartUpsBeforeAnotherRenderer = 2.5;
+
+/// The renderers worth starting for `frames` frames of width × height at `samples` samples, at
+/// most `wanted`: one, plus one more for every kStartUpsBeforeAnotherRenderer ×
+/// kRendererStartSeconds of estimated one-renderer work (frames × samples drawn ×
+/// kSecondsPerSample). 120 frames at 640×480 ×4 get two; a one-frame job, or 24 frames at
+/// 160×120, one. frames ≤ 0 (unknown): `wanted`. Precondition: wanted ≥ 1.
+int usefulRenderers(int wanted, int frames, int width, int height, int samples);
+
 /// A finished frame.
 struct RenderedFrame {
   std::uint64_t tag = 0;            ///< as given to submit()
@@ -94,10 +113,13 @@ struct RenderPoolOptions {
   GlBackend backend = GlBackend::kAuto;
   Antialiasing antialiasing = Antialiasing::kSupersample;
   PixelFormat format = PixelFormat::kRgb;
-  /// How many renderers; 0 = defaultRenderPoolSize(). 1 is a single renderer on the shared
-  /// library on a thread of its own. Fewer are made when they would not fit in memory
-  /// (renderersThatFit() of rendererMemoryBytes() and `memory`).
+  /// How many renderers; 0 = as many as are useful: defaultRenderPoolSize(), cut down by
+  /// usefulRenderers() of `frames`. 1 is a single renderer on the shared library on a thread of
+  /// its own. Fewer are made when they would not fit in memory (renderersThatFit() of
+  /// rendererMemoryBytes() and `memory`).
   int renderers = 0;
+  /// The frames the pool is expected to draw (0: not known), for the default renderer count.
+  int frames = 0;
   /// The memory figures the pool sizes itself by; empty: currentMemoryFigures().
   std::optional<MemoryFigures> memory;
   /// Optional work on each frame right after it is drawn, on the thread of the renderer that
@@ -108,12 +130,14 @@ struct RenderPoolOptions {
 
 class RenderPool {
  public:
-  /// Creates the renderers. Each one needs a private copy of the GL library (OSMesa only: with
-  /// EGL the pool has one renderer);
-  /// when glibc cannot load another (no namespace left, or the library refuses), the pool stops
-  /// growing and works with the renderers it has (renderers() tells how many). Renderers sharing
-  /// one library would only take turns on its rasterizer. Errors: the first renderer cannot be
-  /// created (Renderer::create()'s message).
+  /// Creates the first renderer and returns once it is ready; the others start on their own
+  /// threads meanwhile and join the rotation as soon as they are ready (each takes about
+  /// kRendererStartSeconds, during which the first one already draws). Each one needs a private
+  /// copy of the GL library (OSMesa only: with EGL the pool has one renderer); when glibc cannot
+  /// load another (no namespace left, or the library refuses), that renderer is dropped and the
+  /// pool works with the ones it has (renderers() tells how many). Renderers sharing one library
+  /// would only take turns on its rasterizer. Errors: the first renderer cannot be created
+  /// (Renderer::create()'s message).
   static Result<RenderPool> create(const RenderPoolOptions& options);
 
   RenderPool(RenderPool&&) noexcept;
@@ -123,22 +147,37 @@ class RenderPool {
   /// Uploads the mesh to every renderer; the handle is valid with all of them. Errors: as
   /// Renderer::addMesh(). Precondition: no frame is in flight (everything submitted was returned).
   Result<MeshHandle> addMesh(const Mesh& mesh);
+  /// Frees an uploaded mesh in every renderer (waiting for renderers still starting); its handle
+  /// becomes invalid. Unknown handles are ignored. Precondition: no frame is in flight.
+  void removeMesh(MeshHandle handle);
   /// The body-frame bounds of an uploaded mesh (empty for an unknown handle).
   Bounds meshBounds(MeshHandle handle) const;
+  /// Replaces RenderPoolOptions::after_render (a pool that draws several scenes in turn, each
+  /// with its own label). Precondition: no frame is in flight.
+  void setAfterRender(std::function<Result<void>(RenderedFrame&)> after_render);
 
-  /// Hands `frame` to the next renderer in turn, which draws it into `image` (its memory is reused
-  /// when the size matches). When that renderer still holds an earlier frame — the oldest one not
-  /// yet returned — waits for it and returns it; otherwise returns nothing at once.
+  /// Hands `frame` to an idle renderer (the renderers that have finished starting take turns),
+  /// which draws it into `image` (its memory is reused when the size matches). When every ready
+  /// renderer holds an earlier frame, waits for the oldest one not yet returned and returns it
+  /// (its renderer then draws this one); otherwise returns nothing at once.
   /// Errors: the returned frame failed to render (Renderer::render()'s message); the frame just
   /// submitted is still queued.
   Result<std::optional<RenderedFrame>> submit(std::uint64_t tag, Frame frame,
                                               image::Image image = {});
+  /// Waits until every renderer has finished starting and joins it to the rotation (with the
+  /// meshes added meanwhile). Not needed for correct frames: for callers that want every renderer
+  /// drawing from the first frame on (benchmarks of the steady state, tests of the dealing).
+  void waitUntilStarted();
+
   /// The oldest frame not yet returned (waiting for it), or nothing when every submitted frame
   /// has been returned. Errors: that frame failed to render.
   Result<std::optional<RenderedFrame>> next();
 
-  /// The renderers at work (1 … the requested count).
+  /// The renderers at work or still starting (1 … the requested count); one that failed to
+  /// start is not counted.
   int renderers() const;
+  /// Where the first renderer's creation went (the one every job waits for).
+  const StartupTimings& startupTimings() const;
   /// The renderers asked for (RenderPoolOptions::renderers, or the default), before memory and
   /// library copies limited them.
   int requestedRenderers() const;
@@ -147,7 +186,7 @@ class RenderPool {
   int renderersFittingMemory() const;
   std::uint64_t rendererBytes() const;
   const MemoryFigures& memoryFigures() const;
-  /// The renderers on a private copy of the GL library (0 for a pool of one).
+  /// The renderers started so far on a private copy of the GL library (0 for a pool of one).
   int privateLibraries() const;
   int width() const;
   int height() const;

@@ -54,6 +54,22 @@ enum class PixelFormat {
 struct RenderTimings {
   double draw_s = 0.0;      ///< GL commands until the resolved image is complete (glFinish)
   double readback_s = 0.0;  ///< glReadPixels, supersample averaging and the row flip into the Image
+  /// Of draw_s: compiling and linking the programs this frame was the first to need (programs
+  /// are compiled on first use: a frame without lines never compiles the line program). llvmpipe
+  /// also compiles each new combination of program and GL state to machine code the first time
+  /// it draws with it; that JIT is inside draw_s and not separable from here.
+  double compile_s = 0.0;
+};
+
+/// Where a renderer's creation went (seconds, wall clock on the creating thread). The GL library
+/// dominates: mapping and relocating Mesa and LLVM (libLLVM alone is 100 MB) costs 60–120 ms on
+/// the development machine, mostly page faults (docs/performance.md, "Start-up").
+struct StartupTimings {
+  double library_s = 0.0;       ///< dlopen()/dlmopen() of libOSMesa or libEGL
+  double context_s = 0.0;       ///< the context, its function table, the first makeCurrent()
+  double framebuffers_s = 0.0;  ///< the framebuffers of the renderer's size and samples
+  double meshes_s = 0.0;        ///< the built-in meshes (cylinder and cone of arrows and axes)
+  double total() const { return library_s + context_s + framebuffers_s + meshes_s; }
 };
 
 class Renderer {
@@ -63,9 +79,10 @@ class Renderer {
   /// (see Antialiasing; antialiasing() tells which one is in use).
   ///
   /// Errors: no GL context (the message says what was tried and what to install), a size outside
-  /// [1, GL_MAX_RENDERBUFFER_SIZE], more samples than GL_MAX_SAMPLES, an incomplete framebuffer, a
-  /// shader that does not compile. A sample count the driver lacks is rounded up by GL (see
-  /// samples()).
+  /// [1, GL_MAX_RENDERBUFFER_SIZE], more samples than GL_MAX_SAMPLES, an incomplete framebuffer. A
+  /// sample count the driver lacks is rounded up by GL (see samples()). No program is compiled
+  /// here: each is compiled by the first render() that needs it (a shader that does not compile
+  /// fails that render()), so a renderer starts without the programs its frames never use.
   /// `library`: the shared or a private copy of the GL library (GlLibrary; RenderPool uses
   /// private copies so that its renderers rasterize at the same time), with llvmpipe's
   /// `rasterizer_threads` for a private copy (GlContext::create()).
@@ -110,6 +127,8 @@ class Renderer {
   const std::string& glDescription() const;
   /// The time split of the last render().
   const RenderTimings& lastTimings() const;
+  /// Where create() spent its time.
+  const StartupTimings& startupTimings() const;
   /// Threads that average the samples after readback: 2 (the default) uses a second thread for
   /// images of 128 rows or more while llvmpipe's threads are idle; 1 keeps it on the calling
   /// thread (RenderPool's renderers, which already run side by side).
