@@ -6,15 +6,21 @@ find_package(nlohmann_json 3 REQUIRED)
 # Each subcommand lives in its own cli/<name>_command.cpp and is registered in cli/app.cpp.
 add_library(dqanim_cli STATIC
   cli/app.cpp
+  cli/compare_options.cpp
+  cli/comparison_output.cpp
   cli/diff_command.cpp
   cli/factor_command.cpp
   cli/factor_io.cpp
   cli/frame_range.cpp
+  cli/golden_command.cpp
+  cli/golden_manifest.cpp
+  cli/golden_render.cpp
   cli/mesh_import_mode.cpp
   cli/render_command.cpp
   cli/strobe_command.cpp
   cli/poses_command.cpp
   cli/process_start.cpp
+  cli/scene_pools.cpp
   cli/scene_support.cpp
   cli/sheet_option.cpp
   cli/size_option.cpp

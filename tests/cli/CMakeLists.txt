@@ -53,3 +53,13 @@ dqanim_add_test(standard_streams_test
   LIBS dqanim::cli dqanim::image dqanim_test_run_cli
   LABELS cli)
 target_compile_definitions(standard_streams_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Golden manifests (no GL) and `dqanim golden check|update` end to end (GL).
+dqanim_add_test(golden_manifest_test
+  SOURCES golden_manifest_test.cpp
+  LIBS dqanim::cli dqanim_test_run_cli
+  LABELS cli)
+dqanim_add_test(golden_command_test
+  SOURCES golden_command_test.cpp
+  LIBS dqanim::image nlohmann_json::nlohmann_json dqanim_test_run_cli
+  LABELS cli gl)

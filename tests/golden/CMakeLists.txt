@@ -1,21 +1,13 @@
 # Golden-image suite: every example scene rendered at 160×120 and compared with tests/golden/<stem>/
-# within the bounds of tolerances.txt (one row per scene, with its reason). A failing test leaves
-# the render in tests/golden/actual/<stem>/ and diff images in tests/golden/diff/<stem>/ of the
-# build folder and prints their paths. `tools/dqanim update-golden` re-renders the goldens.
-set(golden_driver ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh)
+# within the bounds of manifest.txt (one entry per scene, with its reason), all in one process:
+# `dqanim golden check`. A failing frame's render and diff image go to golden-out/<stem>/ of the
+# build folder and their paths are printed. `tools/dqanim update-golden` re-renders the goldens.
 set(golden_selftest ${CMAKE_CURRENT_SOURCE_DIR}/golden_selftest.sh)
 set(golden_out ${CMAKE_CURRENT_BINARY_DIR})
-
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${CMAKE_CURRENT_SOURCE_DIR}/tolerances.txt)
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/tolerances.txt golden_rows ENCODING UTF-8 REGEX "^[A-Za-z0-9_.-]+[ \t]")
-foreach(row IN LISTS golden_rows)
-  string(REGEX MATCH "^[^ \t]+" stem "${row}")
-  add_test(NAME golden.${stem}
-           COMMAND bash ${golden_driver} check $<TARGET_FILE:dqanim> ${PROJECT_SOURCE_DIR}
-                   ${golden_out} ${stem})
-  set_tests_properties(golden.${stem} PROPERTIES LABELS "golden;gl" TIMEOUT 180)
-endforeach()
+add_test(NAME golden.suite
+         COMMAND $<TARGET_FILE:dqanim> golden check ${CMAKE_CURRENT_SOURCE_DIR}/manifest.txt
+                 --out ${golden_out}/golden-out --verbose)
+set_tests_properties(golden.suite PROPERTIES LABELS "golden;gl" TIMEOUT 180)
 
 # The suite catches a real change: a colour 5/255 off, a body moved by 0.05 units.
 add_test(NAME golden.catches_colour_change

@@ -54,7 +54,7 @@ TEST(TranslucencyOrder, BodiesInAnotherOrderDrawTheSamePicture) {
       const std::vector<std::uint8_t>& a = (*first)[f].pixels;
       const std::vector<std::uint8_t>& b = (*other)[f].pixels;
       ASSERT_EQ(a.size(), b.size());
-      // The golden bounds of the translucent scenes (tests/golden/tolerances.txt): no channel
+      // The golden bounds of the translucent scenes (tests/golden/manifest.txt): no channel
       // more than 3 apart on all but 0.25% of the pixels. Drawn in file order, the overlaps of
       // translucent bodies would differ by far more than that.
       std::size_t over = 0;

@@ -27,6 +27,10 @@ const policy::Policy& commandPolicy();
 /// Exit 0 within tolerance, 1 different, 2 unusable input.
 void addDiffCommand(CLI::App& app, int& exit_code);
 
+/// `dqanim golden check|update MANIFEST`: a golden suite in one process (docs/golden.md). check:
+/// exit 0 within bounds, 1 different, 2 unusable input.
+void addGoldenCommand(CLI::App& app, int& exit_code);
+
 /// `dqanim factor`: factorizations of motion polynomials into linear rotation factors.
 void addFactorCommand(CLI::App& app, int& exit_code);
 

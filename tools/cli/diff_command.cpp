@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/compare_options.hpp"
+#include "cli/comparison_output.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/suggest.hpp"
@@ -29,13 +31,7 @@ using nlohmann::json;
 struct DiffArguments {
   std::string expected;
   std::string actual;
-  std::optional<int> max_delta;
-  std::optional<double> mean_delta;
-  std::string max_pixels;           // "N" or "P%", empty when not given
-  std::optional<double> threshold;  // a whole number 0-255 (delta, ssim) or 0-1 (yiq)
-  bool ignore_aa = false;
-  std::string metric = "delta";
-  std::optional<double> min_ssim;
+  BoundArguments bounds;
   std::string diff_output;  // empty when not given
   bool json = false;
   bool verbose = false;  // directories: a line for every frame, not only the failing ones
@@ -125,92 +121,6 @@ constexpr const char* kDescription =
     "      pixelmatch's verdict at its default threshold 0.1, allowing 20 differing pixels\n"
     "  dqanim diff golden/ out/ --metric ssim --min-ssim 0.995\n"
     "      every frame's mean SSIM at least 0.995";
-
-/// The threshold of the pixel count, as printed and in the JSON: the channel delta's (an integer)
-/// or, under --metric yiq, the YIQ threshold.
-json thresholdJson(const image::CompareOptions& o) {
-  if (o.metric == image::Metric::kYiq) return json(o.effectiveYiqThreshold());
-  return json(o.effectiveThreshold());
-}
-
-std::string thresholdText(const image::CompareOptions& o) {
-  if (o.metric == image::Metric::kYiq) {
-    return "YIQ threshold " + formatSignificant(o.effectiveYiqThreshold(), 6);
-  }
-  return "threshold " + std::to_string(o.effectiveThreshold());
-}
-
-std::string measuresText(const image::ImageComparison& c, const image::CompareOptions& options) {
-  if (c.size_mismatch) {
-    return "expected " + std::to_string(c.expected_width) + "×" +
-           std::to_string(c.expected_height) + ", actual " + std::to_string(c.actual_width) + "×" +
-           std::to_string(c.actual_height);
-  }
-  const image::ImageMeasures& m = c.measures;
-  std::string text =
-      std::to_string(m.width) + "×" + std::to_string(m.height) + ", max delta " +
-      std::to_string(m.max_delta) + ", mean delta " + formatSignificant(m.mean_delta, 6) + ", " +
-      countText(static_cast<std::uint64_t>(m.pixels_over_threshold), "pixel") + " (" +
-      formatSignificant(m.percent_over_threshold, 6) + "%) over " + thresholdText(options) +
-      ", PSNR " + (std::isinf(m.psnr) ? std::string("inf") : formatSignificant(m.psnr, 6) + " dB");
-  if (m.ssim) {
-    char ssim[32];
-    std::snprintf(ssim, sizeof ssim, "%.6f", *m.ssim);
-    text += ", SSIM ";
-    text += ssim;
-  }
-  if (m.aa_pixels_skipped > 0) {
-    text += ", " + std::to_string(m.aa_pixels_skipped) + " anti-aliasing pixels skipped";
-  }
-  return text;
-}
-
-json imageJson(const std::string& name, const fs::path& expected, const fs::path& actual,
-               const image::ImageComparison& c, const image::CompareOptions& options,
-               const std::optional<fs::path>& diff_path) {
-  json j;
-  j["name"] = name;
-  j["expected"] = expected.string();
-  j["actual"] = actual.string();
-  j["result"] = c.passed() ? "pass" : "different";
-  j["size_mismatch"] = c.size_mismatch;
-  j["expected_size"] = {c.expected_width, c.expected_height};
-  j["actual_size"] = {c.actual_width, c.actual_height};
-  const image::ImageMeasures& m = c.measures;
-  const bool measured = !c.size_mismatch;
-  auto measure = [&](auto value) { return measured ? json(value) : json(nullptr); };
-  j["max_delta"] = measure(m.max_delta);
-  j["max_delta_x"] = m.max_delta_x >= 0 ? json(m.max_delta_x) : json(nullptr);
-  j["max_delta_y"] = m.max_delta_y >= 0 ? json(m.max_delta_y) : json(nullptr);
-  j["mean_delta"] = measure(m.mean_delta);
-  j["pixels_over_threshold"] = measure(m.pixels_over_threshold);
-  j["percent_over_threshold"] = measure(m.percent_over_threshold);
-  j["threshold"] = thresholdJson(options);
-  j["psnr"] = measure(m.psnr);  // identical images: ∞, written as null
-  j["differing_pixels"] = measure(m.differing_pixels);
-  j["aa_pixels_skipped"] = measure(m.aa_pixels_skipped);
-  if (m.ssim) j["ssim"] = *m.ssim;  // only where computed (--metric ssim)
-  j["failures"] = c.failures;
-  j["diff_image"] = diff_path ? json(diff_path->string()) : json(nullptr);
-  return j;
-}
-
-json optionsJson(const image::CompareOptions& o) {
-  json j;
-  j["max_delta"] = o.max_delta ? json(*o.max_delta) : json(nullptr);
-  j["mean_delta"] = o.mean_delta ? json(*o.mean_delta) : json(nullptr);
-  j["max_pixels"] = o.max_pixels ? json(o.max_pixels->toString()) : json(nullptr);
-  if (o.metric == image::Metric::kYiq) {
-    j["threshold"] = o.yiq_threshold ? json(*o.yiq_threshold) : json(nullptr);
-  } else {
-    j["threshold"] = o.threshold ? json(*o.threshold) : json(nullptr);
-  }
-  j["ignore_aa"] = o.ignore_aa;
-  j["exact"] = o.exact();
-  j["metric"] = image::metricName(o.metric);
-  j["min_ssim"] = o.metric == image::Metric::kSsim ? json(o.effectiveMinSsim()) : json(nullptr);
-  return j;
-}
 
 /// Prints the outcome (text or JSON) and returns the exit code.
 class Reporter {
@@ -314,75 +224,6 @@ Result<void> diffOutputUsable(const DiffArguments& args, const fs::path& out, bo
   return {};
 }
 
-/// The metric named by --metric: "delta", "yiq" or "ssim".
-Result<image::Metric> parseMetric(const std::string& name) {
-  for (const image::Metric metric :
-       {image::Metric::kDelta, image::Metric::kYiq, image::Metric::kSsim}) {
-    if (name == image::metricName(metric)) return metric;
-  }
-  std::string message = "--metric: unknown metric \"" + name + "\"";
-  if (auto near = closestMatch(name, {"delta", "yiq", "ssim"})) {
-    message += " (did you mean ";
-    message += *near;
-    message += "?)";
-  }
-  message += "; expected delta, yiq or ssim";
-  return Error{message};
-}
-
-/// The metric's reading of --threshold: a whole channel delta 0-255 (delta, ssim) or pixelmatch's
-/// YIQ threshold 0-1 (yiq).
-Result<void> applyThreshold(double threshold, image::CompareOptions& options) {
-  const std::string given = "--threshold " + formatSignificant(threshold, 6) + ": ";
-  if (options.metric == image::Metric::kYiq) {
-    if (!(threshold >= 0.0 && threshold <= 1.0)) {
-      return Error{given +
-                   "under --metric yiq the threshold is a YIQ colour distance from 0 to 1 "
-                   "(pixelmatch's threshold; default 0.1)"};
-    }
-    options.yiq_threshold = threshold;
-    return {};
-  }
-  if (!(threshold >= 0.0 && threshold <= 255.0) || threshold != std::floor(threshold)) {
-    return Error{given + "under --metric " + image::metricName(options.metric) +
-                 " the threshold is a whole channel delta from 0 to 255"};
-  }
-  options.threshold = static_cast<int>(threshold);
-  return {};
-}
-
-/// CompareOptions from the arguments; the errors name the option.
-Result<image::CompareOptions> compareOptions(const DiffArguments& args) {
-  image::CompareOptions options;
-  options.max_delta = args.max_delta;
-  options.mean_delta = args.mean_delta;
-  options.ignore_aa = args.ignore_aa;
-  auto metric = parseMetric(args.metric);
-  if (!metric) return metric.error();
-  options.metric = *metric;
-  if (args.threshold) {
-    if (auto ok = applyThreshold(*args.threshold, options); !ok) return ok.error();
-  }
-  if (args.min_ssim) {
-    if (options.metric != image::Metric::kSsim) {
-      return Error{
-          "--min-ssim: bounds the mean SSIM, which only --metric ssim computes (add "
-          "--metric ssim)"};
-    }
-    if (!(*args.min_ssim >= -1.0 && *args.min_ssim <= 1.0)) {
-      return Error{"--min-ssim " + formatSignificant(*args.min_ssim, 6) +
-                   ": the mean SSIM lies between -1 and 1"};
-    }
-    options.min_ssim = args.min_ssim;
-  }
-  if (!args.max_pixels.empty()) {
-    auto bound = image::PixelCountBound::parse(args.max_pixels);
-    if (!bound) return Error{"--max-pixels: " + bound.error().message};
-    options.max_pixels = *bound;
-  }
-  return options;
-}
-
 /// Both files decoded side by side (decoding is most of the time of a comparison); the first
 /// error in the order EXPECTED, ACTUAL. An exception on the decoding thread (std::bad_alloc) is
 /// rethrown here, after the join.
@@ -415,7 +256,7 @@ Result<std::pair<image::Image, image::Image>> decodeBoth(const image::PngFile& e
 int runDiff(const DiffArguments& args) {
   const image::CompareOptions given;
   Reporter report(args, given);
-  auto parsed = compareOptions(args);
+  auto parsed = compareOptions(args.bounds);
   if (!parsed) return report.error(parsed.error().message);
   const image::CompareOptions& options = *parsed;
   report.setOptions(options);
@@ -500,21 +341,7 @@ void addDiffCommand(CLI::App& app, int& exit_code) {
       ->required();
   sub->add_option("ACTUAL", args->actual, "rendered PNG file or directory of PNG files")
       ->required();
-  sub->add_option("--max-delta", args->max_delta, "largest allowed per-pixel delta (0-255)")
-      ->check(CLI::Range(0, 255));
-  sub->add_option("--mean-delta", args->mean_delta, "largest allowed mean delta (0-255)")
-      ->check(CLI::Range(0.0, 255.0));
-  sub->add_option("--max-pixels", args->max_pixels,
-                  "most pixels allowed over the threshold: a count N or a percentage P%");
-  sub->add_option("--threshold", args->threshold,
-                  "a pixel differs above this: channel delta 0-255 (default 0), or with "
-                  "--metric yiq YIQ distance 0-1 (default 0.1)");
-  sub->add_option("--metric", args->metric,
-                  "what decides a pixel or an image differs: delta (default), yiq or ssim");
-  sub->add_option("--min-ssim", args->min_ssim,
-                  "with --metric ssim: smallest allowed mean SSIM (-1 to 1, default 0.99)");
-  sub->add_flag("--ignore-aa", args->ignore_aa,
-                "skip pixels that differ only because an anti-aliased edge moved");
+  addBoundOptions(*sub, args->bounds);
   sub->add_option("--diff", args->diff_output,
                   "write a diff image (a folder of them for directories) when images differ");
   sub->add_flag("--json", args->json, "print the measures as one JSON object on stdout");

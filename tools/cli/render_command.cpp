@@ -6,11 +6,13 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "cli/process_start.hpp"
+#include "cli/scene_pools.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
 #include "dqanim/common/content_hash.hpp"
@@ -29,7 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RenderArguments {
-  std::string scene;
+  std::vector<std::string> scenes;
   std::string output;
   std::string frames;
   std::string size;
@@ -52,6 +54,9 @@ constexpr const char* kDescription =
     "\n"
     "SCENE defaults to scenes/helix_cube.json (looked up in the current directory, then in\n"
     "dqanim's source tree); DIR defaults to out/<scene file stem>/ in the current directory.\n"
+    "Several scenes (dqanim render a.json b.json) render one after another, each into\n"
+    "out/<stem>/ (DIR/<stem>/ with -o DIR), on the same renderers, so the GL start-up is paid\n"
+    "once; the first scene that fails ends the run with its exit status.\n"
     "\n"
     "Re-running: every render leaves a manifest DIR/.dqanim-render (dqanim version, a\n"
     "fingerprint of the scene file and its meshes, size, samples, frame count, --png). Run\n"
@@ -79,7 +84,9 @@ constexpr const char* kDescription =
     "bytes as an uninterrupted render. A second signal ends the process at once.\n"
     "\n"
     "Speed: frames are drawn by several renderers at once (--jobs; by default one per core, at\n"
-    "most 4), each with its own copy of the GL library; the bytes are those of one renderer.\n"
+    "most 4, but only as many as the job can use: a renderer takes about 0.15 s to start, so a\n"
+    "short render uses one), each with its own copy of the GL library; the bytes are those of\n"
+    "one renderer. The first renderer draws while the others start.\n"
     "Fewer renderers run when they would not fit in memory (MemAvailable, RLIMIT_AS).\n"
     "\n"
     "Limits: width x height x samples at most 268435456 pixels to draw, at most 1000000 mesh\n"
@@ -309,8 +316,10 @@ void printUpToDate(const fs::path& dir, int frames) {
             << " of this scene and these options; nothing to render\n";
 }
 
-int runRender(const RenderArguments& args) {
-  auto input = loadSceneInput(args.scene);
+/// Renders one scene (`given` as typed) into its folder: -o DIR, or out/<stem>; with several
+/// scenes (`pools` set) DIR/<stem> or out/<stem>, drawn by the command's shared pools.
+int renderScene(const RenderArguments& args, const std::string& given, ScenePools* pools) {
+  auto input = loadSceneInput(given);
   if (!input) return kExitBadInput;
   scene::Scene& s = input->scene;
   if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
@@ -318,7 +327,10 @@ int runRender(const RenderArguments& args) {
   if (!range) return kExitBadInput;
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
-  const fs::path dir = args.output.empty() ? fs::path("out") / input->stem : fs::path(args.output);
+  const fs::path dir =
+      pools != nullptr
+          ? (args.output.empty() ? fs::path("out") : fs::path(args.output)) / input->stem
+          : (args.output.empty() ? fs::path("out") / input->stem : fs::path(args.output));
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return kExitBadInput;
   preview::RenderJobOptions options = jobOptions(args, dir, *range, *backend);
@@ -341,6 +353,12 @@ int runRender(const RenderArguments& args) {
   std::optional<VideoPipe> video;
   if (const int code = startVideo(args.video, s.output, video); code != kExitSuccess) return code;
   const scene::OutputSettings out = s.output;
+  if (pools != nullptr) {
+    pools->expectFrames(out, range->count());
+    auto pool = pools->poolFor(out);
+    if (!pool) return reportSceneError(*input, pool.error());
+    options.pool = *pool;
+  }
   JobClock clock;
   clock.created_at = secondsSinceMain();
   auto job = preview::RenderJob::create(std::move(s), std::move(*motion), std::move(options));
@@ -381,12 +399,43 @@ int runRender(const RenderArguments& args) {
   return kExitSuccess;
 }
 
+/// Several scenes, in order, on shared pools; the first that fails ends the run with its code.
+int renderScenes(const RenderArguments& args) {
+  if (!args.video.empty()) {
+    std::cerr << "dqanim: --video takes one scene (" << args.scenes.size() << " given)\n";
+    return kExitBadInput;
+  }
+  std::set<std::string> stems;
+  for (const std::string& scene : args.scenes) {
+    const std::string stem = fs::path(scene).stem().string();
+    if (!stems.insert(stem).second) {
+      std::cerr << "dqanim: two scenes named " << stem
+                << " would render into one folder; render them one at a time with -o\n";
+      return kExitBadInput;
+    }
+  }
+  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
+  if (!backend) return kExitBadInput;
+  ScenePools pools(args.jobs, *backend);
+  for (const std::string& scene : args.scenes) {
+    if (const int code = renderScene(args, scene, &pools); code != kExitSuccess) return code;
+  }
+  return kExitSuccess;
+}
+
+int runRender(const RenderArguments& args) {
+  if (args.scenes.size() > 1) return renderScenes(args);
+  return renderScene(args, args.scenes.empty() ? std::string() : args.scenes.front(), nullptr);
+}
+
 }  // namespace
 
 void addRenderCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RenderArguments>();
   CLI::App* sub = app.add_subcommand("render", kDescription);
-  sub->add_option("SCENE", args->scene, "scene file (default scenes/helix_cube.json)");
+  sub->add_option("SCENE", args->scenes,
+                  "scene files (default scenes/helix_cube.json); several render one after another "
+                  "into out/<stem>/ or DIR/<stem>/, sharing the renderers");
   sub->add_option("-o,--output", args->output, "frame directory DIR (default out/<scene stem>/)");
   sub->add_option("--frames", args->frames,
                   "frames A:B to render, both included, from 0 (also A:, :B, N); default all");
