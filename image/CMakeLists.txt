@@ -1,7 +1,7 @@
-# dqanim::image — images in memory (image.hpp), PNG reading and writing (libspng + zlib) and the
-# image comparison behind `dqanim diff`, and the frame-sequence writer (PNG files written
-# atomically on writer threads), and text drawn into images (stb_truetype with DejaVu Sans built
-# in). No GL: usable by the renderer, the CLI and the tests.
+# dqanim::image — images in memory (image.hpp), PNG reading and writing (libspng + zlib), the
+# image comparison behind `dqanim diff` and its HTML report, the frame-sequence writer (PNG files
+# written atomically on writer threads), and text drawn into images (stb_truetype with DejaVu Sans
+# built in). No GL: usable by the renderer, the CLI and the tests.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # vectorized Adler-32 and CRC-32
@@ -9,6 +9,7 @@ find_package(ZLIB REQUIRED)
 
 add_library(dqanim_image STATIC
   src/frame_writer.cpp
+  src/diff_report.cpp
   src/image_compare.cpp
   src/perceptual_metrics.cpp
   src/png.cpp

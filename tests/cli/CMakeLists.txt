@@ -53,3 +53,13 @@ dqanim_add_test(standard_streams_test
   LIBS dqanim::cli dqanim::image dqanim_test_run_cli
   LABELS cli)
 target_compile_definitions(standard_streams_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# `dqanim diff --report` as a browser shows it: headless Chromium (Debian's `chromium`) loads the
+# page; the DOM's rows, measures and decoded images, and screenshots at three slider positions.
+# Skipped (77) with a message when chromium is not installed.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME cli.diff_report_in_a_browser
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/diff_report_browser_test.py
+                 $<TARGET_FILE:dqanim>)
+set_tests_properties(cli.diff_report_in_a_browser PROPERTIES
+  LABELS "cli;browser" SKIP_RETURN_CODE 77 TIMEOUT 180)

@@ -1,11 +1,12 @@
 find_package(ZLIB REQUIRED)
 
-# The image library: PNG codec, comparison, atomic writes.
+# The image library: PNG codec, comparison and its report, atomic writes.
 dqanim_add_test(image_test
   SOURCES
     png_test.cpp
     run_deflate_test.cpp
     image_compare_test.cpp
+    diff_report_test.cpp
     perceptual_metrics_test.cpp
     atomic_file_test.cpp
     output_path_test.cpp

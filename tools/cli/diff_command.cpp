@@ -17,6 +17,7 @@
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/suggest.hpp"
+#include "dqanim/image/diff_report.hpp"
 #include "dqanim/image/image_compare.hpp"
 #include "dqanim/image/png.hpp"
 
@@ -36,7 +37,8 @@ struct DiffArguments {
   bool ignore_aa = false;
   std::string metric = "delta";
   std::optional<double> min_ssim;
-  std::string diff_output;  // empty when not given
+  std::string diff_output;    // empty when not given
+  std::string report_output;  // empty when not given
   bool json = false;
   bool verbose = false;  // directories: a line for every frame, not only the failing ones
 };
@@ -96,8 +98,8 @@ constexpr const char* kDescription =
     "Exit status: 0 within tolerance, 1 different (each failure names the file, the measure and\n"
     "the bound) or standard output not writable, 2 unusable input (missing, unreadable or not a "
     "PNG; a dangling symbolic link or\n"
-    "a FIFO where a frame should be; bad options; a --diff that is an input; a diff image that\n"
-    "cannot be written). Nothing is written on exit 2.\n"
+    "a FIFO where a frame should be; bad options; a --diff or --report that is an input; a diff\n"
+    "image or a report that cannot be written). Nothing is written on exit 2.\n"
     "\n"
     "--diff OUT.png writes, when the images differ beyond tolerance, EXPECTED's luminance faded\n"
     "towards white with the pixels over the threshold in red and skipped anti-aliasing pixels\n"
@@ -106,6 +108,14 @@ constexpr const char* kDescription =
     "ACTUAL (nor, for directories, either one's folder or a folder above it): an output never\n"
     "replaces an input.\n"
     "\n"
+    "--report DIR writes an HTML page for a person to look at, DIR/index.html, with the images it\n"
+    "shows in DIR/images (self-contained: no network). A table of every image, worst first\n"
+    "(failing before passing; sizes that differ, then under --metric ssim the lowest SSIM, then\n"
+    "the most pixels over the threshold, the largest max delta), links to a section per failing\n"
+    "frame: expected, actual and diff image side by side, a slider and a button between expected\n"
+    "and actual, the measures and the bounds. Written after the comparison, also when everything\n"
+    "passes; DIR must not be EXPECTED or ACTUAL nor a folder above either.\n"
+    "\n"
     "--json prints one JSON object on stdout instead of text. Keys: result (\"pass\",\n"
     "\"different\" or \"error\"), exit_code, expected, actual, mode (\"file\" or \"directory\"),\n"
     "error (only with result \"error\"), options {max_delta, mean_delta, max_pixels, threshold,\n"
@@ -113,7 +123,7 @@ constexpr const char* kDescription =
     "size_mismatch, expected_size, actual_size, max_delta, max_delta_x, max_delta_y, mean_delta,\n"
     "pixels_over_threshold, percent_over_threshold, threshold, psnr (null when identical),\n"
     "differing_pixels, aa_pixels_skipped, ssim (--metric ssim only), failures, diff_image}],\n"
-    "missing, extra, failures. See docs/diff.md.\n"
+    "missing, extra, failures, report (the page written, or null). See docs/diff.md.\n"
     "\n"
     "Examples:\n"
     "  dqanim diff golden/ out/\n"
@@ -124,7 +134,9 @@ constexpr const char* kDescription =
     "  dqanim diff golden.png out.png --metric yiq --ignore-aa --max-pixels 20\n"
     "      pixelmatch's verdict at its default threshold 0.1, allowing 20 differing pixels\n"
     "  dqanim diff golden/ out/ --metric ssim --min-ssim 0.995\n"
-    "      every frame's mean SSIM at least 0.995";
+    "      every frame's mean SSIM at least 0.995\n"
+    "  dqanim diff golden/ out/ --threshold 2 --max-pixels 0.25% --report report/\n"
+    "      open report/index.html in a browser to see what differs";
 
 /// The threshold of the pixel count, as printed and in the JSON: the channel delta's (an integer)
 /// or, under --metric yiq, the YIQ threshold.
@@ -224,6 +236,7 @@ class Reporter {
     out_["missing"] = json::array();
     out_["extra"] = json::array();
     out_["failures"] = json::array();
+    out_["report"] = nullptr;
   }
 
   void setMode(const char* mode) { out_["mode"] = mode; }
@@ -274,6 +287,12 @@ class Reporter {
     if (!args_.json) std::cout << message << "\n";
   }
 
+  /// The --report page was written (its index.html): in the JSON, and a line before the summary.
+  void reportWritten(const fs::path& index) {
+    out_["report"] = index.string();
+    report_index_ = index;
+  }
+
   int finish(bool passed, const std::string& summary) {
     const int code = passed ? kExitSuccess : kExitFailure;
     if (args_.json) {
@@ -281,6 +300,7 @@ class Reporter {
       out_["exit_code"] = code;
       std::cout << out_.dump(2) << "\n";
     } else {
+      if (report_index_) std::cout << "report: " << report_index_->string() << "\n";
       std::cout << "dqanim diff: " << summary << "\n";
     }
     return code;
@@ -290,6 +310,7 @@ class Reporter {
   const DiffArguments& args_;
   const image::CompareOptions* options_;
   json out_;
+  std::optional<fs::path> report_index_;
 };
 
 /// Refuses a --diff OUT that would replace or hold an input: for files, OUT is EXPECTED or ACTUAL
@@ -312,6 +333,61 @@ Result<void> diffOutputUsable(const DiffArguments& args, const fs::path& out, bo
     }
   }
   return {};
+}
+
+/// Refuses a --report DIR that is EXPECTED or ACTUAL or a folder above either (writing into it
+/// could replace an input), or that cannot be a directory.
+Result<void> reportOutputUsable(const DiffArguments& args, const fs::path& dir) {
+  const std::pair<const char*, const std::string*> inputs[] = {{"EXPECTED", &args.expected},
+                                                               {"ACTUAL", &args.actual}};
+  for (const auto& [role, path] : inputs) {
+    if (!isSameOrAncestor(dir, *path)) continue;
+    std::string message = "--report " + dir.string() + ": is or contains ";
+    message += role;
+    message += " (" + *path + "); an output never replaces an input";
+    return Error{message};
+  }
+  if (!args.diff_output.empty() && sameFile(dir, args.diff_output)) {
+    return Error{"--report " + dir.string() + ": is also the --diff output"};
+  }
+  if (auto ok = checkOutputDirectory(dir); !ok) return Error{"--report: " + ok.error().message};
+  return {};
+}
+
+/// The bounds as options on the command line ("--threshold 2 --max-pixels 0.25%"), for the
+/// report; "none: the comparison is exact" when no bound is given.
+std::string boundsText(const image::CompareOptions& o) {
+  std::string text;
+  auto add = [&text](const std::string& option) {
+    if (!text.empty()) text += ' ';
+    text += option;
+  };
+  if (o.metric != image::Metric::kDelta)
+    add(std::string("--metric ") + image::metricName(o.metric));
+  if (o.max_delta) add("--max-delta " + std::to_string(*o.max_delta));
+  if (o.mean_delta) add("--mean-delta " + formatSignificant(*o.mean_delta, 6));
+  if (o.metric == image::Metric::kYiq) {
+    add("--threshold " + formatSignificant(o.effectiveYiqThreshold(), 6));
+  } else if (o.threshold) {
+    add("--threshold " + std::to_string(*o.threshold));
+  }
+  if (o.max_pixels) add("--max-pixels " + o.max_pixels->toString());
+  if (o.metric == image::Metric::kSsim) {
+    add("--min-ssim " + formatSignificant(o.effectiveMinSsim(), 6));
+  }
+  if (o.ignore_aa) add("--ignore-aa");
+  if (o.exact()) return "none: the comparison is exact (any difference fails)";
+  return text;
+}
+
+/// The report's frame of an entry: what was compared and under which bounds.
+image::DiffReport reportFrame(const DiffArguments& args, const image::CompareOptions& options) {
+  image::DiffReport report;
+  report.title = "dqanim diff";
+  report.metric = options.metric;
+  report.description = "expected " + args.expected + "\nactual   " + args.actual + "\nmetric   " +
+                       image::metricName(options.metric) + ", bounds " + boundsText(options);
+  return report;
 }
 
 /// The metric named by --metric: "delta", "yiq" or "ssim".
@@ -412,6 +488,116 @@ Result<std::pair<image::Image, image::Image>> decodeBoth(const image::PngFile& e
   return std::pair(std::move(**decoded_expected), std::move(**decoded_actual));
 }
 
+/// The folders writing into `path` would create: `path` and those of its parents that do not
+/// exist, the deepest last.
+std::vector<fs::path> missingFolders(const fs::path& path) {
+  std::vector<fs::path> missing;
+  for (fs::path p = path; !p.empty(); p = p.parent_path()) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(p, ec))) break;
+    missing.insert(missing.begin(), p);
+    if (p == p.parent_path()) break;
+  }
+  return missing;
+}
+
+/// Writes the --report page, or returns the error (the page then left nothing behind).
+Result<void> writeReport(Reporter& report, const DiffArguments& args, image::DiffReport page) {
+  const fs::path dir(args.report_output);
+  if (auto ok = image::writeDiffReport(dir, page, commandPolicy()); !ok) return ok.error();
+  report.reportWritten(dir / "index.html");
+  return {};
+}
+
+int runDirectories(const DiffArguments& args, const image::CompareOptions& options,
+                   Reporter& report, const std::optional<fs::path>& diff_output) {
+  report.setMode("directory");
+  const std::vector<fs::path> diff_folders =
+      diff_output ? missingFolders(*diff_output) : std::vector<fs::path>{};
+  auto result =
+      image::compareDirectories(args.expected, args.actual, options, diff_output, commandPolicy());
+  if (!result) return report.error(result.error().message);
+  if (!args.report_output.empty()) {
+    image::DiffReport page = reportFrame(args, options);
+    page.diff_options = options;  // the diff images of failing frames, made one pair at a time
+    const std::string bounds = boundsText(options);
+    for (const image::FrameComparison& frame : result->frames) {
+      page.entries.push_back({"", frame.name, frame.expected_path, frame.actual_path,
+                              frame.comparison, frame.diff_path, bounds});
+    }
+    for (const std::string& name : result->missing) page.missing.push_back({"", name});
+    for (const std::string& name : result->extra) page.extra.push_back({"", name});
+    if (auto ok = writeReport(report, args, std::move(page)); !ok) {
+      // Nothing is written on exit 2: the diff images go again, with the folders made for them.
+      std::error_code ec;
+      for (const image::FrameComparison& frame : result->frames) {
+        if (frame.diff_path) fs::remove(*frame.diff_path, ec);
+      }
+      for (auto it = diff_folders.rbegin(); it != diff_folders.rend(); ++it) fs::remove(*it, ec);
+      return report.error(ok.error().message);
+    }
+  }
+  for (const image::FrameComparison& frame : result->frames) {
+    // A folder of 120 frames prints its failing frames and the summary, unless --verbose.
+    report.image(frame.name, frame.expected_path, frame.actual_path, frame.comparison,
+                 frame.diff_path, !args.verbose);
+  }
+  for (const std::string& name : result->missing) report.missing(name);
+  for (const std::string& name : result->extra) report.extra(name);
+  std::string summary = args.expected + " vs " + args.actual + ": " +
+                        std::to_string(result->failedFrames()) + " of " +
+                        countText(result->frames.size(), "frame") +
+                        (result->failedFrames() == 1 ? " differs" : " differ");
+  if (!result->missing.empty())
+    summary += ", " + std::to_string(result->missing.size()) + " missing";
+  if (!result->extra.empty()) summary += ", " + std::to_string(result->extra.size()) + " extra";
+  summary += result->passed() ? " — within tolerance" : " — DIFFERENT";
+  return report.finish(result->passed(), summary);
+}
+
+int runFiles(const DiffArguments& args, const image::CompareOptions& options, Reporter& report,
+             const std::optional<fs::path>& diff_output) {
+  report.setMode("file");
+  const fs::path expected(args.expected), actual(args.actual);
+  const policy::Policy& limits = commandPolicy();
+  const bool make_diff = diff_output || !args.report_output.empty();
+  const image::DiffImageRequest request =
+      make_diff ? image::DiffImageRequest::kMake : image::DiffImageRequest::kNone;
+  auto expected_file = image::openPng(expected, limits);
+  if (!expected_file) return report.error(expected_file.error().message);
+  auto actual_file = image::openPng(actual, limits);
+  if (!actual_file) return report.error(actual_file.error().message);
+  if (auto ok = image::checkComparisonMemory(*expected_file, *actual_file, request, limits); !ok) {
+    return report.error(ok.error().message);
+  }
+  auto images = decodeBoth(*expected_file, *actual_file, limits);
+  if (!images) return report.error(images.error().message);
+  const image::Image& expected_image = images->first;
+  const image::Image& actual_image = images->second;
+  image::ImageComparison comparison =
+      image::compareImages(expected_image, actual_image, options, request);
+  std::optional<fs::path> written;
+  if (diff_output && !comparison.passed() && comparison.diff_image) {
+    auto ok = image::writePng(*diff_output, *comparison.diff_image);
+    if (!ok) return report.error(ok.error().message);
+    written = diff_output;
+  }
+  if (!args.report_output.empty()) {
+    image::DiffReport page = reportFrame(args, options);
+    page.entries.push_back(
+        {"", args.actual, expected, actual, comparison, std::nullopt, boundsText(options)});
+    if (auto ok = writeReport(report, args, std::move(page)); !ok) {
+      std::error_code ec;
+      if (written) fs::remove(*written, ec);  // nothing is written on exit 2
+      return report.error(ok.error().message);
+    }
+  }
+  report.image(args.actual, expected, actual, comparison, written);
+  return report.finish(comparison.passed(),
+                       args.expected + " vs " + args.actual + ": " +
+                           (comparison.passed() ? "within tolerance" : "DIFFERENT"));
+}
+
 int runDiff(const DiffArguments& args) {
   const image::CompareOptions given;
   Reporter report(args, given);
@@ -438,57 +624,13 @@ int runDiff(const DiffArguments& args) {
       return report.error(usable.error().message);
     }
   }
-
-  if (expected_is_dir) {
-    report.setMode("directory");
-    auto result =
-        image::compareDirectories(expected, actual, options, diff_output, commandPolicy());
-    if (!result) return report.error(result.error().message);
-    for (const image::FrameComparison& frame : result->frames) {
-      // A folder of 120 frames prints its failing frames and the summary, unless --verbose.
-      report.image(frame.name, frame.expected_path, frame.actual_path, frame.comparison,
-                   frame.diff_path, !args.verbose);
+  if (!args.report_output.empty()) {
+    if (auto usable = reportOutputUsable(args, args.report_output); !usable) {
+      return report.error(usable.error().message);
     }
-    for (const std::string& name : result->missing) report.missing(name);
-    for (const std::string& name : result->extra) report.extra(name);
-    std::string summary = args.expected + " vs " + args.actual + ": " +
-                          std::to_string(result->failedFrames()) + " of " +
-                          countText(result->frames.size(), "frame") +
-                          (result->failedFrames() == 1 ? " differs" : " differ");
-    if (!result->missing.empty())
-      summary += ", " + std::to_string(result->missing.size()) + " missing";
-    if (!result->extra.empty()) summary += ", " + std::to_string(result->extra.size()) + " extra";
-    summary += result->passed() ? " — within tolerance" : " — DIFFERENT";
-    return report.finish(result->passed(), summary);
   }
-
-  report.setMode("file");
-  const policy::Policy& limits = commandPolicy();
-  const image::DiffImageRequest request =
-      diff_output ? image::DiffImageRequest::kMake : image::DiffImageRequest::kNone;
-  auto expected_file = image::openPng(expected, limits);
-  if (!expected_file) return report.error(expected_file.error().message);
-  auto actual_file = image::openPng(actual, limits);
-  if (!actual_file) return report.error(actual_file.error().message);
-  if (auto ok = image::checkComparisonMemory(*expected_file, *actual_file, request, limits); !ok) {
-    return report.error(ok.error().message);
-  }
-  auto images = decodeBoth(*expected_file, *actual_file, limits);
-  if (!images) return report.error(images.error().message);
-  const image::Image& expected_image = images->first;
-  const image::Image& actual_image = images->second;
-  image::ImageComparison comparison =
-      image::compareImages(expected_image, actual_image, options, request);
-  std::optional<fs::path> written;
-  if (diff_output && !comparison.passed() && comparison.diff_image) {
-    auto ok = image::writePng(*diff_output, *comparison.diff_image);
-    if (!ok) return report.error(ok.error().message);
-    written = diff_output;
-  }
-  report.image(args.actual, expected, actual, comparison, written);
-  return report.finish(comparison.passed(),
-                       args.expected + " vs " + args.actual + ": " +
-                           (comparison.passed() ? "within tolerance" : "DIFFERENT"));
+  if (expected_is_dir) return runDirectories(args, options, report, diff_output);
+  return runFiles(args, options, report, diff_output);
 }
 
 }  // namespace
@@ -517,6 +659,8 @@ void addDiffCommand(CLI::App& app, int& exit_code) {
                 "skip pixels that differ only because an anti-aliased edge moved");
   sub->add_option("--diff", args->diff_output,
                   "write a diff image (a folder of them for directories) when images differ");
+  sub->add_option("--report", args->report_output,
+                  "write an HTML report (DIR/index.html and its images) for a person to look at");
   sub->add_flag("--json", args->json, "print the measures as one JSON object on stdout");
   sub->add_flag("--verbose", args->verbose,
                 "directories: print a line for every frame, also those within the bounds");
