@@ -385,8 +385,8 @@ image::DiffReport reportFrame(const DiffArguments& args, const image::CompareOpt
   image::DiffReport report;
   report.title = "dqanim diff";
   report.metric = options.metric;
-  report.description = "expected " + args.expected + "\nactual   " + args.actual + "\nmetric   " +
-                       image::metricName(options.metric) + ", bounds " + boundsText(options);
+  report.description = args.expected + " (expected) vs " + args.actual + " (actual)\nmetric " +
+                       image::metricName(options.metric) + "; bounds: " + boundsText(options);
   return report;
 }
 
