@@ -245,10 +245,16 @@ std::string summaryTable(const DiffReport& report, const std::vector<Row>& rows)
             htmlEscape(name) + "\" data-result=\"" + result + "\">";
     html += "<td class=\"num\">" + std::to_string(row.rank) + "</td>";
     if (groups) html += "<td>" + htmlEscape(group) + "</td>";
-    const std::string anchor = "f" + std::to_string(row.rank);
-    html += passed || row.absent ? "<td class=\"name\">" + htmlEscape(name) + "</td>"
-                                 : "<td class=\"name\"><a href=\"#" + anchor + "\">" +
-                                       htmlEscape(name) + "</a></td>";
+    // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "literal" + string in a ?:.
+    html += "<td class=\"name\">";
+    if (passed || row.absent) {
+      html += htmlEscape(name);
+    } else {
+      html += "<a href=\"#f" + std::to_string(row.rank) + "\">";
+      html += htmlEscape(name);
+      html += "</a>";
+    }
+    html += "</td>";
     const char* badge = row.absent ? "absent" : passed ? "pass" : "fail";
     html += "<td><span class=\"badge " + std::string(badge) + "\">" + result + "</span></td>";
     if (row.absent) {

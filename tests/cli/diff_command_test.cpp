@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "dqanim/image/png.hpp"
@@ -259,7 +261,7 @@ TEST_F(DiffCommandTest, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(run.exit_code, 1);
   const auto j = nlohmann::json::parse(run.out);
   for (const char* key : {"result", "exit_code", "expected", "actual", "mode", "options", "images",
-                          "missing", "extra", "failures"}) {
+                          "missing", "extra", "failures", "report"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["result"], "different");
@@ -414,6 +416,87 @@ TEST_F(DiffCommandTest, BadMetricValuesExitTwoNamingTheOption) {
   expectRefused({"--metric", "ssim", "--min-ssim", "1.5"},
                 "--min-ssim 1.5: the mean SSIM lies between -1 and 1");
   expectRefused({"--metric", "ssim", "--min-ssim", "high"}, "--min-ssim");
+}
+
+TEST_F(DiffCommandTest, ReportOfDirectoriesHasEveryFrameAndTheImagesOfTheFailingOnes) {
+  put("golden/f0.png", base());
+  put("golden/f1.png", base());
+  put("golden/f2.png", base());
+  put("out/f0.png", base());
+  put("out/f1.png", onePixelOff(30));
+  const CliRun run = diff({path("golden"), path("out"), "--report", path("report")});
+  EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+  // The text output is as without --report, with the page's line before the summary.
+  EXPECT_THAT(run.out, HasSubstr("report: " + path("report/index.html") + "\ndqanim diff: " +
+                                 path("golden") + " vs " + path("out") + ": 1 of 2 frames differ"));
+  EXPECT_EQ(test::directoryEntries(dir_ / "report"),
+            (std::vector<std::string>{"images", "index.html"}));
+  // f2 missing is row 1, f1 row 2: its expected, actual and diff image (made without --diff).
+  EXPECT_EQ(
+      test::directoryEntries(dir_ / "report" / "images"),
+      (std::vector<std::string>{"002-f1-actual.png", "002-f1-diff.png", "002-f1-expected.png"}));
+  EXPECT_EQ(test::readBytes(dir_ / "report" / "images" / "002-f1-actual.png"),
+            test::readBytes(dir_ / "out" / "f1.png"));
+  std::ifstream in(dir_ / "report" / "index.html");
+  const std::string page{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_THAT(page, HasSubstr("data-name=\"f0.png\" data-result=\"pass\""));
+  EXPECT_THAT(page, HasSubstr("data-name=\"f2.png\" data-result=\"missing\""));
+  EXPECT_THAT(page, HasSubstr("none: the comparison is exact"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "diffs"));
+}
+
+TEST_F(DiffCommandTest, ReportOfFilesIsNamedInTheJsonAndAPassIsThePageAlone) {
+  put("a.png", base());
+  put("b.png", onePixelOff(9));
+  CliRun run = diff(
+      {path("a.png"), path("b.png"), "--threshold", "2", "--report", path("r/deep"), "--json"});
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  auto j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["report"], path("r/deep/index.html"));
+  EXPECT_EQ(test::directoryEntries(dir_ / "r" / "deep" / "images"),
+            (std::vector<std::string>{"001-b-actual.png", "001-b-diff.png", "001-b-expected.png"}));
+  run = diff({path("a.png"), path("a.png"), "--report", path("same"), "--json"});
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(nlohmann::json::parse(run.out)["report"], path("same/index.html"));
+  EXPECT_EQ(test::directoryEntries(dir_ / "same"), std::vector<std::string>{"index.html"});
+  // Without --report the key is there, null.
+  run = diff({path("a.png"), path("b.png"), "--json"});
+  EXPECT_TRUE(nlohmann::json::parse(run.out)["report"].is_null());
+}
+
+TEST_F(DiffCommandTest, ReportThatIsOrHoldsAnInputIsRefusedWithNothingWritten) {
+  put("golden/f0.png", base());
+  put("out/f0.png", onePixelOff(30));
+  for (const auto& [out, what] : {std::pair{path("out"), "ACTUAL (" + path("out") + ")"},
+                                  std::pair{path("."), "EXPECTED (" + path("golden") + ")"}}) {
+    const CliRun run = diff({path("golden"), path("out"), "--report", out, "--diff", path("d")});
+    EXPECT_EQ(run.exit_code, 2) << out;
+    EXPECT_EQ(run.err, "dqanim diff: --report " + out + ": is or contains " + what +
+                           "; an output never replaces an input\n");
+  }
+  const CliRun file = diff({path("golden/f0.png"), path("out/f0.png"), "--report", path("out")});
+  EXPECT_EQ(file.exit_code, 2);
+  EXPECT_THAT(file.err, HasSubstr("--report " + path("out") + ": is or contains ACTUAL"));
+  EXPECT_EQ(test::directoryEntries(dir_), (std::vector<std::string>{"golden", "out"}));
+  EXPECT_EQ(test::directoryEntries(dir_ / "out"), std::vector<std::string>{"f0.png"});
+}
+
+TEST_F(DiffCommandTest, AReportThatCannotBeWrittenRemovesTheDiffImagesAndExitsTwo) {
+  put("golden/f0.png", base());
+  put("out/f0.png", onePixelOff(30));
+  std::filesystem::create_directories(dir_ / "report" / "index.html");  // where the page goes
+  CliRun run = diff(
+      {path("golden"), path("out"), "--diff", path("diffs/deeper"), "--report", path("report")});
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_THAT(run.err, HasSubstr("cannot write " + path("report/index.html")));
+  EXPECT_EQ(run.out, "");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "diffs"));
+  EXPECT_EQ(test::directoryEntries(dir_ / "report"), std::vector<std::string>{"index.html"});
+  // Files: the --diff image goes again too.
+  run = diff({path("golden/f0.png"), path("out/f0.png"), "--diff", path("d.png"), "--report",
+              path("report")});
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "d.png"));
 }
 
 TEST_F(DiffCommandTest, HelpDefinesTheDeltaAndGivesExamples) {

@@ -30,6 +30,7 @@ WIDTH, HEIGHT = 160, 120
 EXPECTED_COLOUR = (40, 90, 200)  # the worst frame: blue in EXPECTED ...
 ACTUAL_COLOUR = (230, 140, 30)  # ... orange in ACTUAL
 SKIP = 77
+WINDOW = "--window-size=1280,1800"
 failures = []
 
 
@@ -139,6 +140,7 @@ class PageReader(html.parser.HTMLParser):
 def chromium_run(chromium, profile, args, url):
     command = [chromium, "--headless=new", "--no-sandbox", "--disable-gpu",
                "--hide-scrollbars", "--force-device-scale-factor=1",
+               "--run-all-compositor-stages-before-draw",
                f"--user-data-dir={profile}", "--virtual-time-budget=3000", *args, url]
     run = subprocess.run(command, capture_output=True, text=True, timeout=90)
     if run.returncode != 0:
@@ -190,7 +192,8 @@ def run_test(dqanim, chromium, work):
     check("http" not in page_text, "index.html names a network URL")
 
     profile = os.path.join(work, "chromium-profile")
-    dom = chromium_run(chromium, profile, ["--dump-dom"], "file://" + index + "?slider=0")
+    # The window of the screenshots below, so that the positions the page reports hold there.
+    dom = chromium_run(chromium, profile, ["--dump-dom", WINDOW], "file://" + index + "?slider=0")
     open(os.path.join(work, "dom.html"), "w", encoding="utf-8").write(dom)
     page = PageReader()
     page.feed(dom)
@@ -232,25 +235,26 @@ def run_test(dqanim, chromium, work):
     x, y, w, h = rect
     if not check(w >= WIDTH and h >= HEIGHT, f"comparison view at {rect}"):
         return
-    shots = {}
-    for position in (0, 50, 100):
-        shot = os.path.join(work, f"slider-{position}.png")
-        chromium_run(chromium, profile, [f"--screenshot={shot}", "--window-size=1280,1800"],
-                     f"file://{index}?slider={position}")
-        shots[position] = shot
     top, bottom = y + h // 4, y + 3 * h // 4  # the middle band: clear of the corner labels
-    inner = (x + 8, top, x + w - 8, bottom)
-    at_0 = region_colours(shots[0], *inner)
-    at_100 = region_colours(shots[100], *inner)
-    left_50 = region_colours(shots[50], x + 8, top, x + w // 2 - 8, bottom)
-    right_50 = region_colours(shots[50], x + w // 2 + 8, top, x + w - 8, bottom)
-    check(near(at_0, EXPECTED_COLOUR), f"slider=0 shows {sorted(at_0)[:5]}, not EXPECTED's "
-          f"{EXPECTED_COLOUR}")
-    check(near(at_100, ACTUAL_COLOUR), f"slider=100 shows {sorted(at_100)[:5]}, not ACTUAL's "
-          f"{ACTUAL_COLOUR}")
-    check(near(left_50, ACTUAL_COLOUR) and near(right_50, EXPECTED_COLOUR),
-          f"slider=50 shows {sorted(left_50)[:3]} left and {sorted(right_50)[:3]} right of the cut")
-    check(at_0 != at_100, "the slider does not change what is shown")
+    left, middle, right = (x + 8, x + w // 2 - 8), (x + 8, x + w - 8), (x + w // 2 + 8, x + w - 8)
+    # slider position: [(columns, the colour they must show)]
+    wanted = {0: [(middle, EXPECTED_COLOUR)], 50: [(left, ACTUAL_COLOUR), (right, EXPECTED_COLOUR)],
+              100: [(middle, ACTUAL_COLOUR)]}
+    shown = {}
+    for position, regions in wanted.items():
+        shot = os.path.join(work, f"slider-{position}.png")
+        # Headless Chromium now and then captures before every tile is painted: one retry.
+        for attempt in range(2):
+            chromium_run(chromium, profile, [f"--screenshot={shot}", WINDOW],
+                         f"file://{index}?slider={position}")
+            colours = [region_colours(shot, x0, top, x1, bottom) for (x0, x1), _ in regions]
+            if all(near(c, colour) for c, (_, colour) in zip(colours, regions)):
+                break
+        shown[position] = colours
+        for c, ((x0, x1), colour) in zip(colours, regions):
+            check(near(c, colour), f"slider={position}: columns {x0}-{x1} show {sorted(c)[:4]}, "
+                  f"not {colour} ({'EXPECTED' if colour == EXPECTED_COLOUR else 'ACTUAL'}'s)")
+    check(shown[0] != shown[100], "the slider does not change what is shown")
 
 
 def main():
