@@ -435,7 +435,9 @@ Result<bool> writeDiffImage(const ReportEntry& e, const DiffReport& report, cons
     if (auto ok = writeText(out, file->bytes, undo); !ok) return ok.error();
     return true;
   }
-  if (!report.diff_options) return false;
+  const std::optional<CompareOptions>& options =
+      e.diff_options ? e.diff_options : report.diff_options;
+  if (!options) return false;
   const DiffImageRequest make = DiffImageRequest::kMake;
   if (auto ok = checkComparisonMemory(expected, actual, make, policy); !ok) {
     return undo.fail(ok.error());
@@ -444,8 +446,7 @@ Result<bool> writeDiffImage(const ReportEntry& e, const DiffReport& report, cons
   if (!expected_image) return undo.fail(expected_image.error());
   auto actual_image = decodePng(actual, policy);
   if (!actual_image) return undo.fail(actual_image.error());
-  const ImageComparison again =
-      compareImages(*expected_image, *actual_image, *report.diff_options, make);
+  const ImageComparison again = compareImages(*expected_image, *actual_image, *options, make);
   if (!again.diff_image) return false;
   if (auto ok = writePng(out, *again.diff_image); !ok) return undo.fail(ok.error());
   undo.wrote(out);

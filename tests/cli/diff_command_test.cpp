@@ -477,7 +477,7 @@ TEST_F(DiffCommandTest, ReportThatIsOrHoldsAnInputIsRefusedWithNothingWritten) {
   const CliRun file = diff({path("golden/f0.png"), path("out/f0.png"), "--report", path("out")});
   EXPECT_EQ(file.exit_code, 2);
   EXPECT_THAT(file.err, HasSubstr("--report " + path("out") + ": is or contains ACTUAL"));
-  EXPECT_EQ(test::directoryEntries(dir_), (std::vector<std::string>{"golden", "out"}));
+  EXPECT_EQ(test::directoryEntries(dir_.path()), (std::vector<std::string>{"golden", "out"}));
   EXPECT_EQ(test::directoryEntries(dir_ / "out"), std::vector<std::string>{"f0.png"});
 }
 

@@ -261,5 +261,21 @@ TEST_F(DiffReportFilesTest, ADiffImageInTheComparisonIsEncodedAndADiffFileCopied
   EXPECT_THAT(readText(out / "index.html"), Not(HasSubstr("003-c-diff.png")));
 }
 
+TEST_F(DiffReportFilesTest, AnEntrysOwnDiffOptionsComeBeforeTheReports) {
+  DiffReport report;
+  report.diff_options = CompareOptions{};  // threshold 0: every pixel of both pairs is over it
+  report.entries = {pair("", "a.png", 90), pair("", "b.png", 80)};
+  CompareOptions lenient;
+  lenient.threshold = 200;  // b's delta 70: under it
+  report.entries[1].diff_options = lenient;
+  const fs::path out = dir_ / "report";
+  ASSERT_TRUE(writeDiffReport(out, report).ok());
+  auto a = readPng(out / "images" / "001-a-diff.png");
+  auto b = readPng(out / "images" / "002-b-diff.png");
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->pixel(3, 3)[1], 0);  // red
+  EXPECT_EQ(b->pixel(3, 3)[0], b->pixel(3, 3)[1]) << "faded grey";
+}
+
 }  // namespace
 }  // namespace dqanim::image

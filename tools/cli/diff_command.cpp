@@ -501,6 +501,21 @@ std::vector<fs::path> missingFolders(const fs::path& path) {
   return missing;
 }
 
+/// One compared pair of the --report page (no group: a plain comparison).
+image::ReportEntry reportEntry(const std::string& name, const fs::path& expected,
+                               const fs::path& actual, const image::ImageComparison& comparison,
+                               const std::optional<fs::path>& diff_path,
+                               const std::string& bounds) {
+  image::ReportEntry entry;
+  entry.name = name;
+  entry.expected_path = expected;
+  entry.actual_path = actual;
+  entry.comparison = comparison;
+  entry.diff_path = diff_path;
+  entry.bounds = bounds;
+  return entry;
+}
+
 /// Writes the --report page, or returns the error (the page then left nothing behind).
 Result<void> writeReport(Reporter& report, const DiffArguments& args, image::DiffReport page) {
   const fs::path dir(args.report_output);
@@ -522,8 +537,8 @@ int runDirectories(const DiffArguments& args, const image::CompareOptions& optio
     page.diff_options = options;  // the diff images of failing frames, made one pair at a time
     const std::string bounds = boundsText(options);
     for (const image::FrameComparison& frame : result->frames) {
-      page.entries.push_back({"", frame.name, frame.expected_path, frame.actual_path,
-                              frame.comparison, frame.diff_path, bounds});
+      page.entries.push_back(reportEntry(frame.name, frame.expected_path, frame.actual_path,
+                                         frame.comparison, frame.diff_path, bounds));
     }
     for (const std::string& name : result->missing) page.missing.push_back({"", name});
     for (const std::string& name : result->extra) page.extra.push_back({"", name});
@@ -585,7 +600,7 @@ int runFiles(const DiffArguments& args, const image::CompareOptions& options, Re
   if (!args.report_output.empty()) {
     image::DiffReport page = reportFrame(args, options);
     page.entries.push_back(
-        {"", args.actual, expected, actual, comparison, std::nullopt, boundsText(options)});
+        reportEntry(args.actual, expected, actual, comparison, std::nullopt, boundsText(options)));
     if (auto ok = writeReport(report, args, std::move(page)); !ok) {
       std::error_code ec;
       if (written) fs::remove(*written, ec);  // nothing is written on exit 2

@@ -8,16 +8,18 @@
 ///     DIR/index.html                  the page: CSS and JavaScript inline, no URL outside DIR
 ///     DIR/images/NNN-STEM-expected.png  the expected, actual and diff image of every failing
 ///     DIR/images/NNN-STEM-actual.png    entry (a copy of the input files' bytes; the diff image
-///     DIR/images/NNN-STEM-diff.png      encoded or copied), NNN the entry's rank in the page
-///                                     (001, 002, …) and STEM its name reduced to [A-Za-z0-9._-]
-///                                     without ".png" — unique even when two groups hold frames
-///                                     of the same name.
+///     DIR/images/NNN-STEM-diff.png      encoded, copied or made), NNN the entry's row in the
+///                                     summary table (001, 002, …; missing and extra files have
+///                                     rows too) and STEM its name reduced to [A-Za-z0-9._-]
+///                                     without ".png" (reportImageName()) — unique even when two
+///                                     groups hold frames of the same name.
 /// The page: a header with the title, the description (the options) and a one-line verdict; a
 /// summary table of every entry (passing ones too), worst first (reportOrder()), with the
 /// measures and the result, each failing row linking to its frame's section; then, per failing
 /// entry, its measures, bounds and failure sentences beside the expected | actual | diff images
 /// and a comparison view: the actual image over the expected one, cut at a range slider's
-/// position (0: expected only, 100: actual only) with a button that toggles between the two.
+/// position P (the actual image left of P %, the expected one right of it: 0 shows only the
+/// expected image, 100 only the actual one) with a button that toggles between the two.
 /// Small frames are scaled by a whole factor with `image-rendering: pixelated`, so that every
 /// pixel stays a sharp square. The slider's starting position comes from the page's query,
 /// `index.html?slider=0` … `?slider=100` (default 50). After the images load, the page's script
@@ -53,6 +55,9 @@ struct ReportEntry {
   ImageComparison comparison;
   /// A diff image already written (`dqanim diff --diff`), copied when comparison has none.
   std::optional<std::filesystem::path> diff_path;
+  /// The options this entry's diff image is made with when it has neither a diff_image nor a
+  /// diff_path (e.g. a group's own threshold); not set: DiffReport::diff_options.
+  std::optional<CompareOptions> diff_options;
   /// The bounds the entry was judged by, as a reader writes them, e.g. "--threshold 2
   /// --max-pixels 0.25%"; empty: not shown.
   std::string bounds;
@@ -75,9 +80,10 @@ struct DiffReport {
   std::vector<ReportEntry> entries;
   std::vector<ReportAbsent> missing;  ///< expected but not produced: failures
   std::vector<ReportAbsent> extra;    ///< produced but not expected: failures
-  /// When set, a failing entry of equal sizes with neither a diff_image nor a diff_path gets its
-  /// diff image made here: both files are read again (one pair at a time, so memory stays at one
-  /// pair) and compared with these options (DiffImageRequest::kMake). Not set: no diff image.
+  /// When set (or an entry's own diff_options), a failing entry of equal sizes with neither a
+  /// diff_image nor a diff_path gets its diff image made here: both files are read again (one
+  /// pair at a time, so memory stays at one pair) and compared with these options
+  /// (DiffImageRequest::kMake). Neither set: that entry has no diff image.
   std::optional<CompareOptions> diff_options;
   /// Shown under the title when not empty; the page has no date otherwise.
   std::string timestamp;
@@ -113,7 +119,7 @@ std::string diffReportHtml(const DiffReport& report, const std::vector<bool>& ha
 ///
 /// The expected and actual files of failing entries are copied (read with openPng(), so a file
 /// that is not a PNG is an error); a diff image is encoded from comparison.diff_image, copied
-/// from diff_path, or made (DiffReport::diff_options). `policy` bounds what is read
+/// from diff_path, or made (ReportEntry::diff_options, else DiffReport::diff_options). `policy` bounds what is read
 /// (`png_pixels`, `diff_bytes` for a diff image made here).
 /// Errors (nothing left behind: the files written before and the directories created are
 /// removed): an input that cannot be read or is not a PNG, a file that cannot be written, `dir`
