@@ -193,11 +193,17 @@ constexpr const char* kScript = R"js(
 })();
 )js";
 
+/// The failing frames whose images load with the page; those after them load when scrolled near
+/// (loading="lazy"), so that a page of a hundred failing 1920×1080 frames opens at once.
+constexpr std::size_t kEagerSections = 8;
+
 std::string imageTag(const std::string& file, const char* css_class, const std::string& alt,
-                     int width, int height) {
-  return "<img class=\"" + std::string(css_class) + "\" src=\"images/" + htmlEscape(file) +
-         "\" alt=\"" + htmlEscape(alt) + "\" width=\"" + std::to_string(width) + "\" height=\"" +
-         std::to_string(height) + "\">";
+                     int width, int height, bool lazy) {
+  std::string tag = "<img class=\"" + std::string(css_class) + "\" src=\"images/" +
+                    htmlEscape(file) + "\" alt=\"" + htmlEscape(alt) + "\" width=\"" +
+                    std::to_string(width) + "\" height=\"" + std::to_string(height) + "\"";
+  if (lazy) tag += " loading=\"lazy\"";
+  return tag + ">";
 }
 
 std::string displayName(const std::string& group, const std::string& name) {
@@ -299,7 +305,7 @@ std::string measureList(const ImageComparison& c) {
 
 /// The comparison view: the actual image over the expected one, cut at the slider.
 std::string compareView(const std::string& expected, const std::string& actual, int width,
-                        int height) {
+                        int height, bool lazy) {
   const int zoom = zoomFor(width, height, 640, 480);
   const int w = width * zoom, h = height * zoom;
   std::string html =
@@ -307,9 +313,10 @@ std::string compareView(const std::string& expected, const std::string& actual, 
   html += "<div class=\"stack\" style=\"aspect-ratio:" + std::to_string(width) + "/" +
           std::to_string(height) + "\">";
   // Left of the cut the actual image, right of it the expected one, each layer with its label.
-  html += "<div class=\"layer expected\">" + imageTag(expected, "expected", "expected", w, h) +
+  html += "<div class=\"layer expected\">" +
+          imageTag(expected, "expected", "expected", w, h, lazy) +
           "<span class=\"tag right\">expected</span></div>";
-  html += "<div class=\"layer actual\">" + imageTag(actual, "actual", "actual", w, h) +
+  html += "<div class=\"layer actual\">" + imageTag(actual, "actual", "actual", w, h, lazy) +
           "<span class=\"tag left\">actual</span></div>";
   html += "<div class=\"split\"></div></div>";
   html +=
@@ -319,8 +326,8 @@ std::string compareView(const std::string& expected, const std::string& actual, 
   return html;
 }
 
-/// The section of one failing entry (`rank` its row).
-std::string frameSection(const ReportEntry& e, std::size_t rank, bool has_diff) {
+/// The section of one failing entry (`rank` its row), its images loaded lazily or not.
+std::string frameSection(const ReportEntry& e, std::size_t rank, bool has_diff, bool lazy) {
   const ImageComparison& c = e.comparison;
   const std::string expected = reportImageName(rank, e.name, "expected");
   const std::string actual = reportImageName(rank, e.name, "actual");
@@ -334,14 +341,14 @@ std::string frameSection(const ReportEntry& e, std::size_t rank, bool has_diff) 
   const int ah = c.size_mismatch ? c.actual_height : eh;
   const int zoom = zoomFor(std::max(ew, aw), std::max(eh, ah), 320, 320);
   auto figure = [&](const std::string& file, const char* kind, int w, int h) {
-    return "<figure>" + imageTag(file, kind, kind, w * zoom, h * zoom) + "<figcaption>" + kind +
-           "</figcaption></figure>";
+    return "<figure>" + imageTag(file, kind, kind, w * zoom, h * zoom, lazy) + "<figcaption>" +
+           kind + "</figcaption></figure>";
   };
   html += "<div class=\"images\">" + figure(expected, "expected", ew, eh) +
           figure(actual, "actual", aw, ah);
   if (has_diff) html += figure(reportImageName(rank, e.name, "diff"), "diff", ew, eh);
   html += "</div><div class=\"detail\">";
-  if (!c.size_mismatch) html += compareView(expected, actual, ew, eh);
+  if (!c.size_mismatch) html += compareView(expected, actual, ew, eh, lazy);
   html += "<div class=\"measures\"><h3>Measures</h3>" + measureList(c);
   if (!e.bounds.empty()) {
     html += "<h3>Bounds</h3><p class=\"bounds\">" + htmlEscape(e.bounds) + "</p>";
@@ -539,10 +546,11 @@ std::string diffReportHtml(const DiffReport& report, const std::vector<bool>& ha
   html += "<p class=\"verdict " + std::string(passed ? "pass" : "fail") + "\" id=\"verdict\">" +
           htmlEscape(verdictText(report)) + "</p>\n</header>\n<main>\n";
   html += summaryTable(report, rows);
+  std::size_t sections = 0;
   for (const Row& row : rows) {
     if (row.absent || report.entries[row.entry].comparison.passed()) continue;
     const bool diff = row.entry < has_diff.size() && has_diff[row.entry];
-    html += frameSection(report.entries[row.entry], row.rank, diff);
+    html += frameSection(report.entries[row.entry], row.rank, diff, ++sections > kEagerSections);
   }
   html += "</main>\n<script>" + std::string(kScript) + "</script>\n</body>\n</html>\n";
   return html;

@@ -70,9 +70,11 @@ def decode_png(path):
         elif kind == b"IDAT":
             idat += body
         pos += 12 + length
-    raw, stride, rows, prior = zlib.decompress(idat), width * channels, [], bytearray(width * channels)
+    raw, stride, rows = zlib.decompress(idat), width * channels, []
+    prior = bytearray(stride)
     for y in range(height):
-        kind, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        start = y * (stride + 1)
+        kind, line = raw[start], bytearray(raw[start + 1:start + 1 + stride])
         for i in range(stride):
             left = line[i - channels] if i >= channels else 0
             up, corner = prior[i], prior[i - channels] if i >= channels else 0
@@ -85,7 +87,8 @@ def decode_png(path):
             elif kind == 4:
                 p = left + up - corner
                 pa, pb, pc = abs(p - left), abs(p - up), abs(p - corner)
-                line[i] = (line[i] + (left if pa <= pb and pa <= pc else up if pb <= pc else corner)) & 255
+                paeth = left if pa <= pb and pa <= pc else up if pb <= pc else corner
+                line[i] = (line[i] + paeth) & 255
         rows.append(bytes(line))
         prior = line
     return width, height, channels, rows
@@ -218,7 +221,8 @@ def run_test(dqanim, chromium, work):
     mean = pixels * (250 - 128) / (WIDTH * HEIGHT)
     over = f"{pixels} ({100 * pixels / (WIDTH * HEIGHT):.4g}%)"
     check(moved[3:6] == ["122", f"{mean:.4g}", over], f"f1_moved.png's measures {moved[3:6]}")
-    check(by_name.get("f0_same.png", [])[3:5] == ["0", "0"], f"f0_same.png {by_name.get('f0_same.png')}")
+    same = by_name.get("f0_same.png", [])
+    check(same[3:5] == ["0", "0"], f"f0_same.png's measures {same[3:6]}")
 
     # Every image decoded: 2 failing frames x (expected, actual, diff + the two of the slider).
     check(page.body.get("data-images") == "10" and page.body.get("data-decoded") == "10",

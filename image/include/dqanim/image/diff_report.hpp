@@ -21,12 +21,14 @@
 /// position P (the actual image left of P %, the expected one right of it: 0 shows only the
 /// expected image, 100 only the actual one) with a button that toggles between the two.
 /// Small frames are scaled by a whole factor with `image-rendering: pixelated`, so that every
-/// pixel stays a sharp square. The slider's starting position comes from the page's query,
-/// `index.html?slider=0` … `?slider=100` (default 50). After the images load, the page's script
-/// writes into the DOM what a test reads back: on <body> `data-images` (the number of <img>) and
-/// `data-decoded` (those decoded with a natural width above 0), on each <img>
-/// `data-natural-width`, on each comparison view `data-rect` ("x,y,width,height" of its images
-/// in CSS pixels from the page's top left) and `data-slider` (the slider's position).
+/// pixel stays a sharp square. The images of the first 8 failing entries load with the page,
+/// those of later ones when scrolled near (`loading="lazy"`). The slider's starting position
+/// comes from the page's query, `index.html?slider=0` … `?slider=100` (default 50). After the
+/// images load, the page's script writes into the DOM what a test reads back: on <body>
+/// `data-images` (the number of <img>) and `data-decoded` (those decoded with a natural width
+/// above 0; a lazy image not loaded yet is not), on each <img> `data-natural-width`, on each
+/// comparison view `data-rect` ("x,y,width,height" of its images in CSS pixels from the page's
+/// top left) and `data-slider` (the slider's position).
 ///
 /// The bytes are deterministic: the same report gives the same files (no date unless
 /// DiffReport::timestamp is set). Every text is HTML-escaped.
@@ -119,12 +121,12 @@ std::string diffReportHtml(const DiffReport& report, const std::vector<bool>& ha
 ///
 /// The expected and actual files of failing entries are copied (read with openPng(), so a file
 /// that is not a PNG is an error); a diff image is encoded from comparison.diff_image, copied
-/// from diff_path, or made (ReportEntry::diff_options, else DiffReport::diff_options). `policy` bounds what is read
-/// (`png_pixels`, `diff_bytes` for a diff image made here).
+/// from diff_path, or made (ReportEntry::diff_options, else DiffReport::diff_options). `policy`
+/// bounds what is read (`png_pixels`, `diff_bytes` for a diff image made here).
 /// Errors (nothing left behind: the files written before and the directories created are
 /// removed): an input that cannot be read or is not a PNG, a file that cannot be written, `dir`
 /// not usable as a directory. Files of an earlier report in `dir` that are not rewritten are
-/// left alone.
+/// left alone (those rewritten before the error are removed with the rest).
 Result<void> writeDiffReport(const std::filesystem::path& dir, const DiffReport& report,
                              const policy::Policy& policy = {});
 
