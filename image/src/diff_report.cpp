@@ -120,6 +120,7 @@ a { color: var(--accent); text-decoration: none; } a:hover { text-decoration: un
 .badge.absent { color: var(--absent); background: var(--absent-bg); }
 .rank { color: var(--muted); font-weight: 400; margin-right: 6px; }
 .group { color: var(--muted); font-weight: 400; }
+.top { margin-left: auto; font-size: 13px; font-weight: 400; }
 .frame h2 { display: flex; gap: 10px; align-items: center; flex-wrap: wrap; }
 .images { display: flex; gap: 16px; flex-wrap: wrap; margin: 0 0 18px; }
 figure { margin: 0; max-width: 100%; }
@@ -334,7 +335,8 @@ std::string frameSection(const ReportEntry& e, std::size_t rank, bool has_diff, 
   std::string html = "<section class=\"card frame\" id=\"f" + std::to_string(rank) +
                      "\" data-name=\"" + htmlEscape(e.name) + "\"><h2><span class=\"rank\">#" +
                      std::to_string(rank) + "</span>" + displayName(e.group, e.name) +
-                     " <span class=\"badge fail\">different</span></h2>";
+                     " <span class=\"badge fail\">different</span><a class=\"top\" "
+                     "href=\"#summary\">summary ↑</a></h2>";
   const int ew = c.size_mismatch ? c.expected_width : c.measures.width;
   const int eh = c.size_mismatch ? c.expected_height : c.measures.height;
   const int aw = c.size_mismatch ? c.actual_width : ew;
