@@ -79,6 +79,17 @@ TEST_F(GoldenCommandTest, UpdateThenCheckPassesAndAChangedGoldenIsCaught) {
   EXPECT_EQ(j["entries"][1]["result"], "pass");
   EXPECT_THAT(j["failures"][0].get<std::string>(), HasSubstr("cube: frame_0004.png: "));
 
+  // The report: the page, the failing frame's three images, and the JSON's pointer to it.
+  CliRun report = golden({"check", manifest_.string(), "--report", path("report"), "--json"});
+  EXPECT_EQ(report.exit_code, 1);
+  EXPECT_EQ(nlohmann::json::parse(report.out)["report"], path("report/index.html"));
+  std::ifstream page(path("report/index.html"));
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(html, HasSubstr("frame_0004.png"));
+  EXPECT_THAT(html, HasSubstr("small"));
+  EXPECT_TRUE(fs::exists(path("report/images/001-frame_0004-diff.png")));
+  EXPECT_TRUE(fs::exists(path("report/frames/cube/frame_0004.png"))) << "kept without --out";
+
   // A second update restores it and says which one changed.
   CliRun again = golden({"update", manifest_.string()});
   ASSERT_EQ(again.exit_code, 0);

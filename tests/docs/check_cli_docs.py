@@ -15,13 +15,13 @@ import re
 import subprocess
 import sys
 
-COMMANDS = ["render", "strobe", "poses", "factor", "diff"]
+COMMANDS = ["render", "strobe", "poses", "factor", "diff", "golden check", "golden update"]
 OPTION = re.compile(r"(?<![\w-])(--[a-z][a-z0-9-]*|-[a-zA-Z])(?![\w-])")
 
 
 def help_options(dqanim, command):
     """The options --help lists, each as the set of its names ({"-o", "--output"})."""
-    text = subprocess.run([dqanim, command, "--help"], capture_output=True, text=True,
+    text = subprocess.run([dqanim, *command.split(), "--help"], capture_output=True, text=True,
                           check=True).stdout
     options, inside = [], False
     for line in text.splitlines():
@@ -40,7 +40,7 @@ def help_options(dqanim, command):
 def doc_sections(path):
     sections, current = {}, None
     for line in open(path, encoding="utf-8"):
-        heading = re.match(r"^## `dqanim (\w+)", line)
+        heading = re.match(r"^## `dqanim (\w+(?: [a-z]+)?)", line)
         if heading:
             current = heading.group(1)
             sections[current] = line  # the heading's synopsis names options too

@@ -18,6 +18,7 @@
 #include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
+#include "dqanim/image/diff_report.hpp"
 #include "dqanim/image/png.hpp"
 
 namespace dqanim::cli {
@@ -30,6 +31,7 @@ struct GoldenArguments {
   std::string manifest;
   std::string golden;  // empty: the manifest's
   std::string out;     // check: where actual frames and diff images of failing frames go
+  std::string report;  // check: the HTML report's folder
   bool json = false;
   bool verbose = false;
   int jobs = 0;
@@ -53,7 +55,11 @@ constexpr const char* kCheckDescription =
     "Output: one block per entry with a failing frame (the failures, and with --out the paths of\n"
     "the actual frame and its diff image), then a summary line; --verbose adds the passing\n"
     "entries; --json prints one JSON object instead (result, exit_code, manifest, golden,\n"
-    "entries [{name, scene, result, images [as dqanim diff --json], missing}], failures).\n"
+    "entries [{name, scene, result, images [as dqanim diff --json], missing}], failures,\n"
+    "report). --report DIR writes a page to look at, DIR/index.html: every frame in a table,\n"
+    "worst first, and each failing one's golden, actual and diff image side by side with a\n"
+    "slider between golden and actual (docs/diff.md, \"Report\"); the failing frames are kept\n"
+    "under DIR/frames/ unless --out says where.\n"
     "\n"
     "Exit status: 0 every frame within its bounds, 1 some frame different or its golden missing\n"
     "(`dqanim golden update MANIFEST` renders it), 2 unusable input (a bad manifest or scene, a\n"
@@ -155,6 +161,10 @@ bool passed(const FrameResult& r) { return !r.missing && r.comparison.passed(); 
 class CheckReport {
  public:
   explicit CheckReport(const GoldenArguments& args, const Suite& suite) : args_(args) {
+    page_.title = "dqanim golden check";
+    page_.description =
+        "manifest " + args.manifest + "\ngolden frames " + suite.manifest.golden_dir.string();
+    out_["report"] = nullptr;
     out_["manifest"] = args.manifest;
     out_["golden"] = suite.manifest.golden_dir.string();
     out_["entries"] = json::array();
@@ -171,6 +181,7 @@ class CheckReport {
     for (const FrameResult& r : results) {
       ++frames_;
       const std::string file = r.golden.filename().string();
+      addToPage(g, r, file);
       if (r.missing) {
         j["missing"].push_back(r.golden.string());
         lines.push_back(file + ": no golden frame " + r.golden.string() +
@@ -206,6 +217,15 @@ class CheckReport {
     for (const std::string& line : lines) std::cout << "  " << line << "\n";
   }
 
+  /// Writes the --report page. Errors: it cannot be written (nothing of it is left).
+  Result<void> writePage() {
+    const fs::path dir(args_.report);
+    if (auto ok = image::writeDiffReport(dir, page_, commandPolicy()); !ok) return ok;
+    out_["report"] = (dir / "index.html").string();
+    if (!args_.json) std::cout << "report: " << (dir / "index.html").string() << "\n";
+    return {};
+  }
+
   int finish(std::size_t entries, double seconds) {
     const bool ok = failed_entries_ == 0;
     const int code = ok ? kExitSuccess : kExitFailure;
@@ -231,7 +251,25 @@ class CheckReport {
   }
 
  private:
+  void addToPage(const GoldenEntry& g, const FrameResult& r, const std::string& file) {
+    if (args_.report.empty()) return;
+    if (r.missing) {
+      page_.missing.push_back({g.name, file});
+      return;
+    }
+    image::ReportEntry e;
+    e.group = g.name;
+    e.name = file;
+    e.expected_path = r.golden;
+    e.actual_path = r.actual_path.value_or(fs::path());
+    e.comparison = r.comparison;
+    e.diff_path = r.diff_path;
+    e.bounds = g.bounds_text.empty() ? "exact" : g.bounds_text;
+    page_.entries.push_back(std::move(e));
+  }
+
   const GoldenArguments& args_;
+  image::DiffReport page_;
   json out_;
   std::size_t frames_ = 0, failed_frames_ = 0, failed_entries_ = 0;
 };
@@ -252,8 +290,10 @@ Result<std::vector<FrameResult>> checkEntry(const GoldenArguments& args, const L
   return results;
 }
 
-int runCheck(const GoldenArguments& args) {
+int runCheck(GoldenArguments args) {
   const auto start = std::chrono::steady_clock::now();
+  if (!args.report.empty() && args.out.empty())
+    args.out = (fs::path(args.report) / "frames").string();
   auto suite = loadSuite(args);
   if (!suite) return kExitBadInput;
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
@@ -269,6 +309,12 @@ int runCheck(const GoldenArguments& args) {
       return kExitBadInput;
     }
     report.entry(entry, *results);
+  }
+  if (!args.report.empty()) {
+    if (auto ok = report.writePage(); !ok) {
+      std::cerr << "dqanim golden: " << ok.error().message << "\n";
+      return kExitBadInput;
+    }
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -370,6 +416,8 @@ void addGoldenCommand(CLI::App& app, int& exit_code) {
   addSharedOptions(*check, *check_args);
   check->add_option("--out", check_args->out,
                     "write the actual frame and diff image of each failing frame under DIR/NAME/");
+  check->add_option("--report", check_args->report,
+                    "write an HTML report to look at, DIR/index.html (docs/diff.md, \"Report\")");
   check->add_flag("--json", check_args->json, "print the outcome as one JSON object on stdout");
   check->add_flag("--verbose", check_args->verbose, "also print the entries within their bounds");
   check->callback([check_args, &exit_code] { exit_code = runCheck(*check_args); });
