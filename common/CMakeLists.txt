@@ -11,6 +11,8 @@ add_library(dqanim_common STATIC
   src/suggest.cpp
 )
 add_library(dqanim::common ALIAS dqanim_common)
+# Position-independent: the assimp module (renderer/src/assimp_module.hpp) links it.
+set_target_properties(dqanim_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(dqanim_common PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_features(dqanim_common PUBLIC cxx_std_20)

@@ -8,6 +8,8 @@ add_library(dqanim_policy STATIC
   src/policy.cpp
 )
 add_library(dqanim::policy ALIAS dqanim_policy)
+# Position-independent: the assimp module (renderer/src/assimp_module.hpp) links it.
+set_target_properties(dqanim_policy PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(dqanim_policy PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(dqanim_policy PUBLIC dqanim::common

@@ -30,7 +30,7 @@ target_include_directories(dqanim_glad PUBLIC $<BUILD_INTERFACE:${DQANIM_GLAD_DI
 set_target_properties(dqanim_glad PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME glad)
 
 add_library(dqanim_renderer STATIC
-  src/assimp_import.cpp
+  src/assimp_module_loader.cpp
   src/band_drawer.cpp
   src/frame_plan.cpp
   src/gl_backend.cpp
@@ -55,11 +55,32 @@ target_include_directories(dqanim_renderer
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dqanim_renderer
   PUBLIC glm::glm dqanim::image dqanim::policy dqanim::common Threads::Threads
-  PRIVATE dqanim_glad assimp::assimp ${CMAKE_DL_LIBS})
+  PRIVATE dqanim_glad ${CMAKE_DL_LIBS})
 target_include_directories(dqanim_renderer PRIVATE ${DQANIM_OSMESA_INCLUDE_DIR} ${DQANIM_EGL_INCLUDE_DIR})
 target_compile_features(dqanim_renderer PUBLIC cxx_std_20)
 # GLM: radians everywhere, depth range [-1, 1] (OpenGL), no experimental warnings.
 target_compile_definitions(dqanim_renderer PUBLIC GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 dqanim_set_warnings(dqanim_renderer)
+
+# assimp in a module of its own, loaded by the first mesh file a process imports
+# (src/assimp_module.hpp): a process that imports none never maps libassimp.
+add_library(dqanim_assimp_import MODULE src/assimp_import.cpp)
+set_target_properties(dqanim_assimp_import PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+                                                      VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(dqanim_assimp_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                                        ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(dqanim_assimp_import PRIVATE assimp::assimp glm::glm dqanim::common
+                                                   dqanim::policy)
+target_compile_features(dqanim_assimp_import PRIVATE cxx_std_20)
+target_compile_definitions(dqanim_assimp_import PRIVATE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
+dqanim_set_warnings(dqanim_assimp_import)
+install(TARGETS dqanim_assimp_import LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/dqanim)
+add_dependencies(dqanim_renderer dqanim_assimp_import)
+file(RELATIVE_PATH dqanim_module_from_bin ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_LIBDIR}/dqanim/dqanim_assimp_import.so)
+target_compile_definitions(dqanim_renderer PRIVATE
+  DQANIM_ASSIMP_MODULE_FROM_BIN="${dqanim_module_from_bin}"
+  DQANIM_ASSIMP_MODULE_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/dqanim/dqanim_assimp_import.so"
+  DQANIM_ASSIMP_MODULE_BUILT="$<TARGET_FILE:dqanim_assimp_import>")
 
 dqanim_install_module(renderer dqanim_renderer dqanim_glad)

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "assimp_module.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
 
@@ -128,7 +129,7 @@ void flatten(const aiScene& scene, Mesh& out, bool& any_colour) {
 
 }  // namespace
 
-Result<Mesh> importWithAssimp(const std::filesystem::path& path) {
+Result<Mesh> importWithAssimpHere(const std::filesystem::path& path) {
   try {
     Assimp::Importer importer;
     importer.SetIOHandler(new BoundedFileSystem());  // owned by the importer
@@ -157,3 +158,10 @@ Result<Mesh> importWithAssimp(const std::filesystem::path& path) {
 }
 
 }  // namespace dqanim::renderer
+
+// The module's entry point (assimp_module.hpp): the importer in this process, its result moved
+// into `out`.
+extern "C" __attribute__((visibility("default"))) void DQANIM_ASSIMP_MODULE_ENTRY(
+    const char* path, dqanim::Result<dqanim::renderer::Mesh>* out) {
+  *out = dqanim::renderer::importWithAssimpHere(path);
+}

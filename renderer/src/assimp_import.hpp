@@ -16,9 +16,14 @@
 
 namespace dqanim::renderer {
 
-/// Imports `path` with assimp and flattens it (the mesh's name left empty). Errors are the reason
+/// Imports `path` with assimp and flattens it (the mesh's name left empty), through the assimp
+/// module (assimp_module.hpp), loaded on the first call; "dqanim's mesh importer … could not be
+/// loaded: …" when it is not found. Errors are the reason
 /// alone: assimp's error text, "the file holds no complete scene", "there was not enough memory".
 /// No checks of the file nor of the values (mesh_file_check.hpp, validateMesh()).
 Result<Mesh> importWithAssimp(const std::filesystem::path& path);
+
+/// The same in this very process: the module's own implementation (assimp_import.cpp).
+Result<Mesh> importWithAssimpHere(const std::filesystem::path& path);
 
 }  // namespace dqanim::renderer
