@@ -110,3 +110,53 @@ chunk_json += b" " * (-len(chunk_json) % 4)
 glb = struct.pack("<I4s", len(chunk_json), b"JSON") + chunk_json
 glb += struct.pack("<I4s", len(blob), b"BIN\0") + blob
 write("pyramid.glb", struct.pack("<4sII", b"glTF", 2, 12 + len(glb)) + glb)
+
+
+# A drone's figure-eight flight as a TUM trajectory (timestamp tx ty tz qx qy qz qw), 10 Hz for
+# one 8 s loop from a Unix time, written like the TUM RGB-D ground truth: 4 decimals for the time,
+# 6 for the pose, and every quaternion with qw >= 0 (so its sign flips between rows where the
+# heading passes ±180°; the reader's shortest path undoes that). Path: x = 4 sin θ,
+# y = 2.2 sin 2θ, z = 1.8 + 0.4 cos θ, θ = 2π t / 8. Attitude: heading along the velocity (yaw ψ),
+# banked into the turn as in a coordinated turn (roll φ = −atan(|v| ψ̇ / g)), nose down by
+# 4° per m/s of speed; R = Rz(ψ) Ry(pitch) Rx(φ), body x forward, y left, z up.
+def quat_mul(a, b):
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (aw * bw - ax * bx - ay * by - az * bz,
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw)
+
+
+def axis_quat(axis, angle):
+    s = math.sin(angle / 2)
+    return (math.cos(angle / 2),) + tuple(s * c for c in axis)
+
+
+def figure_eight_rows(period=8.0, rate=10, g=9.81):
+    omega = 2 * math.pi / period
+    rows = []
+    for i in range(int(period * rate) + 1):
+        t = i / rate
+        th = omega * t
+        p = (4 * math.sin(th), 2.2 * math.sin(2 * th), 1.8 + 0.4 * math.cos(th))
+        v = (4 * omega * math.cos(th), 4.4 * omega * math.cos(2 * th), -0.4 * omega * math.sin(th))
+        a = (-4 * omega ** 2 * math.sin(th), -8.8 * omega ** 2 * math.sin(2 * th))
+        speed_xy2 = v[0] ** 2 + v[1] ** 2
+        yaw = math.atan2(v[1], v[0])
+        yaw_rate = (v[0] * a[1] - v[1] * a[0]) / speed_xy2
+        roll = -math.atan(math.sqrt(speed_xy2) * yaw_rate / g)
+        pitch = math.radians(4) * math.sqrt(speed_xy2)
+        q = quat_mul(axis_quat((0, 0, 1), yaw),
+                     quat_mul(axis_quat((0, 1, 0), pitch), axis_quat((1, 0, 0), roll)))
+        if q[0] < 0:
+            q = tuple(-c for c in q)
+        rows.append("%.4f %.6f %.6f %.6f %.6f %.6f %.6f %.6f\n"
+                    % ((1700000000 + t,) + p + (q[1], q[2], q[3], q[0])))
+    return rows
+
+
+os.makedirs(os.path.join(HERE, "trajectories"), exist_ok=True)
+write(os.path.join("trajectories", "figure_eight.tum"),
+      "# dqanim asset: a drone's banked figure-eight, 8 s at 10 Hz (assets/make_assets.py)\n"
+      "# timestamp tx ty tz qx qy qz qw\n" + "".join(figure_eight_rows()))

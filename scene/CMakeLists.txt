@@ -14,8 +14,10 @@ add_library(dqanim_scene STATIC
   src/parse_label.cpp
   src/parse_motion.cpp
   src/parse_pose.cpp
+  src/parse_trajectory.cpp
   src/parser_support.cpp
   src/scene_parser.cpp
+  src/trajectory_file.cpp
 )
 add_library(dqanim::scene ALIAS dqanim_scene)
 target_include_directories(dqanim_scene PUBLIC

@@ -36,7 +36,8 @@ BodySpec Parser::parseBody(const Node& node) {
     if (body.screw_axis &&
         (keys == nullptr || keys->options.interpolation != KeyframeInterpolation::kScLerp)) {
       fail(n->pointer,
-           "'screw_axis' applies only to a \"keyframes\" motion with \"sclerp\" interpolation");
+           "'screw_axis' applies only to a \"keyframes\" or \"trajectory\" motion with \"sclerp\" "
+           "interpolation");
     }
   }
   return body;
@@ -119,9 +120,16 @@ MeshSpec Parser::parseMesh(const Node& node) const {
 }
 
 FileMesh Parser::parseMeshFile(const Node& node) const {
+  FileMesh mesh;
+  mesh.path = inputFile(node, "mesh file", /*nonempty=*/true);
+  return mesh;
+}
+
+std::filesystem::path Parser::inputFile(const Node& node, const std::string& noun,
+                                        bool nonempty) const {
   const std::string given = nonEmptyString(node);
   if (given.find('\0') != std::string::npos) {
-    fail(node.pointer, "the mesh path contains a NUL character");
+    fail(node.pointer, "the " + noun.substr(0, noun.find(' ')) + " path contains a NUL character");
   }
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -134,26 +142,24 @@ FileMesh Parser::parseMeshFile(const Node& node) const {
   const fs::file_status status = fs::status(path, ec);
   // status() fails without saying "not found" for a loop or an unreadable parent directory.
   if (ec == std::errc::too_many_symbolic_link_levels) {
-    fail(node.pointer, "mesh file " + shown + " is a symbolic link loop (it cannot be resolved)");
+    fail(node.pointer, noun + " " + shown + " is a symbolic link loop (it cannot be resolved)");
   }
   if (ec && status.type() == fs::file_type::none) {
-    fail(node.pointer, "mesh file " + shown + " cannot be resolved: " + ec.message());
+    fail(node.pointer, noun + " " + shown + " cannot be resolved: " + ec.message());
   }
-  if (!fs::exists(status)) fail(node.pointer, "mesh file " + shown + " does not exist");
-  if (fs::is_directory(status)) fail(node.pointer, "mesh file " + shown + " is a directory");
+  if (!fs::exists(status)) fail(node.pointer, noun + " " + shown + " does not exist");
+  if (fs::is_directory(status)) fail(node.pointer, noun + " " + shown + " is a directory");
   if (!fs::is_regular_file(status)) {
-    fail(node.pointer, "mesh file " + shown + " is not a regular file");
+    fail(node.pointer, noun + " " + shown + " is not a regular file");
   }
   const std::uintmax_t size = fs::file_size(path, ec);
-  if (ec) fail(node.pointer, "mesh file " + shown + " cannot be read: " + ec.message());
-  if (size == 0) fail(node.pointer, "mesh file " + shown + " is empty");
+  if (ec) fail(node.pointer, noun + " " + shown + " cannot be read: " + ec.message());
+  if (size == 0 && nonempty) fail(node.pointer, noun + " " + shown + " is empty");
   std::ifstream probe(path, std::ios::binary);
-  if (!probe || probe.peek() == std::ifstream::traits_type::eof()) {
-    fail(node.pointer, "mesh file " + shown + " cannot be read");
+  if (!probe || (nonempty && probe.peek() == std::ifstream::traits_type::eof())) {
+    fail(node.pointer, noun + " " + shown + " cannot be read");
   }
-  FileMesh mesh;
-  mesh.path = path;
-  return mesh;
+  return path;
 }
 
 }  // namespace dqanim::scene::parsing

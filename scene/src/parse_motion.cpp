@@ -5,7 +5,8 @@ namespace dqanim::scene::parsing {
 // ---------------------------------------------------------------------------------------------
 // Motions, poses and rotations.
 
-const std::vector<std::string> kMotionTypes = {"helix", "static", "keyframes", "motion_polynomial"};
+const std::vector<std::string> kMotionTypes = {"helix", "static", "keyframes", "motion_polynomial",
+                                               "trajectory"};
 
 MotionSpec Parser::parseMotion(const Node& node) {
   requireObject(node, "a motion object with a \"type\"");
@@ -29,31 +30,40 @@ MotionSpec Parser::parseMotion(const Node& node) {
       const Fields fields(*this, node, SceneObject::kMotionKeyframes);
       return parseKeyframes(fields);
     }
-    default: {
+    case 3: {
       const Fields fields(*this, node, SceneObject::kMotionPolynomial);
       return parseMotionPolynomial(fields);
+    }
+    default: {
+      const Fields fields(*this, node, SceneObject::kMotionTrajectory);
+      return parseTrajectory(fields);
     }
   }
 }
 
-KeyframesSpec Parser::parseKeyframes(const Fields& fields) {
-  KeyframesSpec spec;
+KeyframeTrackOptions Parser::parseKeyframeOptions(const Fields& fields) const {
+  KeyframeTrackOptions options;
   if (const auto n = fields.get("interpolation")) {
     // The choices in the order of KeyframeInterpolation's enumerators.
-    spec.options.interpolation =
+    options.interpolation =
         static_cast<KeyframeInterpolation>(choice(*n, {"sclerp", "slerp", "nlerp"}));
   }
   if (const auto n = fields.get("translation")) {
-    if (spec.options.interpolation == KeyframeInterpolation::kScLerp) {
+    if (options.interpolation == KeyframeInterpolation::kScLerp) {
       fail(n->pointer,
            "'translation' applies only to \"slerp\" and \"nlerp\" interpolation (ScLerp moves "
            "along the screw)");
     }
     // The choices in the order of TranslationInterpolation's enumerators.
-    spec.options.translation =
-        static_cast<TranslationInterpolation>(choice(*n, {"linear", "lagrange"}));
+    options.translation = static_cast<TranslationInterpolation>(choice(*n, {"linear", "lagrange"}));
   }
-  if (const auto n = fields.get("shortest_path")) spec.options.shortest_path = boolean(*n);
+  if (const auto n = fields.get("shortest_path")) options.shortest_path = boolean(*n);
+  return options;
+}
+
+KeyframesSpec Parser::parseKeyframes(const Fields& fields) {
+  KeyframesSpec spec;
+  spec.options = parseKeyframeOptions(fields);
   const Node keys = fields.require("keys");
   if (!keys->is_array()) failGot(keys, "an array of keys");
   if (keys->empty()) failGot(keys, "at least one key");

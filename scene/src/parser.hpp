@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -257,7 +258,15 @@ class Parser {
   MeshSpec parseMesh(const Node& node) const;
   FileMesh parseMeshFile(const Node& node) const;
   MotionSpec parseMotion(const Node& node);
+  /// "interpolation", "translation" and "shortest_path" of a keyframes or trajectory motion.
+  KeyframeTrackOptions parseKeyframeOptions(const Fields& fields) const;
   KeyframesSpec parseKeyframes(const Fields& fields);
+  /// A "trajectory" motion: the file's rows as the keys of a keyframe track (parse_trajectory.cpp).
+  KeyframesSpec parseTrajectory(const Fields& fields);
+  /// The absolute path of the input file named by the string at `node`, resolved against the
+  /// scene file's directory; it must be an existing, non-empty (when `nonempty`), readable regular
+  /// file. `noun` names it in messages ("mesh file").
+  std::filesystem::path inputFile(const Node& node, const std::string& noun, bool nonempty) const;
   MotionPolynomialSpec parseMotionPolynomial(const Fields& fields) const;
   /// A pose in any of its forms (parsePoseForm()), its translation within ±kMaxPoseCoordinate.
   DualQuaterniond parsePose(const Fields& fields);

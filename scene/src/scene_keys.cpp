@@ -174,6 +174,16 @@ constexpr std::string_view kMotionPolynomialKeys[] = {
     "order",
     "linkage",
 };
+constexpr std::string_view kTrajectoryKeys[] = {
+    "type",
+    "file",
+    "format",
+    "time_origin",
+    "time_scale",
+    "interpolation",
+    "translation",
+    "shortest_path",
+};
 // clang-format on
 
 std::vector<std::string> keys(std::initializer_list<Keys> lists) {
@@ -207,6 +217,7 @@ std::vector<SceneKeySet> makeKeySets() {
       {O::kMotionKeyframes, "motion_keyframes", keys({kKeyframesKeys})},
       {O::kKey, "key", keys({kKeyKeys, kPoseKeys})},
       {O::kMotionPolynomial, "motion_polynomial", keys({kMotionPolynomialKeys})},
+      {O::kMotionTrajectory, "motion_trajectory", keys({kTrajectoryKeys})},
   };
 }
 

@@ -64,3 +64,13 @@ target_link_libraries(scene_view_benchmark PRIVATE dqanim::preview benchmark::be
 target_compile_features(scene_view_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(scene_view_benchmark)
 # --- end scene_view_benchmark
+
+# --- trajectory_benchmark: a 10^6-row TUM and CSV trajectory file loaded by the scene's reader,
+# against reading the bytes only and a std::strtod loop in the same binary; the whole scene load
+# with its keyframe track, and the memory a row costs.
+find_package(benchmark REQUIRED)
+add_executable(trajectory_benchmark trajectory_benchmark.cpp)
+target_link_libraries(trajectory_benchmark PRIVATE dqanim::scene benchmark::benchmark)
+target_compile_features(trajectory_benchmark PRIVATE cxx_std_20)
+dqanim_set_warnings(trajectory_benchmark)
+# --- end trajectory_benchmark

@@ -6,7 +6,8 @@ usage: check_doc_examples.py DQANIM SOURCE_DIR
 Reads the fenced ```json and ```jsonc blocks of README.md and docs/*.md. A block with "bodies" is
 a whole scene and must pass `dqanim poses FILE --frames 0` (parsing and building the motion); a
 block that is an object with "type" is a motion, one with "primitive" a mesh: each is put into a
-one-body scene and run the same way. Other JSON blocks (factor input, output samples) are not
+one-body scene and run the same way (a motion's relative "file", a trajectory's, is taken relative
+to scenes/, as the example scenes write it: "../assets/…"). Other JSON blocks (factor input, output samples) are not
 scenes and are skipped. Prints "FILE:LINE: exit N: MESSAGE" for each example that fails and exits
 1 when there is any; prints how many examples ran.
 """
@@ -61,7 +62,7 @@ def strip_comments(text):
     return "".join(out)
 
 
-def as_scene(text):
+def as_scene(text, source):
     """The example as a scene text to run, or None when it is no scene, motion or mesh."""
     try:
         value = json.loads(strip_comments(text))
@@ -72,6 +73,8 @@ def as_scene(text):
     if "bodies" in value:
         return text  # as written, comments and all
     if "type" in value:
+        if isinstance(value.get("file"), str) and not os.path.isabs(value["file"]):
+            value["file"] = os.path.normpath(os.path.join(source, "scenes", value["file"]))
         return json.dumps({"bodies": [{"name": "b", "mesh": {"primitive": "cube"},
                                        "motion": value}]})
     if "primitive" in value:
@@ -89,7 +92,7 @@ def main():
             for line, language, text in fenced_blocks(os.path.join(source, name)):
                 if language not in ("json", "jsonc"):
                     continue
-                scene = as_scene(text)
+                scene = as_scene(text, source)
                 if scene is None:
                     continue
                 ran += 1

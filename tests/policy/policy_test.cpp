@@ -68,6 +68,8 @@ TEST(Policy, TheDefaultsAreTheDocumentedNumbers) {
   EXPECT_EQ(defaultLimit(Limit::kDiffBytes), 2'147'483'648u);
   EXPECT_EQ(defaultLimit(Limit::kPolynomialDegree), 64u);
   EXPECT_EQ(defaultLimit(Limit::kFactorsComputed), 350'000u);
+  EXPECT_EQ(defaultLimit(Limit::kTrajectoryFileBytes), 1'073'741'824u);
+  EXPECT_EQ(defaultLimit(Limit::kTrajectoryRows), 5'000'000u);
 }
 
 TEST(Policy, TheMessageNamesValueLimitAndHowToRaiseIt) {

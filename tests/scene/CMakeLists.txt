@@ -8,7 +8,9 @@ dqanim_add_test(scene_test
     scene_keys_test.cpp
     scene_label_test.cpp
     scene_parser_test.cpp
+    scene_trajectory_test.cpp
     suggest_test.cpp
+    trajectory_file_test.cpp
   LIBS dqanim::scene
   LABELS scene)
 # The corpus (tests/bad_inputs/scene) and data files are read from the source tree.

@@ -35,20 +35,22 @@ namespace dqanim::policy {
 
 /// The limits, one per resource.
 enum class Limit : std::size_t {
-  kImagePixels,       ///< width × height × samples of one frame (render, strobe)
-  kDrawsPerFrame,     ///< mesh draws in one frame: bodies and their ghosts, or a strobe's poses
-  kTrailPoints,       ///< trail points in one frame (bodies with a trail × points per trail)
-  kPoses,             ///< frames × bodies printed by `poses`
-  kMeshFileBytes,     ///< bytes of one mesh file (and of every file it references)
-  kMeshElements,      ///< elements one PLY element or one OFF count may declare
-  kPngPixels,         ///< pixels of one decoded PNG
-  kDiffBytes,         ///< bytes one image comparison holds (both images decoded, widened, diff)
-  kPolynomialDegree,  ///< degree of a motion polynomial (factor input, a scene's polynomial)
-  kFactorsComputed,   ///< factors computed by one `factor` run (orderings × degree)
+  kImagePixels,          ///< width × height × samples of one frame (render, strobe)
+  kDrawsPerFrame,        ///< mesh draws in one frame: bodies and their ghosts, or a strobe's poses
+  kTrailPoints,          ///< trail points in one frame (bodies with a trail × points per trail)
+  kPoses,                ///< frames × bodies printed by `poses`
+  kMeshFileBytes,        ///< bytes of one mesh file (and of every file it references)
+  kMeshElements,         ///< elements one PLY element or one OFF count may declare
+  kPngPixels,            ///< pixels of one decoded PNG
+  kDiffBytes,            ///< bytes one image comparison holds (both images decoded, widened, diff)
+  kPolynomialDegree,     ///< degree of a motion polynomial (factor input, a scene's polynomial)
+  kFactorsComputed,      ///< factors computed by one `factor` run (orderings × degree)
+  kTrajectoryFileBytes,  ///< bytes of one trajectory file (a scene's "trajectory" motion)
+  kTrajectoryRows,       ///< poses one trajectory file may hold
 };
 
 /// How many limits there are.
-inline constexpr std::size_t kLimitCount = 10;
+inline constexpr std::size_t kLimitCount = 12;
 
 /// A limit's name (in policy files and after DQANIM_LIMIT_ in upper case), its built-in default,
 /// what it counts, and why the default is that number.
@@ -99,6 +101,12 @@ inline constexpr std::array<LimitInfo, kLimitCount> kLimits{{
     {Limit::kFactorsComputed, "factors_computed", 350'000, "factors computed",
      "one factor is ~1.5 KB while a run's factorizations are kept: 350,000 is ~0.5 GB; `factor "
      "--limit 10000000` on 12 factors took 16 GB"},
+    {Limit::kTrajectoryFileBytes, "trajectory_file_bytes", std::uint64_t{1} << 30, "bytes",
+     "the file is held in memory while it is parsed: 1 GiB is ~10^7 TUM rows written with 17 "
+     "significant digits, more than trajectory_rows allows"},
+    {Limit::kTrajectoryRows, "trajectory_rows", 5'000'000, "rows",
+     "each row becomes a key of a keyframe track, ~450 bytes with its segment (measured): 5 "
+     "million rows (14 hours at 100 Hz) are ~2.3 GB"},
 }};
 
 /// The information of `limit`.

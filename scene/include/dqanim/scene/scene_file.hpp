@@ -119,7 +119,8 @@ struct StaticSpec {
 };
 
 /// "keyframes": a track through poses at strictly increasing times; outside the keys the pose
-/// clamps to the first or last key. The interpolation, translation curve and shortest_path are
+/// clamps to the first or last key. A "trajectory" motion is read into one too: its file's rows
+/// (trajectory_file.hpp) at their scene times are the keys. The interpolation, translation curve and shortest_path are
 /// the kinematics' own KeyframeTrackOptions (keyframe_track.hpp), so the file's choices reach
 /// the KeyframeTrack without a translation table.
 struct KeyframesSpec {

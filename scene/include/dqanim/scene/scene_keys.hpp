@@ -41,6 +41,7 @@ enum class SceneObject {
   kMotionKeyframes,
   kKey,               ///< an element of a keyframes motion's "keys"
   kMotionPolynomial,  ///< a motion {"type": "motion_polynomial"}
+  kMotionTrajectory,  ///< a motion {"type": "trajectory"}
 };
 
 /// One kind of object and the keys it may have.

@@ -52,9 +52,14 @@ struct LoadedScene {
 ///
 /// The resource policy (dqanim/policy/policy.hpp) bounds what the scene asks for: "output"'s
 /// width × height × samples (`image_pixels`), the mesh draws of one frame, Σ over the bodies of
-/// 1 + ghosts (`draws_per_frame`), and a motion polynomial's degree (`polynomial_degree`); beyond a
-/// limit the error names the pointer ("/output", "/bodies", "/bodies/0/motion/coefficients"), the
-/// value, the limit and how to raise it.
+/// 1 + ghosts (`draws_per_frame`), a motion polynomial's degree (`polynomial_degree`) and a
+/// trajectory file's size and rows (`trajectory_file_bytes`, `trajectory_rows`); beyond a limit
+/// the error names the pointer ("/output", "/bodies", "/bodies/0/motion/coefficients"), the value,
+/// the limit and how to raise it.
+///
+/// A "trajectory" motion's file (trajectory_file.hpp) is resolved against `base_dir` like a mesh
+/// and read while parsing; its rows become a KeyframesSpec. Its problems read
+/// "scenes/a.json: /bodies/0/motion/file: run.txt:17: time 3.2 is not after …".
 Result<LoadedScene> parseScene(std::string_view text, std::string_view display_name,
                                const std::filesystem::path& base_dir,
                                const policy::Policy& policy = {});
