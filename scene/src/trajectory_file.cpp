@@ -243,6 +243,15 @@ std::string lowerCase(std::string_view s) {
   return out;
 }
 
+// A header field as a column name: without surrounding blanks and double quotes, in lower case.
+std::string columnName(std::string_view field) {
+  std::string_view name = trim(field);
+  if (name.size() >= 2 && name.front() == '"' && name.back() == '"') {
+    name = trim(name.substr(1, name.size() - 2));
+  }
+  return lowerCase(name);
+}
+
 // Splits a CSV line at its commas (no quoting: the fields are numbers and plain names).
 void splitCsv(std::string_view line, std::vector<std::string_view>& fields) {
   fields.clear();
@@ -282,7 +291,7 @@ std::string listQuoted(const std::vector<std::string>& names) {
 CsvLayout csvLayout(RowReader& reader, std::size_t n, const std::vector<std::string_view>& header) {
   std::vector<std::string> names;
   for (const std::string_view field : header) {
-    std::string name = lowerCase(trim(field));
+    std::string name = columnName(field);
     if (name.empty()) reader.fail(n, "the header has an empty column name");
     if (std::find(names.begin(), names.end(), name) != names.end()) {
       reader.fail(n, "the header names the column '" + name + "' twice");
@@ -389,7 +398,7 @@ Trajectory parseCsv(std::string_view text, std::string_view name, const policy::
     splitCsv(line, fields);
     if (!layout) {
       layout = csvLayout(reader, scanner.number(), fields);
-      for (const std::string_view f : fields) names.push_back(lowerCase(trim(f)));
+      for (const std::string_view f : fields) names.push_back(columnName(f));
       continue;
     }
     csvRow(reader, scanner.number(), *layout, fields, names);
@@ -420,6 +429,8 @@ std::vector<std::string> trajectoryMatrixColumns() {
 
 Result<Trajectory> parseTrajectory(std::string_view text, TrajectoryFormat format,
                                    std::string_view display_name, const policy::Policy& policy) {
+  // A UTF-8 byte order mark, as spreadsheet programs write in front of a CSV file, is not text.
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
   try {
     return format == TrajectoryFormat::kTum ? parseTum(text, display_name, policy)
                                             : parseCsv(text, display_name, policy);

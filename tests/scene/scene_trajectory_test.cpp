@@ -154,6 +154,33 @@ TEST_F(SceneTrajectory, ErrorsNameTheSceneLocationAndTheFileLine) {
             "time_scale)");
 }
 
+TEST_F(SceneTrajectory, TheScenesPolicyBoundsTheRows) {
+  write("run.tum", kTum);
+  policy::Policy policy;
+  policy.set(policy::Limit::kTrajectoryRows, 2);
+  const Result<LoadedScene> loaded =
+      parseScene(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"},)"
+                 R"( "motion": {"type": "trajectory", "file": "run.tum"}}]})",
+                 "s.json", dir_, policy);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.error().message,
+            "s.json: /bodies/0/motion/file: run.tum: the file is 3 rows, above the limit of 2 "
+            "(trajectory_rows); raise it with DQANIM_POLICY or DQANIM_LIMIT_TRAJECTORY_ROWS "
+            "(docs/robustness.md, \"Resource policy\")");
+}
+
+TEST_F(SceneTrajectory, ATrajectoryMayMoveTheCamera) {
+  write("camera.tum", kTum);
+  const Result<LoadedScene> loaded =
+      parseScene(R"({"camera": {"position": [0, 0, 0], "target": [0, 0, 1], "up": [0, -1, 0],)"
+                 R"( "motion": {"type": "trajectory", "file": "camera.tum"}},)"
+                 R"( "bodies": [{"name": "b", "mesh": {"primitive": "cube"}}]})",
+                 "s.json", dir_);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  ASSERT_TRUE(loaded->scene.camera.motion.has_value());
+  EXPECT_EQ(std::get<KeyframesSpec>(*loaded->scene.camera.motion).keys.size(), 3u);
+}
+
 TEST_F(SceneTrajectory, CsvWarningsAreTheScenesWarnings) {
   write("run.csv", "t,x,y,z,qw,qx,qy,qz,vx\n0,1,2,3,1,0,0,0,9\n");
   const Result<LoadedScene> loaded = parse(R"({"type": "trajectory", "file": "run.csv"})");

@@ -148,6 +148,14 @@ TEST(TrajectoryFile, CsvColumnsAreNamedInAnyOrderAndCase) {
   EXPECT_EQ(t.warnings[0], "run.txt: column 'frame' is not used");
 }
 
+TEST(TrajectoryFile, SpreadsheetCsvWithAByteOrderMarkAndQuotedNamesReads) {
+  const Trajectory t = parsed(
+      "\xEF\xBB\xBF\"t\",\"x\",\"y\",\"z\",\"qw\",\"qx\",\"qy\",\"qz\"\r\n0,1,2,3,1,0,0,0\r\n",
+      TrajectoryFormat::kCsv);
+  ASSERT_EQ(t.samples.size(), 1u);
+  EXPECT_EQ(t.samples[0].pose.translation(), Vec3(1, 2, 3));
+}
+
 TEST(TrajectoryFile, CsvMatrixRowsAreRowMajorGraphicsMatrices) {
   const DualQuaterniond pose = DualQuaterniond::fromRotationTranslation(
       Quaterniond::fromAxisAngle(Vec3(1, 2, 3).normalized(), 2.5), Vec3(-4, 5, 0.25));

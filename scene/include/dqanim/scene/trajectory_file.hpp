@@ -14,7 +14,9 @@
 ///   `x, y, z, qw, qx, qy, qz` (scalar named, so the order is free) or a 4×4 row-major graphics
 ///   matrix [R t; 0 0 0 1] `m00 m01 m02 m03 m10 … m23` with the last row `m30 … m33` optional
 ///   (checked when given). Other columns are ignored, with a warning naming them. '#' comment
-///   lines and blank lines are skipped as in TUM.
+///   lines and blank lines are skipped as in TUM. No quoting: double quotes around a header name
+///   are removed, and a UTF-8 byte order mark before the header is skipped (spreadsheets write
+///   both).
 ///
 /// Each row's pose v ↦ R v + t becomes the unit dual quaternion R + (ε/2) T R. Rows keep the
 /// quaternion sign of the file: the track's shortest_path flips the sign of a key whose primal
