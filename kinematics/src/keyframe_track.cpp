@@ -12,16 +12,18 @@ namespace dqanim {
 std::string validateKeyframes(std::span<const Keyframe> keys) {
   if (keys.empty()) return "a keyframe track needs at least one key";
   for (std::size_t i = 0; i < keys.size(); ++i) {
-    const std::string key = "key " + std::to_string(i);
-    if (!std::isfinite(keys[i].time)) return key + ": the time is not a finite number";
+    // Built only for a message: a track of a million keys (a trajectory file) checks them all.
+    const auto key = [i] { return "key " + std::to_string(i); };
+    if (!std::isfinite(keys[i].time)) return key() + ": the time is not a finite number";
     if (i > 0 && !(keys[i].time > keys[i - 1].time)) {
-      return key + ": time " + formatShortest(keys[i].time) + " is not later than key " +
+      return key() + ": time " + formatShortest(keys[i].time) + " is not later than key " +
              std::to_string(i - 1) + "'s time " + formatShortest(keys[i - 1].time) +
              "; key times must increase strictly";
     }
     if (!keys[i].pose.isUnitRelative(kKeyframeUnitTolerance)) {
       const DualNumberd n = keys[i].pose.squaredNorm();
-      return key + ": the pose is not a unit dual quaternion (|Q1|^2 = " + formatShortest(n.real) +
+      return key() +
+             ": the pose is not a unit dual quaternion (|Q1|^2 = " + formatShortest(n.real) +
              ", Study residual " + formatShortest(n.dual) + ")";
     }
   }
@@ -54,6 +56,8 @@ KeyframeTrack::KeyframeTrack(std::vector<Keyframe> keys, KeyframeTrackOptions op
     poses_.push_back(pose);
     translations_.push_back(key.pose.translation());  // T = 2 Q2 Q1*, the same for ±Q
   }
+  inverse_durations_.reserve(n - 1);
+  segments_.reserve(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     inverse_durations_.push_back(1.0 / (times_[i + 1] - times_[i]));
     segments_.emplace_back(poses_[i], poses_[i + 1], /*shortest_path=*/false);

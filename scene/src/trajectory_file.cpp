@@ -145,7 +145,8 @@ class RowReader {
   // The unit quaternion (w, x, y, z) of a row, refused beyond kTrajectoryUnitTolerance.
   Quaterniond rotation(std::size_t line, double w, double x, double y, double z) const {
     const Eigen::Vector4d c(w, x, y, z);
-    const double norm = c.stableNorm();
+    // A plain norm: a component beyond 1e154 overflows it to infinity, which is refused below.
+    const double norm = c.norm();
     if (norm == 0) fail(line, "the quaternion is zero, not a rotation");
     // |‖q‖ − 1| ≤ kTrajectoryUnitTolerance: rounding of the file's digits, normalized silently.
     if (!(std::abs(norm - 1) <= kTrajectoryUnitTolerance)) {
@@ -198,6 +199,19 @@ class RowReader {
   std::vector<std::string> warnings_;
 };
 
+// The number of blank-separated fields of a line (for the message of a wrong count).
+std::size_t fieldCount(std::string_view line) {
+  std::size_t count = 0;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && isBlank(line[i])) ++i;
+    if (i == line.size()) break;
+    ++count;
+    while (i < line.size() && !isBlank(line[i])) ++i;
+  }
+  return count;
+}
+
 // TUM: `timestamp tx ty tz qx qy qz qw`.
 Trajectory parseTum(std::string_view text, std::string_view name, const policy::Policy& policy) {
   static constexpr std::array<std::string_view, 8> kWhat = {"timestamp", "tx", "ty", "tz",
@@ -205,26 +219,34 @@ Trajectory parseTum(std::string_view text, std::string_view name, const policy::
   RowReader reader(name, policy, text, TrajectoryFormat::kTum);
   LineScanner scanner(text);
   std::string_view line;
+  const auto wrongCount = [&](std::size_t n) {
+    reader.fail(n, "expected 8 numbers (timestamp tx ty tz qx qy qz qw), found " +
+                       std::to_string(fieldCount(line)));
+  };
   while (scanner.next(line)) {
     if (!isDataLine(line)) continue;
     const std::size_t n = scanner.number();
     std::array<double, 8> v{};
-    std::array<std::string_view, 9> fields;
-    std::size_t count = 0;
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && isBlank(line[i])) ++i;
-      if (i == line.size()) break;
-      const std::size_t start = i;
-      while (i < line.size() && !isBlank(line[i])) ++i;
-      if (count < fields.size()) fields[count] = line.substr(start, i - start);
-      ++count;
+    // The fast path reads each number where it starts; anything else (a '+', a stray character)
+    // goes to RowReader::number() on the whole field, which accepts or explains it.
+    const char* p = line.data();
+    const char* const end = line.data() + line.size();
+    for (std::size_t k = 0; k < 8; ++k) {
+      while (p != end && isBlank(*p)) ++p;
+      if (p == end) wrongCount(n);
+      const auto [stop, ec] = std::from_chars(p, end, v[k]);
+      if (ec == std::errc() && (stop == end || isBlank(*stop)) && std::isfinite(v[k])) {
+        p = stop;
+        continue;
+      }
+      const char* field_end = p;
+      while (field_end != end && !isBlank(*field_end)) ++field_end;
+      v[k] =
+          reader.number(n, std::string_view(p, static_cast<std::size_t>(field_end - p)), kWhat[k]);
+      p = field_end;
     }
-    if (count != 8) {
-      reader.fail(
-          n, "expected 8 numbers (timestamp tx ty tz qx qy qz qw), found " + std::to_string(count));
-    }
-    for (std::size_t k = 0; k < 8; ++k) v[k] = reader.number(n, fields[k], kWhat[k]);
+    while (p != end && isBlank(*p)) ++p;
+    if (p != end) wrongCount(n);
     // TUM writes the quaternion scalar last (qx qy qz qw); ours is scalar first.
     reader.add(n, v[0], reader.rotation(n, v[7], v[4], v[5], v[6]),
                Eigen::Vector3d(v[1], v[2], v[3]));

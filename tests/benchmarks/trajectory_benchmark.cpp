@@ -145,6 +145,29 @@ void BM_ReadTrajectoryCsv(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadTrajectoryCsv)->Unit(benchmark::kMillisecond);
 
+// The parse alone, the file's text already in memory.
+void BM_ParseTum(benchmark::State& state) {
+  const auto text = dqanim::readFileBounded(files().tum, kMaxBytes, "a trajectory file");
+  for (auto _ : state) {
+    auto trajectory =
+        dqanim::scene::parseTrajectory(*text, dqanim::scene::TrajectoryFormat::kTum, "run");
+    if (!trajectory) state.SkipWithError(trajectory.error().message.c_str());
+    benchmark::DoNotOptimize(trajectory);
+  }
+}
+BENCHMARK(BM_ParseTum)->Unit(benchmark::kMillisecond);
+
+// The keyframe track alone (its ScLerp segments), from the rows already read.
+void BM_BuildTrack(benchmark::State& state) {
+  const auto trajectory =
+      dqanim::scene::readTrajectoryFile(files().tum, dqanim::scene::TrajectoryFormat::kTum, "run");
+  for (auto _ : state) {
+    dqanim::KeyframeTrack track(trajectory->samples);
+    benchmark::DoNotOptimize(track);
+  }
+}
+BENCHMARK(BM_BuildTrack)->Unit(benchmark::kMillisecond);
+
 // What `dqanim render` does before its first frame: the scene, its file, the keyframe track.
 void BM_SceneWithTrajectory(benchmark::State& state) {
   for (auto _ : state) {
@@ -168,20 +191,25 @@ class RatioReporter : public benchmark::ConsoleReporter {
     for (const Run& run : runs) {
       if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
       const std::string name = run.run_name.function_name;
-      // Real time: reading a file is not all CPU time.
-      const double ms = run.GetAdjustedRealTime();
-      auto [it, inserted] = fastest_.try_emplace(name, ms);
-      if (!inserted) it->second = std::min(it->second, ms);
+      // Wall time (reading a file is not all CPU time), and CPU time, which a machine shared
+      // with other work inflates less.
+      for (auto [map, ms] : {std::pair{&wall_, run.GetAdjustedRealTime()},
+                             std::pair{&cpu_, run.GetAdjustedCPUTime()}}) {
+        auto [it, inserted] = map->try_emplace(name, ms);
+        if (!inserted) it->second = std::min(it->second, ms);
+      }
     }
   }
 
-  double fastest(const std::string& name) const {
-    const auto it = fastest_.find(name);
-    return it == fastest_.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+  double fastest(const std::string& name, bool cpu = false) const {
+    const std::map<std::string, double>& map = cpu ? cpu_ : wall_;
+    const auto it = map.find(name);
+    return it == map.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
   }
 
  private:
-  std::map<std::string, double> fastest_;
+  std::map<std::string, double> wall_;
+  std::map<std::string, double> cpu_;
 };
 
 // Resident memory of this process, bytes (/proc/self/statm).
@@ -203,20 +231,25 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 
-  const double bytes = reporter.fastest("BM_ReadBytes");
-  const double strtod = reporter.fastest("BM_StrtodParse");
-  const double tum = reporter.fastest("BM_ReadTrajectoryTum");
-  const double csv = reporter.fastest("BM_ReadTrajectoryCsv");
-  const double scene = reporter.fastest("BM_SceneWithTrajectory");
-  std::printf("\n%d rows, TUM file %.1f MB. Fastest repetition, wall time:\n", kRows,
+  std::printf("\n%d rows, TUM file %.1f MB.\n", kRows,
               static_cast<double>(files().tum_bytes) / 1e6);
-  std::printf(
-      "  read bytes %.1f ms, strtod parse %.1f ms, TUM reader %.1f ms, CSV reader %.1f ms,"
-      " scene + track %.1f ms\n",
-      bytes, strtod, tum, csv, scene);
-  std::printf("  TUM reader / read bytes   = %.2f\n", tum / bytes);
-  std::printf("  TUM reader / strtod parse = %.2f\n", tum / strtod);
-  std::printf("  scene + track             = %.3f s   (goal: well under 1 s)\n", scene / 1e3);
+  for (const bool cpu : {false, true}) {
+    const auto ms = [&](const char* name) { return reporter.fastest(name, cpu); };
+    std::printf("Fastest repetition, %s time:\n", cpu ? "CPU" : "wall");
+    std::printf(
+        "  read bytes %.1f ms, strtod parse %.1f ms, TUM reader %.1f ms, CSV reader %.1f "
+        "ms, scene + track %.1f ms\n",
+        ms("BM_ReadBytes"), ms("BM_StrtodParse"), ms("BM_ReadTrajectoryTum"),
+        ms("BM_ReadTrajectoryCsv"), ms("BM_SceneWithTrajectory"));
+    std::printf("  of which: TUM parse in memory %.1f ms; keyframe track alone %.1f ms\n",
+                ms("BM_ParseTum"), ms("BM_BuildTrack"));
+    std::printf("  TUM reader / read bytes   = %.2f\n",
+                ms("BM_ReadTrajectoryTum") / ms("BM_ReadBytes"));
+    std::printf("  TUM reader / strtod parse = %.2f\n",
+                ms("BM_ReadTrajectoryTum") / ms("BM_StrtodParse"));
+    std::printf("  scene + track             = %.3f s   (goal: well under 1 s)\n",
+                ms("BM_SceneWithTrajectory") / 1e3);
+  }
 
   // The memory of a loaded scene's motion: resident bytes per row while the track exists.
   const double before = residentBytes();
