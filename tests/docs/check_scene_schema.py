@@ -123,7 +123,7 @@ def example_scenes(source):
     for name in docs:
         for line, language, text in fenced_blocks(os.path.join(source, name)):
             if language in ("json", "jsonc"):
-                text = as_scene(text)
+                text = as_scene(text, source)
                 if text is not None:
                     yield f"{name}:{line}", json.loads(strip_comments(text))
 

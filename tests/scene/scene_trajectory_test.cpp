@@ -124,8 +124,8 @@ TEST_F(SceneTrajectory, TheFormatComesFromTheExtensionUnlessGiven) {
             "s.json: /bodies/0/motion: cannot tell the format of \"run.dat\" from its extension: "
             "give \"format\": \"tum\" or \"csv\"");
   EXPECT_EQ(errorOf(R"({"type": "trajectory", "file": "run.csv", "format": "tum"})"),
-            "s.json: /bodies/0/motion/file: run.csv:1: expected 8 numbers (timestamp tx ty tz qx "
-            "qy qz qw), found 1");
+            "s.json: /bodies/0/motion/file: run.csv:1: timestamp 't,x,y,z,qw,qx,qy,qz' is not a "
+            "number (TUM separates numbers by spaces; is this a CSV file?)");
 }
 
 TEST_F(SceneTrajectory, ErrorsNameTheSceneLocationAndTheFileLine) {
