@@ -76,6 +76,32 @@ TEST_F(RenderCommandTest, DefaultSceneAndDirectory) {
   EXPECT_THAT(test::fileNames(dir_ / "out" / "helix_cube"), ElementsAre("frame_0003.png"));
 }
 
+TEST_F(RenderCommandTest, SeveralScenesRenderIntoAFolderEachWithTheBytesOfOneAtATime) {
+  const std::string cube = test::sceneFile("helix_cube.json");
+  const std::string parent = test::sceneFile("parent_child.json");
+  const test::CliRun both = run(small({"render", cube, parent, "--frames", "0:1", "-o", "all"}));
+  ASSERT_EQ(both.exit_code, 0) << both.err;
+  for (const auto& [scene, stem] : {std::pair{cube, "helix_cube"}, {parent, "parent_child"}}) {
+    SCOPED_TRACE(stem);
+    EXPECT_THAT(test::fileNames(dir_ / "all" / stem),
+                ElementsAre("frame_0000.png", "frame_0001.png"));
+    ASSERT_EQ(run(small({"render", scene, "--frames", "0:1", "-o", std::string("one_") + stem}))
+                  .exit_code,
+              0);
+    for (const char* frame : {"frame_0000.png", "frame_0001.png"}) {
+      EXPECT_EQ(test::readBytes(dir_ / "all" / stem / frame),
+                test::readBytes(dir_ / (std::string("one_") + stem) / frame))
+          << frame << ": not the bytes of a render of this scene alone";
+    }
+  }
+  const test::CliRun twice = run(small({"render", cube, cube}));
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_THAT(twice.err, HasSubstr("two scenes named helix_cube"));
+  const test::CliRun video = run(small({"render", cube, parent, "--video", "v.mp4"}));
+  EXPECT_EQ(video.exit_code, 2);
+  EXPECT_THAT(video.err, HasSubstr("--video takes one scene"));
+}
+
 TEST_F(RenderCommandTest, RefusesExistingFramesWithoutForceOrResume) {
   ASSERT_EQ(run(small({"render", "--frames", "0:1", "-o", "f"})).exit_code, 0);
   const auto before = test::readBytes(dir_ / "f" / "frame_0000.png");
