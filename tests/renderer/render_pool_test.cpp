@@ -27,6 +27,16 @@ RenderPoolOptions poolOptions(int renderers) {
   return options;
 }
 
+/// Every frame still in flight, appended to `done` in order.
+void drain(RenderPool& pool, std::vector<RenderedFrame>& done) {
+  for (;;) {
+    auto finished = pool.next();
+    ASSERT_TRUE(finished.ok()) << finished.error().message;
+    if (!*finished) return;
+    done.push_back(std::move(**finished));
+  }
+}
+
 #define DQANIM_POOL_OR_SKIP(var, renderers)                                          \
   auto var##_result = RenderPool::create(poolOptions(renderers));                    \
   if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message; \
@@ -54,12 +64,7 @@ TEST(RenderPool, FramesComeBackInOrderWithTheBytesOfOneRenderer) {
     EXPECT_LE(k + 1 - static_cast<int>(done.size()), pool.renderers())
         << "at most one per renderer";
   }
-  for (;;) {
-    auto finished = pool.next();
-    ASSERT_TRUE(finished.ok()) << finished.error().message;
-    if (!*finished) break;
-    done.push_back(std::move(**finished));
-  }
+  ASSERT_NO_FATAL_FAILURE(drain(pool, done));
   ASSERT_EQ(done.size(), static_cast<std::size_t>(kFrames));
   for (int k = 0; k < kFrames; ++k) {
     SCOPED_TRACE(k);
@@ -116,12 +121,7 @@ TEST(RenderPool, ARendererStillStartingJoinsWithTheMeshesAddedMeanwhile) {
     ASSERT_TRUE(finished.ok()) << finished.error().message;
     if (*finished) done.push_back(std::move(**finished));
   }
-  for (;;) {
-    auto finished = pool.next();
-    ASSERT_TRUE(finished.ok()) << finished.error().message;
-    if (!*finished) break;
-    done.push_back(std::move(**finished));
-  }
+  ASSERT_NO_FATAL_FAILURE(drain(pool, done));
   ASSERT_EQ(done.size(), static_cast<std::size_t>(kFrames));
   for (int k = 0; k < kFrames; ++k) {
     SCOPED_TRACE(k);
