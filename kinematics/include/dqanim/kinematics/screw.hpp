@@ -54,12 +54,16 @@ struct DualVector {
 template <class T>
 DualQuaternion<T> exp(const DualVector<T>& x) {
   using std::cos;
+  using std::sin;
   const T a = x.primal.norm();
-  const T s = sinc(a);
+  // cos a and sin a once (the compiler fuses them into one sincos); sinc and the cos − sinc term
+  // from them, rather than from calls of their own.
+  const T c = cos(a);
+  const T s = sincFromSin(a, sin(a));
   const T ab = x.primal.dot(x.dual);
   return DualQuaternion<T>(
-      Quaternion<T>(cos(a), x.primal * s),
-      Quaternion<T>(-ab * s, x.dual * s + x.primal * (ab * cosMinusSincOverX2(a))));
+      Quaternion<T>(c, x.primal * s),
+      Quaternion<T>(-ab * s, x.dual * s + x.primal * (ab * cosMinusSincOverX2From(a, c, s))));
 }
 
 /// log Q = (θ̂/2) Û = A + εB for a unit dual quaternion Q  (Trditev 5.32).
@@ -84,10 +88,16 @@ DualVector<T> log(const DualQuaternion<T>& q) {
     const Vector3 u = n > T(0) ? Vector3(-d.vec() / n) : Vector3(Vector3::UnitX());
     return {u * T(EIGEN_PI), -d.vec()};
   }
-  const Vector3 a_vec = log(p);
-  const T a = a_vec.norm();
-  const T ab = a_vec.dot(d.vec()) * cos(a) - d.w() * a * sin(a);
-  return {a_vec, (d.vec() - a_vec * (ab * cosMinusSincOverX2(a))) / sinc(a)};
+  // A = log Q1 = q1 · a/|q1| with a = atan2(|q1|, w1) (log(Quaternion), written out here), so
+  // for a unit Q1 cos a = w1 and sin a = |q1|: one transcendental call in all.
+  using std::atan2;
+  const T sin_a = p.vec().norm();
+  const T cos_a = p.w();
+  const T a = atan2(sin_a, cos_a);
+  const Vector3 a_vec = sin_a > T(0) ? Vector3(p.vec() * (a / sin_a)) : Vector3(Vector3::Zero());
+  const T sinc_a = sincFromSin(a, sin_a);
+  const T ab = a_vec.dot(d.vec()) * cos_a - d.w() * a * sin_a;
+  return {a_vec, (d.vec() - a_vec * (ab * cosMinusSincOverX2From(a, cos_a, sinc_a))) / sinc_a};
 }
 
 /// Q^t = exp(t log Q) = cos(tθ̂/2) + Û sin(tθ̂/2) for a unit dual quaternion: the same screw axis,

@@ -11,6 +11,20 @@
 
 namespace dqanim {
 
+/// sinc(x) from x and a known sin(x): sin_x / x, or below |x| < 1e-2 the series of sinc() (where
+/// sin_x / x would be fine too, but the series is what sinc() promises near 0, bit for bit).
+/// For callers that have sin(x) already (exp and log of dual quaternions): one transcendental
+/// call fewer.
+template <class T>
+T sincFromSin(T x, T sin_x) {
+  using std::abs;
+  if (abs(x) < T(1e-2)) {
+    const T x2 = x * x;
+    return T(1) + x2 * (T(-1) / T(6) + x2 * (T(1) / T(120) + x2 * (T(-1) / T(5040))));
+  }
+  return sin_x / x;
+}
+
 /// sinc(x) = sin(x) / x, with sinc(0) = 1.
 ///
 /// Below |x| < 1e-2: 1 − x²/6 + x⁴/120 − x⁶/5040; the first omitted term x⁸/362880 is
@@ -19,11 +33,7 @@ template <class T>
 T sinc(T x) {
   using std::abs;
   using std::sin;
-  if (abs(x) < T(1e-2)) {
-    const T x2 = x * x;
-    return T(1) + x2 * (T(-1) / T(6) + x2 * (T(1) / T(120) + x2 * (T(-1) / T(5040))));
-  }
-  return sin(x) / x;
+  return sincFromSin(x, abs(x) < T(1e-2) ? T(0) : sin(x));
 }
 
 /// cosMinusSincOverX2(x) = (cos x − sinc x) / x², with the value −1/3 at 0.
@@ -33,17 +43,26 @@ T sinc(T x) {
 /// x¹⁰/518918400 is < 2e-19 there. Above it the numerator, about x²/3, has lost at most
 /// 3ε/x² ≈ 7e-14 relative to cancellation, and the callers multiply the result by x², so the
 /// absolute error they see stays at the ε level.
+/// cosMinusSincOverX2(x) from x, cos(x) and sinc(x) already known (exp and log of dual
+/// quaternions have them): the same series below |x| < 0.1, (cos_x − sinc_x) / x² above.
 template <class T>
-T cosMinusSincOverX2(T x) {
+T cosMinusSincOverX2From(T x, T cos_x, T sinc_x) {
   using std::abs;
-  using std::cos;
   const T x2 = x * x;
   if (abs(x) < T(0.1)) {
     return T(-1) / T(3) +
            x2 * (T(1) / T(30) +
                  x2 * (T(-1) / T(840) + x2 * (T(1) / T(45360) + x2 * (T(-1) / T(3991680)))));
   }
-  return (cos(x) - sinc(x)) / x2;
+  return (cos_x - sinc_x) / x2;
+}
+
+template <class T>
+T cosMinusSincOverX2(T x) {
+  using std::abs;
+  using std::cos;
+  if (abs(x) < T(0.1)) return cosMinusSincOverX2From(x, T(0), T(0));
+  return cosMinusSincOverX2From(x, cos(x), sinc(x));
 }
 
 }  // namespace dqanim
