@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -118,6 +119,19 @@ TEST_F(GoldenCommandTest, BadInputIsExitTwoBeforeAnythingIsRendered) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.err, HasSubstr("none.txt"));
   EXPECT_FALSE(fs::exists(path("cube"))) << "nothing written";
+}
+
+TEST(TopLevelHelp, ListsEachCommandOnOneLine) {
+  const CliRun help = test::runCli({"--help"});
+  ASSERT_EQ(help.exit_code, 0);
+  for (const char* command : {"diff", "factor", "golden", "render", "strobe", "poses"}) {
+    EXPECT_THAT(help.out, HasSubstr(std::string("\n  ") + command + " ")) << command;
+  }
+  EXPECT_LT(std::count(help.out.begin(), help.out.end(), '\n'), 25)
+      << "the full descriptions belong to each command's own --help:\n"
+      << help.out;
+  const CliRun golden = test::runCli({"golden", "--help"});
+  EXPECT_THAT(golden.out, HasSubstr("compare each frame with its golden image.\n"));
 }
 
 }  // namespace

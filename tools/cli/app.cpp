@@ -2,9 +2,13 @@
 #include "cli/app.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstring>
 #include <iostream>
+#include <memory>
 #include <new>
+#include <sstream>
+#include <string>
 #include <string_view>
 
 #include "cli/commands.hpp"
@@ -24,6 +28,32 @@ policy::Policy g_policy;  // set once by runCommand(), before any command runs
 std::streambuf* const kInitialOut = std::cout.rdbuf();
 std::streambuf* const kInitialErr = std::cerr.rdbuf();
 
+/// Help that lists each subcommand by the first sentence of its description: the whole text is
+/// the subcommand's own `--help` (a listing of every command's full description was pages long).
+class BriefSubcommands : public CLI::Formatter {
+ public:
+  std::string make_subcommand(const CLI::App* sub) const override {
+    std::string text = sub->get_description();
+    text = text.substr(0, text.find("\n\n"));  // the first paragraph
+    for (char& c : text) {
+      if (c == '\n') c = ' ';
+    }
+    for (std::size_t at = text.find('.'); at != std::string::npos; at = text.find('.', at + 1)) {
+      if (at + 1 == text.size() || text[at + 1] == ' ') {
+        text.resize(at + 1);  // the first sentence
+        break;
+      }
+    }
+    if (text.size() > 90) {  // a long sentence: its main clause
+      const std::size_t cut = std::min(text.find(": "), text.find(" ("));
+      if (cut != std::string::npos) text.resize(cut);
+    }
+    std::stringstream out;
+    CLI::detail::format_help(out, sub->get_display_name(true), text, column_width_);
+    return out.str();
+  }
+};
+
 int runCommand(int argc, char** argv) {
   // The user's resource policy (docs/robustness.md, "Resource policy").
   auto loaded = policy::loadPolicy(policy::processEnvironment());
@@ -38,6 +68,7 @@ int runCommand(int argc, char** argv) {
       "[w, x, y, z, dw, dx, dy, dz]; 4x4 matrices row-major [R t; 0 1].",
       "dqanim"};
   app.set_version_flag("--version", "dqanim " DQANIM_VERSION);
+  app.formatter(std::make_shared<BriefSubcommands>());
   app.require_subcommand(0, 1);
   app.footer("Run `dqanim COMMAND --help` for the options of a command.");
 
