@@ -4,6 +4,7 @@
 add_library(dqanim_common STATIC
   src/atomic_file.cpp
   src/content_hash.cpp
+  src/huge_pages.cpp
   src/number_format.cpp
   src/output_path.cpp
   src/read_file.cpp

@@ -2,7 +2,6 @@
 
 #include <libdeflate.h>
 #include <spng.h>
-#include <sys/mman.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -13,6 +12,7 @@
 #include <string>
 
 #include "dqanim/common/atomic_file.hpp"
+#include "dqanim/common/huge_pages.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/image/run_deflate.hpp"
 #include "png_fast_decode.hpp"
@@ -356,28 +356,6 @@ Result<DecodeFormat> decodeFormat(spng_ctx* ctx, const spng_ihdr& ihdr, std::str
   return f;
 }
 
-/// Reserves `bytes` in `buffer` and faults its pages in with one call: transparent huge pages
-/// (madvise MADV_HUGEPAGE) over the whole 2 MiB pages inside it, then MADV_POPULATE_WRITE over all
-/// of it, before anything touches the memory. On a virtual machine a page fault costs ~20 µs, so
-/// the ~1500 faults of a 1920×1080 RGB frame's 4 KiB pages took longer than decoding it
-/// (30 ms against 6 ms populated). Advice only: a kernel without either (before Linux 5.14 for
-/// the second) refuses it and the pages fault in as before.
-void reserveWithHugePages(std::vector<std::uint8_t>& buffer, std::size_t bytes) {
-  buffer.reserve(bytes);
-  if (bytes == 0) return;
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  constexpr std::uintptr_t kPage = 4096;
-  const auto begin = reinterpret_cast<std::uintptr_t>(buffer.data());
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t last = (begin + bytes) & ~(kHuge - 1);
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#ifdef MADV_POPULATE_WRITE
-  const std::uintptr_t page_first = begin & ~(kPage - 1);
-  const std::uintptr_t page_last = (begin + bytes + kPage - 1) & ~(kPage - 1);
-  ::madvise(reinterpret_cast<void*>(page_first), page_last - page_first, MADV_POPULATE_WRITE);
-#endif
-}
-
 /// The decoded pixels in format `f`, after reading the file up to IEND (so that a file cut after
 /// its pixel data is still refused as truncated).
 Result<std::vector<std::uint8_t>> decodePixels(spng_ctx* ctx, const spng_ihdr& ihdr,
@@ -466,7 +444,7 @@ Result<Image> decodePng(std::span<const std::uint8_t> bytes, std::string_view na
       (ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR ||
        ihdr.color_type == SPNG_COLOR_TYPE_TRUECOLOR_ALPHA)) {
     if (auto fast = detail::decodePngFast(bytes, ihdr.width, ihdr.height, format->channels,
-                                          reserveWithHugePages)) {
+                                          reserveWithHugePages<std::uint8_t>)) {
       image.pixels = std::move(*fast);
       return image;
     }

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "dqanim/common/assert.hpp"
+#include "dqanim/common/huge_pages.hpp"
 #include "dqanim/common/number_format.hpp"
 
 namespace dqanim {
@@ -42,9 +43,10 @@ KeyframeTrack::KeyframeTrack(std::vector<Keyframe> keys, KeyframeTrackOptions op
                   "dqanim::KeyframeTrack::KeyframeTrack(): key poses must be unit");
   }
   const std::size_t n = keys_.size();
-  times_.reserve(n);
-  poses_.reserve(n);
-  translations_.reserve(n);
+  // A trajectory file's track has a million keys: hundreds of MB faulted in at once.
+  reserveWithHugePages(times_, n);
+  reserveWithHugePages(poses_, n);
+  reserveWithHugePages(translations_, n);
   for (const Keyframe& key : keys_) {
     times_.push_back(key.time);
     DualQuaterniond pose = key.pose;
@@ -56,8 +58,8 @@ KeyframeTrack::KeyframeTrack(std::vector<Keyframe> keys, KeyframeTrackOptions op
     poses_.push_back(pose);
     translations_.push_back(key.pose.translation());  // T = 2 Q2 Q1*, the same for ±Q
   }
-  inverse_durations_.reserve(n - 1);
-  segments_.reserve(n - 1);
+  reserveWithHugePages(inverse_durations_, n - 1);
+  reserveWithHugePages(segments_, n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) {
     inverse_durations_.push_back(1.0 / (times_[i + 1] - times_[i]));
     segments_.emplace_back(poses_[i], poses_[i + 1], /*shortest_path=*/false);
