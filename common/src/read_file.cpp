@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "dqanim/common/huge_pages.hpp"
 #include "dqanim/common/number_format.hpp"
 
 namespace dqanim {
@@ -15,26 +16,48 @@ namespace {
 
 std::string errnoText(int error_number) { return std::strerror(error_number); }
 
-/// Reads `fd` to its end; `expected` is the size fstat() reported (0 when unknown), reserved up
-/// front so that a regular file is read into one allocation.
+/// read(2) into `at`, retrying EINTR; the bytes read (0 at the end) or the error.
+Result<std::size_t> readSome(int fd, char* at, std::size_t room, std::string_view name) {
+  for (;;) {
+    const ssize_t got = ::read(fd, at, room);
+    if (got >= 0) return static_cast<std::size_t>(got);
+    const int error_number = errno;
+    if (error_number != EINTR) {
+      return Error{std::string(name) + ": cannot read: " + errnoText(error_number)};
+    }
+  }
+}
+
+/// Reads `fd` to its end; `expected` is the size fstat() reported (0 when unknown). A regular
+/// file is read straight into one allocation of its size, faulted in at once (huge_pages.hpp:
+/// page faults were most of the time of reading a 157 MB trajectory file); what comes after
+/// `expected` bytes (a file that grew, a pipe) is read through a buffer.
 Result<std::string> readToEnd(int fd, std::uintmax_t max_bytes, std::uintmax_t expected,
                               std::string_view name, std::string_view what) {
   std::string text;
   text.reserve(static_cast<std::size_t>(expected));
+  adviseHugePages(text.data(), static_cast<std::size_t>(expected));
+  text.resize(static_cast<std::size_t>(expected));
+  std::size_t filled = 0;
+  while (filled < text.size()) {
+    auto got = readSome(fd, text.data() + filled, text.size() - filled, name);
+    if (!got) return got.error();
+    if (*got == 0) {  // shorter than fstat() said (it shrank meanwhile)
+      text.resize(filled);
+      return text;
+    }
+    filled += *got;
+  }
   char buffer[1 << 16];
   for (;;) {
-    const ssize_t got = ::read(fd, buffer, sizeof buffer);
-    if (got < 0) {
-      const int error_number = errno;
-      if (error_number == EINTR) continue;
-      return Error{std::string(name) + ": cannot read: " + errnoText(error_number)};
-    }
-    if (got == 0) return text;
-    if (static_cast<std::uintmax_t>(got) > max_bytes - text.size()) {
+    auto got = readSome(fd, buffer, sizeof buffer, name);
+    if (!got) return got.error();
+    if (*got == 0) return text;
+    if (*got > max_bytes - text.size()) {
       return Error{std::string(name) + ": is larger than " + formatByteSize(max_bytes) +
                    ", the limit for " + std::string(what)};
     }
-    text.append(buffer, static_cast<std::size_t>(got));
+    text.append(buffer, *got);
   }
 }
 
