@@ -115,6 +115,9 @@ TEST_F(GoldenCommandTest, BadInputIsExitTwoBeforeAnythingIsRendered) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.err,
               HasSubstr("bad.txt:1: unknown option --max-pixel (did you mean --max-pixels?)"));
+  CliRun onto = golden({"check", manifest_.string(), "--out", dir_.path().string()});
+  EXPECT_EQ(onto.exit_code, 2);
+  EXPECT_THAT(onto.err, HasSubstr("--out " + dir_.path().string() + ": is or contains the golden"));
   CliRun missing = golden({"check", path("none.txt")});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.err, HasSubstr("none.txt"));

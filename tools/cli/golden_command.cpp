@@ -17,6 +17,7 @@
 #include "cli/scene_support.hpp"
 #include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/common/output_path.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/image/diff_report.hpp"
 #include "dqanim/image/png.hpp"
@@ -290,12 +291,26 @@ Result<std::vector<FrameResult>> checkEntry(const GoldenArguments& args, const L
   return results;
 }
 
+/// Refuses an --out or --report folder that is the golden folder or one above it: the actual
+/// frames written under it would replace golden frames.
+bool outputsUsable(const GoldenArguments& args, const fs::path& golden) {
+  for (const auto& [option, dir] : {std::pair{"--out", args.out}, {"--report", args.report}}) {
+    if (dir.empty() || !isSameOrAncestor(dir, golden)) continue;
+    std::cerr << "dqanim golden: " << option << " " << dir << ": is or contains the golden folder "
+              << golden.string() << "; an output never replaces an input\n";
+    return false;
+  }
+  return true;
+}
+
 int runCheck(GoldenArguments args) {
   const auto start = std::chrono::steady_clock::now();
-  if (!args.report.empty() && args.out.empty())
-    args.out = (fs::path(args.report) / "frames").string();
   auto suite = loadSuite(args);
   if (!suite) return kExitBadInput;
+  if (!outputsUsable(args, suite->manifest.golden_dir)) return kExitBadInput;
+  if (!args.report.empty() && args.out.empty()) {
+    args.out = (fs::path(args.report) / "frames").string();
+  }
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return kExitBadInput;
   ScenePools pools = suitePools(suite->entries, args.jobs, *backend);
