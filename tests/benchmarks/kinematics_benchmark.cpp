@@ -24,6 +24,7 @@
 
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/interpolation.hpp"
+#include "fastest_reporter.hpp"
 
 namespace {
 
@@ -168,42 +169,19 @@ void BM_ScLerpSegmentEvaluate(benchmark::State& state) {
 }
 BENCHMARK(BM_ScLerpSegmentEvaluate);
 
-/// Prints as the console reporter does and keeps the fastest CPU time per benchmark.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      const std::string name = run.run_name.function_name;
-      const double ns = run.GetAdjustedCPUTime();
-      auto [it, inserted] = fastest_.try_emplace(name, ns);
-      if (!inserted) it->second = std::min(it->second, ns);
-    }
-  }
-
-  double fastest(const std::string& name) const {
-    const auto it = fastest_.find(name);
-    return it == fastest_.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
-  }
-
- private:
-  std::map<std::string, double> fastest_;
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
+  dqanim::bench::FastestReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 
-  const double slerp = reporter.fastest("BM_Slerp");
-  const double eigen = reporter.fastest("BM_EigenSlerp");
-  const double glm_slerp = reporter.fastest("BM_GlmSlerp");
-  const double sclerp = reporter.fastest("BM_ScLerp");
+  const double slerp = reporter.fastest("BM_Slerp", /*cpu=*/true);
+  const double eigen = reporter.fastest("BM_EigenSlerp", /*cpu=*/true);
+  const double glm_slerp = reporter.fastest("BM_GlmSlerp", /*cpu=*/true);
+  const double sclerp = reporter.fastest("BM_ScLerp", /*cpu=*/true);
   const double baseline = std::min(eigen, glm_slerp);
   std::printf("\nFastest repetition, CPU time per call:\n");
   std::printf("  Slerp %.2f ns, Eigen slerp %.2f ns, GLM slerp %.2f ns, ScLerp %.2f ns\n", slerp,

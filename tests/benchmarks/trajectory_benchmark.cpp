@@ -25,6 +25,7 @@
 #include "dqanim/scene/scene_motion.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "dqanim/scene/trajectory_file.hpp"
+#include "fastest_reporter.hpp"
 
 namespace {
 
@@ -183,35 +184,6 @@ void BM_SceneWithTrajectory(benchmark::State& state) {
 }
 BENCHMARK(BM_SceneWithTrajectory)->Unit(benchmark::kMillisecond);
 
-/// Prints as the console reporter does and keeps the fastest CPU time per benchmark.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      if (run.run_type != Run::RT_Iteration || run.error_occurred) continue;
-      const std::string name = run.run_name.function_name;
-      // Wall time (reading a file is not all CPU time), and CPU time, which a machine shared
-      // with other work inflates less.
-      for (auto [map, ms] : {std::pair{&wall_, run.GetAdjustedRealTime()},
-                             std::pair{&cpu_, run.GetAdjustedCPUTime()}}) {
-        auto [it, inserted] = map->try_emplace(name, ms);
-        if (!inserted) it->second = std::min(it->second, ms);
-      }
-    }
-  }
-
-  double fastest(const std::string& name, bool cpu = false) const {
-    const std::map<std::string, double>& map = cpu ? cpu_ : wall_;
-    const auto it = map.find(name);
-    return it == map.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
-  }
-
- private:
-  std::map<std::string, double> wall_;
-  std::map<std::string, double> cpu_;
-};
-
 // Resident memory of this process, bytes (/proc/self/statm).
 double residentBytes() {
   std::ifstream statm("/proc/self/statm");
@@ -227,7 +199,7 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   files();
-  RatioReporter reporter;
+  dqanim::bench::FastestReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 
