@@ -51,11 +51,12 @@ struct DualVector {
 ///                Q2 = −(A·B) sinc a + B sinc a + A (A·B) (cos a − sinc a)/a².
 /// (Substituting A = a u, B = (d/2) u + a m gives the screw form above.) Smooth at A = 0, where
 /// it is the translation 1 + εB. Sibling: log().
+namespace detail {
+/// exp(x) with a = |x.primal| already known (pow() knows it from the log).
 template <class T>
-DualQuaternion<T> exp(const DualVector<T>& x) {
+DualQuaternion<T> expWithHalfAngle(const DualVector<T>& x, T a) {
   using std::cos;
   using std::sin;
-  const T a = x.primal.norm();
   // cos a and sin a once (the compiler fuses them into one sincos); sinc and the cos − sinc term
   // from them, rather than from calls of their own.
   const T c = cos(a);
@@ -64,6 +65,12 @@ DualQuaternion<T> exp(const DualVector<T>& x) {
   return DualQuaternion<T>(
       Quaternion<T>(c, x.primal * s),
       Quaternion<T>(-ab * s, x.dual * s + x.primal * (ab * cosMinusSincOverX2From(a, c, s))));
+}
+}  // namespace detail
+
+template <class T>
+DualQuaternion<T> exp(const DualVector<T>& x) {
+  return detail::expWithHalfAngle(x, x.primal.norm());
 }
 
 /// log Q = (θ̂/2) Û = A + εB for a unit dual quaternion Q  (Trditev 5.32).
@@ -76,8 +83,10 @@ DualQuaternion<T> exp(const DualVector<T>& x) {
 /// so A = π u with u = −q2/|q2| and B = −q2 (x axis and B = 0 for Q = −1 exactly). Near that
 /// point (θ → 2π) the logarithm is ill-conditioned by nature. Precondition: Q is unit.
 /// Sibling: exp().
+namespace detail {
+/// log Q, and |A| = θ/2 into `a` (for pow()).
 template <class T>
-DualVector<T> log(const DualQuaternion<T>& q) {
+DualVector<T> logAndHalfAngle(const DualQuaternion<T>& q, T& a_out) {
   using std::cos;
   using std::sin;
   using Vector3 = typename DualQuaternion<T>::Vector3;
@@ -86,6 +95,7 @@ DualVector<T> log(const DualQuaternion<T>& q) {
   if (p.w() < T(0) && p.vec().squaredNorm() == T(0)) {
     const T n = d.vec().norm();
     const Vector3 u = n > T(0) ? Vector3(-d.vec() / n) : Vector3(Vector3::UnitX());
+    a_out = T(EIGEN_PI);
     return {u * T(EIGEN_PI), -d.vec()};
   }
   // A = log Q1 = q1 · a/|q1| with a = atan2(|q1|, w1) (log(Quaternion), written out here), so
@@ -94,17 +104,28 @@ DualVector<T> log(const DualQuaternion<T>& q) {
   const T sin_a = p.vec().norm();
   const T cos_a = p.w();
   const T a = atan2(sin_a, cos_a);
+  a_out = a;
   const Vector3 a_vec = sin_a > T(0) ? Vector3(p.vec() * (a / sin_a)) : Vector3(Vector3::Zero());
   const T sinc_a = sincFromSin(a, sin_a);
   const T ab = a_vec.dot(d.vec()) * cos_a - d.w() * a * sin_a;
   return {a_vec, (d.vec() - a_vec * (ab * cosMinusSincOverX2From(a, cos_a, sinc_a))) / sinc_a};
+}
+}  // namespace detail
+
+template <class T>
+DualVector<T> log(const DualQuaternion<T>& q) {
+  T a;
+  return detail::logAndHalfAngle(q, a);
 }
 
 /// Q^t = exp(t log Q) = cos(tθ̂/2) + Û sin(tθ̂/2) for a unit dual quaternion: the same screw axis,
 /// t times the angle and t times the slide (Trditev 5.35). Precondition: Q is unit.
 template <class T>
 DualQuaternion<T> pow(const DualQuaternion<T>& q, T t) {
-  return exp(log(q) * t);
+  using std::abs;
+  T a;
+  const DualVector<T> l = detail::logAndHalfAngle(q, a);
+  return detail::expWithHalfAngle(l * t, abs(t) * a);  // |t A| = |t| |A|: no norm again
 }
 
 /// The screw parameters of a unit dual quaternion, faithful to its sign: θ ∈ [0, 2π]. (−Q is
