@@ -6,6 +6,7 @@ add_library(dqanim_kinematics STATIC
   src/keyframe_track.cpp
   src/lagrange.cpp
   src/factorization.cpp
+  src/pose_interpolation.cpp
   src/motions.cpp
   src/real_polynomial.cpp
 )

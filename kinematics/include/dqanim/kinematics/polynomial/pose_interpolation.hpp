@@ -1,0 +1,122 @@
+#pragma once
+/// \file
+/// Rational motion design: the motion polynomial through given poses and the linkage that
+/// performs it (Brunnthaler, Schröcker, Husty 2005, "A new method for the synthesis of Bennett
+/// mechanisms"; the quadratic case).
+///
+/// Three poses P_0, P_1, P_2 (points of the Study quadric S, any non-zero multiples) at distinct
+/// parameters t_0, t_1, t_2 of the projective line (t = ∞ allowed) span a plane that meets S in a
+/// conic; the quadratic C(t) parametrizing that conic with C(t_k) ∝ P_k is
+///
+///   C(t) = Σ_{(i,j,k) cyclic} B(P_i, P_j) / (t_j − t_i) · (t − t_i)(t − t_j) · P_k,        (1)
+///
+/// B(X, Y) = ⟨X_1, Y_2⟩ + ⟨X_2, Y_1⟩ the polar form of the Study quadric (B(X, X) = 0 on S). Why:
+/// C(t) = Σ w_k ℓ_i ℓ_j P_k (ℓ_i = t − t_i) meets the three poses for any weights w_k; on S it
+/// must satisfy Σ_{i<j} w_i w_j B_ij L_iL_j = 0, where the quartics L_iL_j all contain
+/// (t − t_0)(t − t_1)(t − t_2) and obey the one relation (t_1 − t_0)ℓ_2 + (t_2 − t_1)ℓ_0 +
+/// (t_0 − t_2)ℓ_1 = 0, which fixes the weights up to a factor to those of (1). Homogeneously, with
+/// t = a/b: t − t_i ↦ b_i a − a_i b and t_j − t_i ↦ a_j b_i − a_i b_j, so t_i = ∞ = (1, 0) needs no
+/// special case. The two factorizations C = A_2 (t − H_1)(t − H_2) = A_2 (t − K_1)(t − K_2) of the
+/// monic A_2⁻¹ C give the Bennett linkage (linkage.hpp).
+///
+/// Refused, with the reason: fewer or more than three poses, a zero primal part, a pose off the
+/// Study quadric, equal parameters, two equal poses, B(P_i, P_j) = 0 for a pair (their relative
+/// displacement has zero pitch: the line P_iP_j lies in S, the plane meets S in two lines and no
+/// conic passes through all three poses), B = 0 for every pair (the plane lies inside S), and a
+/// curve that is not a factorizable motion polynomial (a pose at t = ∞ that is no rigid transform,
+/// a real factor of the primal part, which makes the linkage degenerate).
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dqanim/common/result.hpp"
+#include "dqanim/kinematics/dual_quaternion.hpp"
+#include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
+#include "dqanim/kinematics/polynomial/factorization.hpp"
+#include "dqanim/kinematics/polynomial/line.hpp"
+#include "dqanim/kinematics/polynomial/linkage.hpp"
+
+namespace dqanim {
+
+/// A point t = a / b of the projective line ℝ ∪ {∞}; (1, 0) is t = ∞. (a, b) ≠ (0, 0).
+struct ProjectiveParameter {
+  double a = 0.0;
+  double b = 1.0;
+
+  static ProjectiveParameter finite(double t) { return {t, 1.0}; }
+  static ProjectiveParameter infinity() { return {1.0, 0.0}; }
+  bool isInfinite() const { return b == 0.0; }
+  /// a / b (+∞ for t = ∞).
+  double value() const { return isInfinite() ? std::numeric_limits<double>::infinity() : a / b; }
+};
+
+/// The thresholds of the design, each with its reason.
+struct PoseInterpolationTolerances {
+  /// A given pose is refused when its Study residual 2⟨Q1, Q2⟩ / (|Q1| |Q2|) exceeds this (unit
+  /// poses typed with 7 significant digits pass; the scene's pose forms give residuals ~1e-16).
+  double study = 1e-6;
+  /// Two unit poses P, Q (signs aligned) are equal when max|P − Q| ≤ this: they then span no line.
+  double equal_poses = 1e-12;
+  /// B(P_i, P_j) counts as zero when |B| ≤ this · max_k |P_k,2| (the scene's length scale, unit
+  /// poses): 1e-12 of it is rounding, anything above gives a curve that still passes the poses.
+  double polar = 1e-12;
+  /// The analysis and factorization thresholds (factorization.hpp).
+  FactorizationTolerances<double> factorization = {};
+};
+
+/// A closed loop of revolute axes and its Denavit–Hartenberg parameters, link i joining axes[i]
+/// and axes[(i + 1) % m]. n_i is the common normal of link i, directed from axes[i] to axes[i+1]
+/// (u_i × u_{i+1} when they meet; any perpendicular of u_i when they coincide).
+struct ClosedLoopParameters {
+  std::vector<Line<double>> axes;
+  std::vector<double> link_lengths;  ///< a_i: the distance between axes[i] and axes[i + 1]
+  std::vector<double> twists;        ///< α_i: the angle from u_i to u_{i+1} about n_i, (−π, π]
+  std::vector<double> offsets;       ///< d_i: from the foot of n_{i−1} to that of n_i along u_i
+  std::vector<double> joint_angles;  ///< θ_i: the angle from n_{i−1} to n_i about u_i, (−π, π]
+};
+
+/// The DH parameters of the closed loop through `axes` (at least 2) in cyclic order.
+ClosedLoopParameters closedLoopParameters(const std::vector<Line<double>>& axes);
+
+/// The design through given poses: the curve, its factorizations and its closed linkage.
+struct PoseInterpolation {
+  /// C(t) of (1), ascending, scaled so that its leading coefficient has a unit primal part.
+  DualQuaternionPolynomiald polynomial;
+  /// The parameter of each given pose (the defaults when none were given).
+  std::vector<ProjectiveParameter> parameters;
+  /// analyzeMotionPolynomial(polynomial): status kFactorizable.
+  MotionPolynomialAnalysis<double> analysis;
+  /// Every factorization of the monic A_n⁻¹ C (two for three poses), as factorizeAll() gives them.
+  std::vector<Factorization<double>> factorizations;
+  /// The closed loop in the world frame in the configuration of the first pose (t = t_0):
+  /// axes H_1, H_2 (of factorization 0), K_2, K_1 (of factorization 1), link 0 being A_n.
+  ClosedLoopParameters linkage;
+};
+
+/// The default parameters of `count` poses: 0, 1, ∞ for three (the last pose is then the leading
+/// coefficient, the linkage's home configuration).
+std::vector<ProjectiveParameter> defaultDesignParameters(std::size_t count);
+
+/// The motion polynomial of (1) through three poses at the given parameters (the defaults when
+/// `parameters` is empty), with both factorizations and the Bennett linkage; an Error naming the
+/// reason otherwise (see the file doc). The poses may be any non-zero multiples of unit poses.
+Result<PoseInterpolation> interpolatePoses(std::span<const DualQuaterniond> poses,
+                                           std::span<const ProjectiveParameter> parameters = {},
+                                           const PoseInterpolationTolerances& tolerances = {});
+
+/// C(t) of (1) alone, for unit poses and distinct parameters: no checks (the CLI and the tests
+/// call interpolatePoses()).
+DualQuaternionPolynomiald quadraticThroughPoses(const std::array<DualQuaterniond, 3>& poses,
+                                                const std::array<ProjectiveParameter, 3>& t);
+
+/// The poses of links 0…n of P = A (t − H_1)⋯(t − H_n) at t = a / b: link 0 is A normalized,
+/// link i = link_{i−1} · (a − b H_i) normalized (b = 0 is t = ∞, every factor the identity).
+std::vector<DualQuaterniond> linkPosesAt(const DualQuaterniond& leading,
+                                         const std::vector<DualQuaterniond>& factors,
+                                         ProjectiveParameter t);
+
+}  // namespace dqanim
