@@ -13,6 +13,7 @@ add_library(dqanim_scene STATIC
   src/parse_camera.cpp
   src/parse_label.cpp
   src/parse_motion.cpp
+  src/parse_design_input.cpp
   src/parse_pose.cpp
   src/parse_trajectory.cpp
   src/parser_support.cpp

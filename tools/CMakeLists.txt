@@ -9,6 +9,8 @@ add_library(dqanim_cli STATIC
   cli/compare_options.cpp
   cli/comparison_output.cpp
   cli/diff_command.cpp
+  cli/design_command.cpp
+  cli/design_io.cpp
   cli/factor_command.cpp
   cli/factor_io.cpp
   cli/frame_range.cpp

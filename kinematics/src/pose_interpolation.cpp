@@ -1,5 +1,6 @@
 #include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -50,20 +51,18 @@ Result<DualQuaterniond> unitPose(const DualQuaterniond& given, std::size_t k, do
   // The Study residual ⟨Q1, Q2⟩ relative to |Q1| |Q2| (the cosine of the angle between them).
   if (dual > 0.0 && std::abs(scaled.primal().dot(scaled.dual())) > tolerance * dual) {
     return Error{which + " is not on the Study quadric (⟨Q1, Q2⟩ / (|Q1| |Q2|) = " +
-                 number(scaled.primal().dot(scaled.dual()) / dual) +
-                 "): it is no rigid transform"};
+                 number(scaled.primal().dot(scaled.dual()) / dual) + "): it is no rigid transform"};
   }
   return scaled.normalized();
 }
 
-/// The checks of the poses against each other and of the parameters; empty when all is well.
-std::string degeneracy(const std::array<DualQuaterniond, 3>& p,
-                       const std::array<ProjectiveParameter, 3>& t,
-                       const PoseInterpolationTolerances& tol) {
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = i + 1; j < 3; ++j) {
-      const double scale = std::hypot(t[i].a, t[i].b) * std::hypot(t[j].a, t[j].b);
-      if (std::abs(bracket(t[i], t[j])) <= 1e-12 * scale) {
+/// Distinct parameters and distinct poses (any count); empty when all is well.
+std::string distinctness(std::span<const DualQuaterniond> p, std::span<const ProjectiveParameter> t,
+                         const PoseInterpolationTolerances& tol) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    for (std::size_t j = i + 1; j < t.size(); ++j) {
+      // Unit (a, b): |[i, j]| is the sine of their angle.
+      if (std::abs(bracket(t[i], t[j])) <= 1e-12) {
         return "poses " + std::to_string(i) + " and " + std::to_string(j) +
                " have the same parameter t = " + parameterText(t[i]);
       }
@@ -72,8 +71,8 @@ std::string degeneracy(const std::array<DualQuaterniond, 3>& p,
   double length = 0.0;
   for (const DualQuaterniond& q : p) length = std::max(length, q.dual().norm());
   const double eq = tol.equal_poses * (1.0 + length);
-  for (std::size_t i = 0; i < 3; ++i) {
-    for (std::size_t j = i + 1; j < 3; ++j) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
       const double d = std::min((p[i].coefficients() - p[j].coefficients()).cwiseAbs().maxCoeff(),
                                 (p[i].coefficients() + p[j].coefficients()).cwiseAbs().maxCoeff());
       if (d <= eq) {
@@ -81,6 +80,16 @@ std::string degeneracy(const std::array<DualQuaterniond, 3>& p,
       }
     }
   }
+  return {};
+}
+
+/// The checks of three poses against each other and of the parameters; empty when all is well.
+std::string degeneracy(const std::array<DualQuaterniond, 3>& p,
+                       const std::array<ProjectiveParameter, 3>& t,
+                       const PoseInterpolationTolerances& tol) {
+  if (std::string problem = distinctness(p, t, tol); !problem.empty()) return problem;
+  double length = 0.0;
+  for (const DualQuaterniond& q : p) length = std::max(length, q.dual().norm());
   int zero = 0;
   std::string pair;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -137,6 +146,57 @@ double signedAngle(const Vector3& from, const Vector3& to, const Vector3& about)
   return std::atan2(from.cross(to).dot(about), from.dot(to));
 }
 
+/// A_ij = B(P_i, P_j) / [i, j] over the given parameters (antisymmetric; zero diagonal).
+template <std::size_t N>
+Eigen::Matrix<double, N, N> pfaffianMatrix(const std::array<DualQuaterniond, 4>& p,
+                                           const std::array<ProjectiveParameter, N>& t) {
+  Eigen::Matrix<double, N, N> a = Eigen::Matrix<double, N, N>::Zero();
+  for (std::size_t i = 0; i < N; ++i) {
+    for (std::size_t j = 0; j < N; ++j) {
+      if (i != j) a(i, j) = studyPolar(p[i], p[j]) / bracket(t[i], t[j]);
+    }
+  }
+  return a;
+}
+
+/// u(φ) = cos φ Ã_{:,3} + sin φ Ã_{:,0}, the kernel of A when its Pfaffian vanishes (μ = tan φ).
+Eigen::Vector4d kernelVector(const Eigen::Matrix4d& a, double c, double s) {
+  return c * Eigen::Vector4d(a(1, 2), -a(0, 2), a(0, 1), 0.0) +
+         s * Eigen::Vector4d(0.0, -a(2, 3), a(1, 3), -a(1, 2));
+}
+
+/// The weights w_k = u_k D_k = u_k Π_{m≠k} [k, m]: C(t_k) = w_k P_k.
+Eigen::Vector4d poseWeights(const Eigen::Vector4d& u, const std::array<ProjectiveParameter, 4>& t) {
+  Eigen::Vector4d w;
+  for (std::size_t k = 0; k < 4; ++k) {
+    double d = 1.0;
+    for (std::size_t m = 0; m < 4; ++m) {
+      if (m != k) d *= bracket(t[k], t[m]);
+    }
+    w[static_cast<Eigen::Index>(k)] = u[static_cast<Eigen::Index>(k)] * d;
+  }
+  return w;
+}
+
+double weightBalance(const Eigen::Vector4d& w) {
+  const Eigen::Vector4d m = w.cwiseAbs();
+  return m.maxCoeff() > 0.0 ? m.minCoeff() / m.maxCoeff() : 0.0;
+}
+
+/// The default free parameter: the best balanced weights over 1440 angles φ ∈ [0, π).
+double defaultFreeParameter(const Eigen::Matrix4d& a, const std::array<ProjectiveParameter, 4>& t) {
+  double best = -1.0, best_phi = 0.25 * std::numbers::pi;
+  for (int i = 0; i < 1440; ++i) {
+    const double phi = std::numbers::pi * i / 1440.0;
+    const double b = weightBalance(poseWeights(kernelVector(a, std::cos(phi), std::sin(phi)), t));
+    if (b > best) {
+      best = b;
+      best_phi = phi;
+    }
+  }
+  return std::tan(best_phi);
+}
+
 }  // namespace
 
 std::vector<ProjectiveParameter> defaultDesignParameters(std::size_t count) {
@@ -170,11 +230,75 @@ std::vector<DualQuaterniond> linkPosesAt(const DualQuaterniond& leading,
   std::vector<DualQuaterniond> poses{MotionPolynomialMotion::unitPose(leading)};
   for (const DualQuaterniond& h : factors) {
     // (a − b H) = b (t − H): the same pose as the factor at t.
-    const DualQuaterniond factor = DualQuaterniond(Quaterniond::real(t.a), Quaterniond::zero()) -
-                                   h * t.b;
+    const DualQuaterniond factor =
+        DualQuaterniond(Quaterniond::real(t.a), Quaterniond::zero()) - h * t.b;
     poses.push_back((poses.back() * MotionPolynomialMotion::unitPose(factor)).normalized());
   }
   return poses;
+}
+
+std::vector<ProjectiveParameter> compatibleFourthParameters(
+    const std::array<DualQuaterniond, 4>& p, const std::array<ProjectiveParameter, 3>& t) {
+  // Pf · [0,3][1,3][2,3] = A01 B23 [0,3][1,3] − A02 B13 [0,3][2,3] + A12 B03 [1,3][2,3], with
+  // [i,3] = a_i b3 − b_i a3: a quadratic form α a3² + β a3 b3 + γ b3² in (a3, b3).
+  const auto a = [&](std::size_t i, std::size_t j) {
+    return studyPolar(p[i], p[j]) / bracket(t[i], t[j]);
+  };
+  const double w01 = a(0, 1) * studyPolar(p[2], p[3]);
+  const double w02 = -a(0, 2) * studyPolar(p[1], p[3]);
+  const double w12 = a(1, 2) * studyPolar(p[0], p[3]);
+  double alpha = 0.0, beta = 0.0, gamma = 0.0;
+  const auto add = [&](double w, const ProjectiveParameter& x, const ProjectiveParameter& y) {
+    alpha += w * x.b * y.b;
+    beta -= w * (x.b * y.a + x.a * y.b);
+    gamma += w * x.a * y.a;
+  };
+  add(w01, t[0], t[1]);
+  add(w02, t[0], t[2]);
+  add(w12, t[1], t[2]);
+  const double scale = std::abs(alpha) + std::abs(beta) + std::abs(gamma);
+  std::vector<ProjectiveParameter> roots;
+  if (!(scale > 0.0)) return roots;
+  const double disc = beta * beta - 4.0 * alpha * gamma;
+  if (disc < 0.0) return roots;
+  // z = a3 / b3: α z² + β z + γ = 0, the stable pair of formulas; α = 0 puts a root at ∞.
+  const double q = -0.5 * (beta + std::copysign(std::sqrt(disc), beta));
+  if (std::abs(alpha) <= 1e-14 * scale) {
+    roots.push_back(ProjectiveParameter::finite(-gamma / beta));
+    roots.push_back(ProjectiveParameter::infinity());
+    return roots;
+  }
+  roots.push_back(ProjectiveParameter::finite(q / alpha));
+  if (q != 0.0) roots.push_back(ProjectiveParameter::finite(gamma / q));
+  std::sort(roots.begin(), roots.end(),
+            [](const ProjectiveParameter& x, const ProjectiveParameter& y) {
+              return x.value() < y.value();
+            });
+  return roots;
+}
+
+DualQuaternionPolynomiald cubicThroughPoses(const std::array<DualQuaterniond, 4>& p,
+                                            const std::array<ProjectiveParameter, 4>& t,
+                                            double mu) {
+  const Eigen::Matrix4d a = pfaffianMatrix<4>(p, t);
+  const Eigen::Vector4d u = kernelVector(a, 1.0, mu);
+  std::vector<DualQuaterniond> c(4, DualQuaterniond::zero());
+  for (std::size_t k = 0; k < 4; ++k) {
+    // Π_{m≠k} (b_m t − a_m), ascending.
+    std::array<double, 4> l = {1.0, 0.0, 0.0, 0.0};
+    int degree = 0;
+    for (std::size_t m = 0; m < 4; ++m) {
+      if (m == k) continue;
+      for (int i = degree + 1; i >= 0; --i) {
+        l[static_cast<std::size_t>(i)] =
+            (i > 0 ? t[m].b * l[static_cast<std::size_t>(i - 1)] : 0.0) -
+            t[m].a * (i <= degree ? l[static_cast<std::size_t>(i)] : 0.0);
+      }
+      ++degree;
+    }
+    for (std::size_t i = 0; i < 4; ++i) c[i] += p[k] * (u[static_cast<Eigen::Index>(k)] * l[i]);
+  }
+  return DualQuaternionPolynomiald(std::move(c));
 }
 
 ClosedLoopParameters closedLoopParameters(const std::vector<Line<double>>& axes) {
@@ -196,8 +320,8 @@ ClosedLoopParameters closedLoopParameters(const std::vector<Line<double>>& axes)
     const double length = (to - from).norm();
     // Meeting axes: the normal is u_i × u_{i+1}; parallel ones: the perpendicular of their offset.
     normal[i] = length > 1e-12 * (1.0 + from.norm()) ? perpendicular(to - from, a.direction)
-                : cross.norm() > 1e-12                ? Vector3(cross.normalized())
-                                                      : perpendicular(to - from, a.direction);
+                : cross.norm() > 1e-12               ? Vector3(cross.normalized())
+                                                     : perpendicular(to - from, a.direction);
     loop.link_lengths.push_back(length);
     loop.twists.push_back(signedAngle(a.direction, b.direction, normal[i]));
   }
@@ -211,67 +335,169 @@ ClosedLoopParameters closedLoopParameters(const std::vector<Line<double>>& axes)
   return loop;
 }
 
-Result<PoseInterpolation> interpolatePoses(std::span<const DualQuaterniond> poses,
-                                           std::span<const ProjectiveParameter> parameters,
-                                           const PoseInterpolationTolerances& tolerances) {
-  if (poses.size() != 3) {
-    return Error{"expected 3 poses (a quadratic motion), got " + std::to_string(poses.size())};
-  }
-  std::vector<ProjectiveParameter> given(parameters.begin(), parameters.end());
-  if (given.empty()) given = defaultDesignParameters(poses.size());
-  if (given.size() != poses.size()) {
-    return Error{"expected one parameter per pose (" + std::to_string(poses.size()) + "), got " +
-                 std::to_string(given.size())};
-  }
-  std::array<DualQuaterniond, 3> p;
-  std::array<ProjectiveParameter, 3> t;
-  for (std::size_t k = 0; k < 3; ++k) {
-    Result<DualQuaterniond> unit = unitPose(poses[k], k, tolerances.study);
-    if (!unit) return unit.error();
-    p[k] = *unit;
-    // Each parameter scaled to unit length: the formula is homogeneous in (a, b).
-    const double n = std::hypot(given[k].a, given[k].b);
-    if (!(n > 0.0) || !std::isfinite(n)) {
-      return Error{"parameter " + std::to_string(k) + " is neither a finite number nor ∞"};
-    }
-    t[k] = {given[k].a / n, given[k].b / n};
-  }
-  if (const std::string problem = degeneracy(p, t, tolerances); !problem.empty()) {
-    return Error{problem};
-  }
-  DualQuaternionPolynomiald c = quadraticThroughPoses(p, t);
+namespace {
+
+/// The loop of two factorizations' chains in the configuration of t_0: H_1…H_n, then K_n…K_1.
+ClosedLoopParameters loopOf(const DualQuaterniond& leading, const std::vector<DualQuaterniond>& h,
+                            const std::vector<DualQuaterniond>& k, ProjectiveParameter t0) {
+  const std::vector<DualQuaterniond> lh = linkPosesAt(leading, h, t0);
+  const std::vector<DualQuaterniond> lk = linkPosesAt(leading, k, t0);
+  std::vector<Line<double>> axes;
+  for (std::size_t i = 0; i < h.size(); ++i) axes.push_back(rotationAxis(h[i]).transformed(lh[i]));
+  for (std::size_t i = k.size(); i-- > 0;) axes.push_back(rotationAxis(k[i]).transformed(lk[i]));
+  return closedLoopParameters(axes);
+}
+
+/// The analysis, the factorizations and the loop of a designed curve C (scaled here).
+Result<PoseInterpolation> finishDesign(DualQuaternionPolynomiald c,
+                                       std::vector<ProjectiveParameter> parameters,
+                                       const PoseInterpolationTolerances& tolerances) {
   const double lead = c.leading().primal().coefficients().stableNorm();
   if (lead > 0.0) c = c * (1.0 / lead);
   PoseInterpolation design;
   design.polynomial = c;
-  for (std::size_t k = 0; k < 3; ++k) design.parameters.push_back(given[k]);
+  design.parameters = std::move(parameters);
   design.analysis = analyzeMotionPolynomial(c, tolerances.factorization);
   if (design.analysis.status != MotionPolynomialStatus::kFactorizable) {
     return analysisRefusal(design.analysis);
   }
-  design.factorizations = factorizeAll(design.analysis, 2, tolerances.factorization);
+  const int n = design.analysis.degree();
+  design.factorizations = factorizeAll(design.analysis, 6, tolerances.factorization);
   for (const Factorization<double>& f : design.factorizations) {
     for (const DualQuaterniond& h : f.factors) {
       if (!h.coefficients().allFinite() || !(h.primal().vec().norm() > 0.0)) {
-        return Error{"the factorization of the conic through the poses failed numerically"};
+        return Error{"the factorization of the curve through the poses failed numerically"};
       }
     }
   }
-  if (design.factorizations.size() != 2) {
-    return Error{"the conic through the poses has " +
-                 std::to_string(design.factorizations.size()) +
-                 " factorization(s), not the two of a Bennett linkage"};
+  // Two chains without a common axis: orders that differ at every position.
+  const std::vector<int> first = n == 2 ? std::vector<int>{0, 1} : std::vector<int>{0, 1, 2};
+  const std::vector<int> second = n == 2 ? std::vector<int>{1, 0} : std::vector<int>{1, 2, 0};
+  bool found[2] = {false, false};
+  for (std::size_t i = 0; i < design.factorizations.size(); ++i) {
+    const std::vector<int>& order = design.factorizations[i].order;
+    for (int j = 0; j < 2; ++j) {
+      if (order == (j == 0 ? first : second)) {
+        design.loop_factorizations[static_cast<std::size_t>(j)] = i;
+        found[j] = true;
+      }
+    }
   }
-  // The loop H_1, H_2, K_2, K_1 in the configuration of the first pose.
-  const auto& h = design.factorizations[0].factors;
-  const auto& k = design.factorizations[1].factors;
-  const std::vector<DualQuaterniond> lh = linkPosesAt(c.leading(), h, t[0]);
-  const std::vector<DualQuaterniond> lk = linkPosesAt(c.leading(), k, t[0]);
-  design.linkage = closedLoopParameters({rotationAxis(h[0]).transformed(lh[0]),
-                                         rotationAxis(h[1]).transformed(lh[1]),
-                                         rotationAxis(k[1]).transformed(lk[1]),
-                                         rotationAxis(k[0]).transformed(lk[0])});
+  if (!found[0] || !found[1]) {
+    return Error{"the curve through the poses has " + std::to_string(design.factorizations.size()) +
+                 " factorization(s), too few for a closed linkage"};
+  }
+  design.linkage = loopOf(c.leading(), design.factorizations[design.loop_factorizations[0]].factors,
+                          design.factorizations[design.loop_factorizations[1]].factors,
+                          design.parameters.front());
   return design;
+}
+
+/// The cubic design: the fourth parameter, the free parameter, the curve.
+Result<PoseInterpolation> designCubic(const std::vector<DualQuaterniond>& p,
+                                      const std::vector<ProjectiveParameter>& given,
+                                      const PoseInterpolationTolerances& tolerances,
+                                      const CubicDesignOptions& options) {
+  if (std::string problem = distinctness(p, given, tolerances); !problem.empty()) {
+    return Error{problem};
+  }
+  Eigen::Matrix<double, 8, 4> m;
+  for (int k = 0; k < 4; ++k) m.col(k) = p[static_cast<std::size_t>(k)].coefficients();
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 8, 4>> svd(m);
+  if (svd.singularValues()[3] <= 1e-10 * svd.singularValues()[0]) {
+    return Error{
+        "the four poses span only a plane (each is a combination of the others): "
+        "design the quadratic motion through three of them"};
+  }
+  const std::array<DualQuaterniond, 4> p4 = {p[0], p[1], p[2], p[3]};
+  std::array<ProjectiveParameter, 4> t = {given[0], given[1], given[2], {}};
+  const std::vector<ProjectiveParameter> compatible =
+      compatibleFourthParameters(p4, {given[0], given[1], given[2]});
+  std::string values;
+  for (const ProjectiveParameter& c : compatible) {
+    values += (values.empty() ? "" : " or ") + parameterText(c);
+  }
+  if (compatible.empty()) {
+    return Error{
+        "no cubic motion passes through the four poses: the quadric in which their "
+        "3-space meets the Study quadric carries no real lines (the condition on t3 has no "
+        "real root)"};
+  }
+  if (given.size() == 4) {
+    const double norm = std::hypot(given[3].a, given[3].b);
+    t[3] = {given[3].a / norm, given[3].b / norm};
+    const Eigen::Matrix4d a = pfaffianMatrix<4>(p4, t);
+    const double pf = a(0, 1) * a(2, 3) - a(0, 2) * a(1, 3) + a(0, 3) * a(1, 2);
+    const double scale =
+        std::abs(a(0, 1) * a(2, 3)) + std::abs(a(0, 2) * a(1, 3)) + std::abs(a(0, 3) * a(1, 2));
+    if (!(std::abs(pf) <= 1e-9 * scale)) {
+      return Error{
+          "the parameters of four poses are bound by one condition (the Pfaffian of "
+          "B(P_i, P_j) / (t_i − t_j) vanishes): with t0, t1, t2 as given, t3 must be " +
+          values};
+    }
+  } else {
+    t[3] = compatible.front();
+  }
+  if (std::string problem = distinctness(p, t, tolerances); !problem.empty()) {
+    return Error{problem + " (t3 from the condition on the parameters)"};
+  }
+  const Eigen::Matrix4d a = pfaffianMatrix<4>(p4, t);
+  const double mu =
+      std::isnan(options.free_parameter) ? defaultFreeParameter(a, t) : options.free_parameter;
+  if (!std::isfinite(mu)) return Error{"the free parameter is not a finite number"};
+  const Eigen::Vector4d w = poseWeights(kernelVector(a, 1.0, mu), t);
+  if (weightBalance(w) <= 1e-9) {
+    Eigen::Index k = 0;
+    w.cwiseAbs().minCoeff(&k);
+    return Error{"the free parameter " + number(mu) + " drops pose " + std::to_string(k) +
+                 " (its weight in the cubic is zero): choose another"};
+  }
+  Result<PoseInterpolation> design =
+      finishDesign(cubicThroughPoses(p4, t, mu), {t.begin(), t.end()}, tolerances);
+  if (design) design->free_parameter = mu;
+  return design;
+}
+
+}  // namespace
+
+Result<PoseInterpolation> interpolatePoses(std::span<const DualQuaterniond> poses,
+                                           std::span<const ProjectiveParameter> parameters,
+                                           const PoseInterpolationTolerances& tolerances,
+                                           const CubicDesignOptions& cubic) {
+  const std::size_t n = poses.size();
+  if (n != 3 && n != 4) {
+    return Error{"expected 3 poses (a quadratic motion) or 4 (a cubic), got " + std::to_string(n)};
+  }
+  std::vector<ProjectiveParameter> given(parameters.begin(), parameters.end());
+  if (given.empty()) given = defaultDesignParameters(3);
+  if (given.size() != n && !(n == 4 && given.size() == 3)) {
+    return Error{"expected one parameter per pose (" + std::to_string(n) + "), got " +
+                 std::to_string(given.size())};
+  }
+  std::vector<DualQuaterniond> p;
+  for (std::size_t k = 0; k < n; ++k) {
+    Result<DualQuaterniond> unit = unitPose(poses[k], k, tolerances.study);
+    if (!unit) return unit.error();
+    p.push_back(*unit);
+  }
+  for (std::size_t k = 0; k < given.size(); ++k) {
+    // Each parameter scaled to unit length: the formulas are homogeneous in (a, b).
+    const double norm = std::hypot(given[k].a, given[k].b);
+    if (!(norm > 0.0) || !std::isfinite(norm)) {
+      return Error{"parameter " + std::to_string(k) + " is neither a finite number nor ∞"};
+    }
+    given[k] = {given[k].a / norm, given[k].b / norm};
+  }
+  if (n == 3) {
+    const std::array<DualQuaterniond, 3> p3 = {p[0], p[1], p[2]};
+    const std::array<ProjectiveParameter, 3> t3 = {given[0], given[1], given[2]};
+    if (const std::string problem = degeneracy(p3, t3, tolerances); !problem.empty()) {
+      return Error{problem};
+    }
+    return finishDesign(quadraticThroughPoses(p3, t3), given, tolerances);
+  }
+  return designCubic(p, given, tolerances, cubic);
 }
 
 }  // namespace dqanim

@@ -403,6 +403,10 @@ void SceneView::addLinkage(renderer::Frame& frame, std::size_t i, double t,
                            const std::vector<DualQuaterniond>& poses) const {
   const scene::PolynomialMotion* polynomial = motion_.polynomialMotion(i);
   if (polynomial == nullptr || !polynomial->linkage()) return;
+  if (polynomial->chainCount() > 1) {
+    addClosedLoop(frame, i, t, poses);
+    return;
+  }
   const long parent = motion_.parentIndex(i);
   const DualQuaterniond world_T_parent =
       parent < 0 ? DualQuaterniond() : poses[static_cast<std::size_t>(parent)];
@@ -444,6 +448,64 @@ void SceneView::addLinkage(renderer::Frame& frame, std::size_t i, double t,
   links.colour = link_colour;
   links.width_px = 5.0f;
   frame.polylines.push_back(std::move(links));
+}
+
+namespace {
+
+/// A link drawn as a solid rod from `from` to `to` (nothing when they coincide: meeting axes).
+void addRod(renderer::Frame& frame, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+            float radius, const glm::vec3& colour) {
+  const Eigen::Vector3d d = to - from;
+  if (!(d.norm() > 1e-9)) return;
+  renderer::AxisLine rod;
+  rod.point = toVec3(0.5 * (from + to));
+  rod.direction = toVec3(d);
+  rod.half_length = static_cast<float>(0.5 * d.norm());
+  rod.radius = radius;
+  rod.colour = colour;
+  frame.axis_lines.push_back(rod);
+}
+
+}  // namespace
+
+void SceneView::addClosedLoop(renderer::Frame& frame, std::size_t i, double t,
+                              const std::vector<DualQuaterniond>& poses) const {
+  const scene::PolynomialMotion& polynomial = *motion_.polynomialMotion(i);
+  const long parent = motion_.parentIndex(i);
+  const DualQuaterniond world_T_parent =
+      parent < 0 ? DualQuaterniond() : poses[static_cast<std::size_t>(parent)];
+  // The loop: chain 0's axes from the fixed link to the end effector, then every other chain's
+  // back from the end effector to the fixed link (two chains for a Bennett linkage).
+  std::vector<Line<double>> loop;
+  for (std::size_t c = 0; c < polynomial.chainCount(); ++c) {
+    std::vector<Line<double>> axes = polynomial.jointAxes(t, c);
+    for (Line<double>& axis : axes) axis = axis.transformed(world_T_parent);
+    if (c > 0) std::reverse(axes.begin(), axes.end());
+    loop.insert(loop.end(), axes.begin(), axes.end());
+  }
+  const std::size_t n = loop.size();
+  const auto foot = [&](std::size_t k, std::size_t other) {
+    const Line<double>& a = loop[k % n];
+    return Eigen::Vector3d(a.point() + a.direction * a.footParameter(loop[other % n]));
+  };
+  const glm::vec3 link_colour = 0.6f * colour(scene_.bodies[i].color);
+  const std::size_t chain0 = polynomial.factors().size();
+  for (std::size_t k = 0; k < n; ++k) {
+    // Link k joins axis k and axis k + 1 along their common normal; the one after chain 0's last
+    // axis is the coupler (the end effector's body), the last one the fixed link.
+    const bool fixed = k + 1 == n;
+    const bool coupler = k + 1 == chain0;
+    const glm::vec3 c = fixed     ? glm::vec3(0.35f, 0.36f, 0.4f)
+                        : coupler ? colour(scene_.bodies[i].color)
+                                  : link_colour;
+    addRod(frame, foot(k, k + 1), foot(k + 1, k), 0.012f * extent_, c);
+    // The joint: a pin along axis k + 1 spanning the feet of its two links.
+    const Eigen::Vector3d in = foot(k + 1, k), out = foot(k + 1, k + 2);
+    const Eigen::Vector3d d = loop[(k + 1) % n].direction;
+    const double half = 0.5 * (out - in).norm() + 0.04 * extent_;
+    addRod(frame, 0.5 * (in + out) - half * d, 0.5 * (in + out) + half * d, 0.006f * extent_,
+           {0.2f, 0.22f, 0.3f});
+  }
 }
 
 renderer::Frame SceneView::frameAt(double t) const { return frameAt(t, motion_.worldPoses(t)); }

@@ -5,8 +5,8 @@ namespace dqanim::scene::parsing {
 // ---------------------------------------------------------------------------------------------
 // Motions, poses and rotations.
 
-const std::vector<std::string> kMotionTypes = {"helix", "static", "keyframes", "motion_polynomial",
-                                               "trajectory"};
+const std::vector<std::string> kMotionTypes = {
+    "helix", "static", "keyframes", "motion_polynomial", "trajectory", "through_poses"};
 
 MotionSpec Parser::parseMotion(const Node& node) {
   requireObject(node, "a motion object with a \"type\"");
@@ -34,9 +34,13 @@ MotionSpec Parser::parseMotion(const Node& node) {
       const Fields fields(*this, node, SceneObject::kMotionPolynomial);
       return parseMotionPolynomial(fields);
     }
-    default: {
+    case 4: {
       const Fields fields(*this, node, SceneObject::kMotionTrajectory);
       return parseTrajectory(fields);
+    }
+    default: {
+      const Fields fields(*this, node, SceneObject::kMotionThroughPoses);
+      return parseThroughPoses(fields);
     }
   }
 }
@@ -121,6 +125,13 @@ MotionPolynomialSpec Parser::parseMotionPolynomial(const Fields& fields) const {
     spec.values.push_back(
         numbers<8>(values.element(i), "an array of 8 numbers [w, x, y, z, dw, dx, dy, dz]"));
   }
+  parsePolynomialOptions(fields, has_coefficients ? spec.values.size() - 1 : spec.values.size(),
+                         spec);
+  return spec;
+}
+
+void Parser::parsePolynomialOptions(const Fields& fields, std::size_t degree,
+                                    MotionPolynomialSpec& spec) const {
   if (const auto n = fields.get("parameter")) {
     const std::string expected = "\"full\" or an array [t0, t1] of 2 numbers";
     if ((*n)->is_string()) {
@@ -134,7 +145,6 @@ MotionPolynomialSpec Parser::parseMotionPolynomial(const Fields& fields) const {
     }
   }
   if (const auto n = fields.get("order")) {
-    const std::size_t degree = has_coefficients ? spec.values.size() - 1 : spec.values.size();
     // n! factorization orders; beyond 12! the bound is the int range.
     long long orders = 1;
     for (std::size_t k = 2; k <= degree && orders <= std::numeric_limits<int>::max(); ++k) {
@@ -153,7 +163,14 @@ MotionPolynomialSpec Parser::parseMotionPolynomial(const Fields& fields) const {
     spec.order = integer(*n, 0, hi);
   }
   if (const auto n = fields.get("linkage")) spec.linkage = boolean(*n);
-  return spec;
+  if (const auto n = fields.get("drive")) {
+    requireObject(*n, "an object {\"joint\": k, \"speed_deg_per_s\": s}");
+    const Fields drive(*this, *n, SceneObject::kDrive);
+    DriveSpec d;
+    d.joint = integer(drive.require("joint"), 0, static_cast<long long>(degree) - 1);
+    d.speed_deg_per_s = number(drive.require("speed_deg_per_s"));
+    spec.drive = d;
+  }
 }
 
 }  // namespace dqanim::scene::parsing

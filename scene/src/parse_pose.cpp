@@ -99,8 +99,10 @@ DualQuaterniond Parser::parseDualQuaternion(const Node& node) {
   if (!unit.coefficients().allFinite()) {
     fail(node.pointer, "the dual quaternion cannot be normalized (its dual part is too large)");
   }
-  if (!given.isUnitRelative(kUnitTolerance)) {
-    const DualNumber<double> n = given.squaredNorm();
+  // A Study-number input (pose_multiples_) is judged after dividing by |Q1|.
+  const DualQuaterniond judged = pose_multiples_ ? given / primal_norm : given;
+  if (!judged.isUnitRelative(kUnitTolerance)) {
+    const DualNumber<double> n = judged.squaredNorm();
     warn(node.pointer, "the dual quaternion is not unit (|Q1|² = " + formatShortest(n.real) +
                            ", Study residual 2⟨Q1, Q2⟩ = " + formatShortest(n.dual) +
                            "); it was normalized");

@@ -22,6 +22,7 @@
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
+#include "dqanim/scene/design_input.hpp"
 #include "dqanim/scene/image_size.hpp"
 #include "dqanim/scene/json_document.hpp"
 #include "dqanim/scene/scene_keys.hpp"
@@ -99,6 +100,9 @@ class Parser {
       : name_(std::move(display_name)), base_dir_(std::move(base_dir)), policy_(policy) {}
 
   LoadedScene parse(const json& root);
+  /// A `dqanim design` input document {"poses": [...], "parameters": [...], "comment": "..."}
+  /// (parse_design_input.cpp), its warnings included.
+  DesignInput parseDesignDocument(const json& root);
 
   [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
     throw ParseFailure{prefix(pointer) + message};
@@ -268,11 +272,24 @@ class Parser {
   /// file. `noun` names it in messages ("mesh file").
   std::filesystem::path inputFile(const Node& node, const std::string& noun, bool nonempty) const;
   MotionPolynomialSpec parseMotionPolynomial(const Fields& fields) const;
+  /// "parameter", "order" (below degree!) and "linkage" of a polynomial motion of that degree.
+  void parsePolynomialOptions(const Fields& fields, std::size_t degree,
+                              MotionPolynomialSpec& spec) const;
+  /// A "through_poses" motion: the design's curve through the poses (kinematics'
+  /// interpolatePoses()) as a motion polynomial with coefficients (parse_design_input.cpp).
+  MotionPolynomialSpec parseThroughPoses(const Fields& fields);
+  /// The "poses" array (3 or 4 pose objects in any pose form; a "dual_quaternion" may be any non-zero
+  /// multiple of a pose) and the optional "parameters" array (a number or null = ∞ per pose).
+  DesignInput parseDesignPoses(const Node& poses, const std::optional<Node>& parameters,
+                               const std::optional<Node>& free_parameter);
   /// A pose in any of its forms (parsePoseForm()), its translation within ±kMaxPoseCoordinate.
   DualQuaterniond parsePose(const Fields& fields);
   DualQuaterniond parsePoseForm(const Fields& fields);
   Quaterniond parseRotation(const Node& node);
   DualQuaterniond parseDualQuaternion(const Node& node);
+  /// Design inputs are Study numbers: a "dual_quaternion" may then be any non-zero multiple of a
+  /// unit one without a warning (parseDesignPoses() sets it while it parses).
+  bool pose_multiples_ = false;
   void resolveParents(Scene& scene, const Node& bodies) const;
   /// The index of the body named `name` (at `pointer`), with a did-you-mean when there is none.
   /// `index_of` maps every body name to its index.

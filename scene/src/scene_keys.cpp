@@ -173,6 +173,27 @@ constexpr std::string_view kMotionPolynomialKeys[] = {
     "parameter",
     "order",
     "linkage",
+    "drive",
+};
+constexpr std::string_view kThroughPosesKeys[] = {
+    "type",
+    "poses",
+    "parameters",
+    "free_parameter",
+    "parameter",
+    "order",
+    "linkage",
+    "drive",
+};
+constexpr std::string_view kDriveKeys[] = {
+    "joint",
+    "speed_deg_per_s",
+};
+constexpr std::string_view kDesignInputKeys[] = {
+    "poses",
+    "parameters",
+    "free_parameter",
+    "comment",
 };
 constexpr std::string_view kTrajectoryKeys[] = {
     "type",
@@ -218,6 +239,9 @@ std::vector<SceneKeySet> makeKeySets() {
       {O::kKey, "key", keys({kKeyKeys, kPoseKeys})},
       {O::kMotionPolynomial, "motion_polynomial", keys({kMotionPolynomialKeys})},
       {O::kMotionTrajectory, "motion_trajectory", keys({kTrajectoryKeys})},
+      {O::kMotionThroughPoses, "motion_through_poses", keys({kThroughPosesKeys})},
+      {O::kDesignInput, "design_input", keys({kDesignInputKeys})},
+      {O::kDrive, "drive", keys({kDriveKeys})},
   };
 }
 

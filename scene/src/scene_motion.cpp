@@ -13,6 +13,7 @@
 #include "dqanim/kinematics/motions.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 #include "dqanim/kinematics/polynomial/linkage.hpp"
+#include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
 
 namespace dqanim::scene {
 
@@ -71,7 +72,7 @@ Result<std::shared_ptr<const PolynomialMotion>> PolynomialMotion::create(
     usable = usable && h.coefficients().allFinite() && h.primal().vec().cwiseAbs().maxCoeff() > 0.0;
   }
   if (!usable) {
-    if (spec.linkage) {
+    if (spec.linkage || spec.drive) {
       return Error{
           "the factorization for the linkage failed numerically (the polynomial is too badly "
           "conditioned for double precision)"};
@@ -82,8 +83,25 @@ Result<std::shared_ptr<const PolynomialMotion>> PolynomialMotion::create(
   const double period = span > 0 ? span : 1.0;
   MotionPolynomialMotion motion(analysis.normalized.polynomial,
                                 MotionPolynomialMotion::Parametrization::kWholeMotion, period);
-  return std::shared_ptr<const PolynomialMotion>(new PolynomialMotion(
+  auto result = std::shared_ptr<PolynomialMotion>(new PolynomialMotion(
       std::move(motion), std::move(factors), analysis.parameterExponent(), spec, time));
+  if (spec.closed_loop && !result->factors_.empty()) {
+    // The other chain of the loop.
+    const std::optional<std::vector<int>> order =
+        orderAtIndex(analysis, static_cast<std::size_t>(spec.loop_order));
+    Result<Factorization<double>> f =
+        order ? factorizeInOrder(analysis, *order) : Result<Factorization<double>>(Error{});
+    if (!f) return Error{"the second chain of the closed loop does not exist"};
+    std::vector<DualQuaterniond> scaled;
+    for (const DualQuaterniond& h : f->factors) {
+      if (!h.coefficients().allFinite() || !(h.primal().vec().cwiseAbs().maxCoeff() > 0.0)) {
+        return Error{"a factorization of the closed loop failed numerically"};
+      }
+      scaled.push_back(scaledByPowerOfTwo(h, -analysis.parameterExponent()));
+    }
+    result->other_chains_.push_back(std::move(scaled));
+  }
+  return std::shared_ptr<const PolynomialMotion>(std::move(result));
 }
 
 PolynomialMotion::PolynomialMotion(MotionPolynomialMotion motion,
@@ -97,7 +115,8 @@ PolynomialMotion::PolynomialMotion(MotionPolynomialMotion motion,
       parameter_end_(std::ldexp(spec.parameter_end, -parameter_exponent)),
       time_start_(time.start),
       time_span_(time.end - time.start),
-      linkage_(spec.linkage) {
+      linkage_(spec.linkage),
+      drive_(spec.drive) {
   // K_i = H_i / 2^σ: the factors of the motion's polynomial, whose parameter is u = t / 2^σ.
   for (const DualQuaterniond& h : factors_) {
     scaled_factors_.push_back(scaledByPowerOfTwo(h, -parameter_exponent));
@@ -105,6 +124,12 @@ PolynomialMotion::PolynomialMotion(MotionPolynomialMotion motion,
 }
 
 std::pair<double, double> PolynomialMotion::homogeneousParameter(double time) const {
+  if (drive_) {
+    const double theta = drive_->speed_deg_per_s * (time - time_start_) * std::numbers::pi / 180;
+    const ProjectiveParameter t =
+        parameterOfJointAngle(scaled_factors_[static_cast<std::size_t>(drive_->joint)], theta);
+    return {t.a, t.b};
+  }
   const double u = time_span_ > 0 ? (time - time_start_) / time_span_ : 0.0;
   if (!full_) {
     // (t, 1), scaled by a power of two for |t| > 1 so that a − b K cannot overflow.
@@ -120,15 +145,27 @@ std::pair<double, double> PolynomialMotion::homogeneousParameter(double time) co
 }
 
 DualQuaterniond PolynomialMotion::poseAt(double time) const {
+  if (drive_) {
+    const auto [a, b] = homogeneousParameter(time);
+    return MotionPolynomialMotion::unitPose(motion_.polynomial().evaluateHomogeneous(a, b));
+  }
   const double u = time_span_ > 0 ? (time - time_start_) / time_span_ : 0.0;
   if (!full_) return motion_.poseAtParameter(std::lerp(parameter_start_, parameter_end_, u));
   return motion_.poseAtSweep(u);
 }
 
 std::vector<DualQuaterniond> PolynomialMotion::linkPoses(double time) const {
+  return linkPoses(time, 0);
+}
+
+std::vector<Line<double>> PolynomialMotion::jointAxes(double time) const {
+  return jointAxes(time, 0);
+}
+
+std::vector<DualQuaterniond> PolynomialMotion::linkPoses(double time, std::size_t chain) const {
   const auto [a, b] = homogeneousParameter(time);
   std::vector<DualQuaterniond> poses{leading_pose_};
-  for (const DualQuaterniond& k : scaled_factors_) {
+  for (const DualQuaterniond& k : chain == 0 ? scaled_factors_ : other_chains_[chain - 1]) {
     // a − b K: the linear factor (u − K) times b, the same pose (u = t / 2^σ, K = H / 2^σ).
     const DualQuaterniond factor =
         DualQuaterniond(Quaterniond::real(a), Quaterniond::zero()) - k * b;
@@ -137,12 +174,14 @@ std::vector<DualQuaterniond> PolynomialMotion::linkPoses(double time) const {
   return poses;
 }
 
-std::vector<Line<double>> PolynomialMotion::jointAxes(double time) const {
-  const std::vector<DualQuaterniond> links = linkPoses(time);
+std::vector<Line<double>> PolynomialMotion::jointAxes(double time, std::size_t chain) const {
+  const std::vector<DualQuaterniond> links = linkPoses(time, chain);
+  const std::vector<DualQuaterniond>& factors =
+      chain == 0 ? scaled_factors_ : other_chains_[chain - 1];
   std::vector<Line<double>> axes;
-  for (std::size_t i = 0; i < scaled_factors_.size(); ++i) {
+  for (std::size_t i = 0; i < factors.size(); ++i) {
     // The axis of K_i is that of H_i (direction and moment are divided by |vector part|).
-    axes.push_back(rotationAxis(scaled_factors_[i]).transformed(links[i]));
+    axes.push_back(rotationAxis(factors[i]).transformed(links[i]));
   }
   return axes;
 }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dqanim/kinematics/polynomial/factorization.hpp"
+#include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
 
 namespace {
 
@@ -128,6 +129,69 @@ BENCHMARK(BM_AccuracySweep)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
+// Three-pose design (interpolatePoses(): the conic, its analysis, both factorizations and the
+// Bennett loop's DH parameters) against the baseline of `dqanim factor`'s work on the same
+// quadratic (analysis and both factorizations). Random poses, seed kSeed.
+std::vector<DualQuaterniond> randomPoses(std::size_t count, std::uint32_t seed = kSeed) {
+  std::mt19937 engine(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<DualQuaterniond> poses;
+  for (std::size_t i = 0; i < count; ++i) {
+    const Quaterniond r = Quaterniond(g(engine), g(engine), g(engine), g(engine)).normalized();
+    poses.push_back(DualQuaterniond::fromRotationTranslation(
+        r, Eigen::Vector3d(g(engine), g(engine), g(engine))));
+  }
+  return poses;
+}
+
+void BM_DesignThreePoses(benchmark::State& state) {
+  const std::vector<DualQuaterniond> poses = randomPoses(3);
+  for (auto _ : state) {
+    auto d = interpolatePoses(poses);
+    if (!d) state.SkipWithError("the random poses are not designable");
+    benchmark::DoNotOptimize(d);
+  }
+}
+BENCHMARK(BM_DesignThreePoses)->Unit(benchmark::kMicrosecond);
+
+// Four-pose design (the fourth parameter, the default free parameter, the cubic, its analysis,
+// all six factorizations and the 6R loop). The first seed whose poses carry real lines.
+std::vector<DualQuaterniond> designableFourPoses() {
+  for (std::uint32_t s = 0;; ++s) {
+    std::vector<DualQuaterniond> poses = randomPoses(4, kSeed + s);
+    if (interpolatePoses(poses)) return poses;
+  }
+}
+
+void BM_DesignFourPoses(benchmark::State& state) {
+  const std::vector<DualQuaterniond> poses = designableFourPoses();
+  for (auto _ : state) {
+    auto d = interpolatePoses(poses);
+    benchmark::DoNotOptimize(d);
+  }
+}
+BENCHMARK(BM_DesignFourPoses)->Unit(benchmark::kMicrosecond);
+
+void BM_FactorDesignedCubic(benchmark::State& state) {
+  const auto p = interpolatePoses(designableFourPoses()).value().polynomial;
+  for (auto _ : state) {
+    const auto a = analyzeMotionPolynomial(p);
+    auto fs = factorizeAll(a);
+    benchmark::DoNotOptimize(fs);
+  }
+}
+BENCHMARK(BM_FactorDesignedCubic)->Unit(benchmark::kMicrosecond);
+
+void BM_FactorDesignedQuadratic(benchmark::State& state) {
+  const auto p = interpolatePoses(randomPoses(3)).value().polynomial;
+  for (auto _ : state) {
+    const auto a = analyzeMotionPolynomial(p);
+    auto fs = factorizeAll(a);
+    benchmark::DoNotOptimize(fs);
+  }
+}
+BENCHMARK(BM_FactorDesignedQuadratic)->Unit(benchmark::kMicrosecond);
+
 // Collects real times per benchmark name so that ratios can be printed after the run.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -147,6 +211,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
     if (shared > 0.0 && scratch > 0.0) {
       std::printf("ratio from-scratch / shared prefixes, all 720 at n = 6: %.2f\n",
                   scratch / shared);
+    }
+    const double design = find("BM_DesignThreePoses");
+    const double factor = find("BM_FactorDesignedQuadratic");
+    if (design > 0.0 && factor > 0.0) {
+      std::printf("ratio three-pose design / factoring its quadratic: %.2f\n", design / factor);
+    }
+    const double design4 = find("BM_DesignFourPoses");
+    const double factor3 = find("BM_FactorDesignedCubic");
+    if (design4 > 0.0 && factor3 > 0.0) {
+      std::printf("ratio four-pose design / factoring its cubic: %.2f\n", design4 / factor3);
     }
   }
 

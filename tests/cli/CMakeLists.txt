@@ -35,7 +35,7 @@ dqanim_add_test(diff_command_test
 
 # The command-line tests run the built binary.
 dqanim_add_test(polynomial_cli_test
-  SOURCES factor_cli_test.cpp
+  SOURCES factor_cli_test.cpp design_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json dqanim_test_run_cli
   LABELS polynomial cli)
 target_compile_definitions(polynomial_cli_test PRIVATE

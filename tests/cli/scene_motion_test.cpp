@@ -274,5 +274,48 @@ TEST(SceneMotionTest, MotionErrorsNameTheBody) {
   EXPECT_EQ(m.error().message.rfind("/bodies/0/motion: ", 0), 0u) << m.error().message;
 }
 
+TEST(SceneMotionTest, ThroughPosesPassesThroughThePosesAndDrawsTheClosedLoop) {
+  // Parameters 0, 1, ∞ over the full sweep: the pose at t = ∞ is the start of the scene time.
+  const Scene s = parse(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"},
+      "motion": {"type": "through_poses", "linkage": true,
+                 "poses": [{"translation": [0, 0, 0]},
+                           {"translation": [1, 0, 0.5], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
+                           {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}]}}]})");
+  auto m = SceneMotion::build(s);
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  const DualQuaterniond last = DualQuaterniond::fromRotationTranslation(
+      Quaterniond::fromAxisAngle({1, 0, 0}, std::acos(-1.0)), {1, 1, 1});
+  EXPECT_TRUE(m->worldPoses(0.0)[0].isSamePose(last, 1e-12));
+  const PolynomialMotion* p = m->polynomialMotion(0);
+  ASSERT_NE(p, nullptr);
+  ASSERT_EQ(p->chainCount(), 2u);
+  // Both chains carry the end effector.
+  for (double t : {0.1, 0.5, 0.8}) {
+    for (std::size_t c = 0; c < 2; ++c) {
+      EXPECT_TRUE(p->linkPoses(t, c).back().isSamePose(p->poseAt(t), 1e-10)) << t << " " << c;
+    }
+  }
+}
+
+TEST(SceneMotionTest, ADriveTurnsItsJointAtConstantSpeed) {
+  const Scene s = parse(R"({"time": {"start": 0, "end": 4}, "bodies": [{"name": "b",
+      "mesh": {"primitive": "cube"}, "motion": {"type": "motion_polynomial",
+      "coefficients": [[-1, 1, 0, 2, -2, 0, -1, -1], [-1, 1, -1, -2, 0, -1, 1, -2],
+                       [1, 0, 0, 0, 0, 0, 0, 0]], "drive": {"joint": 1, "speed_deg_per_s": 30}}}]})");
+  auto m = SceneMotion::build(s);
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  const PolynomialMotion* p = m->polynomialMotion(0);
+  ASSERT_NE(p, nullptr);
+  for (double time : {0.5, 1.0, 2.5, 3.9}) {
+    // The angle measured between links 1 and 2 (the driven joint 1): 30° per second.
+    const std::vector<DualQuaterniond> links = p->linkPoses(time);
+    const DualQuaterniond relative = links[1].conjugated() * links[2];
+    const double angle = 2.0 * std::acos(std::min(1.0, std::abs(relative.primal().w())));
+    const double expected = 30.0 * time * std::acos(-1.0) / 180.0;
+    EXPECT_NEAR(angle, std::min(expected, 2.0 * std::acos(-1.0) - expected), 1e-10) << time;
+    EXPECT_TRUE(links.back().isSamePose(p->poseAt(time), 1e-12));
+  }
+}
+
 }  // namespace
 }  // namespace dqanim::scene

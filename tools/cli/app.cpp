@@ -76,6 +76,7 @@ int runCommand(int argc, char** argv) {
   // Subcommands register here, one line each.
   addDiffCommand(app, exit_code);
   addFactorCommand(app, exit_code);
+  addDesignCommand(app, exit_code);
   addGoldenCommand(app, exit_code);
   addRenderCommand(app, exit_code);
   addStrobeCommand(app, exit_code);

@@ -34,6 +34,9 @@ void addGoldenCommand(CLI::App& app, int& exit_code);
 /// `dqanim factor`: factorizations of motion polynomials into linear rotation factors.
 void addFactorCommand(CLI::App& app, int& exit_code);
 
+/// `dqanim design POSES`: the motion polynomial through three poses and its Bennett linkage.
+void addDesignCommand(CLI::App& app, int& exit_code);
+
 /// `dqanim render [SCENE]`: the scene's PNG frame sequence (docs/cli.md). Exit 0 success, 1 a
 /// failure while running (GL, writes, ffmpeg, interrupted), 2 bad input.
 void addRenderCommand(CLI::App& app, int& exit_code);

@@ -285,6 +285,31 @@ void writeCompact(const ordered_json& j, int indent, std::string& out) {
 
 }  // namespace
 
+nlohmann::ordered_json dualQuaternionJson(const DualQuaterniond& q) { return eight(q); }
+
+nlohmann::ordered_json factorizationJson(const Factorization<double>& f) {
+  ordered_json item;
+  item["order"] = f.order;
+  ordered_json factors = ordered_json::array();
+  for (const auto& h : f.factors) factors.push_back(eight(h));
+  item["factors"] = factors;
+  item["backward_error"] = clean(f.backward_error);
+  item["quadratic_of_factor"] = f.quadratic_of_factor;
+  ordered_json conditioning = ordered_json::array();
+  for (double c : f.conditioning) conditioning.push_back(clean(c));
+  item["conditioning"] = conditioning;
+  item["rotation_residual"] = finiteOrNull(f.rotation_residual);
+  item["warnings"] = factorizationWarnings(f);
+  return item;
+}
+
+std::string formatJsonCompact(const nlohmann::ordered_json& j) {
+  std::string text;
+  writeCompact(j, 0, text);
+  text += "\n";
+  return text;
+}
+
 std::string formatFactorJson(const FactorReport& report) {
   const MotionPolynomialAnalysis<double>& a = *report.analysis;
   ordered_json out;
@@ -303,21 +328,7 @@ std::string formatFactorJson(const FactorReport& report) {
   out["quadratic_factors"] = quadratics;
   out["generic"] = a.generic;
   ordered_json factorizations = ordered_json::array();
-  for (const auto& f : report.factorizations) {
-    ordered_json item;
-    item["order"] = f.order;
-    ordered_json factors = ordered_json::array();
-    for (const auto& h : f.factors) factors.push_back(eight(h));
-    item["factors"] = factors;
-    item["backward_error"] = clean(f.backward_error);
-    item["quadratic_of_factor"] = f.quadratic_of_factor;
-    ordered_json conditioning = ordered_json::array();
-    for (double c : f.conditioning) conditioning.push_back(clean(c));
-    item["conditioning"] = conditioning;
-    item["rotation_residual"] = finiteOrNull(f.rotation_residual);
-    item["warnings"] = factorizationWarnings(f);
-    factorizations.push_back(item);
-  }
+  for (const auto& f : report.factorizations) factorizations.push_back(factorizationJson(f));
   out["factorizations"] = factorizations;
   // Extra keys (accuracy measures); the keys above are the fixed interface.
   out["multiplicities"] = multiplicities;
@@ -335,11 +346,25 @@ std::string formatFactorJson(const FactorReport& report) {
     }
   }
   out["warnings"] = warnings;
-  std::string text;
-  writeCompact(out, 0, text);
-  text += "\n";
-  return text;
+  return formatJsonCompact(out);
 }
+
+std::string formatFactorizationText(const Factorization<double>& f, std::size_t index,
+                                    std::size_t count) {
+  std::ostringstream s;
+  s << "\nfactorization " << index + 1 << " of " << count << " (order " << joinInts(f.order)
+    << "): P = ";
+  for (std::size_t i = 0; i < f.factors.size(); ++i) s << "(t - H" << i + 1 << ")";
+  s << ", backward error " << formatSignificant(f.backward_error, 3) << "\n";
+  for (std::size_t i = 0; i < f.factors.size(); ++i) {
+    s << "  H" << i + 1 << " = " << thesisStyle(f.factors[i]) << "   [M" << f.quadratic_of_factor[i]
+      << ", conditioning " << formatSignificant(f.conditioning[i], 3) << "]\n";
+  }
+  for (const std::string& w : factorizationWarnings(f)) s << "  warning: " << w << "\n";
+  return s.str();
+}
+
+std::string formatDualQuaternionText(const DualQuaterniond& q) { return thesisStyle(q); }
 
 std::string formatFactorText(const FactorReport& report) {
   const MotionPolynomialAnalysis<double>& a = *report.analysis;
@@ -375,17 +400,7 @@ std::string formatFactorText(const FactorReport& report) {
   s << "\ngeneric: " << (a.generic ? "yes" : "no") << "\n";
   for (const std::string& w : a.warnings) s << "warning: " << w << "\n";
   for (std::size_t k = 0; k < report.factorizations.size(); ++k) {
-    const auto& f = report.factorizations[k];
-    s << "\nfactorization " << k + 1 << " of " << report.ordering_count << " (order "
-      << joinInts(f.order) << "): P = ";
-    for (std::size_t i = 0; i < f.factors.size(); ++i) s << "(t - H" << i + 1 << ")";
-    s << ", backward error " << formatSignificant(f.backward_error, 3) << "\n";
-    for (std::size_t i = 0; i < f.factors.size(); ++i) {
-      s << "  H" << i + 1 << " = " << thesisStyle(f.factors[i]) << "   [M"
-        << f.quadratic_of_factor[i] << ", conditioning " << formatSignificant(f.conditioning[i], 3)
-        << "]\n";
-    }
-    for (const std::string& w : factorizationWarnings(f)) s << "  warning: " << w << "\n";
+    s << formatFactorizationText(report.factorizations[k], k, report.ordering_count);
   }
   return s.str();
 }

@@ -5,6 +5,7 @@
 /// output in the thesis's notation with small fractions recognised.
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <utility>
@@ -78,5 +79,21 @@ std::string formatFactorJson(const FactorReport& report);
 
 /// The text output (thesis notation with fractions recognised), ending in a newline.
 std::string formatFactorText(const FactorReport& report);
+
+// The pieces of the outputs, shared with `dqanim design` (design_io.hpp).
+
+/// [w, x, y, z, dw, dx, dy, dz] with no "-0".
+nlohmann::ordered_json dualQuaternionJson(const DualQuaterniond& q);
+/// One element of the JSON output's "factorizations": order, factors, backward_error,
+/// quadratic_of_factor, conditioning, rotation_residual, warnings.
+nlohmann::ordered_json factorizationJson(const Factorization<double>& f);
+/// JSON text with arrays of scalars on one line and two-space indentation, ending in a newline.
+std::string formatJsonCompact(const nlohmann::ordered_json& j);
+/// One factorization in the text output ("factorization K of N (order …): P = (t - H1)…" and a
+/// line per factor), beginning with an empty line; `index` is 0-based.
+std::string formatFactorizationText(const Factorization<double>& f, std::size_t index,
+                                    std::size_t count);
+/// A dual quaternion in the thesis's notation with small fractions recognised.
+std::string formatDualQuaternionText(const DualQuaterniond& q);
 
 }  // namespace dqanim::cli

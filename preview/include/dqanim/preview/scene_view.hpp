@@ -133,6 +133,10 @@ class SceneView {
   /// start + k (t − start) / ghosts), empty for bodies without ghosts and for t ≤ start.
   std::vector<std::vector<DualQuaterniond>> ghostPoses(double t) const;
   /// Body i's linkage at `t`, the bodies' world poses at `t` being `poses`.
+  /// Body i's closed loop at `t` (every factorization's chain, "closed_loop"): each link a rod
+  /// along the common normal of its two joint axes, each joint a pin along its axis.
+  void addClosedLoop(renderer::Frame& frame, std::size_t i, double t,
+                     const std::vector<DualQuaterniond>& poses) const;
   void addLinkage(renderer::Frame& frame, std::size_t i, double t,
                   const std::vector<DualQuaterniond>& poses) const;
   void addScrewAxis(renderer::Frame& frame, std::size_t i, std::size_t segment, double t,

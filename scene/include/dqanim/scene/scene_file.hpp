@@ -135,6 +135,12 @@ struct KeyframesSpec {
 using DualQuaternionCoefficients = Eigen::Matrix<double, 8, 1>;
 
 /// "motion_polynomial": P(t) = Σ A_i t^i (coefficients) or P(t) = (t − H1)⋯(t − Hn) (factors).
+/// "drive": run the motion at a constant angular speed of one joint of the drawn factorization.
+struct DriveSpec {
+  int joint = 0;               ///< 0-based index of the factor (t − H_{joint+1})
+  double speed_deg_per_s = 0;  ///< the joint's angle grows by this per second of scene time
+};
+
 struct MotionPolynomialSpec {
   enum class Form { kCoefficients, kFactors };
   Form form = Form::kCoefficients;
@@ -150,6 +156,12 @@ struct MotionPolynomialSpec {
   /// enumeration); empty when the file gives none.
   std::optional<int> order;
   bool linkage = false;  ///< draw the open revolute chain of the factorization
+  /// Draw also the chain of factorization `loop_order` (index like "order"): together the two close
+  /// the loop of the linkage (a "through_poses" motion's Bennett or 6R linkage).
+  bool closed_loop = false;
+  int loop_order = 1;
+  /// Scene time drives one joint's angle (0 at the start: t = ∞) instead of the parameter sweep.
+  std::optional<DriveSpec> drive;
 };
 
 using MotionSpec = std::variant<HelixSpec, StaticSpec, KeyframesSpec, MotionPolynomialSpec>;

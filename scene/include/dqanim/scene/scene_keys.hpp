@@ -39,9 +39,12 @@ enum class SceneObject {
   kMotionHelix,  ///< a motion {"type": "helix"}, and so on for each type
   kMotionStatic,
   kMotionKeyframes,
-  kKey,               ///< an element of a keyframes motion's "keys"
-  kMotionPolynomial,  ///< a motion {"type": "motion_polynomial"}
-  kMotionTrajectory,  ///< a motion {"type": "trajectory"}
+  kKey,                 ///< an element of a keyframes motion's "keys"
+  kMotionPolynomial,    ///< a motion {"type": "motion_polynomial"}
+  kMotionTrajectory,    ///< a motion {"type": "trajectory"}
+  kMotionThroughPoses,  ///< a motion {"type": "through_poses"}
+  kDesignInput,         ///< the top level of a `dqanim design` input (not part of a scene)
+  kDrive,               ///< a polynomial motion's "drive"
 };
 
 /// One kind of object and the keys it may have.

@@ -32,7 +32,9 @@ namespace dqanim::scene {
 /// is evaluated homogeneously at a pair (a, b) (t = a/b; b = 0 is t = ∞), so no parameter is ever
 /// infinite. The linkage is the factorization P = A_n (t − H_1)⋯(t − H_n) selected by "order"
 /// (index in factorizeAll()'s enumeration; without "order", the given factors of a "factors" spec,
-/// or the first factorization of a "coefficients" spec).
+/// or the first factorization of a "coefficients" spec). With a "drive", scene time u turns joint k
+/// of that factorization at constant speed instead: θ = speed · (u − start), t = t(θ) of
+/// parameterOfJointAngle() (pose_interpolation.hpp), θ = 0 at t = ∞.
 class PolynomialMotion final : public Motion {
  public:
   /// Builds it from the spec. Errors (not a motion polynomial, no factorization, an order beyond
@@ -53,6 +55,11 @@ class PolynomialMotion final : public Motion {
   /// moved by link i.
   std::vector<Line<double>> jointAxes(double time) const;
   bool linkage() const { return linkage_; }
+  /// The chains drawn: 1, or every factorization's with "closed_loop" (chain 0 is factors()).
+  std::size_t chainCount() const { return 1 + other_chains_.size(); }
+  /// linkPoses() and jointAxes() of chain `chain` (< chainCount()).
+  std::vector<DualQuaterniond> linkPoses(double time, std::size_t chain) const;
+  std::vector<Line<double>> jointAxes(double time, std::size_t chain) const;
 
  private:
   PolynomialMotion(MotionPolynomialMotion motion, std::vector<DualQuaterniond> factors,
@@ -64,6 +71,8 @@ class PolynomialMotion final : public Motion {
   MotionPolynomialMotion motion_;
   std::vector<DualQuaterniond> factors_;         ///< H_i, in the file's parameter t
   std::vector<DualQuaterniond> scaled_factors_;  ///< K_i = H_i / 2^σ, factors of R's monic form
+  /// The other factorizations' K_i, for a closed loop (empty otherwise).
+  std::vector<std::vector<DualQuaterniond>> other_chains_;
   DualQuaterniond leading_pose_;
   bool full_;
   double parameter_start_;
@@ -71,6 +80,7 @@ class PolynomialMotion final : public Motion {
   double time_start_;
   double time_span_;
   bool linkage_;
+  std::optional<DriveSpec> drive_;
 };
 
 /// Builds the motion parent_T_body(t) of one MotionSpec, with the scene time as its argument.

@@ -1,0 +1,154 @@
+// Runs the built `dqanim design` binary: the JSON and text outputs, refusals and exit codes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "support/run_cli.hpp"
+
+namespace {
+
+using dqanim::test::CliRun;
+
+CliRun runDesign(std::vector<std::string> args, const std::string& stdin_text = "") {
+  args.insert(args.begin(), "design");
+  return dqanim::test::runCli(args, {.stdin_text = stdin_text});
+}
+
+const std::string kThreePoses =
+    std::string(DQANIM_POLYNOMIAL_TEST_DATA) + "/design_three_poses.json";
+
+/// Σ C_i t^i at a real t, or C_n at t = ∞ (null), as 8 numbers.
+std::vector<double> evaluate(const nlohmann::json& polynomial, const nlohmann::json& t) {
+  std::vector<double> v(8, 0.0);
+  if (t.is_null()) {
+    for (std::size_t c = 0; c < 8; ++c) v[c] = polynomial.back()[c].get<double>();
+    return v;
+  }
+  double power = 1.0;
+  for (const nlohmann::json& coefficient : polynomial) {
+    for (std::size_t c = 0; c < 8; ++c) v[c] += coefficient[c].get<double>() * power;
+    power *= t.get<double>();
+  }
+  return v;
+}
+
+TEST(DesignCli, JsonHasTheFixedKeysAndTheCurvePassesThroughThePoses) {
+  const CliRun r = runDesign({kThreePoses});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["polynomial"].size(), 3u);
+  EXPECT_EQ(j["parameters"], nlohmann::json::parse("[0, 1, null]"));
+  ASSERT_EQ(j["factorizations"].size(), 2u);
+  EXPECT_EQ(j["factorizations"][0]["order"], nlohmann::json::array({0, 1}));
+  EXPECT_EQ(j["factorizations"][0]["factors"].size(), 2u);
+  ASSERT_EQ(j["linkage"]["joint_axes"].size(), 4u);
+  ASSERT_EQ(j["linkage"]["denavit_hartenberg"].size(), 4u);
+  EXPECT_TRUE(j["linkage"]["joint_axes"][0].contains("moment"));
+  // Pose 2 is 2i + ε(−1 + j − k), twice a unit pose: C(∞) = C_2 is a multiple of it.
+  const std::vector<double> at_infinity = evaluate(j["polynomial"], j["parameters"][2]);
+  const std::vector<double> pose2 = {0, 2, 0, 0, -1, 0, 1, -1};
+  for (std::size_t c = 0; c < 8; ++c) {
+    EXPECT_NEAR(at_infinity[c] / at_infinity[1], pose2[c] / 2.0, 1e-14) << c;
+  }
+  // Pose 0 is the identity: C(0) has no vector or dual part.
+  const std::vector<double> at0 = evaluate(j["polynomial"], j["parameters"][0]);
+  for (std::size_t c = 1; c < 8; ++c) EXPECT_NEAR(at0[c] / at0[0], 0.0, 1e-14) << c;
+  // A Bennett linkage has no offsets.
+  for (const nlohmann::json& row : j["linkage"]["denavit_hartenberg"]) {
+    EXPECT_NEAR(row["d"].get<double>(), 0.0, 1e-12);
+  }
+  EXPECT_EQ(runDesign({kThreePoses}).out, r.out);
+}
+
+TEST(DesignCli, ThePolynomialIsTheInputOfFactor) {
+  const CliRun r = runDesign({kThreePoses});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  nlohmann::json input;
+  input["coefficients"] = j["polynomial"];
+  const CliRun f = dqanim::test::runCli({"factor"}, {.stdin_text = input.dump()});
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  const nlohmann::json k = nlohmann::json::parse(f.out);
+  EXPECT_EQ(k["factorizations"], j["factorizations"]);
+}
+
+TEST(DesignCli, TextFormatNamesTheLinkage) {
+  const CliRun r = runDesign({kThreePoses, "--format", "text"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("parameters: t0 = 0, t1 = 1, t2 = ∞"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("factorization 2 of 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Bennett linkage"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Denavit-Hartenberg"), std::string::npos) << r.out;
+}
+
+TEST(DesignCli, RefusesEqualPosesWithExit2AndTheReason) {
+  const CliRun r =
+      runDesign({}, R"({"poses": [{"translation": [0, 0, 0]}, {"translation": [1, 0, 0]},
+                        {"dual_quaternion": [-3, 0, 0, 0, 0, 0, 0, 0]}]})");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("<stdin>: no motion through the poses: poses 0 and 2 are "
+                       "equal"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(DesignCli, RefusesAPlaneInsideTheStudyQuadric) {
+  const CliRun r = runDesign({}, R"({"poses": [
+      {"rotation": {"axis": [1, 0, 0], "angle_deg": 10}},
+      {"rotation": {"axis": [0, 1, 0], "angle_deg": 20}},
+      {"rotation": {"axis": [0, 0, 1], "angle_deg": 30}}]})");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lies inside the Study quadric"), std::string::npos) << r.err;
+}
+
+TEST(DesignCli, FourPosesGiveACubicAndA6RLinkage) {
+  const CliRun r =
+      runDesign({std::string(DQANIM_POLYNOMIAL_TEST_DATA) + "/design_four_poses.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["polynomial"].size(), 4u);
+  ASSERT_EQ(j["parameters"].size(), 4u);
+  EXPECT_TRUE(j["parameters"][2].is_null());
+  EXPECT_TRUE(j["parameters"][3].is_number());
+  EXPECT_EQ(j["factorizations"].size(), 6u);
+  EXPECT_EQ(j["linkage"]["kind"], "6R");
+  EXPECT_EQ(j["linkage"]["joint_axes"].size(), 6u);
+  EXPECT_TRUE(j["free_parameter"].is_number());
+  // Pose 0 is the identity: C(0) has no vector or dual part.
+  const std::vector<double> at0 = evaluate(j["polynomial"], j["parameters"][0]);
+  for (std::size_t c = 1; c < 8; ++c) EXPECT_NEAR(at0[c] / at0[0], 0.0, 1e-12) << c;
+  // Pose 3 = 3 + j + ε(1 − 3j) at its parameter.
+  const std::vector<double> at3 = evaluate(j["polynomial"], j["parameters"][3]);
+  const std::vector<double> pose3 = {3, 0, 1, 0, 1, 0, -3, 0};
+  for (std::size_t c = 0; c < 8; ++c) EXPECT_NEAR(at3[c] / at3[0], pose3[c] / 3.0, 1e-12) << c;
+  // An explicit free parameter is used.
+  const CliRun mu = runDesign({}, R"({"poses": [{"dual_quaternion": [1, 0, 0, 0, 0, 0, 0, 0]},
+      {"dual_quaternion": [0, 0, 0, 1, 1, 0, 1, 0]}, {"dual_quaternion": [1, 2, 0, 0, -2, 1, 0, 0]},
+      {"dual_quaternion": [3, 0, 1, 0, 1, 0, -3, 0]}], "free_parameter": 0.5})");
+  ASSERT_EQ(mu.exit_code, 0) << mu.err;
+  EXPECT_EQ(nlohmann::json::parse(mu.out)["free_parameter"], 0.5);
+}
+
+TEST(DesignCli, InputErrorsNameTheJsonPointer) {
+  const CliRun wrong_key = runDesign({}, R"({"pose": []})");
+  EXPECT_EQ(wrong_key.exit_code, 2);
+  EXPECT_NE(wrong_key.err.find("poses"), std::string::npos) << wrong_key.err;
+  const CliRun bad_rotation = runDesign({}, R"({"poses": [{"translation": [0, 0, 0]},
+      {"rotation": {"axis": [0, 0, 0], "angle_deg": 3}}, {"translation": [1, 0, 0]}]})");
+  EXPECT_EQ(bad_rotation.exit_code, 2);
+  EXPECT_NE(bad_rotation.err.find("/poses/1/rotation/axis"), std::string::npos) << bad_rotation.err;
+  const CliRun two = runDesign({}, R"({"poses": [{"translation": [0, 0, 0]}, {}]})");
+  EXPECT_EQ(two.exit_code, 2);
+  EXPECT_NE(two.err.find("/poses: expected 3 poses"), std::string::npos) << two.err;
+  const CliRun params = runDesign({}, R"({"poses": [{}, {"translation": [1, 0, 0]},
+      {"translation": [0, 1, 0]}], "parameters": [0, "x", 1]})");
+  EXPECT_EQ(params.exit_code, 2);
+  EXPECT_NE(params.err.find("/parameters/1"), std::string::npos) << params.err;
+}
+
+}  // namespace

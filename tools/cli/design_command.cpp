@@ -1,0 +1,108 @@
+// `dqanim design`: the quadratic motion polynomial through three poses and its Bennett linkage
+// (docs/motion-polynomials.md, "Design").
+#include <unistd.h>
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/design_io.hpp"
+#include "dqanim/common/read_file.hpp"
+#include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
+#include "dqanim/scene/design_input.hpp"
+
+namespace dqanim::cli {
+namespace {
+
+/// Largest input read, in bytes (three poses take a few hundred bytes).
+constexpr std::uintmax_t kMaxDesignInputBytes = std::uintmax_t{1} << 20;
+
+constexpr const char* kHelpFooter = R"(Input (a JSON file, or - / nothing for stdin):
+  {"poses": [POSE, POSE, POSE], "parameters": [t0, t1, t2]}           a quadratic (Bennett)
+  {"poses": [POSE, POSE, POSE, POSE], "parameters": [t0, t1, t2(, t3)],
+   "free_parameter": mu}                                               a cubic (6R)
+each POSE in any of the scene's pose forms ({"translation": [x,y,z], "rotation": {...}},
+{"dual_quaternion": [w,x,y,z,dw,dx,dy,dz]} - any non-zero multiple, 8 Study numbers -, or
+{"matrix4": [[...], ...]}); "parameters" is optional (default 0, 1, null), null meaning t = infinity.
+Four poses: t3 follows from t0, t1, t2 (two values; by default the smaller); the cubic has a free
+parameter mu (default: the one keeping the weights of the four poses most balanced).
+Example:
+  {"poses": [{"translation": [0, 0, 0]},
+             {"translation": [1, 0, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
+             {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 90}}]}
+
+Output (--format json, the default) has the stable keys
+  polynomial      C(t) ascending, C0 first, 8 numbers each: the input of `dqanim factor`;
+                  C(ti) is a multiple of pose i, the leading Cn has a unit primal part
+  parameters      the t of each pose (null for infinity)
+  factorizations  the factorizations of the monic Cn^-1 C (2 or 6), as `dqanim factor` prints
+                  them: C = Cn (t - H1)...(t - Hn)
+  linkage         kind ("bennett" or "6R"), configuration (pose 0's t: the end effector at pose
+                  0), joint_axes (loop order H1..Hn of one factorization, Kn..K1 of another that
+                  shares no axis; Pluecker lines: unit direction, moment = point x direction, world
+                  frame) and denavit_hartenberg (per joint i: d, theta; per link i from joint i to
+                  joint i+1: a, alpha; radians)
+and free_parameter (mu of a cubic, null for three poses), warnings (e.g. a dual quaternion
+slightly off the Study quadric that was projected).
+--format text writes the same for people (angles in degrees).
+
+Exit codes: 0 success; 2 unusable input (unreadable file, malformed JSON - the message names the
+JSON location such as /poses/1/rotation -, or no motion through the poses, with the reason: two
+equal poses, equal parameters, two poses whose relative displacement has zero pitch (the line
+joining them lies in the Study quadric), the plane of the poses inside the Study quadric, a curve
+with a real factor, which makes the linkage degenerate; four poses in a plane, no real lines on
+their quadric, a t3 the others do not allow, a free parameter that drops a pose); 1 standard
+output cannot be written. Errors go to stderr; stdout then stays empty.)";
+
+struct DesignOptions {
+  std::string file = "-";
+  std::string format = "json";
+};
+
+int runDesign(const DesignOptions& options, std::ostream& out, std::ostream& err) {
+  const std::string name = options.file == "-" ? "<stdin>" : options.file;
+  const Result<std::string> text =
+      options.file == "-"
+          ? readDescriptorBounded(STDIN_FILENO, kMaxDesignInputBytes, name, "a JSON file")
+          : readFileBounded(options.file, kMaxDesignInputBytes, "a JSON file");
+  if (!text) {
+    err << "dqanim design: " << text.error().message << "\n";
+    return kExitBadInput;
+  }
+  const Result<scene::DesignInput> input = scene::parseDesignInput(*text, name, commandPolicy());
+  if (!input) {
+    err << "dqanim design: " << input.error().message << "\n";
+    return kExitBadInput;
+  }
+  const Result<PoseInterpolation> design =
+      interpolatePoses(input->poses, input->parameters, {}, input->cubic);
+  if (!design) {
+    err << "dqanim design: " << name << ": no motion through the poses: " << design.error().message
+        << "\n";
+    return kExitBadInput;
+  }
+  out << (options.format == "text" ? formatDesignText(*design, input->warnings)
+                                   : formatDesignJson(*design, input->warnings));
+  out.flush();
+  // A failed write to standard output is reported once, by cli::run() (standard_streams.hpp).
+  return out ? kExitSuccess : kExitFailure;
+}
+
+}  // namespace
+
+void addDesignCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<DesignOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "design",
+      "Design a rational motion through three or four poses: the quadratic (Brunnthaler-"
+      "Schroecker-Husty) or cubic (Hegedues-Schicho-Schroecker) motion polynomial through them, "
+      "its factorizations and its Bennett or 6R linkage.");
+  cmd->add_option("file", options->file, "Input JSON file, or - for stdin (the default)");
+  cmd->add_option("--format", options->format, "json (default) or text")
+      ->check(CLI::IsMember({"json", "text"}));
+  cmd->footer(kHelpFooter);
+  cmd->callback([options, &exit_code]() { exit_code = runDesign(*options, std::cout, std::cerr); });
+}
+
+}  // namespace dqanim::cli

@@ -1,0 +1,164 @@
+// The outputs of `dqanim design` (see design_io.hpp).
+#include "cli/design_io.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
+
+#include "cli/factor_io.hpp"
+#include "dqanim/common/number_format.hpp"
+
+namespace dqanim::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+double clean(double x) { return x == 0.0 ? 0.0 : x; }
+
+ordered_json vector3(const Eigen::Vector3d& v) {
+  return ordered_json::array({clean(v.x()), clean(v.y()), clean(v.z())});
+}
+
+ordered_json parameterJson(const ProjectiveParameter& t) {
+  return t.isInfinite() ? ordered_json() : ordered_json(clean(t.value()));
+}
+
+std::string parameterText(const ProjectiveParameter& t) {
+  return t.isInfinite() ? std::string("∞") : formatExactOrDecimal(t.value());
+}
+
+/// A joint of the loop: its factor's name and the index of its factorization.
+struct JointName {
+  std::string factor;
+  std::size_t factorization;
+};
+
+/// "H3" for ('H', 2). Appended piece by piece: `"H" + std::to_string(i)` trips a false
+/// -Wrestrict of GCC 12.
+std::string factorName(char letter, std::size_t i) {
+  std::string name(1, letter);
+  name += std::to_string(i + 1);
+  return name;
+}
+
+/// The joints in loop order: H1…Hn of the first loop factorization, then Kn…K1 of the second.
+std::vector<JointName> loopJoints(const PoseInterpolation& design) {
+  const std::size_t n = design.factorizations[design.loop_factorizations[0]].factors.size();
+  std::vector<JointName> joints;
+  for (std::size_t i = 0; i < n; ++i) {
+    joints.push_back({factorName('H', i), design.loop_factorizations[0]});
+  }
+  for (std::size_t i = n; i-- > 0;) {
+    joints.push_back({factorName('K', i), design.loop_factorizations[1]});
+  }
+  return joints;
+}
+
+const char* linkageKind(const PoseInterpolation& design) {
+  return design.polynomial.degree() == 2 ? "bennett" : "6R";
+}
+
+/// 6 significant digits; rounding noise below 1e-12 (offsets of a Bennett loop) as 0.
+std::string tidy(double x) { return formatSignificant(std::abs(x) < 1e-12 ? 0.0 : x, 6); }
+
+double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+
+}  // namespace
+
+std::string formatDesignJson(const PoseInterpolation& design,
+                             const std::vector<std::string>& warnings) {
+  ordered_json out;
+  ordered_json polynomial = ordered_json::array();
+  for (const DualQuaterniond& c : design.polynomial.coefficients()) {
+    polynomial.push_back(dualQuaternionJson(c));
+  }
+  out["polynomial"] = polynomial;
+  ordered_json parameters = ordered_json::array();
+  for (const ProjectiveParameter& t : design.parameters) parameters.push_back(parameterJson(t));
+  out["parameters"] = parameters;
+  ordered_json factorizations = ordered_json::array();
+  for (const auto& f : design.factorizations) factorizations.push_back(factorizationJson(f));
+  out["factorizations"] = factorizations;
+  const ClosedLoopParameters& loop = design.linkage;
+  const std::vector<JointName> joints = loopJoints(design);
+  ordered_json linkage;
+  linkage["kind"] = linkageKind(design);
+  linkage["configuration"] = parameterJson(design.parameters.front());
+  ordered_json axes = ordered_json::array();
+  for (std::size_t i = 0; i < loop.axes.size(); ++i) {
+    ordered_json axis;
+    axis["factor"] = joints[i].factor;
+    axis["factorization"] = joints[i].factorization;
+    axis["direction"] = vector3(loop.axes[i].direction);
+    axis["moment"] = vector3(loop.axes[i].moment);
+    axes.push_back(axis);
+  }
+  linkage["joint_axes"] = axes;
+  ordered_json dh = ordered_json::array();
+  for (std::size_t i = 0; i < loop.axes.size(); ++i) {
+    ordered_json row;
+    row["d"] = clean(loop.offsets[i]);
+    row["theta"] = clean(loop.joint_angles[i]);
+    row["a"] = clean(loop.link_lengths[i]);
+    row["alpha"] = clean(loop.twists[i]);
+    dh.push_back(row);
+  }
+  linkage["denavit_hartenberg"] = dh;
+  out["linkage"] = linkage;
+  // Extra keys; the ones above are the fixed interface.
+  out["free_parameter"] = std::isnan(design.free_parameter)
+                              ? ordered_json()
+                              : ordered_json(clean(design.free_parameter));
+  out["warnings"] = warnings;
+  return formatJsonCompact(out);
+}
+
+std::string formatDesignText(const PoseInterpolation& design,
+                             const std::vector<std::string>& warnings) {
+  std::ostringstream s;
+  s << "parameters:";
+  for (std::size_t k = 0; k < design.parameters.size(); ++k) {
+    s << (k ? "," : "") << " t" << k << " = " << parameterText(design.parameters[k]);
+  }
+  s << "\nC(t) =";
+  const auto& c = design.polynomial.coefficients();
+  for (std::size_t i = c.size(); i-- > 0;) {
+    s << " (" << formatDualQuaternionText(c[i]) << ")";
+    if (i > 1) s << " t^" << i << " +";
+    if (i == 1) s << " t +";
+  }
+  const int n = design.polynomial.degree();
+  s << "\n  = C" << n << " (t - H1)...(t - H" << n << ") in " << design.factorizations.size()
+    << " ways, C" << n << " = (" << formatDualQuaternionText(design.polynomial.leading()) << ")\n";
+  if (!std::isnan(design.free_parameter)) {
+    s << "free parameter: " << formatSignificant(design.free_parameter, 12) << "\n";
+  }
+  for (const std::string& w : warnings) s << "warning: " << w << "\n";
+  for (std::size_t k = 0; k < design.factorizations.size(); ++k) {
+    s << formatFactorizationText(design.factorizations[k], k, design.factorizations.size());
+  }
+  const ClosedLoopParameters& loop = design.linkage;
+  const std::vector<JointName> joints = loopJoints(design);
+  s << "\n"
+    << (n == 2 ? "Bennett" : "6R") << " linkage of factorizations "
+    << design.loop_factorizations[0] + 1 << " and " << design.loop_factorizations[1] + 1
+    << ", joints in loop order, at t = " << parameterText(design.parameters[0]) << " (pose 0):\n";
+  for (std::size_t i = 0; i < loop.axes.size(); ++i) {
+    const Line<double>& l = loop.axes[i];
+    s << "  joint " << i << " (" << joints[i].factor << "): direction (" << tidy(l.direction.x())
+      << ", " << tidy(l.direction.y()) << ", " << tidy(l.direction.z()) << "), point ("
+      << tidy(l.point().x()) << ", " << tidy(l.point().y()) << ", " << tidy(l.point().z()) << ")\n";
+  }
+  s << "  Denavit-Hartenberg (joint i: d, theta; link i to joint i+1: a, alpha; angles in "
+       "degrees):\n";
+  for (std::size_t i = 0; i < loop.axes.size(); ++i) {
+    s << "  " << i << ": d = " << tidy(loop.offsets[i])
+      << ", theta = " << tidy(degrees(loop.joint_angles[i]))
+      << ", a = " << tidy(loop.link_lengths[i]) << ", alpha = " << tidy(degrees(loop.twists[i]))
+      << "\n";
+  }
+  return s.str();
+}
+
+}  // namespace dqanim::cli
