@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <fstream>
 #include <regex>
 #include <thread>
 
@@ -100,6 +101,17 @@ TEST_F(RenderCommandTest, SeveralScenesRenderIntoAFolderEachWithTheBytesOfOneAtA
   const test::CliRun video = run(small({"render", cube, parent, "--video", "v.mp4"}));
   EXPECT_EQ(video.exit_code, 2);
   EXPECT_THAT(video.err, HasSubstr("--video takes one scene"));
+}
+
+TEST_F(RenderCommandTest, SeveralScenesWithABadOneRenderNothing) {
+  // Every scene is read before the first frame: a bad scene late in the list costs no partial run.
+  const std::string cube = test::sceneFile("helix_cube.json");
+  const fs::path bad = dir_ / "broken.json";
+  { std::ofstream(bad) << "{\"bodies\": [}"; }
+  const test::CliRun r = run(small({"render", cube, bad.string(), "--frames", "0:1", "-o", "all"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("broken.json"));
+  EXPECT_FALSE(fs::exists(dir_ / "all" / "helix_cube")) << "the good scene was rendered first";
 }
 
 TEST_F(RenderCommandTest, RefusesExistingFramesWithoutForceOrResume) {

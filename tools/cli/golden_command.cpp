@@ -352,7 +352,9 @@ Result<void> updateFrame(const fs::path& path, const image::Image& frame, Update
   std::error_code ec;
   const bool existed = fs::exists(path, ec);
   if (existed) {
-    auto old = readFileBounded(path, kMaxManifestBytes, "a golden frame");
+    // A golden larger than the new encoding differs from it, so reading past that size is never
+    // needed: the bound is the new frame's own size (a larger file fails the read: "changed").
+    auto old = readFileBounded(path, bytes->size() + 1, "a golden frame");
     if (old && old->size() == bytes->size() &&
         std::equal(old->begin(), old->end(), bytes->begin(),
                    [](char a, std::uint8_t b) { return static_cast<std::uint8_t>(a) == b; })) {

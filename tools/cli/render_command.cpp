@@ -354,7 +354,6 @@ int renderScene(const RenderArguments& args, const std::string& given, ScenePool
   if (const int code = startVideo(args.video, s.output, video); code != kExitSuccess) return code;
   const scene::OutputSettings out = s.output;
   if (pools != nullptr) {
-    pools->expectFrames(out, range->count());
     auto pool = pools->poolFor(out);
     if (!pool) return reportSceneError(*input, pool.error());
     options.pool = *pool;
@@ -399,6 +398,22 @@ int renderScene(const RenderArguments& args, const std::string& given, ScenePool
   return kExitSuccess;
 }
 
+/// Reads every scene and announces its frames to `pools` before any pool is made, so that each
+/// size's renderer count is chosen for all the scenes of that size, and a bad scene anywhere in
+/// the list is refused before the first frame is written.
+int expectSceneFrames(const RenderArguments& args, ScenePools& pools) {
+  for (const std::string& given : args.scenes) {
+    auto input = loadSceneInput(given);
+    if (!input) return kExitBadInput;
+    scene::Scene& s = input->scene;
+    if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
+    const std::optional<scene::FrameRange> range = selectFrames(args.frames, s.output.frames);
+    if (!range) return kExitBadInput;
+    pools.expectFrames(s.output, range->count());
+  }
+  return kExitSuccess;
+}
+
 /// Several scenes, in order, on shared pools; the first that fails ends the run with its code.
 int renderScenes(const RenderArguments& args) {
   if (!args.video.empty()) {
@@ -417,6 +432,7 @@ int renderScenes(const RenderArguments& args) {
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return kExitBadInput;
   ScenePools pools(args.jobs, *backend);
+  if (const int code = expectSceneFrames(args, pools); code != kExitSuccess) return code;
   for (const std::string& scene : args.scenes) {
     if (const int code = renderScene(args, scene, &pools); code != kExitSuccess) return code;
   }
