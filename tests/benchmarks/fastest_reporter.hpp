@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <string>
@@ -26,7 +27,32 @@ class FastestReporter : public benchmark::ConsoleReporter {
         auto [it, inserted] = map->try_emplace(name, time);
         if (!inserted) it->second = std::min(it->second, time);
       }
+      keepFastestRun(run);
     }
+  }
+
+  /// A whole benchmark (its name with arguments, e.g. "BM_SteadyFrame/640/480/0/real_time"):
+  /// the wall time of its fastest run and that run's counters, in registration order.
+  struct NamedRun {
+    std::string name;
+    double wall = 0;
+    std::map<std::string, double> counters;
+  };
+  const std::vector<NamedRun>& runs() const { return runs_; }
+
+  /// The fastest wall time of the benchmark with this whole name; NaN when it did not run.
+  double fastestNamed(const std::string& name) const {
+    for (const NamedRun& run : runs_) {
+      if (run.name == name) return run.wall;
+    }
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  /// Prints "what  N.Nx": the baseline's fastest time over the subject's, when both ran.
+  void printSpeedUp(const char* what, const std::string& baseline,
+                    const std::string& subject) const {
+    const double a = fastestNamed(baseline), b = fastestNamed(subject);
+    if (a == a && b == b && b > 0) std::printf("%-58s %6.1fx\n", what, a / b);
   }
 
   /// The fastest wall (or CPU) time of the function's runs, in its time unit; NaN when it did
@@ -38,8 +64,21 @@ class FastestReporter : public benchmark::ConsoleReporter {
   }
 
  private:
+  void keepFastestRun(const Run& run) {
+    const std::string name = run.benchmark_name();
+    auto it = std::find_if(runs_.begin(), runs_.end(),
+                           [&](const NamedRun& kept) { return kept.name == name; });
+    const double wall = run.GetAdjustedRealTime();
+    if (it != runs_.end() && it->wall <= wall) return;
+    if (it == runs_.end()) it = runs_.insert(runs_.end(), NamedRun{name, wall, {}});
+    it->wall = wall;
+    it->counters.clear();
+    for (const auto& [counter, value] : run.counters) it->counters[counter] = value.value;
+  }
+
   std::map<std::string, double> wall_;
   std::map<std::string, double> cpu_;
+  std::vector<NamedRun> runs_;
 };
 
 }  // namespace dqanim::bench

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dqanim/image/png.hpp"
+#include "fastest_reporter.hpp"
 
 namespace dqanim {
 namespace {
@@ -114,43 +115,25 @@ void decode(benchmark::State& state) {
   }
 }
 
-/// Prints the usual table, then time and size relative to the baseline run.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      if (run.run_type != Run::RT_Iteration) continue;
-      Row row;
-      row.seconds = run.GetAdjustedRealTime();
-      const auto bytes = run.counters.find("bytes");
-      row.bytes = bytes == run.counters.end() ? 0 : bytes->second.value;
-      rows_.emplace_back(run.benchmark_name(), row);
-    }
-    ConsoleReporter::ReportRuns(runs);
+/// Time and size of each encoder setting relative to the baseline run, after the usual table.
+void printRatios(const bench::FastestReporter& reporter) {
+  const bench::FastestReporter::NamedRun* base = nullptr;
+  for (const auto& run : reporter.runs()) {
+    if (run.name.find("baseline") != std::string::npos) base = &run;
   }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    const Row* base = nullptr;
-    for (const auto& [name, row] : rows_) {
-      if (name.find("baseline") != std::string::npos) base = &row;
-    }
-    if (base == nullptr) return;
-    std::printf("\n%-44s %10s %10s %10s\n", "encoder setting (640x480 RGB)", "time", "bytes",
-                "vs base t/size");
-    for (const auto& [name, row] : rows_) {
-      if (row.bytes == 0) continue;
-      std::printf("%-44s %8.3fms %10.0f %6.3f / %5.3f\n", name.c_str(), row.seconds / 1e6,
-                  row.bytes, row.seconds / base->seconds, row.bytes / base->bytes);
-    }
-  }
-
- private:
-  struct Row {
-    double seconds = 0;  // in the run's time unit (ns)
-    double bytes = 0;
+  if (base == nullptr) return;
+  const auto bytes = [](const bench::FastestReporter::NamedRun& run) {
+    const auto it = run.counters.find("bytes");
+    return it == run.counters.end() ? 0.0 : it->second;
   };
-  std::vector<std::pair<std::string, Row>> rows_;
-};
+  std::printf("\n%-44s %10s %10s %10s\n", "encoder setting (640x480 RGB)", "time", "bytes",
+              "vs base t/size");
+  for (const auto& run : reporter.runs()) {
+    if (bytes(run) == 0) continue;
+    std::printf("%-44s %8.3fms %10.0f %6.3f / %5.3f\n", run.name.c_str(), run.wall / 1e6,
+                bytes(run), run.wall / base->wall, bytes(run) / bytes(*base));
+  }
+}
 
 }  // namespace
 }  // namespace dqanim
@@ -182,8 +165,9 @@ int main(int argc, char** argv) {
                                image::PngEncodeOptions{.compressor = image::PngCompressor::kRuns});
   benchmark::RegisterBenchmark("decode/dqanim_default_file", decode);
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  bench::FastestReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  printRatios(reporter);
   benchmark::Shutdown();
   return 0;
 }

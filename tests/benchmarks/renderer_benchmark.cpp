@@ -29,6 +29,7 @@
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/scene_motion.hpp"
 #include "dqanim/scene/scene_parser.hpp"
+#include "fastest_reporter.hpp"
 #include "ground_shadow.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -429,61 +430,53 @@ void BM_EncodeSpng(benchmark::State& state) {  // dqanim's encoder with its defa
 }
 BENCHMARK(BM_EncodeSpng)->Unit(benchmark::kMillisecond);
 
-/// Prints the usual table, then ratios against the baselines of the same run.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      times_[run.benchmark_name()] = run.GetAdjustedRealTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  void Finalize() override {
-    ConsoleReporter::Finalize();
-    const auto ratio = [&](const char* what, const char* baseline, const char* subject) {
-      auto a = times_.find(baseline), b = times_.find(subject);
-      if (a != times_.end() && b != times_.end() && b->second > 0) {
-        std::printf("%-58s %6.1fx\n", what, a->second / b->second);
-      }
-    };
-    ratio("PNG encoder speed-up over stb_image_write defaults", "BM_EncodeStbDefault",
-          "BM_EncodeSpng");
-    ratio("job speed-up without PNG writing", "BM_HelixJob/0/min_time:3.000/real_time",
-          "BM_HelixJobNoWrite/0/min_time:3.000/real_time");
-    ratio("job (PNGs): 2x2 supersampling over 4x MSAA", "BM_HelixJob/1/min_time:3.000/real_time",
-          "BM_HelixJob/0/min_time:3.000/real_time");
-    ratio("job (no write): 2x2 supersampling over 4x MSAA",
-          "BM_HelixJobNoWrite/1/min_time:3.000/real_time",
-          "BM_HelixJobNoWrite/0/min_time:3.000/real_time");
-    ratio("steady 640x480: pool over one renderer", "BM_SteadyFrame/640/480/0/real_time",
-          "BM_SteadyFramePool/640/480/real_time");
-    ratio("steady 1920x1080: pool over one renderer", "BM_SteadyFrame/1920/1080/0/real_time",
-          "BM_SteadyFramePool/1920/1080/real_time");
-    ratio("job (PNGs, overwriting): pool over one renderer",
-          "BM_HelixJob/0/min_time:3.000/real_time", "BM_HelixJobPool/2/min_time:3.000/real_time");
-    ratio("job (no write): pool over one renderer", "BM_HelixJobNoWrite/0/min_time:3.000/real_time",
-          "BM_HelixJobPool/0/min_time:3.000/real_time");
-    ratio("steady 640x480: supersampling over MSAA", "BM_SteadyFrame/640/480/1/real_time",
-          "BM_SteadyFrame/640/480/0/real_time");
-    ratio("steady 1920x1080: supersampling over MSAA", "BM_SteadyFrame/1920/1080/1/real_time",
-          "BM_SteadyFrame/1920/1080/0/real_time");
-    ratio("icosphere 640x480: supersampling over MSAA", "BM_Icosphere81920/640/480/1/1/real_time",
-          "BM_Icosphere81920/640/480/1/0/real_time");
-    ratio("icosphere 1920x1080: supersampling over MSAA",
-          "BM_Icosphere81920/1920/1080/1/1/real_time", "BM_Icosphere81920/1920/1080/1/0/real_time");
-  }
-
- private:
-  std::map<std::string, double> times_;
-};
+/// The ratios against the baselines of the same run, after the usual table.
+void printSpeedUps(const bench::FastestReporter& reporter) {
+  std::printf("\n");
+  reporter.printSpeedUp("PNG encoder speed-up over stb_image_write defaults", "BM_EncodeStbDefault",
+                        "BM_EncodeSpng");
+  reporter.printSpeedUp("job speed-up without PNG writing",
+                        "BM_HelixJob/0/min_time:3.000/real_time",
+                        "BM_HelixJobNoWrite/0/min_time:3.000/real_time");
+  reporter.printSpeedUp("job (PNGs): 2x2 supersampling over 4x MSAA",
+                        "BM_HelixJob/1/min_time:3.000/real_time",
+                        "BM_HelixJob/0/min_time:3.000/real_time");
+  reporter.printSpeedUp("job (no write): 2x2 supersampling over 4x MSAA",
+                        "BM_HelixJobNoWrite/1/min_time:3.000/real_time",
+                        "BM_HelixJobNoWrite/0/min_time:3.000/real_time");
+  reporter.printSpeedUp("steady 640x480: pool over one renderer",
+                        "BM_SteadyFrame/640/480/0/real_time",
+                        "BM_SteadyFramePool/640/480/real_time");
+  reporter.printSpeedUp("steady 1920x1080: pool over one renderer",
+                        "BM_SteadyFrame/1920/1080/0/real_time",
+                        "BM_SteadyFramePool/1920/1080/real_time");
+  reporter.printSpeedUp("job (PNGs, overwriting): pool over one renderer",
+                        "BM_HelixJob/0/min_time:3.000/real_time",
+                        "BM_HelixJobPool/2/min_time:3.000/real_time");
+  reporter.printSpeedUp("job (no write): pool over one renderer",
+                        "BM_HelixJobNoWrite/0/min_time:3.000/real_time",
+                        "BM_HelixJobPool/0/min_time:3.000/real_time");
+  reporter.printSpeedUp("steady 640x480: supersampling over MSAA",
+                        "BM_SteadyFrame/640/480/1/real_time", "BM_SteadyFrame/640/480/0/real_time");
+  reporter.printSpeedUp("steady 1920x1080: supersampling over MSAA",
+                        "BM_SteadyFrame/1920/1080/1/real_time",
+                        "BM_SteadyFrame/1920/1080/0/real_time");
+  reporter.printSpeedUp("icosphere 640x480: supersampling over MSAA",
+                        "BM_Icosphere81920/640/480/1/1/real_time",
+                        "BM_Icosphere81920/640/480/1/0/real_time");
+  reporter.printSpeedUp("icosphere 1920x1080: supersampling over MSAA",
+                        "BM_Icosphere81920/1920/1080/1/1/real_time",
+                        "BM_Icosphere81920/1920/1080/1/0/real_time");
+}
 
 }  // namespace
 }  // namespace dqanim
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  dqanim::RatioReporter reporter;
+  dqanim::bench::FastestReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  dqanim::printSpeedUps(reporter);
   benchmark::Shutdown();
   dqanim::jobs().clear();
   dqanim::pools().clear();
