@@ -95,6 +95,24 @@ bool planTiles(scene::Scene& s, const StrobeArguments& args, preview::SheetGrid 
   return true;
 }
 
+/// Where a still or sheet goes and which GL draws it.
+struct ImageTarget {
+  fs::path file;
+  renderer::GlBackend backend;
+};
+
+/// -o FILE, else out/<stem><suffix>, checked against the scene's own files, and --gl. Prints the
+/// error and returns nothing on bad input.
+std::optional<ImageTarget> imageTarget(const StrobeArguments& args, const SceneInput& input,
+                                       const char* suffix) {
+  const fs::path file =
+      args.output.empty() ? fs::path("out") / (input.stem + suffix) : fs::path(args.output);
+  if (!outputFileUsable(file, sceneInputFiles(input))) return std::nullopt;
+  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
+  if (!backend) return std::nullopt;
+  return ImageTarget{file, *backend};
+}
+
 int runSheet(const StrobeArguments& args) {
   auto grid = parseSheetGrid(args.sheet);
   if (!grid) {
@@ -105,13 +123,11 @@ int runSheet(const StrobeArguments& args) {
   if (!input || !planTiles(input->scene, args, *grid)) return kExitBadInput;
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
-  const fs::path file =
-      args.output.empty() ? fs::path("out") / (input->stem + "_sheet.png") : fs::path(args.output);
-  if (!outputFileUsable(file, sceneInputFiles(*input))) return kExitBadInput;
-  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
-  if (!backend) return kExitBadInput;
+  const std::optional<ImageTarget> target = imageTarget(args, *input, "_sheet.png");
+  if (!target) return kExitBadInput;
+  const fs::path& file = target->file;
   preview::ContactSheetOptions options;
-  options.backend = *backend;
+  options.backend = target->backend;
   options.mesh_import = isolatedMeshImport();
   options.policy = commandPolicy();
   auto sheet = preview::renderContactSheet(input->scene, std::move(*motion), *grid, options);
@@ -140,12 +156,10 @@ int runStrobe(const StrobeArguments& args) {
   }
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
-  const fs::path file =
-      args.output.empty() ? fs::path("out") / (input->stem + "_strobe.png") : fs::path(args.output);
-  if (!outputFileUsable(file, sceneInputFiles(*input))) return kExitBadInput;
-  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
-  if (!backend) return kExitBadInput;
-  auto image = preview::renderStrobe(s, *motion, args.count, *backend, isolatedMeshImport(),
+  const std::optional<ImageTarget> target = imageTarget(args, *input, "_strobe.png");
+  if (!target) return kExitBadInput;
+  const fs::path& file = target->file;
+  auto image = preview::renderStrobe(s, *motion, args.count, target->backend, isolatedMeshImport(),
                                      commandPolicy());
   if (!image) return reportSceneError(*input, image.error());
   if (const int code = writeImage(file, *image); code != kExitSuccess) return code;
