@@ -216,11 +216,13 @@ TEST(PoseInterpolation, RefusesDegenerateInputsAndSaysWhich) {
 }
 
 TEST(PoseInterpolation, RefusesAConicThroughASingularPose) {
-  // P(t) = (i + εj) + t + εk t²: a conic on the Study quadric whose pose at t = ∞ is εk, no rigid
-  // transform. Its poses at t = 0, 1, 2 designed at those parameters give P back, refused; at
-  // the default parameters 0, 1, ∞ the conic is another one, and fine.
-  const DualQuaternionPolynomiald p(
-      {dq(0, 1, 0, 0, 0, 0, 1, 0), dq(1, 0, 0, 0, 0, 0, 0, 0), dq(0, 0, 0, 0, 0, 0, 0, 1)});
+  // P(t) = (i + εk) + (1 + j + ε) t − εi t²: a conic on the Study quadric (the dual part of PP*
+  // vanishes term by term; B(A_1, A_1) = −2 B(A_0, A_2) = 2, so its plane is not inside S) whose
+  // pose at t = ∞ is −εi, no rigid transform. Its poses at t = 0, 1, 2 designed at those
+  // parameters give P back, refused. The conic is the plane's, whatever the parameters: at others
+  // it still meets that singular pose, at a finite parameter, a real factor.
+  const DualQuaternionPolynomiald p({dq(0, 1, 0, 0, 0, 0, 0, 1), dq(1, 0, 1, 0, 1, 0, 0, 0),
+                                     dq(0, 0, 0, 0, 0, -1, 0, 0)});
   ASSERT_LE(p.normPolynomial().relativeResidual(), 1e-15);
   const std::vector<DualQuaterniond> poses = {p(0.0).normalized(), p(1.0).normalized(),
                                               p(2.0).normalized()};
@@ -231,7 +233,7 @@ TEST(PoseInterpolation, RefusesAConicThroughASingularPose) {
                             P::finite(1.0 / (2 - 3.0) + 3.0)};
   // t = 1/(s − 3): (s − 3)² P(1/(s − 3)) has the primal factor (s − 3).
   EXPECT_NE(refusal(poses, s).find("real factor"), std::string::npos) << refusal(poses, s);
-  EXPECT_EQ(refusal(poses), "");
+  EXPECT_NE(refusal(poses).find("real factor t + 1"), std::string::npos) << refusal(poses);
 }
 
 TEST(PoseInterpolation, TheCubicPassesThroughFourPosesAndClosesA6RLoop) {
