@@ -495,7 +495,7 @@ void SceneView::addClosedLoop(renderer::Frame& frame, std::size_t i, double t,
     // axis is the coupler (the end effector's body), the last one the fixed link.
     const bool fixed = k + 1 == n;
     const bool coupler = k + 1 == chain0;
-    const glm::vec3 c = fixed     ? glm::vec3(0.35f, 0.36f, 0.4f)
+    const glm::vec3 c = fixed     ? glm::vec3(0.62f, 0.63f, 0.66f)
                         : coupler ? colour(scene_.bodies[i].color)
                                   : link_colour;
     addRod(frame, foot(k, k + 1), foot(k + 1, k), 0.012f * extent_, c);

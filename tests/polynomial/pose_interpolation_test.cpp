@@ -221,8 +221,8 @@ TEST(PoseInterpolation, RefusesAConicThroughASingularPose) {
   // pose at t = ∞ is −εi, no rigid transform. Its poses at t = 0, 1, 2 designed at those
   // parameters give P back, refused. The conic is the plane's, whatever the parameters: at others
   // it still meets that singular pose, at a finite parameter, a real factor.
-  const DualQuaternionPolynomiald p({dq(0, 1, 0, 0, 0, 0, 0, 1), dq(1, 0, 1, 0, 1, 0, 0, 0),
-                                     dq(0, 0, 0, 0, 0, -1, 0, 0)});
+  const DualQuaternionPolynomiald p(
+      {dq(0, 1, 0, 0, 0, 0, 0, 1), dq(1, 0, 1, 0, 1, 0, 0, 0), dq(0, 0, 0, 0, 0, -1, 0, 0)});
   ASSERT_LE(p.normPolynomial().relativeResidual(), 1e-15);
   const std::vector<DualQuaterniond> poses = {p(0.0).normalized(), p(1.0).normalized(),
                                               p(2.0).normalized()};
