@@ -5,8 +5,10 @@ add_library(dqanim_kinematics STATIC
   src/helix.cpp
   src/keyframe_track.cpp
   src/lagrange.cpp
+  src/lie_cubic_spline.cpp
   src/factorization.cpp
   src/motions.cpp
+  src/pose_derivatives.cpp
   src/real_polynomial.cpp
 )
 add_library(dqanim::kinematics ALIAS dqanim_kinematics)

@@ -30,4 +30,15 @@ DualQuaterniond HelixMotion::poseAt(double t) const {
   return DualQuaterniond::fromRotationTranslation(rotation(t), curve(t));
 }
 
+PoseDerivatives HelixMotion::derivativesAt(double t) const {
+  const double rate = std::numbers::pi / period_;  // the half angle's rate π/T
+  const Quaterniond r = rotation(t);
+  // R′ = (π/T) k R,  R″ = −(π/T)² R
+  const Quaterniond r1 = Quaterniond(0.0, 0.0, 0.0, rate) * r;
+  const Quaterniond r2 = r * (-rate * rate);
+  const Eigen::Vector3d g1(-alpha_ * std::sin(t), alpha_ * std::cos(t), beta_);
+  const Eigen::Vector3d g2(-alpha_ * std::cos(t), -alpha_ * std::sin(t), 0.0);
+  return fromPoseJet(poseJetFromRotationTranslation({r, r1, r2}, {curve(t), g1, g2}));
+}
+
 }  // namespace dqanim

@@ -7,6 +7,7 @@
 #include "dqanim/common/assert.hpp"
 #include "dqanim/common/huge_pages.hpp"
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/kinematics/cumulative_bspline.hpp"
 
 namespace dqanim {
 
@@ -47,12 +48,15 @@ KeyframeTrack::KeyframeTrack(std::vector<Keyframe> keys, KeyframeTrackOptions op
   reserveWithHugePages(times_, n);
   reserveWithHugePages(poses_, n);
   reserveWithHugePages(translations_, n);
+  // The splines work on poses (curves in SE(3), not in the double cover): always shortest path.
+  const bool smooth = options_.interpolation == KeyframeInterpolation::kSpline ||
+                      options_.interpolation == KeyframeInterpolation::kBSpline;
+  const bool shortest_path = options_.shortest_path || smooth;
   for (const Keyframe& key : keys_) {
     times_.push_back(key.time);
     DualQuaterniond pose = key.pose;
     // Shortest path: the sign that makes ⟨previous Q1, Q1⟩ ≥ 0, chained from the first key.
-    if (options_.shortest_path && !poses_.empty() &&
-        poses_.back().primal().dot(pose.primal()) < 0.0) {
+    if (shortest_path && !poses_.empty() && poses_.back().primal().dot(pose.primal()) < 0.0) {
       pose = -pose;
     }
     poses_.push_back(pose);
@@ -67,6 +71,14 @@ KeyframeTrack::KeyframeTrack(std::vector<Keyframe> keys, KeyframeTrackOptions op
   if (options_.interpolation != KeyframeInterpolation::kScLerp &&
       options_.translation == TranslationInterpolation::kLagrange) {
     lagrange_.emplace(times_, translations_);
+  }
+  if (smooth && n >= 2) {
+    std::vector<DualVector<double>> logs;
+    logs.reserve(n - 1);
+    for (const ScLerpSegment<double>& segment : segments_) logs.push_back(segment.relativeLog());
+    if (options_.interpolation == KeyframeInterpolation::kSpline) spline_.emplace(times_, logs);
+    // P_{−1} = P_0 exp(−L_0) = P_0 (P_1* P_0)
+    bspline_first_control_ = poses_[0] * exp(logs[0] * -1.0);
   }
 }
 
@@ -95,6 +107,9 @@ DualQuaterniond KeyframeTrack::poseAt(double t) const {
   // The segment's own parameter s ∈ [0, 1).
   const double s = (t - times_[i]) * inverse_durations_[i];
   if (options_.interpolation == KeyframeInterpolation::kScLerp) return segments_[i](s);
+  // P_i exp ξ_i(s)
+  if (spline_) return poses_[i] * exp(spline_->segment(i)(s));
+  if (options_.interpolation == KeyframeInterpolation::kBSpline) return bsplinePoseAt(i, s);
 
   const Quaterniond& r0 = poses_[i].rotation();
   const Quaterniond& r1 = poses_[i + 1].rotation();
@@ -105,6 +120,99 @@ DualQuaterniond KeyframeTrack::poseAt(double t) const {
       lagrange_ ? (*lagrange_)(t)
                 : Eigen::Vector3d((1.0 - s) * translations_[i] + s * translations_[i + 1]);
   return DualQuaterniond::fromRotationTranslation(rotation, translation);
+}
+
+namespace {
+
+/// Slerp's or NLerp's rotation with its s-derivatives (not yet divided by the duration).
+std::array<Quaterniond, 3> rotationJet(const Quaterniond& r0, const Quaterniond& r1, double s,
+                                       bool slerp_rotation) {
+  if (slerp_rotation) {
+    // R = r0 exp(s l), l = log(r0* r1):  R′ = R l,  R″ = R l² = −|l|² R
+    const Eigen::Vector3d l = log(r0.conjugated() * r1);
+    const Quaterniond r = slerp(r0, r1, s);
+    return {r, r * Quaterniond::pure(l), r * -l.squaredNorm()};
+  }
+  // R = N/n with N = (1 − s) r0 + s r1, N′ = r1 − r0, N″ = 0, n = |N|:
+  // n′ = R·N′, n″ = (|N′|² − n′²)/n, R′ = (N′ − R n′)/n, R″ = −(2 R′ n′ + R n″)/n
+  const Eigen::Vector4d big_n = lerp(r0, r1, s).coefficients();
+  const Eigen::Vector4d dn = (r1 - r0).coefficients();
+  const double norm = big_n.norm();
+  const Eigen::Vector4d r = big_n / norm;
+  const double norm1 = r.dot(dn);
+  const double norm2 = (dn.squaredNorm() - norm1 * norm1) / norm;
+  const Eigen::Vector4d r1v = (dn - r * norm1) / norm;
+  const Eigen::Vector4d r2v = -(2.0 * r1v * norm1 + r * norm2) / norm;
+  return {Quaterniond::fromCoefficients(r), Quaterniond::fromCoefficients(r1v),
+          Quaterniond::fromCoefficients(r2v)};
+}
+
+}  // namespace
+
+DualQuaterniond KeyframeTrack::bsplinePoseAt(std::size_t i, double s) const {
+  // Segment i: control poses P_{i−1} … P_{i+2}, logs L_{i−1}, L_i, L_{i+1}; at the ends the
+  // phantom keys repeat the end segment's log.
+  const std::size_t last = segments_.size() - 1;
+  const DualQuaterniond& first = i == 0 ? bspline_first_control_ : poses_[i - 1];
+  return cumulativeBSpline(first, segments_[i == 0 ? 0 : i - 1].relativeLog(),
+                           segments_[i].relativeLog(),
+                           segments_[std::min(i + 1, last)].relativeLog(), s);
+}
+
+DualQuaternionJet<double> KeyframeTrack::rotationTranslationJet(std::size_t i, double t,
+                                                                double s) const {
+  const double k = inverse_durations_[i];
+  const std::array<Quaterniond, 3> r =
+      rotationJet(poses_[i].rotation(), poses_[i + 1].rotation(), s,
+                  options_.interpolation == KeyframeInterpolation::kSlerp);
+  std::array<Eigen::Vector3d, 3> g;
+  if (lagrange_) {
+    g = lagrange_->derivatives(t);
+  } else {
+    g = {(1.0 - s) * translations_[i] + s * translations_[i + 1],
+         (translations_[i + 1] - translations_[i]) * k, Eigen::Vector3d::Zero()};
+  }
+  // d/dt of R(s): R′ k, R″ k²
+  return poseJetFromRotationTranslation({r[0], r[1] * k, r[2] * (k * k)}, g);
+}
+
+PoseDerivatives KeyframeTrack::derivativesAt(double t) const {
+  DQANIM_ASSERT(!std::isnan(t), "dqanim::KeyframeTrack::derivativesAt(): t is NaN");
+  PoseDerivatives d;
+  d.pose = poseAt(t);
+  if (segments_.empty() || t < times_.front() || t > times_.back()) return d;
+  const std::size_t i = segmentAt(t);
+  const double k = inverse_durations_[i];
+  const double s = std::min((t - times_[i]) * k, 1.0);
+  switch (options_.interpolation) {
+    case KeyframeInterpolation::kScLerp: {
+      // X = P exp(s L): constant body twist W = 2 L / h
+      const DualVector<double>& l = segments_[i].relativeLog();
+      d.body_twist << 2.0 * k * l.primal, 2.0 * k * l.dual;
+      return d;
+    }
+    case KeyframeInterpolation::kSpline: {
+      const DualQuaternionJet<double> e = expWithDerivatives(spline_->segment(i).jet(s, k));
+      // The body twist of P_i E is E's: P_i is constant.
+      PoseDerivatives result = fromPoseJet(e);
+      result.pose = d.pose;
+      return result;
+    }
+    case KeyframeInterpolation::kBSpline: {
+      const std::size_t last = segments_.size() - 1;
+      PoseDerivatives result = fromPoseJet(cumulativeBSplineWithDerivatives(
+          i == 0 ? bspline_first_control_ : poses_[i - 1],
+          segments_[i == 0 ? 0 : i - 1].relativeLog(), segments_[i].relativeLog(),
+          segments_[std::min(i + 1, last)].relativeLog(), s, k));
+      result.pose = d.pose;
+      return result;
+    }
+    default: {
+      PoseDerivatives result = fromPoseJet(rotationTranslationJet(i, t, s));
+      result.pose = d.pose;
+      return result;
+    }
+  }
 }
 
 }  // namespace dqanim

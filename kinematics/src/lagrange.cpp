@@ -51,4 +51,55 @@ Eigen::Vector3d LagrangeCurve::operator()(double t) const {
   return numerator / denominator;
 }
 
+namespace {
+
+/// γ, γ′, γ″ at the key k (see LagrangeCurve::derivatives()).
+std::array<Eigen::Vector3d, 3> derivativesAtKey(const std::vector<double>& times,
+                                                const std::vector<Eigen::Vector3d>& points,
+                                                const std::vector<double>& weights, std::size_t k) {
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  for (std::size_t j = 0; j < times.size(); ++j) {
+    if (j == k) continue;
+    // γ′(t_k) = Σ (w_j/w_k) (x_j − x_k)/(t_k − t_j)
+    first += (weights[j] / weights[k]) * (points[j] - points[k]) / (times[k] - times[j]);
+  }
+  Eigen::Vector3d second = Eigen::Vector3d::Zero();
+  for (std::size_t j = 0; j < times.size(); ++j) {
+    if (j == k) continue;
+    // γ″(t_k) = 2 Σ (w_j/w_k) (r_j − γ′)/(t_k − t_j),  r_j = (x_j − x_k)/(t_j − t_k)
+    const Eigen::Vector3d r = (points[j] - points[k]) / (times[j] - times[k]);
+    second += (weights[j] / weights[k]) * (r - first) / (times[k] - times[j]);
+  }
+  return {points[k], first, 2.0 * second};
+}
+
+}  // namespace
+
+std::array<Eigen::Vector3d, 3> LagrangeCurve::derivatives(double t) const {
+  const std::size_t n = times_.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const double diff = t - times_[j];
+    if (diff == 0.0 || !std::isfinite(weights_[j] / diff)) {
+      return derivativesAtKey(times_, points_, weights_, j);
+    }
+  }
+  const Eigen::Vector3d value = (*this)(t);
+  double denominator = 0.0;
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  for (std::size_t j = 0; j < n; ++j) {
+    // λ_j = w_j/(t − t_j),  r_j = (γ(t) − x_j)/(t − t_j)
+    const double lambda = weights_[j] / (t - times_[j]);
+    first += lambda * (value - points_[j]) / (t - times_[j]);
+    denominator += lambda;
+  }
+  first /= denominator;
+  Eigen::Vector3d second = Eigen::Vector3d::Zero();
+  for (std::size_t j = 0; j < n; ++j) {
+    const double lambda = weights_[j] / (t - times_[j]);
+    const Eigen::Vector3d r = (value - points_[j]) / (t - times_[j]);
+    second += lambda * (r - first) / (times_[j] - t);
+  }
+  return {value, first, 2.0 * second / denominator};
+}
+
 }  // namespace dqanim

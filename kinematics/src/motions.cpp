@@ -18,6 +18,10 @@ DualQuaterniond ComposedMotion::poseAt(double t) const {
   return parent_->poseAt(t) * child_->poseAt(t);
 }
 
+PoseDerivatives ComposedMotion::derivativesAt(double t) const {
+  return composeDerivatives(parent_->derivativesAt(t), child_->derivativesAt(t));
+}
+
 std::vector<double> sampleTimes(double t0, double t1, int samples) {
   DQANIM_ASSERT(samples >= 2, "dqanim::sampleTimes(): at least two samples are needed");
   std::vector<double> times(static_cast<std::size_t>(samples));

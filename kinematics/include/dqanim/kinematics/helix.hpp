@@ -21,6 +21,10 @@ class HelixMotion final : public Motion {
   HelixMotion(double alpha, double beta, double period);
 
   DualQuaterniond poseAt(double t) const override;
+  /// Exact: R′ = (π/T) k R, R″ = −(π/T)² R, γ′ = (−α sin t, α cos t, β), γ″ = (−α cos t,
+  /// −α sin t, 0), combined by poseJetFromRotationTranslation(). The body twist is
+  /// ω = (0, 0, 2π/T), v = Rᵀ γ′.
+  PoseDerivatives derivativesAt(double t) const override;
 
   /// γ(t) = (α cos t − α, α sin t, β t).
   Eigen::Vector3d curve(double t) const;

@@ -3,11 +3,14 @@
 /// Keyframe tracks: a motion through poses given at key times (thesis §5.3–5.4).
 ///
 /// Between consecutive keys the pose is interpolated piecewise, by ScLerp of the whole pose or by
-/// Slerp / NLerp of the rotation with a linear or Lagrange translation curve. Every choice passes
+/// Slerp / NLerp of the rotation with a linear or Lagrange translation curve. Each of these passes
 /// through the keys and is continuous, but not C¹ at the keys (Opomba 5.29, 5.30): the velocity
 /// jumps from one segment to the next. Lagrange translation is one polynomial through all keys
-/// (smooth, but see the Runge caution in lagrange.hpp). Before the first key and after the last
-/// the pose is clamped to the first and last key.
+/// (smooth, but see the Runge caution in lagrange.hpp). Two smooth choices work on the whole pose
+/// in the screw logarithm: kSpline, the C² interpolating spline of lie_cubic_spline.hpp (through
+/// every key, natural end conditions), and kBSpline, the approximating cumulative cubic B-spline
+/// of cumulative_bspline.hpp. Before the first key and after the last the pose is clamped to the
+/// first and last key.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -19,7 +22,9 @@
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/interpolation.hpp"
 #include "dqanim/kinematics/lagrange.hpp"
+#include "dqanim/kinematics/lie_cubic_spline.hpp"
 #include "dqanim/kinematics/motion.hpp"
+#include "dqanim/kinematics/pose_derivatives.hpp"
 #include "dqanim/kinematics/screw.hpp"
 
 namespace dqanim {
@@ -35,6 +40,19 @@ enum class KeyframeInterpolation {
   kScLerp,  ///< ScLerp of the whole pose: one screw motion per segment
   kSlerp,   ///< Slerp of the rotation, translation by TranslationInterpolation
   kNLerp,   ///< NLerp of the rotation (not constant speed), translation by TranslationInterpolation
+  /// The C² interpolating spline in the screw logarithm (lie_cubic_spline.hpp): passes through
+  /// every key at its time, continuous velocity and acceleration, natural end conditions. Two
+  /// keys give exactly ScLerp. Always shortest path.
+  kSpline,
+  /// The cumulative cubic B-spline of the keys as control poses (cumulative_bspline.hpp),
+  /// approximating. Segment i runs from t_i to t_{i+1} with control poses P_{i−1} … P_{i+2};
+  /// phantom keys P_{−1} = P_0 (P_1* P_0) and P_n = P_{n−1} (P_{n−2}* P_{n−1}) (the reflections
+  /// of the neighbours along the end segments' screws) make it start exactly at the first key
+  /// and end exactly at the last; the interior keys are only approached. Two keys give ScLerp.
+  /// Uniform: C² in time only for equally spaced key times (otherwise each segment keeps its
+  /// shape, and the speed changes at a key by the ratio of the two durations). Always shortest
+  /// path.
+  kBSpline,
 };
 
 /// How a kSlerp / kNLerp track interpolates the translation (ignored by kScLerp).
@@ -67,8 +85,8 @@ inline constexpr double kKeyframeUnitTolerance = 1e-9;
 std::string validateKeyframes(std::span<const Keyframe> keys);
 
 /// A Motion through keyframes. Immutable; per-segment data (the relative logarithm for ScLerp,
-/// the key rotations and translations, the Lagrange weights) is computed once in the constructor,
-/// so poseAt() is a binary search plus one segment evaluation.
+/// the key rotations and translations, the Lagrange weights, the spline's cubics) is computed
+/// once in the constructor, so poseAt() is a binary search plus one segment evaluation.
 class KeyframeTrack final : public Motion {
  public:
   /// Preconditions: validateKeyframes(keys) is empty (asserted, with messages starting
@@ -80,6 +98,13 @@ class KeyframeTrack final : public Motion {
   /// Corner case: kNLerp without shortest_path asserts at the midpoint of a segment between
   /// antipodal keys (see nlerp()).
   DualQuaterniond poseAt(double t) const override;
+
+  /// The pose with its analytic body twist and twist derivative (pose_derivatives.hpp), for
+  /// every interpolation. Inside [startTime(), endTime()] the derivatives are those of the
+  /// segment segmentAt(t) evaluates (at a key of a piecewise interpolation: the right-hand
+  /// derivatives; at endTime(): the last segment's left-hand ones); outside, where the pose is
+  /// clamped, zero. A single key: zero.
+  PoseDerivatives derivativesAt(double t) const override;
 
   /// The keys as given.
   const std::vector<Keyframe>& keys() const { return keys_; }
@@ -108,6 +133,11 @@ class KeyframeTrack final : public Motion {
   std::vector<double> inverse_durations_;
   std::vector<ScLerpSegment<double>> segments_;
   std::optional<LagrangeCurve> lagrange_;
+  std::optional<LieCubicSpline> spline_;
+  DualQuaterniond bspline_first_control_;  // the phantom key P_{−1}
+
+  DualQuaterniond bsplinePoseAt(std::size_t i, double s) const;
+  DualQuaternionJet<double> rotationTranslationJet(std::size_t i, double t, double s) const;
 };
 
 }  // namespace dqanim

@@ -15,6 +15,7 @@
 /// It is one translation curve among others; KeyframeTrack also offers piecewise linear.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -31,6 +32,17 @@ class LagrangeCurve {
   /// γ(t) for any real t (outside the key times it extrapolates, and a polynomial of high degree
   /// grows fast there). Returns the key point itself at a key time.
   Eigen::Vector3d operator()(double t) const;
+
+  /// γ(t), γ′(t), γ″(t), exactly up to rounding, in O(n) (Schneider & Werner, "Some new aspects
+  /// of rational interpolation", Math. Comp. 47, 1986): the divided difference p[t, s] is a
+  /// polynomial of degree n − 1 in s, so the barycentric formula reproduces it, giving
+  ///   γ′(t) = Σ λ_j r_j / Σ λ_j,   γ″(t) = 2 Σ λ_j (r_j − γ′)/(t_j − t) / Σ λ_j,
+  /// with λ_j = w_j/(t − t_j), r_j = (γ(t) − x_j)/(t − t_j). At a key t = t_k (or so near that
+  /// λ_k overflows) the same idea at the node:
+  ///   γ′(t_k) = Σ_{j≠k} (w_j/w_k) (x_j − x_k)/(t_k − t_j),
+  ///   γ″(t_k) = 2 Σ_{j≠k} (w_j/w_k) (r_j − γ′(t_k))/(t_k − t_j),  r_j = (x_j − x_k)/(t_j − t_k).
+  /// Very near (not at) a key r_k cancels: the derivatives lose digits like 1/|t − t_k|.
+  std::array<Eigen::Vector3d, 3> derivatives(double t) const;
 
   std::size_t size() const { return times_.size(); }
   const std::vector<double>& times() const { return times_; }

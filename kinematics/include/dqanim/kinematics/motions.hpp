@@ -18,6 +18,8 @@ class ConstantMotion final : public Motion {
   /// Precondition: pose is unit (not checked).
   explicit ConstantMotion(const DualQuaterniond& pose = DualQuaterniond()) : pose_(pose) {}
   DualQuaterniond poseAt(double) const override { return pose_; }
+  /// The pose, zero twist and zero twist derivative.
+  PoseDerivatives derivativesAt(double) const override { return {pose_}; }
   const DualQuaterniond& pose() const { return pose_; }
 
  private:
@@ -34,6 +36,9 @@ class ComposedMotion final : public Motion {
   /// Preconditions: parent and child are not null.
   ComposedMotion(std::shared_ptr<const Motion> parent, std::shared_ptr<const Motion> child);
   DualQuaterniond poseAt(double t) const override;
+  /// composeDerivatives() of the parent's and the child's derivatives: the child's world body
+  /// twist through the chain.
+  PoseDerivatives derivativesAt(double t) const override;
   const std::shared_ptr<const Motion>& parent() const { return parent_; }
   const std::shared_ptr<const Motion>& child() const { return child_; }
 

@@ -65,4 +65,46 @@ T cosMinusSincOverX2(T x) {
   return cosMinusSincOverX2From(x, cos(x), sinc(x));
 }
 
+/// The first two derivatives of G(z) = (cos √z − sinc √z) / z (cosMinusSincOverX2() as a
+/// function of z = x²), which the second-order derivatives of exp(A + εB) need
+/// (screw_derivatives.hpp). Written in z because exp depends on A through A·A only.
+///
+/// G(z) = Σ_k g_k z^k with g_k = (−1)^(k+1) (2k + 2) / (2k + 3)!, so
+///   G′(z) = Σ_k k g_k z^(k−1)  (1/30 at 0),   G″(z) = Σ_k k (k − 1) g_k z^(k−2)  (−1/420 at 0).
+/// Differentiating G = (C − S)/z with C′ = −S/2, S′ = G/2 (C = cos √z, S = sinc √z) gives the
+/// closed forms used above the threshold:
+///   G′ = −(S + 3G) / (2z),   G″ = −(G + 10 G′) / (4z).
+/// Both cancel near z = 0 (the numerators are O(z)), G″ twice, so below |x| < 2 (z < 4) the
+/// series is summed to k = 16: the first omitted term of G″ is below 1e-25 there. At z = 4 the
+/// closed forms lose about 30 ulps of G″ to cancellation, fewer above; G″ only ever multiplies
+/// squared velocities, so that stays at rounding level in the callers.
+template <class T>
+struct CosMinusSincOverX2Derivatives {
+  T first;   ///< G′(z)
+  T second;  ///< G″(z)
+};
+
+/// G′(x²) and G″(x²) from x, sinc x and G(x²) = cosMinusSincOverX2From(x, cos x, sinc x).
+template <class T>
+CosMinusSincOverX2Derivatives<T> cosMinusSincOverX2Derivatives(T x, T sinc_x, T g) {
+  using std::abs;
+  const T z = x * x;
+  if (abs(x) < T(2)) {
+    // Horner from k = 16 down; g_k from g_{k−1}: the ratio is −1 / (2k (2k + 3)).
+    constexpr int kTerms = 16;
+    T coefficient[kTerms + 1];
+    coefficient[0] = T(-1) / T(3);
+    for (int k = 1; k <= kTerms; ++k) {
+      coefficient[k] = -coefficient[k - 1] / (T(2 * k) * T(2 * k + 3));
+    }
+    T first = T(0), second = T(0);
+    for (int k = kTerms; k >= 1; --k) first = first * z + T(k) * coefficient[k];
+    for (int k = kTerms; k >= 2; --k) second = second * z + T(k * (k - 1)) * coefficient[k];
+    return {first, second};
+  }
+  // G′ = −(S + 3G)/(2z),  G″ = −(G + 10 G′)/(4z)
+  const T first = -(sinc_x + T(3) * g) / (T(2) * z);
+  return {first, -(g + T(10) * first) / (T(4) * z)};
+}
+
 }  // namespace dqanim
