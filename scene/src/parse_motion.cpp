@@ -45,19 +45,34 @@ KeyframeTrackOptions Parser::parseKeyframeOptions(const Fields& fields) const {
   KeyframeTrackOptions options;
   if (const auto n = fields.get("interpolation")) {
     // The choices in the order of KeyframeInterpolation's enumerators.
-    options.interpolation =
-        static_cast<KeyframeInterpolation>(choice(*n, {"sclerp", "slerp", "nlerp"}));
+    options.interpolation = static_cast<KeyframeInterpolation>(
+        choice(*n, {"sclerp", "slerp", "nlerp", "spline", "bspline"}));
   }
+  const bool separate = options.interpolation == KeyframeInterpolation::kSlerp ||
+                        options.interpolation == KeyframeInterpolation::kNLerp;
   if (const auto n = fields.get("translation")) {
-    if (options.interpolation == KeyframeInterpolation::kScLerp) {
-      fail(n->pointer,
-           "'translation' applies only to \"slerp\" and \"nlerp\" interpolation (ScLerp moves "
-           "along the screw)");
+    if (!separate) {
+      fail(n->pointer, options.interpolation == KeyframeInterpolation::kScLerp
+                           ? "'translation' applies only to \"slerp\" and \"nlerp\" "
+                             "interpolation (ScLerp moves along the screw)"
+                           : "'translation' applies only to \"slerp\" and \"nlerp\" "
+                             "interpolation (\"spline\" and \"bspline\" move the whole pose "
+                             "in the screw logarithm)");
     }
     // The choices in the order of TranslationInterpolation's enumerators.
     options.translation = static_cast<TranslationInterpolation>(choice(*n, {"linear", "lagrange"}));
   }
-  if (const auto n = fields.get("shortest_path")) options.shortest_path = boolean(*n);
+  if (const auto n = fields.get("shortest_path")) {
+    options.shortest_path = boolean(*n);
+    const bool smooth = options.interpolation == KeyframeInterpolation::kSpline ||
+                        options.interpolation == KeyframeInterpolation::kBSpline;
+    if (smooth && !options.shortest_path) {
+      fail(n->pointer,
+           "\"spline\" and \"bspline\" always take the shortest path between consecutive "
+           "keys (they interpolate poses, and the screw logarithm is singular at a relative "
+           "rotation of 2π): leave 'shortest_path' out or set it to true");
+    }
+  }
   return options;
 }
 

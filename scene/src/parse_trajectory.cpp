@@ -9,6 +9,10 @@ namespace {
 /// O(n²) to set up and O(n) per pose, and a polynomial of degree 1000 through recorded samples
 /// oscillates wildly between them anyway (Runge, lagrange.hpp); "linear" has no limit.
 constexpr std::size_t kMaxLagrangeRows = 1000;
+/// The most rows a trajectory with "interpolation": "spline" may have: the C² solve holds about
+/// 1 kB per row while it runs (lie_cubic_spline.hpp), 100 MB here; recorded trajectories that
+/// long are dense enough for "sclerp".
+constexpr std::size_t kMaxSplineRows = 100000;
 
 }  // namespace
 
@@ -64,6 +68,13 @@ KeyframesSpec Parser::parseTrajectory(const Fields& fields) {
                                     std::to_string(kMaxLagrangeRows) +
                                     " rows (one polynomial through all of them), the file has " +
                                     std::to_string(samples.size()) + ": use \"linear\"");
+  }
+  if (spec.options.interpolation == KeyframeInterpolation::kSpline &&
+      samples.size() > kMaxSplineRows) {
+    fail(fields.node().pointer,
+         "\"interpolation\": \"spline\" takes at most " + std::to_string(kMaxSplineRows) +
+             " rows (a C² solve over all of them), the file has " + std::to_string(samples.size()) +
+             ": use \"sclerp\" or \"bspline\"");
   }
   const double from = origin.value_or(samples.front().time);
   for (std::size_t i = 0; i < samples.size(); ++i) {

@@ -219,4 +219,15 @@ std::vector<DualQuaterniond> SceneMotion::worldPoses(double t) const {
   return poses;
 }
 
+std::vector<PoseDerivatives> SceneMotion::worldDerivatives(double t) const {
+  std::vector<PoseDerivatives> derivatives(local_.size());
+  for (std::size_t i : order_) {
+    const PoseDerivatives local = local_[i]->derivativesAt(t);
+    derivatives[i] = parent_[i] < 0 ? local
+                                    : composeDerivatives(
+                                          derivatives[static_cast<std::size_t>(parent_[i])], local);
+  }
+  return derivatives;
+}
+
 }  // namespace dqanim::scene

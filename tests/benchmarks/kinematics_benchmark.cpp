@@ -6,6 +6,7 @@
 // like slerpShortestPath(). After the runs the program prints the ratios the project tracks:
 //   Slerp / min(Eigen slerp, GLM slerp)   (goal ≤ 1.2)
 //   ScLerp / Slerp                        (goal ≤ 3)
+//   spline track poseAt / ScLerp          (goal ≤ 2; with the ScLerp and B-spline tracks)
 // using the fastest repetition of each benchmark (robust against a busy machine). Run e.g.
 //   build/default/tests/benchmarks/kinematics_benchmark --benchmark_repetitions=5
 
@@ -24,6 +25,7 @@
 
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/interpolation.hpp"
+#include "dqanim/kinematics/keyframe_track.hpp"
 #include "fastest_reporter.hpp"
 
 namespace {
@@ -169,6 +171,45 @@ void BM_ScLerpSegmentEvaluate(benchmark::State& state) {
 }
 BENCHMARK(BM_ScLerpSegmentEvaluate);
 
+// Keyframe tracks through the same 1024 random poses at times 0, 1, …, 1023, evaluated at the
+// same scattered times (a binary search plus one segment evaluation each): piecewise ScLerp, the
+// C² spline (one exp of a cubic of twists) and the cumulative B-spline (three exps).
+const dqanim::KeyframeTrack& track(dqanim::KeyframeInterpolation interpolation) {
+  static std::map<dqanim::KeyframeInterpolation, dqanim::KeyframeTrack> tracks;
+  auto it = tracks.find(interpolation);
+  if (it == tracks.end()) {
+    std::vector<dqanim::Keyframe> keys;
+    for (std::size_t k = 0; k < kCount; ++k) keys.push_back({double(k), inputs().dp[k]});
+    dqanim::KeyframeTrackOptions options;
+    options.interpolation = interpolation;
+    it = tracks.emplace(interpolation, dqanim::KeyframeTrack(keys, options)).first;
+  }
+  return it->second;
+}
+
+void trackEvaluate(benchmark::State& state, dqanim::KeyframeInterpolation interpolation) {
+  const Inputs& in = inputs();
+  const dqanim::KeyframeTrack& keys = track(interpolation);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    // Segment (37 i mod 1024) at s = t[i]: scattered, the same sequence for every track.
+    benchmark::DoNotOptimize(keys.poseAt(double((i * 37) & kMask) + in.t[i] * 0.999));
+    i = (i + 1) & kMask;
+  }
+}
+void BM_TrackScLerp(benchmark::State& state) {
+  trackEvaluate(state, dqanim::KeyframeInterpolation::kScLerp);
+}
+BENCHMARK(BM_TrackScLerp);
+void BM_TrackSpline(benchmark::State& state) {
+  trackEvaluate(state, dqanim::KeyframeInterpolation::kSpline);
+}
+BENCHMARK(BM_TrackSpline);
+void BM_TrackBSpline(benchmark::State& state) {
+  trackEvaluate(state, dqanim::KeyframeInterpolation::kBSpline);
+}
+BENCHMARK(BM_TrackBSpline);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -188,5 +229,13 @@ int main(int argc, char** argv) {
               eigen, glm_slerp, sclerp);
   std::printf("  Slerp / min(Eigen, GLM) = %.3f   (goal <= 1.2)\n", slerp / baseline);
   std::printf("  ScLerp / Slerp          = %.3f   (goal <= 3)\n", sclerp / slerp);
+  const double track_sclerp = reporter.fastest("BM_TrackScLerp", /*cpu=*/true);
+  const double track_spline = reporter.fastest("BM_TrackSpline", /*cpu=*/true);
+  const double track_bspline = reporter.fastest("BM_TrackBSpline", /*cpu=*/true);
+  std::printf("  Track poseAt: ScLerp %.2f ns, spline %.2f ns, bspline %.2f ns\n", track_sclerp,
+              track_spline, track_bspline);
+  std::printf("  spline track / ScLerp   = %.3f   (goal <= 2)\n", track_spline / sclerp);
+  std::printf("  spline / ScLerp track   = %.3f\n", track_spline / track_sclerp);
+  std::printf("  bspline / ScLerp track  = %.3f\n", track_bspline / track_sclerp);
   return 0;
 }

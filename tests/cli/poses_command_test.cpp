@@ -78,6 +78,29 @@ TEST_F(PosesCommandTest, FramesSelectsBothEndsIncluded) {
   EXPECT_EQ(json::parse(one.out)["frames"][0]["time"].get<double>(), 12.566370614359172);
 }
 
+TEST_F(PosesCommandTest, DerivativesAddTheBodyTwistAndKeepTheOtherFields) {
+  const std::string scene = test::sceneFile("helix_cube.json");
+  const test::CliRun plain = poses({scene, "--frames", "37"});
+  const test::CliRun run = poses({scene, "--frames", "37", "--derivatives"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json b = json::parse(run.out)["frames"][0]["bodies"][0];
+  const json plain_body = json::parse(plain.out)["frames"][0]["bodies"][0];
+  EXPECT_EQ(b["dual_quaternion"], plain_body["dual_quaternion"]);
+  EXPECT_EQ(b["matrix"], plain_body["matrix"]);
+  // The helix of helix_cube.json: ω = (0, 0, 2π/T), v = Rᵀ γ′ (docs/cli.md), both exact.
+  const HelixMotion helix(2, 0.5, 6.283185307179586);
+  const double t = json::parse(run.out)["frames"][0]["time"].get<double>();
+  const PoseDerivatives expected = helix.derivativesAt(t);
+  ASSERT_EQ(b["body_twist"].size(), 6u);
+  ASSERT_EQ(b["body_twist_derivative"].size(), 6u);
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(b["body_twist"][k].get<double>(), expected.body_twist[k]);
+    EXPECT_EQ(b["body_twist_derivative"][k].get<double>(), expected.body_twist_derivative[k]);
+  }
+  EXPECT_NEAR(b["body_twist"][2].get<double>(), 1.0, 1e-15);
+  EXPECT_FALSE(json::parse(plain.out)["frames"][0]["bodies"][0].contains("body_twist"));
+}
+
 TEST_F(PosesCommandTest, ParentsAreComposed) {
   const test::CliRun run = poses({test::sceneFile("parent_child.json"), "--frames", "7"});
   ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -1,5 +1,6 @@
 #include "dqanim/scene/scene_parser.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -304,6 +305,26 @@ TEST(ParseScene, MotionDefaults) {
   const Scene perspective =
       parsed(R"({"camera": {"projection": "perspective", "fov_deg": 60}, "bodies": []})").scene;
   EXPECT_EQ(perspective.camera.fov_deg, 60);
+}
+
+TEST(ParseScene, SplineAndBSplineInterpolations) {
+  for (const auto& [name, expected] : {std::pair{"spline", KeyframeInterpolation::kSpline},
+                                       std::pair{"bspline", KeyframeInterpolation::kBSpline}}) {
+    const Scene scene =
+        parsed(withMotion(std::string(R"({"type": "keyframes", "interpolation": ")") + name +
+                          R"(", "keys": [{"time": 0}, {"time": 1}]})"))
+            .scene;
+    EXPECT_EQ(std::get<KeyframesSpec>(scene.bodies[0].motion).options.interpolation, expected);
+    EXPECT_THAT(errorOf(withMotion(std::string(R"({"type": "keyframes", "interpolation": ")") +
+                                   name + R"(", "translation": "linear", "keys": [{"time": 0}]})")),
+                ::testing::HasSubstr("/bodies/0/motion/translation: 'translation' applies only to "
+                                     "\"slerp\" and \"nlerp\" interpolation (\"spline\" and "
+                                     "\"bspline\" move the whole pose in the screw logarithm)"));
+    EXPECT_THAT(errorOf(withMotion(std::string(R"({"type": "keyframes", "interpolation": ")") +
+                                   name + R"(", "shortest_path": false, "keys": [{"time": 0}]})")),
+                ::testing::HasSubstr("/bodies/0/motion/shortest_path: \"spline\" and \"bspline\" "
+                                     "always take the shortest path"));
+  }
 }
 
 TEST(ParseScene, RotationFormsAgree) {

@@ -1,4 +1,4 @@
-// `dqanim poses SCENE [--frames A:B]`: every body's world pose at every frame, as JSON on stdout.
+// `dqanim poses SCENE [--frames A:B] [--derivatives]`: every body's world pose at every frame, as JSON on stdout.
 // The poses come from dqanim::scene::SceneMotion::worldPoses(), the function `render` draws with.
 #include <cmath>
 #include <iostream>
@@ -20,6 +20,7 @@ using nlohmann::ordered_json;
 struct PosesArguments {
   std::string scene;
   std::string frames;
+  bool derivatives = false;
 };
 
 constexpr const char* kDescription =
@@ -39,6 +40,17 @@ constexpr const char* kDescription =
     "in\n"
     "the scene file's order. Numbers are printed with enough digits to read back exactly.\n"
     "\n"
+    "With --derivatives each body also has\n"
+    "    \"body_twist\": [wx, wy, wz, vx, vy, vz],\n"
+    "    \"body_twist_derivative\": [...]:\n"
+    "the body twist (w, v) with X* dX/dt = (w + e v)/2: w the angular velocity (rad per unit\n"
+    "of scene time) and v the velocity of the body origin (scene length units per unit of scene\n"
+    "time), both in the body's own frame; and its time derivative (per unit of scene time\n"
+    "squared). World motion: a body with a parent is composed through the chain. Exact for\n"
+    "keyframes, trajectories, helix and static motions; central differences of the poses\n"
+    "(about 1e-7 relative) for motion polynomials. Keyframe tracks: at a key the right-hand\n"
+    "derivatives (the left-hand ones at the last key), zero outside the key times.\n"
+    "\n"
     "Limit: frames x bodies at most 100000000 poses (DQANIM_POLICY=FILE or\n"
     "DQANIM_LIMIT_POSES=N raise it; docs/robustness.md, \"Resource policy\").\n"
     "\n"
@@ -48,11 +60,20 @@ constexpr const char* kDescription =
     "Examples:\n"
     "  dqanim poses scenes/helix_cube.json > poses.json\n"
     "  dqanim poses scenes/helix_cube.json --frames 10:12\n"
+    "  dqanim poses scenes/spline_compare.json --derivatives --frames 30\n"
     "  dqanim poses scenes/parent_child.json --frames 0 | jq '.frames[0].bodies[1].matrix'";
 
 /// One line of the output: frame `index` at `time` with the bodies' world poses.
+/// A 6-vector as a JSON array.
+ordered_json vectorJson(const Vector6d& v) {
+  ordered_json a = ordered_json::array();
+  for (int k = 0; k < 6; ++k) a.push_back(v[k]);
+  return a;
+}
+
 ordered_json frameJson(const scene::Scene& s, int index, double time,
-                       const std::vector<DualQuaterniond>& poses) {
+                       const std::vector<DualQuaterniond>& poses,
+                       const std::vector<PoseDerivatives>* derivatives) {
   ordered_json frame;
   frame["index"] = index;
   frame["time"] = time;
@@ -69,6 +90,10 @@ ordered_json frameJson(const scene::Scene& s, int index, double time,
       ordered_json row = ordered_json::array();
       for (int col = 0; col < 4; ++col) row.push_back(m(r, col));
       body["matrix"].push_back(std::move(row));
+    }
+    if (derivatives != nullptr) {
+      body["body_twist"] = vectorJson((*derivatives)[b].body_twist);
+      body["body_twist_derivative"] = vectorJson((*derivatives)[b].body_twist_derivative);
     }
     frame["bodies"].push_back(std::move(body));
   }
@@ -108,7 +133,10 @@ int runPoses(const PosesArguments& args) {
   for (int i = range.first; i <= range.last; ++i) {
     const double t = scene::frameTime(s, i);
     out += i == range.first ? "\n" : ",\n";
-    out += frameJson(s, i, t, motion->worldPoses(t)).dump();
+    std::vector<PoseDerivatives> derivatives;
+    if (args.derivatives) derivatives = motion->worldDerivatives(t);
+    out +=
+        frameJson(s, i, t, motion->worldPoses(t), args.derivatives ? &derivatives : nullptr).dump();
     if (out.size() >= kFlushBytes && !flush()) break;
   }
   if (std::cout) {
@@ -127,6 +155,9 @@ void addPosesCommand(CLI::App& app, int& exit_code) {
   sub->add_option("SCENE", args->scene, "scene file (JSON, docs/scene-format.md)")->required();
   sub->add_option("--frames", args->frames,
                   "frames A:B, both included, counted from 0 (also A:, :B, N); default all");
+  sub->add_flag("--derivatives", args->derivatives,
+                "also print each body's body_twist [wx,wy,wz,vx,vy,vz] (body frame, per unit of "
+                "scene time) and body_twist_derivative");
   sub->callback([args, &exit_code] { exit_code = runPoses(*args); });
 }
 

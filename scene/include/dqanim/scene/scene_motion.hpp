@@ -116,6 +116,13 @@ class SceneMotion {
   /// Precondition: t is not NaN.
   std::vector<DualQuaterniond> worldPoses(double t) const;
 
+  /// world_T_body(t) of every body with its world body twist (ω, v) and the twist's time
+  /// derivative (kinematics/pose_derivatives.hpp: angular velocity and origin velocity in the
+  /// body's own frame): each local Motion::derivativesAt(), composed through the parents by
+  /// composeDerivatives(), parents first. The poses equal worldPoses()' to rounding.
+  /// Precondition: t is not NaN.
+  std::vector<PoseDerivatives> worldDerivatives(double t) const;
+
  private:
   std::vector<std::shared_ptr<const Motion>> local_;
   std::vector<std::shared_ptr<const Motion>> world_;
