@@ -3,7 +3,7 @@
 /// The cumulative cubic B-spline of unit dual quaternions (KeyframeInterpolation::kBSpline).
 ///
 /// Kim, Kim & Shin, "A general construction scheme for unit quaternion curves with simple high
-/// order derivatives", SIGGRAPH 1995, eq. (9) with the cubic basis of §4.2, carried from unit
+/// order derivatives", SIGGRAPH 1995 (the cumulative form with the cubic B-spline basis), carried from unit
 /// quaternions to unit dual quaternions (the same form as Sophus' and basalt's SE(3) splines).
 /// On the segment between control poses C_i and C_{i+1}, u ∈ [0, 1]:
 ///   X(u) = C_{i−1} exp(B̃1(u) Ω_i) exp(B̃2(u) Ω_{i+1}) exp(B̃3(u) Ω_{i+2}),

@@ -4,7 +4,7 @@
 /// segment, the velocity and acceleration continuous at every key (KeyframeInterpolation::kSpline).
 ///
 /// Construction (the "cubic in the Lie algebra" of Park & Ravani, "Smooth invariant
-/// interpolation of rotations", ACM TOG 16(3), 1997, §4, carried from SO(3) to SE(3) with unit
+/// interpolation of rotations", ACM TOG 16(3), 1997, carried from SO(3) to SE(3) with unit
 /// dual quaternions): on segment i, t = t_i + s h_i, s ∈ [0, 1],
 ///   X_i(s) = P_i exp ξ_i(s),   ξ_i(s) = c_i s + b_i s² + a_i s³,   ξ_i(1) = L_i = log(P_i* P_{i+1}),
 /// so X_i passes through P_i at s = 0 and P_{i+1} at s = 1 exactly. The cubic is the Hermite
