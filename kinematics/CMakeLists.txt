@@ -17,3 +17,4 @@ target_compile_features(dqanim_kinematics PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_kinematics)
 
 dqanim_install_module(kinematics dqanim_kinematics)
+add_subdirectory(exact)

@@ -25,11 +25,13 @@ add_library(dqanim_cli STATIC
   cli/sheet_option.cpp
   cli/size_option.cpp
   cli/standard_streams.cpp
+  cli/urdf_writer.cpp
   cli/video_pipe.cpp
 )
 add_library(dqanim::cli ALIAS dqanim_cli)
 target_include_directories(dqanim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dqanim_cli PUBLIC CLI11::CLI11 dqanim::common dqanim::policy dqanim::kinematics dqanim::image
+target_link_libraries(dqanim_cli PUBLIC CLI11::CLI11 dqanim::common dqanim::policy dqanim::kinematics
+                                        dqanim::kinematics_exact dqanim::image
                                         dqanim::scene dqanim::preview nlohmann_json::nlohmann_json)
 # The default scene is found, when the current directory has no scenes/, in the installed data
 # (DQANIM_DATA_DIR, relative to the executable's folder: <prefix>/bin/../share/dqanim), then in the

@@ -73,3 +73,18 @@ add_test(NAME cli.diff_report_in_a_browser
                  $<TARGET_FILE:dqanim>)
 set_tests_properties(cli.diff_report_in_a_browser PROPERTIES
   LABELS "cli;browser" SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# The URDF of `dqanim factor --urdf`, read back by urdfdom (Debian: liburdfdom-dev; check_urdf from
+# liburdfdom-tools is run when installed). Without urdfdom the test is not built.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM IMPORTED_TARGET urdfdom)
+if(URDFDOM_FOUND)
+  dqanim_add_test(urdf_writer_test
+    SOURCES urdf_writer_test.cpp
+    LIBS dqanim::cli PkgConfig::URDFDOM dqanim_test_run_cli
+    LABELS polynomial cli)
+  target_compile_definitions(urdf_writer_test PRIVATE
+    DQANIM_POLYNOMIAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/polynomial/data")
+else()
+  message(STATUS "urdfdom not found (Debian: liburdfdom-dev): urdf_writer_test is not built")
+endif()

@@ -1,5 +1,6 @@
 // Runs the built `dqanim factor` binary: exit codes, stdout/stderr separation, messages.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cctype>
 #include <cmath>
@@ -225,6 +226,100 @@ TEST(FactorCli, HelpTeachesFormatKeysAndExitCodes) {
                              "backward_error", "Exit codes: 0", "2 unusable input", "3 a motion"}) {
     EXPECT_NE(r.out.find(needle), std::string::npos) << needle;
   }
+}
+
+TEST(FactorCli, ExactGivesExample624InFractionsAgreeingWithTheFloatingResult) {
+  const CliRun r = runFactor({kExample, "--exact"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& e = j["exact"];
+  ASSERT_EQ(e["split"], true) << e.dump();
+  EXPECT_EQ(e["norm_polynomial"], nlohmann::json::array({"6", "-4", "5", "-2", "1"}));
+  EXPECT_EQ(e["quadratic_factors"], nlohmann::json::parse(R"([["2", "0"], ["3", "-2"]])"));
+  ASSERT_EQ(e["factorizations"].size(), 2u);
+  // The corrected H_2 of docs/motion-polynomials.md.
+  EXPECT_EQ(e["factorizations"][0]["factors"][1],
+            nlohmann::json::array({"0", "-4/7", "-1/7", "9/7", "0", "30/49", "-3/49", "13/49"}));
+  // Every exact number agrees with the floating one (1e-12).
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(e["factorizations"][k]["order"], j["factorizations"][k]["order"]);
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t c = 0; c < 8; ++c) {
+        const std::string q = e["factorizations"][k]["factors"][i][c].get<std::string>();
+        const std::size_t slash = q.find('/');
+        const double exact = slash == std::string::npos
+                                 ? std::stod(q)
+                                 : std::stod(q.substr(0, slash)) / std::stod(q.substr(slash + 1));
+        EXPECT_NEAR(exact, j["factorizations"][k]["factors"][i][c].get<double>(), 1e-12);
+      }
+    }
+  }
+  // The floating keys are unchanged by --exact.
+  nlohmann::json without = j;
+  without.erase("exact");
+  EXPECT_EQ(without, nlohmann::json::parse(runFactor({kExample}).out));
+}
+
+TEST(FactorCli, ExactTextPrintsFractions) {
+  const CliRun r = runFactor({kExample, "--exact", "--format", "text"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const std::string needle :
+       {"exact rational arithmetic", "norm polynomial: t^4 - 2 t^3 + 5 t^2 - 4 t + 6",
+        "M0 = t^2 + 2, M1 = t^2 - 2 t + 3",
+        "H2 = (-4/7 + 30/49ε)i + (-1/7 - 3/49ε)j + (9/7 + 13/49ε)k"}) {
+    EXPECT_NE(r.out.find(needle), std::string::npos) << needle << "\n" << r.out;
+  }
+}
+
+TEST(FactorCli, ExactFactorsOfFractionsAndDecimalsAreRecoveredAsWritten) {
+  // H_1 with a decimal and a JSON decimal (0.5 = 1/2, 0.25 = 1/4), H_2 with fractions.
+  const CliRun r = runFactor(
+      {"-", "--exact"},
+      R"({"factors": [[0.5, "-3/7", "0.25", 1, 0, 0, 0, 0], [0, "-4/7", "-1/7", "9/7", 0, "30/49", "-3/49", "13/49"]]})");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json e = nlohmann::json::parse(r.out)["exact"];
+  ASSERT_EQ(e["split"], true) << e.dump();
+  bool found = false;
+  for (const auto& f : e["factorizations"]) {
+    if (f["order"] == nlohmann::json::array({1, 0}) ||
+        f["order"] == nlohmann::json::array({0, 1})) {
+      found = found || f["factors"][0] ==
+                           nlohmann::json::array({"1/2", "-3/7", "1/4", "1", "0", "0", "0", "0"});
+    }
+  }
+  EXPECT_TRUE(found) << e.dump();
+}
+
+TEST(FactorCli, ExactFallsBackWhenTheNormPolynomialDoesNotSplitOverQ) {
+  // P = t² + i t + 2j: PP* = t⁴ + t² + 4 = (t² + √3 t + 2)(t² − √3 t + 2).
+  const std::string input =
+      R"({"coefficients": [[0,0,2,0,0,0,0,0], [0,1,0,0,0,0,0,0], [1,0,0,0,0,0,0,0]]})";
+  const CliRun r = runFactor({"-", "--exact"}, input);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "dqanim factor: <stdin>: the norm polynomial does not split into quadratics over ℚ: "
+            "falling back to floating point\n");
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["exact"]["split"], false);
+  EXPECT_EQ(j["exact"]["message"],
+            "the norm polynomial does not split into quadratics over ℚ: falling back to floating "
+            "point");
+  EXPECT_EQ(j["factorizations"].size(), 2u);
+  const CliRun text = runFactor({"-", "--exact", "--format", "text"}, input);
+  EXPECT_EQ(text.out.rfind("exact: the norm polynomial does not split", 0), 0u) << text.out;
+}
+
+TEST(FactorCli, UrdfThatIsTheInputIsRefused) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("dqanim-factor-urdf-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path input = dir / "p.json";
+  std::filesystem::copy_file(kExample, input);
+  const CliRun r = runFactor({input.string(), "--urdf", input.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is the input file"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

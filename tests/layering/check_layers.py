@@ -27,7 +27,7 @@ TEST_MODULES = {
 }
 TEST_FRAMEWORKS = ("gtest", "gmock", "benchmark")
 # Peers that a test folder measures or checks against, beside its module's own libraries.
-TEST_PEERS = {"benchmarks": ("stb",)}
+TEST_PEERS = {"benchmarks": ("stb",), "cli": ("urdfdom",)}
 # Third-party libraries by the first path component (or the file name) of their headers.
 THIRD_PARTY = {
     "Eigen": ("Eigen/", "unsupported/Eigen/"),
@@ -36,6 +36,7 @@ THIRD_PARTY = {
     "assimp": ("assimp/",), "nlohmann": ("nlohmann/",), "CLI": ("CLI/",),
     "gtest": ("gtest/",), "gmock": ("gmock/",), "benchmark": ("benchmark/",),
     "stb": ("stb_", "stb/"), "tinygltf": ("tiny_gltf.h",), "gmp": ("gmpxx.h", "gmp.h"),
+    "urdfdom": ("urdf_parser/", "urdf_model/", "urdf_world/"),
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 SOURCE_SUFFIXES = (".hpp", ".cpp", ".h", ".c")

@@ -9,3 +9,9 @@ dqanim_add_test(polynomial_test
   LIBS dqanim::kinematics
   LABELS polynomial)
 
+
+# Exact rational arithmetic (GMP): a target of its own, like the library.
+dqanim_add_test(polynomial_exact_test
+  SOURCES exact_factorization_test.cpp
+  LIBS dqanim::kinematics_exact
+  LABELS polynomial)

@@ -8,12 +8,17 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/factor_io.hpp"
+#include "cli/urdf_writer.hpp"
+#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/common/output_path.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 
@@ -57,6 +62,14 @@ warnings.
 By default all n! factorizations for n <= 7, otherwise the first 5040; --limit N gives the first N,
 --order i,j,... the one for that order (0-based indices into quadratic_factors).
 --format text writes the factors the way the thesis does, with small fractions recognised.
+--exact also computes in exact rational arithmetic (inputs "p/q", integers and decimals taken as
+written): when the norm polynomial splits into quadratics over Q, the JSON gets the key "exact"
+{"split": true, "monic", "norm_polynomial", "quadratic_factors", "factorizations": [{"order",
+"factors"}]} with every number a string "p/q", and --format text prints fractions; otherwise
+stderr and "exact": {"split": false, "message"} say "... falling back to floating point".
+--urdf FILE writes each factorization's open chain of revolute joints as URDF (one file per
+factorization: FILE, or FILE-1, FILE-2, ... for several); joint angle 0 is t = infinity, joint i
+stands at 2 atan2(|h_i|, t - h0_i) for H_i = h0_i + h_i + e d_i.
 
 Exit codes: 0 success; 2 unusable input (unreadable file, malformed JSON - the message names the
 JSON location such as /coefficients/2/5 -, a bad --order, or not a motion polynomial: off the Study
@@ -84,10 +97,91 @@ struct FactorOptions {
   std::vector<int> order;
   std::size_t limit = 0;
   std::string format = "json";
+  bool exact = false;
+  std::string urdf;
 };
+
+/// "0,1,2".
+std::string orderText(const std::vector<int>& order) {
+  std::string s;
+  for (int i : order) s += (s.empty() ? "" : ",") + std::to_string(i);
+  return s;
+}
+
+/// The exact analysis and one exact factorization per floating one (same orders), or the reason
+/// the exact computation was given up (ExactFactorReport::fallback).
+ExactFactorReport computeExact(const FactorInput& input,
+                               const MotionPolynomialAnalysis<double>& analysis,
+                               const std::vector<Factorization<double>>& factorizations) {
+  ExactFactorReport e;
+  e.analysis = analyzeExactly(input.exact_polynomial, analysis);
+  for (const Factorization<double>& f : factorizations) {
+    if (!e.analysis.split) break;
+    Result<ExactFactorization> x = factorizeExactlyInOrder(e.analysis, f.order);
+    if (!x) {
+      e.analysis.split = false;
+      e.analysis.reason = "the exact factorization failed: " + x.error().message;
+      e.factorizations.clear();
+      break;
+    }
+    e.factorizations.push_back(std::move(x).value());
+  }
+  if (!e.analysis.split) e.fallback = e.analysis.reason + ": falling back to floating point";
+  return e;
+}
+
+/// Writes one URDF file per factorization (urdfPathFor()); exact factors when there are some.
+/// Returns the exit code; messages go to `err`.
+int writeUrdfFiles(const std::string& file, const FactorReport& report, std::ostream& err) {
+  const std::size_t count = report.factorizations.size();
+  std::string written;
+  for (std::size_t k = 0; k < count; ++k) {
+    std::vector<DualQuaterniond> factors = report.factorizations[k].factors;
+    if (report.exact != nullptr && report.exact->analysis.split) {
+      factors.clear();
+      for (const auto& h : report.exact->factorizations[k].factors) factors.push_back(toDouble(h));
+    }
+    const std::string text = openChainUrdf(
+        factors, "dqanim_factorization_" + std::to_string(k + 1),
+        "The open revolute chain of factorization " + std::to_string(k + 1) + " (order " +
+            orderText(report.factorizations[k].order) + ") of a motion polynomial.");
+    const std::filesystem::path path = urdfPathFor(file, k + 1, count);
+    const Result<void> ok = writeFileAtomically(
+        path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    if (!ok) {
+      err << "dqanim factor: --urdf: " << ok.error().message << "\n";
+      return kExitFailure;
+    }
+    written += (written.empty() ? "" : ", ") + path.string();
+  }
+  err << "dqanim factor: wrote " << countText(count, "URDF file") << ": " << written << "\n";
+  return kExitSuccess;
+}
+
+/// Numbers beyond double cannot be written (JSON has no ∞): a factorization whose factors or
+/// expanded product overflowed (backward error +∞) is a numeric failure, not a result. Returns the
+/// exit code.
+int checkFinite(const FactorReport& report, const std::string& name, std::ostream& err) {
+  for (const Factorization<double>& f : report.factorizations) {
+    const bool finite = std::isfinite(f.backward_error) &&
+                        std::all_of(f.factors.begin(), f.factors.end(),
+                                    [](const auto& h) { return h.coefficients().allFinite(); });
+    if (!finite) {
+      err << "dqanim factor: " << name << ": the factorization for order " << orderText(f.order)
+          << " failed numerically: its factors or their product exceed the range of double (the "
+             "polynomial is too badly conditioned for double precision)\n";
+      return kExitFailure;
+    }
+  }
+  return kExitSuccess;
+}
 
 int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err) {
   const std::string name = options.file == "-" ? "<stdin>" : options.file;
+  if (!options.urdf.empty() && options.file != "-" && sameFile(options.urdf, options.file)) {
+    err << "dqanim factor: --urdf: " << options.urdf << " is the input file\n";
+    return kExitBadInput;
+  }
   const Result<std::string> text =
       options.file == "-"
           ? readDescriptorBounded(STDIN_FILENO, kMaxFactorInputBytes, name, "a JSON file")
@@ -156,19 +250,16 @@ int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err
   } else {
     report.factorizations = factorizeAll(analysis, limit);
   }
-  // Numbers beyond double cannot be written (JSON has no ∞): a factorization whose factors or
-  // expanded product overflowed (backward error +∞) is a numeric failure, not a result.
-  for (const Factorization<double>& f : report.factorizations) {
-    const bool finite = std::isfinite(f.backward_error) &&
-                        std::all_of(f.factors.begin(), f.factors.end(),
-                                    [](const auto& h) { return h.coefficients().allFinite(); });
-    if (!finite) {
-      std::string order;
-      for (int i : f.order) order += (order.empty() ? "" : ",") + std::to_string(i);
-      err << "dqanim factor: " << name << ": the factorization for order " << order
-          << " failed numerically: its factors or their product exceed the range of double (the "
-             "polynomial is too badly conditioned for double precision)\n";
-      return kExitFailure;
+  if (const int code = checkFinite(report, name, err); code != kExitSuccess) return code;
+  std::optional<ExactFactorReport> exact;
+  if (options.exact) {
+    exact = computeExact(*input, analysis, report.factorizations);
+    report.exact = &*exact;
+    if (!exact->analysis.split) err << "dqanim factor: " << name << ": " << exact->fallback << "\n";
+  }
+  if (!options.urdf.empty()) {
+    if (const int code = writeUrdfFiles(options.urdf, report, err); code != kExitSuccess) {
+      return code;
     }
   }
   const std::string output =
@@ -205,6 +296,12 @@ void addFactorCommand(CLI::App& app, int& exit_code) {
       ->excludes(order);
   cmd->add_option("--format", options->format, "json (default) or text")
       ->check(CLI::IsMember({"json", "text"}));
+  cmd->add_flag("--exact", options->exact,
+                "Also factor in exact rational arithmetic (GMP) when the norm polynomial splits "
+                "into quadratics over Q; otherwise say so and keep the floating-point result");
+  cmd->add_option("--urdf", options->urdf,
+                  "Write the open revolute chain of each factorization as URDF: FILE for one "
+                  "factorization, FILE-1, FILE-2, ... (before the extension) for several");
   cmd->footer(kHelpFooter);
   cmd->callback([options, &exit_code]() { exit_code = runFactor(*options, std::cout, std::cerr); });
 }

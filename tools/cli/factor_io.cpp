@@ -36,35 +36,54 @@ std::optional<std::int64_t> parseInteger(std::string_view s) {
   return v;
 }
 
+/// One coefficient [8 numbers], as doubles and exactly.
+struct ParsedEight {
+  DualQuaterniond value;
+  RationalDualQuaternion exact;
+};
+
+/// The exact rational of a JSON number: integers exactly, others by their shortest decimal.
+mpq_class exactJsonNumber(const ordered_json& x) {
+  if (x.is_number_unsigned()) return mpq_class(std::to_string(x.get<std::uint64_t>()));
+  if (x.is_number_integer()) return mpq_class(std::to_string(x.get<std::int64_t>()));
+  const double d = x.get<double>();
+  return exactNumber(formatShortest(d), d);
+}
+
 // Parses an array of 8 numbers at `pointer`.
-Result<DualQuaterniond> parseEight(const ordered_json& v, const std::string& pointer) {
+Result<ParsedEight> parseEight(const ordered_json& v, const std::string& pointer) {
   if (!v.is_array() || v.size() != 8) {
     std::string got = v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v);
     return Error{pointer + ": expected an array of 8 numbers [w, x, y, z, dw, dx, dy, dz], got " +
                  got};
   }
   Eigen::Matrix<double, 8, 1> c;
+  Eigen::Matrix<mpq_class, 8, 1> e;
   for (std::size_t i = 0; i < 8; ++i) {
     const std::string p = pointer + "/" + std::to_string(i);
     const ordered_json& x = v[i];
+    const auto k = static_cast<Eigen::Index>(i);
     if (x.is_number()) {
-      c[static_cast<Eigen::Index>(i)] = x.get<double>();
+      c[k] = x.get<double>();
+      if (std::isfinite(c[k])) e[k] = exactJsonNumber(x);
     } else if (x.is_string()) {
       Result<double> r = parseNumber(x.get<std::string>(), p);
       if (!r) return r.error();
-      c[static_cast<Eigen::Index>(i)] = *r;
+      c[k] = *r;
+      e[k] = exactNumber(x.get<std::string>(), *r);
     } else {
       return Error{p + ": expected a number or a string like \"-3/7\", got " + typeName(x)};
     }
-    if (!std::isfinite(c[static_cast<Eigen::Index>(i)])) {
+    if (!std::isfinite(c[k])) {
       return Error{p + ": the number is not finite"};
     }
   }
-  return DualQuaterniond::fromCoefficients(c);
+  return ParsedEight{DualQuaterniond::fromCoefficients(c),
+                     RationalDualQuaternion::fromCoefficients(e)};
 }
 
-Result<std::vector<DualQuaterniond>> parseList(const ordered_json& v, const std::string& pointer,
-                                               std::size_t max_size, std::uint64_t max_degree) {
+Result<std::vector<ParsedEight>> parseList(const ordered_json& v, const std::string& pointer,
+                                           std::size_t max_size, std::uint64_t max_degree) {
   if (!v.is_array() || v.empty()) {
     return Error{pointer + ": expected a non-empty array of arrays of 8 numbers, got " +
                  (v.is_array() ? std::string("an empty array") : std::string(typeName(v)))};
@@ -75,9 +94,9 @@ Result<std::vector<DualQuaterniond>> parseList(const ordered_json& v, const std:
                  ", the limit polynomial_degree; " +
                  policy::raiseHint(policy::Limit::kPolynomialDegree) + ")"};
   }
-  std::vector<DualQuaterniond> out;
+  std::vector<ParsedEight> out;
   for (std::size_t i = 0; i < v.size(); ++i) {
-    Result<DualQuaterniond> q = parseEight(v[i], pointer + "/" + std::to_string(i));
+    Result<ParsedEight> q = parseEight(v[i], pointer + "/" + std::to_string(i));
     if (!q) return q.error();
     out.push_back(*q);
   }
@@ -106,6 +125,91 @@ std::string joinInts(const std::vector<int>& v) {
     s += std::to_string(v[i]);
   }
   return s;
+}
+
+/// "p/q" in lowest terms, "p" for an integer (GMP's canonical form).
+std::string rationalText(const mpq_class& x) { return x.get_str(); }
+
+ordered_json exactEight(const RationalDualQuaternion& q) {
+  ordered_json a = ordered_json::array();
+  const auto c = q.coefficients();
+  for (int i = 0; i < 8; ++i) a.push_back(rationalText(c[i]));
+  return a;
+}
+
+/// The "exact" object of the JSON output (see formatFactorJson()).
+ordered_json exactJson(const ExactFactorReport& e) {
+  ordered_json out;
+  out["split"] = e.analysis.split;
+  if (!e.analysis.split) {
+    out["message"] = e.fallback;
+    return out;
+  }
+  ordered_json monic = ordered_json::array();
+  for (const auto& c : e.analysis.monic.coefficients()) monic.push_back(exactEight(c));
+  out["monic"] = monic;
+  ordered_json norm = ordered_json::array();
+  for (const mpq_class& x : e.analysis.norm) norm.push_back(rationalText(x));
+  out["norm_polynomial"] = norm;
+  ordered_json quadratics = ordered_json::array();
+  for (const auto& q : e.analysis.quadratics) {
+    quadratics.push_back({rationalText(q.c0), rationalText(q.c1)});
+  }
+  out["quadratic_factors"] = quadratics;
+  ordered_json factorizations = ordered_json::array();
+  for (const ExactFactorization& f : e.factorizations) {
+    ordered_json item;
+    item["order"] = f.order;
+    ordered_json factors = ordered_json::array();
+    for (const auto& h : f.factors) factors.push_back(exactEight(h));
+    item["factors"] = factors;
+    factorizations.push_back(item);
+  }
+  out["factorizations"] = factorizations;
+  return out;
+}
+
+/// M = t^2 + c1 t + c0 with signs joined (" - 2 t + 3"), numbers written by `number`.
+template <class T, class NumberText>
+std::string quadraticText(const T& c0, const T& c1, const NumberText& number) {
+  std::string s = "t^2";
+  const std::string a = number(c1), b = number(c0);
+  if (a != "0") s += (a.front() == '-' ? " - " + a.substr(1) : " + " + a) + " t";
+  return s + (b.front() == '-' ? " - " + b.substr(1) : " + " + b);
+}
+
+/// The text output of a split exact report: everything in fractions.
+std::string exactText(const FactorReport& report) {
+  const ExactFactorReport& e = *report.exact;
+  std::ostringstream s;
+  const auto& monic = e.analysis.monic;
+  const int n = monic.degree();
+  s << "P(t) = t^" << n;
+  for (int i = n - 1; i >= 0; --i) {
+    s << " + (" << formatDualQuaternion(monic[static_cast<std::size_t>(i)], rationalText) << ")";
+    if (i > 1) s << " t^" << i;
+    if (i == 1) s << " t";
+  }
+  s << "   (monic, degree " << n << ", exact rational arithmetic)\n";
+  s << "norm polynomial: " << formatPolynomial(e.analysis.norm, rationalText) << "\n";
+  s << "quadratic factors:";
+  for (std::size_t j = 0; j < e.analysis.quadratics.size(); ++j) {
+    const auto& q = e.analysis.quadratics[j];
+    s << (j ? "," : "") << " M" << j << " = " << quadraticText(q.c0, q.c1, rationalText);
+    if (q.multiplicity > 1) s << " (multiplicity " << q.multiplicity << ")";
+  }
+  s << "\ngeneric: " << (report.analysis->generic ? "yes" : "no") << "\n";
+  for (std::size_t k = 0; k < e.factorizations.size(); ++k) {
+    const ExactFactorization& f = e.factorizations[k];
+    s << "\nfactorization " << k + 1 << " of " << report.ordering_count << " (order "
+      << joinInts(f.order) << "): P = ";
+    for (std::size_t i = 0; i < f.factors.size(); ++i) s << "(t - H" << i + 1 << ")";
+    s << ", exact\n";
+    for (std::size_t i = 0; i < f.factors.size(); ++i) {
+      s << "  H" << i + 1 << " = " << formatDualQuaternion(f.factors[i], rationalText) << "\n";
+    }
+  }
+  return s.str();
 }
 
 // A dual quaternion in the thesis's notation with small fractions recognised.
@@ -141,6 +245,54 @@ Result<double> parseNumber(const std::string& text, const std::string& pointer) 
   return x;
 }
 
+mpq_class exactNumber(const std::string& text, double value) {
+  std::string s = text;
+  s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); }),
+          s.end());
+  if (!s.empty() && s.front() == '+') s.erase(0, 1);
+  const std::size_t slash = s.find('/');
+  if (slash != std::string::npos) {
+    const auto p = parseInteger(std::string_view(s).substr(0, slash));
+    const auto q = parseInteger(std::string_view(s).substr(slash + 1));
+    if (p && q && *q != 0) {
+      mpq_class r(mpz_class(std::to_string(*p)), mpz_class(std::to_string(*q)));
+      r.canonicalize();
+      return r;
+    }
+    return mpq_class(value);
+  }
+  // [-] digits [. digits] [e [±] digits]: mantissa digits as an integer times 10^(exponent −
+  // number of fraction digits).
+  std::size_t i = 0;
+  const bool negative = i < s.size() && s[i] == '-';
+  if (negative) ++i;
+  std::string digits;
+  long long exponent = 0;
+  bool any_digit = false;
+  for (; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i, any_digit = true)
+    digits += s[i];
+  if (i < s.size() && s[i] == '.') {
+    for (++i; i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); ++i) {
+      digits += s[i];
+      --exponent;
+      any_digit = true;
+    }
+  }
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    const std::optional<std::int64_t> e = parseInteger(std::string_view(s).substr(i + 1));
+    if (!e || *e > 1000 || *e < -1000) return mpq_class(value);
+    exponent += *e;
+    i = s.size();
+  }
+  if (!any_digit || i != s.size() || exponent > 2000 || exponent < -2000) return mpq_class(value);
+  mpz_class mantissa(digits.empty() ? std::string("0") : digits), power;
+  mpz_ui_pow_ui(power.get_mpz_t(), 10,
+                static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
+  mpq_class r = exponent < 0 ? mpq_class(mantissa, power) : mpq_class(mantissa * power);
+  r.canonicalize();
+  return negative ? mpq_class(-r) : r;
+}
+
 Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source,
                                      const policy::Policy& policy) {
   const std::string name = source == "-" ? "<stdin>" : source;
@@ -174,16 +326,22 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
                  (has_c ? std::string("both") : std::string("neither"))};
   }
   FactorInput input;
+  const std::string key = has_c ? "coefficients" : "factors";
+  Result<std::vector<ParsedEight>> list =
+      parseList(doc.at(key), "/" + key, max_degree + (has_c ? 1 : 0), max_degree);
+  if (!list) return Error{name + ": " + list.error().message};
+  std::vector<DualQuaterniond> values;
+  std::vector<RationalDualQuaternion> exact;
+  for (ParsedEight& e : *list) {
+    values.push_back(e.value);
+    exact.push_back(std::move(e.exact));
+  }
   if (has_c) {
-    Result<std::vector<DualQuaterniond>> c =
-        parseList(doc.at("coefficients"), "/coefficients", max_degree + 1, max_degree);
-    if (!c) return Error{name + ": " + c.error().message};
-    input.polynomial = DualQuaternionPolynomiald(std::move(c).value());
+    input.polynomial = DualQuaternionPolynomiald(std::move(values));
+    input.exact_polynomial = RationalDualQuaternionPolynomial(std::move(exact));
   } else {
-    Result<std::vector<DualQuaterniond>> f =
-        parseList(doc.at("factors"), "/factors", max_degree, max_degree);
-    if (!f) return Error{name + ": " + f.error().message};
-    input.factors = std::move(f).value();
+    input.factors = std::move(values);
+    input.exact_polynomial = RationalDualQuaternionPolynomial::fromLinearFactors(exact);
     input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);
     if (!input.polynomial.allFinite()) {
       return Error{name +
@@ -335,6 +493,7 @@ std::string formatFactorJson(const FactorReport& report) {
     }
   }
   out["warnings"] = warnings;
+  if (report.exact != nullptr) out["exact"] = exactJson(*report.exact);
   std::string text;
   writeCompact(out, 0, text);
   text += "\n";
@@ -342,8 +501,10 @@ std::string formatFactorJson(const FactorReport& report) {
 }
 
 std::string formatFactorText(const FactorReport& report) {
+  if (report.exact != nullptr && report.exact->analysis.split) return exactText(report);
   const MotionPolynomialAnalysis<double>& a = *report.analysis;
   std::ostringstream s;
+  if (report.exact != nullptr) s << "exact: " << report.exact->fallback << "\n";
   const int n = a.degree();
   s << "P(t) =";
   for (int i = n; i >= 0; --i) {
@@ -366,10 +527,7 @@ std::string formatFactorText(const FactorReport& report) {
   s << "quadratic factors:";
   for (std::size_t j = 0; j < a.factors.quadratics.size(); ++j) {
     const auto& q = a.factors.quadratics[j];
-    s << (j ? "," : "") << " M" << j << " = t^2";
-    const std::string c1 = formatExactOrDecimal(q.c1), c0 = formatExactOrDecimal(q.c0);
-    if (c1 != "0") s << (c1.front() == '-' ? " - " + c1.substr(1) : " + " + c1) << " t";
-    s << (c0.front() == '-' ? " - " + c0.substr(1) : " + " + c0);
+    s << (j ? "," : "") << " M" << j << " = " << quadraticText(q.c0, q.c1, formatExactOrDecimal);
     if (q.multiplicity > 1) s << " (multiplicity " << q.multiplicity << ")";
   }
   s << "\ngeneric: " << (a.generic ? "yes" : "no") << "\n";

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/kinematics/exact/exact_factorization.hpp"
 #include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 #include "dqanim/policy/policy.hpp"
@@ -32,12 +33,21 @@ struct FactorInput {
   DualQuaternionPolynomiald polynomial;
   /// The given linear factors H_1…H_n when the input was {"factors": …}; empty otherwise.
   std::vector<DualQuaterniond> factors;
+  /// The same polynomial in exact rational arithmetic, each number as written: integers and
+  /// "p/q" exactly, decimals ("0.25", "1e-3") as the decimal fraction they spell, JSON numbers
+  /// with a fraction part or exponent by their shortest round-trip decimal (0.1 is 1/10).
+  RationalDualQuaternionPolynomial exact_polynomial;
 };
 
 /// Parses one number of the input at JSON pointer `pointer`: a JSON number, or a string holding an
 /// integer ("5"), a fraction of integers ("-3/7", converted by one correctly rounded division) or
 /// a decimal ("0.25", "1e-3"). Errors name the pointer and what was found.
 Result<double> parseNumber(const std::string& text, const std::string& pointer);
+
+/// The exact rational a number string spells that parseNumber() accepted: "p/q" and integers
+/// exactly, decimals with an optional exponent as a decimal fraction; anything else (and
+/// exponents beyond ±1000) as the exact value of the double parseNumber() gives, `value`.
+mpq_class exactNumber(const std::string& text, double value);
 
 /// Parses the whole input document. `source` names it in messages ("-" is shown as "<stdin>").
 /// The text is read by scene::parseJsonDocument(), like a scene file: comments allowed, a
@@ -61,22 +71,39 @@ std::optional<std::pair<std::int64_t, std::int64_t>> recognizeFraction(double x,
 /// polynomials and dual quaternions formatPolynomial() / formatDualQuaternion() lay out.
 std::string formatExactOrDecimal(double x);
 
+/// The exact part of the output (`dqanim factor --exact`).
+struct ExactFactorReport {
+  ExactMotionPolynomialAnalysis analysis;
+  /// One per factorization of the report, in the same order (empty unless analysis.split).
+  std::vector<ExactFactorization> factorizations;
+  /// When the exact computation was given up: "REASON: falling back to floating point".
+  std::string fallback;
+};
+
 /// What the output reports besides the analysis.
 struct FactorReport {
   const MotionPolynomialAnalysis<double>* analysis = nullptr;
   std::vector<Factorization<double>> factorizations;
   /// How many orderings exist in all (factorizations may hold fewer, per --limit / --order).
   std::size_t ordering_count = 0;
+  /// The exact results when asked for (--exact), else null.
+  const ExactFactorReport* exact = nullptr;
 };
 
 /// The JSON output: keys degree, monic, norm_polynomial, quadratic_factors, generic,
 /// factorizations (each order, factors, backward_error, plus conditioning, quadratic_of_factor,
 /// rotation_residual, warnings), and the extra keys study_residual, multiplicities, separation,
 /// distance_to_real_axis, primal_factor_measure, ordering_count, warnings. Deterministic (same input, same bytes),
-/// two-space indented, ending in a newline.
+/// two-space indented, ending in a newline. With report.exact, the key "exact" as well: {"split":
+/// true, "monic", "norm_polynomial", "quadratic_factors", "factorizations": [{"order",
+/// "factors"}]} with every number a string "p/q" (or "p" for integers), or {"split": false,
+/// "message": "… falling back to floating point"}.
 std::string formatFactorJson(const FactorReport& report);
 
-/// The text output (thesis notation with fractions recognised), ending in a newline.
+/// The text output (thesis notation with fractions recognised), ending in a newline. With a split
+/// report.exact, the polynomial, its norm polynomial, the quadratic factors and the factors in
+/// exact fractions instead; with one that fell back, its message first and then the floating
+/// text.
 std::string formatFactorText(const FactorReport& report);
 
 }  // namespace dqanim::cli
