@@ -84,8 +84,8 @@ const DualQuaterniond kH2 = dq(0, -4. / 7, -1. / 7, 9. / 7, 0, 30. / 49, -3. / 4
 TEST(UrdfWriter, ForwardKinematicsReproducesExample624) {
   expectUrdfReproducesTheMotion({kH1, kH2});
   // Both factorizations as the library finds them (H_1 H_2 and K_1 K_2).
-  const MotionPolynomialAnalysis<double> a =
-      analyzeMotionPolynomial(DualQuaternionPolynomiald::fromLinearFactors({kH1, kH2}));
+  const MotionPolynomialAnalysis<double> a = analyzeMotionPolynomial(
+      DualQuaternionPolynomiald::fromLinearFactors(std::vector<DualQuaterniond>{kH1, kH2}));
   for (const Factorization<double>& f : factorizeAll(a)) expectUrdfReproducesTheMotion(f.factors);
 }
 

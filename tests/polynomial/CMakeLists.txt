@@ -2,6 +2,7 @@ dqanim_add_test(polynomial_test
   SOURCES
     dual_quaternion_polynomial_test.cpp
     factorization_test.cpp
+    joint_frames_test.cpp
     linkage_test.cpp
     motion_polynomial_motion_test.cpp
     normalization_test.cpp

@@ -44,8 +44,8 @@ struct ParsedEight {
 
 /// The exact rational of a JSON number: integers exactly, others by their shortest decimal.
 mpq_class exactJsonNumber(const ordered_json& x) {
-  if (x.is_number_unsigned()) return mpq_class(std::to_string(x.get<std::uint64_t>()));
-  if (x.is_number_integer()) return mpq_class(std::to_string(x.get<std::int64_t>()));
+  if (x.is_number_unsigned()) return mpq_class(std::to_string(x.get<std::uint64_t>()), 10);
+  if (x.is_number_integer()) return mpq_class(std::to_string(x.get<std::int64_t>()), 10);
   const double d = x.get<double>();
   return exactNumber(formatShortest(d), d);
 }
@@ -255,7 +255,7 @@ mpq_class exactNumber(const std::string& text, double value) {
     const auto p = parseInteger(std::string_view(s).substr(0, slash));
     const auto q = parseInteger(std::string_view(s).substr(slash + 1));
     if (p && q && *q != 0) {
-      mpq_class r(mpz_class(std::to_string(*p)), mpz_class(std::to_string(*q)));
+      mpq_class r(mpz_class(std::to_string(*p), 10), mpz_class(std::to_string(*q), 10));
       r.canonicalize();
       return r;
     }
@@ -285,7 +285,8 @@ mpq_class exactNumber(const std::string& text, double value) {
     i = s.size();
   }
   if (!any_digit || i != s.size() || exponent > 2000 || exponent < -2000) return mpq_class(value);
-  mpz_class mantissa(digits.empty() ? std::string("0") : digits), power;
+  // Base 10 explicitly: GMP's default (base 0) would read "025" as octal.
+  mpz_class mantissa(digits.empty() ? std::string("0") : digits, 10), power;
   mpz_ui_pow_ui(power.get_mpz_t(), 10,
                 static_cast<unsigned long>(exponent < 0 ? -exponent : exponent));
   mpq_class r = exponent < 0 ? mpq_class(mantissa, power) : mpq_class(mantissa * power);
