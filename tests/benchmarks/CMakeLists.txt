@@ -34,10 +34,12 @@ target_compile_features(renderer_benchmark PRIVATE cxx_std_20)
 # --- end renderer_benchmark
 
 # --- polynomial_benchmark: motion polynomial factorization (all 720 orders at n = 6 with shared
-# prefixes against recomputing each from scratch, one at n = 8 and n = 16), with backward errors.
+# prefixes against recomputing each from scratch, one at n = 8 and n = 16), with backward errors;
+# one exact factorization (`factor --exact`) against one floating one of the same rational input.
 find_package(benchmark REQUIRED)
 add_executable(polynomial_benchmark polynomial_benchmark.cpp)
-target_link_libraries(polynomial_benchmark PRIVATE dqanim::kinematics benchmark::benchmark)
+target_link_libraries(polynomial_benchmark PRIVATE dqanim::kinematics dqanim::kinematics_exact
+                                                   benchmark::benchmark)
 target_compile_features(polynomial_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(polynomial_benchmark)
 # --- end polynomial_benchmark

@@ -13,8 +13,10 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "dqanim/kinematics/exact/exact_factorization.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 
 namespace {
@@ -128,6 +130,57 @@ BENCHMARK(BM_AccuracySweep)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
+/// P = (t − H_1)⋯(t − H_n) for rotation quaternions with small rational coefficients (entries
+/// k/(i+1), |k| ≤ 3, for factor i), exactly and rounded to double: what `factor --exact` splits.
+std::pair<RationalDualQuaternionPolynomial, DualQuaternionPolynomiald>
+randomRationalMotionPolynomial(int n) {
+  std::mt19937 engine(kSeed + static_cast<std::uint32_t>(n));
+  std::uniform_int_distribution<int> k(-3, 3);
+  std::vector<RationalDualQuaternion> h;
+  std::vector<DualQuaterniond> hd;
+  for (int i = 0; i < n; ++i) {
+    const auto r = [&]() {
+      mpq_class q(k(engine), i + 1);
+      q.canonicalize();
+      return q;
+    };
+    Eigen::Matrix<mpq_class, 3, 1> v(r(), r(), r());
+    if (v == Eigen::Matrix<mpq_class, 3, 1>::Zero()) v[2] = 1;
+    const Eigen::Matrix<mpq_class, 3, 1> c(r(), r(), r());
+    h.emplace_back(Quaternion<mpq_class>(r(), v), Quaternion<mpq_class>::pure(c.cross(v)));
+    hd.push_back(toDouble(h.back()));
+  }
+  return {RationalDualQuaternionPolynomial::fromLinearFactors(h),
+          DualQuaternionPolynomiald::fromLinearFactors(hd)};
+}
+
+// Baseline of the exact one: the floating analysis and one factorization of the same input.
+void BM_OneFloatingFactorizationOfRational(benchmark::State& state) {
+  const auto p = randomRationalMotionPolynomial(static_cast<int>(state.range(0))).second;
+  for (auto _ : state) benchmark::DoNotOptimize(factorizeAll(analyzeMotionPolynomial(p), 1));
+}
+BENCHMARK(BM_OneFloatingFactorizationOfRational)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(6)
+    ->Unit(benchmark::kMicrosecond);
+
+// `factor --exact`'s work: the floating analysis and factorization (it guides the exact one),
+// then the exact analysis (norm polynomial, rounding, product check) and one exact factorization.
+void BM_OneExactFactorization(benchmark::State& state) {
+  const auto [exact, p] = randomRationalMotionPolynomial(static_cast<int>(state.range(0)));
+  bool split = false;
+  for (auto _ : state) {
+    const auto a = analyzeMotionPolynomial(p);
+    const auto fs = factorizeAll(a, 1);
+    const ExactMotionPolynomialAnalysis e = analyzeExactly(exact, a);
+    split = e.split;
+    if (split) benchmark::DoNotOptimize(factorizeExactlyInOrder(e, fs.front().order));
+  }
+  state.counters["split"] = split ? 1 : 0;
+}
+BENCHMARK(BM_OneExactFactorization)->Arg(2)->Arg(4)->Arg(6)->Unit(benchmark::kMicrosecond);
+
 // Collects real times per benchmark name so that ratios can be printed after the run.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -142,6 +195,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const auto it = times_.find(n);
       return it == times_.end() ? 0.0 : it->second;
     };
+    for (const char* n : {"2", "4", "6"}) {
+      const double exact = find(std::string("BM_OneExactFactorization/") + n);
+      const double floating = find(std::string("BM_OneFloatingFactorizationOfRational/") + n);
+      if (exact > 0.0 && floating > 0.0) {
+        std::printf(
+            "ratio exact (with its floating guide) / floating, one factorization, n = %s: "
+            "%.1f\n",
+            n, exact / floating);
+      }
+    }
     const double shared = find("BM_AllFactorizationsShared_n6");
     const double scratch = find("BM_AllFactorizationsFromScratch_n6");
     if (shared > 0.0 && scratch > 0.0) {

@@ -322,4 +322,12 @@ TEST(FactorCli, UrdfThatIsTheInputIsRefused) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(FactorCli, UrdfThatCannotBeWrittenExits1AndWritesNoOutput) {
+  const CliRun r = runFactor({kExample, "--order", "0,1", "--urdf", "/nonexistent-dir/l.urdf"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("dqanim factor: --urdf: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent-dir/l.urdf"), std::string::npos) << r.err;
+}
+
 }  // namespace

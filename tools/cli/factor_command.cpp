@@ -114,7 +114,7 @@ ExactFactorReport computeExact(const FactorInput& input,
                                const MotionPolynomialAnalysis<double>& analysis,
                                const std::vector<Factorization<double>>& factorizations) {
   ExactFactorReport e;
-  e.analysis = analyzeExactly(input.exact_polynomial, analysis);
+  e.analysis = analyzeExactly(input.exactPolynomial(), analysis);
   for (const Factorization<double>& f : factorizations) {
     if (!e.analysis.split) break;
     Result<ExactFactorization> x = factorizeExactlyInOrder(e.analysis, f.order);

@@ -332,17 +332,14 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
       parseList(doc.at(key), "/" + key, max_degree + (has_c ? 1 : 0), max_degree);
   if (!list) return Error{name + ": " + list.error().message};
   std::vector<DualQuaterniond> values;
-  std::vector<RationalDualQuaternion> exact;
   for (ParsedEight& e : *list) {
     values.push_back(e.value);
-    exact.push_back(std::move(e.exact));
+    input.exact_entries.push_back(std::move(e.exact));
   }
   if (has_c) {
     input.polynomial = DualQuaternionPolynomiald(std::move(values));
-    input.exact_polynomial = RationalDualQuaternionPolynomial(std::move(exact));
   } else {
     input.factors = std::move(values);
-    input.exact_polynomial = RationalDualQuaternionPolynomial::fromLinearFactors(exact);
     input.polynomial = DualQuaternionPolynomiald::fromLinearFactors(input.factors);
     if (!input.polynomial.allFinite()) {
       return Error{name +

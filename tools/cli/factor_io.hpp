@@ -33,10 +33,18 @@ struct FactorInput {
   DualQuaternionPolynomiald polynomial;
   /// The given linear factors H_1…H_n when the input was {"factors": …}; empty otherwise.
   std::vector<DualQuaterniond> factors;
-  /// The same polynomial in exact rational arithmetic, each number as written: integers and
-  /// "p/q" exactly, decimals ("0.25", "1e-3") as the decimal fraction they spell, JSON numbers
-  /// with a fraction part or exponent by their shortest round-trip decimal (0.1 is 1/10).
-  RationalDualQuaternionPolynomial exact_polynomial;
+  /// The coefficients (for a "coefficients" input) or the factors (for "factors") in exact
+  /// rational arithmetic, each number as written: integers and "p/q" exactly, decimals ("0.25",
+  /// "1e-3") as the decimal fraction they spell, JSON numbers with a fraction part or exponent by
+  /// their shortest round-trip decimal (0.1 is 1/10). Their product is left to exactPolynomial(),
+  /// so that a run without --exact does not pay for it.
+  std::vector<RationalDualQuaternion> exact_entries;
+
+  /// The polynomial in exact rational arithmetic (for a "factors" input: their exact product).
+  RationalDualQuaternionPolynomial exactPolynomial() const {
+    return factors.empty() ? RationalDualQuaternionPolynomial(exact_entries)
+                           : RationalDualQuaternionPolynomial::fromLinearFactors(exact_entries);
+  }
 };
 
 /// Parses one number of the input at JSON pointer `pointer`: a JSON number, or a string holding an
