@@ -2,6 +2,7 @@ dqanim_add_test(polynomial_test
   SOURCES
     dual_quaternion_polynomial_test.cpp
     factorization_test.cpp
+    joint_frames_test.cpp
     linkage_test.cpp
     motion_polynomial_motion_test.cpp
     normalization_test.cpp
@@ -10,3 +11,9 @@ dqanim_add_test(polynomial_test
   LIBS dqanim::kinematics
   LABELS polynomial)
 
+
+# Exact rational arithmetic (GMP): a target of its own, like the library.
+dqanim_add_test(polynomial_exact_test
+  SOURCES exact_factorization_test.cpp
+  LIBS dqanim::kinematics_exact
+  LABELS polynomial)
