@@ -1,9 +1,13 @@
 # dqanim::scene — scene files (JSON with comments) parsed and validated into plain data.
-# Depends on common, the kinematics and nlohmann-json only: no GL, no renderer, no CLI.
+# Depends on common, the kinematics, nlohmann-json and tinygltf (glTF animations, Debian's shared
+# libtinygltf: it keeps CUBICSPLINE tangents, which assimp drops) only: no GL, no renderer, no CLI.
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(TinyGLTF REQUIRED)
 
 add_library(dqanim_scene STATIC
   src/camera_motion.cpp
+  src/gltf_animation.cpp
+  src/gltf_reader.cpp
   src/image_size.cpp
   src/json_document.cpp
   src/scene_file.cpp
@@ -12,6 +16,7 @@ add_library(dqanim_scene STATIC
   src/parse_body.cpp
   src/parse_camera.cpp
   src/parse_label.cpp
+  src/parse_gltf_motion.cpp
   src/parse_motion.cpp
   src/parse_pose.cpp
   src/parse_trajectory.cpp
@@ -23,6 +28,7 @@ add_library(dqanim::scene ALIAS dqanim_scene)
 target_include_directories(dqanim_scene PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(dqanim_scene PUBLIC dqanim::common dqanim::policy dqanim::kinematics nlohmann_json::nlohmann_json)
+target_link_libraries(dqanim_scene PRIVATE TinyGLTF::TinyGLTF)
 target_compile_features(dqanim_scene PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_scene)
 

@@ -6,7 +6,7 @@ namespace dqanim::scene::parsing {
 // Motions, poses and rotations.
 
 const std::vector<std::string> kMotionTypes = {"helix", "static", "keyframes", "motion_polynomial",
-                                               "trajectory"};
+                                               "trajectory", "gltf"};
 
 MotionSpec Parser::parseMotion(const Node& node) {
   requireObject(node, "a motion object with a \"type\"");
@@ -34,20 +34,25 @@ MotionSpec Parser::parseMotion(const Node& node) {
       const Fields fields(*this, node, SceneObject::kMotionPolynomial);
       return parseMotionPolynomial(fields);
     }
-    default: {
+    case 4: {
       const Fields fields(*this, node, SceneObject::kMotionTrajectory);
       return parseTrajectory(fields);
+    }
+    default: {
+      const Fields fields(*this, node, SceneObject::kMotionGltf);
+      return parseGltfMotion(fields);
     }
   }
 }
 
+KeyframeInterpolation Parser::interpolationName(const Node& node) const {
+  // The choices in the order of KeyframeInterpolation's enumerators.
+  return static_cast<KeyframeInterpolation>(choice(node, {"sclerp", "slerp", "nlerp"}));
+}
+
 KeyframeTrackOptions Parser::parseKeyframeOptions(const Fields& fields) const {
   KeyframeTrackOptions options;
-  if (const auto n = fields.get("interpolation")) {
-    // The choices in the order of KeyframeInterpolation's enumerators.
-    options.interpolation =
-        static_cast<KeyframeInterpolation>(choice(*n, {"sclerp", "slerp", "nlerp"}));
-  }
+  if (const auto n = fields.get("interpolation")) options.interpolation = interpolationName(*n);
   if (const auto n = fields.get("translation")) {
     if (options.interpolation == KeyframeInterpolation::kScLerp) {
       fail(n->pointer,

@@ -258,6 +258,11 @@ class Parser {
   MeshSpec parseMesh(const Node& node) const;
   FileMesh parseMeshFile(const Node& node) const;
   MotionSpec parseMotion(const Node& node);
+  /// An interpolation's name ("sclerp", "slerp", …): a keyframes motion's "interpolation" and a
+  /// glTF motion's "resample".
+  KeyframeInterpolation interpolationName(const Node& node) const;
+  /// A "gltf" motion: a node's animation read from a glTF file (parse_gltf_motion.cpp).
+  GltfSpec parseGltfMotion(const Fields& fields);
   /// "interpolation", "translation" and "shortest_path" of a keyframes or trajectory motion.
   KeyframeTrackOptions parseKeyframeOptions(const Fields& fields) const;
   KeyframesSpec parseKeyframes(const Fields& fields);

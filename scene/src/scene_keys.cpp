@@ -184,6 +184,14 @@ constexpr std::string_view kTrajectoryKeys[] = {
     "translation",
     "shortest_path",
 };
+constexpr std::string_view kGltfKeys[] = {
+    "type",
+    "file",
+    "animation",
+    "node",
+    "up",
+    "resample",
+};
 // clang-format on
 
 std::vector<std::string> keys(std::initializer_list<Keys> lists) {
@@ -218,6 +226,7 @@ std::vector<SceneKeySet> makeKeySets() {
       {O::kKey, "key", keys({kKeyKeys, kPoseKeys})},
       {O::kMotionPolynomial, "motion_polynomial", keys({kMotionPolynomialKeys})},
       {O::kMotionTrajectory, "motion_trajectory", keys({kTrajectoryKeys})},
+      {O::kMotionGltf, "motion_gltf", keys({kGltfKeys})},
   };
 }
 

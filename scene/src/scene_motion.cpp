@@ -147,6 +147,27 @@ std::vector<Line<double>> PolynomialMotion::jointAxes(double time) const {
   return axes;
 }
 
+namespace {
+
+/// A "gltf" motion: the node's glTF evaluation, or its poses at the key times re-interpolated.
+Result<std::shared_ptr<const Motion>> makeGltfMotion(const GltfSpec& spec,
+                                                     const std::string& pointer) {
+  if (!spec.animation) return Error{pointer + ": the glTF animation was not read"};
+  const DualQuaterniond up = spec.y_up ? gltfYUpToZUp() : DualQuaterniond::identity();
+  auto motion = std::make_shared<GltfNodeMotion>(spec.animation, up);
+  if (!spec.resample) return std::shared_ptr<const Motion>(std::move(motion));
+  std::vector<Keyframe> keys;
+  for (const double t : spec.animation->keyTimes()) keys.push_back({t, motion->poseAt(t)});
+  // A node that no channel of the chain moves has no key times: its rest pose.
+  if (keys.empty()) keys.push_back({0.0, motion->poseAt(0.0)});
+  if (const std::string problem = validateKeyframes(keys); !problem.empty()) {
+    return Error{pointer + ": resampled keys: " + problem};
+  }
+  return std::shared_ptr<const Motion>(std::make_shared<KeyframeTrack>(keys, *spec.resample));
+}
+
+}  // namespace
+
 Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const TimeRange& time,
                                                  const std::string& pointer) {
   return std::visit(
@@ -163,6 +184,8 @@ Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const T
             return Error{pointer + ": " + problem};
           }
           return std::shared_ptr<const Motion>(std::make_shared<KeyframeTrack>(s.keys, s.options));
+        } else if constexpr (std::is_same_v<S, GltfSpec>) {
+          return makeGltfMotion(s, pointer);
         } else {
           auto motion = PolynomialMotion::create(s, time);
           if (!motion) return Error{pointer + ": " + motion.error().message};

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -26,6 +27,7 @@
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/keyframe_track.hpp"
 #include "dqanim/kinematics/quaternion.hpp"
+#include "dqanim/scene/gltf_animation.hpp"
 
 namespace dqanim::scene {
 
@@ -152,7 +154,23 @@ struct MotionPolynomialSpec {
   bool linkage = false;  ///< draw the open revolute chain of the factorization
 };
 
-using MotionSpec = std::variant<HelixSpec, StaticSpec, KeyframesSpec, MotionPolynomialSpec>;
+/// "gltf": the motion of a node of a glTF 2.0 file (gltf_animation.hpp, docs/gltf.md), read and
+/// checked when the scene is parsed.
+struct GltfSpec {
+  std::filesystem::path file;  ///< absolute, resolved like a mesh file
+  /// The node's animation with its parent chain; never null in a parsed scene.
+  std::shared_ptr<const GltfNodeAnimation> animation;
+  /// "up": "y" (glTF's convention, the default): the file's world is turned by gltfYUpToZUp()
+  /// so that its +Y is dqanim's +Z; false ("z"): the file's frame is used as it is.
+  bool y_up = true;
+  /// "resample": the node's poses at the union of its chain's key times, re-interpolated by a
+  /// KeyframeTrack with this interpolation (and the other options' defaults); empty: evaluated as
+  /// glTF does.
+  std::optional<KeyframeTrackOptions> resample;
+};
+
+using MotionSpec =
+    std::variant<HelixSpec, StaticSpec, KeyframesSpec, MotionPolynomialSpec, GltfSpec>;
 
 /// "camera": a look-at camera. Without `follow` or `motion` its position, target and up are
 /// world coordinates; with them they are coordinates of the camera rig's frame, which moves

@@ -42,6 +42,7 @@ enum class SceneObject {
   kKey,               ///< an element of a keyframes motion's "keys"
   kMotionPolynomial,  ///< a motion {"type": "motion_polynomial"}
   kMotionTrajectory,  ///< a motion {"type": "trajectory"}
+  kMotionGltf,        ///< a motion {"type": "gltf"}
 };
 
 /// One kind of object and the keys it may have.

@@ -78,7 +78,9 @@ class PolynomialMotion final : public Motion {
 /// - HelixSpec → HelixMotion(alpha, beta, period);
 /// - StaticSpec → ConstantMotion(pose);
 /// - KeyframesSpec → KeyframeTrack(keys, options);
-/// - MotionPolynomialSpec → PolynomialMotion.
+/// - MotionPolynomialSpec → PolynomialMotion;
+/// - GltfSpec → GltfNodeMotion (up · world_T_node), or with "resample" a KeyframeTrack through
+///   its poses at the chain's key times.
 /// `time` is the scene's interval (motions that map scene time onto a parameter need it).
 /// Errors name the body location, e.g. "/bodies/2/motion: …"; `pointer` is that location.
 Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const TimeRange& time,

@@ -1,0 +1,399 @@
+// Reading one node's animation from a glTF 2.0 file with tinygltf (gltf_animation.hpp).
+//
+// tinygltf parses the JSON, the GLB container and the buffers (embedded base64, side .bin or the
+// GLB's BIN chunk); everything the animation needs is then checked here, so that a broken file is
+// an error naming what is wrong rather than a read outside a buffer. Images are never decoded.
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+
+#include "dqanim/common/number_format.hpp"
+#include "dqanim/common/read_file.hpp"
+#include "dqanim/kinematics/homogeneous_matrix.hpp"
+#include "dqanim/scene/gltf_animation.hpp"
+
+namespace dqanim::scene {
+
+namespace {
+
+/// Images are not needed for motions: accepted without decoding.
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+               const unsigned char*, int, void*) {
+  return true;
+}
+
+std::string nodeLabel(const tinygltf::Model& model, int index) {
+  const std::string& name = model.nodes[static_cast<std::size_t>(index)].name;
+  return "node " + std::to_string(index) + (name.empty() ? "" : " \"" + name + "\"");
+}
+
+/// A normalized integer as a float, glTF 2.0 §3.11 ("Animations"): c / 127, c / 255, c / 32767,
+/// c / 65535, the signed ones clamped at −1.
+double normalizedComponent(const unsigned char* p, int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return std::max(static_cast<double>(*reinterpret_cast<const std::int8_t*>(p)) / 127.0, -1.0);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return static_cast<double>(*p) / 255.0;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t v;
+      std::memcpy(&v, p, sizeof v);
+      return std::max(static_cast<double>(v) / 32767.0, -1.0);
+    }
+    default: {
+      std::uint16_t v;
+      std::memcpy(&v, p, sizeof v);
+      return static_cast<double>(v) / 65535.0;
+    }
+  }
+}
+
+/// The numbers of accessor `index`, `components` per element, checked: type, component type,
+/// bounds within the buffer. `normalized_ok`: normalized bytes and shorts are accepted too.
+Result<std::vector<double>> readAccessor(const tinygltf::Model& model, int index, int components,
+                                         bool normalized_ok, const std::string& what) {
+  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
+    return Error{what + ": accessor " + std::to_string(index) + " does not exist"};
+  }
+  const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
+  const std::string name = what + " (accessor " + std::to_string(index) + ")";
+  if (a.sparse.isSparse) return Error{name + ": sparse accessors are not supported"};
+  const int type = components == 1 ? TINYGLTF_TYPE_SCALAR
+                   : components == 3 ? TINYGLTF_TYPE_VEC3
+                                     : TINYGLTF_TYPE_VEC4;
+  if (a.type != type) {
+    return Error{name + ": expected " + std::to_string(components) +
+                 " components per element (type " + (components == 1 ? "SCALAR" : "VEC") +
+                 (components == 1 ? "" : std::to_string(components)) + ")"};
+  }
+  const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const bool is_normalized =
+      a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                       a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
+                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  if (!is_float && !(normalized_ok && is_normalized)) {
+    return Error{name + (normalized_ok ? ": expected float or normalized integer components"
+                                       : ": expected float components")};
+  }
+  if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= model.bufferViews.size()) {
+    return Error{name + ": has no buffer view"};
+  }
+  const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
+  if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
+    return Error{name + ": its buffer view names no buffer"};
+  }
+  const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
+  const std::size_t size = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(
+      static_cast<std::uint32_t>(a.componentType)));
+  const std::size_t element_bytes = size * static_cast<std::size_t>(components);
+  const std::size_t stride = view.byteStride > 0 ? view.byteStride : element_bytes;
+  const std::size_t start = view.byteOffset + a.byteOffset;
+  // The last element must end inside both the view and the buffer.
+  const std::size_t needed = a.count == 0 ? 0 : (a.count - 1) * stride + element_bytes;
+  if (a.byteOffset + needed > view.byteLength || view.byteOffset + view.byteLength > data.size()) {
+    return Error{name + ": its " + std::to_string(a.count) +
+                 " elements reach beyond its buffer view or buffer"};
+  }
+  std::vector<double> out;
+  out.reserve(a.count * static_cast<std::size_t>(components));
+  for (std::size_t i = 0; i < a.count; ++i) {
+    for (int c = 0; c < components; ++c) {
+      const unsigned char* p = data.data() + start + i * stride + static_cast<std::size_t>(c) * size;
+      double v;
+      if (is_float) {
+        float f;
+        std::memcpy(&f, p, sizeof f);
+        v = f;
+      } else {
+        v = normalizedComponent(p, a.componentType);
+      }
+      if (!std::isfinite(v)) {
+        return Error{name + ": element " + std::to_string(i) + " is not finite"};
+      }
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
+/// "the scale (2, 1, 1) is not uniform" when it is not (kGltfUniformScaleTolerance), else "".
+std::string nonUniform(double x, double y, double z) {
+  const double most = std::max({std::abs(x), std::abs(y), std::abs(z)});
+  if (std::abs(x - y) <= kGltfUniformScaleTolerance * most &&
+      std::abs(x - z) <= kGltfUniformScaleTolerance * most) {
+    return "";
+  }
+  return "the scale (" + formatShortest(x) + ", " + formatShortest(y) + ", " + formatShortest(z) +
+         ") is not uniform: a rigid body can only carry a uniform scale";
+}
+
+/// A node's rest T·R·S: its matrix decomposed, or its translation, rotation and scale.
+Result<GltfSimilarity> restTransform(const tinygltf::Model& model, int index) {
+  const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(index)];
+  GltfSimilarity rest;
+  const std::string label = nodeLabel(model, index);
+  if (node.matrix.size() == 16) {
+    // Column-major; M = [s R t; 0 1].
+    Eigen::Matrix3d m;
+    for (int c = 0; c < 3; ++c) {
+      for (int r = 0; r < 3; ++r) m(r, c) = node.matrix[static_cast<std::size_t>(4 * c + r)];
+    }
+    rest.translation = {node.matrix[12], node.matrix[13], node.matrix[14]};
+    const Eigen::Vector3d columns = m.colwise().norm();
+    if (const std::string bad = nonUniform(columns[0], columns[1], columns[2]); !bad.empty()) {
+      return Error{label + "'s matrix: " + bad};
+    }
+    rest.scale = columns[0];
+    const Eigen::Matrix3d r = m / rest.scale;
+    if (!(rest.scale > 0) || !isRotationMatrix(r, 1e-5)) {
+      return Error{label + "'s matrix is not a rotation times a uniform scale"};
+    }
+    rest.rotation = Quaterniond::fromRotationMatrix(r);
+    return rest;
+  }
+  if (node.translation.size() == 3) {
+    rest.translation = {node.translation[0], node.translation[1], node.translation[2]};
+  }
+  if (node.rotation.size() == 4) {
+    const Quaterniond q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+    if (!(q.norm() > 0)) return Error{label + "'s rotation is zero"};
+    rest.rotation = q.normalized();
+  }
+  if (node.scale.size() == 3) {
+    if (const std::string bad = nonUniform(node.scale[0], node.scale[1], node.scale[2]);
+        !bad.empty()) {
+      return Error{label + ": " + bad};
+    }
+    rest.scale = node.scale[0];
+  }
+  return rest;
+}
+
+/// The channel of sampler `sampler_index`, checked (see readGltfNodeAnimation()).
+Result<GltfChannel> readChannel(const tinygltf::Model& model, const tinygltf::Animation& animation,
+                                int sampler_index, GltfPath path, const std::string& what) {
+  if (sampler_index < 0 || static_cast<std::size_t>(sampler_index) >= animation.samplers.size()) {
+    return Error{what + ": sampler " + std::to_string(sampler_index) + " does not exist"};
+  }
+  const tinygltf::AnimationSampler& sampler =
+      animation.samplers[static_cast<std::size_t>(sampler_index)];
+  GltfChannel channel;
+  channel.path = path;
+  if (sampler.interpolation == "STEP") {
+    channel.interpolation = GltfInterpolation::kStep;
+  } else if (sampler.interpolation == "CUBICSPLINE") {
+    channel.interpolation = GltfInterpolation::kCubicSpline;
+  } else if (sampler.interpolation == "LINEAR" || sampler.interpolation.empty()) {
+    channel.interpolation = GltfInterpolation::kLinear;
+  } else {
+    return Error{what + ": unknown interpolation \"" + sampler.interpolation +
+                 "\" (expected LINEAR, STEP or CUBICSPLINE)"};
+  }
+  auto times = readAccessor(model, sampler.input, 1, false, what + "'s key times");
+  if (!times) return times.error();
+  channel.times = std::move(*times);
+  if (channel.times.empty()) return Error{what + ": the sampler has no keys"};
+  for (std::size_t k = 1; k < channel.times.size(); ++k) {
+    if (!(channel.times[k] > channel.times[k - 1])) {
+      return Error{what + ": key " + std::to_string(k) + "'s time " +
+                   formatShortest(channel.times[k]) + " is not later than key " +
+                   std::to_string(k - 1) + "'s (" + formatShortest(channel.times[k - 1]) +
+                   "): key times increase strictly"};
+    }
+  }
+  const bool rotation = path == GltfPath::kRotation;
+  auto values = readAccessor(model, sampler.output, channel.components(), rotation,
+                             what + "'s values");
+  if (!values) return values.error();
+  channel.values = std::move(*values);
+  const std::size_t per_key = channel.interpolation == GltfInterpolation::kCubicSpline ? 3 : 1;
+  const std::size_t elements = channel.values.size() / static_cast<std::size_t>(channel.components());
+  if (elements != per_key * channel.times.size()) {
+    return Error{what + ": " + std::to_string(channel.times.size()) + " key times need " +
+                 std::to_string(per_key * channel.times.size()) + " values" +
+                 (per_key == 3 ? " (in-tangent, value, out-tangent per key)" : "") + ", got " +
+                 std::to_string(elements)};
+  }
+  for (std::size_t e = 0; e < elements; ++e) {
+    const double* v = channel.values.data() + e * static_cast<std::size_t>(channel.components());
+    if (path == GltfPath::kScale) {
+      if (const std::string bad = nonUniform(v[0], v[1], v[2]); !bad.empty()) {
+        return Error{what + ": element " + std::to_string(e) + ": " + bad};
+      }
+    }
+    const bool is_value = per_key == 1 || e % 3 == 1;
+    if (rotation && is_value && !(std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2]) + std::abs(v[3]) > 0)) {
+      return Error{what + ": key " + std::to_string(e / per_key) + "'s rotation is zero"};
+    }
+  }
+  return channel;
+}
+
+Result<std::size_t> selectAnimation(const tinygltf::Model& model,
+                                    const GltfAnimationSelector& selector) {
+  if (model.animations.empty()) return Error{"the file has no animations"};
+  if (const auto* index = std::get_if<std::size_t>(&selector)) {
+    if (*index >= model.animations.size()) {
+      return Error{"animation " + std::to_string(*index) + " does not exist: the file has " +
+                   std::to_string(model.animations.size()) + " (0 to " +
+                   std::to_string(model.animations.size() - 1) + ")"};
+    }
+    return *index;
+  }
+  const std::string& name = std::get<std::string>(selector);
+  std::string names;
+  for (std::size_t i = 0; i < model.animations.size(); ++i) {
+    if (model.animations[i].name == name) return i;
+    names += (i ? ", \"" : "\"") + model.animations[i].name + "\"";
+  }
+  return Error{"no animation is named \"" + name + "\" (the file has " + names + ")"};
+}
+
+Result<int> selectNode(const tinygltf::Model& model, const tinygltf::Animation& animation,
+                       const std::string& name) {
+  if (name.empty()) {
+    std::vector<int> moved;
+    for (const tinygltf::AnimationChannel& c : animation.channels) {
+      if (c.target_node >= 0 && std::find(moved.begin(), moved.end(), c.target_node) == moved.end())
+        moved.push_back(c.target_node);
+    }
+    if (moved.size() != 1) {
+      return Error{"the animation moves " + std::to_string(moved.size()) +
+                   " nodes: name one with \"node\""};
+    }
+    return moved.front();
+  }
+  std::vector<int> found;
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    if (model.nodes[i].name == name) found.push_back(static_cast<int>(i));
+  }
+  if (found.size() > 1) {
+    return Error{std::to_string(found.size()) + " nodes are named \"" + name +
+                 "\": the node must be named uniquely"};
+  }
+  if (found.empty()) {
+    std::string names;
+    for (std::size_t i = 0; i < model.nodes.size() && i < 20; ++i) {
+      names += (i ? ", \"" : "\"") + model.nodes[i].name + "\"";
+    }
+    return Error{"no node is named \"" + name + "\" (the file's nodes: " + names +
+                 (model.nodes.size() > 20 ? ", …" : "") + ")"};
+  }
+  return found.front();
+}
+
+/// The chain root … node by the nodes' children lists; an error for a node with two parents or a
+/// cycle.
+Result<std::vector<int>> parentChain(const tinygltf::Model& model, int node) {
+  std::vector<int> parent(model.nodes.size(), -1);
+  for (std::size_t p = 0; p < model.nodes.size(); ++p) {
+    for (int c : model.nodes[p].children) {
+      if (c < 0 || static_cast<std::size_t>(c) >= model.nodes.size()) continue;
+      if (parent[static_cast<std::size_t>(c)] >= 0) {
+        return Error{nodeLabel(model, c) + " has two parents"};
+      }
+      parent[static_cast<std::size_t>(c)] = static_cast<int>(p);
+    }
+  }
+  std::vector<int> chain;
+  for (int i = node; i >= 0; i = parent[static_cast<std::size_t>(i)]) {
+    if (chain.size() > model.nodes.size()) return Error{"the node hierarchy has a cycle"};
+    chain.push_back(i);
+  }
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+Result<tinygltf::Model> loadModel(const std::filesystem::path& path, std::uintmax_t max_bytes) {
+  auto bytes = readFileBounded(path, max_bytes, "glTF files");
+  if (!bytes) return bytes.error();
+  if (bytes->size() > std::numeric_limits<unsigned>::max()) return Error{"the file is too large"};
+  tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(&skipImage, nullptr);
+  tinygltf::Model model;
+  std::string err;
+  std::string warn;
+  const std::string base = path.parent_path().string();
+  const auto length = static_cast<unsigned>(bytes->size());
+  const bool glb = bytes->size() >= 4 && bytes->compare(0, 4, "glTF") == 0;
+  const bool ok =
+      glb ? loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                        reinterpret_cast<const unsigned char*>(bytes->data()),
+                                        length, base)
+          : loader.LoadASCIIFromString(&model, &err, &warn, bytes->data(), length, base);
+  if (!ok) {
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
+    return Error{"not a readable glTF 2.0 file: " + (err.empty() ? std::string("unknown error") : err)};
+  }
+  return model;
+}
+
+}  // namespace
+
+Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& path,
+                                                const GltfAnimationSelector& animation_selector,
+                                                const std::string& node_name,
+                                                std::uintmax_t max_bytes,
+                                                std::vector<std::string>& warnings) {
+  auto model = loadModel(path, max_bytes);
+  if (!model) return model.error();
+  auto animation_index = selectAnimation(*model, animation_selector);
+  if (!animation_index) return animation_index.error();
+  const tinygltf::Animation& animation = model->animations[*animation_index];
+  auto node = selectNode(*model, animation, node_name);
+  if (!node) return node.error();
+  auto chain = parentChain(*model, *node);
+  if (!chain) return chain.error();
+
+  GltfNodeAnimation out;
+  out.animation_name = animation.name;
+  std::map<int, std::size_t> position;  // node index → place in the chain
+  for (int index : *chain) {
+    auto rest = restTransform(*model, index);
+    if (!rest) return rest.error();
+    GltfChainNode link;
+    link.index = index;
+    link.name = model->nodes[static_cast<std::size_t>(index)].name;
+    link.rest = *rest;
+    position[index] = out.chain.size();
+    out.chain.push_back(std::move(link));
+  }
+  for (std::size_t c = 0; c < animation.channels.size(); ++c) {
+    const tinygltf::AnimationChannel& channel = animation.channels[c];
+    const auto at = position.find(channel.target_node);
+    if (at == position.end()) continue;  // another node's motion
+    const std::string what = "animation " + std::to_string(*animation_index) + " channel " +
+                             std::to_string(c) + " (" + nodeLabel(*model, channel.target_node) +
+                             " " + channel.target_path + ")";
+    GltfChainNode& link = out.chain[at->second];
+    std::optional<GltfChannel>* slot = nullptr;
+    GltfPath property = GltfPath::kTranslation;
+    if (channel.target_path == "translation") {
+      slot = &link.translation;
+    } else if (channel.target_path == "rotation") {
+      slot = &link.rotation;
+      property = GltfPath::kRotation;
+    } else if (channel.target_path == "scale") {
+      slot = &link.scale;
+      property = GltfPath::kScale;
+    } else {
+      warnings.push_back(what + ": not a rigid motion (morph target weights), ignored");
+      continue;
+    }
+    if (*slot) return Error{what + ": the property is animated by two channels"};
+    if (model->nodes[static_cast<std::size_t>(channel.target_node)].matrix.size() == 16) {
+      return Error{what + ": the node has a matrix, which glTF forbids animating"};
+    }
+    auto read = readChannel(*model, animation, channel.sampler, property, what);
+    if (!read) return read.error();
+    *slot = std::move(*read);
+  }
+  return out;
+}
+
+}  // namespace dqanim::scene
