@@ -7,6 +7,8 @@ add_library(dqanim_preview STATIC
   src/frame_budget.cpp
   src/frame_label.cpp
   src/frame_set.cpp
+  src/gltf_builder.cpp
+  src/gltf_export.cpp
   src/ground_shadow.cpp
   src/render_job.cpp
   src/render_manifest.cpp

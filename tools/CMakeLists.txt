@@ -19,6 +19,7 @@ add_library(dqanim_cli STATIC
   cli/render_command.cpp
   cli/strobe_command.cpp
   cli/poses_command.cpp
+  cli/export_command.cpp
   cli/process_start.cpp
   cli/scene_pools.cpp
   cli/scene_support.cpp

@@ -4,6 +4,8 @@
 #   pixelmatch 7.2  the YIQ count `dqanim diff --metric yiq` must equal (tests/image)
 #   pngjs           PNG reading for pixelmatch under node
 #   odiff-bin       odiff, the speed peer of tests/benchmarks/diff_peers.sh
+#   gltf-validator  the Khronos glTF validator every exported and test-written glTF file must
+#                   pass with no errors (tests/preview/gltf_validator_test.cpp)
 #
 #   tools/install-npm-peers.sh BUILD_DIR
 #
@@ -26,19 +28,20 @@ installed_version() {
 
 present() {
   case "$(installed_version pixelmatch)" in 7.2.*) ;; *) return 1 ;; esac
-  [ -n "$(installed_version pngjs)" ] && [ -n "$(installed_version odiff-bin)" ]
+  [ -n "$(installed_version pngjs)" ] && [ -n "$(installed_version odiff-bin)" ] &&
+    [ -n "$(installed_version gltf-validator)" ]
 }
 
 present && exit 0
 if ! command -v npm >/dev/null 2>&1 || ! command -v node >/dev/null 2>&1; then
-  say "node or npm not found: the pixelmatch and odiff cross-checks will be skipped (install Node.js with npm to run them)"
+  say "node or npm not found: the pixelmatch, odiff and glTF validator checks will be skipped (install Node.js with npm to run them)"
   exit 0
 fi
-say "installing pixelmatch 7.2, pngjs and odiff-bin into ${modules}"
+say "installing pixelmatch 7.2, pngjs, odiff-bin and gltf-validator into ${modules}"
 mkdir -p "$prefix"
 if ! timeout 300 npm install --prefix "$prefix" --no-audit --no-fund --loglevel=error \
-  pixelmatch@7.2 pngjs odiff-bin >&2; then
-  say "npm install failed (registry unreachable?): the pixelmatch and odiff cross-checks will be skipped"
+  pixelmatch@7.2 pngjs odiff-bin gltf-validator >&2; then
+  say "npm install failed (registry unreachable?): the pixelmatch, odiff and glTF validator checks will be skipped"
   exit 0
 fi
 present || say "npm install finished but the peers are incomplete in $modules: the cross-checks will be skipped"

@@ -40,8 +40,8 @@ Eigen::Vector4d evaluateGltfChannel(const GltfChannel& channel, double t) {
   // Clamped outside the keys; the key's own value at a key time.
   if (t <= times.front()) return finish(channel, channel.keyValue(0));
   if (t >= times.back()) return finish(channel, channel.keyValue(times.size() - 1));
-  const auto k = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) -
-                                          times.begin() - 1);
+  const auto k =
+      static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin() - 1);
   if (t == times[k] || channel.interpolation == GltfInterpolation::kStep) {
     return finish(channel, channel.keyValue(k));
   }
@@ -52,7 +52,8 @@ Eigen::Vector4d evaluateGltfChannel(const GltfChannel& channel, double t) {
     const Eigen::Vector4d b = channel.keyValue(k + 1);
     if (channel.path != GltfPath::kRotation) return (1 - u) * a + u * b;
     // Slerp on the shorter arc between the normalized keys.
-    return xyzw(slerpShortestPath(quaternionXyzw(a).normalized(), quaternionXyzw(b).normalized(), u));
+    return xyzw(
+        slerpShortestPath(quaternionXyzw(a).normalized(), quaternionXyzw(b).normalized(), u));
   }
   // p(u) = (2u³ − 3u² + 1) v_k + Δ (u³ − 2u² + u) b_k + (−2u³ + 3u²) v_{k+1} + Δ (u³ − u²) a_{k+1}
   const double u2 = u * u;

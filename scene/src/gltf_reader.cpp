@@ -62,7 +62,7 @@ Result<std::vector<double>> readAccessor(const tinygltf::Model& model, int index
   const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
   const std::string name = what + " (accessor " + std::to_string(index) + ")";
   if (a.sparse.isSparse) return Error{name + ": sparse accessors are not supported"};
-  const int type = components == 1 ? TINYGLTF_TYPE_SCALAR
+  const int type = components == 1   ? TINYGLTF_TYPE_SCALAR
                    : components == 3 ? TINYGLTF_TYPE_VEC3
                                      : TINYGLTF_TYPE_VEC4;
   if (a.type != type) {
@@ -87,9 +87,10 @@ Result<std::vector<double>> readAccessor(const tinygltf::Model& model, int index
   if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
     return Error{name + ": its buffer view names no buffer"};
   }
-  const std::vector<unsigned char>& data = model.buffers[static_cast<std::size_t>(view.buffer)].data;
-  const std::size_t size = static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(
-      static_cast<std::uint32_t>(a.componentType)));
+  const std::vector<unsigned char>& data =
+      model.buffers[static_cast<std::size_t>(view.buffer)].data;
+  const std::size_t size = static_cast<std::size_t>(
+      tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType)));
   const std::size_t element_bytes = size * static_cast<std::size_t>(components);
   const std::size_t stride = view.byteStride > 0 ? view.byteStride : element_bytes;
   const std::size_t start = view.byteOffset + a.byteOffset;
@@ -103,7 +104,8 @@ Result<std::vector<double>> readAccessor(const tinygltf::Model& model, int index
   out.reserve(a.count * static_cast<std::size_t>(components));
   for (std::size_t i = 0; i < a.count; ++i) {
     for (int c = 0; c < components; ++c) {
-      const unsigned char* p = data.data() + start + i * stride + static_cast<std::size_t>(c) * size;
+      const unsigned char* p =
+          data.data() + start + i * stride + static_cast<std::size_t>(c) * size;
       double v;
       if (is_float) {
         float f;
@@ -207,12 +209,13 @@ Result<GltfChannel> readChannel(const tinygltf::Model& model, const tinygltf::An
     }
   }
   const bool rotation = path == GltfPath::kRotation;
-  auto values = readAccessor(model, sampler.output, channel.components(), rotation,
-                             what + "'s values");
+  auto values =
+      readAccessor(model, sampler.output, channel.components(), rotation, what + "'s values");
   if (!values) return values.error();
   channel.values = std::move(*values);
   const std::size_t per_key = channel.interpolation == GltfInterpolation::kCubicSpline ? 3 : 1;
-  const std::size_t elements = channel.values.size() / static_cast<std::size_t>(channel.components());
+  const std::size_t elements =
+      channel.values.size() / static_cast<std::size_t>(channel.components());
   if (elements != per_key * channel.times.size()) {
     return Error{what + ": " + std::to_string(channel.times.size()) + " key times need " +
                  std::to_string(per_key * channel.times.size()) + " values" +
@@ -227,7 +230,8 @@ Result<GltfChannel> readChannel(const tinygltf::Model& model, const tinygltf::An
       }
     }
     const bool is_value = per_key == 1 || e % 3 == 1;
-    if (rotation && is_value && !(std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2]) + std::abs(v[3]) > 0)) {
+    if (rotation && is_value &&
+        !(std::abs(v[0]) + std::abs(v[1]) + std::abs(v[2]) + std::abs(v[3]) > 0)) {
       return Error{what + ": key " + std::to_string(e / per_key) + "'s rotation is zero"};
     }
   }
@@ -328,7 +332,8 @@ Result<tinygltf::Model> loadModel(const std::filesystem::path& path, std::uintma
           : loader.LoadASCIIFromString(&model, &err, &warn, bytes->data(), length, base);
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
-    return Error{"not a readable glTF 2.0 file: " + (err.empty() ? std::string("unknown error") : err)};
+    return Error{"not a readable glTF 2.0 file: " +
+                 (err.empty() ? std::string("unknown error") : err)};
   }
   return model;
 }

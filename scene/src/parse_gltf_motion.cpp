@@ -48,8 +48,8 @@ GltfSpec Parser::parseGltfMotion(const Fields& fields) {
     const double scale = read->worldAt(t).scale;
     if (std::abs(scale - 1) > kUnitScaleTolerance) {
       warn(fields.node().pointer,
-           given + ": the node's accumulated scale is " + formatShortest(scale) + " at t = " +
-               formatShortest(t) +
+           given + ": the node's accumulated scale is " + formatShortest(scale) +
+               " at t = " + formatShortest(t) +
                "; a pose is rigid, so the body's mesh is drawn at its own \"scale\"");
       break;
     }

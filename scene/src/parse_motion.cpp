@@ -5,8 +5,8 @@ namespace dqanim::scene::parsing {
 // ---------------------------------------------------------------------------------------------
 // Motions, poses and rotations.
 
-const std::vector<std::string> kMotionTypes = {"helix", "static", "keyframes", "motion_polynomial",
-                                               "trajectory", "gltf"};
+const std::vector<std::string> kMotionTypes = {
+    "helix", "static", "keyframes", "motion_polynomial", "trajectory", "gltf"};
 
 MotionSpec Parser::parseMotion(const Node& node) {
   requireObject(node, "a motion object with a \"type\"");

@@ -7,6 +7,15 @@ dqanim_add_test(preview_test
   LABELS preview)
 target_compile_definitions(preview_test PRIVATE DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
+# glTF in (scene/gltf_animation.hpp) and out (preview/gltf_export.hpp), GL-free; the Khronos
+# validator (npm gltf-validator, tools/install-npm-peers.sh) checks the files, skipped without it.
+dqanim_add_test(gltf_test
+  SOURCES gltf_test.cpp
+  LIBS dqanim::preview dqanim_test_run_cli
+  LABELS preview scene peers)
+target_compile_definitions(gltf_test PRIVATE
+  DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DQANIM_NPM_MODULES="${CMAKE_BINARY_DIR}/npm/node_modules")
+
 # The preview layer with GL (skipped where no context can be made): the scene's GL set-up, the
 # strobe still, the render job.
 dqanim_add_test(preview_gl_test

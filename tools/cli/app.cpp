@@ -80,6 +80,7 @@ int runCommand(int argc, char** argv) {
   addRenderCommand(app, exit_code);
   addStrobeCommand(app, exit_code);
   addPosesCommand(app, exit_code);
+  addExportCommand(app, exit_code);
 
   try {
     app.parse(argc, argv);

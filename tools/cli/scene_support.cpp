@@ -54,6 +54,14 @@ std::vector<InputFile> sceneInputFiles(const SceneInput& input) {
     if (const auto* file = std::get_if<scene::FileMesh>(&input.scene.bodies[i].mesh)) {
       inputs.push_back({file->path, "the mesh file of /bodies/" + std::to_string(i)});
     }
+    if (const auto* gltf = std::get_if<scene::GltfSpec>(&input.scene.bodies[i].motion)) {
+      inputs.push_back({gltf->file, "the glTF file of /bodies/" + std::to_string(i) + "/motion"});
+    }
+  }
+  if (input.scene.camera.motion) {
+    if (const auto* gltf = std::get_if<scene::GltfSpec>(&*input.scene.camera.motion)) {
+      inputs.push_back({gltf->file, "the glTF file of /camera/motion"});
+    }
   }
   return inputs;
 }

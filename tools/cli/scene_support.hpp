@@ -43,7 +43,8 @@ struct InputFile {
   std::string what;  ///< "the scene file", "the mesh file of /bodies/2"
 };
 
-/// The files `input` reads: the scene file and every body's mesh file.
+/// The files `input` reads: the scene file, every body's mesh file and the glTF files of "gltf"
+/// motions.
 std::vector<InputFile> sceneInputFiles(const SceneInput& input);
 
 /// The input that `output` names (common/output_path.hpp: sameFile()), or nothing.

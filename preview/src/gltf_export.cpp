@@ -1,0 +1,284 @@
+// A scene as a glTF 2.0 document (gltf_export.hpp).
+#include "dqanim/preview/gltf_export.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "dqanim/kinematics/keyframe_track.hpp"
+#include "dqanim/preview/gltf_builder.hpp"
+#include "dqanim/preview/scene_view.hpp"
+#include "dqanim/scene/gltf_animation.hpp"
+
+namespace dqanim::preview {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+/// sRGB → linear (IEC 61966-2-1), for glTF's linear baseColorFactor and COLOR_0.
+double linearFromSrgb(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+/// `base`, or `base.1`, `base.2`, … when a body has that name (node names stay unique).
+std::string uniqueName(const std::string& base, const scene::Scene& scene) {
+  const auto taken = [&](const std::string& name) {
+    return std::any_of(scene.bodies.begin(), scene.bodies.end(),
+                       [&](const scene::BodySpec& b) { return b.name == name; });
+  };
+  std::string name = base;
+  for (int i = 1; taken(name); ++i) name = base + "." + std::to_string(i);
+  return name;
+}
+
+ordered_json xyzw(const Quaterniond& q) { return {q.x(), q.y(), q.z(), q.w()}; }
+ordered_json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+/// A node's translation and rotation from a pose.
+void setPose(ordered_json& node, const DualQuaterniond& pose) {
+  node["translation"] = vec3(pose.translation());
+  node["rotation"] = xyzw(pose.primal().normalized());
+}
+
+/// Key times and poses of one node's channels.
+struct Keys {
+  std::vector<double> times;
+  std::vector<DualQuaterniond> poses;
+};
+
+/// Whether the track is glTF's LINEAR exactly: Slerp on the shorter arc with linear translation.
+bool isGltfLinear(const KeyframeTrack& track) {
+  const KeyframeTrackOptions& o = track.options();
+  if (o.interpolation != KeyframeInterpolation::kSlerp ||
+      o.translation != TranslationInterpolation::kLinear) {
+    return false;
+  }
+  if (o.shortest_path) return true;
+  // Without shortest_path the keys' coefficients are followed: the same only when no segment
+  // takes the longer arc.
+  const std::vector<Keyframe>& keys = track.keys();
+  for (std::size_t k = 1; k < keys.size(); ++k) {
+    if (keys[k - 1].pose.primal().dot(keys[k].pose.primal()) < 0) return false;
+  }
+  return true;
+}
+
+/// The scene's distinct frame times.
+std::vector<double> frameTimes(const scene::Scene& scene) {
+  std::vector<double> times;
+  for (int i = 0; i < scene.output.frames; ++i) {
+    const double t = scene::frameTime(scene, i);
+    if (times.empty() || t > times.back()) times.push_back(t);
+  }
+  return times;
+}
+
+/// Writes the translation and rotation channels of `node` (rotations sign-adjusted to the
+/// previous key, the shorter arc glTF takes anyway).
+void addChannels(GltfBuilder& builder, ordered_json& animation, int node, const Keys& keys) {
+  std::vector<float> times;
+  std::vector<float> translations;
+  std::vector<float> rotations;
+  Quaterniond previous;
+  for (std::size_t k = 0; k < keys.times.size(); ++k) {
+    times.push_back(static_cast<float>(keys.times[k]));
+    const Eigen::Vector3d t = keys.poses[k].translation();
+    Quaterniond q = keys.poses[k].primal().normalized();
+    if (k > 0 && q.dot(previous) < 0) q = -q;
+    previous = q;
+    for (int c = 0; c < 3; ++c) translations.push_back(static_cast<float>(t[c]));
+    for (const double v : {q.x(), q.y(), q.z(), q.w()}) rotations.push_back(static_cast<float>(v));
+  }
+  const int input = builder.addFloats(times, "SCALAR", /*bounds=*/true);
+  const int translation_output = builder.addFloats(translations, "VEC3", false);
+  const int rotation_output = builder.addFloats(rotations, "VEC4", false);
+  for (const auto& [output, path] :
+       {std::pair{translation_output, "translation"}, std::pair{rotation_output, "rotation"}}) {
+    animation["samplers"].push_back(
+        {{"input", input}, {"interpolation", "LINEAR"}, {"output", output}});
+    animation["channels"].push_back({{"sampler", animation["samplers"].size() - 1},
+                                     {"target", {{"node", node}, {"path", path}}}});
+  }
+}
+
+/// The keys of body i: its track's own keys when glTF's LINEAR is the same curve, else its local
+/// motion sampled at the frame times; none for a static body.
+std::optional<Keys> bodyKeys(const scene::Scene& scene, const scene::SceneMotion& motion,
+                             std::size_t i, const std::vector<double>& frame_times) {
+  if (std::holds_alternative<scene::StaticSpec>(scene.bodies[i].motion)) return std::nullopt;
+  Keys keys;
+  if (const KeyframeTrack* track = motion.keyframeTrack(i); track && isGltfLinear(*track)) {
+    for (const Keyframe& key : track->keys()) {
+      keys.times.push_back(key.time);
+      keys.poses.push_back(key.pose);
+    }
+    return keys;
+  }
+  for (const double t : frame_times) {
+    keys.times.push_back(t);
+    keys.poses.push_back(motion.localMotion(i).poseAt(t));
+  }
+  return keys;
+}
+
+/// A glTF mesh of `mesh` named `name` with material `material`; the accessors of
+/// meshes.meshes[mesh_index] are written once and shared by the bodies that use it.
+int addMesh(GltfBuilder& builder, const std::string& name, const renderer::Mesh& mesh, int material,
+            std::vector<int>& position_accessor, std::size_t mesh_index) {
+  ordered_json& doc = builder.document();
+  if (position_accessor[mesh_index] < 0) {
+    std::vector<float> positions;
+    std::vector<float> normals;
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      for (int c = 0; c < 3; ++c) positions.push_back(mesh.positions[v][c]);
+      for (int c = 0; c < 3; ++c) normals.push_back(mesh.normals[v][c]);
+    }
+    position_accessor[mesh_index] = builder.addFloats(positions, "VEC3", true, kGltfArrayBuffer);
+    builder.addFloats(normals, "VEC3", false, kGltfArrayBuffer);
+    if (!mesh.colours.empty()) {
+      std::vector<float> colours;
+      for (const glm::vec3& c : mesh.colours) {
+        for (int k = 0; k < 3; ++k) colours.push_back(static_cast<float>(linearFromSrgb(c[k])));
+      }
+      builder.addFloats(colours, "VEC3", false, kGltfArrayBuffer);
+    }
+    builder.addIndices(mesh.indices);
+  }
+  // The accessors follow each other: POSITION, NORMAL, [COLOR_0], indices.
+  const int p = position_accessor[mesh_index];
+  ordered_json attributes = {{"POSITION", p}, {"NORMAL", p + 1}};
+  if (!mesh.colours.empty()) attributes["COLOR_0"] = p + 2;
+  ordered_json primitive = {{"attributes", attributes},
+                            {"indices", p + (mesh.colours.empty() ? 2 : 3)},
+                            {"material", material}};
+  doc["meshes"].push_back({{"name", name}, {"primitives", ordered_json::array({primitive})}});
+  return static_cast<int>(doc["meshes"].size() - 1);
+}
+
+ordered_json material(const scene::BodySpec& body) {
+  ordered_json m = {{"name", body.name},
+                    {"pbrMetallicRoughness",
+                     {{"baseColorFactor",
+                       {linearFromSrgb(body.color[0]), linearFromSrgb(body.color[1]),
+                        linearFromSrgb(body.color[2]), body.opacity}},
+                      {"metallicFactor", 0.0},
+                      {"roughnessFactor", 1.0 - 0.5 * body.specular.value_or(0.25)}}}};
+  if (body.opacity < 1) m["alphaMode"] = "BLEND";
+  return m;
+}
+
+/// The pose of a glTF camera (looking down its −Z, +Y up) at a renderer camera, world frame:
+/// columns right, up, back.
+DualQuaterniond cameraPose(const renderer::Camera& camera) {
+  const Eigen::Vector3d eye(camera.position.x, camera.position.y, camera.position.z);
+  const Eigen::Vector3d target(camera.target.x, camera.target.y, camera.target.z);
+  const Eigen::Vector3d up(camera.up.x, camera.up.y, camera.up.z);
+  const Eigen::Vector3d forward = (target - eye).normalized();
+  const Eigen::Vector3d right = forward.cross(up).normalized();
+  Eigen::Matrix3d r;
+  r.col(0) = right;
+  r.col(1) = right.cross(forward);
+  r.col(2) = -forward;
+  return DualQuaterniond::fromRotationTranslation(Quaterniond::fromRotationMatrix(r), eye);
+}
+
+ordered_json gltfCamera(const renderer::Camera& camera, double aspect) {
+  const Eigen::Vector3d eye(camera.position.x, camera.position.y, camera.position.z);
+  const Eigen::Vector3d target(camera.target.x, camera.target.y, camera.target.z);
+  const double distance = std::max((target - eye).norm(), 1e-3);
+  if (camera.projection == renderer::Camera::Projection::kOrthographic) {
+    const double half = camera.ortho_height / 2;
+    return {{"type", "orthographic"},
+            {"orthographic",
+             {{"xmag", half * aspect}, {"ymag", half}, {"znear", 0.0}, {"zfar", 1000 * distance}}}};
+  }
+  return {{"type", "perspective"},
+          {"perspective",
+           {{"aspectRatio", aspect},
+            {"yfov", camera.fov_deg * 3.14159265358979323846 / 180},
+            {"znear", 1e-3 * distance}}}};
+}
+
+/// Adds the camera node (a child of the root) with its channels when it moves.
+void addCamera(GltfBuilder& builder, ordered_json& animation, const scene::Scene& scene,
+               const scene::SceneMotion& motion, const SceneMeshes& meshes,
+               const std::vector<double>& frame_times) {
+  std::vector<renderer::MeshHandle> handles;
+  std::vector<renderer::Bounds> bounds;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    handles.push_back({static_cast<std::uint32_t>(meshes.of_body[i] + 1)});
+    bounds.push_back(meshes.meshes[meshes.of_body[i]].bounds());
+  }
+  const double aspect = static_cast<double>(scene.output.width) / scene.output.height;
+  const SceneView view(scene, motion, handles, bounds, aspect);
+  ordered_json& doc = builder.document();
+  doc["cameras"] = ordered_json::array({gltfCamera(view.camera(), aspect)});
+  ordered_json node = {{"name", uniqueName(kGltfCameraName, scene)}, {"camera", 0}};
+  setPose(node,
+          cameraPose(view.cameraAt(frame_times.front(), motion.worldPoses(frame_times.front()))));
+  doc["nodes"].push_back(std::move(node));
+  const int index = static_cast<int>(doc["nodes"].size() - 1);
+  doc["nodes"][0]["children"].push_back(index);
+  if (!scene.camera.moves()) return;
+  Keys keys;
+  for (const double t : frame_times) {
+    keys.times.push_back(t);
+    keys.poses.push_back(cameraPose(view.cameraAt(t, motion.worldPoses(t))));
+  }
+  addChannels(builder, animation, index, keys);
+}
+
+}  // namespace
+
+std::optional<GltfContainer> gltfContainerOf(const std::filesystem::path& path) {
+  std::string extension = path.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".glb") return GltfContainer::kGlb;
+  if (extension == ".gltf") return GltfContainer::kEmbeddedJson;
+  return std::nullopt;
+}
+
+std::vector<std::uint8_t> exportSceneGltf(const scene::Scene& scene,
+                                          const scene::SceneMotion& motion,
+                                          const SceneMeshes& meshes, GltfContainer container) {
+  GltfBuilder builder;
+  ordered_json& doc = builder.document();
+  doc["scene"] = 0;
+  doc["scenes"] = ordered_json::array({{{"name", "dqanim"}, {"nodes", {0}}}});
+  // dqanim's z-up world in glTF's y-up one.
+  ordered_json root = {{"name", uniqueName(kGltfRootName, scene)},
+                       {"rotation", xyzw(scene::gltfYUpToZUp().primal().conjugated())},
+                       {"children", ordered_json::array()}};
+  doc["nodes"] = ordered_json::array({root});
+  ordered_json animation = {
+      {"name", "dqanim"}, {"channels", ordered_json::array()}, {"samplers", ordered_json::array()}};
+  const std::vector<double> frame_times = frameTimes(scene);
+  std::vector<int> position_accessor(meshes.meshes.size(), -1);
+  // Body i is node i + 1.
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const scene::BodySpec& body = scene.bodies[i];
+    doc["materials"].push_back(material(body));
+    const int mesh = addMesh(builder, body.name, meshes.meshes[meshes.of_body[i]],
+                             static_cast<int>(i), position_accessor, meshes.of_body[i]);
+    ordered_json node = {{"name", body.name}, {"mesh", mesh}};
+    setPose(node, motion.localMotion(i).poseAt(scene.time.start));
+    doc["nodes"].push_back(std::move(node));
+  }
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const long parent = motion.parentIndex(i);
+    const int node = static_cast<int>(i + 1);
+    doc["nodes"][static_cast<std::size_t>(parent < 0 ? 0 : parent + 1)]["children"].push_back(node);
+    if (const std::optional<Keys> keys = bodyKeys(scene, motion, i, frame_times)) {
+      addChannels(builder, animation, node, *keys);
+    }
+  }
+  addCamera(builder, animation, scene, motion, meshes, frame_times);
+  if (!animation["channels"].empty()) doc["animations"] = ordered_json::array({animation});
+  if (container == GltfContainer::kGlb) return builder.glb();
+  const std::string json = builder.embeddedJson();
+  return std::vector<std::uint8_t>(json.begin(), json.end());
+}
+
+}  // namespace dqanim::preview

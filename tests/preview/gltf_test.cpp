@@ -1,0 +1,453 @@
+// glTF in and out: a file written here (GltfBuilder) with every interpolation on translation and
+// rotation, half-turn and antipodal keys, normalized-integer rotations, a parent chain and channels
+// of unequal lengths, read by readGltfNodeAnimation() and compared with a closed-form evaluation of
+// the same keys; a "gltf" motion in a scene; export and import back (round trip at frame times);
+// the Khronos validator on both files (skipped without node and gltf-validator).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "dqanim/common/atomic_file.hpp"
+#include "dqanim/kinematics/keyframe_track.hpp"
+#include "dqanim/preview/gltf_builder.hpp"
+#include "dqanim/preview/gltf_export.hpp"
+#include "dqanim/scene/gltf_animation.hpp"
+#include "dqanim/scene/scene_parser.hpp"
+#include "support/run_cli.hpp"
+
+namespace dqanim::preview {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::ordered_json;
+using scene::GltfAnimationSelector;
+
+constexpr double kPi = std::numbers::pi;
+/// glTF's values are floats; keys chosen here are exact in float, so the evaluation agrees with
+/// the closed form to rounding of double arithmetic, far below the issue's 1e-6.
+constexpr double kTolerance = 1e-6;
+
+/// The pose's rotation matrix and translation against the expected ones (sign-free).
+::testing::AssertionResult samePose(const DualQuaterniond& actual, const Eigen::Matrix3d& rotation,
+                                    const Eigen::Vector3d& translation, double tolerance) {
+  const double dr = (actual.primal().toRotationMatrix() - rotation).cwiseAbs().maxCoeff();
+  const double dt = (actual.translation() - translation).cwiseAbs().maxCoeff();
+  if (dr <= tolerance && dt <= tolerance) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "rotation differs by " << dr << ", translation by " << dt << "\nactual R\n"
+         << actual.primal().toRotationMatrix() << "\nexpected R\n"
+         << rotation << "\nactual t " << actual.translation().transpose() << ", expected "
+         << translation.transpose();
+}
+
+Eigen::Matrix3d rotationAbout(const Eigen::Vector3d& axis, double angle) {
+  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
+
+/// Adds a sampler (input times, output floats) and its channel to `animation`.
+void addChannel(GltfBuilder& b, ordered_json& animation, int node, const std::string& path,
+                const std::string& interpolation, const std::vector<float>& times,
+                const std::vector<float>& values) {
+  const int input = b.addFloats(times, "SCALAR", true);
+  const int output = b.addFloats(values, path == "rotation" ? "VEC4" : "VEC3", false);
+  animation["samplers"].push_back(
+      {{"input", input}, {"interpolation", interpolation}, {"output", output}});
+  animation["channels"].push_back({{"sampler", animation["samplers"].size() - 1},
+                                   {"target", {{"node", node}, {"path", path}}}});
+}
+
+/// The test file. Node 0 "base": static, translation (1, 2, 3), 90° about z, uniform scale 2;
+/// its children, each with channels of unequal lengths:
+///  1 "step":   translation STEP x = 0, 1, 2 at t = 0, 0.5, 2; rotation STEP about z by 0, 90°,
+///              180° at t = 0, 1, 3;
+///  2 "linear": translation LINEAR (0, 0, 0) → (4, 0, −2) over [0, 2]; rotation LINEAR from the
+///              identity to Q, the half-turn about x (⟨P, Q⟩ = 0), over [0, 1], then −Q at 1.5
+///              (antipodal keys: the short path does not move), then the identity at 2.5;
+///  3 "cubic":  translation CUBICSPLINE through x = t³ with tangents 3t² at t = 0, 0.5, 1.5 (the
+///              Hermite form of a cubic: exactly t³); rotation CUBICSPLINE with raw
+///              (x, w) = (s³ − s, 1), s = t − 1, tangents (3s² − 1, 0), at t = 0, 1, 2 (unit at
+///              the keys): normalized, a rotation about x by 2 atan(s³ − s);
+///  4 "packed": rotation LINEAR as normalized SHORTs: (0, 0, 0, 32767) → (0, 0, 32767, 0), a
+///              half-turn about z over [0, 1], then (−32768, 0, 0, 0) at t = 2 (−1 after clamping:
+///              the half-turn about x).
+GltfBuilder testFile() {
+  GltfBuilder b;
+  ordered_json& doc = b.document();
+  doc["scene"] = 0;
+  doc["scenes"] = ordered_json::array({{{"nodes", {0}}}});
+  const double h = std::sqrt(0.5);
+  doc["nodes"] = ordered_json::array({{{"name", "base"},
+                                       {"translation", {1, 2, 3}},
+                                       {"rotation", {0, 0, h, h}},
+                                       {"scale", {2, 2, 2}},
+                                       {"children", {1, 2, 3, 4}}},
+                                      {{"name", "step"}},
+                                      {{"name", "linear"}},
+                                      {{"name", "cubic"}},
+                                      {{"name", "packed"}}});
+  ordered_json animation = {
+      {"name", "test"}, {"channels", ordered_json::array()}, {"samplers", ordered_json::array()}};
+  addChannel(b, animation, 1, "translation", "STEP", {0, 0.5f, 2}, {0, 0, 0, 1, 0, 0, 2, 0, 0});
+  const float s = static_cast<float>(h);
+  addChannel(b, animation, 1, "rotation", "STEP", {0, 1, 3}, {0, 0, 0, 1, 0, 0, s, s, 0, 0, 1, 0});
+  addChannel(b, animation, 2, "translation", "LINEAR", {0, 2}, {0, 0, 0, 4, 0, -2});
+  addChannel(b, animation, 2, "rotation", "LINEAR", {0, 1, 1.5f, 2.5f},
+             {0, 0, 0, 1, 1, 0, 0, 0, -1, 0, 0, 0, 0, 0, 0, 1});
+  // Translation x = t³: (in-tangent, value, out-tangent) per key, tangents dx/dt = 3t².
+  std::vector<float> cubic_t;
+  for (const float t : {0.0f, 0.5f, 1.5f}) {
+    const float d = 3 * t * t;
+    for (const float v : {d, t * t * t, d}) cubic_t.insert(cubic_t.end(), {v, 0, 0});
+  }
+  addChannel(b, animation, 3, "translation", "CUBICSPLINE", {0, 0.5f, 1.5f}, cubic_t);
+  std::vector<float> cubic_r;
+  for (const float t : {0.0f, 1.0f, 2.0f}) {
+    const float u = t - 1;
+    const float d = 3 * u * u - 1;
+    cubic_r.insert(cubic_r.end(), {d, 0, 0, 0, u * u * u - u, 0, 0, 1, d, 0, 0, 0});
+  }
+  addChannel(b, animation, 3, "rotation", "CUBICSPLINE", {0, 1, 2}, cubic_r);
+  // Normalized shorts, little-endian.
+  const std::vector<std::int16_t> packed = {0, 0, 0, 32767, 0, 0, 32767, 0, -32768, 0, 0, 0};
+  std::vector<std::uint8_t> bytes(packed.size() * 2);
+  std::memcpy(bytes.data(), packed.data(), bytes.size());
+  const std::vector<float> packed_times = {0, 1, 2};
+  const int input = b.addFloats(packed_times, "SCALAR", true);
+  const int output = b.addRaw(bytes, 5122, 3, "VEC4", true);
+  animation["samplers"].push_back(
+      {{"input", input}, {"interpolation", "LINEAR"}, {"output", output}});
+  animation["channels"].push_back({{"sampler", animation["samplers"].size() - 1},
+                                   {"target", {{"node", 4}, {"path", "rotation"}}}});
+  doc["animations"] = ordered_json::array({animation});
+  return b;
+}
+
+fs::path scratch() {
+  const fs::path dir =
+      fs::temp_directory_path() / ("dqanim_gltf_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path writeTestFile() {
+  const fs::path path = scratch() / "channels.glb";
+  const std::vector<std::uint8_t> bytes = testFile().glb();
+  EXPECT_TRUE(writeFileAtomically(path, bytes).ok());
+  return path;
+}
+
+scene::GltfNodeAnimation read(const fs::path& file, const std::string& node) {
+  std::vector<std::string> warnings;
+  auto animation = scene::readGltfNodeAnimation(file, GltfAnimationSelector{std::size_t{0}}, node,
+                                                std::uint64_t{1} << 30, warnings);
+  EXPECT_TRUE(animation.ok()) << animation.error().message;
+  return animation.ok() ? *animation : scene::GltfNodeAnimation{};
+}
+
+/// The node's world pose is base's T·R·S applied to its local (R, t): (t_b + 2 R_b t, R_b R).
+void expectNode(const scene::GltfNodeAnimation& animation, double t, const Eigen::Matrix3d& r,
+                const Eigen::Vector3d& translation) {
+  const Eigen::Matrix3d base_r = rotationAbout(Eigen::Vector3d::UnitZ(), kPi / 2);
+  const Eigen::Matrix3d world_r = base_r * r;
+  const Eigen::Vector3d world_t = Eigen::Vector3d(1, 2, 3) + 2 * base_r * translation;
+  EXPECT_TRUE(samePose(animation.worldAt(t).pose(), world_r, world_t, kTolerance)) << "t = " << t;
+  EXPECT_NEAR(animation.worldAt(t).scale, 2.0, 1e-15);
+}
+
+const std::vector<double> kTimes = {-1, 0, 0.25, 0.5, 0.75, 1, 1.2, 1.5, 1.75, 2, 2.25, 2.5, 3, 4};
+
+TEST(GltfAnimation, StepHoldsEachKeyUntilTheNextAndClamps) {
+  const auto animation = read(writeTestFile(), "step");
+  for (const double t : kTimes) {
+    // translation keys 0, 1, 2 at 0, 0.5, 2; rotation 0, 90°, 180° about z at 0, 1, 3
+    const double x = t < 0.5 ? 0 : t < 2 ? 1 : 2;
+    const double angle = t < 1 ? 0 : t < 3 ? kPi / 2 : kPi;
+    expectNode(animation, t, rotationAbout(Eigen::Vector3d::UnitZ(), angle), {x, 0, 0});
+  }
+}
+
+TEST(GltfAnimation, LinearSlerpsHalfTurnsAndTakesTheShortPathBetweenAntipodalKeys) {
+  const auto animation = read(writeTestFile(), "linear");
+  for (const double t : kTimes) {
+    const double u = std::clamp(t / 2, 0.0, 1.0);
+    // Half-turn about x over [0, 1]; Q → −Q over [1, 1.5] stays; from −Q = (−1, 0, 0, 0) back to
+    // the identity over [1.5, 2.5]: −cos(uπ/2) x + sin(uπ/2), about −x by (1 − u)π.
+    const double angle = t <= 0     ? 0
+                         : t <= 1   ? kPi * t
+                         : t <= 1.5 ? kPi
+                         : t <= 2.5 ? -kPi * (2.5 - t)
+                                    : 0;
+    expectNode(animation, t, rotationAbout(Eigen::Vector3d::UnitX(), angle), {4 * u, 0, -2 * u});
+  }
+}
+
+TEST(GltfAnimation, CubicSplineScalesTangentsByTheKeyIntervalAndNormalizesRotations) {
+  const auto animation = read(writeTestFile(), "cubic");
+  for (const double t : kTimes) {
+    const double tt = std::clamp(t, 0.0, 1.5);
+    const double tr = std::clamp(t, 0.0, 2.0);
+    // x(t) = t³ exactly (a cubic's Hermite form); rotation about x by 2 atan(s³ − s), s = t − 1
+    const double u = tr - 1;
+    const double angle = 2 * std::atan(u * u * u - u);
+    expectNode(animation, t, rotationAbout(Eigen::Vector3d::UnitX(), angle), {tt * tt * tt, 0, 0});
+  }
+}
+
+TEST(GltfAnimation, NormalizedShortRotationsAreReadAsFloats) {
+  const auto animation = read(writeTestFile(), "packed");
+  for (const double t : {0.0, 0.5, 1.0}) {
+    expectNode(animation, t, rotationAbout(Eigen::Vector3d::UnitZ(), kPi * t), {0, 0, 0});
+  }
+  // −32768 is clamped to −1: (−1, 0, 0, 0) is the half-turn about x.
+  expectNode(animation, 2, rotationAbout(Eigen::Vector3d::UnitX(), kPi), {0, 0, 0});
+}
+
+TEST(GltfAnimation, KeyTimesAreTheUnionOfTheChainsChannels) {
+  const auto animation = read(writeTestFile(), "linear");
+  EXPECT_EQ(animation.keyTimes(), (std::vector<double>{0, 1, 1.5, 2, 2.5}));
+  EXPECT_EQ(animation.chain.size(), 2u);
+  EXPECT_EQ(animation.chain.front().name, "base");
+}
+
+TEST(GltfAnimation, RefusesNonUniformScaleAndNamesMissingNodes) {
+  GltfBuilder b = testFile();
+  b.document()["nodes"][0]["scale"] = {1, 2, 1};
+  const fs::path path = scratch() / "squashed.gltf";
+  const std::string json = b.embeddedJson();
+  ASSERT_TRUE(writeFileAtomically(
+                  path, std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()))
+                  .ok());
+  std::vector<std::string> warnings;
+  auto squashed = scene::readGltfNodeAnimation(path, std::size_t{0}, "step", 1 << 20, warnings);
+  ASSERT_FALSE(squashed.ok());
+  EXPECT_EQ(squashed.error().message,
+            "node 0 \"base\": the scale (1, 2, 1) is not uniform: a rigid body can only carry a "
+            "uniform scale");
+  auto missing =
+      scene::readGltfNodeAnimation(writeTestFile(), std::size_t{0}, "arm", 1 << 20, warnings);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().message,
+            "no node is named \"arm\" (the file's nodes: \"base\", \"step\", \"linear\", "
+            "\"cubic\", \"packed\")");
+  auto animation =
+      scene::readGltfNodeAnimation(writeTestFile(), std::size_t{3}, "step", 1 << 20, warnings);
+  ASSERT_FALSE(animation.ok());
+  EXPECT_EQ(animation.error().message, "animation 3 does not exist: the file has 1 (0 to 0)");
+}
+
+/// Loads a scene text whose files are in scratch().
+scene::LoadedScene load(const std::string& text) {
+  auto loaded = scene::parseScene(text, "test.json", scratch());
+  EXPECT_TRUE(loaded.ok()) << loaded.error().message;
+  return loaded.ok() ? *loaded : scene::LoadedScene{};
+}
+
+TEST(GltfMotion, ASceneBodyTakesTheNodesWorldPoseTurnedZUp) {
+  writeTestFile();
+  const scene::LoadedScene loaded = load(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
+      {"type": "gltf", "file": "channels.glb", "animation": "test", "node": "cubic"}}]})");
+  auto motion = scene::SceneMotion::build(loaded.scene);
+  ASSERT_TRUE(motion.ok()) << motion.error().message;
+  const auto animation = read(scratch() / "channels.glb", "cubic");
+  const Eigen::Matrix3d up = rotationAbout(Eigen::Vector3d::UnitX(), kPi / 2);
+  for (const double t : kTimes) {
+    const DualQuaterniond node = animation.worldAt(t).pose();
+    EXPECT_TRUE(samePose(motion->worldPoses(t)[0], up * node.primal().toRotationMatrix(),
+                         up * node.translation(), 1e-12));
+  }
+  // The base's scale 2 is not part of a pose: the parser says so.
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_NE(loaded.warnings[0].find("accumulated scale is 2"), std::string::npos)
+      << loaded.warnings[0];
+}
+
+TEST(GltfMotion, ResampleReinterpolatesThePosesAtTheKeyTimes) {
+  writeTestFile();
+  const scene::LoadedScene loaded = load(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
+      {"type": "gltf", "file": "channels.glb", "node": "linear", "up": "z",
+       "resample": "sclerp"}}]})");
+  auto motion = scene::SceneMotion::build(loaded.scene);
+  ASSERT_TRUE(motion.ok()) << motion.error().message;
+  const KeyframeTrack* track = motion->keyframeTrack(0);
+  ASSERT_NE(track, nullptr);
+  EXPECT_EQ(track->options().interpolation, KeyframeInterpolation::kScLerp);
+  const auto animation = read(scratch() / "channels.glb", "linear");
+  ASSERT_EQ(track->keys().size(), animation.keyTimes().size());
+  for (const Keyframe& key : track->keys()) {
+    const DualQuaterniond node = animation.worldAt(key.time).pose();
+    EXPECT_TRUE(samePose(track->poseAt(key.time), node.primal().toRotationMatrix(),
+                         node.translation(), 1e-12));
+  }
+}
+
+TEST(GltfMotion, BadKeysAreRefusedWithTheirLocation) {
+  writeTestFile();
+  auto loaded = scene::parseScene(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
+      {"type": "gltf", "file": "channels.glb", "nodes": "cubic"}}]})",
+                                  "test.json", scratch());
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.error().message.find("/bodies/0/motion"), std::string::npos)
+      << loaded.error().message;
+  EXPECT_NE(loaded.error().message.find("did you mean 'node'"), std::string::npos)
+      << loaded.error().message;
+  auto resample = scene::parseScene(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
+      {"type": "gltf", "file": "channels.glb", "node": "cubic", "resample": "slerpp"}}]})",
+                                    "test.json", scratch());
+  ASSERT_FALSE(resample.ok());
+  EXPECT_NE(resample.error().message.find("did you mean \"slerp\""), std::string::npos)
+      << resample.error().message;
+}
+
+/// Exports `scene_file`, imports each body back as a "gltf" motion and compares world poses at
+/// every frame time.
+void roundTrip(const fs::path& scene_file, GltfContainer container, const fs::path& out) {
+  auto loaded = scene::loadSceneFile(scene_file);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  const scene::Scene& original = loaded->scene;
+  auto motion = scene::SceneMotion::build(original);
+  ASSERT_TRUE(motion.ok()) << motion.error().message;
+  auto meshes = buildBodyMeshes(original);
+  ASSERT_TRUE(meshes.ok()) << meshes.error().message;
+  const std::vector<std::uint8_t> bytes = exportSceneGltf(original, *motion, *meshes, container);
+  ASSERT_TRUE(writeFileAtomically(out, bytes).ok());
+  ordered_json back = {{"time", {{"start", original.time.start}, {"end", original.time.end}}},
+                       {"output", {{"frames", original.output.frames}}},
+                       {"bodies", ordered_json::array()}};
+  for (const scene::BodySpec& body : original.bodies) {
+    back["bodies"].push_back(
+        {{"name", body.name},
+         {"mesh", {{"primitive", "cube"}}},
+         {"motion", {{"type", "gltf"}, {"file", out.string()}, {"node", body.name}}}});
+  }
+  auto imported = scene::parseScene(back.dump(), "back.json", out.parent_path());
+  ASSERT_TRUE(imported.ok()) << imported.error().message;
+  auto imported_motion = scene::SceneMotion::build(imported->scene);
+  ASSERT_TRUE(imported_motion.ok()) << imported_motion.error().message;
+  double worst = 0;
+  for (int i = 0; i < original.output.frames; ++i) {
+    const double t = scene::frameTime(original, i);
+    const std::vector<DualQuaterniond> a = motion->worldPoses(t);
+    const std::vector<DualQuaterniond> b = imported_motion->worldPoses(t);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      const double scale = std::max(1.0, a[k].translation().cwiseAbs().maxCoeff());
+      worst = std::max({worst,
+                        (a[k].primal().toRotationMatrix() - b[k].primal().toRotationMatrix())
+                            .cwiseAbs()
+                            .maxCoeff(),
+                        (a[k].translation() - b[k].translation()).cwiseAbs().maxCoeff() / scale});
+    }
+  }
+  // glTF's floats: 2^-24 relative per value, a few roundings composed along a chain.
+  EXPECT_LE(worst, kTolerance) << scene_file;
+}
+
+const fs::path kScenes = fs::path(DQANIM_SOURCE_DIR) / "scenes";
+
+TEST(GltfExport, RoundTripReproducesThePosesAtTheFrameTimes) {
+  for (const char* name : {"parent_child.json", "sclerp_keyframes.json", "helix_cube.json",
+                           "interpolation_compare.json", "follow_helix.json"}) {
+    roundTrip(kScenes / name, GltfContainer::kGlb, scratch() / (std::string(name) + ".glb"));
+  }
+  roundTrip(kScenes / "parent_child.json", GltfContainer::kEmbeddedJson,
+            scratch() / "parent_child.gltf");
+}
+
+TEST(GltfExport, SlerpLinearKeyframesAreWrittenAsTheirKeys) {
+  const fs::path file = scratch() / "keys.json";
+  std::ofstream(file) << R"({"output": {"frames": 90}, "bodies": [{"name": "k", "mesh": {"primitive": "cube"}, "motion":
+      {"type": "keyframes", "interpolation": "slerp", "keys": [
+        {"time": 0, "translation": [0, 0, 0]},
+        {"time": 0.5, "translation": [1, 0, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
+        {"time": 1, "translation": [1, 1, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 180}}]}}]})";
+  roundTrip(file, GltfContainer::kGlb, scratch() / "keys.glb");
+  std::vector<std::string> warnings;
+  auto animation =
+      scene::readGltfNodeAnimation(scratch() / "keys.glb", std::size_t{0}, "k", 1 << 20, warnings);
+  ASSERT_TRUE(animation.ok()) << animation.error().message;
+  // Three keys, not 90 frames.
+  EXPECT_EQ(animation->keyTimes(), (std::vector<double>{0, 0.5, 1}));
+}
+
+TEST(GltfExport, TheCameraLooksDownItsMinusZWithYUp) {
+  const fs::path file = scratch() / "camera.json";
+  std::ofstream(file) << R"({"camera": {"position": [10, 0, 0], "target": [0, 0, 0],
+      "up": [0, 0, 1]}, "bodies": [{"name": "c", "mesh": {"primitive": "cube"}}]})";
+  auto loaded = scene::loadSceneFile(file);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto motion = scene::SceneMotion::build(loaded->scene);
+  auto meshes = buildBodyMeshes(loaded->scene);
+  ASSERT_TRUE(motion.ok() && meshes.ok());
+  const std::vector<std::uint8_t> bytes =
+      exportSceneGltf(loaded->scene, *motion, *meshes, GltfContainer::kEmbeddedJson);
+  const ordered_json doc = ordered_json::parse(bytes.begin(), bytes.end());
+  const ordered_json& node = doc["nodes"].back();
+  ASSERT_EQ(node["name"], "camera");
+  EXPECT_EQ(doc["cameras"][0]["type"], "perspective");
+  EXPECT_NEAR(doc["cameras"][0]["perspective"]["yfov"].get<double>(), 40 * kPi / 180, 1e-12);
+  // In dqanim's world (the root turns it into glTF's): the eye at (10, 0, 0), its −Z towards
+  // the origin (−x), its +Y up (+z).
+  const Quaterniond q(node["rotation"][3], node["rotation"][0], node["rotation"][1],
+                      node["rotation"][2]);
+  const Eigen::Matrix3d r = q.toRotationMatrix();
+  EXPECT_TRUE((r * -Eigen::Vector3d::UnitZ()).isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
+  EXPECT_TRUE((r * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
+  EXPECT_EQ(node["translation"], ordered_json({10.0, 0.0, 0.0}));
+  // The root is −90° about x: dqanim's +z is glTF's +y.
+  const ordered_json& root = doc["nodes"][0];
+  const Quaterniond root_q(root["rotation"][3], root["rotation"][0], root["rotation"][1],
+                           root["rotation"][2]);
+  EXPECT_TRUE((root_q.toRotationMatrix() * Eigen::Vector3d::UnitZ())
+                  .isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+}
+
+// ---------------------------------------------------------------------------------------------
+// The Khronos glTF validator (npm gltf-validator, tools/install-npm-peers.sh).
+
+const fs::path kModules = DQANIM_NPM_MODULES;
+
+std::string validatorMissing() {
+  if (!fs::exists(kModules / "gltf-validator" / "package.json")) {
+    return "gltf-validator is not installed in " + kModules.string() +
+           " (npm or its registry was unreachable when tools/install-npm-peers.sh ran; run it to "
+           "install it)";
+  }
+  const test::CliRun node = test::runProgram("/usr/bin/env", {"node", "--version"});
+  if (node.exit_code != 0) return "node is not on PATH: " + node.err;
+  return "";
+}
+
+void expectValid(const fs::path& file) {
+  const test::CliRun run = test::runProgram(
+      "/usr/bin/env",
+      {"NODE_PATH=" + kModules.string(), "node",
+       (fs::path(DQANIM_SOURCE_DIR) / "tests/preview/validate_gltf.js").string(), file.string()});
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_NE(run.out.find(": 0 errors"), std::string::npos) << run.out << run.err;
+}
+
+TEST(GltfValidator, TheTestFileAndEveryExportHaveNoErrors) {
+  if (const std::string why = validatorMissing(); !why.empty()) GTEST_SKIP() << why;
+  expectValid(writeTestFile());
+  for (const char* name : {"parent_child.json", "sclerp_keyframes.json", "mesh_keyframes.json",
+                           "follow_helix.json", "bennett_6_24.json"}) {
+    auto loaded = scene::loadSceneFile(kScenes / name);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    auto motion = scene::SceneMotion::build(loaded->scene);
+    auto meshes = buildBodyMeshes(loaded->scene);
+    ASSERT_TRUE(motion.ok() && meshes.ok()) << name;
+    for (const GltfContainer container : {GltfContainer::kGlb, GltfContainer::kEmbeddedJson}) {
+      const fs::path out =
+          scratch() / (std::string(name) + (container == GltfContainer::kGlb ? ".glb" : ".gltf"));
+      ASSERT_TRUE(
+          writeFileAtomically(out, exportSceneGltf(loaded->scene, *motion, *meshes, container))
+              .ok());
+      expectValid(out);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dqanim::preview
