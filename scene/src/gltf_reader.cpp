@@ -13,6 +13,7 @@
 
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
+#include "dqanim/common/suggest.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
 
@@ -24,6 +25,22 @@ namespace {
 bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
                const unsigned char*, int, void*) {
   return true;
+}
+
+/// At most the first kListed names, quoted, separated by commas ("…" after them).
+std::string quotedList(const std::vector<std::string>& names) {
+  constexpr std::size_t kListed = 20;
+  std::string out;
+  for (std::size_t i = 0; i < names.size() && i < kListed; ++i) {
+    out += (i ? ", \"" : "\"") + names[i] + "\"";
+  }
+  return out + (names.size() > kListed ? ", …" : "");
+}
+
+/// " — did you mean \"X\"?" for a near miss among `names`, else "".
+std::string didYouMean(const std::string& name, const std::vector<std::string>& names) {
+  const auto match = closestMatch(name, names);
+  return match ? " — did you mean \"" + *match + "\"?" : "";
 }
 
 std::string nodeLabel(const tinygltf::Model& model, int index) {
@@ -250,12 +267,13 @@ Result<std::size_t> selectAnimation(const tinygltf::Model& model,
     return *index;
   }
   const std::string& name = std::get<std::string>(selector);
-  std::string names;
+  std::vector<std::string> names;
   for (std::size_t i = 0; i < model.animations.size(); ++i) {
     if (model.animations[i].name == name) return i;
-    names += (i ? ", \"" : "\"") + model.animations[i].name + "\"";
+    names.push_back(model.animations[i].name);
   }
-  return Error{"no animation is named \"" + name + "\" (the file has " + names + ")"};
+  return Error{"no animation is named \"" + name + "\"" + didYouMean(name, names) +
+               " (the file's animations: " + quotedList(names) + ")"};
 }
 
 Result<int> selectNode(const tinygltf::Model& model, const tinygltf::Animation& animation,
@@ -281,12 +299,10 @@ Result<int> selectNode(const tinygltf::Model& model, const tinygltf::Animation& 
                  "\": the node must be named uniquely"};
   }
   if (found.empty()) {
-    std::string names;
-    for (std::size_t i = 0; i < model.nodes.size() && i < 20; ++i) {
-      names += (i ? ", \"" : "\"") + model.nodes[i].name + "\"";
-    }
-    return Error{"no node is named \"" + name + "\" (the file's nodes: " + names +
-                 (model.nodes.size() > 20 ? ", …" : "") + ")"};
+    std::vector<std::string> names;
+    for (const tinygltf::Node& n : model.nodes) names.push_back(n.name);
+    return Error{"no node is named \"" + name + "\"" + didYouMean(name, names) +
+                 " (the file's nodes: " + quotedList(names) + ")"};
   }
   return found.front();
 }

@@ -15,7 +15,7 @@ import re
 import subprocess
 import sys
 
-COMMANDS = ["render", "strobe", "poses", "factor", "diff", "golden check", "golden update"]
+COMMANDS = ["render", "strobe", "poses", "export", "factor", "diff", "golden check", "golden update"]
 OPTION = re.compile(r"(?<![\w-])(--[a-z][a-z0-9-]*|-[a-zA-Z])(?![\w-])")
 
 
