@@ -16,6 +16,7 @@
 #include "dqanim/preview/gltf_export.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
 #include "dqanim/scene/scene_parser.hpp"
+#include "image/image_test_support.hpp"
 #include "support/run_cli.hpp"
 
 namespace dqanim::preview {
@@ -247,7 +248,8 @@ scene::LoadedScene load(const std::string& text) {
 
 TEST(GltfMotion, ASceneBodyTakesTheNodesWorldPoseTurnedZUp) {
   writeTestFile();
-  const scene::LoadedScene loaded = load(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
+  const scene::LoadedScene loaded =
+      load(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
       {"type": "gltf", "file": "channels.glb", "animation": "test", "node": "cubic"}}]})");
   auto motion = scene::SceneMotion::build(loaded.scene);
   ASSERT_TRUE(motion.ok()) << motion.error().message;
@@ -266,7 +268,8 @@ TEST(GltfMotion, ASceneBodyTakesTheNodesWorldPoseTurnedZUp) {
 
 TEST(GltfMotion, ResampleReinterpolatesThePosesAtTheKeyTimes) {
   writeTestFile();
-  const scene::LoadedScene loaded = load(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
+  const scene::LoadedScene loaded =
+      load(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
       {"type": "gltf", "file": "channels.glb", "node": "linear", "up": "z",
        "resample": "sclerp"}}]})");
   auto motion = scene::SceneMotion::build(loaded.scene);
@@ -285,17 +288,19 @@ TEST(GltfMotion, ResampleReinterpolatesThePosesAtTheKeyTimes) {
 
 TEST(GltfMotion, BadKeysAreRefusedWithTheirLocation) {
   writeTestFile();
-  auto loaded = scene::parseScene(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
+  auto loaded =
+      scene::parseScene(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
       {"type": "gltf", "file": "channels.glb", "nodes": "cubic"}}]})",
-                                  "test.json", scratch());
+                        "test.json", scratch());
   ASSERT_FALSE(loaded.ok());
   EXPECT_NE(loaded.error().message.find("/bodies/0/motion"), std::string::npos)
       << loaded.error().message;
   EXPECT_NE(loaded.error().message.find("did you mean 'node'"), std::string::npos)
       << loaded.error().message;
-  auto resample = scene::parseScene(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
+  auto resample =
+      scene::parseScene(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
       {"type": "gltf", "file": "channels.glb", "node": "cubic", "resample": "slerpp"}}]})",
-                                    "test.json", scratch());
+                        "test.json", scratch());
   ASSERT_FALSE(resample.ok());
   EXPECT_NE(resample.error().message.find("did you mean \"slerp\""), std::string::npos)
       << resample.error().message;
@@ -357,7 +362,8 @@ TEST(GltfExport, RoundTripReproducesThePosesAtTheFrameTimes) {
 
 TEST(GltfExport, SlerpLinearKeyframesAreWrittenAsTheirKeys) {
   const fs::path file = scratch() / "keys.json";
-  std::ofstream(file) << R"({"output": {"frames": 90}, "bodies": [{"name": "k", "mesh": {"primitive": "cube"}, "motion":
+  std::ofstream(file)
+      << R"({"output": {"frames": 90}, "bodies": [{"name": "k", "mesh": {"primitive": "cube"}, "motion":
       {"type": "keyframes", "interpolation": "slerp", "keys": [
         {"time": 0, "translation": [0, 0, 0]},
         {"time": 0.5, "translation": [1, 0, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
