@@ -7,6 +7,7 @@ find_package(TinyGLTF REQUIRED)
 add_library(dqanim_scene STATIC
   src/camera_motion.cpp
   src/gltf_animation.cpp
+  src/gltf_mesh_reader.cpp
   src/gltf_reader.cpp
   src/image_size.cpp
   src/json_document.cpp

@@ -10,6 +10,7 @@
 
 #include "dqanim/preview/pose_conversion.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
+#include "dqanim/scene/gltf_mesh.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -53,11 +54,30 @@ std::string meshKey(const scene::MeshSpec& spec) {
         } else if constexpr (std::is_same_v<S, scene::PlaneMesh>) {
           key << ' ' << s.size.x() << ' ' << s.size.y();
         } else {
-          key << ' ' << s.scale << ' ' << s.y_up << ' ' << s.path.string();
+          key << ' ' << s.scale << ' ' << s.y_up << ' ' << s.path.string() << " node " << s.node;
         }
       },
       spec);
   return key.str();
+}
+
+/// The own mesh of a glTF file's node (scene/gltf_mesh.hpp), as loadMesh() would give it, checked
+/// by validateMesh(). Errors read "FILE: could not be imported: REASON" like loadMesh()'s.
+Result<renderer::Mesh> loadNodeMesh(const scene::FileMesh& spec) {
+  const std::string name = spec.path.string();
+  auto read = scene::readGltfNodeMesh(spec.path, spec.node, renderer::kMaxMeshFileBytes);
+  if (!read) return Error{name + ": could not be imported: " + read.error().message};
+  renderer::Mesh m;
+  m.name = name + " (node \"" + spec.node + "\")";
+  const auto vec = [](const Eigen::Vector3f& v) { return glm::vec3(v.x(), v.y(), v.z()); };
+  for (const Eigen::Vector3f& p : read->positions) m.positions.push_back(vec(p));
+  for (const Eigen::Vector3f& n : read->normals) m.normals.push_back(vec(n));
+  for (const Eigen::Vector3f& c : read->colours) m.colours.push_back(vec(c));
+  m.indices = std::move(read->indices);
+  if (const std::string problem = renderer::validateMesh(m); !problem.empty()) {
+    return Error{name + ": could not be imported: " + problem};
+  }
+  return m;
 }
 
 /// The scale as written in messages ("2", "1e+20").
@@ -104,7 +124,7 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
           }
           return m;
         } else {
-          auto loaded = renderer::loadMesh(s.path, import);
+          auto loaded = s.node.empty() ? renderer::loadMesh(s.path, import) : loadNodeMesh(s);
           if (!loaded) return loaded.error();
           renderer::Mesh m = std::move(*loaded);
           if (s.y_up) {

@@ -16,18 +16,12 @@
 #include "dqanim/common/suggest.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
+#include "gltf_model.hpp"
 
 namespace dqanim::scene {
 
 namespace {
 
-/// Images are not needed for motions: accepted without decoding.
-bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
-               const unsigned char*, int, void*) {
-  return true;
-}
-
-/// At most the first kListed names, quoted, separated by commas ("…" after them).
 std::string quotedList(const std::vector<std::string>& names) {
   constexpr std::size_t kListed = 20;
   std::string out;
@@ -46,98 +40,6 @@ std::string didYouMean(const std::string& name, const std::vector<std::string>& 
 std::string nodeLabel(const tinygltf::Model& model, int index) {
   const std::string& name = model.nodes[static_cast<std::size_t>(index)].name;
   return "node " + std::to_string(index) + (name.empty() ? "" : " \"" + name + "\"");
-}
-
-/// A normalized integer as a float, glTF 2.0 §3.11 ("Animations"): c / 127, c / 255, c / 32767,
-/// c / 65535, the signed ones clamped at −1.
-double normalizedComponent(const unsigned char* p, int component_type) {
-  switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-      return std::max(static_cast<double>(*reinterpret_cast<const std::int8_t*>(p)) / 127.0, -1.0);
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-      return static_cast<double>(*p) / 255.0;
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      std::int16_t v;
-      std::memcpy(&v, p, sizeof v);
-      return std::max(static_cast<double>(v) / 32767.0, -1.0);
-    }
-    default: {
-      std::uint16_t v;
-      std::memcpy(&v, p, sizeof v);
-      return static_cast<double>(v) / 65535.0;
-    }
-  }
-}
-
-/// The numbers of accessor `index`, `components` per element, checked: type, component type,
-/// bounds within the buffer. `normalized_ok`: normalized bytes and shorts are accepted too.
-Result<std::vector<double>> readAccessor(const tinygltf::Model& model, int index, int components,
-                                         bool normalized_ok, const std::string& what) {
-  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
-    return Error{what + ": accessor " + std::to_string(index) + " does not exist"};
-  }
-  const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
-  const std::string name = what + " (accessor " + std::to_string(index) + ")";
-  if (a.sparse.isSparse) return Error{name + ": sparse accessors are not supported"};
-  const int type = components == 1   ? TINYGLTF_TYPE_SCALAR
-                   : components == 3 ? TINYGLTF_TYPE_VEC3
-                                     : TINYGLTF_TYPE_VEC4;
-  if (a.type != type) {
-    return Error{name + ": expected " + std::to_string(components) +
-                 " components per element (type " + (components == 1 ? "SCALAR" : "VEC") +
-                 (components == 1 ? "" : std::to_string(components)) + ")"};
-  }
-  const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-  const bool is_normalized =
-      a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
-                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                       a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
-                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
-  if (!is_float && !(normalized_ok && is_normalized)) {
-    return Error{name + (normalized_ok ? ": expected float or normalized integer components"
-                                       : ": expected float components")};
-  }
-  if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= model.bufferViews.size()) {
-    return Error{name + ": has no buffer view"};
-  }
-  const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
-  if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
-    return Error{name + ": its buffer view names no buffer"};
-  }
-  const std::vector<unsigned char>& data =
-      model.buffers[static_cast<std::size_t>(view.buffer)].data;
-  const std::size_t size = static_cast<std::size_t>(
-      tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType)));
-  const std::size_t element_bytes = size * static_cast<std::size_t>(components);
-  const std::size_t stride = view.byteStride > 0 ? view.byteStride : element_bytes;
-  const std::size_t start = view.byteOffset + a.byteOffset;
-  // The last element must end inside both the view and the buffer.
-  const std::size_t needed = a.count == 0 ? 0 : (a.count - 1) * stride + element_bytes;
-  if (a.byteOffset + needed > view.byteLength || view.byteOffset + view.byteLength > data.size()) {
-    return Error{name + ": its " + std::to_string(a.count) +
-                 " elements reach beyond its buffer view or buffer"};
-  }
-  std::vector<double> out;
-  out.reserve(a.count * static_cast<std::size_t>(components));
-  for (std::size_t i = 0; i < a.count; ++i) {
-    for (int c = 0; c < components; ++c) {
-      const unsigned char* p =
-          data.data() + start + i * stride + static_cast<std::size_t>(c) * size;
-      double v;
-      if (is_float) {
-        float f;
-        std::memcpy(&f, p, sizeof f);
-        v = f;
-      } else {
-        v = normalizedComponent(p, a.componentType);
-      }
-      if (!std::isfinite(v)) {
-        return Error{name + ": element " + std::to_string(i) + " is not finite"};
-      }
-      out.push_back(v);
-    }
-  }
-  return out;
 }
 
 /// "the scale (2, 1, 1) is not uniform" when it is not (kGltfUniformScaleTolerance), else "".
@@ -213,7 +115,7 @@ Result<GltfChannel> readChannel(const tinygltf::Model& model, const tinygltf::An
     return Error{what + ": unknown interpolation \"" + sampler.interpolation +
                  "\" (expected LINEAR, STEP or CUBICSPLINE)"};
   }
-  auto times = readAccessor(model, sampler.input, 1, false, what + "'s key times");
+  auto times = detail::readGltfAccessor(model, sampler.input, 1, false, what + "'s key times");
   if (!times) return times.error();
   channel.times = std::move(*times);
   if (channel.times.empty()) return Error{what + ": the sampler has no keys"};
@@ -226,8 +128,8 @@ Result<GltfChannel> readChannel(const tinygltf::Model& model, const tinygltf::An
     }
   }
   const bool rotation = path == GltfPath::kRotation;
-  auto values =
-      readAccessor(model, sampler.output, channel.components(), rotation, what + "'s values");
+  auto values = detail::readGltfAccessor(model, sampler.output, channel.components(), rotation,
+                                         what + "'s values");
   if (!values) return values.error();
   channel.values = std::move(*values);
   const std::size_t per_key = channel.interpolation == GltfInterpolation::kCubicSpline ? 3 : 1;
@@ -290,21 +192,7 @@ Result<int> selectNode(const tinygltf::Model& model, const tinygltf::Animation& 
     }
     return moved.front();
   }
-  std::vector<int> found;
-  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
-    if (model.nodes[i].name == name) found.push_back(static_cast<int>(i));
-  }
-  if (found.size() > 1) {
-    return Error{std::to_string(found.size()) + " nodes are named \"" + name +
-                 "\": the node must be named uniquely"};
-  }
-  if (found.empty()) {
-    std::vector<std::string> names;
-    for (const tinygltf::Node& n : model.nodes) names.push_back(n.name);
-    return Error{"no node is named \"" + name + "\"" + didYouMean(name, names) +
-                 " (the file's nodes: " + quotedList(names) + ")"};
-  }
-  return found.front();
+  return detail::findGltfNode(model, name);
 }
 
 /// The chain root … node by the nodes' children lists; an error for a node with two parents or a
@@ -329,7 +217,115 @@ Result<std::vector<int>> parentChain(const tinygltf::Model& model, int node) {
   return chain;
 }
 
-Result<tinygltf::Model> loadModel(const std::filesystem::path& path, std::uintmax_t max_bytes) {
+}  // namespace
+
+namespace detail {
+
+/// Images are not needed for motions: accepted without decoding.
+namespace {
+bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+               const unsigned char*, int, void*) {
+  return true;
+}
+}  // namespace
+
+/// At most the first kListed names, quoted, separated by commas ("…" after them).
+/// A normalized integer as a float, glTF 2.0 §3.11 ("Animations"): c / 127, c / 255, c / 32767,
+/// c / 65535, the signed ones clamped at −1.
+namespace {
+double normalizedComponent(const unsigned char* p, int component_type) {
+  switch (component_type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return std::max(static_cast<double>(*reinterpret_cast<const std::int8_t*>(p)) / 127.0, -1.0);
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return static_cast<double>(*p) / 255.0;
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t v;
+      std::memcpy(&v, p, sizeof v);
+      return std::max(static_cast<double>(v) / 32767.0, -1.0);
+    }
+    default: {
+      std::uint16_t v;
+      std::memcpy(&v, p, sizeof v);
+      return static_cast<double>(v) / 65535.0;
+    }
+  }
+}
+}  // namespace
+
+/// The numbers of accessor `index`, `components` per element, checked: type, component type,
+/// bounds within the buffer. `normalized_ok`: normalized bytes and shorts are accepted too.
+Result<std::vector<double>> readGltfAccessor(const tinygltf::Model& model, int index,
+                                             int components, bool normalized_ok,
+                                             const std::string& what) {
+  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
+    return Error{what + ": accessor " + std::to_string(index) + " does not exist"};
+  }
+  const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
+  const std::string name = what + " (accessor " + std::to_string(index) + ")";
+  if (a.sparse.isSparse) return Error{name + ": sparse accessors are not supported"};
+  const int type = components == 1   ? TINYGLTF_TYPE_SCALAR
+                   : components == 3 ? TINYGLTF_TYPE_VEC3
+                                     : TINYGLTF_TYPE_VEC4;
+  if (a.type != type) {
+    return Error{name + ": expected " + std::to_string(components) +
+                 " components per element (type " + (components == 1 ? "SCALAR" : "VEC") +
+                 (components == 1 ? "" : std::to_string(components)) + ")"};
+  }
+  const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const bool is_normalized =
+      a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
+                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                       a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
+                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+  if (!is_float && !(normalized_ok && is_normalized)) {
+    return Error{name + (normalized_ok ? ": expected float or normalized integer components"
+                                       : ": expected float components")};
+  }
+  if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= model.bufferViews.size()) {
+    return Error{name + ": has no buffer view"};
+  }
+  const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
+  if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
+    return Error{name + ": its buffer view names no buffer"};
+  }
+  const std::vector<unsigned char>& data =
+      model.buffers[static_cast<std::size_t>(view.buffer)].data;
+  const std::size_t size = static_cast<std::size_t>(
+      tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType)));
+  const std::size_t element_bytes = size * static_cast<std::size_t>(components);
+  const std::size_t stride = view.byteStride > 0 ? view.byteStride : element_bytes;
+  const std::size_t start = view.byteOffset + a.byteOffset;
+  // The last element must end inside both the view and the buffer.
+  const std::size_t needed = a.count == 0 ? 0 : (a.count - 1) * stride + element_bytes;
+  if (a.byteOffset + needed > view.byteLength || view.byteOffset + view.byteLength > data.size()) {
+    return Error{name + ": its " + std::to_string(a.count) +
+                 " elements reach beyond its buffer view or buffer"};
+  }
+  std::vector<double> out;
+  out.reserve(a.count * static_cast<std::size_t>(components));
+  for (std::size_t i = 0; i < a.count; ++i) {
+    for (int c = 0; c < components; ++c) {
+      const unsigned char* p =
+          data.data() + start + i * stride + static_cast<std::size_t>(c) * size;
+      double v;
+      if (is_float) {
+        float f;
+        std::memcpy(&f, p, sizeof f);
+        v = f;
+      } else {
+        v = normalizedComponent(p, a.componentType);
+      }
+      if (!std::isfinite(v)) {
+        return Error{name + ": element " + std::to_string(i) + " is not finite"};
+      }
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
+Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::uintmax_t max_bytes) {
   auto bytes = readFileBounded(path, max_bytes, "glTF files");
   if (!bytes) return bytes.error();
   if (bytes->size() > std::numeric_limits<unsigned>::max()) return Error{"the file is too large"};
@@ -354,14 +350,32 @@ Result<tinygltf::Model> loadModel(const std::filesystem::path& path, std::uintma
   return model;
 }
 
-}  // namespace
+Result<int> findGltfNode(const tinygltf::Model& model, const std::string& name) {
+  std::vector<int> found;
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    if (model.nodes[i].name == name) found.push_back(static_cast<int>(i));
+  }
+  if (found.size() > 1) {
+    return Error{std::to_string(found.size()) + " nodes are named \"" + name +
+                 "\": the node must be named uniquely"};
+  }
+  if (found.empty()) {
+    std::vector<std::string> names;
+    for (const tinygltf::Node& n : model.nodes) names.push_back(n.name);
+    return Error{"no node is named \"" + name + "\"" + didYouMean(name, names) +
+                 " (the file's nodes: " + quotedList(names) + ")"};
+  }
+  return found.front();
+}
+
+}  // namespace detail
 
 Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& path,
                                                 const GltfAnimationSelector& animation_selector,
                                                 const std::string& node_name,
                                                 std::uintmax_t max_bytes,
                                                 std::vector<std::string>& warnings) {
-  auto model = loadModel(path, max_bytes);
+  auto model = detail::loadGltfModel(path, max_bytes);
   if (!model) return model.error();
   auto animation_index = selectAnimation(*model, animation_selector);
   if (!animation_index) return animation_index.error();

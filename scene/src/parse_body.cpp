@@ -59,6 +59,7 @@ MeshSpec Parser::parseMesh(const Node& node) const {
     FileMesh mesh = parseMeshFile(fields.require("file"));
     if (const auto n = fields.get("scale")) mesh.scale = positive(*n);
     if (const auto n = fields.get("up")) mesh.y_up = choice(*n, {"z", "y"}) == 1;
+    if (const auto n = fields.get("node")) mesh.node = nonEmptyString(*n);
     return mesh;
   }
   if (!has_primitive) {

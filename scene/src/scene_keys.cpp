@@ -113,6 +113,7 @@ constexpr std::string_view kMeshFileKeys[] = {
     "file",
     "scale",
     "up",
+    "node",
 };
 // Each primitive takes "primitive" and its own fields only.
 constexpr std::string_view kCubeKeys[] = {

@@ -15,6 +15,7 @@
 #include "dqanim/preview/gltf_builder.hpp"
 #include "dqanim/preview/gltf_export.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
+#include "dqanim/scene/gltf_mesh.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "image/image_test_support.hpp"
 #include "support/run_cli.hpp"
@@ -358,6 +359,29 @@ TEST(GltfExport, RoundTripReproducesThePosesAtTheFrameTimes) {
   }
   roundTrip(kScenes / "parent_child.json", GltfContainer::kEmbeddedJson,
             scratch() / "parent_child.gltf");
+}
+
+TEST(GltfExport, ANodesOwnMeshComesBackInTheNodesFrameWithItsColour) {
+  const fs::path out = scratch() / "meshes.glb";
+  roundTrip(kScenes / "parent_child.json", GltfContainer::kGlb, out);
+  auto propeller = scene::readGltfNodeMesh(out, "propeller", 1 << 24);
+  ASSERT_TRUE(propeller.ok()) << propeller.error().message;
+  // The box 2.2 × 0.35 × 0.08 about the node's origin, in the file's float coordinates.
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = -lo;
+  for (const Eigen::Vector3f& p : propeller->positions) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3f(1.1f, 0.175f, 0.04f), 1e-6f)) << hi.transpose();
+  EXPECT_TRUE(lo.isApprox(-hi, 1e-6f)) << lo.transpose();
+  EXPECT_EQ(propeller->normals.size(), propeller->positions.size());
+  ASSERT_EQ(propeller->colours.size(), propeller->positions.size());
+  // sRGB → glTF's linear factor → sRGB.
+  EXPECT_TRUE(propeller->colours[0].isApprox(Eigen::Vector3f(0.87f, 0.45f, 0.2f), 1e-5f))
+      << propeller->colours[0].transpose();
+  auto root = scene::readGltfNodeMesh(out, "dqanim", 1 << 24);
+  ASSERT_FALSE(root.ok());
+  EXPECT_EQ(root.error().message, "node 0 \"dqanim\" has no mesh");
 }
 
 TEST(GltfExport, SlerpLinearKeyframesAreWrittenAsTheirKeys) {

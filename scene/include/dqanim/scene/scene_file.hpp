@@ -103,6 +103,10 @@ struct FileMesh {
   /// The file's up axis: true for y-up files (glTF's convention, and of many exporters), which
   /// are turned +90° about x so that their up is dqanim's z; false: z-up, used as they are.
   bool y_up = false;
+  /// "node": for a glTF file, the node whose own mesh is drawn, in the node's frame
+  /// (scene/gltf_mesh.hpp; the companion of a "gltf" motion of that node); empty: the whole file,
+  /// every node placed in the file's root frame.
+  std::string node;
 };
 using MeshSpec = std::variant<CubeMesh, BoxMesh, SphereMesh, CylinderMesh, ConeMesh, ArrowMesh,
                               PlaneMesh, FileMesh>;

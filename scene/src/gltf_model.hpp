@@ -1,0 +1,33 @@
+#pragma once
+// What the glTF readers share (gltf_reader.cpp: animations, gltf_mesh_reader.cpp: a node's
+// mesh): loading a file with tinygltf, reading an accessor checked against its buffer, finding a
+// node by name. Private to the scene library.
+#include <tiny_gltf.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dqanim/common/result.hpp"
+
+namespace dqanim::scene::detail {
+
+/// The file read whole (at most `max_bytes`) and parsed by tinygltf as .gltf or, when it starts
+/// with "glTF", as GLB; buffers are loaded, images are not decoded. Errors: the file's read error,
+/// "not a readable glTF 2.0 file: TINYGLTF'S REASON".
+Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::uintmax_t max_bytes);
+
+/// The numbers of accessor `index`, `components` per element (1, 3 or 4), checked: type,
+/// component type (float; with `normalized_ok` also normalized bytes and shorts, turned into
+/// floats as glTF 2.0 §3.11 says), no sparse storage, elements within the view and the buffer,
+/// finite values. `what` starts each error ("channel 2's values (accessor 7): …").
+Result<std::vector<double>> readGltfAccessor(const tinygltf::Model& model, int index,
+                                             int components, bool normalized_ok,
+                                             const std::string& what);
+
+/// The index of the node named `name`: an error when none or several are, the first with a
+/// did-you-mean and the file's node names.
+Result<int> findGltfNode(const tinygltf::Model& model, const std::string& name);
+
+}  // namespace dqanim::scene::detail
