@@ -65,6 +65,13 @@ bool isGltfLinear(const KeyframeTrack& track) {
   return true;
 }
 
+/// The key time glTF stores for scene time t: t rounded to float. A sampled motion is sampled at
+/// this time, not at t, so that the file's LINEAR curve passes through the motion's pose at the
+/// key time it holds: evaluated at t again it is off by the motion's second-order change over
+/// |t − float(t)| ≤ 2⁻²⁵ t, not by its velocity times that gap (a body moving 50 units/s, the
+/// marker of scenes/parent_child.json, was off by 1.5e-6 at the frame times).
+double storedTime(double t) { return static_cast<float>(t); }
+
 /// The scene's distinct frame times.
 std::vector<double> frameTimes(const scene::Scene& scene) {
   std::vector<double> times;
@@ -118,7 +125,7 @@ std::optional<Keys> bodyKeys(const scene::Scene& scene, const scene::SceneMotion
   }
   for (const double t : frame_times) {
     keys.times.push_back(t);
-    keys.poses.push_back(motion.localMotion(i).poseAt(t));
+    keys.poses.push_back(motion.localMotion(i).poseAt(storedTime(t)));
   }
   return keys;
 }
@@ -224,8 +231,9 @@ void addCamera(GltfBuilder& builder, ordered_json& animation, const scene::Scene
   if (!scene.camera.moves()) return;
   Keys keys;
   for (const double t : frame_times) {
+    const double stored = storedTime(t);
     keys.times.push_back(t);
-    keys.poses.push_back(cameraPose(view.cameraAt(t, motion.worldPoses(t))));
+    keys.poses.push_back(cameraPose(view.cameraAt(stored, motion.worldPoses(stored))));
   }
   addChannels(builder, animation, index, keys);
 }

@@ -87,7 +87,7 @@ TEST_F(ExportCommandTest, PlayingTheExportBackGivesThePosesAtTheFrameTimes) {
                             .maxCoeff();
       const double dt = (pa[i].translation() - pb[i].translation()).cwiseAbs().maxCoeff();
       EXPECT_LE(dr, 1e-6) << "frame " << f << " body " << i;
-      EXPECT_LE(dt, 1e-6 * std::max(1.0, pa[i].translation().norm())) << "frame " << f;
+      EXPECT_LE(dt, 1e-6) << "frame " << f;
     }
   }
 }

@@ -338,15 +338,15 @@ void roundTrip(const fs::path& scene_file, GltfContainer container, const fs::pa
     const std::vector<DualQuaterniond> a = motion->worldPoses(t);
     const std::vector<DualQuaterniond> b = imported_motion->worldPoses(t);
     for (std::size_t k = 0; k < a.size(); ++k) {
-      const double scale = std::max(1.0, a[k].translation().cwiseAbs().maxCoeff());
       worst = std::max({worst,
                         (a[k].primal().toRotationMatrix() - b[k].primal().toRotationMatrix())
                             .cwiseAbs()
                             .maxCoeff(),
-                        (a[k].translation() - b[k].translation()).cwiseAbs().maxCoeff() / scale});
+                        (a[k].translation() - b[k].translation()).cwiseAbs().maxCoeff()});
     }
   }
-  // glTF's floats: 2^-24 relative per value, a few roundings composed along a chain.
+  // glTF's floats: 2^-24 relative per value, a few roundings composed along a chain; the samples
+  // are taken at the float key times, so the time's rounding does not add velocity × 2^-25 t.
   EXPECT_LE(worst, kTolerance) << scene_file;
 }
 

@@ -13,8 +13,8 @@
 /// - every motion is in the first (and only) animation, "dqanim": a keyframe track with "slerp"
 ///   and "linear" translation is glTF's LINEAR exactly, so its keys are written as they are;
 ///   every other moving motion (ScLerp, NLerp, Lagrange, helices, polynomials, glTF nodes) is
-///   sampled at the scene's frame times as LINEAR keys, exact at those times; static bodies have
-///   no channels;
+///   sampled at the scene's frame times as LINEAR keys (at the frame times rounded to float, the
+///   key times the file holds, so the curve is exact there); static bodies have no channels;
 /// - the camera is a glTF camera (perspective yfov or orthographic xmag / ymag, aspect of the
 ///   output size) whose node looks down its −Z with +Y up, placed as the frames place it
 ///   (SceneView::cameraAt()), sampled at the frame times when it moves.
