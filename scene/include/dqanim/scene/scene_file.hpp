@@ -106,7 +106,7 @@ struct FileMesh {
   /// "node": for a glTF file, the node whose own mesh is drawn, in the node's frame
   /// (scene/gltf_mesh.hpp; the companion of a "gltf" motion of that node); empty: the whole file,
   /// every node placed in the file's root frame.
-  std::string node;
+  std::string node{};
 };
 using MeshSpec = std::variant<CubeMesh, BoxMesh, SphereMesh, CylinderMesh, ConeMesh, ArrowMesh,
                               PlaneMesh, FileMesh>;
