@@ -71,7 +71,8 @@ TEST(CameraMotionParsing, InvalidValuesNameTheirPointer) {
             "a.json: /camera/follow_rotation: expected true or false, got \"yes\"");
   EXPECT_EQ(errorOf(R"({"motion": {"type": "helx"}})"),
             "a.json: /camera/motion/type: expected one of \"helix\", \"static\", \"keyframes\", "
-            "\"motion_polynomial\" or \"trajectory\", got \"helx\" — did you mean \"helix\"?");
+            "\"motion_polynomial\", \"trajectory\" or \"gltf\", got \"helx\" — did you mean "
+            "\"helix\"?");
   EXPECT_EQ(errorOf(R"({"motion": {"type": "helix", "T": 0}})"),
             "a.json: /camera/motion/T: expected a positive number, got 0");
   EXPECT_EQ(errorOf(R"({"motion": {"type": "motion_polynomial", "linkage": true,
