@@ -39,10 +39,13 @@ enum class SceneObject {
   kMotionHelix,  ///< a motion {"type": "helix"}, and so on for each type
   kMotionStatic,
   kMotionKeyframes,
-  kKey,               ///< an element of a keyframes motion's "keys"
-  kMotionPolynomial,  ///< a motion {"type": "motion_polynomial"}
-  kMotionTrajectory,  ///< a motion {"type": "trajectory"}
-  kMotionGltf,        ///< a motion {"type": "gltf"}
+  kKey,                 ///< an element of a keyframes motion's "keys"
+  kMotionPolynomial,    ///< a motion {"type": "motion_polynomial"}
+  kMotionTrajectory,    ///< a motion {"type": "trajectory"}
+  kMotionThroughPoses,  ///< a motion {"type": "through_poses"}
+  kDesignInput,         ///< the top level of a `dqanim design` input (not part of a scene)
+  kDrive,               ///< a polynomial motion's "drive"
+  kMotionGltf,          ///< a motion {"type": "gltf"}
 };
 
 /// One kind of object and the keys it may have.
