@@ -113,6 +113,7 @@ constexpr std::string_view kMeshFileKeys[] = {
     "file",
     "scale",
     "up",
+    "node",
 };
 // Each primitive takes "primitive" and its own fields only.
 constexpr std::string_view kCubeKeys[] = {
@@ -205,6 +206,14 @@ constexpr std::string_view kTrajectoryKeys[] = {
     "translation",
     "shortest_path",
 };
+constexpr std::string_view kGltfKeys[] = {
+    "type",
+    "file",
+    "animation",
+    "node",
+    "up",
+    "resample",
+};
 // clang-format on
 
 std::vector<std::string> keys(std::initializer_list<Keys> lists) {
@@ -242,6 +251,7 @@ std::vector<SceneKeySet> makeKeySets() {
       {O::kMotionThroughPoses, "motion_through_poses", keys({kThroughPosesKeys})},
       {O::kDesignInput, "design_input", keys({kDesignInputKeys})},
       {O::kDrive, "drive", keys({kDriveKeys})},
+      {O::kMotionGltf, "motion_gltf", keys({kGltfKeys})},
   };
 }
 

@@ -45,6 +45,7 @@ enum class SceneObject {
   kMotionThroughPoses,  ///< a motion {"type": "through_poses"}
   kDesignInput,         ///< the top level of a `dqanim design` input (not part of a scene)
   kDrive,               ///< a polynomial motion's "drive"
+  kMotionGltf,          ///< a motion {"type": "gltf"}
 };
 
 /// One kind of object and the keys it may have.
