@@ -51,7 +51,8 @@ MotionSpec Parser::parseMotion(const Node& node) {
 
 KeyframeInterpolation Parser::interpolationName(const Node& node) const {
   // The choices in the order of KeyframeInterpolation's enumerators.
-  return static_cast<KeyframeInterpolation>(choice(node, {"sclerp", "slerp", "nlerp", "spline", "bspline"}));
+  return static_cast<KeyframeInterpolation>(
+      choice(node, {"sclerp", "slerp", "nlerp", "spline", "bspline"}));
 }
 
 KeyframeTrackOptions Parser::parseKeyframeOptions(const Fields& fields) const {

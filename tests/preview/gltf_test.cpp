@@ -269,21 +269,26 @@ TEST(GltfMotion, ASceneBodyTakesTheNodesWorldPoseTurnedZUp) {
 
 TEST(GltfMotion, ResampleReinterpolatesThePosesAtTheKeyTimes) {
   writeTestFile();
-  const scene::LoadedScene loaded =
-      load(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
-      {"type": "gltf", "file": "channels.glb", "node": "linear", "up": "z",
-       "resample": "sclerp"}}]})");
-  auto motion = scene::SceneMotion::build(loaded.scene);
-  ASSERT_TRUE(motion.ok()) << motion.error().message;
-  const KeyframeTrack* track = motion->keyframeTrack(0);
-  ASSERT_NE(track, nullptr);
-  EXPECT_EQ(track->options().interpolation, KeyframeInterpolation::kScLerp);
-  const auto animation = read(scratch() / "channels.glb", "linear");
-  ASSERT_EQ(track->keys().size(), animation.keyTimes().size());
-  for (const Keyframe& key : track->keys()) {
-    const DualQuaterniond node = animation.worldAt(key.time).pose();
-    EXPECT_TRUE(samePose(track->poseAt(key.time), node.primal().toRotationMatrix(),
-                         node.translation(), 1e-12));
+  // "spline" is the issue's case: glTF's keys re-interpolated C² through the same poses.
+  for (const auto& [name, interpolation] : {std::pair{"sclerp", KeyframeInterpolation::kScLerp},
+                                            std::pair{"spline", KeyframeInterpolation::kSpline}}) {
+    SCOPED_TRACE(name);
+    const scene::LoadedScene loaded =
+        load(std::string(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "motion":
+      {"type": "gltf", "file": "channels.glb", "node": "linear", "up": "z", "resample": ")") +
+             name + R"("}}]})");
+    auto motion = scene::SceneMotion::build(loaded.scene);
+    ASSERT_TRUE(motion.ok()) << motion.error().message;
+    const KeyframeTrack* track = motion->keyframeTrack(0);
+    ASSERT_NE(track, nullptr);
+    EXPECT_EQ(track->options().interpolation, interpolation);
+    const auto animation = read(scratch() / "channels.glb", "linear");
+    ASSERT_EQ(track->keys().size(), animation.keyTimes().size());
+    for (const Keyframe& key : track->keys()) {
+      const DualQuaterniond node = animation.worldAt(key.time).pose();
+      EXPECT_TRUE(samePose(track->poseAt(key.time), node.primal().toRotationMatrix(),
+                           node.translation(), 1e-12));
+    }
   }
 }
 
