@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dqanim/common/assert.hpp"
 
@@ -130,18 +131,37 @@ LieCubicSpline::LieCubicSpline(std::span<const double> times,
   const auto end_slope = [&](std::size_t i) -> Vector6 {
     return system.h[i] * (system.inverse_jacobian[i] * w[i + 1]);  // m1 = h J⁻¹ w_{i+1}
   };
+  // The velocities w of the best iterate so far. Every iterate gives a C¹ interpolating curve
+  // (w_k is the one velocity at key k of both its segments); only the acceleration match needs
+  // the fixed point. Where the iteration diverges (a large turn in a short segment next to long
+  // ones) the best iterate is kept instead of one that grows to infinity.
+  std::vector<Vector6> best = w;
+  double best_residual = std::numeric_limits<double>::infinity();
   for (iterations_ = 1; iterations_ <= kLieSplineMaxIterations; ++iterations_) {
     double change = 0.0, size = 0.0;
+    bool finite = true;
     for (std::size_t i = 0; i < segments; ++i) {
       const Vector6 next = quadraticAcceleration(logs[i], end_slope(i));
+      finite = finite && next.allFinite();  // (std::max would hide a NaN)
       change = std::max(change, (next - q[i]).cwiseAbs().maxCoeff());
       size = std::max(size, next.cwiseAbs().maxCoeff());
       q[i] = next;
     }
-    residual_ = change / (1.0 + size);
+    residual_ = finite ? change / (1.0 + size) : std::numeric_limits<double>::infinity();
+    if (!(residual_ < best_residual)) {
+      if (!finite || residual_ > 1e3 * best_residual) break;  // diverging
+    } else {
+      best_residual = residual_;
+      best = w;
+    }
     w = system.solve(q);
-    if (residual_ <= kLieSplineTolerance) break;
+    if (residual_ <= kLieSplineTolerance) {
+      if (std::all_of(w.begin(), w.end(), [](const Vector6& x) { return x.allFinite(); })) best = w;
+      break;
+    }
   }
+  w = std::move(best);
+  residual_ = best_residual;
   iterations_ = std::min(iterations_, kLieSplineMaxIterations);
   segments_.reserve(segments);
   for (std::size_t i = 0; i < segments; ++i) {

@@ -2,6 +2,7 @@
 // cumulative B-spline (cumulative_bspline.hpp), through KeyframeTrack.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -216,6 +217,37 @@ TEST(KeyframeSpline, NoNaNForAntipodalKeysHalfTurnsTranslationsAndRepeatedPoses)
   // the all-equal case).
   const KeyframeTrack still({{0, p}, {1, p}}, kSpline);
   EXPECT_LE(difference(still.poseAt(0.4), p), 1e-15);
+}
+
+TEST(KeyframeSpline, LargeTurnsInShortSegmentsStayFiniteInterpolatingAndC1) {
+  // Keys 1 ms apart that turn by up to 170° beside segments of 1 and 3 s (a recorded trajectory
+  // with a dropped sample): the fixed-point solve for the acceleration match does not converge
+  // there. The spline keeps its best iterate: finite, through every key, velocity continuous.
+  SeededRandom rng;
+  std::vector<Keyframe> keys;
+  double t = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    t += std::array{0.001, 1.0, 3.0}[static_cast<std::size_t>(i % 3)];
+    const Eigen::Vector3d axis = rng.vector() + Eigen::Vector3d(0.0, 0.0, 1e-3);
+    const double angle = (i % 2 == 0 ? 170.0 : 90.0) * std::numbers::pi / 180.0;
+    keys.push_back({t, DQ::fromRotationTranslation(
+                           Quaterniond::fromAxisAngle(axis, angle),
+                           Eigen::Vector3d(rng.uniform(-1, 1), rng.uniform(-1, 1), 0.0))});
+  }
+  const KeyframeTrack track(keys, kSpline);
+  for (int k = 0; k <= 4000; ++k) {
+    const PoseDerivatives d = track.derivativesAt(t * k / 4000.0);
+    ASSERT_TRUE(d.pose.coefficients().allFinite() && d.body_twist.allFinite() &&
+                d.body_twist_derivative.allFinite())
+        << "t " << t * k / 4000.0;
+  }
+  for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
+    EXPECT_LE(difference(track.poseAt(keys[i].time), keys[i].pose), 1e-12) << "key " << i;
+    const double delta = 1e-7;
+    EXPECT_LE(jumpsAt(track, keys[i].time, delta).first,
+              1e-3 * (1.0 + track.derivativesAt(keys[i].time).body_twist.norm()))
+        << "velocity jumps at key " << i;
+  }
 }
 
 TEST(KeyframeSpline, TheFixedPointSolveConverges) {

@@ -30,7 +30,12 @@
 /// shortest path (relative rotations ≤ π); the fixed-point iteration converges when the
 /// velocities times the relative rotations are moderate — for keys a half-turn apart with
 /// long translations it may stop at kLieSplineMaxIterations with a small acceleration jump
-/// (iterations() and residual() say so). Memory and set-up are O(n) (about 1 kB per key).
+/// (iterations() and residual() say so). Where it diverges — a large turn in a segment much
+/// shorter than its neighbours, e.g. 170° in 1 ms beside 1 s segments — the best iterate is
+/// kept: the curve still passes through every key and is C¹ (finite, never NaN), but its
+/// acceleration jumps at the keys and the velocities the short segment forces swing the
+/// neighbouring segments round many times; residual() is then of order 1. ScLerp suits such
+/// keys better. Memory and set-up are O(n) (about 1 kB per key).
 
 #include <cstddef>
 #include <span>
