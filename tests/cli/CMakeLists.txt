@@ -88,7 +88,7 @@ pkg_check_modules(URDFDOM IMPORTED_TARGET urdfdom)
 if(URDFDOM_FOUND)
   dqanim_add_test(urdf_writer_test
     SOURCES urdf_writer_test.cpp
-    LIBS dqanim::cli PkgConfig::URDFDOM dqanim_test_run_cli
+    LIBS dqanim::cli PkgConfig::URDFDOM nlohmann_json::nlohmann_json dqanim_test_run_cli
     LABELS polynomial cli)
   target_compile_definitions(urdf_writer_test PRIVATE
     DQANIM_POLYNOMIAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/polynomial/data")

@@ -1,7 +1,9 @@
 // Runs the built `dqanim design` binary: the JSON and text outputs, refusals and exit codes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -152,3 +154,20 @@ TEST(DesignCli, InputErrorsNameTheJsonPointer) {
 }
 
 }  // namespace
+
+TEST(DesignCli, UrdfThatIsTheInputOrCannotBeWrittenWritesNothing) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("dqanim-design-urdf-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path input = dir / "poses.json";
+  std::filesystem::copy_file(kThreePoses, input);
+  const CliRun same = runDesign({input.string(), "--urdf", input.string()});
+  EXPECT_EQ(same.exit_code, 2);
+  EXPECT_NE(same.err.find("is the input file"), std::string::npos) << same.err;
+  EXPECT_TRUE(same.out.empty());
+  const CliRun unwritable = runDesign({input.string(), "--urdf", "/nonexistent-dir/l.urdf"});
+  EXPECT_EQ(unwritable.exit_code, 1);
+  EXPECT_NE(unwritable.err.find("dqanim design: --urdf: "), std::string::npos) << unwritable.err;
+  EXPECT_TRUE(unwritable.out.empty()) << "the design is not printed after a failed --urdf";
+  std::filesystem::remove_all(dir);
+}

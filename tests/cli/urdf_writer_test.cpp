@@ -12,6 +12,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
@@ -157,6 +159,71 @@ TEST(UrdfWriter, FactorWritesOneFilePerFactorizationThatCheckUrdfAccepts) {
   }
   std::filesystem::remove_all(dir);
   if (tool.empty()) GTEST_SKIP() << "check_urdf is not installed (Debian: liburdfdom-tools)";
+}
+
+/// Reads a whole file.
+std::string fileText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// The factors H_1 … H_n of factorization k in `dqanim design`'s JSON.
+std::vector<DualQuaterniond> designFactors(const std::string& json, int k) {
+  const nlohmann::json design = nlohmann::json::parse(json);
+  std::vector<DualQuaterniond> factors;
+  for (const auto& h : design["factorizations"][k]["factors"]) {
+    const std::vector<double> c = h.get<std::vector<double>>();
+    factors.push_back(dq(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]));
+  }
+  return factors;
+}
+
+TEST(UrdfWriter, DesignChainsPassThroughTheGivenPoses) {
+  // design_three_poses.json: poses 0 and 1 at t = 0, 1 and pose 2 at t = ∞ (all joints at 0).
+  // Each chain is based at C_n, so its end effector at q_i(t_k) is pose k itself, not C_n⁻¹ of it.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("dqanim-design-urdf-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string input = std::string(DQANIM_POLYNOMIAL_TEST_DATA) + "/design_three_poses.json";
+  const test::CliRun r = test::runCli({"design", input, "--urdf", (dir / "bennett.urdf").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("wrote 2 URDF files"), std::string::npos) << r.err;
+  const Matrix4 rz = [] {
+    Matrix4 m = Matrix4::Identity();
+    m.topLeftCorner<3, 3>() =
+        Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).matrix();
+    m.block<3, 1>(0, 3) = Eigen::Vector3d(1, 0, 0.5);
+    return m;
+  }();
+  // Pose 2: twice the half-turn about x followed by the translation (1, 1, 1).
+  Matrix4 half_turn = Matrix4::Identity();
+  half_turn.topLeftCorner<3, 3>() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  half_turn.block<3, 1>(0, 3) = Eigen::Vector3d(1, 1, 1);
+  const std::vector<std::pair<double, Matrix4>> poses = {
+      {0.0, Matrix4::Identity()}, {1.0, rz}, {INFINITY, half_turn}};
+  const std::filesystem::path tool = checkUrdf();
+  for (const char* name : {"bennett-1.urdf", "bennett-2.urdf"}) {
+    SCOPED_TRACE(name);
+    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(fileText(dir / name));
+    ASSERT_TRUE(model);
+    // The factors of this chain, read back from the JSON of the same design.
+    const test::CliRun json = test::runCli({"design", input});
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    const auto factors = designFactors(json.out, name[8] - '1');
+    for (const auto& [t, expected] : poses) {
+      std::vector<double> q;
+      for (const DualQuaterniond& h : factors)
+        q.push_back(std::isinf(t) ? 0.0 : rotationAngle(h, t));
+      const Matrix4 urdf_pose = forwardKinematics(*model, q);
+      EXPECT_LE((urdf_pose - expected).cwiseAbs().maxCoeff(), 1e-9) << "t = " << t << "\nURDF\n"
+                                                                    << urdf_pose << "\ngiven pose\n"
+                                                                    << expected;
+    }
+    if (!tool.empty()) {
+      EXPECT_EQ(test::runProgram(tool, {(dir / name).string()}).exit_code, 0);
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

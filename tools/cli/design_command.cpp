@@ -8,6 +8,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/design_io.hpp"
+#include "cli/urdf_writer.hpp"
+#include "dqanim/common/number_format.hpp"
+#include "dqanim/common/output_path.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
 #include "dqanim/scene/design_input.hpp"
@@ -58,10 +61,36 @@ output cannot be written. Errors go to stderr; stdout then stays empty.)";
 struct DesignOptions {
   std::string file = "-";
   std::string format = "json";
+  std::string urdf;
 };
+
+/// --urdf: the open chain of every factorization, based at the leading coefficient C_n so that
+/// each end effector follows C(t) = C_n (t − H_1)⋯(t − H_n) itself, through the given poses.
+int writeDesignUrdfs(const std::string& file, const PoseInterpolation& design, std::ostream& err) {
+  std::vector<UrdfChain> chains;
+  for (std::size_t k = 0; k < design.factorizations.size(); ++k) {
+    chains.push_back({design.factorizations[k].factors,
+                      "dqanim_design_factorization_" + std::to_string(k + 1),
+                      "The open revolute chain of factorization " + std::to_string(k + 1) +
+                          " of the motion polynomial that dqanim design found through the poses."});
+  }
+  const DualQuaterniond base = design.polynomial.leading().normalized();
+  const auto written = writeChainUrdfs(file, chains, base);
+  if (!written) {
+    err << "dqanim design: --urdf: " << written.error().message << "\n";
+    return kExitFailure;
+  }
+  err << "dqanim design: wrote " << countText(written->size(), "URDF file") << ": "
+      << pathList(*written) << "\n";
+  return kExitSuccess;
+}
 
 int runDesign(const DesignOptions& options, std::ostream& out, std::ostream& err) {
   const std::string name = options.file == "-" ? "<stdin>" : options.file;
+  if (!options.urdf.empty() && options.file != "-" && sameFile(options.urdf, options.file)) {
+    err << "dqanim design: --urdf: " << options.urdf << " is the input file\n";
+    return kExitBadInput;
+  }
   const Result<std::string> text =
       options.file == "-"
           ? readDescriptorBounded(STDIN_FILENO, kMaxDesignInputBytes, name, "a JSON file")
@@ -82,6 +111,11 @@ int runDesign(const DesignOptions& options, std::ostream& out, std::ostream& err
         << "\n";
     return kExitBadInput;
   }
+  if (!options.urdf.empty()) {
+    if (const int code = writeDesignUrdfs(options.urdf, *design, err); code != kExitSuccess) {
+      return code;
+    }
+  }
   out << (options.format == "text" ? formatDesignText(*design, input->warnings)
                                    : formatDesignJson(*design, input->warnings));
   out.flush();
@@ -101,6 +135,11 @@ void addDesignCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("file", options->file, "Input JSON file, or - for stdin (the default)");
   cmd->add_option("--format", options->format, "json (default) or text")
       ->check(CLI::IsMember({"json", "text"}));
+  cmd->add_option("--urdf", options->urdf,
+                  "Also write each factorization's open chain of revolute joints as URDF (FILE, "
+                  "or FILE-1, FILE-2, ... for several), based at the leading coefficient so the "
+                  "end effector passes through the given poses; docs/motion-polynomials.md")
+      ->type_name("FILE");
   cmd->footer(kHelpFooter);
   cmd->callback([options, &exit_code]() { exit_code = runDesign(*options, std::cout, std::cerr); });
 }

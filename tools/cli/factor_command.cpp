@@ -133,28 +133,27 @@ ExactFactorReport computeExact(const FactorInput& input,
 /// Writes one URDF file per factorization (urdfPathFor()); exact factors when there are some.
 /// Returns the exit code; messages go to `err`.
 int writeUrdfFiles(const std::string& file, const FactorReport& report, std::ostream& err) {
-  const std::size_t count = report.factorizations.size();
-  std::string written;
-  for (std::size_t k = 0; k < count; ++k) {
-    std::vector<DualQuaterniond> factors = report.factorizations[k].factors;
-    if (report.exact != nullptr && report.exact->analysis.split) {
-      factors.clear();
-      for (const auto& h : report.exact->factorizations[k].factors) factors.push_back(toDouble(h));
-    }
-    const std::string text = openChainUrdf(
-        factors, "dqanim_factorization_" + std::to_string(k + 1),
+  std::vector<UrdfChain> chains;
+  for (std::size_t k = 0; k < report.factorizations.size(); ++k) {
+    UrdfChain chain{
+        report.factorizations[k].factors, "dqanim_factorization_" + std::to_string(k + 1),
         "The open revolute chain of factorization " + std::to_string(k + 1) + " (order " +
-            orderText(report.factorizations[k].order) + ") of a motion polynomial.");
-    const std::filesystem::path path = urdfPathFor(file, k + 1, count);
-    const Result<void> ok = writeFileAtomically(
-        path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
-    if (!ok) {
-      err << "dqanim factor: --urdf: " << ok.error().message << "\n";
-      return kExitFailure;
+            orderText(report.factorizations[k].order) + ") of a motion polynomial."};
+    if (report.exact != nullptr && report.exact->analysis.split) {
+      chain.factors.clear();
+      for (const auto& h : report.exact->factorizations[k].factors) {
+        chain.factors.push_back(toDouble(h));
+      }
     }
-    written += (written.empty() ? "" : ", ") + path.string();
+    chains.push_back(std::move(chain));
   }
-  err << "dqanim factor: wrote " << countText(count, "URDF file") << ": " << written << "\n";
+  const auto written = writeChainUrdfs(file, chains, DualQuaterniond());
+  if (!written) {
+    err << "dqanim factor: --urdf: " << written.error().message << "\n";
+    return kExitFailure;
+  }
+  err << "dqanim factor: wrote " << countText(written->size(), "URDF file") << ": "
+      << pathList(*written) << "\n";
   return kExitSuccess;
 }
 

@@ -4,9 +4,12 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <sstream>
 
+#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 #include "dqanim/kinematics/polynomial/joint_frames.hpp"
 
@@ -48,12 +51,15 @@ std::string commentText(std::string s) {
 }  // namespace
 
 std::string openChainUrdf(const std::vector<DualQuaterniond>& factors,
-                          const std::string& robot_name, const std::string& description) {
-  const std::vector<Matrix4> frames = homeJointFrames(factors);
+                          const std::string& robot_name, const std::string& description,
+                          const DualQuaterniond& base) {
+  const Matrix4 base_matrix = toGraphicsMatrix(base);
+  std::vector<Matrix4> frames = homeJointFrames(factors);
+  for (Matrix4& frame : frames) frame = base_matrix * frame;
   std::ostringstream s;
   s << "<?xml version=\"1.0\"?>\n"
     << "<!-- " << commentText(description) << " -->\n"
-    << "<!-- Written by dqanim factor. Joint angle 0 is the home configuration t = infinity; at\n"
+    << "<!-- Written by dqanim. Joint angle 0 is the home configuration t = infinity; at\n"
     << "     curve parameter t joint i stands at q_i = 2 atan2(|h_i|, t - h0_i) in (0, 2 pi).\n"
     << "     Link frames: z on the joint axis, x along the common normal to the next axis\n"
     << "     (modified Denavit-Hartenberg). -->\n"
@@ -81,11 +87,34 @@ std::string openChainUrdf(const std::vector<DualQuaterniond>& factors,
   s << "  <joint name=\"end_effector_joint\" type=\"fixed\">\n"
     << "    <parent link=\"" << last << "\"/>\n"
     << "    <child link=\"end_effector\"/>\n"
-    << "    " << origin(invertedRigid(previous)) << "\n"
+    << "    " << origin(invertedRigid(previous) * base_matrix) << "\n"
     << "  </joint>\n"
     << "  <link name=\"end_effector\"/>\n"
     << "</robot>\n";
   return s.str();
+}
+
+Result<std::vector<std::filesystem::path>> writeChainUrdfs(const std::filesystem::path& file,
+                                                           const std::vector<UrdfChain>& chains,
+                                                           const DualQuaterniond& base) {
+  std::vector<std::filesystem::path> written;
+  for (std::size_t k = 0; k < chains.size(); ++k) {
+    const UrdfChain& chain = chains[k];
+    const std::string text =
+        openChainUrdf(chain.factors, chain.robot_name, chain.description, base);
+    const std::filesystem::path path = urdfPathFor(file, k + 1, chains.size());
+    const Result<void> ok = writeFileAtomically(
+        path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+    if (!ok) return ok.error();
+    written.push_back(path);
+  }
+  return written;
+}
+
+std::string pathList(const std::vector<std::filesystem::path>& paths) {
+  std::string list;
+  for (const auto& path : paths) list += (list.empty() ? "" : ", ") + path.string();
+  return list;
 }
 
 std::filesystem::path urdfPathFor(const std::filesystem::path& file, std::size_t k,

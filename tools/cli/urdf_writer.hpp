@@ -29,11 +29,31 @@ namespace dqanim::cli {
 /// is written as the robot's name attribute (letters, digits, '_' and '-' only: the caller's
 /// names are fixed strings) and `description` as a comment ("--" is replaced by "- -").
 /// Precondition: each H_i has a non-zero primal vector part (a rotation quaternion).
+/// `base` is the pose of the chain's fixed frame in the frame of the link `base` (identity for a
+/// monic P; the leading coefficient C_n for C = C_n P, so that the end effector follows C(t)): it
+/// is folded into the first joint's origin and the end effector's, the joint angles unchanged.
 std::string openChainUrdf(const std::vector<DualQuaterniond>& factors,
-                          const std::string& robot_name, const std::string& description);
+                          const std::string& robot_name, const std::string& description,
+                          const DualQuaterniond& base = DualQuaterniond());
+
+/// One open chain for writeChainUrdfs(): its factors, name and description as in openChainUrdf().
+struct UrdfChain {
+  std::vector<DualQuaterniond> factors;
+  std::string robot_name;
+  std::string description;
+};
+
+/// Writes each chain to urdfPathFor(file, k, chains.size()), atomically, all on the same `base`;
+/// the paths written, or the first write error.
+Result<std::vector<std::filesystem::path>> writeChainUrdfs(const std::filesystem::path& file,
+                                                           const std::vector<UrdfChain>& chains,
+                                                           const DualQuaterniond& base);
 
 /// The file for factorization k (1-based) of `count`: `file` itself when count is 1, otherwise
 /// the stem with "-k" before the extension (linkage.urdf → linkage-1.urdf, linkage-2.urdf, …).
+/// "a.urdf, b.urdf": the paths for a message.
+std::string pathList(const std::vector<std::filesystem::path>& paths);
+
 std::filesystem::path urdfPathFor(const std::filesystem::path& file, std::size_t k,
                                   std::size_t count);
 
