@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dqanim/kinematics/keyframe_track.hpp"
+#include "dqanim/kinematics/pose_derivatives.hpp"
 #include "dqanim/preview/gltf_builder.hpp"
 #include "dqanim/preview/scene_view.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
@@ -46,6 +47,8 @@ void setPose(ordered_json& node, const DualQuaterniond& pose) {
 struct Keys {
   std::vector<double> times;
   std::vector<DualQuaterniond> poses;
+  /// Body twists (ω, v) at the keys: written as CUBICSPLINE with these tangents; empty: LINEAR.
+  std::vector<Vector6d> twists;
 };
 
 /// Whether the track is glTF's LINEAR exactly: Slerp on the shorter arc with linear translation.
@@ -82,9 +85,22 @@ std::vector<double> frameTimes(const scene::Scene& scene) {
   return times;
 }
 
+/// The glTF tangents (per second) of key k: d/dt of the parent-frame translation, R v, and of the
+/// rotation quaternion q (x, y, z, w), ½ q (0, ω), for the body twist (ω, v).
+void appendTangents(const Quaterniond& q, const Vector6d& twist, std::vector<float>& translations,
+                    std::vector<float>& rotations) {
+  const Eigen::Vector3d velocity = q.toRotationMatrix() * Eigen::Vector3d(twist.tail<3>());
+  const Quaterniond dq = (q * Quaterniond(0.0, twist[0], twist[1], twist[2])) * 0.5;
+  for (int c = 0; c < 3; ++c) translations.push_back(static_cast<float>(velocity[c]));
+  for (const double v : {dq.x(), dq.y(), dq.z(), dq.w()})
+    rotations.push_back(static_cast<float>(v));
+}
+
 /// Writes the translation and rotation channels of `node` (rotations sign-adjusted to the
-/// previous key, the shorter arc glTF takes anyway).
+/// previous key, the shorter arc glTF takes anyway): LINEAR, or CUBICSPLINE when the keys carry
+/// twists (in-tangent, value, out-tangent per key; the same tangent on both sides).
 void addChannels(GltfBuilder& builder, ordered_json& animation, int node, const Keys& keys) {
+  const bool cubic = !keys.twists.empty();
   std::vector<float> times;
   std::vector<float> translations;
   std::vector<float> rotations;
@@ -95,16 +111,19 @@ void addChannels(GltfBuilder& builder, ordered_json& animation, int node, const 
     Quaterniond q = keys.poses[k].primal().normalized();
     if (k > 0 && q.dot(previous) < 0) q = -q;
     previous = q;
+    if (cubic) appendTangents(q, keys.twists[k], translations, rotations);
     for (int c = 0; c < 3; ++c) translations.push_back(static_cast<float>(t[c]));
     for (const double v : {q.x(), q.y(), q.z(), q.w()}) rotations.push_back(static_cast<float>(v));
+    if (cubic) appendTangents(q, keys.twists[k], translations, rotations);
   }
   const int input = builder.addFloats(times, "SCALAR", /*bounds=*/true);
   const int translation_output = builder.addFloats(translations, "VEC3", false);
   const int rotation_output = builder.addFloats(rotations, "VEC4", false);
   for (const auto& [output, path] :
        {std::pair{translation_output, "translation"}, std::pair{rotation_output, "rotation"}}) {
-    animation["samplers"].push_back(
-        {{"input", input}, {"interpolation", "LINEAR"}, {"output", output}});
+    animation["samplers"].push_back({{"input", input},
+                                     {"interpolation", cubic ? "CUBICSPLINE" : "LINEAR"},
+                                     {"output", output}});
     animation["channels"].push_back({{"sampler", animation["samplers"].size() - 1},
                                      {"target", {{"node", node}, {"path", path}}}});
   }
@@ -123,9 +142,17 @@ std::optional<Keys> bodyKeys(const scene::Scene& scene, const scene::SceneMotion
     }
     return keys;
   }
+  // The smooth interpolations are written with their tangents, so that a viewer's curve between
+  // the frame times follows the spline to second order instead of cutting its chords.
+  const KeyframeTrack* track = motion.keyframeTrack(i);
+  const bool smooth =
+      track != nullptr && (track->options().interpolation == KeyframeInterpolation::kSpline ||
+                           track->options().interpolation == KeyframeInterpolation::kBSpline);
   for (const double t : frame_times) {
     keys.times.push_back(t);
     keys.poses.push_back(motion.localMotion(i).poseAt(storedTime(t)));
+    if (smooth)
+      keys.twists.push_back(motion.localMotion(i).derivativesAt(storedTime(t)).body_twist);
   }
   return keys;
 }

@@ -406,6 +406,40 @@ TEST(GltfExport, SlerpLinearKeyframesAreWrittenAsTheirKeys) {
   EXPECT_EQ(animation->keyTimes(), (std::vector<double>{0, 0.5, 1}));
 }
 
+TEST(GltfExport, SplinesAreWrittenAsCubicSplinesWithTheirTangents) {
+  // scenes/spline_compare.json: exact at the frame times (the round trip), and halfway between
+  // two frames the glTF Hermite stays on the spline to second order, far closer than a chord.
+  const fs::path out = scratch() / "spline_compare.glb";
+  roundTrip(kScenes / "spline_compare.json", GltfContainer::kGlb, out);
+  auto loaded = scene::loadSceneFile(kScenes / "spline_compare.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto motion = scene::SceneMotion::build(loaded->scene);
+  ASSERT_TRUE(motion.ok()) << motion.error().message;
+  for (const char* body : {"spline", "bspline"}) {
+    SCOPED_TRACE(body);
+    std::size_t index = 0;
+    while (loaded->scene.bodies[index].name != body) ++index;
+    std::vector<std::string> warnings;
+    auto animation = scene::readGltfNodeAnimation(out, std::size_t{0}, body, 1 << 24, warnings);
+    ASSERT_TRUE(animation.ok()) << animation.error().message;
+    const Motion& local = motion->localMotion(index);
+    double worst_cubic = 0, worst_chord = 0;
+    for (int i = 0; i + 1 < loaded->scene.output.frames; ++i) {
+      const double t0 = static_cast<float>(scene::frameTime(loaded->scene, i));
+      const double t1 = static_cast<float>(scene::frameTime(loaded->scene, i + 1));
+      const double mid = 0.5 * (t0 + t1);
+      const Eigen::Vector3d expected = local.poseAt(mid).translation();
+      const Eigen::Vector3d chord =
+          0.5 * (local.poseAt(t0).translation() + local.poseAt(t1).translation());
+      // The node's own channel (its parent is the static lane): the local pose.
+      const Eigen::Vector3d file = animation->chain.back().localAt(mid).translation;
+      worst_cubic = std::max(worst_cubic, (file - expected).norm());
+      worst_chord = std::max(worst_chord, (chord - expected).norm());
+    }
+    EXPECT_LT(worst_cubic, 0.05 * worst_chord) << worst_cubic << " vs chords " << worst_chord;
+  }
+}
+
 TEST(GltfExport, TheCameraLooksDownItsMinusZWithYUp) {
   const fs::path file = scratch() / "camera.json";
   std::ofstream(file) << R"({"camera": {"position": [10, 0, 0], "target": [0, 0, 0],
@@ -467,7 +501,7 @@ TEST(GltfValidator, TheTestFileAndEveryExportHaveNoErrors) {
   if (const std::string why = validatorMissing(); !why.empty()) GTEST_SKIP() << why;
   expectValid(writeTestFile());
   for (const char* name : {"parent_child.json", "sclerp_keyframes.json", "mesh_keyframes.json",
-                           "follow_helix.json", "bennett_6_24.json"}) {
+                           "follow_helix.json", "bennett_6_24.json", "spline_compare.json"}) {
     auto loaded = scene::loadSceneFile(kScenes / name);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     auto motion = scene::SceneMotion::build(loaded->scene);
