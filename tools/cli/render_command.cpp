@@ -316,15 +316,33 @@ void printUpToDate(const fs::path& dir, int frames) {
             << " of this scene and these options; nothing to render\n";
 }
 
+/// A scene read for rendering: its input with -s/--size/--samples applied and the frames chosen.
+struct SceneToRender {
+  SceneInput input;
+  scene::FrameRange range;
+};
+
+/// Reads `given` and applies the command's output options and --frames; prints the error and
+/// returns nothing on bad input.
+std::optional<SceneToRender> readSceneToRender(const RenderArguments& args,
+                                               const std::string& given) {
+  auto input = loadSceneInput(given);
+  if (!input) return std::nullopt;
+  if (!applyOutputOptions(input->scene, args.size, args.samples)) return std::nullopt;
+  const std::optional<scene::FrameRange> range =
+      selectFrames(args.frames, input->scene.output.frames);
+  if (!range) return std::nullopt;
+  return SceneToRender{std::move(*input), *range};
+}
+
 /// Renders one scene (`given` as typed) into its folder: -o DIR, or out/<stem>; with several
 /// scenes (`pools` set) DIR/<stem> or out/<stem>, drawn by the command's shared pools.
 int renderScene(const RenderArguments& args, const std::string& given, ScenePools* pools) {
-  auto input = loadSceneInput(given);
-  if (!input) return kExitBadInput;
+  std::optional<SceneToRender> read = readSceneToRender(args, given);
+  if (!read) return kExitBadInput;
+  SceneInput* input = &read->input;
   scene::Scene& s = input->scene;
-  if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
-  const std::optional<scene::FrameRange> range = selectFrames(args.frames, s.output.frames);
-  if (!range) return kExitBadInput;
+  const std::optional<scene::FrameRange> range = read->range;
   auto motion = buildSceneMotion(*input);
   if (!motion) return kExitBadInput;
   const fs::path dir =
@@ -403,13 +421,9 @@ int renderScene(const RenderArguments& args, const std::string& given, ScenePool
 /// the list is refused before the first frame is written.
 int expectSceneFrames(const RenderArguments& args, ScenePools& pools) {
   for (const std::string& given : args.scenes) {
-    auto input = loadSceneInput(given);
-    if (!input) return kExitBadInput;
-    scene::Scene& s = input->scene;
-    if (!applyOutputOptions(s, args.size, args.samples)) return kExitBadInput;
-    const std::optional<scene::FrameRange> range = selectFrames(args.frames, s.output.frames);
-    if (!range) return kExitBadInput;
-    pools.expectFrames(s.output, range->count());
+    const std::optional<SceneToRender> read = readSceneToRender(args, given);
+    if (!read) return kExitBadInput;
+    pools.expectFrames(read->input.scene.output, read->range.count());
   }
   return kExitSuccess;
 }
