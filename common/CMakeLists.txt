@@ -6,6 +6,7 @@ add_library(dqanim_common STATIC
   src/content_hash.cpp
   src/huge_pages.cpp
   src/number_format.cpp
+  src/number_text.cpp
   src/output_path.cpp
   src/read_file.cpp
   src/regular_file.cpp

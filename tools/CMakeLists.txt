@@ -11,6 +11,7 @@ add_library(dqanim_cli STATIC
   cli/diff_command.cpp
   cli/design_command.cpp
   cli/design_io.cpp
+  cli/exact_design_input.cpp
   cli/factor_command.cpp
   cli/factor_io.cpp
   cli/frame_range.cpp

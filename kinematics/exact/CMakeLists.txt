@@ -4,7 +4,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)  # Debian: libgmp-dev (gmpxx.h, libgmpxx)
 
-add_library(dqanim_kinematics_exact STATIC src/exact_factorization.cpp)
+add_library(dqanim_kinematics_exact STATIC src/exact_factorization.cpp src/exact_design.cpp)
 add_library(dqanim::kinematics_exact ALIAS dqanim_kinematics_exact)
 target_include_directories(dqanim_kinematics_exact PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

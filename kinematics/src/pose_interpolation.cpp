@@ -19,16 +19,6 @@ namespace {
 
 using Vector3 = Eigen::Vector3d;
 
-/// B(X, Y) = ⟨X_1, Y_2⟩ + ⟨X_2, Y_1⟩: the polar form of the Study quadric's X_1·X_2 = 0.
-double studyPolar(const DualQuaterniond& x, const DualQuaterniond& y) {
-  return x.primal().dot(y.dual()) + x.dual().dot(y.primal());
-}
-
-/// [i, j] = a_i b_j − a_j b_i: t_i − t_j for finite parameters, homogeneously.
-double bracket(const ProjectiveParameter& i, const ProjectiveParameter& j) {
-  return i.a * j.b - j.a * i.b;
-}
-
 std::string number(double x) {
   std::ostringstream s;
   s.precision(6);
@@ -146,36 +136,23 @@ double signedAngle(const Vector3& from, const Vector3& to, const Vector3& about)
   return std::atan2(from.cross(to).dot(about), from.dot(to));
 }
 
-/// A_ij = B(P_i, P_j) / [i, j] over the given parameters (antisymmetric; zero diagonal).
-template <std::size_t N>
-Eigen::Matrix<double, N, N> pfaffianMatrix(const std::array<DualQuaterniond, 4>& p,
-                                           const std::array<ProjectiveParameter, N>& t) {
-  Eigen::Matrix<double, N, N> a = Eigen::Matrix<double, N, N>::Zero();
-  for (std::size_t i = 0; i < N; ++i) {
-    for (std::size_t j = 0; j < N; ++j) {
-      if (i != j) a(i, j) = studyPolar(p[i], p[j]) / bracket(t[i], t[j]);
-    }
-  }
-  return a;
-}
-
-/// u(φ) = cos φ Ã_{:,3} + sin φ Ã_{:,0}, the kernel of A when its Pfaffian vanishes (μ = tan φ).
-Eigen::Vector4d kernelVector(const Eigen::Matrix4d& a, double c, double s) {
-  return c * Eigen::Vector4d(a(1, 2), -a(0, 2), a(0, 1), 0.0) +
-         s * Eigen::Vector4d(0.0, -a(2, 3), a(1, 3), -a(1, 2));
-}
-
 /// The weights w_k = u_k D_k = u_k Π_{m≠k} [k, m]: C(t_k) = w_k P_k.
-Eigen::Vector4d poseWeights(const Eigen::Vector4d& u, const std::array<ProjectiveParameter, 4>& t) {
+Eigen::Vector4d poseWeights(const std::array<double, 4>& u,
+                            const std::array<ProjectiveParameter, 4>& t) {
   Eigen::Vector4d w;
   for (std::size_t k = 0; k < 4; ++k) {
     double d = 1.0;
     for (std::size_t m = 0; m < 4; ++m) {
       if (m != k) d *= bracket(t[k], t[m]);
     }
-    w[static_cast<Eigen::Index>(k)] = u[static_cast<Eigen::Index>(k)] * d;
+    w[static_cast<Eigen::Index>(k)] = u[k] * d;
   }
   return w;
+}
+
+/// The representative (t, 1) of a finite parameter, (1, 0) of ∞.
+ProjectiveParameter canonical(const ProjectiveParameter& t) {
+  return t.isInfinite() ? ProjectiveParameter::infinity() : ProjectiveParameter::finite(t.value());
 }
 
 double weightBalance(const Eigen::Vector4d& w) {
@@ -184,7 +161,8 @@ double weightBalance(const Eigen::Vector4d& w) {
 }
 
 /// The default free parameter: the best balanced weights over 1440 angles φ ∈ [0, π).
-double defaultFreeParameter(const Eigen::Matrix4d& a, const std::array<ProjectiveParameter, 4>& t) {
+double defaultFreeParameter(const Matrix4Of<double>& a,
+                            const std::array<ProjectiveParameter, 4>& t) {
   double best = -1.0, best_phi = 0.25 * std::numbers::pi;
   for (int i = 0; i < 1440; ++i) {
     const double phi = std::numbers::pi * i / 1440.0;
@@ -206,24 +184,6 @@ std::vector<ProjectiveParameter> defaultDesignParameters(std::size_t count) {
   return t;
 }
 
-DualQuaternionPolynomiald quadraticThroughPoses(const std::array<DualQuaterniond, 3>& p,
-                                                const std::array<ProjectiveParameter, 3>& t) {
-  std::vector<DualQuaterniond> c(3, DualQuaterniond::zero());
-  constexpr std::size_t kCyclic[3][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}};
-  for (const auto& [i, j, k] : kCyclic) {
-    // B(P_i, P_j) / (t_j − t_i), homogeneously B / [j, i].
-    const double w = studyPolar(p[i], p[j]) / bracket(t[j], t[i]);
-    // (t − t_i)(t − t_j) ↦ (b_i t − a_i)(b_j t − a_j) = b_i b_j t² − (a_i b_j + a_j b_i) t + a_i a_j.
-    const double l0 = t[i].a * t[j].a;
-    const double l1 = -(t[i].a * t[j].b + t[j].a * t[i].b);
-    const double l2 = t[i].b * t[j].b;
-    c[0] += p[k] * (w * l0);
-    c[1] += p[k] * (w * l1);
-    c[2] += p[k] * (w * l2);
-  }
-  return DualQuaternionPolynomiald(std::move(c));
-}
-
 std::vector<DualQuaterniond> linkPosesAt(const DualQuaterniond& leading,
                                          const std::vector<DualQuaterniond>& factors,
                                          ProjectiveParameter t) {
@@ -239,23 +199,7 @@ std::vector<DualQuaterniond> linkPosesAt(const DualQuaterniond& leading,
 
 std::vector<ProjectiveParameter> compatibleFourthParameters(
     const std::array<DualQuaterniond, 4>& p, const std::array<ProjectiveParameter, 3>& t) {
-  // Pf · [0,3][1,3][2,3] = A01 B23 [0,3][1,3] − A02 B13 [0,3][2,3] + A12 B03 [1,3][2,3], with
-  // [i,3] = a_i b3 − b_i a3: a quadratic form α a3² + β a3 b3 + γ b3² in (a3, b3).
-  const auto a = [&](std::size_t i, std::size_t j) {
-    return studyPolar(p[i], p[j]) / bracket(t[i], t[j]);
-  };
-  const double w01 = a(0, 1) * studyPolar(p[2], p[3]);
-  const double w02 = -a(0, 2) * studyPolar(p[1], p[3]);
-  const double w12 = a(1, 2) * studyPolar(p[0], p[3]);
-  double alpha = 0.0, beta = 0.0, gamma = 0.0;
-  const auto add = [&](double w, const ProjectiveParameter& x, const ProjectiveParameter& y) {
-    alpha += w * x.b * y.b;
-    beta -= w * (x.b * y.a + x.a * y.b);
-    gamma += w * x.a * y.a;
-  };
-  add(w01, t[0], t[1]);
-  add(w02, t[0], t[2]);
-  add(w12, t[1], t[2]);
+  const auto [alpha, beta, gamma] = fourthParameterCondition(p, t);
   const double scale = std::abs(alpha) + std::abs(beta) + std::abs(gamma);
   std::vector<ProjectiveParameter> roots;
   if (!(scale > 0.0)) return roots;
@@ -275,30 +219,6 @@ std::vector<ProjectiveParameter> compatibleFourthParameters(
               return x.value() < y.value();
             });
   return roots;
-}
-
-DualQuaternionPolynomiald cubicThroughPoses(const std::array<DualQuaterniond, 4>& p,
-                                            const std::array<ProjectiveParameter, 4>& t,
-                                            double mu) {
-  const Eigen::Matrix4d a = pfaffianMatrix<4>(p, t);
-  const Eigen::Vector4d u = kernelVector(a, 1.0, mu);
-  std::vector<DualQuaterniond> c(4, DualQuaterniond::zero());
-  for (std::size_t k = 0; k < 4; ++k) {
-    // Π_{m≠k} (b_m t − a_m), ascending.
-    std::array<double, 4> l = {1.0, 0.0, 0.0, 0.0};
-    int degree = 0;
-    for (std::size_t m = 0; m < 4; ++m) {
-      if (m == k) continue;
-      for (int i = degree + 1; i >= 0; --i) {
-        l[static_cast<std::size_t>(i)] =
-            (i > 0 ? t[m].b * l[static_cast<std::size_t>(i - 1)] : 0.0) -
-            t[m].a * (i <= degree ? l[static_cast<std::size_t>(i)] : 0.0);
-      }
-      ++degree;
-    }
-    for (std::size_t i = 0; i < 4; ++i) c[i] += p[k] * (u[static_cast<Eigen::Index>(k)] * l[i]);
-  }
-  return DualQuaternionPolynomiald(std::move(c));
 }
 
 ClosedLoopParameters closedLoopParameters(const std::vector<Line<double>>& axes) {
@@ -426,10 +346,10 @@ Result<PoseInterpolation> designCubic(const std::vector<DualQuaterniond>& p,
   if (given.size() == 4) {
     const double norm = std::hypot(given[3].a, given[3].b);
     t[3] = {given[3].a / norm, given[3].b / norm};
-    const Eigen::Matrix4d a = pfaffianMatrix<4>(p4, t);
-    const double pf = a(0, 1) * a(2, 3) - a(0, 2) * a(1, 3) + a(0, 3) * a(1, 2);
+    const Matrix4Of<double> a = pairMatrix(p4, t);
+    const double pf = pfaffian(a);
     const double scale =
-        std::abs(a(0, 1) * a(2, 3)) + std::abs(a(0, 2) * a(1, 3)) + std::abs(a(0, 3) * a(1, 2));
+        std::abs(a[0][1] * a[2][3]) + std::abs(a[0][2] * a[1][3]) + std::abs(a[0][3] * a[1][2]);
     if (!(std::abs(pf) <= 1e-9 * scale)) {
       return Error{
           "the parameters of four poses are bound by one condition (the Pfaffian of "
@@ -442,7 +362,10 @@ Result<PoseInterpolation> designCubic(const std::vector<DualQuaterniond>& p,
   if (std::string problem = distinctness(p, t, tolerances); !problem.empty()) {
     return Error{problem + " (t3 from the condition on the parameters)"};
   }
-  const Eigen::Matrix4d a = pfaffianMatrix<4>(p4, t);
+  // μ is defined for the representatives (t, 1) and (1, 0) of the documented formulas; the unit
+  // (a, b) above serve the scale-free checks. Exact designs use the same representatives.
+  for (ProjectiveParameter& x : t) x = canonical(x);
+  const Matrix4Of<double> a = pairMatrix(p4, t);
   const double mu =
       std::isnan(options.free_parameter) ? defaultFreeParameter(a, t) : options.free_parameter;
   if (!std::isfinite(mu)) return Error{"the free parameter is not a finite number"};
@@ -454,7 +377,7 @@ Result<PoseInterpolation> designCubic(const std::vector<DualQuaterniond>& p,
                  " (its weight in the cubic is zero): choose another"};
   }
   Result<PoseInterpolation> design =
-      finishDesign(cubicThroughPoses(p4, t, mu), {t.begin(), t.end()}, tolerances);
+      finishDesign(cubicThroughPoses<double>(p4, t, mu), {t.begin(), t.end()}, tolerances);
   if (design) design->free_parameter = mu;
   return design;
 }
@@ -495,9 +418,14 @@ Result<PoseInterpolation> interpolatePoses(std::span<const DualQuaterniond> pose
     if (const std::string problem = degeneracy(p3, t3, tolerances); !problem.empty()) {
       return Error{problem};
     }
-    return finishDesign(quadraticThroughPoses(p3, t3), given, tolerances);
+    Result<PoseInterpolation> design =
+        finishDesign(quadraticThroughPoses<double>(p3, t3), given, tolerances);
+    if (design) design->poses = p;
+    return design;
   }
-  return designCubic(p, given, tolerances, cubic);
+  Result<PoseInterpolation> design = designCubic(p, given, tolerances, cubic);
+  if (design) design->poses = p;
+  return design;
 }
 
 }  // namespace dqanim

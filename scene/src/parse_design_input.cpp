@@ -14,7 +14,9 @@ DesignInput Parser::parseDesignPoses(const Node& poses, const std::optional<Node
                             std::to_string(poses->size()));
   }
   DesignInput input;
+  // A failure throws out of the whole parse, so the flags need no resetting on that path.
   pose_multiples_ = true;
+  number_strings_ = true;
   for (std::size_t i = 0; i < poses->size(); ++i) {
     const Node pose = poses.element(i);
     requireObject(pose, "a pose object");
@@ -25,26 +27,30 @@ DesignInput Parser::parseDesignPoses(const Node& poses, const std::optional<Node
     if (poses->size() != 4) fail(free_parameter->pointer, "only a cubic (4 poses) has one");
     input.cubic.free_parameter = number(*free_parameter);
   }
-  if (!parameters) return input;
-  const Node& t = *parameters;
+  if (parameters) input.parameters = parseDesignParameters(*parameters, poses->size());
+  number_strings_ = false;
+  return input;
+}
+
+std::vector<ProjectiveParameter> Parser::parseDesignParameters(const Node& t, std::size_t poses) {
   // Four poses: t3 may be left out (it follows from the others).
-  const bool size_ok =
-      t->is_array() && (t->size() == poses->size() || (poses->size() == 4 && t->size() == 3));
+  const bool size_ok = t->is_array() && (t->size() == poses || (poses == 4 && t->size() == 3));
   if (!size_ok) {
-    failGot(t, "an array of " + std::to_string(poses->size()) +
+    failGot(t, "an array of " + std::to_string(poses) +
                    " parameters, one per pose (a number, or null for t = ∞)" +
-                   (poses->size() == 4 ? " or of the first 3" : ""));
+                   (poses == 4 ? " or of the first 3" : ""));
   }
+  std::vector<ProjectiveParameter> parameters;
   for (std::size_t i = 0; i < t->size(); ++i) {
     const Node v = t.element(i);
     if (v->is_null()) {
-      input.parameters.push_back(ProjectiveParameter::infinity());
+      parameters.push_back(ProjectiveParameter::infinity());
     } else {
-      if (!v->is_number()) failGot(v, "a number, or null for t = ∞");
-      input.parameters.push_back(ProjectiveParameter::finite(number(v)));
+      if (!v->is_number() && !v->is_string()) failGot(v, "a number, or null for t = ∞");
+      parameters.push_back(ProjectiveParameter::finite(number(v)));
     }
   }
-  return input;
+  return parameters;
 }
 
 DesignInput Parser::parseDesignDocument(const json& root) {

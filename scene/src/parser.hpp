@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/common/number_text.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/design_input.hpp"
@@ -126,10 +127,17 @@ class Parser {
 
   // Scalars.
   double number(const Node& node) const {
-    if (!node->is_number()) failGot(node, "a number");
+    if (number_strings_ && node->is_string()) return numberString(node);
+    if (!node->is_number()) failGot(node, number_strings_ ? kNumberOrFraction : "a number");
     const double v = node->get<double>();
     if (!std::isfinite(v)) failGot(node, "a finite number");
     return v;
+  }
+  /// A number written as a string ("-3/7", "0.25"), accepted where number_strings_ is set.
+  double numberString(const Node& node) const {
+    const Result<double> v = parseNumberText(node->get<std::string>());
+    if (!v) fail(node.pointer, v.error().message);
+    return *v;
   }
   double positive(const Node& node) const {
     if (!node->is_number() || !(node->get<double>() > 0) || !std::isfinite(node->get<double>())) {
@@ -197,6 +205,10 @@ class Parser {
     Eigen::Matrix<double, N, 1> out;
     for (int i = 0; i < N; ++i) {
       const json& e = (*node)[static_cast<std::size_t>(i)];
+      if (number_strings_ && e.is_string()) {
+        out[i] = numberString(node.element(static_cast<std::size_t>(i)));
+        continue;
+      }
       if (!e.is_number() || !std::isfinite(e.get<double>())) failGot(node, expected);
       out[i] = e.get<double>();
     }
@@ -287,6 +299,9 @@ class Parser {
   /// multiple of a pose) and the optional "parameters" array (a number or null = ∞ per pose).
   DesignInput parseDesignPoses(const Node& poses, const std::optional<Node>& parameters,
                                const std::optional<Node>& free_parameter);
+  /// "parameters" of `poses` poses: one per pose (four poses: or the first three), each a number,
+  /// a number string or null for t = ∞.
+  std::vector<ProjectiveParameter> parseDesignParameters(const Node& t, std::size_t poses);
   /// A pose in any of its forms (parsePoseForm()), its translation within ±kMaxPoseCoordinate.
   DualQuaterniond parsePose(const Fields& fields);
   DualQuaterniond parsePoseForm(const Fields& fields);
@@ -295,6 +310,10 @@ class Parser {
   /// Design inputs are Study numbers: a "dual_quaternion" may then be any non-zero multiple of a
   /// unit one without a warning (parseDesignPoses() sets it while it parses).
   bool pose_multiples_ = false;
+  /// Inside a design input (poses, parameters, free parameter): numbers may also be strings such
+  /// as "-3/7" or "0.25", which `dqanim design --exact` reads as the exact fractions they spell.
+  bool number_strings_ = false;
+  static constexpr const char* kNumberOrFraction = "a number or a string such as \"-3/7\"";
   void resolveParents(Scene& scene, const Node& bodies) const;
   /// The index of the body named `name` (at `pointer`), with a did-you-mean when there is none.
   /// `index_of` maps every body name to its index.

@@ -171,3 +171,114 @@ TEST(DesignCli, UrdfThatIsTheInputOrCannotBeWrittenWritesNothing) {
   EXPECT_TRUE(unwritable.out.empty()) << "the design is not printed after a failed --urdf";
   std::filesystem::remove_all(dir);
 }
+
+namespace {
+
+const std::string kExample624Exact =
+    std::string(DQANIM_POLYNOMIAL_TEST_DATA) + "/design_example_6_24_exact.json";
+
+/// The exact rational a "p/q" string of the output spells, as a double (for comparisons).
+double fraction(const nlohmann::json& s) {
+  const std::string text = s.get<std::string>();
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) return std::stod(text);
+  return std::stod(text.substr(0, slash)) / std::stod(text.substr(slash + 1));
+}
+
+TEST(DesignCli, ExactGivesExample624InFractionsFromThreeOfItsPoses) {
+  const CliRun r = runDesign({kExample624Exact, "--exact"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& e = j["exact"];
+  ASSERT_TRUE(e["split"].get<bool>()) << e.dump();
+  EXPECT_EQ(e["parameters"], nlohmann::json::parse(R"(["0", "1", null])"));
+  EXPECT_EQ(e["norm_polynomial"], nlohmann::json::parse(R"(["6", "-4", "5", "-2", "1"])"));
+  // The monic curve is Example 6.24 itself, and the corrected H_2 and K_1 come out in fractions.
+  EXPECT_EQ(e["monic"][0],
+            nlohmann::json::parse(R"(["-1", "1", "0", "2", "-2", "0", "-1", "-1"])"));
+  EXPECT_EQ(
+      e["factorizations"][0]["factors"][1],
+      nlohmann::json::parse(R"(["0", "-4/7", "-1/7", "9/7", "0", "30/49", "-3/49", "13/49"])"));
+  EXPECT_EQ(e["factorizations"][1]["factors"][0],
+            nlohmann::json::parse(R"(["0", "0", "1", "1", "0", "0", "-1", "1"])"));
+  // The exact factors agree with the floating ones.
+  for (std::size_t f = 0; f < 2; ++f) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      for (std::size_t c = 0; c < 8; ++c) {
+        EXPECT_NEAR(fraction(e["factorizations"][f]["factors"][i][c]),
+                    j["factorizations"][f]["factors"][i][c].get<double>(), 1e-12);
+      }
+    }
+  }
+  const CliRun text = runDesign({kExample624Exact, "--exact", "--format", "text"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("H2 = (-4/7 + 30/49ε)i + (-1/7 - 3/49ε)j + (9/7 + 13/49ε)k"),
+            std::string::npos)
+      << text.out;
+}
+
+TEST(DesignCli, ExactWithAnIrrationalNormPolynomialKeepsTheExactCurveAndFallsBack) {
+  // Quarter and half turns about axes of rational length: the curve is rational.
+  const CliRun e = runDesign({"--exact"}, R"({"poses": [{"translation": [0, 0, 0]},
+      {"translation": [1, 0, 0.5], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
+      {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}]})");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_NE(e.err.find("does not split into quadratics over ℚ: falling back to floating point"),
+            std::string::npos)
+      << e.err;
+  const nlohmann::json j = nlohmann::json::parse(e.out);
+  EXPECT_FALSE(j["exact"]["split"].get<bool>());
+  ASSERT_EQ(j["exact"]["polynomial"].size(), 3u);
+  // The exact curve is a positive multiple of the floating one.
+  const nlohmann::json& exact = j["exact"]["polynomial"];
+  const double scale = fraction(exact[2][1]) / j["polynomial"][2][1].get<double>();
+  EXPECT_GT(scale, 0.0);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t c = 0; c < 8; ++c) {
+      EXPECT_NEAR(fraction(exact[i][c]) / scale, j["polynomial"][i][c].get<double>(), 1e-12);
+    }
+  }
+}
+
+TEST(DesignCli, ExactNamesThePoseThatHasNoRationalForm) {
+  const CliRun r = runDesign({"--exact"}, R"({"poses": [{"translation": [0, 0, 0]},
+      {"translation": [1, 0, 0.5], "rotation": {"axis": [0, 0, 1], "angle_deg": 30}},
+      {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}]})");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("/poses/1/rotation: a turn of 30° has no rational quaternion"),
+            std::string::npos)
+      << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["exact"]["split"].get<bool>());
+  EXPECT_FALSE(j["exact"].contains("polynomial"));
+  // The floating design is printed as without --exact.
+  const CliRun plain = runDesign({}, R"({"poses": [{"translation": [0, 0, 0]},
+      {"translation": [1, 0, 0.5], "rotation": {"axis": [0, 0, 1], "angle_deg": 30}},
+      {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}]})");
+  nlohmann::json without = j;
+  without.erase("exact");
+  EXPECT_EQ(without, nlohmann::json::parse(plain.out));
+}
+
+TEST(DesignCli, ExactFourPosesTakeASimpleFractionForTheDefaultFreeParameter) {
+  const std::string poses = R"({"poses": [{"translation": [0, 0, 0]},
+      {"translation": [1, 0, "1/2"], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
+      {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}},
+      {"translation": [0, 1, 0.5], "rotation": {"axis": [0, 1, 0], "angle_deg": -90}}],
+      "parameters": [0, 1, null]})";
+  const CliRun plain = runDesign({}, poses);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const CliRun r = runDesign({"--exact"}, poses);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& e = j["exact"];
+  // t3 solves a quadratic with an irrational root here: the message says so.
+  EXPECT_FALSE(e["split"].get<bool>());
+  EXPECT_NE(e["message"].get<std::string>().find("has irrational roots"), std::string::npos)
+      << e.dump();
+  EXPECT_NEAR(j["free_parameter"].get<double>(),
+              nlohmann::json::parse(plain.out)["free_parameter"].get<double>(), 0.01);
+}
+
+}  // namespace

@@ -14,6 +14,6 @@ dqanim_add_test(polynomial_test
 
 # Exact rational arithmetic (GMP): a target of its own, like the library.
 dqanim_add_test(polynomial_exact_test
-  SOURCES exact_factorization_test.cpp
+  SOURCES exact_factorization_test.cpp exact_design_test.cpp
   LIBS dqanim::kinematics_exact
   LABELS polynomial)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "polynomial/exact_test_support.hpp"
 #include "polynomial/polynomial_test_support.hpp"
 
 namespace dqanim {
@@ -17,44 +18,10 @@ namespace {
 using Q = mpq_class;
 using RDQ = RationalDualQuaternion;
 using RPoly = RationalDualQuaternionPolynomial;
-
-RDQ rdq(const std::vector<std::string>& c) {
-  return RDQ(Quaternion<Q>(Q(c[0]), Q(c[1]), Q(c[2]), Q(c[3])),
-             Quaternion<Q>(Q(c[4]), Q(c[5]), Q(c[6]), Q(c[7])));
-}
-
-RPoly exactOf(const DualQuaternionPolynomiald& p) {
-  std::vector<RDQ> c;
-  for (const DualQuaterniond& a : p.coefficients()) {
-    Eigen::Matrix<Q, 8, 1> e;
-    for (int i = 0; i < 8; ++i) e[i] = exactRational(a.coefficients()[i]);
-    c.push_back(RDQ::fromCoefficients(e));
-  }
-  return RPoly(std::move(c));
-}
-
-std::string text(const RDQ& q) {
-  std::string s;
-  for (int i = 0; i < 8; ++i) {
-    if (i) s += ' ';
-    s += q.coefficients()[i].get_str();
-  }
-  return s;
-}
-
-/// A rotation quaternion with small rational coefficients: h0 + h + ε (c × h), h and c with
-/// entries k/den for k ∈ [−3, 3] (d0 = 0 and h·d = 0 exactly).
-RDQ randomRationalRotationQuaternion(test::SeededRandom& random, int den) {
-  const auto r = [&]() {
-    Q q(static_cast<long>(std::lround(random.uniform(-3.0, 3.0))), den);
-    q.canonicalize();  // GMP's arithmetic needs lowest terms
-    return q;
-  };
-  Eigen::Matrix<Q, 3, 1> h(r(), r(), r());
-  while (h == Eigen::Matrix<Q, 3, 1>::Zero()) h = Eigen::Matrix<Q, 3, 1>(r(), r(), Q(1));
-  const Eigen::Matrix<Q, 3, 1> c(r(), r(), r());
-  return RDQ(Quaternion<Q>(r(), h), Quaternion<Q>::pure(c.cross(h)));
-}
+using test::exactOf;
+using test::randomRationalRotationQuaternion;
+using test::rdq;
+using test::text;
 
 /// Checks the exact factorizations of `exact_p` against the floating ones of its double rounding:
 /// products equal the exact monic polynomial exactly, factors agree to 1e-12.

@@ -1,19 +1,22 @@
-// `dqanim design`: the quadratic motion polynomial through three poses and its Bennett linkage
-// (docs/motion-polynomials.md, "Design").
+// `dqanim design`: the motion polynomial through three or four poses and its Bennett or 6R
+// linkage, exactly where it can be (docs/motion-polynomials.md, "Design").
 #include <unistd.h>
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
 #include "cli/design_io.hpp"
+#include "cli/exact_design_input.hpp"
 #include "cli/urdf_writer.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
 #include "dqanim/scene/design_input.hpp"
+#include "dqanim/scene/json_document.hpp"
 
 namespace dqanim::cli {
 namespace {
@@ -30,10 +33,11 @@ each POSE in any of the scene's pose forms ({"translation": [x,y,z], "rotation":
 {"matrix4": [[...], ...]}); "parameters" is optional (default 0, 1, null), null meaning t = infinity.
 Four poses: t3 follows from t0, t1, t2 (two values; by default the smaller); the cubic has a free
 parameter mu (default: the one keeping the weights of the four poses most balanced).
-Example:
+Numbers may also be strings such as "-3/7" (read exactly by --exact).
+Example (scenes/design_three_poses.json's poses):
   {"poses": [{"translation": [0, 0, 0]},
-             {"translation": [1, 0, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
-             {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 90}}]}
+             {"translation": [1, 0, 0.5], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
+             {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}]}
 
 Output (--format json, the default) has the stable keys
   polynomial      C(t) ascending, C0 first, 8 numbers each: the input of `dqanim factor`;
@@ -47,7 +51,14 @@ Output (--format json, the default) has the stable keys
                   frame) and denavit_hartenberg (per joint i: d, theta; per link i from joint i to
                   joint i+1: a, alpha; radians)
 and free_parameter (mu of a cubic, null for three poses), warnings (e.g. a dual quaternion
-slightly off the Study quadric that was projected).
+slightly off the Study quadric that was projected), and with --exact the key exact: {"split":
+true, "polynomial", "parameters", "free_parameter", "monic", "norm_polynomial",
+"quadratic_factors", "factorizations"} with every number a string "p/q", or {"split": false,
+"message": "... falling back to floating point"} (plus the exact curve when only the factoring
+failed). Exact poses: numbers as written (0.1 is 1/10), rotations as a quaternion, an exactly
+orthogonal matrix or a multiple of 90 degrees about an axis of rational length. A cubic's exact mu
+refers to the exact poses' Study numbers; without "free_parameter" it is the simplest fraction
+within the default's accuracy, and the floating design uses the same curve.
 --format text writes the same for people (angles in degrees).
 
 Exit codes: 0 success; 2 unusable input (unreadable file, malformed JSON - the message names the
@@ -62,7 +73,44 @@ struct DesignOptions {
   std::string file = "-";
   std::string format = "json";
   std::string urdf;
+  bool exact = false;
 };
+
+/// --exact: the exact design of the document. A four-pose document without "free_parameter" gets
+/// the simplest fraction within the default's accuracy (simpleFreeParameter()) as μ of its exact
+/// poses, and `design` is redone with the same μ for its unit poses, so that both results
+/// describe the same curve.
+ExactPoseInterpolation exactDesign(const std::string& text, const scene::DesignInput& input,
+                                   PoseInterpolation& design) {
+  ExactPoseInterpolation failed;
+  // Parsed by parseDesignInput() already, so this succeeds.
+  const Result<nlohmann::ordered_json> document = scene::parseJsonDocument(text, "input");
+  if (!document) {
+    failed.reason = document.error().message;
+    return failed;
+  }
+  ExactDesignRead read = readExactDesignInput(*document);
+  if (!read.input) {
+    failed.reason = read.reason;
+    return failed;
+  }
+  if (read.input->poses.size() == 4 && !read.input->free_parameter) {
+    // μ^P for the exact poses is κ μ^U (exact_design.hpp); the floating design gets μ^P / κ.
+    const double kappa = freeParameterScale(*read.input, design);
+    const mpq_class mu = simpleFreeParameter(design.free_parameter, kappa);
+    CubicDesignOptions cubic = input.cubic;
+    cubic.free_parameter = mu.get_d() / kappa;
+    Result<PoseInterpolation> redone = interpolatePoses(input.poses, input.parameters, {}, cubic);
+    if (!redone) {
+      failed.reason = "the cubic with the free parameter " + mu.get_str() +
+                      " (the fraction nearest the default): " + redone.error().message;
+      return failed;
+    }
+    design = std::move(redone).value();
+    read.input->pose_free_parameter = mu;
+  }
+  return designExactly(*read.input, design);
+}
 
 /// --urdf: the open chain of every factorization, based at the leading coefficient C_n so that
 /// each end effector follows C(t) = C_n (t − H_1)⋯(t − H_n) itself, through the given poses.
@@ -104,20 +152,27 @@ int runDesign(const DesignOptions& options, std::ostream& out, std::ostream& err
     err << "dqanim design: " << input.error().message << "\n";
     return kExitBadInput;
   }
-  const Result<PoseInterpolation> design =
+  Result<PoseInterpolation> design =
       interpolatePoses(input->poses, input->parameters, {}, input->cubic);
   if (!design) {
     err << "dqanim design: " << name << ": no motion through the poses: " << design.error().message
         << "\n";
     return kExitBadInput;
   }
+  std::optional<ExactPoseInterpolation> exact;
+  if (options.exact) {
+    exact = exactDesign(*text, *input, *design);
+    if (!exact->exact)
+      err << "dqanim design: " << name << ": " << exactFallbackMessage(*exact) << "\n";
+  }
   if (!options.urdf.empty()) {
     if (const int code = writeDesignUrdfs(options.urdf, *design, err); code != kExitSuccess) {
       return code;
     }
   }
-  out << (options.format == "text" ? formatDesignText(*design, input->warnings)
-                                   : formatDesignJson(*design, input->warnings));
+  const ExactPoseInterpolation* e = exact ? &*exact : nullptr;
+  out << (options.format == "text" ? formatDesignText(*design, input->warnings, e)
+                                   : formatDesignJson(*design, input->warnings, e));
   out.flush();
   // A failed write to standard output is reported once, by cli::run() (standard_streams.hpp).
   return out ? kExitSuccess : kExitFailure;
@@ -140,6 +195,11 @@ void addDesignCommand(CLI::App& app, int& exit_code) {
                   "or FILE-1, FILE-2, ... for several), based at the leading coefficient so the "
                   "end effector passes through the given poses; docs/motion-polynomials.md")
       ->type_name("FILE");
+  cmd->add_flag("--exact", options->exact,
+                "Also design in exact rational arithmetic (GMP) when the poses are rational "
+                "(numbers as written, \"p/q\" strings allowed; rotations as quaternions, exact "
+                "rotation matrices or multiples of 90 degrees) and the norm polynomial splits "
+                "over Q; else say so and fall back to floating point");
   cmd->footer(kHelpFooter);
   cmd->callback([options, &exit_code]() { exit_code = runDesign(*options, std::cout, std::cerr); });
 }

@@ -8,6 +8,7 @@
 
 #include "cli/factor_io.hpp"
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/kinematics/polynomial/polynomial_format.hpp"
 
 namespace dqanim::cli {
 namespace {
@@ -64,10 +65,87 @@ std::string tidy(double x) { return formatSignificant(std::abs(x) < 1e-12 ? 0.0 
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
+ordered_json exactParameterJson(const RationalParameter& t) {
+  if (t.isInfinite()) return ordered_json();
+  return mpq_class(t.a / t.b).get_str();
+}
+
+std::string exactParameterText(const RationalParameter& t) {
+  return t.isInfinite() ? std::string("∞") : mpq_class(t.a / t.b).get_str();
+}
+
+std::string rationalText(const mpq_class& x) { return x.get_str(); }
+
+/// The "exact" object of the JSON output (see formatDesignJson()).
+ordered_json exactDesignJson(const ExactPoseInterpolation& e) {
+  ordered_json out;
+  out["split"] = e.exact;
+  if (!e.exact) out["message"] = exactFallbackMessage(e);
+  if (!e.curve_exact) return out;
+  ordered_json polynomial = ordered_json::array();
+  for (const auto& c : e.polynomial.coefficients())
+    polynomial.push_back(exactDualQuaternionJson(c));
+  out["polynomial"] = polynomial;
+  ordered_json parameters = ordered_json::array();
+  for (const RationalParameter& t : e.parameters) parameters.push_back(exactParameterJson(t));
+  out["parameters"] = parameters;
+  out["free_parameter"] =
+      e.free_parameter ? ordered_json(e.free_parameter->get_str()) : ordered_json();
+  if (!e.exact) {
+    ordered_json norm = ordered_json::array();
+    for (const mpq_class& x : e.analysis.norm) norm.push_back(x.get_str());
+    if (!norm.empty()) out["norm_polynomial"] = norm;
+    return out;
+  }
+  const ordered_json factoring = exactFactorJson({e.analysis, e.factorizations, {}});
+  for (const auto& [key, value] : factoring.items()) {
+    if (key != "split") out[key] = value;
+  }
+  return out;
+}
+
+/// The exact part of the text output: the curve, and its factorizations when they are exact.
+std::string exactDesignText(const ExactPoseInterpolation& e) {
+  std::ostringstream s;
+  s << (e.exact ? "\nexact (rational arithmetic):\nparameters:"
+                : "\nexact curve (rational arithmetic; its factors are irrational):\nparameters:");
+  for (std::size_t k = 0; k < e.parameters.size(); ++k) {
+    s << (k ? "," : "") << " t" << k << " = " << exactParameterText(e.parameters[k]);
+  }
+  s << "\nC(t) =";
+  const auto& c = e.polynomial.coefficients();
+  for (std::size_t i = c.size(); i-- > 0;) {
+    s << " (" << formatDualQuaternion(c[i], rationalText) << ")";
+    if (i > 1) s << " t^" << i << " +";
+    if (i == 1) s << " t +";
+  }
+  s << "   (coprime integers)\n";
+  if (e.free_parameter) s << "free parameter: " << e.free_parameter->get_str() << "\n";
+  if (!e.analysis.norm.empty()) {
+    s << "norm polynomial of the monic curve: " << formatPolynomial(e.analysis.norm, rationalText)
+      << "\n";
+  }
+  for (std::size_t k = 0; k < e.factorizations.size(); ++k) {
+    const ExactFactorization& f = e.factorizations[k];
+    s << "factorization " << k + 1 << ", exact:";
+    for (std::size_t i = 0; i < f.factors.size(); ++i) {
+      s << (i ? "," : "") << " H" << i + 1 << " = "
+        << formatDualQuaternion(f.factors[i], rationalText);
+    }
+    s << "\n";
+  }
+  return s.str();
+}
+
 }  // namespace
 
+std::string exactFallbackMessage(const ExactPoseInterpolation& exact) {
+  return exact.reason + ": falling back to floating point";
+}
+
 std::string formatDesignJson(const PoseInterpolation& design,
-                             const std::vector<std::string>& warnings) {
+                             const std::vector<std::string>& warnings,
+                             const ExactPoseInterpolation* exact) {
   ordered_json out;
   ordered_json polynomial = ordered_json::array();
   for (const DualQuaterniond& c : design.polynomial.coefficients()) {
@@ -111,12 +189,15 @@ std::string formatDesignJson(const PoseInterpolation& design,
                               ? ordered_json()
                               : ordered_json(clean(design.free_parameter));
   out["warnings"] = warnings;
+  if (exact != nullptr) out["exact"] = exactDesignJson(*exact);
   return formatJsonCompact(out);
 }
 
 std::string formatDesignText(const PoseInterpolation& design,
-                             const std::vector<std::string>& warnings) {
+                             const std::vector<std::string>& warnings,
+                             const ExactPoseInterpolation* exact) {
   std::ostringstream s;
+  if (exact != nullptr && !exact->exact) s << "exact: " << exactFallbackMessage(*exact) << "\n";
   s << "parameters:";
   for (std::size_t k = 0; k < design.parameters.size(); ++k) {
     s << (k ? "," : "") << " t" << k << " = " << parameterText(design.parameters[k]);
@@ -158,6 +239,7 @@ std::string formatDesignText(const PoseInterpolation& design,
       << ", a = " << tidy(loop.link_lengths[i]) << ", alpha = " << tidy(degrees(loop.twists[i]))
       << "\n";
   }
+  if (exact != nullptr && exact->curve_exact) s << exactDesignText(*exact);
   return s.str();
 }
 

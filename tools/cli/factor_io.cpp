@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "dqanim/common/number_format.hpp"
+#include "dqanim/common/number_text.hpp"
 #include "dqanim/kinematics/polynomial/polynomial_format.hpp"
 #include "dqanim/scene/json_document.hpp"
 #include "dqanim/scene/suggest.hpp"
@@ -28,27 +29,11 @@ const char* typeName(const ordered_json& v) {
   return "an object";
 }
 
-std::optional<std::int64_t> parseInteger(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  std::int64_t v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || s.empty()) return std::nullopt;
-  return v;
-}
-
 /// One coefficient [8 numbers], as doubles and exactly.
 struct ParsedEight {
   DualQuaterniond value;
   RationalDualQuaternion exact;
 };
-
-/// The exact rational of a JSON number: integers exactly, others by their shortest decimal.
-mpq_class exactJsonNumber(const ordered_json& x) {
-  if (x.is_number_unsigned()) return mpq_class(std::to_string(x.get<std::uint64_t>()), 10);
-  if (x.is_number_integer()) return mpq_class(std::to_string(x.get<std::int64_t>()), 10);
-  const double d = x.get<double>();
-  return exactNumber(formatShortest(d), d);
-}
 
 // Parses an array of 8 numbers at `pointer`.
 Result<ParsedEight> parseEight(const ordered_json& v, const std::string& pointer) {
@@ -130,45 +115,6 @@ std::string joinInts(const std::vector<int>& v) {
 /// "p/q" in lowest terms, "p" for an integer (GMP's canonical form).
 std::string rationalText(const mpq_class& x) { return x.get_str(); }
 
-ordered_json exactEight(const RationalDualQuaternion& q) {
-  ordered_json a = ordered_json::array();
-  const auto c = q.coefficients();
-  for (int i = 0; i < 8; ++i) a.push_back(rationalText(c[i]));
-  return a;
-}
-
-/// The "exact" object of the JSON output (see formatFactorJson()).
-ordered_json exactJson(const ExactFactorReport& e) {
-  ordered_json out;
-  out["split"] = e.analysis.split;
-  if (!e.analysis.split) {
-    out["message"] = e.fallback;
-    return out;
-  }
-  ordered_json monic = ordered_json::array();
-  for (const auto& c : e.analysis.monic.coefficients()) monic.push_back(exactEight(c));
-  out["monic"] = monic;
-  ordered_json norm = ordered_json::array();
-  for (const mpq_class& x : e.analysis.norm) norm.push_back(rationalText(x));
-  out["norm_polynomial"] = norm;
-  ordered_json quadratics = ordered_json::array();
-  for (const auto& q : e.analysis.quadratics) {
-    quadratics.push_back({rationalText(q.c0), rationalText(q.c1)});
-  }
-  out["quadratic_factors"] = quadratics;
-  ordered_json factorizations = ordered_json::array();
-  for (const ExactFactorization& f : e.factorizations) {
-    ordered_json item;
-    item["order"] = f.order;
-    ordered_json factors = ordered_json::array();
-    for (const auto& h : f.factors) factors.push_back(exactEight(h));
-    item["factors"] = factors;
-    factorizations.push_back(item);
-  }
-  out["factorizations"] = factorizations;
-  return out;
-}
-
 /// M = t^2 + c1 t + c0 with signs joined (" - 2 t + 3"), numbers written by `number`.
 template <class T, class NumberText>
 std::string quadraticText(const T& c0, const T& c1, const NumberText& number) {
@@ -219,30 +165,48 @@ std::string thesisStyle(const DualQuaterniond& q) {
 
 }  // namespace
 
-Result<double> parseNumber(const std::string& text, const std::string& pointer) {
-  const auto fail = [&]() {
-    return Error{pointer + ": \"" + text +
-                 "\" is not a number (expected e.g. 2, \"-3/7\", \"0.25\" or \"1e-3\")"};
-  };
-  std::string s = text;
-  s.erase(std::remove_if(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); }),
-          s.end());
-  if (s.empty()) return fail();
-  const std::size_t slash = s.find('/');
-  if (slash != std::string::npos) {
-    const auto p = parseInteger(std::string_view(s).substr(0, slash));
-    const auto q = parseInteger(std::string_view(s).substr(slash + 1));
-    if (!p || !q) return fail();
-    if (*q == 0) return Error{pointer + ": \"" + text + "\" divides by zero"};
-    // One correctly rounded division (exact operands up to 2^53).
-    return static_cast<double>(*p) / static_cast<double>(*q);
+ordered_json exactDualQuaternionJson(const RationalDualQuaternion& q) {
+  ordered_json a = ordered_json::array();
+  const auto c = q.coefficients();
+  for (int i = 0; i < 8; ++i) a.push_back(rationalText(c[i]));
+  return a;
+}
+
+ordered_json exactFactorJson(const ExactFactorReport& e) {
+  ordered_json out;
+  out["split"] = e.analysis.split;
+  if (!e.analysis.split) {
+    out["message"] = e.fallback;
+    return out;
   }
-  std::string_view v(s);
-  if (v.front() == '+') v.remove_prefix(1);
-  double x = 0.0;
-  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-  if (ec != std::errc() || end != v.data() + v.size() || !std::isfinite(x)) return fail();
-  return x;
+  ordered_json monic = ordered_json::array();
+  for (const auto& c : e.analysis.monic.coefficients()) monic.push_back(exactDualQuaternionJson(c));
+  out["monic"] = monic;
+  ordered_json norm = ordered_json::array();
+  for (const mpq_class& x : e.analysis.norm) norm.push_back(rationalText(x));
+  out["norm_polynomial"] = norm;
+  ordered_json quadratics = ordered_json::array();
+  for (const auto& q : e.analysis.quadratics) {
+    quadratics.push_back({rationalText(q.c0), rationalText(q.c1)});
+  }
+  out["quadratic_factors"] = quadratics;
+  ordered_json factorizations = ordered_json::array();
+  for (const ExactFactorization& f : e.factorizations) {
+    ordered_json item;
+    item["order"] = f.order;
+    ordered_json factors = ordered_json::array();
+    for (const auto& h : f.factors) factors.push_back(exactDualQuaternionJson(h));
+    item["factors"] = factors;
+    factorizations.push_back(item);
+  }
+  out["factorizations"] = factorizations;
+  return out;
+}
+
+Result<double> parseNumber(const std::string& text, const std::string& pointer) {
+  Result<double> value = parseNumberText(text);
+  if (!value) return Error{pointer + ": " + value.error().message};
+  return value;
 }
 
 mpq_class exactNumber(const std::string& text, double value) {
@@ -252,8 +216,8 @@ mpq_class exactNumber(const std::string& text, double value) {
   if (!s.empty() && s.front() == '+') s.erase(0, 1);
   const std::size_t slash = s.find('/');
   if (slash != std::string::npos) {
-    const auto p = parseInteger(std::string_view(s).substr(0, slash));
-    const auto q = parseInteger(std::string_view(s).substr(slash + 1));
+    const auto p = parseIntegerText(std::string_view(s).substr(0, slash));
+    const auto q = parseIntegerText(std::string_view(s).substr(slash + 1));
     if (p && q && *q != 0) {
       mpq_class r(mpz_class(std::to_string(*p), 10), mpz_class(std::to_string(*q), 10));
       r.canonicalize();
@@ -279,7 +243,7 @@ mpq_class exactNumber(const std::string& text, double value) {
     }
   }
   if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    const std::optional<std::int64_t> e = parseInteger(std::string_view(s).substr(i + 1));
+    const std::optional<std::int64_t> e = parseIntegerText(std::string_view(s).substr(i + 1));
     if (!e || *e > 1000 || *e < -1000) return mpq_class(value);
     exponent += *e;
     i = s.size();
@@ -292,6 +256,24 @@ mpq_class exactNumber(const std::string& text, double value) {
   mpq_class r = exponent < 0 ? mpq_class(mantissa, power) : mpq_class(mantissa * power);
   r.canonicalize();
   return negative ? mpq_class(-r) : r;
+}
+
+mpq_class exactJsonNumber(const ordered_json& x) {
+  if (x.is_number_unsigned()) return mpq_class(std::to_string(x.get<std::uint64_t>()), 10);
+  if (x.is_number_integer()) return mpq_class(std::to_string(x.get<std::int64_t>()), 10);
+  const double d = x.get<double>();
+  return exactNumber(formatShortest(d), d);
+}
+
+std::optional<mpq_class> exactJsonValue(const ordered_json& x) {
+  if (x.is_number()) {
+    if (!std::isfinite(x.get<double>())) return std::nullopt;
+    return exactJsonNumber(x);
+  }
+  if (!x.is_string()) return std::nullopt;
+  const Result<double> value = parseNumberText(x.get<std::string>());
+  if (!value) return std::nullopt;
+  return exactNumber(x.get<std::string>(), *value);
 }
 
 Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source,
@@ -502,7 +484,7 @@ std::string formatFactorJson(const FactorReport& report) {
     }
   }
   out["warnings"] = warnings;
-  if (report.exact != nullptr) out["exact"] = exactJson(*report.exact);
+  if (report.exact != nullptr) out["exact"] = exactFactorJson(*report.exact);
   return formatJsonCompact(out);
 }
 

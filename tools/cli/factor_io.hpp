@@ -58,6 +58,14 @@ Result<double> parseNumber(const std::string& text, const std::string& pointer);
 /// exponents beyond ±1000) as the exact value of the double parseNumber() gives, `value`.
 mpq_class exactNumber(const std::string& text, double value);
 
+/// The exact rational of a JSON number: integers exactly, others by their shortest round-trip
+/// decimal (0.1 is 1/10, as a user typed it). Precondition: finite.
+mpq_class exactJsonNumber(const nlohmann::ordered_json& x);
+
+/// The exact rational of a JSON number or of a number string ("-3/7", "0.25"); std::nullopt for
+/// anything else (a non-finite number, another type, a string that is no number).
+std::optional<mpq_class> exactJsonValue(const nlohmann::ordered_json& x);
+
 /// Parses the whole input document. `source` names it in messages ("-" is shown as "<stdin>").
 /// The text is read by scene::parseJsonDocument(), like a scene file: comments allowed, a
 /// duplicate key refused, syntax errors as "NAME:LINE:COL: syntax error: …". Accepted keys:
@@ -130,5 +138,10 @@ std::string formatFactorizationText(const Factorization<double>& f, std::size_t 
                                     std::size_t count);
 /// A dual quaternion in the thesis's notation with small fractions recognised.
 std::string formatDualQuaternionText(const DualQuaterniond& q);
+/// [w, x, y, z, dw, dx, dy, dz] as strings "p/q" (or "p" for integers), in lowest terms.
+nlohmann::ordered_json exactDualQuaternionJson(const RationalDualQuaternion& q);
+/// The "exact" object of formatFactorJson(): {"split": true, "monic", "norm_polynomial",
+/// "quadratic_factors", "factorizations"} or {"split": false, "message"}.
+nlohmann::ordered_json exactFactorJson(const ExactFactorReport& e);
 
 }  // namespace dqanim::cli

@@ -54,20 +54,12 @@
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 #include "dqanim/kinematics/polynomial/line.hpp"
 #include "dqanim/kinematics/polynomial/linkage.hpp"
+#include "dqanim/kinematics/polynomial/pose_interpolation_formulas.hpp"
 
 namespace dqanim {
 
-/// A point t = a / b of the projective line ℝ ∪ {∞}; (1, 0) is t = ∞. (a, b) ≠ (0, 0).
-struct ProjectiveParameter {
-  double a = 0.0;
-  double b = 1.0;
-
-  static ProjectiveParameter finite(double t) { return {t, 1.0}; }
-  static ProjectiveParameter infinity() { return {1.0, 0.0}; }
-  bool isInfinite() const { return b == 0.0; }
-  /// a / b (+∞ for t = ∞).
-  double value() const { return isInfinite() ? std::numeric_limits<double>::infinity() : a / b; }
-};
+/// A point t = a / b of the projective line ℝ ∪ {∞}; (1, 0) is t = ∞ (pose_interpolation_formulas.hpp).
+using ProjectiveParameter = BasicProjectiveParameter<double>;
 
 /// The thresholds of the design, each with its reason.
 struct PoseInterpolationTolerances {
@@ -103,6 +95,9 @@ struct PoseInterpolation {
   DualQuaternionPolynomiald polynomial;
   /// The parameter of each given pose (the defaults when none were given).
   std::vector<ProjectiveParameter> parameters;
+  /// The given poses as unit dual quaternions (each divided by the norm of its primal part, its
+  /// sign kept): the poses the free parameter μ of a cubic refers to.
+  std::vector<DualQuaterniond> poses;
   /// analyzeMotionPolynomial(polynomial): status kFactorizable.
   MotionPolynomialAnalysis<double> analysis;
   /// Every factorization of the monic A_n⁻¹ C (two for three poses, six for four), as
@@ -146,14 +141,9 @@ Result<PoseInterpolation> interpolatePoses(std::span<const DualQuaterniond> pose
                                            const PoseInterpolationTolerances& tolerances = {},
                                            const CubicDesignOptions& cubic = {});
 
-/// The cubic through four unit poses at compatible parameters for free parameter μ: no checks.
-DualQuaternionPolynomiald cubicThroughPoses(const std::array<DualQuaterniond, 4>& poses,
-                                            const std::array<ProjectiveParameter, 4>& t, double mu);
-
-/// C(t) of (1) alone, for unit poses and distinct parameters: no checks (the CLI and the tests
-/// call interpolatePoses()).
-DualQuaternionPolynomiald quadraticThroughPoses(const std::array<DualQuaterniond, 3>& poses,
-                                                const std::array<ProjectiveParameter, 3>& t);
+// quadraticThroughPoses() and cubicThroughPoses(), the formulas alone without checks, are
+// templates over the scalar in pose_interpolation_formulas.hpp (the CLI and the tests call
+// interpolatePoses()).
 
 /// The parameter at which the joint of the factor (t − H) has turned by θ (radians) from its
 /// home position t = ∞: t(θ) = h0 + |h| cot(θ/2), H = h0 + h + ε…, returned homogeneously as
