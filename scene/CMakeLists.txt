@@ -6,6 +6,7 @@ find_package(TinyGLTF REQUIRED)
 
 add_library(dqanim_scene STATIC
   src/camera_motion.cpp
+  src/gltf_accessor_view.cpp
   src/gltf_animation.cpp
   src/gltf_mesh_reader.cpp
   src/gltf_reader.cpp

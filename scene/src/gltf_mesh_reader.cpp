@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "dqanim/scene/gltf_mesh.hpp"
+#include "gltf_accessor_view.hpp"
 #include "gltf_model.hpp"
 
 namespace dqanim::scene {
@@ -25,33 +26,18 @@ Result<std::vector<std::uint32_t>> readIndices(const tinygltf::Model& model, int
     for (std::size_t i = 0; i < vertex_count; ++i) out.push_back(static_cast<std::uint32_t>(i));
     return out;
   }
-  if (static_cast<std::size_t>(index) >= model.accessors.size()) {
-    return Error{what + ": accessor " + std::to_string(index) + " does not exist"};
-  }
-  const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
-  const int type = a.componentType;
-  if (a.type != TINYGLTF_TYPE_SCALAR || a.sparse.isSparse ||
-      (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-       type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-       type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) ||
-      a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= model.bufferViews.size()) {
+  auto view = detail::gltfAccessorView(model, index, what);
+  if (!view) return view.error();
+  const int component = view->component_type;
+  const bool unsigned_integer = component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
+                                component == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+  if (view->type != TINYGLTF_TYPE_SCALAR || !unsigned_integer) {
     return Error{what + ": expected indices of unsigned bytes, shorts or ints"};
   }
-  const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
-  if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
-    return Error{what + ": its buffer view names no buffer"};
-  }
-  const std::vector<unsigned char>& data =
-      model.buffers[static_cast<std::size_t>(view.buffer)].data;
-  const std::size_t size =
-      static_cast<std::size_t>(tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(type)));
-  const std::size_t stride = view.byteStride > 0 ? view.byteStride : size;
-  const std::size_t needed = a.count == 0 ? 0 : (a.count - 1) * stride + size;
-  if (a.byteOffset + needed > view.byteLength || view.byteOffset + view.byteLength > data.size()) {
-    return Error{what + ": the indices reach beyond their buffer view or buffer"};
-  }
-  for (std::size_t i = 0; i < a.count; ++i) {
-    const unsigned char* p = data.data() + view.byteOffset + a.byteOffset + i * stride;
+  const std::size_t size = view->component_size;
+  for (std::size_t i = 0; i < view->count; ++i) {
+    const unsigned char* p = view->element(i);
     std::uint32_t v = 0;
     if (size == 1) v = *p;
     if (size == 2) {

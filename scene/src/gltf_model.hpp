@@ -1,7 +1,7 @@
 #pragma once
 // What the glTF readers share (gltf_reader.cpp: animations, gltf_mesh_reader.cpp: a node's
-// mesh): loading a file with tinygltf, reading an accessor checked against its buffer, finding a
-// node by name. Private to the scene library.
+// mesh): loading a file with tinygltf, reading an accessor's numbers (through its bounded view,
+// gltf_accessor_view.hpp), finding a node by name. Private to the scene library.
 #include <tiny_gltf.h>
 
 #include <cstdint>
@@ -18,10 +18,11 @@ namespace dqanim::scene::detail {
 /// "not a readable glTF 2.0 file: TINYGLTF'S REASON".
 Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::uintmax_t max_bytes);
 
-/// The numbers of accessor `index`, `components` per element (1, 3 or 4), checked: type,
-/// component type (float; with `normalized_ok` also normalized bytes and shorts, turned into
-/// floats as glTF 2.0 §3.11 says), no sparse storage, elements within the view and the buffer,
-/// finite values. `what` starts each error ("channel 2's values (accessor 7): …").
+/// The numbers of accessor `index`, `components` per element (1, 3 or 4), checked: no sparse
+/// storage and elements within the view and the buffer (gltfAccessorView(),
+/// gltf_accessor_view.hpp), then type, component type (float; with `normalized_ok` also
+/// normalized bytes and shorts, turned into floats as glTF 2.0 §3.11 says), finite values.
+/// `what` starts each error ("channel 2's values (accessor 7): …").
 Result<std::vector<double>> readGltfAccessor(const tinygltf::Model& model, int index,
                                              int components, bool normalized_ok,
                                              const std::string& what);

@@ -16,6 +16,7 @@
 #include "dqanim/common/suggest.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
+#include "gltf_accessor_view.hpp"
 #include "gltf_model.hpp"
 
 namespace dqanim::scene {
@@ -253,68 +254,47 @@ double normalizedComponent(const unsigned char* p, int component_type) {
 }
 }  // namespace
 
-/// The numbers of accessor `index`, `components` per element, checked: type, component type,
-/// bounds within the buffer. `normalized_ok`: normalized bytes and shorts are accepted too.
+/// The numbers of accessor `index`, `components` per element, checked: bounds (the accessor's
+/// view), type, component type, finite values. `normalized_ok`: normalized bytes and shorts are
+/// accepted too.
 Result<std::vector<double>> readGltfAccessor(const tinygltf::Model& model, int index,
                                              int components, bool normalized_ok,
                                              const std::string& what) {
-  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) {
-    return Error{what + ": accessor " + std::to_string(index) + " does not exist"};
-  }
-  const tinygltf::Accessor& a = model.accessors[static_cast<std::size_t>(index)];
-  const std::string name = what + " (accessor " + std::to_string(index) + ")";
-  if (a.sparse.isSparse) return Error{name + ": sparse accessors are not supported"};
+  auto view = gltfAccessorView(model, index, what);
+  if (!view) return view.error();
+  const std::string name = gltfAccessorName(what, index);
   const int type = components == 1   ? TINYGLTF_TYPE_SCALAR
                    : components == 3 ? TINYGLTF_TYPE_VEC3
                                      : TINYGLTF_TYPE_VEC4;
-  if (a.type != type) {
+  if (view->type != type) {
     return Error{name + ": expected " + std::to_string(components) +
                  " components per element (type " + (components == 1 ? "SCALAR" : "VEC") +
                  (components == 1 ? "" : std::to_string(components)) + ")"};
   }
-  const bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+  const int component_type = view->component_type;
+  const bool is_float = component_type == TINYGLTF_COMPONENT_TYPE_FLOAT;
   const bool is_normalized =
-      a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
-                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                       a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
-                       a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+      view->normalized && (component_type == TINYGLTF_COMPONENT_TYPE_BYTE ||
+                           component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                           component_type == TINYGLTF_COMPONENT_TYPE_SHORT ||
+                           component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
   if (!is_float && !(normalized_ok && is_normalized)) {
     return Error{name + (normalized_ok ? ": expected float or normalized integer components"
                                        : ": expected float components")};
   }
-  if (a.bufferView < 0 || static_cast<std::size_t>(a.bufferView) >= model.bufferViews.size()) {
-    return Error{name + ": has no buffer view"};
-  }
-  const tinygltf::BufferView& view = model.bufferViews[static_cast<std::size_t>(a.bufferView)];
-  if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= model.buffers.size()) {
-    return Error{name + ": its buffer view names no buffer"};
-  }
-  const std::vector<unsigned char>& data =
-      model.buffers[static_cast<std::size_t>(view.buffer)].data;
-  const std::size_t size = static_cast<std::size_t>(
-      tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType)));
-  const std::size_t element_bytes = size * static_cast<std::size_t>(components);
-  const std::size_t stride = view.byteStride > 0 ? view.byteStride : element_bytes;
-  const std::size_t start = view.byteOffset + a.byteOffset;
-  // The last element must end inside both the view and the buffer.
-  const std::size_t needed = a.count == 0 ? 0 : (a.count - 1) * stride + element_bytes;
-  if (a.byteOffset + needed > view.byteLength || view.byteOffset + view.byteLength > data.size()) {
-    return Error{name + ": its " + std::to_string(a.count) +
-                 " elements reach beyond its buffer view or buffer"};
-  }
   std::vector<double> out;
-  out.reserve(a.count * static_cast<std::size_t>(components));
-  for (std::size_t i = 0; i < a.count; ++i) {
+  out.reserve(view->count * static_cast<std::size_t>(components));
+  for (std::size_t i = 0; i < view->count; ++i) {
     for (int c = 0; c < components; ++c) {
       const unsigned char* p =
-          data.data() + start + i * stride + static_cast<std::size_t>(c) * size;
+          view->element(i) + static_cast<std::size_t>(c) * view->component_size;
       double v;
       if (is_float) {
         float f;
         std::memcpy(&f, p, sizeof f);
         v = f;
       } else {
-        v = normalizedComponent(p, a.componentType);
+        v = normalizedComponent(p, component_type);
       }
       if (!std::isfinite(v)) {
         return Error{name + ": element " + std::to_string(i) + " is not finite"};

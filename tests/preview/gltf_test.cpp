@@ -240,6 +240,34 @@ TEST(GltfAnimation, RefusesNonUniformScaleAndNamesMissingNodes) {
   EXPECT_EQ(animation.error().message, "animation 3 does not exist: the file has 1 (0 to 0)");
 }
 
+// Key times whose count times their 4 bytes wraps around to 0 in size_t arithmetic: the bounds
+// check once passed and the reader reserved 2^62 doubles (std::length_error); now it is an error.
+TEST(GltfAnimation, AKeyCountWhoseByteSizeWrapsAroundIsRefusedBeforeAnythingIsRead) {
+  GltfBuilder b = testFile();
+  ordered_json& times = b.document()["accessors"][0];  // channel 0's key times
+  ASSERT_EQ(times["type"], "SCALAR");
+  const std::size_t count = (std::size_t{1} << 62) + 1;
+  ASSERT_EQ((count - 1) * 4, 0u) << "the count must wrap around to reach the overflow";
+  times["count"] = count;
+  const int view = times["bufferView"].get<int>();
+  const std::size_t length =
+      b.document()["bufferViews"][static_cast<std::size_t>(view)]["byteLength"].get<std::size_t>();
+  const std::size_t offset = times.value("byteOffset", std::size_t{0});
+  const fs::path path = scratch() / "wrapping_count.gltf";
+  const std::string json = b.embeddedJson();
+  ASSERT_TRUE(writeFileAtomically(
+                  path, std::span(reinterpret_cast<const std::uint8_t*>(json.data()), json.size()))
+                  .ok());
+  std::vector<std::string> warnings;
+  auto read = scene::readGltfNodeAnimation(path, std::size_t{0}, "step", 1 << 20, warnings);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().message,
+            "animation 0 channel 0 (node 1 \"step\" translation)'s key times (accessor 0): its " +
+                std::to_string(count) + " elements (4 bytes each, 4 apart, from byteOffset " +
+                std::to_string(offset) + ") reach beyond its buffer view " + std::to_string(view) +
+                " (" + std::to_string(length) + " bytes)");
+}
+
 /// Loads a scene text whose files are in scratch().
 scene::LoadedScene load(const std::string& text) {
   auto loaded = scene::parseScene(text, "test.json", scratch());

@@ -2,6 +2,7 @@ dqanim_add_test(scene_test
   SOURCES
     bad_corpus_test.cpp
     camera_motion_test.cpp
+    gltf_accessor_view_test.cpp
     image_size_test.cpp
     json_document_test.cpp
     scene_file_test.cpp
@@ -15,6 +16,11 @@ dqanim_add_test(scene_test
   LABELS scene)
 # The corpus (tests/bad_inputs/scene) and data files are read from the source tree.
 target_compile_definitions(scene_test PRIVATE DQANIM_SCENE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# gltf_accessor_view.hpp is private to the scene library and speaks tinygltf's model: its test
+# reads it from the sources.
+find_package(TinyGLTF REQUIRED)
+target_include_directories(scene_test PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)
+target_link_libraries(scene_test PRIVATE TinyGLTF::TinyGLTF)
 
 # The schema the key table is compared with, and the parser that reads the keys
 # (scene_keys_test.cpp).
