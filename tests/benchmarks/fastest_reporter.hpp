@@ -48,10 +48,19 @@ class FastestReporter : public benchmark::ConsoleReporter {
     return std::numeric_limits<double>::quiet_NaN();
   }
 
-  /// Prints "what  N.Nx": the baseline's fastest time over the subject's, when both ran.
+  /// Prints "what  N.Nx": the baseline's fastest time over the subject's (how many times faster
+  /// the subject is), when both ran. printRatio() is the same quotient with the roles named the
+  /// other way round.
   void printSpeedUp(const char* what, const std::string& baseline,
                     const std::string& subject) const {
-    const double a = fastestNamed(baseline), b = fastestNamed(subject);
+    printRatio(what, baseline, subject);
+  }
+
+  /// Prints "what  N.Nx": the numerator's fastest time over the denominator's (e.g. a subject
+  /// over its baseline: how many times the baseline's time it takes), when both ran.
+  void printRatio(const char* what, const std::string& numerator,
+                  const std::string& denominator) const {
+    const double a = fastestNamed(numerator), b = fastestNamed(denominator);
     if (a == a && b == b && b > 0) std::printf("%-58s %6.1fx\n", what, a / b);
   }
 

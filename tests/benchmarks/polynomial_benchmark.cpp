@@ -4,12 +4,12 @@
 // Measured: all 720 factorizations at n = 6 with shared prefixes against the baseline that
 // recomputes every factorization from scratch; one factorization at n = 8 and n = 16 (analysis,
 // i.e. the norm polynomial's roots, included). Counters report the largest backward error; after
-// the run the ratios against the baseline are printed.
+// the run the ratios against the baselines are printed (FastestReporter: the fastest wall time of
+// each benchmark's runs, repetitions included).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <map>
 #include <numeric>
 #include <random>
 #include <string>
@@ -19,6 +19,7 @@
 #include "dqanim/kinematics/exact/exact_factorization.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 #include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
+#include "fastest_reporter.hpp"
 
 namespace {
 
@@ -245,60 +246,32 @@ void BM_FactorDesignedQuadratic(benchmark::State& state) {
 }
 BENCHMARK(BM_FactorDesignedQuadratic)->Unit(benchmark::kMicrosecond);
 
-// Collects real times per benchmark name so that ratios can be printed after the run.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      times_[r.benchmark_name()] = r.GetAdjustedRealTime();
-    }
-    ConsoleReporter::ReportRuns(runs);
+/// The ratios against the baselines of the same run (fastest wall times), after the usual table:
+/// how many times its baseline's time each subject takes, or for the shared prefixes how many
+/// times faster they are than recomputing from scratch.
+void printRatios(const dqanim::bench::FastestReporter& reporter) {
+  std::printf("\n");
+  for (const std::string n : {"2", "4", "6"}) {
+    reporter.printRatio(("exact (with its floating guide) / floating, n = " + n).c_str(),
+                        "BM_OneExactFactorization/" + n,
+                        "BM_OneFloatingFactorizationOfRational/" + n);
   }
-  void printRatios() const {
-    const auto find = [&](const std::string& n) {
-      const auto it = times_.find(n);
-      return it == times_.end() ? 0.0 : it->second;
-    };
-    for (const char* n : {"2", "4", "6"}) {
-      const double exact = find(std::string("BM_OneExactFactorization/") + n);
-      const double floating = find(std::string("BM_OneFloatingFactorizationOfRational/") + n);
-      if (exact > 0.0 && floating > 0.0) {
-        std::printf(
-            "ratio exact (with its floating guide) / floating, one factorization, n = %s: "
-            "%.1f\n",
-            n, exact / floating);
-      }
-    }
-    const double shared = find("BM_AllFactorizationsShared_n6");
-    const double scratch = find("BM_AllFactorizationsFromScratch_n6");
-    if (shared > 0.0 && scratch > 0.0) {
-      std::printf("ratio from-scratch / shared prefixes, all 720 at n = 6: %.2f\n",
-                  scratch / shared);
-    }
-    const double design = find("BM_DesignThreePoses");
-    const double factor = find("BM_FactorDesignedQuadratic");
-    if (design > 0.0 && factor > 0.0) {
-      std::printf("ratio three-pose design / factoring its quadratic: %.2f\n", design / factor);
-    }
-    const double design4 = find("BM_DesignFourPoses");
-    const double factor3 = find("BM_FactorDesignedCubic");
-    if (design4 > 0.0 && factor3 > 0.0) {
-      std::printf("ratio four-pose design / factoring its cubic: %.2f\n", design4 / factor3);
-    }
-  }
-
- private:
-  std::map<std::string, double> times_;
-};
+  reporter.printSpeedUp("from-scratch / shared prefixes, all 720 at n = 6",
+                        "BM_AllFactorizationsFromScratch_n6", "BM_AllFactorizationsShared_n6");
+  reporter.printRatio("three-pose design / factoring its quadratic", "BM_DesignThreePoses",
+                      "BM_FactorDesignedQuadratic");
+  reporter.printRatio("four-pose design / factoring its cubic", "BM_DesignFourPoses",
+                      "BM_FactorDesignedCubic");
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  RatioReporter reporter;
+  dqanim::bench::FastestReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
-  reporter.printRatios();
+  printRatios(reporter);
   benchmark::Shutdown();
   return 0;
 }
