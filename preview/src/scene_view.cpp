@@ -6,6 +6,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <optional>
 #include <set>
 
 #include "dqanim/common/assert.hpp"
@@ -596,11 +597,20 @@ renderer::Frame SceneView::strobe(int count) const {
   const std::vector<double> times = count == 1 || !(time.end > time.start)
                                         ? std::vector<double>{time.start}
                                         : sampleTimes(time.start, time.end, count);
-  for (double t : times) {
-    const std::vector<DualQuaterniond> poses = motion_.worldPoses(t);
+  // Every body at every strobe time, except where it has not moved since the previous one (a
+  // static body is drawn once: copies of a translucent body at one pose would add up to an opaque
+  // one). Each linkage only once, at the first time: a linkage at every pose is a thicket of rods,
+  // and the bodies it carries show the motion.
+  std::vector<std::optional<glm::mat4>> previous(scene_.bodies.size());
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const std::vector<DualQuaterniond> poses = motion_.worldPoses(times[k]);
     for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
-      addBody(f, i, poses[i], static_cast<float>(scene_.bodies[i].opacity));
-      addLinkage(f, i, t, poses);
+      const glm::mat4 world_from_body = toGlm(poses[i]);
+      if (previous[i] != world_from_body) {
+        addBody(f, i, poses[i], static_cast<float>(scene_.bodies[i].opacity));
+      }
+      previous[i] = world_from_body;
+      if (k == 0) addLinkage(f, i, times[k], poses);
     }
   }
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {

@@ -179,5 +179,59 @@ TEST(SceneView, FrameArrowsAreSizedToTheSceneAndComeOutOfTheirMesh) {
   EXPECT_EQ(set[2], 0.5f);
 }
 
+/// A Bennett linkage through three poses (as scenes/design_three_poses.json), swept once over the
+/// whole closed motion, and a translucent static box at one of the poses.
+constexpr const char* kLinkage = R"({
+  "time": {"start": 0, "end": 1},
+  "bodies": [
+    {"name": "end_effector", "mesh": {"primitive": "box", "size": [0.4, 0.25, 0.12]},
+     "axes": true, "trail": true,
+     "motion": {"type": "through_poses",
+                "poses": [{"translation": [0, 0, 0]},
+                          {"translation": [1, 0, 0.5],
+                           "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
+                          {"translation": [1, 1, 1],
+                           "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}],
+                "linkage": true}},
+    {"name": "pose_0", "mesh": {"primitive": "box", "size": [0.4, 0.25, 0.12]},
+     "opacity": 0.35, "motion": {"type": "static", "translation": [0, 0, 0]}}
+  ]
+})";
+
+// A strobe used to draw the whole linkage at every pose (a thicket of rods) and every static body
+// once per pose (translucent copies stacking up to an opaque box). The linkage is drawn once, as
+// in the frame at the start; the moving body at every pose; the static one once.
+TEST(SceneView, StrobeDrawsALinkageOnceAndAStaticBodyOnce) {
+  auto loaded = scene::parseScene(kLinkage, "linkage.json", ".");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto motion = scene::SceneMotion::build(loaded->scene);
+  ASSERT_TRUE(motion.ok()) << motion.error().message;
+  const SceneView view(loaded->scene, *motion, handles(2), unitBounds(2), 4.0 / 3.0);
+  const renderer::Frame start = view.frameAt(0.0);
+  ASSERT_EQ(start.axis_lines.size(), 8u);  // four links and four pins of the Bennett loop
+  const int count = 5;
+  const renderer::Frame f = view.strobe(count);
+  ASSERT_EQ(f.axis_lines.size(), start.axis_lines.size());
+  for (std::size_t k = 0; k < f.axis_lines.size(); ++k) {
+    EXPECT_EQ(f.axis_lines[k].point, start.axis_lines[k].point) << "rod " << k;
+    EXPECT_EQ(f.axis_lines[k].direction, start.axis_lines[k].direction) << "rod " << k;
+  }
+  const std::vector<double> times = sampleTimes(0.0, 1.0, count);
+  std::size_t end_effector = 0, box = 0;
+  for (const renderer::MeshInstance& m : f.meshes) {
+    if (m.mesh.id == 1) {
+      ASSERT_LT(end_effector, times.size());
+      EXPECT_EQ(m.world_from_body, toGlm(motion->worldMotion(0).poseAt(times[end_effector])))
+          << "pose " << end_effector;
+      ++end_effector;
+    } else {
+      ++box;
+    }
+  }
+  EXPECT_EQ(end_effector, times.size());
+  EXPECT_EQ(box, 1u);
+  EXPECT_EQ(f.triads.size(), times.size());  // the end effector's frame at every pose
+}
+
 }  // namespace
 }  // namespace dqanim::test

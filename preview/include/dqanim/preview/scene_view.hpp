@@ -71,10 +71,13 @@ class SceneView {
   /// for a camera that does not move, else the framed rig placed at t (scene::placeCamera()).
   renderer::Camera cameraAt(double t, const std::vector<DualQuaterniond>& poses) const;
 
-  /// One still, seen by strobeCamera(), with `count` evenly spaced poses of every body over the scene's time range
-  /// (sampleTimes(start, end, count); the start alone for count = 1), whole trails, the moving
-  /// frames at each pose where `axes` is on, and the screw axis of every ScLerp segment where
-  /// `screw_axis` is on. Ghosts are not drawn. Precondition: count ≥ 1.
+  /// One still, seen by strobeCamera(), with `count` evenly spaced poses of every body over the
+  /// scene's time range (sampleTimes(start, end, count); the start alone for count = 1), whole
+  /// trails, the moving frames at each pose where `axes` is on, the screw axis of every ScLerp
+  /// segment where `screw_axis` is on, and each `linkage` once, at the first pose (the start: for
+  /// a `"full"` parameter the home configuration t = ∞). A body whose world pose is the same as at
+  /// the previous strobe pose is not drawn again (a static body appears once, so translucent
+  /// copies do not add up). Ghosts are not drawn. Precondition: count ≥ 1.
   renderer::Frame strobe(int count) const;
 
   /// The world bounds of every body's mesh over the whole time range (and of its trail).
