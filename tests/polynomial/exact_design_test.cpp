@@ -188,17 +188,31 @@ Q bracketProduct(const std::array<RP, 4>& t, std::size_t k) {
   return d;
 }
 
-TEST(ExactDesign, ACubicWithRationalFactorsIsRecoveredFromFourOfItsPoses) {
-  test::SeededRandom random;
-  const RPoly c = RPoly::fromLinearFactors(std::vector<RDQ>{
-      randomRationalRotationQuaternion(random, 1), randomRationalRotationQuaternion(random, 2),
-      randomRationalRotationQuaternion(random, 3)});
-  const std::array<RP, 4> t = {RP::finite(0), RP::finite(1), RP::infinity(), RP::finite(2)};
+/// A cubic with rational factors (denominators 1, 2 and `third`) and its poses at t = 0, 1, ∞, 2,
+/// with all four parameters and μ^P = −D_0 / D_3: C(t_k) = w_k P_k with w_k = u_k D_k = 1, so
+/// u_k = 1 / D_k and μ = −u_3 / u_0.
+struct RationalCubic {
+  RPoly curve;
   ExactDesignInput input;
-  for (const RP& x : t) input.poses.push_back(evaluate(c, x));
-  input.parameters.assign(t.begin(), t.end());
-  // C(t_k) = w_k P_k with w_k = u_k D_k = 1, so u_k = 1 / D_k and μ = −u_3 / u_0 = −D_0 / D_3.
-  input.pose_free_parameter = Q(-bracketProduct(t, 0) / bracketProduct(t, 3));
+};
+
+RationalCubic rationalCubic(int third) {
+  test::SeededRandom random;
+  RationalCubic c;
+  c.curve = RPoly::fromLinearFactors(std::vector<RDQ>{
+      randomRationalRotationQuaternion(random, 1), randomRationalRotationQuaternion(random, 2),
+      randomRationalRotationQuaternion(random, third)});
+  const std::array<RP, 4> t = {RP::finite(0), RP::finite(1), RP::infinity(), RP::finite(2)};
+  for (const RP& x : t) c.input.poses.push_back(evaluate(c.curve, x));
+  c.input.parameters.assign(t.begin(), t.end());
+  c.input.pose_free_parameter = Q(-bracketProduct(t, 0) / bracketProduct(t, 3));
+  return c;
+}
+
+TEST(ExactDesign, ACubicWithRationalFactorsIsRecoveredFromFourOfItsPoses) {
+  const RationalCubic cubic = rationalCubic(3);
+  const RPoly& c = cubic.curve;
+  ExactDesignInput input = cubic.input;
   const PoseInterpolation floating = floatingDesign(input);
   const ExactPoseInterpolation e = designExactly(input, floating);
   expectExactDesign(e, input, floating);
@@ -224,15 +238,7 @@ TEST(ExactDesign, ACubicWithRationalFactorsIsRecoveredFromFourOfItsPoses) {
 }
 
 TEST(ExactDesign, AFourthParameterThatFailsTheConditionExactlyIsRefused) {
-  test::SeededRandom random;
-  const RPoly c = RPoly::fromLinearFactors(std::vector<RDQ>{
-      randomRationalRotationQuaternion(random, 1), randomRationalRotationQuaternion(random, 2),
-      randomRationalRotationQuaternion(random, 1)});
-  const std::array<RP, 4> t = {RP::finite(0), RP::finite(1), RP::infinity(), RP::finite(2)};
-  ExactDesignInput input;
-  for (const RP& x : t) input.poses.push_back(evaluate(c, x));
-  input.parameters.assign(t.begin(), t.end());
-  input.pose_free_parameter = Q(-bracketProduct(t, 0) / bracketProduct(t, 3));
+  ExactDesignInput input = rationalCubic(1).input;
   const PoseInterpolation floating = floatingDesign(input);
   // 2 + 10⁻¹⁵ passes in floating point, not exactly.
   input.parameters[3] = RP::finite(Q(2) + Q(1, 1000000000000000));
@@ -342,25 +348,10 @@ TEST(ExactDesign, SimplestFractions) {
   }
 }
 
-}  // namespace
-}  // namespace dqanim
-
-namespace dqanim {
-namespace {
-
 TEST(ExactDesign, TheFreeParameterOfUnitPosesScalesWithThePoses) {
   // κ = σ_0 / σ_3 relates the document's μ (for unit poses) to μ^P = κ μ for the exact poses.
-  test::SeededRandom random;
-  const RPoly c = RPoly::fromLinearFactors(std::vector<RDQ>{
-      randomRationalRotationQuaternion(random, 1), randomRationalRotationQuaternion(random, 2),
-      randomRationalRotationQuaternion(random, 3)});
-  const std::array<RP, 4> t = {RP::finite(0), RP::finite(1), RP::infinity(), RP::finite(2)};
-  ExactDesignInput input;
-  for (const RP& x : t) {
-    const RDQ p = evaluate(c, x);
-    input.poses.push_back(p);
-  }
-  input.parameters.assign(t.begin(), t.end());
+  ExactDesignInput input = rationalCubic(3).input;
+  input.pose_free_parameter.reset();
   const PoseInterpolation guess = floatingDesign(input);
   const double kappa = freeParameterScale(input, guess);
   const double expected = std::sqrt(Q(input.poses[0].primal().dot(input.poses[0].primal()) /
