@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "dqanim/kinematics/exact/exact_design.hpp"
 #include "dqanim/kinematics/exact/exact_factorization.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 #include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
@@ -246,6 +247,48 @@ void BM_FactorDesignedQuadratic(benchmark::State& state) {
 }
 BENCHMARK(BM_FactorDesignedQuadratic)->Unit(benchmark::kMicrosecond);
 
+// `dqanim design --exact` on three poses of Example 6.24 (poses as exact Study numbers): the
+// floating design that guides it plus designExactly() (the rational conic, its exact analysis and
+// both exact factorizations), against the floating design alone.
+dqanim::ExactDesignInput example624Poses() {
+  const auto q = [](std::initializer_list<long> c) {
+    std::vector<mpq_class> v(c.begin(), c.end());
+    return dqanim::RationalDualQuaternion(dqanim::RationalQuaternion(v[0], v[1], v[2], v[3]),
+                                          dqanim::RationalQuaternion(v[4], v[5], v[6], v[7]));
+  };
+  dqanim::ExactDesignInput input;
+  input.poses = {q({-1, 1, 0, 2, -2, 0, -1, -1}), q({-1, 2, -1, 0, -2, -1, 0, -3}),
+                 q({1, 0, 0, 0, 0, 0, 0, 0})};
+  return input;
+}
+
+std::vector<DualQuaterniond> floatingPoses(const dqanim::ExactDesignInput& input) {
+  std::vector<DualQuaterniond> poses;
+  for (const auto& p : input.poses) poses.push_back(dqanim::toDouble(p));
+  return poses;
+}
+
+void BM_DesignExample624Floating(benchmark::State& state) {
+  const std::vector<DualQuaterniond> poses = floatingPoses(example624Poses());
+  for (auto _ : state) {
+    auto d = interpolatePoses(poses);
+    benchmark::DoNotOptimize(d);
+  }
+}
+BENCHMARK(BM_DesignExample624Floating)->Unit(benchmark::kMicrosecond);
+
+void BM_DesignExample624Exact(benchmark::State& state) {
+  const dqanim::ExactDesignInput input = example624Poses();
+  const std::vector<DualQuaterniond> poses = floatingPoses(input);
+  for (auto _ : state) {
+    auto d = interpolatePoses(poses);
+    auto e = dqanim::designExactly(input, d.value());
+    if (!e.exact) state.SkipWithError("Example 6.24 did not split");
+    benchmark::DoNotOptimize(e);
+  }
+}
+BENCHMARK(BM_DesignExample624Exact)->Unit(benchmark::kMicrosecond);
+
 /// The ratios against the baselines of the same run (fastest wall times), after the usual table:
 /// how many times its baseline's time each subject takes, or for the shared prefixes how many
 /// times faster they are than recomputing from scratch.
@@ -262,6 +305,8 @@ void printRatios(const dqanim::bench::FastestReporter& reporter) {
                       "BM_FactorDesignedQuadratic");
   reporter.printRatio("four-pose design / factoring its cubic", "BM_DesignFourPoses",
                       "BM_FactorDesignedCubic");
+  reporter.printRatio("exact three-pose design (Example 6.24) / floating design",
+                      "BM_DesignExample624Exact", "BM_DesignExample624Floating");
 }
 
 }  // namespace
