@@ -507,6 +507,15 @@ void SceneView::addClosedLoop(renderer::Frame& frame, std::size_t i, double t,
     addRod(frame, 0.5 * (in + out) - half * d, 0.5 * (in + out) + half * d, 0.006f * extent_,
            {0.2f, 0.22f, 0.3f});
   }
+  // The end effector is rigid with the coupler but its origin need not lie on the coupler's rod:
+  // a thinner rod from the nearest point of that rod to the origin shows that they move as one.
+  const Eigen::Vector3d from = foot(chain0 - 1, chain0), to = foot(chain0, chain0 - 1);
+  const Eigen::Vector3d body = poses[i].translation();
+  const Eigen::Vector3d along = to - from;
+  const double s = along.squaredNorm() > 0.0
+                       ? std::clamp(along.dot(body - from) / along.squaredNorm(), 0.0, 1.0)
+                       : 0.0;
+  addRod(frame, from + s * along, body, 0.008f * extent_, colour(scene_.bodies[i].color));
 }
 
 renderer::Frame SceneView::frameAt(double t) const { return frameAt(t, motion_.worldPoses(t)); }

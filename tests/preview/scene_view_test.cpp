@@ -198,6 +198,34 @@ constexpr const char* kLinkage = R"({
   ]
 })";
 
+// The end effector's origin need not lie on the coupler's rod: a connector rod joins them, from a
+// point of the coupler's rod (link 1 of the loop, axis line 2) to the body origin.
+TEST(SceneView, AConnectorJoinsTheEndEffectorToItsCoupler) {
+  auto loaded = scene::parseScene(kLinkage, "linkage.json", ".");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto motion = scene::SceneMotion::build(loaded->scene);
+  ASSERT_TRUE(motion.ok()) << motion.error().message;
+  const SceneView view(loaded->scene, *motion, handles(2), unitBounds(2), 4.0 / 3.0);
+  const double t = 0.3;
+  const renderer::Frame f = view.frameAt(t);
+  ASSERT_EQ(f.axis_lines.size(), 9u);  // four links, four pins and the connector
+  const auto ends = [](const renderer::AxisLine& l) {
+    const glm::vec3 d = glm::normalize(l.direction) * l.half_length;
+    return std::pair<glm::vec3, glm::vec3>{l.point - d, l.point + d};
+  };
+  const auto [from, to] = ends(f.axis_lines[8]);
+  const Eigen::Vector3d body = motion->worldMotion(0).poseAt(t).translation();
+  EXPECT_LT(glm::length(to - glm::vec3(body.x(), body.y(), body.z())), 1e-5f);
+  // `from` lies on the coupler's rod segment.
+  const auto [a, b] = ends(f.axis_lines[2]);
+  const glm::vec3 ab = b - a;
+  const float s = glm::dot(from - a, ab) / glm::dot(ab, ab);
+  EXPECT_GE(s, -1e-5f);
+  EXPECT_LE(s, 1.0f + 1e-5f);
+  EXPECT_LT(glm::length(a + s * ab - from), 1e-5f);
+  EXPECT_GT(glm::length(to - from), 0.05f) << "at t = 0.3 the origin is off the rod";
+}
+
 // A strobe used to draw the whole linkage at every pose (a thicket of rods) and every static body
 // once per pose (translucent copies stacking up to an opaque box). The linkage is drawn once, as
 // in the frame at the start; the moving body at every pose; the static one once.
@@ -208,7 +236,8 @@ TEST(SceneView, StrobeDrawsALinkageOnceAndAStaticBodyOnce) {
   ASSERT_TRUE(motion.ok()) << motion.error().message;
   const SceneView view(loaded->scene, *motion, handles(2), unitBounds(2), 4.0 / 3.0);
   const renderer::Frame start = view.frameAt(0.0);
-  ASSERT_EQ(start.axis_lines.size(), 8u);  // four links and four pins of the Bennett loop
+  // Four links and four pins of the Bennett loop, and the end effector's connector.
+  ASSERT_EQ(start.axis_lines.size(), 9u);
   const int count = 5;
   const renderer::Frame f = view.strobe(count);
   ASSERT_EQ(f.axis_lines.size(), start.axis_lines.size());
