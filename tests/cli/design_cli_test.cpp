@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -279,6 +280,48 @@ TEST(DesignCli, ExactFourPosesTakeASimpleFractionForTheDefaultFreeParameter) {
       << e.dump();
   EXPECT_NEAR(j["free_parameter"].get<double>(),
               nlohmann::json::parse(plain.out)["free_parameter"].get<double>(), 0.01);
+}
+
+TEST(DesignCli, ExactFourRationalPosesGiveARationalCubicThroughThem) {
+  const std::string file =
+      std::string(DQANIM_POLYNOMIAL_TEST_DATA) + "/design_four_rational_poses.json";
+  const CliRun plain = runDesign({file});
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const CliRun r = runDesign({file, "--exact"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const nlohmann::json& e = j["exact"];
+  EXPECT_EQ(e["parameters"], nlohmann::json::parse(R"(["0", "1", null, "2"])"));
+  // μ: a simple fraction for the exact poses, and the floating design's μ within half of the
+  // default's search step of the default.
+  const std::string mu = e["free_parameter"].get<std::string>();
+  ASSERT_NE(mu.find('/'), std::string::npos) << mu;
+  EXPECT_LE(std::stol(mu.substr(mu.find('/') + 1)), 1000) << mu;
+  const double mu_default = nlohmann::json::parse(plain.out)["free_parameter"].get<double>();
+  EXPECT_LE(std::abs(std::atan(j["free_parameter"].get<double>()) - std::atan(mu_default)),
+            std::acos(-1.0) / 2880 + 1e-12);
+  // The exact cubic passes through the poses: C(t_k) is a multiple of pose k (t = 0, 1, ∞, 2).
+  const nlohmann::json input = nlohmann::json::parse(std::ifstream(file), nullptr, true, true);
+  const nlohmann::json& c = e["polynomial"];
+  ASSERT_EQ(c.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    std::vector<double> value(8, 0.0);
+    for (std::size_t i = 0; i < 4; ++i) {
+      const double t = k == 0 ? 0.0 : k == 1 ? 1.0 : 2.0;
+      const double power = k == 2 ? (i == 3 ? 1.0 : 0.0) : std::pow(t, static_cast<double>(i));
+      for (std::size_t m = 0; m < 8; ++m) value[m] += fraction(c[i][m]) * power;
+    }
+    const nlohmann::json& pose = input["poses"][k]["dual_quaternion"];
+    std::size_t big = 0;
+    for (std::size_t m = 1; m < 8; ++m) {
+      if (std::abs(pose[m].get<double>()) > std::abs(pose[big].get<double>())) big = m;
+    }
+    const double scale = value[big] / pose[big].get<double>();
+    for (std::size_t m = 0; m < 8; ++m) {
+      EXPECT_NEAR(value[m], scale * pose[m].get<double>(), 1e-9 * std::abs(value[big]))
+          << "pose " << k << " component " << m;
+    }
+  }
 }
 
 }  // namespace
