@@ -9,6 +9,7 @@ add_library(dqanim_kinematics STATIC
   src/factorization.cpp
   src/pose_interpolation.cpp
   src/motions.cpp
+  src/motion_polynomial_motion.cpp
   src/pose_derivatives.cpp
   src/real_polynomial.cpp
 )

@@ -123,25 +123,43 @@ PolynomialMotion::PolynomialMotion(MotionPolynomialMotion motion,
   }
 }
 
-std::pair<double, double> PolynomialMotion::homogeneousParameter(double time) const {
+HomogeneousParameterJet PolynomialMotion::parameterJet(double time) const {
   if (drive_) {
-    const double theta = drive_->speed_deg_per_s * (time - time_start_) * std::numbers::pi / 180;
-    const ProjectiveParameter t =
-        parameterOfJointAngle(scaled_factors_[static_cast<std::size_t>(drive_->joint)], theta);
-    return {t.a, t.b};
+    // θ = ω (time − start), (a, b) = (h0 sin(θ/2) + |h| cos(θ/2), sin(θ/2)): each derivative by
+    // ω/2, each second derivative −(ω/2)² times the value.
+    const double w = drive_->speed_deg_per_s * std::numbers::pi / 180;
+    const DualQuaterniond& k = scaled_factors_[static_cast<std::size_t>(drive_->joint)];
+    const ProjectiveParameter t = parameterOfJointAngle(k, w * (time - time_start_));
+    const double half = 0.5 * w * (time - time_start_), hw = 0.5 * w;
+    const double h0 = k.primal().w(), hv = k.primal().vec().norm();
+    return {{t.a, hw * (h0 * std::cos(half) - hv * std::sin(half)), -hw * hw * t.a},
+            {t.b, hw * std::cos(half), -hw * hw * t.b}};
   }
   const double u = time_span_ > 0 ? (time - time_start_) / time_span_ : 0.0;
+  const double du = time_span_ > 0 ? 1.0 / time_span_ : 0.0;
   if (!full_) {
     // (t, 1), scaled by a power of two for |t| > 1 so that a − b K cannot overflow.
     const double t = std::lerp(parameter_start_, parameter_end_, u);
-    if (!std::isfinite(t)) return {1.0, 0.0};  // t = ∞
-    if (std::abs(t) <= 1.0) return {t, 1.0};
-    const int k = std::ilogb(t) + 1;
-    return {std::ldexp(t, -k), std::ldexp(1.0, -k)};
+    if (!std::isfinite(t)) return {{1.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};  // t = ∞
+    const double dt = (parameter_end_ - parameter_start_) * du;
+    const double scale = std::abs(t) <= 1.0 ? 1.0 : std::ldexp(1.0, -(std::ilogb(t) + 1));
+    return {{t * scale, dt * scale, 0.0}, {scale, 0.0, 0.0}};
   }
-  // MotionPolynomialMotion's sweep: (a, b) = (c sin πs − r cos πs, sin πs).
-  const double angle = std::numbers::pi * u;  // πs with s = u
-  return {motion_.center() * std::sin(angle) - motion_.radius() * std::cos(angle), std::sin(angle)};
+  // MotionPolynomialMotion's sweep: (a, b) = (c sin πs − r cos πs, sin πs) with s = u.
+  const double angle = std::numbers::pi * u, w = std::numbers::pi * du;
+  const double c = motion_.center(), r = motion_.radius();
+  const double a = c * std::sin(angle) - r * std::cos(angle), b = std::sin(angle);
+  return {{a, w * (c * std::cos(angle) + r * std::sin(angle)), -w * w * a},
+          {b, w * std::cos(angle), -w * w * b}};
+}
+
+std::pair<double, double> PolynomialMotion::homogeneousParameter(double time) const {
+  const HomogeneousParameterJet jet = parameterJet(time);
+  return {jet.a[0], jet.b[0]};
+}
+
+PoseDerivatives PolynomialMotion::derivativesAt(double time) const {
+  return motion_.derivativesAtHomogeneous(parameterJet(time));
 }
 
 DualQuaterniond PolynomialMotion::poseAt(double time) const {

@@ -11,6 +11,7 @@
 #include "dqanim/kinematics/helix.hpp"
 #include "dqanim/kinematics/keyframe_track.hpp"
 #include "dqanim/scene/scene_parser.hpp"
+#include "support/finite_differences.hpp"
 
 namespace dqanim::scene {
 namespace {
@@ -314,6 +315,37 @@ TEST(SceneMotionTest, ADriveTurnsItsJointAtConstantSpeed) {
     const double expected = 30.0 * time * std::acos(-1.0) / 180.0;
     EXPECT_NEAR(angle, std::min(expected, 2.0 * std::acos(-1.0) - expected), 1e-10) << time;
     EXPECT_TRUE(links.back().isSamePose(p->poseAt(time), 1e-12));
+  }
+}
+
+// The analytic derivatives of a polynomial motion follow the jet of its homogeneous parameter:
+// the whole-motion sweep, a parameter range (with |t| > 1, the scaled branch) and a drive.
+TEST(SceneMotionTest, PolynomialMotionDerivativesMatchFiniteDifferences) {
+  const std::string coefficients = R"("coefficients": [[-1, 1, 0, 2, -2, 0, -1, -1],
+      [-1, 1, -1, -2, 0, -1, 1, -2], [1, 0, 0, 0, 0, 0, 0, 0]])";
+  for (const std::string& options :
+       {std::string(R"("parameter": "full")"), std::string(R"("parameter": [-3, 5])"),
+        std::string(R"("drive": {"joint": 0, "speed_deg_per_s": 40})")}) {
+    const Scene s = parse(R"({"time": {"start": 1, "end": 5}, "bodies": [{"name": "b",
+        "mesh": {"primitive": "cube"}, "motion": {"type": "motion_polynomial", )" +
+                          coefficients + ", " + options + "}}]}");
+    auto m = SceneMotion::build(s);
+    ASSERT_TRUE(m.ok()) << m.error().message;
+    const Motion& motion = m->localMotion(0);
+    for (double time : {1.2, 2.0, 3.3, 4.9}) {
+      const PoseDerivatives analytic = motion.derivativesAt(time);
+      const PoseDerivatives numeric = test::finiteDifferences(motion, time, 1e-4);
+      EXPECT_TRUE(analytic.pose.isSamePose(motion.poseAt(time), 0.0)) << options << " " << time;
+      const double scale = 1.0 + analytic.body_twist.cwiseAbs().maxCoeff() +
+                           analytic.body_twist_derivative.cwiseAbs().maxCoeff();
+      EXPECT_LE((analytic.body_twist - numeric.body_twist).cwiseAbs().maxCoeff(), 1e-7 * scale)
+          << options << " at " << time << "\n analytic " << analytic.body_twist.transpose()
+          << "\n numeric  " << numeric.body_twist.transpose();
+      EXPECT_LE(
+          (analytic.body_twist_derivative - numeric.body_twist_derivative).cwiseAbs().maxCoeff(),
+          1e-5 * scale)
+          << options << " at " << time;
+    }
   }
 }
 

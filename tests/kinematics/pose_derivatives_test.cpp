@@ -11,7 +11,10 @@
 #include "dqanim/kinematics/helix.hpp"
 #include "dqanim/kinematics/keyframe_track.hpp"
 #include "dqanim/kinematics/motions.hpp"
+#include "dqanim/kinematics/polynomial/motion_polynomial_motion.hpp"
 #include "dqanim/kinematics/screw_derivatives.hpp"
+#include "polynomial/polynomial_test_support.hpp"
+#include "support/finite_differences.hpp"
 #include "support/kinematics_matchers.hpp"
 
 namespace dqanim {
@@ -25,18 +28,7 @@ double difference(const DQ& a, const DQ& b) {
                   (a.coefficients() + b.coefficients()).cwiseAbs().maxCoeff());
 }
 
-/// Central differences of poseAt() with step δ (independent of Motion's default, so that a
-/// motion overriding derivativesAt() is compared with its poses, not with itself).
-PoseDerivatives finiteDifferences(const Motion& m, double t, double delta) {
-  const DQ x = m.poseAt(t);
-  const auto aligned = [&](double u) {
-    const DQ q = m.poseAt(u);
-    return x.primal().dot(q.primal()) < 0 ? -q : q;
-  };
-  const DQ after = aligned(t + delta), before = aligned(t - delta);
-  return fromPoseJet(
-      {x, (after - before) / (2 * delta), (after - x * 2.0 + before) / (delta * delta)});
-}
+using test::finiteDifferences;
 
 /// Compares analytic and numeric derivatives, relative to the size of the twist.
 void expectMatchesFiniteDifferences(const Motion& m, double t, const std::string& what) {
@@ -137,6 +129,26 @@ TEST(PoseDerivatives, HelixConstantAndComposedMotionsMatchFiniteDifferences) {
     expectMatchesFiniteDifferences(chain, t, "static * helix * spline");
   }
   EXPECT_EQ(still->derivativesAt(1.0).body_twist, Vector6d::Zero());
+}
+
+// Motion polynomials used central differences; their derivatives are now the product rule on
+// P_h(a, b) and its normalization, for both parametrizations and the scaled branch |t| > 1.
+TEST(PoseDerivatives, MotionPolynomialsMatchFiniteDifferences) {
+  const DualQuaternionPolynomiald p = test::example624();
+  const MotionPolynomialMotion by_parameter(p);
+  for (double t : {-12.0, -1.5, -0.2, 0.0, 1e-3, 0.7, 1.0, 3.7, 40.0}) {
+    expectMatchesFiniteDifferences(by_parameter, t, "parameter");
+  }
+  const MotionPolynomialMotion whole(p, MotionPolynomialMotion::Parametrization::kWholeMotion, 2.0);
+  for (double t : {0.01, 0.3, 0.9, 1.0, 1.4, 1.99}) {
+    expectMatchesFiniteDifferences(whole, t, "whole motion");
+  }
+  // Against the default central differences too (their own step), and not equal to them.
+  const PoseDerivatives analytic = whole.derivativesAt(0.3);
+  const PoseDerivatives numeric = whole.Motion::derivativesAt(0.3);
+  EXPECT_LE((analytic.body_twist - numeric.body_twist).cwiseAbs().maxCoeff(),
+            1e-6 * (1.0 + analytic.body_twist.cwiseAbs().maxCoeff()));
+  EXPECT_NE(analytic.body_twist, numeric.body_twist);
 }
 
 TEST(PoseDerivatives, HelixBodyTwistIsTheDocumentedOne) {

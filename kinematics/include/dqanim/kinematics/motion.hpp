@@ -32,7 +32,8 @@ class Motion {
   /// max(1, |t|), Ẋ ≈ (X(t+h) − X(t−h))/2h, Ẍ ≈ (X(t+h) − 2X(t) + X(t−h))/h² (the neighbours'
   /// signs aligned with X(t)), accurate to about 1e-7 relative for a smooth motion; across a kink
   /// (a key of piecewise ScLerp) it averages the two sides. The motions of kinematics/ override it
-  /// with exact formulas (KeyframeTrack, HelixMotion, ConstantMotion, ComposedMotion).
+  /// with exact formulas (KeyframeTrack, HelixMotion, ConstantMotion, ComposedMotion,
+  /// MotionPolynomialMotion).
   virtual PoseDerivatives derivativesAt(double t) const;
 };
 

@@ -43,6 +43,10 @@ class PolynomialMotion final : public Motion {
                                                                 const TimeRange& time);
 
   DualQuaterniond poseAt(double time) const override;
+  /// The pose with its body twist and derivative, analytically: the jet of the homogeneous
+  /// parameter (a, b) of the sweep, the range or the drive, through
+  /// MotionPolynomialMotion::derivativesAtHomogeneous().
+  PoseDerivatives derivativesAt(double time) const override;
 
   /// The factors H_1, …, H_n of the drawn factorization (monic P); empty when there is no
   /// linkage and the factorization failed numerically (the motion does not need it).
@@ -66,6 +70,8 @@ class PolynomialMotion final : public Motion {
                    int parameter_exponent, const MotionPolynomialSpec& spec, const TimeRange& time);
   /// (a, b) with u = a/b for scene time `time` (u = t / 2^σ the parameter of motion_).
   std::pair<double, double> homogeneousParameter(double time) const;
+  /// (a, b) with their first two derivatives in scene time.
+  HomogeneousParameterJet parameterJet(double time) const;
 
   /// The motion of the normalized polynomial R(u), u = t / 2^σ (normalizeMotionPolynomial()).
   MotionPolynomialMotion motion_;

@@ -12,6 +12,7 @@
 /// mean real part and the mean imaginary part of the norm polynomial's roots, so equal steps in s
 /// spend their time where the motion happens.
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -23,8 +24,16 @@
 #include "dqanim/kinematics/motion.hpp"
 #include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
 #include "dqanim/kinematics/polynomial/real_polynomial.hpp"
+#include "dqanim/kinematics/pose_derivatives.hpp"
 
 namespace dqanim {
+
+/// A homogeneous parameter (a, b), t = a/b, with its first two time derivatives: a = {a, ȧ, ä},
+/// b = {b, ḃ, b̈}.
+struct HomogeneousParameterJet {
+  std::array<double, 3> a{};
+  std::array<double, 3> b{};
+};
 
 /// A motion polynomial as a Motion.
 ///
@@ -72,6 +81,21 @@ class MotionPolynomialMotion : public Motion {
   }
 
   const DualQuaternionPolynomiald& polynomial() const { return p_; }
+
+  /// The pose of the chosen parametrization with its body twist and derivative, analytically
+  /// (derivativesAtHomogeneous() of the parameter's jet): for kParameter (t, 1), for kWholeMotion
+  /// (c sin πs − r cos πs, sin πs) with s = time/period, both derivatives of which are
+  /// −(π/period)² times the value.
+  PoseDerivatives derivativesAt(double time) const override;
+
+  /// The pose at P_h(a, b) = Σ A_i a^i b^{n−i} and its derivatives for a moving (a, b): Q, Q̇, Q̈
+  /// by the product rule on each a^i b^{n−i}, then X = Q g^{−1/2} with g = |Q1|² (a motion
+  /// polynomial keeps Q on the Study quadric, so X is unit), Ẋ = Q̇ n + Q ṅ, Ẍ = Q̈ n + 2 Q̇ ṅ + Q n̈,
+  /// n = g^{−1/2}, ṅ = −½ g^{−3/2} ġ, n̈ = ¾ g^{−5/2} ġ² − ½ g^{−3/2} g̈, ġ = 2⟨Q1, Q̇1⟩,
+  /// g̈ = 2(|Q̇1|² + ⟨Q1, Q̈1⟩); fromPoseJet() gives the twists. Q, Q̇, Q̈ are first scaled by the
+  /// same power of two as unitPose() scales Q. The pose is unitPose(P_h(a, b)) by Horner, as poseAt() gives it.
+  /// Precondition: Q1 ≠ 0.
+  PoseDerivatives derivativesAtHomogeneous(const HomogeneousParameterJet& ab) const;
 
   /// The pose at the chosen parametrization (see the class doc).
   DualQuaterniond poseAt(double time) const override {
