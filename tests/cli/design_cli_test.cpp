@@ -219,11 +219,17 @@ TEST(DesignCli, ExactGivesExample624InFractionsFromThreeOfItsPoses) {
       << text.out;
 }
 
+/// The poses of scenes/design_three_poses.json, pose 1 turned by `degrees` about z.
+std::string scenePoses(int degrees) {
+  return R"({"poses": [{"translation": [0, 0, 0]},
+      {"translation": [1, 0, 0.5], "rotation": {"axis": [0, 0, 1], "angle_deg": )" +
+         std::to_string(degrees) + R"(}},
+      {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}]})";
+}
+
 TEST(DesignCli, ExactWithAnIrrationalNormPolynomialKeepsTheExactCurveAndFallsBack) {
   // Quarter and half turns about axes of rational length: the curve is rational.
-  const CliRun e = runDesign({"--exact"}, R"({"poses": [{"translation": [0, 0, 0]},
-      {"translation": [1, 0, 0.5], "rotation": {"axis": [0, 0, 1], "angle_deg": 90}},
-      {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}]})");
+  const CliRun e = runDesign({"--exact"}, scenePoses(90));
   ASSERT_EQ(e.exit_code, 0) << e.err;
   EXPECT_NE(e.err.find("does not split into quadratics over ℚ: falling back to floating point"),
             std::string::npos)
@@ -243,9 +249,7 @@ TEST(DesignCli, ExactWithAnIrrationalNormPolynomialKeepsTheExactCurveAndFallsBac
 }
 
 TEST(DesignCli, ExactNamesThePoseThatHasNoRationalForm) {
-  const CliRun r = runDesign({"--exact"}, R"({"poses": [{"translation": [0, 0, 0]},
-      {"translation": [1, 0, 0.5], "rotation": {"axis": [0, 0, 1], "angle_deg": 30}},
-      {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}]})");
+  const CliRun r = runDesign({"--exact"}, scenePoses(30));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("/poses/1/rotation: a turn of 30° has no rational quaternion"),
             std::string::npos)
@@ -254,9 +258,7 @@ TEST(DesignCli, ExactNamesThePoseThatHasNoRationalForm) {
   EXPECT_FALSE(j["exact"]["split"].get<bool>());
   EXPECT_FALSE(j["exact"].contains("polynomial"));
   // The floating design is printed as without --exact.
-  const CliRun plain = runDesign({}, R"({"poses": [{"translation": [0, 0, 0]},
-      {"translation": [1, 0, 0.5], "rotation": {"axis": [0, 0, 1], "angle_deg": 30}},
-      {"translation": [1, 1, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 180}}]})");
+  const CliRun plain = runDesign({}, scenePoses(30));
   nlohmann::json without = j;
   without.erase("exact");
   EXPECT_EQ(without, nlohmann::json::parse(plain.out));

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -198,14 +199,28 @@ constexpr const char* kLinkage = R"({
   ]
 })";
 
+/// The scene kLinkage, its motion and its view.
+class SceneViewLinkage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto loaded = scene::parseScene(kLinkage, "linkage.json", ".");
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    scene_ = loaded->scene;
+    auto built = scene::SceneMotion::build(scene_);
+    ASSERT_TRUE(built.ok()) << built.error().message;
+    motion_.emplace(std::move(*built));
+    view_.emplace(scene_, *motion_, handles(2), unitBounds(2), 4.0 / 3.0);
+  }
+  scene::Scene scene_;
+  std::optional<scene::SceneMotion> motion_;
+  std::optional<SceneView> view_;
+};
+
 // The end effector's origin need not lie on the coupler's rod: a connector rod joins them, from a
 // point of the coupler's rod (link 1 of the loop, axis line 2) to the body origin.
-TEST(SceneView, AConnectorJoinsTheEndEffectorToItsCoupler) {
-  auto loaded = scene::parseScene(kLinkage, "linkage.json", ".");
-  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  auto motion = scene::SceneMotion::build(loaded->scene);
-  ASSERT_TRUE(motion.ok()) << motion.error().message;
-  const SceneView view(loaded->scene, *motion, handles(2), unitBounds(2), 4.0 / 3.0);
+TEST_F(SceneViewLinkage, AConnectorJoinsTheEndEffectorToItsCoupler) {
+  const SceneView& view = *view_;
+  const scene::SceneMotion& motion = *motion_;
   const double t = 0.3;
   const renderer::Frame f = view.frameAt(t);
   ASSERT_EQ(f.axis_lines.size(), 9u);  // four links, four pins and the connector
@@ -214,7 +229,7 @@ TEST(SceneView, AConnectorJoinsTheEndEffectorToItsCoupler) {
     return std::pair<glm::vec3, glm::vec3>{l.point - d, l.point + d};
   };
   const auto [from, to] = ends(f.axis_lines[8]);
-  const Eigen::Vector3d body = motion->worldMotion(0).poseAt(t).translation();
+  const Eigen::Vector3d body = motion.worldMotion(0).poseAt(t).translation();
   EXPECT_LT(glm::length(to - glm::vec3(body.x(), body.y(), body.z())), 1e-5f);
   // `from` lies on the coupler's rod segment.
   const auto [a, b] = ends(f.axis_lines[2]);
@@ -229,12 +244,9 @@ TEST(SceneView, AConnectorJoinsTheEndEffectorToItsCoupler) {
 // A strobe used to draw the whole linkage at every pose (a thicket of rods) and every static body
 // once per pose (translucent copies stacking up to an opaque box). The linkage is drawn once, as
 // in the frame at the start; the moving body at every pose; the static one once.
-TEST(SceneView, StrobeDrawsALinkageOnceAndAStaticBodyOnce) {
-  auto loaded = scene::parseScene(kLinkage, "linkage.json", ".");
-  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  auto motion = scene::SceneMotion::build(loaded->scene);
-  ASSERT_TRUE(motion.ok()) << motion.error().message;
-  const SceneView view(loaded->scene, *motion, handles(2), unitBounds(2), 4.0 / 3.0);
+TEST_F(SceneViewLinkage, StrobeDrawsALinkageOnceAndAStaticBodyOnce) {
+  const SceneView& view = *view_;
+  const scene::SceneMotion& motion = *motion_;
   const renderer::Frame start = view.frameAt(0.0);
   // Four links and four pins of the Bennett loop, and the end effector's connector.
   ASSERT_EQ(start.axis_lines.size(), 9u);
@@ -250,7 +262,7 @@ TEST(SceneView, StrobeDrawsALinkageOnceAndAStaticBodyOnce) {
   for (const renderer::MeshInstance& m : f.meshes) {
     if (m.mesh.id == 1) {
       ASSERT_LT(end_effector, times.size());
-      EXPECT_EQ(m.world_from_body, toGlm(motion->worldMotion(0).poseAt(times[end_effector])))
+      EXPECT_EQ(m.world_from_body, toGlm(motion.worldMotion(0).poseAt(times[end_effector])))
           << "pose " << end_effector;
       ++end_effector;
     } else {

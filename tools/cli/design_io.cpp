@@ -65,16 +65,15 @@ std::string tidy(double x) { return formatSignificant(std::abs(x) < 1e-12 ? 0.0 
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
-ordered_json exactParameterJson(const RationalParameter& t) {
-  if (t.isInfinite()) return ordered_json();
-  return mpq_class(t.a / t.b).get_str();
-}
-
+/// t = a/b in lowest terms ("∞" for b = 0).
 std::string exactParameterText(const RationalParameter& t) {
-  return t.isInfinite() ? std::string("∞") : mpq_class(t.a / t.b).get_str();
+  return t.isInfinite() ? std::string("∞") : rationalText(mpq_class(t.a / t.b));
 }
 
-std::string rationalText(const mpq_class& x) { return x.get_str(); }
+/// The JSON of a parameter: its fraction as a string, null for ∞.
+ordered_json exactParameterJson(const RationalParameter& t) {
+  return t.isInfinite() ? ordered_json() : ordered_json(exactParameterText(t));
+}
 
 /// The "exact" object of the JSON output (see formatDesignJson()).
 ordered_json exactDesignJson(const ExactPoseInterpolation& e) {
@@ -90,10 +89,10 @@ ordered_json exactDesignJson(const ExactPoseInterpolation& e) {
   for (const RationalParameter& t : e.parameters) parameters.push_back(exactParameterJson(t));
   out["parameters"] = parameters;
   out["free_parameter"] =
-      e.free_parameter ? ordered_json(e.free_parameter->get_str()) : ordered_json();
+      e.free_parameter ? ordered_json(rationalText(*e.free_parameter)) : ordered_json();
   if (!e.exact) {
     ordered_json norm = ordered_json::array();
-    for (const mpq_class& x : e.analysis.norm) norm.push_back(x.get_str());
+    for (const mpq_class& x : e.analysis.norm) norm.push_back(rationalText(x));
     if (!norm.empty()) out["norm_polynomial"] = norm;
     return out;
   }
@@ -120,7 +119,7 @@ std::string exactDesignText(const ExactPoseInterpolation& e) {
     if (i == 1) s << " t +";
   }
   s << "   (coprime integers)\n";
-  if (e.free_parameter) s << "free parameter: " << e.free_parameter->get_str() << "\n";
+  if (e.free_parameter) s << "free parameter: " << rationalText(*e.free_parameter) << "\n";
   if (!e.analysis.norm.empty()) {
     s << "norm polynomial of the monic curve: " << formatPolynomial(e.analysis.norm, rationalText)
       << "\n";

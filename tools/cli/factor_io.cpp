@@ -112,9 +112,6 @@ std::string joinInts(const std::vector<int>& v) {
   return s;
 }
 
-/// "p/q" in lowest terms, "p" for an integer (GMP's canonical form).
-std::string rationalText(const mpq_class& x) { return x.get_str(); }
-
 /// M = t^2 + c1 t + c0 with signs joined (" - 2 t + 3"), numbers written by `number`.
 template <class T, class NumberText>
 std::string quadraticText(const T& c0, const T& c1, const NumberText& number) {
@@ -164,6 +161,8 @@ std::string thesisStyle(const DualQuaterniond& q) {
 }
 
 }  // namespace
+
+std::string rationalText(const mpq_class& x) { return x.get_str(); }
 
 ordered_json exactDualQuaternionJson(const RationalDualQuaternion& q) {
   ordered_json a = ordered_json::array();

@@ -138,6 +138,8 @@ std::string formatFactorizationText(const Factorization<double>& f, std::size_t 
                                     std::size_t count);
 /// A dual quaternion in the thesis's notation with small fractions recognised.
 std::string formatDualQuaternionText(const DualQuaterniond& q);
+/// "p/q" in lowest terms, "p" for an integer (GMP's canonical form).
+std::string rationalText(const mpq_class& x);
 /// [w, x, y, z, dw, dx, dy, dz] as strings "p/q" (or "p" for integers), in lowest terms.
 nlohmann::ordered_json exactDualQuaternionJson(const RationalDualQuaternion& q);
 /// The "exact" object of formatFactorJson(): {"split": true, "monic", "norm_polynomial",

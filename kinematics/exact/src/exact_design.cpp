@@ -173,7 +173,10 @@ std::string exactCurve(const ExactDesignInput& input, const PoseInterpolation& f
 /// took, all distinct (the formulas divide by their brackets).
 std::string inputProblem(const ExactDesignInput& input, const PoseInterpolation& floating) {
   const std::size_t n = input.poses.size();
-  if (n != floating.parameters.size()) return "the exact and the floating-point inputs differ";
+  const std::size_t given = input.parameters.size();
+  if (n != floating.parameters.size() || !(given == 0 || given == n || (n == 4 && given == 3))) {
+    return "the exact and the floating-point inputs differ";
+  }
   for (std::size_t k = 0; k < n; ++k) {
     if (std::string problem = poseProblem(input.poses[k], k); !problem.empty()) return problem;
   }
@@ -186,10 +189,6 @@ std::string inputProblem(const ExactDesignInput& input, const PoseInterpolation&
                " have the same parameter";
       }
     }
-  }
-  if (n == 4 && input.parameters.size() != 3 && input.parameters.size() != 4 &&
-      !input.parameters.empty()) {
-    return "expected 3 or 4 parameters";
   }
   return {};
 }
