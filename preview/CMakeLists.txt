@@ -13,6 +13,7 @@ add_library(dqanim_preview STATIC
   src/render_job.cpp
   src/render_manifest.cpp
   src/scene_gl.cpp
+  src/scene_renderer.cpp
   src/scene_meshes.cpp
   src/scene_view.cpp
   src/scene_view_camera.cpp

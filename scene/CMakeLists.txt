@@ -13,6 +13,7 @@ add_library(dqanim_scene STATIC
   src/image_size.cpp
   src/json_document.cpp
   src/scene_file.cpp
+  src/scene_inputs.cpp
   src/scene_motion.cpp
   src/scene_keys.cpp
   src/parse_body.cpp

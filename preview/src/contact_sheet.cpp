@@ -183,6 +183,7 @@ Result<image::Image> renderContactSheet(scene::Scene scene, scene::SceneMotion m
   job_options.backend = options.backend;
   job_options.mesh_import = options.mesh_import;
   job_options.policy = options.policy;
+  job_options.meshes = options.meshes;
   scene.label.reset();  // the captions say it under each tile
   auto job = RenderJob::create(std::move(scene), std::move(motion), std::move(job_options));
   if (!job) return job.error();

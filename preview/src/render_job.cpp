@@ -353,6 +353,7 @@ Result<RenderJob> RenderJob::create(scene::Scene scene, scene::SceneMotion motio
   pool_options.mesh_import = options.mesh_import;
   pool_options.frames = static_cast<int>(order->size());
   pool_options.pool = options.pool;
+  pool_options.meshes = options.meshes;
   auto gl = createScenePool(scene, std::move(pool_options));
   if (!gl) return gl.error();
   return RenderJob(std::make_unique<Impl>(std::move(scene), std::move(motion), std::move(options),

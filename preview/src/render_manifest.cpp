@@ -6,7 +6,10 @@
 #include <vector>
 
 #include "dqanim/common/atomic_file.hpp"
+#include "dqanim/common/content_hash.hpp"
 #include "dqanim/common/read_file.hpp"
+#include "dqanim/common/version.hpp"
+#include "dqanim/renderer/mesh_loader.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -36,6 +39,33 @@ Result<std::string> value(const std::vector<std::string>& lines, std::size_t num
 }
 
 }  // namespace
+
+Result<RenderIdentity> renderIdentity(std::string_view scene_name, std::string_view scene_text,
+                                      const std::vector<scene::InputFile>& inputs,
+                                      const scene::OutputSettings& output, image::PngCompressor png,
+                                      renderer::Antialiasing antialiasing) {
+  ContentHash hash;
+  hash.add(scene_name);
+  hash.add(scene_text);
+  for (const scene::InputFile& file : inputs) {
+    // The same limit as the mesh import's: a file it would refuse is refused there anyway.
+    auto bytes = readFileBounded(file.path, renderer::kMaxMeshFileBytes, "an input file");
+    if (!bytes) return bytes.error();
+    hash.add(file.path.filename().string());
+    hash.add(*bytes);
+  }
+  RenderIdentity id;
+  id.dqanim_version = version();
+  id.scene = hash.text();
+  id.width = output.width;
+  id.height = output.height;
+  id.samples = output.samples;
+  id.frames = output.frames;
+  id.png = png == image::PngCompressor::kZlib ? "small" : "fast";
+  id.antialiasing =
+      antialiasing == renderer::Antialiasing::kSupersample ? "supersample" : "multisample";
+  return id;
+}
 
 std::string encodeManifest(const RenderIdentity& id) {
   std::ostringstream out;

@@ -66,8 +66,12 @@ Result<std::shared_ptr<renderer::RenderPool>> poolFor(const scene::Scene& scene,
 Result<ScenePool> createScenePool(const scene::Scene& scene, ScenePoolOptions options) {
   ScenePoolTimings timings;
   auto step = Clock::now();
-  auto built = buildBodyMeshes(scene, options.mesh_import);
-  if (!built) return badMesh(built.error());
+  std::shared_ptr<const SceneMeshes> built = options.meshes;
+  if (!built) {
+    auto made = buildBodyMeshes(scene, options.mesh_import);
+    if (!made) return badMesh(made.error());
+    built = std::make_shared<const SceneMeshes>(std::move(*made));
+  }
   timings.meshes_s = secondsSince(step);
   step = Clock::now();
   auto pool = poolFor(scene, options);

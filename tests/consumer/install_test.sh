@@ -9,8 +9,10 @@
 #    its ScLerp program runs.
 # 3. The same with a plain find_package(dqanim) while glm, assimp and nlohmann_json cannot be found
 #    (CMAKE_DISABLE_FIND_PACKAGE_*).
-# 4. A plain find_package(dqanim) linking dqanim::preview: renders a frame of the installed
-#    helix_cube.json into a PNG.
+# 4. find_package(dqanim COMPONENTS preview) linking dqanim::preview: the 13-line SceneRenderer
+#    program (project/preview_consumer.cpp) writes frames 0 and 61 of every installed example
+#    scene, each byte for byte the file the installed `dqanim render SCENE --frames I:I` writes
+#    (the label, shadow, trails and ghosts included).
 # 5. The installed bin/dqanim, run in WORK_DIR, renders the installed default scene (which the
 #    test first cuts to 3 frames, so that a render of the source tree's copy, 120 frames, fails).
 #
@@ -78,12 +80,33 @@ build kinematics-plain
 
 configure preview -DDQANIM_CONSUMER=preview
 build preview
-status=0
-"$work/preview/preview_consumer" "$prefix/share/dqanim/scenes/helix_cube.json" \
-  "$work/preview.png" || status=$?
-[ "$status" -ne 77 ] || exit 77
-[ "$status" -eq 0 ] || fail "preview_consumer exited with $status"
-[ -s "$work/preview.png" ] || fail "preview_consumer wrote no PNG"
+# consumer_frame SCENE I: frame I of SCENE through the consumer, compared with the CLI's file.
+consumer_frame() {
+  local scene="$1" frame="$2" stem status=0
+  stem="$(basename "$scene" .json)"
+  "$work/preview/preview_consumer" "$scene" "$frame" "$work/consumer/$stem-$frame.png" || status=$?
+  [ "$status" -ne 77 ] || exit 77
+  [ "$status" -eq 0 ] || fail "preview_consumer $stem $frame exited with $status"
+  "$prefix/bin/dqanim" render "$scene" --frames "$frame:$frame" -o "$work/cli/$stem" --quiet ||
+    fail "dqanim render $stem --frames $frame:$frame failed"
+  cmp "$work/consumer/$stem-$frame.png" "$(printf '%s/cli/%s/frame_%04d.png' "$work" "$stem" "$frame")" ||
+    fail "frame $frame of $stem: the SceneRenderer's file differs from dqanim render's"
+}
+mkdir -p "$work/consumer" "$work/cli"
+# No GL: the consumer cannot draw (exit 1); the test is skipped when the installed CLI says so too.
+if ! "$prefix/bin/dqanim" render "$prefix/share/dqanim/scenes/helix_cube.json" --frames 0:0 \
+  -o "$work/gl-probe" --quiet 2>"$work/gl-probe.log"; then
+  grep -q "No OpenGL context" "$work/gl-probe.log" && { cat "$work/gl-probe.log"; exit 77; }
+  cat "$work/gl-probe.log"
+  fail "the installed dqanim could not render a frame"
+fi
+scenes=("$prefix"/share/dqanim/scenes/*.json)
+[ ${#scenes[@]} -ge 10 ] || fail "only ${#scenes[@]} installed example scenes"
+for scene in "${scenes[@]}"; do
+  consumer_frame "$scene" 0
+  consumer_frame "$scene" 61
+done
+say "ok: the SceneRenderer wrote ${#scenes[@]} scenes' frames 0 and 61 as dqanim render does"
 
 # The installed binary's default scene is the installed one: cut to 3 frames, it renders 3.
 sed -i 's/"frames": 120/"frames": 3/' "$prefix/share/dqanim/scenes/helix_cube.json"

@@ -27,3 +27,12 @@ dqanim_add_test(preview_gl_test
 # Private headers of the preview layer (ground_shadow.hpp) for its GL-free parts.
 target_include_directories(preview_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/preview/src)
 target_compile_definitions(preview_gl_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The front door (preview/scene_renderer.hpp): the render job's pixels and bytes, errors, two
+# renderers and two threads, and a short soak of a warm renderer. Skipped only where no GL context
+# can be made at all.
+dqanim_add_test(scene_renderer_test
+  SOURCES scene_renderer_test.cpp
+  LIBS dqanim::preview Threads::Threads
+  LABELS preview gl)
+target_compile_definitions(scene_renderer_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,9 +7,8 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
-#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/preview/gltf_export.hpp"
-#include "dqanim/preview/scene_meshes.hpp"
+#include "dqanim/preview/scene_renderer.hpp"
 
 namespace dqanim::cli {
 namespace {
@@ -54,23 +53,26 @@ int runExport(const ExportArguments& args) {
   }
   auto input = loadSceneInput(args.scene);
   if (!input) return kExitBadInput;
-  auto motion = buildSceneMotion(*input);
-  if (!motion) return kExitBadInput;
-  if (!outputFileUsable(file, sceneInputFiles(*input))) return kExitBadInput;
-  auto meshes = preview::buildBodyMeshes(input->scene, isolatedMeshImport());
-  if (!meshes) {
-    std::cerr << "dqanim: " << input->path.string() << ": " << meshes.error().message << "\n";
+  preview::SceneRendererOptions options;
+  options.mesh_import = isolatedMeshImport();
+  options.policy = commandPolicy();
+  const std::size_t bodies = input->scene.bodies.size();
+  auto renderer =
+      preview::SceneRenderer::open(std::move(input->scene), options,
+                                   preview::SceneSource{input->path.string(), input->path, {}});
+  if (!renderer) {
+    std::cerr << "dqanim: " << renderer.error().message << "\n";
     return kExitBadInput;
   }
-  const std::vector<std::uint8_t> bytes =
-      preview::exportSceneGltf(input->scene, *motion, *meshes, *container);
-  if (auto ok = writeFileAtomically(file, bytes); !ok) {
+  if (!outputFileUsable(file, renderer->inputFiles())) return kExitBadInput;
+  if (auto ok = renderer->exportGltf(file); !ok) {
     std::cerr << "dqanim: " << ok.error().message << "\n";
-    return kExitFailure;
+    return ok.error().kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
   }
   if (!args.quiet) {
-    std::cerr << "dqanim: wrote " << file.string() << " (" << input->scene.bodies.size()
-              << " bodies, " << bytes.size() << " bytes)\n";
+    std::error_code ec;
+    std::cerr << "dqanim: wrote " << file.string() << " (" << bodies << " bodies, "
+              << fs::file_size(file, ec) << " bytes)\n";
   }
   return kExitSuccess;
 }

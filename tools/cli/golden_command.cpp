@@ -100,7 +100,7 @@ std::optional<Suite> loadSuite(const GoldenArguments& args) {
 }
 
 /// One entry's frames, or the exit code of a failure (reported).
-Result<std::vector<image::Image>> renderOrReport(const LoadedEntry& entry, ScenePools& pools) {
+Result<std::vector<image::Image>> renderOrReport(LoadedEntry& entry, ScenePools& pools) {
   auto frames = renderEntry(entry, pools);
   if (!frames) {
     std::cerr << "dqanim golden: " << entry.entry->where << ": " << frames.error().message << "\n";
@@ -315,7 +315,7 @@ int runCheck(GoldenArguments args) {
   if (!backend) return kExitBadInput;
   ScenePools pools = suitePools(suite->entries, args.jobs, *backend);
   CheckReport report(args, *suite);
-  for (const LoadedEntry& entry : suite->entries) {
+  for (LoadedEntry& entry : suite->entries) {
     auto frames = renderOrReport(entry, pools);
     if (!frames) return kExitBadInput;
     auto results = checkEntry(args, entry, *frames);
@@ -391,7 +391,7 @@ int runUpdate(const GoldenArguments& args) {
   if (!backend) return kExitBadInput;
   ScenePools pools = suitePools(suite->entries, args.jobs, *backend);
   UpdateCounts counts;
-  for (const LoadedEntry& entry : suite->entries) {
+  for (LoadedEntry& entry : suite->entries) {
     auto frames = renderOrReport(entry, pools);
     if (!frames) return kExitBadInput;
     std::error_code ec;

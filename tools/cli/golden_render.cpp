@@ -6,7 +6,6 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "dqanim/preview/frame_set.hpp"
-#include "dqanim/preview/render_job.hpp"
 
 namespace dqanim::cli {
 namespace {
@@ -24,15 +23,23 @@ std::optional<LoadedEntry> loadEntry(const GoldenEntry& entry, const fs::path& g
               << entry.scene.string() << "'s frames 0:" << frame_count - 1 << "\n";
     return std::nullopt;
   }
-  auto motion = buildSceneMotion(*input);
-  if (!motion) return std::nullopt;
-  return LoadedEntry{&entry, std::move(*input), std::move(*motion), golden_dir / entry.name};
+  preview::SceneRendererOptions options;
+  options.mesh_import = isolatedMeshImport();
+  options.policy = commandPolicy();
+  auto renderer =
+      preview::SceneRenderer::open(std::move(input->scene), options,
+                                   preview::SceneSource{input->path.string(), input->path, {}});
+  if (!renderer) {
+    std::cerr << "dqanim: " << renderer.error().message << "\n";
+    return std::nullopt;
+  }
+  return LoadedEntry{&entry, std::move(*renderer), golden_dir / entry.name};
 }
 
 }  // namespace
 
 fs::path LoadedEntry::goldenPath(int frame) const {
-  return preview::framePath(golden_dir, frame, input.scene.output.frames);
+  return preview::framePath(golden_dir, frame, renderer.frameCount());
 }
 
 std::optional<std::vector<LoadedEntry>> loadEntries(const GoldenManifest& manifest,
@@ -50,30 +57,25 @@ ScenePools suitePools(const std::vector<LoadedEntry>& entries, int jobs,
                       renderer::GlBackend backend) {
   ScenePools pools(jobs, backend);
   for (const LoadedEntry& e : entries) {
-    pools.expectFrames(e.input.scene.output, static_cast<int>(e.entry->frames.size()));
+    pools.expectFrames(e.renderer.scene().output, static_cast<int>(e.entry->frames.size()));
   }
   return pools;
 }
 
-Result<std::vector<image::Image>> renderEntry(const LoadedEntry& loaded, ScenePools& pools) {
-  const scene::Scene& scene = loaded.input.scene;
-  auto pool = pools.poolFor(scene.output);
+Result<std::vector<image::Image>> renderEntry(LoadedEntry& loaded, ScenePools& pools) {
+  auto pool = pools.poolFor(loaded.renderer.scene().output);
   if (!pool) return pool.error();
-  preview::RenderJobOptions options;
-  options.write = false;
-  options.frame_list = loaded.entry->frames;
-  options.pool = *pool;
-  options.mesh_import = isolatedMeshImport();
-  options.policy = commandPolicy();
-  auto job = preview::RenderJob::create(scene, loaded.motion, std::move(options));
-  if (!job) return job.error();
+  preview::FrameFilesOptions files;
+  files.write = false;
+  files.frame_list = loaded.entry->frames;
+  files.pool = *pool;
   std::vector<image::Image> frames;
   preview::RenderJobCallbacks callbacks;
   callbacks.frame_sink = [&frames](const image::Image& frame) {
     frames.push_back(frame);
     return Result<void>();
   };
-  if (auto ran = job->run(callbacks); !ran) return ran.error();
+  if (auto ran = loaded.renderer.render(files, callbacks); !ran) return ran.error();
   return frames;
 }
 

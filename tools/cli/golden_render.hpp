@@ -16,17 +16,16 @@
 #include "cli/scene_support.hpp"
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
+#include "dqanim/preview/scene_renderer.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/render_pool.hpp"
-#include "dqanim/scene/scene_motion.hpp"
 
 namespace dqanim::cli {
 
 /// An entry with its scene read, sized and checked, its motion built.
 struct LoadedEntry {
   const GoldenEntry* entry = nullptr;
-  SceneInput input;
-  scene::SceneMotion motion;
+  preview::SceneRenderer renderer;
   std::filesystem::path golden_dir;  ///< GOLDEN/NAME
   /// The golden file of frame `index` of the entry (named as `dqanim render` names it).
   std::filesystem::path goldenPath(int frame) const;
@@ -45,6 +44,6 @@ ScenePools suitePools(const std::vector<LoadedEntry>& entries, int jobs,
 
 /// The entry's frames, in the entry's order. Errors: as `dqanim render` (a mesh, no GL);
 /// ErrorKind tells which.
-Result<std::vector<image::Image>> renderEntry(const LoadedEntry& loaded, ScenePools& pools);
+Result<std::vector<image::Image>> renderEntry(LoadedEntry& loaded, ScenePools& pools);
 
 }  // namespace dqanim::cli

@@ -15,14 +15,12 @@
 #include "cli/scene_pools.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
-#include "dqanim/common/content_hash.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
-#include "dqanim/common/read_file.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/render_job.hpp"
-#include "dqanim/renderer/mesh_loader.hpp"
+#include "dqanim/preview/scene_renderer.hpp"
 #include "dqanim/renderer/render_pool.hpp"
 
 namespace dqanim::cli {
@@ -114,10 +112,10 @@ constexpr const char* kDescription =
 /// The input a frame of `range` in `dir` would replace, with that frame's path: a frame path is
 /// the directory entry DIR/frame_NNNN.png, so an input is compared by its folder (identity) and
 /// its name, both as given and with its symbolic links resolved.
-std::optional<std::pair<fs::path, const InputFile*>> frameOverInput(
+std::optional<std::pair<fs::path, const scene::InputFile*>> frameOverInput(
     const fs::path& dir, scene::FrameRange range, int frame_count,
-    const std::vector<InputFile>& inputs) {
-  for (const InputFile& input : inputs) {
+    const std::vector<scene::InputFile>& inputs) {
+  for (const scene::InputFile& input : inputs) {
     std::error_code ec;
     const fs::path resolved = fs::canonical(input.path, ec);
     for (const fs::path& path : {input.path, ec ? input.path : resolved}) {
@@ -135,29 +133,31 @@ std::optional<std::pair<fs::path, const InputFile*>> frameOverInput(
 /// be one (a file, a dangling symbolic link, under a file: checkOutputDirectory()), that is the
 /// scene file's own folder, whose frames would replace an input, or that holds frames of this
 /// render without --force or --resume. All of it before GL starts.
-bool outputUsable(const preview::RenderJobOptions& options, scene::FrameRange range,
-                  int frame_count, const SceneInput& input) {
-  const fs::path& dir = options.directory;
+bool outputUsable(const preview::SceneRenderer& renderer, const preview::FrameFilesOptions& files,
+                  const SceneInput& input) {
+  const fs::path& dir = files.directory;
+  const scene::FrameRange range = *files.frames;
+  const int frame_count = renderer.frameCount();
   auto existing = preview::findExistingFrames(dir, range, frame_count);
   if (!existing) {
     std::cerr << "dqanim: " << existing.error().message << "\n";
     return false;
   }
-  const std::vector<InputFile> inputs = sceneInputFiles(input);
   const fs::path scene_folder = input.path.has_parent_path() ? input.path.parent_path() : ".";
   if (sameFile(dir, scene_folder)) {
     std::cerr << "dqanim: -o " << dir.string() << ": is the folder of the scene file ("
               << input.path.string() << "); frames go to a folder of their own\n";
     return false;
   }
-  if (auto clash = frameOverInput(dir, range, frame_count, inputs)) {
+  if (auto clash = frameOverInput(dir, range, frame_count, renderer.inputFiles())) {
     std::cerr << "dqanim: "
-              << outputIsInputMessage("-o", dir, *clash->second,
-                                      "its frame " + clash->first.string() + " would replace")
+              << scene::outputIsInputMessage(
+                     "-o", dir, *clash->second,
+                     "its frame " + clash->first.string() + " would replace")
               << "\n";
     return false;
   }
-  if (auto keeps = preview::keepsExistingFrames(options, range, frame_count); !keeps) {
+  if (auto keeps = renderer.keepsExistingFrames(files); !keeps) {
     const bool another = keeps.error().message.find(" of another render ") != std::string::npos;
     std::cerr << "dqanim: " << keeps.error().message
               << (another ? "; use --force to replace them"
@@ -187,21 +187,29 @@ int startVideo(const std::string& file, const scene::OutputSettings& out,
   return kExitSuccess;
 }
 
-preview::RenderJobOptions jobOptions(const RenderArguments& args, const fs::path& dir,
-                                     scene::FrameRange range, renderer::GlBackend backend) {
-  preview::RenderJobOptions options;
-  options.directory = dir;
-  options.frames = range;
-  options.write = !args.no_write;
-  options.existing = args.resume  ? preview::ExistingFramePolicy::kResume
-                     : args.force ? preview::ExistingFramePolicy::kOverwrite
-                                  : preview::ExistingFramePolicy::kRefuse;
-  options.png = args.png == "small" ? image::PngCompressor::kZlib : image::PngCompressor::kRuns;
-  options.jobs = args.jobs;
+/// How the command's renderer draws: -j, --gl, meshes imported in a child process, the policy.
+preview::SceneRendererOptions rendererOptions(const RenderArguments& args,
+                                              renderer::GlBackend backend) {
+  preview::SceneRendererOptions options;
+  options.renderers = args.jobs;
   options.backend = backend;
   options.mesh_import = isolatedMeshImport();
   options.policy = commandPolicy();
   return options;
+}
+
+/// What the command writes: DIR, --frames, --no-write, --resume / --force, --png.
+preview::FrameFilesOptions filesOptions(const RenderArguments& args, const fs::path& dir,
+                                        scene::FrameRange range) {
+  preview::FrameFilesOptions files;
+  files.directory = dir;
+  files.frames = range;
+  files.write = !args.no_write;
+  files.existing = args.resume  ? preview::ExistingFramePolicy::kResume
+                   : args.force ? preview::ExistingFramePolicy::kOverwrite
+                                : preview::ExistingFramePolicy::kRefuse;
+  files.png = args.png == "small" ? image::PngCompressor::kZlib : image::PngCompressor::kRuns;
+  return files;
 }
 
 /// printf-style text (the figures of --stats and the summary line).
@@ -284,32 +292,6 @@ void printSummary(const preview::RenderJobStats& stats, const scene::OutputSetti
             << (args.video.empty() ? "" : ", video " + args.video) << "\n";
 }
 
-/// What makes this render's frames (preview/render_manifest.hpp): the version, a fingerprint of
-/// the scene file and of every mesh file it names, and the options that change the frames.
-Result<preview::RenderIdentity> renderIdentity(const SceneInput& input,
-                                               const preview::RenderJobOptions& options) {
-  ContentHash hash;
-  for (const InputFile& file : sceneInputFiles(input)) {
-    // The same limit as the mesh import's: a file it would refuse is refused there anyway.
-    auto bytes = readFileBounded(file.path, renderer::kMaxMeshFileBytes, "an input file");
-    if (!bytes) return bytes.error();
-    hash.add(file.path.filename().string());
-    hash.add(*bytes);
-  }
-  const scene::OutputSettings& out = input.scene.output;
-  preview::RenderIdentity id;
-  id.dqanim_version = DQANIM_VERSION;
-  id.scene = hash.text();
-  id.width = out.width;
-  id.height = out.height;
-  id.samples = out.samples;
-  id.frames = out.frames;
-  id.png = options.png == image::PngCompressor::kZlib ? "small" : "fast";
-  id.antialiasing =
-      options.antialiasing == renderer::Antialiasing::kSupersample ? "supersample" : "multisample";
-  return id;
-}
-
 void printUpToDate(const fs::path& dir, int frames) {
   std::cerr << "dqanim: " << dir.string() << " already holds the " << frames
             << (frames == 1 ? " frame" : " frames")
@@ -335,60 +317,27 @@ std::optional<SceneToRender> readSceneToRender(const RenderArguments& args,
   return SceneToRender{std::move(*input), *range};
 }
 
-/// Renders one scene (`given` as typed) into its folder: -o DIR, or out/<stem>; with several
-/// scenes (`pools` set) DIR/<stem> or out/<stem>, drawn by the command's shared pools.
-int renderScene(const RenderArguments& args, const std::string& given, ScenePools* pools) {
-  std::optional<SceneToRender> read = readSceneToRender(args, given);
-  if (!read) return kExitBadInput;
-  SceneInput* input = &read->input;
-  scene::Scene& s = input->scene;
-  const std::optional<scene::FrameRange> range = read->range;
-  auto motion = buildSceneMotion(*input);
-  if (!motion) return kExitBadInput;
-  const fs::path dir =
-      pools != nullptr
-          ? (args.output.empty() ? fs::path("out") : fs::path(args.output)) / input->stem
-          : (args.output.empty() ? fs::path("out") / input->stem : fs::path(args.output));
-  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
-  if (!backend) return kExitBadInput;
-  preview::RenderJobOptions options = jobOptions(args, dir, *range, *backend);
-  if (!args.no_write) {
-    auto identity = renderIdentity(*input, options);
-    if (!identity) {
-      std::cerr << "dqanim: " << identity.error().message << "\n";
-      return kExitBadInput;
-    }
-    options.identity = std::move(*identity);
-    if (!outputUsable(options, *range, s.output.frames, *input)) return kExitBadInput;
-    // The same scene and options again: nothing to render (a video still needs every frame).
-    if (args.video.empty() && options.existing != preview::ExistingFramePolicy::kOverwrite &&
-        preview::framesUpToDate(options, *range, s.output.frames, s.output.width,
-                                s.output.height)) {
-      if (!args.quiet) printUpToDate(dir, range->count());
-      return kExitSuccess;
-    }
-  }
-  std::optional<VideoPipe> video;
-  if (const int code = startVideo(args.video, s.output, video); code != kExitSuccess) return code;
-  const scene::OutputSettings out = s.output;
-  if (pools != nullptr) {
-    auto pool = pools->poolFor(out);
-    if (!pool) return reportSceneError(*input, pool.error());
-    options.pool = *pool;
-  }
+/// Prints an error of the scene renderer and returns its exit code: kExitBadInput for the
+/// caller's input (the message names the scene), kExitFailure for a failure while running.
+int reportError(const Error& error) {
+  std::cerr << "dqanim: " << error.message << "\n";
+  return error.kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
+}
+
+/// The render's frames to `files.directory` with the progress bar, SIGINT/SIGTERM and --video;
+/// the exit code.
+int renderFrames(const RenderArguments& args, preview::SceneRenderer& renderer,
+                 const preview::FrameFilesOptions& files, std::optional<VideoPipe>& video) {
   JobClock clock;
   clock.created_at = secondsSinceMain();
-  auto job = preview::RenderJob::create(std::move(s), std::move(*motion), std::move(options));
-  if (!job) return reportSceneError(*input, job.error());
-
   InterruptGuard guard;
-  Progress progress(range->count(), !args.quiet);
+  Progress progress(files.frames->count(), !args.quiet);
   preview::RenderJobCallbacks callbacks;
   callbacks.progress = [&progress](int done, int) { progress.update(done); };
   callbacks.stop = [] { return InterruptGuard::signal() != 0; };
   if (video) callbacks.frame_sink = [&video](const image::Image& f) { return video->write(f); };
   clock.run_at = secondsSinceMain();
-  auto ran = job->run(callbacks);
+  auto ran = renderer.render(files, callbacks);
   progress.finish();
   const int sig = InterruptGuard::signal();
   std::optional<Error> failure;
@@ -400,20 +349,59 @@ int renderScene(const RenderArguments& args, const std::string& given, ScenePool
       failure = ok.error();
     }
   }
+  const preview::RenderJobStats stats = ran ? *ran : renderer.lastRenderStats();
+  const scene::OutputSettings& out = renderer.scene().output;
   // The figures of a run that got to its frames (also when it failed or was interrupted).
-  if (args.stats && job->stats().wall_s > 0) printStats(job->stats(), out, clock);
-  if (failure) {
-    std::cerr << "dqanim: " << failure->message << "\n";
-    return failure->kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
-  }
+  if (args.stats && stats.wall_s > 0) printStats(stats, out, clock);
+  if (failure) return reportError(*failure);
   if (sig != 0) {
     std::cerr << "dqanim: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " after "
-              << countText(static_cast<std::uint64_t>(job->stats().written), "frame")
-              << " written to " << dir.string() << "; run again with --resume to finish\n";
+              << countText(static_cast<std::uint64_t>(stats.written), "frame") << " written to "
+              << files.directory.string() << "; run again with --resume to finish\n";
     return kExitFailure;
   }
-  if (!args.quiet) printSummary(job->stats(), out, args, dir, input->path);
+  if (!args.quiet) printSummary(stats, out, args, files.directory, renderer.source().file);
   return kExitSuccess;
+}
+
+/// Renders one scene (`given` as typed) into its folder: -o DIR, or out/<stem>; with several
+/// scenes (`pools` set) DIR/<stem> or out/<stem>, drawn by the command's shared pools.
+int renderScene(const RenderArguments& args, const std::string& given, ScenePools* pools) {
+  std::optional<SceneToRender> read = readSceneToRender(args, given);
+  if (!read) return kExitBadInput;
+  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
+  if (!backend) return kExitBadInput;
+  SceneInput& input = read->input;
+  auto renderer =
+      preview::SceneRenderer::open(std::move(input.scene), rendererOptions(args, *backend),
+                                   preview::SceneSource{input.path.string(), input.path, {}});
+  if (!renderer) return reportError(renderer.error());
+  const fs::path dir =
+      pools != nullptr
+          ? (args.output.empty() ? fs::path("out") : fs::path(args.output)) / input.stem
+          : (args.output.empty() ? fs::path("out") / input.stem : fs::path(args.output));
+  preview::FrameFilesOptions files = filesOptions(args, dir, read->range);
+  const scene::OutputSettings& out = renderer->scene().output;
+  if (files.write) {
+    auto identity = renderer->identity(files.png);
+    if (!identity) return reportError(identity.error());
+    files.identity = std::move(*identity);
+    if (!outputUsable(*renderer, files, input)) return kExitBadInput;
+    // The same scene and options again: nothing to render (a video still needs every frame).
+    if (args.video.empty() && files.existing != preview::ExistingFramePolicy::kOverwrite &&
+        renderer->framesUpToDate(files)) {
+      if (!args.quiet) printUpToDate(dir, read->range.count());
+      return kExitSuccess;
+    }
+  }
+  std::optional<VideoPipe> video;
+  if (const int code = startVideo(args.video, out, video); code != kExitSuccess) return code;
+  if (pools != nullptr) {
+    auto pool = pools->poolFor(out);
+    if (!pool) return reportError(pool.error());
+    files.pool = *pool;
+  }
+  return renderFrames(args, *renderer, files, video);
 }
 
 /// Reads every scene and announces its frames to `pools` before any pool is made, so that each

@@ -48,44 +48,17 @@ std::optional<SceneInput> loadSceneInput(const std::string& given) {
   return input;
 }
 
-std::vector<InputFile> sceneInputFiles(const SceneInput& input) {
-  std::vector<InputFile> inputs = {{input.path, "the scene file"}};
-  for (std::size_t i = 0; i < input.scene.bodies.size(); ++i) {
-    if (const auto* file = std::get_if<scene::FileMesh>(&input.scene.bodies[i].mesh)) {
-      inputs.push_back({file->path, "the mesh file of /bodies/" + std::to_string(i)});
-    }
-    if (const auto* gltf = std::get_if<scene::GltfSpec>(&input.scene.bodies[i].motion)) {
-      inputs.push_back({gltf->file, "the glTF file of /bodies/" + std::to_string(i) + "/motion"});
-    }
-  }
-  if (input.scene.camera.motion) {
-    if (const auto* gltf = std::get_if<scene::GltfSpec>(&*input.scene.camera.motion)) {
-      inputs.push_back({gltf->file, "the glTF file of /camera/motion"});
-    }
-  }
-  return inputs;
+std::vector<scene::InputFile> sceneInputFiles(const SceneInput& input) {
+  return scene::sceneInputFiles(input.scene, input.path);
 }
 
-const InputFile* inputNamed(const std::vector<InputFile>& inputs, const fs::path& output) {
-  for (const InputFile& input : inputs) {
-    if (sameFile(output, input.path)) return &input;
-  }
-  return nullptr;
-}
-
-std::string outputIsInputMessage(const std::string& option, const fs::path& output,
-                                 const InputFile& input, const std::string& detail) {
-  return option + " " + output.string() + ": " + (detail.empty() ? "is" : detail) + " " +
-         input.what + " (" + input.path.string() + "); an output never replaces an input";
-}
-
-bool outputFileUsable(const fs::path& file, const std::vector<InputFile>& inputs) {
+bool outputFileUsable(const fs::path& file, const std::vector<scene::InputFile>& inputs) {
   if (auto usable = checkOutputFile(file); !usable) {
     std::cerr << "dqanim: " << usable.error().message << "\n";
     return false;
   }
-  if (const InputFile* input = inputNamed(inputs, file)) {
-    std::cerr << "dqanim: " << outputIsInputMessage("-o", file, *input) << "\n";
+  if (auto ok = scene::checkOutputIsNoInput("-o", file, inputs); !ok) {
+    std::cerr << "dqanim: " << ok.error().message << "\n";
     return false;
   }
   return true;

@@ -16,6 +16,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/scene/scene_file.hpp"
+#include "dqanim/scene/scene_inputs.hpp"
 #include "dqanim/scene/scene_motion.hpp"
 
 namespace dqanim::cli {
@@ -37,29 +38,14 @@ struct SceneInput {
 /// nothing (the caller exits with kExitBadInput).
 std::optional<SceneInput> loadSceneInput(const std::string& given);
 
-/// One file a scene command reads, for the check that no output replaces it.
-struct InputFile {
-  std::filesystem::path path;
-  std::string what;  ///< "the scene file", "the mesh file of /bodies/2"
-};
-
-/// The files `input` reads: the scene file, every body's mesh file and the glTF files of "gltf"
-/// motions.
-std::vector<InputFile> sceneInputFiles(const SceneInput& input);
-
-/// The input that `output` names (common/output_path.hpp: sameFile()), or nothing.
-const InputFile* inputNamed(const std::vector<InputFile>& inputs,
-                            const std::filesystem::path& output);
-
-/// "OPTION PATH: is WHAT (INPUT); an output never replaces an input": the message of an output
-/// path that is an input (`detail` replaces "is WHAT" when given).
-std::string outputIsInputMessage(const std::string& option, const std::filesystem::path& output,
-                                 const InputFile& input, const std::string& detail = "");
+/// The files `input` reads (scene::sceneInputFiles(): the scene file first).
+std::vector<scene::InputFile> sceneInputFiles(const SceneInput& input);
 
 /// Checks `-o FILE` of a command that writes one file (creating its parents) before any work:
 /// it must pass checkOutputFile() and be none of `inputs`. Prints "dqanim: …" and returns false
 /// otherwise (the caller exits with kExitBadInput).
-bool outputFileUsable(const std::filesystem::path& file, const std::vector<InputFile>& inputs);
+bool outputFileUsable(const std::filesystem::path& file,
+                      const std::vector<scene::InputFile>& inputs);
 
 /// The frames `--frames` selects (`text` as typed; all frames when empty). Prints the error and
 /// returns nothing on a bad range.

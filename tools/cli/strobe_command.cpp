@@ -15,7 +15,7 @@
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/contact_sheet.hpp"
 #include "dqanim/preview/frame_budget.hpp"
-#include "dqanim/preview/strobe.hpp"
+#include "dqanim/preview/scene_renderer.hpp"
 
 namespace dqanim::cli {
 namespace {
@@ -97,22 +97,38 @@ bool planTiles(scene::Scene& s, const StrobeArguments& args, preview::SheetGrid 
   return true;
 }
 
-/// Where a still or sheet goes and which GL draws it.
-struct ImageTarget {
-  fs::path file;
-  renderer::GlBackend backend;
-};
-
-/// -o FILE, else out/<stem><suffix>, checked against the scene's own files, and --gl. Prints the
-/// error and returns nothing on bad input.
-std::optional<ImageTarget> imageTarget(const StrobeArguments& args, const SceneInput& input,
-                                       const char* suffix) {
+/// -o FILE, else out/<stem><suffix>, checked against the scene's own files. Prints the error and
+/// returns nothing on bad input.
+std::optional<fs::path> imageTarget(const StrobeArguments& args, const SceneInput& input,
+                                    const preview::SceneRenderer& renderer, const char* suffix) {
   const fs::path file =
       args.output.empty() ? fs::path("out") / (input.stem + suffix) : fs::path(args.output);
-  if (!outputFileUsable(file, sceneInputFiles(input))) return std::nullopt;
+  if (!outputFileUsable(file, renderer.inputFiles())) return std::nullopt;
+  return file;
+}
+
+/// The scene renderer of a still or sheet (--gl, isolated mesh import, the policy); prints the
+/// error and returns nothing.
+std::optional<preview::SceneRenderer> openRenderer(const StrobeArguments& args, SceneInput& input) {
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return std::nullopt;
-  return ImageTarget{file, *backend};
+  preview::SceneRendererOptions options;
+  options.backend = *backend;
+  options.mesh_import = isolatedMeshImport();
+  options.policy = commandPolicy();
+  auto renderer = preview::SceneRenderer::open(
+      std::move(input.scene), options, preview::SceneSource{input.path.string(), input.path, {}});
+  if (!renderer) {
+    std::cerr << "dqanim: " << renderer.error().message << "\n";
+    return std::nullopt;
+  }
+  return std::move(*renderer);
+}
+
+/// Prints a drawing error; the exit code (2 for the scene's input, 1 for a failure).
+int reportError(const Error& error) {
+  std::cerr << "dqanim: " << error.message << "\n";
+  return error.kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
 }
 
 int runSheet(const StrobeArguments& args) {
@@ -123,20 +139,17 @@ int runSheet(const StrobeArguments& args) {
   }
   auto input = loadSceneInput(args.scene);
   if (!input || !planTiles(input->scene, args, *grid)) return kExitBadInput;
-  auto motion = buildSceneMotion(*input);
-  if (!motion) return kExitBadInput;
-  const std::optional<ImageTarget> target = imageTarget(args, *input, "_sheet.png");
-  if (!target) return kExitBadInput;
-  const fs::path& file = target->file;
-  preview::ContactSheetOptions options;
-  options.backend = target->backend;
-  options.mesh_import = isolatedMeshImport();
-  options.policy = commandPolicy();
-  auto sheet = preview::renderContactSheet(input->scene, std::move(*motion), *grid, options);
-  if (!sheet) return reportSceneError(*input, sheet.error());
-  if (const int code = writeImage(file, *sheet); code != kExitSuccess) return code;
+  std::optional<preview::SceneRenderer> renderer = openRenderer(args, *input);
+  if (!renderer) return kExitBadInput;
+  const std::optional<fs::path> file = imageTarget(args, *input, *renderer, "_sheet.png");
+  if (!file) return kExitBadInput;
+  // The scene is at the tile size already (planTiles()).
+  const scene::OutputSettings& tile = renderer->scene().output;
+  auto sheet = renderer->sheet(grid->columns, grid->rows, tile.width, tile.height);
+  if (!sheet) return reportError(sheet.error());
+  if (const int code = writeImage(*file, *sheet); code != kExitSuccess) return code;
   if (!args.quiet) {
-    std::cerr << "dqanim: wrote " << file.string() << " (" << grid->columns << "x" << grid->rows
+    std::cerr << "dqanim: wrote " << file->string() << " (" << grid->columns << "x" << grid->rows
               << " frames, " << sheet->width << "x" << sheet->height << ")\n";
   }
   return kExitSuccess;
@@ -156,19 +169,18 @@ int runStrobe(const StrobeArguments& args) {
               << ok.error().message << "\n";
     return kExitBadInput;
   }
-  auto motion = buildSceneMotion(*input);
-  if (!motion) return kExitBadInput;
-  const std::optional<ImageTarget> target = imageTarget(args, *input, "_strobe.png");
-  if (!target) return kExitBadInput;
-  const fs::path& file = target->file;
-  auto image = preview::renderStrobe(s, *motion, args.count, target->backend, isolatedMeshImport(),
-                                     commandPolicy());
-  if (!image) return reportSceneError(*input, image.error());
-  if (const int code = writeImage(file, *image); code != kExitSuccess) return code;
+  std::optional<preview::SceneRenderer> renderer = openRenderer(args, *input);
+  if (!renderer) return kExitBadInput;
+  const std::optional<fs::path> file = imageTarget(args, *input, *renderer, "_strobe.png");
+  if (!file) return kExitBadInput;
+  auto image = renderer->strobe(args.count);
+  if (!image) return reportError(image.error());
+  if (const int code = writeImage(*file, *image); code != kExitSuccess) return code;
   if (!args.quiet) {
-    std::cerr << "dqanim: wrote " << file.string() << " ("
-              << countText(static_cast<std::uint64_t>(args.count), "pose") << ", " << s.output.width
-              << "x" << s.output.height << ")\n";
+    const scene::OutputSettings& out = renderer->scene().output;
+    std::cerr << "dqanim: wrote " << file->string() << " ("
+              << countText(static_cast<std::uint64_t>(args.count), "pose") << ", " << out.width
+              << "x" << out.height << ")\n";
   }
   return kExitSuccess;
 }

@@ -5,14 +5,17 @@
 #                                     kinematics: needs Eigen and nothing else
 #   DQANIM_CONSUMER=kinematics-plain  plain find_package(dqanim), links only the kinematics: the
 #                                     other components' packages are not looked up either
-#   DQANIM_CONSUMER=preview           plain find_package(dqanim), also renders a frame through
-#                                     dqanim::preview (scene, renderer, image)
+#   DQANIM_CONSUMER=preview           find_package(dqanim COMPONENTS preview): the 13-line
+#                                     program of preview_consumer.cpp writes frame I of a scene
+#                                     through dqanim::preview::SceneRenderer (the front door)
 cmake_minimum_required(VERSION 3.25)
 project(dqanim_consumer LANGUAGES CXX)
 
 set(DQANIM_CONSUMER kinematics CACHE STRING "kinematics, kinematics-plain or preview")
 if(DQANIM_CONSUMER STREQUAL "kinematics")
   find_package(dqanim 0.1 REQUIRED COMPONENTS kinematics)
+elseif(DQANIM_CONSUMER STREQUAL "preview")
+  find_package(dqanim 0.1 REQUIRED COMPONENTS preview)
 else()
   find_package(dqanim 0.1 REQUIRED)
 endif()

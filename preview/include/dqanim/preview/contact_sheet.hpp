@@ -22,6 +22,7 @@
 ///   height = R·(h + caption) + (R + 1)·gap (+ title band),
 /// on a light grey (kSheetBackground), the text in dark grey.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/text.hpp"
 #include "dqanim/policy/policy.hpp"
+#include "dqanim/preview/scene_meshes.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
 #include "dqanim/scene/scene_file.hpp"
@@ -116,6 +118,8 @@ struct ContactSheetOptions {
   int jobs = 0;  ///< renderers, as RenderJobOptions::jobs
   renderer::MeshImportOptions mesh_import;
   policy::Policy policy;
+  /// The bodies' meshes built already (RenderJobOptions::meshes); empty: built with mesh_import.
+  std::shared_ptr<const SceneMeshes> meshes;
 };
 
 /// The contact sheet of `scene` moving by `motion`, tiles at the scene's output size and samples

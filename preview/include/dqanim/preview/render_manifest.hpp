@@ -22,8 +22,13 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/image/png.hpp"
+#include "dqanim/renderer/renderer.hpp"
+#include "dqanim/scene/scene_file.hpp"
+#include "dqanim/scene/scene_inputs.hpp"
 
 namespace dqanim::preview {
 
@@ -43,6 +48,16 @@ struct RenderIdentity {
 
   bool operator==(const RenderIdentity&) const = default;
 };
+
+/// The identity of a render of a scene whose source is `scene_name` with text `scene_text` (for a
+/// scene file, its file name and bytes), reading `inputs` (its mesh and glTF files: each one's
+/// file name and bytes go into the fingerprint, read with readFileBounded() at most
+/// renderer::kMaxMeshFileBytes), drawn at `output`'s size, samples and frame count with `png` and
+/// `antialiasing`, by this version of dqanim. Errors: an input that cannot be read (its message).
+Result<RenderIdentity> renderIdentity(std::string_view scene_name, std::string_view scene_text,
+                                      const std::vector<scene::InputFile>& inputs,
+                                      const scene::OutputSettings& output, image::PngCompressor png,
+                                      renderer::Antialiasing antialiasing);
 
 /// The manifest text of `identity` (see the file comment).
 std::string encodeManifest(const RenderIdentity& identity);

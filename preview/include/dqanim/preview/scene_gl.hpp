@@ -50,6 +50,9 @@ struct ScenePoolOptions {
   /// check`); it must draw the scene's size and samples. backend, antialiasing, renderers,
   /// after_render and frames are then unused.
   std::shared_ptr<renderer::RenderPool> pool;
+  /// The bodies' meshes built already (buildBodyMeshes() of this scene), so that mesh files are
+  /// imported once for several pools (SceneRenderer); empty: built here with mesh_import.
+  std::shared_ptr<const SceneMeshes> meshes;
 };
 
 /// Where createScenePool() spent its time (seconds, wall clock).
