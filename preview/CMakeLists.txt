@@ -17,7 +17,6 @@ add_library(dqanim_preview STATIC
   src/scene_meshes.cpp
   src/scene_view.cpp
   src/scene_view_camera.cpp
-  src/strobe.cpp
 )
 add_library(dqanim::preview ALIAS dqanim_preview)
 target_include_directories(dqanim_preview PUBLIC

@@ -76,3 +76,12 @@ target_link_libraries(trajectory_benchmark PRIVATE dqanim::scene benchmark::benc
 target_compile_features(trajectory_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(trajectory_benchmark)
 # --- end trajectory_benchmark
+
+# --- scene_renderer_soak: one warm SceneRenderer drawing 10^5 frames in one process; resident
+# memory within 5 % and no blank frame (docs/performance.md, "SceneRenderer").
+add_executable(scene_renderer_soak scene_renderer_soak.cpp)
+target_link_libraries(scene_renderer_soak PRIVATE dqanim::preview)
+target_compile_definitions(scene_renderer_soak PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_features(scene_renderer_soak PRIVATE cxx_std_20)
+dqanim_set_warnings(scene_renderer_soak)
+# --- end scene_renderer_soak

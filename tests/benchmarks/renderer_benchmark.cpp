@@ -25,6 +25,7 @@
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/preview/pose_conversion.hpp"
 #include "dqanim/preview/render_job.hpp"
+#include "dqanim/preview/scene_renderer.hpp"
 #include "dqanim/renderer/render_pool.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/scene_motion.hpp"
@@ -351,6 +352,31 @@ BENCHMARK(BM_SteadyFrame)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+/// The front door warm: SceneRenderer::frame(i) of the reference scene at 640×480, cycling through
+/// its frames (poses, the scene view's draw list, the draw, the read-back, the label when there is
+/// one), after a first frame that started GL and compiled the programs. Compare with
+/// BM_SteadyFrame/640/480/0 (a hand-made frame drawn and read back on a Renderer) in the same run.
+void BM_SceneRendererFrame(benchmark::State& state) {
+  static std::unique_ptr<preview::SceneRenderer> renderer;
+  if (!renderer) {
+    auto opened =
+        preview::SceneRenderer::open(std::filesystem::path(DQANIM_SOURCE_DIR) / kReferenceScene);
+    if (!opened || !opened->frame(0)) {
+      state.SkipWithError(opened ? "no GL" : opened.error().message.c_str());
+      return;
+    }
+    renderer = std::make_unique<preview::SceneRenderer>(std::move(*opened));
+  }
+  int i = 0;
+  for (auto _ : state) {
+    auto image = renderer->frame(i++ % renderer->frameCount());
+    benchmark::DoNotOptimize(image);
+  }
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SceneRendererFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
 /// The 81,920-triangle icosphere on the helix path (one frame per iteration), with and without
 /// outlines (range 2); range 3 as antialiasingArg().
 void BM_Icosphere81920(benchmark::State& state) {
@@ -456,6 +482,9 @@ void printSpeedUps(const bench::FastestReporter& reporter) {
   reporter.printSpeedUp("job (no write): pool over one renderer",
                         "BM_HelixJobNoWrite/0/min_time:3.000/real_time",
                         "BM_HelixJobPool/0/min_time:3.000/real_time");
+  reporter.printRatio("warm SceneRenderer::frame() over the steady frame, 640x480",
+                      "BM_SceneRendererFrame/min_time:2.000/real_time",
+                      "BM_SteadyFrame/640/480/0/real_time");
   reporter.printSpeedUp("steady 640x480: supersampling over MSAA",
                         "BM_SteadyFrame/640/480/1/real_time", "BM_SteadyFrame/640/480/0/real_time");
   reporter.printSpeedUp("steady 1920x1080: supersampling over MSAA",

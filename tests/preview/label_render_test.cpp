@@ -11,7 +11,7 @@
 #include "dqanim/preview/contact_sheet.hpp"
 #include "dqanim/preview/frame_label.hpp"
 #include "dqanim/preview/render_job.hpp"
-#include "dqanim/preview/strobe.hpp"
+#include "dqanim/preview/scene_renderer.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 
 namespace dqanim::preview {
@@ -113,11 +113,12 @@ TEST(LabelRender, ALabelledFrameDiffersOnlyInItsCorner) {
 TEST(LabelRender, TheStrobeHasTheLabelToo) {
   const scene::Scene plain = parsed(smallScene(""));
   const scene::Scene labelled = parsed(smallScene(kLabel));
-  auto motion = scene::SceneMotion::build(plain);
-  ASSERT_TRUE(motion.ok());
-  auto a = renderStrobe(plain, *motion, 5);
+  auto plain_renderer = SceneRenderer::open(plain);
+  auto labelled_renderer = SceneRenderer::open(labelled);
+  ASSERT_TRUE(plain_renderer.ok() && labelled_renderer.ok());
+  auto a = plain_renderer->strobe(5);
   if (!a) GTEST_SKIP() << "no GL here: " << a.error().message;
-  auto b = renderStrobe(labelled, *motion, 5);
+  auto b = labelled_renderer->strobe(5);
   ASSERT_TRUE(b.ok()) << b.error().message;
   const FrameLabel label(labelled);
   const image::PixelBox plate = label.plate(label.strobeLines(5), 240, 180);

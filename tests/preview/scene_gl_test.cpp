@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dqanim/preview/strobe.hpp"
+#include "dqanim/preview/scene_renderer.hpp"
 #include "dqanim/scene/scene_motion.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "image/image_test_support.hpp"
@@ -84,13 +84,13 @@ TEST(SceneGl, RendererThatCannotBeMadeIsAFailureNotBadInput) {
 TEST(Strobe, RendersOneStillOfTheSceneSize) {
   test::ScratchDir dir;
   const scene::Scene s = parse(kTwoCubes, dir.path());
-  auto motion = scene::SceneMotion::build(s);
-  ASSERT_TRUE(motion.ok());
-  auto one = renderStrobe(s, *motion, 1);
+  auto renderer = SceneRenderer::open(s);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  auto one = renderer->strobe(1);
   if (!one) GTEST_SKIP() << "no GL here: " << one.error().message;
   EXPECT_EQ(one->width, 80);
   EXPECT_EQ(one->height, 60);
-  auto five = renderStrobe(s, *motion, 5);
+  auto five = renderer->strobe(5);
   ASSERT_TRUE(five.ok()) << five.error().message;
   EXPECT_NE(one->pixels, five->pixels);  // more poses of the moving cube
 }
