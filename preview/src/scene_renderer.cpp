@@ -205,15 +205,14 @@ struct SceneRenderer::Impl {
     return files.frames.value_or(scene::FrameRange{0, scene.output.frames - 1});
   }
 
-  /// The renderers a job of `files` would start (renderer::usefulRenderers()).
+  /// The renderers a job of `files` would start (renderer::defaultRenderers()).
   int jobRenderers(const FrameFilesOptions& files) const {
     const scene::OutputSettings& out = scene.output;
     const int frames = !files.frame_list.empty() ? static_cast<int>(files.frame_list.size())
                        : files.frames            ? files.frames->count()
                                                  : out.frames;
-    const int wanted =
-        options.renderers > 0 ? options.renderers : renderer::defaultRenderPoolSize();
-    return renderer::usefulRenderers(wanted, frames, out.width, out.height, out.samples);
+    if (options.renderers > 0) return options.renderers;  // as the pool takes it
+    return renderer::defaultRenderers(frames, out.width, out.height, out.samples);
   }
 
   Result<RenderIdentity> identity(image::PngCompressor png) const {

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdlib>
 #include <deque>
 #include <exception>
 #include <fstream>
@@ -208,6 +209,39 @@ int usefulRenderers(int wanted, int frames, int width, int height, int samples) 
   return static_cast<int>(std::clamp(1.0 + extra, 1.0, static_cast<double>(wanted)));
 }
 
+namespace {
+/// The runnable threads of the machine now (/proc/stat `procs_running`), or -1.
+int runnableThreads() {
+  std::ifstream in("/proc/stat");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("procs_running ", 0) == 0) return std::atoi(line.c_str() + 14);
+  }
+  return -1;
+}
+}  // namespace
+
+int freeCores() {
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  int busy = cores;
+  for (int sample = 0; sample < 3; ++sample) {
+    if (sample > 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    const int running = runnableThreads();
+    if (running < 0) return cores;
+    busy = std::min(busy, running - 1);  // the caller is running too
+  }
+  return std::clamp(cores - busy, 1, cores);
+}
+
+int defaultRenderers(int frames, int width, int height, int samples, int free_cores) {
+  const int by_work = usefulRenderers(defaultRenderPoolSize(), frames, width, height, samples);
+  return std::clamp(free_cores / 2, 1, by_work);
+}
+
+int defaultRenderers(int frames, int width, int height, int samples) {
+  return defaultRenderers(frames, width, height, samples, freeCores());
+}
+
 struct RenderPool::Impl {
   RenderPoolOptions options;
   std::vector<std::unique_ptr<Slot>> slots;  // [0] active from create() on; others may start
@@ -337,10 +371,9 @@ void RenderPool::Impl::startOthers(int wanted) {
 Result<RenderPool> RenderPool::create(const RenderPoolOptions& options) {
   auto impl = std::make_unique<Impl>();
   impl->options = options;
-  const int requested = options.renderers > 0
-                            ? std::min(options.renderers, kMaxRenderPoolSize)
-                            : usefulRenderers(defaultRenderPoolSize(), options.frames,
-                                              options.width, options.height, options.samples);
+  const int requested = options.renderers > 0 ? std::min(options.renderers, kMaxRenderPoolSize)
+                                              : defaultRenderers(options.frames, options.width,
+                                                                 options.height, options.samples);
   impl->requested = requested;
   impl->figures = options.memory ? *options.memory : currentMemoryFigures();
   impl->renderer_bytes = rendererMemoryBytes(options.width, options.height, options.samples);

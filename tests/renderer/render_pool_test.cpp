@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <thread>
+
 #include "gl_context.hpp"
 #include "test_scenes.hpp"
 
@@ -146,6 +149,18 @@ TEST(RenderPool, ShortJobsGetOneRendererByDefault) {
   EXPECT_EQ(usefulRenderers(4, 120, 640, 480, 4), 2);
   EXPECT_EQ(usefulRenderers(4, 1000, 1920, 1080, 4), 4);
   EXPECT_EQ(usefulRenderers(2, 0, 640, 480, 4), 2) << "frames not known: as many as wanted";
+}
+
+TEST(RenderPool, TheDefaultTakesOneRendererPerTwoFreeCores) {
+  // 120 frames of 640×480 at 4 samples are worth two renderers by their work alone; whether the
+  // second starts depends on the free cores: a 2-core machine (or a busier one) keeps one.
+  const int by_work = usefulRenderers(defaultRenderPoolSize(), 120, 640, 480, 4);
+  EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 1), 1);
+  EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 2), 1);
+  EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 3), 1);
+  EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 4), std::min(2, by_work));
+  EXPECT_EQ(defaultRenderers(1, 640, 480, 4, 16), 1) << "one frame: one renderer, whatever is free";
+  EXPECT_LE(defaultRenderers(120, 640, 480, 4, 16), by_work);
   RenderPoolOptions one_frame = poolOptions(0);
   one_frame.frames = 1;
   auto pool = RenderPool::create(one_frame);
@@ -172,6 +187,8 @@ TEST(RenderPool, APoolOfOneUsesTheSharedLibrary) {
 }
 
 TEST(RenderPool, DefaultSizeIsOnePerCoreWithinTheCap) {
+  EXPECT_GE(freeCores(), 1);
+  EXPECT_LE(freeCores(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   EXPECT_GE(defaultRenderPoolSize(), 1);
   EXPECT_LE(defaultRenderPoolSize(), kMaxRenderPoolSize);
 }

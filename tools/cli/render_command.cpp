@@ -81,10 +81,12 @@ constexpr const char* kDescription =
     "files remain, and the exit status is 1; `--resume` then finishes the sequence with the same\n"
     "bytes as an uninterrupted render. A second signal ends the process at once.\n"
     "\n"
-    "Speed: frames are drawn by several renderers at once (--jobs; by default one per core, at\n"
-    "most 4, but only as many as the job can use: a renderer takes about 0.15 s to start, so a\n"
-    "short render uses one), each with its own copy of the GL library; the bytes are those of\n"
-    "one renderer. The first renderer draws while the others start.\n"
+    "Speed: frames may be drawn by several renderers at once (--jobs), each with its own copy\n"
+    "of the GL library; the bytes are those of one renderer. By default one per two cores that\n"
+    "no other process keeps busy (llvmpipe already rasterizes on every core, so a second\n"
+    "renderer only pays with cores to spare), at most 4, and only as many as the job can use:\n"
+    "a renderer takes about 0.15 s to start, so a short render uses one. The first renderer\n"
+    "draws while the others start.\n"
     "Fewer renderers run when they would not fit in memory (MemAvailable, RLIMIT_AS).\n"
     "\n"
     "Limits: width x height x samples at most 268435456 pixels to draw, at most 1000000 mesh\n"
@@ -149,7 +151,8 @@ bool outputUsable(const preview::SceneRenderer& renderer, const preview::FrameFi
               << input.path.string() << "); frames go to a folder of their own\n";
     return false;
   }
-  if (auto clash = frameOverInput(dir, range, frame_count, renderer.inputFiles())) {
+  const std::vector<scene::InputFile> inputs = renderer.inputFiles();
+  if (auto clash = frameOverInput(dir, range, frame_count, inputs)) {
     std::cerr << "dqanim: "
               << scene::outputIsInputMessage(
                      "-o", dir, *clash->second,
@@ -475,7 +478,7 @@ void addRenderCommand(CLI::App& app, int& exit_code) {
                   "about 2.5x smaller files, 3x slower to encode)")
       ->check(CLI::IsMember({"fast", "small"}));
   sub->add_option("-j,--jobs", args->jobs,
-                  "renderers drawing at once (default: one per core, at most 4; 1 = one)")
+                  "renderers drawing at once (default: one per two free cores, at most 4; 1 = one)")
       ->check(CLI::Range(1, renderer::kMaxRenderPoolSize));
   sub->callback([args, &exit_code] { exit_code = runRender(*args); });
 }

@@ -82,9 +82,9 @@ struct RenderJobOptions {
   ExistingFramePolicy existing = ExistingFramePolicy::kRefuse;
   /// kRuns: fast, pixel and row repeats only; kZlib: about 2.5× smaller, 3× slower to encode.
   image::PngCompressor png = image::PngCompressor::kRuns;
-  /// Renderers drawing at once; 0 = as many as the job can use: one per hardware thread, at most
-  /// renderer::kMaxRenderPoolSize, but fewer for short jobs (renderer::usefulRenderers(): a
-  /// renderer costs about 0.15 s to start, so a one-frame job gets one).
+  /// Renderers drawing at once; 0 = as many as pay: renderer::defaultRenderers() (one per two
+  /// free cores, at most renderer::kMaxRenderPoolSize, fewer for short jobs: a renderer costs
+  /// about 0.15 s to start, so a one-frame job gets one).
   int jobs = 0;
   renderer::GlBackend backend = renderer::GlBackend::kAuto;
   renderer::Antialiasing antialiasing = renderer::Antialiasing::kSupersample;

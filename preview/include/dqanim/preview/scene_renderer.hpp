@@ -72,7 +72,7 @@ struct SceneRendererOptions {
   /// The resource limits the scene and its frames are judged by (policy/policy.hpp).
   policy::Policy policy;
   /// Renderers drawing at once in render() (each a private copy of the GL library); 0: as many as
-  /// the job can use (renderer::usefulRenderers()). frame(), strobe() draw on one.
+  /// pays (renderer::defaultRenderers()). frame(), strobe() draw on one.
   int renderers = 0;
   /// How mesh files are imported: in this process by default; the command line isolates each
   /// import in a child process with limits (renderer/mesh_loader.hpp).

@@ -97,6 +97,24 @@ inline constexpr double kStartUpsBeforeAnotherRenderer = 2.5;
 /// 160×120, one. frames ≤ 0 (unknown): `wanted`. Precondition: wanted ≥ 1.
 int usefulRenderers(int wanted, int frames, int width, int height, int samples);
 
+/// The hardware threads that no other runnable thread of the machine keeps busy now: the
+/// hardware threads minus the runnable threads of /proc/stat's `procs_running` other than the
+/// caller, the least of three samples a millisecond apart (a short burst is not load; a compiler
+/// or another render that keeps a core is). At least 1; hardware_concurrency() where /proc/stat
+/// cannot be read.
+int freeCores();
+
+/// The renderers a pool starts by default for `frames` frames of width × height at `samples`:
+/// usefulRenderers() of defaultRenderPoolSize(), and at most one per two free cores
+/// (freeCores() / 2, at least one). Why two: a second renderer splits llvmpipe's rasterizer
+/// threads with the first (each gets cores / renderers), so it pays only for the per-frame work
+/// that does not rasterize (vertex and setup, read-back, the PNG); on 2 cores that is at best
+/// 5 % of the reference job when both cores are free, and 29 % slower when another process keeps
+/// one busy (docs/performance.md, "How many renderers"), so a second renderer waits for four
+/// free cores. `free_cores` is freeCores() unless given (tests).
+int defaultRenderers(int frames, int width, int height, int samples, int free_cores);
+int defaultRenderers(int frames, int width, int height, int samples);
+
 /// A finished frame.
 struct RenderedFrame {
   std::uint64_t tag = 0;            ///< as given to submit()
@@ -113,8 +131,8 @@ struct RenderPoolOptions {
   GlBackend backend = GlBackend::kAuto;
   Antialiasing antialiasing = Antialiasing::kSupersample;
   PixelFormat format = PixelFormat::kRgb;
-  /// How many renderers; 0 = as many as are useful: defaultRenderPoolSize(), cut down by
-  /// usefulRenderers() of `frames`. 1 is a single renderer on the shared library on a thread of
+  /// How many renderers; 0 = as many as are useful: defaultRenderers() of `frames` (the work
+  /// and the free cores). 1 is a single renderer on the shared library on a thread of
   /// its own. Fewer are made when they would not fit in memory (renderersThatFit() of
   /// rendererMemoryBytes() and `memory`).
   int renderers = 0;
