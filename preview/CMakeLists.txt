@@ -13,9 +13,13 @@ add_library(dqanim_preview STATIC
   src/render_job.cpp
   src/render_manifest.cpp
   src/scene_gl.cpp
+  src/scene_framing.cpp
   src/scene_meshes.cpp
   src/scene_view.cpp
+  src/scene_view_bounds.cpp
   src/scene_view_camera.cpp
+  src/scene_view_linkage.cpp
+  src/scene_view_overlays.cpp
   src/strobe.cpp
 )
 add_library(dqanim::preview ALIAS dqanim_preview)

@@ -1,13 +1,17 @@
-// A scene view's camera: framed once for the whole time range, placed at each frame's time when
-// it moves (see scene_view.hpp and docs/scene-format.md, "Camera motion").
+// A scene view's camera (see scene_view.hpp and docs/scene-format.md, "Camera motion"): the
+// points of the whole motion that the framing takes in, the static framing of them
+// (scene_framing.cpp), and a moving camera framed once for the whole time range and placed at
+// each frame's time.
 #include <algorithm>
-#include <glm/geometric.hpp>
 #include <map>
+#include <optional>
+#include <vector>
 
 #include "dqanim/kinematics/motions.hpp"
 #include "dqanim/preview/camera_fit.hpp"
 #include "dqanim/preview/pose_conversion.hpp"
 #include "dqanim/preview/scene_view.hpp"
+#include "scene_view_support.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -25,6 +29,36 @@ bool isDescendant(const scene::Scene& scene, std::size_t i, std::size_t root) {
 }
 
 }  // namespace
+
+std::vector<glm::vec3> SceneView::framedPoints(const std::vector<double>& bound_times) const {
+  // The points the motion reaches (tighter than the corners of their bounds).
+  std::vector<glm::vec3> reached;
+  for (const double t : detail::framingTimes(bound_times)) {
+    const std::vector<DualQuaterniond> poses = motion_.worldPoses(t);
+    for (std::size_t i = 0;
+         i < scene_.bodies.size() && reached.size() < detail::kMaxFramedBodyPoints; ++i) {
+      if (mesh_bounds_[i].empty()) continue;
+      for (const glm::vec3& c : mesh_corners_[i]) {
+        reached.push_back(toVec3(poses[i].transformPoint(toEigen(c))));
+      }
+    }
+  }
+  if (scene_.ground_shadow) {
+    // The contact shadows: the bodies' points straight down on the ground plane.
+    const float ground_z = detail::groundLevel(bounds_);
+    const std::size_t body_points = reached.size();
+    for (std::size_t k = 0; k < body_points; ++k) {
+      reached.push_back({reached[k].x, reached[k].y, ground_z});
+    }
+  }
+  for (const Trail& trail : trails_) {
+    reached.insert(reached.end(), trail.points.begin(), trail.points.end());
+  }
+  const std::vector<glm::vec3> overlays = overlayPoints(bound_times);
+  reached.insert(reached.end(), overlays.begin(), overlays.end());
+  if (reached.empty()) reached = detail::cornerPoints(bounds_);
+  return reached;
+}
 
 renderer::Camera SceneView::cameraAt(double t, const std::vector<DualQuaterniond>& poses) const {
   if (!scene_.camera.moves()) return camera_;
@@ -70,9 +104,8 @@ void SceneView::frameFollowingCamera(double aspect) {
   renderer::Bounds bounds;
   for (const glm::vec3& p : points) bounds.add(p);
   if (points.empty()) {  // nothing to frame: a unit cube around the body's origin
-    bounds = renderer::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)};
-    const std::array<glm::vec3, 8> corners = bounds.corners();
-    points.assign(corners.begin(), corners.end());
+    bounds = detail::unitCube();
+    points = detail::cornerPoints(bounds);
   }
   // Framed once in the rig frame, which moves with the body: no zoom over time.
   lens_ = framePoints(settings, bounds, points, aspect);

@@ -95,7 +95,26 @@ class SceneView {
     std::vector<double> times;
     std::vector<glm::vec3> points;  // world
   };
-  renderer::Frame baseFrame(const renderer::Camera& camera) const;
+
+  // --- Motion bounds (scene_view_bounds.cpp) ---
+  /// Sets mesh_corners_ (the meshes' corners), trails_, bounds_ (every mesh at `times` and the
+  /// trails) and extent_.
+  void boundMotion(const std::vector<double>& times);
+  /// Sets trails_: kTrailSamples points over the time range for each body with `trail`.
+  void sampleTrails();
+  /// The length of body i's frame arrows: its own `axes_length`, else the scene's, else the
+  /// larger of kAxesShareOfExtent of the motion's size and kAxesOverMeshReach times the farthest
+  /// its mesh reaches from its origin along its axes (so that the tips come out of the mesh).
+  float axisLength(std::size_t i) const;
+  /// Sizes every body's frame arrows (axis_lengths_), adds their tips to its points that must
+  /// stay in view (mesh_corners_) and, posed at `times`, to the motion's bounds.
+  void fitAxes(const std::vector<double>& times);
+
+  // --- Camera framing (scene_view_camera.cpp) ---
+  /// Every point of the whole motion that the static framing takes in: the bodies' points at the
+  /// framing times (detail::framingTimes() of `bound_times`), their contact shadows, the trails
+  /// and overlayPoints(); the bounds' corners when there is none.
+  std::vector<glm::vec3> framedPoints(const std::vector<double>& bound_times) const;
   /// Sets camera_ (and for a moving camera lens_ and rig_) from the scene's camera, `reached`
   /// being the points of the whole motion that the static framing takes in.
   void frameCamera(const std::vector<glm::vec3>& reached, double aspect);
@@ -116,34 +135,62 @@ class SceneView {
   /// The followed body's and its descendants' corners and arrow tips at the fit times, in the
   /// rig frame.
   std::vector<glm::vec3> followedPoints() const;
-  /// The length of body i's frame arrows: its own `axes_length`, else the scene's, else the
-  /// larger of kAxesShareOfExtent of the motion's size and kAxesOverMeshReach times the farthest
-  /// its mesh reaches from its origin along its axes (so that the tips come out of the mesh).
-  float axisLength(std::size_t i) const;
-  /// The world axes' length: the scene's `axes_length`, else a round quarter of the motion's size.
-  float worldAxisLength() const;
-  /// Sizes every body's frame arrows (axis_lengths_), adds their tips to its points that must
-  /// stay in view (`mesh_corners`) and, posed at `times`, to the motion's bounds.
-  void fitAxes(const std::vector<double>& times, std::vector<std::vector<glm::vec3>>& mesh_corners);
+
+  // --- Frames (scene_view.cpp) ---
+  /// A frame with `camera`, the scene's lights, ambient and background, the ground grid and the
+  /// world axes, and nothing else.
+  renderer::Frame baseFrame(const renderer::Camera& camera) const;
+
+  // --- Overlays (scene_view_overlays.cpp, in the look of overlay_style.hpp) ---
+  /// Body i's mesh at `pose` with `opacity` (none at 0), its contact shadow and its frame arrows.
   void addBody(renderer::Frame& frame, std::size_t i, const DualQuaterniond& pose,
                float opacity) const;
-  /// The points the overlays reach that the framing must take in (the world axes, every screw
-  /// axis, the linkages at `times`), drawn with the sizes of the frames.
-  std::vector<glm::vec3> overlayPoints(const std::vector<double>& times) const;
-  /// Appends the points of `f`'s polylines and both ends of its axis lines.
-  static void appendLinePoints(const renderer::Frame& f, std::vector<glm::vec3>& points);
   /// The world poses of every body's ghosts in the frame at `t` (ghostPoses(t)[i][k] at
   /// start + k (t − start) / ghosts), empty for bodies without ghosts and for t ≤ start.
   std::vector<std::vector<DualQuaterniond>> ghostPoses(double t) const;
-  /// Body i's linkage at `t`, the bodies' world poses at `t` being `poses`.
-  /// Body i's closed loop at `t` (every factorization's chain, "closed_loop"): each link a rod
-  /// along the common normal of its two joint axes, each joint a pin along its axis.
-  void addClosedLoop(renderer::Frame& frame, std::size_t i, double t,
-                     const std::vector<DualQuaterniond>& poses) const;
-  void addLinkage(renderer::Frame& frame, std::size_t i, double t,
-                  const std::vector<DualQuaterniond>& poses) const;
+  /// Body i's ghosts at `ghost_poses` (ghostPoses()[i]), older ones fainter.
+  void addGhosts(renderer::Frame& frame, std::size_t i,
+                 const std::vector<DualQuaterniond>& ghost_poses) const;
+  /// Body i's trail at time t (if it has one): solid up to `here`, its origin at t, faint after.
+  void addTrail(renderer::Frame& frame, std::size_t i, double t, const glm::vec3& here) const;
+  /// Body i's whole trail, solid (the strobe's).
+  void addWholeTrail(renderer::Frame& frame, std::size_t i) const;
+  /// With `screw_axis`: the screw axis of body i's ScLerp segment holding t, near `here`.
+  void addCurrentScrewAxis(renderer::Frame& frame, std::size_t i, double t,
+                           const glm::vec3& here) const;
+  /// With `screw_axis`: the screw axis of every ScLerp segment of body i, each near the body at
+  /// the segment's middle time.
+  void addScrewAxesOfAllSegments(renderer::Frame& frame, std::size_t i) const;
+  /// The screw axis of body i's ScLerp segment `segment`, moved to the world at time t and drawn
+  /// through the point of the axis nearest `near_point`.
   void addScrewAxis(renderer::Frame& frame, std::size_t i, std::size_t segment, double t,
                     const glm::vec3& near_point) const;
+  /// The world axes' length: the scene's `axes_length`, else a round quarter of the motion's size.
+  float worldAxisLength() const;
+  /// Sets grid_: under the whole motion (bounds_), on round multiples.
+  void layGroundGrid();
+  /// The ground grid (`ground`) and the world axes (`world_axes`).
+  void addGroundAndWorldAxes(renderer::Frame& frame) const;
+  /// The points the overlays reach that the framing must take in (the world axes, every screw
+  /// axis, the linkages at the framing times of `times`), drawn with the sizes of the frames.
+  std::vector<glm::vec3> overlayPoints(const std::vector<double>& times) const;
+  /// Appends the points of `f`'s polylines and both ends of its axis lines.
+  static void appendLinePoints(const renderer::Frame& f, std::vector<glm::vec3>& points);
+
+  // --- Linkages (scene_view_linkage.cpp) ---
+  /// Body i's linkage at `t` (a `linkage` motion polynomial), the bodies' world poses at `t`
+  /// being `poses`: an open chain or, with several factorizations, a closed loop.
+  void addLinkage(renderer::Frame& frame, std::size_t i, double t,
+                  const std::vector<DualQuaterniond>& poses) const;
+  /// An open chain with joint axes `axes` (world) to the body's origin `body`: each joint axis
+  /// a dark line, the links one thick polyline along the common normals.
+  void addOpenChain(renderer::Frame& frame, std::size_t i, const std::vector<Line<double>>& axes,
+                    const Eigen::Vector3d& body) const;
+  /// A closed loop with joint axes `loop` (world; chain 0's first `chain0`, then the other
+  /// chains' in reverse): each link a rod along the common normal of its two joint axes, each
+  /// joint a pin along its axis, and a rod from the coupler to the body's origin `body`.
+  void addClosedLoop(renderer::Frame& frame, std::size_t i, const std::vector<Line<double>>& loop,
+                     std::size_t chain0, const Eigen::Vector3d& body) const;
 
   const scene::Scene& scene_;
   const scene::SceneMotion& motion_;
