@@ -15,6 +15,7 @@
 
 #include "dqanim/common/assert.hpp"
 #include "dqanim/common/result.hpp"
+#include "dqanim/kinematics/polynomial/polynomial_format.hpp"
 #include "dqanim/kinematics/polynomial/real_polynomial.hpp"
 
 // The factorization algorithm of factorization.hpp, for double. The bodies are the former header
@@ -37,29 +38,9 @@ std::string formatNumber(T x, int digits = 6) {
   return s.str();
 }
 
-/// c0 + c1 t + … written from the highest power, e.g. "t^2 - 2 t + 3" (zero terms dropped).
-std::string formatPolynomial(const std::vector<T>& c) {
-  using std::abs;
-  std::string out;
-  for (std::size_t i = c.size(); i-- > 0;) {
-    const T x = abs(c[i]) < T(1e-12) ? T(0) : c[i];
-    if (x == T(0) && !(i == 0 && out.empty())) continue;
-    const bool one = abs(abs(x) - T(1)) < T(1e-12) && i > 0;
-    std::string term = one ? "" : formatNumber(abs(x));
-    if (i > 0) {
-      // Appended piece by piece: `"^" + std::to_string(i)` trips a false -Wrestrict of GCC 12.
-      if (!one) term += ' ';
-      term += 't';
-      if (i > 1) term.append("^").append(std::to_string(i));
-    }
-    if (out.empty()) {
-      out = (x < T(0) ? "-" : "") + term;
-    } else {
-      out += (x < T(0) ? " - " : " + ") + term;
-    }
-  }
-  return out;
-}
+/// formatNumber() with its default digits: the number text of the polynomials in messages, laid
+/// out by formatPolynomial() (polynomial_format.hpp), e.g. "t^2 - 2 t + 3".
+std::string messageNumber(T x) { return formatNumber(x); }
 
 /// One Newton step on the right zero H of p: solve J δ = −p(H), J the 8×8 derivative of the
 /// right evaluation H ↦ Σ A_i H^i (carried through Horner's rule: r ← r H + A_i,
@@ -439,8 +420,9 @@ bool analyzePrimalFactors(const FactorizationTolerances<T>& tol, MotionPolynomia
     const int sigma = a.parameterExponent();
     const std::complex<T> wt(std::ldexp(w.real(), sigma), std::ldexp(w.imag(), sigma));
     const std::string factor =
-        real ? formatPolynomial(std::vector<T>{-wt.real(), T(1)})
-             : formatPolynomial(std::vector<T>{std::norm(wt), T(-2) * wt.real(), T(1)});
+        real ? formatPolynomial(std::vector<T>{-wt.real(), T(1)}, messageNumber)
+             : formatPolynomial(std::vector<T>{std::norm(wt), T(-2) * wt.real(), T(1)},
+                                messageNumber);
     refuse(a, MotionPolynomialStatus::kNotGeneric,
            "the primal part has the real factor " + factor +
                " (all four of its components vanish at " +
@@ -480,7 +462,7 @@ MotionPolynomialAnalysis<double> analyzeMotionPolynomial(
     refuse(a, MotionPolynomialStatus::kNotGeneric,
            "the norm polynomial has the real root " + formatNumber(r) +
                ", so the primal part has the real factor " +
-               formatPolynomial(std::vector<T>{-r, T(1)}) +
+               formatPolynomial(std::vector<T>{-r, T(1)}, messageNumber) +
                " (no factorization into rotations exists, or infinitely many)");
     return a;
   }
