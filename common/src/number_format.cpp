@@ -104,4 +104,8 @@ std::string formatByteSize(std::uint64_t bytes) {
   return std::to_string(bytes) + " bytes";
 }
 
+std::string formatImageSize(int width, int height, std::string_view times) {
+  return std::to_string(width).append(times).append(std::to_string(height));
+}
+
 }  // namespace dqanim

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 #include <span>
 #include <tuple>
@@ -12,6 +11,7 @@
 #include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
+#include "dqanim/image/perceptual_metrics.hpp"
 #include "dqanim/image/png.hpp"
 
 namespace dqanim::image {
@@ -35,16 +35,6 @@ auto badnessKey(const ReportEntry& e, Metric metric) {
 std::string shortNumber(double x, int digits = 4) {
   if (std::isinf(x)) return "∞";
   return formatSignificant(x, digits);
-}
-
-std::string sizeText(int width, int height) {
-  return std::to_string(width) + "×" + std::to_string(height);
-}
-
-std::string ssimText(double ssim) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6f", ssim);
-  return text;
 }
 
 /// A row of the page: a missing or extra file, or an entry (index into DiffReport::entries).
@@ -217,8 +207,8 @@ std::string measureCells(const ImageComparison& c, bool ssim_column) {
   const int columns = 4 + (ssim_column ? 1 : 0);
   if (c.size_mismatch) {
     return "<td class=\"note\" colspan=\"" + std::to_string(columns) +
-           "\">size differs: " + sizeText(c.expected_width, c.expected_height) + " vs " +
-           sizeText(c.actual_width, c.actual_height) + "</td>";
+           "\">size differs: " + formatImageSize(c.expected_width, c.expected_height) + " vs " +
+           formatImageSize(c.actual_width, c.actual_height) + "</td>";
   }
   const ImageMeasures& m = c.measures;
   std::string cells = "<td class=\"num\">" + std::to_string(m.max_delta) + "</td>";
@@ -227,7 +217,7 @@ std::string measureCells(const ImageComparison& c, bool ssim_column) {
            shortNumber(m.percent_over_threshold) + "%)</td>";
   cells += "<td class=\"num\">" + (std::isinf(m.psnr) ? std::string("∞") : shortNumber(m.psnr)) +
            (std::isinf(m.psnr) ? "" : " dB") + "</td>";
-  if (ssim_column) cells += "<td class=\"num\">" + (m.ssim ? ssimText(*m.ssim) : "") + "</td>";
+  if (ssim_column) cells += "<td class=\"num\">" + (m.ssim ? formatSsim(*m.ssim) : "") + "</td>";
   return cells;
 }
 
@@ -283,12 +273,12 @@ std::string measureList(const ImageComparison& c) {
     html += "<dt>" + term + "</dt><dd>" + value + "</dd>";
   };
   if (c.size_mismatch) {
-    item("Expected size", sizeText(c.expected_width, c.expected_height));
-    item("Actual size", sizeText(c.actual_width, c.actual_height));
+    item("Expected size", formatImageSize(c.expected_width, c.expected_height));
+    item("Actual size", formatImageSize(c.actual_width, c.actual_height));
     return html + "</dl>";
   }
   const ImageMeasures& m = c.measures;
-  item("Size", sizeText(m.width, m.height));
+  item("Size", formatImageSize(m.width, m.height));
   std::string max = std::to_string(m.max_delta);
   if (m.max_delta_x >= 0) {
     max += " at x=" + std::to_string(m.max_delta_x) + ", y=" + std::to_string(m.max_delta_y);
@@ -299,7 +289,7 @@ std::string measureList(const ImageComparison& c) {
                              shortNumber(m.percent_over_threshold, 6) + "%)");
   item("Differing pixels", std::to_string(m.differing_pixels));
   item("PSNR", std::isinf(m.psnr) ? std::string("∞ (identical)") : shortNumber(m.psnr, 6) + " dB");
-  if (m.ssim) item("SSIM", ssimText(*m.ssim));
+  if (m.ssim) item("SSIM", formatSsim(*m.ssim));
   if (m.aa_pixels_skipped > 0) item("Anti-aliasing skipped", std::to_string(m.aa_pixels_skipped));
   return html + "</dl>";
 }

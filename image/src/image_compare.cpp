@@ -7,7 +7,6 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <system_error>
 
@@ -53,10 +52,6 @@ bool antialiased(const RgbaView& image, int x, int y, const RgbaView& other) {
 std::string formatNumber(double value) { return formatSignificant(value, 6); }
 
 std::string formatPercent(double percent) { return formatNumber(percent) + "%"; }
-
-std::string sizeText(int width, int height) {
-  return std::to_string(width) + "×" + std::to_string(height);
-}
 
 bool endsWithPngCaseInsensitive(const std::string& name) {
   if (name.size() < 4) return false;
@@ -128,13 +123,6 @@ bool isAntialiased(const Image& image, int x, int y, const Image& other) {
 namespace {
 
 /// Mean delta, percentage over the threshold and PSNR from the sums of the pixel loop.
-/// SSIM for messages: 6 decimals, so that 0.999999 does not print as 1.
-std::string formatSsim(double ssim) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6f", ssim);
-  return text;
-}
-
 void finishMeasures(std::uint64_t delta_sum, std::uint64_t squared_error_sum, int psnr_channels,
                     ImageMeasures& m) {
   if (m.pixel_count > 0) {
@@ -269,8 +257,8 @@ ImageComparison compareImages(const Image& expected, const Image& actual,
   if (expected.width != actual.width || expected.height != actual.height) {
     result.size_mismatch = true;
     result.failures.push_back("size differs: expected " +
-                              sizeText(expected.width, expected.height) + ", actual " +
-                              sizeText(actual.width, actual.height));
+                              formatImageSize(expected.width, expected.height) + ", actual " +
+                              formatImageSize(actual.width, actual.height));
     return result;
   }
 
@@ -412,7 +400,7 @@ Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& direc
 namespace {
 std::string kindText(const PngInfo& info) {
   const char* channels = info.channels == 1 ? "grey" : info.channels == 3 ? "RGB" : "RGBA";
-  return std::to_string(info.width) + "×" + std::to_string(info.height) + " " + channels;
+  return formatImageSize(info.width, info.height) + " " + channels;
 }
 }  // namespace
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 #include <vector>
 
@@ -278,6 +279,12 @@ double meanSsim(const Image& expected, const Image& actual) {
   assertComparable(expected, actual,
                    "dqanim::image::meanSsim(): the images are inconsistent or differ in size");
   return detail::meanSsim(detail::toRgba(expected), detail::toRgba(actual));
+}
+
+std::string formatSsim(double ssim) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6f", ssim);
+  return text;
 }
 
 }  // namespace dqanim::image

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dqanim/common/atomic_file.hpp"
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
 
 namespace dqanim::preview {
@@ -14,10 +15,6 @@ namespace {
 constexpr std::string_view kMagic = "dqanim-render-manifest 1";
 /// A manifest is a few lines: anything larger is not one.
 constexpr std::uintmax_t kMaxManifestBytes = 4096;
-
-std::string sizeText(int width, int height) {
-  return std::to_string(width) + "x" + std::to_string(height);
-}
 
 bool parseInt(std::string_view text, int& out) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), out);
@@ -42,7 +39,7 @@ std::string encodeManifest(const RenderIdentity& id) {
   out << kMagic << "\n"
       << "dqanim_version " << id.dqanim_version << "\n"
       << "scene " << id.scene << "\n"
-      << "size " << sizeText(id.width, id.height) << "\n"
+      << "size " << formatImageSize(id.width, id.height, "x") << "\n"  // as --size takes it
       << "samples " << id.samples << "\n"
       << "frames " << id.frames << "\n"
       << "png " << id.png << "\n"
@@ -86,8 +83,8 @@ std::string describeDifference(const RenderIdentity& was, const RenderIdentity& 
   std::vector<std::string> parts;
   if (was.scene != now.scene) parts.push_back("the scene file or one of its meshes changed");
   if (was.width != now.width || was.height != now.height) {
-    parts.push_back("the size was " + sizeText(was.width, was.height) + ", now " +
-                    sizeText(now.width, now.height));
+    parts.push_back("the size was " + formatImageSize(was.width, was.height, "x") + ", now " +
+                    formatImageSize(now.width, now.height, "x"));
   }
   if (was.samples != now.samples) {
     parts.push_back("samples was " + std::to_string(was.samples) + ", now " +

@@ -34,5 +34,11 @@ TEST(FormatByteSize, WholeUnitsFirstThenOneDecimalThenBytes) {
   EXPECT_EQ(formatByteSize(0), "0 bytes");
 }
 
+TEST(FormatImageSize, WidthTimesHeightWithTheMultiplicationSign) {
+  EXPECT_EQ(formatImageSize(640, 480), "640×480");
+  EXPECT_EQ(formatImageSize(1, 0), "1×0");
+  EXPECT_EQ(formatImageSize(160, 120, "x"), "160x120");
+}
+
 }  // namespace
 }  // namespace dqanim::test

@@ -208,5 +208,12 @@ TEST(MeanSsim, CompareImagesChecksTheBound) {
   EXPECT_TRUE(compareImages(grey(20, 12, 100), grey(20, 12, 110), options).passed());
 }
 
+TEST(FormatSsim, SixDecimalsSoThatNearlyOneIsNotOne) {
+  EXPECT_EQ(formatSsim(0.9999994), "0.999999");
+  EXPECT_EQ(formatSsim(1.0), "1.000000");
+  EXPECT_EQ(formatSsim(0.5), "0.500000");
+  EXPECT_EQ(formatSsim(-0.25), "-0.250000");
+}
+
 }  // namespace
 }  // namespace dqanim::image

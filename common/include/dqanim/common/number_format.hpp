@@ -45,4 +45,10 @@ std::string countText(std::uint64_t count, std::string_view singular, std::strin
 /// "16 KiB"), else with one decimal in GiB or MiB ("3.7 GiB"), else in bytes ("1000 bytes").
 std::string formatByteSize(std::uint64_t bytes);
 
+/// An image size for messages and reports: WIDTH, the multiplication sign U+00D7, HEIGHT
+/// ("640×480"). `times` replaces the sign where the text is typed or read back, like the "x" of
+/// `--size 640x480` and of a render manifest's size line: formatImageSize(640, 480, "x") is
+/// "640x480".
+std::string formatImageSize(int width, int height, std::string_view times = "×");
+
 }  // namespace dqanim

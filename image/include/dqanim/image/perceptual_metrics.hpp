@@ -32,6 +32,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "dqanim/image/image.hpp"
 
@@ -86,5 +87,9 @@ inline constexpr double kSsimL = 255.0;
 /// images without pixels.
 /// Preconditions: same size, consistent images; checked with DQANIM_ASSERT.
 double meanSsim(const Image& expected, const Image& actual);
+
+/// An SSIM for messages and the diff report: 6 decimals, printf's "%.6f" ("0.995476",
+/// "1.000000"), so that 0.999999 does not print as 1 the way a rounded number would.
+std::string formatSsim(double ssim);
 
 }  // namespace dqanim::image
