@@ -1,5 +1,9 @@
-# The shared pieces of common/ that no other module's tests cover.
+# common/: one test file per header of common/include/dqanim/common/.
 dqanim_add_test(common_test
-  SOURCES number_format_test.cpp
+  SOURCES
+    atomic_file_test.cpp
+    number_format_test.cpp
+    output_path_test.cpp
+    suggest_test.cpp
   LIBS dqanim::common
   LABELS common)

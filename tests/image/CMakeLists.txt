@@ -8,8 +8,6 @@ dqanim_add_test(image_test
     image_compare_test.cpp
     diff_report_test.cpp
     perceptual_metrics_test.cpp
-    atomic_file_test.cpp
-    output_path_test.cpp
     frame_writer_test.cpp
     text_test.cpp
     allocation_tracker.cpp

@@ -10,7 +10,6 @@ dqanim_add_test(scene_test
     scene_label_test.cpp
     scene_parser_test.cpp
     scene_trajectory_test.cpp
-    suggest_test.cpp
     trajectory_file_test.cpp
   LIBS dqanim::scene
   LABELS scene)

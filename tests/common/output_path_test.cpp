@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
-#include "image/image_test_support.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace dqanim {
 namespace {

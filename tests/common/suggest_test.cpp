@@ -1,10 +1,11 @@
-#include "dqanim/scene/suggest.hpp"
+// Tests of common/suggest.hpp: the edit distance and the closest plausible candidate.
+#include "dqanim/common/suggest.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
-namespace dqanim::scene {
+namespace dqanim {
 namespace {
 
 TEST(EditDistance, CountsEditsAndAdjacentSwaps) {
@@ -49,4 +50,4 @@ TEST(ClosestMatch, SuggestsPlausibleTyposOnly) {
 }
 
 }  // namespace
-}  // namespace dqanim::scene
+}  // namespace dqanim

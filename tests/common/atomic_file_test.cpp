@@ -11,9 +11,9 @@
 
 #include <cerrno>
 
-#include "image/image_test_support.hpp"
+#include "support/scratch_dir.hpp"
 
-namespace dqanim::image {
+namespace dqanim {
 namespace {
 
 using ::testing::HasSubstr;
@@ -178,4 +178,4 @@ TEST(WriteFileAtomically, RelativePathInTheCurrentDirectory) {
 }
 
 }  // namespace
-}  // namespace dqanim::image
+}  // namespace dqanim
