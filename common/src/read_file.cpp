@@ -75,6 +75,12 @@ Result<std::string> readFileBounded(const std::filesystem::path& path, std::uint
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) {
     const int error_number = errno;
+    // open(2) refuses a socket (and a device without a driver) with ENXIO before fstat() below
+    // could tell what it is.
+    struct stat info {};
+    if (error_number == ENXIO && ::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) {
+      return Error{name + ": is not a regular file"};
+    }
     return Error{name + ": cannot open: " + errnoText(error_number)};
   }
   struct FdCloser {

@@ -58,6 +58,12 @@ Result<RegularFile> openRegularFile(const std::filesystem::path& path) {
     if (error == ENOENT) return Error{kMissingFileReason};
     if (error == ENOTDIR) return Error{"does not exist (a parent is not a directory)"};
     if (error == ELOOP) return Error{"is a symbolic link loop (its path cannot be resolved)"};
+    // open(2) refuses a socket (and a device without a driver) with ENXIO before fstat() could
+    // tell what it is: stat() the path instead.
+    struct stat st {};
+    if (error == ENXIO && ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      return Error{"is not a regular file (it is " + describeFileType(st.st_mode) + ")"};
+    }
     return Error{std::string("cannot be opened for reading (") + std::strerror(error) + ")"};
   }
   RegularFile file{UniqueFd(fd), 0};
