@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <ostream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -64,6 +65,9 @@ std::vector<std::string> words(const std::string& line,
 struct CaseId {
   std::string folder, name;
 };
+
+/// "FOLDER/NAME" in gtest's messages, instead of the bytes of the two strings.
+void PrintTo(const CaseId& id, std::ostream* out) { *out << id.folder << '/' << id.name; }
 
 std::vector<CaseId> allCases() {
   std::vector<CaseId> cases;

@@ -131,7 +131,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, ExampleFraming,
                          ::testing::Values("helix_cube", "sclerp_keyframes",
                                            "interpolation_compare", "mesh_keyframes",
                                            "parent_child", "motion_polynomial_6_24", "bennett_6_24",
-                                           "follow_helix"));
+                                           "follow_helix"),
+                         [](const ::testing::TestParamInfo<const char*>& param_info) {
+                           return std::string(param_info.param);  // the scene's name
+                         });
 
 }  // namespace
 }  // namespace dqanim::preview
