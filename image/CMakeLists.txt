@@ -8,6 +8,7 @@ pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # vectorized Adl
 find_package(ZLIB REQUIRED)
 
 add_library(dqanim_image STATIC
+  src/bound_options.cpp
   src/frame_writer.cpp
   src/diff_report.cpp
   src/image_compare.cpp

@@ -3,15 +3,19 @@
 # a strobe still, and the render job that turns a scene into PNG frames.
 add_library(dqanim_preview STATIC
   src/camera_fit.cpp
+  src/comparison_json.cpp
   src/contact_sheet.cpp
   src/frame_budget.cpp
   src/frame_label.cpp
   src/frame_set.cpp
   src/gltf_builder.cpp
   src/gltf_export.cpp
+  src/golden_manifest.cpp
+  src/golden_suite.cpp
   src/ground_shadow.cpp
   src/render_job.cpp
   src/render_manifest.cpp
+  src/render_pool_cache.cpp
   src/scene_gl.cpp
   src/scene_renderer.cpp
   src/scene_meshes.cpp

@@ -16,18 +16,14 @@ add_library(dqanim_cli STATIC
   cli/factor_io.cpp
   cli/frame_range.cpp
   cli/golden_command.cpp
-  cli/golden_manifest.cpp
-  cli/golden_render.cpp
   cli/mesh_import_mode.cpp
   cli/render_command.cpp
   cli/strobe_command.cpp
   cli/poses_command.cpp
   cli/export_command.cpp
   cli/process_start.cpp
-  cli/scene_pools.cpp
   cli/scene_support.cpp
   cli/sheet_option.cpp
-  cli/size_option.cpp
   cli/standard_streams.cpp
   cli/urdf_writer.cpp
   cli/video_pipe.cpp

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "dqanim/scene/decimal_digits.hpp"
+
 namespace dqanim::scene {
 
 Result<void> checkImageSize(std::int64_t width, std::int64_t height) {
@@ -24,6 +26,20 @@ Result<void> checkImagePixels(std::int64_t width, std::int64_t height, int sampl
   return policy.check(policy::Limit::kImagePixels, pixels,
                       std::to_string(width) + "×" + std::to_string(height) + " at " +
                           std::to_string(samples) + (samples == 1 ? " sample" : " samples"));
+}
+
+Result<ImageSize> parseImageSize(std::string_view text) {
+  const std::string quoted = "--size '" + std::string(text) + "': ";
+  const std::size_t x = text.find_first_of("xX");
+  std::int64_t width = 0, height = 0;
+  if (x == std::string_view::npos || !parseDecimalDigits(text.substr(0, x), width) ||
+      !parseDecimalDigits(text.substr(x + 1), height)) {
+    return Error{quoted + "expected WxH, e.g. 640x480"};
+  }
+  if (Result<void> ok = checkImageSize(width, height); !ok) {
+    return Error{quoted + ok.error().message};
+  }
+  return ImageSize{static_cast<int>(width), static_cast<int>(height)};
 }
 
 }  // namespace dqanim::scene

@@ -2,7 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The command line's option parsers (no GL).
 dqanim_add_test(cli_options_test
-  SOURCES exact_number_test.cpp frame_range_test.cpp sheet_option_test.cpp size_option_test.cpp
+  SOURCES exact_number_test.cpp frame_range_test.cpp sheet_option_test.cpp
   LIBS dqanim::cli
   LABELS cli)
 
@@ -61,11 +61,7 @@ dqanim_add_test(standard_streams_test
   LABELS cli)
 target_compile_definitions(standard_streams_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Golden manifests (no GL) and `dqanim golden check|update` end to end (GL).
-dqanim_add_test(golden_manifest_test
-  SOURCES golden_manifest_test.cpp
-  LIBS dqanim::cli dqanim_test_run_cli
-  LABELS cli)
+# `dqanim golden check|update` end to end (GL).
 dqanim_add_test(golden_command_test
   SOURCES golden_command_test.cpp
   LIBS dqanim::image nlohmann_json::nlohmann_json dqanim_test_run_cli

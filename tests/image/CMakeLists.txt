@@ -6,6 +6,7 @@ dqanim_add_test(image_test
     png_test.cpp
     run_deflate_test.cpp
     image_compare_test.cpp
+    bound_options_test.cpp
     diff_report_test.cpp
     perceptual_metrics_test.cpp
     atomic_file_test.cpp

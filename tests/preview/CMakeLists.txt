@@ -1,8 +1,8 @@
 # The preview layer without GL: poses to renderer transforms, the frame files of a render, body
-# meshes from scene specs.
+# meshes from scene specs, golden manifests, comparisons as JSON.
 dqanim_add_test(preview_test
   SOURCES pose_conversion_test.cpp frame_budget_test.cpp frame_label_test.cpp frame_set_test.cpp
-    moving_camera_test.cpp scene_meshes_test.cpp scene_view_test.cpp
+    moving_camera_test.cpp scene_meshes_test.cpp scene_view_test.cpp golden_manifest_test.cpp
   LIBS dqanim::preview
   LABELS preview)
 target_compile_definitions(preview_test PRIVATE DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -36,3 +36,10 @@ dqanim_add_test(scene_renderer_test
   LIBS dqanim::preview Threads::Threads
   LABELS preview gl)
 target_compile_definitions(scene_renderer_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The golden suite (preview/golden_suite.hpp) on a tiny manifest in a temporary folder: update,
+# check, missing and different frames, the report. Skipped only where no GL context can be made.
+dqanim_add_test(golden_suite_test
+  SOURCES golden_suite_test.cpp
+  LIBS dqanim::preview
+  LABELS preview gl)

@@ -22,6 +22,7 @@
 #include "dqanim/image/diff_report.hpp"
 #include "dqanim/image/image_compare.hpp"
 #include "dqanim/image/png.hpp"
+#include "dqanim/preview/comparison_json.hpp"
 
 namespace dqanim::cli {
 namespace {
@@ -32,7 +33,7 @@ using nlohmann::json;
 struct DiffArguments {
   std::string expected;
   std::string actual;
-  BoundArguments bounds;
+  image::BoundArguments bounds;
   std::string diff_output;    // empty when not given
   std::string report_output;  // empty when not given
   bool json = false;
@@ -142,7 +143,7 @@ class Reporter {
       : args_(args), options_(&options) {
     out_["expected"] = args.expected;
     out_["actual"] = args.actual;
-    out_["options"] = optionsJson(options);
+    out_["options"] = preview::compareOptionsJson(options);
     out_["images"] = json::array();
     out_["missing"] = json::array();
     out_["extra"] = json::array();
@@ -155,7 +156,7 @@ class Reporter {
   /// The options once they are parsed and valid (until then the JSON shows none given).
   void setOptions(const image::CompareOptions& options) {
     options_ = &options;
-    out_["options"] = optionsJson(options);
+    out_["options"] = preview::compareOptionsJson(options);
   }
 
   int error(const std::string& message) {
@@ -173,7 +174,8 @@ class Reporter {
   void image(const std::string& name, const fs::path& expected, const fs::path& actual,
              const image::ImageComparison& c, const std::optional<fs::path>& diff_path,
              bool quiet_when_passed = false) {
-    out_["images"].push_back(imageJson(name, expected, actual, c, *options_, diff_path));
+    out_["images"].push_back(
+        preview::comparisonJson(name, expected, actual, c, *options_, diff_path));
     for (const std::string& failure : c.failures) out_["failures"].push_back(name + ": " + failure);
     if (args_.json || (quiet_when_passed && c.passed())) return;
     std::cout << name << ": " << (c.passed() ? "ok" : "DIFFERENT") << " ("
@@ -458,7 +460,7 @@ int runFiles(const DiffArguments& args, const image::CompareOptions& options, Re
 int runDiff(const DiffArguments& args) {
   const image::CompareOptions given;
   Reporter report(args, given);
-  auto parsed = compareOptions(args.bounds);
+  auto parsed = image::compareOptions(args.bounds);
   if (!parsed) return report.error(parsed.error().message);
   const image::CompareOptions& options = *parsed;
   report.setOptions(options);

@@ -12,7 +12,6 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "cli/process_start.hpp"
-#include "cli/scene_pools.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/video_pipe.hpp"
 #include "dqanim/common/number_format.hpp"
@@ -20,6 +19,7 @@
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/render_job.hpp"
+#include "dqanim/preview/render_pool_cache.hpp"
 #include "dqanim/preview/scene_renderer.hpp"
 #include "dqanim/renderer/render_pool.hpp"
 
@@ -366,7 +366,8 @@ int renderFrames(const RenderArguments& args, preview::SceneRenderer& renderer,
 
 /// Renders one scene (`given` as typed) into its folder: -o DIR, or out/<stem>; with several
 /// scenes (`pools` set) DIR/<stem> or out/<stem>, drawn by the command's shared pools.
-int renderScene(const RenderArguments& args, const std::string& given, ScenePools* pools) {
+int renderScene(const RenderArguments& args, const std::string& given,
+                preview::RenderPoolCache* pools) {
   std::optional<SceneToRender> read = readSceneToRender(args, given);
   if (!read) return kExitBadInput;
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
@@ -407,7 +408,7 @@ int renderScene(const RenderArguments& args, const std::string& given, ScenePool
 /// Reads every scene and announces its frames to `pools` before any pool is made, so that each
 /// size's renderer count is chosen for all the scenes of that size, and a bad scene anywhere in
 /// the list is refused before the first frame is written.
-int expectSceneFrames(const RenderArguments& args, ScenePools& pools) {
+int expectSceneFrames(const RenderArguments& args, preview::RenderPoolCache& pools) {
   for (const std::string& given : args.scenes) {
     const std::optional<SceneToRender> read = readSceneToRender(args, given);
     if (!read) return kExitBadInput;
@@ -433,7 +434,7 @@ int renderScenes(const RenderArguments& args) {
   }
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return kExitBadInput;
-  ScenePools pools(args.jobs, *backend);
+  preview::RenderPoolCache pools(args.jobs, *backend);
   if (const int code = expectSceneFrames(args, pools); code != kExitSuccess) return code;
   for (const std::string& scene : args.scenes) {
     if (const int code = renderScene(args, scene, &pools); code != kExitSuccess) return code;

@@ -10,7 +10,6 @@
 #include <variant>
 
 #include "cli/commands.hpp"
-#include "cli/size_option.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/scene/image_size.hpp"
@@ -100,7 +99,7 @@ bool applyOutputOptions(scene::Scene& scene, const std::string& size, int sample
 
 bool applySizeOptions(scene::Scene& scene, const std::string& size, int samples) {
   if (!size.empty()) {
-    auto parsed = parseImageSize(size);
+    auto parsed = scene::parseImageSize(size);
     if (!parsed) {
       std::cerr << "dqanim: " << parsed.error().message << "\n";
       return false;

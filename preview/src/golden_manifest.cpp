@@ -1,18 +1,18 @@
 // Golden manifests, plain lines or JSON (see golden_manifest.hpp).
-#include "cli/golden_manifest.hpp"
+#include "dqanim/preview/golden_manifest.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <set>
 #include <sstream>
 
-#include "cli/compare_options.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/common/suggest.hpp"
+#include "dqanim/image/bound_options.hpp"
 #include "dqanim/scene/json_document.hpp"
 
-namespace dqanim::cli {
+namespace dqanim::preview {
 namespace {
 
 namespace fs = std::filesystem;
@@ -39,40 +39,14 @@ std::vector<std::string> splitWords(const std::string& line) {
 
 /// The entry's options (--size, --name and the bounds) from the words after its frames.
 Result<void> parseEntryOptions(const std::vector<std::string>& words, GoldenEntry& entry) {
-  static const std::vector<std::string> kOptions = {"--size",       "--name",       "--max-delta",
-                                                    "--mean-delta", "--max-pixels", "--threshold",
-                                                    "--metric",     "--min-ssim",   "--ignore-aa"};
-  for (const std::string& word : words) {
-    if (word.rfind("--", 0) != 0 ||
-        std::find(kOptions.begin(), kOptions.end(), word) != kOptions.end()) {
-      continue;
-    }
-    std::string message = "unknown option " + word;
-    if (auto near = closestMatch(word, kOptions)) message += " (did you mean " + *near + "?)";
-    return Error{message};
-  }
-  CLI::App app{"golden manifest entry"};
-  BoundArguments bounds;
-  app.add_option("--size", entry.size);
-  app.add_option("--name", entry.name);
-  addBoundOptions(app, bounds);
-  try {
-    std::vector<std::string> reversed(words.rbegin(), words.rend());
-    app.parse(reversed);
-  } catch (const CLI::ParseError& e) {
-    return Error{e.what()};
-  }
-  auto options = compareOptions(bounds);
-  if (!options) return options.error();
-  entry.bounds = *options;
-  for (std::size_t k = 0; k < words.size(); ++k) {
-    if (words[k] == "--size" || words[k] == "--name") {
-      ++k;  // not a bound
-      continue;
-    }
-    if (!entry.bounds_text.empty()) entry.bounds_text += ' ';
-    entry.bounds_text += words[k];
-  }
+  auto parsed = image::parseBoundOptions(words, {"--size", "--name"});
+  if (!parsed) return parsed.error();
+  entry.bounds = parsed->options;
+  entry.bounds_text = parsed->bounds_text;
+  if (auto size = parsed->text.find("--size"); size != parsed->text.end())
+    entry.size = size->second;
+  if (auto name = parsed->text.find("--name"); name != parsed->text.end())
+    entry.name = name->second;
   return {};
 }
 
@@ -299,4 +273,4 @@ Result<GoldenManifest> readGoldenManifest(const fs::path& path) {
   return read;
 }
 
-}  // namespace dqanim::cli
+}  // namespace dqanim::preview

@@ -1,9 +1,9 @@
-// Render pools shared by a command's scenes (see scene_pools.hpp).
-#include "cli/scene_pools.hpp"
+// Render pools shared by scenes drawn in turn (see render_pool_cache.hpp).
+#include "dqanim/preview/render_pool_cache.hpp"
 
-namespace dqanim::cli {
+namespace dqanim::preview {
 
-Result<std::shared_ptr<renderer::RenderPool>> ScenePools::poolFor(
+Result<std::shared_ptr<renderer::RenderPool>> RenderPoolCache::poolFor(
     const scene::OutputSettings& out) {
   const Key k = key(out);
   if (auto it = pools_.find(k); it != pools_.end()) return it->second;
@@ -13,7 +13,7 @@ Result<std::shared_ptr<renderer::RenderPool>> ScenePools::poolFor(
   options.samples = out.samples;
   options.backend = backend_;
   options.antialiasing = antialiasing_;
-  options.renderers = jobs_;
+  options.renderers = renderers_;
   options.frames = frames_[k];
   auto pool = renderer::RenderPool::create(options);
   if (!pool) return Error{pool.error().message, ErrorKind::kFailure};
@@ -22,4 +22,4 @@ Result<std::shared_ptr<renderer::RenderPool>> ScenePools::poolFor(
   return shared;
 }
 
-}  // namespace dqanim::cli
+}  // namespace dqanim::preview

@@ -1,6 +1,6 @@
-// Golden manifests (tools/cli/golden_manifest.hpp): both forms, defaults, and the errors that name
+// Golden manifests (preview/golden_manifest.hpp): both forms, defaults, and the errors that name
 // the line or the JSON pointer.
-#include "cli/golden_manifest.hpp"
+#include "dqanim/preview/golden_manifest.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 
 #include "image/image_test_support.hpp"
 
-namespace dqanim::cli {
+namespace dqanim::preview {
 namespace {
 
 using ::testing::HasSubstr;
@@ -119,4 +119,4 @@ TEST(GoldenFrameList, NumbersAndRangesSortedOnce) {
 }
 
 }  // namespace
-}  // namespace dqanim::cli
+}  // namespace dqanim::preview

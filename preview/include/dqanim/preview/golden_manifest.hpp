@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Golden manifests: the list of scenes, frames, sizes and bounds that `dqanim golden check` and
-/// `dqanim golden update` work through (docs/golden.md). Two forms:
+/// Golden manifests: the list of scenes, frames, sizes and bounds that a golden suite
+/// (golden_suite.hpp; `dqanim golden check` and `dqanim golden update`) works through
+/// (docs/golden.md). Two forms:
 ///
 /// Plain lines, one entry per line (`#` starts a comment, blank lines are skipped):
 ///
@@ -9,7 +10,7 @@
 ///
 /// the scene file, the frames (numbers and A:B ranges separated by commas), then options: `--size
 /// WxH` (the scene's size otherwise), `--name NAME` (the entry's folder of golden frames; the
-/// scene file's stem otherwise) and the bounds of `dqanim diff` (compare_options.hpp), with which
+/// scene file's stem otherwise) and the bounds of `dqanim diff` (image/bound_options.hpp), with which
 /// no bound at all means an exact comparison.
 ///
 /// JSON (a file whose first non-blank character is `{`; comments allowed):
@@ -27,6 +28,7 @@
 /// GOLDEN/NAME/frame_NNNN.png, numbered as `dqanim render` numbers them; GOLDEN is the manifest's
 /// folder unless `golden` (or the command's --golden) says otherwise.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -34,7 +36,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image_compare.hpp"
 
-namespace dqanim::cli {
+namespace dqanim::preview {
 
 struct GoldenEntry {
   std::string where;  ///< for messages: "MANIFEST:12" (plain) or "MANIFEST: /entries/3" (JSON)
@@ -67,4 +69,4 @@ Result<GoldenManifest> readGoldenManifest(const std::filesystem::path& path);
 /// that is not a number 0–10^9 or a range with A > B.
 Result<std::vector<int>> parseFrameList(const std::string& text);
 
-}  // namespace dqanim::cli
+}  // namespace dqanim::preview
