@@ -6,6 +6,7 @@
 #include <set>
 #include <utility>
 
+#include "dqanim/common/assert.hpp"
 #include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/read_file.hpp"
@@ -266,15 +267,19 @@ GoldenSuite::~GoldenSuite() = default;
 const GoldenManifest& GoldenSuite::manifest() const { return impl_->manifest; }
 
 fs::path GoldenSuite::goldenPath(std::size_t entry, int frame) const {
-  return impl_->entries.at(entry).goldenPath(frame);
+  DQANIM_ASSERT(entry < impl_->entries.size(),
+                "dqanim::preview::GoldenSuite::goldenPath(): no such entry");
+  return impl_->entries[entry].goldenPath(frame);
 }
 
 Result<std::vector<image::Image>> GoldenSuite::render(std::size_t index) {
+  DQANIM_ASSERT(index < impl_->entries.size(),
+                "dqanim::preview::GoldenSuite::render(): no such entry");
   return impl_->render(index);
 }
 
 Result<std::vector<image::Image>> GoldenSuite::Impl::render(std::size_t index) {
-  LoadedEntry& loaded = entries.at(index);
+  LoadedEntry& loaded = entries[index];
   const std::string where = loaded.entry->where + ": ";
   auto pool = pools.poolFor(loaded.renderer.scene().output);
   if (!pool) return Error{where + pool.error().message, pool.error().kind};

@@ -3,6 +3,7 @@
 dqanim_add_test(preview_test
   SOURCES pose_conversion_test.cpp frame_budget_test.cpp frame_label_test.cpp frame_set_test.cpp
     moving_camera_test.cpp scene_meshes_test.cpp scene_view_test.cpp golden_manifest_test.cpp
+    comparison_json_test.cpp
   LIBS dqanim::preview
   LABELS preview)
 target_compile_definitions(preview_test PRIVATE DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

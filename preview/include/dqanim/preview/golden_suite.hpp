@@ -150,11 +150,12 @@ class GoldenSuite {
   /// The manifest as read, its golden_dir the one in effect (the options' when given).
   const GoldenManifest& manifest() const;
   /// The golden file of frame `frame` of entry `entry` (an index into manifest().entries).
+  /// Precondition: entry < manifest().entries.size().
   std::filesystem::path goldenPath(std::size_t entry, int frame) const;
 
   /// The frames of entry `entry`, in the entry's order, drawn on the shared pool of its size.
   /// Errors: SceneRenderer::render()'s (a mesh: kBadInput; no GL: kFailure), the entry's
-  /// location first ("MANIFEST:3: …").
+  /// location first ("MANIFEST:3: …"). Precondition: entry < manifest().entries.size().
   Result<std::vector<image::Image>> render(std::size_t entry);
 
   /// Renders every entry and compares each frame with its golden under the entry's bounds
