@@ -38,6 +38,7 @@ add_subdirectory(image)
 add_subdirectory(renderer)
 add_subdirectory(scene)
 add_subdirectory(preview)
+add_subdirectory(mechanism)
 add_subdirectory(tools)
 
 # The CMake package (find_package(dqanim) after `tools/dqanim install` / `cmake --install`): one

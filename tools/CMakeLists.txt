@@ -10,10 +10,7 @@ add_library(dqanim_cli STATIC
   cli/comparison_output.cpp
   cli/diff_command.cpp
   cli/design_command.cpp
-  cli/design_io.cpp
-  cli/exact_design_input.cpp
   cli/factor_command.cpp
-  cli/factor_io.cpp
   cli/frame_range.cpp
   cli/golden_command.cpp
   cli/golden_manifest.cpp
@@ -29,14 +26,14 @@ add_library(dqanim_cli STATIC
   cli/sheet_option.cpp
   cli/size_option.cpp
   cli/standard_streams.cpp
-  cli/urdf_writer.cpp
   cli/video_pipe.cpp
 )
 add_library(dqanim::cli ALIAS dqanim_cli)
 target_include_directories(dqanim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dqanim_cli PUBLIC CLI11::CLI11 dqanim::common dqanim::policy dqanim::kinematics
                                         dqanim::kinematics_exact dqanim::image
-                                        dqanim::scene dqanim::preview nlohmann_json::nlohmann_json)
+                                        dqanim::scene dqanim::preview dqanim::mechanism
+                                        nlohmann_json::nlohmann_json)
 # The default scene is found, when the current directory has no scenes/, in the installed data
 # (DQANIM_DATA_DIR, relative to the executable's folder: <prefix>/bin/../share/dqanim), then in the
 # source tree.

@@ -2,7 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The command line's option parsers (no GL).
 dqanim_add_test(cli_options_test
-  SOURCES exact_number_test.cpp frame_range_test.cpp sheet_option_test.cpp size_option_test.cpp
+  SOURCES frame_range_test.cpp sheet_option_test.cpp size_option_test.cpp
   LIBS dqanim::cli
   LABELS cli)
 
@@ -80,18 +80,3 @@ add_test(NAME cli.diff_report_in_a_browser
                  $<TARGET_FILE:dqanim>)
 set_tests_properties(cli.diff_report_in_a_browser PROPERTIES
   LABELS "cli;browser" SKIP_RETURN_CODE 77 TIMEOUT 180)
-
-# The URDF of `dqanim factor --urdf`, read back by urdfdom (Debian: liburdfdom-dev; check_urdf from
-# liburdfdom-tools is run when installed). Without urdfdom the test is not built.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(URDFDOM IMPORTED_TARGET urdfdom)
-if(URDFDOM_FOUND)
-  dqanim_add_test(urdf_writer_test
-    SOURCES urdf_writer_test.cpp
-    LIBS dqanim::cli PkgConfig::URDFDOM nlohmann_json::nlohmann_json dqanim_test_run_cli
-    LABELS polynomial cli)
-  target_compile_definitions(urdf_writer_test PRIVATE
-    DQANIM_POLYNOMIAL_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/polynomial/data")
-else()
-  message(STATUS "urdfdom not found (Debian: liburdfdom-dev): urdf_writer_test is not built")
-endif()

@@ -9,11 +9,14 @@
 #    its ScLerp program runs.
 # 3. The same with a plain find_package(dqanim) while glm, assimp and nlohmann_json cannot be found
 #    (CMAKE_DISABLE_FIND_PACKAGE_*).
-# 4. find_package(dqanim COMPONENTS preview) linking dqanim::preview: the 13-line SceneRenderer
+# 4. find_package(dqanim COMPONENTS mechanism) linking dqanim::mechanism: the program of
+#    project/mechanism_consumer.cpp prints the JSON report of Example 6.24 (exact too), byte for
+#    byte what the installed `dqanim factor --exact` prints.
+# 5. find_package(dqanim COMPONENTS preview) linking dqanim::preview: the 13-line SceneRenderer
 #    program (project/preview_consumer.cpp) writes frames 0 and 61 of every installed example
 #    scene, each byte for byte the file the installed `dqanim render SCENE --frames I:I` writes
 #    (the label, shadow, trails and ghosts included).
-# 5. The installed bin/dqanim, run in WORK_DIR, renders the installed default scene (which the
+# 6. The installed bin/dqanim, run in WORK_DIR, renders the installed default scene (which the
 #    test first cuts to 3 frames, so that a render of the source tree's copy, 120 frames, fails).
 #
 # CMAKE ARGS (the compiler, sanitizer flags) go to every configure of the consumer. Exit 0 when
@@ -77,6 +80,16 @@ configure kinematics-plain -DDQANIM_CONSUMER=kinematics-plain \
 not_looked_up kinematics-plain
 build kinematics-plain
 "$work/kinematics-plain/kinematics_consumer" || fail "kinematics_consumer (plain find_package)"
+
+configure mechanism -DDQANIM_CONSUMER=mechanism
+build mechanism
+example="$source_dir/tests/polynomial/data/example_6_24.json"
+"$work/mechanism/mechanism_consumer" "$example" >"$work/mechanism.json" ||
+  fail "mechanism_consumer (COMPONENTS mechanism)"
+"$prefix/bin/dqanim" factor --exact "$example" >"$work/factor.json" || fail "dqanim factor --exact"
+cmp "$work/mechanism.json" "$work/factor.json" ||
+  fail "the mechanism consumer's report differs from dqanim factor --exact's"
+say "ok: the mechanism component factors as dqanim factor does"
 
 configure preview -DDQANIM_CONSUMER=preview
 build preview

@@ -11,7 +11,7 @@ set(DQANIM_FUZZ_HARNESSES scene scene_motion png factor mesh)
 set(scene_fuzz_libs dqanim::scene)
 set(scene_motion_fuzz_libs dqanim::preview)
 set(png_fuzz_libs dqanim::image)
-set(factor_fuzz_libs dqanim::cli)
+set(factor_fuzz_libs dqanim::mechanism)
 set(mesh_fuzz_libs dqanim::renderer)
 # Seed directories (relative to the source tree), as tools/fuzz.sh passes them.
 set(scene_fuzz_seeds "tests/scene/good;tests/bad_inputs/scene")

@@ -19,8 +19,9 @@ add_test(NAME style.clang_format_applied
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 set_tests_properties(style.clang_format_applied PROPERTIES LABELS layering TIMEOUT 120)
 
-# No function over 120 lines in the renderer, the preview layer, the scene module or the CLI.
+# No function over 120 lines in the renderer, the preview layer, the scene and mechanism modules or
+# the CLI.
 add_test(NAME style.functions_fit_in_a_head
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_function_length.py
-                 ${PROJECT_SOURCE_DIR} 120 renderer preview scene tools/cli)
+                 ${PROJECT_SOURCE_DIR} 120 renderer preview scene mechanism tools/cli)
 set_tests_properties(style.functions_fit_in_a_head PROPERTIES LABELS layering TIMEOUT 60)

@@ -17,17 +17,17 @@ import sys
 
 MODULE_DIRS = {
     "common": "common", "policy": "policy", "kinematics": "kinematics", "image": "image", "renderer": "renderer",
-    "scene": "scene", "preview": "preview", "cli": "tools/cli",
+    "scene": "scene", "preview": "preview", "mechanism": "mechanism", "cli": "tools/cli",
 }
 # tests/<folder> → the module whose rules its files follow
 TEST_MODULES = {
     "policy": "policy", "kinematics": "kinematics", "polynomial": "kinematics", "stress": "kinematics",
     "image": "image", "renderer": "renderer", "scene": "scene", "preview": "preview",
-    "cli": "cli", "bad_inputs": "cli", "fuzz": "cli", "benchmarks": "cli", "golden": "cli",
+    "mechanism": "mechanism", "cli": "cli", "bad_inputs": "cli", "fuzz": "cli", "benchmarks": "cli", "golden": "cli",
 }
 TEST_FRAMEWORKS = ("gtest", "gmock", "benchmark")
 # Peers that a test folder measures or checks against, beside its module's own libraries.
-TEST_PEERS = {"benchmarks": ("stb",), "cli": ("urdfdom",)}
+TEST_PEERS = {"benchmarks": ("stb",), "mechanism": ("urdfdom",)}
 # Third-party libraries by the first path component (or the file name) of their headers.
 THIRD_PARTY = {
     "Eigen": ("Eigen/", "unsupported/Eigen/"),

@@ -8,6 +8,9 @@
 /// arguments, bad files), others as a subcommand documents (e.g. `factor` uses 3).
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "dqanim/policy/policy.hpp"
 
@@ -22,6 +25,13 @@ inline constexpr int kExitBadInput = 2;
 /// DQANIM_LIMIT_ variables (policy::loadPolicy(), read by cli::run() before the command line is
 /// parsed; a bad policy is exit 2 naming the file or variable).
 const policy::Policy& commandPolicy();
+
+/// "a.urdf, b.urdf": paths for a message.
+inline std::string pathList(const std::vector<std::filesystem::path>& paths) {
+  std::string list;
+  for (const auto& path : paths) list += (list.empty() ? "" : ", ") + path.string();
+  return list;
+}
 
 /// `dqanim diff EXPECTED ACTUAL`: compares PNG files or directories of frames (docs/diff.md).
 /// Exit 0 within tolerance, 1 different, 2 unusable input.

@@ -4,25 +4,16 @@
 
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/design_io.hpp"
-#include "cli/exact_design_input.hpp"
-#include "cli/urdf_writer.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/read_file.hpp"
-#include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
-#include "dqanim/scene/design_input.hpp"
-#include "dqanim/scene/json_document.hpp"
+#include "dqanim/mechanism/design_report.hpp"
 
 namespace dqanim::cli {
 namespace {
-
-/// Largest input read, in bytes (three poses take a few hundred bytes).
-constexpr std::uintmax_t kMaxDesignInputBytes = std::uintmax_t{1} << 20;
 
 constexpr const char* kHelpFooter = R"(Input (a JSON file, or - / nothing for stdin):
   {"poses": [POSE, POSE, POSE], "parameters": [t0, t1, t2]}           a quadratic (Bennett)
@@ -73,106 +64,49 @@ struct DesignOptions {
   std::string file = "-";
   std::string format = "json";
   std::string urdf;
-  bool exact = false;
+  mechanism::DesignOptions job;
 };
 
-/// --exact: the exact design of the document. A four-pose document without "free_parameter" gets
-/// the simplest fraction within the default's accuracy (simpleFreeParameter()) as μ of its exact
-/// poses, and `design` is redone with the same μ for its unit poses, so that both results
-/// describe the same curve.
-ExactPoseInterpolation exactDesign(const std::string& text, const scene::DesignInput& input,
-                                   PoseInterpolation& design) {
-  ExactPoseInterpolation failed;
-  // Parsed by parseDesignInput() already, so this succeeds.
-  const Result<nlohmann::ordered_json> document = scene::parseJsonDocument(text, "input");
-  if (!document) {
-    failed.reason = document.error().message;
-    return failed;
-  }
-  ExactDesignRead read = readExactDesignInput(*document);
-  if (!read.input) {
-    failed.reason = read.reason;
-    return failed;
-  }
-  if (read.input->poses.size() == 4 && !read.input->free_parameter) {
-    // μ^P for the exact poses is κ μ^U (exact_design.hpp); the floating design gets μ^P / κ.
-    const double kappa = freeParameterScale(*read.input, design);
-    const mpq_class mu = simpleFreeParameter(design.free_parameter, kappa);
-    CubicDesignOptions cubic = input.cubic;
-    cubic.free_parameter = mu.get_d() / kappa;
-    Result<PoseInterpolation> redone = interpolatePoses(input.poses, input.parameters, {}, cubic);
-    if (!redone) {
-      failed.reason = "the cubic with the free parameter " + mu.get_str() +
-                      " (the fraction nearest the default): " + redone.error().message;
-      return failed;
-    }
-    design = std::move(redone).value();
-    read.input->pose_free_parameter = mu;
-  }
-  return designExactly(*read.input, design);
-}
-
-/// --urdf: the open chain of every factorization, based at the leading coefficient C_n so that
-/// each end effector follows C(t) = C_n (t − H_1)⋯(t − H_n) itself, through the given poses.
-int writeDesignUrdfs(const std::string& file, const PoseInterpolation& design, std::ostream& err) {
-  std::vector<UrdfChain> chains;
-  for (std::size_t k = 0; k < design.factorizations.size(); ++k) {
-    chains.push_back({design.factorizations[k].factors,
-                      "dqanim_design_factorization_" + std::to_string(k + 1),
-                      "The open revolute chain of factorization " + std::to_string(k + 1) +
-                          " of the motion polynomial that dqanim design found through the poses."});
-  }
-  const DualQuaterniond base = design.polynomial.leading().normalized();
-  const auto written = writeChainUrdfs(file, chains, base);
-  if (!written) {
-    err << "dqanim design: --urdf: " << written.error().message << "\n";
-    return kExitFailure;
-  }
-  err << "dqanim design: wrote " << countText(written->size(), "URDF file") << ": "
-      << pathList(*written) << "\n";
-  return kExitSuccess;
-}
-
 int runDesign(const DesignOptions& options, std::ostream& out, std::ostream& err) {
-  const std::string name = options.file == "-" ? "<stdin>" : options.file;
   if (!options.urdf.empty() && options.file != "-" && sameFile(options.urdf, options.file)) {
     err << "dqanim design: --urdf: " << options.urdf << " is the input file\n";
     return kExitBadInput;
   }
   const Result<std::string> text =
       options.file == "-"
-          ? readDescriptorBounded(STDIN_FILENO, kMaxDesignInputBytes, name, "a JSON file")
-          : readFileBounded(options.file, kMaxDesignInputBytes, "a JSON file");
+          ? readDescriptorBounded(STDIN_FILENO, mechanism::kMaxDesignInputBytes, "<stdin>",
+                                  "a JSON file")
+          : readFileBounded(options.file, mechanism::kMaxDesignInputBytes, "a JSON file");
   if (!text) {
     err << "dqanim design: " << text.error().message << "\n";
     return kExitBadInput;
   }
-  const Result<scene::DesignInput> input = scene::parseDesignInput(*text, name, commandPolicy());
+  const Result<mechanism::DesignInput> input =
+      mechanism::parseDesignInput(*text, options.file, commandPolicy());
   if (!input) {
     err << "dqanim design: " << input.error().message << "\n";
     return kExitBadInput;
   }
-  Result<PoseInterpolation> design =
-      interpolatePoses(input->poses, input->parameters, {}, input->cubic);
-  if (!design) {
-    err << "dqanim design: " << name << ": no motion through the poses: " << design.error().message
-        << "\n";
+  const Result<mechanism::DesignReport> report = mechanism::designMotion(*input, options.job);
+  if (!report) {
+    err << "dqanim design: " << report.error().message << "\n";
     return kExitBadInput;
   }
-  std::optional<ExactPoseInterpolation> exact;
-  if (options.exact) {
-    exact = exactDesign(*text, *input, *design);
-    if (!exact->exact)
-      err << "dqanim design: " << name << ": " << exactFallbackMessage(*exact) << "\n";
+  if (report->exact && !report->exact->exact) {
+    err << "dqanim design: " << input->name << ": "
+        << mechanism::exactFallbackMessage(*report->exact) << "\n";
   }
   if (!options.urdf.empty()) {
-    if (const int code = writeDesignUrdfs(options.urdf, *design, err); code != kExitSuccess) {
-      return code;
+    const auto written = mechanism::writeDesignUrdfs(options.urdf, *report);
+    if (!written) {
+      err << "dqanim design: --urdf: " << written.error().message << "\n";
+      return kExitFailure;
     }
+    err << "dqanim design: wrote " << countText(written->size(), "URDF file") << ": "
+        << pathList(*written) << "\n";
   }
-  const ExactPoseInterpolation* e = exact ? &*exact : nullptr;
-  out << (options.format == "text" ? formatDesignText(*design, input->warnings, e)
-                                   : formatDesignJson(*design, input->warnings, e));
+  out << (options.format == "text" ? mechanism::formatDesignText(*report)
+                                   : mechanism::formatDesignJson(*report));
   out.flush();
   // A failed write to standard output is reported once, by cli::run() (standard_streams.hpp).
   return out ? kExitSuccess : kExitFailure;
@@ -195,7 +129,7 @@ void addDesignCommand(CLI::App& app, int& exit_code) {
                   "or FILE-1, FILE-2, ... for several), based at the leading coefficient so the "
                   "end effector passes through the given poses; docs/motion-polynomials.md")
       ->type_name("FILE");
-  cmd->add_flag("--exact", options->exact,
+  cmd->add_flag("--exact", options->job.exact,
                 "Also design in exact rational arithmetic (GMP) when the poses are rational "
                 "(numbers as written, \"p/q\" strings allowed; rotations as quaternions, exact "
                 "rotation matrices or multiples of 90 degrees) and the norm polynomial splits "

@@ -2,39 +2,21 @@
 // (thesis §6.2; docs/motion-polynomials.md).
 #include <unistd.h>
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <optional>
-#include <span>
+#include <memory>
 #include <string>
-#include <vector>
 
 #include "cli/commands.hpp"
-#include "cli/factor_io.hpp"
-#include "cli/urdf_writer.hpp"
-#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/read_file.hpp"
-#include "dqanim/kinematics/polynomial/factorization.hpp"
+#include "dqanim/mechanism/factor_report.hpp"
 
 namespace dqanim::cli {
 namespace {
 
 /// `factor` exits 3 when the polynomial is a motion polynomial but not generic and not factorable.
 constexpr int kExitNotGeneric = 3;
-/// The default number of factorizations: all n! up to n = 7, the first 7! = 5040 beyond.
-constexpr std::size_t kDefaultLimit = 5040;
-// The most factors H_i one run computes, over all its factorizations (--limit N of degree n asks
-// for N·n), is the resource policy's `factors_computed` (350,000 by default). Each factor costs
-// about 1.5 KB between the computation, the JSON tree and its text (measured: all 40320
-// factorizations of degree 8, 322560 factors, peak at 473 MB), so 350000 keep a run near 0.5 GB:
-// all 8! factorizations of degree 8 fit, the default 5040 fit at every degree up to 64, and n!
-// (12! ≈ 4.8e8) can no longer exhaust memory.
 
 constexpr const char* kHelpFooter = R"(Input (a JSON file, or - / nothing for stdin), one of
   {"coefficients": [[w,x,y,z,dw,dx,dy,dz], ...]}   ascending powers, c0 first: P = sum c_i t^i
@@ -85,185 +67,55 @@ roots are much smaller than 1 (below 2^-8) or the norm polynomial would leave th
 the analysis runs in u = t / parameter_scale (a power of two, 1 otherwise): norm_polynomial and
 quadratic_factors are then in u, monic and the factors always in t.)";
 
-/// "[2, 0.5, 0]": the numbers exactly (shortest round trip).
-std::string joinNumbers(const std::vector<double>& v) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out.append(i ? ", " : "").append(formatShortest(v[i]));
-  return out + "]";
-}
-
 struct FactorOptions {
   std::string file = "-";
-  std::vector<int> order;
-  std::size_t limit = 0;
   std::string format = "json";
-  bool exact = false;
   std::string urdf;
+  mechanism::FactorOptions job;
 };
 
-/// "0,1,2".
-std::string orderText(const std::vector<int>& order) {
-  std::string s;
-  for (int i : order) s += (s.empty() ? "" : ",") + std::to_string(i);
-  return s;
-}
-
-/// The exact analysis and one exact factorization per floating one (same orders), or the reason
-/// the exact computation was given up (ExactFactorReport::fallback).
-ExactFactorReport computeExact(const FactorInput& input,
-                               const MotionPolynomialAnalysis<double>& analysis,
-                               const std::vector<Factorization<double>>& factorizations) {
-  ExactFactorReport e;
-  e.analysis = analyzeExactly(input.exactPolynomial(), analysis);
-  for (const Factorization<double>& f : factorizations) {
-    if (!e.analysis.split) break;
-    Result<ExactFactorization> x = factorizeExactlyInOrder(e.analysis, f.order);
-    if (!x) {
-      e.analysis.split = false;
-      e.analysis.reason = "the exact factorization failed: " + x.error().message;
-      e.factorizations.clear();
-      break;
-    }
-    e.factorizations.push_back(std::move(x).value());
-  }
-  if (!e.analysis.split) e.fallback = e.analysis.reason + ": falling back to floating point";
-  return e;
-}
-
-/// Writes one URDF file per factorization (urdfPathFor()); exact factors when there are some.
-/// Returns the exit code; messages go to `err`.
-int writeUrdfFiles(const std::string& file, const FactorReport& report, std::ostream& err) {
-  std::vector<UrdfChain> chains;
-  for (std::size_t k = 0; k < report.factorizations.size(); ++k) {
-    UrdfChain chain{
-        report.factorizations[k].factors, "dqanim_factorization_" + std::to_string(k + 1),
-        "The open revolute chain of factorization " + std::to_string(k + 1) + " (order " +
-            orderText(report.factorizations[k].order) + ") of a motion polynomial."};
-    if (report.exact != nullptr && report.exact->analysis.split) {
-      chain.factors.clear();
-      for (const auto& h : report.exact->factorizations[k].factors) {
-        chain.factors.push_back(toDouble(h));
-      }
-    }
-    chains.push_back(std::move(chain));
-  }
-  const auto written = writeChainUrdfs(file, chains, DualQuaterniond());
-  if (!written) {
-    err << "dqanim factor: --urdf: " << written.error().message << "\n";
-    return kExitFailure;
-  }
-  err << "dqanim factor: wrote " << countText(written->size(), "URDF file") << ": "
-      << pathList(*written) << "\n";
-  return kExitSuccess;
-}
-
-/// Numbers beyond double cannot be written (JSON has no ∞): a factorization whose factors or
-/// expanded product overflowed (backward error +∞) is a numeric failure, not a result. Returns the
-/// exit code.
-int checkFinite(const FactorReport& report, const std::string& name, std::ostream& err) {
-  for (const Factorization<double>& f : report.factorizations) {
-    const bool finite = std::isfinite(f.backward_error) &&
-                        std::all_of(f.factors.begin(), f.factors.end(),
-                                    [](const auto& h) { return h.coefficients().allFinite(); });
-    if (!finite) {
-      err << "dqanim factor: " << name << ": the factorization for order " << orderText(f.order)
-          << " failed numerically: its factors or their product exceed the range of double (the "
-             "polynomial is too badly conditioned for double precision)\n";
-      return kExitFailure;
-    }
-  }
-  return kExitSuccess;
-}
-
 int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err) {
-  const std::string name = options.file == "-" ? "<stdin>" : options.file;
   if (!options.urdf.empty() && options.file != "-" && sameFile(options.urdf, options.file)) {
     err << "dqanim factor: --urdf: " << options.urdf << " is the input file\n";
     return kExitBadInput;
   }
   const Result<std::string> text =
       options.file == "-"
-          ? readDescriptorBounded(STDIN_FILENO, kMaxFactorInputBytes, name, "a JSON file")
-          : readFileBounded(options.file, kMaxFactorInputBytes, "a JSON file");
+          ? readDescriptorBounded(STDIN_FILENO, mechanism::kMaxFactorInputBytes, "<stdin>",
+                                  "a JSON file")
+          : readFileBounded(options.file, mechanism::kMaxFactorInputBytes, "a JSON file");
   if (!text) {
     err << "dqanim factor: " << text.error().message << "\n";
     return kExitBadInput;
   }
-  Result<FactorInput> input = parseFactorInput(*text, options.file, commandPolicy());
+  const Result<mechanism::FactorInput> input =
+      mechanism::parseFactorInput(*text, options.file, commandPolicy());
   if (!input) {
     err << "dqanim factor: " << input.error().message << "\n";
     return kExitBadInput;
   }
-  const MotionPolynomialAnalysis<double> analysis = analyzeMotionPolynomial(input->polynomial);
-  switch (analysis.status) {
-    case MotionPolynomialStatus::kNotMotionPolynomial:
-      err << "dqanim factor: " << name << ": not a motion polynomial: " << analysis.reason << ".\n";
-      if (analysis.parameterExponent() == 0) {
-        err << "dual part of the norm polynomial (ascending): "
-            << joinNumbers(analysis.input_norm.dual.coefficients()) << "\n";
-      } else {
-        // The residual was judged in u, where the coefficients are balanced.
-        const NormalizedMotionPolynomial<double>& n = analysis.normalized;
-        err << "dual part of the norm polynomial of P(2^" << n.parameter_exponent << " u) / 2^"
-            << n.coefficient_exponent + n.polynomial.degree() * n.parameter_exponent
-            << " (ascending in u): " << joinNumbers(analysis.normalized_norm.dual.coefficients())
-            << "\n";
-      }
-      return kExitBadInput;
-    case MotionPolynomialStatus::kNotGeneric:
-      err << "dqanim factor: " << name << ": the motion polynomial is not generic and cannot be "
-          << "factored: " << analysis.reason << ".\n";
-      return kExitNotGeneric;
-    case MotionPolynomialStatus::kOutOfRange:
-      err << "dqanim factor: " << name
-          << ": cannot be factored in double precision: " << analysis.reason << ".\n";
-      return kExitBadInput;
-    case MotionPolynomialStatus::kFactorizable:
-      break;
+  const mechanism::FactorOutcome outcome =
+      mechanism::factorMotionPolynomial(*input, options.job, commandPolicy());
+  const Result<mechanism::FactorReport>& report = outcome.report;
+  if (!report) {
+    err << "dqanim factor: " << report.error().message << "\n";
+    if (outcome.not_generic) return kExitNotGeneric;
+    return report.error().kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
   }
-  FactorReport report;
-  report.analysis = &analysis;
-  report.ordering_count = analysis.orderingCount();
-  const std::size_t limit = options.limit > 0 ? options.limit : kDefaultLimit;
-  const std::size_t per_factorization = static_cast<std::size_t>(std::max(1, analysis.degree()));
-  const std::uint64_t max_factors = commandPolicy().get(policy::Limit::kFactorsComputed);
-  if (options.order.empty() &&
-      std::min(limit, report.ordering_count) > max_factors / per_factorization) {
-    const std::uint64_t most = max_factors / per_factorization;
-    err << "dqanim factor: --limit: " << limit << " factorizations of this degree-"
-        << analysis.degree() << " polynomial (it has " << report.ordering_count
-        << ") exceed what one run computes: at most " << max_factors
-        << " factors H_i in all (factors_computed), i.e. " << most
-        << " factorizations; ask for fewer (--limit " << most
-        << " or less) or for one (--order), or "
-        << policy::raiseHint(policy::Limit::kFactorsComputed) << "\n";
-    return kExitBadInput;
-  }
-  if (!options.order.empty()) {
-    Result<Factorization<double>> f = factorizeInOrder(analysis, options.order);
-    if (!f) {
-      err << "dqanim factor: --order: " << f.error().message << "\n";
-      return kExitBadInput;
-    }
-    report.factorizations.push_back(std::move(f).value());
-  } else {
-    report.factorizations = factorizeAll(analysis, limit);
-  }
-  if (const int code = checkFinite(report, name, err); code != kExitSuccess) return code;
-  std::optional<ExactFactorReport> exact;
-  if (options.exact) {
-    exact = computeExact(*input, analysis, report.factorizations);
-    report.exact = &*exact;
-    if (!exact->analysis.split) err << "dqanim factor: " << name << ": " << exact->fallback << "\n";
+  if (report->exact && !report->exact->analysis.split) {
+    err << "dqanim factor: " << input->name << ": " << report->exact->fallback << "\n";
   }
   if (!options.urdf.empty()) {
-    if (const int code = writeUrdfFiles(options.urdf, report, err); code != kExitSuccess) {
-      return code;
+    const auto written = mechanism::writeFactorUrdfs(options.urdf, *report);
+    if (!written) {
+      err << "dqanim factor: --urdf: " << written.error().message << "\n";
+      return kExitFailure;
     }
+    err << "dqanim factor: wrote " << countText(written->size(), "URDF file") << ": "
+        << pathList(*written) << "\n";
   }
-  const std::string output =
-      options.format == "text" ? formatFactorText(report) : formatFactorJson(report);
-  out << output;
+  out << (options.format == "text" ? mechanism::formatFactorText(*report)
+                                   : mechanism::formatFactorJson(*report));
   out.flush();
   // A failed write to standard output is reported once, by cli::run() (standard_streams.hpp).
   return out ? kExitSuccess : kExitFailure;
@@ -279,11 +131,11 @@ void addFactorCommand(CLI::App& app, int& exit_code) {
       "factorizations P = (t - H1)...(t - Hn) (thesis Theorem 6.23), with accuracy measures.");
   cmd->add_option("file", options->file, "Input JSON file, or - for stdin (the default)");
   CLI::Option* order =
-      cmd->add_option("--order", options->order,
+      cmd->add_option("--order", options->job.order,
                       "Only the factorization for this order: comma-separated 0-based indices "
                       "into quadratic_factors, the first one divided off first (giving Hn)")
           ->delimiter(',');
-  cmd->add_option("--limit", options->limit, "At most N factorizations (the first N orders)")
+  cmd->add_option("--limit", options->job.limit, "At most N factorizations (the first N orders)")
       ->check(CLI::Validator(
           [](std::string& value) {
             return value.find_first_not_of("0123456789") == std::string::npos &&
@@ -295,7 +147,7 @@ void addFactorCommand(CLI::App& app, int& exit_code) {
       ->excludes(order);
   cmd->add_option("--format", options->format, "json (default) or text")
       ->check(CLI::IsMember({"json", "text"}));
-  cmd->add_flag("--exact", options->exact,
+  cmd->add_flag("--exact", options->job.exact,
                 "Also factor in exact rational arithmetic (GMP) when the norm polynomial splits "
                 "into quadratics over Q; otherwise say so and keep the floating-point result");
   cmd->add_option("--urdf", options->urdf,

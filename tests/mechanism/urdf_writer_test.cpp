@@ -1,7 +1,7 @@
-// The URDF of a factorization's open chain (cli/urdf_writer.hpp), read back by a real URDF parser
+// The URDF of a factorization's open chain (dqanim/mechanism/urdf_writer.hpp), read back by a real URDF parser
 // (urdfdom): forward kinematics at the joint angles q_i(t) = rotationAngle(H_i, t) must give the
 // motion polynomial's pose at t. End to end: `dqanim factor --urdf` and ROS's check_urdf.
-#include "cli/urdf_writer.hpp"
+#include "dqanim/mechanism/urdf_writer.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -66,7 +66,7 @@ Matrix4 forwardKinematics(const urdf::ModelInterface& model, const std::vector<d
 
 /// For several t: the parsed URDF's end effector at q_i(t) against P(t)'s pose.
 void expectUrdfReproducesTheMotion(const std::vector<DualQuaterniond>& factors) {
-  const std::string text = cli::openChainUrdf(factors, "test_chain", "test");
+  const std::string text = mechanism::openChainUrdf(factors, "test_chain", "test");
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   ASSERT_TRUE(model) << text;
   const DualQuaternionPolynomiald p = DualQuaternionPolynomiald::fromLinearFactors(factors);
@@ -121,9 +121,9 @@ TEST(UrdfWriter, ParallelAndIntersectingAxesGiveValidFrames) {
 }
 
 TEST(UrdfWriter, PathsAreNumberedForSeveralFactorizations) {
-  EXPECT_EQ(cli::urdfPathFor("out/linkage.urdf", 1, 1), "out/linkage.urdf");
-  EXPECT_EQ(cli::urdfPathFor("out/linkage.urdf", 2, 3), "out/linkage-2.urdf");
-  EXPECT_EQ(cli::urdfPathFor("linkage", 1, 2), "linkage-1");
+  EXPECT_EQ(mechanism::urdfPathFor("out/linkage.urdf", 1, 1), "out/linkage.urdf");
+  EXPECT_EQ(mechanism::urdfPathFor("out/linkage.urdf", 2, 3), "out/linkage-2.urdf");
+  EXPECT_EQ(mechanism::urdfPathFor("linkage", 1, 2), "linkage-1");
 }
 
 /// check_urdf's path, or empty when it is not installed (Debian: liburdfdom-tools).

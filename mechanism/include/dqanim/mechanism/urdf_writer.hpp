@@ -23,7 +23,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/kinematics/dual_quaternion.hpp"
 
-namespace dqanim::cli {
+namespace dqanim::mechanism {
 
 /// The URDF text (ending in a newline) of the open chain of the factors H_1 … H_n; `robot_name`
 /// is written as the robot's name attribute (letters, digits, '_' and '-' only: the caller's
@@ -51,10 +51,7 @@ Result<std::vector<std::filesystem::path>> writeChainUrdfs(const std::filesystem
 
 /// The file for factorization k (1-based) of `count`: `file` itself when count is 1, otherwise
 /// the stem with "-k" before the extension (linkage.urdf → linkage-1.urdf, linkage-2.urdf, …).
-/// "a.urdf, b.urdf": the paths for a message.
-std::string pathList(const std::vector<std::filesystem::path>& paths);
-
 std::filesystem::path urdfPathFor(const std::filesystem::path& file, std::size_t k,
                                   std::size_t count);
 
-}  // namespace dqanim::cli
+}  // namespace dqanim::mechanism

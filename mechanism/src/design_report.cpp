@@ -1,21 +1,23 @@
-// The outputs of `dqanim design` (see design_io.hpp).
-#include "cli/design_io.hpp"
+// A design job, its reports and its URDF (see design_report.hpp).
+#include "dqanim/mechanism/design_report.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
-#include "cli/factor_io.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/kinematics/polynomial/polynomial_format.hpp"
+#include "dqanim/mechanism/exact_number.hpp"
+#include "dqanim/mechanism/urdf_writer.hpp"
+#include "dqanim/scene/json_document.hpp"
+#include "exact_design_input.hpp"
+#include "report_format.hpp"
 
-namespace dqanim::cli {
+namespace dqanim::mechanism {
 namespace {
 
 using nlohmann::ordered_json;
-
-double clean(double x) { return x == 0.0 ? 0.0 : x; }
 
 ordered_json vector3(const Eigen::Vector3d& v) {
   return ordered_json::array({clean(v.x()), clean(v.y()), clean(v.z())});
@@ -142,9 +144,8 @@ std::string exactFallbackMessage(const ExactPoseInterpolation& exact) {
   return exact.reason + ": falling back to floating point";
 }
 
-std::string formatDesignJson(const PoseInterpolation& design,
-                             const std::vector<std::string>& warnings,
-                             const ExactPoseInterpolation* exact) {
+std::string formatDesignJson(const DesignReport& report) {
+  const PoseInterpolation& design = report.design;
   ordered_json out;
   ordered_json polynomial = ordered_json::array();
   for (const DualQuaterniond& c : design.polynomial.coefficients()) {
@@ -187,16 +188,16 @@ std::string formatDesignJson(const PoseInterpolation& design,
   out["free_parameter"] = std::isnan(design.free_parameter)
                               ? ordered_json()
                               : ordered_json(clean(design.free_parameter));
-  out["warnings"] = warnings;
-  if (exact != nullptr) out["exact"] = exactDesignJson(*exact);
+  out["warnings"] = report.warnings;
+  if (report.exact) out["exact"] = exactDesignJson(*report.exact);
   return formatJsonCompact(out);
 }
 
-std::string formatDesignText(const PoseInterpolation& design,
-                             const std::vector<std::string>& warnings,
-                             const ExactPoseInterpolation* exact) {
+std::string formatDesignText(const DesignReport& report) {
+  const PoseInterpolation& design = report.design;
+  const std::optional<ExactPoseInterpolation>& exact = report.exact;
   std::ostringstream s;
-  if (exact != nullptr && !exact->exact) s << "exact: " << exactFallbackMessage(*exact) << "\n";
+  if (exact && !exact->exact) s << "exact: " << exactFallbackMessage(*exact) << "\n";
   s << "parameters:";
   for (std::size_t k = 0; k < design.parameters.size(); ++k) {
     s << (k ? "," : "") << " t" << k << " = " << parameterText(design.parameters[k]);
@@ -214,7 +215,7 @@ std::string formatDesignText(const PoseInterpolation& design,
   if (!std::isnan(design.free_parameter)) {
     s << "free parameter: " << formatSignificant(design.free_parameter, 12) << "\n";
   }
-  for (const std::string& w : warnings) s << "warning: " << w << "\n";
+  for (const std::string& w : report.warnings) s << "warning: " << w << "\n";
   for (std::size_t k = 0; k < design.factorizations.size(); ++k) {
     s << formatFactorizationText(design.factorizations[k], k, design.factorizations.size());
   }
@@ -238,8 +239,86 @@ std::string formatDesignText(const PoseInterpolation& design,
       << ", a = " << tidy(loop.link_lengths[i]) << ", alpha = " << tidy(degrees(loop.twists[i]))
       << "\n";
   }
-  if (exact != nullptr && exact->curve_exact) s << exactDesignText(*exact);
+  if (exact && exact->curve_exact) s << exactDesignText(*exact);
   return s.str();
 }
 
-}  // namespace dqanim::cli
+Result<DesignInput> parseDesignInput(std::string_view text, std::string_view source,
+                                     const policy::Policy& policy) {
+  DesignInput input;
+  input.name = source == "-" ? std::string("<stdin>") : std::string(source);
+  Result<scene::DesignInput> floating = scene::parseDesignInput(text, input.name, policy);
+  if (!floating) return floating.error();
+  input.floating = std::move(floating).value();
+  // Parsed by scene::parseDesignInput() already, so this succeeds.
+  const Result<nlohmann::ordered_json> document = scene::parseJsonDocument(text, input.name);
+  if (!document) {
+    input.inexact_reason = document.error().message;
+    return input;
+  }
+  ExactDesignRead read = readExactDesignInput(*document);
+  input.exact = std::move(read.input);
+  input.inexact_reason = std::move(read.reason);
+  return input;
+}
+
+namespace {
+
+/// The exact design of the input, `design` redone with the exact input's μ when the input leaves
+/// a cubic's free parameter to the default (see designMotion()).
+ExactPoseInterpolation exactDesign(const DesignInput& input, PoseInterpolation& design) {
+  ExactPoseInterpolation failed;
+  if (!input.exact) {
+    failed.reason = input.inexact_reason;
+    return failed;
+  }
+  ExactDesignInput exact = *input.exact;
+  const scene::DesignInput& floating = input.floating;
+  if (exact.poses.size() == 4 && !exact.free_parameter) {
+    // μ^P for the exact poses is κ μ^U (exact_design.hpp); the floating design gets μ^P / κ.
+    const double kappa = freeParameterScale(exact, design);
+    const mpq_class mu = simpleFreeParameter(design.free_parameter, kappa);
+    CubicDesignOptions cubic = floating.cubic;
+    cubic.free_parameter = mu.get_d() / kappa;
+    Result<PoseInterpolation> redone =
+        interpolatePoses(floating.poses, floating.parameters, {}, cubic);
+    if (!redone) {
+      failed.reason = "the cubic with the free parameter " + mu.get_str() +
+                      " (the fraction nearest the default): " + redone.error().message;
+      return failed;
+    }
+    design = std::move(redone).value();
+    exact.pose_free_parameter = mu;
+  }
+  return designExactly(exact, design);
+}
+
+}  // namespace
+
+Result<DesignReport> designMotion(const DesignInput& input, const DesignOptions& options) {
+  const scene::DesignInput& floating = input.floating;
+  Result<PoseInterpolation> design =
+      interpolatePoses(floating.poses, floating.parameters, {}, floating.cubic);
+  if (!design) {
+    return Error{input.name + ": no motion through the poses: " + design.error().message,
+                 ErrorKind::kBadInput};
+  }
+  DesignReport report{std::move(design).value(), floating.warnings, std::nullopt};
+  if (options.exact) report.exact = exactDesign(input, report.design);
+  return report;
+}
+
+Result<std::vector<std::filesystem::path>> writeDesignUrdfs(const std::filesystem::path& file,
+                                                            const DesignReport& report) {
+  const PoseInterpolation& design = report.design;
+  std::vector<UrdfChain> chains;
+  for (std::size_t k = 0; k < design.factorizations.size(); ++k) {
+    chains.push_back({design.factorizations[k].factors,
+                      "dqanim_design_factorization_" + std::to_string(k + 1),
+                      "The open revolute chain of factorization " + std::to_string(k + 1) +
+                          " of the motion polynomial that dqanim design found through the poses."});
+  }
+  return writeChainUrdfs(file, chains, design.polynomial.leading().normalized());
+}
+
+}  // namespace dqanim::mechanism

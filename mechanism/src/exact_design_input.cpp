@@ -1,11 +1,11 @@
 // The exact form of a design document (see exact_design_input.hpp).
-#include "cli/exact_design_input.hpp"
+#include "exact_design_input.hpp"
 
 #include <utility>
 
-#include "cli/factor_io.hpp"
+#include "dqanim/mechanism/exact_number.hpp"
 
-namespace dqanim::cli {
+namespace dqanim::mechanism {
 namespace {
 
 using nlohmann::ordered_json;
@@ -146,4 +146,4 @@ ExactDesignRead readExactDesignInput(const ordered_json& document) {
   }
 }
 
-}  // namespace dqanim::cli
+}  // namespace dqanim::mechanism

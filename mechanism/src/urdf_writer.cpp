@@ -1,5 +1,5 @@
 // The open chain of a factorization as URDF (see urdf_writer.hpp).
-#include "cli/urdf_writer.hpp"
+#include "dqanim/mechanism/urdf_writer.hpp"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "dqanim/kinematics/polynomial/factorization.hpp"
 #include "dqanim/kinematics/polynomial/joint_frames.hpp"
 
-namespace dqanim::cli {
+namespace dqanim::mechanism {
 namespace {
 
 using Matrix4 = Eigen::Matrix4d;
@@ -111,12 +111,6 @@ Result<std::vector<std::filesystem::path>> writeChainUrdfs(const std::filesystem
   return written;
 }
 
-std::string pathList(const std::vector<std::filesystem::path>& paths) {
-  std::string list;
-  for (const auto& path : paths) list += (list.empty() ? "" : ", ") + path.string();
-  return list;
-}
-
 std::filesystem::path urdfPathFor(const std::filesystem::path& file, std::size_t k,
                                   std::size_t count) {
   if (count == 1) return file;
@@ -125,4 +119,4 @@ std::filesystem::path urdfPathFor(const std::filesystem::path& file, std::size_t
   return p;
 }
 
-}  // namespace dqanim::cli
+}  // namespace dqanim::mechanism

@@ -1,16 +1,19 @@
-// exactNumber() (cli/factor_io.hpp): the rational a number of `dqanim factor`'s input spells.
+// exactNumber() (dqanim/mechanism/exact_number.hpp): the rational a number of the factorization
+// and design inputs spells.
+#include "dqanim/mechanism/exact_number.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "cli/factor_io.hpp"
+#include "dqanim/common/number_text.hpp"
 
 namespace {
 
 mpq_class exact(const std::string& text) {
-  const dqanim::Result<double> value = dqanim::cli::parseNumber(text, "/x");
+  const dqanim::Result<double> value = dqanim::parseNumberText(text);
   EXPECT_TRUE(value) << text;
-  return dqanim::cli::exactNumber(text, value ? *value : 0.0);
+  return dqanim::mechanism::exactNumber(text, value ? *value : 0.0);
 }
 
 TEST(ExactNumber, DecimalsAreTheDecimalFractionsTheySpell) {

@@ -1,9 +1,9 @@
 #pragma once
-/// \file
-/// The exact rational form of a `dqanim design` document (`--exact`): its poses as Study numbers
-/// in ℚ, its parameters and its free parameter, each number as written ("p/q", integers and
-/// decimals exactly: 0.1 is 1/10). The document has passed scene::parseDesignInput() already, so
-/// only exactness is judged here; which pose forms are exact is in exact_design.hpp.
+// The exact rational form of a design document (DesignInput::exact): its poses as Study numbers
+// in ℚ, its parameters and its free parameter, each number as written ("p/q", integers and
+// decimals exactly: 0.1 is 1/10). The document has passed scene::parseDesignInput() already, so
+// only exactness is judged here; which pose forms are exact is in exact_design.hpp. Private to the
+// mechanism library (parseDesignInput() reads it).
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -11,7 +11,7 @@
 
 #include "dqanim/kinematics/exact/exact_design.hpp"
 
-namespace dqanim::cli {
+namespace dqanim::mechanism {
 
 /// The exact input, or the reason there is none ("/poses/1/rotation: a turn of 30° has no
 /// rational quaternion …").
@@ -24,4 +24,4 @@ struct ExactDesignRead {
 /// "parameters" and "free_parameter").
 ExactDesignRead readExactDesignInput(const nlohmann::ordered_json& document);
 
-}  // namespace dqanim::cli
+}  // namespace dqanim::mechanism

@@ -1,0 +1,59 @@
+#pragma once
+// The pieces of the factorization and design reports (factor_report.cpp, design_report.cpp):
+// numbers, dual quaternions and factorizations as JSON and as text, so that a design's
+// factorizations read exactly as a factorization job prints them. Private to the mechanism
+// library.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dqanim/kinematics/exact/exact_factorization.hpp"
+#include "dqanim/kinematics/polynomial/factorization.hpp"
+#include "dqanim/mechanism/factor_report.hpp"
+
+namespace dqanim::mechanism {
+
+/// x without the sign of a zero: no "-0" in the outputs. (NaN and ±∞ need nothing: nlohmann
+/// writes them as null.)
+inline double clean(double x) { return x == 0.0 ? 0.0 : x; }
+
+/// A measure as JSON: null when it is not finite (JSON has no ∞; an overflowing factorization's
+/// measures are +∞).
+nlohmann::ordered_json finiteOrNull(double x);
+
+/// [w, x, y, z, dw, dx, dy, dz] with no "-0".
+nlohmann::ordered_json dualQuaternionJson(const DualQuaterniond& q);
+/// [w, x, y, z, dw, dx, dy, dz] as strings "p/q" (or "p" for integers), in lowest terms.
+nlohmann::ordered_json exactDualQuaternionJson(const RationalDualQuaternion& q);
+/// One element of the JSON output's "factorizations": order, factors, backward_error,
+/// quadratic_of_factor, conditioning, rotation_residual, warnings.
+nlohmann::ordered_json factorizationJson(const Factorization<double>& f);
+/// The "exact" object of formatFactorJson(): {"split": true, "monic", "norm_polynomial",
+/// "quadratic_factors", "factorizations"} or {"split": false, "message"}.
+nlohmann::ordered_json exactFactorJson(const ExactFactorReport& e);
+/// JSON text with arrays of scalars on one line and two-space indentation, ending in a newline.
+std::string formatJsonCompact(const nlohmann::ordered_json& j);
+
+/// "0,1,2": an order of quadratic factors.
+std::string orderText(const std::vector<int>& order);
+
+/// The best fraction p/q with 1 ≤ q ≤ max_denominator (continued-fraction convergents and their
+/// semiconvergents), if |x − p/q| ≤ tolerance·max(1, |x|).
+std::optional<std::pair<std::int64_t, std::int64_t>> recognizeFraction(double x,
+                                                                       std::int64_t max_denominator,
+                                                                       double tolerance);
+/// x as a small fraction ("-3/7", "2") when recognizeFraction(x, 1000, 1e-9) finds one, otherwise
+/// with 12 significant digits (formatSignificant()). The number format of the text outputs.
+std::string formatExactOrDecimal(double x);
+/// A dual quaternion in the thesis's notation with small fractions recognised.
+std::string formatDualQuaternionText(const DualQuaterniond& q);
+/// One factorization in the text output ("factorization K of N (order …): P = (t - H1)…" and a
+/// line per factor), beginning with an empty line; `index` is 0-based.
+std::string formatFactorizationText(const Factorization<double>& f, std::size_t index,
+                                    std::size_t count);
+
+}  // namespace dqanim::mechanism
