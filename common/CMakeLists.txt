@@ -1,6 +1,6 @@
 # dqanim::common — the small pieces every module shares: Result<T>/Error, the assertion macro,
-# atomic file writes, bounded file reading, regular-file opening, number formatting, did-you-mean and the bounded queue. POSIX and the
-# standard library only; nothing of ours.
+# atomic file writes, bounded file reading, regular-file opening, number formatting, did-you-mean
+# and the bounded queue. POSIX and the standard library only; nothing of ours.
 add_library(dqanim_common STATIC
   src/atomic_file.cpp
   src/content_hash.cpp
@@ -15,9 +15,18 @@ add_library(dqanim_common STATIC
 add_library(dqanim::common ALIAS dqanim_common)
 # Position-independent: the assimp module (renderer/src/assimp_module.hpp) links it.
 set_target_properties(dqanim_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(dqanim_common PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_features(dqanim_common PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_common)
 
-dqanim_install_module(common dqanim_common)
+# Internal (src/dqanim/common/): the shared plumbing of the other modules' sources and of the CLI —
+# bounded file reading, regular-file opening, output-path checks, number formatting and number
+# text, did-you-mean, content hashes, the bounded queue, huge-page advice, the sanitizer probe.
+# Every module links dqanim::common_internal privately.
+dqanim_internal_headers(common dqanim_common)
+# Public: the result type and the assertion macro every header of the API uses, and the atomic
+# writes whose write-call hook (WriteCall) the frame writer and the render job take.
+dqanim_install_module(common dqanim_common HEADERS
+  assert.hpp
+  atomic_file.hpp
+  result.hpp
+)

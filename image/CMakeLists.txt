@@ -19,10 +19,10 @@ add_library(dqanim_image STATIC
   src/embedded_font.cpp
 )
 add_library(dqanim::image ALIAS dqanim_image)
-target_include_directories(dqanim_image PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 find_package(Threads REQUIRED)
-target_link_libraries(dqanim_image PUBLIC dqanim::common dqanim::policy Threads::Threads PRIVATE PkgConfig::SPNG PkgConfig::DEFLATE ZLIB::ZLIB)
+target_link_libraries(dqanim_image PUBLIC dqanim::common dqanim::policy Threads::Threads
+                      PRIVATE PkgConfig::SPNG PkgConfig::DEFLATE ZLIB::ZLIB
+                              $<BUILD_INTERFACE:dqanim::common_internal>)
 target_compile_features(dqanim_image PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_image)
 # pixelmatch's counts depend on each product being rounded on its own, as in JavaScript: no fused
@@ -44,4 +44,17 @@ set_source_files_properties(src/embedded_font.cpp PROPERTIES
   COMPILE_DEFINITIONS "DQANIM_FONT_FILE=\"${DQANIM_FONT_FILE}\";DQANIM_FONT_SHA256=\"${DQANIM_FONT_SHA256}\"")
 target_include_directories(dqanim_image SYSTEM PRIVATE ${DQANIM_STB_INCLUDE_DIR})
 
-dqanim_install_module(image dqanim_image)
+# Internal (src/dqanim/image/ and src/): the run-only deflate of the fast PNG encoder, the fast
+# decoder, the embedded font, the RGBA view.
+dqanim_internal_headers(image dqanim_image)
+# Public: images, PNG reading and writing, the comparison and its measures and report, the frame
+# writer, text.
+dqanim_install_module(image dqanim_image HEADERS
+  diff_report.hpp
+  frame_writer.hpp
+  image.hpp
+  image_compare.hpp
+  perceptual_metrics.hpp
+  png.hpp
+  text.hpp
+)

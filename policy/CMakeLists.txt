@@ -10,11 +10,12 @@ add_library(dqanim_policy STATIC
 add_library(dqanim::policy ALIAS dqanim_policy)
 # Position-independent: the assimp module (renderer/src/assimp_module.hpp) links it.
 set_target_properties(dqanim_policy PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(dqanim_policy PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(dqanim_policy PUBLIC dqanim::common
-                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                              $<BUILD_INTERFACE:dqanim::common_internal>)
 target_compile_features(dqanim_policy PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_policy)
 
-dqanim_install_module(policy dqanim_policy)
+dqanim_install_module(policy dqanim_policy HEADERS
+  policy.hpp
+)

@@ -19,11 +19,27 @@ add_library(dqanim_preview STATIC
   src/strobe.cpp
 )
 add_library(dqanim::preview ALIAS dqanim_preview)
-target_include_directories(dqanim_preview PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(dqanim_preview PUBLIC dqanim::common dqanim::policy dqanim::kinematics dqanim::image
-                                            dqanim::renderer dqanim::scene)
+                                            dqanim::renderer dqanim::scene
+                                     PRIVATE $<BUILD_INTERFACE:dqanim::common_internal>
+                                             $<BUILD_INTERFACE:dqanim::scene_internal>)
 target_compile_features(dqanim_preview PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_preview)
 
-dqanim_install_module(preview dqanim_preview)
+# Internal (src/dqanim/preview/ and src/): the camera framing, the label layout, the glTF writer,
+# the frame budget, the frame files of a render directory, the ground shadow.
+dqanim_internal_headers(preview dqanim_preview dqanim::common_internal dqanim::scene_internal)
+# Public: the entry points — a scene's Frame (SceneView), its GL side (SceneGl, SceneMeshes), the
+# render job and its manifest, the strobe still, the contact sheet, the glTF export — and the
+# conversion of poses to renderer transforms for a user who builds Frames of their own.
+dqanim_install_module(preview dqanim_preview HEADERS
+  contact_sheet.hpp
+  gltf_export.hpp
+  pose_conversion.hpp
+  render_job.hpp
+  render_manifest.hpp
+  scene_gl.hpp
+  scene_meshes.hpp
+  scene_view.hpp
+  strobe.hpp
+)

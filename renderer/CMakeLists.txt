@@ -50,12 +50,9 @@ add_library(dqanim_renderer STATIC
   src/shaders.cpp
 )
 add_library(dqanim::renderer ALIAS dqanim_renderer)
-target_include_directories(dqanim_renderer
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dqanim_renderer
   PUBLIC glm::glm dqanim::image dqanim::policy dqanim::common Threads::Threads
-  PRIVATE dqanim_glad ${CMAKE_DL_LIBS})
+  PRIVATE dqanim_glad ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:dqanim::common_internal>)
 target_include_directories(dqanim_renderer PRIVATE ${DQANIM_OSMESA_INCLUDE_DIR} ${DQANIM_EGL_INCLUDE_DIR})
 target_compile_features(dqanim_renderer PUBLIC cxx_std_20)
 # GLM: radians everywhere, depth range [-1, 1] (OpenGL), no experimental warnings.
@@ -70,7 +67,7 @@ set_target_properties(dqanim_assimp_import PROPERTIES PREFIX "" CXX_VISIBILITY_P
 target_include_directories(dqanim_assimp_import PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
                                                         ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dqanim_assimp_import PRIVATE assimp::assimp glm::glm dqanim::common
-                                                   dqanim::policy)
+                                                   dqanim::policy dqanim::common_internal)
 target_compile_features(dqanim_assimp_import PRIVATE cxx_std_20)
 target_compile_definitions(dqanim_assimp_import PRIVATE GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 dqanim_set_warnings(dqanim_assimp_import)
@@ -83,4 +80,16 @@ target_compile_definitions(dqanim_renderer PRIVATE
   DQANIM_ASSIMP_MODULE_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/dqanim/dqanim_assimp_import.so"
   DQANIM_ASSIMP_MODULE_BUILT="$<TARGET_FILE:dqanim_assimp_import>")
 
-dqanim_install_module(renderer dqanim_renderer dqanim_glad)
+# Internal (src/): the GL contexts and loader, shaders, frame planning, the band drawer, the
+# isolated mesh import and its checks — the private headers beside the sources.
+dqanim_internal_headers(renderer dqanim_renderer)
+# Public: a Frame to draw, the Renderer and RenderPool that draw it, meshes and their loader, the
+# choice of GL backend.
+dqanim_install_module(renderer dqanim_renderer dqanim_glad HEADERS
+  frame.hpp
+  gl_backend.hpp
+  mesh.hpp
+  mesh_loader.hpp
+  render_pool.hpp
+  renderer.hpp
+)

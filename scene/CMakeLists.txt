@@ -28,12 +28,25 @@ add_library(dqanim_scene STATIC
   src/trajectory_file.cpp
 )
 add_library(dqanim::scene ALIAS dqanim_scene)
-target_include_directories(dqanim_scene PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(dqanim_scene PUBLIC dqanim::common dqanim::policy dqanim::kinematics nlohmann_json::nlohmann_json)
-target_link_libraries(dqanim_scene PRIVATE TinyGLTF::TinyGLTF)
+target_link_libraries(dqanim_scene PRIVATE TinyGLTF::TinyGLTF
+                                           $<BUILD_INTERFACE:dqanim::common_internal>)
 target_compile_features(dqanim_scene PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_scene)
 
-
-dqanim_install_module(scene dqanim_scene)
+# Internal (src/dqanim/scene/ and src/): the JSON reader with pointer errors, the key table and
+# did-you-mean of the parser, the image-size limits, the mesh of a glTF node (preview/ draws it),
+# the parser's own pieces. The preview sources and the CLI link dqanim::scene_internal.
+dqanim_internal_headers(scene dqanim_scene dqanim::common_internal)
+# Public: scene files read into plain data, that data made motions, the camera's motion, frame
+# ranges, trajectory files, glTF animations, the input of motion design.
+dqanim_install_module(scene dqanim_scene HEADERS
+  camera_motion.hpp
+  design_input.hpp
+  frame_range.hpp
+  gltf_animation.hpp
+  scene_file.hpp
+  scene_motion.hpp
+  scene_parser.hpp
+  trajectory_file.hpp
+)

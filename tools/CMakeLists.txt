@@ -37,6 +37,16 @@ target_include_directories(dqanim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dqanim_cli PUBLIC CLI11::CLI11 dqanim::common dqanim::policy dqanim::kinematics
                                         dqanim::kinematics_exact dqanim::image
                                         dqanim::scene dqanim::preview nlohmann_json::nlohmann_json)
+# The internal headers the command line needs beside the public API (like the CLI itself, none of
+# them is installed): common's bounded file reading, output-path checks, number formatting and
+# number text, did-you-mean and content hashes (the render manifest's scene fingerprint); the
+# scene module's JSON reader (factor and design inputs, golden manifests), image-size limits
+# (--size) and did-you-mean; the preview module's frame budget (strobe) and the frame files of a
+# render directory (--resume, --force). They are the command's own business — reading its input
+# files, checking its outputs, its messages — not what a library user calls; a function a user
+# needs too goes public instead. PUBLIC because the cli/*.hpp headers the tests include use them.
+target_link_libraries(dqanim_cli PUBLIC dqanim::common_internal dqanim::scene_internal
+                                        dqanim::preview_internal)
 # The default scene is found, when the current directory has no scenes/, in the installed data
 # (DQANIM_DATA_DIR, relative to the executable's folder: <prefix>/bin/../share/dqanim), then in the
 # source tree.

@@ -24,10 +24,9 @@ dqanim_set_warnings(png_benchmark)
 # output, steady-state frame rates at 640×480 and 1920×1080, an 81,920-triangle icosphere, and
 # the PNG encoder against stb_image_write's defaults (the baseline).
 add_executable(renderer_benchmark renderer_benchmark.cpp)
-target_link_libraries(renderer_benchmark PRIVATE dqanim::preview
+target_link_libraries(renderer_benchmark PRIVATE dqanim::preview_internal
                       benchmark::benchmark)
-target_include_directories(renderer_benchmark PRIVATE /usr/include/stb
-                           ${PROJECT_SOURCE_DIR}/preview/src)
+target_include_directories(renderer_benchmark PRIVATE /usr/include/stb)
 target_compile_definitions(renderer_benchmark PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 dqanim_set_warnings(renderer_benchmark)
 target_compile_features(renderer_benchmark PRIVATE cxx_std_20)
@@ -48,9 +47,8 @@ dqanim_set_warnings(polynomial_benchmark)
 # process and the isolated import through `dqanim __import-mesh` (docs/robustness.md).
 find_package(benchmark REQUIRED)
 add_executable(mesh_import_benchmark mesh_import_benchmark.cpp)
-target_link_libraries(mesh_import_benchmark PRIVATE dqanim::renderer benchmark::benchmark)
 # mesh_file_check.hpp is private to the renderer.
-target_include_directories(mesh_import_benchmark PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
+target_link_libraries(mesh_import_benchmark PRIVATE dqanim::renderer_internal benchmark::benchmark)
 add_dependencies(mesh_import_benchmark dqanim)
 target_compile_definitions(mesh_import_benchmark PRIVATE
   DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets" DQANIM_BINARY="$<TARGET_FILE:dqanim>")
@@ -72,7 +70,8 @@ dqanim_set_warnings(scene_view_benchmark)
 # with its keyframe track, and the memory a row costs.
 find_package(benchmark REQUIRED)
 add_executable(trajectory_benchmark trajectory_benchmark.cpp)
-target_link_libraries(trajectory_benchmark PRIVATE dqanim::scene benchmark::benchmark)
+target_link_libraries(trajectory_benchmark PRIVATE dqanim::scene dqanim::common_internal
+                      benchmark::benchmark)
 target_compile_features(trajectory_benchmark PRIVATE cxx_std_20)
 dqanim_set_warnings(trajectory_benchmark)
 # --- end trajectory_benchmark

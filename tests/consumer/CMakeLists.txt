@@ -11,3 +11,24 @@ add_test(NAME install.consumer
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work ${consumer_args})
 set_tests_properties(install.consumer PROPERTIES LABELS "install;gl" TIMEOUT 240
                                                  SKIP_RETURN_CODE 77)
+
+# The installed headers are the modules' HEADERS lists (cmake/DqanimInstall.cmake): every header
+# under an include/ is listed, `cmake --install` writes exactly the listed ones, and no public
+# header includes an internal one (check_installed_headers.py). Needs the whole build, like
+# install.consumer; no GL.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME install.headers_are_the_lists
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_installed_headers.py
+                 ${PROJECT_SOURCE_DIR} ${DQANIM_PUBLIC_HEADER_LIST}
+                 --install ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/headers)
+# The check names each kind of problem (fixture_headers/: an unlisted header, a listed one that is
+# missing, a public header including an internal one).
+add_test(NAME install.headers_check_names_the_problems
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_installed_headers.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fixture_headers
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fixture_headers/headers.txt)
+set_tests_properties(install.headers_check_names_the_problems PROPERTIES
+  PASS_REGULAR_EXPRESSION "unlisted.hpp: not in the HEADERS.*lists dqanim/image/gone.hpp.*uses_internal.hpp:4: includes dqanim/image/detail.hpp, which is not installed")
+set_tests_properties(install.headers_are_the_lists install.headers_check_names_the_problems
+                     PROPERTIES LABELS "install;layering" TIMEOUT 120)

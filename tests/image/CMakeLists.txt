@@ -1,6 +1,7 @@
 find_package(ZLIB REQUIRED)
 
-# The image library: PNG codec, comparison and its report, atomic writes.
+# The image library: PNG codec, comparison and its report, atomic writes; with internal headers
+# (run_deflate.hpp; common's output_path.hpp and bounded_queue.hpp).
 dqanim_add_test(image_test
   SOURCES
     png_test.cpp
@@ -13,7 +14,7 @@ dqanim_add_test(image_test
     frame_writer_test.cpp
     text_test.cpp
     allocation_tracker.cpp
-  LIBS dqanim::image ZLIB::ZLIB
+  LIBS dqanim::image_internal dqanim::common_internal ZLIB::ZLIB
   LABELS image)
 
 

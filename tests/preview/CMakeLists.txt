@@ -1,17 +1,20 @@
 # The preview layer without GL: poses to renderer transforms, the frame files of a render, body
-# meshes from scene specs.
+# meshes from scene specs; internal headers too (frame_budget, frame_label, frame_set,
+# camera_fit).
 dqanim_add_test(preview_test
   SOURCES pose_conversion_test.cpp frame_budget_test.cpp frame_label_test.cpp frame_set_test.cpp
     moving_camera_test.cpp scene_meshes_test.cpp scene_view_test.cpp
-  LIBS dqanim::preview
+  LIBS dqanim::preview_internal
   LABELS preview)
 target_compile_definitions(preview_test PRIVATE DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # glTF in (scene/gltf_animation.hpp) and out (preview/gltf_export.hpp), GL-free; the Khronos
 # validator (npm gltf-validator, tools/install-npm-peers.sh) checks the files, skipped without it.
+# The test files are written with the internal gltf_builder.hpp, node meshes read with the scene's
+# internal gltf_mesh.hpp.
 dqanim_add_test(gltf_test
   SOURCES gltf_test.cpp
-  LIBS dqanim::preview dqanim_test_run_cli
+  LIBS dqanim::preview_internal dqanim_test_run_cli
   LABELS preview scene peers)
 target_compile_definitions(gltf_test PRIVATE
   DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DQANIM_NPM_MODULES="${CMAKE_BINARY_DIR}/npm/node_modules")
@@ -22,8 +25,7 @@ dqanim_add_test(preview_gl_test
   SOURCES default_lights_test.cpp framing_test.cpp ground_shadow_test.cpp label_render_test.cpp
     render_job_test.cpp
     scene_gl_test.cpp translucency_order_test.cpp
-  LIBS dqanim::preview
+  LIBS dqanim::preview_internal
   LABELS preview gl)
-# Private headers of the preview layer (ground_shadow.hpp) for its GL-free parts.
-target_include_directories(preview_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/preview/src)
+# Internal headers of the preview layer (ground_shadow.hpp for its GL-free parts, frame_label.hpp).
 target_compile_definitions(preview_gl_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

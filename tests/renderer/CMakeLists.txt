@@ -16,11 +16,11 @@ dqanim_add_test(renderer_mesh_test
     outline_edges_test.cpp
     pool_sizing_test.cpp
     sample_average_test.cpp
-  LIBS dqanim::renderer
+  LIBS dqanim::renderer_internal dqanim::common_internal
   LABELS renderer)
 # sample_average.hpp, outline_edges.hpp, frame_plan.hpp, mesh_file_check.hpp and mesh_transfer.hpp
-# are private to the renderer: their tests read them from the sources.
-target_include_directories(renderer_mesh_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
+# are private to the renderer (and common's sanitizers.hpp internal): their tests read them from
+# the sources.
 add_dependencies(renderer_mesh_test mesh_import_probe)
 target_compile_definitions(renderer_mesh_test PRIVATE
   DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
@@ -39,11 +39,10 @@ dqanim_add_test(renderer_gl_test
     renderer_test.cpp
     shading_test.cpp
     render_pool_test.cpp
-  LIBS dqanim::renderer dqanim_test_run_cli
+  LIBS dqanim::renderer_internal dqanim_test_run_cli
   LABELS gl)
 # shaders.hpp and gl_context.hpp are private to the renderer: the GL tests read them from the
 # sources, with the glad loader they include.
-target_include_directories(renderer_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/renderer/src)
 target_link_libraries(renderer_gl_test PRIVATE dqanim_glad)
 add_dependencies(renderer_gl_test renderer_probe)
 target_compile_definitions(renderer_gl_test PRIVATE

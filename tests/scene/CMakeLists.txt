@@ -12,14 +12,14 @@ dqanim_add_test(scene_test
     scene_trajectory_test.cpp
     suggest_test.cpp
     trajectory_file_test.cpp
-  LIBS dqanim::scene
+  LIBS dqanim::scene_internal
   LABELS scene)
 # The corpus (tests/bad_inputs/scene) and data files are read from the source tree.
 target_compile_definitions(scene_test PRIVATE DQANIM_SCENE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-# gltf_accessor_view.hpp is private to the scene library and speaks tinygltf's model: its test
-# reads it from the sources.
+# The internal headers (json_document.hpp, scene_keys.hpp, image_size.hpp, suggest.hpp) are read
+# from the sources (dqanim::scene_internal); gltf_accessor_view.hpp, private to the scene library
+# too, speaks tinygltf's model.
 find_package(TinyGLTF REQUIRED)
-target_include_directories(scene_test PRIVATE ${PROJECT_SOURCE_DIR}/scene/src)
 target_link_libraries(scene_test PRIVATE TinyGLTF::TinyGLTF)
 
 # The schema the key table is compared with, and the parser that reads the keys

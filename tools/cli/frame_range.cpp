@@ -4,12 +4,10 @@
 #include <cstdint>
 #include <string>
 
+#include "cli/decimal_digits.hpp"
 #include "dqanim/common/assert.hpp"
-#include "dqanim/scene/decimal_digits.hpp"
 
 namespace dqanim::cli {
-
-using scene::parseDecimalDigits;
 
 Result<FrameRange> parseFrameRange(std::string_view text, int frame_count) {
   DQANIM_ASSERT(frame_count >= 1, "dqanim::cli::parseFrameRange(): frame_count must be >= 1");

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "dqanim/scene/decimal_digits.hpp"
+#include "cli/decimal_digits.hpp"
 
 namespace dqanim::cli {
 
@@ -14,9 +14,9 @@ Result<preview::SheetGrid> parseSheetGrid(std::string_view text) {
       "': expected CxR, columns and rows from 1 to " + std::to_string(kMaxSheetSide) + ", e.g. 4x3";
   const std::size_t x = text.find_first_of("xX");
   std::int64_t columns = 0, rows = 0;
-  if (x == std::string_view::npos || !scene::parseDecimalDigits(text.substr(0, x), columns) ||
-      !scene::parseDecimalDigits(text.substr(x + 1), rows) || columns < 1 ||
-      columns > kMaxSheetSide || rows < 1 || rows > kMaxSheetSide) {
+  if (x == std::string_view::npos || !parseDecimalDigits(text.substr(0, x), columns) ||
+      !parseDecimalDigits(text.substr(x + 1), rows) || columns < 1 || columns > kMaxSheetSide ||
+      rows < 1 || rows > kMaxSheetSide) {
     return Error{message, ErrorKind::kBadInput};
   }
   return preview::SheetGrid{static_cast<int>(columns), static_cast<int>(rows)};

@@ -3,12 +3,10 @@
 #include <cstdint>
 #include <string>
 
-#include "dqanim/scene/decimal_digits.hpp"
+#include "cli/decimal_digits.hpp"
 #include "dqanim/scene/image_size.hpp"
 
 namespace dqanim::cli {
-
-using scene::parseDecimalDigits;
 
 Result<ImageSize> parseImageSize(std::string_view text) {
   const std::string quoted = "--size '" + std::string(text) + "': ";

@@ -1,13 +1,13 @@
 #pragma once
 /// \file
 /// Parsing of the plain decimal numbers in command-line values such as `--frames 10:20` and
-/// `--size 640x480`.
+/// `--size 640x480`: the command line's own (scene files hold JSON numbers).
 
 #include <charconv>
 #include <cstdint>
 #include <string_view>
 
-namespace dqanim::scene {
+namespace dqanim::cli {
 
 /// Parses `text` as a non-negative decimal integer of digits only: false for empty text, signs,
 /// spaces, anything else, or more than 18 digits (so the value always fits, below 10^18).
@@ -20,4 +20,4 @@ inline bool parseDecimalDigits(std::string_view text, std::int64_t& value) {
   return ec == std::errc() && end == text.data() + text.size();
 }
 
-}  // namespace dqanim::scene
+}  // namespace dqanim::cli
