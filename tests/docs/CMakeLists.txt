@@ -24,3 +24,11 @@ add_test(NAME docs.scenes_match_schema
 set_tests_properties(docs.cli_options_match_help docs.cli_check_names_the_mismatches
                      docs.scene_examples_run_as_written docs.scenes_match_schema
                      PROPERTIES LABELS docs TIMEOUT 60)
+
+# The API reference (docs/Doxyfile over the installed headers, as `tools/dqanim docs` builds it)
+# has no Doxygen warning; skipped (77) when doxygen is not installed.
+add_test(NAME docs.doxygen_reference_is_clean
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_doxygen.py
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doxygen)
+set_tests_properties(docs.doxygen_reference_is_clean PROPERTIES LABELS docs TIMEOUT 300
+                                                                SKIP_RETURN_CODE 77)

@@ -7,6 +7,10 @@
 /// stderr and the process aborts. Tests pin the messages word for word with death tests.
 /// Define DQANIM_NO_ASSERT to compile the checks out; they are cheap and on by default, in
 /// release builds too, because a silent NaN pose is worse than a stop.
+///
+/// Example:
+///
+///     DQANIM_ASSERT(n > 0.0, "dqanim::Quaternion::normalized(): the quaternion is zero");
 
 #include <cstdio>
 #include <cstdlib>

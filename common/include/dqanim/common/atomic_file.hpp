@@ -9,6 +9,12 @@
 /// much more on network file systems. The guarantee is therefore: while the system runs, the
 /// destination holds either its old content or the complete new content, never a prefix; after a
 /// power loss a just-written file may be empty or missing and must be regenerated.
+///
+/// Example:
+///
+///     const std::vector<std::uint8_t> bytes = {'h', 'i', '\n'};
+///     auto written = writeFileAtomically("out/hi.txt", bytes);
+///     if (!written) report(written.error().message);  // names the path and errno's text
 
 #include <sys/types.h>
 
@@ -49,9 +55,9 @@ Result<void> writeFileAtomically(const std::filesystem::path& path,
 using WriteCall = std::function<ssize_t(const std::filesystem::path& destination, int fd,
                                         const void* data, std::size_t size)>;
 
-/// writeFileAtomically() with its write(2) calls made by `write` (::write when empty). Every
-/// failure of `write` is handled as a failing write(2) is: the temporary file is removed and the
-/// error names `path` and errno's text.
+/// writeFileAtomically() with its write(2) calls made by `write` (write(2) itself when empty).
+/// Every failure of `write` is handled as a failing write(2) is: the temporary file is removed and
+/// the error names `path` and errno's text.
 Result<void> writeFileAtomically(const std::filesystem::path& path,
                                  std::span<const std::uint8_t> bytes, const WriteCall& write);
 

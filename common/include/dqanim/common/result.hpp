@@ -3,6 +3,16 @@
 /// Result<T>: a value or an error message, for every recoverable failure in dqanim (files, scenes,
 /// images, GL, shaders). Libraries return these and never print; the CLI turns them into messages
 /// and exit codes. (std::expected is C++23; this is the small part of it we need.)
+///
+/// Example:
+///
+///     Result<double> ratio(double a, double b) {
+///       if (b == 0) return Error{"ratio(): b is zero", ErrorKind::kBadInput};
+///       return a / b;
+///     }
+///     auto r = ratio(1, 4);
+///     if (!r) std::fputs(r.error().message.c_str(), stderr);
+///     else use(*r);
 
 #include <string>
 #include <utility>

@@ -24,14 +24,20 @@
 /// pixel stays a sharp square. The images of the first 8 failing entries load with the page,
 /// those of later ones when scrolled near (`loading="lazy"`). The slider's starting position
 /// comes from the page's query, `index.html?slider=0` … `?slider=100` (default 50). After the
-/// images load, the page's script writes into the DOM what a test reads back: on <body>
-/// `data-images` (the number of <img>) and `data-decoded` (those decoded with a natural width
-/// above 0; a lazy image not loaded yet is not), on each <img> `data-natural-width`, on each
+/// images load, the page's script writes into the DOM what a test reads back: on `<body>`
+/// `data-images` (the number of `<img>`) and `data-decoded` (those decoded with a natural width
+/// above 0; a lazy image not loaded yet is not), on each `<img>` `data-natural-width`, on each
 /// comparison view `data-rect` ("x,y,width,height" of its images in CSS pixels from the page's
 /// top left) and `data-slider` (the slider's position).
 ///
 /// The bytes are deterministic: the same report gives the same files (no date unless
 /// DiffReport::timestamp is set). Every text is HTML-escaped.
+///
+/// Example:
+///
+///     image::DiffReport report;  // ReportEntry: the names, measures and files of a comparison
+///     // … one report.entries.push_back(…) per compared frame …
+///     if (auto ok = image::writeDiffReport("out/report", report); !ok) report_error(ok.error());
 
 #include <cstddef>
 #include <filesystem>

@@ -42,7 +42,8 @@ struct FrameWriterOptions {
   /// false: submitted frames are dropped, nothing is encoded or written (`--no-write`, to
   /// measure the render alone).
   bool write = true;
-  /// The write(2) of each frame's bytes (common/atomic_file.hpp: WriteCall); ::write when empty.
+  /// The write(2) of each frame's bytes (common/atomic_file.hpp: WriteCall); write(2) itself when
+  /// empty.
   /// A test seam: the tests of a full disk fail a chosen frame's write with ENOSPC.
   WriteCall write_call;
 };

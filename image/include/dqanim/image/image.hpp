@@ -3,6 +3,12 @@
 /// An 8-bit image in memory: rows top to bottom, pixels left to right, channels interleaved
 /// (1 = grey, 3 = RGB, 4 = RGBA). The type every image function in dqanim exchanges (the renderer's
 /// read-back, the PNG reader and writer, the image comparison).
+///
+/// Example:
+///
+///     image::Image rgb(640, 480, 3);  // black
+///     std::uint8_t* p = rgb.pixel(10, 20);
+///     p[0] = 255;  // red channel of the pixel at x = 10, y = 20 (rows from the top)
 
 #include <cstddef>
 #include <cstdint>

@@ -5,6 +5,11 @@
 /// A function of a dual number is its Taylor expansion cut after the linear term:
 /// f(a + εb) = f(a) + ε b f′(a). That is what makes the dual angle θ + εd of a screw and the norm
 /// of a dual quaternion dual numbers. The default value is 0 + ε0.
+///
+/// Example:
+///
+///     const DualNumberd x(0.5, 1.0);     // 0.5 + ε: the value and its derivative
+///     const DualNumberd y = sin(x) * x;  // y.dual is d/dx (x sin x) at 0.5
 
 #include <cmath>
 #include <ostream>

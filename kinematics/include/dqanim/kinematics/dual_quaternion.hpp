@@ -16,6 +16,14 @@
 /// Class invariant: none (any eight numbers). A *unit* dual quaternion (QQ* = 1, i.e. |Q1| = 1 and
 /// the Study condition Q1·Q2 = 0 in ℝ⁴) is a rigid transform; functions that need one say "unit".
 /// The default-constructed value is the identity 1 + ε0.
+///
+/// Example:
+///
+///     const DualQuaterniond world_T_body = DualQuaterniond::fromRotationTranslation(
+///         Quaterniond::fromAxisAngle(Eigen::Vector3d::UnitZ(), std::numbers::pi / 2),
+///         Eigen::Vector3d(1, 0, 0));
+///     const DualQuaterniond body_T_world = world_T_body.inverted();
+///     const Eigen::Vector3d t = (world_T_body * body_T_world).translation();  // (0, 0, 0)
 
 #include <Eigen/Core>
 #include <cmath>

@@ -1,6 +1,11 @@
 #pragma once
 /// \file
 /// The helical motion of the thesis's Example 2.7.
+///
+/// Example:
+///
+///     const HelixMotion helix(1.0, 0.5, 2 * std::numbers::pi);  // radius 1, rise 0.5 per t
+///     const DualQuaterniond pose = helix.poseAt(1.0);
 
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/motion.hpp"

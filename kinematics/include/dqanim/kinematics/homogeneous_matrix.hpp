@@ -9,6 +9,11 @@
 ///   A = [1 0; t R].
 /// Both take unit dual quaternions; the From functions expect exact rigid transforms (a rotation
 /// block, see isRotationMatrix(), and the fixed row/column of the convention).
+///
+/// Example:
+///
+///     const Eigen::Matrix4d m = toGraphicsMatrix(pose);       // [R t; 0 1]
+///     const DualQuaterniond back = fromGraphicsMatrix(m);  // the pose again (or −pose)
 
 #include <Eigen/Core>
 

@@ -13,6 +13,11 @@
 ///
 /// Every function accepts any real t: outside [0, 1] it extrapolates along the same curve.
 /// Preconditions: the keys are unit (not checked, not renormalized).
+///
+/// Example:
+///
+///     const Quaterniond r = slerpShortestPath(q0, q1, 0.25);     // a quarter of the way
+///     const DualQuaterniond p = sclerpShortestPath(p0, p1, 0.5);  // half way along the screw
 
 #include <cmath>
 #include <type_traits>

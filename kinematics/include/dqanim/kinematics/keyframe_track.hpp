@@ -11,6 +11,14 @@
 /// every key, natural end conditions), and kBSpline, the approximating cumulative cubic B-spline
 /// of cumulative_bspline.hpp. Before the first key and after the last the pose is clamped to the
 /// first and last key.
+///
+/// Example:
+///
+///     std::vector<Keyframe> keys = {{0.0, DualQuaterniond()},
+///                                   {1.0, DualQuaterniond::fromTranslation({1, 0, 0})}};
+///     const std::string problem = validateKeyframes(keys);  // empty: times increase, poses unit
+///     const KeyframeTrack track(std::move(keys));  // ScLerp between the keys by default
+///     const DualQuaterniond half_way = track.poseAt(0.5);
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -13,6 +13,11 @@
 /// Caution (Runge's phenomenon, Opomba 5.7): a polynomial of degree n through n + 1 keys
 /// oscillates between them, wildly so near the ends of the interval for many equidistant keys.
 /// It is one translation curve among others; KeyframeTrack also offers piecewise linear.
+///
+/// Example:
+///
+///     const LagrangeCurve curve({0.0, 1.0, 2.0}, {{0, 0, 0}, {1, 1, 0}, {2, 0, 0}});
+///     const Eigen::Vector3d p = curve(0.5);  // on the parabola through the three points
 
 #include <Eigen/Core>
 #include <array>

@@ -36,6 +36,13 @@
 /// acceleration jumps at the keys and the velocities the short segment forces swing the
 /// neighbouring segments round many times; residual() is then of order 1. ScLerp suits such
 /// keys better. Memory and set-up are O(n) (about 1 kB per key).
+///
+/// Example:
+///
+///     // A KeyframeTrack with KeyframeInterpolation::kSpline builds and evaluates one:
+///     const std::vector<double> times = {0.0, 1.0, 2.0};
+///     const std::vector<DualVector<double>> logs = {log(p0), log(p1), log(p2)};
+///     const LieCubicSpline spline(times, logs);
 
 #include <cstddef>
 #include <span>

@@ -3,6 +3,16 @@
 /// The one "pose at time t" interface that every motion implements (helix, keyframe track,
 /// constant pose, motion polynomial, composition), so that scene loading and rendering never need
 /// to know which kind of motion a body has.
+///
+/// Example:
+///
+///     class Spin final : public Motion {  // a quarter turn about z per unit of time
+///      public:
+///       DualQuaterniond poseAt(double t) const override {
+///         return DualQuaterniond::fromRotation(
+///             Quaterniond::fromAxisAngle(Eigen::Vector3d::UnitZ(), t * std::numbers::pi / 2));
+///       }
+///     };
 
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/pose_derivatives.hpp"

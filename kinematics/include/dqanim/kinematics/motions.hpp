@@ -2,6 +2,13 @@
 /// \file
 /// The simple motions (a constant pose, one motion relative to another) and sampling a motion for
 /// drawing its trail.
+///
+/// Example:
+///
+///     auto parent = std::make_shared<HelixMotion>(1.0, 0.5, 2 * std::numbers::pi);
+///     auto child = std::make_shared<ConstantMotion>(DualQuaterniond::fromTranslation({0, 0, 1}));
+///     const ComposedMotion world_T_child(parent, child);  // world_T_parent(t) · parent_T_child
+///     const std::vector<Eigen::Vector3d> trail = sampleTrail(world_T_child, 0.0, 6.28, 64);
 
 #include <Eigen/Core>
 #include <memory>

@@ -13,6 +13,10 @@
 /// Composition (a body with a parent): X = P C gives Ẋ = Ṗ C + P Ċ and
 /// Ẍ = P̈ C + 2 Ṗ Ċ + P C̈, from which the child's world body twist follows by the formula above
 /// (it equals Ad_{C⁻¹} W_P + W_C).
+///
+/// Example:
+///
+///     const PoseDerivatives d = motion.derivativesAt(t);  // pose, body twist and its derivative
 
 #include <Eigen/Core>
 #include <array>

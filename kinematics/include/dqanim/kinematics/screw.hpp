@@ -14,6 +14,12 @@
 /// (a pure translation is A = 0, B = t/2) while u and m are not; the only small-angle functions
 /// needed are sinc() and cosMinusSincOverX2() (small_angle.hpp), so no pure-translation branch
 /// is needed in exp/pow, and ScLerp of nearly equal keys keeps full accuracy.
+///
+/// Example:
+///
+///     const Screw<double> s = toScrew(pose);              // axis, angle θ and slide d
+///     const DualQuaterniond again = fromScrew(s);         // pose (up to sign)
+///     const DualQuaterniond third = pow(pose, 1.0 / 3);   // a third of the screw motion
 
 #include <cmath>
 

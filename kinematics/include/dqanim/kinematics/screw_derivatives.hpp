@@ -12,6 +12,12 @@
 /// by the chain rule in z, with C′ = −S/2, C″ = −G/4, S′ = G/2, S″ = G′/2 and G′, G″ from
 /// cosMinusSincOverX2Derivatives() (small_angle.hpp): smooth at A = 0, no branch for pure
 /// translations.
+///
+/// Example:
+///
+///     // exp() of a dual vector with its first and second derivatives: the derivatives of an
+///     // interpolated pose (KeyframeTrack and LieCubicSpline use it)
+///     const DualQuaternionJet<double> x = expWithDerivatives(xi);
 
 #include <cmath>
 

@@ -6,6 +6,10 @@
 /// The thresholds are chosen so that the first omitted term is below double rounding
 /// (and far below float rounding) at the threshold, while the direct formula above the
 /// threshold loses at most a few ulps. Both claims are tested in small_angle_test.cpp.
+///
+/// Example:
+///
+///     const double s = sinc(x);  // sin(x)/x, its series below the threshold (1 at x = 0)
 
 #include <cmath>
 

@@ -19,6 +19,12 @@
 /// Limits that are part of a format rather than a resource (an image side of at most 16384 pixels,
 /// at most 10,000 bodies, 64 levels of JSON nesting) stay with their parsers; they are documented
 /// in docs/scene-format.md.
+///
+/// Example:
+///
+///     policy::Policy limits;  // the built-in defaults
+///     limits.set(policy::Limit::kImagePixels, 100'000'000);
+///     auto loaded = scene::loadSceneFile("big.json", limits);
 
 #include <array>
 #include <cstddef>

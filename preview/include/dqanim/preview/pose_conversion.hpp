@@ -4,6 +4,11 @@
 /// graphics-convention 4×4 matrices ([R t; 0 1], row-major as numbers; see
 /// kinematics/homogeneous_matrix.hpp) to glm::mat4 (column-major storage, column vectors).
 /// Convert once per pose at the boundary; the rest of the renderer sees only glm.
+///
+/// Example:
+///
+///     renderer::MeshInstance body;
+///     body.world_from_body = preview::toGlm(world_T_body);  // a unit DualQuaterniond
 
 #include <Eigen/Core>
 #include <array>

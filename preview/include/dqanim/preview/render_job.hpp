@@ -97,8 +97,8 @@ struct RenderJobOptions {
   /// How mesh files are imported (in this process by default; the command line isolates them in a
   /// child process: renderer/mesh_loader.hpp).
   renderer::MeshImportOptions mesh_import;
-  /// The write(2) of each frame file's bytes (common/atomic_file.hpp: WriteCall); ::write when
-  /// empty. A test seam: the full-disk tests fail a chosen frame's write with ENOSPC.
+  /// The write(2) of each frame file's bytes (common/atomic_file.hpp: WriteCall); write(2) itself
+  /// when empty. A test seam: the full-disk tests fail a chosen frame's write with ENOSPC.
   WriteCall write_call;
   /// A pool to draw with instead of making one, shared by several jobs in turn (`dqanim golden
   /// check` renders a whole suite on one): it must draw the scene's size and samples. The job

@@ -17,6 +17,11 @@
 ///     png fast
 ///     antialiasing supersample
 /// The frame range is not part of it: renders of parts of the same sequence share one manifest.
+///
+/// Example:
+///
+///     auto was = preview::readManifest("out/helix_cube");
+///     if (was && *was && **was != identity) explain(preview::describeDifference(**was, identity));
 
 #include <filesystem>
 #include <optional>

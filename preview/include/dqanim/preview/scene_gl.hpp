@@ -9,6 +9,11 @@
 /// - ErrorKind::kBadInput: a body's mesh cannot be built or uploaded. The message starts with the
 ///   body's JSON pointer ("/bodies/3/mesh: …"), for the caller to prefix with the scene file.
 /// - ErrorKind::kFailure: no GL context (or renderer) can be made: Renderer::create()'s message.
+///
+/// Example:
+///
+///     auto gl = preview::createSceneGl(scene);  // the renderer, with every body's mesh uploaded
+///     if (!gl) return gl.error();                // ErrorKind: a bad mesh, or no GL context
 
 #include <functional>
 #include <memory>

@@ -3,6 +3,12 @@
 /// The bodies' meshes: scene MeshSpecs (scene_file.hpp) as renderer Meshes, placed as
 /// docs/scene-format.md says (every primitive centred on the body's origin, axial ones along z),
 /// and uploaded to a Renderer once per distinct spec.
+///
+/// Example:
+///
+///     auto meshes = preview::uploadBodyMeshes(renderer, scene);
+///     if (!meshes) return meshes.error();
+///     const preview::SceneView view(scene, motion, meshes->handles, meshes->bounds, aspect);
 
 #include <functional>
 #include <vector>

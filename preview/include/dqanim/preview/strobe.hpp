@@ -1,6 +1,11 @@
 #pragma once
 /// \file
 /// The strobe still of a scene (SceneView::strobe()) rendered once: what `dqanim strobe` writes.
+///
+/// Example:
+///
+///     auto still = preview::renderStrobe(scene, motion, 7);  // 7 evenly spaced poses of each body
+///     if (still) image::writePng("helix.png", *still);
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"

@@ -13,6 +13,13 @@
 ///
 /// Ghosts (onion skin) and strobe stills are just more MeshInstances, with opacity < 1 for ghosts.
 /// Translucent items are sorted back to front by the renderer.
+///
+/// Example:
+///
+///     renderer::Frame frame;  // default camera, lights and background
+///     frame.meshes.push_back({.mesh = cube, .world_from_body = glm::mat4(1.0f)});
+///     frame.triads.push_back({});  // the world axes at the origin
+///     auto image = renderer.render(frame);
 
 #include <cstdint>
 #include <glm/mat4x4.hpp>

@@ -4,6 +4,11 @@
 /// or EGL, `--gl`) and whether a context runs on the process's shared copy of the GL library or
 /// on a private one. The contexts themselves are private to the renderer (renderer/src/
 /// gl_context.hpp, which explains both backends).
+///
+/// Example:
+///
+///     auto backend = renderer::parseGlBackend("egl");  // "auto", "osmesa" or "egl"
+///     auto r = renderer::Renderer::create(640, 480, 4, *backend);
 
 #include <string_view>
 

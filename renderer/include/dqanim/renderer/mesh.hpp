@@ -11,6 +11,11 @@
 ///
 /// Primitives are centred and oriented as their docs say; `z` is the long axis of cylinders,
 /// cones and arrows (a z-up scene stands them upright).
+///
+/// Example:
+///
+///     const renderer::Mesh cube = renderer::makeCube(1.0f);  // centred, edges along the axes
+///     auto handle = renderer.addMesh(cube);
 
 #include <array>
 #include <cstdint>

@@ -30,6 +30,12 @@
 ///    finite, coordinates within ±kMaxMeshCoordinate) and must hold a triangle.
 ///
 /// Every error reads "FILE: could not be imported: REASON", FILE being `path` as given.
+///
+/// Example:
+///
+///     auto mesh = renderer::loadMesh("assets/tetrahedron.obj");  // Result<Mesh>, never a crash
+///     if (!mesh) return mesh.error();
+///     auto handle = renderer.addMesh(*mesh);
 
 #include <cstdint>
 #include <filesystem>

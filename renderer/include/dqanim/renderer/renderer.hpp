@@ -17,6 +17,15 @@
 ///
 /// Threading: a Renderer is used from one thread at a time; render() makes its context current on
 /// the calling thread.
+///
+/// Example:
+///
+///     auto r = renderer::Renderer::create(640, 480);  // 4 samples, OSMesa or EGL
+///     if (!r) return r.error();                        // no GL context
+///     auto cube = r->addMesh(renderer::makeCube(1.0f));
+///     renderer::Frame frame;
+///     frame.meshes.push_back({.mesh = *cube});
+///     auto image = r->render(frame);                   // Result<image::Image>, RGB
 
 #include <memory>
 #include <string>

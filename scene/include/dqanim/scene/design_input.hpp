@@ -9,6 +9,11 @@
 /// "dual_quaternion", "matrix4"), where a "dual_quaternion" may be any non-zero multiple of a
 /// unit one (8 Study numbers); "parameters" is optional, a number per pose or null for t = ∞ (for
 /// four poses also the first three only); "free_parameter" (four poses only) is μ.
+///
+/// Example:
+///
+///     auto input = scene::parseDesignInput(text, "poses.json");  // the text of a POSES.json
+///     if (!input) return input.error();  // "poses.json: /poses/1: …"
 
 #include <string>
 #include <string_view>

@@ -2,6 +2,10 @@
 /// \file
 /// A range of frames of a scene: the plain data a render job takes (the command line parses it
 /// from `--frames A:B`, tools/cli/frame_range.hpp).
+///
+/// Example:
+///
+///     const scene::FrameRange range{10, 19};  // frames 10 … 19: range.count() == 10
 
 namespace dqanim::scene {
 

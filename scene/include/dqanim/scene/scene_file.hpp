@@ -13,6 +13,12 @@
 /// Conventions are those of kinematics/: quaternions scalar first, poses v ↦ R v + t as
 /// R + (ε/2) T R, 4×4 matrices [R t; 0 1] row-major in files. A body's motion gives
 /// parent_T_body(t) (the world's frame for a body without parent).
+///
+/// Example:
+///
+///     auto loaded = scene::loadSceneFile("scenes/helix_cube.json");
+///     const scene::Scene& s = loaded->scene;  // after checking loaded
+///     for (const scene::Body& body : s.bodies) use(body.name, body.color);
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -8,6 +8,12 @@
 /// Frames: a body's own motion gives parent_T_body(t); its world pose is
 ///   world_T_body(t) = world_T_parent(t) · parent_T_body(t)
 /// (dual quaternions multiplied in that order, docs/conventions.md), evaluated parents first.
+///
+/// Example:
+///
+///     auto motion = scene::SceneMotion::build(loaded->scene);
+///     if (!motion) return motion.error();
+///     const std::vector<DualQuaterniond> world_T_body = motion->worldPoses(1.5);  // per body
 
 #include <cstddef>
 #include <memory>

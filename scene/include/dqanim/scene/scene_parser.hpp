@@ -9,6 +9,12 @@
 ///   "scenes/a.json: /bodies/0/colr: unknown key 'colr' — did you mean 'color'?"
 /// Only the first problem is reported. Warnings (e.g. a quaternion that needed normalizing) have
 /// the same shape. The functions are total: they never throw and never abort, whatever the bytes.
+///
+/// Example:
+///
+///     auto loaded = scene::loadSceneFile("scenes/helix_cube.json");
+///     if (!loaded) return loaded.error();  // "scenes/helix_cube.json: /bodies/0/…: …"
+///     for (const std::string& warning : loaded->warnings) note(warning);
 
 #include <cstddef>
 #include <cstdint>

@@ -12,6 +12,12 @@
 /// exactly for motion polynomials, Def. 6.6), primal and dual parts (Def. 6.9), monic
 /// normalization A_n⁻¹ P, right division with remainder by a monic polynomial (Lemma 6.16), right
 /// evaluation P(H) = Σ A_i H^i (Lemma 6.17) and the product of linear factors (t − H_1)⋯(t − H_n).
+///
+/// Example:
+///
+///     // C = (t − h1)(t − h2) from two rotation quaternions h1, h2 (DualQuaterniond):
+///     const std::vector<DualQuaterniond> h = {h1, h2};
+///     const DualQuaternionPolynomiald c = DualQuaternionPolynomiald::fromLinearFactors(h);
 
 #include <algorithm>
 #include <cmath>

@@ -26,6 +26,12 @@
 /// factorizeAll(), factorizeInOrder()) is for double and compiled once, in
 /// kinematics/src/factorization.cpp, with the root finders of real_polynomial.hpp and the 4×4 LU of
 /// its Newton refinement.
+///
+/// Example:
+///
+///     const MotionPolynomialAnalysis<double> analysis = analyzeMotionPolynomial(c);
+///     if (analysis.status != MotionPolynomialStatus::kFactorizable) return analysis.reason;
+///     for (const Factorization<double>& f : factorizeAll(analysis)) use(f.factors);
 
 #include <Eigen/Core>
 #include <algorithm>

@@ -19,6 +19,11 @@
 ///   perpendicular to u_i, or of the base y when that vanishes too.
 /// Rotating the joint by θ about z_i turns every later frame about L_i: at joint angles
 /// φ_i(t) = rotationAngle(H_i, t) the chain's end frame (base_T_n · frame_n⁻¹ at home) is P(t)'s pose.
+///
+/// Example:
+///
+///     // The frames of the revolute joints of a factorization at its home pose (a URDF's joints):
+///     const std::vector<Eigen::Matrix4d> frames = homeJointFrames(factorization.factors);
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

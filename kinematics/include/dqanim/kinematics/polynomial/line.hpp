@@ -5,6 +5,11 @@
 ///
 /// Class invariant: |u| = 1 and u·m = 0. The point of the line nearest the origin is u × m
 /// (since u × (c × u) = c − u (u·c)), the same convention as Screw in kinematics/screw.hpp.
+///
+/// Example:
+///
+///     const Lined axis = Lined::throughPoint({1, 0, 0}, {0, 0, 1});  // along z, through (1, 0, 0)
+///     const Lined moved = axis.transformed(pose);
 
 #include <Eigen/Core>
 #include <algorithm>

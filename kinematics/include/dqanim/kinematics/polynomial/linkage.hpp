@@ -10,6 +10,11 @@
 /// Two factorizations (t − H_1)(t − H_2) = (t − K_1)(t − K_2) of a quadratic motion polynomial
 /// share the fixed link and the end effector: the four joints close a spatial four-bar loop,
 /// the Bennett linkage, in cyclic order H_1, H_2, K_2, K_1.
+///
+/// Example:
+///
+///     const std::vector<DualQuaterniond> links = linkPoses(factorization.factors, 0.5);  // t = ½
+///     const std::vector<Lined> axes = jointAxes(factorization.factors, 0.5);
 
 #include <array>
 #include <cmath>

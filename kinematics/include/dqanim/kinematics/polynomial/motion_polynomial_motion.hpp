@@ -11,6 +11,11 @@
 /// s = 1 (both t = ∞) and needs no special case there. The centre c and radius r default to the
 /// mean real part and the mean imaginary part of the norm polynomial's roots, so equal steps in s
 /// spend their time where the motion happens.
+///
+/// Example:
+///
+///     const MotionPolynomialMotion motion(c);  // poseAt(t): the unit pose of C(t)
+///     const DualQuaterniond pose = motion.poseAt(0.5);
 
 #include <array>
 #include <cmath>

@@ -5,6 +5,16 @@
 /// gives (rounded digits in messages, recognised fractions in `dqanim factor --format text`);
 /// these functions only lay the terms out, from the text of each number: a leading '-' is its
 /// sign, the text "0" a term left out and a magnitude "1" a unit factor left out.
+///
+/// Example:
+///
+///     const auto number = [](double x) {  // each coefficient's text, here printf's %g
+///       char text[32];
+///       std::snprintf(text, sizeof text, "%g", x);
+///       return std::string(text);
+///     };
+///     const std::string p = formatPolynomial(std::vector<double>{3, -2, 1}, number);
+///     // p == "t^2 - 2 t + 3"
 
 #include <cstddef>
 #include <string>

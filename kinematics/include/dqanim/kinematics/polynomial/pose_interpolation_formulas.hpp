@@ -5,6 +5,12 @@
 /// GMP rationals for the exact design (kinematics/exact/exact_design.hpp). Only field operations
 /// (+, −, ×, ÷) appear, so with T = mpq_class every result is exact. No checks: the callers
 /// validate (distinct parameters, poses on the Study quadric, a vanishing Pfaffian).
+///
+/// Example:
+///
+///     // Used through pose_interpolation.hpp (interpolatePoses()); the formulas on their own:
+///     // p: three poses, t: their parameters (BasicProjectiveParameter: t, or ∞)
+///     const DualQuaternionPolynomiald c = quadraticThroughPoses(p, t);
 
 #include <array>
 #include <concepts>

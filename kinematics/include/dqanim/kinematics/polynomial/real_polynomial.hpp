@@ -19,6 +19,12 @@
 /// The root finders (polynomialRoots(), refineQuadraticFactors(), normPolynomialQuadraticFactors())
 /// are for double and compiled once, in kinematics/src/real_polynomial.cpp: the eigenvalue solver
 /// and the LU behind them are heavy templates that every includer would otherwise instantiate.
+///
+/// Example:
+///
+///     const RealPolynomiald p({2.0, -3.0, 1.0});  // t² − 3t + 2
+///     auto roots = polynomialRoots(p);           // 1 and 2, as std::complex<double>
+///     if (!roots) return roots.error();
 
 #include <algorithm>
 #include <cmath>
