@@ -32,3 +32,33 @@ add_test(NAME docs.doxygen_reference_is_clean
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doxygen)
 set_tests_properties(docs.doxygen_reference_is_clean PROPERTIES LABELS docs TIMEOUT 300
                                                                 SKIP_RETURN_CODE 77)
+
+# The C++ examples of README.md and docs/*.md compile against the public headers: each ```cpp
+# block becomes a source file at configure time (extract_cpp_snippets.py says how a block is
+# marked as a fragment or skipped), compiled by the target docs_snippets, which links the
+# modules' libraries and so sees their public include directories only, never an internal
+# header. Not part of `all`: the test builds it, and a compiler error names the page and line.
+file(GLOB doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/*.md)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${doc_pages}
+                                                               extract_cpp_snippets.py)
+execute_process(COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/extract_cpp_snippets.py
+                        ${CMAKE_CURRENT_BINARY_DIR}/snippets ${doc_pages}
+                OUTPUT_VARIABLE doc_snippets RESULT_VARIABLE extract_status)
+if(NOT extract_status EQUAL 0)
+  message(FATAL_ERROR "tests/docs/extract_cpp_snippets.py failed (${extract_status})")
+endif()
+if(doc_snippets)
+  add_library(docs_snippets OBJECT EXCLUDE_FROM_ALL ${doc_snippets})
+  target_link_libraries(docs_snippets PRIVATE dqanim::preview dqanim::scene dqanim::renderer
+                                              dqanim::image dqanim::kinematics dqanim::policy
+                                              dqanim::common)
+  target_compile_features(docs_snippets PRIVATE cxx_std_20)
+  # The project's warnings, as errors; a fragment may leave a variable unused.
+  target_compile_options(docs_snippets PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror
+                                               -Wno-unused-variable -Wno-unused-but-set-variable)
+  add_test(NAME docs.cpp_snippets_compile
+           COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target docs_snippets)
+  set_tests_properties(docs.cpp_snippets_compile PROPERTIES LABELS docs TIMEOUT 600)
+else()
+  message(STATUS "no ```cpp blocks in README.md or docs/*.md: docs.cpp_snippets_compile not added")
+endif()
