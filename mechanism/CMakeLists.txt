@@ -18,8 +18,19 @@ target_include_directories(dqanim_mechanism PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(dqanim_mechanism PUBLIC dqanim::common dqanim::policy dqanim::kinematics
                                               dqanim::kinematics_exact dqanim::scene
-                                              nlohmann_json::nlohmann_json)
+                                              nlohmann_json::nlohmann_json
+                                      PRIVATE $<BUILD_INTERFACE:dqanim::common_internal>
+                                              $<BUILD_INTERFACE:dqanim::scene_internal>)
 target_compile_features(dqanim_mechanism PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_mechanism)
+# Its private headers (report_format.hpp, exact_design_input.hpp) live beside the sources in src/;
+# they include common's number formatting and the scene module's JSON reader, both internal.
+dqanim_internal_headers(mechanism dqanim_mechanism dqanim::common_internal dqanim::scene_internal)
 
-dqanim_install_module(mechanism dqanim_mechanism)
+dqanim_install_module(mechanism dqanim_mechanism HEADERS
+  design_report.hpp
+  exact_number.hpp
+  factor_input.hpp
+  factor_report.hpp
+  urdf_writer.hpp
+)

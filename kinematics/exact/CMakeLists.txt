@@ -13,4 +13,8 @@ target_link_libraries(dqanim_kinematics_exact PUBLIC dqanim::kinematics PkgConfi
 target_compile_features(dqanim_kinematics_exact PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_kinematics_exact)
 
-dqanim_install_module(kinematics_exact dqanim_kinematics_exact)
+dqanim_install_module(kinematics_exact dqanim_kinematics_exact MODULE kinematics/exact HEADERS
+  exact_design.hpp
+  exact_factorization.hpp
+  rational.hpp
+)

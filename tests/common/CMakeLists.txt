@@ -1,4 +1,4 @@
-# common/: one test file per header of common/include/dqanim/common/.
+# common/: one test file per header of common/ (public and internal: common_internal).
 dqanim_add_test(common_test
   SOURCES
     assert_test.cpp
@@ -14,7 +14,7 @@ dqanim_add_test(common_test
     result_test.cpp
     sanitizers_test.cpp
     suggest_test.cpp
-  LIBS dqanim::common
+  LIBS dqanim::common_internal
   LABELS common)
 # Whether this build instruments with AddressSanitizer (sanitizers_test.cpp).
 if(DQANIM_SANITIZE OR DQANIM_BUILD_FUZZERS)

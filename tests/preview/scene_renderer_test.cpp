@@ -13,7 +13,6 @@
 #include <thread>
 #include <vector>
 
-#include "dqanim/common/read_file.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/scene_file.hpp"

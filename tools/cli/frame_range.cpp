@@ -9,8 +9,6 @@
 
 namespace dqanim::cli {
 
-using scene::parseDecimalDigits;
-
 Result<FrameRange> parseFrameRange(std::string_view text, int frame_count) {
   DQANIM_ASSERT(frame_count >= 1, "dqanim::cli::parseFrameRange(): frame_count must be >= 1");
   const std::string quoted = "--frames '" + std::string(text) + "': ";
@@ -19,13 +17,13 @@ Result<FrameRange> parseFrameRange(std::string_view text, int frame_count) {
   std::int64_t last = frame_count - 1;
   const std::size_t colon = text.find(':');
   if (colon == std::string_view::npos) {
-    if (!parseDecimalDigits(text, first)) return Error{bad_form};
+    if (!scene::parseDecimalDigits(text, first)) return Error{bad_form};
     last = first;
   } else {
     const std::string_view a = text.substr(0, colon);
     const std::string_view b = text.substr(colon + 1);
-    if (!a.empty() && !parseDecimalDigits(a, first)) return Error{bad_form};
-    if (!b.empty() && !parseDecimalDigits(b, last)) return Error{bad_form};
+    if (!a.empty() && !scene::parseDecimalDigits(a, first)) return Error{bad_form};
+    if (!b.empty() && !scene::parseDecimalDigits(b, last)) return Error{bad_form};
   }
   const std::string frames = " (the scene has frames 0 to " + std::to_string(frame_count - 1) + ")";
   for (const std::int64_t index : {first, last}) {

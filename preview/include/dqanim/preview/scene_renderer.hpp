@@ -3,6 +3,7 @@
 /// The front door: one object that owns a scene, its motion, its meshes and its GL, and gives
 /// the pictures and files of `dqanim render`, `strobe` and `export`, byte for byte.
 ///
+/// \code
 ///   #include <dqanim/preview/scene_renderer.hpp>
 ///
 ///   auto renderer = dqanim::preview::SceneRenderer::open("scenes/helix_cube.json");
@@ -10,6 +11,7 @@
 ///   auto image = renderer->frame(12);                        // the pixels of frame_0012.png
 ///   renderer->writeFrame(12, "frame_0012.png");              // the bytes `dqanim render` writes
 ///   renderer->render({.directory = "out/helix_cube"});      // every frame, as the render job
+/// \endcode
 ///
 /// What it holds: the scene as parsed (scene()), its motion (SceneMotion::build() of it: poses()
 /// are the poses `dqanim poses` prints and the frames draw), the bodies' meshes (imported on first

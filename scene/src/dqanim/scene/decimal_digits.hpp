@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Parsing of the plain decimal numbers in command-line values such as `--frames 10:20` and
-/// `--size 640x480`.
+/// Parsing of the plain decimal numbers in option values such as `--frames 10:20` and `--size
+/// 640x480` (the command line's, and a golden manifest's `--size`; scene files hold JSON numbers).
+/// Internal: the scene module's parseImageSize() and the command line use it.
 
 #include <charconv>
 #include <cstdint>
