@@ -235,7 +235,7 @@ int freeCores() {
 
 int defaultRenderers(int frames, int width, int height, int samples, int free_cores) {
   const int by_work = usefulRenderers(defaultRenderPoolSize(), frames, width, height, samples);
-  return std::clamp(free_cores / 2, 1, by_work);
+  return std::clamp(free_cores, 1, by_work);
 }
 
 int defaultRenderers(int frames, int width, int height, int samples) {

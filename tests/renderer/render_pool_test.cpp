@@ -151,14 +151,14 @@ TEST(RenderPool, ShortJobsGetOneRendererByDefault) {
   EXPECT_EQ(usefulRenderers(2, 0, 640, 480, 4), 2) << "frames not known: as many as wanted";
 }
 
-TEST(RenderPool, TheDefaultTakesOneRendererPerTwoFreeCores) {
+TEST(RenderPool, TheDefaultTakesOneRendererPerFreeCore) {
   // 120 frames of 640×480 at 4 samples are worth two renderers by their work alone; whether the
-  // second starts depends on the free cores: a 2-core machine (or a busier one) keeps one.
+  // second starts depends on the free cores: with one (a 2-core machine with another process
+  // busy) it does not.
   const int by_work = usefulRenderers(defaultRenderPoolSize(), 120, 640, 480, 4);
   EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 1), 1);
-  EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 2), 1);
-  EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 3), 1);
-  EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 4), std::min(2, by_work));
+  EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 2), std::min(2, by_work));
+  EXPECT_EQ(defaultRenderers(120, 640, 480, 4, 4), std::min(2, by_work)) << "the work caps it";
   EXPECT_EQ(defaultRenderers(1, 640, 480, 4, 16), 1) << "one frame: one renderer, whatever is free";
   EXPECT_LE(defaultRenderers(120, 640, 480, 4, 16), by_work);
   RenderPoolOptions one_frame = poolOptions(0);

@@ -82,10 +82,10 @@ constexpr const char* kDescription =
     "bytes as an uninterrupted render. A second signal ends the process at once.\n"
     "\n"
     "Speed: frames may be drawn by several renderers at once (--jobs), each with its own copy\n"
-    "of the GL library; the bytes are those of one renderer. By default one per two cores that\n"
-    "no other process keeps busy (llvmpipe already rasterizes on every core, so a second\n"
-    "renderer only pays with cores to spare), at most 4, and only as many as the job can use:\n"
-    "a renderer takes about 0.15 s to start, so a short render uses one. The first renderer\n"
+    "of the GL library; the bytes are those of one renderer. By default one per core that no\n"
+    "other process keeps busy (renderers share llvmpipe's rasterizer threads, so another one\n"
+    "only pays with a core of its own), at most 4, and only as many as the job can use: a\n"
+    "renderer takes about 0.15 s to start, so a short render uses one. The first renderer\n"
     "draws while the others start.\n"
     "Fewer renderers run when they would not fit in memory (MemAvailable, RLIMIT_AS).\n"
     "\n"
@@ -479,7 +479,7 @@ void addRenderCommand(CLI::App& app, int& exit_code) {
                   "about 2.5x smaller files, 3x slower to encode)")
       ->check(CLI::IsMember({"fast", "small"}));
   sub->add_option("-j,--jobs", args->jobs,
-                  "renderers drawing at once (default: one per two free cores, at most 4; 1 = one)")
+                  "renderers drawing at once (default: one per free core, at most 4; 1 = one)")
       ->check(CLI::Range(1, renderer::kMaxRenderPoolSize));
   sub->callback([args, &exit_code] { exit_code = runRender(*args); });
 }

@@ -82,8 +82,8 @@ struct RenderJobOptions {
   ExistingFramePolicy existing = ExistingFramePolicy::kRefuse;
   /// kRuns: fast, pixel and row repeats only; kZlib: about 2.5× smaller, 3× slower to encode.
   image::PngCompressor png = image::PngCompressor::kRuns;
-  /// Renderers drawing at once; 0 = as many as pay: renderer::defaultRenderers() (one per two
-  /// free cores, at most renderer::kMaxRenderPoolSize, fewer for short jobs: a renderer costs
+  /// Renderers drawing at once; 0 = as many as pay: renderer::defaultRenderers() (one per free
+  /// core, at most renderer::kMaxRenderPoolSize, fewer for short jobs: a renderer costs
   /// about 0.15 s to start, so a one-frame job gets one).
   int jobs = 0;
   renderer::GlBackend backend = renderer::GlBackend::kAuto;

@@ -105,13 +105,13 @@ int usefulRenderers(int wanted, int frames, int width, int height, int samples);
 int freeCores();
 
 /// The renderers a pool starts by default for `frames` frames of width × height at `samples`:
-/// usefulRenderers() of defaultRenderPoolSize(), and at most one per two free cores
-/// (freeCores() / 2, at least one). Why two: a second renderer splits llvmpipe's rasterizer
-/// threads with the first (each gets cores / renderers), so it pays only for the per-frame work
-/// that does not rasterize (vertex and setup, read-back, the PNG); on 2 cores that is at best
-/// 5 % of the reference job when both cores are free, and 29 % slower when another process keeps
-/// one busy (docs/performance.md, "How many renderers"), so a second renderer waits for four
-/// free cores. `free_cores` is freeCores() unless given (tests).
+/// usefulRenderers() of defaultRenderPoolSize(), and at most one per free core (freeCores()). Why:
+/// renderers share llvmpipe's rasterizer threads (each gets cores / renderers), so a second one
+/// pays only for the per-frame work that does not rasterize (vertex and setup, read-back, the
+/// PNG) and only with a core of its own. On 2 cores the reference job takes 0.357 s on two
+/// renderers and 0.384 s on one when both cores are free, but 0.485 s against 0.453 s while
+/// another process keeps a core busy (docs/performance.md, "How many renderers").
+/// `free_cores` is freeCores() unless given (tests).
 int defaultRenderers(int frames, int width, int height, int samples, int free_cores);
 int defaultRenderers(int frames, int width, int height, int samples);
 
