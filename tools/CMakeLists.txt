@@ -50,12 +50,6 @@ target_compile_definitions(dqanim_cli PRIVATE DQANIM_VERSION="${PROJECT_VERSION}
                                               DQANIM_DATA_DIR="${dqanim_data_from_bin}")
 target_compile_features(dqanim_cli PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_cli)
-# Every command includes CLI11, nlohmann-json and (through the kinematics) Eigen: parsed once per
-# build instead of once per file, which is most of a fresh clone's first `tools/dqanim render`
-# (docs/performance.md, "Building").
-target_precompile_headers(dqanim_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core>
-                          <Eigen/Geometry> <filesystem> <functional> <iostream> <map> <memory>
-                          <optional> <string> <vector>)
 
 add_executable(dqanim cli/main.cpp)
 target_link_libraries(dqanim PRIVATE dqanim::cli)
