@@ -13,23 +13,12 @@
 #include "dqanim/image/png.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "image/image_test_support.hpp"
+#include "support/gl_probe.hpp"
 
 namespace dqanim::preview {
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::optional<std::string>& noGlReason() {
-  static const std::optional<std::string> reason = []() -> std::optional<std::string> {
-    auto probe = renderer::Renderer::create(8, 8, 1);
-    if (probe) return std::nullopt;
-    return probe.error().message;
-  }();
-  return reason;
-}
-
-#define SKIP_WITHOUT_GL() \
-  if (noGlReason()) GTEST_SKIP() << "no GL context can be made: " << *noGlReason()
 
 /// A 10-frame scene of one cube at 40×30 and a manifest of two entries: frames 0 and 9 with a
 /// bound, frame 4 exact under the name "mid".
@@ -57,7 +46,7 @@ class GoldenSuiteTest : public ::testing::Test {
 };
 
 TEST_F(GoldenSuiteTest, UpdateWritesEveryGoldenThenRewritesNone) {
-  SKIP_WITHOUT_GL();
+  DQANIM_SKIP_WITHOUT_GL();
   GoldenSuite suite = open();
   std::vector<fs::path> changed;
   GoldenCallbacks callbacks;
@@ -87,7 +76,7 @@ TEST_F(GoldenSuiteTest, UpdateWritesEveryGoldenThenRewritesNone) {
 }
 
 TEST_F(GoldenSuiteTest, CheckPassesFindsMissingGoldensAndKeepsDifferentFrames) {
-  SKIP_WITHOUT_GL();
+  DQANIM_SKIP_WITHOUT_GL();
   GoldenSuite suite = open();
   ASSERT_TRUE(suite.update().ok());
 
@@ -138,7 +127,7 @@ TEST_F(GoldenSuiteTest, CheckPassesFindsMissingGoldensAndKeepsDifferentFrames) {
 }
 
 TEST_F(GoldenSuiteTest, AReportWithoutAFolderForFailuresKeepsThemBesideThePage) {
-  SKIP_WITHOUT_GL();
+  DQANIM_SKIP_WITHOUT_GL();
   GoldenSuite suite = open();
   GoldenCheckOptions options;
   options.report = dir_ / "report";

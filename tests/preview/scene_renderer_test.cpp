@@ -16,6 +16,7 @@
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/scene_file.hpp"
+#include "support/gl_probe.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -23,20 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const fs::path kScenes = fs::path(DQANIM_SOURCE_DIR) / "scenes";
-
-/// Why GL tests are skipped here: no context can be made at all (probed once). Any other failure
-/// of a renderer fails its test.
-const std::optional<std::string>& noGlReason() {
-  static const std::optional<std::string> reason = []() -> std::optional<std::string> {
-    auto probe = renderer::Renderer::create(8, 8, 1);
-    if (probe) return std::nullopt;
-    return probe.error().message;
-  }();
-  return reason;
-}
-
-#define SKIP_WITHOUT_GL() \
-  if (noGlReason()) GTEST_SKIP() << "no GL context can be made: " << *noGlReason()
 
 /// A small, quick copy of an example scene.
 SceneRenderer openSmall(const std::string& stem, int width = 160, int height = 120) {
@@ -98,7 +85,7 @@ long residentKiB() {
 }
 
 TEST(SceneRenderer, FramesArePixelsOfTheRenderJobLabelIncluded) {
-  SKIP_WITHOUT_GL();
+  DQANIM_SKIP_WITHOUT_GL();
   // trajectory_tum and follow_helix have a label, parent_child ghosts and trails, bennett a
   // linkage; the label is drawn after the read-back, which a frame without it would miss.
   for (const std::string stem :
@@ -117,7 +104,7 @@ TEST(SceneRenderer, FramesArePixelsOfTheRenderJobLabelIncluded) {
 }
 
 TEST(SceneRenderer, WriteFrameGivesTheRenderJobsFileBytes) {
-  SKIP_WITHOUT_GL();
+  DQANIM_SKIP_WITHOUT_GL();
   SceneRenderer renderer = openSmall("trajectory_tum");
   const fs::path dir = scratch("write_frame");
   FrameFilesOptions files;
@@ -198,7 +185,7 @@ TEST(SceneRenderer, PosesAndTimesAreTheScenesMotionAtTheFrameTimes) {
 }
 
 TEST(SceneRenderer, StrobeSheetAndExportAreTheCommandsPictures) {
-  SKIP_WITHOUT_GL();
+  DQANIM_SKIP_WITHOUT_GL();
   SceneRenderer renderer = openSmall("helix_cube");
   auto strobe = renderer.strobe(7);
   ASSERT_TRUE(strobe.ok()) << strobe.error().message;
@@ -220,7 +207,7 @@ TEST(SceneRenderer, StrobeSheetAndExportAreTheCommandsPictures) {
 }
 
 TEST(SceneRenderer, TwoRenderersInOneProcessKeepTheirOwnPictures) {
-  SKIP_WITHOUT_GL();
+  DQANIM_SKIP_WITHOUT_GL();
   SceneRenderer helix = openSmall("helix_cube");
   SceneRenderer linkage = openSmall("bennett_6_24", 200, 150);
   auto helix_alone = helix.frame(10);
@@ -242,7 +229,7 @@ TEST(SceneRenderer, TwoRenderersInOneProcessKeepTheirOwnPictures) {
 }
 
 TEST(SceneRenderer, RenderersOnTwoThreadsGiveTheOneThreadPixels) {
-  SKIP_WITHOUT_GL();
+  DQANIM_SKIP_WITHOUT_GL();
   SceneRenderer shared = openSmall("parent_child");
   SceneRenderer own = openSmall("spline_compare");
   std::vector<image::Image> shared_expected, own_expected;
@@ -271,7 +258,7 @@ TEST(SceneRenderer, RenderersOnTwoThreadsGiveTheOneThreadPixels) {
 }
 
 TEST(SceneRenderer, AWarmRendererNeitherGrowsNorBlanks) {
-  SKIP_WITHOUT_GL();
+  DQANIM_SKIP_WITHOUT_GL();
   // The suite's short version of the soak benchmark (tests/benchmarks/scene_renderer_soak.cpp,
   // 10^5 frames): after a warm-up, resident memory stays within 5 % (plus 2 MiB of allocator
   // noise) over 800 more frames, and no frame comes back blank.
