@@ -80,6 +80,7 @@ dqanim_set_warnings(trajectory_benchmark)
 # memory within 5 % and no blank frame (docs/performance.md, "SceneRenderer").
 add_executable(scene_renderer_soak scene_renderer_soak.cpp)
 target_link_libraries(scene_renderer_soak PRIVATE dqanim::preview)
+target_include_directories(scene_renderer_soak PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(scene_renderer_soak PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_features(scene_renderer_soak PRIVATE cxx_std_20)
 dqanim_set_warnings(scene_renderer_soak)

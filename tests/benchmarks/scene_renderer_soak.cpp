@@ -17,25 +17,7 @@
 #include <string>
 
 #include "dqanim/preview/scene_renderer.hpp"
-
-namespace {
-
-long residentKiB() {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  }
-  return -1;
-}
-
-bool blank(const dqanim::image::Image& image) {
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    if (image.pixels[i] != image.pixels[i % image.channels]) return false;
-  }
-  return true;
-}
-
-}  // namespace
+#include "support/frame_checks.hpp"
 
 int main(int argc, char** argv) {
   using namespace dqanim;
@@ -62,19 +44,19 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "frame %ld: %s\n", i, image.error().message.c_str());
       return 1;
     }
-    if (blank(*image)) ++blanks;
-    if (i + 1 == warm_up) warm = residentKiB();
+    if (test::isBlank(*image)) ++blanks;
+    if (i + 1 == warm_up) warm = test::residentKiB();
     if ((i + 1) % std::max(frames / 10, 1L) == 0) {
-      const long rss = residentKiB();
+      const long rss = test::residentKiB();
       if (i + 1 > warm_up) peak = std::max(peak, rss);
       const double s =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::printf("%8ld frames  %7.1f s  %6.2f ms/frame  RSS %ld KiB\n", i + 1, s,
-                  1e3 * s / (i + 1), residentKiB());
+                  1e3 * s / (i + 1), rss);
       std::fflush(stdout);
     }
   }
-  const long end = residentKiB();
+  const long end = test::residentKiB();
   const double growth = warm > 0 ? 100.0 * (end - warm) / warm : 0.0;
   std::printf("warm RSS %ld KiB, peak %ld KiB, end %ld KiB (%+.2f %%), blank frames %ld of %ld\n",
               warm, std::max(peak, end), end, growth, blanks, frames);

@@ -16,6 +16,7 @@
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "dqanim/scene/scene_file.hpp"
+#include "support/frame_checks.hpp"
 #include "support/gl_probe.hpp"
 
 namespace dqanim::preview {
@@ -68,22 +69,6 @@ bool samePixels(const image::Image& a, const image::Image& b) {
          a.pixels == b.pixels;
 }
 
-/// Whether every pixel of `image` has the colour of its first pixel (a blank frame).
-bool blank(const image::Image& image) {
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    if (image.pixels[i] != image.pixels[i % image.channels]) return false;
-  }
-  return true;
-}
-
-long residentKiB() {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);) {
-    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-  }
-  return -1;
-}
-
 TEST(SceneRenderer, FramesArePixelsOfTheRenderJobLabelIncluded) {
   DQANIM_SKIP_WITHOUT_GL();
   // trajectory_tum and follow_helix have a label, parent_child ghosts and trails, bennett a
@@ -98,7 +83,7 @@ TEST(SceneRenderer, FramesArePixelsOfTheRenderJobLabelIncluded) {
       auto image = renderer.frame(std::vector<int>{0, 61, 119}[k]);
       ASSERT_TRUE(image.ok()) << image.error().message;
       EXPECT_TRUE(samePixels(*image, job[k])) << "frame " << k;
-      EXPECT_FALSE(blank(*image));
+      EXPECT_FALSE(test::isBlank(*image));
     }
   }
 }
@@ -190,7 +175,7 @@ TEST(SceneRenderer, StrobeSheetAndExportAreTheCommandsPictures) {
   auto strobe = renderer.strobe(7);
   ASSERT_TRUE(strobe.ok()) << strobe.error().message;
   EXPECT_EQ(strobe->width, 160);
-  EXPECT_FALSE(blank(*strobe));
+  EXPECT_FALSE(test::isBlank(*strobe));
   // Drawn after frames on the same warm renderer, the strobe is the same still.
   ASSERT_TRUE(renderer.frame(3).ok());
   auto again = renderer.strobe(7);
@@ -264,14 +249,14 @@ TEST(SceneRenderer, AWarmRendererNeitherGrowsNorBlanks) {
   // noise) over 800 more frames, and no frame comes back blank.
   SceneRenderer renderer = openSmall("parent_child");
   for (int i = 0; i < 200; ++i) ASSERT_TRUE(renderer.frame(i % 120).ok());
-  const long warm = residentKiB();
+  const long warm = test::residentKiB();
   int blanks = 0;
   for (int i = 0; i < 800; ++i) {
     auto image = renderer.frame(i % 120);
     ASSERT_TRUE(image.ok()) << image.error().message;
-    if (blank(*image)) ++blanks;
+    if (test::isBlank(*image)) ++blanks;
   }
-  const long after = residentKiB();
+  const long after = test::residentKiB();
   EXPECT_EQ(blanks, 0);
   EXPECT_LE(after, warm + warm / 20 + 2048) << "warm " << warm << " KiB, after " << after << " KiB";
 }
