@@ -9,6 +9,12 @@ option(DQANIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBeha
 option(DQANIM_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang)" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the Python extension (python/) links the same static
+# libraries as the binary. Debian's compiler makes position-independent executables anyway, so
+# the binary's code hardly changes; -fno-semantic-interposition keeps calls within a library
+# direct (nobody interposes dqanim's symbols).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options($<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang>:-fno-semantic-interposition>)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(DqanimWarnings)
 include(DqanimInstall)
@@ -40,6 +46,10 @@ add_subdirectory(scene)
 add_subdirectory(preview)
 add_subdirectory(mechanism)
 add_subdirectory(tools)
+option(DQANIM_BUILD_PYTHON "Build the Python package (python/; needs Debian's pybind11-dev)" ON)
+if(DQANIM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The CMake package (find_package(dqanim) after `tools/dqanim install` / `cmake --install`): one
 # export set per module (cmake/DqanimInstall.cmake), the config that loads them on demand, and the

@@ -41,6 +41,9 @@ add_subdirectory(stress)
 add_subdirectory(layering)
 add_subdirectory(docs)
 add_subdirectory(consumer)
+if(DQANIM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DQANIM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)  # built, not run by ctest

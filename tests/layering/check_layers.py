@@ -18,6 +18,7 @@ import sys
 MODULE_DIRS = {
     "common": "common", "policy": "policy", "kinematics": "kinematics", "image": "image", "renderer": "renderer",
     "scene": "scene", "preview": "preview", "mechanism": "mechanism", "cli": "tools/cli",
+    "python": "python",
 }
 # tests/<folder> → the module whose rules its files follow
 TEST_MODULES = {
@@ -37,6 +38,7 @@ THIRD_PARTY = {
     "gtest": ("gtest/",), "gmock": ("gmock/",), "benchmark": ("benchmark/",),
     "stb": ("stb_", "stb/"), "tinygltf": ("tiny_gltf.h",), "gmp": ("gmpxx.h", "gmp.h"),
     "urdfdom": ("urdf_parser/", "urdf_model/", "urdf_world/"),
+    "pybind11": ("pybind11/",),
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 SOURCE_SUFFIXES = (".hpp", ".cpp", ".h", ".c")
