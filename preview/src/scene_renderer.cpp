@@ -306,6 +306,11 @@ Result<void> SceneRenderer::writeFrame(int i, const fs::path& path, image::PngCo
   encode.compressor = png;  // as the render job encodes (render_job.cpp: pngOptions())
   auto bytes = image::encodePng(*image, encode);
   if (!bytes) return bytes.error();
+  if (const fs::path folder = path.parent_path(); !folder.empty()) {
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) return Error{"cannot create " + folder.string() + ": " + ec.message()};
+  }
   return writeFileAtomically(path, *bytes);
 }
 

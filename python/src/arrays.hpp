@@ -10,6 +10,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -59,6 +61,17 @@ DoubleArray asMatrix(py::handle value, py::ssize_t rows, py::ssize_t columns,
 /// Raises "NAME[i]: …" when a row of `poses` is not a unit dual quaternion within
 /// kPoseUnitTolerance or holds a number that is not finite ("NAME" alone for an unbatched one).
 void checkUnitPoses(const Rows& poses, const std::string& name);
+/// Whether row i of an 8-wide Rows is a unit dual quaternion within kPoseUnitTolerance with
+/// finite numbers: the test of checkUnitPoses(), cheap enough to run inside a batch loop.
+inline bool isUsablePose(const Rows& poses, std::size_t i) {
+  const double* c = poses.row(i);
+  const double p2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3];
+  const double d2 = c[4] * c[4] + c[5] * c[5] + c[6] * c[6] + c[7] * c[7];
+  const double study = 2 * (c[0] * c[4] + c[1] * c[5] + c[2] * c[6] + c[3] * c[7]);
+  // NaN and infinities fail one of the comparisons
+  return std::abs(p2 - 1) <= kPoseUnitTolerance && d2 < HUGE_VAL &&
+         std::abs(study) <= kPoseUnitTolerance * std::max(1.0, std::sqrt(d2));
+}
 /// Raises when a value is not finite.
 void checkFinite(const Values& values, const std::string& name);
 

@@ -25,7 +25,8 @@ void forEachChunk(std::size_t count, const Body& body) {
     return;
   }
   pybind11::gil_scoped_release release;
-  if (count < kSplitFrom || std::thread::hardware_concurrency() < 2) {
+  static const bool two_cores = std::thread::hardware_concurrency() >= 2;  // read once: a file
+  if (count < kSplitFrom || !two_cores) {
     body(std::size_t{0}, count);
     return;
   }

@@ -3,6 +3,7 @@
 #include <pybind11/pybind11.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -49,12 +50,12 @@ DoubleArray sclerpArrays(py::handle a, py::handle b, py::handle t, bool shortest
   const std::size_t n = batchSize({{"a", p.count, p.batched},
                                    {"b", q.count, q.batched},
                                    {"t", s.count, s.batched}});
-  checkUnitPoses(p, "a");
-  checkUnitPoses(q, "b");
-  checkFinite(s, "t");
   DoubleArray out = newRows(n, 8, anyBatched({p.batched, q.batched, s.batched}));
   double* result = out.mutable_data();
   if (!p.batched && !q.batched) {
+    checkUnitPoses(p, "a");
+    checkUnitPoses(q, "b");
+    checkFinite(s, "t");
     // One curve sampled at many t: the relative logarithm once, then per t exactly what
     // sclerp() computes, P · exp(t log(P* Q)) with |t A| = |t| |A| (screw.hpp's pow()).
     const DualQuaterniond start = poseOf(p, 0);
@@ -72,14 +73,27 @@ DoubleArray sclerpArrays(py::handle a, py::handle b, py::handle t, bool shortest
     });
     return out;
   }
+  // The inputs are checked inside the loop (one pass over memory, on both threads); a chunk
+  // that meets a bad row stops, and the checks then run in order for the message.
+  std::atomic<bool> bad{false};
   forEachChunk(n, [&](std::size_t begin, std::size_t stop) {
     for (std::size_t i = begin; i < stop; ++i) {
-      const DualQuaterniond pi = poseOf(p, p.batched ? i : 0);
-      const DualQuaterniond qi = poseOf(q, q.batched ? i : 0);
+      const std::size_t pa = p.batched ? i : 0, qb = q.batched ? i : 0;
       const double ti = s.data[s.batched ? i : 0];
+      if (!isUsablePose(p, pa) || !isUsablePose(q, qb) || !std::isfinite(ti)) {
+        bad = true;
+        return;
+      }
+      const DualQuaterniond pi = poseOf(p, pa);
+      const DualQuaterniond qi = poseOf(q, qb);
       storePose(result, i, shortest_path ? sclerpShortestPath(pi, qi, ti) : sclerp(pi, qi, ti));
     }
   });
+  if (bad) {
+    checkUnitPoses(p, "a");
+    checkUnitPoses(q, "b");
+    checkFinite(s, "t");
+  }
   return out;
 }
 

@@ -16,7 +16,9 @@
 #    program (project/preview_consumer.cpp) writes frames 0 and 61 of every installed example
 #    scene, each byte for byte the file the installed `dqanim render SCENE --frames I:I` writes
 #    (the label, shadow, trails and ghosts included).
-# 6. The installed bin/dqanim, run in WORK_DIR, renders the installed default scene (which the
+# 6. The installed Python package (PREFIX/lib/python3/dist-packages, Debian's python3): its
+#    Scene.write_frame gives the same bytes for frame 61 of every scene.
+# 7. The installed bin/dqanim, run in WORK_DIR, renders the installed default scene (which the
 #    test first cuts to 3 frames, so that a render of the source tree's copy, 120 frames, fails).
 #
 # CMAKE ARGS (the compiler, sanitizer flags) go to every configure of the consumer. Exit 0 when
@@ -120,6 +122,29 @@ for scene in "${scenes[@]}"; do
   consumer_frame "$scene" 61
 done
 say "ok: the SceneRenderer wrote ${#scenes[@]} scenes' frames 0 and 61 as dqanim render does"
+
+# The installed Python package (when the build has one), imported from outside the source tree by
+# Debian's python3: Scene.write_frame gives the bytes of the installed CLI's frame 61 of every
+# scene, and the package names the installed binary as its mesh importer.
+if [ -d "$build_dir/python/dqanim" ]; then
+  site="$prefix/lib/python3/dist-packages"
+  [ -f "$site/dqanim/__init__.py" ] || fail "no Python package in $site"
+  (cd "$work" && PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 - "$prefix" "$work" \
+    "${scenes[@]}" <<'PY') || fail "the installed Python package"
+import os, pathlib, sys
+import dqanim
+prefix, work, scenes = sys.argv[1], pathlib.Path(sys.argv[2]), sys.argv[3:]
+assert dqanim.__file__.startswith(prefix), dqanim.__file__
+assert dqanim._scene._mesh_helper() == os.path.join(prefix, "bin", "dqanim")
+for scene in scenes:
+    stem = pathlib.Path(scene).stem
+    out = work / "python" / f"{stem}-61.png"
+    dqanim.load_scene(scene).write_frame(61, out)
+    cli = work / "cli" / stem / "frame_0061.png"
+    assert out.read_bytes() == cli.read_bytes(), f"{stem}: frame 61 differs from {cli}"
+print(f"install: ok: the installed Python package wrote {len(scenes)} scenes' frame 61 as dqanim render does")
+PY
+fi
 
 # The installed binary's default scene is the installed one: cut to 3 frames, it renders 3.
 sed -i 's/"frames": 120/"frames": 3/' "$prefix/share/dqanim/scenes/helix_cube.json"
