@@ -1,7 +1,7 @@
 """dqanim: rigid-body kinematics with dual quaternions, motion polynomials and an offscreen
 renderer, from Python.
 
-Conventions, as everywhere in dqanim (docs/kinematics.md): a pose is 8 numbers
+Conventions, as everywhere in dqanim (docs/conventions.md): a pose is 8 numbers
 [w, x, y, z, dw, dx, dy, dz], the unit dual quaternion Q = R + ε/2·T·R of v ↦ R v + t (Hamilton
 product, scalar-first quaternions); points map by Q(1 + εv)Q̄; applying A then B is B * A.
 

@@ -104,9 +104,8 @@ void checkUnitPoses(const Rows& poses, const std::string& name) {
     }
     if (!q.isUnitRelative(kPoseUnitTolerance)) {
       const DualNumber<double> n = q.squaredNorm();
-      throw BadInput(rowName(name, poses, i) +
-                     ": not a unit dual quaternion (|Q1|² − 1 = " + numberText(n.real - 1) +
-                     ", Study residual 2⟨Q1, Q2⟩ = " + numberText(n.dual) +
+      throw BadInput(rowName(name, poses, i) + ": not a unit dual quaternion (|Q1|² − 1 = " +
+                     numberText(n.real - 1) + ", Study residual 2⟨Q1, Q2⟩ = " + numberText(n.dual) +
                      "; at most 1e-06 each); dqanim.normalize() gives the nearest unit one");
     }
   }

@@ -5,7 +5,7 @@
 /// argument and the shapes it takes), and new float64 arrays for results.
 ///
 /// Poses are rows of 8 numbers [w, x, y, z, dw, dx, dy, dz]: the unit dual quaternion
-/// Q = R + ε/2·T·R (Hamilton product, scalar-first), docs/kinematics.md.
+/// Q = R + ε/2·T·R (Hamilton product, scalar-first), docs/conventions.md.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>

@@ -52,8 +52,8 @@ std::pair<image::Image, image::Image> loadPair(DiffSide expected, DiffSide actua
   }
   image::Image e = expected.image ? std::move(*expected.image)
                                   : unwrapInput(image::decodePng(*expected_file, limits));
-  image::Image a = actual.image ? std::move(*actual.image)
-                                : unwrapInput(image::decodePng(*actual_file, limits));
+  image::Image a =
+      actual.image ? std::move(*actual.image) : unwrapInput(image::decodePng(*actual_file, limits));
   return {std::move(e), std::move(a)};
 }
 
@@ -140,10 +140,11 @@ std::string diffJson(py::handle expected_in, py::handle actual_in,
     }
   }
   if (expected_dir != actual_dir) {
-    throw BadInput("expected and actual must both be PNG files (or images) or both be "
-                   "directories, but " + (expected_dir ? expected.name : actual.name) +
-                   " is a directory and " + (expected_dir ? actual.name : expected.name) +
-                   " is not");
+    throw BadInput(
+        "expected and actual must both be PNG files (or images) or both be "
+        "directories, but " +
+        (expected_dir ? expected.name : actual.name) + " is a directory and " +
+        (expected_dir ? actual.name : expected.name) + " is not");
   }
   if (diff_output) {
     for (const DiffSide* side : {&expected, &actual}) {
@@ -158,10 +159,10 @@ std::string diffJson(py::handle expected_in, py::handle actual_in,
       }
     }
   }
-  json result = expected_dir
-                    ? diffDirectories(expected.name, actual.name, options, diff_output, document)
-                    : diffFiles(std::move(expected), std::move(actual), options, diff_output,
-                                document);
+  json result =
+      expected_dir
+          ? diffDirectories(expected.name, actual.name, options, diff_output, document)
+          : diffFiles(std::move(expected), std::move(actual), options, diff_output, document);
   return result.dump();
 }
 

@@ -47,9 +47,8 @@ DoubleArray sclerpArrays(py::handle a, py::handle b, py::handle t, bool shortest
   const Rows p = asRows(a, 8, "a");
   const Rows q = asRows(b, 8, "b");
   const Values s = asValues(t, "t");
-  const std::size_t n = batchSize({{"a", p.count, p.batched},
-                                   {"b", q.count, q.batched},
-                                   {"t", s.count, s.batched}});
+  const std::size_t n =
+      batchSize({{"a", p.count, p.batched}, {"b", q.count, q.batched}, {"t", s.count, s.batched}});
   DoubleArray out = newRows(n, 8, anyBatched({p.batched, q.batched, s.batched}));
   double* result = out.mutable_data();
   if (!p.batched && !q.batched) {
@@ -67,8 +66,7 @@ DoubleArray sclerpArrays(py::handle a, py::handle b, py::handle t, bool shortest
     forEachChunk(n, [&](std::size_t begin, std::size_t stop) {
       for (std::size_t i = begin; i < stop; ++i) {
         const double ti = s.data[s.batched ? i : 0];
-        storePose(result, i,
-                  start * detail::expWithHalfAngle(log * ti, std::abs(ti) * half_angle));
+        storePose(result, i, start * detail::expWithHalfAngle(log * ti, std::abs(ti) * half_angle));
       }
     });
     return out;
@@ -113,9 +111,8 @@ DoubleArray slerpArrays(py::handle a, py::handle b, py::handle t, bool shortest_
   const Rows p = asRows(a, 4, "qa");
   const Rows q = asRows(b, 4, "qb");
   const Values s = asValues(t, "t");
-  const std::size_t n = batchSize({{"qa", p.count, p.batched},
-                                   {"qb", q.count, q.batched},
-                                   {"t", s.count, s.batched}});
+  const std::size_t n = batchSize(
+      {{"qa", p.count, p.batched}, {"qb", q.count, q.batched}, {"t", s.count, s.batched}});
   checkUnitQuaternions(p, "qa");
   checkUnitQuaternions(q, "qb");
   checkFinite(s, "t");
@@ -157,9 +154,10 @@ DoubleArray normalizeArrays(py::handle poses) {
 }  // namespace
 
 void bindInterpolation(py::module_& m) {
-  m.def("sclerp", &sclerpArrays, py::arg("a"), py::arg("b"), py::arg("t"),
-        py::arg("shortest_path") = false,
-        R"(ScLerp(A, B; t) = A (A* B)^t, the screw motion from pose A to pose B (thesis Trditev 5.35).
+  m.def(
+      "sclerp", &sclerpArrays, py::arg("a"), py::arg("b"), py::arg("t"),
+      py::arg("shortest_path") = false,
+      R"(ScLerp(A, B; t) = A (A* B)^t, the screw motion from pose A to pose B (thesis Trditev 5.35).
 
 The body turns about one fixed axis and slides along it, angle and slide both linear in t:
 t = 0 gives A, t = 1 gives B, other t extrapolate along the same screw.

@@ -24,7 +24,8 @@ std::string factorJson(const std::string& document, const std::string& name,
   mechanism::FactorOptions options;
   if (order) options.order = *order;
   if (limit) {
-    if (*limit < 1) throw BadInput("limit: expected a positive number, got " + std::to_string(*limit));
+    if (*limit < 1)
+      throw BadInput("limit: expected a positive number, got " + std::to_string(*limit));
     options.limit = static_cast<std::size_t>(*limit);
   }
   options.exact = exact;
@@ -42,7 +43,8 @@ std::string factorJson(const std::string& document, const std::string& name,
 std::string designJson(const std::string& document, const std::string& name, bool exact) {
   const policy::Policy& policy = sessionPolicy();
   py::gil_scoped_release release;
-  const mechanism::DesignInput input = unwrapInput(mechanism::parseDesignInput(document, name, policy));
+  const mechanism::DesignInput input =
+      unwrapInput(mechanism::parseDesignInput(document, name, policy));
   return mechanism::formatDesignJson(unwrap(mechanism::designMotion(input, {.exact = exact})));
 }
 

@@ -94,11 +94,13 @@ std::shared_ptr<KeyframeTrack> makeTrack(py::handle times_in, py::handle poses_i
                    std::to_string(poses.count) + " rows");
   }
   KeyframeTrackOptions options;
-  options.interpolation = choiceOf<KeyframeInterpolation>(
-      interpolation, "interpolation",
-      {{"sclerp", KeyframeInterpolation::kScLerp}, {"slerp", KeyframeInterpolation::kSlerp},
-       {"nlerp", KeyframeInterpolation::kNLerp}, {"spline", KeyframeInterpolation::kSpline},
-       {"bspline", KeyframeInterpolation::kBSpline}});
+  options.interpolation =
+      choiceOf<KeyframeInterpolation>(interpolation, "interpolation",
+                                      {{"sclerp", KeyframeInterpolation::kScLerp},
+                                       {"slerp", KeyframeInterpolation::kSlerp},
+                                       {"nlerp", KeyframeInterpolation::kNLerp},
+                                       {"spline", KeyframeInterpolation::kSpline},
+                                       {"bspline", KeyframeInterpolation::kBSpline}});
   const bool separate = options.interpolation == KeyframeInterpolation::kSlerp ||
                         options.interpolation == KeyframeInterpolation::kNLerp;
   const bool smooth = options.interpolation == KeyframeInterpolation::kSpline ||
@@ -111,15 +113,16 @@ std::shared_ptr<KeyframeTrack> makeTrack(py::handle times_in, py::handle poses_i
                                           "the screw logarithm)"
                                         : "ScLerp moves along the screw)"));
     }
-    options.translation = choiceOf<TranslationInterpolation>(
-        *translation, "translation",
-        {{"linear", TranslationInterpolation::kLinear},
-         {"lagrange", TranslationInterpolation::kLagrange}});
+    options.translation =
+        choiceOf<TranslationInterpolation>(*translation, "translation",
+                                           {{"linear", TranslationInterpolation::kLinear},
+                                            {"lagrange", TranslationInterpolation::kLagrange}});
   }
   if (smooth && !shortest_path) {
-    throw BadInput("shortest_path: \"spline\" and \"bspline\" always take the shortest path "
-                   "between consecutive keys (the screw logarithm is singular at a relative "
-                   "rotation of 2π)");
+    throw BadInput(
+        "shortest_path: \"spline\" and \"bspline\" always take the shortest path "
+        "between consecutive keys (the screw logarithm is singular at a relative "
+        "rotation of 2π)");
   }
   options.shortest_path = shortest_path;
   // Poses within the Python tolerance are made exactly unit, as a scene file's are.
@@ -146,12 +149,13 @@ std::shared_ptr<KeyframeTrack> makeTrack(py::handle times_in, py::handle poses_i
 }  // namespace
 
 void bindMotions(py::module_& m) {
-  py::class_<Motion, std::shared_ptr<Motion>>(m, "Motion", R"(A rigid motion t ↦ pose (parent_T_body) with its derivatives.
+  py::class_<Motion, std::shared_ptr<Motion>>(
+      m, "Motion", R"(A rigid motion t ↦ pose (parent_T_body) with its derivatives.
 
 poses(t): the pose [w, x, y, z, dw, dx, dy, dz] (unit, Q = R + ε/2·T·R) at a time t, shape (8,),
 or at each of an array of times, shape (N, 8).
 derivatives(t): a dict of "pose" (N, 8), "body_twist" (N, 6) = (ω, v) in the body frame, and
-"body_twist_derivative" (N, 6) (its time derivative), from W = 2 X* Ẋ (docs/kinematics.md).)")
+"body_twist_derivative" (N, 6) (its time derivative), from W = 2 X* Ẋ (docs/conventions.md).)")
       .def("poses", &motionPoses, py::arg("t"), "The poses at t (a number or shape (N,)).")
       .def("derivatives", &motionDerivatives, py::arg("t"),
            "Pose, body twist (ω, v) and its derivative at t (a number or shape (N,)).");
@@ -185,21 +189,23 @@ than π. Before the first key and after the last the pose is clamped.)")
       .def(py::init(&makeTrack), py::arg("times"), py::arg("poses"),
            py::arg("interpolation") = "sclerp", py::arg("translation") = py::none(),
            py::arg("shortest_path") = true)
-      .def_property_readonly("times",
-                             [](const KeyframeTrack& track) {
-                               DoubleArray out(static_cast<py::ssize_t>(track.keys().size()));
-                               for (std::size_t i = 0; i < track.keys().size(); ++i)
-                                 out.mutable_data()[i] = track.keys()[i].time;
-                               return out;
-                             },
-                             "The key times, shape (N,).")
-      .def_property_readonly("key_poses",
-                             [](const KeyframeTrack& track) {
-                               std::vector<DualQuaterniond> poses;
-                               for (const Keyframe& key : track.keys()) poses.push_back(key.pose);
-                               return poseArray(poses);
-                             },
-                             "The key poses as given (normalized), shape (N, 8).")
+      .def_property_readonly(
+          "times",
+          [](const KeyframeTrack& track) {
+            DoubleArray out(static_cast<py::ssize_t>(track.keys().size()));
+            for (std::size_t i = 0; i < track.keys().size(); ++i)
+              out.mutable_data()[i] = track.keys()[i].time;
+            return out;
+          },
+          "The key times, shape (N,).")
+      .def_property_readonly(
+          "key_poses",
+          [](const KeyframeTrack& track) {
+            std::vector<DualQuaterniond> poses;
+            for (const Keyframe& key : track.keys()) poses.push_back(key.pose);
+            return poseArray(poses);
+          },
+          "The key poses as given (normalized), shape (N, 8).")
       .def_property_readonly("start_time", &KeyframeTrack::startTime)
       .def_property_readonly("end_time", &KeyframeTrack::endTime);
 }

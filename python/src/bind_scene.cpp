@@ -109,8 +109,8 @@ class PyScene {
     } else {
       for (int frame : frameList(frames)) rows.push_back(renderer_.poses(frame));
     }
-    DoubleArray out({static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(bodies),
-                     py::ssize_t{8}});
+    DoubleArray out(
+        {static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(bodies), py::ssize_t{8}});
     double* data = out.mutable_data();
     for (std::size_t f = 0; f < rows.size(); ++f) {
       for (std::size_t b = 0; b < bodies; ++b) storePose(data, f * bodies + b, rows[f][b]);
@@ -207,13 +207,13 @@ py::dict statsDict(const preview::RenderJobStats& s) {
   return d;
 }
 
-py::dict PyScene::renderFrames(const fs::path& directory,
-                               std::optional<std::pair<int, int>> range, bool resume, bool force,
-                               py::object progress) {
+py::dict PyScene::renderFrames(const fs::path& directory, std::optional<std::pair<int, int>> range,
+                               bool resume, bool force, py::object progress) {
   if (resume && force) throw BadInput("render_frames(): resume and force exclude each other");
   preview::FrameFilesOptions files;
   files.directory = directory;
-  if (range) files.frames = scene::FrameRange{checkedFrame(range->first), checkedFrame(range->second)};
+  if (range)
+    files.frames = scene::FrameRange{checkedFrame(range->first), checkedFrame(range->second)};
   if (range && range->first > range->second) {
     throw BadInput("frames: the first frame " + std::to_string(range->first) +
                    " is after the last " + std::to_string(range->second));

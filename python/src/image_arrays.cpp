@@ -17,9 +17,9 @@ py::array imageArray(image::Image image) {
   py::capsule free_when_done(owner.release(),
                              [](void* p) { delete static_cast<image::Image*>(p); });
   const py::ssize_t c = held->channels;
-  return py::array_t<std::uint8_t>({static_cast<py::ssize_t>(held->height),
-                                    static_cast<py::ssize_t>(held->width), c},
-                                   held->pixels.data(), free_when_done);
+  return py::array_t<std::uint8_t>(
+      {static_cast<py::ssize_t>(held->height), static_cast<py::ssize_t>(held->width), c},
+      held->pixels.data(), free_when_done);
 }
 
 image::Image arrayImage(py::handle value, const std::string& name) {

@@ -108,7 +108,8 @@ TEST(SceneRenderer, WriteFrameGivesTheRenderJobsFileBytes) {
   }
   // The folders of the path are made, as the header says.
   ASSERT_TRUE(renderer.writeFrame(5, dir / "new" / "folder" / "one.png").ok());
-  EXPECT_EQ(fileBytes(dir / "new" / "folder" / "one.png"), fileBytes(framePath(dir / "job", 5, 120)));
+  EXPECT_EQ(fileBytes(dir / "new" / "folder" / "one.png"),
+            fileBytes(framePath(dir / "job", 5, 120)));
   // The manifest of the render is the scene's identity: a second render keeps every frame.
   auto again = renderer.render(files);
   ASSERT_TRUE(again.ok()) << again.error().message;

@@ -18,7 +18,7 @@
 /// use, once) and a renderer. GL starts on the first call that draws and stays warm: a frame()
 /// after the first costs the draw and the read-back (docs/performance.md, "SceneRenderer").
 ///
-/// Conventions (docs/kinematics.md): poses are unit dual quaternions Q = R + ε/2·T·R (Hamilton
+/// Conventions (docs/conventions.md): poses are unit dual quaternions Q = R + ε/2·T·R (Hamilton
 /// product, scalar-first quaternions), mapping body points to world points by Q(1 + εv)Q̄; frame i
 /// of N is at scene time start + i·(end − start)/(N − 1) (scene::frameTime()).
 ///
