@@ -14,3 +14,9 @@ foreach(suite math mechanism scene diff package notebook)
   set_tests_properties(python.${suite} PROPERTIES ENVIRONMENT "${DQANIM_PYTEST_ENVIRONMENT}"
                                                   LABELS python TIMEOUT 600)
 endforeach()
+# The ```python blocks of README.md and docs/*.md run as written.
+add_test(NAME python.docs_snippets_run
+         COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_python_snippets.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(python.docs_snippets_run PROPERTIES ENVIRONMENT "${DQANIM_PYTEST_ENVIRONMENT}"
+                                                         LABELS "python;docs" TIMEOUT 300)
