@@ -5,8 +5,10 @@ set(DQANIM_PYTEST_ENVIRONMENT
   "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   "DQANIM_EXECUTABLE=$<TARGET_FILE:dqanim>"
   # nothing written into the source tree: no __pycache__, no .pytest_cache
-  "PYTHONDONTWRITEBYTECODE=1")
-foreach(suite math mechanism scene diff package notebook)
+  "PYTHONDONTWRITEBYTECODE=1"
+  # test_pip_install.py packs this build's extension and executable into a wheel
+  "DQANIM_BUILD_DIR=${CMAKE_BINARY_DIR}")
+foreach(suite math mechanism scene diff package notebook pip_install)
   add_test(NAME python.${suite}
            COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py
