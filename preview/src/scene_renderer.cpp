@@ -365,6 +365,19 @@ Result<image::Image> SceneRenderer::strobe(int count) {
 Result<image::Image> SceneRenderer::sheet(int columns, int rows, int tile_width, int tile_height) {
   const std::lock_guard lock(impl_->mutex);
   Impl& impl = *impl_;
+  // The library's callers have no --sheet parser in front: a grid of no tile divides by zero.
+  if (columns < 1 || rows < 1) {
+    return named(impl.source,
+                 Error{"a contact sheet of " + std::to_string(columns) + "x" +
+                           std::to_string(rows) + " tiles: columns and rows must be at least 1",
+                       ErrorKind::kBadInput});
+  }
+  if ((tile_width != 0 || tile_height != 0) && (tile_width < 1 || tile_height < 1)) {
+    return named(impl.source, Error{"a contact sheet tile of " + std::to_string(tile_width) + "x" +
+                                        std::to_string(tile_height) +
+                                        " pixels: give both sides, at least 1, or neither",
+                                    ErrorKind::kBadInput});
+  }
   const SheetGrid grid{columns, rows};
   scene::Scene tiles = impl.scene;
   const TileSize tile = tile_width > 0 && tile_height > 0

@@ -1,7 +1,7 @@
 """dqanim.Scene: a scene file opened once, its poses as arrays and its pictures drawn on a warm
 renderer (the C++ front door, preview::SceneRenderer)."""
 
-import json
+import operator
 import os
 import threading
 
@@ -22,14 +22,22 @@ def _mesh_helper():
     return path if path and os.access(path, os.X_OK) else ""
 
 
+def _integer(value, name):
+    """``value`` as an int (anything with __index__: int, numpy integers), else a dqanim.Error."""
+    try:
+        return operator.index(value)
+    except TypeError:
+        raise _core.Error(f"{name}: expected a whole number, got {value!r}") from None
+
+
 def _size_of(size):
     if size is None:
         return 0, 0
     try:
-        width, height = (int(v) for v in size)
+        width, height = size
     except (TypeError, ValueError):
         raise _core.Error(f"size: expected (width, height), got {size!r}") from None
-    return width, height
+    return _integer(width, "size"), _integer(height, "size")
 
 
 class _Source:
@@ -64,15 +72,15 @@ def load_scene(source, *, size=None, samples=None, base_dir=None):
         raise _core.Error(f"load_scene(): expected a path, a dict or JSON text, got "
                           f"{type(source).__name__}")
     width, height = _size_of(size)
-    return Scene(src, src.open(width, height, int(samples or 0)))
+    return Scene(src, src.open(width, height, _integer(samples or 0, "samples")))
 
 
 def _frame_range(frames, count):
     """(first, last) of a render's frames: None (all), N, range(a, b), (first, last) or "A:B"."""
     if frames is None:
         return None
-    if isinstance(frames, int):
-        return frames, frames
+    if hasattr(frames, "__index__"):
+        return operator.index(frames), operator.index(frames)
     if isinstance(frames, range):
         if frames.step != 1 or len(frames) == 0:
             raise _core.Error(f"frames: expected a non-empty range with step 1, got {frames!r}")
@@ -88,7 +96,7 @@ def _frame_range(frames, count):
                               f"got {frames!r}") from None
     try:
         first, last = frames
-        return int(first), int(last)
+        return operator.index(first), operator.index(last)
     except (TypeError, ValueError):
         raise _core.Error(f"frames: expected None, N, range(a, b), (first, last) or \"A:B\", "
                           f"got {frames!r}") from None
@@ -194,11 +202,11 @@ class Scene:
         """Frame ``frame`` as an Image (H, W, 3) uint8: exactly the pixels `dqanim render` writes
         for it. size: (width, height) to draw at instead of the scene's (a renderer of that size
         is kept for the next call)."""
-        return Image(self._at_size(size).frame(int(frame)))
+        return Image(self._at_size(size).frame(frame))
 
     def write_frame(self, frame, path):
         """Writes frame ``frame`` to ``path``: the bytes of `dqanim render`'s frame file."""
-        self._core.write_frame(int(frame), os.fspath(path))
+        self._core.write_frame(frame, os.fspath(path))
 
     def render_frames(self, directory, frames=None, *, resume=False, force=False, progress=True):
         """The render job of `dqanim render -o DIRECTORY`: DIRECTORY/frame_0000.png, … and the
@@ -222,14 +230,14 @@ class Scene:
 
     def strobe(self, n=7):
         """One still with n evenly spaced poses of every body: what `dqanim strobe -n N` writes."""
-        return Image(self._core.strobe(int(n)))
+        return Image(self._core.strobe(_integer(n, "n")))
 
     def sheet(self, columns, rows, tile_size=None):
         """A contact sheet of columns × rows frames: what `dqanim strobe --sheet CxR` writes.
         tile_size: (width, height) of a tile (default: the scene's, made smaller so that the sheet
         is at most 1920 pixels wide)."""
         tw, th = _size_of(tile_size)
-        return Image(self._core.sheet(int(columns), int(rows), tw, th))
+        return Image(self._core.sheet(_integer(columns, "columns"), _integer(rows, "rows"), tw, th))
 
     def export_gltf(self, path):
         """Writes the scene as glTF 2.0, atomically (.glb binary, .gltf JSON with the buffer

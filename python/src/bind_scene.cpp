@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <climits>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -103,7 +104,9 @@ class PyScene {
     if (!times.is_none()) {
       const Values t = asValues(times, "times");
       for (std::size_t i = 0; i < t.count; ++i) {
-        if (std::isnan(t.data[i])) throw BadInput("times: NaN is no time");
+        if (!std::isfinite(t.data[i])) {
+          throw BadInput("times[" + std::to_string(i) + "]: not a finite time");
+        }
         rows.push_back(renderer_.poses(t.data[i]));
       }
     } else {
@@ -118,17 +121,18 @@ class PyScene {
     return out;
   }
 
-  py::array frame(int i) {
+  py::array frame(py::handle i) {
+    const int frame_number = checkedFrame(frameNumber(i));
     image::Image picture;
     {
       py::gil_scoped_release release;
-      picture = unwrap(renderer_.frame(checkedFrame(i)));
+      picture = unwrap(renderer_.frame(frame_number));
     }
     return imageArray(std::move(picture));
   }
 
-  void writeFrame(int i, const fs::path& path) {
-    const int frame = checkedFrame(i);
+  void writeFrame(py::handle i, const fs::path& path) {
+    const int frame = checkedFrame(frameNumber(i));
     py::gil_scoped_release release;
     unwrap(renderer_.writeFrame(frame, path));
   }
@@ -161,7 +165,22 @@ class PyScene {
   }
 
  private:
-  int checkedFrame(int i) const {
+  /// A frame number given by Python: anything with __index__ (int, numpy integers), else a
+  /// dqanim.Error; any size (checkedFrame() judges the range).
+  static long long frameNumber(py::handle value) {
+    if (!py::hasattr(value, "__index__")) {
+      throw BadInput("frames: expected frame numbers, got " +
+                     std::string(py::str(value.get_type().attr("__name__"))));
+    }
+    PyObject* number = PyNumber_Index(value.ptr());
+    if (number == nullptr) throw py::error_already_set();
+    const py::int_ index = py::reinterpret_steal<py::int_>(number);
+    int overflow = 0;
+    const long long n = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+    return overflow != 0 ? (overflow > 0 ? LLONG_MAX : LLONG_MIN) : n;
+  }
+
+  int checkedFrame(long long i) const {
     const int n = renderer_.frameCount();
     if (i < 0 || i >= n) {
       throw BadInput(renderer_.source().name + ": frame " + std::to_string(i) +
@@ -176,14 +195,8 @@ class PyScene {
       for (int i = 0; i < renderer_.frameCount(); ++i) list.push_back(i);
       return list;
     }
-    if (py::isinstance<py::int_>(frames)) return {checkedFrame(frames.cast<int>())};
-    for (py::handle f : frames) {
-      if (!py::isinstance<py::int_>(f) && !py::hasattr(f, "__index__")) {
-        throw BadInput("frames: expected frame numbers, got " +
-                       std::string(py::str(f.get_type().attr("__name__"))));
-      }
-      list.push_back(checkedFrame(py::reinterpret_borrow<py::object>(f).cast<int>()));
-    }
+    if (py::hasattr(frames, "__index__")) return {checkedFrame(frameNumber(frames))};
+    for (py::handle f : frames) list.push_back(checkedFrame(frameNumber(f)));
     return list;
   }
 

@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include "parser.hpp"
 
 namespace dqanim::scene::parsing {
@@ -94,6 +96,10 @@ DualQuaterniond Parser::parseDualQuaternion(const Node& node) {
       numbers<8>(node, "an array of 8 numbers [w, x, y, z, dw, dx, dy, dz]");
   const double primal_norm = c.head<4>().stableNorm();
   if (primal_norm == 0) fail(node.pointer, "the primal part is zero: not a rigid transform");
+  // |Q1| beyond the range of double (a multiple near 1e308) would divide Q1 down to zero.
+  if (!std::isfinite(primal_norm)) {
+    fail(node.pointer, "the primal part is too large to normalize (|Q1| overflows double)");
+  }
   const DualQuaterniond given = DualQuaterniond::fromCoefficients(c);
   const DualQuaterniond unit = (given / primal_norm).normalized();
   if (!unit.coefficients().allFinite()) {

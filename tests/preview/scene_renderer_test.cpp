@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -189,6 +190,14 @@ TEST(SceneRenderer, StrobeSheetAndExportAreTheCommandsPictures) {
   auto sheet = renderer.sheet(3, 2);
   ASSERT_TRUE(sheet.ok()) << sheet.error().message;
   EXPECT_EQ(sheet->width, 3 * 160 + 4 * 6);  // contact_sheet.hpp: C·w + (C + 1)·gap
+  // No tile, or a tile of no pixels, is bad input (it divided by zero before it was checked).
+  for (const auto& [c, r, w, h] : {std::array{0, 2, 0, 0}, std::array{3, -1, 0, 0},
+                                   std::array{2, 2, -5, 10}, std::array{2, 2, 10, 0}}) {
+    auto bad = renderer.sheet(c, r, w, h);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().kind, ErrorKind::kBadInput);
+    EXPECT_NE(bad.error().message.find("contact sheet"), std::string::npos) << bad.error().message;
+  }
 
   const fs::path glb = scratch("export") / "helix.glb";
   ASSERT_TRUE(renderer.exportGltf(glb).ok());
