@@ -21,6 +21,7 @@ target_compile_features(dqanim_common PUBLIC cxx_std_20)
 set_source_files_properties(src/version.cpp PROPERTIES COMPILE_DEFINITIONS
                             DQANIM_VERSION="${PROJECT_VERSION}")
 dqanim_set_warnings(dqanim_common)
+dqanim_unity_build(dqanim_common)
 
 # Internal (src/dqanim/common/): the shared plumbing of the other modules' sources and of the CLI —
 # bounded file reading, regular-file opening, output-path checks, number formatting and number

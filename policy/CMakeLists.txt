@@ -15,6 +15,7 @@ target_link_libraries(dqanim_policy PUBLIC dqanim::common
                               $<BUILD_INTERFACE:dqanim::common_internal>)
 target_compile_features(dqanim_policy PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_policy)
+dqanim_unity_build(dqanim_policy)
 
 dqanim_install_module(policy dqanim_policy HEADERS
   policy.hpp

@@ -33,6 +33,9 @@ target_link_libraries(dqanim_preview PUBLIC dqanim::common dqanim::policy dqanim
                                              $<BUILD_INTERFACE:dqanim::scene_internal>)
 target_compile_features(dqanim_preview PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_preview)
+dqanim_unity_build(dqanim_preview)
+# its internal types are members of a class of its header (cmake/DqanimUnityBuild.cmake)
+set_source_files_properties(src/golden_suite.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Internal (src/dqanim/preview/ and src/): the camera framing, the label layout, the glTF writer,
 # the frame budget, the frame files of a render directory, the ground shadow.

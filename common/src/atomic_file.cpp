@@ -9,10 +9,10 @@
 #include <cstring>
 #include <string>
 
+#include "dqanim/common/errno_text.hpp"
+
 namespace dqanim {
 namespace {
-
-std::string errnoText(int error_number) { return std::strerror(error_number); }
 
 Error writeError(const std::filesystem::path& path, const std::string& what, int error_number) {
   return Error{"cannot write " + path.string() + ": " + what + ": " + errnoText(error_number)};

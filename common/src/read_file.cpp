@@ -8,13 +8,12 @@
 #include <cerrno>
 #include <cstring>
 
+#include "dqanim/common/errno_text.hpp"
 #include "dqanim/common/huge_pages.hpp"
 #include "dqanim/common/number_format.hpp"
 
 namespace dqanim {
 namespace {
-
-std::string errnoText(int error_number) { return std::strerror(error_number); }
 
 /// read(2) into `at`, retrying EINTR; the bytes read (0 at the end) or the error.
 Result<std::size_t> readSome(int fd, char* at, std::size_t room, std::string_view name) {

@@ -12,6 +12,7 @@ target_include_directories(dqanim_kinematics_exact PUBLIC
 target_link_libraries(dqanim_kinematics_exact PUBLIC dqanim::kinematics PkgConfig::GMPXX)
 target_compile_features(dqanim_kinematics_exact PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_kinematics_exact)
+dqanim_unity_build(dqanim_kinematics_exact)
 
 dqanim_install_module(kinematics_exact dqanim_kinematics_exact MODULE kinematics/exact HEADERS
   exact_design.hpp

@@ -100,19 +100,19 @@ nlohmann::ordered_json GltfBuilder::finished(const std::string& uri) const {
 }
 
 std::vector<std::uint8_t> GltfBuilder::glb() const {
-  std::string json = finished("").dump();
-  json.resize((json.size() + 3) / 4 * 4, ' ');
+  std::string text = finished("").dump();
+  text.resize((text.size() + 3) / 4 * 4, ' ');
   std::vector<std::uint8_t> bin = buffer_;
   bin.resize((bin.size() + 3) / 4 * 4, 0);
-  const std::size_t total = 12 + 8 + json.size() + (bin.empty() ? 0 : 8 + bin.size());
+  const std::size_t total = 12 + 8 + text.size() + (bin.empty() ? 0 : 8 + bin.size());
   std::vector<std::uint8_t> out;
   out.reserve(total);
   appendU32(out, 0x46546C67);  // "glTF"
   appendU32(out, 2);
   appendU32(out, static_cast<std::uint32_t>(total));
-  appendU32(out, static_cast<std::uint32_t>(json.size()));
+  appendU32(out, static_cast<std::uint32_t>(text.size()));
   appendU32(out, 0x4E4F534A);  // "JSON"
-  out.insert(out.end(), json.begin(), json.end());
+  out.insert(out.end(), text.begin(), text.end());
   if (!bin.empty()) {
     appendU32(out, static_cast<std::uint32_t>(bin.size()));
     appendU32(out, 0x004E4942);  // "BIN\0"

@@ -312,8 +312,8 @@ std::vector<std::uint8_t> exportSceneGltf(const scene::Scene& scene,
   addCamera(builder, animation, scene, motion, meshes, frame_times);
   if (!animation["channels"].empty()) doc["animations"] = ordered_json::array({animation});
   if (container == GltfContainer::kGlb) return builder.glb();
-  const std::string json = builder.embeddedJson();
-  return std::vector<std::uint8_t>(json.begin(), json.end());
+  const std::string text = builder.embeddedJson();
+  return std::vector<std::uint8_t>(text.begin(), text.end());
 }
 
 }  // namespace dqanim::preview

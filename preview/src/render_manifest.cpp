@@ -17,7 +17,7 @@ namespace {
 
 constexpr std::string_view kMagic = "dqanim-render-manifest 1";
 /// A manifest is a few lines: anything larger is not one.
-constexpr std::uintmax_t kMaxManifestBytes = 4096;
+constexpr std::uintmax_t kMaxRenderManifestBytes = 4096;
 
 bool parseInt(std::string_view text, int& out) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), out);
@@ -143,7 +143,7 @@ Result<std::optional<RenderIdentity>> readManifest(const std::filesystem::path& 
   if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
     return std::optional<RenderIdentity>();
   }
-  auto text = readFileBounded(path, kMaxManifestBytes, "a render manifest");
+  auto text = readFileBounded(path, kMaxRenderManifestBytes, "a render manifest");
   if (!text) return Error{text.error().message, ErrorKind::kBadInput};
   auto id = decodeManifest(*text);
   if (!id) {

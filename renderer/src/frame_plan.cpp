@@ -22,12 +22,6 @@ constexpr float kDefaultShaftFraction = 0.025f;
 constexpr glm::vec3 kAxisColours[3] = {
     {0.85f, 0.12f, 0.10f}, {0.10f, 0.62f, 0.15f}, {0.12f, 0.25f, 0.85f}};
 
-void put(float* out, const glm::vec3& v) {
-  out[0] = v.x;
-  out[1] = v.y;
-  out[2] = v.z;
-}
-
 glm::vec3 transformPoint(const glm::mat4& m, const glm::vec3& p) {
   return glm::vec3(m * glm::vec4(p, 1.0f));
 }
@@ -87,8 +81,8 @@ void addAxisLine(const PlanMeshes& meshes, const AxisLine& line, std::vector<Dra
 LineInstance segment(const glm::vec3& a, const glm::vec3& b, const glm::vec3& colour, float opacity,
                      float width) {
   LineInstance s{};
-  put(s.p0, a);
-  put(s.p1, b);
+  storeVec3(s.p0, a);
+  storeVec3(s.p1, b);
   s.colour[0] = colour.r;
   s.colour[1] = colour.g;
   s.colour[2] = colour.b;
@@ -339,8 +333,8 @@ WorldLights worldLights(const std::vector<DirectionalLight>& lights, const glm::
     if (!(glm::length(light.direction) > 0.0f)) continue;
     const glm::vec3 d =
         glm::normalize(light.camera_space ? world_from_camera * light.direction : light.direction);
-    put(out.direction.data() + 3 * out.count, d);
-    put(out.colour.data() + 3 * out.count, light.colour * light.intensity);
+    storeVec3(out.direction.data() + 3 * out.count, d);
+    storeVec3(out.colour.data() + 3 * out.count, light.colour * light.intensity);
     ++out.count;
   }
   return out;

@@ -34,6 +34,13 @@
 
 namespace dqanim::renderer {
 
+/// Writes v as three floats at out (vertex and uniform buffers).
+inline void storeVec3(float* out, const glm::vec3& v) {
+  out[0] = v.x;
+  out[1] = v.y;
+  out[2] = v.z;
+}
+
 /// The reference height for pixel widths (Polyline::width_px, Frame::outline_width_px).
 inline constexpr float kReferenceHeightPx = 480.0f;
 /// Frames with more primitives (triangles, and two per line segment) than this are drawn in one

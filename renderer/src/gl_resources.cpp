@@ -18,12 +18,6 @@ struct Vertex {
   float colour[3];
 };
 
-void put(float* out, const glm::vec3& v) {
-  out[0] = v.x;
-  out[1] = v.y;
-  out[2] = v.z;
-}
-
 std::string hexCode(GLenum code) {
   char text[16];
   std::snprintf(text, sizeof text, "0x%04X", code);
@@ -239,9 +233,9 @@ Result<GpuMesh> uploadMesh(const GladGLContext& g, const Mesh& mesh,
                            const std::string& description) {
   std::vector<Vertex> vertices(mesh.positions.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) {
-    put(vertices[i].position, mesh.positions[i]);
-    put(vertices[i].normal, mesh.normals[i]);
-    put(vertices[i].colour, mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[i]);
+    storeVec3(vertices[i].position, mesh.positions[i]);
+    storeVec3(vertices[i].normal, mesh.normals[i]);
+    storeVec3(vertices[i].colour, mesh.colours.empty() ? glm::vec3(1.0f) : mesh.colours[i]);
   }
   GpuMesh m;
   m.index_count = static_cast<GLsizei>(mesh.indices.size());

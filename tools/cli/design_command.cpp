@@ -15,7 +15,7 @@
 namespace dqanim::cli {
 namespace {
 
-constexpr const char* kHelpFooter = R"(Input (a JSON file, or - / nothing for stdin):
+constexpr const char* kDesignHelpFooter = R"(Input (a JSON file, or - / nothing for stdin):
   {"poses": [POSE, POSE, POSE], "parameters": [t0, t1, t2]}           a quadratic (Bennett)
   {"poses": [POSE, POSE, POSE, POSE], "parameters": [t0, t1, t2(, t3)],
    "free_parameter": mu}                                               a cubic (6R)
@@ -134,7 +134,7 @@ void addDesignCommand(CLI::App& app, int& exit_code) {
                 "(numbers as written, \"p/q\" strings allowed; rotations as quaternions, exact "
                 "rotation matrices or multiples of 90 degrees) and the norm polynomial splits "
                 "over Q; else say so and fall back to floating point");
-  cmd->footer(kHelpFooter);
+  cmd->footer(kDesignHelpFooter);
   cmd->callback([options, &exit_code]() { exit_code = runDesign(*options, std::cout, std::cerr); });
 }
 

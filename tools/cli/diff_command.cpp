@@ -40,7 +40,7 @@ struct DiffArguments {
   bool verbose = false;  // directories: a line for every frame, not only the failing ones
 };
 
-constexpr const char* kDescription =
+constexpr const char* kDiffDescription =
     "Compare rendered PNG frames with expected (golden) ones.\n"
     "\n"
     "EXPECTED and ACTUAL are two PNG files or two directories; directories are matched by file\n"
@@ -496,7 +496,7 @@ int runDiff(const DiffArguments& args) {
 
 void addDiffCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<DiffArguments>();
-  CLI::App* sub = app.add_subcommand("diff", kDescription);
+  CLI::App* sub = app.add_subcommand("diff", kDiffDescription);
   sub->add_option("EXPECTED", args->expected, "golden PNG file or directory of PNG files")
       ->required();
   sub->add_option("ACTUAL", args->actual, "rendered PNG file or directory of PNG files")

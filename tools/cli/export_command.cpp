@@ -21,7 +21,7 @@ struct ExportArguments {
   bool quiet = false;
 };
 
-constexpr const char* kDescription =
+constexpr const char* kExportDescription =
     "Write the scene as a glTF 2.0 file for Blender or any glTF viewer: every body a node named\n"
     "after the body (children under their parent body), its mesh with a material of its colour,\n"
     "all motions in the first animation, and the camera as a glTF camera. FILE's extension picks\n"
@@ -81,7 +81,7 @@ int runExport(const ExportArguments& args) {
 
 void addExportCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ExportArguments>();
-  CLI::App* sub = app.add_subcommand("export", kDescription);
+  CLI::App* sub = app.add_subcommand("export", kExportDescription);
   sub->add_option("SCENE", args->scene, "scene file (JSON, docs/scene-format.md)")->required();
   sub->add_option("-o,--output", args->output, "the glTF file to write: FILE.glb or FILE.gltf")
       ->required();

@@ -18,7 +18,7 @@ namespace {
 /// `factor` exits 3 when the polynomial is a motion polynomial but not generic and not factorable.
 constexpr int kExitNotGeneric = 3;
 
-constexpr const char* kHelpFooter = R"(Input (a JSON file, or - / nothing for stdin), one of
+constexpr const char* kFactorHelpFooter = R"(Input (a JSON file, or - / nothing for stdin), one of
   {"coefficients": [[w,x,y,z,dw,dx,dy,dz], ...]}   ascending powers, c0 first: P = sum c_i t^i
   {"factors": [[w,x,y,z,dw,dx,dy,dz], ...]}        P = (t - H1)(t - H2)...(t - Hn), expanded first
 and optionally "comment": "...". Numbers are JSON numbers or strings: "-3/7", "2", "0.25", "1e-3".
@@ -153,7 +153,7 @@ void addFactorCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--urdf", options->urdf,
                   "Write the open revolute chain of each factorization as URDF: FILE for one "
                   "factorization, FILE-1, FILE-2, ... (before the extension) for several");
-  cmd->footer(kHelpFooter);
+  cmd->footer(kFactorHelpFooter);
   cmd->callback([options, &exit_code]() { exit_code = runFactor(*options, std::cout, std::cerr); });
 }
 

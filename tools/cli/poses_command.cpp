@@ -23,7 +23,7 @@ struct PosesArguments {
   bool derivatives = false;
 };
 
-constexpr const char* kDescription =
+constexpr const char* kPosesDescription =
     "Print every body's world pose at every frame as JSON on stdout: exactly the poses that\n"
     "`dqanim render` draws (world_T_body = world_T_parent * parent_T_body for bodies with a\n"
     "parent). Frame i of N is at time start + i*(end - start)/(N - 1).\n"
@@ -152,7 +152,7 @@ int runPoses(const PosesArguments& args) {
 
 void addPosesCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PosesArguments>();
-  CLI::App* sub = app.add_subcommand("poses", kDescription);
+  CLI::App* sub = app.add_subcommand("poses", kPosesDescription);
   sub->add_option("SCENE", args->scene, "scene file (JSON, docs/scene-format.md)")->required();
   sub->add_option("--frames", args->frames,
                   "frames A:B, both included, counted from 0 (also A:, :B, N); default all");

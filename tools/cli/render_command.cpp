@@ -45,7 +45,7 @@ struct RenderArguments {
   std::string png = "fast";
 };
 
-constexpr const char* kDescription =
+constexpr const char* kRenderDescription =
     "Render a scene file to a PNG frame sequence DIR/frame_0000.png, frame_0001.png, ...\n"
     "(four digits, more when the scene has more than 10000 frames). Frame i of N is at scene\n"
     "time start + i*(end - start)/(N - 1); docs/scene-format.md describes scene files.\n"
@@ -320,13 +320,6 @@ std::optional<SceneToRender> readSceneToRender(const RenderArguments& args,
   return SceneToRender{std::move(*input), *range};
 }
 
-/// Prints an error of the scene renderer and returns its exit code: kExitBadInput for the
-/// caller's input (the message names the scene), kExitFailure for a failure while running.
-int reportError(const Error& error) {
-  std::cerr << "dqanim: " << error.message << "\n";
-  return error.kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
-}
-
 /// The render's frames to `files.directory` with the progress bar, SIGINT/SIGTERM and --video;
 /// the exit code.
 int renderFrames(const RenderArguments& args, preview::SceneRenderer& renderer,
@@ -356,7 +349,7 @@ int renderFrames(const RenderArguments& args, preview::SceneRenderer& renderer,
   const scene::OutputSettings& out = renderer.scene().output;
   // The figures of a run that got to its frames (also when it failed or was interrupted).
   if (args.stats && stats.wall_s > 0) printStats(stats, out, clock);
-  if (failure) return reportError(*failure);
+  if (failure) return reportRendererError(*failure);
   if (sig != 0) {
     std::cerr << "dqanim: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " after "
               << countText(static_cast<std::uint64_t>(stats.written), "frame") << " written to "
@@ -379,7 +372,7 @@ int renderScene(const RenderArguments& args, const std::string& given,
   auto renderer =
       preview::SceneRenderer::open(std::move(input.scene), rendererOptions(args, *backend),
                                    preview::SceneSource{input.path.string(), input.path, {}});
-  if (!renderer) return reportError(renderer.error());
+  if (!renderer) return reportRendererError(renderer.error());
   const fs::path dir =
       pools != nullptr
           ? (args.output.empty() ? fs::path("out") : fs::path(args.output)) / input.stem
@@ -388,7 +381,7 @@ int renderScene(const RenderArguments& args, const std::string& given,
   const scene::OutputSettings& out = renderer->scene().output;
   if (files.write) {
     auto identity = renderer->identity(files.png);
-    if (!identity) return reportError(identity.error());
+    if (!identity) return reportRendererError(identity.error());
     files.identity = std::move(*identity);
     if (!outputUsable(*renderer, files, input)) return kExitBadInput;
     // The same scene and options again: nothing to render (a video still needs every frame).
@@ -402,7 +395,7 @@ int renderScene(const RenderArguments& args, const std::string& given,
   if (const int code = startVideo(args.video, out, video); code != kExitSuccess) return code;
   if (pools != nullptr) {
     auto pool = pools->poolFor(out);
-    if (!pool) return reportError(pool.error());
+    if (!pool) return reportRendererError(pool.error());
     files.pool = *pool;
   }
   return renderFrames(args, *renderer, files, video);
@@ -454,7 +447,7 @@ int runRender(const RenderArguments& args) {
 
 void addRenderCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RenderArguments>();
-  CLI::App* sub = app.add_subcommand("render", kDescription);
+  CLI::App* sub = app.add_subcommand("render", kRenderDescription);
   sub->add_option("SCENE", args->scenes,
                   "scene files (default scenes/helix_cube.json); several render one after another "
                   "into out/<stem>/ or DIR/<stem>/, sharing the renderers");

@@ -130,6 +130,11 @@ int reportSceneError(const SceneInput& input, const Error& error) {
   return kExitFailure;
 }
 
+int reportRendererError(const Error& error) {
+  std::cerr << "dqanim: " << error.message << "\n";
+  return error.kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
+}
+
 namespace {
 volatile std::sig_atomic_t g_signal = 0;
 struct sigaction g_previous_int {};

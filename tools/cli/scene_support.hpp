@@ -70,6 +70,9 @@ std::optional<renderer::GlBackend> glBackendOption(const std::string& gl);
 /// exit code: an ErrorKind::kBadInput error (a mesh) is about the scene file, "dqanim: FILE:
 /// message" and kExitBadInput; any other is "dqanim: message" and kExitFailure.
 int reportSceneError(const SceneInput& input, const Error& error);
+/// Prints an error of the scene renderer (its message names the scene) and returns the exit
+/// code: kExitBadInput for the caller's input, kExitFailure for a failure while running.
+int reportRendererError(const Error& error);
 
 /// SIGINT and SIGTERM set a flag instead of killing the process while a guard lives, so that a
 /// render finishes (or drops) the frame in flight and leaves only complete files. A second signal

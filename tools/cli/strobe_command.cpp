@@ -33,7 +33,7 @@ struct StrobeArguments {
   bool quiet = false;
 };
 
-constexpr const char* kDescription =
+constexpr const char* kStrobeDescription =
     "Render one still of a scene with N evenly spaced poses of every body over the scene's time\n"
     "range (times start + k*(end - start)/(N - 1), k = 0..N-1), the whole trails of bodies with\n"
     "\"trail\", the moving frames of bodies with \"axes\" at every pose, the screw axis of\n"
@@ -125,12 +125,6 @@ std::optional<preview::SceneRenderer> openRenderer(const StrobeArguments& args, 
   return std::move(*renderer);
 }
 
-/// Prints a drawing error; the exit code (2 for the scene's input, 1 for a failure).
-int reportError(const Error& error) {
-  std::cerr << "dqanim: " << error.message << "\n";
-  return error.kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
-}
-
 int runSheet(const StrobeArguments& args) {
   auto grid = parseSheetGrid(args.sheet);
   if (!grid) {
@@ -146,7 +140,7 @@ int runSheet(const StrobeArguments& args) {
   // The scene is at the tile size already (planTiles()).
   const scene::OutputSettings& tile = renderer->scene().output;
   auto sheet = renderer->sheet(grid->columns, grid->rows, tile.width, tile.height);
-  if (!sheet) return reportError(sheet.error());
+  if (!sheet) return reportRendererError(sheet.error());
   if (const int code = writeImage(*file, *sheet); code != kExitSuccess) return code;
   if (!args.quiet) {
     std::cerr << "dqanim: wrote " << file->string() << " (" << grid->columns << "x" << grid->rows
@@ -174,7 +168,7 @@ int runStrobe(const StrobeArguments& args) {
   const std::optional<fs::path> file = imageTarget(args, *input, *renderer, "_strobe.png");
   if (!file) return kExitBadInput;
   auto image = renderer->strobe(args.count);
-  if (!image) return reportError(image.error());
+  if (!image) return reportRendererError(image.error());
   if (const int code = writeImage(*file, *image); code != kExitSuccess) return code;
   if (!args.quiet) {
     const scene::OutputSettings& out = renderer->scene().output;
@@ -189,7 +183,7 @@ int runStrobe(const StrobeArguments& args) {
 
 void addStrobeCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<StrobeArguments>();
-  CLI::App* sub = app.add_subcommand("strobe", kDescription);
+  CLI::App* sub = app.add_subcommand("strobe", kStrobeDescription);
   sub->add_option("SCENE", args->scene, "scene file (default scenes/helix_cube.json)");
   CLI::Option* count = sub->add_option("-n,--count", args->count, "number of poses N (default 7)")
                            ->check(CLI::Range(1, 1000));
