@@ -26,7 +26,7 @@ target_link_libraries(dqanim_image PUBLIC dqanim::common dqanim::policy Threads:
                               $<BUILD_INTERFACE:dqanim::common_internal>)
 target_compile_features(dqanim_image PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_image)
-dqanim_unity_build(dqanim_image)
+dqanim_unity_build(dqanim_image BATCH 8)
 # its internal types are members of a class of its header (cmake/DqanimUnityBuild.cmake)
 set_source_files_properties(src/frame_writer.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 # pixelmatch's counts depend on each product being rounded on its own, as in JavaScript: no fused

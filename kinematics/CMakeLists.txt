@@ -18,7 +18,7 @@ target_link_libraries(dqanim_kinematics PUBLIC dqanim::common Eigen3::Eigen
                       PRIVATE $<BUILD_INTERFACE:dqanim::common_internal>)
 target_compile_features(dqanim_kinematics PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_kinematics)
-dqanim_unity_build(dqanim_kinematics)
+dqanim_unity_build(dqanim_kinematics BATCH 6)
 
 # Internal (src/dqanim/kinematics/): the cumulative B-spline behind KeyframeTrack's "bspline"
 # interpolation (keyframe_track.cpp).

@@ -23,7 +23,7 @@ target_link_libraries(dqanim_mechanism PUBLIC dqanim::common dqanim::policy dqan
                                               $<BUILD_INTERFACE:dqanim::scene_internal>)
 target_compile_features(dqanim_mechanism PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_mechanism)
-dqanim_unity_build(dqanim_mechanism)
+dqanim_unity_build(dqanim_mechanism BATCH 8)
 # Its private headers (report_format.hpp, exact_design_input.hpp) live beside the sources in src/;
 # they include common's number formatting and the scene module's JSON reader, both internal.
 dqanim_internal_headers(mechanism dqanim_mechanism dqanim::common_internal dqanim::scene_internal)

@@ -33,7 +33,7 @@ target_link_libraries(dqanim_preview PUBLIC dqanim::common dqanim::policy dqanim
                                              $<BUILD_INTERFACE:dqanim::scene_internal>)
 target_compile_features(dqanim_preview PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_preview)
-dqanim_unity_build(dqanim_preview)
+dqanim_unity_build(dqanim_preview BATCH 8)
 # its internal types are members of a class of its header (cmake/DqanimUnityBuild.cmake)
 set_source_files_properties(src/golden_suite.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 

@@ -58,7 +58,7 @@ target_compile_features(dqanim_renderer PUBLIC cxx_std_20)
 # GLM: radians everywhere, depth range [-1, 1] (OpenGL), no experimental warnings.
 target_compile_definitions(dqanim_renderer PUBLIC GLM_FORCE_RADIANS GLM_ENABLE_EXPERIMENTAL)
 dqanim_set_warnings(dqanim_renderer)
-dqanim_unity_build(dqanim_renderer)
+dqanim_unity_build(dqanim_renderer BATCH 8)
 # its internal types are members of a class of its header (cmake/DqanimUnityBuild.cmake)
 set_source_files_properties(src/render_pool.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 

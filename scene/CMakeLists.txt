@@ -34,7 +34,7 @@ target_link_libraries(dqanim_scene PRIVATE TinyGLTF::TinyGLTF
                                            $<BUILD_INTERFACE:dqanim::common_internal>)
 target_compile_features(dqanim_scene PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_scene)
-dqanim_unity_build(dqanim_scene)
+dqanim_unity_build(dqanim_scene BATCH 8)
 
 # Internal (src/dqanim/scene/ and src/): the JSON reader with pointer errors, the key table and
 # did-you-mean of the parser, the image-size limits, the mesh of a glTF node (preview/ draws it),

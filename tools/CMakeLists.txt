@@ -50,7 +50,7 @@ target_compile_definitions(dqanim_cli PRIVATE DQANIM_VERSION="${PROJECT_VERSION}
                                               DQANIM_DATA_DIR="${dqanim_data_from_bin}")
 target_compile_features(dqanim_cli PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_cli)
-dqanim_unity_build(dqanim_cli)
+dqanim_unity_build(dqanim_cli BATCH 9)
 
 add_executable(dqanim cli/main.cpp)
 target_link_libraries(dqanim PRIVATE dqanim::cli)
