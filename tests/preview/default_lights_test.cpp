@@ -18,10 +18,10 @@ std::string cubeScene(const std::string& position, const std::string& lights) {
          R"("bodies": [{"name": "cube", "mesh": {"primitive": "cube"}, "color": [0.8, 0.8, 0.8]}]})";
 }
 
-/// The scene's first frame.
+/// The scene's first frame; nothing, and the test has failed, where it cannot be drawn.
 std::optional<image::Image> render(const std::string& text) {
   auto frames = renderFrames(parseSceneText(text), {0.0});
-  if (!frames || frames->empty()) return std::nullopt;
+  if (!frames) return std::nullopt;
   return std::move(frames->front());
 }
 
@@ -34,12 +34,12 @@ int luminance(const image::Image& image, std::size_t pixel) {
 // vector stays valid). With the former default — one world light from above — the views from
 // below saw their faces in ambient light only.
 TEST(DefaultLights, EveryFaceTheCameraSeesIsBrighterThanAmbientFromSixSides) {
+  DQANIM_SKIP_WITHOUT_GL();
   for (const std::string position : {"[8, 1.5, 1]", "[-8, -1, 1.5]", "[1, 8, -1.5]",
                                      "[-1.5, -8, 1]", "[1, 1.5, 8]", "[1.5, -1, -8]"}) {
     const std::optional<image::Image> lit = render(cubeScene(position, ""));
-    if (!lit) GTEST_SKIP() << "no GL here";
     const std::optional<image::Image> ambient = render(cubeScene(position, R"("lights": [],)"));
-    ASSERT_TRUE(ambient);
+    ASSERT_TRUE(lit && ambient);
     std::size_t cube = 0, brighter = 0;
     for (std::size_t i = 0; i < static_cast<std::size_t>(lit->width * lit->height); ++i) {
       if (luminance(*ambient, i) == 0) continue;  // the background

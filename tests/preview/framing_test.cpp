@@ -34,8 +34,8 @@ int drawnBorderPixels(const image::Image& image, const glm::vec3& background) {
 }
 
 /// Renders frames 0, 1/4, 1/2, 3/4 and the last of `s` (without its ground) and expects no drawn
-/// border pixel; false (skipped) without GL.
-bool expectFramed(scene::Scene s, const std::string& what) {
+/// border pixel. The caller has skipped where no GL context can be made at all.
+void expectFramed(scene::Scene s, const std::string& what) {
   s.ground = false;
   s.output.width = kWidth;
   s.output.height = kHeight;
@@ -47,11 +47,10 @@ bool expectFramed(scene::Scene s, const std::string& what) {
   std::vector<double> times;
   for (const int i : indices) times.push_back(scene::frameTime(s, i));
   const auto frames = renderFrames(s, times);
-  if (!frames) return false;
+  ASSERT_TRUE(frames) << what;
   for (std::size_t k = 0; k < frames->size(); ++k) {
     EXPECT_EQ(drawnBorderPixels((*frames)[k], background), 0) << what << ", frame " << indices[k];
   }
-  return true;
 }
 
 // A keyframed body far from the world origin: the world axes (at the origin) and the screw axes
@@ -66,24 +65,26 @@ constexpr const char* kFarFromTheOrigin = R"({
       {"time": 2, "translation": [12, 13, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 60}}]}}]})";
 
 TEST(Framing, OverlaysFarFromTheMotionStayInThePicture) {
-  if (!expectFramed(parseSceneText(kFarFromTheOrigin), "far from the origin"))
-    GTEST_SKIP() << "no GL";
+  DQANIM_SKIP_WITHOUT_GL();
+  expectFramed(parseSceneText(kFarFromTheOrigin), "far from the origin");
 }
 
 // An orthographic camera without ortho_height is fitted: a motion 40 units wide was cut by the
 // default height of 10.
 TEST(Framing, AnOrthographicViewWithoutItsHeightIsFitted) {
+  DQANIM_SKIP_WITHOUT_GL();
   const scene::Scene s = parseSceneText(R"({
     "output": {"frames": 5}, "camera": {"projection": "orthographic"},
     "bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "trail": true,
       "motion": {"type": "keyframes", "keys": [{"time": 0, "translation": [-20, 0, 0]},
                                                {"time": 1, "translation": [20, 5, 3]}]}}]})");
-  if (!expectFramed(s, "orthographic")) GTEST_SKIP() << "no GL";
+  expectFramed(s, "orthographic");
 }
 
 // A camera that looks at a body or moves on a motion, its distance fitted: everything each frame
 // draws (bodies, arrows, trails, world axes) stays in the picture while the camera turns.
 TEST(Framing, AMovingCameraKeepsEverythingDrawnInThePicture) {
+  DQANIM_SKIP_WITHOUT_GL();
   for (const std::string camera :
        {R"({"look_at": "cube"})", R"({"motion": {"type": "helix", "alpha": 0, "beta": 0}})",
         R"({"look_at": "cube", "motion": {"type": "helix", "alpha": 2, "beta": 0.2}})",
@@ -95,12 +96,13 @@ TEST(Framing, AMovingCameraKeepsEverythingDrawnInThePicture) {
           {"name": "cube", "mesh": {"primitive": "cube"}, "axes": true, "trail": true,
            "motion": {"type": "helix", "alpha": 3, "beta": 0.8}},
           {"name": "post", "mesh": {"primitive": "cylinder", "radius": 0.5, "height": 6}}]})";
-    if (!expectFramed(parseSceneText(text), camera)) GTEST_SKIP() << "no GL";
+    expectFramed(parseSceneText(text), camera);
   }
 }
 
 // A following camera frames its body (and the bodies hanging from it) alone, in its frame.
 TEST(Framing, AFollowingCameraKeepsItsBodyInThePicture) {
+  DQANIM_SKIP_WITHOUT_GL();
   for (const std::string camera :
        {R"({"follow": "cube"})", R"({"follow": "cube", "follow_rotation": true})",
         R"({"follow": "cube", "projection": "orthographic"})"}) {
@@ -113,18 +115,19 @@ TEST(Framing, AFollowingCameraKeepsItsBodyInThePicture) {
           {"name": "mast", "parent": "cube", "mesh": {"primitive": "arrow", "length": 3},
            "motion": {"type": "static", "translation": [0, 0, 1],
                       "rotation": {"axis": [1, 0, 0], "angle_deg": 30}}}]})";
-    if (!expectFramed(parseSceneText(text), camera)) GTEST_SKIP() << "no GL";
+    expectFramed(parseSceneText(text), camera);
   }
 }
 
 class ExampleFraming : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ExampleFraming, NothingDrawnTouchesTheBorder) {
+  DQANIM_SKIP_WITHOUT_GL();
   const std::filesystem::path file =
       std::filesystem::path(DQANIM_SOURCE_DIR) / "scenes" / (std::string(GetParam()) + ".json");
   auto loaded = scene::loadSceneFile(file);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-  if (!expectFramed(loaded->scene, GetParam())) GTEST_SKIP() << "no GL";
+  expectFramed(loaded->scene, GetParam());
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ExampleFraming,

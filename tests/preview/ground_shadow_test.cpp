@@ -52,10 +52,11 @@ std::string stackedCubes(bool shadow) {
 }
 
 TEST(GroundShadow, IsOneGreyUnderTheBodiesAndChangesNothingElse) {
+  DQANIM_SKIP_WITHOUT_GL();
   const auto with = renderFrames(parseSceneText(stackedCubes(true)), {0.0});
-  if (!with) GTEST_SKIP() << "no GL here";
   const auto without = renderFrames(parseSceneText(stackedCubes(false)), {0.0});
-  ASSERT_TRUE(without && with->size() == 1 && without->size() == 1);
+  ASSERT_TRUE(with && without);
+  ASSERT_TRUE(with->size() == 1 && without->size() == 1);
   const image::Image& a = with->front();
   const image::Image& b = without->front();
   ASSERT_EQ(a.pixels.size(), b.pixels.size());

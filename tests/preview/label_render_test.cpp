@@ -13,6 +13,7 @@
 #include "dqanim/preview/render_job.hpp"
 #include "dqanim/preview/scene_renderer.hpp"
 #include "dqanim/scene/scene_parser.hpp"
+#include "support/gl_probe.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -40,16 +41,24 @@ scene::Scene parsed(const std::string& text) {
   return loaded.ok() ? std::move(loaded->scene) : scene::Scene{};
 }
 
-/// Frames `list` of the scene through a RenderJob without writing; nothing without GL.
+/// Frames `list` of the scene through a RenderJob without writing; nothing, and the test has
+/// failed with the reason, where the job cannot be made (the caller has skipped where no GL
+/// context can be made at all).
 std::optional<std::vector<image::Image>> renderList(const scene::Scene& s, std::vector<int> list) {
   auto motion = scene::SceneMotion::build(s);
-  EXPECT_TRUE(motion.ok());
+  if (!motion) {
+    ADD_FAILURE() << "SceneMotion::build: " << motion.error().message;
+    return std::nullopt;
+  }
   RenderJobOptions options;
   options.write = false;
   options.frame_list = std::move(list);
   options.jobs = 1;
   auto job = RenderJob::create(s, *motion, options);
-  if (!job) return std::nullopt;
+  if (!job) {
+    ADD_FAILURE() << "RenderJob::create: " << job.error().message;
+    return std::nullopt;
+  }
   std::vector<image::Image> frames;
   RenderJobCallbacks callbacks;
   callbacks.frame_sink = [&frames](const image::Image& frame) {
@@ -89,12 +98,13 @@ int expectOnlyThePlateDiffers(const image::Image& plain, const image::Image& lab
 }
 
 TEST(LabelRender, ALabelledFrameDiffersOnlyInItsCorner) {
+  DQANIM_SKIP_WITHOUT_GL();
   const scene::Scene plain = parsed(smallScene(""));
   const scene::Scene labelled = parsed(smallScene(kLabel));
   auto a = renderList(plain, {1, 3});
-  if (!a) GTEST_SKIP() << "no GL here";
   auto b = renderList(labelled, {1, 3});
-  ASSERT_TRUE(b && b->size() == 2 && a->size() == 2);
+  ASSERT_TRUE(a && b);
+  ASSERT_TRUE(b->size() == 2 && a->size() == 2);
   const FrameLabel label(labelled);
   for (int k = 0; k < 2; ++k) {
     const int frame = k == 0 ? 1 : 3;
@@ -111,13 +121,14 @@ TEST(LabelRender, ALabelledFrameDiffersOnlyInItsCorner) {
 }
 
 TEST(LabelRender, TheStrobeHasTheLabelToo) {
+  DQANIM_SKIP_WITHOUT_GL();
   const scene::Scene plain = parsed(smallScene(""));
   const scene::Scene labelled = parsed(smallScene(kLabel));
   auto plain_renderer = SceneRenderer::open(plain);
   auto labelled_renderer = SceneRenderer::open(labelled);
   ASSERT_TRUE(plain_renderer.ok() && labelled_renderer.ok());
   auto a = plain_renderer->strobe(5);
-  if (!a) GTEST_SKIP() << "no GL here: " << a.error().message;
+  ASSERT_TRUE(a.ok()) << a.error().message;
   auto b = labelled_renderer->strobe(5);
   ASSERT_TRUE(b.ok()) << b.error().message;
   const FrameLabel label(labelled);
@@ -150,8 +161,8 @@ TEST(ContactSheetRender, TilesAreTheFramesInTimeOrderWithCaptions) {
   ASSERT_TRUE(motion.ok());
   ContactSheetOptions options;
   options.jobs = 1;
+  DQANIM_SKIP_WITHOUT_GL();
   auto sheet = renderContactSheet(s, *motion, {2, 2}, options);
-  if (!sheet && sheet.error().kind == ErrorKind::kFailure) GTEST_SKIP() << sheet.error().message;
   ASSERT_TRUE(sheet.ok()) << sheet.error().message;
   auto plan = planContactSheet(s, {2, 2});
   ASSERT_TRUE(plan.ok());

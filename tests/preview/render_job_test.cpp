@@ -18,6 +18,7 @@
 #include "dqanim/image/png.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "image/image_test_support.hpp"
+#include "support/gl_probe.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -42,7 +43,8 @@ const std::vector<std::string> kAllFrames = {"frame_0000.png", "frame_0001.png",
 class RenderJobTest : public ::testing::Test {
  protected:
   /// A job of the small scene writing into dir_/frames (with `options` otherwise), or nothing
-  /// when no GL context can be made (the caller then skips).
+  /// (the test has failed with the job's message) when it cannot be made. The caller has skipped
+  /// already where no GL context can be made at all.
   std::optional<RenderJob> makeJob(RenderJobOptions options = {}) {
     auto loaded = scene::parseScene(kSmallScene, "small.json", dir_.path());
     EXPECT_TRUE(loaded.ok()) << loaded.error().message;
@@ -52,8 +54,7 @@ class RenderJobTest : public ::testing::Test {
     if (options.jobs == 0) options.jobs = 1;
     auto job = RenderJob::create(std::move(loaded->scene), std::move(*motion), options);
     if (!job) {
-      EXPECT_EQ(job.error().kind, ErrorKind::kFailure) << job.error().message;
-      no_gl_ = job.error().message;
+      ADD_FAILURE() << "RenderJob::create: " << job.error().message;
       return std::nullopt;
     }
     return std::move(*job);
@@ -77,12 +78,14 @@ class RenderJobTest : public ::testing::Test {
   }
 
   test::ScratchDir dir_;
-  std::string no_gl_;
 };
 
+/// `std::optional<RenderJob> var` of makeJob(options), skipped only where no GL context can be
+/// made at all (support/gl_probe.hpp).
 #define DQANIM_JOB_OR_SKIP(var, options)           \
+  DQANIM_SKIP_WITHOUT_GL();                        \
   std::optional<RenderJob> var = makeJob(options); \
-  if (!var) GTEST_SKIP() << "no GL here: " << no_gl_;
+  ASSERT_TRUE(var)
 
 TEST_F(RenderJobTest, RendersTheFramesOfItsRange) {
   DQANIM_JOB_OR_SKIP(job, {});

@@ -7,6 +7,7 @@
 #include "dqanim/scene/scene_motion.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "image/image_test_support.hpp"
+#include "support/gl_probe.hpp"
 
 namespace dqanim::preview {
 namespace {
@@ -33,8 +34,9 @@ ScenePoolOptions oneRenderer() {
 TEST(SceneGl, UploadsEqualMeshesOnce) {
   test::ScratchDir dir;
   const scene::Scene s = parse(kTwoCubes, dir.path());
+  DQANIM_SKIP_WITHOUT_GL();
   auto gl = createSceneGl(s);
-  if (!gl) GTEST_SKIP() << "no GL here: " << gl.error().message;
+  ASSERT_TRUE(gl.ok()) << gl.error().message;
   ASSERT_EQ(gl->meshes.handles.size(), 2u);
   EXPECT_EQ(gl->meshes.handles[0].id, gl->meshes.handles[1].id);
   EXPECT_EQ(gl->renderer.width(), 80);
@@ -53,8 +55,7 @@ TEST(SceneGl, UnreadableMeshIsBadInputNamingTheBody) {
   const scene::Scene s =
       parse(R"({"bodies": [{"name": "a", "mesh": {"file": "junk.stl"}}]})", dir.path());
   // Without GL the error is the context's (kFailure): the mesh is not reached.
-  auto probe = renderer::Renderer::create(8, 8, 1);
-  if (!probe) GTEST_SKIP() << "no GL here: " << probe.error().message;
+  DQANIM_SKIP_WITHOUT_GL();
   auto gl = createSceneGl(s);
   ASSERT_FALSE(gl.ok());
   EXPECT_EQ(gl.error().kind, ErrorKind::kBadInput) << gl.error().message;
@@ -68,8 +69,7 @@ TEST(SceneGl, UnreadableMeshIsBadInputNamingTheBody) {
 TEST(SceneGl, RendererThatCannotBeMadeIsAFailureNotBadInput) {
   test::ScratchDir dir;
   scene::Scene s = parse(kTwoCubes, dir.path());
-  auto probe = renderer::Renderer::create(8, 8, 1);
-  if (!probe) GTEST_SKIP() << "no GL here: " << probe.error().message;
+  DQANIM_SKIP_WITHOUT_GL();
   // Wider than any GL renderbuffer (the scene parser would refuse it; a binding might not).
   s.output.width = 1 << 20;
   s.output.height = 1;
@@ -86,8 +86,9 @@ TEST(Strobe, RendersOneStillOfTheSceneSize) {
   const scene::Scene s = parse(kTwoCubes, dir.path());
   auto renderer = SceneRenderer::open(s);
   ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  DQANIM_SKIP_WITHOUT_GL();
   auto one = renderer->strobe(1);
-  if (!one) GTEST_SKIP() << "no GL here: " << one.error().message;
+  ASSERT_TRUE(one.ok()) << one.error().message;
   EXPECT_EQ(one->width, 80);
   EXPECT_EQ(one->height, 60);
   auto five = renderer->strobe(5);

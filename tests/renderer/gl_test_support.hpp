@@ -1,10 +1,11 @@
 #pragma once
-// What the GL tests share: a renderer of a test size, skipping the test where no GL context can
-// be made.
+// What the GL tests share: a renderer of a test size, skipping the test only where no GL context
+// can be made at all (support/gl_probe.hpp); any other failure to make one fails the test.
 #include <gtest/gtest.h>
 
 #include "dqanim/renderer/frame.hpp"
 #include "dqanim/renderer/renderer.hpp"
+#include "support/gl_probe.hpp"
 
 namespace dqanim::test {
 
@@ -39,8 +40,10 @@ inline renderer::Frame ambientLitSquare(renderer::MeshHandle plane,
 
 }  // namespace dqanim::test
 
-/// `Renderer& var` made by test::makeRenderer(args…), or the test is skipped with the reason.
-#define DQANIM_RENDERER_OR_SKIP(var, ...)                                            \
-  auto var##_result = ::dqanim::test::makeRenderer(__VA_ARGS__);                     \
-  if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message; \
+/// `Renderer& var` made by test::makeRenderer(args…); the test is skipped where no GL context can
+/// be made at all, and fails with the renderer's message where one can but this one cannot.
+#define DQANIM_RENDERER_OR_SKIP(var, ...)                         \
+  DQANIM_SKIP_WITHOUT_GL();                                       \
+  auto var##_result = ::dqanim::test::makeRenderer(__VA_ARGS__);  \
+  ASSERT_TRUE(var##_result.ok()) << var##_result.error().message; \
   ::dqanim::renderer::Renderer& var = *var##_result

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "gl_context.hpp"
+#include "support/gl_probe.hpp"
 #include "test_scenes.hpp"
 
 namespace dqanim::renderer {
@@ -40,14 +41,18 @@ void drain(RenderPool& pool, std::vector<RenderedFrame>& done) {
   }
 }
 
-#define DQANIM_POOL_OR_SKIP(var, renderers)                                          \
-  auto var##_result = RenderPool::create(poolOptions(renderers));                    \
-  if (!var##_result) GTEST_SKIP() << "no GL here: " << var##_result.error().message; \
+/// `RenderPool& var` of `renderers` renderers; skipped only where no GL context can be made at all
+/// (support/gl_probe.hpp), failed with the pool's message where one can but the pool cannot.
+#define DQANIM_POOL_OR_SKIP(var, renderers)                       \
+  DQANIM_SKIP_WITHOUT_GL();                                       \
+  auto var##_result = RenderPool::create(poolOptions(renderers)); \
+  ASSERT_TRUE(var##_result.ok()) << var##_result.error().message; \
   RenderPool& var = *var##_result
 
 TEST(RenderPool, FramesComeBackInOrderWithTheBytesOfOneRenderer) {
+  DQANIM_SKIP_WITHOUT_GL();
   auto single = Renderer::create(kWidth, kHeight, 4);
-  if (!single) GTEST_SKIP() << "no GL here: " << single.error().message;
+  ASSERT_TRUE(single.ok()) << single.error().message;
   const MeshHandle single_cube = *single->addMesh(makeCube(2.0f));
   DQANIM_POOL_OR_SKIP(pool, 2);
   pool.waitUntilStarted();
@@ -109,8 +114,9 @@ TEST(RenderPool, AFailingFrameReturnsItsErrorAndTheOthersStillRender) {
 }
 
 TEST(RenderPool, ARendererStillStartingJoinsWithTheMeshesAddedMeanwhile) {
+  DQANIM_SKIP_WITHOUT_GL();
   auto single = Renderer::create(kWidth, kHeight, 4);
-  if (!single) GTEST_SKIP() << "no GL here: " << single.error().message;
+  ASSERT_TRUE(single.ok()) << single.error().message;
   const MeshHandle single_cube = *single->addMesh(makeCube(2.0f));
   // Submitted at once: the second renderer is still starting while the first draws.
   DQANIM_POOL_OR_SKIP(pool, 2);
@@ -163,8 +169,9 @@ TEST(RenderPool, TheDefaultTakesOneRendererPerFreeCore) {
   EXPECT_LE(defaultRenderers(120, 640, 480, 4, 16), by_work);
   RenderPoolOptions one_frame = poolOptions(0);
   one_frame.frames = 1;
+  DQANIM_SKIP_WITHOUT_GL();
   auto pool = RenderPool::create(one_frame);
-  if (!pool) GTEST_SKIP() << "no GL here: " << pool.error().message;
+  ASSERT_TRUE(pool.ok()) << pool.error().message;
   EXPECT_EQ(pool->renderers(), 1);
   EXPECT_EQ(pool->requestedRenderers(), 1);
 }

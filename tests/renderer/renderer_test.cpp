@@ -83,9 +83,7 @@ bool rayHitsBox(const Camera& camera, int x, int y, int w, int h_px,
 /// With `heavy`, an 81,920-triangle icosphere behind the camera (invisible) pushes the frame over
 /// the renderer's geometry limit for banding, so it is drawn whole.
 void expectCubeCoversItsSilhouette(int w, int h, bool heavy = false) {
-  auto created = makeRenderer(1, GlBackend::kAuto, w, h);
-  if (!created) GTEST_SKIP() << "no GL here: " << created.error().message;
-  Renderer& renderer = *created;
+  DQANIM_RENDERER_OR_SKIP(renderer, 1, GlBackend::kAuto, w, h);
   auto cube = renderer.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok()) << cube.error().message;
   Frame f = plainFrame();
@@ -223,9 +221,7 @@ std::set<std::array<std::uint8_t, 3>> distinctColours(const image::Image& image)
 TEST(Renderer, BandsLeaveNoSeam) {
   // A translucent square over the whole 640×480 frame, 2 × 2-supersampled (5 bands of 204
   // framebuffer rows): a row drawn twice or missed at a band boundary would differ from the rest.
-  auto created = makeRenderer(4, GlBackend::kAuto, 640, 480);
-  if (!created) GTEST_SKIP() << "no GL here: " << created.error().message;
-  Renderer& renderer = *created;
+  DQANIM_RENDERER_OR_SKIP(renderer, 4, GlBackend::kAuto, 640, 480);
   auto plane = renderer.addMesh(makePlane(40.0f));
   ASSERT_TRUE(plane.ok());
   Frame f = faceOnSquare(*plane);
@@ -521,11 +517,9 @@ TEST(Renderer, OsmesaAndEglGiveTheSameImageOnLlvmpipe) {
 }
 
 TEST(Renderer, ErrorsNameTheProblem) {
+  DQANIM_SKIP_WITHOUT_GL();
   auto zero = Renderer::create(0, 10, 1);
   if (!zero) {
-    if (zero.error().message.find("No OpenGL context") != std::string::npos) {
-      GTEST_SKIP() << zero.error().message;
-    }
     EXPECT_NE(zero.error().message.find("0x10"), std::string::npos) << zero.error().message;
   } else {
     ADD_FAILURE() << "a zero width was accepted";
