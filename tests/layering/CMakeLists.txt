@@ -25,3 +25,14 @@ add_test(NAME style.functions_fit_in_a_head
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_function_length.py
                  ${PROJECT_SOURCE_DIR} 120 renderer preview scene mechanism tools/cli)
 set_tests_properties(style.functions_fit_in_a_head PROPERTIES LABELS layering TIMEOUT 60)
+
+# tests/allowed-skips.txt is well formed, and tools/check_skips.py (run by `tools/dqanim test`
+# after ctest) accepts an allowed skip and fails on another, naming it and its message
+# (fixture_skips.xml: the ffmpeg skip, and a GL test that skipped).
+add_test(NAME suite.check_skips_names_a_forbidden_skip
+         COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check_skips.py
+                 ${PROJECT_SOURCE_DIR}/tests/allowed-skips.txt
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fixture_skips.xml)
+set_tests_properties(suite.check_skips_names_a_forbidden_skip PROPERTIES
+  LABELS layering TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "allowed skip: RenderCommandTest.VideoWithRealFfmpegIsAnMp4OfEveryFrame .*SKIPPED BUT MAY NOT: Renderer.BandsLeaveNoSeam .*no GL context can be made: No OpenGL context could be created.*1 test\\(s\\) skipped that must run here")
