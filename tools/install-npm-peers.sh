@@ -9,9 +9,15 @@
 #
 #   tools/install-npm-peers.sh BUILD_DIR
 #
+# and links BUILD_DIR/npm/node to the Node.js that runs them (tests/support/npm_peers.hpp): the
+# first `node` on PATH, or Debian's /usr/bin/node (tools/debian-packages.txt), that runs and is
+# version 18 or later (pixelmatch 7 is an ES module), with the npm beside it. A node that comes
+# first on PATH from elsewhere (an old nvm, a broken install) is passed over, not trusted.
+#
 # Idempotent and quick when they are present (no npm call then). Never fails the caller: without
-# npm, or with the registry unreachable, it says so and exits 0, and the tests that need the
-# peers skip with a message naming this script.
+# node and npm, or with the registry unreachable, it says so and exits 0, and the tests that need
+# the peers skip with a message naming this script, which tools/dqanim test then reports as
+# skips that may not happen (tests/allowed-skips.txt).
 set -uo pipefail
 
 build_dir="${1:?usage: tools/install-npm-peers.sh BUILD_DIR}"
@@ -32,15 +38,31 @@ present() {
     [ -n "$(installed_version gltf-validator)" ]
 }
 
-present && exit 0
-if ! command -v npm >/dev/null 2>&1 || ! command -v node >/dev/null 2>&1; then
-  say "node or npm not found: the pixelmatch, odiff and glTF validator checks will be skipped (install Node.js with npm to run them)"
+# The first working node of version 18 or later with an npm beside it, as a path.
+working_node() {
+  local candidate
+  for candidate in $(type -ap node) /usr/bin/node; do
+    [ -x "$candidate" ] && [ -x "${candidate%/*}/npm" ] || continue
+    if "$candidate" -e 'process.exit(+process.versions.node.split(".")[0] >= 18 ? 0 : 1)' \
+      >/dev/null 2>&1; then
+      printf '%s\n' "$candidate"
+      return 0
+    fi
+  done
+  return 1
+}
+
+if ! node="$(working_node)"; then
+  say "no node of version 18 or later with npm found: the pixelmatch, odiff and glTF validator checks will be skipped (install Debian's nodejs and npm to run them)"
   exit 0
 fi
-say "installing pixelmatch 7.2, pngjs, odiff-bin and gltf-validator into ${modules}"
 mkdir -p "$prefix"
-if ! timeout 300 npm install --prefix "$prefix" --no-audit --no-fund --loglevel=error \
-  pixelmatch@7.2 pngjs odiff-bin gltf-validator >&2; then
+ln -sfn "$node" "$prefix/node"
+present && exit 0
+say "installing pixelmatch 7.2, pngjs, odiff-bin and gltf-validator into ${modules} (node $("$node" --version) at $node)"
+# npm's own `#!/usr/bin/env node` finds the chosen node first.
+if ! PATH="${node%/*}:$PATH" timeout 300 "${node%/*}/npm" install --prefix "$prefix" --no-audit \
+  --no-fund --loglevel=error pixelmatch@7.2 pngjs odiff-bin gltf-validator >&2; then
   say "npm install failed (registry unreachable?): the pixelmatch, odiff and glTF validator checks will be skipped"
   exit 0
 fi

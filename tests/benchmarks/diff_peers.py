@@ -99,8 +99,9 @@ def main():
             ("dqanim start", [dqanim, "--version"]),
         ]
         pixelmatch = os.path.join(modules, "pixelmatch", "bin", "pixelmatch")
-        node = shutil.which("node")
-        if node and os.path.exists(pixelmatch):
+        # The node tools/install-npm-peers.sh found working and linked beside node_modules.
+        node = os.path.join(os.path.dirname(modules), "node")
+        if os.access(node, os.X_OK) and os.path.exists(pixelmatch):
             tools.append(("pixelmatch", [node, pixelmatch, a, b, "", "0.1", "false"]))
         else:
             print(f"pixelmatch: not installed in {modules} (tools/install-npm-peers.sh); skipped")

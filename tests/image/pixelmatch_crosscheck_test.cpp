@@ -4,8 +4,9 @@
 // and of `dqanim diff --metric yiq --json` must equal pixelmatch's exactly, for several
 // thresholds, with and without anti-aliasing detection (--ignore-aa = includeAA: false).
 //
-// pixelmatch and pngjs run under node from BUILD/npm/node_modules, installed by
-// tools/install-npm-peers.sh (`tools/dqanim test` runs it); without them the tests skip.
+// pixelmatch and pngjs run under BUILD/npm/node from BUILD/npm/node_modules, installed by
+// tools/install-npm-peers.sh (`tools/dqanim test` runs it; support/npm_peers.hpp); without them
+// the tests skip, which tests/allowed-skips.txt does not allow.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@
 #include "dqanim/image/perceptual_metrics.hpp"
 #include "dqanim/image/png.hpp"
 #include "image/image_test_support.hpp"
+#include "support/npm_peers.hpp"
 #include "support/run_cli.hpp"
 
 namespace dqanim::image {
@@ -30,23 +32,12 @@ const fs::path kModules = DQANIM_NPM_MODULES;
 const fs::path kSource = DQANIM_SOURCE_DIR;
 const std::vector<std::string> kThresholds = {"0", "0.01", "0.05", "0.1", "0.2", "0.5"};
 
-/// Why pixelmatch cannot run here, or empty when it can.
-std::string pixelmatchMissing() {
-  if (!fs::exists(kModules / "pixelmatch" / "index.js") || !fs::exists(kModules / "pngjs")) {
-    return "pixelmatch 7.2 and pngjs are not installed in " + kModules.string() +
-           " (npm or its registry was unreachable when tools/install-npm-peers.sh ran; run it "
-           "to install them)";
-  }
-  const test::CliRun node = test::runProgram("/usr/bin/env", {"node", "--version"});
-  if (node.exit_code != 0) return "node is not on PATH: " + node.err;
-  return "";
-}
-
-#define SKIP_WITHOUT_PIXELMATCH()                                    \
-  do {                                                               \
-    if (const std::string why = pixelmatchMissing(); !why.empty()) { \
-      GTEST_SKIP() << why;                                           \
-    }                                                                \
+#define SKIP_WITHOUT_PIXELMATCH()                                                         \
+  do {                                                                                    \
+    if (const std::string why = test::npmPeersMissing(kModules, {"pixelmatch", "pngjs"}); \
+        !why.empty()) {                                                                   \
+      GTEST_SKIP() << why;                                                                \
+    }                                                                                     \
   } while (false)
 
 double parseThreshold(const std::string& text) {
@@ -170,10 +161,11 @@ class PixelmatchCrossCheck : public ::testing::Test {
     EXPECT_TRUE(writePng(a, pair.expected).ok());
     EXPECT_TRUE(writePng(b, pair.actual).ok());
     std::vector<std::string> args = {
-        "node", (kSource / "tests" / "image" / "peers" / "pixelmatch_count.mjs").string(),
+        (kSource / "tests" / "image" / "peers" / "pixelmatch_count.mjs").string(),
         kModules.string(), a.string(), b.string()};
     args.insert(args.end(), kThresholds.begin(), kThresholds.end());
-    const test::CliRun run = test::runProgram("/usr/bin/env", args, {.time_limit_s = 60});
+    const test::CliRun run =
+        test::runProgram(test::npmPeersNode(kModules), args, {.time_limit_s = 60});
     EXPECT_EQ(run.exit_code, 0) << run.err;
     const PixelmatchResult result = parsePixelmatchOutput(run.out);
     EXPECT_EQ(result.counts.size(), 2 * kThresholds.size()) << run.out;

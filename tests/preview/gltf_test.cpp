@@ -18,6 +18,7 @@
 #include "dqanim/scene/gltf_mesh.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "image/image_test_support.hpp"
+#include "support/npm_peers.hpp"
 #include "support/run_cli.hpp"
 
 namespace dqanim::preview {
@@ -505,28 +506,19 @@ TEST(GltfExport, TheCameraLooksDownItsMinusZWithYUp) {
 
 const fs::path kModules = DQANIM_NPM_MODULES;
 
-std::string validatorMissing() {
-  if (!fs::exists(kModules / "gltf-validator" / "package.json")) {
-    return "gltf-validator is not installed in " + kModules.string() +
-           " (npm or its registry was unreachable when tools/install-npm-peers.sh ran; run it to "
-           "install it)";
-  }
-  const test::CliRun node = test::runProgram("/usr/bin/env", {"node", "--version"});
-  if (node.exit_code != 0) return "node is not on PATH: " + node.err;
-  return "";
-}
-
 void expectValid(const fs::path& file) {
   const test::CliRun run = test::runProgram(
       "/usr/bin/env",
-      {"NODE_PATH=" + kModules.string(), "node",
+      {"NODE_PATH=" + kModules.string(), test::npmPeersNode(kModules).string(),
        (fs::path(DQANIM_SOURCE_DIR) / "tests/preview/validate_gltf.js").string(), file.string()});
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_NE(run.out.find(": 0 errors"), std::string::npos) << run.out << run.err;
 }
 
 TEST(GltfValidator, TheTestFileAndEveryExportHaveNoErrors) {
-  if (const std::string why = validatorMissing(); !why.empty()) GTEST_SKIP() << why;
+  if (const std::string why = test::npmPeersMissing(kModules, {"gltf-validator"}); !why.empty()) {
+    GTEST_SKIP() << why;
+  }
   expectValid(writeTestFile());
   for (const char* name : {"parent_child.json", "sclerp_keyframes.json", "mesh_keyframes.json",
                            "follow_helix.json", "bennett_6_24.json", "spline_compare.json"}) {
