@@ -23,9 +23,12 @@ using dqanim::DualQuaterniond;
 /// hundreds of times; the fuzzer looks for wrong answers, not for slow large inputs).
 constexpr std::size_t kMaxViewedBodies = 16;
 
+/// Finite, unit primal and on the Study quadric (a rigid transform, not a shear): |Q1|² − 1 and
+/// 2⟨Q1, Q2⟩ within 1e-6, the residual relative to |Q2| (rounding alone gives ε·|t| for a pose
+/// far from the origin). 1e-6 is far above the rounding of a parent chain of the fuzzer's depth
+/// and far below any pose that went wrong.
 bool finiteUnit(const DualQuaterniond& q) {
-  if (!q.coefficients().allFinite()) return false;
-  return std::abs(q.primal().coefficients().norm() - 1.0) <= 1e-6;
+  return q.coefficients().allFinite() && q.isUnitRelative(1e-6);
 }
 
 void checkPoses(const dqanim::scene::Scene& scene, const dqanim::scene::SceneMotion& motion) {

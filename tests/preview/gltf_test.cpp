@@ -29,9 +29,12 @@ using nlohmann::ordered_json;
 using scene::GltfAnimationSelector;
 
 constexpr double kPi = std::numbers::pi;
-/// glTF's values are floats; keys chosen here are exact in float, so the evaluation agrees with
-/// the closed form to rounding of double arithmetic, far below the 1e-6.
-constexpr double kTolerance = 1e-6;
+/// The test file's keys are exact in float (or normalized after reading), so its evaluation
+/// agrees with the closed form to the rounding of double arithmetic: a few ulps of values near 10.
+constexpr double kTolerance = 1e-13;
+/// An export read back: glTF stores floats, 2^-24 relative per value with a few roundings composed
+/// along a parent chain, on scene coordinates of a few units.
+constexpr double kFloatRoundTripTolerance = 1e-6;
 
 /// The pose's rotation matrix and translation against the expected ones (sign-free).
 ::testing::AssertionResult samePose(const DualQuaterniond& actual, const Eigen::Matrix3d& rotation,
@@ -381,7 +384,7 @@ void roundTrip(const fs::path& scene_file, GltfContainer container, const fs::pa
   }
   // glTF's floats: 2^-24 relative per value, a few roundings composed along a chain; the samples
   // are taken at the float key times, so the time's rounding does not add velocity × 2^-25 t.
-  EXPECT_LE(worst, kTolerance) << scene_file;
+  EXPECT_LE(worst, kFloatRoundTripTolerance) << scene_file;
 }
 
 const fs::path kScenes = fs::path(DQANIM_SOURCE_DIR) / "scenes";

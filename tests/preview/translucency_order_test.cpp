@@ -3,8 +3,6 @@
 // in another order draws the same picture.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -44,8 +42,9 @@ std::optional<std::vector<image::Image>> render(const std::string& text) {
 }
 
 TEST(TranslucencyOrder, BodiesInAnotherOrderDrawTheSamePicture) {
+  DQANIM_SKIP_WITHOUT_GL();
   const auto first = render(scene({0, 1, 2, 3}));
-  if (!first) GTEST_SKIP() << "no GL here";
+  ASSERT_TRUE(first);
   for (const std::vector<int>& order :
        std::vector<std::vector<int>>{{2, 1, 0, 3}, {3, 1, 2, 0}, {1, 3, 0, 2}}) {
     const auto other = render(scene(order));
@@ -54,17 +53,13 @@ TEST(TranslucencyOrder, BodiesInAnotherOrderDrawTheSamePicture) {
       const std::vector<std::uint8_t>& a = (*first)[f].pixels;
       const std::vector<std::uint8_t>& b = (*other)[f].pixels;
       ASSERT_EQ(a.size(), b.size());
-      // The golden bounds of the translucent scenes (tests/golden/manifest.txt): no channel
-      // more than 3 apart on all but 0.25% of the pixels. Drawn in file order, the overlaps of
-      // translucent bodies would differ by far more than that.
-      std::size_t over = 0;
-      for (std::size_t i = 0; i < a.size(); i += 3) {
-        int delta = 0;
-        for (int c = 0; c < 3; ++c) delta = std::max(delta, std::abs(a[i + c] - b[i + c]));
-        if (delta > 3) ++over;
-      }
-      EXPECT_LE(over, a.size() / 3 / 400)
-          << "frame " << f << ", bodies in order " << order[0] << order[1] << order[2] << order[3];
+      // Byte for byte: translucent draws are sorted by depth, so the same draws reach GL in the
+      // same order whatever the file's order (Renderer.TranslucentItemsBlendAndDoNotDependOnTheir
+      // Order pins it for two meshes); the golden bounds are for other drivers, not for this.
+      std::size_t differing = 0;
+      for (std::size_t i = 0; i < a.size(); ++i) differing += a[i] != b[i];
+      EXPECT_EQ(differing, 0u) << "bytes differ in frame " << f << ", bodies in order " << order[0]
+                               << order[1] << order[2] << order[3];
     }
   }
 }
