@@ -3,8 +3,8 @@
 # - With DQANIM_BUILD_FUZZERS (the `fuzz` preset, clang): each harness links libFuzzer; the whole
 #   build is instrumented (see the top-level CMakeLists.txt); tools/fuzz.sh runs them.
 # - In the test build: each harness is linked with replay_test.cpp instead, and its seeds and
-#   regression inputs (regressions/<harness>/: what fuzzing found) run as ordinary tests, in the
-#   sanitizer build too.
+#   regression inputs (regressions/<harness>/: what fuzzing found, absent until it finds something)
+#   run as ordinary tests, in the sanitizer build too; a missing seed folder fails the replay.
 find_package(nlohmann_json 3 REQUIRED)
 
 set(DQANIM_FUZZ_HARNESSES scene scene_motion png factor mesh)
@@ -31,8 +31,9 @@ foreach(harness IN LISTS DQANIM_FUZZ_HARNESSES)
     dqanim_add_test(${target}
       SOURCES replay_test.cpp ${harness}_fuzzer.cpp
       LABELS fuzz)
-    string(REPLACE ";" ":" dirs "tests/fuzz/regressions/${harness};${${harness}_fuzz_seeds}")
-    target_compile_definitions(${target} PRIVATE DQANIM_REPLAY_DIRS="${dirs}")
+    string(REPLACE ";" ":" dirs "${${harness}_fuzz_seeds}")
+    target_compile_definitions(${target} PRIVATE DQANIM_REPLAY_DIRS="${dirs}"
+                                                 DQANIM_REPLAY_REGRESSIONS="tests/fuzz/regressions/${harness}")
   endif()
   target_link_libraries(${target} PRIVATE ${${harness}_fuzz_libs})
   target_compile_definitions(${target} PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

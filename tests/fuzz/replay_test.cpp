@@ -1,12 +1,17 @@
 // Replays files through a libFuzzer harness without libFuzzer: every seed and every regression
 // input (tests/fuzz/regressions/<harness>/, the crashes and hangs fuzzing found) becomes one test
 // in the ordinary and the sanitizer builds. The harness aborts on a wrong result; a crash or an
-// abort fails the test named after the file.
+// abort fails the test named after the file, and so does an input that uses more CPU time than
+// fuzzing allows one (a CPU limit, not a clock: a loaded machine slows the clock, not the count).
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -20,13 +25,28 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// DQANIM_REPLAY_DIRS: directories separated by ':' (relative to the source tree).
+/// The fuzzing runs count an input as hanging after 10 s (tools/fuzz.sh); the replay allows as
+/// much CPU time.
+constexpr rlim_t kCpuSecondsPerInput = 10;
+
+/// Directories separated by ':', relative to the source tree.
+std::vector<fs::path> directories(const char* list) {
+  std::vector<fs::path> dirs;
+  std::stringstream in(list);
+  for (std::string dir; std::getline(in, dir, ':');)
+    dirs.push_back(fs::path(DQANIM_SOURCE_DIR) / dir);
+  return dirs;
+}
+
+/// The seed directories (DQANIM_REPLAY_DIRS; each must exist, ReplayInputs.SeedFoldersExist)
+/// and the harness's regression inputs (DQANIM_REPLAY_REGRESSIONS; absent until fuzzing finds
+/// something).
 std::vector<fs::path> inputFiles() {
   std::vector<fs::path> files;
-  std::stringstream dirs(DQANIM_REPLAY_DIRS);
-  for (std::string dir; std::getline(dirs, dir, ':');) {
-    const fs::path path = fs::path(DQANIM_SOURCE_DIR) / dir;
-    if (!fs::is_directory(path)) continue;
+  std::vector<fs::path> dirs = directories(DQANIM_REPLAY_DIRS);
+  dirs.push_back(fs::path(DQANIM_SOURCE_DIR) / DQANIM_REPLAY_REGRESSIONS);
+  for (const fs::path& path : dirs) {
+    if (!fs::is_directory(path)) continue;  // a missing seed folder fails SeedFoldersExist
     for (const auto& entry : fs::directory_iterator(path)) {
       if (entry.is_regular_file() && entry.path().filename().string().front() != '.') {
         files.push_back(entry.path());
@@ -37,19 +57,52 @@ std::vector<fs::path> inputFiles() {
   return files;
 }
 
+/// The SIGXCPU handler's message, naming the input being replayed (written before: the handler
+/// may not allocate or format).
+char g_cpu_limit_message[1024];
+
+extern "C" void onCpuLimit(int) {
+  [[maybe_unused]] const ssize_t n =
+      ::write(STDERR_FILENO, g_cpu_limit_message, std::strlen(g_cpu_limit_message));
+  ::_exit(1);
+}
+
+/// RLIMIT_CPU at kCpuSecondsPerInput past the CPU time used so far, for the lifetime of the
+/// object: exceeding it ends the process with SIGXCPU (onCpuLimit names the input); the limit
+/// before is restored after.
+class CpuLimit {
+ public:
+  explicit CpuLimit(const fs::path& input) {
+    std::snprintf(g_cpu_limit_message, sizeof g_cpu_limit_message,
+                  "replay: the harness used more than %d s of CPU time on %s\n",
+                  static_cast<int>(kCpuSecondsPerInput), input.c_str());
+    ::signal(SIGXCPU, onCpuLimit);
+    ::getrlimit(RLIMIT_CPU, &before_);
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    const rlim_t used =
+        static_cast<rlim_t>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) + 1;  // rounded up
+    rlimit limit = before_;
+    limit.rlim_cur = std::min(used + kCpuSecondsPerInput, before_.rlim_max);
+    ::setrlimit(RLIMIT_CPU, &limit);
+  }
+  ~CpuLimit() { ::setrlimit(RLIMIT_CPU, &before_); }
+  CpuLimit(const CpuLimit&) = delete;
+  CpuLimit& operator=(const CpuLimit&) = delete;
+
+ private:
+  rlimit before_{};
+};
+
 class Replay : public ::testing::TestWithParam<fs::path> {};
 
-TEST_P(Replay, TheHarnessAcceptsOrRefusesCleanlyAndQuickly) {
+TEST_P(Replay, TheHarnessAcceptsOrRefusesCleanlyWithinItsCpuTime) {
   std::ifstream in(GetParam(), std::ios::binary);
   ASSERT_TRUE(in) << GetParam();
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                         std::istreambuf_iterator<char>());
-  const auto start = std::chrono::steady_clock::now();
+  const CpuLimit limit(GetParam());
   EXPECT_EQ(LLVMFuzzerTestOneInput(bytes.data(), bytes.size()), 0);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  // The fuzzing runs count an input as hanging after 10 s; the replay allows the same.
-  EXPECT_LT(seconds, 10.0) << GetParam() << " took " << seconds << " s";
 }
 
 std::string testName(const ::testing::TestParamInfo<fs::path>& param_info) {
@@ -64,5 +117,12 @@ std::string testName(const ::testing::TestParamInfo<fs::path>& param_info) {
 INSTANTIATE_TEST_SUITE_P(Files, Replay, ::testing::ValuesIn(inputFiles()), testName);
 
 TEST(ReplayInputs, AreThere) { EXPECT_GE(inputFiles().size(), 5u); }
+
+// A seed folder that was moved or renamed would otherwise drop its inputs from the replay unseen.
+TEST(ReplayInputs, SeedFoldersExist) {
+  for (const fs::path& dir : directories(DQANIM_REPLAY_DIRS)) {
+    EXPECT_TRUE(fs::is_directory(dir)) << dir << " (a seed folder of this harness) is missing";
+  }
+}
 
 }  // namespace

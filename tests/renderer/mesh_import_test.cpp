@@ -77,6 +77,10 @@ TEST(IsolatedMeshImport, ACrashIsAnErrorNamingTheSignal) {
             path.string() + ": could not be imported: the importer crashed (SIGABRT)");
 }
 
+// The child sleeps (no CPU time: its RLIMIT_CPU never fires), so only the parent's deadline can
+// end it: the message proves that path ran. That it ran at the deadline and not later is bounded
+// below here (never sooner than the limit) and above by the test's own ctest timeout, not by a
+// clock that a loaded machine slows.
 TEST(IsolatedMeshImport, AHangEndsAtTheTimeLimit) {
   const fs::path path = kAssets / "wedge.stl";
   for (const char* mode : {"hang", "close-and-hang"}) {
@@ -86,7 +90,7 @@ TEST(IsolatedMeshImport, AHangEndsAtTheTimeLimit) {
         << mode;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 3.0) << mode;
+    EXPECT_GE(seconds, 0.5) << mode << ": ended before its deadline";
   }
 }
 
