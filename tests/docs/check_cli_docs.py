@@ -6,8 +6,10 @@ An option counts as documented under any of its names (`-o` or `--output`).
 usage: check_cli_docs.py DQANIM docs/cli.md
 
 docs/cli.md has one section per subcommand, headed "## `dqanim CMD ...`"; the options of CMD are
-the words "-x" and "--long" in that section. The options of the program are those its
-`dqanim CMD --help` lists under "Options:" (CLI11's format: "  -o,--output TEXT  ..."). Prints
+the words "-x" and "--long" in that section. The subcommands are those `dqanim --help` lists
+under "Subcommands:" (and theirs, "golden check"), so that a new one cannot go unchecked; the
+options of each are those its `dqanim CMD --help` lists under "Options:" (CLI11's format:
+"  -o,--output TEXT  ..."). Prints
 each option missing on one side as "CMD: --opt: in --help, not in docs/cli.md" (or the reverse)
 and exits 1 when there is any.
 """
@@ -15,14 +17,33 @@ import re
 import subprocess
 import sys
 
-COMMANDS = ["render", "strobe", "poses", "export", "factor", "diff", "golden check", "golden update"]
 OPTION = re.compile(r"(?<![\w-])(--[a-z][a-z0-9-]*|-[a-zA-Z])(?![\w-])")
+
+
+def help_text(dqanim, command):
+    return subprocess.run([dqanim, *command.split(), "--help"], capture_output=True, text=True,
+                          check=True).stdout
+
+
+def commands(dqanim, parent=""):
+    """Every leaf subcommand under `parent`, as "golden check", from the "Subcommands:" lists."""
+    lines = help_text(dqanim, parent).splitlines()
+    if "Subcommands:" not in (line.strip() for line in lines):
+        return [parent] if parent else []
+    found, inside = [], False
+    for line in lines:
+        if line.strip() == "Subcommands:":
+            inside = True
+        elif inside and re.match(r"^  [a-z]", line):
+            found += commands(dqanim, f"{parent} {line.split()[0]}".strip())
+        elif inside and line.strip():
+            inside = False
+    return found
 
 
 def help_options(dqanim, command):
     """The options --help lists, each as the set of its names ({"-o", "--output"})."""
-    text = subprocess.run([dqanim, *command.split(), "--help"], capture_output=True, text=True,
-                          check=True).stdout
+    text = help_text(dqanim, command)
     options, inside = [], False
     for line in text.splitlines():
         if line.strip() in ("Options:", "OPTIONS:"):
@@ -62,7 +83,7 @@ def main():
     dqanim, cli_md = sys.argv[1], sys.argv[2]
     sections = doc_sections(cli_md)
     problems = []
-    for command in COMMANDS:
+    for command in commands(dqanim):
         if command not in sections:
             problems.append(f"{command}: no section \"## `dqanim {command} ...`\" in {cli_md}")
             continue
