@@ -1,14 +1,19 @@
 // The bad-input corpus through the built `dqanim` binary: for every case of every folder of
 // tests/bad_inputs/ that has a `command` file, dqanim must exit with the expected code, print
-// exactly the expected message on stderr, nothing on stdout, and write no file (README.md there).
+// exactly the expected message on stderr, nothing on stdout, and change nothing in any folder the
+// case touches, down to the bytes of every file (README.md there).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
+#include <map>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -34,6 +39,81 @@ std::set<std::string> listing(const fs::path& root) {
     names.insert(entry.path().lexically_relative(root).string());
   }
   return names;
+}
+
+/// Regular files up to this size are kept byte for byte in a snapshot; larger ones (the sparse
+/// giants some cases make in {gen}) by their inode, size and change times, which a write or a
+/// replacement changes too, without reading gigabytes per case.
+constexpr std::uintmax_t kSnapshotBytesLimit = std::uintmax_t{16} << 20;
+
+/// What a snapshot keeps of one entry: its type, mode and inode; but for a directory (whose
+/// times change when a temporary file comes and goes: its entries are compared one by one) its
+/// size and modification and change times; a link's target; a small regular file's bytes.
+/// FIFOs and devices are never opened.
+std::string fingerprint(const fs::path& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return "(gone)";
+  std::ostringstream out;
+  out << "mode " << st.st_mode << " inode " << st.st_ino;
+  if (!S_ISDIR(st.st_mode)) {
+    out << " size " << st.st_size << " mtime " << st.st_mtim.tv_sec << "." << st.st_mtim.tv_nsec
+        << " ctime " << st.st_ctim.tv_sec << "." << st.st_ctim.tv_nsec;
+  }
+  if (S_ISLNK(st.st_mode)) out << " -> " << fs::read_symlink(path).string();
+  if (S_ISREG(st.st_mode) && static_cast<std::uintmax_t>(st.st_size) <= kSnapshotBytesLimit) {
+    std::ifstream in(path, std::ios::binary);
+    out << " bytes " << std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  return out.str();
+}
+
+/// Every entry under each of `roots` (not following links) with its fingerprint, by path.
+using Snapshot = std::map<fs::path, std::string>;
+Snapshot snapshot(const std::set<fs::path>& roots) {
+  Snapshot entries;
+  for (const fs::path& root : roots) {
+    entries[root] = fingerprint(root);
+    if (!fs::is_directory(fs::symlink_status(root))) continue;
+    for (const auto& entry : fs::recursive_directory_iterator(root)) {
+      entries[entry.path()] = fingerprint(entry.path());
+    }
+  }
+  return entries;
+}
+
+/// The paths that appeared, went or changed between two snapshots, one a line.
+std::string changes(const Snapshot& before, const Snapshot& after) {
+  std::ostringstream out;
+  for (const auto& [path, print] : before) {
+    const auto now = after.find(path);
+    if (now == after.end()) {
+      out << "  removed: " << path.string() << "\n";
+    } else if (now->second != print) {
+      out << "  changed: " << path.string() << "\n";
+    }
+  }
+  for (const auto& [path, print] : after) {
+    if (!before.contains(path)) out << "  written: " << path.string() << "\n";
+  }
+  return out.str();
+}
+
+/// The folders a case touches: the scratch directory (its working directory and {gen}; not
+/// through its `tests` link), the case's corpus folder, and the folder of every argument that
+/// names an existing path below the source tree's tests/ (an input, or an output over one).
+std::set<fs::path> touchedFolders(const fs::path& scratch, const fs::path& corpus_folder,
+                                  const fs::path& cwd, const std::vector<std::string>& args) {
+  const fs::path tests = fs::canonical(kSourceDir / "tests");
+  std::set<fs::path> folders = {scratch, fs::canonical(corpus_folder)};
+  for (const std::string& arg : args) {
+    const fs::path named = fs::path(arg).is_absolute() ? fs::path(arg) : cwd / arg;
+    std::error_code error;
+    if (!fs::exists(fs::symlink_status(named, error))) continue;
+    const fs::path folder = fs::weakly_canonical(named.parent_path(), error);
+    const auto [t, f] = std::mismatch(tests.begin(), tests.end(), folder.begin(), folder.end());
+    if (!error && t == tests.end() && f != folder.end()) folders.insert(folder);  // below tests/
+  }
+  return folders;
 }
 
 /// A case still running after this long is a hang: it is killed and fails.
@@ -128,7 +208,8 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
     ASSERT_EQ(listing(cwd), std::set<std::string>{"tests"}) << "setup wrote outside {gen}";
   }
 
-  const std::set<std::string> corpus_before = listing(folder);
+  const std::set<fs::path> touched = touchedFolders(scratch, folder, cwd, args);
+  const Snapshot before = snapshot(touched);
   const RunOptions limits{.cwd = cwd,
                           .time_limit_s = kCaseTimeLimitSeconds,
                           .memory_limit_bytes = kCaseMemoryLimitBytes};
@@ -142,8 +223,8 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
   EXPECT_EQ(run.exit_code, c.exit_code) << "stderr: " << run.err;
   EXPECT_EQ(run.err, expected_err);
   EXPECT_EQ(run.out, "") << "stdout must stay empty on refusal";
-  EXPECT_EQ(listing(cwd), std::set<std::string>{"tests"}) << "a file was written";
-  EXPECT_EQ(listing(folder), corpus_before) << "a file was written into the corpus";
+  EXPECT_EQ(changes(before, snapshot(touched)), "")
+      << "a case that is refused must leave every folder it touches as it was";
   fs::remove_all(scratch);
 }
 
