@@ -18,6 +18,7 @@
 #include "dqanim/scene/gltf_mesh.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "image/image_test_support.hpp"
+#include "support/npm_peers.hpp"
 #include "support/run_cli.hpp"
 
 namespace dqanim::preview {
@@ -28,9 +29,12 @@ using nlohmann::ordered_json;
 using scene::GltfAnimationSelector;
 
 constexpr double kPi = std::numbers::pi;
-/// glTF's values are floats; keys chosen here are exact in float, so the evaluation agrees with
-/// the closed form to rounding of double arithmetic, far below the 1e-6.
-constexpr double kTolerance = 1e-6;
+/// The test file's keys are exact in float (or normalized after reading), so its evaluation
+/// agrees with the closed form to the rounding of double arithmetic: a few ulps of values near 10.
+constexpr double kTolerance = 1e-13;
+/// An export read back: glTF stores floats, 2^-24 relative per value with a few roundings composed
+/// along a parent chain, on scene coordinates of a few units.
+constexpr double kFloatRoundTripTolerance = 1e-6;
 
 /// The pose's rotation matrix and translation against the expected ones (sign-free).
 ::testing::AssertionResult samePose(const DualQuaterniond& actual, const Eigen::Matrix3d& rotation,
@@ -380,7 +384,7 @@ void roundTrip(const fs::path& scene_file, GltfContainer container, const fs::pa
   }
   // glTF's floats: 2^-24 relative per value, a few roundings composed along a chain; the samples
   // are taken at the float key times, so the time's rounding does not add velocity × 2^-25 t.
-  EXPECT_LE(worst, kTolerance) << scene_file;
+  EXPECT_LE(worst, kFloatRoundTripTolerance) << scene_file;
 }
 
 const fs::path kScenes = fs::path(DQANIM_SOURCE_DIR) / "scenes";
@@ -505,28 +509,19 @@ TEST(GltfExport, TheCameraLooksDownItsMinusZWithYUp) {
 
 const fs::path kModules = DQANIM_NPM_MODULES;
 
-std::string validatorMissing() {
-  if (!fs::exists(kModules / "gltf-validator" / "package.json")) {
-    return "gltf-validator is not installed in " + kModules.string() +
-           " (npm or its registry was unreachable when tools/install-npm-peers.sh ran; run it to "
-           "install it)";
-  }
-  const test::CliRun node = test::runProgram("/usr/bin/env", {"node", "--version"});
-  if (node.exit_code != 0) return "node is not on PATH: " + node.err;
-  return "";
-}
-
 void expectValid(const fs::path& file) {
   const test::CliRun run = test::runProgram(
       "/usr/bin/env",
-      {"NODE_PATH=" + kModules.string(), "node",
+      {"NODE_PATH=" + kModules.string(), test::npmPeersNode(kModules).string(),
        (fs::path(DQANIM_SOURCE_DIR) / "tests/preview/validate_gltf.js").string(), file.string()});
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_NE(run.out.find(": 0 errors"), std::string::npos) << run.out << run.err;
 }
 
 TEST(GltfValidator, TheTestFileAndEveryExportHaveNoErrors) {
-  if (const std::string why = validatorMissing(); !why.empty()) GTEST_SKIP() << why;
+  if (const std::string why = test::npmPeersMissing(kModules, {"gltf-validator"}); !why.empty()) {
+    GTEST_SKIP() << why;
+  }
   expectValid(writeTestFile());
   for (const char* name : {"parent_child.json", "sclerp_keyframes.json", "mesh_keyframes.json",
                            "follow_helix.json", "bennett_6_24.json", "spline_compare.json"}) {
