@@ -41,6 +41,41 @@ std::string lowercase(std::string_view s) {
   return out;
 }
 
+/// A value for "got …", never longer than about 120 bytes: dump() formats nested values
+/// recursively, and 10^5 nested arrays in a policy file overflowed the stack (every command
+/// reads the policy). Short arrays of scalars as written, else the kind of value; strings cut
+/// at 40 bytes, as the scene parser does.
+std::string describeValue(const json& value) {
+  constexpr std::size_t kMaxShown = 120;
+  constexpr std::size_t kMaxStringBytes = 40;
+  if (value.is_string()) {
+    const std::string& s = value.get_ref<const std::string&>();
+    if (s.size() <= kMaxStringBytes)
+      return value.dump(-1, ' ', false, json::error_handler_t::replace);
+    std::size_t cut = kMaxStringBytes;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // whole UTF-8
+    std::string out = json(s.substr(0, cut)).dump(-1, ' ', false, json::error_handler_t::replace);
+    return out.insert(out.size() - 1, "…");
+  }
+  if (value.is_object()) return value.empty() ? "an empty object" : "an object";
+  if (value.is_array()) {
+    bool scalars = value.size() <= 9;
+    for (std::size_t i = 0; scalars && i < value.size(); ++i) {
+      scalars = !value[i].is_structured() &&
+                !(value[i].is_string() &&
+                  value[i].get_ref<const std::string&>().size() > kMaxStringBytes);
+    }
+    if (scalars) {
+      const std::string out = value.dump(-1, ' ', false, json::error_handler_t::replace);
+      if (out.size() <= kMaxShown) return out;
+    }
+    return value.empty() ? "an empty array"
+                         : "an array of " + std::to_string(value.size()) +
+                               (value.size() == 1 ? " element" : " elements");
+  }
+  return value.dump();  // null, a boolean or a number
+}
+
 /// A JSON number as a limit value (parseLimitValue()'s rules).
 Result<std::uint64_t> limitValue(const json& value) {
   if (value.is_number_unsigned()) {
@@ -52,7 +87,7 @@ Result<std::uint64_t> limitValue(const json& value) {
     return Error{"expected a whole number ≥ 0, got " + std::to_string(value.get<std::int64_t>())};
   }
   if (value.is_number_float()) return parseLimitValue(value.dump());
-  return Error{"expected a whole number ≥ 0, got " + value.dump()};
+  return Error{"expected a whole number ≥ 0, got " + describeValue(value)};
 }
 
 /// Duplicate keys, which nlohmann would let the last one win: the pointer of the first one found
@@ -167,7 +202,8 @@ Result<Policy> parsePolicyFile(std::string_view text, std::string_view display_n
                       "' (a policy file has only \"limits\")");
     }
     if (!value.is_object()) {
-      return badInput(name + ": /limits: expected an object of limits, got " + value.dump());
+      return badInput(name + ": /limits: expected an object of limits, got " +
+                      describeValue(value));
     }
   }
   if (!doc.contains("limits")) return base;

@@ -161,6 +161,26 @@ TEST(PolicyFile, BadValuesAndShapesNameTheKey) {
   EXPECT_EQ(syntax.error().kind, ErrorKind::kBadInput);
 }
 
+// The message formatted the bad value with dump(), which recurses: 10^5 nested arrays crashed
+// every command (the command line reads the policy first). Now the value is described in a
+// bounded way: its kind, or itself when it is a short array of scalars.
+TEST(PolicyFile, RegressionDeeplyNestedValuesGetABoundedMessage) {
+  constexpr std::size_t kDepth = 100000;
+  const std::string nested = std::string(kDepth, '[') + std::string(kDepth, ']');
+  EXPECT_EQ(parsePolicyFile(R"({"limits": )" + nested + "}", "p.json").error().message,
+            "p.json: /limits: expected an object of limits, got an array of 1 element");
+  EXPECT_EQ(parsePolicyFile(R"({"limits": {"poses": )" + nested + "}}", "p.json").error().message,
+            "p.json: /limits/poses: expected a whole number ≥ 0, got an array of 1 element");
+  EXPECT_EQ(parsePolicyFile(R"({"limits": {"poses": {"a": 1}}})", "p.json").error().message,
+            "p.json: /limits/poses: expected a whole number ≥ 0, got an object");
+  const std::string long_string = std::string(100, 'x');
+  EXPECT_EQ(
+      parsePolicyFile(R"({"limits": {"poses": ")" + long_string + R"("}})", "p.json")
+          .error()
+          .message,
+      "p.json: /limits/poses: expected a whole number ≥ 0, got \"" + std::string(40, 'x') + "…\"");
+}
+
 TEST(PolicyFile, AMissingFileIsNamed) {
   const auto p = readPolicyFile("/nonexistent/policy.json");
   ASSERT_FALSE(p.ok());
