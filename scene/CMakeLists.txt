@@ -8,6 +8,7 @@ add_library(dqanim_scene STATIC
   src/camera_motion.cpp
   src/gltf_accessor_view.cpp
   src/gltf_animation.cpp
+  src/gltf_files.cpp
   src/gltf_mesh_reader.cpp
   src/gltf_reader.cpp
   src/image_size.cpp

@@ -29,6 +29,18 @@ Eigen::Vector4d finish(const GltfChannel& channel, const Eigen::Vector4d& v) {
   return v / v.norm();
 }
 
+/// A CUBICSPLINE rotation p(u) normalized; where p vanishes, the nearer key's value. p = 0 is
+/// reached by legitimate files: from q to −q (the same rotation) with zero tangents p(½) = 0
+/// exactly, the rotation being q on both sides; and tangents of 3e38 cancel to 0 at u = ½ in
+/// double. Its direction is undefined there, so the nearer key stands in (for q → −q the limit
+/// itself), instead of 0 / 0.
+Eigen::Vector4d finishCubicRotation(const GltfChannel& channel, const Eigen::Vector4d& p,
+                                    std::size_t k, double u) {
+  const double norm = p.norm();
+  if (norm > 0 && std::isfinite(norm)) return p / norm;
+  return finish(channel, channel.keyValue(u < 0.5 ? k : k + 1));
+}
+
 }  // namespace
 
 Eigen::Vector4d GltfChannel::keyValue(std::size_t k) const {
@@ -64,7 +76,8 @@ Eigen::Vector4d evaluateGltfChannel(const GltfChannel& channel, double t) {
   const Eigen::Vector4d a_next = element(channel, 3 * (k + 1));
   const Eigen::Vector4d p = (2 * u3 - 3 * u2 + 1) * v_k + delta * (u3 - 2 * u2 + u) * b_k +
                             (-2 * u3 + 3 * u2) * v_next + delta * (u3 - u2) * a_next;
-  return finish(channel, p);
+  if (channel.path == GltfPath::kRotation) return finishCubicRotation(channel, p, k, u);
+  return p;
 }
 
 GltfSimilarity GltfSimilarity::operator*(const GltfSimilarity& child) const {

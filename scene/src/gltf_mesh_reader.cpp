@@ -105,6 +105,10 @@ Result<void> appendPrimitive(const tinygltf::Model& model, const tinygltf::Primi
       static_cast<std::size_t>(primitive.material) < model.materials.size()) {
     const std::vector<double>& c = model.materials[static_cast<std::size_t>(primitive.material)]
                                        .pbrMetallicRoughness.baseColorFactor;
+    if (c.size() < 3) {
+      return Error{what + ": material " + std::to_string(primitive.material) +
+                   "'s baseColorFactor has " + std::to_string(c.size()) + " numbers, not 4 (RGBA)"};
+    }
     // Vertices before the first coloured primitive are white (the body's colour alone).
     out.colours.resize(out.positions.size(), Eigen::Vector3f::Ones());
     const Eigen::Vector3f rgb(srgbFromLinear(c[0]), srgbFromLinear(c[1]), srgbFromLinear(c[2]));

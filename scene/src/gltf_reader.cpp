@@ -16,7 +16,9 @@
 #include "dqanim/common/suggest.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
+#include "dqanim/scene/scene_file.hpp"
 #include "gltf_accessor_view.hpp"
+#include "gltf_files.hpp"
 #include "gltf_model.hpp"
 
 namespace dqanim::scene {
@@ -41,6 +43,34 @@ std::string didYouMean(const std::string& name, const std::vector<std::string>& 
 std::string nodeLabel(const tinygltf::Model& model, int index) {
   const std::string& name = model.nodes[static_cast<std::size_t>(index)].name;
   return "node " + std::to_string(index) + (name.empty() ? "" : " \"" + name + "\"");
+}
+
+/// " (the file has N nodes)", for a node index that does not exist.
+std::string nodeCount(const tinygltf::Model& model) {
+  const std::size_t n = model.nodes.size();
+  return " (the file has " + std::to_string(n) + (n == 1 ? " node)" : " nodes)");
+}
+
+/// Every channel of the animation targets a node of the file (or none: glTF lets an extension
+/// name the target) and has a sampler; before anything indexes the nodes by a channel.
+Result<void> checkChannels(const tinygltf::Model& model, const tinygltf::Animation& animation,
+                           std::size_t animation_index) {
+  for (std::size_t c = 0; c < animation.channels.size(); ++c) {
+    const tinygltf::AnimationChannel& channel = animation.channels[c];
+    const std::string what =
+        "animation " + std::to_string(animation_index) + " channel " + std::to_string(c);
+    if (channel.target_node < -1 ||
+        (channel.target_node >= 0 &&
+         static_cast<std::size_t>(channel.target_node) >= model.nodes.size())) {
+      return Error{what + ": node " + std::to_string(channel.target_node) + " does not exist" +
+                   nodeCount(model)};
+    }
+    if (channel.sampler < 0 ||
+        static_cast<std::size_t>(channel.sampler) >= animation.samplers.size()) {
+      return Error{what + ": sampler " + std::to_string(channel.sampler) + " does not exist"};
+    }
+  }
+  return {};
 }
 
 /// "the scale (2, 1, 1) is not uniform" when it is not (kGltfUniformScaleTolerance), else "".
@@ -83,8 +113,12 @@ Result<GltfSimilarity> restTransform(const tinygltf::Model& model, int index) {
   }
   if (node.rotation.size() == 4) {
     const Quaterniond q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
-    if (!(q.norm() > 0)) return Error{label + "'s rotation is zero"};
-    rest.rotation = q.normalized();
+    // Divided by its largest component first: |q| of [1e300, 0, 0, 1e300] overflows to ∞ (and
+    // q / ∞ = 0), while the direction, a quarter turn about x, is a rotation like any other.
+    const double most = q.coefficients().cwiseAbs().maxCoeff();
+    if (!std::isfinite(most)) return Error{label + "'s rotation is not finite"};
+    if (!(most > 0)) return Error{label + "'s rotation is zero"};
+    rest.rotation = (q / most).normalized();
   }
   if (node.scale.size() == 3) {
     if (const std::string bad = nonUniform(node.scale[0], node.scale[1], node.scale[2]);
@@ -158,6 +192,50 @@ Result<GltfChannel> readChannel(const tinygltf::Model& model, const tinygltf::An
   return channel;
 }
 
+/// The largest |value| channel `c` takes at any time: |x, y, z| of a translation, |s| of a
+/// scale. The keys' for STEP and LINEAR; for CUBICSPLINE each segment adds
+/// (4/27) Δ (|b_k| + |a_{k+1}|) to the larger of its two values, since the Hermite weights of the
+/// values (h00 + h01 = 1) lie in [0, 1] and those of the tangents within ±4/27.
+double magnitudeBound(const GltfChannel& c) {
+  const auto size = [&](std::size_t e) {
+    const double* v = c.values.data() + e * static_cast<std::size_t>(c.components());
+    return c.path == GltfPath::kScale ? std::abs(v[0]) : std::hypot(v[0], v[1], v[2]);
+  };
+  double most = 0;
+  if (c.interpolation != GltfInterpolation::kCubicSpline) {
+    for (std::size_t e = 0; e < c.times.size(); ++e) most = std::max(most, size(e));
+    return most;
+  }
+  most = size(1);
+  for (std::size_t k = 0; k + 1 < c.times.size(); ++k) {
+    const double tangents = size(3 * k + 2) + size(3 * k + 3);
+    const double delta = c.times[k + 1] - c.times[k];
+    most = std::max(most, std::max(size(3 * k + 1), size(3 * k + 4)) + 4.0 / 27 * delta * tangents);
+  }
+  return most;
+}
+
+/// Refuses a node that its chain's translations and scales can carry beyond ±kMaxPoseCoordinate
+/// (or to NaN, an infinite scale times a zero translation): |t_world| ≤ Σ_i (Π_{j<i} s_j) |t_i|
+/// with each factor at its largest over time. A pose that far is not drawable (the renderer
+/// squares coordinates in float) and its camera framing would divide ∞ by ∞.
+Result<void> checkWorldRange(const GltfNodeAnimation& animation, const tinygltf::Model& model) {
+  double reach = 0, scale = 1;
+  for (const GltfChainNode& node : animation.chain) {
+    const double t = node.translation
+                         ? magnitudeBound(*node.translation)
+                         : std::hypot(node.rest.translation[0], node.rest.translation[1],
+                                      node.rest.translation[2]);
+    reach += scale * t;
+    scale *= node.scale ? magnitudeBound(*node.scale) : std::abs(node.rest.scale);
+  }
+  if (reach <= kMaxPoseCoordinate) return {};
+  return Error{nodeLabel(model, animation.chain.back().index) + " can be carried " +
+               formatShortest(reach) +
+               " from the origin by its chain's translations and scales, beyond the ±" +
+               formatShortest(kMaxPoseCoordinate) + " of a pose"};
+}
+
 Result<std::size_t> selectAnimation(const tinygltf::Model& model,
                                     const GltfAnimationSelector& selector) {
   if (model.animations.empty()) return Error{"the file has no animations"};
@@ -202,7 +280,10 @@ Result<std::vector<int>> parentChain(const tinygltf::Model& model, int node) {
   std::vector<int> parent(model.nodes.size(), -1);
   for (std::size_t p = 0; p < model.nodes.size(); ++p) {
     for (int c : model.nodes[p].children) {
-      if (c < 0 || static_cast<std::size_t>(c) >= model.nodes.size()) continue;
+      if (c < 0 || static_cast<std::size_t>(c) >= model.nodes.size()) {
+        return Error{nodeLabel(model, static_cast<int>(p)) + "'s child " + std::to_string(c) +
+                     " does not exist" + nodeCount(model)};
+      }
       if (parent[static_cast<std::size_t>(c)] >= 0) {
         return Error{nodeLabel(model, c) + " has two parents"};
       }
@@ -309,12 +390,16 @@ Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::ui
   auto bytes = readFileBounded(path, max_bytes, "glTF files");
   if (!bytes) return bytes.error();
   if (bytes->size() > std::numeric_limits<unsigned>::max()) return Error{"the file is too large"};
+  // Before tinygltf sees the text: its conversion of JSON values recurses (gltf_files.hpp).
+  if (auto depth = checkGltfJsonDepth(*bytes); !depth) return depth.error();
+  const std::string base = path.parent_path().string();
+  GltfFileAccess files(base, max_bytes);
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skipImage, nullptr);
+  loader.SetFsCallbacks(files.callbacks());
   tinygltf::Model model;
   std::string err;
   std::string warn;
-  const std::string base = path.parent_path().string();
   const auto length = static_cast<unsigned>(bytes->size());
   const bool glb = bytes->size() >= 4 && bytes->compare(0, 4, "glTF") == 0;
   const bool ok =
@@ -322,6 +407,9 @@ Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::ui
                                         reinterpret_cast<const unsigned char*>(bytes->data()),
                                         length, base)
           : loader.LoadASCIIFromString(&model, &err, &warn, bytes->data(), length, base);
+  // A refused image is only a warning to tinygltf; to dqanim, as to the mesh import, it is the
+  // file's error.
+  if (files.problem()) return Error{*files.problem()};
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     return Error{"not a readable glTF 2.0 file: " +
@@ -360,6 +448,9 @@ Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& pat
   auto animation_index = selectAnimation(*model, animation_selector);
   if (!animation_index) return animation_index.error();
   const tinygltf::Animation& animation = model->animations[*animation_index];
+  if (auto checked = checkChannels(*model, animation, *animation_index); !checked) {
+    return checked.error();
+  }
   auto node = selectNode(*model, animation, node_name);
   if (!node) return node.error();
   auto chain = parentChain(*model, *node);
@@ -408,6 +499,7 @@ Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& pat
     if (!read) return read.error();
     *slot = std::move(*read);
   }
+  if (auto range = checkWorldRange(out, *model); !range) return range.error();
   return out;
 }
 

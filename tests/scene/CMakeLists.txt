@@ -3,6 +3,7 @@ dqanim_add_test(scene_test
     bad_corpus_test.cpp
     camera_motion_test.cpp
     gltf_accessor_view_test.cpp
+    gltf_files_test.cpp
     image_size_test.cpp
     json_document_test.cpp
     scene_file_test.cpp

@@ -14,7 +14,8 @@
 ///   shorter arc (slerpShortestPath(), keys normalized first);
 /// - CUBICSPLINE: each key stores (a_k in-tangent, v_k, b_k out-tangent) and, with Δ = t_{k+1} − t_k,
 ///     p(u) = (2u³ − 3u² + 1) v_k + Δ (u³ − 2u² + u) b_k + (−2u³ + 3u²) v_{k+1} + Δ (u³ − u²) a_{k+1};
-///   a rotation is normalized after evaluation.
+///   a rotation is normalized after evaluation; where p(u) = 0 (q → −q with zero tangents at
+///   u = ½, or huge tangents cancelling in double) the nearer key's rotation is taken.
 /// A node's world transform is the product of its ancestors' and its own T·R·S, root first; with
 /// uniform scales the product of similarities is (t_a + s_a R_a t_b, R_a R_b, s_a s_b).
 

@@ -26,6 +26,15 @@ struct TextPosition {
 /// gives the position just after the last character.
 TextPosition textPosition(std::string_view text, std::size_t offset);
 
+/// The offset of the first '[' or '{' that opens a level deeper than `max_depth`, or
+/// std::string_view::npos when the text nests no deeper.
+///
+/// A byte scan that skips strings (with their escapes) and counts brackets, nothing more: it
+/// neither recurses nor allocates and takes one pass (about a millisecond per MB), so that it can
+/// run before a parser that does recurse (tinygltf converts JSON values recursively: 10^5 nested
+/// arrays overflowed the stack). Malformed text is counted as it stands; the parser refuses it.
+std::size_t findJsonNestingBeyond(std::string_view text, std::size_t max_depth);
+
 /// Escapes a string for inclusion in a message: control characters become \n, \t or \u00XX and
 /// bytes that are not valid UTF-8 become \xNN; everything else is kept.
 std::string sanitizeForMessage(std::string_view text);

@@ -1,0 +1,115 @@
+// The checks around tinygltf: JSON depth and the files URIs name (gltf_files.hpp).
+#include "gltf_files.hpp"
+
+#include <sys/stat.h>
+
+#include <cstring>
+
+#include "dqanim/common/number_format.hpp"
+#include "dqanim/common/read_file.hpp"
+#include "dqanim/common/regular_file.hpp"
+#include "dqanim/scene/json_document.hpp"
+
+namespace dqanim::scene::detail {
+
+namespace {
+
+/// GLB 2.0: a 12-byte header (magic "glTF", version, length), then chunks of (length, type,
+/// data); the first is the JSON chunk.
+constexpr std::size_t kGlbHeaderBytes = 12;
+constexpr std::size_t kGlbChunkHeaderBytes = 8;
+
+std::uint32_t littleEndian32(std::string_view bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  for (std::size_t k = 0; k < 4; ++k) {
+    v |= static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at + k])) << (8 * k);
+  }
+  return v;
+}
+
+std::string tooDeep(std::string_view where) {
+  return "the JSON nests deeper than " + std::to_string(kMaxGltfJsonDepth) + " levels (" +
+         std::string(where) + ")";
+}
+
+}  // namespace
+
+Result<void> checkGltfJsonDepth(std::string_view bytes) {
+  const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
+  if (!glb) {
+    const std::size_t at = findJsonNestingBeyond(bytes, kMaxGltfJsonDepth);
+    if (at == std::string_view::npos) return {};
+    const TextPosition position = textPosition(bytes, at);
+    return Error{tooDeep("line " + std::to_string(position.line) + ", column " +
+                         std::to_string(position.column))};
+  }
+  if (bytes.size() < kGlbHeaderBytes + kGlbChunkHeaderBytes) return {};  // tinygltf refuses it
+  const std::size_t length = littleEndian32(bytes, kGlbHeaderBytes);
+  const std::string_view json =
+      bytes.substr(kGlbHeaderBytes + kGlbChunkHeaderBytes).substr(0, length);
+  const std::size_t at = findJsonNestingBeyond(json, kMaxGltfJsonDepth);
+  if (at == std::string_view::npos) return {};
+  return Error{tooDeep("byte " + std::to_string(at) + " of the JSON chunk")};
+}
+
+tinygltf::FsCallbacks GltfFileAccess::callbacks() {
+  tinygltf::FsCallbacks fs{};
+  fs.FileExists = &GltfFileAccess::exists;
+  fs.ExpandFilePath = &GltfFileAccess::expand;
+  fs.ReadWholeFile = &GltfFileAccess::read;
+  fs.WriteWholeFile = &GltfFileAccess::write;
+  fs.user_data = this;
+  return fs;
+}
+
+bool GltfFileAccess::exists(const std::string& path, void*) {
+  // lstat(): finds a FIFO, a device or a link loop without opening it; read() then says what it
+  // is instead of tinygltf's "file not found".
+  struct stat st {};
+  return ::lstat(path.c_str(), &st) == 0;
+}
+
+std::string GltfFileAccess::expand(const std::string& path, void*) {
+  return path;  // a URI is a relative path, never a shell word (no ~ nor $VARIABLES)
+}
+
+void GltfFileAccess::refuse(const std::string& path, const std::string& reason) {
+  if (problem_) return;
+  const std::filesystem::path full(path);
+  std::string uri = full.lexically_relative(base_dir_).string();
+  if (uri.empty() || uri.rfind("..", 0) == 0) uri = full.filename().string();
+  problem_ = "it references \"" + uri + "\" (" + path + "), which " + reason;
+}
+
+bool GltfFileAccess::read(std::vector<unsigned char>* out, std::string* err,
+                          const std::string& path, void* self) {
+  auto& access = *static_cast<GltfFileAccess*>(self);
+  const auto fail = [&](const std::string& reason) {
+    access.refuse(path, reason);
+    if (err != nullptr) *err += reason;
+    return false;
+  };
+  Result<RegularFile> file = openRegularFile(path);
+  if (!file) return fail(file.error().message);
+  if (file->size > access.max_bytes_) {
+    return fail("is larger than " + formatByteSize(access.max_bytes_) + " (" +
+                std::to_string(file->size) + " bytes), the limit for a glTF file and its buffers");
+  }
+  Result<std::string> bytes =
+      readDescriptorBounded(file->fd.get(), access.max_bytes_, path, "a glTF file's buffers");
+  if (!bytes) {
+    // Its messages start with "PATH: ", which the sentence already names.
+    const std::string& message = bytes.error().message;
+    return fail(message.rfind(path + ": ", 0) == 0 ? message.substr(path.size() + 2) : message);
+  }
+  out->assign(bytes->begin(), bytes->end());
+  return true;
+}
+
+bool GltfFileAccess::write(std::string* err, const std::string&, const std::vector<unsigned char>&,
+                           void*) {
+  if (err != nullptr) *err += "the glTF reader writes no files";
+  return false;
+}
+
+}  // namespace dqanim::scene::detail
