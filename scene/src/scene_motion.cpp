@@ -46,6 +46,16 @@ Result<std::shared_ptr<const PolynomialMotion>> PolynomialMotion::create(
       return Error{"the motion polynomial cannot be analysed in double precision: " +
                    analysis.reason};
   }
+  if (spec.drive) {
+    // θ = ω (time − start) over the scene's span, and (ω/2)² in the parameter's second
+    // derivative: beyond the range of double sin θ is NaN and the pose's primal part NaN.
+    const double w = spec.drive->speed_deg_per_s * std::numbers::pi / 180;
+    if (!std::isfinite(w * (time.end - time.start)) || !std::isfinite(0.25 * w * w)) {
+      return Error{"the drive's speed_deg_per_s " + formatShortest(spec.drive->speed_deg_per_s) +
+                   " is beyond double precision: the joint angle over the scene's " +
+                   formatShortest(time.end - time.start) + " s or its rate squared overflows"};
+    }
+  }
   std::vector<DualQuaterniond> factors;
   double backward_error = 0.0;
   if (given_factors && !spec.order) {

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <optional>
 #include <system_error>
+#include <unordered_map>
 
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
@@ -298,31 +299,37 @@ struct CsvLayout {
   std::array<long, 16> columns{};
 };
 
+// At most the first 20 names, quoted ("… and N more" after them: a header may have 4·10^5).
 std::string listQuoted(const std::vector<std::string>& names) {
+  constexpr std::size_t kListed = 20;
   std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
+  for (std::size_t i = 0; i < names.size() && i < kListed; ++i) {
     if (i > 0) out += ", ";
     out += "'";
     out += names[i];
     out += "'";
   }
+  if (names.size() > kListed) out += " and " + std::to_string(names.size() - kListed) + " more";
   return out;
 }
 
 // The layout named by the header at line `n`.
 CsvLayout csvLayout(RowReader& reader, std::size_t n, const std::vector<std::string_view>& header) {
   std::vector<std::string> names;
+  // Column name → field: a hashed lookup, since a header may hold hundreds of thousands of
+  // columns (a search of the names so far for each was quadratic: 4·10^5 columns took minutes).
+  std::unordered_map<std::string, long> field_of;
   for (const std::string_view field : header) {
     std::string name = columnName(field);
     if (name.empty()) reader.fail(n, "the header has an empty column name");
-    if (std::find(names.begin(), names.end(), name) != names.end()) {
+    if (!field_of.emplace(name, static_cast<long>(names.size())).second) {
       reader.fail(n, "the header names the column '" + name + "' twice");
     }
     names.push_back(std::move(name));
   }
   const auto index = [&](std::string_view name) -> long {
-    const auto it = std::find(names.begin(), names.end(), name);
-    return it == names.end() ? -1 : static_cast<long>(it - names.begin());
+    const auto it = field_of.find(std::string(name));
+    return it == field_of.end() ? -1 : it->second;
   };
   std::vector<bool> used(names.size(), false);
   CsvLayout layout;
