@@ -129,7 +129,10 @@ TEST_P(BadInput, IsRefusedWithTheExpectedExitCodeAndMessageAndNoOutput) {
   }
 
   const std::set<std::string> corpus_before = listing(folder);
+  std::vector<std::string> env;
+  for (const std::string& variable : c.env) env.push_back(substitute(variable));
   const RunOptions limits{.cwd = cwd,
+                          .env = env,
                           .time_limit_s = kCaseTimeLimitSeconds,
                           .memory_limit_bytes = kCaseMemoryLimitBytes};
   const CliRun run = runCli(args, limits);
@@ -179,6 +182,7 @@ TEST(BadInputCorpus, EveryInputFileHasItsExpectationAndEveryFolderIsCovered) {
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "mesh"));
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "output"));
   EXPECT_TRUE(readBadInputCommand(kCorpusDir / "policy"));
+  EXPECT_TRUE(readBadInputCommand(kCorpusDir / "motion"));
 }
 
 }  // namespace

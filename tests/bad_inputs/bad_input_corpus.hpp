@@ -6,6 +6,7 @@
 ///   [setup ARG...]  optional: a program run first (in the scratch directory), to make inputs
 ///                   that cannot be committed (FIFOs, symbolic link loops, large files) in {gen}
 ///   [args ARG...]   optional: the command line after `dqanim` (overrides the folder's command)
+///   [env NAME=VALUE] optional, repeatable: a variable set for the command (DQANIM_POLICY=…)
 ///   [prefix TEXT]   optional: overrides the folder's prefix (`prefix` alone: none)
 ///   exit N          the expected exit code
 ///   MESSAGE...      every remaining line: exactly what goes to stderr (the folder's prefix and a
@@ -37,6 +38,8 @@ struct BadInputCase {
   std::optional<std::string> setup;
   /// The `args` line without the keyword, if given.
   std::optional<std::string> args;
+  /// The `env` lines without the keyword ("NAME=VALUE"), in order.
+  std::vector<std::string> env;
   /// The `prefix` line without the keyword, if given.
   std::optional<std::string> prefix;
   int exit_code = -1;
@@ -97,6 +100,8 @@ inline BadInputCase readBadInputCase(const std::filesystem::path& folder, const 
       c.setup = line.substr(6);
     } else if (!have_exit && line.rfind("args ", 0) == 0 && !c.args) {
       c.args = line.substr(5);
+    } else if (!have_exit && line.rfind("env ", 0) == 0) {
+      c.env.push_back(line.substr(4));
     } else if (!have_exit && (line == "prefix" || line.rfind("prefix ", 0) == 0)) {
       c.prefix = line.size() > 7 ? line.substr(7) : std::string();
     } else if (!have_exit && line.rfind("exit ", 0) == 0) {
@@ -106,7 +111,8 @@ inline BadInputCase readBadInputCase(const std::filesystem::path& folder, const 
       message.push_back(line);
     } else {
       throw std::runtime_error(
-          name + ".expected: expected \"setup\", \"args\", \"prefix\" or \"exit N\", got \"" +
+          name +
+          ".expected: expected \"setup\", \"args\", \"env\", \"prefix\" or \"exit N\", got \"" +
           line + "\"");
     }
   }

@@ -9,6 +9,8 @@ Kinds:
   trails       DIR/trails.json: 10,000 bodies with a trail each (6,020,000 trail points a frame)
   rgba_pair    DIR/a.png, DIR/b.png: 16384 × 16384 RGBA, all zero, about 1 MB each
   grey_pair    DIR/a.png, DIR/b.png: 32768 × 8192 grey, all zero, about 260 KB each
+  nested       DIR/policy.json: {"limits": [[[…]]]} nested 10^5 deep (crashed every command: the
+               message formatted the value recursively)
 """
 import json
 import os
@@ -49,6 +51,9 @@ def main():
     if kind in scenes:
         with open(os.path.join(out, kind + ".json"), "w") as f:
             json.dump(scenes[kind](), f)
+    elif kind == "nested":
+        with open(os.path.join(out, "policy.json"), "w") as f:
+            f.write('{"limits": ' + "[" * 100000 + "]" * 100000 + "}")
     elif kind in ("rgba_pair", "grey_pair"):
         png = zero_png(16384, 16384, 6, 4) if kind == "rgba_pair" else zero_png(32768, 8192, 0, 1)
         for name in ("a.png", "b.png"):
