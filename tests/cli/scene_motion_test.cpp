@@ -318,6 +318,20 @@ TEST(SceneMotionTest, ADriveTurnsItsJointAtConstantSpeed) {
   }
 }
 
+// θ = ω t overflowed at 1e308 °/s and the pose's primal part was NaN: DualQuaternion::normalized()
+// aborted. A speed whose angle over the scene or whose rate squared overflows is refused.
+TEST(SceneMotionTest, RegressionADriveOf1e308DegreesPerSecondIsRefused) {
+  const Scene s = parse(R"({"time": {"start": 0, "end": 4}, "bodies": [{"name": "b",
+      "mesh": {"primitive": "cube"}, "motion": {"type": "motion_polynomial",
+      "coefficients": [[-1, 1, 0, 2, -2, 0, -1, -1], [-1, 1, -1, -2, 0, -1, 1, -2],
+                       [1, 0, 0, 0, 0, 0, 0, 0]], "drive": {"joint": 1, "speed_deg_per_s": 1e308}}}]})");
+  auto m = SceneMotion::build(s);
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().message,
+            "/bodies/0/motion: the drive's speed_deg_per_s 1e+308 is beyond double precision: the "
+            "joint angle over the scene's 4 s or its rate squared overflows");
+}
+
 // The analytic derivatives of a polynomial motion follow the jet of its homogeneous parameter:
 // the whole-motion sweep, a parameter range (with |t| > 1, the scaled branch) and a drive.
 TEST(SceneMotionTest, PolynomialMotionDerivativesMatchFiniteDifferences) {

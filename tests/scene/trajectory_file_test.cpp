@@ -148,6 +148,23 @@ TEST(TrajectoryFile, CsvColumnsAreNamedInAnyOrderAndCase) {
   EXPECT_EQ(t.warnings[0], "run.txt: column 'frame' is not used");
 }
 
+// Each column's name was searched among the names before it: 4·10^5 columns took minutes before
+// the header was judged. Names are now hashed; a repeated name at the end is found at once, and
+// the warning about unused columns lists 20 of them.
+TEST(TrajectoryFile, RegressionAHeaderOf400000ColumnsIsJudgedInLinearTime) {
+  std::string header = "t,x,y,z,qw,qx,qy,qz";
+  for (int i = 0; i < 400000; ++i) header += ",c" + std::to_string(i);
+  EXPECT_EQ(csvErrorOf(header + ",c7\n"), "run.txt:1: the header names the column 'c7' twice");
+  std::string row = "\n0,0,0,0,1,0,0,0";
+  for (int i = 0; i < 400000; ++i) row += ",0";
+  Result<Trajectory> read =
+      parseTrajectory(header + row + "\n", TrajectoryFormat::kCsv, "run.txt", {});
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  ASSERT_EQ(read->warnings.size(), 1u);
+  EXPECT_NE(read->warnings[0].find("'c19' and 399980 more are not used"), std::string::npos)
+      << read->warnings[0].substr(0, 300);
+}
+
 TEST(TrajectoryFile, SpreadsheetCsvWithAByteOrderMarkAndQuotedNamesReads) {
   const Trajectory t = parsed(
       "\xEF\xBB\xBF\"t\",\"x\",\"y\",\"z\",\"qw\",\"qx\",\"qy\",\"qz\"\r\n0,1,2,3,1,0,0,0\r\n",
