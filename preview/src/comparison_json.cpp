@@ -47,6 +47,20 @@ json comparisonJson(const std::string& name, const fs::path& expected, const fs:
   return j;
 }
 
+json diffDocument(const std::string& expected, const std::string& actual,
+                  const image::CompareOptions& options) {
+  json document;
+  document["expected"] = expected;
+  document["actual"] = actual;
+  document["options"] = compareOptionsJson(options);
+  document["images"] = json::array();
+  document["missing"] = json::array();
+  document["extra"] = json::array();
+  document["failures"] = json::array();
+  document["report"] = nullptr;
+  return document;
+}
+
 json compareOptionsJson(const image::CompareOptions& o) {
   json j;
   j["max_delta"] = o.max_delta ? json(*o.max_delta) : json(nullptr);

@@ -122,15 +122,7 @@ std::string diffJson(py::handle expected_in, py::handle actual_in,
   const image::CompareOptions options = unwrapInput(image::compareOptions(bounds));
   DiffSide expected = diffSide(expected_in, "expected");
   DiffSide actual = diffSide(actual_in, "actual");
-  json document;
-  document["expected"] = expected.name;
-  document["actual"] = actual.name;
-  document["options"] = preview::compareOptionsJson(options);
-  document["images"] = json::array();
-  document["missing"] = json::array();
-  document["extra"] = json::array();
-  document["failures"] = json::array();
-  document["report"] = nullptr;
+  json document = preview::diffDocument(expected.name, actual.name, options);
   std::error_code ec;
   const bool expected_dir = !expected.image && fs::is_directory(expected.name, ec);
   const bool actual_dir = !actual.image && fs::is_directory(actual.name, ec);

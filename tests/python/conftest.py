@@ -5,6 +5,7 @@ import json
 import os
 import pathlib
 import subprocess
+import threading
 
 import pytest
 
@@ -61,3 +62,29 @@ def gl(source_dir):
             _GL["error"] = str(e)
     if _GL["error"] is not None:
         pytest.skip(f"no GL context: {_GL['error']}")
+
+
+@pytest.fixture
+def ticks_during():
+    """How often a pure-Python thread ran its loop while call() was under way: many where the call
+    releases the GIL, next to none where it holds it."""
+
+    def measure(call):
+        ticks = []
+        stop = threading.Event()
+
+        def count():
+            while not stop.is_set():
+                ticks.append(1)
+
+        counter = threading.Thread(target=count)
+        counter.start()
+        try:
+            before = len(ticks)
+            call()
+            return len(ticks) - before
+        finally:
+            stop.set()
+            counter.join()
+
+    return measure

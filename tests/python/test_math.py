@@ -4,7 +4,6 @@ checked against the formulas of the thesis and against `dqanim poses` of the sam
 import json
 import math
 import pickle
-import threading
 
 import numpy as np
 import pytest
@@ -289,24 +288,8 @@ def test_keyframe_track_refuses_keys_out_of_order_and_unknown_names():
         dqanim.KeyframeTrack([0, 1, 2], keys).poses(float("nan"))
 
 
-def test_batched_math_releases_the_gil():
+def test_batched_math_releases_the_gil(ticks_during):
     """A Python thread keeps running while a large batch is evaluated."""
     a, b = random_poses(2)
     t = np.linspace(0, 1, 2_000_000)
-    ticks = []
-    stop = threading.Event()
-
-    def count():
-        while not stop.is_set():
-            ticks.append(1)
-
-    counter = threading.Thread(target=count)
-    counter.start()
-    try:
-        before = len(ticks)
-        dqanim.sclerp(a, b, t)
-        during = len(ticks) - before
-    finally:
-        stop.set()
-        counter.join()
-    assert during > 100
+    assert ticks_during(lambda: dqanim.sclerp(a, b, t)) > 100

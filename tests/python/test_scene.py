@@ -169,24 +169,8 @@ def test_images_show_themselves_as_png(gl, source_dir):
     assert not isinstance(image.astype(float) - 1, dqanim.Image)  # arithmetic: a plain array
 
 
-def test_drawing_releases_the_gil(gl, source_dir):
+def test_drawing_releases_the_gil(gl, source_dir, ticks_during):
     """A Python thread keeps running while one long draw (a strobe of many poses) is under way."""
     s = dqanim.load_scene(source_dir / "scenes/sclerp_keyframes.json")
     s.strobe(3)  # GL started
-    ticks = []
-    stop = threading.Event()
-
-    def count():
-        while not stop.is_set():
-            ticks.append(1)
-
-    counter = threading.Thread(target=count)
-    counter.start()
-    try:
-        before = len(ticks)
-        s.strobe(60)
-        during = len(ticks) - before
-    finally:
-        stop.set()
-        counter.join()
-    assert during > 100
+    assert ticks_during(lambda: s.strobe(60)) > 100

@@ -140,16 +140,9 @@ constexpr const char* kDiffDescription =
 class Reporter {
  public:
   Reporter(const DiffArguments& args, const image::CompareOptions& options)
-      : args_(args), options_(&options) {
-    out_["expected"] = args.expected;
-    out_["actual"] = args.actual;
-    out_["options"] = preview::compareOptionsJson(options);
-    out_["images"] = json::array();
-    out_["missing"] = json::array();
-    out_["extra"] = json::array();
-    out_["failures"] = json::array();
-    out_["report"] = nullptr;
-  }
+      : args_(args),
+        options_(&options),
+        out_(preview::diffDocument(args.expected, args.actual, options)) {}
 
   void setMode(const char* mode) { out_["mode"] = mode; }
 

@@ -32,4 +32,10 @@ nlohmann::json comparisonJson(const std::string& name, const std::filesystem::pa
 /// metric, min_ssim (the bound in effect under kSsim, else null); bounds not given are null.
 nlohmann::json compareOptionsJson(const image::CompareOptions& options);
 
+/// The document of `dqanim diff --json` before anything is compared: expected, actual, options
+/// (compareOptionsJson()), and empty images, missing, extra and failures, report null; the
+/// comparison then adds mode, the images, result and exit_code.
+nlohmann::json diffDocument(const std::string& expected, const std::string& actual,
+                            const image::CompareOptions& options);
+
 }  // namespace dqanim::preview
