@@ -23,7 +23,7 @@ Error noGl(const Error& error) { return Error{error.message, ErrorKind::kFailure
 
 Result<SceneGl> createSceneGl(const scene::Scene& scene, renderer::GlBackend backend,
                               const renderer::MeshImportOptions& import) {
-  auto built = buildBodyMeshes(scene, import);
+  auto built = buildSceneMeshes(scene, import);
   if (!built) return badMesh(built.error());
   const scene::OutputSettings& out = scene.output;
   auto renderer = renderer::Renderer::create(out.width, out.height, out.samples, backend);
@@ -68,7 +68,7 @@ Result<ScenePool> createScenePool(const scene::Scene& scene, ScenePoolOptions op
   auto step = Clock::now();
   std::shared_ptr<const SceneMeshes> built = options.meshes;
   if (!built) {
-    auto made = buildBodyMeshes(scene, options.mesh_import);
+    auto made = buildSceneMeshes(scene, options.mesh_import);
     if (!made) return badMesh(made.error());
     built = std::make_shared<const SceneMeshes>(std::move(*made));
   }

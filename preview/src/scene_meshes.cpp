@@ -146,14 +146,14 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
       spec);
 }
 
-Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene,
-                                    const renderer::MeshImportOptions& import) {
+Result<BodyMeshHandles> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene,
+                                         const renderer::MeshImportOptions& import) {
   return uploadBodyMeshes([&](const renderer::Mesh& mesh) { return renderer.addMesh(mesh); }, scene,
                           import);
 }
 
-Result<SceneMeshes> buildBodyMeshes(const scene::Scene& scene,
-                                    const renderer::MeshImportOptions& import) {
+Result<SceneMeshes> buildSceneMeshes(const scene::Scene& scene,
+                                     const renderer::MeshImportOptions& import) {
   SceneMeshes out;
   std::map<std::string, std::size_t> built;  // key → index in out.meshes
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -180,7 +180,7 @@ Result<SceneMeshes> buildBodyMeshes(const scene::Scene& scene,
   return out;
 }
 
-Result<BodyMeshes> uploadSceneMeshes(
+Result<BodyMeshHandles> uploadSceneMeshes(
     const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
     const SceneMeshes& meshes) {
   std::vector<renderer::MeshHandle> handles;
@@ -193,7 +193,7 @@ Result<BodyMeshes> uploadSceneMeshes(
     }
     handles.push_back(*handle);
   }
-  BodyMeshes out;
+  BodyMeshHandles out;
   for (const std::size_t m : meshes.of_body) {
     out.handles.push_back(handles[m]);
     out.bounds.push_back(meshes.meshes[m].bounds());
@@ -201,10 +201,10 @@ Result<BodyMeshes> uploadSceneMeshes(
   return out;
 }
 
-Result<BodyMeshes> uploadBodyMeshes(
+Result<BodyMeshHandles> uploadBodyMeshes(
     const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
     const scene::Scene& scene, const renderer::MeshImportOptions& import) {
-  auto meshes = buildBodyMeshes(scene, import);
+  auto meshes = buildSceneMeshes(scene, import);
   if (!meshes) return meshes.error();
   return uploadSceneMeshes(upload, *meshes);
 }

@@ -109,7 +109,7 @@ struct SceneRenderer::Impl {
   /// The bodies' meshes, built once. Errors name the scene and the body.
   Result<std::shared_ptr<const SceneMeshes>> builtMeshes() {
     if (meshes) return meshes;
-    auto built = buildBodyMeshes(scene, options.mesh_import);
+    auto built = buildSceneMeshes(scene, options.mesh_import);
     if (!built) return Error{source.name + ": " + built.error().message, ErrorKind::kBadInput};
     meshes = std::make_shared<const SceneMeshes>(std::move(*built));
     return meshes;

@@ -352,7 +352,7 @@ void roundTrip(const fs::path& scene_file, GltfContainer container, const fs::pa
   const scene::Scene& original = loaded->scene;
   auto motion = scene::SceneMotion::build(original);
   ASSERT_TRUE(motion.ok()) << motion.error().message;
-  auto meshes = buildBodyMeshes(original);
+  auto meshes = buildSceneMeshes(original);
   ASSERT_TRUE(meshes.ok()) << meshes.error().message;
   const std::vector<std::uint8_t> bytes = exportSceneGltf(original, *motion, *meshes, container);
   ASSERT_TRUE(writeFileAtomically(out, bytes).ok());
@@ -479,7 +479,7 @@ TEST(GltfExport, TheCameraLooksDownItsMinusZWithYUp) {
   auto loaded = scene::loadSceneFile(file);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   auto motion = scene::SceneMotion::build(loaded->scene);
-  auto meshes = buildBodyMeshes(loaded->scene);
+  auto meshes = buildSceneMeshes(loaded->scene);
   ASSERT_TRUE(motion.ok() && meshes.ok());
   const std::vector<std::uint8_t> bytes =
       exportSceneGltf(loaded->scene, *motion, *meshes, GltfContainer::kEmbeddedJson);
@@ -528,7 +528,7 @@ TEST(GltfValidator, TheTestFileAndEveryExportHaveNoErrors) {
     auto loaded = scene::loadSceneFile(kScenes / name);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     auto motion = scene::SceneMotion::build(loaded->scene);
-    auto meshes = buildBodyMeshes(loaded->scene);
+    auto meshes = buildSceneMeshes(loaded->scene);
     ASSERT_TRUE(motion.ok() && meshes.ok()) << name;
     for (const GltfContainer container : {GltfContainer::kGlb, GltfContainer::kEmbeddedJson}) {
       const fs::path out =

@@ -58,7 +58,7 @@ TEST(BuildBodyMeshes, TheMeshOffsetPlacesTheMeshInTheBodyFrame) {
       Quaterniond::fromAxisAngle(Eigen::Vector3d(0, 0, 1), 0.0), Eigen::Vector3d(1, 0, 0));
   scene::Scene s;
   s.bodies = {link, moved_link, moved_link};  // names do not matter to the meshes
-  const auto meshes = buildBodyMeshes(s);
+  const auto meshes = buildSceneMeshes(s);
   ASSERT_TRUE(meshes.ok()) << meshes.error().message;
   ASSERT_EQ(meshes->meshes.size(), 2u);
   EXPECT_EQ(meshes->of_body, (std::vector<std::size_t>{0, 1, 1}));

@@ -37,7 +37,7 @@ enum class GltfContainer { kGlb, kEmbeddedJson };
 /// The container a path's extension names: .glb is GLB, .gltf embedded JSON; empty for others.
 std::optional<GltfContainer> gltfContainerOf(const std::filesystem::path& path);
 
-/// The glTF file of `scene` moving by `motion` with the bodies' `meshes` (buildBodyMeshes()),
+/// The glTF file of `scene` moving by `motion` with the bodies' `meshes` (buildSceneMeshes()),
 /// as bytes of the container. Precondition: `motion` and `meshes` were built from `scene`.
 std::vector<std::uint8_t> exportSceneGltf(const scene::Scene& scene,
                                           const scene::SceneMotion& motion,

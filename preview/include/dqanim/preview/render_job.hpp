@@ -105,7 +105,7 @@ struct RenderJobOptions {
   /// uploads its meshes to it and removes them when it is destroyed; `jobs`, `backend` and
   /// `antialiasing` are then the pool's. Jobs sharing a pool must not run at the same time.
   std::shared_ptr<renderer::RenderPool> pool;
-  /// The bodies' meshes built already (buildBodyMeshes() of the job's scene): mesh files are then
+  /// The bodies' meshes built already (buildSceneMeshes() of the job's scene): mesh files are then
   /// not imported again; empty: the job builds them with mesh_import.
   std::shared_ptr<const SceneMeshes> meshes;
   /// The resource policy the scene's frames are judged by before the pool is made

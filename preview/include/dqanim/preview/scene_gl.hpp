@@ -29,10 +29,10 @@ namespace dqanim::preview {
 /// A renderer of the scene's size, samples and `backend`, with every body's mesh uploaded.
 struct SceneGl {
   renderer::Renderer renderer;
-  BodyMeshes meshes;
+  BodyMeshHandles meshes;
 };
 
-/// Builds the bodies' meshes (buildBodyMeshes() with `import`), then creates the renderer
+/// Builds the bodies' meshes (buildSceneMeshes() with `import`), then creates the renderer
 /// (renderer::Renderer::create() with scene.output's width, height and samples) and uploads them:
 /// a bad mesh is refused before any GL starts. Errors: see the file comment.
 Result<SceneGl> createSceneGl(const scene::Scene& scene,
@@ -55,7 +55,7 @@ struct ScenePoolOptions {
   /// check`); it must draw the scene's size and samples. backend, antialiasing, renderers,
   /// after_render and frames are then unused.
   std::shared_ptr<renderer::RenderPool> pool;
-  /// The bodies' meshes built already (buildBodyMeshes() of this scene), so that mesh files are
+  /// The bodies' meshes built already (buildSceneMeshes() of this scene), so that mesh files are
   /// imported once for several pools (SceneRenderer); empty: built here with mesh_import.
   std::shared_ptr<const SceneMeshes> meshes;
 };
@@ -70,7 +70,7 @@ struct ScenePoolTimings {
 /// A pool of renderers (renderer/render_pool.hpp) with every body's mesh uploaded to each.
 struct ScenePool {
   std::shared_ptr<renderer::RenderPool> pool;  ///< made for the scene, or the one it was given
-  BodyMeshes meshes;
+  BodyMeshHandles meshes;
   ScenePoolTimings timings;
 };
 

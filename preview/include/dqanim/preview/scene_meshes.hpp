@@ -45,26 +45,27 @@ struct SceneMeshes {
 /// body: "/bodies/3/mesh: …". The first body whose mesh fails ends it: no mesh is silently left
 /// out (a mesh with a NaN vertex used to blank the whole frame). Needs no GL, so that a bad mesh
 /// is refused before any renderer starts.
-Result<SceneMeshes> buildBodyMeshes(const scene::Scene& scene,
-                                    const renderer::MeshImportOptions& import = {});
+Result<SceneMeshes> buildSceneMeshes(const scene::Scene& scene,
+                                     const renderer::MeshImportOptions& import = {});
 
-/// The uploaded mesh of every body, in scene order, and its body-frame bounds.
-struct BodyMeshes {
+/// What uploadBodyMeshes() gives: the renderer's handle of every body's mesh, in scene order, and
+/// the mesh's body-frame bounds (SceneMeshes is the meshes themselves, before the upload).
+struct BodyMeshHandles {
   std::vector<renderer::MeshHandle> handles;
   std::vector<renderer::Bounds> bounds;
 };
 
 /// Uploads every mesh of `meshes` once with `upload` (e.g. Renderer::addMesh() or
 /// RenderPool::addMesh()). Errors name the first body of the mesh that fails: "/bodies/3/mesh: …".
-Result<BodyMeshes> uploadSceneMeshes(
+Result<BodyMeshHandles> uploadSceneMeshes(
     const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
     const SceneMeshes& meshes);
 
-/// buildBodyMeshes() and uploadSceneMeshes() in one.
-Result<BodyMeshes> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene,
-                                    const renderer::MeshImportOptions& import = {});
+/// buildSceneMeshes() and uploadSceneMeshes() in one.
+Result<BodyMeshHandles> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene,
+                                         const renderer::MeshImportOptions& import = {});
 /// As above, uploading with `upload` (e.g. RenderPool::addMesh()).
-Result<BodyMeshes> uploadBodyMeshes(
+Result<BodyMeshHandles> uploadBodyMeshes(
     const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
     const scene::Scene& scene, const renderer::MeshImportOptions& import = {});
 
