@@ -1,5 +1,5 @@
 # dqanim::preview — scene → pictures: the bodies' meshes (primitives and files) uploaded once, a
-# renderer Frame per scene time (bodies, axes, trails, ghosts, screw axes, ground, world axes) or
+# renderer DrawList per scene time (bodies, axes, trails, ghosts, screw axes, ground, world axes) or
 # a strobe still, and the render job that turns a scene into PNG frames.
 add_library(dqanim_preview STATIC
   src/camera_fit.cpp
@@ -40,7 +40,7 @@ set_source_files_properties(src/golden_suite.cpp PROPERTIES SKIP_UNITY_BUILD_INC
 # Internal (src/dqanim/preview/ and src/): the camera framing, the label layout, the glTF writer,
 # the frame budget, the frame files of a render directory, the ground shadow.
 dqanim_internal_headers(preview dqanim_preview dqanim::common_internal dqanim::scene_internal)
-# Public: the entry points — a scene's Frame (SceneView), its GL side (SceneGl, SceneMeshes), the
+# Public: the entry points — a scene's DrawList (SceneView), its GL side (SceneGl, SceneMeshes), the
 # render job and its manifest, the strobe still, the contact sheet, the glTF export — and the
 # conversion of poses to renderer transforms for a user who builds Frames of their own.
 dqanim_install_module(preview dqanim_preview HEADERS

@@ -1,5 +1,5 @@
 # dqanim::renderer — offscreen OpenGL 3.3 core rendering (OSMesa or EGL, chosen at run time),
-# meshes (assimp and built-in primitives) and drawing a plain Frame; the render pool.
+# meshes (assimp and built-in primitives) and drawing a plain DrawList; the render pool.
 # The GL libraries are opened with dlopen() at run time, so the program starts (and reports a clear
 # error) on a machine without libOSMesa or without libEGL; only their headers are needed to build.
 find_package(glm CONFIG REQUIRED)
@@ -86,10 +86,10 @@ target_compile_definitions(dqanim_renderer PRIVATE
 # Internal (src/): the GL contexts and loader, shaders, frame planning, the band drawer, the
 # isolated mesh import and its checks — the private headers beside the sources.
 dqanim_internal_headers(renderer dqanim_renderer)
-# Public: a Frame to draw, the Renderer and RenderPool that draw it, meshes and their loader, the
+# Public: a DrawList to draw, the Renderer and RenderPool that draw it, meshes and their loader, the
 # choice of GL backend.
 dqanim_install_module(renderer dqanim_renderer dqanim_glad HEADERS
-  frame.hpp
+  draw_list.hpp
   gl_backend.hpp
   mesh.hpp
   mesh_loader.hpp

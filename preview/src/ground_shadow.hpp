@@ -9,7 +9,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/draw_list.hpp"
 
 namespace dqanim::preview {
 

@@ -130,7 +130,7 @@ class FrameLoop {
     const std::vector<DualQuaterniond> poses = job_.motion.worldPoses(t);
     stats_.pose_s += since(t0);
     t0 = Clock::now();
-    renderer::Frame frame = job_.view.frameAt(t, poses);
+    renderer::DrawList frame = job_.view.frameAt(t, poses);
     stats_.frame_build_s += since(t0);
     // Images back from the pool are drawn into again (no allocation per frame).
     image::Image image;

@@ -71,7 +71,7 @@ struct WarmGl {
 
   /// Draws `frame` and waits for it (nothing else is in flight: the SceneRenderer's lock). The
   /// pool has no after-render step of its own (a render job on it sets and leaves one).
-  Result<image::Image> draw(renderer::Frame frame) {
+  Result<image::Image> draw(renderer::DrawList frame) {
     renderer::RenderPool& pool = *gl.pool;
     pool.setAfterRender({});
     auto submitted = pool.submit(0, std::move(frame));

@@ -34,10 +34,10 @@ SceneView::SceneView(const scene::Scene& scene, const scene::SceneMotion& motion
   layGroundGrid();
 }
 
-renderer::Frame SceneView::frameAt(double t) const { return frameAt(t, motion_.worldPoses(t)); }
+renderer::DrawList SceneView::frameAt(double t) const { return frameAt(t, motion_.worldPoses(t)); }
 
-renderer::Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) const {
-  renderer::Frame f = baseFrame(cameraAt(t, poses));
+renderer::DrawList SceneView::frameAt(double t, const std::vector<DualQuaterniond>& poses) const {
+  renderer::DrawList f = baseFrame(cameraAt(t, poses));
   const std::vector<std::vector<DualQuaterniond>> ghost_poses = ghostPoses(t);
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
     addGhosts(f, i, ghost_poses[i]);
@@ -50,9 +50,9 @@ renderer::Frame SceneView::frameAt(double t, const std::vector<DualQuaterniond>&
   return f;
 }
 
-renderer::Frame SceneView::strobe(int count) const {
+renderer::DrawList SceneView::strobe(int count) const {
   DQANIM_ASSERT(count >= 1, "dqanim::scene::SceneView::strobe(): the count must be >= 1");
-  renderer::Frame f = baseFrame(strobe_camera_);
+  renderer::DrawList f = baseFrame(strobe_camera_);
   const std::vector<double> times =
       count == 1 ? std::vector<double>{scene_.time.start} : detail::timesOver(scene_.time, count);
   // Every body at every strobe time, except where it has not moved since the previous one (a
@@ -78,8 +78,8 @@ renderer::Frame SceneView::strobe(int count) const {
   return f;
 }
 
-renderer::Frame SceneView::baseFrame(const renderer::Camera& camera) const {
-  renderer::Frame f;
+renderer::DrawList SceneView::baseFrame(const renderer::Camera& camera) const {
+  renderer::DrawList f;
   f.camera = camera;
   f.lights.clear();
   if (scene_.lights.empty() && scene_.default_lights) f.lights = renderer::defaultLights();

@@ -180,7 +180,7 @@ std::vector<double> SceneView::cameraFitTimes() const {
 }
 
 std::vector<glm::vec3> SceneView::drawnPoints(
-    const renderer::Frame& f, const std::map<std::uint32_t, std::size_t>& body_of_mesh) const {
+    const renderer::DrawList& f, const std::map<std::uint32_t, std::size_t>& body_of_mesh) const {
   std::vector<glm::vec3> points;
   for (const renderer::MeshInstance& m : f.meshes) {
     for (const glm::vec3& c : mesh_bounds_[body_of_mesh.at(m.mesh.id)].corners()) {

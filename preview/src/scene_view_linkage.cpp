@@ -18,7 +18,7 @@ using detail::colour;
 constexpr double kShortestRod = 1e-9;
 
 /// A link drawn as a solid rod from `from` to `to` (nothing when they coincide: meeting axes).
-void addRod(renderer::Frame& frame, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+void addRod(renderer::DrawList& frame, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
             float radius, const glm::vec3& colour) {
   const Eigen::Vector3d d = to - from;
   if (!(d.norm() > kShortestRod)) return;
@@ -64,7 +64,7 @@ Eigen::Vector3d footOfNormal(const std::vector<Line<double>>& axes, std::size_t 
 
 }  // namespace
 
-void SceneView::addLinkage(renderer::Frame& frame, std::size_t i, double t,
+void SceneView::addLinkage(renderer::DrawList& frame, std::size_t i, double t,
                            const std::vector<DualQuaterniond>& poses) const {
   const scene::PolynomialMotion* polynomial = motion_.polynomialMotion(i);
   if (polynomial == nullptr || !polynomial->linkage()) return;
@@ -78,7 +78,7 @@ void SceneView::addLinkage(renderer::Frame& frame, std::size_t i, double t,
   }
 }
 
-void SceneView::addOpenChain(renderer::Frame& frame, std::size_t i,
+void SceneView::addOpenChain(renderer::DrawList& frame, std::size_t i,
                              const std::vector<Line<double>>& axes,
                              const Eigen::Vector3d& body) const {
   const std::size_t n = axes.size();
@@ -114,7 +114,7 @@ void SceneView::addOpenChain(renderer::Frame& frame, std::size_t i,
   frame.polylines.push_back(std::move(links));
 }
 
-void SceneView::addClosedLoop(renderer::Frame& frame, std::size_t i,
+void SceneView::addClosedLoop(renderer::DrawList& frame, std::size_t i,
                               const std::vector<Line<double>>& loop, std::size_t chain0,
                               const Eigen::Vector3d& body) const {
   const std::size_t n = loop.size();

@@ -28,7 +28,7 @@ void applyMaterial(const scene::BodySpec& body, renderer::MeshInstance& m) {
 
 }  // namespace
 
-void SceneView::addBody(renderer::Frame& frame, std::size_t i, const DualQuaterniond& pose,
+void SceneView::addBody(renderer::DrawList& frame, std::size_t i, const DualQuaterniond& pose,
                         float opacity) const {
   const scene::BodySpec& body = scene_.bodies[i];
   renderer::MeshInstance m;
@@ -74,7 +74,7 @@ std::vector<std::vector<DualQuaterniond>> SceneView::ghostPoses(double t) const 
   return out;
 }
 
-void SceneView::addGhosts(renderer::Frame& frame, std::size_t i,
+void SceneView::addGhosts(renderer::DrawList& frame, std::size_t i,
                           const std::vector<DualQuaterniond>& ghost_poses) const {
   const scene::BodySpec& body = scene_.bodies[i];
   const float opacity = static_cast<float>(body.opacity);
@@ -93,7 +93,7 @@ void SceneView::addGhosts(renderer::Frame& frame, std::size_t i,
   }
 }
 
-void SceneView::addTrail(renderer::Frame& frame, std::size_t i, double t,
+void SceneView::addTrail(renderer::DrawList& frame, std::size_t i, double t,
                          const glm::vec3& here) const {
   const Trail& trail = trails_[i];
   if (trail.points.empty()) return;
@@ -116,7 +116,7 @@ void SceneView::addTrail(renderer::Frame& frame, std::size_t i, double t,
   if (future.points.size() >= 2) frame.polylines.push_back(std::move(future));
 }
 
-void SceneView::addWholeTrail(renderer::Frame& frame, std::size_t i) const {
+void SceneView::addWholeTrail(renderer::DrawList& frame, std::size_t i) const {
   if (trails_[i].points.size() < 2) return;
   renderer::Polyline trail;
   trail.points = trails_[i].points;
@@ -125,7 +125,7 @@ void SceneView::addWholeTrail(renderer::Frame& frame, std::size_t i) const {
   frame.polylines.push_back(std::move(trail));
 }
 
-void SceneView::addCurrentScrewAxis(renderer::Frame& frame, std::size_t i, double t,
+void SceneView::addCurrentScrewAxis(renderer::DrawList& frame, std::size_t i, double t,
                                     const glm::vec3& here) const {
   if (!scene_.bodies[i].screw_axis) return;
   const KeyframeTrack* track = motion_.keyframeTrack(i);
@@ -134,7 +134,7 @@ void SceneView::addCurrentScrewAxis(renderer::Frame& frame, std::size_t i, doubl
   }
 }
 
-void SceneView::addScrewAxesOfAllSegments(renderer::Frame& frame, std::size_t i) const {
+void SceneView::addScrewAxesOfAllSegments(renderer::DrawList& frame, std::size_t i) const {
   const KeyframeTrack* track = motion_.keyframeTrack(i);
   if (!scene_.bodies[i].screw_axis || track == nullptr) return;
   for (std::size_t s = 0; s < track->segmentCount(); ++s) {
@@ -144,8 +144,8 @@ void SceneView::addScrewAxesOfAllSegments(renderer::Frame& frame, std::size_t i)
   }
 }
 
-void SceneView::addScrewAxis(renderer::Frame& frame, std::size_t i, std::size_t segment, double t,
-                             const glm::vec3& near_point) const {
+void SceneView::addScrewAxis(renderer::DrawList& frame, std::size_t i, std::size_t segment,
+                             double t, const glm::vec3& near_point) const {
   const Screw<double> screw = motion_.keyframeTrack(i)->segmentScrew(segment);
   // The axis lives in the parent frame; move it to the world.
   const DualQuaterniond world_T_parent = detail::worldTParent(motion_, i, t);
@@ -183,7 +183,7 @@ void SceneView::layGroundGrid() {
       static_cast<int>(std::ceil(reach / grid_.spacing)) + OverlayStyle::kGridExtraLines;
 }
 
-void SceneView::addGroundAndWorldAxes(renderer::Frame& frame) const {
+void SceneView::addGroundAndWorldAxes(renderer::DrawList& frame) const {
   if (scene_.ground) frame.grids.push_back(grid_);
   if (scene_.world_axes) {
     renderer::AxisTriad world;
@@ -193,7 +193,7 @@ void SceneView::addGroundAndWorldAxes(renderer::Frame& frame) const {
 }
 
 std::vector<glm::vec3> SceneView::overlayPoints(const std::vector<double>& times) const {
-  renderer::Frame f;
+  renderer::DrawList f;
   if (scene_.world_axes) {
     const float length = worldAxisLength();
     f.polylines.push_back({{glm::vec3(0.0f), glm::vec3(length, 0.0f, 0.0f),
@@ -215,7 +215,7 @@ std::vector<glm::vec3> SceneView::overlayPoints(const std::vector<double>& times
   return points;
 }
 
-void SceneView::appendLinePoints(const renderer::Frame& f, std::vector<glm::vec3>& points) {
+void SceneView::appendLinePoints(const renderer::DrawList& f, std::vector<glm::vec3>& points) {
   for (const renderer::Polyline& line : f.polylines) {
     points.insert(points.end(), line.points.begin(), line.points.end());
   }

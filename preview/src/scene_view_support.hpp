@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "dqanim/kinematics/motions.hpp"
-#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/draw_list.hpp"
 #include "dqanim/renderer/mesh.hpp"
 #include "dqanim/scene/scene_file.hpp"
 #include "dqanim/scene/scene_motion.hpp"

@@ -124,7 +124,7 @@ std::pair<float, float> depthRange(std::vector<DrawItem>& items,
 /// translucent items back to front and appends their outlines after. Returns the line runs of
 /// everything before the translucent outlines and the translucent items' outline ranges.
 std::pair<std::vector<LineRun>, std::vector<LineRange>> planOutlines(FramePlan& plan,
-                                                                     const Frame& frame,
+                                                                     const DrawList& frame,
                                                                      const LineScale& scale) {
   // The outline width in framebuffer pixels, taken back to reference pixels and scaled again:
   // the round trip can change the last bit, and the images have always been drawn with it.
@@ -347,7 +347,7 @@ LineScale lineScaleOf(const PlanTarget& target) {
           static_cast<float>(target.factor)};
 }
 
-Result<std::vector<DrawItem>> drawItems(const Frame& frame, const PlanMeshes& meshes) {
+Result<std::vector<DrawItem>> drawItems(const DrawList& frame, const PlanMeshes& meshes) {
   std::vector<DrawItem> items;
   items.reserve(frame.meshes.size() + 2 * frame.arrows.size() + 6 * frame.triads.size() +
                 frame.axis_lines.size());
@@ -389,7 +389,7 @@ Result<std::vector<DrawItem>> drawItems(const Frame& frame, const PlanMeshes& me
   return items;
 }
 
-std::vector<LineInstance> frameSegments(const Frame& frame, const LineScale& scale) {
+std::vector<LineInstance> frameSegments(const DrawList& frame, const LineScale& scale) {
   std::vector<LineInstance> lines;
   for (const Grid& grid : frame.grids) {
     const float width = scale.widthOf(grid.width_px);
@@ -441,7 +441,7 @@ std::vector<LineRun> lineRuns(const std::vector<LineInstance>& lines, std::size_
   return runs;
 }
 
-Result<FramePlan> planFrame(const Frame& frame, const PlanTarget& target,
+Result<FramePlan> planFrame(const DrawList& frame, const PlanTarget& target,
                             const PlanMeshes& meshes) {
   FramePlan plan;
   plan.camera = lookAt(frame.camera);

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Planning a frame without GL: from a Frame and the framebuffer's size, everything the band
+/// Planning a frame without GL: from a DrawList and the framebuffer's size, everything the band
 /// drawer (band_drawer.hpp) needs — the camera's matrices with near and far planes fitted to what
 /// is drawn, the lights in world space, the draw items (meshes, and arrows and axis lines made of
 /// the built-in cylinder and cone), the line segments (grids, polylines, outlines) and, per band of
@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "dqanim/common/result.hpp"
-#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/draw_list.hpp"
 #include "dqanim/renderer/mesh.hpp"
 #include "outline_edges.hpp"
 #include "shader_limits.hpp"
@@ -41,7 +41,7 @@ inline void storeVec3(float* out, const glm::vec3& v) {
   out[2] = v.z;
 }
 
-/// The reference height for pixel widths (Polyline::width_px, Frame::outline_width_px).
+/// The reference height for pixel widths (Polyline::width_px, DrawList::outline_width_px).
 inline constexpr float kReferenceHeightPx = 480.0f;
 /// Frames with more primitives (triangles, and two per line segment) than this are drawn in one
 /// band: each band processes the geometry it overlaps again. Measured (CPU per frame, one
@@ -169,7 +169,7 @@ struct WorldLights {
 /// The lights in world space (camera-space ones turned by the inverse of `view`).
 WorldLights worldLights(const std::vector<DirectionalLight>& lights, const glm::mat4& view);
 
-/// Frame widths in pixels of a 480-high image → framebuffer pixels, never under one image pixel.
+/// DrawList widths in pixels of a 480-high image → framebuffer pixels, never under one image pixel.
 struct LineScale {
   float pixel_scale = 1.0f;  ///< framebuffer pixels per reference pixel
   float min_width = 1.0f;    ///< framebuffer pixels of one image pixel
@@ -180,10 +180,10 @@ LineScale lineScaleOf(const PlanTarget& target);
 
 /// The frame's meshes, then its arrows, triad arrows (red, green, blue) and axis lines as draw
 /// items (depth and rows not yet set). Errors: a MeshInstance whose handle is not in `meshes`.
-Result<std::vector<DrawItem>> drawItems(const Frame& frame, const PlanMeshes& meshes);
+Result<std::vector<DrawItem>> drawItems(const DrawList& frame, const PlanMeshes& meshes);
 
 /// The frame's grids and polylines as segments.
-std::vector<LineInstance> frameSegments(const Frame& frame, const LineScale& scale);
+std::vector<LineInstance> frameSegments(const DrawList& frame, const LineScale& scale);
 
 /// Appends the outline segments `item` shows from `camera`: its always-edges and silhouettes
 /// (showsAsOutline()), `width` framebuffer pixels wide, in the item's opacity. Nothing when the
@@ -254,6 +254,7 @@ struct FramePlan {
 };
 
 /// Plans `frame` for `target` (see the file comment). Errors: as drawItems().
-Result<FramePlan> planFrame(const Frame& frame, const PlanTarget& target, const PlanMeshes& meshes);
+Result<FramePlan> planFrame(const DrawList& frame, const PlanTarget& target,
+                            const PlanMeshes& meshes);
 
 }  // namespace dqanim::renderer

@@ -162,7 +162,7 @@ struct Slot {
   bool active = false;
   // The frame in flight: set by submit() before the job is posted, read back after wait().
   bool busy = false;
-  Frame frame;
+  DrawList frame;
   RenderedFrame done;  // tag set by submit(); image, timings and bytes by the job
   Result<void> result;
 };
@@ -314,7 +314,7 @@ struct RenderPool::Impl {
     in_flight.pop_front();
     slot.worker->wait();
     slot.busy = false;
-    slot.frame = Frame{};  // drop its vectors now rather than at the next submit
+    slot.frame = DrawList{};  // drop its vectors now rather than at the next submit
     if (!slot.result) return slot.result.error();
     return std::optional<RenderedFrame>(std::move(slot.done));
   }
@@ -437,7 +437,7 @@ Bounds RenderPool::meshBounds(MeshHandle handle) const {
   return it == impl_->bounds.end() ? Bounds{} : it->second;
 }
 
-Result<std::optional<RenderedFrame>> RenderPool::submit(std::uint64_t tag, Frame frame,
+Result<std::optional<RenderedFrame>> RenderPool::submit(std::uint64_t tag, DrawList frame,
                                                         image::Image image) {
   std::optional<RenderedFrame> finished;
   Result<void> status;

@@ -108,7 +108,7 @@ struct Renderer::Impl {
     shapes.erase(handle.id);
   }
 
-  Result<void> render(const Frame& frame, image::Image& image, PixelFormat format);
+  Result<void> render(const DrawList& frame, image::Image& image, PixelFormat format);
   /// The framebuffer the plan is drawn into: the multisampled one, else the whole-image one for a
   /// frame drawn whole (made on first use), else the banded one.
   Result<BandTarget> targetFor(const FramePlan& plan);
@@ -166,13 +166,13 @@ Bounds Renderer::meshBounds(MeshHandle handle) const {
   return it == impl_->shapes.end() ? Bounds{} : it->second.bounds;
 }
 
-Result<image::Image> Renderer::render(const Frame& frame, PixelFormat format) {
+Result<image::Image> Renderer::render(const DrawList& frame, PixelFormat format) {
   image::Image image;
   if (auto ok = impl_->render(frame, image, format); !ok) return ok.error();
   return image;
 }
 
-Result<void> Renderer::renderInto(const Frame& frame, image::Image& image, PixelFormat format) {
+Result<void> Renderer::renderInto(const DrawList& frame, image::Image& image, PixelFormat format) {
   return impl_->render(frame, image, format);
 }
 
@@ -186,7 +186,8 @@ const RenderTimings& Renderer::lastTimings() const { return impl_->timings; }
 const StartupTimings& Renderer::startupTimings() const { return impl_->startup; }
 void Renderer::setReadbackThreads(int threads) { impl_->readback_threads = threads; }
 
-Result<void> Renderer::Impl::render(const Frame& frame, image::Image& image, PixelFormat format) {
+Result<void> Renderer::Impl::render(const DrawList& frame, image::Image& image,
+                                    PixelFormat format) {
   const Clock::time_point start = Clock::now();
   if (auto made = context->makeCurrent(); !made) return made.error();
   const GladGLContext& g = gl();

@@ -59,8 +59,8 @@ DualQuaterniond helixPose(double t) {
 }
 
 /// The scene around the moving body: camera framing the whole helix, grid, world axes.
-renderer::Frame baseFrame() {
-  renderer::Frame f;
+renderer::DrawList baseFrame() {
+  renderer::DrawList f;
   f.camera.position = {9.0f, -13.0f, 8.5f};
   f.camera.target = {-2.0f, 0.0f, 1.4f};
   f.camera.fov_deg = 38.0f;
@@ -259,7 +259,7 @@ void BM_SteadyFrame(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
   renderer::Renderer& renderer = rendererFor(w, h, antialiasingArg(state.range(2)));
   auto cube = renderer.addMesh(renderer::makeCube(2.0f));
-  renderer::Frame f = baseFrame();
+  renderer::DrawList f = baseFrame();
   renderer::MeshInstance body;
   body.mesh = *cube;
   body.world_from_body = preview::toGlm(helixPose(1.0));
@@ -285,7 +285,7 @@ void BM_SteadyFramePool(benchmark::State& state) {
   renderer::RenderPool& pool = poolFor(w, h);
   static std::map<std::pair<int, int>, renderer::MeshHandle> cubes;
   if (!cubes.count({w, h})) cubes[{w, h}] = *pool.addMesh(renderer::makeCube(2.0f));
-  renderer::Frame f = baseFrame();
+  renderer::DrawList f = baseFrame();
   renderer::MeshInstance body;
   body.mesh = cubes[{w, h}];
   body.world_from_body = preview::toGlm(helixPose(1.0));
@@ -316,7 +316,7 @@ void BM_SteadyFrameShadow(benchmark::State& state) {
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
   renderer::Renderer& renderer = rendererFor(w, h, renderer::Antialiasing::kSupersample);
   auto cube = renderer.addMesh(renderer::makeCube(2.0f));
-  renderer::Frame f = baseFrame();
+  renderer::DrawList f = baseFrame();
   renderer::MeshInstance body;
   body.mesh = *cube;
   body.world_from_body = preview::toGlm(helixPose(1.0));
@@ -386,7 +386,7 @@ void BM_Icosphere81920(benchmark::State& state) {
   static std::map<RendererKey, renderer::MeshHandle> spheres;
   if (!spheres.count({w, h, aa}))
     spheres[{w, h, aa}] = *renderer.addMesh(renderer::makeIcosphere(1.0f, 6));
-  renderer::Frame f = baseFrame();
+  renderer::DrawList f = baseFrame();
   renderer::MeshInstance body;
   body.mesh = spheres[{w, h, aa}];
   body.outline = state.range(2) != 0;
@@ -420,7 +420,7 @@ const image::Image& sampleFrame() {
   static image::Image image = [] {
     renderer::Renderer& renderer = rendererFor(640, 480);
     auto cube = renderer.addMesh(renderer::makeCube(2.0f));
-    renderer::Frame f = baseFrame();
+    renderer::DrawList f = baseFrame();
     renderer::MeshInstance body;
     body.mesh = *cube;
     body.world_from_body = preview::toGlm(helixPose(2.0));

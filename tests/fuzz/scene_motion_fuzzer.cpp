@@ -49,7 +49,7 @@ void checkView(const dqanim::scene::Scene& scene, const dqanim::scene::SceneMoti
   const dqanim::preview::SceneView view(
       scene, motion, handles, bounds,
       static_cast<double>(scene.output.width) / scene.output.height);
-  const dqanim::renderer::Frame frame = view.frameAt(scene.time.end);
+  const dqanim::renderer::DrawList frame = view.frameAt(scene.time.end);
   // A moving camera is placed at every frame: finite, like the poses that carry it.
   for (const glm::vec3& p : {frame.camera.position, frame.camera.target, frame.camera.up}) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) std::abort();

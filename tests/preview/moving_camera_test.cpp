@@ -156,7 +156,7 @@ TEST(MovingCamera, ACameraOnAMotionIsItsPointMapOfTheGivenRig) {
 }
 
 /// The points a frame draws, its meshes being the cubes [−1, 1]³ of viewOf().
-std::vector<glm::vec3> framePoints(const renderer::Frame& f) {
+std::vector<glm::vec3> framePoints(const renderer::DrawList& f) {
   std::vector<glm::vec3> points;
   for (const renderer::MeshInstance& m : f.meshes) {
     for (const glm::vec3& c : renderer::Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)}.corners()) {

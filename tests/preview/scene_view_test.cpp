@@ -64,7 +64,7 @@ TEST(SceneView, GhostsOfAParentChainAreTheBodiesWorldPosesAtTheGhostTimes) {
   const ChainView c = chain();
   const SceneView view(c.scene, c.motion, handles(3), unitBounds(3), 4.0 / 3.0);
   const double t = 1.5;
-  const renderer::Frame f = view.frameAt(t);
+  const renderer::DrawList f = view.frameAt(t);
   std::size_t next = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     const int ghosts = c.scene.bodies[i].ghosts;
@@ -85,7 +85,7 @@ TEST(SceneView, GhostsOfAParentChainAreTheBodiesWorldPosesAtTheGhostTimes) {
 TEST(SceneView, TrailsOfAParentChainFollowTheBodiesOrigins) {
   const ChainView c = chain();
   const SceneView view(c.scene, c.motion, handles(3), unitBounds(3), 4.0 / 3.0);
-  const renderer::Frame f = view.strobe(1);
+  const renderer::DrawList f = view.strobe(1);
   ASSERT_EQ(f.polylines.size(), 3u);
   const std::vector<double> times = sampleTimes(0.0, 2.0, kTrailSamples);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -128,7 +128,7 @@ TEST(SceneView, FramingTakesInTheWorldAxesAndTheScrewAxes) {
   EXPECT_LT(std::abs(origin.x), 1.0f);
   EXPECT_LT(std::abs(origin.y), 1.0f);
   // Both ends of the screw axis of the segment (0.3 of the scene's size each way).
-  const renderer::Frame f = view.frameAt(0.5);
+  const renderer::DrawList f = view.frameAt(0.5);
   ASSERT_EQ(f.axis_lines.size(), 1u);
   const renderer::AxisLine& axis = f.axis_lines[0];
   for (const float side : {-1.0f, 1.0f}) {
@@ -222,7 +222,7 @@ TEST_F(SceneViewLinkage, AConnectorJoinsTheEndEffectorToItsCoupler) {
   const SceneView& view = *view_;
   const scene::SceneMotion& motion = *motion_;
   const double t = 0.3;
-  const renderer::Frame f = view.frameAt(t);
+  const renderer::DrawList f = view.frameAt(t);
   ASSERT_EQ(f.axis_lines.size(), 9u);  // four links, four pins and the connector
   const auto ends = [](const renderer::AxisLine& l) {
     const glm::vec3 d = glm::normalize(l.direction) * l.half_length;
@@ -247,11 +247,11 @@ TEST_F(SceneViewLinkage, AConnectorJoinsTheEndEffectorToItsCoupler) {
 TEST_F(SceneViewLinkage, StrobeDrawsALinkageOnceAndAStaticBodyOnce) {
   const SceneView& view = *view_;
   const scene::SceneMotion& motion = *motion_;
-  const renderer::Frame start = view.frameAt(0.0);
+  const renderer::DrawList start = view.frameAt(0.0);
   // Four links and four pins of the Bennett loop, and the end effector's connector.
   ASSERT_EQ(start.axis_lines.size(), 9u);
   const int count = 5;
-  const renderer::Frame f = view.strobe(count);
+  const renderer::DrawList f = view.strobe(count);
   ASSERT_EQ(f.axis_lines.size(), start.axis_lines.size());
   for (std::size_t k = 0; k < f.axis_lines.size(); ++k) {
     EXPECT_EQ(f.axis_lines[k].point, start.axis_lines[k].point) << "rod " << k;

@@ -1,4 +1,4 @@
-// Frame planning without GL: camera planes from the bounds, projections, the order of translucent
+// DrawList planning without GL: camera planes from the bounds, projections, the order of translucent
 // items, row ranges, which items and segments each band draws, lights, segment widths.
 #include "frame_plan.hpp"
 
@@ -38,15 +38,15 @@ constexpr PlanTarget kBanded{640, 480, 2, 204};
 /// The same in one band.
 constexpr PlanTarget kOneBand{640, 480, 2, 960};
 
-FramePlan plan(const Frame& frame, const PlanTarget& target = kBanded) {
+FramePlan plan(const DrawList& frame, const PlanTarget& target = kBanded) {
   auto planned = planFrame(frame, target, {shapes(), kCylinder, kCone});
   EXPECT_TRUE(planned) << planned.error().message;
   return planned ? *planned : FramePlan{};
 }
 
 /// A frame looking along +y from (0, −10, 0) at the origin, z up, nothing in it.
-Frame lookingAlongY() {
-  Frame f;
+DrawList lookingAlongY() {
+  DrawList f;
   f.camera.position = {0.0f, -10.0f, 0.0f};
   f.camera.target = {0.0f, 0.0f, 0.0f};
   f.camera.up = {0.0f, 0.0f, 1.0f};
@@ -66,7 +66,7 @@ bool contains(const std::vector<std::size_t>& v, std::size_t x) {
 }
 
 TEST(FramePlan, NearAndFarPlanesHugTheBoundsWithAOnePercentMargin) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));  // view depths 9 … 11
   const FramePlan p = plan(f);
   const float margin = 0.01f * 2.0f;
@@ -75,7 +75,7 @@ TEST(FramePlan, NearAndFarPlanesHugTheBoundsWithAOnePercentMargin) {
 }
 
 TEST(FramePlan, SegmentsWidenTheDepthRangeToo) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));
   Polyline far_line;
   far_line.points = {{0.0f, 20.0f, 0.0f}, {1.0f, 20.0f, 0.0f}};  // depth 30
@@ -87,7 +87,7 @@ TEST(FramePlan, SegmentsWidenTheDepthRangeToo) {
 }
 
 TEST(FramePlan, PlanesTheCameraSetsAreKept) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));
   f.camera.near_plane = 2.0f;
   f.camera.far_plane = 50.0f;
@@ -110,7 +110,7 @@ TEST(FramePlan, EmptyFrameGetsPlanesFromPointOneToAHundred) {
 }
 
 TEST(FramePlan, CameraInsideTheBoundsKeepsAPerspectiveNearPlaneInFront) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, -10.0f, 0.0f}));  // around the eye: depths −1 … 1
   const FramePlan p = plan(f);
   EXPECT_NEAR(p.camera.far_plane, 1.0f + 0.02f, 1e-5f);
@@ -119,7 +119,7 @@ TEST(FramePlan, CameraInsideTheBoundsKeepsAPerspectiveNearPlaneInFront) {
 }
 
 TEST(FramePlan, OrthographicNearPlaneMayLieBehindTheEye) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.camera.projection = Camera::Projection::kOrthographic;
   f.meshes.push_back(cubeAt({0.0f, -10.0f, 0.0f}));  // depths −1 … 1
   const FramePlan p = plan(f);
@@ -128,7 +128,7 @@ TEST(FramePlan, OrthographicNearPlaneMayLieBehindTheEye) {
 }
 
 TEST(FramePlan, OrthographicHeightIsTheSameAtEveryDepthAndPerspectiveShrinks) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));
   f.meshes.push_back(cubeAt({0.0f, 20.0f, 0.0f}));
   const auto ndc_y = [](const glm::mat4& clip_from_world, const glm::vec3& p) {
@@ -151,7 +151,7 @@ TEST(FramePlan, OrthographicHeightIsTheSameAtEveryDepthAndPerspectiveShrinks) {
 }
 
 TEST(FramePlan, UpAlongTheViewIsReplaced) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.camera.up = {0.0f, 1.0f, 0.0f};  // parallel to the view
   const CameraPlan camera = lookAt(f.camera);
   for (int c = 0; c < 4; ++c) {
@@ -161,7 +161,7 @@ TEST(FramePlan, UpAlongTheViewIsReplaced) {
 }
 
 TEST(FramePlan, TranslucentItemsAreOrderedBackToFront) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, -5.0f, 0.0f}, 0.5f));  // depth 5
   f.meshes.push_back(cubeAt({0.0f, 5.0f, 0.0f}, 0.5f));   // 15
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));         // opaque
@@ -180,7 +180,7 @@ TEST(FramePlan, TranslucentItemsAreOrderedBackToFront) {
 // Two translucent bodies centred at one point: the order of the bodies in the frame must not
 // decide which is drawn first (they are ordered by what they look like).
 TEST(FramePlan, TranslucentItemsAtOneDepthAreOrderedTheSameWhateverTheirOrder) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   MeshInstance red = cubeAt({0.0f, 0.0f, 0.0f}, 0.5f);
   red.colour = {0.9f, 0.2f, 0.2f};
   MeshInstance blue = cubeAt({0.0f, 0.0f, 0.0f}, 0.5f);
@@ -198,7 +198,7 @@ TEST(FramePlan, TranslucentItemsAtOneDepthAreOrderedTheSameWhateverTheirOrder) {
 
 // A body's outline colour replaces the frame's for its edges only.
 TEST(FramePlan, ABodysOutlineColourIsUsedForItsEdges) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({-2.0f, 0.0f, 0.0f}));
   MeshInstance blue_edges = cubeAt({2.0f, 0.0f, 0.0f});
   blue_edges.outline_colour = glm::vec3(0.1f, 0.3f, 0.9f);
@@ -212,7 +212,7 @@ TEST(FramePlan, ABodysOutlineColourIsUsedForItsEdges) {
 }
 
 TEST(FramePlan, TranslucentOutlinesFollowTheOpaqueSegmentsInDrawingOrder) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, -5.0f, 0.0f}, 0.5f));  // nearer, drawn last
   f.meshes.push_back(cubeAt({0.0f, 5.0f, 0.0f}, 0.5f));
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));
@@ -231,7 +231,7 @@ TEST(FramePlan, TranslucentOutlinesFollowTheOpaqueSegmentsInDrawingOrder) {
 }
 
 TEST(FramePlan, ItemRowsCoverTheImageOfTheirBounds) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));
   const FramePlan p = plan(f);
   ASSERT_EQ(p.items.size(), 1u);
@@ -244,7 +244,7 @@ TEST(FramePlan, ItemRowsCoverTheImageOfTheirBounds) {
 }
 
 TEST(FramePlan, BandsSkipItemsAndSegmentsOutsideThem) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 2.5f}));   // high: the top band, GL's last
   f.meshes.push_back(cubeAt({0.0f, 0.0f, -2.5f}));  // low: the bottom band, GL's first
   Polyline over;
@@ -295,7 +295,7 @@ TEST(FramePlan, BandsPartitionTheRowsWithTheirOwnProjection) {
 }
 
 TEST(FramePlan, OneBandDrawsEverythingWithoutRowRanges) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 30.0f}));  // far above the image
   const FramePlan p = plan(f, kOneBand);
   ASSERT_EQ(p.bands.size(), 1u);
@@ -306,7 +306,7 @@ TEST(FramePlan, OneBandDrawsEverythingWithoutRowRanges) {
 }
 
 TEST(FramePlan, MuchGeometryIsDrawnInOneBand) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   MeshInstance heavy = cubeAt({0.0f, 0.0f, 0.0f});
   heavy.mesh = MeshHandle{kHeavy};
   f.meshes.push_back(heavy);
@@ -318,7 +318,7 @@ TEST(FramePlan, MuchGeometryIsDrawnInOneBand) {
 }
 
 TEST(FramePlan, UnknownMeshHandleIsAnErrorNamingIt) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));
   f.meshes.back().mesh = MeshHandle{99};
@@ -329,7 +329,7 @@ TEST(FramePlan, UnknownMeshHandleIsAnErrorNamingIt) {
 }
 
 TEST(FramePlan, ArrowsTriadsAndAxisLinesBecomeCylindersAndCones) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   Arrow arrow;
   arrow.vector = {0.0f, 0.0f, 2.0f};
   f.arrows.push_back(arrow);
@@ -353,7 +353,7 @@ TEST(FramePlan, ArrowsTriadsAndAxisLinesBecomeCylindersAndCones) {
 }
 
 TEST(FramePlan, LightsGoToWorldSpaceUpToTheShadersLimit) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.lights.clear();
   DirectionalLight along_view;  // camera space −z: into the picture
   along_view.direction = {0.0f, 0.0f, -1.0f};
@@ -372,7 +372,7 @@ TEST(FramePlan, LightsGoToWorldSpaceUpToTheShadersLimit) {
 }
 
 TEST(FramePlan, SegmentWidthsScaleWithTheFramebufferHeightButStayAnImagePixelWide) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   Polyline thick;
   thick.points = {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}};
   thick.width_px = 3.0f;
@@ -390,7 +390,7 @@ TEST(FramePlan, SegmentWidthsScaleWithTheFramebufferHeightButStayAnImagePixelWid
 }
 
 TEST(FramePlan, LineRunsSplitWhereBlendingChanges) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   Polyline solid;
   solid.points = {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 1.0f}};
   Polyline faint = solid;
@@ -407,7 +407,7 @@ TEST(FramePlan, LineRunsSplitWhereBlendingChanges) {
 }
 
 TEST(FramePlan, OutlinesAreOnlyForOutlinedItems) {
-  Frame f = lookingAlongY();
+  DrawList f = lookingAlongY();
   f.meshes.push_back(cubeAt({0.0f, 0.0f, 0.0f}));
   f.meshes.back().outline = false;
   EXPECT_TRUE(plan(f).lines.empty());

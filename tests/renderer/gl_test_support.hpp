@@ -3,7 +3,7 @@
 // can be made at all (support/gl_probe.hpp); any other failure to make one fails the test.
 #include <gtest/gtest.h>
 
-#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/draw_list.hpp"
 #include "dqanim/renderer/renderer.hpp"
 #include "support/gl_probe.hpp"
 
@@ -21,9 +21,9 @@ inline Result<renderer::Renderer> makeRenderer(
 /// A square mesh instance `plane` filling the view face-on (camera on +z looking at the origin),
 /// lit by ambient light alone (weight 1, no lights, no specular, no outline): a covered pixel is
 /// the colour itself.
-inline renderer::Frame ambientLitSquare(renderer::MeshHandle plane,
-                                        glm::vec3 colour = glm::vec3(1.0f)) {
-  renderer::Frame f;
+inline renderer::DrawList ambientLitSquare(renderer::MeshHandle plane,
+                                           glm::vec3 colour = glm::vec3(1.0f)) {
+  renderer::DrawList f;
   f.lights.clear();
   f.ambient = {1.0f, 1.0f, 1.0f};
   f.camera.position = {0.0f, 0.0f, 10.0f};

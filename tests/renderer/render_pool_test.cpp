@@ -16,9 +16,9 @@ namespace {
 
 constexpr int kWidth = 96, kHeight = 72;
 
-/// Frame k of a short sequence: the everything frame with the first cube moved along the helix.
-Frame sequenceFrame(MeshHandle cube, int k) {
-  Frame f = test::everythingFrame(cube);
+/// DrawList k of a short sequence: the everything frame with the first cube moved along the helix.
+DrawList sequenceFrame(MeshHandle cube, int k) {
+  DrawList f = test::everythingFrame(cube);
   f.meshes[0].world_from_body = test::helixPose(0.4f * static_cast<float>(k));
   return f;
 }
@@ -93,7 +93,7 @@ TEST(RenderPool, AFailingFrameReturnsItsErrorAndTheOthersStillRender) {
   ASSERT_TRUE(cube.ok());
   pool.waitUntilStarted();  // both renderers take turns from the first frame
   ASSERT_EQ(pool.renderers(), 2);
-  Frame bad = sequenceFrame(*cube, 0);
+  DrawList bad = sequenceFrame(*cube, 0);
   bad.meshes[0].mesh = MeshHandle{999};
   ASSERT_TRUE(pool.submit(0, sequenceFrame(*cube, 0)).ok());
   ASSERT_TRUE(pool.submit(1, bad).ok());

@@ -29,8 +29,8 @@ std::array<std::uint8_t, 3> rgb(const image::Image& image, int x, int y) {
 }
 
 /// A frame with a plain background, no lights, no outlines, nothing else.
-Frame plainFrame() {
-  Frame f;
+DrawList plainFrame() {
+  DrawList f;
   f.background = {0.2f, 0.4f, 0.6f, 1.0f};
   return f;
 }
@@ -86,7 +86,7 @@ void expectCubeCoversItsSilhouette(int w, int h, bool heavy = false) {
   DQANIM_RENDERER_OR_SKIP(renderer, 1, GlBackend::kAuto, w, h);
   auto cube = renderer.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok()) << cube.error().message;
-  Frame f = plainFrame();
+  DrawList f = plainFrame();
   f.camera.position = {4.0f, -5.0f, 3.0f};
   f.camera.target = {0.0f, 0.0f, 0.0f};
   f.camera.fov_deg = 50.0f;
@@ -155,7 +155,7 @@ TEST(Renderer, OrthographicCubeFromAboveIsAnExactSquare) {
   DQANIM_RENDERER_OR_SKIP(renderer, 1);
   auto cube = renderer.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok());
-  Frame f = plainFrame();
+  DrawList f = plainFrame();
   f.camera.projection = Camera::Projection::kOrthographic;
   f.camera.position = {0.0f, 0.0f, 10.0f};
   f.camera.target = {0.0f, 0.0f, 0.0f};
@@ -180,7 +180,7 @@ TEST(Renderer, NearerBodyHidesAFartherOneWhateverTheOrder) {
   DQANIM_RENDERER_OR_SKIP(renderer, 4);
   auto cube = renderer.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok());
-  Frame f = plainFrame();
+  DrawList f = plainFrame();
   f.camera.position = {0.0f, -10.0f, 0.0f};
   f.camera.target = {0.0f, 0.0f, 0.0f};
   MeshInstance near_red;
@@ -203,8 +203,8 @@ TEST(Renderer, NearerBodyHidesAFartherOneWhateverTheOrder) {
 
 /// A face-on square, lit by ambient light only, so that a fully covered pixel is one exact
 /// colour and the background another.
-Frame faceOnSquare(MeshHandle plane) {
-  Frame f = test::ambientLitSquare(plane);
+DrawList faceOnSquare(MeshHandle plane) {
+  DrawList f = test::ambientLitSquare(plane);
   f.background = plainFrame().background;
   f.meshes[0].world_from_body = glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(0.0f, 0.0f, 1.0f));
   return f;
@@ -224,7 +224,7 @@ TEST(Renderer, BandsLeaveNoSeam) {
   DQANIM_RENDERER_OR_SKIP(renderer, 4, GlBackend::kAuto, 640, 480);
   auto plane = renderer.addMesh(makePlane(40.0f));
   ASSERT_TRUE(plane.ok());
-  Frame f = faceOnSquare(*plane);
+  DrawList f = faceOnSquare(*plane);
   f.meshes[0].opacity = 0.5f;
   f.meshes[0].world_from_body = glm::mat4(1.0f);
   Polyline line;  // and a diagonal line crossing every band
@@ -339,7 +339,7 @@ TEST(Renderer, OutlinesDarkenTheSilhouette) {
   DQANIM_RENDERER_OR_SKIP(renderer, 4);
   auto cube = renderer.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok());
-  Frame f = plainFrame();
+  DrawList f = plainFrame();
   f.background = {1.0f, 1.0f, 1.0f, 1.0f};
   f.camera.position = {4.0f, -5.0f, 3.0f};
   f.camera.target = {0.0f, 0.0f, 0.0f};
@@ -363,7 +363,7 @@ TEST(Renderer, OutlinesDarkenTheSilhouette) {
 
 TEST(Renderer, TriadArrowsAreRedGreenBlue) {
   DQANIM_RENDERER_OR_SKIP(renderer, 4, GlBackend::kAuto, 96, 96);
-  Frame f = plainFrame();
+  DrawList f = plainFrame();
   f.background = {1.0f, 1.0f, 1.0f, 1.0f};
   f.camera.position = {6.0f, -8.0f, 5.0f};
   f.camera.target = {0.6f, 0.6f, 0.6f};
@@ -389,7 +389,7 @@ TEST(Renderer, TriadArrowsAreRedGreenBlue) {
 
 TEST(Renderer, PolylinesAndGridsDraw) {
   DQANIM_RENDERER_OR_SKIP(renderer, 4);
-  Frame f = plainFrame();
+  DrawList f = plainFrame();
   f.background = {1.0f, 1.0f, 1.0f, 1.0f};
   f.camera.position = {0.0f, 0.0f, 10.0f};
   f.camera.target = {0.0f, 0.0f, 0.0f};
@@ -424,7 +424,7 @@ TEST(Renderer, TranslucentItemsBlendAndDoNotDependOnTheirOrder) {
   DQANIM_RENDERER_OR_SKIP(renderer, 4);
   auto cube = renderer.addMesh(makeCube(1.0f));
   ASSERT_TRUE(cube.ok());
-  Frame f = plainFrame();
+  DrawList f = plainFrame();
   f.background = {1.0f, 1.0f, 1.0f, 1.0f};
   f.camera.position = {0.0f, -10.0f, 0.0f};
   f.camera.target = {0.0f, 0.0f, 0.0f};
@@ -452,7 +452,7 @@ TEST(Renderer, RendersAreByteIdenticalAcrossCallsAndRenderers) {
   DQANIM_RENDERER_OR_SKIP(first, 4);
   auto cube = first.addMesh(makeCube(2.0f));
   ASSERT_TRUE(cube.ok());
-  const Frame f = test::everythingFrame(*cube);
+  const DrawList f = test::everythingFrame(*cube);
   auto a = first.render(f);
   auto b = first.render(f);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -530,7 +530,7 @@ TEST(Renderer, ErrorsNameTheProblem) {
       << many.error().message;
 
   DQANIM_RENDERER_OR_SKIP(renderer, 1);
-  Frame f;
+  DrawList f;
   MeshInstance m;
   m.mesh = MeshHandle{12345};
   f.meshes.push_back(m);
@@ -552,7 +552,7 @@ TEST(Renderer, RemovedMeshIsNoLongerDrawable) {
   ASSERT_TRUE(cube.ok());
   EXPECT_EQ(renderer.meshBounds(*cube).max, glm::vec3(0.5f));
   renderer.removeMesh(*cube);
-  Frame f;
+  DrawList f;
   MeshInstance m;
   m.mesh = *cube;
   f.meshes.push_back(m);

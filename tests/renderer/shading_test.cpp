@@ -18,7 +18,7 @@ namespace {
 constexpr int kSize = test::kGlTestSize;
 
 /// A square filling the view face-on, lit by ambient light alone.
-Frame ambientSquare(MeshHandle plane, float grey) {
+DrawList ambientSquare(MeshHandle plane, float grey) {
   return test::ambientLitSquare(plane, glm::vec3(grey));
 }
 
@@ -41,8 +41,8 @@ TEST(Shading, AmbientLightReturnsEverySrgbLevelWithinOne) {
 }
 
 /// A sphere lit head-on by one light from the camera, so that its highlight is in the middle.
-Frame litSphere(MeshHandle sphere, float shininess) {
-  Frame f;
+DrawList litSphere(MeshHandle sphere, float shininess) {
+  DrawList f;
   f.background = {0.0f, 0.0f, 0.0f, 1.0f};
   DirectionalLight light;
   light.direction = {0.0f, 0.0f, -1.0f};  // camera space: into the picture

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/draw_list.hpp"
 #include "dqanim/renderer/renderer.hpp"
 
 namespace dqanim::test {
@@ -18,8 +18,8 @@ inline glm::mat4 helixPose(float t) {
 }
 
 /// Every feature at once: a strobe of outlined cubes, ghosts, a trail, triads, a screw axis, a grid.
-inline renderer::Frame everythingFrame(renderer::MeshHandle cube) {
-  renderer::Frame f;
+inline renderer::DrawList everythingFrame(renderer::MeshHandle cube) {
+  renderer::DrawList f;
   f.camera.position = {10.0f, -12.0f, 9.0f};
   f.camera.target = {-2.0f, 0.0f, 1.5f};
   renderer::Grid grid;

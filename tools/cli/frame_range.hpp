@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Frame ranges for the command line (`--frames A:B`).
+/// DrawList ranges for the command line (`--frames A:B`).
 
 #include <string_view>
 

@@ -14,7 +14,7 @@
 ///   auto stats = job->run(callbacks);             // may be called again: the same frames
 ///
 /// Per frame i: the scene time frameTime(scene, i), the bodies' world poses
-/// (SceneMotion::worldPoses()), the renderer Frame (SceneView::frameAt()), then the pool; on the
+/// (SceneMotion::worldPoses()), the renderer DrawList (SceneView::frameAt()), then the pool; on the
 /// renderer's thread, the scene's label (frame_label.hpp) is drawn over the read-back image and
 /// the PNG encoded. Frames come back in order; each goes to the frame sink (when there is one),
 /// then to the writer.

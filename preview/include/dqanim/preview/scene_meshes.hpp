@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "dqanim/common/result.hpp"
-#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/draw_list.hpp"
 #include "dqanim/renderer/mesh.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
 #include "dqanim/renderer/renderer.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// A scene seen by the renderer: the renderer Frame of a scene at time t, and the strobe still.
+/// A scene seen by the renderer: the renderer DrawList of a scene at time t, and the strobe still.
 /// No GL here (the meshes are uploaded by scene_meshes.hpp; this only refers to their handles), so
 /// frames can be built and inspected without a context.
 ///
@@ -30,7 +30,7 @@
 #include <map>
 #include <vector>
 
-#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/draw_list.hpp"
 #include "dqanim/renderer/mesh.hpp"
 #include "dqanim/scene/camera_motion.hpp"
 #include "dqanim/scene/scene_file.hpp"
@@ -63,9 +63,9 @@ class SceneView {
             std::vector<renderer::Bounds> mesh_bounds, double aspect);
 
   /// The frame at scene time t (see the file comment).
-  renderer::Frame frameAt(double t) const;
+  renderer::DrawList frameAt(double t) const;
   /// The frame with the world poses `poses` (as SceneMotion::worldPoses(t) gives them) at time t.
-  renderer::Frame frameAt(double t, const std::vector<DualQuaterniond>& poses) const;
+  renderer::DrawList frameAt(double t, const std::vector<DualQuaterniond>& poses) const;
 
   /// The camera of the frame at scene time t, the bodies' world poses at t being `poses`: camera()
   /// for a camera that does not move, else the framed rig placed at t (scene::placeCamera()).
@@ -78,7 +78,7 @@ class SceneView {
   /// a `"full"` parameter the home configuration t = ∞). A body whose world pose is the same as at
   /// the previous strobe pose is not drawn again (a static body appears once, so translucent
   /// copies do not add up). Ghosts are not drawn. Precondition: count ≥ 1.
-  renderer::Frame strobe(int count) const;
+  renderer::DrawList strobe(int count) const;
 
   /// The world bounds of every body's mesh over the whole time range (and of its trail).
   const renderer::Bounds& motionBounds() const { return bounds_; }
@@ -131,7 +131,7 @@ class SceneView {
   /// Every point the frame `f` draws (mesh bounds' corners, arrow tips, line points), the ground
   /// grid excepted; body_of_mesh maps each mesh handle's id to a body drawn with it.
   std::vector<glm::vec3> drawnPoints(
-      const renderer::Frame& f, const std::map<std::uint32_t, std::size_t>& body_of_mesh) const;
+      const renderer::DrawList& f, const std::map<std::uint32_t, std::size_t>& body_of_mesh) const;
   /// The followed body's and its descendants' corners and arrow tips at the fit times, in the
   /// rig frame.
   std::vector<glm::vec3> followedPoints() const;
@@ -139,58 +139,59 @@ class SceneView {
   // --- Frames (scene_view.cpp) ---
   /// A frame with `camera`, the scene's lights, ambient and background, the ground grid and the
   /// world axes, and nothing else.
-  renderer::Frame baseFrame(const renderer::Camera& camera) const;
+  renderer::DrawList baseFrame(const renderer::Camera& camera) const;
 
   // --- Overlays (scene_view_overlays.cpp, in the look of overlay_style.hpp) ---
   /// Body i's mesh at `pose` with `opacity` (none at 0), its contact shadow and its frame arrows.
-  void addBody(renderer::Frame& frame, std::size_t i, const DualQuaterniond& pose,
+  void addBody(renderer::DrawList& frame, std::size_t i, const DualQuaterniond& pose,
                float opacity) const;
   /// The world poses of every body's ghosts in the frame at `t` (ghostPoses(t)[i][k] at
   /// start + k (t − start) / ghosts), empty for bodies without ghosts and for t ≤ start.
   std::vector<std::vector<DualQuaterniond>> ghostPoses(double t) const;
   /// Body i's ghosts at `ghost_poses` (ghostPoses()[i]), older ones fainter.
-  void addGhosts(renderer::Frame& frame, std::size_t i,
+  void addGhosts(renderer::DrawList& frame, std::size_t i,
                  const std::vector<DualQuaterniond>& ghost_poses) const;
   /// Body i's trail at time t (if it has one): solid up to `here`, its origin at t, faint after.
-  void addTrail(renderer::Frame& frame, std::size_t i, double t, const glm::vec3& here) const;
+  void addTrail(renderer::DrawList& frame, std::size_t i, double t, const glm::vec3& here) const;
   /// Body i's whole trail, solid (the strobe's).
-  void addWholeTrail(renderer::Frame& frame, std::size_t i) const;
+  void addWholeTrail(renderer::DrawList& frame, std::size_t i) const;
   /// With `screw_axis`: the screw axis of body i's ScLerp segment holding t, near `here`.
-  void addCurrentScrewAxis(renderer::Frame& frame, std::size_t i, double t,
+  void addCurrentScrewAxis(renderer::DrawList& frame, std::size_t i, double t,
                            const glm::vec3& here) const;
   /// With `screw_axis`: the screw axis of every ScLerp segment of body i, each near the body at
   /// the segment's middle time.
-  void addScrewAxesOfAllSegments(renderer::Frame& frame, std::size_t i) const;
+  void addScrewAxesOfAllSegments(renderer::DrawList& frame, std::size_t i) const;
   /// The screw axis of body i's ScLerp segment `segment`, moved to the world at time t and drawn
   /// through the point of the axis nearest `near_point`.
-  void addScrewAxis(renderer::Frame& frame, std::size_t i, std::size_t segment, double t,
+  void addScrewAxis(renderer::DrawList& frame, std::size_t i, std::size_t segment, double t,
                     const glm::vec3& near_point) const;
   /// The world axes' length: the scene's `axes_length`, else a round quarter of the motion's size.
   float worldAxisLength() const;
   /// Sets grid_: under the whole motion (bounds_), on round multiples.
   void layGroundGrid();
   /// The ground grid (`ground`) and the world axes (`world_axes`).
-  void addGroundAndWorldAxes(renderer::Frame& frame) const;
+  void addGroundAndWorldAxes(renderer::DrawList& frame) const;
   /// The points the overlays reach that the framing must take in (the world axes, every screw
   /// axis, the linkages at the framing times of `times`), drawn with the sizes of the frames.
   std::vector<glm::vec3> overlayPoints(const std::vector<double>& times) const;
   /// Appends the points of `f`'s polylines and both ends of its axis lines.
-  static void appendLinePoints(const renderer::Frame& f, std::vector<glm::vec3>& points);
+  static void appendLinePoints(const renderer::DrawList& f, std::vector<glm::vec3>& points);
 
   // --- Linkages (scene_view_linkage.cpp) ---
   /// Body i's linkage at `t` (a `linkage` motion polynomial), the bodies' world poses at `t`
   /// being `poses`: an open chain or, with several factorizations, a closed loop.
-  void addLinkage(renderer::Frame& frame, std::size_t i, double t,
+  void addLinkage(renderer::DrawList& frame, std::size_t i, double t,
                   const std::vector<DualQuaterniond>& poses) const;
   /// An open chain with joint axes `axes` (world) to the body's origin `body`: each joint axis
   /// a dark line, the links one thick polyline along the common normals.
-  void addOpenChain(renderer::Frame& frame, std::size_t i, const std::vector<Line<double>>& axes,
+  void addOpenChain(renderer::DrawList& frame, std::size_t i, const std::vector<Line<double>>& axes,
                     const Eigen::Vector3d& body) const;
   /// A closed loop with joint axes `loop` (world; chain 0's first `chain0`, then the other
   /// chains' in reverse): each link a rod along the common normal of its two joint axes, each
   /// joint a pin along its axis, and a rod from the coupler to the body's origin `body`.
-  void addClosedLoop(renderer::Frame& frame, std::size_t i, const std::vector<Line<double>>& loop,
-                     std::size_t chain0, const Eigen::Vector3d& body) const;
+  void addClosedLoop(renderer::DrawList& frame, std::size_t i,
+                     const std::vector<Line<double>>& loop, std::size_t chain0,
+                     const Eigen::Vector3d& body) const;
 
   const scene::Scene& scene_;
   const scene::SceneMotion& motion_;

@@ -7,7 +7,7 @@
 #include <functional>
 #include <vector>
 
-#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/draw_list.hpp"
 #include "dqanim/scene/camera_motion.hpp"
 
 namespace dqanim::preview {

@@ -180,7 +180,7 @@ class RenderPool {
   /// (its renderer then draws this one); otherwise returns nothing at once.
   /// Errors: the returned frame failed to render (Renderer::render()'s message); the frame just
   /// submitted is still queued.
-  Result<std::optional<RenderedFrame>> submit(std::uint64_t tag, Frame frame,
+  Result<std::optional<RenderedFrame>> submit(std::uint64_t tag, DrawList frame,
                                               image::Image image = {});
   /// Waits until every renderer has finished starting and joins it to the rotation (with the
   /// meshes added meanwhile). Not needed for correct frames: for callers that want every renderer

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The offscreen renderer: draws a Frame (frame.hpp) into an image of a fixed size.
+/// The offscreen renderer: draws a DrawList (draw_list.hpp) into an image of a fixed size.
 ///
 /// It owns one GL context (renderer/src/gl_context.hpp) and all GL state — framebuffers, shaders, the
 /// uploaded meshes — so several renderers can live in one process. The pipeline per frame:
@@ -11,7 +11,7 @@
 /// pass, the samples averaged (supersampling; multisampling resolves with a blit first), alpha
 /// dropped for RGB and the rows flipped (GL counts rows from the bottom).
 ///
-/// Determinism: the output depends only on the Frame, the meshes, the size, the sample count and
+/// Determinism: the output depends only on the DrawList, the meshes, the size, the sample count and
 /// the GL implementation (no clocks, no random state). Mesa's llvmpipe gives the same pixels for
 /// any LP_NUM_THREADS (tests/renderer checks it).
 ///
@@ -23,7 +23,7 @@
 ///     auto r = renderer::Renderer::create(640, 480);  // 4 samples, OSMesa or EGL
 ///     if (!r) return r.error();                        // no GL context
 ///     auto cube = r->addMesh(renderer::makeCube(1.0f));
-///     renderer::Frame frame;
+///     renderer::DrawList frame;
 ///     frame.meshes.push_back({.mesh = *cube});
 ///     auto image = r->render(frame);                   // Result<image::Image>, RGB
 
@@ -32,7 +32,7 @@
 
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
-#include "dqanim/renderer/frame.hpp"
+#include "dqanim/renderer/draw_list.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/renderer/mesh.hpp"
 
@@ -118,9 +118,9 @@ class Renderer {
   /// Draws the frame and returns the image (top row first).
   ///
   /// Errors: a MeshInstance with an unknown handle (naming its index), a GL failure.
-  Result<image::Image> render(const Frame& frame, PixelFormat format = PixelFormat::kRgb);
+  Result<image::Image> render(const DrawList& frame, PixelFormat format = PixelFormat::kRgb);
   /// As render(), into an existing image (reusing its memory when the size matches).
-  Result<void> renderInto(const Frame& frame, image::Image& image,
+  Result<void> renderInto(const DrawList& frame, image::Image& image,
                           PixelFormat format = PixelFormat::kRgb);
 
   int width() const;

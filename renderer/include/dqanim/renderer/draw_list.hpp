@@ -1,8 +1,9 @@
 #pragma once
 /// \file
-/// One frame to draw: camera, lights, background and a list of draw items — the renderer's whole
+/// What the renderer draws for one picture (a DrawList: "frame" in dqanim is a time sample of a
+/// render): camera, lights, background and a list of draw items — the renderer's whole
 /// input apart from the meshes it was given (see renderer.hpp). Plain data; the scene glue builds a
-/// Frame per time step from kinematics (poses, curves) and hands it to Renderer::render().
+/// DrawList per time step from kinematics (poses, curves) and hands it to Renderer::render().
 ///
 /// Spaces and units: the world is right-handed; a typical scene is z-up (the defaults assume so).
 /// Lengths are in scene units, angles in degrees where a name says `_deg`, screen widths in pixels
@@ -16,7 +17,7 @@
 ///
 /// Example:
 ///
-///     renderer::Frame frame;  // default camera, lights and background
+///     renderer::DrawList frame;  // default camera, lights and background
 ///     frame.meshes.push_back({.mesh = cube, .world_from_body = glm::mat4(1.0f)});
 ///     frame.triads.push_back({});  // the world axes at the origin
 ///     auto image = renderer.render(frame);
@@ -75,7 +76,7 @@ struct MeshInstance {
                                           ///< when it has none); use white to keep file colours
   float opacity = 1.0f;  ///< 1 opaque; less: blended over what is behind (front surface only)
   bool outline = true;   ///< draw dark crease, boundary and silhouette edges
-  /// The colour of those edges; empty: Frame::outline_colour.
+  /// The colour of those edges; empty: DrawList::outline_colour.
   std::optional<glm::vec3> outline_colour;
   float specular = 0.25f;   ///< Blinn–Phong specular weight (0 = matte)
   float shininess = 48.0f;  ///< Blinn–Phong exponent
@@ -136,7 +137,7 @@ struct Grid {
 };
 
 /// Everything one image shows.
-struct Frame {
+struct DrawList {
   Camera camera;
   std::vector<DirectionalLight> lights = defaultLights();
   glm::vec3 ambient{0.28f, 0.28f, 0.30f};        ///< linear ambient light added to every surface
