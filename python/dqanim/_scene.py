@@ -141,8 +141,9 @@ class Scene:
 
     def __repr__(self):
         w, h = self.size
-        return (f"<dqanim.Scene {self.name!r}: {len(self.body_names)} bodies, "
-                f"{self.frame_count} frames, {w}x{h}>")
+        bodies, frames = len(self.body_names), self.frame_count
+        return (f"<dqanim.Scene {self.name!r}: {bodies} bod{'y' if bodies == 1 else 'ies'}, "
+                f"{frames} frame{'' if frames == 1 else 's'}, {w}x{h}>")
 
     @property
     def name(self):
