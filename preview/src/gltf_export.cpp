@@ -68,12 +68,23 @@ bool isGltfLinear(const KeyframeTrack& track) {
   return true;
 }
 
-/// The key time glTF stores for scene time t: t rounded to float. A sampled motion is sampled at
-/// this time, not at t, so that the file's LINEAR curve passes through the motion's pose at the
-/// key time it holds: evaluated at t again it is off by the motion's second-order change over
-/// |t − float(t)| ≤ 2⁻²⁵ t, not by its velocity times that gap (a body moving 50 units/s, the
-/// marker of scenes/parent_child.json, was off by 1.5e-6 at the frame times).
-double storedTime(double t) { return static_cast<float>(t); }
+/// The file's clock. glTF refuses negative key times (the validator's
+/// ACCESSOR_ANIMATION_INPUT_NEGATIVE), so a scene with keys before 0 (a time range starting below
+/// 0, a trajectory whose time_origin is after its first row) is shifted to start at 0: key time =
+/// scene time − shift, with shift the earliest key time when that is negative, else 0 (the
+/// animation's extras record it, docs/gltf.md).
+struct KeyClock {
+  double shift = 0;
+
+  /// The key time the file holds for scene time t: t − shift rounded to float.
+  float keyTime(double t) const { return static_cast<float>(t - shift); }
+  /// The scene time of that key. A sampled motion is sampled at this time, not at t, so that the
+  /// file's LINEAR curve passes through the motion's pose at the key time it holds: evaluated at
+  /// t again it is off by the motion's second-order change over |t − float(t)| ≤ 2⁻²⁵ t, not by
+  /// its velocity times that gap (a body moving 50 units/s, the marker of
+  /// scenes/parent_child.json, was off by 1.5e-6 at the frame times).
+  double storedTime(double t) const { return static_cast<double>(keyTime(t)) + shift; }
+};
 
 /// The scene's distinct frame times.
 std::vector<double> frameTimes(const scene::Scene& scene) {
@@ -99,14 +110,15 @@ void appendTangents(const Quaterniond& q, const Vector6d& twist, std::vector<flo
 /// Writes the translation and rotation channels of `node` (rotations sign-adjusted to the
 /// previous key, the shorter arc glTF takes anyway): LINEAR, or CUBICSPLINE when the keys carry
 /// twists (in-tangent, value, out-tangent per key; the same tangent on both sides).
-void addChannels(GltfBuilder& builder, ordered_json& animation, int node, const Keys& keys) {
+void addChannels(GltfBuilder& builder, ordered_json& animation, int node, const Keys& keys,
+                 const KeyClock& clock) {
   const bool cubic = !keys.twists.empty();
   std::vector<float> times;
   std::vector<float> translations;
   std::vector<float> rotations;
   Quaterniond previous;
   for (std::size_t k = 0; k < keys.times.size(); ++k) {
-    times.push_back(static_cast<float>(keys.times[k]));
+    times.push_back(clock.keyTime(keys.times[k]));
     const Eigen::Vector3d t = keys.poses[k].translation();
     Quaterniond q = keys.poses[k].primal().normalized();
     if (k > 0 && q.dot(previous) < 0) q = -q;
@@ -132,7 +144,8 @@ void addChannels(GltfBuilder& builder, ordered_json& animation, int node, const 
 /// The keys of body i: its track's own keys when glTF's LINEAR is the same curve, else its local
 /// motion sampled at the frame times; none for a static body.
 std::optional<Keys> bodyKeys(const scene::Scene& scene, const scene::SceneMotion& motion,
-                             std::size_t i, const std::vector<double>& frame_times) {
+                             std::size_t i, const std::vector<double>& frame_times,
+                             const KeyClock& clock) {
   if (std::holds_alternative<scene::StaticSpec>(scene.bodies[i].motion)) return std::nullopt;
   Keys keys;
   if (const KeyframeTrack* track = motion.keyframeTrack(i); track && isGltfLinear(*track)) {
@@ -150,11 +163,25 @@ std::optional<Keys> bodyKeys(const scene::Scene& scene, const scene::SceneMotion
                            track->options().interpolation == KeyframeInterpolation::kBSpline);
   for (const double t : frame_times) {
     keys.times.push_back(t);
-    keys.poses.push_back(motion.localMotion(i).poseAt(storedTime(t)));
+    keys.poses.push_back(motion.localMotion(i).poseAt(clock.storedTime(t)));
     if (smooth)
-      keys.twists.push_back(motion.localMotion(i).derivativesAt(storedTime(t)).body_twist);
+      keys.twists.push_back(motion.localMotion(i).derivativesAt(clock.storedTime(t)).body_twist);
   }
   return keys;
+}
+
+/// The clock of the file: the earliest key is the first frame time or the first key of a track
+/// written as its keys (bodyKeys()).
+KeyClock keyClock(const scene::Scene& scene, const scene::SceneMotion& motion,
+                  const std::vector<double>& frame_times) {
+  double earliest = frame_times.front();
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    if (std::holds_alternative<scene::StaticSpec>(scene.bodies[i].motion)) continue;
+    if (const KeyframeTrack* track = motion.keyframeTrack(i); track && isGltfLinear(*track)) {
+      earliest = std::min(earliest, track->keys().front().time);
+    }
+  }
+  return KeyClock{std::min(earliest, 0.0)};
 }
 
 /// A glTF mesh of `mesh` named `name` with material `material`; the accessors of
@@ -238,7 +265,7 @@ ordered_json gltfCamera(const renderer::Camera& camera, double aspect) {
 /// Adds the camera node (a child of the root) with its channels when it moves.
 void addCamera(GltfBuilder& builder, ordered_json& animation, const scene::Scene& scene,
                const scene::SceneMotion& motion, const SceneMeshes& meshes,
-               const std::vector<double>& frame_times) {
+               const std::vector<double>& frame_times, const KeyClock& clock) {
   std::vector<renderer::MeshHandle> handles;
   std::vector<renderer::Bounds> bounds;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -258,11 +285,11 @@ void addCamera(GltfBuilder& builder, ordered_json& animation, const scene::Scene
   if (!scene.camera.moves()) return;
   Keys keys;
   for (const double t : frame_times) {
-    const double stored = storedTime(t);
+    const double stored = clock.storedTime(t);
     keys.times.push_back(t);
     keys.poses.push_back(cameraPose(view.cameraAt(stored, motion.worldPoses(stored))));
   }
-  addChannels(builder, animation, index, keys);
+  addChannels(builder, animation, index, keys, clock);
 }
 
 }  // namespace
@@ -290,6 +317,7 @@ std::vector<std::uint8_t> exportSceneGltf(const scene::Scene& scene,
   ordered_json animation = {
       {"name", "dqanim"}, {"channels", ordered_json::array()}, {"samplers", ordered_json::array()}};
   const std::vector<double> frame_times = frameTimes(scene);
+  const KeyClock clock = keyClock(scene, motion, frame_times);
   std::vector<int> position_accessor(meshes.meshes.size(), -1);
   // Body i is node i + 1.
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
@@ -305,11 +333,12 @@ std::vector<std::uint8_t> exportSceneGltf(const scene::Scene& scene,
     const long parent = motion.parentIndex(i);
     const int node = static_cast<int>(i + 1);
     doc["nodes"][static_cast<std::size_t>(parent < 0 ? 0 : parent + 1)]["children"].push_back(node);
-    if (const std::optional<Keys> keys = bodyKeys(scene, motion, i, frame_times)) {
-      addChannels(builder, animation, node, *keys);
+    if (const std::optional<Keys> keys = bodyKeys(scene, motion, i, frame_times, clock)) {
+      addChannels(builder, animation, node, *keys, clock);
     }
   }
-  addCamera(builder, animation, scene, motion, meshes, frame_times);
+  addCamera(builder, animation, scene, motion, meshes, frame_times, clock);
+  if (clock.shift != 0) animation["extras"] = {{"scene_time_offset", clock.shift}};
   if (!animation["channels"].empty()) doc["animations"] = ordered_json::array({animation});
   if (container == GltfContainer::kGlb) return builder.glb();
   const std::string text = builder.embeddedJson();

@@ -472,6 +472,55 @@ TEST(GltfExport, SplinesAreWrittenAsCubicSplinesWithTheirTangents) {
   }
 }
 
+/// A scene whose keys start before 0 (issue 26): a time range from −1 with a sampled helix, and
+/// a trajectory written as its keys whose time_origin is after its first row (scene time −2).
+fs::path writeNegativeStartScene() {
+  const fs::path dir = scratch() / "negative_start";
+  fs::create_directories(dir);
+  std::ofstream(dir / "run.tum") << "10 0 0 0 0 0 0 1\n12 1 0 0 0 0 0.7071068 0.7071068\n"
+                                    "13 1 1 0 0 0 1 0\n";
+  const fs::path file = dir / "negative_start.json";
+  std::ofstream(file) << R"({"time": {"start": -1, "end": 1}, "output": {"frames": 21},
+      "bodies": [{"name": "h", "mesh": {"primitive": "cube"},
+                  "motion": {"type": "helix", "alpha": 1, "beta": 0.5}},
+                 {"name": "k", "mesh": {"primitive": "cube"},
+                  "motion": {"type": "trajectory", "file": "run.tum", "time_origin": 12,
+                             "interpolation": "slerp"}}]})";
+  return file;
+}
+
+TEST(GltfExport, KeyTimesOfASceneStartingBelowZeroAreShiftedToStartAtZero) {
+  const fs::path out = scratch() / "negative_start.glb";
+  auto loaded = scene::loadSceneFile(writeNegativeStartScene());
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  auto motion = scene::SceneMotion::build(loaded->scene);
+  auto meshes = buildBodyMeshes(loaded->scene);
+  ASSERT_TRUE(motion.ok() && meshes.ok());
+  const std::vector<std::uint8_t> bytes =
+      exportSceneGltf(loaded->scene, *motion, *meshes, GltfContainer::kEmbeddedJson);
+  const ordered_json doc = ordered_json::parse(bytes.begin(), bytes.end());
+  // The trajectory's first row is the earliest key: scene time 10 − 12 = −2 is key time 0.
+  EXPECT_EQ(doc["animations"][0]["extras"]["scene_time_offset"], -2.0);
+  ASSERT_TRUE(writeFileAtomically(out, bytes).ok());
+  for (const auto& [index, name] : {std::pair{0, "h"}, std::pair{1, "k"}}) {
+    SCOPED_TRACE(name);
+    std::vector<std::string> warnings;
+    auto animation = scene::readGltfNodeAnimation(out, std::size_t{0}, name, 1 << 20, warnings);
+    ASSERT_TRUE(animation.ok()) << animation.error().message;
+    const std::vector<double> times = animation->keyTimes();
+    EXPECT_EQ(times.front(), index == 0 ? 1.0 : 0.0);
+    // Scene time t is key time t + 2, every channel on the same clock (at the frame times, where
+    // the helix's LINEAR samples are exact).
+    for (const int frame : {0, 6, 15, 20}) {
+      const double t = scene::frameTime(loaded->scene, frame);
+      const Eigen::Vector3d expected =
+          motion->localMotion(static_cast<std::size_t>(index)).poseAt(t).translation();
+      const Eigen::Vector3d file = animation->chain.back().localAt(t + 2).translation;
+      EXPECT_LT((file - expected).norm(), kFloatRoundTripTolerance) << "t = " << t;
+    }
+  }
+}
+
 TEST(GltfExport, TheCameraLooksDownItsMinusZWithYUp) {
   const fs::path file = scratch() / "camera.json";
   std::ofstream(file) << R"({"camera": {"position": [10, 0, 0], "target": [0, 0, 0],
@@ -523,9 +572,16 @@ TEST(GltfValidator, TheTestFileAndEveryExportHaveNoErrors) {
     GTEST_SKIP() << why;
   }
   expectValid(writeTestFile());
+  std::vector<fs::path> files;
   for (const char* name : {"parent_child.json", "sclerp_keyframes.json", "mesh_keyframes.json",
                            "follow_helix.json", "bennett_6_24.json", "spline_compare.json"}) {
-    auto loaded = scene::loadSceneFile(kScenes / name);
+    files.push_back(kScenes / name);
+  }
+  // Keys before 0 were ACCESSOR_ANIMATION_INPUT_NEGATIVE (issue 26).
+  files.push_back(writeNegativeStartScene());
+  for (const fs::path& file : files) {
+    const std::string name = file.filename().string();
+    auto loaded = scene::loadSceneFile(file);
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     auto motion = scene::SceneMotion::build(loaded->scene);
     auto meshes = buildBodyMeshes(loaded->scene);

@@ -15,6 +15,9 @@
 ///   every other moving motion (ScLerp, NLerp, Lagrange, helices, polynomials, glTF nodes) is
 ///   sampled at the scene's frame times as LINEAR keys (at the frame times rounded to float, the
 ///   key times the file holds, so the curve is exact there); static bodies have no channels;
+/// - key times are scene times, shifted to start at 0 when the earliest key is before 0 (glTF
+///   allows no negative key times); the animation's extras.scene_time_offset then holds the
+///   scene time of key time 0;
 /// - the camera is a glTF camera (perspective yfov or orthographic xmag / ymag, aspect of the
 ///   output size) whose node looks down its −Z with +Y up, placed as the frames place it
 ///   (SceneView::cameraAt()), sampled at the frame times when it moves.
