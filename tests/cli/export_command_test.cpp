@@ -46,6 +46,15 @@ TEST_F(ExportCommandTest, GlbAndGltfContainers) {
   EXPECT_EQ(doc["nodes"][1]["name"], "hub");
 }
 
+TEST_F(ExportCommandTest, TheSummaryOfOneBodySaysOneBody) {
+  // Issue 26: "(1 bodies, …)".
+  put("one.json", R"({"bodies": [{"name": "c", "mesh": {"primitive": "cube"}}]})");
+  const test::CliRun one = run({"export", "one.json", "-o", "one.glb"});
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_THAT(one.err, HasSubstr("wrote one.glb (1 body, "));
+  EXPECT_THAT(one.err, HasSubstr(" bytes)\n"));
+}
+
 /// Every body's world pose of a `dqanim poses` output.
 std::vector<DualQuaterniond> poses(const json& frames, std::size_t frame) {
   std::vector<DualQuaterniond> out;

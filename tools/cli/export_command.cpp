@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/preview/gltf_export.hpp"
 #include "dqanim/preview/scene_renderer.hpp"
 
@@ -71,8 +72,8 @@ int runExport(const ExportArguments& args) {
   }
   if (!args.quiet) {
     std::error_code ec;
-    std::cerr << "dqanim: wrote " << file.string() << " (" << bodies << " bodies, "
-              << fs::file_size(file, ec) << " bytes)\n";
+    std::cerr << "dqanim: wrote " << file.string() << " (" << countText(bodies, "body", "bodies")
+              << ", " << countText(fs::file_size(file, ec), "byte") << ")\n";
   }
   return kExitSuccess;
 }
