@@ -210,8 +210,9 @@ std::string formatDesignText(const DesignReport& report) {
     if (i == 1) s << " t +";
   }
   const int n = design.polynomial.degree();
-  s << "\n  = C" << n << " (t - H1)...(t - H" << n << ") in " << design.factorizations.size()
-    << " ways, C" << n << " = (" << formatDualQuaternionText(design.polynomial.leading()) << ")\n";
+  s << "\n  = C" << n << " " << linearFactorsText(static_cast<std::size_t>(n)) << " in "
+    << design.factorizations.size() << " ways, C" << n << " = ("
+    << formatDualQuaternionText(design.polynomial.leading()) << ")\n";
   if (!std::isnan(design.free_parameter)) {
     s << "free parameter: " << formatSignificant(design.free_parameter, 12) << "\n";
   }

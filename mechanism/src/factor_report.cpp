@@ -50,9 +50,7 @@ std::string exactText(const FactorReport& report) {
   for (std::size_t k = 0; k < e.factorizations.size(); ++k) {
     const ExactFactorization& f = e.factorizations[k];
     s << "\nfactorization " << k + 1 << " of " << report.ordering_count << " (order "
-      << orderText(f.order) << "): P = ";
-    for (std::size_t i = 0; i < f.factors.size(); ++i) s << "(t - H" << i + 1 << ")";
-    s << ", exact\n";
+      << orderText(f.order) << "): P = " << linearFactorsText(f.factors.size()) << ", exact\n";
     for (std::size_t i = 0; i < f.factors.size(); ++i) {
       s << "  H" << i + 1 << " = " << formatDualQuaternion(f.factors[i], rationalText) << "\n";
     }

@@ -103,6 +103,17 @@ std::string formatJsonCompact(const nlohmann::ordered_json& j) {
   return text;
 }
 
+std::string linearFactorsText(std::size_t n) {
+  std::string s;
+  // Appended piece by piece: `"(t - H" + std::to_string(i)` trips a false -Wrestrict of GCC 12.
+  for (std::size_t i = 0; i < n; ++i) {
+    s += "(t - H";
+    s += std::to_string(i + 1);
+    s += ')';
+  }
+  return s;
+}
+
 std::string orderText(const std::vector<int>& order) {
   std::string s;
   for (std::size_t i = 0; i < order.size(); ++i) {
@@ -191,8 +202,7 @@ std::string formatFactorizationText(const Factorization<double>& f, std::size_t 
                                     std::size_t count) {
   std::ostringstream s;
   s << "\nfactorization " << index + 1 << " of " << count << " (order " << orderText(f.order)
-    << "): P = ";
-  for (std::size_t i = 0; i < f.factors.size(); ++i) s << "(t - H" << i + 1 << ")";
+    << "): P = " << linearFactorsText(f.factors.size());
   s << ", backward error " << formatSignificant(f.backward_error, 3) << "\n";
   for (std::size_t i = 0; i < f.factors.size(); ++i) {
     s << "  H" << i + 1 << " = " << formatDualQuaternionText(f.factors[i]) << "   [M"

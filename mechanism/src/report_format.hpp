@@ -41,6 +41,9 @@ std::string formatJsonCompact(const nlohmann::ordered_json& j);
 /// "0,1,2": an order of quadratic factors.
 std::string orderText(const std::vector<int>& order);
 
+/// "(t - H1)(t - H2)(t - H3)" for 3: the product of n linear factors, every one written out.
+std::string linearFactorsText(std::size_t n);
+
 /// The best fraction p/q with 1 ≤ q ≤ max_denominator (continued-fraction convergents and their
 /// semiconvergents), if |x − p/q| ≤ tolerance·max(1, |x|).
 std::optional<std::pair<std::int64_t, std::int64_t>> recognizeFraction(double x,

@@ -91,6 +91,19 @@ TEST(DesignReport, IsWhatDqanimDesignPrints) {
   }
 }
 
+TEST(DesignReport, TheTextWritesEveryLinearFactor) {
+  // Issue 26: degree 2 was "C2 (t - H1)...(t - H2)".
+  for (const auto& [name, product] :
+       {std::pair{"design_three_poses.json", "= C2 (t - H1)(t - H2) in "},
+        std::pair{"design_four_rational_poses.json", "= C3 (t - H1)(t - H2)(t - H3) in "}}) {
+    const Result<DesignReport> report = designFile(kData + "/" + name);
+    ASSERT_TRUE(report) << report.error().message;
+    const std::string text = formatDesignText(*report);
+    EXPECT_NE(text.find(product), std::string::npos) << name << "\n" << text;
+    EXPECT_EQ(text.find("..."), std::string::npos) << name << "\n" << text;
+  }
+}
+
 TEST(DesignReport, AnInexactInputIsNoError) {
   // A turn of 30° has no rational quaternion.
   const std::string text = R"({"poses": [
