@@ -73,6 +73,29 @@ std::string distinctness(std::span<const DualQuaterniond> p, std::span<const Pro
   return {};
 }
 
+/// How to leave zero pitch for poses i, j (`pi`, `pj`, any non-zero multiples of unit poses):
+/// world_T_j · world_T_i⁻¹ = R + ε/2 T R is a pure rotation (about a line off the origin when T
+/// is perpendicular to the axis of R, the usual way a rotation "with a translation" is one) or a
+/// pure translation (R = ±1); a translation along the axis, or a turn, gives it a pitch.
+std::string zeroPitchFix(const DualQuaterniond& pi, const DualQuaterniond& pj, std::size_t j) {
+  const Quaterniond r = pj.primal() * pi.primal().conjugated();
+  const Vector3 axis = r.vec();
+  const std::string pose = "pose " + std::to_string(j);
+  // Below 1e-9 of |R| the turn is a rounding of none: a pure translation.
+  if (axis.norm() <= 1e-9 * std::abs(r.norm())) {
+    return "to design through them, also turn " + pose +
+           " (two poses that differ by a pure translation have zero pitch)";
+  }
+  // + 0.0: no "-0" in the message.
+  const Vector3 u = (r.w() < 0 ? -axis : axis).normalized() + Vector3::Zero();
+  return "to design through them, add to " + pose +
+         "'s translation a component along the axis of its rotation relative to the other, "
+         "direction (" +
+         number(u.x()) + ", " + number(u.y()) + ", " + number(u.z()) +
+         ") in the world frame (a rotation whose translation is perpendicular to its axis is a "
+         "pure rotation about a shifted axis)";
+}
+
 /// The checks of three poses against each other and of the parameters; empty when all is well.
 std::string degeneracy(const std::array<DualQuaterniond, 3>& p,
                        const std::array<ProjectiveParameter, 3>& t,
@@ -81,12 +104,13 @@ std::string degeneracy(const std::array<DualQuaterniond, 3>& p,
   double length = 0.0;
   for (const DualQuaterniond& q : p) length = std::max(length, q.dual().norm());
   int zero = 0;
-  std::string pair;
+  std::size_t first = 0, second = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = i + 1; j < 3; ++j) {
       if (std::abs(studyPolar(p[i], p[j])) <= tol.polar * length) {
         ++zero;
-        pair = std::to_string(i) + " and " + std::to_string(j);
+        first = i;
+        second = j;
       }
     }
   }
@@ -96,10 +120,11 @@ std::string degeneracy(const std::array<DualQuaterniond, 3>& p,
            "infinitely many conics of it and no quadratic motion is singled out";
   }
   if (zero > 0) {
-    return "poses " + pair +
+    return "poses " + std::to_string(first) + " and " + std::to_string(second) +
            " differ by a displacement of zero pitch (a pure rotation or translation): the line "
            "joining them lies in the Study quadric, the plane of the three poses meets it in two "
-           "lines, and no conic passes through all three poses";
+           "lines, and no conic passes through all three poses; " +
+           zeroPitchFix(p[first], p[second], second);
   }
   return {};
 }

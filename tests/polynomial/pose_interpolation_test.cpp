@@ -205,6 +205,22 @@ TEST(PoseInterpolation, RefusesDegenerateInputsAndSaysWhich) {
   EXPECT_NE(refusal({a, a * shift * r * shift.conjugated(), c})
                 .find("poses 0 and 1 differ by a displacement of zero pitch"),
             std::string::npos);
+  // Issue 26: the refusal says how to fix it. The identity and a turn about z with a translation
+  // perpendicular to z: move pose 1 along z (the axis, in the world frame).
+  const DualQuaterniond perpendicular = DualQuaterniond::fromRotationTranslation(
+      Quaterniond::fromAxisAngle({0, 0, 1}, std::numbers::pi / 2), {1, 0, 0});
+  const std::string fix = refusal({DualQuaterniond(), perpendicular, c});
+  EXPECT_NE(fix.find("no conic passes through all three poses; to design through them, add to "
+                     "pose 1's translation a component along the axis of its rotation relative "
+                     "to the other, direction (0, 0, 1) in the world frame"),
+            std::string::npos)
+      << fix;
+  const DualQuaterniond moved = DualQuaterniond::fromRotationTranslation(Quaterniond(), {1, 2, 3});
+  const std::string turn = refusal({DualQuaterniond(), moved, c});
+  EXPECT_NE(turn.find("; to design through them, also turn pose 1 (two poses that differ by a "
+                      "pure translation have zero pitch)"),
+            std::string::npos)
+      << turn;
   // Three rotations about the origin: every pair has zero pitch, the plane lies inside S.
   const auto rot = [](double angle, const Eigen::Vector3d& axis) {
     return DualQuaterniond::fromRotationTranslation(Quaterniond::fromAxisAngle(axis, angle),
