@@ -125,6 +125,22 @@ TEST_F(PosesCommandTest, ParentsAreComposed) {
   EXPECT_LT((matrix(0) * axle - matrix(2)).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST_F(PosesCommandTest, DashReadsTheSceneFromStandardInputWithPathsFromTheCurrentDirectory) {
+  // Issue 26: `poses -` looked for a file named "-".
+  put("run.tum", "0 0 0 0 0 0 0 1\n1 1 2 3 0 0 0.7071068 0.7071068\n");
+  const std::string scene = R"({"output": {"frames": 3}, "bodies": [{"name": "r",
+      "mesh": {"primitive": "cube"}, "motion": {"type": "trajectory", "file": "run.tum"}}]})";
+  put("scene.json", scene);
+  const test::CliRun piped =
+      test::runCli({"poses", "-"}, {.cwd = dir_.path(), .stdin_text = scene});
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.out, poses({"scene.json"}).out);
+  EXPECT_THAT(piped.out, HasSubstr("\"name\":\"r\""));
+  const test::CliRun bad = test::runCli({"poses", "-"}, {.cwd = dir_.path(), .stdin_text = "{"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err.rfind("dqanim: <stdin>:1:2: ", 0), 0u) << bad.err;
+}
+
 TEST_F(PosesCommandTest, BadInputExitsTwo) {
   put("bad.json",
       R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"}, "colr": [1, 0, 0]}]})");

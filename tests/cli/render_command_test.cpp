@@ -106,6 +106,40 @@ TEST_F(RenderCommandTest, SeveralScenesRenderIntoAFolderEachWithTheBytesOfOneAtA
   EXPECT_THAT(video.err, HasSubstr("--video takes one scene"));
 }
 
+TEST_F(RenderCommandTest, DashRendersTheSceneOnStandardInputIntoOutStdin) {
+  // Issue 26: `render -` looked for a file named "-". Relative paths resolve against the
+  // current directory; the manifest fingerprints the text, so a second run renders nothing.
+  put("run.tum", "0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0.7071068 0.7071068\n");
+  const std::string scene = R"({"output": {"frames": 2}, "bodies": [{"name": "r",
+      "mesh": {"primitive": "cube"}, "motion": {"type": "trajectory", "file": "run.tum"}}]})";
+  put("scene.json", scene);
+  const auto piped = [&](const std::vector<std::string>& args) {
+    return test::runCli(small(args), {.cwd = dir_.path(), .stdin_text = scene});
+  };
+  const test::CliRun first = piped({"render", "-"});
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_THAT(test::fileNames(dir_ / "out" / "stdin"),
+              ElementsAre("frame_0000.png", "frame_0001.png"));
+  ASSERT_EQ(run(small({"render", "scene.json", "-o", "from_file"})).exit_code, 0);
+  EXPECT_EQ(test::readBytes(dir_ / "out" / "stdin" / "frame_0001.png"),
+            test::readBytes(dir_ / "from_file" / "frame_0001.png"));
+  const test::CliRun again = test::runCli({"render", "-", "--size", "64x48", "--samples", "1"},
+                                          {.cwd = dir_.path(), .stdin_text = scene});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_THAT(again.err, HasSubstr("nothing to render"));
+  const test::CliRun among = piped({"render", "-", "scene.json"});
+  EXPECT_EQ(among.exit_code, 2);
+  EXPECT_THAT(among.err, HasSubstr("renders alone"));
+}
+
+TEST_F(RenderCommandTest, HelpNamesWhereTheDefaultSceneIsFound) {
+  // Issue 26: the help named only the source tree; an installed binary reads PREFIX/share/dqanim.
+  const test::CliRun help = run({"render", "--help"});
+  ASSERT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_THAT(help.out, HasSubstr("PREFIX/share/dqanim for an installed PREFIX/bin/dqanim"));
+  EXPECT_THAT(help.out, HasSubstr("then in the source tree dqanim was"));
+}
+
 TEST_F(RenderCommandTest, SeveralScenesWithABadOneRenderNothing) {
   // Every scene is read before the first frame: a bad scene late in the list costs no partial run.
   const std::string cube = test::sceneFile("helix_cube.json");

@@ -58,9 +58,7 @@ int runExport(const ExportArguments& args) {
   options.mesh_import = isolatedMeshImport();
   options.policy = commandPolicy();
   const std::size_t bodies = input->scene.bodies.size();
-  auto renderer =
-      preview::SceneRenderer::open(std::move(input->scene), options,
-                                   preview::SceneSource{input->path.string(), input->path, {}});
+  auto renderer = preview::SceneRenderer::open(std::move(input->scene), options, input->source());
   if (!renderer) {
     std::cerr << "dqanim: " << renderer.error().message << "\n";
     return kExitBadInput;
@@ -83,7 +81,9 @@ int runExport(const ExportArguments& args) {
 void addExportCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ExportArguments>();
   CLI::App* sub = app.add_subcommand("export", kExportDescription);
-  sub->add_option("SCENE", args->scene, "scene file (JSON, docs/scene-format.md)")->required();
+  sub->add_option("SCENE", args->scene,
+                  "scene file (JSON, docs/scene-format.md); - reads it from standard input")
+      ->required();
   sub->add_option("-o,--output", args->output, "the glTF file to write: FILE.glb or FILE.gltf")
       ->required();
   sub->add_flag("-q,--quiet", args->quiet, "no summary line on stderr");

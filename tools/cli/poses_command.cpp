@@ -113,7 +113,7 @@ int runPoses(const PosesArguments& args) {
           policy::Limit::kPoses, policy::saturatingProduct(frame_count, s.bodies.size()),
           std::to_string(frame_count) + " frames × " + std::to_string(s.bodies.size()) + " bodies");
       !ok) {
-    std::cerr << "dqanim: " << input->path.string() << ": "
+    std::cerr << "dqanim: " << input->name << ": "
               << (args.frames.empty() ? std::string() : "--frames " + args.frames + ": ")
               << ok.error().message << "\n";
     return kExitBadInput;
@@ -153,7 +153,10 @@ int runPoses(const PosesArguments& args) {
 void addPosesCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PosesArguments>();
   CLI::App* sub = app.add_subcommand("poses", kPosesDescription);
-  sub->add_option("SCENE", args->scene, "scene file (JSON, docs/scene-format.md)")->required();
+  sub->add_option("SCENE", args->scene,
+                  "scene file (JSON, docs/scene-format.md); - reads it from standard input, its "
+                  "relative paths resolved against the current directory")
+      ->required();
   sub->add_option("--frames", args->frames,
                   "frames A:B, both included, counted from 0 (also A:, :B, N); default all");
   sub->add_flag("--derivatives", args->derivatives,

@@ -50,8 +50,11 @@ constexpr const char* kRenderDescription =
     "(four digits, more when the scene has more than 10000 frames). Frame i of N is at scene\n"
     "time start + i*(end - start)/(N - 1); docs/scene-format.md describes scene files.\n"
     "\n"
-    "SCENE defaults to scenes/helix_cube.json (looked up in the current directory, then in\n"
-    "dqanim's source tree); DIR defaults to out/<scene file stem>/ in the current directory.\n"
+    "SCENE defaults to scenes/helix_cube.json, looked up in the current directory, then in\n"
+    "PREFIX/share/dqanim for an installed PREFIX/bin/dqanim, then in the source tree dqanim was\n"
+    "built from. SCENE - reads the scene from standard input (its relative paths resolve against\n"
+    "the current directory). DIR defaults to out/<scene file stem>/ in the current directory\n"
+    "(out/stdin/ for -).\n"
     "Several scenes (dqanim render a.json b.json) render one after another, each into\n"
     "out/<stem>/ (DIR/<stem>/ with -o DIR), on the same renderers, so the GL start-up is paid\n"
     "once; the first scene that fails ends the run with its exit status.\n"
@@ -145,8 +148,9 @@ bool outputUsable(const preview::SceneRenderer& renderer, const preview::FrameFi
     std::cerr << "dqanim: " << existing.error().message << "\n";
     return false;
   }
+  // A scene on standard input has no folder of its own.
   const fs::path scene_folder = input.path.has_parent_path() ? input.path.parent_path() : ".";
-  if (sameFile(dir, scene_folder)) {
+  if (!input.path.empty() && sameFile(dir, scene_folder)) {
     std::cerr << "dqanim: -o " << dir.string() << ": is the folder of the scene file ("
               << input.path.string() << "); frames go to a folder of their own\n";
     return false;
@@ -283,13 +287,13 @@ void printStats(const preview::RenderJobStats& stats, const scene::OutputSetting
 
 /// The one summary line on stderr (without --quiet).
 void printSummary(const preview::RenderJobStats& stats, const scene::OutputSettings& out,
-                  const RenderArguments& args, const fs::path& dir, const fs::path& scene_file) {
+                  const RenderArguments& args, const fs::path& dir, const std::string& scene) {
   const bool write = !args.no_write;
   const double wall = stats.wall_s;
   std::cerr << "dqanim: " << (write ? "rendered" : "rendered (not written)") << " "
             << countText(static_cast<std::uint64_t>(stats.rendered), "frame")
             << format(" (%dx%d) ", out.width, out.height)
-            << (write ? "to " + dir.string() : "of " + scene_file.string())
+            << (write ? "to " + dir.string() : "of " + scene)
             << format(" in %.2f s (%.1f frames/s)", wall, wall > 0 ? stats.rendered / wall : 0.0)
             << (stats.kept > 0 ? ", kept " + std::to_string(stats.kept) + " complete" : "")
             << (args.video.empty() ? "" : ", video " + args.video) << "\n";
@@ -356,7 +360,7 @@ int renderFrames(const RenderArguments& args, preview::SceneRenderer& renderer,
               << files.directory.string() << "; run again with --resume to finish\n";
     return kExitFailure;
   }
-  if (!args.quiet) printSummary(stats, out, args, files.directory, renderer.source().file);
+  if (!args.quiet) printSummary(stats, out, args, files.directory, renderer.source().name);
   return kExitSuccess;
 }
 
@@ -369,9 +373,8 @@ int renderScene(const RenderArguments& args, const std::string& given,
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return kExitBadInput;
   SceneInput& input = read->input;
-  auto renderer =
-      preview::SceneRenderer::open(std::move(input.scene), rendererOptions(args, *backend),
-                                   preview::SceneSource{input.path.string(), input.path, {}});
+  auto renderer = preview::SceneRenderer::open(std::move(input.scene),
+                                               rendererOptions(args, *backend), input.source());
   if (!renderer) return reportRendererError(renderer.error());
   const fs::path dir =
       pools != nullptr
@@ -421,6 +424,12 @@ int renderScenes(const RenderArguments& args) {
   }
   std::set<std::string> stems;
   for (const std::string& scene : args.scenes) {
+    // Every scene is read twice (expectSceneFrames(), then renderScene()); a pipe only once.
+    if (scene == kStandardInputScene) {
+      std::cerr << "dqanim: - (the scene on standard input) renders alone, not with other "
+                   "scenes\n";
+      return kExitBadInput;
+    }
     const std::string stem = fs::path(scene).stem().string();
     if (!stems.insert(stem).second) {
       std::cerr << "dqanim: two scenes named " << stem
@@ -449,8 +458,9 @@ void addRenderCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RenderArguments>();
   CLI::App* sub = app.add_subcommand("render", kRenderDescription);
   sub->add_option("SCENE", args->scenes,
-                  "scene files (default scenes/helix_cube.json); several render one after another "
-                  "into out/<stem>/ or DIR/<stem>/, sharing the renderers");
+                  "scene files (default scenes/helix_cube.json; - for standard input); several "
+                  "render one after another into out/<stem>/ or DIR/<stem>/, sharing the "
+                  "renderers");
   sub->add_option("-o,--output", args->output, "frame directory DIR (default out/<scene stem>/)");
   sub->add_option("--frames", args->frames,
                   "frames A:B to render, both included, from 0 (also A:, :B, N); default all");

@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "dqanim/common/output_path.hpp"
+#include "dqanim/common/read_file.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/scene/image_size.hpp"
 #include "dqanim/scene/scene_parser.hpp"
@@ -19,7 +20,37 @@ namespace dqanim::cli {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// The scene on standard input, its relative paths resolved against the current directory.
+std::optional<SceneInput> loadStandardInputScene() {
+  const char* name = "<stdin>";
+  Result<std::string> text =
+      readDescriptorBounded(STDIN_FILENO, scene::kMaxSceneFileBytes, name, "a scene file");
+  if (!text) {
+    std::cerr << "dqanim: " << text.error().message << "\n";
+    return std::nullopt;
+  }
+  std::error_code ec;
+  const fs::path here = fs::current_path(ec);
+  auto loaded = scene::parseScene(*text, name, ec ? fs::path(".") : here, commandPolicy());
+  if (!loaded) {
+    std::cerr << "dqanim: " << loaded.error().message << "\n";
+    return std::nullopt;
+  }
+  for (const std::string& warning : loaded->warnings) std::cerr << "dqanim: " << warning << "\n";
+  SceneInput input;
+  input.name = name;
+  input.stem = "stdin";
+  input.text = std::move(*text);
+  input.scene = std::move(loaded->scene);
+  return input;
+}
+
+}  // namespace
+
 std::optional<SceneInput> loadSceneInput(const std::string& given) {
+  if (given == kStandardInputScene) return loadStandardInputScene();
   fs::path path = given.empty() ? fs::path(kDefaultScene) : fs::path(given);
   std::error_code ec;
   if (given.empty() && !fs::exists(path, ec)) {
@@ -42,6 +73,7 @@ std::optional<SceneInput> loadSceneInput(const std::string& given) {
   for (const std::string& warning : loaded->warnings) std::cerr << "dqanim: " << warning << "\n";
   SceneInput input;
   input.path = path;
+  input.name = path.string();
   input.stem = path.stem().string();
   input.scene = std::move(loaded->scene);
   return input;
@@ -76,7 +108,7 @@ std::optional<scene::FrameRange> selectFrames(const std::string& text, int frame
 std::optional<scene::SceneMotion> buildSceneMotion(const SceneInput& input) {
   auto motion = scene::SceneMotion::build(input.scene);
   if (!motion) {
-    std::cerr << "dqanim: " << input.path.string() << ": " << motion.error().message << "\n";
+    std::cerr << "dqanim: " << input.name << ": " << motion.error().message << "\n";
     return std::nullopt;
   }
   return std::move(*motion);
@@ -123,7 +155,7 @@ std::optional<renderer::GlBackend> glBackendOption(const std::string& gl) {
 
 int reportSceneError(const SceneInput& input, const Error& error) {
   if (error.kind == ErrorKind::kBadInput) {
-    std::cerr << "dqanim: " << input.path.string() << ": " << error.message << "\n";
+    std::cerr << "dqanim: " << input.name << ": " << error.message << "\n";
     return kExitBadInput;
   }
   std::cerr << "dqanim: " << error.message << "\n";

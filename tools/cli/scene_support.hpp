@@ -14,6 +14,7 @@
 
 #include "cli/frame_range.hpp"
 #include "dqanim/common/result.hpp"
+#include "dqanim/preview/scene_renderer.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
 #include "dqanim/scene/scene_file.hpp"
 #include "dqanim/scene/scene_inputs.hpp"
@@ -24,18 +25,29 @@ namespace dqanim::cli {
 /// The scene used when a command is given none.
 inline constexpr const char* kDefaultScene = "scenes/helix_cube.json";
 
+/// The SCENE argument that reads the scene from standard input.
+inline constexpr const char* kStandardInputScene = "-";
+
 /// A loaded scene as a command needs it.
 struct SceneInput {
-  std::filesystem::path path;  ///< as found (relative to the current directory or absolute)
-  std::string stem;            ///< the file name without extension, e.g. "helix_cube"
+  /// As found (relative to the current directory or absolute); empty for standard input.
+  std::filesystem::path path;
+  std::string name;  ///< for messages: the path as found, or "<stdin>"
+  std::string stem;  ///< the file name without extension, e.g. "helix_cube"; "stdin"
+  /// The scene's JSON when it came from standard input (what its fingerprint reads), else empty.
+  std::string text;
   scene::Scene scene;
+
+  /// What the scene renderer names in messages and fingerprints: the file, or the text.
+  preview::SceneSource source() const { return {name, path, text}; }
 };
 
-/// Finds and loads the scene: `given` as typed; when empty, kDefaultScene relative to the
-/// current directory or, if it is not there, in the installed data beside the executable
-/// (<prefix>/share/dqanim) or else in dqanim's source tree. Prints the
-/// parser's warnings and, on failure, its error ("dqanim: " + message) on stderr and returns
-/// nothing (the caller exits with kExitBadInput).
+/// Finds and loads the scene: `given` as typed; "-" (kStandardInputScene) reads it from standard
+/// input, its relative paths resolved against the current directory; when empty, kDefaultScene
+/// relative to the current directory or, if it is not there, in the installed data beside the
+/// executable (<prefix>/share/dqanim for <prefix>/bin/dqanim) or else in the source tree dqanim
+/// was built from. Prints the parser's warnings and, on failure, its error ("dqanim: " + message)
+/// on stderr and returns nothing (the caller exits with kExitBadInput).
 std::optional<SceneInput> loadSceneInput(const std::string& given);
 
 /// The files `input` reads (scene::sceneInputFiles(): the scene file first).

@@ -42,8 +42,10 @@ constexpr const char* kStrobeDescription =
     "not drawn again (a static body appears once). Ghosts are not drawn. For the default scene\n"
     "(Example 2.7) this is the thesis's Figure 1.\n"
     "\n"
-    "SCENE defaults to scenes/helix_cube.json (current directory, then dqanim's source tree);\n"
-    "FILE defaults to out/<scene file stem>_strobe.png. The PNG is written atomically and\n"
+    "SCENE defaults to scenes/helix_cube.json (current directory, then PREFIX/share/dqanim for\n"
+    "an installed PREFIX/bin/dqanim, then the source tree dqanim was built from); - reads it\n"
+    "from standard input; FILE defaults to out/<scene file stem>_strobe.png (for -,\n"
+    "out/stdin_strobe.png). The PNG is written atomically and\n"
     "replaces an existing file, but never the scene file or one of its mesh files; FILE is\n"
     "checked (not a directory, its parent a directory or creatable) before rendering starts.\n"
     "A scene's \"label\" is drawn with its title, the time span (\"time\") and the pose count\n"
@@ -116,8 +118,7 @@ std::optional<preview::SceneRenderer> openRenderer(const StrobeArguments& args, 
   options.backend = *backend;
   options.mesh_import = isolatedMeshImport();
   options.policy = commandPolicy();
-  auto renderer = preview::SceneRenderer::open(
-      std::move(input.scene), options, preview::SceneSource{input.path.string(), input.path, {}});
+  auto renderer = preview::SceneRenderer::open(std::move(input.scene), options, input.source());
   if (!renderer) {
     std::cerr << "dqanim: " << renderer.error().message << "\n";
     return std::nullopt;
@@ -159,8 +160,8 @@ int runStrobe(const StrobeArguments& args) {
           policy::Limit::kDrawsPerFrame, preview::meshDraws(s, args.count),
           std::to_string(s.bodies.size()) + " bodies × " + std::to_string(args.count) + " poses");
       !ok) {
-    std::cerr << "dqanim: " << input->path.string() << ": -n " << args.count << ": "
-              << ok.error().message << "\n";
+    std::cerr << "dqanim: " << input->name << ": -n " << args.count << ": " << ok.error().message
+              << "\n";
     return kExitBadInput;
   }
   std::optional<preview::SceneRenderer> renderer = openRenderer(args, *input);
