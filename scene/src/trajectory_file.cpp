@@ -313,8 +313,41 @@ std::string listQuoted(const std::vector<std::string>& names) {
   return out;
 }
 
+// Whether `field` is a number as a data row holds it (from_chars, an optional leading '+').
+bool isNumber(std::string_view field) {
+  std::string_view s = trim(field);
+  if (s.size() > 1 && s.front() == '+') s.remove_prefix(1);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
+  return !s.empty() && ec == std::errc() && end == s.data() + s.size();
+}
+
+// The first line's mistakes that are not about names: another separator than the comma (a
+// spreadsheet in a locale with decimal commas writes ';'), or no header row at all (the first
+// line is data, whose numbers read as column names). Each refusal says what the file seems to be.
+void checkHeaderForm(RowReader& reader, std::size_t n,
+                     const std::vector<std::string_view>& header) {
+  if (header.size() == 1) {
+    for (const auto& [separator, name] :
+         {std::pair{';', "semicolons (';')"}, std::pair{'\t', "tabs"}}) {
+      if (header[0].find(separator) != std::string_view::npos) {
+        reader.fail(n, "the header is one column holding " + std::string(name) +
+                           ": the columns seem to be separated by " + name +
+                           ", but a CSV trajectory separates them by commas (write the file "
+                           "with ',' as the separator and '.' as the decimal point)");
+      }
+    }
+  }
+  if (std::all_of(header.begin(), header.end(), isNumber)) {
+    reader.fail(n,
+                "the first line holds numbers, not column names: the file seems to have no "
+                "header row; add one naming the columns, such as t,x,y,z,qw,qx,qy,qz");
+  }
+}
+
 // The layout named by the header at line `n`.
 CsvLayout csvLayout(RowReader& reader, std::size_t n, const std::vector<std::string_view>& header) {
+  checkHeaderForm(reader, n, header);
   std::vector<std::string> names;
   // Column name → field: a hashed lookup, since a header may hold hundreds of thousands of
   // columns (a search of the names so far for each was quadratic: 4·10^5 columns took minutes).
@@ -345,7 +378,10 @@ CsvLayout csvLayout(RowReader& reader, std::size_t n, const std::vector<std::str
   const std::string expected =
       "a CSV trajectory header names the columns t,x,y,z,qw,qx,qy,qz or t,m00,m01,…,m23 (a 4×4 "
       "row-major matrix, m30…m33 optional)";
-  if (time < 0) reader.fail(n, "the header has no time column 't': " + expected);
+  if (time < 0) {
+    reader.fail(n, "the header has no time column ('t', 'time' or 'timestamp') among " +
+                       listQuoted(names) + ": " + expected);
+  }
   layout.time = static_cast<std::size_t>(time);
   used[layout.time] = true;
   const std::vector<std::string> matrix = trajectoryMatrixColumns();

@@ -215,10 +215,11 @@ TEST(TrajectoryFile, CsvMatricesThatAreNotRigidAreRefused) {
 }
 
 TEST(TrajectoryFile, CsvHeadersMustNameATimeAndACompletePose) {
+  // Issue 26: the message named 't' alone, not its aliases nor the columns there are.
   EXPECT_EQ(csvErrorOf("x,y,z,qw,qx,qy,qz\n"),
-            "run.txt:1: the header has no time column 't': a CSV trajectory header names the "
-            "columns t,x,y,z,qw,qx,qy,qz or t,m00,m01,…,m23 (a 4×4 row-major matrix, m30…m33 "
-            "optional)");
+            "run.txt:1: the header has no time column ('t', 'time' or 'timestamp') among 'x', "
+            "'y', 'z', 'qw', 'qx', 'qy', 'qz': a CSV trajectory header names the columns "
+            "t,x,y,z,qw,qx,qy,qz or t,m00,m01,…,m23 (a 4×4 row-major matrix, m30…m33 optional)");
   EXPECT_EQ(csvErrorOf("t,x,y,qw,qx,qz\n"),
             "run.txt:1: the header lacks the columns 'z', 'qy': a CSV trajectory header names the "
             "columns t,x,y,z,qw,qx,qy,qz or t,m00,m01,…,m23 (a 4×4 row-major matrix, m30…m33 "
@@ -231,6 +232,28 @@ TEST(TrajectoryFile, CsvHeadersMustNameATimeAndACompletePose) {
             "run.txt:1: the header names both quaternion (qw…) and matrix (m00…) columns: give "
             "one");
   EXPECT_EQ(csvErrorOf("t,x,,z\n"), "run.txt:1: the header has an empty column name");
+}
+
+TEST(TrajectoryFile, ASemicolonSeparatedCsvIsRefusedNamingItsSeparator) {
+  // Issue 26: "no time column 't'" for t;x;y;z;qw;qx;qy;qz.
+  EXPECT_EQ(csvErrorOf("t;x;y;z;qw;qx;qy;qz\n0;0;0;0;1;0;0;0\n"),
+            "run.txt:1: the header is one column holding semicolons (';'): the columns seem to be "
+            "separated by semicolons (';'), but a CSV trajectory separates them by commas (write "
+            "the file with ',' as the separator and '.' as the decimal point)");
+  EXPECT_EQ(csvErrorOf("t\tx\ty\tz\tqw\tqx\tqy\tqz\n"),
+            "run.txt:1: the header is one column holding tabs: the columns seem to be separated "
+            "by tabs, but a CSV trajectory separates them by commas (write the file with ',' as "
+            "the separator and '.' as the decimal point)");
+}
+
+TEST(TrajectoryFile, AHeaderlessCsvIsRefusedAsHavingNoHeaderRow) {
+  // Issue 26: "the header names the column '0' twice".
+  EXPECT_EQ(csvErrorOf("0,0,0,0,1,0,0,0\n1,1,0,0,1,0,0,0\n"),
+            "run.txt:1: the first line holds numbers, not column names: the file seems to have "
+            "no header row; add one naming the columns, such as t,x,y,z,qw,qx,qy,qz");
+  EXPECT_EQ(csvErrorOf("0.5,+1,-2e3\n"),
+            "run.txt:1: the first line holds numbers, not column names: the file seems to have "
+            "no header row; add one naming the columns, such as t,x,y,z,qw,qx,qy,qz");
 }
 
 TEST(TrajectoryFile, CsvRowsHaveTheHeadersFieldCount) {
