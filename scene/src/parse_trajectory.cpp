@@ -56,7 +56,18 @@ KeyframesSpec Parser::parseTrajectory(const Fields& fields) {
     }
   }
   double scale = 1;
-  if (const auto n = fields.get("time_scale")) scale = positive(*n);
+  if (const auto n = fields.get("time_scale")) {
+    // Frame times are fractions of a second ("1/24" for frames at 24 fps), which no decimal
+    // writes exactly: a string is read as the design inputs read theirs (parseNumberText()).
+    if ((*n)->is_string()) {
+      scale = numberString(*n);
+      if (!(scale > 0) || !std::isfinite(scale)) {
+        failGot(*n, "a positive number or a string such as \"1/24\"");
+      }
+    } else {
+      scale = positive(*n);
+    }
+  }
 
   Result<Trajectory> read = readTrajectoryFile(path, format, given, policy_);
   if (!read) fail(file.pointer, read.error().message);

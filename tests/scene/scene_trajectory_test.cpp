@@ -105,6 +105,16 @@ TEST_F(SceneTrajectory, TimeOriginAndScaleMapFileTimesToSceneTimes) {
       R"({"type": "trajectory", "file": "run.tum", "time_origin": 1305031102, "time_scale": 2})");
   EXPECT_EQ(given.keys.at(0).time, 1);
   EXPECT_EQ(given.keys.at(2).time, 5);
+  // Issue 26: a fraction, as the design inputs take them: frames at 24 fps.
+  const KeyframesSpec fraction =
+      keys(R"({"type": "trajectory", "file": "run.tum", "time_scale": "1/24"})");
+  EXPECT_EQ(fraction.keys.at(2).time, 2 * (1.0 / 24));
+  EXPECT_EQ(errorOf(R"({"type": "trajectory", "file": "run.tum", "time_scale": "-1/24"})"),
+            "s.json: /bodies/0/motion/time_scale: expected a positive number or a string such as "
+            "\"1/24\", got \"-1/24\"");
+  EXPECT_EQ(errorOf(R"({"type": "trajectory", "file": "run.tum", "time_scale": "1/0"})")
+                .rfind("s.json: /bodies/0/motion/time_scale: \"1/0\" divides by zero", 0),
+            0u);
   // Nanoseconds, as robot logs write them.
   write("ns.csv",
         "timestamp,x,y,z,qw,qx,qy,qz\n1403636579758555392,0,0,0,1,0,0,0\n"
