@@ -92,7 +92,10 @@ std::vector<std::string> FrameLabel::strobeLines(int count) const {
 }
 
 float FrameLabel::fontSize(int height) const {
-  return static_cast<float>(label_.size_px * height / 480.0);
+  // Linear in the height above 480, like the renderer's widths; below, with its square root, so
+  // that a preview stays readable: the default 16 px was 8 px at 320×240, now 11.3.
+  const double scale = height / 480.0;
+  return static_cast<float>(label_.size_px * (scale >= 1 ? scale : std::sqrt(scale)));
 }
 
 image::Rgb8 FrameLabel::textColor() const {

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "dqanim/preview/contact_sheet.hpp"
 
 namespace dqanim::preview {
@@ -86,7 +88,11 @@ TEST(FrameLabel, TheSizeScalesWithTheImageHeight) {
   const FrameLabel label(labelled(settings));
   EXPECT_FLOAT_EQ(label.fontSize(480), 20);
   EXPECT_FLOAT_EQ(label.fontSize(960), 40);
-  EXPECT_FLOAT_EQ(label.fontSize(120), 5);
+  // Issue 26: below 480 high the size falls with the square root of the height, so that small
+  // images stay readable (linearly, 16 px was 8 px at 320×240).
+  EXPECT_FLOAT_EQ(label.fontSize(120), 10);
+  EXPECT_FLOAT_EQ(FrameLabel(labelled(titled("Helix", false, false))).fontSize(240),
+                  static_cast<float>(16 * std::sqrt(0.5)));
   const image::PixelBox small = label.plate({"Helix"}, 640, 480);
   const image::PixelBox large = label.plate({"Helix"}, 1280, 960);
   EXPECT_NEAR(large.x1 - large.x0, 2 * (small.x1 - small.x0), 2);

@@ -109,10 +109,11 @@ TEST(LabelRender, ALabelledFrameDiffersOnlyInItsCorner) {
   for (int k = 0; k < 2; ++k) {
     const int frame = k == 0 ? 1 : 3;
     const image::PixelBox plate = label.plate(label.frameLines(frame), 240, 180);
-    // bottom_right: the plate ends round(0.6 · 9) = 5 pixels from the right and bottom edges.
-    EXPECT_EQ(plate.x1, 240 - 5);
-    EXPECT_EQ(plate.y1, 180 - 5);
-    EXPECT_LT(plate.x0, 240 / 2 + 20) << "two lines of 9-px text: about half the width";
+    // The font: 24 px · √(180 / 480) = 14.7 px (FrameLabel::fontSize()); bottom_right: the
+    // plate ends round(0.6 · 14.7) = 9 pixels from the right and bottom edges.
+    EXPECT_EQ(plate.x1, 240 - 9);
+    EXPECT_EQ(plate.y1, 180 - 9);
+    EXPECT_LT(plate.x0, 240 / 2 + 20) << "two lines of 14.7-px text: more than half the width";
     const int dark = expectOnlyThePlateDiffers((*a)[k], (*b)[k], plate);
     EXPECT_GT(dark, 40) << "frame " << frame << ": the text is not dark enough or missing";
   }

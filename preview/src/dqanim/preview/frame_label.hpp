@@ -9,8 +9,9 @@
 /// counted from 0, and the scene's frame count). A strobe still says "t = 0.00 to 6.28 s" and
 /// "7 poses" instead.
 ///
-/// Placement, in pixels of the image, with s = size_px · height / 480 (the font size, scaled with
-/// the image like the renderer's `_px` widths): the lines sit on a plate of the scene's background
+/// Placement, in pixels of the image, with s = fontSize(height) (size_px at 480 high, scaled with
+/// the image: linearly above, like the renderer's `_px` widths, with the square root below): the
+/// lines sit on a plate of the scene's background
 /// colour at kLabelPlateOpacity (so that the text stays readable where a body or a trail passes
 /// under it), with a padding of round(0.35 s) around the lines; the plate keeps a margin of
 /// round(0.6 s) from the two image edges of its corner. Lines are left-aligned in the left corners
@@ -46,7 +47,9 @@ class FrameLabel {
   /// touched (clipped to the image). Precondition: image.channels is 3 or 4.
   image::PixelBox draw(image::Image& image, const std::vector<std::string>& lines) const;
 
-  /// The font size in pixels in an image `height` pixels high: size_px · height / 480.
+  /// The font size in pixels in an image `height` pixels high: size_px · h / 480 for h ≥ 480,
+  /// size_px · √(h / 480) below (a linear scale made the default 16 px an unreadable 8 px at
+  /// 320×240 and 4 px at 160×120; the square root gives 11.3 and 8).
   float fontSize(int height) const;
   /// The text colour: the label's, else dark grey on a light background and near white on a
   /// dark one (by the background's luminance, 0.2126 r + 0.7152 g + 0.0722 b against 0.5).
