@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/preview/gltf_export.hpp"
 #include "dqanim/preview/scene_renderer.hpp"
 
@@ -57,9 +58,7 @@ int runExport(const ExportArguments& args) {
   options.mesh_import = isolatedMeshImport();
   options.policy = commandPolicy();
   const std::size_t bodies = input->scene.bodies.size();
-  auto renderer =
-      preview::SceneRenderer::open(std::move(input->scene), options,
-                                   preview::SceneSource{input->path.string(), input->path, {}});
+  auto renderer = preview::SceneRenderer::open(std::move(input->scene), options, input->source());
   if (!renderer) {
     std::cerr << "dqanim: " << renderer.error().message << "\n";
     return kExitBadInput;
@@ -71,8 +70,8 @@ int runExport(const ExportArguments& args) {
   }
   if (!args.quiet) {
     std::error_code ec;
-    std::cerr << "dqanim: wrote " << file.string() << " (" << bodies << " bodies, "
-              << fs::file_size(file, ec) << " bytes)\n";
+    std::cerr << "dqanim: wrote " << file.string() << " (" << countText(bodies, "body", "bodies")
+              << ", " << countText(fs::file_size(file, ec), "byte") << ")\n";
   }
   return kExitSuccess;
 }
@@ -82,7 +81,9 @@ int runExport(const ExportArguments& args) {
 void addExportCommand(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ExportArguments>();
   CLI::App* sub = app.add_subcommand("export", kExportDescription);
-  sub->add_option("SCENE", args->scene, "scene file (JSON, docs/scene-format.md)")->required();
+  sub->add_option("SCENE", args->scene,
+                  "scene file (JSON, docs/scene-format.md); - reads it from standard input")
+      ->required();
   sub->add_option("-o,--output", args->output, "the glTF file to write: FILE.glb or FILE.gltf")
       ->required();
   sub->add_flag("-q,--quiet", args->quiet, "no summary line on stderr");
