@@ -494,7 +494,7 @@ TEST(GltfExport, KeyTimesOfASceneStartingBelowZeroAreShiftedToStartAtZero) {
   auto loaded = scene::loadSceneFile(writeNegativeStartScene());
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   auto motion = scene::SceneMotion::build(loaded->scene);
-  auto meshes = buildBodyMeshes(loaded->scene);
+  auto meshes = buildSceneMeshes(loaded->scene);
   ASSERT_TRUE(motion.ok() && meshes.ok());
   const std::vector<std::uint8_t> bytes =
       exportSceneGltf(loaded->scene, *motion, *meshes, GltfContainer::kEmbeddedJson);
