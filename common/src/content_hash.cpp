@@ -1,6 +1,7 @@
-// FNV-1a fingerprints (see content_hash.hpp).
+// FNV-1a fingerprints and SHA-256 (see content_hash.hpp).
 #include "dqanim/common/content_hash.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace dqanim {
@@ -21,6 +22,97 @@ std::string ContentHash::text() const {
   char digits[17];
   std::snprintf(digits, sizeof digits, "%016llx", static_cast<unsigned long long>(state_));
   return std::string("fnv1a64:") + digits;
+}
+
+}  // namespace dqanim
+
+// SHA-256, FIPS 180-4 (section numbers below are the standard's).
+namespace dqanim {
+namespace {
+
+constexpr std::uint32_t kRound[64] = {  // §4.2.2
+    0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
+    0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
+    0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
+    0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
+    0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
+    0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
+    0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+    0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
+
+constexpr std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
+
+}  // namespace
+
+void Sha256::block(const unsigned char* data) {
+  // The message schedule W (§6.2.2 step 1): 16 big-endian words, then
+  // W_t = σ1(W_{t−2}) + W_{t−7} + σ0(W_{t−15}) + W_{t−16}.
+  std::uint32_t w[64];
+  for (int t = 0; t < 16; ++t) {
+    w[t] = std::uint32_t{data[4 * t]} << 24 | std::uint32_t{data[4 * t + 1]} << 16 |
+           std::uint32_t{data[4 * t + 2]} << 8 | std::uint32_t{data[4 * t + 3]};
+  }
+  for (int t = 16; t < 64; ++t) {
+    const std::uint32_t s0 = rotr(w[t - 15], 7) ^ rotr(w[t - 15], 18) ^ (w[t - 15] >> 3);
+    const std::uint32_t s1 = rotr(w[t - 2], 17) ^ rotr(w[t - 2], 19) ^ (w[t - 2] >> 10);
+    w[t] = s1 + w[t - 7] + s0 + w[t - 16];
+  }
+  std::uint32_t a = state_[0], b = state_[1], c = state_[2], d = state_[3];
+  std::uint32_t e = state_[4], f = state_[5], g = state_[6], h = state_[7];
+  for (int t = 0; t < 64; ++t) {
+    // T1 = h + Σ1(e) + Ch(e, f, g) + K_t + W_t;  T2 = Σ0(a) + Maj(a, b, c)  (§6.2.2 step 3)
+    const std::uint32_t t1 =
+        h + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + kRound[t] + w[t];
+    const std::uint32_t t2 =
+        (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
+    h = g;
+    g = f;
+    f = e;
+    e = d + t1;
+    d = c;
+    c = b;
+    b = a;
+    a = t1 + t2;
+  }
+  state_[0] += a, state_[1] += b, state_[2] += c, state_[3] += d;
+  state_[4] += e, state_[5] += f, state_[6] += g, state_[7] += h;
+}
+
+void Sha256::add(std::string_view bytes) {
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  std::size_t size = bytes.size();
+  length_ += size;
+  if (buffered_ > 0) {
+    const std::size_t take = std::min(size, buffer_.size() - buffered_);
+    std::copy_n(data, take, buffer_.data() + buffered_);
+    buffered_ += take, data += take, size -= take;
+    if (buffered_ < buffer_.size()) return;
+    block(buffer_.data());
+    buffered_ = 0;
+  }
+  for (; size >= 64; data += 64, size -= 64) block(data);
+  std::copy_n(data, size, buffer_.data());
+  buffered_ = size;
+}
+
+std::string Sha256::hex() {
+  // Padding (§5.1.1): a 1 bit, zeros up to 56 mod 64 bytes, the length in bits (64-bit BE).
+  const std::uint64_t bits = length_ * 8;
+  unsigned char tail[72] = {0x80};
+  const std::size_t zeros = (buffered_ < 56 ? 56 : 120) - buffered_;
+  for (int k = 0; k < 8; ++k) tail[zeros + k] = static_cast<unsigned char>(bits >> (56 - 8 * k));
+  add(std::string_view(reinterpret_cast<const char*>(tail), zeros + 8));
+  char digits[65];
+  for (int k = 0; k < 8; ++k) {
+    std::snprintf(digits + 8 * k, 9, "%08x", static_cast<unsigned>(state_[k]));
+  }
+  return std::string(digits, 64);
+}
+
+std::string sha256Hex(std::string_view bytes) {
+  Sha256 sha;
+  sha.add(bytes);
+  return sha.hex();
 }
 
 }  // namespace dqanim

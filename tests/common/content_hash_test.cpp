@@ -51,3 +51,43 @@ TEST(ContentHash, TextIsSixteenLowercaseHexDigits) {
 
 }  // namespace
 }  // namespace dqanim
+
+namespace dqanim {
+namespace {
+
+// SHA-256 test vectors of FIPS 180-4's examples (csrc.nist.gov, "SHA256.pdf") and of
+// `sha256sum`, each in one piece and in pieces that cross the 64-byte blocks unevenly.
+TEST(Sha256, KnownValues) {
+  EXPECT_EQ(sha256Hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256Hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256Hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  EXPECT_EQ(sha256Hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+TEST(Sha256, PaddingBoundaries) {
+  // 55 bytes pad within one block, 56 need a second one, 64 is exactly a block (`sha256sum`).
+  EXPECT_EQ(sha256Hex(std::string(55, 'a')),
+            "9f4390f8d30c2dd92ec9f095b65e2b9ae9b0a925a5258e241c9f1e910f734318");
+  EXPECT_EQ(sha256Hex(std::string(56, 'a')),
+            "b35439a4ac6f0948b6d6f9e3c6af0f5f590ce20f1bde7090ef7970686ec6738a");
+  EXPECT_EQ(sha256Hex(std::string(64, 'a')),
+            "ffe054fe7ae0cb6dc65c3af9b61d5209f439851db43d0ba5997337df154668eb");
+}
+
+TEST(Sha256, PiecesDoNotMatter) {
+  const std::string text(1000, 'x');
+  const std::string whole = sha256Hex(text);
+  for (const std::size_t piece :
+       {std::size_t{1}, std::size_t{7}, std::size_t{63}, std::size_t{65}}) {
+    Sha256 sha;
+    for (std::size_t at = 0; at < text.size(); at += piece) {
+      sha.add(std::string_view(text).substr(at, piece));
+    }
+    EXPECT_EQ(sha.hex(), whole) << "pieces of " << piece;
+  }
+}
+
+}  // namespace
+}  // namespace dqanim
