@@ -7,6 +7,7 @@ add_library(dqanim_preview STATIC
   src/contact_sheet.cpp
   src/frame_budget.cpp
   src/frame_label.cpp
+  src/frame_records.cpp
   src/frame_set.cpp
   src/gltf_builder.cpp
   src/gltf_export.cpp

@@ -3,13 +3,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "dqanim/common/assert.hpp"
+#include "dqanim/common/content_hash.hpp"
 #include "dqanim/image/frame_writer.hpp"
 #include "dqanim/preview/frame_budget.hpp"
 #include "dqanim/preview/frame_label.hpp"
+#include "dqanim/preview/frame_records.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/scene_gl.hpp"
 #include "dqanim/preview/scene_view.hpp"
@@ -52,6 +56,10 @@ struct RenderJob::Impl {
   RenderJobStats stats;
   /// Whether run() keeps the complete frames (kResume, or kRefuse over this render's own frames).
   bool resume = false;
+  /// The SHA-256 records in the directory when run() started (frame_records.hpp), and those of
+  /// the frames this run wrote or kept, which run() records at its end.
+  FrameRecords records;
+  std::map<int, std::string> sha256;
 };
 
 namespace {
@@ -107,18 +115,23 @@ class FrameLoop {
   }
 
  private:
-  /// Keeps frame i when its file is complete (true): the sink still gets it, in frame order.
+  /// Keeps frame i when its file is good (true): its recorded SHA-256 matches, or, none
+  /// recorded, it is complete (checkFrame()). The sink still gets it, in frame order.
   Result<bool> keepComplete(int i) {
-    const fs::path path = framePath(job_.options.directory, i, job_.scene.output.frames);
-    const std::optional<image::Image> existing =
-        readCompleteFrame(path, job_.scene.output.width, job_.scene.output.height);
-    if (!existing) return false;
-    ++stats_.kept;
+    const scene::OutputSettings& out = job_.scene.output;
+    const FrameCheck check =
+        checkFrame(job_.records, job_.options.directory, i, out.frames, out.width, out.height);
+    if (check.state != FrameState::kGood) return false;
     if (callbacks_.frame_sink) {
+      const std::optional<image::Image> existing = readCompleteFrame(
+          framePath(job_.options.directory, i, out.frames), out.width, out.height);
+      if (!existing) return false;
       // The frames in flight come before this one.
       if (auto ok = drain(); !ok) return ok.error();
       if (auto ok = sink(*existing); !ok) return ok.error();
     }
+    ++stats_.kept;
+    job_.sha256[i] = check.sha256;
     advance();
     return true;
   }
@@ -151,6 +164,10 @@ class FrameLoop {
     stats_.readback_s += frame.timings.readback_s;
     if (auto ok = sink(frame.image); !ok) return ok;
     const int index = static_cast<int>(frame.tag);
+    if (job_.options.write && job_.options.identity) {
+      job_.sha256[index] = sha256Hex(
+          std::string_view(reinterpret_cast<const char*>(frame.bytes.data()), frame.bytes.size()));
+    }
     // Without writing, the writer only counts (nothing was encoded).
     if (auto ok = job_.options.write
                       ? writer_.submitEncoded(index, std::move(frame.bytes), frame.after_render_s)
@@ -286,6 +303,18 @@ std::function<Result<void>(renderer::RenderedFrame&)> afterRender(const scene::S
   };
 }
 
+/// Writes the record file of the job's range (frame_records.hpp): the frames this run wrote or
+/// kept, and for the frames of the range it did not reach (stopped), the entries found at the
+/// start, so that a stopped re-run of a range forgets none.
+Result<void> recordFrames(RenderJob::Impl& job) {
+  std::map<int, std::string> sha256 = job.sha256;
+  const auto from = job.records.sha256.lower_bound(job.range.first);
+  const auto to = job.records.sha256.upper_bound(job.range.last);
+  for (auto it = from; it != to; ++it) sha256.insert(*it);  // keeps this run's entries
+  return writeFrameRecords(job.options.directory, *job.options.identity, job.range,
+                           job.scene.output.frames, sha256);
+}
+
 }  // namespace
 
 Result<bool> keepsExistingFrames(const RenderJobOptions& options, scene::FrameRange range,
@@ -331,10 +360,11 @@ bool framesUpToDate(const RenderJobOptions& options, scene::FrameRange range, in
                 "dqanim::preview::framesUpToDate(): the options have no identity");
   const auto manifest = readManifest(options.directory);
   if (!manifest || !*manifest || **manifest != *options.identity) return false;
+  const FrameRecords records = readFrameRecords(options.directory, *options.identity, frame_count);
   for (int i = range.first; i <= range.last; ++i) {
-    if (!readCompleteFrame(framePath(options.directory, i, frame_count), width, height)) {
-      return false;
-    }
+    const FrameCheck check = checkFrame(records, options.directory, i, frame_count, width, height);
+    // An unrecorded frame is good, but a run records it (keeping it, rendering nothing).
+    if (check.state != FrameState::kGood || !check.recorded) return false;
   }
   return true;
 }
@@ -390,7 +420,9 @@ Result<RenderJobStats> RenderJob::run(const RenderJobCallbacks& callbacks) {
   // Before the frames: an interrupted render leaves frames its re-run recognises.
   if (options.write && options.identity) {
     if (auto ok = writeManifest(options.directory, *options.identity); !ok) return ok.error();
+    job.records = readFrameRecords(options.directory, *options.identity, job.scene.output.frames);
   }
+  job.sha256.clear();
 
   const Clock::time_point start = Clock::now();
   std::optional<Error> failure = FrameLoop(job, callbacks, *writer).run();
@@ -400,6 +432,9 @@ Result<RenderJobStats> RenderJob::run(const RenderJobCallbacks& callbacks) {
   job.stats.renderers = job.gl.pool->renderers();
   job.stats.private_libraries = job.gl.pool->privateLibraries();
   addWriterStats(writer->timings(), job.stats);
+  if (!failure && options.write && options.identity) {
+    if (auto ok = recordFrames(job); !ok) failure = ok.error();
+  }
   if (failure) return *failure;
   return job.stats;
 }

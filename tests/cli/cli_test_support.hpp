@@ -13,15 +13,15 @@
 namespace dqanim::test {
 
 /// The names of the files in `dir`, sorted (empty when it does not exist), without a render's
-/// manifest (preview::kManifestName), which every written render leaves beside its frames and
-/// RenderManifest tests check on their own.
+/// manifest (preview::kManifestName) and its frame records (.dqanim-render.frames.*), which every
+/// written render leaves beside its frames and the manifest and verify tests check on their own.
 inline std::vector<std::string> fileNames(const std::filesystem::path& dir) {
   std::vector<std::string> names;
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) return names;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    if (name != preview::kManifestName) names.push_back(name);
+    if (name.rfind(preview::kManifestName, 0) != 0) names.push_back(name);
   }
   std::sort(names.begin(), names.end());
   return names;

@@ -19,9 +19,12 @@
 /// the PNG encoded. Frames come back in order; each goes to the frame sink (when there is one),
 /// then to the writer.
 ///
-/// Existing frames (ExistingFramePolicy): refused, overwritten, or kept when complete
-/// (frame_set.hpp) and rendered again otherwise — so a resumed render gives the bytes of an
-/// uninterrupted one. Resuming and overwriting first remove the temporary files of the range's
+/// Existing frames (ExistingFramePolicy): refused, overwritten, or kept when good — their bytes
+/// match the SHA-256 a run recorded for them, or, without a record, they are complete
+/// (frame_records.hpp, checkFrame()) — and rendered again otherwise, so a resumed render gives
+/// the bytes of an uninterrupted one. With an identity, each run ends by recording the SHA-256 of
+/// the frames it wrote or kept in a file of its range's own (writeFrameRecords()): shards of one
+/// render may run at the same time into one directory. Resuming and overwriting first remove the temporary files of the range's
 /// frames that a killed render left (removeStaleTemporaries()).
 ///
 /// A failing write (a full disk): run() returns the error, which names the frame; the frames in
@@ -182,9 +185,10 @@ Result<bool> keepsExistingFrames(const RenderJobOptions& options, scene::FrameRa
                                  int frame_count);
 
 /// Whether the frames of `range` in `options.directory` are already this render's and complete:
-/// the manifest there equals options.identity (which must be set) and every frame of the range is
-/// a complete PNG of width × height (readCompleteFrame()). Then run() would render nothing, and a
-/// command can stop before starting GL. False when anything is missing, damaged or different.
+/// the manifest there equals options.identity (which must be set) and every frame of the range has
+/// the bytes its SHA-256 record says (frame_records.hpp). Then run() would render nothing, and a
+/// command can stop before starting GL. False when anything is missing, damaged, different or
+/// unrecorded (a run then keeps the complete unrecorded frames and records them).
 bool framesUpToDate(const RenderJobOptions& options, scene::FrameRange range, int frame_count,
                     int width, int height);
 
