@@ -20,6 +20,7 @@ add_library(dqanim_cli STATIC
   cli/export_command.cpp
   cli/process_start.cpp
   cli/scene_support.cpp
+  cli/shard.cpp
   cli/sheet_option.cpp
   cli/standard_streams.cpp
   cli/video_pipe.cpp

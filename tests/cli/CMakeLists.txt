@@ -2,7 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 # The command line's option parsers (no GL).
 dqanim_add_test(cli_options_test
-  SOURCES frame_range_test.cpp sheet_option_test.cpp
+  SOURCES frame_range_test.cpp shard_test.cpp sheet_option_test.cpp
   LIBS dqanim::cli
   LABELS cli)
 

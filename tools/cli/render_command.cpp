@@ -13,6 +13,7 @@
 #include "cli/mesh_import_mode.hpp"
 #include "cli/process_start.hpp"
 #include "cli/scene_support.hpp"
+#include "cli/shard.hpp"
 #include "cli/video_pipe.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
@@ -32,6 +33,7 @@ struct RenderArguments {
   std::vector<std::string> scenes;
   std::string output;
   std::string frames;
+  std::string shard;
   std::string size;
   int samples = 0;
   std::string gl;
@@ -76,6 +78,16 @@ constexpr const char* kRenderDescription =
     "under their own numbers, so a long render splits across processes or machines:\n"
     "  dqanim render scene.json --frames 0:59 -o out/s    (machine 1)\n"
     "  dqanim render scene.json --frames 60:119 -o out/s  (machine 2)\n"
+    "--shard K/N does the arithmetic: the K-th of N balanced contiguous ranges of the frames (of\n"
+    "--frames when given), K counted from 0 like the frames, so 0/4 ... 3/4 are the whole render.\n"
+    "--shard auto reads a Slurm array task's SLURM_ARRAY_TASK_ID with SLURM_ARRAY_TASK_MIN (and\n"
+    "_STEP) and SLURM_ARRAY_TASK_MAX or _COUNT, so --array=0-7 and --array=1-8 both make shards\n"
+    "0/8 ... 7/8; --shard auto/N reads a Kubernetes indexed Job's JOB_COMPLETION_INDEX (0 to "
+    "N-1).\n"
+    "The command says which shard it took and from where. A shard with no frames (more shards\n"
+    "than frames) exits 0. Shards may write into one DIR at the same time; each records its\n"
+    "frames' SHA-256 in a file of its own beside the manifest, and `dqanim verify DIR` checks\n"
+    "that they add up to the whole render.\n"
     "\n"
     "Interrupting (SIGINT, SIGTERM): the frames in flight are finished or dropped, only complete\n"
     "files remain, and the exit status is 1; `--resume` then finishes the sequence with the same\n"
@@ -304,11 +316,14 @@ void printUpToDate(const fs::path& dir, int frames) {
 /// A scene read for rendering: its input with -s/--size/--samples applied and the frames chosen.
 struct SceneToRender {
   SceneInput input;
-  scene::FrameRange range;
+  scene::FrameRange range;      ///< --frames (all by default), then its --shard part
+  std::optional<Shard> shard;   ///< --shard, when given
+  bool empty_shard = false;     ///< the shard has no frames (more shards than frames)
+  scene::FrameRange unsharded;  ///< the frames before --shard
 };
 
-/// Reads `given` and applies the command's output options and --frames; prints the error and
-/// returns nothing on bad input.
+/// Reads `given` and applies the command's output options, --frames and --shard; prints the
+/// error and returns nothing on bad input.
 std::optional<SceneToRender> readSceneToRender(const RenderArguments& args,
                                                const std::string& given) {
   auto input = loadSceneInput(given);
@@ -317,7 +332,30 @@ std::optional<SceneToRender> readSceneToRender(const RenderArguments& args,
   const std::optional<scene::FrameRange> range =
       selectFrames(args.frames, input->scene.output.frames);
   if (!range) return std::nullopt;
-  return SceneToRender{std::move(*input), *range};
+  SceneToRender read{std::move(*input), *range, std::nullopt, false, *range};
+  if (args.shard.empty()) return read;
+  auto shard = parseShard(args.shard, processEnvironment());
+  if (!shard) {
+    std::cerr << "dqanim: " << shard.error().message << "\n";
+    return std::nullopt;
+  }
+  const std::optional<scene::FrameRange> part = shardFrames(*range, *shard);
+  read.shard = std::move(*shard);
+  read.empty_shard = !part;
+  if (part) read.range = *part;
+  return read;
+}
+
+/// "dqanim: shard 3/8 (SLURM_ARRAY_TASK_ID=4 …): frames 375:499 of 0:999", so that a task's log
+/// says what it did.
+void printShard(const SceneToRender& read) {
+  const auto text = [](scene::FrameRange r) {
+    return std::to_string(r.first) + ":" + std::to_string(r.last);
+  };
+  std::cerr << "dqanim: shard " << read.shard->index << "/" << read.shard->count << " ("
+            << read.shard->source
+            << "): " << (read.empty_shard ? std::string("no frames") : "frames " + text(read.range))
+            << " of " << text(read.unsharded) << "\n";
 }
 
 /// The render's frames to `files.directory` with the progress bar, SIGINT/SIGTERM and --video;
@@ -366,6 +404,8 @@ int renderScene(const RenderArguments& args, const std::string& given,
                 preview::RenderPoolCache* pools) {
   std::optional<SceneToRender> read = readSceneToRender(args, given);
   if (!read) return kExitBadInput;
+  if (read->shard && !args.quiet) printShard(*read);
+  if (read->empty_shard) return kExitSuccess;  // more shards than frames: nothing to do here
   const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
   if (!backend) return kExitBadInput;
   SceneInput& input = read->input;
@@ -408,7 +448,7 @@ int expectSceneFrames(const RenderArguments& args, preview::RenderPoolCache& poo
   for (const std::string& given : args.scenes) {
     const std::optional<SceneToRender> read = readSceneToRender(args, given);
     if (!read) return kExitBadInput;
-    pools.expectFrames(read->input.scene.output, read->range.count());
+    if (!read->empty_shard) pools.expectFrames(read->input.scene.output, read->range.count());
   }
   return kExitSuccess;
 }
@@ -454,6 +494,11 @@ void addRenderCommand(CLI::App& app, int& exit_code) {
   sub->add_option("-o,--output", args->output, "frame directory DIR (default out/<scene stem>/)");
   sub->add_option("--frames", args->frames,
                   "frames A:B to render, both included, from 0 (also A:, :B, N); default all");
+  sub->add_option("--shard", args->shard,
+                  "render part K/N of the frames (of --frames, default all): the K-th of N "
+                  "balanced contiguous ranges, K from 0 to N-1; auto takes K and N from a Slurm "
+                  "array task (SLURM_ARRAY_TASK_ID, _MIN, _MAX or _COUNT), auto/N from a "
+                  "Kubernetes indexed Job (JOB_COMPLETION_INDEX)");
   sub->add_option("--size", args->size, "image size WxH, e.g. 640x480 (default: the scene's)");
   sub->add_option("--samples", args->samples, "multisampling: 1 (off) or 4 (default: the scene's)")
       ->check(CLI::IsMember({1, 4}));
