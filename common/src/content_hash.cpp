@@ -4,6 +4,11 @@
 #include <algorithm>
 #include <cstdio>
 
+#if defined(__x86_64__)
+#include <cpuid.h>
+#include <immintrin.h>
+#endif
+
 namespace dqanim {
 
 void ContentHash::add(std::string_view bytes) {
@@ -42,7 +47,73 @@ constexpr std::uint32_t kRound[64] = {  // §4.2.2
 
 constexpr std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
 
+#if defined(__x86_64__)
+/// Whether the CPU has the SHA extensions (CPUID leaf 7, EBX bit 29) and the SSSE3 and SSE4.1
+/// (leaf 1, ECX bits 9 and 19) the block function below also uses.
+bool hasShaExtensions() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (__get_cpuid(1, &a, &b, &c, &d) == 0 || (c & (1u << 9)) == 0 || (c & (1u << 19)) == 0) {
+    return false;
+  }
+  return __get_cpuid_count(7, 0, &a, &b, &c, &d) != 0 && (b & (1u << 29)) != 0;
+}
+
+/// `count` 64-byte blocks into `state` with the SHA extensions: the same function as
+/// Sha256::block() (the frame files of a long render are hundreds of megabytes; this is about
+/// 5× faster). The state lives as ABEF and CDGH in two registers, as sha256rnds2 takes it; each
+/// sha256rnds2 does two rounds, each group four, with the schedule W_t of §6.2.2 step 1 made
+/// four words at a time by sha256msg1 (the σ0 part) and sha256msg2 (the σ1 part).
+__attribute__((target("sha,sse4.1,ssse3"))) void blocksWithShaExtensions(std::uint32_t* state,
+                                                                         const unsigned char* data,
+                                                                         std::size_t count) {
+  const __m128i kByteSwap = _mm_set_epi64x(0x0c0d0e0f08090a0bLL, 0x0405060700010203LL);
+  __m128i tmp = _mm_shuffle_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(state)), 0xB1);
+  __m128i cdgh =
+      _mm_shuffle_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(state + 4)), 0x1B);
+  __m128i abef = _mm_alignr_epi8(tmp, cdgh, 8);
+  cdgh = _mm_blend_epi16(cdgh, tmp, 0xF0);
+  for (; count > 0; --count, data += 64) {
+    const __m128i abef_before = abef, cdgh_before = cdgh;
+    __m128i w[4];
+    for (int k = 0; k < 4; ++k) {
+      w[k] = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(data + 16 * k)),
+                              kByteSwap);
+    }
+#pragma GCC unroll 16
+    for (int g = 0; g < 16; ++g) {  // rounds 4g … 4g + 3
+      __m128i& now = w[g % 4];
+      __m128i msg =
+          _mm_add_epi32(now, _mm_loadu_si128(reinterpret_cast<const __m128i*>(kRound + 4 * g)));
+      cdgh = _mm_sha256rnds2_epu32(cdgh, abef, msg);
+      if (g >= 3 && g <= 14) {
+        __m128i& next = w[(g + 1) % 4];
+        next = _mm_add_epi32(next, _mm_alignr_epi8(now, w[(g + 3) % 4], 4));  // + W_{t−7}
+        next = _mm_sha256msg2_epu32(next, now);
+      }
+      msg = _mm_shuffle_epi32(msg, 0x0E);
+      abef = _mm_sha256rnds2_epu32(abef, cdgh, msg);
+      if (g >= 1 && g <= 12) w[(g + 3) % 4] = _mm_sha256msg1_epu32(w[(g + 3) % 4], now);
+    }
+    abef = _mm_add_epi32(abef, abef_before);
+    cdgh = _mm_add_epi32(cdgh, cdgh_before);
+  }
+  tmp = _mm_shuffle_epi32(abef, 0x1B);
+  cdgh = _mm_shuffle_epi32(cdgh, 0xB1);
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(state), _mm_blend_epi16(tmp, cdgh, 0xF0));
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(state + 4), _mm_alignr_epi8(cdgh, tmp, 8));
+}
+
+const bool kShaExtensions = hasShaExtensions();
+#endif
+
 }  // namespace
+
+void Sha256::blocks(const unsigned char* data, std::size_t count) {
+#if defined(__x86_64__)
+  if (kShaExtensions) return blocksWithShaExtensions(state_.data(), data, count);
+#endif
+  for (; count > 0; --count, data += 64) block(data);
+}
 
 void Sha256::block(const unsigned char* data) {
   // The message schedule W (§6.2.2 step 1): 16 big-endian words, then
@@ -87,10 +158,12 @@ void Sha256::add(std::string_view bytes) {
     std::copy_n(data, take, buffer_.data() + buffered_);
     buffered_ += take, data += take, size -= take;
     if (buffered_ < buffer_.size()) return;
-    block(buffer_.data());
+    blocks(buffer_.data(), 1);
     buffered_ = 0;
   }
-  for (; size >= 64; data += 64, size -= 64) block(data);
+  blocks(data, size / 64);
+  data += size / 64 * 64;
+  size %= 64;
   std::copy_n(data, size, buffer_.data());
   buffered_ = size;
 }

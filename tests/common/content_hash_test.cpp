@@ -89,5 +89,13 @@ TEST(Sha256, PiecesDoNotMatter) {
   }
 }
 
+TEST(Sha256, ManyBlocksOfVaryingBytes) {
+  // Bytes 0, 1, …, 255 repeated to 1 MiB + 3 (`sha256sum`): many blocks in one call (the SHA
+  // extensions' path where the CPU has them) and a tail.
+  std::string bytes(1048579, '\0');
+  for (std::size_t k = 0; k < bytes.size(); ++k) bytes[k] = static_cast<char>(k & 0xff);
+  EXPECT_EQ(sha256Hex(bytes), "7bd9eef8bb7f99e63ea0266fd5e9e82c994c0292e0889d0af96ec099ee46e6b7");
+}
+
 }  // namespace
 }  // namespace dqanim

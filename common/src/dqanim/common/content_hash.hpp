@@ -24,7 +24,8 @@ class ContentHash {
 };
 
 /// SHA-256 of a byte stream given in pieces: sha256("abc") is "ba7816bf…f20015ad" (FIPS 180-4,
-/// appendix B.1), whatever the pieces. Portable C++ (about 0.3 GB/s on one core of a 2020s x86).
+/// appendix B.1), whatever the pieces. With the x86 SHA extensions when the CPU has them (about
+/// 1.5 GB/s on one core), else portable C++ (about 0.25 GB/s): the same digests.
 class Sha256 {
  public:
   /// Appends `bytes` to the stream. Precondition: hex() was not called yet.
@@ -33,7 +34,8 @@ class Sha256 {
   std::string hex();
 
  private:
-  void block(const unsigned char* data);
+  void block(const unsigned char* data);                      ///< one 64-byte block, §6.2.2
+  void blocks(const unsigned char* data, std::size_t count);  ///< `count` blocks, fastest way
 
   std::array<std::uint32_t, 8> state_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
                                       0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};  // §5.3.3
