@@ -14,6 +14,7 @@ add_library(dqanim_preview STATIC
   src/golden_manifest.cpp
   src/golden_suite.cpp
   src/ground_shadow.cpp
+  src/render_check.cpp
   src/render_job.cpp
   src/render_manifest.cpp
   src/render_pool_cache.cpp
@@ -51,6 +52,7 @@ dqanim_install_module(preview dqanim_preview HEADERS
   comparison_json.hpp
   golden_manifest.hpp
   golden_suite.hpp
+  render_check.hpp
   render_job.hpp
   render_manifest.hpp
   render_pool_cache.hpp

@@ -76,3 +76,11 @@ add_test(NAME cli.diff_report_in_a_browser
                  $<TARGET_FILE:dqanim>)
 set_tests_properties(cli.diff_report_in_a_browser PROPERTIES
   LABELS "cli;browser" SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# `dqanim render --shard` and `dqanim verify` end to end (GL): concurrent shards into one folder,
+# verify's exits and messages, --resume of what verify named.
+dqanim_add_test(verify_command_test
+  SOURCES verify_command_test.cpp
+  LIBS dqanim::image dqanim::preview dqanim_test_run_cli
+  LABELS cli gl)
+target_compile_definitions(verify_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

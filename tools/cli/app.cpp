@@ -79,6 +79,7 @@ int runCommand(int argc, char** argv) {
   addDesignCommand(app, exit_code);
   addGoldenCommand(app, exit_code);
   addRenderCommand(app, exit_code);
+  addVerifyCommand(app, exit_code);
   addStrobeCommand(app, exit_code);
   addPosesCommand(app, exit_code);
   addExportCommand(app, exit_code);

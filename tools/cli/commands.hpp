@@ -51,6 +51,10 @@ void addDesignCommand(CLI::App& app, int& exit_code);
 /// failure while running (GL, writes, ffmpeg, interrupted), 2 bad input.
 void addRenderCommand(CLI::App& app, int& exit_code);
 
+/// `dqanim verify DIR [SCENE]`: whether DIR holds every frame of its render, each with its recorded
+/// SHA-256 (docs/cli.md). Exit 0 complete, 1 frames missing, damaged or foreign, 2 unusable input.
+void addVerifyCommand(CLI::App& app, int& exit_code);
+
 /// `dqanim strobe [SCENE]`: one still with N evenly spaced poses and the trails.
 void addStrobeCommand(CLI::App& app, int& exit_code);
 
