@@ -1,10 +1,10 @@
 # The preview layer without GL: poses to renderer transforms, the frame files of a render, body
 # meshes from scene specs, golden manifests, comparisons as JSON; internal headers too
-# (frame_budget, frame_label, frame_set, camera_fit).
+# (frame_budget, frame_label, frame_set, frame_records, camera_fit).
 dqanim_add_test(preview_test
   SOURCES pose_conversion_test.cpp frame_budget_test.cpp frame_label_test.cpp frame_set_test.cpp
     moving_camera_test.cpp scene_meshes_test.cpp scene_view_test.cpp golden_manifest_test.cpp
-    comparison_json_test.cpp
+    comparison_json_test.cpp frame_records_test.cpp
   LIBS dqanim::preview_internal
   LABELS preview)
 target_compile_definitions(preview_test PRIVATE DQANIM_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
