@@ -46,12 +46,11 @@ std::optional<RecordFile> readRecordFile(const fs::directory_entry& entry) {
   file.render = line.substr(7);
   while (std::getline(in, line)) {
     const std::size_t space = line.find(' ');
+    // A torn or edited file: trust none of it.
+    if (space == std::string::npos || line.size() != space + 65) return std::nullopt;
     int index = -1;
     const auto [end, error] = std::from_chars(line.data(), line.data() + space, index);
-    if (space == std::string::npos || error != std::errc() || end != line.data() + space ||
-        index < 0 || line.size() != space + 65) {
-      return std::nullopt;  // a torn or edited file: trust none of it
-    }
+    if (error != std::errc() || end != line.data() + space || index < 0) return std::nullopt;
     file.sha256[index] = line.substr(space + 1);
   }
   return file;

@@ -131,14 +131,23 @@ Result<std::vector<int>> verifyByRendering(SceneRenderer& renderer, const fs::pa
   return differ;
 }
 
+std::vector<scene::FrameRange> frameRuns(const std::vector<int>& frames) {
+  std::vector<scene::FrameRange> runs;
+  for (const int i : frames) {
+    if (!runs.empty() && runs.back().last + 1 == i) {
+      runs.back().last = i;
+    } else {
+      runs.push_back({i, i});
+    }
+  }
+  return runs;
+}
+
 std::string frameRangesText(const std::vector<int>& frames) {
   std::string text;
-  for (std::size_t k = 0; k < frames.size();) {
-    std::size_t end = k;
-    while (end + 1 < frames.size() && frames[end + 1] == frames[end] + 1) ++end;
-    text += (text.empty() ? "" : ", ") + std::to_string(frames[k]);
-    if (end > k) text += ":" + std::to_string(frames[end]);
-    k = end + 1;
+  for (const scene::FrameRange run : frameRuns(frames)) {
+    text += (text.empty() ? "" : ", ") + std::to_string(run.first);
+    if (run.last > run.first) text += ":" + std::to_string(run.last);
   }
   return text;
 }

@@ -75,6 +75,12 @@ TEST_F(VerifyCommandTest, ConcurrentShardsAddUpToOneProcessAndVerify) {
                                    "): frames "));
     }
     EXPECT_EQ(frames(dir), frames("one"));
+    // One record file per shard, none lost to another's write.
+    int records = 0;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir_ / dir)) {
+      records += e.path().filename().string().rfind(".dqanim-render.frames.", 0) == 0;
+    }
+    EXPECT_EQ(records, n);
     const test::CliRun v = run({"verify", dir, "s.json", "--size", "32x24", "--samples", "1"});
     EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
     EXPECT_EQ(v.out, dir + ": complete, all 12 frames\n");

@@ -157,6 +157,12 @@ TEST(RenderCheck, FrameRangesText) {
   EXPECT_EQ(frameRangesText({}), "");
   EXPECT_EQ(frameRangesText({4}), "4");
   EXPECT_EQ(frameRangesText({5, 6, 7, 8, 9, 20, 30, 31}), "5:9, 20, 30:31");
+  const std::vector<scene::FrameRange> runs = frameRuns({5, 6, 7, 20});
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].first, 5);
+  EXPECT_EQ(runs[0].last, 7);
+  EXPECT_EQ(runs[1].first, 20);
+  EXPECT_EQ(runs[1].last, 20);
 }
 
 }  // namespace

@@ -58,12 +58,10 @@ constexpr const char* kVerifyDescription =
 /// "frame_0005.png … frame_0009.png, frame_0020.png": the files of `frames` by their runs.
 std::string fileRangesText(const std::vector<int>& frames, int frame_count) {
   std::string text;
-  for (std::size_t k = 0; k < frames.size();) {
-    std::size_t end = k;
-    while (end + 1 < frames.size() && frames[end + 1] == frames[end] + 1) ++end;
-    text += (text.empty() ? "" : ", ") + preview::framePath("", frames[k], frame_count).string();
-    if (end > k) text += " … " + preview::framePath("", frames[end], frame_count).string();
-    k = end + 1;
+  for (const scene::FrameRange run : preview::frameRuns(frames)) {
+    text += (text.empty() ? "" : ", ") + preview::framePath("", run.first, frame_count).string();
+    if (run.last > run.first)
+      text += " … " + preview::framePath("", run.last, frame_count).string();
   }
   return text;
 }
@@ -97,8 +95,8 @@ void printProblems(const char* what, const std::vector<int>& frames, int frame_c
             << " (" << fileRangesText(frames, frame_count) << ")\n";
 }
 
-/// The report on stdout; the exit code.
-int report(const VerifyArguments& args, const preview::RenderCheck& check) {
+/// The report on stdout (`sampled`: the frames --sample drew again); the exit code.
+int report(const VerifyArguments& args, const preview::RenderCheck& check, int sampled) {
   const std::string unrecorded = check.unrecorded == 0
                                      ? ""
                                      : " (" + std::to_string(check.unrecorded) +
@@ -106,7 +104,7 @@ int report(const VerifyArguments& args, const preview::RenderCheck& check) {
   if (check.complete()) {
     if (!args.quiet) {
       std::cout << args.directory << ": complete, all " << check.frames << " frames"
-                << (args.sample > 0 ? ", " + std::to_string(args.sample) + " rendered again" : "")
+                << (sampled > 0 ? ", " + std::to_string(sampled) + " rendered again" : "")
                 << unrecorded << "\n";
     }
     return kExitSuccess;
@@ -168,9 +166,11 @@ int runVerify(const VerifyArguments& args) {
     std::cerr << "dqanim: " << check.error().message << "\n";
     return kExitBadInput;
   }
+  int sampled = 0;
   if (args.sample > 0 && check->difference.empty()) {
     const std::vector<int> frames =
         preview::spreadFrames(args.sample, scene::FrameRange{0, check->frames - 1});
+    sampled = static_cast<int>(frames.size());
     auto differ = preview::verifyByRendering(*renderer, args.directory, frames, png);
     if (!differ) return reportRendererError(differ.error());
     for (const int i : *differ) {
@@ -182,7 +182,7 @@ int runVerify(const VerifyArguments& args) {
       check->damaged.insert(std::upper_bound(check->damaged.begin(), check->damaged.end(), i), i);
     }
   }
-  return report(args, *check);
+  return report(args, *check, sampled);
 }
 
 }  // namespace

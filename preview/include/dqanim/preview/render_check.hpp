@@ -60,7 +60,10 @@ Result<std::vector<int>> verifyByRendering(SceneRenderer& renderer,
                                            const std::vector<int>& frames,
                                            image::PngCompressor png);
 
-/// "5:9, 20, 30:31": increasing frame numbers as --frames-style ranges.
+/// Increasing frame numbers as their runs of consecutive frames: {5, 6, 7, 20} → 5:7, 20:20.
+std::vector<scene::FrameRange> frameRuns(const std::vector<int>& frames);
+
+/// "5:9, 20, 30:31": frameRuns() as --frames-style ranges.
 std::string frameRangesText(const std::vector<int>& frames);
 
 }  // namespace dqanim::preview
