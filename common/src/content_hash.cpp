@@ -110,7 +110,7 @@ const bool kShaExtensions = hasShaExtensions();
 
 void Sha256::blocks(const unsigned char* data, std::size_t count) {
 #if defined(__x86_64__)
-  if (kShaExtensions) return blocksWithShaExtensions(state_.data(), data, count);
+  if (kShaExtensions && !portable_) return blocksWithShaExtensions(state_.data(), data, count);
 #endif
   for (; count > 0; --count, data += 64) block(data);
 }

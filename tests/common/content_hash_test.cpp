@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 namespace dqanim {
 namespace {
@@ -95,6 +96,22 @@ TEST(Sha256, ManyBlocksOfVaryingBytes) {
   std::string bytes(1048579, '\0');
   for (std::size_t k = 0; k < bytes.size(); ++k) bytes[k] = static_cast<char>(k & 0xff);
   EXPECT_EQ(sha256Hex(bytes), "7bd9eef8bb7f99e63ea0266fd5e9e82c994c0292e0889d0af96ec099ee46e6b7");
+}
+
+TEST(Sha256, ThePortableCodeGivesTheSameDigests) {
+  // Where the CPU has the SHA extensions the tests above ran them; these hold the portable code
+  // to the same values (and are the same test where it has none).
+  std::string bytes(1048579, '\0');
+  for (std::size_t k = 0; k < bytes.size(); ++k) bytes[k] = static_cast<char>(k & 0xff);
+  for (const auto& [text, digest] :
+       {std::pair<std::string, std::string>{
+            "abc", "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"},
+        {std::string(56, 'a'), "b35439a4ac6f0948b6d6f9e3c6af0f5f590ce20f1bde7090ef7970686ec6738a"},
+        {bytes, "7bd9eef8bb7f99e63ea0266fd5e9e82c994c0292e0889d0af96ec099ee46e6b7"}}) {
+    Sha256 portable(true);
+    portable.add(text);
+    EXPECT_EQ(portable.hex(), digest) << text.size() << " bytes";
+  }
 }
 
 }  // namespace

@@ -28,6 +28,9 @@ class ContentHash {
 /// 1.5 GB/s on one core), else portable C++ (about 0.25 GB/s): the same digests.
 class Sha256 {
  public:
+  /// portable = true: the portable code even where the CPU has the SHA extensions (for the tests
+  /// that hold both to the same digests).
+  explicit Sha256(bool portable = false) : portable_(portable) {}
   /// Appends `bytes` to the stream. Precondition: hex() was not called yet.
   void add(std::string_view bytes);
   /// The digest of the stream as 64 lowercase hex digits; ends the stream (pads it, §5.1.1).
@@ -42,6 +45,7 @@ class Sha256 {
   std::array<unsigned char, 64> buffer_{};
   std::size_t buffered_ = 0;
   std::uint64_t length_ = 0;  // bytes added
+  bool portable_ = false;
 };
 
 /// Sha256 of `bytes` in one call.
