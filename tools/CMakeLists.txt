@@ -20,8 +20,10 @@ add_library(dqanim_cli STATIC
   cli/export_command.cpp
   cli/process_start.cpp
   cli/scene_support.cpp
+  cli/shard.cpp
   cli/sheet_option.cpp
   cli/standard_streams.cpp
+  cli/verify_command.cpp
   cli/video_pipe.cpp
 )
 add_library(dqanim::cli ALIAS dqanim_cli)
