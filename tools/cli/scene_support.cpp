@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "cli/commands.hpp"
+#include "cli/mesh_import_mode.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/renderer/gl_backend.hpp"
@@ -160,6 +161,21 @@ int reportSceneError(const SceneInput& input, const Error& error) {
   }
   std::cerr << "dqanim: " << error.message << "\n";
   return kExitFailure;
+}
+
+std::optional<preview::SceneRenderer> openSceneRenderer(SceneInput& input, const std::string& gl) {
+  const std::optional<renderer::GlBackend> backend = glBackendOption(gl);
+  if (!backend) return std::nullopt;
+  preview::SceneRendererOptions options;
+  options.backend = *backend;
+  options.mesh_import = isolatedMeshImport();
+  options.policy = commandPolicy();
+  auto renderer = preview::SceneRenderer::open(std::move(input.scene), options, input.source());
+  if (!renderer) {
+    std::cerr << "dqanim: " << renderer.error().message << "\n";
+    return std::nullopt;
+  }
+  return std::move(*renderer);
 }
 
 int reportRendererError(const Error& error) {

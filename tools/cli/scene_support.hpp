@@ -85,6 +85,10 @@ int reportSceneError(const SceneInput& input, const Error& error);
 /// Prints an error of the scene renderer (its message names the scene) and returns the exit
 /// code: kExitBadInput for the caller's input, kExitFailure for a failure while running.
 int reportRendererError(const Error& error);
+/// The scene renderer of a command: its --gl backend, the isolated mesh import, the policy.
+/// Prints the error (which names the scene) and returns nothing when it cannot be opened; every
+/// such error is the input's (exit kExitBadInput).
+std::optional<preview::SceneRenderer> openSceneRenderer(SceneInput& input, const std::string& gl);
 
 /// SIGINT and SIGTERM set a flag instead of killing the process while a guard lives, so that a
 /// render finishes (or drops) the frame in flight and leaves only complete files. A second signal

@@ -8,7 +8,6 @@
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/sheet_option.hpp"
 #include "dqanim/common/number_format.hpp"
@@ -109,23 +108,6 @@ std::optional<fs::path> imageTarget(const StrobeArguments& args, const SceneInpu
   return file;
 }
 
-/// The scene renderer of a still or sheet (--gl, isolated mesh import, the policy); prints the
-/// error and returns nothing.
-std::optional<preview::SceneRenderer> openRenderer(const StrobeArguments& args, SceneInput& input) {
-  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
-  if (!backend) return std::nullopt;
-  preview::SceneRendererOptions options;
-  options.backend = *backend;
-  options.mesh_import = isolatedMeshImport();
-  options.policy = commandPolicy();
-  auto renderer = preview::SceneRenderer::open(std::move(input.scene), options, input.source());
-  if (!renderer) {
-    std::cerr << "dqanim: " << renderer.error().message << "\n";
-    return std::nullopt;
-  }
-  return std::move(*renderer);
-}
-
 int runSheet(const StrobeArguments& args) {
   auto grid = parseSheetGrid(args.sheet);
   if (!grid) {
@@ -134,7 +116,7 @@ int runSheet(const StrobeArguments& args) {
   }
   auto input = loadSceneInput(args.scene);
   if (!input || !planTiles(input->scene, args, *grid)) return kExitBadInput;
-  std::optional<preview::SceneRenderer> renderer = openRenderer(args, *input);
+  std::optional<preview::SceneRenderer> renderer = openSceneRenderer(*input, args.gl);
   if (!renderer) return kExitBadInput;
   const std::optional<fs::path> file = imageTarget(args, *input, *renderer, "_sheet.png");
   if (!file) return kExitBadInput;
@@ -164,7 +146,7 @@ int runStrobe(const StrobeArguments& args) {
               << "\n";
     return kExitBadInput;
   }
-  std::optional<preview::SceneRenderer> renderer = openRenderer(args, *input);
+  std::optional<preview::SceneRenderer> renderer = openSceneRenderer(*input, args.gl);
   if (!renderer) return kExitBadInput;
   const std::optional<fs::path> file = imageTarget(args, *input, *renderer, "_strobe.png");
   if (!file) return kExitBadInput;

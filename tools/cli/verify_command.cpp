@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "cli/commands.hpp"
-#include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
 #include "dqanim/preview/frame_set.hpp"
 #include "dqanim/preview/render_check.hpp"
@@ -122,26 +121,12 @@ int report(const VerifyArguments& args, const preview::RenderCheck& check, int s
   return kExitFailure;
 }
 
-/// The scene's renderer with the command's options, or the exit code after the error.
-std::optional<preview::SceneRenderer> openScene(const VerifyArguments& args, int& code) {
-  code = kExitBadInput;
+/// The scene's renderer with the command's options, or nothing after the error (exit 2).
+std::optional<preview::SceneRenderer> openScene(const VerifyArguments& args) {
   auto input = loadSceneInput(args.scene);
   if (!input) return std::nullopt;
   if (!applyOutputOptions(input->scene, args.size, args.samples)) return std::nullopt;
-  const std::optional<renderer::GlBackend> backend = glBackendOption(args.gl);
-  if (!backend) return std::nullopt;
-  preview::SceneRendererOptions options;
-  options.backend = *backend;
-  options.mesh_import = isolatedMeshImport();
-  options.policy = commandPolicy();
-  auto renderer =
-      preview::SceneRenderer::open(std::move(input->scene), options,
-                                   preview::SceneSource{input->path.string(), input->path, {}});
-  if (!renderer) {
-    code = reportRendererError(renderer.error());
-    return std::nullopt;
-  }
-  return std::move(*renderer);
+  return openSceneRenderer(*input, args.gl);
 }
 
 int runVerify(const VerifyArguments& args) {
@@ -154,9 +139,8 @@ int runVerify(const VerifyArguments& args) {
   const image::PngCompressor png =
       args.png == "small" ? image::PngCompressor::kZlib : image::PngCompressor::kRuns;
   if (!args.scene.empty()) {
-    int code = kExitSuccess;
-    renderer = openScene(args, code);
-    if (!renderer) return code;
+    renderer = openScene(args);
+    if (!renderer) return kExitBadInput;
     auto identity = renderer->identity(png);
     if (!identity) return reportRendererError(identity.error());
     expected = std::move(*identity);
