@@ -58,9 +58,10 @@ CALLS = textwrap.dedent(r'''
 ''')
 
 
-def test_hostile_arguments_raise_and_never_crash(gl):
+def test_hostile_arguments_raise_and_never_crash(gl, tmp_path):
+    # In a scratch folder: some hostile values are file names that a call may write ("x").
     result = subprocess.run([sys.executable, "-c", CALLS], capture_output=True, text=True,
-                            env=os.environ, timeout=300)
+                            env=os.environ, timeout=300, cwd=tmp_path)
     assert result.returncode == 0, f"exit {result.returncode}: {result.stderr[-2000:]}"
     ok, raised = map(int, result.stdout.split())
     assert raised > 200 and ok > 0, result.stdout
