@@ -147,22 +147,10 @@ py::dict screwDict(const DQ& q) {
   return d;
 }
 
-}  // namespace
-
-void bindDualQuaternion(py::module_& m) {
-  py::class_<DQ>(m, "DualQuaternion",
-                 R"(A dual quaternion Q = Q1 + εQ2 (thesis §4), a rigid transform when unit.
-
-Conventions (as everywhere in dqanim, docs/conventions.md): 8 numbers [w, x, y, z, dw, dx, dy, dz],
-primal part first, scalar first; the Hamilton product; the transform v ↦ R v + t is
-Q = R + ε/2·T·R with T = (0, t) (eq. 3), points map by Q(1 + εv)Q̄, and applying A then B is B * A.
-
-    >>> q = dqanim.DualQuaternion.from_rotation_translation([0, 0, 0, 1], [1, 2, 3])
-    >>> q.transform([1, 0, 0])           # a half-turn about z, then the translation
-    array([0., 2., 3.])
-    >>> np.asarray(q)                      # the 8 numbers)")
-      .def(py::init([](py::handle c) { return fromCoefficients(c); }), py::arg("coefficients"),
-           "From 8 numbers [w, x, y, z, dw, dx, dy, dz].")
+/// The constructors and factories: coefficients, rotation and translation, matrix, exp.
+void defineConstruction(py::class_<DQ>& cls) {
+  cls.def(py::init([](py::handle c) { return fromCoefficients(c); }), py::arg("coefficients"),
+          "From 8 numbers [w, x, y, z, dw, dx, dy, dz].")
       .def(py::init<>(), "The identity 1 + ε0.")
       .def_static("identity", &DQ::identity, "The identity 1 + ε0.")
       .def_static(
@@ -191,10 +179,15 @@ Q = R + ε/2·T·R with T = (0, t) (eq. 3), points map by Q(1 + εv)Q̄, and app
           },
           py::arg("log"),
           "exp(A + εB) for the dual vector [Ax, Ay, Az, Bx, By, Bz]: the unit dual "
-          "quaternion of the screw with θ/2 = |A| (thesis Trditev 5.32). Inverse of log().")
-      .def_property_readonly(
-          "coefficients", [](const DQ& q) { return poseArray(q); },
-          "[w, x, y, z, dw, dx, dy, dz] as a new (8,) array.")
+          "quaternion of the screw with θ/2 = |A| (thesis Trditev 5.32). Inverse of log().");
+}
+
+/// The parts, the conversions and the operations of the thesis: conjugates, inverse, log, powers,
+/// the point map.
+void defineAlgebra(py::class_<DQ>& cls) {
+  cls.def_property_readonly(
+         "coefficients", [](const DQ& q) { return poseArray(q); },
+         "[w, x, y, z, dw, dx, dy, dz] as a new (8,) array.")
       .def_property_readonly(
           "primal", [](const DQ& q) { return vectorArray(q.primal().coefficients()); },
           "Q1 = [w, x, y, z].")
@@ -272,8 +265,12 @@ Q = R + ε/2·T·R with T = (0, t) (eq. 3), points map by Q(1 + εv)Q̄, and app
       .def(
           "is_same_pose", [](const DQ& q, const DQ& o, double tol) { return q.isSamePose(o, tol); },
           py::arg("other"), py::arg("tolerance") = 1e-9,
-          "Whether Q and other are the same rigid transform: Q ≈ other or Q ≈ −other.")
-      .def(py::self * py::self)
+          "Whether Q and other are the same rigid transform: Q ≈ other or Q ≈ −other.");
+}
+
+/// Python's operators, sequence, repr, numpy and pickle protocols.
+void defineProtocols(py::class_<DQ>& cls) {
+  cls.def(py::self * py::self)
       .def(py::self * double())
       .def(double() * py::self)
       .def(py::self + py::self)
@@ -298,6 +295,24 @@ Q = R + ε/2·T·R with T = (0, t) (eq. 3), points map by Q(1 + εv)Q̄, and app
           py::arg("dtype") = py::none(), py::arg("copy") = py::none())
       .def(py::pickle([](const DQ& q) { return py::make_tuple(poseArray(q)); },
                       [](py::tuple state) { return fromCoefficients(state[0]); }));
+}
+}  // namespace
+
+void bindDualQuaternion(py::module_& m) {
+  py::class_<DQ> cls(m, "DualQuaternion",
+                     R"(A dual quaternion Q = Q1 + εQ2 (thesis §4), a rigid transform when unit.
+
+Conventions (as everywhere in dqanim, docs/conventions.md): 8 numbers [w, x, y, z, dw, dx, dy, dz],
+primal part first, scalar first; the Hamilton product; the transform v ↦ R v + t is
+Q = R + ε/2·T·R with T = (0, t) (eq. 3), points map by Q(1 + εv)Q̄, and applying A then B is B * A.
+
+    >>> q = dqanim.DualQuaternion.from_rotation_translation([0, 0, 0, 1], [1, 2, 3])
+    >>> q.transform([1, 0, 0])           # a half-turn about z, then the translation
+    array([0., 2., 3.])
+    >>> np.asarray(q)                      # the 8 numbers)");
+  defineConstruction(cls);
+  defineAlgebra(cls);
+  defineProtocols(cls);
 }
 
 }  // namespace dqanim::python
