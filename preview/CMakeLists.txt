@@ -1,5 +1,5 @@
 # dqanim::preview — scene → pictures: the bodies' meshes (primitives and files) uploaded once, a
-# renderer DrawList per scene time (bodies, axes, trails, ghosts, screw axes, ground, world axes) or
+# renderer draw list per scene time (bodies, axes, trails, ghosts, screw axes, ground, world axes) or
 # a strobe still, and the render job that turns a scene into PNG frames.
 add_library(dqanim_preview STATIC
   src/camera_fit.cpp

@@ -16,7 +16,7 @@
 namespace dqanim::preview {
 
 struct OverlayStyle {
-  // --- DrawList arrows (`axes`) ---
+  // --- Frame arrows (`axes`) ---
 
   /// Added to the body's opacity for its arrows (capped at 1): the arrows show the body's frame,
   /// not its mesh, so they stay readable on a translucent or even invisible body.

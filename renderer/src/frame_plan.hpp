@@ -169,7 +169,7 @@ struct WorldLights {
 /// The lights in world space (camera-space ones turned by the inverse of `view`).
 WorldLights worldLights(const std::vector<DirectionalLight>& lights, const glm::mat4& view);
 
-/// DrawList widths in pixels of a 480-high image → framebuffer pixels, never under one image pixel.
+/// Line widths in pixels of a 480-high image → framebuffer pixels, never under one image pixel.
 struct LineScale {
   float pixel_scale = 1.0f;  ///< framebuffer pixels per reference pixel
   float min_width = 1.0f;    ///< framebuffer pixels of one image pixel

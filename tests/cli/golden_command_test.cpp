@@ -54,7 +54,7 @@ TEST_F(GoldenCommandTest, UpdateThenCheckPassesAndAChangedGoldenIsCaught) {
   ASSERT_EQ(check.exit_code, 0) << check.out << check.err;
   EXPECT_THAT(check.out, HasSubstr("dqanim golden: 2 entries, 4 frames: all within their bounds"));
 
-  // DrawList 4's golden turned into another image: caught, named, kept under --out.
+  // Frame 4's golden turned into another image: caught, named, kept under --out.
   auto frame = image::readPng(path("cube/frame_0004.png"));
   ASSERT_TRUE(frame.ok());
   for (std::uint8_t& v : frame->pixels) v = static_cast<std::uint8_t>(255 - v);

@@ -86,7 +86,7 @@ TEST_F(GoldenSuiteTest, CheckPassesFindsMissingGoldensAndKeepsDifferentFrames) {
   EXPECT_EQ(passing->frameCount(), 3u);
   EXPECT_FALSE(passing->report);
 
-  // DrawList 9's golden inverted, mid's removed.
+  // Frame 9's golden inverted, mid's removed.
   auto golden = image::readPng(dir_ / "cube/frame_0009.png");
   ASSERT_TRUE(golden.ok());
   for (std::uint8_t& v : golden->pixels) v = static_cast<std::uint8_t>(255 - v);

@@ -1,4 +1,4 @@
-// DrawList planning without GL: camera planes from the bounds, projections, the order of translucent
+// Frame planning without GL: camera planes from the bounds, projections, the order of translucent
 // items, row ranges, which items and segments each band draws, lights, segment widths.
 #include "frame_plan.hpp"
 

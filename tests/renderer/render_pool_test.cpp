@@ -16,7 +16,7 @@ namespace {
 
 constexpr int kWidth = 96, kHeight = 72;
 
-/// DrawList k of a short sequence: the everything frame with the first cube moved along the helix.
+/// Frame k of a short sequence: the everything frame with the first cube moved along the helix.
 DrawList sequenceFrame(MeshHandle cube, int k) {
   DrawList f = test::everythingFrame(cube);
   f.meshes[0].world_from_body = test::helixPose(0.4f * static_cast<float>(k));

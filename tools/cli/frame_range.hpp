@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// DrawList ranges for the command line (`--frames A:B`).
+/// Frame ranges for the command line (`--frames A:B`).
 
 #include <string_view>
 

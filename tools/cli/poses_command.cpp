@@ -26,7 +26,7 @@ struct PosesArguments {
 constexpr const char* kPosesDescription =
     "Print every body's world pose at every frame as JSON on stdout: exactly the poses that\n"
     "`dqanim render` draws (world_T_body = world_T_parent * parent_T_body for bodies with a\n"
-    "parent). DrawList i of N is at time start + i*(end - start)/(N - 1).\n"
+    "parent). Frame i of N is at time start + i*(end - start)/(N - 1).\n"
     "\n"
     "Output (one frame per line):\n"
     "  {\"frames\": [\n"

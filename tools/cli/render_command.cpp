@@ -49,7 +49,7 @@ struct RenderArguments {
 
 constexpr const char* kRenderDescription =
     "Render a scene file to a PNG frame sequence DIR/frame_0000.png, frame_0001.png, ...\n"
-    "(four digits, more when the scene has more than 10000 frames). DrawList i of N is at scene\n"
+    "(four digits, more when the scene has more than 10000 frames). Frame i of N is at scene\n"
     "time start + i*(end - start)/(N - 1); docs/scene-format.md describes scene files.\n"
     "\n"
     "SCENE defaults to scenes/helix_cube.json, looked up in the current directory, then in\n"

@@ -159,7 +159,7 @@ class SceneRenderer {
   std::vector<DualQuaterniond> poses(int frame) const;
   std::vector<DualQuaterniond> poses(double time) const;
 
-  /// DrawList i, exactly the pixels `dqanim render` writes for it (the label included): RGB, top row
+  /// Frame i, exactly the pixels `dqanim render` writes for it (the label included): RGB, top row
   /// first. Starts GL on first use. Errors: kBadInput for an i outside 0 … N − 1 or a mesh that
   /// cannot be imported; kFailure when no GL context can be made or the draw fails.
   Result<image::Image> frame(int i);
