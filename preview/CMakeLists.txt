@@ -20,6 +20,7 @@ add_library(dqanim_preview STATIC
   src/render_pool_cache.cpp
   src/scene_gl.cpp
   src/scene_framing.cpp
+  src/scene_info.cpp
   src/scene_renderer.cpp
   src/scene_meshes.cpp
   src/scene_view.cpp
@@ -57,6 +58,7 @@ dqanim_install_module(preview dqanim_preview HEADERS
   render_manifest.hpp
   render_pool_cache.hpp
   scene_gl.hpp
+  scene_info.hpp
   scene_meshes.hpp
   scene_renderer.hpp
   scene_view.hpp

@@ -24,6 +24,7 @@ add_library(dqanim_cli STATIC
   cli/sheet_option.cpp
   cli/standard_streams.cpp
   cli/verify_command.cpp
+  cli/info_command.cpp
   cli/video_pipe.cpp
 )
 add_library(dqanim::cli ALIAS dqanim_cli)

@@ -149,9 +149,12 @@ std::optional<Keys> bodyKeys(const scene::Scene& scene, const scene::SceneMotion
   if (std::holds_alternative<scene::StaticSpec>(scene.bodies[i].motion)) return std::nullopt;
   Keys keys;
   if (const KeyframeTrack* track = motion.keyframeTrack(i); track && isGltfLinear(*track)) {
+    // origin · key: a constant on the left keeps glTF's LINEAR (lerp of the translation, slerp
+    // of the rotation) the same curve.
+    const DualQuaterniond origin = motion.parentTMotion(i);
     for (const Keyframe& key : track->keys()) {
       keys.times.push_back(key.time);
-      keys.poses.push_back(key.pose);
+      keys.poses.push_back(scene.bodies[i].origin ? origin * key.pose : key.pose);
     }
     return keys;
   }
@@ -163,7 +166,7 @@ std::optional<Keys> bodyKeys(const scene::Scene& scene, const scene::SceneMotion
                            track->options().interpolation == KeyframeInterpolation::kBSpline);
   for (const double t : frame_times) {
     keys.times.push_back(t);
-    keys.poses.push_back(motion.localMotion(i).poseAt(clock.storedTime(t)));
+    keys.poses.push_back(motion.parentTBody(i, clock.storedTime(t)));
     if (smooth)
       keys.twists.push_back(motion.localMotion(i).derivativesAt(clock.storedTime(t)).body_twist);
   }
@@ -326,7 +329,7 @@ std::vector<std::uint8_t> exportSceneGltf(const scene::Scene& scene,
     const int mesh = addMesh(builder, body.name, meshes.meshes[meshes.of_body[i]],
                              static_cast<int>(i), position_accessor, meshes.of_body[i]);
     ordered_json node = {{"name", body.name}, {"mesh", mesh}};
-    setPose(node, motion.localMotion(i).poseAt(scene.time.start));
+    setPose(node, motion.parentTBody(i, scene.time.start));
     doc["nodes"].push_back(std::move(node));
   }
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {

@@ -68,7 +68,7 @@ void SceneView::addLinkage(renderer::DrawList& frame, std::size_t i, double t,
                            const std::vector<DualQuaterniond>& poses) const {
   const scene::PolynomialMotion* polynomial = motion_.polynomialMotion(i);
   if (polynomial == nullptr || !polynomial->linkage()) return;
-  const DualQuaterniond world_T_parent = detail::worldTParent(motion_, i, t);
+  const DualQuaterniond world_T_parent = detail::worldTMotionFrame(motion_, i, t);
   const Eigen::Vector3d body = poses[i].translation();
   if (polynomial->chainCount() > 1) {
     addClosedLoop(frame, i, worldLoopAxes(*polynomial, t, world_T_parent),

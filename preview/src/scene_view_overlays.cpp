@@ -148,7 +148,7 @@ void SceneView::addScrewAxis(renderer::DrawList& frame, std::size_t i, std::size
                              double t, const glm::vec3& near_point) const {
   const Screw<double> screw = motion_.keyframeTrack(i)->segmentScrew(segment);
   // The axis lives in the parent frame; move it to the world.
-  const DualQuaterniond world_T_parent = detail::worldTParent(motion_, i, t);
+  const DualQuaterniond world_T_parent = detail::worldTMotionFrame(motion_, i, t);
   const Eigen::Vector3d direction = world_T_parent.transformVector(screw.direction);
   Eigen::Vector3d point = world_T_parent.transformPoint(screw.pointOnAxis());
   if (screw.angle == 0.0) point = toEigen(near_point);  // pure translation: through the body

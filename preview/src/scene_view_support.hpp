@@ -73,13 +73,11 @@ inline std::vector<double> framingTimes(const std::vector<double>& bound_times) 
   return times;
 }
 
-/// world_T_parent(t) of body i, the frame its local motion, screw axes and joint axes live in:
-/// the identity for a body without a parent, else the parent's world motion at t (the same
-/// product as SceneMotion::worldPoses(t)[parent], without posing every other body).
-inline DualQuaterniond worldTParent(const scene::SceneMotion& motion, std::size_t i, double t) {
-  const long parent = motion.parentIndex(i);
-  if (parent < 0) return DualQuaterniond();
-  return motion.worldMotion(static_cast<std::size_t>(parent)).poseAt(t);
+/// world_T_motion(t) of body i, the frame its own motion, screw axes and joint axes live in: the
+/// parent's world pose at t times the body's fixed origin (SceneMotion::worldTMotionFrame()).
+inline DualQuaterniond worldTMotionFrame(const scene::SceneMotion& motion, std::size_t i,
+                                         double t) {
+  return motion.worldTMotionFrame(i, t);
 }
 
 }  // namespace dqanim::preview::detail

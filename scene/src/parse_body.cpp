@@ -13,6 +13,9 @@ BodySpec Parser::parseBody(const Node& node) {
   if (const auto n = fields.get("mesh_offset")) {
     body.mesh_offset = parsePose(Fields(*this, *n, SceneObject::kPose));
   }
+  if (const auto n = fields.get("origin")) {
+    body.origin = parsePose(Fields(*this, *n, SceneObject::kPose));
+  }
   if (const auto n = fields.get("color")) body.color = color(*n);
   if (const auto n = fields.get("opacity")) body.opacity = unitInterval(*n);
   if (const auto n = fields.get("specular")) body.specular = unitInterval(*n);

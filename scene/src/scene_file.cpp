@@ -1,5 +1,6 @@
 #include "dqanim/scene/scene_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dqanim/common/assert.hpp"
@@ -12,6 +13,43 @@ double frameTime(const Scene& scene, int i) {
   if (n == 1) return scene.time.start;
   // start + i·(end − start)/(N − 1); std::lerp(a, b, 1) is exactly b.
   return std::lerp(scene.time.start, scene.time.end, static_cast<double>(i) / (n - 1));
+}
+
+std::optional<TimeRange> motionTimeSpan(const MotionSpec& motion) {
+  if (const auto* keys = std::get_if<KeyframesSpec>(&motion); keys && !keys->keys.empty()) {
+    return TimeRange{keys->keys.front().time, keys->keys.back().time};
+  }
+  if (const auto* gltf = std::get_if<GltfSpec>(&motion); gltf && gltf->animation) {
+    const std::vector<double> times = gltf->animation->keyTimes();  // sorted
+    if (!times.empty()) return TimeRange{times.front(), times.back()};
+  }
+  return std::nullopt;
+}
+
+std::optional<TimeRange> sceneMotionSpan(const Scene& scene) {
+  std::optional<TimeRange> span;
+  const auto add = [&span](const MotionSpec& motion) {
+    const std::optional<TimeRange> own = motionTimeSpan(motion);
+    if (!own) return;
+    span =
+        span ? TimeRange{std::min(span->start, own->start), std::max(span->end, own->end)} : *own;
+  };
+  for (const BodySpec& body : scene.bodies) add(body.motion);
+  if (scene.camera.motion) add(*scene.camera.motion);
+  return span;
+}
+
+std::string motionTypeName(const MotionSpec& motion) {
+  struct Name {
+    std::string operator()(const HelixSpec&) const { return "helix"; }
+    std::string operator()(const StaticSpec&) const { return "static"; }
+    std::string operator()(const KeyframesSpec& keys) const {
+      return keys.file.empty() ? "keyframes" : "trajectory";
+    }
+    std::string operator()(const MotionPolynomialSpec&) const { return "motion_polynomial"; }
+    std::string operator()(const GltfSpec&) const { return "gltf"; }
+  };
+  return std::visit(Name{}, motion);
 }
 
 std::vector<std::size_t> parentsFirstOrder(const Scene& scene) {

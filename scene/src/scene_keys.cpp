@@ -93,6 +93,7 @@ constexpr std::string_view kBodyKeys[] = {
     "ghosts",
     "screw_axis",
     "parent",
+    "origin",
     "motion",
 };
 // A pose in any of its forms: a "mesh_offset", and with "type" a static motion, with "time" a key.

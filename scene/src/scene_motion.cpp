@@ -266,6 +266,7 @@ Result<SceneMotion> SceneMotion::build(const Scene& scene) {
   SceneMotion m;
   const std::size_t n = scene.bodies.size();
   m.local_.resize(n);
+  m.origin_.resize(n);
   m.world_.resize(n);
   m.parent_.assign(n, -1);
   m.order_ = parentsFirstOrder(scene);
@@ -274,14 +275,21 @@ Result<SceneMotion> SceneMotion::build(const Scene& scene) {
         makeMotion(scene.bodies[i].motion, scene.time, "/bodies/" + std::to_string(i) + "/motion");
     if (!motion) return motion.error();
     m.local_[i] = std::move(*motion);
+    m.origin_[i] = scene.bodies[i].origin;
     if (scene.bodies[i].parent_index)
       m.parent_[i] = static_cast<long>(*scene.bodies[i].parent_index);
   }
   for (std::size_t i : m.order_) {
-    m.world_[i] = m.parent_[i] < 0
-                      ? m.local_[i]
-                      : std::make_shared<ComposedMotion>(
-                            m.world_[static_cast<std::size_t>(m.parent_[i])], m.local_[i]);
+    // parent_T_body = origin · motion: a ComposedMotion only for a body with an origin.
+    std::shared_ptr<const Motion> parent_T_body = m.local_[i];
+    if (m.origin_[i]) {
+      parent_T_body = std::make_shared<ComposedMotion>(
+          std::make_shared<ConstantMotion>(*m.origin_[i]), std::move(parent_T_body));
+    }
+    m.world_[i] = m.parent_[i] < 0 ? std::move(parent_T_body)
+                                   : std::make_shared<ComposedMotion>(
+                                         m.world_[static_cast<std::size_t>(m.parent_[i])],
+                                         std::move(parent_T_body));
   }
   if (scene.camera.motion) {
     auto camera = makeMotion(*scene.camera.motion, scene.time, "/camera/motion");
@@ -299,10 +307,22 @@ const KeyframeTrack* SceneMotion::keyframeTrack(std::size_t i) const {
   return dynamic_cast<const KeyframeTrack*>(local_[i].get());
 }
 
+DualQuaterniond SceneMotion::parentTBody(std::size_t i, double t) const {
+  const DualQuaterniond own = local_[i]->poseAt(t);
+  return origin_[i] ? *origin_[i] * own : own;
+}
+
+DualQuaterniond SceneMotion::worldTMotionFrame(std::size_t i, double t) const {
+  const long parent = parent_[i];
+  if (parent < 0) return parentTMotion(i);
+  const DualQuaterniond world_T_parent = world_[static_cast<std::size_t>(parent)]->poseAt(t);
+  return origin_[i] ? world_T_parent * *origin_[i] : world_T_parent;
+}
+
 std::vector<DualQuaterniond> SceneMotion::worldPoses(double t) const {
   std::vector<DualQuaterniond> poses(local_.size());
   for (std::size_t i : order_) {
-    const DualQuaterniond local = local_[i]->poseAt(t);
+    const DualQuaterniond local = parentTBody(i, t);
     // world_T_body = world_T_parent · parent_T_body
     poses[i] = parent_[i] < 0 ? local : poses[static_cast<std::size_t>(parent_[i])] * local;
   }
@@ -312,7 +332,10 @@ std::vector<DualQuaterniond> SceneMotion::worldPoses(double t) const {
 std::vector<PoseDerivatives> SceneMotion::worldDerivatives(double t) const {
   std::vector<PoseDerivatives> derivatives(local_.size());
   for (std::size_t i : order_) {
-    const PoseDerivatives local = local_[i]->derivativesAt(t);
+    PoseDerivatives local = local_[i]->derivativesAt(t);
+    // origin · motion: a constant on the left moves the pose and leaves the body twist (body
+    // frame) and its derivative as they are.
+    if (origin_[i]) local.pose = *origin_[i] * local.pose;
     derivatives[i] = parent_[i] < 0 ? local
                                     : composeDerivatives(
                                           derivatives[static_cast<std::size_t>(parent_[i])], local);

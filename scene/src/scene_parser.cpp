@@ -17,7 +17,10 @@ LoadedScene Parser::parse(const json& root) {
   }
   Scene scene;
   if (const auto n = fields.get("output")) scene.output = parseOutput(*n);
-  if (const auto n = fields.get("time")) scene.time = parseTime(*n);
+  if (const auto n = fields.get("time")) {
+    scene.time = parseTime(*n);
+    scene.time_source = TimeSource::kFile;
+  }
   if (const auto n = fields.get("camera")) scene.camera = parseCamera(*n);
   if (const auto n = fields.get("lights")) {
     scene.lights = parseLights(*n);
@@ -49,6 +52,14 @@ LoadedScene Parser::parse(const json& root) {
   }
   resolveParents(scene, bodies);
   if (const auto n = fields.get("camera")) resolveCameraBodies(scene, *n);
+  // Without "time" the frames sample what the motions cover (a 10 s trajectory plays 10 s), not
+  // a silent 0 … 1 of it; the default is left only when no motion knows its span.
+  if (scene.time_source != TimeSource::kFile) {
+    if (const std::optional<TimeRange> span = sceneMotionSpan(scene)) {
+      scene.time = *span;
+      scene.time_source = TimeSource::kMotions;
+    }
+  }
   checkDraws(scene, bodies.pointer);
   return LoadedScene{std::move(scene), std::move(warnings_)};
 }

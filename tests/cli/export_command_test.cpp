@@ -26,6 +26,7 @@ class ExportCommandTest : public ::testing::Test {
     std::ifstream in(dir_ / name, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   }
+  void expectPlaysBack(const std::string& scene_path);
   test::ScratchDir dir_;
 };
 
@@ -66,14 +67,16 @@ std::vector<DualQuaterniond> poses(const json& frames, std::size_t frame) {
   return out;
 }
 
-TEST_F(ExportCommandTest, PlayingTheExportBackGivesThePosesAtTheFrameTimes) {
-  ASSERT_EQ(run({"export", test::sceneFile("sclerp_keyframes.json"), "-o", "k.glb"}).exit_code, 0);
-  const test::CliRun original = run({"poses", test::sceneFile("sclerp_keyframes.json")});
+// Exports `scene_path` to k.glb, plays every body back as a "gltf" motion of its node and compares
+// the poses at every frame with the original's.
+void ExportCommandTest::expectPlaysBack(const std::string& scene_path) {
+  ASSERT_EQ(run({"export", scene_path, "-o", "k.glb"}).exit_code, 0);
+  const test::CliRun original = run({"poses", scene_path});
   ASSERT_EQ(original.exit_code, 0) << original.err;
   const json a = json::parse(original.out);
   json scene = json::parse(R"({"time": {}, "output": {}, "bodies": []})");
-  const json source = json::parse(read(test::sceneFile("sclerp_keyframes.json").c_str()), nullptr,
-                                  true, /*ignore_comments=*/true);
+  const json source = json::parse(read(scene_path.c_str()), nullptr, true,
+                                  /*ignore_comments=*/true);
   scene["time"] = source["time"];
   scene["output"]["frames"] = a["frames"].size();
   for (const json& body : a["frames"][0]["bodies"]) {
@@ -99,6 +102,28 @@ TEST_F(ExportCommandTest, PlayingTheExportBackGivesThePosesAtTheFrameTimes) {
       EXPECT_LE(dt, 1e-6) << "frame " << f;
     }
   }
+}
+
+TEST_F(ExportCommandTest, PlayingTheExportBackGivesThePosesAtTheFrameTimes) {
+  expectPlaysBack(test::sceneFile("sclerp_keyframes.json"));
+}
+
+// A body's "origin" is part of its node's local pose: origin · key for a track written as its keys
+// (slerp, linear translation), origin · motion(t) for a sampled one (sclerp), and a static one.
+TEST_F(ExportCommandTest, AnOriginIsPartOfTheExportedLocalPose) {
+  put("o.json", R"({"time": {"start": 0, "end": 2}, "output": {"frames": 9}, "bodies": [
+    {"name": "base", "mesh": {"primitive": "cube"}, "origin": {"translation": [0, 0, 1]},
+     "motion": {"type": "static", "rotation": {"axis": [0, 0, 1], "angle_deg": 20}}},
+    {"name": "slerp", "parent": "base", "mesh": {"primitive": "cube"},
+     "origin": {"translation": [2, 0, 0], "rotation": {"axis": [1, 0, 0], "angle_deg": 90}},
+     "motion": {"type": "keyframes", "interpolation": "slerp", "keys": [{"time": 0},
+       {"time": 2, "translation": [0, 1, 0], "rotation": {"axis": [0, 0, 1], "angle_deg": 120}}]}},
+    {"name": "sclerp", "parent": "slerp", "mesh": {"primitive": "cube"},
+     "origin": {"translation": [1, 0, 0]},
+     "motion": {"type": "keyframes", "keys": [{"time": 0},
+       {"time": 2, "translation": [0, 0, 1], "rotation": {"axis": [0, 1, 0], "angle_deg": 60}}]}}
+  ]})");
+  expectPlaysBack((dir_ / "o.json").string());
 }
 
 TEST_F(ExportCommandTest, BadInputIsExit2AndAFailedWriteExit1) {

@@ -67,6 +67,52 @@ TEST(SceneMotionTest, ChildWorldPoseIsParentTimesChild) {
   EXPECT_EQ(m->keyframeTrack(1), nullptr);
 }
 
+// "origin": parent_T_body(t) = origin · motion(t). A link of length 2 turning about its far end
+// through keys that hold only the rotation poses as the same link with the offset in every key.
+TEST(SceneMotionTest, OriginSitsBetweenTheParentAndTheMotion) {
+  const Scene s = parse(R"({"bodies": [
+      {"name": "base", "mesh": {"primitive": "cube"}, "motion": {"type": "static",
+       "translation": [0, 0, 1], "rotation": {"axis": [1, 0, 0], "angle_deg": 30}}},
+      {"name": "with_origin", "parent": "base", "mesh": {"primitive": "cube"},
+       "origin": {"translation": [2, 0, 0], "rotation": {"axis": [0, 1, 0], "angle_deg": 45}},
+       "motion": {"type": "keyframes", "keys": [{"time": 0},
+         {"time": 1, "rotation": {"axis": [0, 0, 1], "angle_deg": 90}}]}},
+      {"name": "spelled_out", "parent": "base", "mesh": {"primitive": "cube"},
+       "motion": {"type": "keyframes", "interpolation": "slerp", "keys": [
+         {"time": 0, "translation": [2, 0, 0], "rotation": {"axis": [0, 1, 0], "angle_deg": 45}},
+         {"time": 1, "translation": [2, 0, 0],
+          "rotation": {"quaternion": [0.6532814824381883, 0.27059805007309845,
+                                      0.27059805007309845, 0.6532814824381883]}}]}}]})");
+  auto m = SceneMotion::build(s);
+  ASSERT_TRUE(m.ok()) << m.error().message;
+  const DualQuaterniond origin = m->parentTMotion(1);
+  EXPECT_NEAR((origin.translation() - Eigen::Vector3d(2, 0, 0)).norm(), 0, 1e-15);
+  EXPECT_EQ(m->parentTMotion(0), DualQuaterniond());  // no origin: the identity
+  for (double t : {0.0, 0.3, 1.0}) {
+    const auto poses = m->worldPoses(t);
+    const DualQuaterniond expected =
+        poses[0] * origin * m->localMotion(1).poseAt(t);  // world_T_parent · origin · motion
+    EXPECT_LT((poses[1].coefficients() - expected.coefficients()).norm(), 1e-15) << "t = " << t;
+    EXPECT_EQ(m->worldMotion(1).poseAt(t), poses[1]) << "t = " << t;
+    EXPECT_EQ(m->parentTBody(1, t), origin * m->localMotion(1).poseAt(t));
+    EXPECT_LT(
+        (m->worldTMotionFrame(1, t).coefficients() - (poses[0] * origin).coefficients()).norm(),
+        1e-15);
+    // The pivot: the body origin stays at base · (2, 0, 0) while the link turns.
+    EXPECT_LT((poses[1].translation() - poses[0].transformPoint(Eigen::Vector3d(2, 0, 0))).norm(),
+              1e-14);
+  }
+  // At the end both spell the same pose (the rotation about z after the origin's about y).
+  const auto end = m->worldPoses(1.0);
+  EXPECT_LT((end[1].coefficients() - end[2].coefficients()).norm(), 1e-12);
+  // The body twist is the motion's own: a constant on the left does not change it.
+  const auto derivatives = m->worldDerivatives(0.5);
+  const PoseDerivatives own = m->localMotion(1).derivativesAt(0.5);
+  EXPECT_LT((derivatives[1].body_twist - own.body_twist).norm(), 1e-14);
+  EXPECT_LT((derivatives[1].pose.coefficients() - m->worldPoses(0.5)[1].coefficients()).norm(),
+            1e-15);
+}
+
 TEST(SceneMotionTest, KeyframesFollowTheSpecOptions) {
   const Scene s = parse(R"({"bodies": [{"name": "b", "mesh": {"primitive": "cube"},
       "motion": {"type": "keyframes", "interpolation": "nlerp", "translation": "lagrange",

@@ -82,6 +82,7 @@ int runCommand(int argc, char** argv) {
   addVerifyCommand(app, exit_code);
   addStrobeCommand(app, exit_code);
   addPosesCommand(app, exit_code);
+  addInfoCommand(app, exit_code);
   addExportCommand(app, exit_code);
 
   try {

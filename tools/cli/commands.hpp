@@ -61,6 +61,9 @@ void addStrobeCommand(CLI::App& app, int& exit_code);
 /// `dqanim poses SCENE`: every body's world pose at every frame as JSON on stdout.
 void addPosesCommand(CLI::App& app, int& exit_code);
 
+/// `dqanim info SCENE`: the scene's bodies, motions and their time spans, frames and bounds.
+void addInfoCommand(CLI::App& app, int& exit_code);
+
 /// `dqanim export SCENE -o FILE`: the scene as a glTF 2.0 file (.glb or .gltf, docs/gltf.md).
 /// Exit 0 written, 1 the file cannot be written, 2 bad input.
 void addExportCommand(CLI::App& app, int& exit_code);

@@ -63,6 +63,13 @@ struct TimeRange {
   double end = 1;
 };
 
+/// Where a scene's TimeRange came from.
+enum class TimeSource {
+  kFile,     ///< the file's "time" key
+  kMotions,  ///< no "time": the span of the motions that know theirs (sceneMotionSpan())
+  kDefault,  ///< no "time" and no motion with a span: 0 … 1
+};
+
 enum class Projection { kPerspective, kOrthographic };
 
 /// One directional light.
@@ -141,6 +148,8 @@ struct KeyframesSpec {
   /// (an axis-angle beyond π, a quaternion with negative w), which matters when
   /// options.shortest_path is false.
   std::vector<Keyframe> keys;
+  /// A "trajectory" motion: the file its keys were read from (absolute); empty for "keyframes".
+  std::filesystem::path file{};
 };
 
 /// Eight numbers [w, x, y, z, dw, dx, dy, dz] of a dual quaternion in a motion polynomial.
@@ -253,6 +262,10 @@ struct BodySpec {
   std::string parent;  ///< empty: the world
   /// Index of the parent in Scene::bodies (set when `parent` is non-empty).
   std::optional<std::size_t> parent_index;
+  /// "origin": a fixed pose between the parent and the motion, parent_T_motion (URDF's joint
+  /// origin), so that the motion's keys hold only the joint's own motion: parent_T_body(t) =
+  /// origin · motion(t). Empty: the identity (and no product is taken).
+  std::optional<DualQuaterniond> origin;
   MotionSpec motion = StaticSpec{};
 };
 
@@ -283,6 +296,7 @@ inline constexpr std::size_t kMaxLabelTextBytes = 256;
 struct Scene {
   OutputSettings output;
   TimeRange time;
+  TimeSource time_source = TimeSource::kDefault;
   CameraSettings camera;
   /// The scene's lights. Empty with default_lights: the renderer's camera-relative rig
   /// (renderer::defaultLights(): a key light from the upper left, a fill from the right, a rim
@@ -310,6 +324,20 @@ struct Scene {
 /// Computed with std::lerp, so the last frame is exactly `end`. Precondition: 0 ≤ i < N
 /// (scene.output.frames).
 double frameTime(const Scene& scene, int i);
+
+/// The scene-time interval a motion knows it covers: a "keyframes" or "trajectory" motion its
+/// first … last key, a "gltf" motion the first … last key time of its node's chain. None for the
+/// motions defined at every time the scene gives them (helix, static, motion polynomials, whose
+/// parameter range is mapped onto the scene's time).
+std::optional<TimeRange> motionTimeSpan(const MotionSpec& motion);
+
+/// The union of motionTimeSpan() over the bodies' motions and the camera's; none when no motion
+/// has a span. A scene file without "time" plays this span (TimeSource::kMotions).
+std::optional<TimeRange> sceneMotionSpan(const Scene& scene);
+
+/// The motion's "type" as a scene file names it: "helix", "static", "keyframes", "trajectory",
+/// "motion_polynomial" (also for "through_poses", which is read into one) or "gltf".
+std::string motionTypeName(const MotionSpec& motion);
 
 /// The body indices ordered so that every parent comes before its children (bodies without
 /// parent keep their file order first-come). Precondition: the parent links have no cycle (a

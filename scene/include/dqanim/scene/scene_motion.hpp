@@ -5,7 +5,9 @@
 /// world pose at a scene time. This is the single source of truth for the poses that `dqanim
 /// poses` prints and `dqanim render` draws. No GL.
 ///
-/// Frames: a body's own motion gives parent_T_body(t); its world pose is
+/// Frames: a body's own motion gives motion_T_body(t), placed in its parent by the body's fixed
+/// "origin" (parent_T_motion, the identity by default): parent_T_body(t) = origin · motion(t); its
+/// world pose is
 ///   world_T_body(t) = world_T_parent(t) · parent_T_body(t)
 /// (dual quaternions multiplied in that order, docs/conventions.md), evaluated parents first.
 ///
@@ -17,6 +19,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -118,8 +121,19 @@ class SceneMotion {
   static Result<SceneMotion> build(const Scene& scene);
 
   std::size_t bodyCount() const { return local_.size(); }
-  /// parent_T_body(t) of body i (the world's frame when it has no parent).
+  /// The body's own motion: motion_T_body(t) of body i, in its motion frame (parentTMotion()).
+  /// Without an "origin" this is parent_T_body(t) (the world's frame when it has no parent).
   const Motion& localMotion(std::size_t i) const { return *local_[i]; }
+  /// parent_T_motion of body i: its fixed "origin", the identity without one.
+  DualQuaterniond parentTMotion(std::size_t i) const {
+    return origin_[i] ? *origin_[i] : DualQuaterniond();
+  }
+  /// parent_T_body(t) of body i: parentTMotion(i) · localMotion(i).poseAt(t), the product taken
+  /// only when the body has an origin (as in worldPoses()).
+  DualQuaterniond parentTBody(std::size_t i, double t) const;
+  /// world_T_motion(t) of body i: the frame its own motion, screw axes and joint axes live in,
+  /// world_T_parent(t) · parentTMotion(i), without posing the other bodies.
+  DualQuaterniond worldTMotionFrame(std::size_t i, double t) const;
   /// world_T_body(t) of body i: its own motion composed with its ancestors' (a ComposedMotion
   /// chain for bodies with a parent, the local motion otherwise). Gives exactly the poses of
   /// worldPoses() (the same products in the same order).
@@ -149,6 +163,7 @@ class SceneMotion {
 
  private:
   std::vector<std::shared_ptr<const Motion>> local_;
+  std::vector<std::optional<DualQuaterniond>> origin_;  // empty: the identity
   std::vector<std::shared_ptr<const Motion>> world_;
   std::vector<long> parent_;
   std::vector<std::size_t> order_;  // parents first
