@@ -92,6 +92,29 @@ Result<RenderCheck> checkRender(const fs::path& directory,
   return check;
 }
 
+Result<RenderCheck> checkRenderOf(SceneRenderer& renderer, const fs::path& directory,
+                                  image::PngCompressor png, int sample) {
+  auto expected = renderer.identity(png);
+  if (!expected) return expected.error();
+  auto check = checkRender(directory, *expected);
+  if (!check || sample <= 0 || !check->difference.empty()) return check;
+  const std::vector<int> frames = spreadFrames(sample, scene::FrameRange{0, check->frames - 1});
+  auto differ = verifyByRendering(renderer, directory, frames, png);
+  if (!differ) return differ.error();
+  check->sampled = static_cast<int>(frames.size());
+  for (const int i : *differ) {
+    // A missing (or foreign) frame stays so; a frame whose bytes differ from a new render is
+    // damaged.
+    if (std::binary_search(check->missing.begin(), check->missing.end(), i) ||
+        std::binary_search(check->damaged.begin(), check->damaged.end(), i) ||
+        std::binary_search(check->foreign.begin(), check->foreign.end(), i)) {
+      continue;
+    }
+    check->damaged.insert(std::upper_bound(check->damaged.begin(), check->damaged.end(), i), i);
+  }
+  return check;
+}
+
 std::vector<int> spreadFrames(int count, scene::FrameRange range) {
   std::vector<int> frames;
   if (count <= 0) return frames;

@@ -1,5 +1,4 @@
 // `dqanim verify DIR [SCENE]`: whether a folder holds a whole render, after shards or a lost task.
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -94,8 +93,8 @@ void printProblems(const char* what, const std::vector<int>& frames, int frame_c
             << " (" << fileRangesText(frames, frame_count) << ")\n";
 }
 
-/// The report on stdout (`sampled`: the frames --sample drew again); the exit code.
-int report(const VerifyArguments& args, const preview::RenderCheck& check, int sampled) {
+/// The report on stdout; the exit code.
+int report(const VerifyArguments& args, const preview::RenderCheck& check) {
   const std::string unrecorded = check.unrecorded == 0
                                      ? ""
                                      : " (" + std::to_string(check.unrecorded) +
@@ -103,7 +102,8 @@ int report(const VerifyArguments& args, const preview::RenderCheck& check, int s
   if (check.complete()) {
     if (!args.quiet) {
       std::cout << args.directory << ": complete, all " << check.frames << " frames"
-                << (sampled > 0 ? ", " + std::to_string(sampled) + " rendered again" : "")
+                << (check.sampled > 0 ? ", " + std::to_string(check.sampled) + " rendered again"
+                                      : "")
                 << unrecorded << "\n";
     }
     return kExitSuccess;
@@ -134,39 +134,18 @@ int runVerify(const VerifyArguments& args) {
     std::cerr << "dqanim: --sample renders frames again: it needs SCENE\n";
     return kExitBadInput;
   }
-  std::optional<preview::SceneRenderer> renderer;
-  std::optional<preview::RenderIdentity> expected;
+  if (args.scene.empty()) {
+    auto check = preview::checkRender(args.directory);
+    if (!check) return reportRendererError(check.error());
+    return report(args, *check);
+  }
+  std::optional<preview::SceneRenderer> renderer = openScene(args);
+  if (!renderer) return kExitBadInput;
   const image::PngCompressor png =
       args.png == "small" ? image::PngCompressor::kZlib : image::PngCompressor::kRuns;
-  if (!args.scene.empty()) {
-    renderer = openScene(args);
-    if (!renderer) return kExitBadInput;
-    auto identity = renderer->identity(png);
-    if (!identity) return reportRendererError(identity.error());
-    expected = std::move(*identity);
-  }
-  auto check = preview::checkRender(args.directory, expected);
-  if (!check) {
-    std::cerr << "dqanim: " << check.error().message << "\n";
-    return kExitBadInput;
-  }
-  int sampled = 0;
-  if (args.sample > 0 && check->difference.empty()) {
-    const std::vector<int> frames =
-        preview::spreadFrames(args.sample, scene::FrameRange{0, check->frames - 1});
-    sampled = static_cast<int>(frames.size());
-    auto differ = preview::verifyByRendering(*renderer, args.directory, frames, png);
-    if (!differ) return reportRendererError(differ.error());
-    for (const int i : *differ) {
-      // A missing frame stays missing; a frame whose bytes differ from a new render is damaged.
-      if (std::find(check->missing.begin(), check->missing.end(), i) != check->missing.end() ||
-          std::find(check->damaged.begin(), check->damaged.end(), i) != check->damaged.end()) {
-        continue;
-      }
-      check->damaged.insert(std::upper_bound(check->damaged.begin(), check->damaged.end(), i), i);
-    }
-  }
-  return report(args, *check, sampled);
+  auto check = preview::checkRenderOf(*renderer, args.directory, png, args.sample);
+  if (!check) return reportRendererError(check.error());
+  return report(args, *check);
 }
 
 }  // namespace

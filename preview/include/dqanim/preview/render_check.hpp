@@ -37,6 +37,7 @@ struct RenderCheck {
   int recorded = 0;          ///< good frames checked by their recorded SHA-256
   int unrecorded = 0;        ///< good frames with no record (a render killed before its end),
                              ///< checked by decoding
+  int sampled = 0;           ///< frames drawn again and compared (checkRenderOf()'s `sample`)
   bool complete() const { return missing.empty() && damaged.empty() && foreign.empty(); }
   /// missing, damaged and foreign together, increasing.
   std::vector<int> toRedo() const;
@@ -48,6 +49,14 @@ struct RenderCheck {
 /// (.dqanim-render): not a folder dqanim rendered into", a manifest that cannot be read.
 Result<RenderCheck> checkRender(const std::filesystem::path& directory,
                                 const std::optional<RenderIdentity>& expected = std::nullopt);
+
+/// What `dqanim verify DIR SCENE --sample K` checks: checkRender() of `directory` against the
+/// render `renderer` makes (its identity(png)) and, when `sample` > 0 and the manifest is that
+/// render's, spreadFrames(sample) of the sequence drawn again (verifyByRendering()): a frame whose
+/// bytes differ from the new drawing is damaged, a missing one stays missing; `sampled` says how
+/// many were drawn. Errors: checkRender()'s (kBadInput), the renderer's (identity(), drawing).
+Result<RenderCheck> checkRenderOf(SceneRenderer& renderer, const std::filesystem::path& directory,
+                                  image::PngCompressor png, int sample = 0);
 
 /// `count` frames spread evenly over `range`, first and last included (one: the middle),
 /// increasing, without repeats (all of them when count ≥ range.count()).
