@@ -22,6 +22,7 @@ pybind11_add_module(dqanim_python MODULE
   src/bind_interpolation.cpp
   src/bind_mechanism.cpp
   src/bind_motions.cpp
+  src/bind_render_check.cpp
   src/bind_scene.cpp
   src/errors.cpp
   src/image_arrays.cpp
@@ -39,7 +40,7 @@ dqanim_set_warnings(dqanim_python)
 
 # The package's Python files, copied at configure time (CMake re-runs when one changes).
 set(DQANIM_PYTHON_FILES __init__.py __init__.pyi py.typed _diff.py _documents.py _image.py
-                        _mechanism.py _scene.py)
+                        _mechanism.py _scene.py _verify.py)
 foreach(file IN LISTS DQANIM_PYTHON_FILES)
   configure_file(dqanim/${file} ${DQANIM_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()

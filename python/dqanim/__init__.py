@@ -23,6 +23,7 @@ from ._core import (
     KeyframeTrack,
     Motion,
     NotGenericError,
+    RenderCheck,
     RenderError,
     __version__,
     helix,
@@ -34,13 +35,15 @@ from ._diff import diff
 from ._image import Image, read_png, show
 from ._mechanism import design, factor
 from ._scene import Scene, load_scene
+from ._verify import verify
 
-for _exported in (DualQuaternion, Error, KeyframeTrack, Motion, NotGenericError, RenderError):
+for _exported in (DualQuaternion, Error, KeyframeTrack, Motion, NotGenericError, RenderCheck,
+                  RenderError):
     _exported.__module__ = "dqanim"
 del _exported
 
 __all__ = [
     "DualQuaternion", "Error", "Image", "KeyframeTrack", "Motion", "NotGenericError",
-    "RenderError", "Scene", "design", "diff", "factor", "helix", "load_scene", "normalize",
-    "read_png", "sclerp", "show", "slerp",
+    "RenderCheck", "RenderError", "Scene", "design", "diff", "factor", "helix", "load_scene",
+    "normalize", "read_png", "sclerp", "show", "slerp", "verify",
 ]

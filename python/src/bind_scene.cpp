@@ -13,6 +13,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
+#include "dqanim/preview/render_check.hpp"
 #include "dqanim/preview/scene_renderer.hpp"
 #include "dqanim/scene/scene_file.hpp"
 #include "errors.hpp"
@@ -164,6 +165,19 @@ class PyScene {
     unwrap(renderer_.exportGltf(path));
   }
 
+  /// preview::checkRenderOf(): `directory` against this scene's render with `png` ("fast" or
+  /// "small"), `sample` frames drawn again.
+  preview::RenderCheck verify(const fs::path& directory, const std::string& png, int sample) {
+    if (png != "fast" && png != "small") {
+      throw BadInput("png: expected \"fast\" or \"small\", got \"" + png + "\"");
+    }
+    if (sample < 0) throw BadInput("sample: expected 0 or more, got " + std::to_string(sample));
+    py::gil_scoped_release release;
+    return unwrap(preview::checkRenderOf(
+        renderer_, directory,
+        png == "small" ? image::PngCompressor::kZlib : image::PngCompressor::kRuns, sample));
+  }
+
  private:
   /// A frame number given by Python: anything with __index__ (int, numpy integers), else a
   /// dqanim.Error; any size (checkedFrame() judges the range).
@@ -298,7 +312,8 @@ void bindScene(py::module_& m) {
       .def("strobe", &PyScene::strobe, py::arg("n"))
       .def("sheet", &PyScene::sheet, py::arg("columns"), py::arg("rows"), py::arg("tile_width"),
            py::arg("tile_height"))
-      .def("export_gltf", &PyScene::exportGltf, py::arg("path"));
+      .def("export_gltf", &PyScene::exportGltf, py::arg("path"))
+      .def("verify", &PyScene::verify, py::arg("directory"), py::arg("png"), py::arg("sample"));
 }
 
 }  // namespace dqanim::python

@@ -14,5 +14,6 @@ void bindMotions(py::module_& m);
 void bindMechanism(py::module_& m);
 void bindImages(py::module_& m);
 void bindScene(py::module_& m);
+void bindRenderCheck(py::module_& m);
 
 }  // namespace dqanim::python

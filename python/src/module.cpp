@@ -16,4 +16,5 @@ PYBIND11_MODULE(_core, m) {
   dqanim::python::bindMechanism(m);
   dqanim::python::bindImages(m);
   dqanim::python::bindScene(m);
+  dqanim::python::bindRenderCheck(m);
 }
