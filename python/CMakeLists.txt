@@ -40,7 +40,8 @@ dqanim_set_warnings(dqanim_python)
 
 # The package's Python files, copied at configure time (CMake re-runs when one changes).
 set(DQANIM_PYTHON_FILES __init__.py __init__.pyi py.typed _diff.py _documents.py _image.py
-                        _mechanism.py _scene.py _verify.py)
+                        _mechanism.py _scene.py _verify.py
+                        distributed.py)
 foreach(file IN LISTS DQANIM_PYTHON_FILES)
   configure_file(dqanim/${file} ${DQANIM_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()

@@ -8,7 +8,7 @@ set(DQANIM_PYTEST_ENVIRONMENT
   "PYTHONDONTWRITEBYTECODE=1"
   # test_pip_install.py packs this build's extension and executable into a wheel
   "DQANIM_BUILD_DIR=${CMAKE_BINARY_DIR}")
-foreach(suite math mechanism scene diff package notebook pip_install hostile)
+foreach(suite math mechanism scene diff package notebook pip_install hostile verify distributed)
   add_test(NAME python.${suite}
            COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${suite}.py
