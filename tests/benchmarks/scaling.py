@@ -14,7 +14,8 @@ as a scheduler's task runs them), each into a folder of its own:
   - the model's prediction for a job of 2·k shards of --shard-frames frames on two processes
     (wall = ⌈tasks / 2⌉ · (s0 + S · t_f)), then the job itself: the shards run by a pool of two
     (what a two-task Slurm node does), and, when Dask's distributed is installed, the same frames
-    through dqanim.distributed on a LocalCluster of two workers (start-up once per worker);
+    through dqanim.distributed on a LocalCluster of two workers (start-up once per worker), with
+    Dask's default worker environment and with none;
   - the load average before and after, since the machine may be shared.
 Prints a table and, with --json, writes the figures.
 """
@@ -70,10 +71,10 @@ class Bench:
             return [r.result()[0] for r in runs]
 
     def per_frame(self, processes):
-        """(t_f, s0) of each of `processes` processes running at once: medians of 2 rounds."""
+        """(t_f, s0) of each of `processes` processes running at once: medians of 3 rounds."""
         n = self.args.frames
-        one = sorted(w for _ in range(2) for w in self.at_once(processes, "0:0"))
-        many = sorted(w for _ in range(2) for w in self.at_once(processes, f"0:{n - 1}"))
+        one = sorted(w for _ in range(3) for w in self.at_once(processes, "0:0"))
+        many = sorted(w for _ in range(3) for w in self.at_once(processes, f"0:{n - 1}"))
         wall1, walln = one[len(one) // 2], many[len(many) // 2]
         t_f = (walln - wall1) / (n - 1)
         return t_f, wall1 - t_f
@@ -99,22 +100,27 @@ class Bench:
             sys.exit(f"a shard failed: exit codes {codes}")
         return wall
 
-    def dask_job(self, shard_frames):
+    def dask_job(self, shard_frames, environ):
         """(wall, frames per worker) of dqanim.distributed.render of the scene on a LocalCluster
         of two workers, or None without Dask. The cluster's start is not counted (a cluster is up
-        before a job comes); each worker's first task opens the scene and GL (s0 once)."""
+        before a job comes); each worker's first task opens the scene and GL (s0 once).
+        environ: the workers' environment from their nanny: Dask's default (None), or {} for
+        none (Dask sets MALLOC_TRIM_THRESHOLD_=65536 and OMP_NUM_THREADS=1 by default)."""
         sys.path.insert(0, os.path.join(self.args.build, "python"))
         try:
+            import dask
             import distributed
             import dqanim.distributed
         except ImportError:
             return None
         os.environ.setdefault("DQANIM_EXECUTABLE", self.dqanim)
         size = tuple(map(int, self.args.size.split("x")))
-        with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+        config = {} if environ is None else {"distributed.nanny.pre-spawn-environ": environ}
+        with dask.config.set(config), distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                       host="127.0.0.1", dashboard_address=None) as cluster, \
                 distributed.Client(cluster) as client:
-            summary = dqanim.distributed.render(self.scene, os.path.join(self.work, "dask"),
+            out = os.path.join(self.work, "dask-bare" if environ == {} else "dask")
+            summary = dqanim.distributed.render(self.scene, out,
                                                 client, frames_per_task=shard_frames,
                                                 size=size, samples=self.args.samples,
                                                 progress=False, verify=False)
@@ -152,7 +158,8 @@ def measure(bench, args):
     measured = bench.sharded_job(tasks)
     # Dask: s0 once per worker, then every task's frames at t_f (the workers' share of them).
     dask_predicted = s2 + math.ceil(tasks / 2) * S * t2
-    dask = bench.dask_job(S)
+    dask = bench.dask_job(S, None)
+    dask_bare = bench.dask_job(S, {})
     load_after = os.getloadavg()
     figures = {
         "size": args.size, "samples": args.samples, "cores": os.cpu_count(),
@@ -165,7 +172,8 @@ def measure(bench, args):
                         "measured_s": measured},
         "dask_job": None if dask is None else {
             "tasks": tasks, "frames_per_task": S, "predicted_s": dask_predicted,
-            "measured_s": dask[0], "frames_per_worker": dask[1]},
+            "measured_s": dask[0], "frames_per_worker": dask[1],
+            "measured_s_without_dask_environ": dask_bare[0]},
     }
     print(f"{args.size}, {args.samples} samples, {os.cpu_count()} cores, load "
           f"{load_before[0]:.1f} → {load_after[0]:.1f}")
@@ -181,6 +189,8 @@ def measure(bench, args):
         print(f"the same on Dask, 2 workers: model {dask_predicted:.1f} s, measured {dask[0]:.1f} s "
               f"({100 * (dask[0] - dask_predicted) / dask_predicted:+.0f} %), frames per worker "
               f"{sorted(dask[1].values())}")
+        print(f"  with the workers' environment empty (no MALLOC_TRIM_THRESHOLD_, OMP_NUM_THREADS): "
+              f"{dask_bare[0]:.1f} s ({100 * (dask_bare[0] - dask_predicted) / dask_predicted:+.0f} %)")
     return figures
 
 
