@@ -75,16 +75,22 @@ def _source_of(scene, size, samples):
                         _integer(samples, "samples") if samples is not None else None)
 
 
-# The scenes this worker process opened, by their source's key (a worker thread each may ask).
+# The scenes this worker process opened, by their source's key, oldest first (a worker thread
+# each may ask). Each holds a GL context and its buffers (hundreds of MB at 1080p), so a worker
+# that renders one scene after another keeps only the last few.
 _WORKER_SCENES = {}
+_WORKER_SCENES_KEPT = 2
 _WORKER_SCENES_LOCK = threading.Lock()
 
 
 def _worker_scene(source):
     with _WORKER_SCENES_LOCK:
-        scene = _WORKER_SCENES.get(source.key())
+        scene = _WORKER_SCENES.pop(source.key(), None)
         if scene is None:
-            scene = _WORKER_SCENES[source.key()] = source.open()
+            scene = source.open()
+        _WORKER_SCENES[source.key()] = scene  # now the newest
+        while len(_WORKER_SCENES) > _WORKER_SCENES_KEPT:
+            del _WORKER_SCENES[next(iter(_WORKER_SCENES))]  # a task using it keeps its own
         return scene
 
 
