@@ -185,12 +185,14 @@ def main():
     with tempfile.TemporaryDirectory(prefix="dqanim-slurm-", ignore_cleanup_errors=True) as tmp:
         tmp = pathlib.Path(tmp)
         tmp.chmod(0o711)  # munged wants every folder above its socket searchable by all
+        cluster = SlurmCluster(tmp / "cluster")
+        started = time.monotonic()
         try:
-            cluster = SlurmCluster(tmp / "cluster").__enter__()
+            cluster.start()
         except CannotStart as e:
+            cluster.stop()
             print(f"SKIPPED: the Slurm daemons cannot start here: {e}")
             return 77
-        started = time.monotonic()
         try:
             test = Test(cluster, dqanim, script, scene, tmp)
             ref = test.reference()

@@ -5,7 +5,7 @@ as child processes of the test, with a generated munge key and slurm.conf in a t
     with SlurmCluster(tmp) as cluster:          # raises CannotStart where the daemons cannot run
         out = cluster.run("sbatch", "--parsable", "--wrap", "true")
 
-The daemons run in a session of their own (a signal to the test's process group reaches the test,
+The daemons are started with setsid() (a signal to the test's process group reaches the test,
 which then stops them in order) and get SIGTERM when the test process dies (PR_SET_PDEATHSIG), so
 that a test killed by its timeout leaves no daemon behind. stop() (the end of the `with`) cancels
 the jobs, waits for them, stops the daemons, slurmd first, and kills whatever process of this
