@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Every option of every `dqanim` subcommand's --help is in docs/cli.md, and the reverse.
 
-An option counts as documented under any of its names (`-o` or `--output`).
+An option counts as documented under its long name (`--output` for `-o,--output`), a short-only
+option under its short one.
 
 usage: check_cli_docs.py DQANIM docs/cli.md
 
@@ -89,10 +90,12 @@ def main():
             continue
         in_help = help_options(dqanim, command)
         in_docs = doc_options(sections[command]) - {"-h", "--help"}
-        # An option is documented under any of its names (-o or --output).
+        # An option is documented under its long name (--output for -o,--output: a reader looks
+        # up the name a script spells out); a short-only option under its short one.
         for names in in_help:
-            if not names & in_docs:
-                problems.append(f"{command}: {'/'.join(sorted(names))}: in --help, not in {cli_md}")
+            wanted = {n for n in names if n.startswith("--")} or names
+            for name in sorted(wanted - in_docs):
+                problems.append(f"{command}: {name}: in --help, not in {cli_md}")
         known = set().union(*in_help) if in_help else set()
         for option in sorted(in_docs - known):
             problems.append(f"{command}: {option}: in {cli_md}, not in --help")
