@@ -23,14 +23,6 @@ ordered_json vector3(const Eigen::Vector3d& v) {
   return ordered_json::array({clean(v.x()), clean(v.y()), clean(v.z())});
 }
 
-ordered_json parameterJson(const ProjectiveParameter& t) {
-  return t.isInfinite() ? ordered_json() : ordered_json(clean(t.value()));
-}
-
-std::string parameterText(const ProjectiveParameter& t) {
-  return t.isInfinite() ? std::string("∞") : formatExactOrDecimal(t.value());
-}
-
 /// A joint of the loop: its factor's name and the index of its factorization.
 struct JointName {
   std::string factor;
@@ -156,7 +148,9 @@ std::string formatDesignJson(const DesignReport& report) {
   for (const ProjectiveParameter& t : design.parameters) parameters.push_back(parameterJson(t));
   out["parameters"] = parameters;
   ordered_json factorizations = ordered_json::array();
-  for (const auto& f : design.factorizations) factorizations.push_back(factorizationJson(f));
+  for (const auto& f : design.factorizations) {
+    factorizations.push_back(factorizationJson(f, design.parameters));
+  }
   out["factorizations"] = factorizations;
   const ClosedLoopParameters& loop = design.linkage;
   const std::vector<JointName> joints = loopJoints(design);
@@ -218,7 +212,8 @@ std::string formatDesignText(const DesignReport& report) {
   }
   for (const std::string& w : report.warnings) s << "warning: " << w << "\n";
   for (std::size_t k = 0; k < design.factorizations.size(); ++k) {
-    s << formatFactorizationText(design.factorizations[k], k, design.factorizations.size());
+    s << formatFactorizationText(design.factorizations[k], k, design.factorizations.size(),
+                                 design.parameters);
   }
   const ClosedLoopParameters& loop = design.linkage;
   const std::vector<JointName> joints = loopJoints(design);

@@ -71,6 +71,40 @@ Result<ParsedEight> parseEight(const ordered_json& v, const std::string& pointer
                      RationalDualQuaternion::fromCoefficients(e)};
 }
 
+/// The optional "parameters": where to report the joint angles. Each a number, a string like
+/// "-3/7", or null for t = ∞ (design's output writes them so).
+Result<std::vector<ProjectiveParameter>> parseParameters(const ordered_json& v) {
+  constexpr std::size_t kMaxParameters = 1000;
+  if (!v.is_array() || v.size() > kMaxParameters) {
+    return Error{"/parameters: expected an array of at most " + std::to_string(kMaxParameters) +
+                 " parameters (numbers, strings like \"-3/7\", null for ∞), got " +
+                 (v.is_array() ? std::to_string(v.size()) + " entries" : std::string(typeName(v)))};
+  }
+  std::vector<ProjectiveParameter> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string pointer = "/parameters/" + std::to_string(i);
+    const ordered_json& x = v[i];
+    double t = 0;
+    if (x.is_null()) {
+      out.push_back(ProjectiveParameter{1, 0});
+      continue;
+    }
+    if (x.is_number()) {
+      t = x.get<double>();
+    } else if (x.is_string()) {
+      Result<double> r = parseNumber(x.get<std::string>(), pointer);
+      if (!r) return r.error();
+      t = *r;
+    } else {
+      return Error{pointer + ": expected a number, a string like \"-3/7\" or null (∞), got " +
+                   typeName(x)};
+    }
+    if (!std::isfinite(t)) return Error{pointer + ": the number is not finite (null is ∞)"};
+    out.push_back(ProjectiveParameter{t, 1});
+  }
+  return out;
+}
+
 Result<std::vector<ParsedEight>> parseList(const ordered_json& v, const std::string& pointer,
                                            std::size_t max_size, std::uint64_t max_degree) {
   if (!v.is_array() || v.empty()) {
@@ -92,6 +126,32 @@ Result<std::vector<ParsedEight>> parseList(const ordered_json& v, const std::str
   return out;
 }
 
+/// Every top-level key is one factor reads: "coefficients" or "factors" and "comment", or the keys
+/// of a `dqanim design` output (`design`).
+Result<void> checkTopLevelKeys(const ordered_json& doc, const std::string& name, bool design) {
+  static const std::vector<std::string> kKeys = {"coefficients", "factors", "parameters",
+                                                 "comment"};
+  static const std::vector<std::string> kDesignKeys = {
+      "polynomial", "parameters", "factorizations", "linkage", "free_parameter",
+      "warnings",   "exact",      "joint_angles",   "comment"};
+  const std::vector<std::string>& keys = design ? kDesignKeys : kKeys;
+  for (const auto& [key, value] : doc.items()) {
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
+    std::string message = name + ": /" +
+                          scene::sanitizeForMessage(scene::escapeJsonPointerToken(key)) +
+                          ": unknown key \"" + scene::sanitizeForMessage(key) + "\"";
+    if (const auto match = scene::closestMatch(key, keys)) {
+      message += "; did you mean \"" + *match + "\"?";
+    }
+    return Error{message + (design ? " (a `dqanim design` output: \"polynomial\" and what design "
+                                     "writes beside it)"
+                                   : " (accepted: \"coefficients\", \"factors\", \"parameters\", "
+                                     "\"comment\"; or a `dqanim design` output with "
+                                     "\"polynomial\")")};
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<FactorInput> parseFactorInput(const std::string& text, const std::string& source,
@@ -107,31 +167,38 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
                  ": /: expected an object {\"coefficients\": [...]} or {\"factors\": [...]}, got " +
                  typeName(doc)};
   }
-  static const std::vector<std::string> kKeys = {"coefficients", "factors", "comment"};
-  for (const auto& [key, value] : doc.items()) {
-    if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
-    std::string message = name + ": /" +
-                          scene::sanitizeForMessage(scene::escapeJsonPointerToken(key)) +
-                          ": unknown key \"" + scene::sanitizeForMessage(key) + "\"";
-    if (const auto match = scene::closestMatch(key, kKeys)) {
-      message += "; did you mean \"" + *match + "\"?";
-    }
-    return Error{message + " (accepted: \"coefficients\", \"factors\", \"comment\")"};
-  }
+  // `dqanim design`'s output is input as it stands: its "polynomial" is the coefficients (those of
+  // "exact" when the design was exact, so that `factor --exact` keeps the fractions); the rest is
+  // what design derived from them, read by nobody here.
+  const bool design = doc.contains("polynomial");
+  if (Result<void> keys = checkTopLevelKeys(doc, name, design); !keys) return keys.error();
   if (doc.contains("comment") && !doc.at("comment").is_string()) {
     return Error{name + ": /comment: expected a string, got " + typeName(doc.at("comment"))};
   }
-  const bool has_c = doc.contains("coefficients"), has_f = doc.contains("factors");
+  const bool has_c = design || doc.contains("coefficients"), has_f = doc.contains("factors");
   if (has_c == has_f) {
     return Error{name + ": /: expected exactly one of \"coefficients\" and \"factors\", got " +
                  (has_c ? std::string("both") : std::string("neither"))};
   }
   FactorInput input;
   input.name = name;
-  const std::string key = has_c ? "coefficients" : "factors";
+  std::string key = has_c ? "coefficients" : "factors";
+  if (design) {
+    const bool exact = doc.contains("exact") && doc.at("exact").is_object() &&
+                       doc.at("exact").contains("polynomial") &&
+                       doc.at("exact").at("polynomial").is_array();
+    key = exact ? "exact/polynomial" : "polynomial";
+  }
+  const ordered_json& list_node =
+      key == "exact/polynomial" ? doc.at("exact").at("polynomial") : doc.at(key);
   Result<std::vector<ParsedEight>> list =
-      parseList(doc.at(key), "/" + key, max_degree + (has_c ? 1 : 0), max_degree);
+      parseList(list_node, "/" + key, max_degree + (has_c ? 1 : 0), max_degree);
   if (!list) return Error{name + ": " + list.error().message};
+  if (doc.contains("parameters")) {
+    Result<std::vector<ProjectiveParameter>> parameters = parseParameters(doc.at("parameters"));
+    if (!parameters) return Error{name + ": " + parameters.error().message};
+    input.parameters = std::move(*parameters);
+  }
   std::vector<DualQuaterniond> values;
   for (ParsedEight& e : *list) {
     values.push_back(e.value);

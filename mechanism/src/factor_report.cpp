@@ -165,6 +165,7 @@ ExactFactorReport computeExact(const FactorInput& input,
 FactorOutcome factorMotionPolynomial(const FactorInput& input, const FactorOptions& options,
                                      const policy::Policy& policy) {
   FactorReport report;
+  report.parameters = input.parameters;
   report.analysis = analyzeMotionPolynomial(input.polynomial);
   if (std::optional<Error> error = analysisError(report.analysis, input.name)) {
     return {*error, report.analysis.status == MotionPolynomialStatus::kNotGeneric};
@@ -205,7 +206,9 @@ std::string formatFactorJson(const FactorReport& report) {
   out["quadratic_factors"] = quadratics;
   out["generic"] = a.generic;
   ordered_json factorizations = ordered_json::array();
-  for (const auto& f : report.factorizations) factorizations.push_back(factorizationJson(f));
+  for (const auto& f : report.factorizations) {
+    factorizations.push_back(factorizationJson(f, report.parameters));
+  }
   out["factorizations"] = factorizations;
   // Extra keys (accuracy measures); the keys above are the fixed interface.
   out["multiplicities"] = multiplicities;
@@ -260,7 +263,8 @@ std::string formatFactorText(const FactorReport& report) {
   s << "\ngeneric: " << (a.generic ? "yes" : "no") << "\n";
   for (const std::string& w : a.warnings) s << "warning: " << w << "\n";
   for (std::size_t k = 0; k < report.factorizations.size(); ++k) {
-    s << formatFactorizationText(report.factorizations[k], k, report.ordering_count);
+    s << formatFactorizationText(report.factorizations[k], k, report.ordering_count,
+                                 report.parameters);
   }
   return s.str();
 }

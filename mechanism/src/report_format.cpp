@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "dqanim/common/number_format.hpp"
@@ -80,7 +81,31 @@ ordered_json exactDualQuaternionJson(const RationalDualQuaternion& q) {
   return a;
 }
 
-ordered_json factorizationJson(const Factorization<double>& f) {
+ordered_json parameterJson(const ProjectiveParameter& t) {
+  return t.isInfinite() ? ordered_json() : ordered_json(clean(t.value()));
+}
+
+std::string parameterText(const ProjectiveParameter& t) {
+  return t.isInfinite() ? std::string("∞") : formatExactOrDecimal(t.value());
+}
+
+std::vector<std::vector<double>> jointAnglesAt(const Factorization<double>& f,
+                                               const std::vector<ProjectiveParameter>& parameters) {
+  std::vector<std::vector<double>> rows;
+  for (const ProjectiveParameter& given : parameters) {
+    // At t = value / 1 as the JSON output writes it, so that factor given design's "parameters"
+    // gives design's angles to the last bit.
+    const ProjectiveParameter t =
+        given.isInfinite() ? given : ProjectiveParameter{clean(given.value()), 1};
+    std::vector<double> row;
+    for (const DualQuaterniond& h : f.factors) row.push_back(jointAngleOfParameter(h, t));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+ordered_json factorizationJson(const Factorization<double>& f,
+                               const std::vector<ProjectiveParameter>& parameters) {
   ordered_json item;
   item["order"] = f.order;
   ordered_json factors = ordered_json::array();
@@ -93,6 +118,15 @@ ordered_json factorizationJson(const Factorization<double>& f) {
   item["conditioning"] = conditioning;
   item["rotation_residual"] = finiteOrNull(f.rotation_residual);
   item["warnings"] = factorizationWarnings(f);
+  if (!parameters.empty()) {
+    ordered_json angles = ordered_json::array();
+    for (const std::vector<double>& row : jointAnglesAt(f, parameters)) {
+      ordered_json line = ordered_json::array();
+      for (double theta : row) line.push_back(clean(theta));
+      angles.push_back(std::move(line));
+    }
+    item["joint_angles"] = std::move(angles);
+  }
   return item;
 }
 
@@ -199,7 +233,8 @@ std::string formatDualQuaternionText(const DualQuaterniond& q) {
 }
 
 std::string formatFactorizationText(const Factorization<double>& f, std::size_t index,
-                                    std::size_t count) {
+                                    std::size_t count,
+                                    const std::vector<ProjectiveParameter>& parameters) {
   std::ostringstream s;
   s << "\nfactorization " << index + 1 << " of " << count << " (order " << orderText(f.order)
     << "): P = " << linearFactorsText(f.factors.size());
@@ -208,6 +243,15 @@ std::string formatFactorizationText(const Factorization<double>& f, std::size_t 
     s << "  H" << i + 1 << " = " << formatDualQuaternionText(f.factors[i]) << "   [M"
       << f.quadratic_of_factor[i] << ", conditioning " << formatSignificant(f.conditioning[i], 3)
       << "]\n";
+  }
+  const std::vector<std::vector<double>> angles = jointAnglesAt(f, parameters);
+  for (std::size_t k = 0; k < angles.size(); ++k) {
+    s << "  joint angles at t = " << parameterText(parameters[k]) << ":";
+    for (std::size_t i = 0; i < angles[k].size(); ++i) {
+      s << (i ? ", " : " ") << "θ" << i + 1 << " = "
+        << formatSignificant(angles[k][i] * 180 / std::numbers::pi, 6) << "°";
+    }
+    s << "\n";
   }
   for (const std::string& w : factorizationWarnings(f)) s << "  warning: " << w << "\n";
   return s.str();

@@ -13,6 +13,7 @@
 
 #include "dqanim/kinematics/exact/exact_factorization.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
+#include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
 #include "dqanim/mechanism/factor_report.hpp"
 
 namespace dqanim::mechanism {
@@ -29,9 +30,22 @@ nlohmann::ordered_json finiteOrNull(double x);
 nlohmann::ordered_json dualQuaternionJson(const DualQuaterniond& q);
 /// [w, x, y, z, dw, dx, dy, dz] as strings "p/q" (or "p" for integers), in lowest terms.
 nlohmann::ordered_json exactDualQuaternionJson(const RationalDualQuaternion& q);
+/// A parameter t as JSON: its value, null for t = ∞.
+nlohmann::ordered_json parameterJson(const ProjectiveParameter& t);
+/// A parameter t as text: small fractions recognised, "∞".
+std::string parameterText(const ProjectiveParameter& t);
+
+/// The joint angles of the factorization's revolute chain at each parameter: row k holds θ_i =
+/// jointAngleOfParameter(H_i, t_k) ∈ [0, 2π) for i = 1 … n (radians; 0 at t = ∞, the home
+/// configuration), the angle link i has turned relative to link i − 1 about joint i's axis.
+std::vector<std::vector<double>> jointAnglesAt(const Factorization<double>& f,
+                                               const std::vector<ProjectiveParameter>& parameters);
+
 /// One element of the JSON output's "factorizations": order, factors, backward_error,
-/// quadratic_of_factor, conditioning, rotation_residual, warnings.
-nlohmann::ordered_json factorizationJson(const Factorization<double>& f);
+/// quadratic_of_factor, conditioning, rotation_residual, warnings; with `parameters`
+/// "joint_angles" too: one row of jointAnglesAt() per parameter, in radians.
+nlohmann::ordered_json factorizationJson(const Factorization<double>& f,
+                                         const std::vector<ProjectiveParameter>& parameters = {});
 /// The "exact" object of formatFactorJson(): {"split": true, "monic", "norm_polynomial",
 /// "quadratic_factors", "factorizations"} or {"split": false, "message"}.
 nlohmann::ordered_json exactFactorJson(const ExactFactorReport& e);
@@ -55,8 +69,10 @@ std::string formatExactOrDecimal(double x);
 /// A dual quaternion in the thesis's notation with small fractions recognised.
 std::string formatDualQuaternionText(const DualQuaterniond& q);
 /// One factorization in the text output ("factorization K of N (order …): P = (t - H1)…" and a
-/// line per factor), beginning with an empty line; `index` is 0-based.
+/// line per factor, and with `parameters` a line of joint angles in degrees per parameter),
+/// beginning with an empty line; `index` is 0-based.
 std::string formatFactorizationText(const Factorization<double>& f, std::size_t index,
-                                    std::size_t count);
+                                    std::size_t count,
+                                    const std::vector<ProjectiveParameter>& parameters = {});
 
 }  // namespace dqanim::mechanism

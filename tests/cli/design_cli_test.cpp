@@ -73,10 +73,96 @@ TEST(DesignCli, ThePolynomialIsTheInputOfFactor) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   nlohmann::json input;
   input["coefficients"] = j["polynomial"];
+  input["parameters"] = j["parameters"];
   const CliRun f = dqanim::test::runCli({"factor"}, {.stdin_text = input.dump()});
   ASSERT_EQ(f.exit_code, 0) << f.err;
   const nlohmann::json k = nlohmann::json::parse(f.out);
   EXPECT_EQ(k["factorizations"], j["factorizations"]);
+}
+
+// design | factor: the design document is factor's input as it stands (its "polynomial" and
+// "parameters"), and gives the same factorizations with the same joint angles.
+TEST(DesignCli, TheWholeOutputIsTheInputOfFactor) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{kThreePoses}, std::vector<std::string>{kThreePoses, "--exact"}}) {
+    const CliRun r = runDesign(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    const CliRun f = dqanim::test::runCli({"factor", "-"}, {.stdin_text = r.out});
+    ASSERT_EQ(f.exit_code, 0) << f.err;
+    const nlohmann::json k = nlohmann::json::parse(f.out);
+    ASSERT_EQ(k["factorizations"].size(), j["factorizations"].size());
+    for (std::size_t i = 0; i < j["factorizations"].size(); ++i) {
+      EXPECT_EQ(k["factorizations"][i]["order"], j["factorizations"][i]["order"]);
+      const nlohmann::json& ka = k["factorizations"][i]["joint_angles"];
+      const nlohmann::json& ja = j["factorizations"][i]["joint_angles"];
+      if (args.size() == 1) {
+        EXPECT_EQ(ka, ja);  // the same polynomial, factored the same way
+        continue;
+      }
+      // --exact: factor reads the exact curve ("exact"/"polynomial"), design's floating
+      // factorizations are of its rounded one.
+      ASSERT_EQ(ka.size(), ja.size());
+      for (std::size_t p = 0; p < ka.size(); ++p) {
+        for (std::size_t q = 0; q < ka[p].size(); ++q) {
+          EXPECT_NEAR(ka[p][q].get<double>(), ja[p][q].get<double>(), 1e-12);
+        }
+      }
+    }
+  }
+  // A key design does not write is still refused, named.
+  const CliRun bad = dqanim::test::runCli(
+      {"factor", "-"}, {.stdin_text = R"({"polynomial": [[1,0,0,0,0,0,0,0]], "polynomail": 1})"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("/polynomail: unknown key"), std::string::npos) << bad.err;
+}
+
+/// The Hamilton product of two quaternions [w, x, y, z].
+std::vector<double> hamilton(const std::vector<double>& p, const std::vector<double>& q) {
+  return {p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3],
+          p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2],
+          p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1],
+          p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0]};
+}
+
+// Joint i turned by θ_i about its axis u_i = −h_i/|h_i| (the vector part of H_i's primal): the
+// product of the rotations cos(θ_i/2) + sin(θ_i/2) u_i is the rotation of (t − H_1)(t − H_2) at
+// each pose's parameter, up to sign — the angles place the links where the curve is.
+TEST(DesignCli, JointAnglesTurnTheChainIntoThePosesRotations) {
+  const CliRun r = runDesign({kThreePoses});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const nlohmann::json& f : j["factorizations"]) {
+    ASSERT_EQ(f["joint_angles"].size(), j["parameters"].size());
+    for (std::size_t k = 0; k < j["parameters"].size(); ++k) {
+      const nlohmann::json& t = j["parameters"][k];
+      std::vector<double> chain = {1, 0, 0, 0};    // Π rotations from the angles
+      std::vector<double> product = {1, 0, 0, 0};  // Π primal(t − H_i), or 1 at t = ∞
+      for (std::size_t i = 0; i < f["factors"].size(); ++i) {
+        const nlohmann::json& h = f["factors"][i];
+        const double hx = h[1], hy = h[2], hz = h[3];
+        const double norm = std::sqrt(hx * hx + hy * hy + hz * hz);
+        const double theta = f["joint_angles"][k][i].get<double>();
+        EXPECT_GE(theta, 0.0);
+        EXPECT_LT(theta, 2 * M_PI);
+        const double c = std::cos(theta / 2), s = std::sin(theta / 2);
+        chain = hamilton(chain, {c, -s * hx / norm, -s * hy / norm, -s * hz / norm});
+        if (!t.is_null()) {
+          product = hamilton(product, {t.get<double>() - h[0].get<double>(), -hx, -hy, -hz});
+        }
+      }
+      const double length = std::sqrt(product[0] * product[0] + product[1] * product[1] +
+                                      product[2] * product[2] + product[3] * product[3]);
+      double plus = 0, minus = 0;
+      for (int c = 0; c < 4; ++c) {
+        plus = std::max(plus, std::abs(chain[c] - product[c] / length));
+        minus = std::max(minus, std::abs(chain[c] + product[c] / length));
+      }
+      EXPECT_LT(std::min(plus, minus), 1e-12) << "pose " << k;
+    }
+  }
+  const CliRun text = runDesign({kThreePoses, "--format", "text"});
+  EXPECT_NE(text.out.find("joint angles at t = 0: θ1 = "), std::string::npos) << text.out;
 }
 
 TEST(DesignCli, TextFormatNamesTheLinkage) {

@@ -21,7 +21,11 @@ constexpr int kExitNotGeneric = 3;
 constexpr const char* kFactorHelpFooter = R"(Input (a JSON file, or - / nothing for stdin), one of
   {"coefficients": [[w,x,y,z,dw,dx,dy,dz], ...]}   ascending powers, c0 first: P = sum c_i t^i
   {"factors": [[w,x,y,z,dw,dx,dy,dz], ...]}        P = (t - H1)(t - H2)...(t - Hn), expanded first
-and optionally "comment": "...". Numbers are JSON numbers or strings: "-3/7", "2", "0.25", "1e-3".
+and optionally "parameters": [t, ..., null] (null is infinity: each factorization then has
+"joint_angles", one row [theta1, ..., thetan] in radians per parameter, 0 at t = infinity) and
+"comment": "...". Numbers are JSON numbers or strings: "-3/7", "2", "0.25", "1e-3".
+`dqanim design`'s JSON output is an input as it stands (its "polynomial" and "parameters";
+with --exact its exact curve): dqanim design poses.json | dqanim factor --format text
 Example (thesis Example 6.24):
   {"coefficients": [[-1,1,0,2,-2,0,-1,-1], [-1,1,-1,-2,0,-1,1,-2], [1,0,0,0,0,0,0,0]]}
 

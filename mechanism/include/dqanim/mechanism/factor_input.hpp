@@ -5,7 +5,11 @@
 /// like "-3/7", read into floating-point and exact rational values.
 ///
 /// Document: {"coefficients": [[w, x, y, z, dw, dx, dy, dz], …]} (ascending, c0 first) or
-/// {"factors": [[8 numbers], …]} (meaning (t − H_1)⋯(t − H_n)), and an optional "comment" string.
+/// {"factors": [[8 numbers], …]} (meaning (t − H_1)⋯(t − H_n)), an optional "parameters" list
+/// (numbers, "p/q" strings, null for ∞) at which the output gives the joint angles, and an
+/// optional "comment" string. `dqanim design`'s JSON output is accepted as it stands: its
+/// "polynomial" (or, when exact, "exact"/"polynomial") are the coefficients and its "parameters"
+/// the poses' parameters; the other keys design writes are ignored.
 
 #include <cstdint>
 #include <string>
@@ -14,6 +18,7 @@
 #include "dqanim/common/result.hpp"
 #include "dqanim/kinematics/exact/exact_factorization.hpp"
 #include "dqanim/kinematics/polynomial/dual_quaternion_polynomial.hpp"
+#include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
 #include "dqanim/policy/policy.hpp"
 
 namespace dqanim::mechanism {
@@ -42,6 +47,9 @@ struct FactorInput {
   /// their shortest round-trip decimal (0.1 is 1/10). Their product is left to exactPolynomial(),
   /// so that a run without the exact computation does not pay for it.
   std::vector<RationalDualQuaternion> exact_entries;
+  /// "parameters": where the output gives each factorization's joint angles (t = ∞ as b = 0);
+  /// `dqanim design`'s output carries its poses' parameters here.
+  std::vector<ProjectiveParameter> parameters;
 
   /// The polynomial in exact rational arithmetic (for a "factors" input: their exact product).
   RationalDualQuaternionPolynomial exactPolynomial() const {

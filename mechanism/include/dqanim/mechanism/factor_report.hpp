@@ -56,6 +56,8 @@ struct FactorReport {
   std::size_t ordering_count = 0;
   /// The exact results when asked for (FactorOptions::exact).
   std::optional<ExactFactorReport> exact;
+  /// The input's "parameters": each factorization's joint angles are given at them.
+  std::vector<ProjectiveParameter> parameters;
 };
 
 /// What factorMotionPolynomial() gives: the report, or the error that stopped the job.
