@@ -17,6 +17,13 @@ float meshReach(const renderer::Bounds& b) {
   return std::max({-b.min.x, -b.min.y, -b.min.z, b.max.x, b.max.y, b.max.z, 0.0f});
 }
 
+/// The largest half side of the box.
+float meshHalfSize(const renderer::Bounds& b) {
+  if (b.empty()) return 0.0f;
+  const glm::vec3 half = 0.5f * (b.max - b.min);
+  return std::max({half.x, half.y, half.z});
+}
+
 }  // namespace
 
 void SceneView::boundMotion(const std::vector<double>& times) {
@@ -67,7 +74,9 @@ float SceneView::axisLength(std::size_t i) const {
   const scene::BodySpec& body = scene_.bodies[i];
   if (body.axes_length) return static_cast<float>(*body.axes_length);
   if (scene_.axes_length) return static_cast<float>(*scene_.axes_length);
-  return std::max(kAxesShareOfExtent * extent_, kAxesOverMeshReach * meshReach(mesh_bounds_[i]));
+  const renderer::Bounds& mesh = mesh_bounds_[i];
+  return std::max({kAxesShareOfExtent * extent_, kAxesOverMeshHalfSize * meshHalfSize(mesh),
+                   kAxesOverMeshReach * meshReach(mesh)});
 }
 
 void SceneView::fitAxes(const std::vector<double>& times) {

@@ -168,7 +168,15 @@ TEST(SceneView, FrameArrowsAreSizedToTheSceneAndComeOutOfTheirMesh) {
   ASSERT_EQ(lengths.size(), 2u);
   // The motion spans x from −1.5 (the large box) to 20.05 (the small sphere at the end).
   EXPECT_NEAR(lengths[0], preview::kAxesShareOfExtent * 21.55f, 1e-3f);
-  EXPECT_NEAR(lengths[1], preview::kAxesOverMeshReach * 1.5f, 1e-5f);
+  EXPECT_NEAR(lengths[1], preview::kAxesOverMeshHalfSize * 1.5f, 1e-5f);
+  // A link of length 4 moved along x so that its origin is its joint: the arrows come out of its
+  // far end by a fifth of its length (1.2 × 4), not twice its length; its half size (2) is less.
+  const std::vector<renderer::Bounds> link = {
+      {glm::vec3(-0.05f), glm::vec3(0.05f)},
+      {glm::vec3(0.0f, -0.2f, -0.2f), glm::vec3(4.0f, 0.2f, 0.2f)}};
+  const std::vector<float> offset = triadLengths("{" + bodies, link);
+  ASSERT_EQ(offset.size(), 2u);
+  EXPECT_NEAR(offset[1], preview::kAxesOverMeshReach * 4.0f, 1e-5f);
   // The scene's length applies to every arrow, the world axes too; a body's own wins.
   std::string own = bodies;
   own.replace(own.find(R"("axes": true})"), 13, R"("axes": true, "axes_length": 0.5})");

@@ -45,8 +45,13 @@ inline constexpr int kBoundsSamples = 240;
 /// The default length of a body's frame arrows as a share of the motion's size (the largest side
 /// of the bounds of every mesh over the time span and of the trails)...
 inline constexpr float kAxesShareOfExtent = 0.1f;
-/// ... and at least this many times the farthest its mesh reaches from its origin along its axes.
-inline constexpr float kAxesOverMeshReach = 2.0f;
+/// ... and at least this many times its mesh's half size (the largest half side of its box), so
+/// that arrows from the centre of a centred mesh come out of it by as much again...
+inline constexpr float kAxesOverMeshHalfSize = 2.0f;
+/// ... and this many times the farthest the mesh reaches from the body's origin along an axis, so
+/// that the arrows of a link whose mesh is moved along it (`mesh_offset`, the origin at its joint)
+/// come out of its far end by a fifth of its length instead of running on for twice it.
+inline constexpr float kAxesOverMeshReach = 1.2f;
 
 /// Sets an orthographic camera's ortho_height so that `points` fit around its target with the
 /// framing's 6% margin (its position and target stay).
@@ -103,8 +108,9 @@ class SceneView {
   /// Sets trails_: kTrailSamples points over the time range for each body with `trail`.
   void sampleTrails();
   /// The length of body i's frame arrows: its own `axes_length`, else the scene's, else the
-  /// larger of kAxesShareOfExtent of the motion's size and kAxesOverMeshReach times the farthest
-  /// its mesh reaches from its origin along its axes (so that the tips come out of the mesh).
+  /// largest of kAxesShareOfExtent of the motion's size, kAxesOverMeshHalfSize times its mesh's
+  /// half size and kAxesOverMeshReach times the farthest the mesh reaches from the body's origin
+  /// along its axes (so that the tips come out of the mesh, centred or moved along a link).
   float axisLength(std::size_t i) const;
   /// Sizes every body's frame arrows (axis_lengths_), adds their tips to its points that must
   /// stay in view (mesh_corners_) and, posed at `times`, to the motion's bounds.
