@@ -119,7 +119,10 @@ std::vector<glm::vec3> SceneView::followedPoints() const {
   const std::size_t followed = *scene_.camera.follow_index;
   std::vector<std::size_t> bodies;
   for (std::size_t i = 0; i < scene_.bodies.size(); ++i) {
-    if (!mesh_bounds_[i].empty() && isDescendant(scene_, i, followed)) bodies.push_back(i);
+    // The followed body's chain: its ancestors (the arm it is the end of) and its descendants
+    // (what it carries). Following a link frames the robot around it, not that link alone.
+    const bool on_chain = isDescendant(scene_, i, followed) || isDescendant(scene_, followed, i);
+    if (!mesh_bounds_[i].empty() && on_chain) bodies.push_back(i);
   }
   std::vector<glm::vec3> points;
   for (const double t : cameraFitTimes()) {

@@ -100,12 +100,14 @@ TEST(Framing, AMovingCameraKeepsEverythingDrawnInThePicture) {
   }
 }
 
-// A following camera frames its body (and the bodies hanging from it) alone, in its frame.
+// A following camera frames its body's chain in its frame: the bodies hanging from it and, when
+// it follows a child ("mast"), the parent it hangs from — not the followed link alone.
 TEST(Framing, AFollowingCameraKeepsItsBodyInThePicture) {
   DQANIM_SKIP_WITHOUT_GL();
   for (const std::string camera :
        {R"({"follow": "cube"})", R"({"follow": "cube", "follow_rotation": true})",
-        R"({"follow": "cube", "projection": "orthographic"})"}) {
+        R"({"follow": "cube", "projection": "orthographic"})", R"({"follow": "mast"})",
+        R"({"follow": "mast", "follow_rotation": true})"}) {
     const std::string text =
         R"({"output": {"frames": 9}, "time": {"start": 0, "end": 6.283185307179586},
           "camera": )" +
