@@ -5,6 +5,7 @@ add_library(dqanim_common STATIC
   src/atomic_file.cpp
   src/content_hash.cpp
   src/huge_pages.cpp
+  src/message_text.cpp
   src/number_format.cpp
   src/number_text.cpp
   src/output_path.cpp
@@ -25,7 +26,7 @@ dqanim_unity_build(dqanim_common)
 
 # Internal (src/dqanim/common/): the shared plumbing of the other modules' sources and of the CLI —
 # bounded file reading, regular-file opening, output-path checks, number formatting and number
-# text, did-you-mean, content hashes, the bounded queue, huge-page advice, the sanitizer probe.
+# text, names from files in messages, did-you-mean, content hashes, the bounded queue, huge-page advice, the sanitizer probe.
 # Every module links dqanim::common_internal privately.
 dqanim_internal_headers(common dqanim_common)
 # Public: the result type and the assertion macro every header of the API uses, and the atomic

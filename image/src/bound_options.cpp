@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/suggest.hpp"
 
@@ -17,7 +18,7 @@ Result<Metric> parseMetric(const std::string& name) {
   for (const Metric metric : {Metric::kDelta, Metric::kYiq, Metric::kSsim}) {
     if (name == metricName(metric)) return metric;
   }
-  std::string message = "--metric: unknown metric \"" + name + "\"";
+  std::string message = "--metric: unknown metric " + quotedName(name);
   if (auto near = closestMatch(name, {"delta", "yiq", "ssim"})) {
     message += " (did you mean ";
     message += *near;
@@ -116,7 +117,7 @@ Result<void> checkRange(const OptionSpec& spec, const std::string& value) {
     range = std::to_string(0.0) + " to " + std::to_string(double{kMaxChannelDelta});
   }
   if (in_range) return {};
-  return Error{spec.name + ": Value " + value + " not in range " + range};
+  return Error{spec.name + ": Value " + nameForMessage(value) + " not in range " + range};
 }
 
 /// The words split into each option's values (in the words' order) and the words left over.
@@ -134,7 +135,7 @@ Result<SplitWords> splitWords(const std::vector<std::string>& words,
     if (word.rfind("--", 0) != 0 || std::find(names.begin(), names.end(), word) != names.end()) {
       continue;
     }
-    std::string message = "unknown option " + word;
+    std::string message = "unknown option " + nameForMessage(word);
     if (auto near = closestMatch(word, names)) message += " (did you mean " + *near + "?)";
     return Error{message};
   }
@@ -179,7 +180,7 @@ Result<std::optional<std::string>> singleValue(const OptionSpec& spec, const Spl
   const bool number = spec.type == ValueType::kInt
                           ? intValue(values[0]).has_value()
                           : spec.type != ValueType::kFloat || floatValue(values[0]).has_value();
-  if (!number) return Error{"Could not convert: " + spec.name + " = " + values[0]};
+  if (!number) return Error{"Could not convert: " + spec.name + " = " + nameForMessage(values[0])};
   return std::optional<std::string>(values[0]);
 }
 
@@ -207,7 +208,7 @@ Result<BoundArguments> boundArguments(const SplitWords& split) {
 Error unexpected(const std::vector<std::string>& extras) {
   std::string message = extras.size() == 1 ? "The following argument was not expected:"
                                            : "The following arguments were not expected:";
-  for (auto it = extras.rbegin(); it != extras.rend(); ++it) message += " " + *it;
+  for (auto it = extras.rbegin(); it != extras.rend(); ++it) message += " " + nameForMessage(*it);
   return Error{message};
 }
 

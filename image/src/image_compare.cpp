@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "dqanim/common/assert.hpp"
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/regular_file.hpp"
 #include "dqanim/image/png.hpp"
@@ -82,7 +83,7 @@ double CompareOptions::effectiveYiqThreshold() const {
 double CompareOptions::effectiveMinSsim() const { return min_ssim.value_or(kDefaultMinSsim); }
 
 Result<PixelCountBound> PixelCountBound::parse(const std::string& text) {
-  const std::string what = "invalid pixel bound \"" + text + "\": ";
+  const std::string what = "invalid pixel bound " + quotedName(text) + ": ";
   if (text.empty()) return Error{what + "expected a pixel count N or a percentage P%"};
   PixelCountBound bound;
   std::string number = text;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_text.hpp"
 #include "dqanim/mechanism/exact_number.hpp"
 #include "dqanim/scene/json_document.hpp"
@@ -110,9 +111,8 @@ Result<FactorInput> parseFactorInput(const std::string& text, const std::string&
   static const std::vector<std::string> kKeys = {"coefficients", "factors", "comment"};
   for (const auto& [key, value] : doc.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
-    std::string message = name + ": /" +
-                          scene::sanitizeForMessage(scene::escapeJsonPointerToken(key)) +
-                          ": unknown key \"" + scene::sanitizeForMessage(key) + "\"";
+    std::string message = name + ": /" + sanitizeForMessage(scene::escapeJsonPointerToken(key)) +
+                          ": unknown key " + quotedName(key);
     if (const auto match = scene::closestMatch(key, kKeys)) {
       message += "; did you mean \"" + *match + "\"?";
     }

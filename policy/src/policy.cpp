@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/common/suggest.hpp"
 
@@ -26,7 +27,7 @@ constexpr std::uintmax_t kMaxPolicyFileBytes = std::uintmax_t{1} << 20;
 Error badInput(std::string message) { return Error{std::move(message), ErrorKind::kBadInput}; }
 
 std::string unknownLimit(std::string_view name) {
-  std::string text = "unknown limit '" + std::string(name) + "'";
+  std::string text = "unknown limit " + quotedName(name, '\'');
   if (const auto match = closestMatch(name, limitNames())) {
     text += " — did you mean '" + *match + "'?";
   } else {
@@ -47,26 +48,16 @@ std::string lowercase(std::string_view s) {
 /// at 40 bytes, as the scene parser does.
 std::string describeValue(const json& value) {
   constexpr std::size_t kMaxShown = 120;
-  constexpr std::size_t kMaxStringBytes = 40;
-  if (value.is_string()) {
-    const std::string& s = value.get_ref<const std::string&>();
-    if (s.size() <= kMaxStringBytes)
-      return value.dump(-1, ' ', false, json::error_handler_t::replace);
-    std::size_t cut = kMaxStringBytes;
-    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // whole UTF-8
-    std::string out = json(s.substr(0, cut)).dump(-1, ' ', false, json::error_handler_t::replace);
-    return out.insert(out.size() - 1, "…");
-  }
+  if (value.is_string()) return quotedName(value.get_ref<const std::string&>());
   if (value.is_object()) return value.empty() ? "an empty object" : "an object";
   if (value.is_array()) {
     bool scalars = value.size() <= 9;
-    for (std::size_t i = 0; scalars && i < value.size(); ++i) {
-      scalars = !value[i].is_structured() &&
-                !(value[i].is_string() &&
-                  value[i].get_ref<const std::string&>().size() > kMaxStringBytes);
-    }
+    for (std::size_t i = 0; scalars && i < value.size(); ++i) scalars = !value[i].is_structured();
     if (scalars) {
-      const std::string out = value.dump(-1, ' ', false, json::error_handler_t::replace);
+      std::string out = "[";
+      for (std::size_t i = 0; i < value.size(); ++i)
+        out += (i ? ", " : "") + describeValue(value[i]);
+      out += "]";
       if (out.size() <= kMaxShown) return out;
     }
     return value.empty() ? "an empty array"
@@ -190,16 +181,16 @@ Result<Policy> parsePolicyFile(std::string_view text, std::string_view display_n
   try {
     doc = json::parse(text, std::ref(duplicates), true, true);
   } catch (const json::exception& e) {
-    return badInput(name + ": not valid JSON: " + e.what());
+    return badInput(name + ": not valid JSON: " + sanitizeForMessage(e.what()));
   }
   if (!duplicates.duplicate.empty()) {
-    return badInput(name + ": " + duplicates.duplicate + ": duplicate key");
+    return badInput(name + ": " + nameForMessage(duplicates.duplicate, 200) + ": duplicate key");
   }
   if (!doc.is_object()) return badInput(name + ": expected an object {\"limits\": {…}}");
   for (const auto& [key, value] : doc.items()) {
     if (key != "limits") {
-      return badInput(name + ": /" + key + ": unknown key '" + key +
-                      "' (a policy file has only \"limits\")");
+      return badInput(name + ": /" + nameForMessage(key) + ": unknown key " +
+                      quotedName(key, '\'') + " (a policy file has only \"limits\")");
     }
     if (!value.is_object()) {
       return badInput(name + ": /limits: expected an object of limits, got " +
@@ -208,7 +199,7 @@ Result<Policy> parsePolicyFile(std::string_view text, std::string_view display_n
   }
   if (!doc.contains("limits")) return base;
   for (const auto& [key, value] : doc.at("limits").items()) {
-    const std::string where = name + ": /limits/" + key + ": ";
+    const std::string where = name + ": /limits/" + nameForMessage(key) + ": ";
     const std::optional<Limit> limit = limitNamed(key);
     if (!limit) return badInput(where + unknownLimit(key));
     const Result<std::uint64_t> v = limitValue(value);
@@ -241,7 +232,7 @@ Result<Policy> loadPolicy(const std::vector<std::string>& environment) {
     const std::string variable = entry.substr(0, equals);
     const std::string name = lowercase(variable.substr(kLimitVariablePrefix.size()));
     const std::optional<Limit> limit = limitNamed(name);
-    if (!limit) return badInput(variable + ": " + unknownLimit(name));
+    if (!limit) return badInput(nameForMessage(variable, 200) + ": " + unknownLimit(name));
     const Result<std::uint64_t> v = parseLimitValue(entry.substr(equals + 1));
     if (!v) return badInput(variable + ": " + v.error().message);
     policy.set(*limit, *v);

@@ -6,10 +6,12 @@
 #include <set>
 #include <sstream>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/common/suggest.hpp"
 #include "dqanim/image/bound_options.hpp"
+#include "dqanim/scene/image_size.hpp"
 #include "dqanim/scene/json_document.hpp"
 
 namespace dqanim::preview {
@@ -25,7 +27,7 @@ Result<int> frameNumber(const std::string& word) {
   const char* end = word.data() + word.size();
   const auto [at, ec] = std::from_chars(word.data(), end, value);
   if (word.empty() || ec != std::errc() || at != end || value < 0 || value > kMaxFrameNumber) {
-    return Error{"\"" + word + "\" is not a frame number"};
+    return Error{quotedName(word) + " is not a frame number"};
   }
   return value;
 }
@@ -43,8 +45,11 @@ Result<void> parseEntryOptions(const std::vector<std::string>& words, GoldenEntr
   if (!parsed) return parsed.error();
   entry.bounds = parsed->options;
   entry.bounds_text = parsed->bounds_text;
-  if (auto size = parsed->text.find("--size"); size != parsed->text.end())
+  if (auto size = parsed->text.find("--size"); size != parsed->text.end()) {
+    // Checked here, where the caller names the manifest line; the suite applies it later.
+    if (auto ok = scene::parseImageSize(size->second); !ok) return ok.error();
     entry.size = size->second;
+  }
   if (auto name = parsed->text.find("--name"); name != parsed->text.end())
     entry.name = name->second;
   return {};
@@ -66,10 +71,10 @@ Result<GoldenManifest> readPlain(const std::string& text, GoldenManifest manifes
     entry.where = manifest.path.string() + ":" + std::to_string(number);
     const auto fail = [&](const std::string& what) { return Error{entry.where + ": " + what}; };
     if (words.size() < 2)
-      return fail("expected SCENE FRAMES [OPTIONS], found only \"" + words[0] + "\"");
+      return fail("expected SCENE FRAMES [OPTIONS], found only " + quotedName(words[0]));
     entry.scene = manifest.path.parent_path() / words[0];
     auto frames = parseFrameList(words[1]);
-    if (!frames) return fail("frames \"" + words[1] + "\": " + frames.error().message);
+    if (!frames) return fail("frames " + quotedName(words[1]) + ": " + frames.error().message);
     entry.frames = std::move(*frames);
     if (auto ok = parseEntryOptions({words.begin() + 2, words.end()}, entry); !ok) {
       return fail(ok.error().message);
@@ -98,7 +103,7 @@ Result<std::vector<std::string>> boundWords(const Json& bounds, const std::strin
   if (!bounds.is_object()) return Error{pointer + ": expected an object of bounds"};
   std::vector<std::string> words;
   for (const auto& [key, value] : bounds.items()) {
-    const std::string at = pointer + "/" + scene::escapeJsonPointerToken(key);
+    const std::string at = pointer + "/" + nameForMessage(scene::escapeJsonPointerToken(key));
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
       std::string message = at + ": unknown key";
       if (auto near = closestMatch(key, kKeys)) message += " (did you mean " + *near + "?)";
@@ -155,7 +160,7 @@ Result<GoldenEntry> jsonEntry(const Json& item, const Json& top, const GoldenMan
   if (!item.is_object()) return Error{entry.where + ": expected an object"};
   for (const auto& [key, value] : item.items()) {
     if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
-    std::string message = entry.where + "/" + key + ": unknown key";
+    std::string message = entry.where + "/" + nameForMessage(key) + ": unknown key";
     if (auto near = closestMatch(key, kKeys)) message += " (did you mean " + *near + "?)";
     return Error{message};
   }
@@ -197,7 +202,7 @@ Result<GoldenManifest> readJson(const std::string& text, GoldenManifest manifest
     static const std::vector<std::string> kKeys = {"$schema", "golden", "size", "bounds",
                                                    "entries"};
     if (std::find(kKeys.begin(), kKeys.end(), key) != kKeys.end()) continue;
-    std::string message = name + ": /" + key + ": unknown key";
+    std::string message = name + ": /" + nameForMessage(key) + ": unknown key";
     if (auto near = closestMatch(key, kKeys)) message += " (did you mean " + *near + "?)";
     return Error{message};
   }
@@ -222,11 +227,11 @@ Result<void> checkNames(const GoldenManifest& manifest) {
   for (const GoldenEntry& entry : manifest.entries) {
     if (entry.name.empty() || entry.name == "." || entry.name == ".." ||
         entry.name.find('/') != std::string::npos) {
-      return Error{entry.where + ": name \"" + entry.name + "\" is not a folder name"};
+      return Error{entry.where + ": name " + quotedName(entry.name) + " is not a folder name"};
     }
     if (!names.insert(entry.name).second) {
-      return Error{entry.where + ": a second entry named \"" + entry.name +
-                   "\" (each entry's golden frames need a folder of their own; give --name)"};
+      return Error{entry.where + ": a second entry named " + quotedName(entry.name) +
+                   " (each entry's golden frames need a folder of their own; give --name)"};
     }
   }
   return {};
@@ -245,9 +250,9 @@ Result<std::vector<int>> parseFrameList(const std::string& text) {
     if (colon != std::string::npos) {
       auto to = frameNumber(piece.substr(colon + 1));
       if (!to) return to.error();
-      if (*to < *first) return Error{"range \"" + piece + "\" runs backwards"};
+      if (*to < *first) return Error{"range " + quotedName(piece) + " runs backwards"};
       if (*to - *first > 100'000)
-        return Error{"range \"" + piece + "\" is longer than 100000 frames"};
+        return Error{"range " + quotedName(piece) + " is longer than 100000 frames"};
       last = *to;
     }
     for (int frame = *first; frame <= last; ++frame) frames.push_back(frame);

@@ -41,12 +41,12 @@ Result<void> applySize(const GoldenEntry& entry, scene::Scene& scene,
                        const policy::Policy& policy) {
   if (entry.size.empty()) return {};
   auto size = scene::parseImageSize(entry.size);
-  if (!size) return badInput(size.error().message);
+  if (!size) return badInput(entry.where + ": " + size.error().message);
   scene::OutputSettings& out = scene.output;
   out.width = size->width;
   out.height = size->height;
   auto ok = scene::checkImagePixels(out.width, out.height, out.samples, policy);
-  if (!ok) return badInput("--size " + entry.size + ": " + ok.error().message);
+  if (!ok) return badInput(entry.where + ": --size " + entry.size + ": " + ok.error().message);
   return {};
 }
 

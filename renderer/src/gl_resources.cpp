@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "dqanim/common/message_text.hpp"
 #include "shaders.hpp"
 
 namespace dqanim::renderer {
@@ -263,7 +264,7 @@ Result<GpuMesh> uploadMesh(const GladGLContext& g, const Mesh& mesh,
   g.BindVertexArray(0);
   if (auto ok = checkGl(g, "uploading a mesh", description); !ok) {
     releaseMesh(g, m);
-    return Error{"mesh \"" + mesh.name + "\": " + ok.error().message};
+    return Error{"mesh \"" + sanitizeForMessage(mesh.name) + "\": " + ok.error().message};
   }
   return m;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "band_drawer.hpp"
+#include "dqanim/common/message_text.hpp"
 #include "frame_plan.hpp"
 #include "gl_context.hpp"
 #include "gl_resources.hpp"
@@ -85,10 +86,11 @@ struct Renderer::Impl {
 
   Result<MeshHandle> upload(const Mesh& mesh) {
     if (const std::string problem = validateMesh(mesh); !problem.empty()) {
-      return Error{"mesh \"" + mesh.name + "\" cannot be uploaded: " + problem};
+      return Error{"mesh \"" + sanitizeForMessage(mesh.name) + "\" cannot be uploaded: " + problem};
     }
     if (mesh.indices.empty()) {
-      return Error{"mesh \"" + mesh.name + "\" cannot be uploaded: it has no triangles"};
+      return Error{"mesh \"" + sanitizeForMessage(mesh.name) +
+                   "\" cannot be uploaded: it has no triangles"};
     }
     if (auto made = context->makeCurrent(); !made) return made.error();
     auto uploaded = uploadMesh(gl(), mesh, context->description());

@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/common/regular_file.hpp"
@@ -78,7 +79,8 @@ void GltfFileAccess::refuse(const std::string& path, const std::string& reason) 
   const std::filesystem::path full(path);
   std::string uri = full.lexically_relative(base_dir_).string();
   if (uri.empty() || uri.rfind("..", 0) == 0) uri = full.filename().string();
-  problem_ = "it references \"" + uri + "\" (" + path + "), which " + reason;
+  problem_ =
+      "it references " + quotedName(uri) + " (" + sanitizeForMessage(path) + "), which " + reason;
 }
 
 bool GltfFileAccess::read(std::vector<unsigned char>* out, std::string* err,

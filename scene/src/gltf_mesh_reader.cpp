@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/scene/gltf_mesh.hpp"
 #include "gltf_accessor_view.hpp"
 #include "gltf_model.hpp"
@@ -134,7 +135,7 @@ Result<GltfNodeMesh> readGltfNodeMesh(const std::filesystem::path& path, const s
   auto index = detail::findGltfNode(*model, node);
   if (!index) return index.error();
   const tinygltf::Node& n = model->nodes[static_cast<std::size_t>(*index)];
-  const std::string label = "node " + std::to_string(*index) + " \"" + node + "\"";
+  const std::string label = "node " + std::to_string(*index) + " " + quotedName(node);
   if (n.mesh < 0 || static_cast<std::size_t>(n.mesh) >= model->meshes.size()) {
     return Error{label + " has no mesh"};
   }

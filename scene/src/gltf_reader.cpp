@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/common/suggest.hpp"
@@ -29,7 +30,7 @@ std::string quotedList(const std::vector<std::string>& names) {
   constexpr std::size_t kListed = 20;
   std::string out;
   for (std::size_t i = 0; i < names.size() && i < kListed; ++i) {
-    out += (i ? ", \"" : "\"") + names[i] + "\"";
+    out += (i ? ", " : "") + quotedName(names[i]);
   }
   return out + (names.size() > kListed ? ", …" : "");
 }
@@ -37,12 +38,12 @@ std::string quotedList(const std::vector<std::string>& names) {
 /// " — did you mean \"X\"?" for a near miss among `names`, else "".
 std::string didYouMean(const std::string& name, const std::vector<std::string>& names) {
   const auto match = closestMatch(name, names);
-  return match ? " — did you mean \"" + *match + "\"?" : "";
+  return match ? " — did you mean " + quotedName(*match) + "?" : "";
 }
 
 std::string nodeLabel(const tinygltf::Model& model, int index) {
   const std::string& name = model.nodes[static_cast<std::size_t>(index)].name;
-  return "node " + std::to_string(index) + (name.empty() ? "" : " \"" + name + "\"");
+  return "node " + std::to_string(index) + (name.empty() ? "" : " " + quotedName(name));
 }
 
 /// " (the file has N nodes)", for a node index that does not exist.
@@ -147,8 +148,8 @@ Result<GltfChannel> readChannel(const tinygltf::Model& model, const tinygltf::An
   } else if (sampler.interpolation == "LINEAR" || sampler.interpolation.empty()) {
     channel.interpolation = GltfInterpolation::kLinear;
   } else {
-    return Error{what + ": unknown interpolation \"" + sampler.interpolation +
-                 "\" (expected LINEAR, STEP or CUBICSPLINE)"};
+    return Error{what + ": unknown interpolation " + quotedName(sampler.interpolation) +
+                 " (expected LINEAR, STEP or CUBICSPLINE)"};
   }
   auto times = detail::readGltfAccessor(model, sampler.input, 1, false, what + "'s key times");
   if (!times) return times.error();
@@ -253,7 +254,7 @@ Result<std::size_t> selectAnimation(const tinygltf::Model& model,
     if (model.animations[i].name == name) return i;
     names.push_back(model.animations[i].name);
   }
-  return Error{"no animation is named \"" + name + "\"" + didYouMean(name, names) +
+  return Error{"no animation is named " + quotedName(name) + didYouMean(name, names) +
                " (the file's animations: " + quotedList(names) + ")"};
 }
 
@@ -413,7 +414,7 @@ Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::ui
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     return Error{"not a readable glTF 2.0 file: " +
-                 (err.empty() ? std::string("unknown error") : err)};
+                 (err.empty() ? std::string("unknown error") : sanitizeForMessage(err))};
   }
   return model;
 }
@@ -424,13 +425,13 @@ Result<int> findGltfNode(const tinygltf::Model& model, const std::string& name) 
     if (model.nodes[i].name == name) found.push_back(static_cast<int>(i));
   }
   if (found.size() > 1) {
-    return Error{std::to_string(found.size()) + " nodes are named \"" + name +
-                 "\": the node must be named uniquely"};
+    return Error{std::to_string(found.size()) + " nodes are named " + quotedName(name) +
+                 ": the node must be named uniquely"};
   }
   if (found.empty()) {
     std::vector<std::string> names;
     for (const tinygltf::Node& n : model.nodes) names.push_back(n.name);
-    return Error{"no node is named \"" + name + "\"" + didYouMean(name, names) +
+    return Error{"no node is named " + quotedName(name) + didYouMean(name, names) +
                  " (the file's nodes: " + quotedList(names) + ")"};
   }
   return found.front();
@@ -475,7 +476,7 @@ Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& pat
     if (at == position.end()) continue;  // another node's motion
     const std::string what = "animation " + std::to_string(*animation_index) + " channel " +
                              std::to_string(c) + " (" + nodeLabel(*model, channel.target_node) +
-                             " " + channel.target_path + ")";
+                             " " + nameForMessage(channel.target_path) + ")";
     GltfChainNode& link = out.chain[at->second];
     std::optional<GltfChannel>* slot = nullptr;
     GltfPath property = GltfPath::kTranslation;
@@ -487,8 +488,13 @@ Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& pat
     } else if (channel.target_path == "scale") {
       slot = &link.scale;
       property = GltfPath::kScale;
-    } else {
+    } else if (channel.target_path == "weights") {
       warnings.push_back(what + ": not a rigid motion (morph target weights), ignored");
+      continue;
+    } else {
+      // Not a path of glTF 2.0 (an extension's, or a mistake): named as the file gives it.
+      warnings.push_back(what + ": the path " + quotedName(channel.target_path) +
+                         " is none of glTF 2.0's (translation, rotation, scale, weights), ignored");
       continue;
     }
     if (*slot) return Error{what + ": the property is animated by two channels"};

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/scene/decimal_digits.hpp"
 
 namespace dqanim::scene {
@@ -29,7 +30,7 @@ Result<void> checkImagePixels(std::int64_t width, std::int64_t height, int sampl
 }
 
 Result<ImageSize> parseImageSize(std::string_view text) {
-  const std::string quoted = "--size '" + std::string(text) + "': ";
+  const std::string quoted = "--size " + quotedName(text, '\'') + ": ";
   const std::size_t x = text.find_first_of("xX");
   std::int64_t width = 0, height = 0;
   if (x == std::string_view::npos || !parseDecimalDigits(text.substr(0, x), width) ||

@@ -47,71 +47,6 @@ std::size_t findJsonNestingBeyond(std::string_view text, std::size_t max_depth) 
   return std::string_view::npos;
 }
 
-namespace {
-
-// Length of the valid UTF-8 sequence starting at text[i], or 0 when it is not valid (overlong
-// forms, surrogates and code points above U+10FFFF are invalid, as in RFC 3629).
-std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char c = byte(i);
-  std::size_t length = 0;
-  unsigned char lo = 0x80, hi = 0xBF;  // allowed range of the second byte
-  if (c >= 0xC2 && c <= 0xDF) {
-    length = 2;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    length = 3;
-    if (c == 0xE0) lo = 0xA0;
-    if (c == 0xED) hi = 0x9F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    length = 4;
-    if (c == 0xF0) lo = 0x90;
-    if (c == 0xF4) hi = 0x8F;
-  } else {
-    return 0;
-  }
-  if (i + length > text.size()) return 0;
-  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
-  for (std::size_t k = 2; k < length; ++k) {
-    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
-  }
-  return length;
-}
-
-}  // namespace
-
-std::string sanitizeForMessage(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  char buffer[8];
-  for (std::size_t i = 0; i < text.size();) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c < 0x80) {
-      if (c == '\n') {
-        out += "\\n";
-      } else if (c == '\t') {
-        out += "\\t";
-      } else if (c < 0x20 || c == 0x7F) {
-        std::snprintf(buffer, sizeof buffer, "\\u%04X", c);
-        out += buffer;
-      } else {
-        out += static_cast<char>(c);
-      }
-      ++i;
-      continue;
-    }
-    const std::size_t length = utf8SequenceLength(text, i);
-    if (length == 0) {
-      std::snprintf(buffer, sizeof buffer, "\\x%02X", c);
-      out += buffer;
-      ++i;
-    } else {
-      out.append(text.substr(i, length));
-      i += length;
-    }
-  }
-  return out;
-}
-
 std::string escapeJsonPointerToken(std::string_view token) {
   std::string out;
   out.reserve(token.size());
@@ -151,7 +86,7 @@ class DomBuilder {
     json& object = *stack_.back();
     if (object.contains(name)) {
       problem_pointer_ = pointer() + "/" + escapeJsonPointerToken(name);
-      problem_ = "duplicate key '" + sanitizeForMessage(name) + "'";
+      problem_ = "duplicate key " + quotedName(name, '\'');
       return false;
     }
     object_element_ = &object[name];

@@ -19,6 +19,7 @@
 #include <system_error>
 #include <vector>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/number_text.hpp"
 #include "dqanim/common/read_file.hpp"
@@ -44,12 +45,12 @@ struct ParseFailure {
 // ---------------------------------------------------------------------------------------------
 // Describing values in messages (parser_support.cpp).
 
-/// A string value in double quotes, escaped, cut at kMaxQuotedBytes ("…").
+/// A string value in double quotes, escaped, cut at kMaxShownNameBytes (40, "…"): quotedName().
 std::string quoteString(const std::string& s);
 /// What a value is, for "got …": the value itself when short, else its kind.
 std::string describe(const json& v);
 std::string describe(const Vec3& v);
-/// A key or a body name in single quotes, cut like a quoted value (kMaxQuotedBytes, "…").
+/// A key or a body name in single quotes, cut like a quoted value: quotedName(key, '\'').
 std::string quoteKey(std::string_view key);
 /// Words in single quotes, separated by commas.
 std::string joinQuoted(const std::vector<std::string>& words);

@@ -5,21 +5,8 @@ namespace dqanim::scene::parsing {
 // ---------------------------------------------------------------------------------------------
 // Describing values in messages.
 
-constexpr std::size_t kMaxQuotedBytes = 40;
-
-std::string quoteString(const std::string& s) {
-  std::size_t cut = s.size();
-  bool truncated = false;
-  if (cut > kMaxQuotedBytes) {
-    cut = kMaxQuotedBytes;
-    // Do not split a UTF-8 sequence.
-    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
-    truncated = true;
-  }
-  std::string out = json(s.substr(0, cut)).dump(-1, ' ', false, json::error_handler_t::replace);
-  if (truncated) out.insert(out.size() - 1, "…");
-  return out;
-}
+// A string value in double quotes, escaped and cut by the one function for names from files.
+std::string quoteString(const std::string& s) { return quotedName(s, '"'); }
 
 // What a value is, for "got …": the value itself when short, else its kind.
 std::string describe(const json& v) {
@@ -66,21 +53,8 @@ std::string describe(const Vec3& v) {
   return out;
 }
 
-// A key or a body name in single quotes, cut like a quoted value (kMaxQuotedBytes, "…").
-std::string quoteKey(std::string_view key) {
-  std::size_t cut = key.size();
-  if (cut > kMaxQuotedBytes) {
-    cut = kMaxQuotedBytes;
-    // Do not split a UTF-8 sequence.
-    while (cut > 0 && (static_cast<unsigned char>(key[cut]) & 0xC0) == 0x80) --cut;
-  }
-  // Appended piece by piece: GCC 12's -Wrestrict misfires on "'" + std::string + "'".
-  std::string out(1, '\'');
-  out += sanitizeForMessage(key.substr(0, cut));
-  if (cut < key.size()) out += "…";
-  out += '\'';
-  return out;
-}
+// A key or a body name in single quotes, cut like a quoted value.
+std::string quoteKey(std::string_view key) { return quotedName(key, '\''); }
 
 std::string joinQuoted(const std::vector<std::string>& words) {
   std::string out;

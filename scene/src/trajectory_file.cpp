@@ -14,6 +14,7 @@
 #include <system_error>
 #include <unordered_map>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
@@ -39,15 +40,8 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-// A field as shown in a message: at most 40 bytes, control characters as '?'.
-std::string shown(std::string_view s) {
-  std::string out(s.substr(0, 40));
-  for (char& c : out) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-  }
-  if (s.size() > 40) out += "…";
-  return "'" + out + "'";
-}
+// A field as shown in a message: escaped and cut at 40 bytes, in single quotes.
+std::string shown(std::string_view s) { return quotedName(s, '\''); }
 
 // The lines of a text: each without its '\n' (and a '\r' before it), numbered from 1.
 class LineScanner {
@@ -305,9 +299,7 @@ std::string listQuoted(const std::vector<std::string>& names) {
   std::string out;
   for (std::size_t i = 0; i < names.size() && i < kListed; ++i) {
     if (i > 0) out += ", ";
-    out += "'";
-    out += names[i];
-    out += "'";
+    out += shown(names[i]);
   }
   if (names.size() > kListed) out += " and " + std::to_string(names.size() - kListed) + " more";
   return out;
@@ -356,7 +348,7 @@ CsvLayout csvLayout(RowReader& reader, std::size_t n, const std::vector<std::str
     std::string name = columnName(field);
     if (name.empty()) reader.fail(n, "the header has an empty column name");
     if (!field_of.emplace(name, static_cast<long>(names.size())).second) {
-      reader.fail(n, "the header names the column '" + name + "' twice");
+      reader.fail(n, "the header names the column " + shown(name) + " twice");
     }
     names.push_back(std::move(name));
   }

@@ -15,6 +15,9 @@ lie in the source tree, where a regression would overwrite them), so a case's `s
                        DIR/link_b.png -> b.png
     dirs_dangling DIR  DIR/expected/f0.png, f1.png; DIR/actual/f0.png, and f1.png -> nowhere
     dirs_fifo DIR      as dirs_dangling, with DIR/actual/f1.png a FIFO
+    dirs_fifo_control_name DIR
+                       as dirs_fifo, the frame named "f\\n\\x1b[2J1.png" (a newline and the ESC
+                       sequence that clears a terminal): a frame name is data, escaped in messages
 """
 import json
 import os
@@ -32,14 +35,14 @@ def write(path, text):
         f.write(text)
 
 
-def frame_dirs(out):
-    """expected/ with two frames, actual/ with the first one (different); f1.png is the case's."""
-    for name in ("f0.png", "f1.png"):
+def frame_dirs(out, second="f1.png"):
+    """expected/ with two frames, actual/ with the first one (different); `second` is the case's."""
+    for name in ("f0.png", second):
         os.makedirs(os.path.join(out, "expected"), exist_ok=True)
         shutil.copyfile(os.path.join(GOOD, "reference.png"), os.path.join(out, "expected", name))
     os.makedirs(os.path.join(out, "actual"), exist_ok=True)
     shutil.copyfile(os.path.join(GOOD, "different.png"), os.path.join(out, "actual", "f0.png"))
-    return os.path.join(out, "actual", "f1.png")
+    return os.path.join(out, "actual", second)
 
 
 def make(kind, out, scene=None):
@@ -64,6 +67,8 @@ def make(kind, out, scene=None):
         os.symlink(os.path.join(out, "nowhere"), frame_dirs(out))
     elif kind == "dirs_fifo":
         os.mkfifo(frame_dirs(out))
+    elif kind == "dirs_fifo_control_name":
+        os.mkfifo(frame_dirs(out, "f\n\x1b[2J1.png"))
     else:
         sys.exit(f"make_file_cases.py: unknown kind {kind!r}")
 

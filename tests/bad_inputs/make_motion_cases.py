@@ -106,6 +106,25 @@ def make_case(kind, out):
         names = ["t", "x", "y", "z", "qw", "qx", "qy", "qz"]
         names += ["c%d" % i for i in range(COLUMNS - len(names))] + ["c7"]
         write(os.path.join(out, file), ",".join(names) + "\n")
+    elif kind == "node_name_with_control_characters":
+        # Printed raw: the newline forged a line of output, the ESC sequence cleared the terminal.
+        write(os.path.join(out, file), json.dumps(gltf(node={"name": "a\n\x1b[2Jb"})))
+        motion["node"] = "link"
+    elif kind == "node_name_of_1000_bytes":
+        # Printed whole: names are cut at 40 bytes.
+        write(os.path.join(out, file), json.dumps(gltf(node={"name": "n" * 1000})))
+        motion["node"] = "link"
+    elif kind == "animation_name_with_control_characters":
+        # Printed raw: an OSC sequence that retitles the terminal window.
+        document = gltf()
+        document["animations"][0]["name"] = "\x1b]0;owned\x07walk\r"
+        write(os.path.join(out, file), json.dumps(document))
+        motion["animation"] = "run"
+    elif kind == "csv_column_with_control_characters":
+        # Printed with '?' for each control byte, uncut beyond 40 bytes in lists; now escaped.
+        file = "run.csv"
+        motion = {"type": "trajectory", "file": file}
+        write(os.path.join(out, file), "\x1b[2Jt,x,y,z,qw,qx,qy,qz\n0,0,0,0,1,0,0,0\n")
     elif kind == "node_mesh_deep_extras":
         # SIGSEGV, as deep_extras, when the node's mesh was read for `render`.
         write(os.path.join(out, file), deep_extras(gltf()))

@@ -6,6 +6,7 @@ dqanim_add_test(common_test
     bounded_queue_test.cpp
     content_hash_test.cpp
     huge_pages_test.cpp
+    message_text_test.cpp
     number_format_test.cpp
     number_text_test.cpp
     output_path_test.cpp

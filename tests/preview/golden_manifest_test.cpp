@@ -109,6 +109,31 @@ TEST_F(GoldenManifestTest, ErrorsNameTheLineOrThePointer) {
   EXPECT_THAT(errorOf("l.json", "{\"entries\": [}"), HasSubstr("l.json:1:"));
 }
 
+// A bad --size was only found when the entry was rendered, and its message did not say where.
+TEST_F(GoldenManifestTest, RegressionABadSizeNamesTheManifestLine) {
+  EXPECT_THAT(errorOf("s.txt", "# sizes\nx.json 0 --size 160x120\nx.json 1 --size 0x0 --name b\n"),
+              HasSubstr("s.txt:3: --size '0x0': "));
+  EXPECT_THAT(errorOf("t.txt", "x.json 0 --size 12\n"),
+              HasSubstr("t.txt:1: --size '12': expected WxH, e.g. 640x480"));
+  EXPECT_THAT(
+      errorOf("u.json", R"({"size": "1x", "entries": [{"scene": "x.json", "frames": [0]}]})"),
+      HasSubstr("u.json: /entries/0: --size '1x': expected WxH"));
+}
+
+// Entry names, frame lists and option values come from the file: a newline or an ESC in them
+// would forge lines or drive the terminal (names are folder names, so only '/' is refused).
+TEST_F(GoldenManifestTest, NamesFromTheFileAreEscapedAndCut) {
+  EXPECT_THAT(
+      errorOf("n.json", R"({"entries": [{"scene": "a.json", "frames": [0], "name": "a\n\u001b[2Jb"},
+                                    {"scene": "b.json", "frames": [0], "name": "a\n\u001b[2Jb"}]})"),
+      HasSubstr("n.json: /entries/1: a second entry named \"a\\n\\x1B[2Jb\""));
+  const std::string message = errorOf("f.txt", "x.json 0,\x1b[2J" + std::string(100, '9') + "\n");
+  EXPECT_THAT(message, HasSubstr("f.txt:1: frames \"0,\\x1B[2J" + std::string(34, '9') + "…\""));
+  EXPECT_EQ(message.find('\x1b'), std::string::npos);
+  EXPECT_THAT(errorOf("o.txt", "x.json 0 --metric \x1b[31mred\n"),
+              HasSubstr("o.txt:1: --metric: unknown metric \"\\x1B[31mred\""));
+}
+
 TEST(GoldenFrameList, NumbersAndRangesSortedOnce) {
   EXPECT_EQ(*parseFrameList("0,59,119"), (std::vector<int>{0, 59, 119}));
   EXPECT_EQ(*parseFrameList("3:5,4,0"), (std::vector<int>{0, 3, 4, 5}));

@@ -158,7 +158,8 @@ TEST_F(GoldenSuiteTest, EntriesAreLoadedBeforeAnythingRenders) {
   std::ofstream(dir_ / "size.txt") << "cube.json 0 --size 40by30\n";
   auto size = GoldenSuite::open(dir_ / "size.txt");
   ASSERT_FALSE(size.ok());
-  EXPECT_EQ(size.error().message, "--size '40by30': expected WxH, e.g. 640x480");
+  EXPECT_EQ(size.error().message,
+            (dir_ / "size.txt").string() + ":1: --size '40by30': expected WxH, e.g. 640x480");
 
   // Another golden folder than the manifest's.
   GoldenSuiteOptions options;

@@ -178,6 +178,31 @@ TEST(GltfReader, RegressionATranslationOf1e300IsRefused) {
             "and scales, beyond the ±1e+18 of a pose");
 }
 
+// A channel path glTF 2.0 does not define (an extension's "pointer", a typo) was warned about as
+// "morph target weights"; it is named as the file gives it, escaped.
+TEST(GltfReader, RegressionAnUnknownChannelPathIsNamedAsGivenNotAsMorphTargetWeights) {
+  for (const auto& [path, expected] :
+       {std::pair<std::string, std::string>{
+            "weights",
+            "animation 0 channel 0 (node 0 \"link\" weights): not a rigid motion (morph target "
+            "weights), ignored"},
+        {"pointer",
+         "animation 0 channel 0 (node 0 \"link\" pointer): the path \"pointer\" is none of glTF "
+         "2.0's (translation, rotation, scale, weights), ignored"},
+        {"transl\\u001bation",
+         "animation 0 channel 0 (node 0 \"link\" transl\\x1Bation): the path "
+         "\"transl\\x1Bation\" is none of glTF 2.0's (translation, rotation, scale, weights), "
+         "ignored"}}) {
+    const fs::path file = scratch() / "path.gltf";
+    writeText(file, gltfText("", path, "LINEAR", {0, 0, 0, 1, 0, 0}));
+    std::vector<std::string> warnings;
+    auto read = readGltfNodeAnimation(file, std::size_t{0}, "", std::uint64_t{1} << 30, warnings);
+    ASSERT_TRUE(read.ok()) << read.error().message;
+    ASSERT_EQ(warnings.size(), 1u) << path;
+    EXPECT_EQ(warnings[0], expected);
+  }
+}
+
 /// A CUBICSPLINE rotation channel over t = 0, 1 from (x, y, z, w) values with tangents.
 GltfChannel cubicRotation(const std::vector<double>& values) {
   GltfChannel c;

@@ -25,19 +25,6 @@ TEST(TextPosition, CountsLinesAndCharacters) {
   EXPECT_EQ(textPosition(text, 1000).column, 3u);  // past the end: after the last character
 }
 
-TEST(SanitizeForMessage, EscapesControlCharactersAndBrokenUtf8) {
-  EXPECT_EQ(sanitizeForMessage("plain"), "plain");
-  EXPECT_EQ(sanitizeForMessage("a\nb\tc"), "a\\nb\\tc");
-  EXPECT_EQ(sanitizeForMessage(std::string("a\0b", 3)), "a\\u0000b");
-  EXPECT_EQ(sanitizeForMessage("\x7F"), "\\u007F");
-  EXPECT_EQ(sanitizeForMessage("\xC3\xA9 \xE2\x80\x94 \xF0\x9F\x98\x80"),
-            "\xC3\xA9 \xE2\x80\x94 \xF0\x9F\x98\x80");
-  EXPECT_EQ(sanitizeForMessage("\xFF"), "\\xFF");
-  EXPECT_EQ(sanitizeForMessage("\xC3"), "\\xC3");                    // truncated sequence
-  EXPECT_EQ(sanitizeForMessage("\xC0\xAF"), "\\xC0\\xAF");           // overlong '/'
-  EXPECT_EQ(sanitizeForMessage("\xED\xA0\x80"), "\\xED\\xA0\\x80");  // a surrogate
-}
-
 TEST(EscapeJsonPointerToken, FollowsRfc6901) {
   EXPECT_EQ(escapeJsonPointerToken("color"), "color");
   EXPECT_EQ(escapeJsonPointerToken("a/b~c"), "a~1b~0c");

@@ -16,6 +16,7 @@
 #include "cli/commands.hpp"
 #include "cli/compare_options.hpp"
 #include "cli/comparison_output.hpp"
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/suggest.hpp"
@@ -153,7 +154,8 @@ class Reporter {
   }
 
   int error(const std::string& message) {
-    std::cerr << "dqanim diff: " << message << "\n";
+    // Frame names and paths in the message are file names, data: escaped on the terminal.
+    std::cerr << "dqanim diff: " << sanitizeForMessage(message) << "\n";
     if (args_.json) {
       out_["result"] = "error";
       out_["exit_code"] = kExitBadInput;
@@ -171,26 +173,25 @@ class Reporter {
         preview::comparisonJson(name, expected, actual, c, *options_, diff_path));
     for (const std::string& failure : c.failures) out_["failures"].push_back(name + ": " + failure);
     if (args_.json || (quiet_when_passed && c.passed())) return;
-    std::cout << name << ": " << (c.passed() ? "ok" : "DIFFERENT") << " ("
+    // A frame's name is a file name, data: escaped and cut in the text (exact in the JSON).
+    std::cout << nameForMessage(name) << ": " << (c.passed() ? "ok" : "DIFFERENT") << " ("
               << measuresText(c, *options_) << ")\n";
     for (const std::string& failure : c.failures) std::cout << "  " << failure << "\n";
-    if (diff_path) std::cout << "  diff image: " << diff_path->string() << "\n";
+    if (diff_path) std::cout << "  diff image: " << sanitizeForMessage(diff_path->string()) << "\n";
   }
 
   void missing(const std::string& name) {
     out_["missing"].push_back(name);
-    const std::string message =
-        name + ": missing: in " + args_.expected + " but not in " + args_.actual;
-    out_["failures"].push_back(message);
-    if (!args_.json) std::cout << message << "\n";
+    const std::string where = ": missing: in " + args_.expected + " but not in " + args_.actual;
+    out_["failures"].push_back(name + where);
+    if (!args_.json) std::cout << nameForMessage(name) << sanitizeForMessage(where) << "\n";
   }
 
   void extra(const std::string& name) {
     out_["extra"].push_back(name);
-    const std::string message =
-        name + ": extra: in " + args_.actual + " but not in " + args_.expected;
-    out_["failures"].push_back(message);
-    if (!args_.json) std::cout << message << "\n";
+    const std::string where = ": extra: in " + args_.actual + " but not in " + args_.expected;
+    out_["failures"].push_back(name + where);
+    if (!args_.json) std::cout << nameForMessage(name) << sanitizeForMessage(where) << "\n";
   }
 
   /// The --report page was written (its index.html): in the JSON, and a line before the summary.

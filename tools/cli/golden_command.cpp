@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "cli/scene_support.hpp"
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/preview/comparison_json.hpp"
@@ -131,10 +132,14 @@ void printEntry(const GoldenArguments& args, const preview::GoldenEntryCheck& en
   const preview::GoldenEntry& g = *entry.entry;
   const bool ok = entry.passed();
   if (args.json || (ok && !args.verbose)) return;
-  std::cout << g.name << ": " << (ok ? "ok" : "DIFFERENT") << " ("
-            << countText(entry.frames.size(), "frame") << ", " << g.scene.string()
+  // The name and the paths come from the manifest: escaped, so that they stay one line each.
+  std::cout << nameForMessage(g.name) << ": " << (ok ? "ok" : "DIFFERENT") << " ("
+            << countText(entry.frames.size(), "frame") << ", "
+            << sanitizeForMessage(g.scene.string())
             << (g.bounds_text.empty() ? ", exact" : ", " + g.bounds_text) << ")\n";
-  for (const std::string& line : failureLines(entry)) std::cout << "  " << line << "\n";
+  for (const std::string& line : failureLines(entry)) {
+    std::cout << "  " << sanitizeForMessage(line) << "\n";
+  }
 }
 
 /// An entry in the --json output.
@@ -252,7 +257,7 @@ int runUpdate(const GoldenArguments& args) {
     const char* what = file.kind == Kind::kAdded     ? "added:   "
                        : file.kind == Kind::kChanged ? "changed: "
                                                      : "removed: ";
-    std::cout << what << file.path.string() << "\n";
+    std::cout << what << sanitizeForMessage(file.path.string()) << "\n";
   };
   auto update = suite->update(callbacks);
   if (!update) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "dqanim/common/message_text.hpp"  // sanitizeForMessage(), for the messages built here
 #include "dqanim/common/result.hpp"
 
 namespace dqanim::scene {
@@ -34,10 +35,6 @@ TextPosition textPosition(std::string_view text, std::size_t offset);
 /// run before a parser that does recurse (tinygltf converts JSON values recursively: 10^5 nested
 /// arrays overflowed the stack). Malformed text is counted as it stands; the parser refuses it.
 std::size_t findJsonNestingBeyond(std::string_view text, std::size_t max_depth);
-
-/// Escapes a string for inclusion in a message: control characters become \n, \t or \u00XX and
-/// bytes that are not valid UTF-8 become \xNN; everything else is kept.
-std::string sanitizeForMessage(std::string_view text);
 
 /// An RFC 6901 token: '~' becomes "~0" and '/' becomes "~1".
 std::string escapeJsonPointerToken(std::string_view token);
