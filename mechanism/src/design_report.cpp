@@ -218,7 +218,8 @@ std::string formatDesignText(const DesignReport& report) {
   }
   for (const std::string& w : report.warnings) s << "warning: " << w << "\n";
   for (std::size_t k = 0; k < design.factorizations.size(); ++k) {
-    s << formatFactorizationText(design.factorizations[k], k, design.factorizations.size());
+    s << formatFactorizationText(design.factorizations[k], k,
+                                 std::to_string(design.factorizations.size()));
   }
   const ClosedLoopParameters& loop = design.linkage;
   const std::vector<JointName> joints = loopJoints(design);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -16,6 +17,20 @@ namespace dqanim::mechanism {
 namespace {
 
 using nlohmann::ordered_json;
+
+/// How many orderings the factors have, as text: n! / Π m_j! exactly while it fits in 64 bits;
+/// beyond (analysis.orderingCount() saturates at 2^64 − 1 from degree 21 on) the count rounded,
+/// "about 1.24e+61" for 48!, computed in double (degree ≤ 64 keeps it below 1.3e89).
+std::string orderingCountText(const MotionPolynomialAnalysis<double>& analysis) {
+  const std::size_t count = analysis.orderingCount();
+  if (count < std::numeric_limits<std::size_t>::max()) return std::to_string(count);
+  double orderings = 1;
+  int k = 0;
+  for (const auto& q : analysis.factors.quadratics) {
+    for (int j = 1; j <= q.multiplicity; ++j) orderings = orderings * ++k / j;
+  }
+  return "about " + formatSignificant(orderings, 3);
+}
 
 /// M = t^2 + c1 t + c0 with signs joined (" - 2 t + 3"), numbers written by `number`.
 template <class T, class NumberText>
@@ -49,7 +64,7 @@ std::string exactText(const FactorReport& report) {
   s << "\ngeneric: " << (report.analysis.generic ? "yes" : "no") << "\n";
   for (std::size_t k = 0; k < e.factorizations.size(); ++k) {
     const ExactFactorization& f = e.factorizations[k];
-    s << "\nfactorization " << k + 1 << " of " << report.ordering_count << " (order "
+    s << "\nfactorization " << k + 1 << " of " << orderingCountText(report.analysis) << " (order "
       << orderText(f.order) << "): P = " << linearFactorsText(f.factors.size()) << ", exact\n";
     for (std::size_t i = 0; i < f.factors.size(); ++i) {
       s << "  H" << i + 1 << " = " << formatDualQuaternion(f.factors[i], rationalText) << "\n";
@@ -113,7 +128,7 @@ Result<void> checkFactorCount(const MotionPolynomialAnalysis<double>& analysis, 
   const std::uint64_t most = max_factors / per_factorization;
   return Error{"--limit: " + std::to_string(limit) + " factorizations of this degree-" +
                    std::to_string(analysis.degree()) + " polynomial (it has " +
-                   std::to_string(ordering_count) + ") exceed what one run computes: at most " +
+                   orderingCountText(analysis) + ") exceed what one run computes: at most " +
                    std::to_string(max_factors) + " factors H_i in all (factors_computed), i.e. " +
                    std::to_string(most) + " factorizations; ask for fewer (--limit " +
                    std::to_string(most) + " or less) or for one (--order), or " +
@@ -260,7 +275,7 @@ std::string formatFactorText(const FactorReport& report) {
   s << "\ngeneric: " << (a.generic ? "yes" : "no") << "\n";
   for (const std::string& w : a.warnings) s << "warning: " << w << "\n";
   for (std::size_t k = 0; k < report.factorizations.size(); ++k) {
-    s << formatFactorizationText(report.factorizations[k], k, report.ordering_count);
+    s << formatFactorizationText(report.factorizations[k], k, orderingCountText(a));
   }
   return s.str();
 }

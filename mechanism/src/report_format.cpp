@@ -199,7 +199,7 @@ std::string formatDualQuaternionText(const DualQuaterniond& q) {
 }
 
 std::string formatFactorizationText(const Factorization<double>& f, std::size_t index,
-                                    std::size_t count) {
+                                    const std::string& count) {
   std::ostringstream s;
   s << "\nfactorization " << index + 1 << " of " << count << " (order " << orderText(f.order)
     << "): P = " << linearFactorsText(f.factors.size());

@@ -55,8 +55,8 @@ std::string formatExactOrDecimal(double x);
 /// A dual quaternion in the thesis's notation with small fractions recognised.
 std::string formatDualQuaternionText(const DualQuaterniond& q);
 /// One factorization in the text output ("factorization K of N (order …): P = (t - H1)…" and a
-/// line per factor), beginning with an empty line; `index` is 0-based.
+/// line per factor), beginning with an empty line; `index` is 0-based, `count` N as text.
 std::string formatFactorizationText(const Factorization<double>& f, std::size_t index,
-                                    std::size_t count);
+                                    const std::string& count);
 
 }  // namespace dqanim::mechanism
