@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/renderer/mesh_loader.hpp"
 
 namespace dqanim::renderer {
@@ -54,14 +55,8 @@ std::optional<std::int64_t> parseInteger(std::string_view word) {
   return value;
 }
 
-std::string shownText(std::string_view text) {
-  constexpr std::size_t kShown = 60;
-  std::string out = "\"";
-  for (const char c : text.substr(0, kShown)) {
-    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-  }
-  return out + (text.size() > kShown ? "…\"" : "\"");
-}
+/// A header line in a message: escaped, cut at 60 bytes, in double quotes.
+std::string shownText(std::string_view text) { return quotedName(text, '"', 60); }
 
 // ---------------------------------------------------------------------------------------------
 // PLY
@@ -75,8 +70,9 @@ struct PlyType {
   bool is_signed;
 };
 
-/// The PLY scalar types (both spellings), with their sizes in a binary body.
-constexpr std::array<PlyType, 16> kPlyTypes = {{{"char", 1, true, true},
+/// The PLY scalar types (both spellings, and assimp's "double64"), with their sizes in a binary
+/// body.
+constexpr std::array<PlyType, 17> kPlyTypes = {{{"char", 1, true, true},
                                                 {"int8", 1, true, true},
                                                 {"uchar", 1, true, false},
                                                 {"uint8", 1, true, false},
@@ -91,7 +87,8 @@ constexpr std::array<PlyType, 16> kPlyTypes = {{{"char", 1, true, true},
                                                 {"float", 4, false, true},
                                                 {"float32", 4, false, true},
                                                 {"double", 8, false, true},
-                                                {"float64", 8, false, true}}};
+                                                {"float64", 8, false, true},
+                                                {"double64", 8, false, true}}};
 
 std::optional<PlyType> plyType(std::string_view name) {
   for (const PlyType& t : kPlyTypes) {
@@ -138,22 +135,79 @@ std::string headerLine(std::uint64_t number, std::string_view line) {
   return "line " + std::to_string(number) + " of the PLY header (" + shownText(line) + ")";
 }
 
+/// A `property TYPE NAME` or `property list COUNT_TYPE TYPE NAME` line (words after the name
+/// are ignored, as assimp ignores them).
+Result<PlyProperty> plyProperty(std::uint64_t number, std::string_view line,
+                                const std::vector<std::string_view>& w) {
+  if (w.size() >= 5 && w[1] == "list") {
+    const auto count_type = plyType(w[2]);
+    const auto item_type = plyType(w[3]);
+    if (!count_type || !item_type || !count_type->integer) {
+      return Error{headerLine(number, line) +
+                   " has an unknown type (a list's length must have an integer type)"};
+    }
+    return PlyProperty{std::string(w[4]), *item_type, true, *count_type};
+  }
+  if (w.size() >= 3 && w[1] != "list") {
+    const auto type = plyType(w[1]);
+    if (!type) return Error{headerLine(number, line) + " has an unknown type"};
+    return PlyProperty{std::string(w[2]), *type, false, {}};
+  }
+  return Error{headerLine(number, line) +
+               " is not \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\""};
+}
+
+/// A header line that is not `format`, `element`, `property` nor `end_header`: its number and
+/// text, for messages.
+struct SkippedLine {
+  std::uint64_t number = 0;
+  std::string text;
+};
+
+/// Reads the header as assimp's PLY parser does (code/AssetLib/Ply/PlyParser.cpp,
+/// DOM::ParseHeader and Element::ParseElement), so that the body is walked with the layout assimp
+/// will read and no file it reads correctly is refused:
+/// - any other line — a comment, obj_info, a line of blanks, a second format line, text such as
+///   Blender 2.47's "Created by Blender3D 247 - www.blender.org, source file: " — is skipped; only
+///   an empty line is skipped without effect;
+/// - but an element's property list ends at the first such line: assimp skips the properties
+///   after it too, so it would read the element with a different layout from the one declared
+///   (a comment between "property float x" and "property float y" made it read y = z = 0). Such
+///   a property is refused, naming both lines;
+/// - words after an element's count or a property's name are ignored, and only the first format
+///   line counts.
 Result<PlyHeader> readPlyHeader(FileReader& reader) {
   PlyHeader header;
   bool have_format = false;
+  bool properties_open = false;         // whether the last element's property list goes on
+  std::optional<SkippedLine> list_end;  // the line that ended it
+  std::optional<SkippedLine> unknown;   // the first line the format does not define
   std::string line;
   bool truncated = false;
+  std::uint64_t line_start = reader.offset();
   while (reader.readLine(line, kMaxLineLength, &truncated)) {
     const std::uint64_t number = ++header.lines;
+    // An empty line is exactly "\n": assimp skips it, but not a "\r\n" (readLine drops the '\r').
+    const bool empty_line = reader.offset() - line_start == 1;
+    line_start = reader.offset();
     const std::vector<std::string_view> w = splitWords(line);
     if (number == 1) {
       if (w.empty() || w[0] != "ply") return Error{"the file does not start with \"ply\""};
       continue;
     }
-    if (w.empty() || w[0] == "comment" || w[0] == "obj_info") continue;
+    if (empty_line) continue;
+    const std::string_view keyword = w.empty() ? std::string_view() : w[0];
+    const bool is_format = keyword == "format" && !have_format;
+    if (!is_format && keyword != "element" && keyword != "property" && keyword != "end_header") {
+      properties_open = false;
+      list_end = SkippedLine{number, line};
+      const bool defined = w.empty() || keyword == "comment" || keyword == "obj_info";
+      if (!defined && !unknown) unknown = SkippedLine{number, line};
+      continue;
+    }
     if (truncated)
       return Error{"line " + std::to_string(number) + " of the PLY header is too long"};
-    if (w[0] == "end_header") {
+    if (keyword == "end_header") {
       if (!have_format) {
         return Error{
             "the PLY header has no format line (format ascii 1.0, binary_little_endian 1.0 "
@@ -161,7 +215,7 @@ Result<PlyHeader> readPlyHeader(FileReader& reader) {
       }
       return header;
     }
-    if (w[0] == "format") {
+    if (is_format) {
       if (w.size() < 2) return Error{headerLine(number, line) + " names no format"};
       if (w[1] == "ascii") {
         header.format = PlyFormat::kAscii;
@@ -174,48 +228,46 @@ Result<PlyHeader> readPlyHeader(FileReader& reader) {
                      " names no known format (ascii, binary_little_endian or binary_big_endian)"};
       }
       have_format = true;
-    } else if (w[0] == "element") {
-      const std::optional<std::uint64_t> count = w.size() == 3 ? parseCount(w[2]) : std::nullopt;
+      properties_open = false;
+      list_end = SkippedLine{number, line};
+    } else if (keyword == "element") {
+      const std::optional<std::uint64_t> count = w.size() >= 3 ? parseCount(w[2]) : std::nullopt;
       if (!count) return Error{headerLine(number, line) + " is not \"element NAME COUNT\""};
       if (*count > kMaxDeclaredMeshElements) {
-        return Error{"the PLY header declares " + std::to_string(*count) + " " + std::string(w[1]) +
-                     " elements; at most " + std::to_string(kMaxDeclaredMeshElements) +
-                     " of one element are imported"};
+        return Error{"the PLY header declares " + std::to_string(*count) + " " +
+                     nameForMessage(w[1]) + " elements; at most " +
+                     std::to_string(kMaxDeclaredMeshElements) + " of one element are imported"};
       }
       header.elements.push_back({std::string(w[1]), *count, {}});
-    } else if (w[0] == "property") {
+      properties_open = true;
+    } else {
       if (header.elements.empty()) {
         return Error{headerLine(number, line) + " comes before any element"};
       }
-      PlyProperty p;
-      if (w.size() == 5 && w[1] == "list") {
-        const auto count_type = plyType(w[2]);
-        const auto item_type = plyType(w[3]);
-        if (!count_type || !item_type || !count_type->integer) {
-          return Error{headerLine(number, line) +
-                       " has an unknown type (a list's length must have an integer type)"};
-        }
-        p = {std::string(w[4]), *item_type, true, *count_type};
-      } else if (w.size() == 3) {
-        const auto type = plyType(w[1]);
-        if (!type) return Error{headerLine(number, line) + " has an unknown type"};
-        p = {std::string(w[2]), *type, false, {}};
-      } else {
-        return Error{headerLine(number, line) +
-                     " is not \"property TYPE NAME\" or \"property list COUNT_TYPE TYPE NAME\""};
+      if (!properties_open) {
+        return Error{headerLine(number, line) + " comes after line " +
+                     std::to_string(list_end->number) + " (" + shownText(list_end->text) +
+                     "), which ends the properties of element " +
+                     nameForMessage(header.elements.back().name) +
+                     " for the importer: it would read the element without this property"};
       }
-      header.elements.back().properties.push_back(std::move(p));
-    } else {
-      return Error{headerLine(number, line) + " is not a PLY header line"};
+      Result<PlyProperty> p = plyProperty(number, line, w);
+      if (!p) return p.error();
+      header.elements.back().properties.push_back(std::move(*p));
     }
   }
   if (reader.failed()) return Error{"the file cannot be read"};
-  return Error{"the PLY header has no end_header line"};
+  std::string message = "the PLY header has no end_header line";
+  if (unknown) {
+    message += " (line " + std::to_string(unknown->number) + ", " + shownText(unknown->text) +
+               ", is not a PLY header line)";
+  }
+  return Error{message};
 }
 
 std::string endsEarly(std::uint64_t done, const PlyElement& e) {
   return "the file ends after " + std::to_string(done) + " of the " + std::to_string(e.count) +
-         " " + e.name + " elements the PLY header declares";
+         " " + nameForMessage(e.name) + " elements the PLY header declares";
 }
 
 Result<void> checkPlyAsciiBody(FileReader& reader, const PlyHeader& header) {
@@ -253,8 +305,8 @@ Result<void> checkPlyAsciiBody(FileReader& reader, const PlyHeader& header) {
                        ") has no vertex indices"};
         }
         if (*length < 0 || static_cast<std::uint64_t>(*length) > w.size() - at) {
-          return Error{"line " + std::to_string(number) + ": the list " + p.name + " declares " +
-                       std::to_string(*length) + " values, but the line holds " +
+          return Error{"line " + std::to_string(number) + ": the list " + nameForMessage(p.name) +
+                       " declares " + std::to_string(*length) + " values, but the line holds " +
                        std::to_string(w.size() - at) + " after it"};
         }
         at += static_cast<std::size_t>(*length);
@@ -309,7 +361,7 @@ Result<void> checkPlyBinaryBody(FileReader& reader, const PlyHeader& header, std
               ") has no vertex indices"};
         }
         if (length < 0) {
-          return Error{"face " + std::to_string(i) + ": the list " + p.name +
+          return Error{"face " + std::to_string(i) + ": the list " + nameForMessage(p.name) +
                        " has a negative length (" + std::to_string(length) + ")"};
         }
         const std::uint64_t bytes_needed =

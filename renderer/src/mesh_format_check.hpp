@@ -12,7 +12,9 @@
 ///
 /// - PLY: the header must be complete (`ply`, a `format` of ascii, binary_little_endian or
 ///   binary_big_endian, `element NAME COUNT` and `property TYPE NAME` / `property list CTYPE ITYPE
-///   NAME` lines with known types, `end_header`); no element may declare more than
+///   NAME` lines with known types, `end_header`), read as assimp reads it: any other line is
+///   skipped (Blender 2.47 writes one without `comment`), but a property after such a line, which
+///   assimp would drop, is refused (mesh_format_check.cpp, readPlyHeader()); no element may declare more than
 ///   kMaxDeclaredMeshElements; the body must hold every declared element (ASCII: one non-empty line
 ///   each; binary: the exact bytes, lists walked by their counts); a face's vertex index list must
 ///   not be empty (ASCII: nor longer than its line).

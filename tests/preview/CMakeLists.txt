@@ -40,6 +40,14 @@ dqanim_add_test(scene_renderer_test
   LABELS preview gl)
 target_compile_definitions(scene_renderer_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Real mesh files of other programs (tests/preview/real_meshes/, each with its licence): imported
+# through the checks and rendered. Skipped only where no GL context can be made.
+dqanim_add_test(real_mesh_files_test
+  SOURCES real_mesh_files_test.cpp
+  LIBS dqanim::preview dqanim::renderer
+  LABELS preview gl)
+target_compile_definitions(real_mesh_files_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The golden suite (preview/golden_suite.hpp) on a tiny manifest in a temporary folder: update,
 # check, missing and different frames, the report. Skipped only where no GL context can be made.
 dqanim_add_test(golden_suite_test

@@ -166,8 +166,73 @@ TEST_F(MeshFileCheck, RegressionPlyFaceWithoutIndicesAborted) {
 TEST_F(MeshFileCheck, RegressionBinaryPlyWithDamagedEndHeaderCrashed) {
   std::string header = binaryHeader("binary_little_endian");
   header.replace(header.find("end_header"), 10, "end_headxr");
+  // assimp skips lines it does not know, so the damaged line is skipped too, and the header
+  // then never ends: refused, naming the line.
   EXPECT_EQ(check("damaged.ply", header + binaryVertices() + binaryFace(3)),
-            "line 9 of the PLY header (\"end_headxr\") is not a PLY header line");
+            "the PLY header has no end_header line (line 9, \"end_headxr\", is not a PLY header "
+            "line)");
+}
+
+// Blender 2.47 writes "Created by Blender3D 247 - www.blender.org, source file: " as the third
+// header line (PLY/Wuson.ply of assimp's test models: tests/preview/real_mesh_files_test.cpp
+// renders it). assimp skips lines it does not know; the check refused them.
+TEST_F(MeshFileCheck, RegressionBlender247HeaderLineWithoutCommentIsSkippedAsAssimpSkipsIt) {
+  std::string header = kPlyHeader;
+  header.insert(header.find("element"),
+                "Created by Blender3D 247 - www.blender.org, source file: \n");
+  EXPECT_EQ(check("blender.ply", header + kPlyBody), "ok");
+  std::string binary = binaryHeader("binary_little_endian");
+  binary.insert(binary.find("element"), "Created by Blender3D 247\n");
+  EXPECT_EQ(check("blender_binary.ply", binary + binaryVertices() + binaryFace(3)), "ok");
+}
+
+// What assimp 5.2.5 reads correctly (each tried with Debian's libassimp5): lines it does not know
+// between elements and before end_header, blank lines, words after a count or a property name, a
+// second format line (it reads the first), "double64".
+TEST_F(MeshFileCheck, HeaderLinesAssimpSkipsAreSkipped) {
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string header = kPlyHeader;
+    header.replace(header.find(from), from.size(), to);
+    return check("header.ply", header + kPlyBody);
+  };
+  EXPECT_EQ(with("element face 1\n", "made by hand\nelement face 1\n"), "ok");
+  EXPECT_EQ(with("end_header\n", "end_headerx\n   \t\nend_header\n"), "ok");
+  EXPECT_EQ(with("property float y\n", "\nproperty float y\n"), "ok");  // an empty line
+  EXPECT_EQ(with("element vertex 3\n", "element vertex 3 extra words\n"), "ok");
+  EXPECT_EQ(with("property float x\n", "property float x units\n"), "ok");
+  EXPECT_EQ(with("property float z\n", "property double64 z\n"), "ok");
+  EXPECT_EQ(with("element face 1\n", "format binary_little_endian 1.0\nelement face 1\n"), "ok");
+}
+
+// assimp ends an element's property list at the first line that is not a property — a comment
+// and a line of blanks included — and drops the properties after it (it read y = z = 0 for the
+// header below): the file would be read with another layout than the one it declares.
+TEST_F(MeshFileCheck, APropertyThatAssimpWouldDropIsRefusedNamingBothLines) {
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string header = kPlyHeader;
+    header.replace(header.find(from), from.size(), to);
+    return check("header.ply", header + kPlyBody);
+  };
+  EXPECT_EQ(with("property float y\n", "comment between\nproperty float y\n"),
+            "line 6 of the PLY header (\"property float y\") comes after line 5 (\"comment "
+            "between\"), which ends the properties of element vertex for the importer: it would "
+            "read the element without this property");
+  EXPECT_EQ(with("property float y\n", " \nproperty float y\n"),
+            "line 6 of the PLY header (\"property float y\") comes after line 5 (\" \"), which "
+            "ends the properties of element vertex for the importer: it would read the element "
+            "without this property");
+  EXPECT_EQ(with("property float x\n", "\x1b[2J\nproperty float x\n"),
+            "line 5 of the PLY header (\"property float x\") comes after line 4 (\"\\x1B[2J\"), "
+            "which ends the properties of element vertex for the importer: it would read the "
+            "element without this property");
+}
+
+TEST_F(MeshFileCheck, NamesFromTheHeaderAreEscapedInMessages) {
+  std::string header = kPlyHeader;
+  header.replace(header.find("element vertex 3"), 16, "element v\x1b[2Jx 100000000");
+  EXPECT_EQ(check("escaped.ply", header + kPlyBody),
+            "the PLY header declares 100000000 v\\x1B[2Jx elements; at most 50000000 of one "
+            "element are imported");
 }
 
 TEST_F(MeshFileCheck, BinaryPlyBodiesAreWalkedExactly) {
