@@ -99,6 +99,18 @@ const ScLerpSegment<double>& KeyframeTrack::segment(std::size_t i) const {
   return segments_[i];
 }
 
+namespace {
+
+/// NLerp of a segment's rotations as the keys give them. Without "shortest_path" consecutive keys
+/// may be Q and −Q (the same pose): Lerp = (1 − 2s) r0 then vanishes at s = ½, where nlerp()
+/// asserts, and is ±r0 on both sides, so the rotation stands still at r0 (the nearer key's).
+Quaterniond nlerpAsGiven(const Quaterniond& r0, const Quaterniond& r1, double s) {
+  if (!(lerp(r0, r1, s).squaredNorm() > 0)) return r0;
+  return nlerp(r0, r1, s);
+}
+
+}  // namespace
+
 DualQuaterniond KeyframeTrack::poseAt(double t) const {
   DQANIM_ASSERT(!std::isnan(t), "dqanim::KeyframeTrack::poseAt(): t is NaN");
   if (t <= times_.front()) return poses_.front();
@@ -114,8 +126,9 @@ DualQuaterniond KeyframeTrack::poseAt(double t) const {
   const Quaterniond& r0 = poses_[i].rotation();
   const Quaterniond& r1 = poses_[i + 1].rotation();
   // The keys are already sign-adjusted, so the plain forms follow them as chained.
-  const Quaterniond rotation =
-      options_.interpolation == KeyframeInterpolation::kSlerp ? slerp(r0, r1, s) : nlerp(r0, r1, s);
+  const Quaterniond rotation = options_.interpolation == KeyframeInterpolation::kSlerp
+                                   ? slerp(r0, r1, s)
+                                   : nlerpAsGiven(r0, r1, s);
   const Eigen::Vector3d translation =
       lagrange_ ? (*lagrange_)(t)
                 : Eigen::Vector3d((1.0 - s) * translations_[i] + s * translations_[i + 1]);
@@ -138,6 +151,10 @@ std::array<Quaterniond, 3> rotationJet(const Quaterniond& r0, const Quaterniond&
   const Eigen::Vector4d big_n = lerp(r0, r1, s).coefficients();
   const Eigen::Vector4d dn = (r1 - r0).coefficients();
   const double norm = big_n.norm();
+  // Antipodal keys at s = ½ (nlerpAsGiven()): the rotation ±r0 stands still, R′ = R″ = 0.
+  if (!(norm > 0))
+    return {r0, Quaterniond::fromCoefficients(Eigen::Vector4d::Zero()),
+            Quaterniond::fromCoefficients(Eigen::Vector4d::Zero())};
   const Eigen::Vector4d r = big_n / norm;
   const double norm1 = r.dot(dn);
   const double norm2 = (dn.squaredNorm() - norm1 * norm1) / norm;

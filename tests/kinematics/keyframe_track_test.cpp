@@ -148,6 +148,29 @@ TEST(KeyframeTrack, ShortestPathOffFollowsTheCoefficients) {
   }
 }
 
+// NLerp without the shortest path between Q and −Q (the same pose) aborted at the midpoint
+// ("dqanim::nlerp(): Lerp is zero"): a trajectory file whose rows flip the quaternion's sign,
+// read with "interpolation": "nlerp", "shortest_path": false. Lerp = (1 − 2s) Q1 is ±Q1 on both
+// sides, so the rotation stands still; at s = ½ it is the first key's.
+TEST(KeyframeTrack, RegressionNLerpBetweenAntipodalKeysAsGivenStandsStillInsteadOfAborting) {
+  const DQ q0 = DQ::fromRotationTranslation(Quat::fromAxisAngle(Vec3::UnitX(), 0.5), Vec3(1, 2, 3));
+  const std::vector<Keyframe> keys = {{0.0, q0}, {2.0, -q0}};
+  const KeyframeTrack track(
+      keys, options(KeyframeInterpolation::kNLerp, TranslationInterpolation::kLinear, false));
+  ASSERT_LT(track.keys()[0].pose.primal().dot(track.keys()[1].pose.primal()), 0.0)
+      << "the keys' signs are kept";
+  for (const double t : {0.5, 1.0, 1.5}) {
+    const DQ pose = track.poseAt(t);
+    EXPECT_TRUE(pose.coefficients().allFinite()) << t;
+    EXPECT_NEAR(std::abs(pose.rotation().dot(q0.rotation())), 1.0, 1e-15) << t;
+    EXPECT_MATRIX_NEAR(pose.translation(), Vec3(1, 2, 3), 1e-14);
+  }
+  EXPECT_MATRIX_NEAR(track.poseAt(1.0).coefficients(), q0.coefficients(), 1e-15);
+  const PoseDerivatives d = track.derivativesAt(1.0);
+  EXPECT_TRUE(d.body_twist.allFinite());
+  EXPECT_NEAR(d.body_twist.head<3>().norm(), 0.0, 1e-15);
+}
+
 TEST(KeyframeTrack, SingleKeyAndSegmentSearch) {
   SeededRandom rng;
   const DQ pose = rng.pose();

@@ -251,6 +251,22 @@ TEST_F(SceneTrajectory, QuaternionSignFlipsBetweenRowsPlaySmoothly) {
   }
 }
 
+// Rows Q and −Q (the same pose) read with NLerp as given: the midpoint frame aborted
+// ("dqanim::nlerp(): Lerp is zero"); the body now holds still there.
+TEST_F(SceneTrajectory, RegressionNLerpThroughAFlippedRowDoesNotAbort) {
+  write("flip.tum", "0 1 2 3 0 0 0.6 0.8\n2 1 2 3 0 0 -0.6 -0.8\n");
+  const Result<LoadedScene> a = parse(
+      R"({"type": "trajectory", "file": "flip.tum", "interpolation": "nlerp",
+          "shortest_path": false})");
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  for (const double t : {0.0, 0.5, 1.0, 1.5, 2.0}) {
+    const DualQuaterniond p = bodyPose(a->scene, t);
+    EXPECT_TRUE(p.coefficients().allFinite()) << t;
+    EXPECT_NEAR(std::abs(p.rotation().z()), 0.6, 1e-15) << t;
+    EXPECT_MATRIX_NEAR(p.translation(), Vec3(1, 2, 3), 1e-14);
+  }
+}
+
 // A known motion sampled into a TUM and a CSV file plays back: at the sample times the poses are
 // the motion's, between them ScLerp of the neighbouring samples.
 TEST_F(SceneTrajectory, RoundTripOfASampledHelixThroughTumAndCsv) {
