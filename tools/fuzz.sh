@@ -3,7 +3,9 @@
 # a bounded time, then prints executions, coverage and findings per harness.
 #
 #   tools/fuzz.sh [SECONDS]      seconds per harness (default 60)
-#   FUZZ_HARNESSES="png factor" tools/fuzz.sh 30    only some of them (scene, scene_motion, png, factor, mesh)
+#   FUZZ_HARNESSES="png factor" tools/fuzz.sh 30    only some of them (scene, scene_motion, png,
+#                                                   factor, mesh, gltf, trajectory, policy,
+#                                                   golden_manifest)
 #
 # Each harness starts from its seeds (the example files and the bad-input corpus; see
 # tests/fuzz/CMakeLists.txt) and keeps what it learns in build/fuzz/corpus/<harness>. A crash,
@@ -14,7 +16,7 @@ set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
-harnesses="${FUZZ_HARNESSES:-scene scene_motion png factor mesh}"
+harnesses="${FUZZ_HARNESSES:-scene scene_motion png factor mesh gltf trajectory policy golden_manifest}"
 build_dir="$root/build/fuzz"
 
 say() { printf 'fuzz: %s\n' "$*" >&2; }

@@ -7,18 +7,26 @@
 #   run as ordinary tests, in the sanitizer build too; a missing seed folder fails the replay.
 find_package(nlohmann_json 3 REQUIRED)
 
-set(DQANIM_FUZZ_HARNESSES scene scene_motion png factor mesh)
+set(DQANIM_FUZZ_HARNESSES scene scene_motion png factor mesh gltf trajectory policy golden_manifest)
 set(scene_fuzz_libs dqanim::scene)
 set(scene_motion_fuzz_libs dqanim::preview)
 set(png_fuzz_libs dqanim::image)
 set(factor_fuzz_libs dqanim::mechanism)
 set(mesh_fuzz_libs dqanim::renderer)
+set(gltf_fuzz_libs dqanim::scene)
+set(trajectory_fuzz_libs dqanim::scene)
+set(policy_fuzz_libs dqanim::policy)
+set(golden_manifest_fuzz_libs dqanim::preview)
 # Seed directories (relative to the source tree), as tools/fuzz.sh passes them.
 set(scene_fuzz_seeds "tests/scene/good;tests/bad_inputs/scene")
 set(scene_motion_fuzz_seeds "scenes;tests/scene/good;tests/bad_inputs/scene")
 set(png_fuzz_seeds "tests/fuzz/seeds/png;tests/bad_inputs/diff;tests/bad_inputs/diff/good")
 set(factor_fuzz_seeds "tests/polynomial/data;tests/bad_inputs/factor")
 set(mesh_fuzz_seeds "assets;tests/bad_inputs/mesh/meshes")
+set(gltf_fuzz_seeds "tests/fuzz/seeds/gltf;assets/gltf")
+set(trajectory_fuzz_seeds "tests/fuzz/seeds/trajectory;assets/trajectories;tests/bad_inputs/scene/trajectories")
+set(policy_fuzz_seeds "tests/fuzz/seeds/policy")
+set(golden_manifest_fuzz_seeds "tests/fuzz/seeds/golden;tests/golden")
 
 foreach(harness IN LISTS DQANIM_FUZZ_HARNESSES)
   if(DQANIM_BUILD_FUZZERS)

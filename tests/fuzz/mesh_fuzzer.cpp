@@ -6,19 +6,15 @@
 //
 // A crash inside assimp is a finding for the in-process import only: the command line imports
 // isolated in a child, where it is an error naming the file (tests/renderer/mesh_import_test.cpp).
-#include <stdlib.h>
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <string_view>
 
 #include "dqanim/renderer/mesh_loader.hpp"
+#include "fuzz_scratch.hpp"
 
 namespace {
 
@@ -33,27 +29,8 @@ const char* extensionFor(std::string_view bytes) {
   return ".obj";
 }
 
-/// A directory of this process's own, made once and removed at exit.
-class ScratchDirectory {
- public:
-  ScratchDirectory() {
-    std::string pattern =
-        (std::filesystem::temp_directory_path() / "dqanim-mesh-fuzz-XXXXXX").string();
-    if (::mkdtemp(pattern.data()) == nullptr) std::abort();
-    path_ = pattern;
-  }
-  ~ScratchDirectory() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
 const std::filesystem::path& scratchDirectory() {
-  static const ScratchDirectory dir;
+  static const dqanim::fuzz::ScratchDirectory dir("dqanim-mesh-fuzz");
   return dir.path();
 }
 
@@ -63,10 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   const std::filesystem::path path =
       scratchDirectory() / (std::string("mesh") + extensionFor(bytes));
-  {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  }
+  dqanim::fuzz::writeInput(path, bytes);
   const dqanim::Result<dqanim::renderer::Mesh> mesh = dqanim::renderer::loadMesh(path);
   std::filesystem::remove(path);
   if (!mesh.ok()) {
