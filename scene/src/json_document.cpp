@@ -1,6 +1,5 @@
 #include "dqanim/scene/json_document.hpp"
 
-#include <cstdio>
 #include <exception>
 #include <new>
 #include <optional>
