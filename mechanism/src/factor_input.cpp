@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_text.hpp"
 #include "dqanim/mechanism/exact_number.hpp"
 #include "dqanim/scene/json_document.hpp"
@@ -137,9 +138,8 @@ Result<void> checkTopLevelKeys(const ordered_json& doc, const std::string& name,
   const std::vector<std::string>& keys = design ? kDesignKeys : kKeys;
   for (const auto& [key, value] : doc.items()) {
     if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-    std::string message = name + ": /" +
-                          scene::sanitizeForMessage(scene::escapeJsonPointerToken(key)) +
-                          ": unknown key \"" + scene::sanitizeForMessage(key) + "\"";
+    std::string message = name + ": /" + sanitizeForMessage(scene::escapeJsonPointerToken(key)) +
+                          ": unknown key " + quotedName(key);
     if (const auto match = scene::closestMatch(key, keys)) {
       message += "; did you mean \"" + *match + "\"?";
     }

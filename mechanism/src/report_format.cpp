@@ -233,7 +233,7 @@ std::string formatDualQuaternionText(const DualQuaterniond& q) {
 }
 
 std::string formatFactorizationText(const Factorization<double>& f, std::size_t index,
-                                    std::size_t count,
+                                    const std::string& count,
                                     const std::vector<ProjectiveParameter>& parameters) {
   std::ostringstream s;
   s << "\nfactorization " << index + 1 << " of " << count << " (order " << orderText(f.order)

@@ -70,9 +70,9 @@ std::string formatExactOrDecimal(double x);
 std::string formatDualQuaternionText(const DualQuaterniond& q);
 /// One factorization in the text output ("factorization K of N (order …): P = (t - H1)…" and a
 /// line per factor, and with `parameters` a line of joint angles in degrees per parameter),
-/// beginning with an empty line; `index` is 0-based.
+/// beginning with an empty line; `index` is 0-based, `count` N as text.
 std::string formatFactorizationText(const Factorization<double>& f, std::size_t index,
-                                    std::size_t count,
+                                    const std::string& count,
                                     const std::vector<ProjectiveParameter>& parameters = {});
 
 }  // namespace dqanim::mechanism

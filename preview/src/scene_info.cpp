@@ -2,16 +2,15 @@
 
 #include <variant>
 
+#include "dqanim/common/message_text.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/preview/scene_meshes.hpp"
 #include "dqanim/preview/scene_view.hpp"
-#include "dqanim/scene/json_document.hpp"
 
 namespace dqanim::preview {
 namespace {
 
 using nlohmann::ordered_json;
-using scene::sanitizeForMessage;
 
 std::string describeMesh(const scene::MeshSpec& mesh) {
   struct Describe {
@@ -38,8 +37,8 @@ std::string describeMesh(const scene::MeshSpec& mesh) {
       return "plane " + formatShortest(m.size.x()) + " × " + formatShortest(m.size.y());
     }
     std::string operator()(const scene::FileMesh& m) const {
-      std::string text = m.path.string();
-      if (!m.node.empty()) text += " node " + sanitizeForMessage(m.node);
+      std::string text = sanitizeForMessage(m.path.string());
+      if (!m.node.empty()) text += " node " + nameForMessage(m.node);
       if (m.scale != 1) text += " scale " + formatShortest(m.scale);
       return text;
     }
@@ -179,8 +178,8 @@ std::string sceneInfoText(const SceneInfo& info) {
   }
   text += countText(info.bodies.size(), "body", "bodies") + ":\n";
   for (const BodyInfo& body : info.bodies) {
-    text += "  " + sanitizeForMessage(body.name);
-    if (!body.parent.empty()) text += " (child of " + sanitizeForMessage(body.parent) + ")";
+    text += "  " + nameForMessage(body.name);
+    if (!body.parent.empty()) text += " (child of " + nameForMessage(body.parent) + ")";
     text += ": " + body.motion + ", " + spanText(body.span);
     if (body.keys > 0) text += ", " + std::to_string(body.keys) + " keys";
     text += "; " + body.mesh + "\n";
