@@ -3,6 +3,7 @@
 # Depends on common and Eigen only: no GL, no JSON, no file I/O.
 add_library(dqanim_kinematics STATIC
   src/helix.cpp
+  src/joint_motion.cpp
   src/keyframe_track.cpp
   src/lagrange.cpp
   src/lie_cubic_spline.cpp
@@ -31,6 +32,7 @@ dqanim_install_module(kinematics dqanim_kinematics HEADERS
   helix.hpp
   homogeneous_matrix.hpp
   interpolation.hpp
+  joint_motion.hpp
   keyframe_track.hpp
   lagrange.hpp
   lie_cubic_spline.hpp

@@ -1,8 +1,11 @@
 # dqanim::scene — scene files (JSON with comments) parsed and validated into plain data.
-# Depends on common, the kinematics, nlohmann-json and tinygltf (glTF animations, Debian's shared
-# libtinygltf: it keeps CUBICSPLINE tangents, which assimp drops) only: no GL, no renderer, no CLI.
+# Depends on common, the kinematics, nlohmann-json, tinygltf (glTF animations, Debian's shared
+# libtinygltf: it keeps CUBICSPLINE tangents, which assimp drops) and urdfdom (URDF robots) only: no GL, no renderer, no CLI.
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TinyGLTF REQUIRED)
+# URDF robots (docs/robots.md): Debian's liburdfdom-dev, found through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 
 add_library(dqanim_scene STATIC
   src/camera_motion.cpp
@@ -24,14 +27,16 @@ add_library(dqanim_scene STATIC
   src/parse_motion.cpp
   src/parse_design_input.cpp
   src/parse_pose.cpp
+  src/parse_robot.cpp
   src/parse_trajectory.cpp
   src/parser_support.cpp
   src/scene_parser.cpp
   src/trajectory_file.cpp
+  src/urdf_model.cpp
 )
 add_library(dqanim::scene ALIAS dqanim_scene)
 target_link_libraries(dqanim_scene PUBLIC dqanim::common dqanim::policy dqanim::kinematics nlohmann_json::nlohmann_json)
-target_link_libraries(dqanim_scene PRIVATE TinyGLTF::TinyGLTF
+target_link_libraries(dqanim_scene PRIVATE TinyGLTF::TinyGLTF PkgConfig::URDFDOM
                                            $<BUILD_INTERFACE:dqanim::common_internal>)
 target_compile_features(dqanim_scene PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_scene)

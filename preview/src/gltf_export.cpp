@@ -323,9 +323,12 @@ std::vector<std::uint8_t> exportSceneGltf(const scene::Scene& scene,
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const scene::BodySpec& body = scene.bodies[i];
     doc["materials"].push_back(material(body));
-    const int mesh = addMesh(builder, body.name, meshes.meshes[meshes.of_body[i]],
-                             static_cast<int>(i), position_accessor, meshes.of_body[i]);
-    ordered_json node = {{"name", body.name}, {"mesh", mesh}};
+    ordered_json node = {{"name", body.name}};
+    // A robot link without visuals is a node without a mesh (glTF has no empty meshes).
+    if (const renderer::Mesh& m = meshes.meshes[meshes.of_body[i]]; !m.indices.empty()) {
+      node["mesh"] =
+          addMesh(builder, body.name, m, static_cast<int>(i), position_accessor, meshes.of_body[i]);
+    }
     setPose(node, motion.localMotion(i).poseAt(scene.time.start));
     doc["nodes"].push_back(std::move(node));
   }

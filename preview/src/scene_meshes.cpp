@@ -2,6 +2,7 @@
 #include "dqanim/preview/scene_meshes.hpp"
 
 #include <algorithm>
+#include <glm/geometric.hpp>
 #include <map>
 #include <sstream>
 #include <string>
@@ -23,9 +24,38 @@ void placeInBody(renderer::Mesh& mesh, const DualQuaterniond& body_T_mesh) {
   for (glm::vec3& n : mesh.normals) n = rotation * n;
 }
 
-/// "/bodies/3/mesh: ", the start of a message about body 3's mesh.
+/// "/bodies/3/mesh: ", the start of a message about body 3's mesh; a robot's link, which has no
+/// place in the file's "bodies", is named: "robot link 'panda/panda_link3': ".
+std::string bodyMeshPointer(const scene::Scene& scene, std::size_t body) {
+  if (std::holds_alternative<scene::UrdfVisualsMesh>(scene.bodies[body].mesh)) {
+    return "robot link '" + scene.bodies[body].name + "': ";
+  }
+  return "/bodies/" + std::to_string(body) + "/mesh: ";
+}
+
+/// The name of the mesh of a URDF link's visuals.
+constexpr const char* kUrdfVisualsName = "URDF visuals";
+
 std::string bodyMeshPointer(std::size_t body) {
   return "/bodies/" + std::to_string(body) + "/mesh: ";
+}
+
+/// The default colour of a URDF visual without a material (nor colours of its mesh file's own):
+/// the light grey of a scene body.
+constexpr glm::vec3 kUrdfDefaultColour(0.8f, 0.8f, 0.8f);
+
+/// Scales a mesh by a per-axis factor (URDF's scale="x y z", each > 0): positions by s, normals
+/// by the inverse transpose 1/s, normalized.
+void scaleAxes(renderer::Mesh& mesh, const Eigen::Vector3d& scale) {
+  const glm::vec3 s(static_cast<float>(scale.x()), static_cast<float>(scale.y()),
+                    static_cast<float>(scale.z()));
+  if (s == glm::vec3(1.0f)) return;
+  for (glm::vec3& p : mesh.positions) p *= s;
+  for (glm::vec3& n : mesh.normals) {
+    const glm::vec3 m = n / s;
+    const float length = glm::length(m);
+    if (length > 0) n = m / length;
+  }
 }
 
 void translateZ(renderer::Mesh& mesh, float dz) {
@@ -53,8 +83,19 @@ std::string meshKey(const scene::MeshSpec& spec) {
           key << ' ' << s.length << ' ' << s.radius;
         } else if constexpr (std::is_same_v<S, scene::PlaneMesh>) {
           key << ' ' << s.size.x() << ' ' << s.size.y();
-        } else {
+        } else if constexpr (std::is_same_v<S, scene::FileMesh>) {
           key << ' ' << s.scale << ' ' << s.y_up << ' ' << s.path.string() << " node " << s.node;
+        } else {
+          for (const scene::UrdfVisual& v : s.visuals) {
+            key << " ["
+                << meshKey(std::visit([](const auto& shape) -> scene::MeshSpec { return shape; },
+                                      v.shape));
+            for (int k = 0; k < 8; ++k) key << ' ' << v.link_T_visual.coefficients()[k];
+            key << ' ' << v.scale.x() << ' ' << v.scale.y() << ' ' << v.scale.z();
+            if (v.color)
+              key << " rgb " << v.color->x() << ' ' << v.color->y() << ' ' << v.color->z();
+            key << ']';
+          }
         }
       },
       spec);
@@ -88,6 +129,35 @@ std::string formatScale(double scale) {
 }
 
 }  // namespace
+
+/// The visuals of a URDF link as one mesh in the link frame: each shape built like a body's,
+/// scaled, coloured (its file's own colours, else the material's, else the default grey) and
+/// moved to its origin.
+Result<renderer::Mesh> buildUrdfVisuals(const scene::UrdfVisualsMesh& spec,
+                                        const renderer::MeshImportOptions& import) {
+  renderer::Mesh out;
+  out.name = kUrdfVisualsName;
+  for (const scene::UrdfVisual& visual : spec.visuals) {
+    auto part = buildMesh(
+        std::visit([](const auto& shape) -> scene::MeshSpec { return shape; }, visual.shape),
+        import);
+    if (!part) return part.error();
+    scaleAxes(*part, visual.scale);
+    if (const std::string problem = renderer::validateMesh(*part); !problem.empty()) {
+      return Error{part->name + ": scaled, " + problem};
+    }
+    if (part->colours.empty()) {
+      const glm::vec3 colour = visual.color ? glm::vec3(static_cast<float>(visual.color->x()),
+                                                        static_cast<float>(visual.color->y()),
+                                                        static_cast<float>(visual.color->z()))
+                                            : kUrdfDefaultColour;
+      part->colours.assign(part->positions.size(), colour);
+    }
+    placeInBody(*part, visual.link_T_visual);
+    out.append(*part);
+  }
+  return out;
+}
 
 Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
                                  const renderer::MeshImportOptions& import) {
@@ -123,6 +193,8 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
             p.y *= static_cast<float>(s.size.y());
           }
           return m;
+        } else if constexpr (std::is_same_v<S, scene::UrdfVisualsMesh>) {
+          return buildUrdfVisuals(s, import);
         } else {
           auto loaded = s.node.empty() ? renderer::loadMesh(s.path, import) : loadNodeMesh(s);
           if (!loaded) return loaded.error();
@@ -171,7 +243,7 @@ Result<SceneMeshes> buildSceneMeshes(const scene::Scene& scene,
       continue;
     }
     auto mesh = buildMesh(body.mesh, import);
-    if (!mesh) return Error{bodyMeshPointer(i) + mesh.error().message};
+    if (!mesh) return Error{bodyMeshPointer(scene, i) + mesh.error().message};
     if (offset) placeInBody(*mesh, body.mesh_offset);
     built.emplace(key, out.meshes.size());
     out.of_body.push_back(out.meshes.size());
@@ -185,6 +257,11 @@ Result<BodyMeshHandles> uploadSceneMeshes(
     const SceneMeshes& meshes) {
   std::vector<renderer::MeshHandle> handles;
   for (std::size_t m = 0; m < meshes.meshes.size(); ++m) {
+    // A URDF link without visuals draws nothing: no upload, the invalid handle.
+    if (meshes.meshes[m].indices.empty() && meshes.meshes[m].name == kUrdfVisualsName) {
+      handles.push_back(renderer::MeshHandle{});
+      continue;
+    }
     auto handle = upload(meshes.meshes[m]);
     if (!handle) {
       const auto first = std::find(meshes.of_body.begin(), meshes.of_body.end(), m);

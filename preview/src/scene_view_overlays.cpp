@@ -37,8 +37,10 @@ void SceneView::addBody(renderer::DrawList& frame, std::size_t i, const DualQuat
   m.colour = colour(body.color);
   m.opacity = opacity;
   applyMaterial(body, m);
-  if (opacity > 0.0f) frame.meshes.push_back(m);
-  if (scene_.ground_shadow && opacity > 0.0f) {
+  // A robot link without visuals has no mesh; its axes, trail and label are still drawn.
+  const bool drawn = opacity > 0.0f && m.mesh.valid();
+  if (drawn) frame.meshes.push_back(m);
+  if (scene_.ground_shadow && drawn) {
     frame.meshes.push_back(groundShadow(m, grid_.origin.z, OverlayStyle::kShadowDropShare * extent_,
                                         colour(scene_.output.background)));
   }
@@ -89,7 +91,7 @@ void SceneView::addGhosts(renderer::DrawList& frame, std::size_t i,
     g.opacity = opacity * fade;
     applyMaterial(body, g);
     g.outline = false;  // ghosts are faint copies, without edges
-    if (g.opacity > 0.0f) frame.meshes.push_back(g);
+    if (g.opacity > 0.0f && g.mesh.valid()) frame.meshes.push_back(g);
   }
 }
 

@@ -134,6 +134,10 @@ Result<Mesh> importWithAssimpHere(const std::filesystem::path& path) {
     Assimp::Importer importer;
     importer.SetIOHandler(new BoundedFileSystem());  // owned by the importer
     importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, kSmoothingAngleDeg);
+    // COLLADA: the coordinates as written. assimp otherwise turns a Z_UP file to its own y-up
+    // convention, which in dqanim's z-up world tips every mesh over (a URDF's DAE visuals, written
+    // Z_UP in their link frames, came apart); the mesh's "up" key says how to turn a y-up file.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
     // Drop points and lines after triangulation; keep only triangles.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
                                 aiPrimitiveType_POINT | aiPrimitiveType_LINE);

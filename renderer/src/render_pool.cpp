@@ -267,6 +267,15 @@ struct RenderPool::Impl {
   bool starting(const Slot& s) const {
     return !s.active && s.state.load(std::memory_order_acquire) == SlotState::kStarting;
   }
+  /// Not in the rotation yet but may join it: starting, or ready and not promoted. A renderer
+  /// that became ready while a mesh was uploading must still be given that mesh (checking
+  /// starting() alone after the upload lost it, and the next promotion failed on mismatched
+  /// handles).
+  bool pending(const Slot& s) const {
+    if (s.active) return false;
+    const SlotState state = s.state.load(std::memory_order_acquire);
+    return state == SlotState::kStarting || state == SlotState::kReady;
+  }
 
   /// Puts the slots whose renderer finished starting into the rotation, after uploading the
   /// meshes added meanwhile (in order, so that their handles agree with the others'). A renderer
@@ -410,7 +419,7 @@ Result<MeshHandle> RenderPool::addMesh(const Mesh& mesh) {
     }
   }
   if (std::any_of(impl_->slots.begin(), impl_->slots.end(),
-                  [&](const auto& s) { return impl_->starting(*s); })) {
+                  [&](const auto& s) { return impl_->pending(*s); })) {
     impl_->added.push_back({std::make_shared<const Mesh>(mesh), *handles.front()});
   }
   impl_->bounds[handles.front()->id] = mesh.bounds();

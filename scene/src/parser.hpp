@@ -314,6 +314,22 @@ class Parser {
   /// as "-3/7" or "0.25", which `dqanim design --exact` reads as the exact fractions they spell.
   bool number_strings_ = false;
   static constexpr const char* kNumberOrFraction = "a number or a string such as \"-3/7\"";
+  /// "robots" (parse_robot.cpp): each robot's links appended to scene.bodies as ROBOT/LINK.
+  void parseRobots(const Node& node, Scene& scene);
+  RobotSpec parseRobot(const Node& node, Scene& scene);
+  struct RobotJoints;
+  /// "joints": constants and keys; "joint_trajectory": a CSV of joint columns. Each value is
+  /// checked against the joint's limits (and its mimics').
+  void parseJointValues(const Node& node, RobotJoints& joints);
+  void parseJointTrajectory(const Node& node, RobotJoints& joints);
+  /// The index of the joint a value is given for, refused unless it is movable, no mimic and
+  /// not given yet.
+  std::size_t drivenJoint(const RobotJoints& joints, const std::string& name,
+                          const std::string& pointer) const;
+  void checkJointValue(const RobotJoints& joints, std::size_t j, double value,
+                       const std::string& pointer, const std::string& where) const;
+  /// The motion of the link that joint j moves.
+  RobotJointSpec jointMotion(const RobotJoints& joints, std::size_t j) const;
   void resolveParents(Scene& scene, const Node& bodies) const;
   /// The index of the body named `name` (at `pointer`), with a did-you-mean when there is none.
   /// `index_of` maps every body name to its index.

@@ -36,6 +36,7 @@ constexpr std::string_view kSceneKeys[] = {
     "axes_length",
     "label",
     "bodies",
+    "robots",
 };
 constexpr std::string_view kOutputKeys[] = {
     "width",
@@ -214,6 +215,27 @@ constexpr std::string_view kGltfKeys[] = {
     "up",
     "resample",
 };
+// An element of "robots".
+constexpr std::string_view kRobotKeys[] = {
+    "name",
+    "urdf",
+    "package_paths",
+    "base",
+    "joints",
+    "joint_trajectory",
+};
+constexpr std::string_view kJointKeysKeys[] = {
+    "keys",
+    "interpolation",
+};
+constexpr std::string_view kJointKeyKeys[] = {
+    "time",
+    "value",
+};
+constexpr std::string_view kJointTrajectoryKeys[] = {
+    "file",
+    "interpolation",
+};
 // clang-format on
 
 std::vector<std::string> keys(std::initializer_list<Keys> lists) {
@@ -252,6 +274,10 @@ std::vector<SceneKeySet> makeKeySets() {
       {O::kDesignInput, "design_input", keys({kDesignInputKeys})},
       {O::kDrive, "drive", keys({kDriveKeys})},
       {O::kMotionGltf, "motion_gltf", keys({kGltfKeys})},
+      {O::kRobot, "robot", keys({kRobotKeys})},
+      {O::kJointKeys, "joint_keys", keys({kJointKeysKeys})},
+      {O::kJointKey, "joint_key", keys({kJointKeyKeys})},
+      {O::kJointTrajectory, "joint_trajectory", keys({kJointTrajectoryKeys})},
   };
 }
 

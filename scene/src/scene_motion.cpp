@@ -253,6 +253,9 @@ Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const T
           return std::shared_ptr<const Motion>(std::make_shared<KeyframeTrack>(s.keys, s.options));
         } else if constexpr (std::is_same_v<S, GltfSpec>) {
           return makeGltfMotion(s, pointer);
+        } else if constexpr (std::is_same_v<S, RobotJointSpec>) {
+          return std::shared_ptr<const Motion>(std::make_shared<JointMotion>(
+              s.origin, s.type, s.axis, s.value, s.multiplier, s.offset));
         } else {
           auto motion = PolynomialMotion::create(s, time);
           if (!motion) return Error{pointer + ": " + motion.error().message};

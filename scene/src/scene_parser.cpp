@@ -30,7 +30,10 @@ LoadedScene Parser::parse(const json& root) {
   if (const auto n = fields.get("axes_length")) scene.axes_length = length(*n);
   if (const auto n = fields.get("label")) scene.label = parseLabel(*n);
 
-  const Node bodies = fields.require("bodies");
+  // "bodies" may be left out when "robots" brings the bodies in.
+  const json no_bodies = json::array();
+  const Node bodies = fields.has("bodies") || !fields.has("robots") ? fields.require("bodies")
+                                                                    : Node{&no_bodies, "/bodies"};
   if (!bodies->is_array()) failGot(bodies, "an array of bodies");
   if (bodies->size() > kMaxBodies) {
     fail(bodies.pointer, "expected at most " + std::to_string(kMaxBodies) + " bodies, got " +
@@ -45,6 +48,25 @@ LoadedScene Parser::parse(const json& root) {
     if (!inserted) {
       fail(body.pointer + "/name", "the name " + quoteKey(name) + " is already used by /bodies/" +
                                        std::to_string(it->second));
+    }
+  }
+  if (const auto n = fields.get("robots")) {
+    parseRobots(*n, scene);
+    for (std::size_t r = 0; r < scene.robots.size(); ++r) {
+      const RobotSpec& robot = scene.robots[r];
+      for (std::size_t i = robot.first_body; i < robot.first_body + robot.links; ++i) {
+        const auto [it, inserted] = index_of.emplace(scene.bodies[i].name, i);
+        if (!inserted) {
+          fail(n->pointer + "/" + std::to_string(r) + "/name",
+               "the link body " + quoteKey(scene.bodies[i].name) + " has the name of /bodies/" +
+                   std::to_string(it->second));
+        }
+      }
+    }
+    if (scene.bodies.size() > kMaxBodies) {
+      fail(n->pointer, "expected at most " + std::to_string(kMaxBodies) +
+                           " bodies with the robots' links, got " +
+                           std::to_string(scene.bodies.size()));
     }
   }
   resolveParents(scene, bodies);

@@ -476,7 +476,110 @@ Trajectory parseCsv(std::string_view text, std::string_view name, const policy::
   return reader.finish(scanner.number());
 }
 
+// A header field as written, for a column that names a joint: without surrounding blanks and
+// double quotes, case kept (URDF names are case-sensitive).
+std::string columnNameAsWritten(std::string_view field) {
+  std::string_view name = trim(field);
+  if (name.size() >= 2 && name.front() == '"' && name.back() == '"') {
+    name = trim(name.substr(1, name.size() - 2));
+  }
+  return std::string(name);
+}
+
+ColumnTable parseColumns(std::string_view text, std::string_view name,
+                         const policy::Policy& policy) {
+  RowReader reader(name, policy, text, TrajectoryFormat::kCsv);
+  const std::uint64_t max_rows = policy.get(policy::Limit::kTrajectoryRows);
+  LineScanner scanner(text);
+  std::string_view line;
+  std::vector<std::string_view> fields;
+  ColumnTable table;
+  std::size_t time = 0;
+  bool have_header = false;
+  while (scanner.next(line)) {
+    if (!isDataLine(line)) continue;
+    splitCsv(line, fields);
+    const std::size_t n = scanner.number();
+    if (!have_header) {
+      checkHeaderForm(reader, n, fields);
+      std::unordered_map<std::string, std::size_t> seen;
+      long time_field = -1;
+      for (std::size_t i = 0; i < fields.size(); ++i) {
+        const std::string lower = columnName(fields[i]);
+        if (lower.empty()) reader.fail(n, "the header has an empty column name");
+        if (!seen.emplace(lower, i).second) {
+          reader.fail(n, "the header names the column '" + lower + "' twice");
+        }
+        if (std::find(kTimeColumns.begin(), kTimeColumns.end(), lower) != kTimeColumns.end()) {
+          if (time_field >= 0) {
+            reader.fail(n, "the header has more than one time column (t, time, timestamp)");
+          }
+          time_field = static_cast<long>(i);
+        }
+        table.names.push_back(columnNameAsWritten(fields[i]));
+      }
+      if (time_field < 0) {
+        reader.fail(n, "the header has no time column ('t', 'time' or 'timestamp') among " +
+                           listQuoted(table.names) +
+                           ": a joint trajectory header names the "
+                           "time column and one column per joint, such as t,joint1,joint2");
+      }
+      time = static_cast<std::size_t>(time_field);
+      table.time_column = time;
+      table.columns.assign(table.names.size(), {});
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != table.names.size()) {
+      reader.fail(n, "expected " + std::to_string(table.names.size()) +
+                         " fields (as the header), found " + std::to_string(fields.size()));
+    }
+    const double t = reader.number(n, fields[time], table.names[time]);
+    if (!table.times.empty()) {
+      const double previous = table.times.back();
+      if (t == previous) {
+        reader.fail(n, "time " + formatShortest(t) +
+                           " repeats the previous row's (rows must have distinct times)");
+      }
+      if (t < previous) {
+        reader.fail(n, "time " + formatShortest(t) + " is not after the previous row's " +
+                           formatShortest(previous) + " (rows must be sorted by time)");
+      }
+    }
+    if (table.times.size() == max_rows) {
+      throw TrajectoryFailure{std::string(name) + ": " +
+                              policy::limitExceeded(policy::Limit::kTrajectoryRows, max_rows + 1,
+                                                    max_rows, "the file (at least)")};
+    }
+    table.times.push_back(t);
+    table.lines.push_back(n);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (i != time) table.columns[i].push_back(reader.number(n, fields[i], table.names[i]));
+    }
+  }
+  if (!have_header) {
+    throw TrajectoryFailure{std::string(name) +
+                            ": no header: a joint trajectory file starts with a header row naming "
+                            "its columns (t,joint1,joint2,…)"};
+  }
+  if (table.times.empty()) {
+    throw TrajectoryFailure{std::string(name) +
+                            ": no rows: the file has a header and no data rows"};
+  }
+  return table;
+}
+
 }  // namespace
+
+Result<ColumnTable> parseColumnTable(std::string_view text, std::string_view display_name,
+                                     const policy::Policy& policy) {
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  try {
+    return parseColumns(text, display_name, policy);
+  } catch (TrajectoryFailure& failure) {
+    return Error{std::move(failure.message), ErrorKind::kBadInput};
+  }
+}
 
 std::vector<std::string> trajectoryMatrixColumns() {
   std::vector<std::string> names;

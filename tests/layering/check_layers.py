@@ -37,7 +37,7 @@ THIRD_PARTY = {
     "assimp": ("assimp/",), "nlohmann": ("nlohmann/",), "CLI": ("CLI/",),
     "gtest": ("gtest/",), "gmock": ("gmock/",), "benchmark": ("benchmark/",),
     "stb": ("stb_", "stb/"), "tinygltf": ("tiny_gltf.h",), "gmp": ("gmpxx.h", "gmp.h"),
-    "urdfdom": ("urdf_parser/", "urdf_model/", "urdf_world/"),
+    "urdfdom": ("urdf_parser/", "urdf_model/", "urdf_world/", "console_bridge/"),
     "pybind11": ("pybind11/",),
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')

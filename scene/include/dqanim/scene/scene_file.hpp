@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "dqanim/kinematics/dual_quaternion.hpp"
+#include "dqanim/kinematics/joint_motion.hpp"
 #include "dqanim/kinematics/keyframe_track.hpp"
 #include "dqanim/kinematics/quaternion.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
@@ -114,8 +115,25 @@ struct FileMesh {
   /// every node placed in the file's root frame.
   std::string node{};
 };
+/// One `<visual>` of a URDF link (docs/robots.md): a box, cylinder, sphere or mesh file placed at
+/// its origin in the link frame, with its scale and material colour.
+struct UrdfVisual {
+  /// BoxMesh (URDF size), CylinderMesh (radius, length along z, centred), SphereMesh, or FileMesh
+  /// (the resolved file; its `scale` is 1: the URDF scale is `scale` below).
+  std::variant<BoxMesh, CylinderMesh, SphereMesh, FileMesh> shape;
+  DualQuaterniond link_T_visual;                     ///< the visual's <origin>
+  Eigen::Vector3d scale = Eigen::Vector3d(1, 1, 1);  ///< a mesh's scale="x y z", > 0
+  /// The URDF material's rgb (inline or named at the robot level); none: the mesh file's own
+  /// colours, else the default grey. A mesh file's own colours win over it (as RViz draws).
+  std::optional<Rgb> color;
+};
+/// The visuals of a URDF link, drawn as one mesh in the link frame (empty: the link draws
+/// nothing, like a URDF link without <visual>).
+struct UrdfVisualsMesh {
+  std::vector<UrdfVisual> visuals;
+};
 using MeshSpec = std::variant<CubeMesh, BoxMesh, SphereMesh, CylinderMesh, ConeMesh, ArrowMesh,
-                              PlaneMesh, FileMesh>;
+                              PlaneMesh, FileMesh, UrdfVisualsMesh>;
 
 /// "helix": Example 2.7 with the scene time as t: γ(t) = (α cos t − α, α sin t, β t), rotation
 /// about z by 2πt/T.
@@ -191,8 +209,22 @@ struct GltfSpec {
   std::optional<KeyframeTrackOptions> resample;
 };
 
-using MotionSpec =
-    std::variant<HelixSpec, StaticSpec, KeyframesSpec, MotionPolynomialSpec, GltfSpec>;
+/// A URDF link's motion in its parent link's frame (a robot's joint, docs/robots.md):
+/// parent_T_link(t) = origin · J(multiplier · q(t) + offset), kinematics/joint_motion.hpp.
+struct RobotJointSpec {
+  std::string joint;  ///< the URDF joint's name, for messages
+  DualQuaterniond origin;
+  JointType type = JointType::kFixed;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit
+  /// The driving joint's values over time (the joint's own, or its <mimic> joint's); null: none,
+  /// the joint stays at `offset`.
+  std::shared_ptr<const JointCurve> value;
+  double multiplier = 1;
+  double offset = 0;
+};
+
+using MotionSpec = std::variant<HelixSpec, StaticSpec, KeyframesSpec, MotionPolynomialSpec,
+                                GltfSpec, RobotJointSpec>;
 
 /// "camera": a look-at camera. Without `follow` or `motion` its position, target and up are
 /// world coordinates; with them they are coordinates of the camera rig's frame, which moves
@@ -279,6 +311,16 @@ inline constexpr double kMinLabelSize = 4;
 inline constexpr double kMaxLabelSize = 160;
 inline constexpr std::size_t kMaxLabelTextBytes = 256;
 
+/// One entry of "robots" (docs/robots.md): a URDF robot whose links are bodies named
+/// ROBOT/LINK, Scene::bodies[first_body] (the root link) to [first_body + links − 1], parents
+/// first.
+struct RobotSpec {
+  std::string name;
+  std::filesystem::path urdf;  ///< absolute
+  std::size_t first_body = 0;
+  std::size_t links = 0;
+};
+
 /// A whole, validated scene.
 struct Scene {
   OutputSettings output;
@@ -302,7 +344,9 @@ struct Scene {
   std::optional<double> axes_length;
   /// The label drawn over every frame; none without a "label" key.
   std::optional<LabelSettings> label;
+  /// The file's "bodies", then the links of every robot (RobotSpec), in that order.
   std::vector<BodySpec> bodies;
+  std::vector<RobotSpec> robots;
 };
 
 /// The scene time of frame i of N: start + i·(end − start)/(N − 1), and start when N = 1.

@@ -101,6 +101,7 @@ class PolynomialMotion final : public Motion {
 /// - StaticSpec → ConstantMotion(pose);
 /// - KeyframesSpec → KeyframeTrack(keys, options);
 /// - MotionPolynomialSpec → PolynomialMotion;
+/// - RobotJointSpec → JointMotion (a robot link on its joint, joint_motion.hpp);
 /// - GltfSpec → GltfNodeMotion (up · world_T_node), or with "resample" a KeyframeTrack through
 ///   its poses at the chain's key times.
 /// `time` is the scene's interval (motions that map scene time onto a parameter need it).

@@ -88,6 +88,27 @@ Result<Trajectory> readTrajectoryFile(const std::filesystem::path& path, Traject
                                       std::string_view display_name,
                                       const policy::Policy& policy = {});
 
+/// A CSV file of numbers by named columns over time: a robot's joint trajectory
+/// (docs/robots.md), one column per joint.
+struct ColumnTable {
+  /// Every column's name as the header writes it (blanks and double quotes around it removed,
+  /// case kept), the time column's among them.
+  std::vector<std::string> names;
+  std::size_t time_column = 0;
+  std::vector<double> times;  ///< strictly increasing, finite; never empty
+  /// columns[i]: column i's values, one per row (empty for the time column).
+  std::vector<std::vector<double>> columns;
+  std::vector<std::size_t> lines;  ///< the file's line number of each row, for messages
+};
+
+/// Parses a CSV file with the conventions of a CSV trajectory (above): a header row with a time
+/// column `t` (or `time`, `timestamp`, in any case) and other columns of any name, '#' comments
+/// and blank lines skipped, a byte order mark skipped, no quoting; rows sorted by time without
+/// repeats, every field a finite number, at most the policy's `trajectory_rows`. Errors read
+/// "FILE:LINE: what was wrong" and have kind kBadInput.
+Result<ColumnTable> parseColumnTable(std::string_view text, std::string_view display_name,
+                                     const policy::Policy& policy = {});
+
 /// The column names of a CSV trajectory file in the matrix form, m00 … m33 (row-major).
 std::vector<std::string> trajectoryMatrixColumns();
 

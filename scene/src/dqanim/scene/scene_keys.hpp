@@ -46,6 +46,10 @@ enum class SceneObject {
   kDesignInput,         ///< the top level of a `dqanim design` input (not part of a scene)
   kDrive,               ///< a polynomial motion's "drive"
   kMotionGltf,          ///< a motion {"type": "gltf"}
+  kRobot,               ///< an element of "robots"
+  kJointKeys,           ///< a robot joint's {"keys": …}
+  kJointKey,            ///< an element of its "keys"
+  kJointTrajectory,     ///< a robot's "joint_trajectory"
 };
 
 /// One kind of object and the keys it may have.
