@@ -198,7 +198,11 @@ RobotJointSpec Parser::jointMotion(const RobotJoints& joints, std::size_t j) con
 void Parser::checkJointValue(const RobotJoints& joints, std::size_t j, double value,
                              const std::string& pointer, const std::string& where) const {
   // The joint itself, and every joint that mimics it (their values follow from this one).
+  std::vector<std::size_t> checked{j};
   for (std::size_t k = 0; k < joints.model.joints.size(); ++k) {
+    if (k != j) checked.push_back(k);
+  }
+  for (const std::size_t k : checked) {
     const UrdfJointData& joint = joints.model.joints[k];
     double q = value;
     if (k != j) {
@@ -345,10 +349,13 @@ void Parser::parseJointTrajectory(const Node& node, RobotJoints& joints) {
     for (const UrdfJointData& joint : joints.model.joints) {
       if (movable(joint.type) && !joint.mimic) names.push_back(joint.name);
     }
-    std::string message = given + ": " + (unused.size() > 1 ? "columns " : "column ") +
-                          joinQuoted(unused) + (unused.size() > 1 ? " name" : " names") +
-                          " no joint of " + joints.urdf_name + " and " +
-                          (unused.size() > 1 ? "are" : "is") + " not used";
+    std::string columns;
+    for (const std::string& name : unused)
+      columns += (columns.empty() ? "" : ", ") + quoteKey(name);
+    std::string message = given + ": " + (unused.size() > 1 ? "columns " : "column ") + columns +
+                          (unused.size() > 1 ? " name" : " names") + " no joint of " +
+                          joints.urdf_name + " and " + (unused.size() > 1 ? "are" : "is") +
+                          " not used";
     if (const auto match = closestMatch(unused.front(), names)) {
       message += " — did you mean " + quoteKey(*match) + "?";
     }

@@ -19,6 +19,13 @@ dqanim_add_test(poses_command_test
   LABELS cli)
 target_compile_definitions(poses_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# URDF robots through `dqanim poses`: the links against the URDF's forward kinematics (no GL).
+dqanim_add_test(robot_poses_test
+  SOURCES robot_poses_test.cpp
+  LIBS dqanim::preview nlohmann_json::nlohmann_json Eigen3::Eigen dqanim_test_run_cli
+  LABELS cli)
+target_compile_definitions(robot_poses_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # `dqanim export` end to end (no GL).
 dqanim_add_test(export_command_test
   SOURCES export_command_test.cpp

@@ -5,6 +5,7 @@ dqanim_add_test(kinematics_test
     helix_test.cpp
     homogeneous_matrix_test.cpp
     interpolation_test.cpp
+    joint_motion_test.cpp
     keyframe_spline_test.cpp
     keyframe_track_test.cpp
     lagrange_test.cpp

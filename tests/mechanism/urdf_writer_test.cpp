@@ -226,5 +226,52 @@ TEST(UrdfWriter, DesignChainsPassThroughTheGivenPoses) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(UrdfWriter, DesignUrdfPlaysBackAsASceneRobotAlongTheDesignsCurve) {
+  // `dqanim design --urdf`'s chain brought into a scene's "robots": with joint i at
+  // q_i(t) = rotationAngle(H_i, t) its end_effector body is the design's curve at t, the pose
+  // of all joints at 0 (t = ∞) times the normalized P(t) = (t − H_1)(t − H_2).
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("dqanim-design-robot-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string input = std::string(DQANIM_POLYNOMIAL_TEST_DATA) + "/design_three_poses.json";
+  const test::CliRun r = test::runCli({"design", input, "--urdf", (dir / "bennett.urdf").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const test::CliRun design = test::runCli({"design", input});
+  ASSERT_EQ(design.exit_code, 0) << design.err;
+  const std::vector<DualQuaterniond> factors = designFactors(design.out, 0);
+  const DualQuaternionPolynomiald p = DualQuaternionPolynomiald::fromLinearFactors(factors);
+  // The pose at t = ∞: pose 2 of the design input, the half-turn about x then (1, 1, 1).
+  Matrix4 at_infinity = Matrix4::Identity();
+  at_infinity.topLeftCorner<3, 3>() = Eigen::Vector3d(1, -1, -1).asDiagonal();
+  at_infinity.block<3, 1>(0, 3) = Eigen::Vector3d(1, 1, 1);
+  for (const double t : {0.0, 0.5, 1.0, 2.5, -1.0}) {
+    SCOPED_TRACE("t = " + std::to_string(t));
+    nlohmann::json joints = nlohmann::json::object();
+    for (std::size_t i = 0; i < factors.size(); ++i) {
+      joints["joint_" + std::to_string(i + 1)] = rotationAngle(factors[i], t);
+    }
+    const nlohmann::json scene = {
+        {"robots", {{{"name", "bennett"}, {"urdf", "bennett-1.urdf"}, {"joints", joints}}}}};
+    std::ofstream(dir / "scene.json") << scene.dump();
+    const test::CliRun poses =
+        test::runCli({"poses", (dir / "scene.json").string(), "--frames", "0"});
+    ASSERT_EQ(poses.exit_code, 0) << poses.err;
+    const nlohmann::json bodies = nlohmann::json::parse(poses.out)["frames"][0]["bodies"];
+    const auto end = std::find_if(bodies.begin(), bodies.end(), [](const nlohmann::json& b) {
+      return b["name"] == "bennett/end_effector";
+    });
+    ASSERT_NE(end, bodies.end()) << poses.out;
+    Matrix4 got;
+    for (int row = 0; row < 4; ++row) {
+      for (int col = 0; col < 4; ++col) got(row, col) = (*end)["matrix"][row][col].get<double>();
+    }
+    const Matrix4 expected = at_infinity * toGraphicsMatrix(p(t).normalized());
+    EXPECT_LE((got - expected).cwiseAbs().maxCoeff(), 1e-9) << "got\n"
+                                                            << got << "\nexpected\n"
+                                                            << expected;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace dqanim

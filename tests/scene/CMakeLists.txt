@@ -12,6 +12,7 @@ dqanim_add_test(scene_test
     scene_parser_test.cpp
     scene_trajectory_test.cpp
     trajectory_file_test.cpp
+    urdf_robot_test.cpp
   LIBS dqanim::scene_internal
   LABELS scene)
 # The corpus (tests/bad_inputs/scene) and data files are read from the source tree.

@@ -454,9 +454,10 @@ TEST(ParseScene, ASchemaKeyIsAnyStringAndIgnored) {
 
 TEST(ParseScene, ErrorsOutsideTheCorpus) {
   // Keys in pointers are escaped; messages keep them readable.
-  EXPECT_EQ(errorOf(R"({"a/b": 1, "bodies": []})"),
-            "a.json: /a~1b: unknown key 'a/b' (expected one of: $schema, output, time, camera, "
-            "lights, ambient, ground, ground_shadow, world_axes, axes_length, label, bodies)");
+  EXPECT_EQ(
+      errorOf(R"({"a/b": 1, "bodies": []})"),
+      "a.json: /a~1b: unknown key 'a/b' (expected one of: $schema, output, time, camera, "
+      "lights, ambient, ground, ground_shadow, world_axes, axes_length, label, bodies, robots)");
   EXPECT_EQ(errorOf(R"({"bodies": [], "axes_length": 0})"),
             "a.json: /axes_length: expected a positive number, got 0");
   EXPECT_EQ(errorOf(R"({"bodies": [], "axes_length": 1e19})"),

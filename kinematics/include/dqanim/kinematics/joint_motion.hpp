@@ -9,7 +9,7 @@
 ///   prismatic: J(q) = 1 + (ε/2) (0, q u)                    (a translation by q u, eq. 3)
 ///   fixed:     J(q) = 1.
 /// The product order is that of kinematics.md: "apply J, then the origin" is origin · J.
-/// A mimic joint (URDF <mimic>) follows another joint's value: q = multiplier · q_other + offset.
+/// A mimic joint (URDF `mimic` element) follows another joint's value: q = multiplier · q_other + offset.
 ///
 /// The joint value over time is a JointCurve: a constant, or keys joined linearly or by the C²
 /// natural cubic spline through them (clamped to the first and last key outside them).

@@ -115,20 +115,20 @@ struct FileMesh {
   /// every node placed in the file's root frame.
   std::string node{};
 };
-/// One `<visual>` of a URDF link (docs/robots.md): a box, cylinder, sphere or mesh file placed at
+/// One `visual` element of a URDF link (docs/robots.md): a box, cylinder, sphere or mesh file placed at
 /// its origin in the link frame, with its scale and material colour.
 struct UrdfVisual {
   /// BoxMesh (URDF size), CylinderMesh (radius, length along z, centred), SphereMesh, or FileMesh
   /// (the resolved file; its `scale` is 1: the URDF scale is `scale` below).
   std::variant<BoxMesh, CylinderMesh, SphereMesh, FileMesh> shape;
-  DualQuaterniond link_T_visual;                     ///< the visual's <origin>
+  DualQuaterniond link_T_visual;                     ///< the visual's `origin` element
   Eigen::Vector3d scale = Eigen::Vector3d(1, 1, 1);  ///< a mesh's scale="x y z", > 0
   /// The URDF material's rgb (inline or named at the robot level); none: the mesh file's own
   /// colours, else the default grey. A mesh file's own colours win over it (as RViz draws).
   std::optional<Rgb> color;
 };
 /// The visuals of a URDF link, drawn as one mesh in the link frame (empty: the link draws
-/// nothing, like a URDF link without <visual>).
+/// nothing, like a URDF link without a `visual` element).
 struct UrdfVisualsMesh {
   std::vector<UrdfVisual> visuals;
 };
@@ -216,7 +216,7 @@ struct RobotJointSpec {
   DualQuaterniond origin;
   JointType type = JointType::kFixed;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< unit
-  /// The driving joint's values over time (the joint's own, or its <mimic> joint's); null: none,
+  /// The driving joint's values over time (the joint's own, or its `mimic` joint's); null: none,
   /// the joint stays at `offset`.
   std::shared_ptr<const JointCurve> value;
   double multiplier = 1;
