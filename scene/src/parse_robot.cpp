@@ -171,7 +171,35 @@ RobotSpec Parser::parseRobot(const Node& node, Scene& scene) {
     }
     scene.bodies.push_back(std::move(body));
   }
+  if (const auto n = fields.get("links")) parseRobotLinks(*n, *model, scene, robot);
   return robot;
+}
+
+void Parser::parseRobotLinks(const Node& node, const UrdfModelData& model, Scene& scene,
+                             const RobotSpec& robot) const {
+  requireObject(node,
+                "an object of link names and their overlays, such as "
+                "{\"tool0\": {\"trail\": true}}");
+  std::vector<std::string> names;
+  for (const UrdfLinkData& link : model.links) names.push_back(link.name);
+  for (const auto& [name, value] : node->items()) {
+    const Node entry = node.child(name);
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) {
+      std::string message = "the URDF has no link named " + quoteKey(name);
+      if (const auto match = closestMatch(name, names)) {
+        message += " — did you mean " + quoteKey(*match) + "?";
+      }
+      fail(entry.pointer, message);
+    }
+    BodySpec& body = scene.bodies[robot.first_body + static_cast<std::size_t>(it - names.begin())];
+    const Fields fields(*this, entry, SceneObject::kRobotLink);
+    if (const auto n = fields.get("axes")) body.axes = boolean(*n);
+    if (const auto n = fields.get("axes_length")) body.axes_length = length(*n);
+    if (const auto n = fields.get("trail")) body.trail = boolean(*n);
+    if (const auto n = fields.get("ghosts")) body.ghosts = integer(*n, 0, kMaxGhosts);
+    if (const auto n = fields.get("opacity")) body.opacity = unitInterval(*n);
+  }
 }
 
 RobotJointSpec Parser::jointMotion(const RobotJoints& joints, std::size_t j) const {

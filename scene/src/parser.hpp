@@ -29,6 +29,7 @@
 #include "dqanim/scene/scene_keys.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "dqanim/scene/suggest.hpp"
+#include "dqanim/scene/urdf_model.hpp"
 
 namespace dqanim::scene::parsing {
 
@@ -317,6 +318,9 @@ class Parser {
   /// "robots" (parse_robot.cpp): each robot's links appended to scene.bodies as ROBOT/LINK.
   void parseRobots(const Node& node, Scene& scene);
   RobotSpec parseRobot(const Node& node, Scene& scene);
+  /// A robot's "links": per link name the overlays of its body (axes, trail, ghosts, opacity).
+  void parseRobotLinks(const Node& node, const UrdfModelData& model, Scene& scene,
+                       const RobotSpec& robot) const;
   struct RobotJoints;
   /// "joints": constants and keys; "joint_trajectory": a CSV of joint columns. Each value is
   /// checked against the joint's limits (and its mimics').

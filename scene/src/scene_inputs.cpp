@@ -16,9 +16,20 @@ std::vector<InputFile> sceneInputFiles(const Scene& scene, const fs::path& scene
     if (const auto* file = std::get_if<FileMesh>(&scene.bodies[i].mesh)) {
       inputs.push_back({file->path, "the mesh file of /bodies/" + std::to_string(i)});
     }
+    if (const auto* visuals = std::get_if<UrdfVisualsMesh>(&scene.bodies[i].mesh)) {
+      for (const UrdfVisual& visual : visuals->visuals) {
+        if (const auto* file = std::get_if<FileMesh>(&visual.shape)) {
+          inputs.push_back(
+              {file->path, "a visual mesh of robot link '" + scene.bodies[i].name + "'"});
+        }
+      }
+    }
     if (const auto* gltf = std::get_if<GltfSpec>(&scene.bodies[i].motion)) {
       inputs.push_back({gltf->file, "the glTF file of /bodies/" + std::to_string(i) + "/motion"});
     }
+  }
+  for (const RobotSpec& robot : scene.robots) {
+    inputs.push_back({robot.urdf, "the URDF file of robot '" + robot.name + "'"});
   }
   if (scene.camera.motion) {
     if (const auto* gltf = std::get_if<GltfSpec>(&*scene.camera.motion)) {

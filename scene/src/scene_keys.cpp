@@ -223,6 +223,7 @@ constexpr std::string_view kRobotKeys[] = {
     "base",
     "joints",
     "joint_trajectory",
+    "links",
 };
 constexpr std::string_view kJointKeysKeys[] = {
     "keys",
@@ -235,6 +236,14 @@ constexpr std::string_view kJointKeyKeys[] = {
 constexpr std::string_view kJointTrajectoryKeys[] = {
     "file",
     "interpolation",
+};
+// An entry of a robot's "links": the overlays of that link's body.
+constexpr std::string_view kRobotLinkKeys[] = {
+    "axes",
+    "axes_length",
+    "trail",
+    "ghosts",
+    "opacity",
 };
 // clang-format on
 
@@ -278,6 +287,7 @@ std::vector<SceneKeySet> makeKeySets() {
       {O::kJointKeys, "joint_keys", keys({kJointKeysKeys})},
       {O::kJointKey, "joint_key", keys({kJointKeyKeys})},
       {O::kJointTrajectory, "joint_trajectory", keys({kJointTrajectoryKeys})},
+      {O::kRobotLink, "robot_link", keys({kRobotLinkKeys})},
   };
 }
 

@@ -186,7 +186,7 @@ std::string joined(const std::vector<std::string>& lines) {
 
 TEST(SceneKeys, TheTableHasOneRowPerObjectInOrderWithDistinctNamesAndKeys) {
   const std::vector<SceneKeySet>& rows = sceneKeySets();
-  ASSERT_EQ(rows.size(), static_cast<std::size_t>(SceneObject::kJointTrajectory) + 1);
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(SceneObject::kRobotLink) + 1);
   std::set<std::string_view> names;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     EXPECT_EQ(static_cast<std::size_t>(rows[i].object), i) << rows[i].name;

@@ -50,6 +50,7 @@ enum class SceneObject {
   kJointKeys,           ///< a robot joint's {"keys": …}
   kJointKey,            ///< an element of its "keys"
   kJointTrajectory,     ///< a robot's "joint_trajectory"
+  kRobotLink,           ///< an entry of a robot's "links"
 };
 
 /// One kind of object and the keys it may have.
