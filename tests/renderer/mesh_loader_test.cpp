@@ -71,6 +71,40 @@ TEST(LoadMesh, AsciiStlWithFacetNormals) {
   EXPECT_TRUE(m->colours.empty());  // STL has no colours: the instance colour applies
 }
 
+/// A COLLADA file with one triangle at z = 1 and the up axis `up` (Z_UP, Y_UP).
+std::string colladaTriangle(const std::string& up) {
+  return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>)" +
+         up + R"(</up_axis></asset>
+  <library_geometries><geometry id="g"><mesh>
+    <source id="p"><float_array id="pa" count="9">0 0 1  1 0 1  0 1 1</float_array>
+      <technique_common><accessor source="#pa" count="3" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common></source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n">
+    <instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+}
+
+TEST(LoadMesh, ColladaCoordinatesAreUsedAsWrittenWhateverTheUpAxis) {
+  // A URDF's DAE visuals are written Z_UP in their link frames; assimp turned them to its y-up
+  // convention (z = 1 became y = 1), which took the Panda's links apart.
+  const TempDir dir;
+  for (const std::string up : {"Z_UP", "Y_UP"}) {
+    auto m = loadMesh(dir.file("triangle_" + up + ".dae", colladaTriangle(up)));
+    ASSERT_TRUE(m.ok()) << up << ": " << m.error().message;
+    EXPECT_EQ(m->triangleCount(), 1u);
+    EXPECT_EQ(m->bounds().min, glm::vec3(0.0f, 0.0f, 1.0f)) << up;
+    EXPECT_EQ(m->bounds().max, glm::vec3(1.0f, 1.0f, 1.0f)) << up;
+  }
+}
+
 TEST(LoadMesh, PlyWithVertexColours) {
   auto m = loadMesh(kAssets / "octahedron.ply");
   ASSERT_TRUE(m.ok()) << m.error().message;
