@@ -36,6 +36,9 @@ std::string describeMesh(const scene::MeshSpec& mesh) {
     std::string operator()(const scene::PlaneMesh& m) const {
       return "plane " + formatShortest(m.size.x()) + " × " + formatShortest(m.size.y());
     }
+    std::string operator()(const scene::UrdfVisualsMesh& m) const {
+      return "URDF link visuals: " + countText(m.visuals.size(), "visual");
+    }
     std::string operator()(const scene::FileMesh& m) const {
       std::string text = sanitizeForMessage(m.path.string());
       if (!m.node.empty()) text += " node " + nameForMessage(m.node);
@@ -50,6 +53,9 @@ std::size_t keyCount(const scene::MotionSpec& motion) {
   if (const auto* keys = std::get_if<scene::KeyframesSpec>(&motion)) return keys->keys.size();
   if (const auto* gltf = std::get_if<scene::GltfSpec>(&motion); gltf && gltf->animation) {
     return gltf->animation->keyTimes().size();
+  }
+  if (const auto* joint = std::get_if<scene::RobotJointSpec>(&motion); joint && joint->value) {
+    return joint->value->times().size();
   }
   return 0;
 }

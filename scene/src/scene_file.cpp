@@ -16,12 +16,18 @@ double frameTime(const Scene& scene, int i) {
 }
 
 std::optional<TimeRange> motionTimeSpan(const MotionSpec& motion) {
-  if (const auto* keys = std::get_if<KeyframesSpec>(&motion); keys && !keys->keys.empty()) {
+  // One key is a constant pose: it knows no duration.
+  if (const auto* keys = std::get_if<KeyframesSpec>(&motion); keys && keys->keys.size() > 1) {
     return TimeRange{keys->keys.front().time, keys->keys.back().time};
   }
   if (const auto* gltf = std::get_if<GltfSpec>(&motion); gltf && gltf->animation) {
     const std::vector<double> times = gltf->animation->keyTimes();  // sorted
-    if (!times.empty()) return TimeRange{times.front(), times.back()};
+    if (times.size() > 1) return TimeRange{times.front(), times.back()};
+  }
+  // A robot link: the keys (or trajectory rows) of the joint that drives it; none for a constant.
+  if (const auto* joint = std::get_if<RobotJointSpec>(&motion); joint && joint->value) {
+    const std::vector<double>& times = joint->value->times();
+    if (times.size() > 1) return TimeRange{times.front(), times.back()};
   }
   return std::nullopt;
 }
@@ -48,6 +54,7 @@ std::string motionTypeName(const MotionSpec& motion) {
     }
     std::string operator()(const MotionPolynomialSpec&) const { return "motion_polynomial"; }
     std::string operator()(const GltfSpec&) const { return "gltf"; }
+    std::string operator()(const RobotJointSpec&) const { return "robot_joint"; }
   };
   return std::visit(Name{}, motion);
 }

@@ -370,7 +370,8 @@ struct Scene {
 double frameTime(const Scene& scene, int i);
 
 /// The scene-time interval a motion knows it covers: a "keyframes" or "trajectory" motion its
-/// first … last key, a "gltf" motion the first … last key time of its node's chain. None for the
+/// first … last key, a "gltf" motion the first … last key time of its node's chain, a robot link
+/// the keys or trajectory rows of the joint that drives it. None for the
 /// motions defined at every time the scene gives them (helix, static, motion polynomials, whose
 /// parameter range is mapped onto the scene's time).
 std::optional<TimeRange> motionTimeSpan(const MotionSpec& motion);
@@ -380,7 +381,8 @@ std::optional<TimeRange> motionTimeSpan(const MotionSpec& motion);
 std::optional<TimeRange> sceneMotionSpan(const Scene& scene);
 
 /// The motion's "type" as a scene file names it: "helix", "static", "keyframes", "trajectory",
-/// "motion_polynomial" (also for "through_poses", which is read into one) or "gltf".
+/// "motion_polynomial" (also for "through_poses", which is read into one), "gltf", or
+/// "robot_joint" for a link of a "robots" entry.
 std::string motionTypeName(const MotionSpec& motion);
 
 /// The body indices ordered so that every parent comes before its children (bodies without
