@@ -6,11 +6,13 @@
 #include <optional>
 #include <string>
 
+#include "dqanim/common/number_format.hpp"
 #include "dqanim/kinematics/keyframe_track.hpp"
 #include "dqanim/kinematics/pose_derivatives.hpp"
 #include "dqanim/preview/gltf_builder.hpp"
 #include "dqanim/preview/scene_view.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
+#include "dqanim/scene/json_document.hpp"
 
 namespace dqanim::preview {
 
@@ -292,7 +294,72 @@ void addCamera(GltfBuilder& builder, ordered_json& animation, const scene::Scene
   addChannels(builder, animation, index, keys, clock);
 }
 
+/// A channel's key times in the file's clock: its scene times must stay distinct as floats.
+/// Empty: they do; else the two scene times that round to one float key time.
+std::optional<std::pair<double, double>> collidingKeyTimes(const std::vector<double>& times,
+                                                           const KeyClock& clock) {
+  for (std::size_t k = 1; k < times.size(); ++k) {
+    // Rounding to float is monotonic: increasing times collide only as neighbours.
+    if (!(clock.keyTime(times[k]) > clock.keyTime(times[k - 1]))) {
+      return std::pair{times[k - 1], times[k]};
+    }
+  }
+  return std::nullopt;
+}
+
+/// The scene times of body i's keys (bodyKeys() without the poses); empty for a static body.
+std::vector<double> bodyKeyTimes(const scene::Scene& scene, const scene::SceneMotion& motion,
+                                 std::size_t i, const std::vector<double>& frame_times) {
+  if (std::holds_alternative<scene::StaticSpec>(scene.bodies[i].motion)) return {};
+  if (const KeyframeTrack* track = motion.keyframeTrack(i); track && isGltfLinear(*track)) {
+    std::vector<double> times;
+    for (const Keyframe& key : track->keys()) times.push_back(key.time);
+    return times;
+  }
+  return frame_times;
+}
+
 }  // namespace
+
+Result<void> checkSceneGltfExport(const scene::Scene& scene, const scene::SceneMotion& motion,
+                                  const policy::Policy& policy) {
+  const std::vector<double> frame_times = frameTimes(scene);
+  const KeyClock clock = keyClock(scene, motion, frame_times);
+  std::uint64_t keys = 0;
+  std::size_t moving = 0;
+  // The counts first (no key time is formed for a scene far beyond the limit).
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    if (std::holds_alternative<scene::StaticSpec>(scene.bodies[i].motion)) continue;
+    const KeyframeTrack* track = motion.keyframeTrack(i);
+    keys += track && isGltfLinear(*track) ? track->keys().size() : frame_times.size();
+    ++moving;
+  }
+  const bool camera = scene.camera.moves();
+  if (camera) keys += frame_times.size();
+  const std::string nodes =
+      countText(moving, "moving body", "moving bodies") + (camera ? " and the moving camera" : "");
+  if (auto ok = policy.check(policy::Limit::kExportKeys, keys, "the animation of " + nodes); !ok) {
+    return ok.error();
+  }
+  const auto collision = [&](const std::string& node, const std::vector<double>& times) {
+    const auto pair = collidingKeyTimes(times, clock);
+    if (!pair) return Result<void>();
+    return Result<void>(Error{
+        node + ": the key times " + formatShortest(pair->first) + " and " +
+            formatShortest(pair->second) + " are one key time in glTF, " +
+            formatShortest(clock.keyTime(pair->first)) +
+            " (glTF key times are 32-bit floats, 24 significant bits: the file would be invalid); "
+            "export a time range nearer 0 (the scene's \"time\", a trajectory's \"time_origin\")",
+        ErrorKind::kBadInput});
+  };
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    auto ok = collision("body '" + scene::sanitizeForMessage(scene.bodies[i].name) + "'",
+                        bodyKeyTimes(scene, motion, i, frame_times));
+    if (!ok) return ok;
+  }
+  if (camera) return collision("the camera", frame_times);
+  return {};
+}
 
 std::optional<GltfContainer> gltfContainerOf(const std::filesystem::path& path) {
   std::string extension = path.extension().string();

@@ -3,6 +3,8 @@
 #include "dqanim/preview/golden_suite.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -208,8 +210,12 @@ struct GoldenSuite::Impl {
   Impl(GoldenManifest m, GoldenSuiteOptions o)
       : manifest(std::move(m)), options(std::move(o)), pools(options.renderers, options.backend) {}
 
-  /// See GoldenSuite::render().
-  Result<std::vector<image::Image>> render(std::size_t index);
+  /// Renders entry `index` and gives each frame to `each` as it comes (with its place k in the
+  /// entry's list), so that an entry's frames are never all held: a long entry costs one frame
+  /// at a time, not all of them (2000 frames of 1024×768 were 3.3 GB). An error of `each` ends
+  /// the render and is returned as it is; the render's own errors carry the entry's location.
+  Result<void> renderEach(
+      std::size_t index, const std::function<Result<void>(std::size_t, const image::Image&)>& each);
   /// Compares every frame of one entry (keeping the failing ones under `keep`).
   Result<GoldenEntryCheck> checkEntry(std::size_t index, const fs::path& keep);
 };
@@ -275,10 +281,17 @@ fs::path GoldenSuite::goldenPath(std::size_t entry, int frame) const {
 Result<std::vector<image::Image>> GoldenSuite::render(std::size_t index) {
   DQANIM_ASSERT(index < impl_->entries.size(),
                 "dqanim::preview::GoldenSuite::render(): no such entry");
-  return impl_->render(index);
+  std::vector<image::Image> frames;
+  auto ran = impl_->renderEach(index, [&frames](std::size_t, const image::Image& frame) {
+    frames.push_back(frame);
+    return Result<void>();
+  });
+  if (!ran) return ran.error();
+  return frames;
 }
 
-Result<std::vector<image::Image>> GoldenSuite::Impl::render(std::size_t index) {
+Result<void> GoldenSuite::Impl::renderEach(
+    std::size_t index, const std::function<Result<void>(std::size_t, const image::Image&)>& each) {
   LoadedEntry& loaded = entries[index];
   const std::string where = loaded.entry->where + ": ";
   auto pool = pools.poolFor(loaded.renderer.scene().output);
@@ -287,33 +300,35 @@ Result<std::vector<image::Image>> GoldenSuite::Impl::render(std::size_t index) {
   files.write = false;
   files.frame_list = loaded.entry->frames;
   files.pool = *pool;
-  std::vector<image::Image> frames;
+  std::size_t k = 0;
+  std::optional<Error> failed;  // each's error, returned without the entry's location
   RenderJobCallbacks callbacks;
-  callbacks.frame_sink = [&frames](const image::Image& frame) {
-    frames.push_back(frame);
-    return Result<void>();
+  callbacks.frame_sink = [&](const image::Image& frame) -> Result<void> {
+    auto ok = each(k++, frame);
+    if (!ok) failed = ok.error();
+    return ok;
   };
-  if (auto ran = loaded.renderer.render(files, callbacks); !ran) {
-    return Error{where + ran.error().message, ran.error().kind};
-  }
-  return frames;
+  auto ran = loaded.renderer.render(files, callbacks);
+  if (failed) return *failed;
+  if (!ran) return Error{where + ran.error().message, ran.error().kind};
+  return {};
 }
 
 Result<GoldenEntryCheck> GoldenSuite::Impl::checkEntry(std::size_t index, const fs::path& keep) {
   const LoadedEntry& entry = entries[index];
-  auto frames = render(index);
-  if (!frames) return frames.error();
   GoldenEntryCheck check;
   check.entry = entry.entry;
-  for (std::size_t k = 0; k < frames->size(); ++k) {
-    auto result = compareFrame(entry, entry.entry->frames[k], (*frames)[k], options.policy);
+  auto ran = renderEach(index, [&](std::size_t k, const image::Image& frame) -> Result<void> {
+    auto result = compareFrame(entry, entry.entry->frames[k], frame, options.policy);
     if (!result) return result.error();
     if (!result->passed() && !keep.empty() && !result->missing) {
-      if (auto ok = keepFailure(keep, entry, (*frames)[k], *result); !ok) return ok.error();
+      if (auto ok = keepFailure(keep, entry, frame, *result); !ok) return ok.error();
     }
     result->comparison.diff_image.reset();
     check.frames.push_back(std::move(*result));
-  }
+    return {};
+  });
+  if (!ran) return ran.error();
   return check;
 }
 
@@ -345,18 +360,23 @@ Result<GoldenUpdate> GoldenSuite::update(const GoldenCallbacks& callbacks) {
   GoldenUpdate update;
   for (std::size_t k = 0; k < impl_->entries.size(); ++k) {
     if (callbacks.entry_started) callbacks.entry_started(k);
-    auto frames = impl_->render(k);
-    if (!frames) return frames.error();
     const LoadedEntry& entry = impl_->entries[k];
     std::error_code ec;
     fs::create_directories(entry.golden_dir, ec);
-    for (std::size_t i = 0; i < frames->size(); ++i) {
-      const fs::path path = entry.goldenPath(entry.entry->frames[i]);
-      if (auto ok = updateFrame(path, (*frames)[i], update, callbacks); !ok) {
-        update.write_error = ok.error();
-        return update;
-      }
+    // Each frame is written as it comes (never all of an entry's frames at once); a write that
+    // fails ends the update with the frames before it written, as an entry's failure leaves the
+    // entries before it.
+    std::optional<Error> write_error;
+    auto ran = impl_->renderEach(k, [&](std::size_t i, const image::Image& frame) {
+      auto ok = updateFrame(entry.goldenPath(entry.entry->frames[i]), frame, update, callbacks);
+      if (!ok) write_error = ok.error();
+      return ok;
+    });
+    if (write_error) {
+      update.write_error = *write_error;
+      return update;
     }
+    if (!ran) return ran.error();
     removeUnlisted(entry, update, callbacks);
   }
   return update;

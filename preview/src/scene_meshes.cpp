@@ -61,19 +61,28 @@ std::string meshKey(const scene::MeshSpec& spec) {
   return key.str();
 }
 
-/// The own mesh of a glTF file's node (scene/gltf_mesh.hpp), as loadMesh() would give it, checked
-/// by validateMesh(). Errors read "FILE: could not be imported: REASON" like loadMesh()'s.
-Result<renderer::Mesh> loadNodeMesh(const scene::FileMesh& spec) {
+/// "FILE: could not be imported: REASON", as loadMesh() words its errors.
+Error notImported(const scene::FileMesh& spec, const Error& error) {
+  return Error{spec.path.string() + ": could not be imported: " + error.message,
+               ErrorKind::kBadInput};
+}
+
+/// The own mesh of a glTF file's node (scene/gltf_mesh.hpp) as a renderer mesh, checked by
+/// validateMesh(); `read` is the node's mesh, read already.
+Result<renderer::Mesh> nodeMesh(const scene::FileMesh& spec, scene::GltfNodeMesh read) {
   const std::string name = spec.path.string();
-  auto read = scene::readGltfNodeMesh(spec.path, spec.node, renderer::kMaxMeshFileBytes);
-  if (!read) return Error{name + ": could not be imported: " + read.error().message};
   renderer::Mesh m;
   m.name = name + " (node \"" + spec.node + "\")";
   const auto vec = [](const Eigen::Vector3f& v) { return glm::vec3(v.x(), v.y(), v.z()); };
-  for (const Eigen::Vector3f& p : read->positions) m.positions.push_back(vec(p));
-  for (const Eigen::Vector3f& n : read->normals) m.normals.push_back(vec(n));
-  for (const Eigen::Vector3f& c : read->colours) m.colours.push_back(vec(c));
-  m.indices = std::move(read->indices);
+  const auto convert = [&](std::vector<Eigen::Vector3f>& from, std::vector<glm::vec3>& to) {
+    to.reserve(from.size());
+    for (const Eigen::Vector3f& v : from) to.push_back(vec(v));
+    std::vector<Eigen::Vector3f>().swap(from);  // freed before the next one grows
+  };
+  convert(read.positions, m.positions);
+  convert(read.normals, m.normals);
+  convert(read.colours, m.colours);
+  m.indices = std::move(read.indices);
   if (const std::string problem = renderer::validateMesh(m); !problem.empty()) {
     return Error{name + ": could not be imported: " + problem};
   }
@@ -87,10 +96,14 @@ std::string formatScale(double scale) {
   return text.str();
 }
 
-}  // namespace
+/// The node meshes of glTF files read already, by file and node name.
+using ReadNodeMeshes = std::map<std::pair<std::filesystem::path, std::string>, scene::GltfNodeMesh>;
 
-Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
-                                 const renderer::MeshImportOptions& import) {
+/// buildMesh(); a node's mesh is taken from `read_nodes` when it holds it (the meshes of a file's
+/// nodes read at once, readNodeMeshesOfFile()).
+Result<renderer::Mesh> buildMeshFrom(const scene::MeshSpec& spec,
+                                     const renderer::MeshImportOptions& import,
+                                     const policy::Policy& policy, ReadNodeMeshes* read_nodes) {
   return std::visit(
       [&](const auto& s) -> Result<renderer::Mesh> {
         using S = std::decay_t<decltype(s)>;
@@ -124,7 +137,17 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
           }
           return m;
         } else {
-          auto loaded = s.node.empty() ? renderer::loadMesh(s.path, import) : loadNodeMesh(s);
+          Result<renderer::Mesh> loaded = Error{};
+          if (s.node.empty()) {
+            loaded = renderer::loadMesh(s.path, import);
+          } else if (read_nodes != nullptr && read_nodes->count({s.path, s.node})) {
+            // Taken out, not copied: a second body drawing it at another scale reads it again.
+            auto node = read_nodes->extract({s.path, s.node});
+            loaded = nodeMesh(s, std::move(node.mapped()));
+          } else {
+            auto read = scene::readGltfNodeMesh(s.path, s.node, policy);
+            loaded = read ? nodeMesh(s, std::move(*read)) : notImported(s, read.error());
+          }
           if (!loaded) return loaded.error();
           renderer::Mesh m = std::move(*loaded);
           if (s.y_up) {
@@ -146,16 +169,52 @@ Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
       spec);
 }
 
-Result<BodyMeshHandles> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene,
-                                         const renderer::MeshImportOptions& import) {
-  return uploadBodyMeshes([&](const renderer::Mesh& mesh) { return renderer.addMesh(mesh); }, scene,
-                          import);
+}  // namespace
+
+Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
+                                 const renderer::MeshImportOptions& import,
+                                 const policy::Policy& policy) {
+  return buildMeshFrom(spec, import, policy, nullptr);
 }
 
+namespace {
+
+/// Reads, once, the node meshes that bodies first..end draw from body `first`'s glTF file into
+/// `read_nodes`. Errors name the first body whose node fails (or that names the file, for the
+/// file's own error).
+Result<void> readNodeMeshesOfFile(const scene::Scene& scene, std::size_t first,
+                                  const policy::Policy& policy, ReadNodeMeshes& read_nodes) {
+  const auto& file = std::get<scene::FileMesh>(scene.bodies[first].mesh);
+  std::vector<std::string> nodes;
+  std::vector<std::size_t> body_of_node;
+  for (std::size_t i = first; i < scene.bodies.size(); ++i) {
+    const auto* other = std::get_if<scene::FileMesh>(&scene.bodies[i].mesh);
+    if (other == nullptr || other->node.empty() || other->path != file.path) continue;
+    if (std::find(nodes.begin(), nodes.end(), other->node) != nodes.end()) continue;
+    nodes.push_back(other->node);
+    body_of_node.push_back(i);
+  }
+  auto read = scene::readGltfNodeMeshes(file.path, nodes, policy);
+  if (!read) return Error{bodyMeshPointer(first) + notImported(file, read.error()).message};
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    Result<scene::GltfNodeMesh>& mesh = (*read)[k];
+    if (!mesh) {
+      return Error{bodyMeshPointer(body_of_node[k]) + notImported(file, mesh.error()).message};
+    }
+    read_nodes.emplace(std::pair{file.path, nodes[k]}, std::move(*mesh));
+  }
+  return {};
+}
+
+}  // namespace
+
 Result<SceneMeshes> buildSceneMeshes(const scene::Scene& scene,
-                                     const renderer::MeshImportOptions& import) {
+                                     const renderer::MeshImportOptions& import,
+                                     const policy::Policy& policy) {
   SceneMeshes out;
   std::map<std::string, std::size_t> built;  // key → index in out.meshes
+  // The node meshes of each glTF file, read with the file's first node (one read per file).
+  ReadNodeMeshes read_nodes;
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
     const scene::BodySpec& body = scene.bodies[i];
     const bool offset = body.mesh_offset.coefficients() != DualQuaterniond().coefficients();
@@ -170,7 +229,11 @@ Result<SceneMeshes> buildSceneMeshes(const scene::Scene& scene,
       out.of_body.push_back(it->second);
       continue;
     }
-    auto mesh = buildMesh(body.mesh, import);
+    if (const auto* file = std::get_if<scene::FileMesh>(&body.mesh);
+        file != nullptr && !file->node.empty() && !read_nodes.count({file->path, file->node})) {
+      if (auto ok = readNodeMeshesOfFile(scene, i, policy, read_nodes); !ok) return ok.error();
+    }
+    auto mesh = buildMeshFrom(body.mesh, import, policy, &read_nodes);
     if (!mesh) return Error{bodyMeshPointer(i) + mesh.error().message};
     if (offset) placeInBody(*mesh, body.mesh_offset);
     built.emplace(key, out.meshes.size());
@@ -178,6 +241,12 @@ Result<SceneMeshes> buildSceneMeshes(const scene::Scene& scene,
     out.meshes.push_back(std::move(*mesh));
   }
   return out;
+}
+
+Result<BodyMeshHandles> uploadBodyMeshes(renderer::Renderer& renderer, const scene::Scene& scene,
+                                         const renderer::MeshImportOptions& import) {
+  return uploadBodyMeshes([&](const renderer::Mesh& mesh) { return renderer.addMesh(mesh); }, scene,
+                          import);
 }
 
 Result<BodyMeshHandles> uploadSceneMeshes(
@@ -204,7 +273,7 @@ Result<BodyMeshHandles> uploadSceneMeshes(
 Result<BodyMeshHandles> uploadBodyMeshes(
     const std::function<Result<renderer::MeshHandle>(const renderer::Mesh&)>& upload,
     const scene::Scene& scene, const renderer::MeshImportOptions& import) {
-  auto meshes = buildSceneMeshes(scene, import);
+  auto meshes = buildSceneMeshes(scene, import, policy::Policy{});
   if (!meshes) return meshes.error();
   return uploadSceneMeshes(upload, *meshes);
 }

@@ -109,7 +109,7 @@ struct SceneRenderer::Impl {
   /// The bodies' meshes, built once. Errors name the scene and the body.
   Result<std::shared_ptr<const SceneMeshes>> builtMeshes() {
     if (meshes) return meshes;
-    auto built = buildSceneMeshes(scene, options.mesh_import);
+    auto built = buildSceneMeshes(scene, options.mesh_import, options.policy);
     if (!built) return Error{source.name + ": " + built.error().message, ErrorKind::kBadInput};
     meshes = std::make_shared<const SceneMeshes>(std::move(*built));
     return meshes;
@@ -408,6 +408,9 @@ Result<void> SceneRenderer::exportGltf(const fs::path& path) {
         ErrorKind::kBadInput};
   }
   if (auto ok = impl.checkOutput(path); !ok) return ok.error();
+  if (auto ok = checkSceneGltfExport(impl.scene, impl.motion, impl.options.policy); !ok) {
+    return named(impl.source, ok.error());
+  }
   auto built = impl.builtMeshes();
   if (!built) return built.error();
   return writeFileAtomically(path, exportSceneGltf(impl.scene, impl.motion, **built, *container));

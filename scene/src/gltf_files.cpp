@@ -34,6 +34,43 @@ std::string tooDeep(std::string_view where) {
 
 }  // namespace
 
+Result<std::string_view> glbJsonChunk(std::string_view bytes) {
+  if (bytes.size() < kGlbHeaderBytes + kGlbChunkHeaderBytes) {
+    return Error{"the GLB file is shorter than its " +
+                 std::to_string(kGlbHeaderBytes + kGlbChunkHeaderBytes) + "-byte header"};
+  }
+  const std::uint64_t length = littleEndian32(bytes, 8);
+  if (length > bytes.size()) {
+    return Error{"the GLB header says " + std::to_string(length) + " bytes, the file has " +
+                 std::to_string(bytes.size())};
+  }
+  // The JSON chunk, then the BIN chunk if there is one: each an 8-byte header (data length,
+  // type) and its data, within the GLB's length. Sums in 64 bits: a length is up to 2^32 − 1.
+  std::uint64_t at = kGlbHeaderBytes;
+  std::string_view json;
+  for (const char* chunk : {"JSON", "BIN"}) {
+    if (at == length && json.data() != nullptr) break;  // no BIN chunk
+    if (at + kGlbChunkHeaderBytes > length) {
+      return Error{"the GLB's " + std::string(chunk) + " chunk header at byte " +
+                   std::to_string(at) + " runs past the GLB's end at byte " +
+                   std::to_string(length)};
+    }
+    const std::uint64_t data = littleEndian32(bytes, static_cast<std::size_t>(at));
+    const std::uint64_t end = at + kGlbChunkHeaderBytes + data;
+    if (end > length) {
+      return Error{"the GLB's " + std::string(chunk) + " chunk (at byte " + std::to_string(at) +
+                   ", " + std::to_string(data) + " bytes of data) ends at byte " +
+                   std::to_string(end) + ", after the GLB's end at byte " + std::to_string(length)};
+    }
+    if (json.data() == nullptr) {
+      json = bytes.substr(static_cast<std::size_t>(at + kGlbChunkHeaderBytes),
+                          static_cast<std::size_t>(data));
+    }
+    at = end;
+  }
+  return json;
+}
+
 Result<void> checkGltfJsonDepth(std::string_view bytes) {
   const bool glb = bytes.size() >= 4 && bytes.substr(0, 4) == "glTF";
   if (!glb) {
@@ -91,17 +128,21 @@ bool GltfFileAccess::read(std::vector<unsigned char>* out, std::string* err,
   };
   Result<RegularFile> file = openRegularFile(path);
   if (!file) return fail(file.error().message);
-  if (file->size > access.max_bytes_) {
-    return fail("is larger than " + formatByteSize(access.max_bytes_) + " (" +
-                std::to_string(file->size) + " bytes), the limit for a glTF file and its buffers");
+  const std::uint64_t total = access.used_bytes_ + file->size;
+  if (total > access.max_bytes_) {
+    return fail("is " + std::to_string(file->size) + " bytes: " +
+                policy::limitExceeded(policy::Limit::kGltfBytes, total, access.max_bytes_,
+                                      "with the glTF file and the files before it "
+                                      "that"));
   }
-  Result<std::string> bytes =
-      readDescriptorBounded(file->fd.get(), access.max_bytes_, path, "a glTF file's buffers");
+  Result<std::string> bytes = readDescriptorBounded(
+      file->fd.get(), access.max_bytes_ - access.used_bytes_, path, "a glTF file's buffers");
   if (!bytes) {
     // Its messages start with "PATH: ", which the sentence already names.
     const std::string& message = bytes.error().message;
     return fail(message.rfind(path + ": ", 0) == 0 ? message.substr(path.size() + 2) : message);
   }
+  access.used_bytes_ += bytes->size();
   out->assign(bytes->begin(), bytes->end());
   return true;
 }

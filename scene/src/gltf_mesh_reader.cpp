@@ -116,8 +116,13 @@ Result<void> appendPrimitive(const tinygltf::Model& model, const tinygltf::Primi
   } else if (!out.colours.empty()) {
     out.colours.insert(out.colours.end(), n, Eigen::Vector3f::Ones());
   }
-  out.positions.insert(out.positions.end(), p.begin(), p.end());
-  out.normals.insert(out.normals.end(), normals.begin(), normals.end());
+  if (out.positions.empty()) {
+    out.positions = std::move(p);  // the usual one primitive: no copy
+    out.normals = std::move(normals);
+  } else {
+    out.positions.insert(out.positions.end(), p.begin(), p.end());
+    out.normals.insert(out.normals.end(), normals.begin(), normals.end());
+  }
   for (std::size_t i = 0; i + 2 < indices->size(); i += 3) {
     for (int k = 0; k < 3; ++k)
       out.indices.push_back(base + (*indices)[i + static_cast<std::size_t>(k)]);
@@ -125,29 +130,76 @@ Result<void> appendPrimitive(const tinygltf::Model& model, const tinygltf::Primi
   return {};
 }
 
-}  // namespace
+/// The primitives glTF draws as triangles (other modes are skipped).
+bool isTriangles(const tinygltf::Primitive& primitive) {
+  return primitive.mode == TINYGLTF_MODE_TRIANGLES || primitive.mode == -1;
+}
 
-Result<GltfNodeMesh> readGltfNodeMesh(const std::filesystem::path& path, const std::string& node,
-                                      std::uintmax_t max_bytes) {
-  auto model = detail::loadGltfModel(path, max_bytes);
-  if (!model) return model.error();
-  auto index = detail::findGltfNode(*model, node);
+/// The count of accessor `index`, 0 when it does not exist (its reading names that).
+std::uint64_t accessorCount(const tinygltf::Model& model, int index) {
+  if (index < 0 || static_cast<std::size_t>(index) >= model.accessors.size()) return 0;
+  return model.accessors[static_cast<std::size_t>(index)].count;
+}
+
+/// Refuses a mesh of more elements than the policy's `gltf_mesh_elements`, from the accessors'
+/// counts before any is read: vertices of every triangle primitive, and its indices (as many as
+/// its vertices when it has none, which are made).
+Result<void> checkMeshElements(const tinygltf::Model& model, const tinygltf::Mesh& mesh,
+                               const std::string& label, const policy::Policy& policy) {
+  std::uint64_t vertices = 0, indices = 0;
+  for (const tinygltf::Primitive& primitive : mesh.primitives) {
+    if (!isTriangles(primitive)) continue;
+    const auto position = primitive.attributes.find("POSITION");
+    const std::uint64_t n =
+        position == primitive.attributes.end() ? 0 : accessorCount(model, position->second);
+    vertices += n;
+    indices += primitive.indices < 0 ? n : accessorCount(model, primitive.indices);
+  }
+  return policy.check(policy::Limit::kGltfMeshElements, vertices + indices,
+                      label + "'s mesh of " + std::to_string(vertices) + " vertices and " +
+                          std::to_string(indices) + " indices");
+}
+
+/// The mesh of node `node` of a loaded model (see readGltfNodeMesh()).
+Result<GltfNodeMesh> nodeMesh(const tinygltf::Model& model, const std::string& node,
+                              const policy::Policy& policy) {
+  auto index = detail::findGltfNode(model, node);
   if (!index) return index.error();
-  const tinygltf::Node& n = model->nodes[static_cast<std::size_t>(*index)];
+  const tinygltf::Node& n = model.nodes[static_cast<std::size_t>(*index)];
   const std::string label = "node " + std::to_string(*index) + " \"" + node + "\"";
-  if (n.mesh < 0 || static_cast<std::size_t>(n.mesh) >= model->meshes.size()) {
+  if (n.mesh < 0 || static_cast<std::size_t>(n.mesh) >= model.meshes.size()) {
     return Error{label + " has no mesh"};
   }
-  const tinygltf::Mesh& mesh = model->meshes[static_cast<std::size_t>(n.mesh)];
+  const tinygltf::Mesh& mesh = model.meshes[static_cast<std::size_t>(n.mesh)];
+  if (auto ok = checkMeshElements(model, mesh, label, policy); !ok) return ok.error();
   GltfNodeMesh out;
   for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
     const tinygltf::Primitive& primitive = mesh.primitives[p];
-    if (primitive.mode != TINYGLTF_MODE_TRIANGLES && primitive.mode != -1) continue;
+    if (!isTriangles(primitive)) continue;
     const std::string what = label + "'s mesh primitive " + std::to_string(p);
-    if (auto ok = appendPrimitive(*model, primitive, what, out); !ok) return ok.error();
+    if (auto ok = appendPrimitive(model, primitive, what, out); !ok) return ok.error();
   }
   if (out.indices.empty()) return Error{label + "'s mesh has no triangles"};
   return out;
+}
+
+}  // namespace
+
+Result<std::vector<Result<GltfNodeMesh>>> readGltfNodeMeshes(const std::filesystem::path& path,
+                                                             const std::vector<std::string>& nodes,
+                                                             const policy::Policy& policy) {
+  auto model = detail::loadGltfModel(path, policy);
+  if (!model) return model.error();
+  std::vector<Result<GltfNodeMesh>> out;
+  for (const std::string& node : nodes) out.push_back(nodeMesh(*model, node, policy));
+  return out;
+}
+
+Result<GltfNodeMesh> readGltfNodeMesh(const std::filesystem::path& path, const std::string& node,
+                                      const policy::Policy& policy) {
+  auto meshes = readGltfNodeMeshes(path, {node}, policy);
+  if (!meshes) return meshes.error();
+  return std::move(meshes->front());
 }
 
 }  // namespace dqanim::scene

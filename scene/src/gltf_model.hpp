@@ -10,13 +10,28 @@
 #include <vector>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/policy/policy.hpp"
+#include "dqanim/scene/gltf_animation.hpp"
 
 namespace dqanim::scene::detail {
 
-/// The file read whole (at most `max_bytes`) and parsed by tinygltf as .gltf or, when it starts
-/// with "glTF", as GLB; buffers are loaded, images are not decoded. Errors: the file's read error,
-/// "not a readable glTF 2.0 file: TINYGLTF'S REASON".
-Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::uintmax_t max_bytes);
+/// The file read whole and parsed by tinygltf as .gltf or, when it starts with "glTF", as GLB;
+/// buffers are loaded, images are not decoded. Bounded by `policy`: the file and its buffer files
+/// together at most `gltf_bytes` (each judged by its size before it is read), the JSON (a .gltf
+/// with its data: URIs, or a GLB's JSON chunk) at most `gltf_json_bytes`. Checked before tinygltf
+/// sees the bytes: a GLB's chunk lengths (glbJsonChunk()), the JSON's depth
+/// (checkGltfJsonDepth()). Errors: the file's read error, "the file is N bytes, above the limit
+/// …", a GLB's layout, a buffer file's refusal ("it references …"), "not a readable glTF 2.0
+/// file: TINYGLTF'S REASON".
+Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path,
+                                      const policy::Policy& policy);
+
+/// The animation of node `node` (see readGltfNodeAnimation()) of a model loadGltfModel() read:
+/// the parser reads a file once for every body that names it.
+Result<GltfNodeAnimation> gltfNodeAnimation(const tinygltf::Model& model,
+                                            const GltfAnimationSelector& animation,
+                                            const std::string& node,
+                                            std::vector<std::string>& warnings);
 
 /// The numbers of accessor `index`, `components` per element (1, 3 or 4), checked: no sparse
 /// storage and elements within the view and the buffer (gltfAccessorView(),

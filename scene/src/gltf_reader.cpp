@@ -4,6 +4,7 @@
 // GLB's BIN chunk); everything the animation needs is then checked here, so that a broken file is
 // an error naming what is wrong rather than a read outside a buffer. Images are never decoded.
 #include <tiny_gltf.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,7 @@
 
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/read_file.hpp"
+#include "dqanim/common/regular_file.hpp"
 #include "dqanim/common/suggest.hpp"
 #include "dqanim/kinematics/homogeneous_matrix.hpp"
 #include "dqanim/scene/gltf_animation.hpp"
@@ -386,14 +388,54 @@ Result<std::vector<double>> readGltfAccessor(const tinygltf::Model& model, int i
   return out;
 }
 
-Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::uintmax_t max_bytes) {
+namespace {
+/// Whether the regular file at `path` starts with GLB's magic "glTF" (false when it cannot be
+/// read: the read that follows names why).
+bool startsWithGlbMagic(const std::filesystem::path& path) {
+  Result<RegularFile> file = openRegularFile(path);
+  if (!file) return false;
+  char magic[4] = {};
+  return ::read(file->fd.get(), magic, sizeof magic) == 4 && std::memcmp(magic, "glTF", 4) == 0;
+}
+}  // namespace
+
+Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path,
+                                      const policy::Policy& policy) {
+  // The file's own size first, so that a file above the budget is refused before it is read.
+  const std::uint64_t max_bytes = policy.get(policy::Limit::kGltfBytes);
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    return Error{policy::limitExceeded(policy::Limit::kGltfBytes, size, max_bytes, "the file"),
+                 ErrorKind::kBadInput};
+  }
+  // A .gltf file is all JSON: one above gltf_json_bytes is refused before it is read (a 300 MB
+  // data: URI is then not read at all); a GLB's JSON chunk is judged once its header is read.
+  if (!ec && size > policy.get(policy::Limit::kGltfJsonBytes) && !startsWithGlbMagic(path)) {
+    return policy.check(policy::Limit::kGltfJsonBytes, size, "the JSON text (data: URIs included)")
+        .error();
+  }
   auto bytes = readFileBounded(path, max_bytes, "glTF files");
   if (!bytes) return bytes.error();
   if (bytes->size() > std::numeric_limits<unsigned>::max()) return Error{"the file is too large"};
+  const bool glb = bytes->size() >= 4 && bytes->compare(0, 4, "glTF") == 0;
+  std::string_view json = *bytes;
+  if (glb) {
+    // Before tinygltf: its check of the BIN chunk's length is 8 bytes short (gltf_files.hpp).
+    auto chunk = glbJsonChunk(*bytes);
+    if (!chunk) return chunk.error();
+    json = *chunk;
+  }
+  // The JSON becomes a document and each data: URI a copy and its decoded bytes in tinygltf.
+  if (auto ok = policy.check(policy::Limit::kGltfJsonBytes, json.size(),
+                             glb ? "the JSON chunk" : "the JSON text (data: URIs included)");
+      !ok) {
+    return ok.error();
+  }
   // Before tinygltf sees the text: its conversion of JSON values recurses (gltf_files.hpp).
   if (auto depth = checkGltfJsonDepth(*bytes); !depth) return depth.error();
   const std::string base = path.parent_path().string();
-  GltfFileAccess files(base, max_bytes);
+  GltfFileAccess files(base, policy, bytes->size());
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&skipImage, nullptr);
   loader.SetFsCallbacks(files.callbacks());
@@ -401,7 +443,6 @@ Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::ui
   std::string err;
   std::string warn;
   const auto length = static_cast<unsigned>(bytes->size());
-  const bool glb = bytes->size() >= 4 && bytes->compare(0, 4, "glTF") == 0;
   const bool ok =
       glb ? loader.LoadBinaryFromMemory(&model, &err, &warn,
                                         reinterpret_cast<const unsigned char*>(bytes->data()),
@@ -409,7 +450,7 @@ Result<tinygltf::Model> loadGltfModel(const std::filesystem::path& path, std::ui
           : loader.LoadASCIIFromString(&model, &err, &warn, bytes->data(), length, base);
   // A refused image is only a warning to tinygltf; to dqanim, as to the mesh import, it is the
   // file's error.
-  if (files.problem()) return Error{*files.problem()};
+  if (files.problem()) return Error{*files.problem(), ErrorKind::kBadInput};
   if (!ok) {
     while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     return Error{"not a readable glTF 2.0 file: " +
@@ -438,13 +479,13 @@ Result<int> findGltfNode(const tinygltf::Model& model, const std::string& name) 
 
 }  // namespace detail
 
-Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& path,
-                                                const GltfAnimationSelector& animation_selector,
-                                                const std::string& node_name,
-                                                std::uintmax_t max_bytes,
-                                                std::vector<std::string>& warnings) {
-  auto model = detail::loadGltfModel(path, max_bytes);
-  if (!model) return model.error();
+namespace detail {
+
+Result<GltfNodeAnimation> gltfNodeAnimation(const tinygltf::Model& model_read,
+                                            const GltfAnimationSelector& animation_selector,
+                                            const std::string& node_name,
+                                            std::vector<std::string>& warnings) {
+  const tinygltf::Model* model = &model_read;
   auto animation_index = selectAnimation(*model, animation_selector);
   if (!animation_index) return animation_index.error();
   const tinygltf::Animation& animation = model->animations[*animation_index];
@@ -501,6 +542,27 @@ Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& pat
   }
   if (auto range = checkWorldRange(out, *model); !range) return range.error();
   return out;
+}
+
+}  // namespace detail
+
+Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& path,
+                                                const GltfAnimationSelector& animation,
+                                                const std::string& node,
+                                                const policy::Policy& policy,
+                                                std::vector<std::string>& warnings) {
+  auto model = detail::loadGltfModel(path, policy);
+  if (!model) return model.error();
+  return detail::gltfNodeAnimation(*model, animation, node, warnings);
+}
+
+Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& path,
+                                                const GltfAnimationSelector& animation,
+                                                const std::string& node, std::uintmax_t max_bytes,
+                                                std::vector<std::string>& warnings) {
+  policy::Policy policy;
+  policy.set(policy::Limit::kGltfBytes, max_bytes);
+  return readGltfNodeAnimation(path, animation, node, policy, warnings);
 }
 
 }  // namespace dqanim::scene

@@ -108,6 +108,7 @@ KeyframesSpec Parser::parseKeyframes(const Fields& fields) {
     keyframe.pose = parsePose(key);
     spec.keys.push_back(keyframe);
   }
+  checkSplineKeys(fields.node().pointer, spec.options, spec.keys.size());
   return spec;
 }
 

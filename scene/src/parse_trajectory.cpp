@@ -9,12 +9,26 @@ namespace {
 /// O(n²) to set up and O(n) per pose, and a polynomial of degree 1000 through recorded samples
 /// oscillates wildly between them anyway (Runge, lagrange.hpp); "linear" has no limit.
 constexpr std::size_t kMaxLagrangeRows = 1000;
-/// The most rows a trajectory with "interpolation": "spline" may have: the C² solve holds about
-/// 1 kB per row while it runs (lie_cubic_spline.hpp), 100 MB here; recorded trajectories that
-/// long are dense enough for "sclerp".
-constexpr std::size_t kMaxSplineRows = 100000;
 
 }  // namespace
+
+std::shared_ptr<const Trajectory> Parser::readTrajectory(const Node& file,
+                                                         const std::filesystem::path& path,
+                                                         TrajectoryFormat format,
+                                                         const std::string& given) {
+  const std::optional<FileIdentity> identity = fileIdentity(path);
+  const std::pair key{identity.value_or(FileIdentity{}), static_cast<int>(format)};
+  if (identity) {
+    if (auto kept = trajectories_.find(key)) return kept;
+  }
+  Result<Trajectory> read = readTrajectoryFile(path, format, given, policy_);
+  if (!read) fail(file.pointer, read.error().message);
+  for (const std::string& warning : read->warnings) warn(file.pointer, warning);
+  auto rows = std::make_shared<const Trajectory>(std::move(read).value());
+  if (!identity) return rows;
+  const std::uint64_t bytes = rows->samples.size() * sizeof(Keyframe);
+  return trajectories_.keep(key, std::move(rows), bytes);
+}
 
 KeyframesSpec Parser::parseTrajectory(const Fields& fields) {
   KeyframesSpec spec;
@@ -69,42 +83,56 @@ KeyframesSpec Parser::parseTrajectory(const Fields& fields) {
     }
   }
 
-  Result<Trajectory> read = readTrajectoryFile(path, format, given, policy_);
-  if (!read) fail(file.pointer, read.error().message);
-  for (const std::string& warning : read->warnings) warn(file.pointer, warning);
-  std::vector<Keyframe>& samples = read->samples;
+  // The track of these rows at these scene times with these options, made once per scene: the
+  // bodies that read one file the same way share it (and its warnings are given once).
+  const std::optional<FileIdentity> identity = fileIdentity(path);
+  const TrackKey track_key{identity.value_or(FileIdentity{}),
+                           static_cast<int>(format),
+                           origin,
+                           scale,
+                           static_cast<int>(spec.options.interpolation),
+                           static_cast<int>(spec.options.translation),
+                           spec.options.shortest_path};
+  if (identity) {
+    if (auto kept = tracks_.find(track_key)) {
+      spec.track = std::move(kept);
+      return spec;
+    }
+  }
+  const std::shared_ptr<const Trajectory> read = readTrajectory(file, path, format, given);
+  const std::vector<Keyframe>& rows = read->samples;
   if (spec.options.translation == TranslationInterpolation::kLagrange &&
-      samples.size() > kMaxLagrangeRows) {
+      rows.size() > kMaxLagrangeRows) {
     fail(fields.node().pointer, "\"translation\": \"lagrange\" takes at most " +
                                     std::to_string(kMaxLagrangeRows) +
                                     " rows (one polynomial through all of them), the file has " +
-                                    std::to_string(samples.size()) + ": use \"linear\"");
+                                    std::to_string(rows.size()) + ": use \"linear\"");
   }
-  if (spec.options.interpolation == KeyframeInterpolation::kSpline &&
-      samples.size() > kMaxSplineRows) {
-    fail(fields.node().pointer,
-         "\"interpolation\": \"spline\" takes at most " + std::to_string(kMaxSplineRows) +
-             " rows (a C² solve over all of them), the file has " + std::to_string(samples.size()) +
-             ": use \"sclerp\" or \"bspline\"");
-  }
-  const double from = origin.value_or(samples.front().time);
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const double file_time = samples[i].time;
-    samples[i].time = (file_time - from) * scale;
-    if (!std::isfinite(samples[i].time)) {
+  checkSplineKeys(fields.node().pointer, spec.options, rows.size());
+  const double from = origin.value_or(rows.front().time);
+  std::vector<Keyframe> keys;
+  keys.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double file_time = rows[i].time;
+    keys.push_back(Keyframe{(file_time - from) * scale, rows[i].pose});
+    if (!std::isfinite(keys[i].time)) {
       fail(fields.node().pointer, given + ": row " + std::to_string(i + 1) + "'s time " +
                                       formatShortest(file_time) +
                                       " maps to a scene time beyond the range of a double");
     }
-    if (i > 0 && !(samples[i].time > samples[i - 1].time)) {
+    if (i > 0 && !(keys[i].time > keys[i - 1].time)) {
       fail(fields.node().pointer, given + ": rows " + std::to_string(i) + " and " +
                                       std::to_string(i + 1) + " map to the same scene time " +
-                                      formatShortest(samples[i].time) +
+                                      formatShortest(keys[i].time) +
                                       " (their file times are too close for the double "
                                       "precision of (time − time_origin) · time_scale)");
     }
   }
-  spec.keys = std::move(samples);
+  if (const std::string problem = validateKeyframes(keys); !problem.empty()) {
+    fail(fields.node().pointer, given + ": " + problem);
+  }
+  auto track = std::make_shared<const KeyframeTrack>(std::move(keys), spec.options);
+  spec.track = identity ? tracks_.keep(track_key, std::move(track), 0) : std::move(track);
   return spec;
 }
 

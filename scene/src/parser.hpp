@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <tuple>
 #include <vector>
 
 #include "dqanim/common/number_format.hpp"
@@ -29,6 +30,12 @@
 #include "dqanim/scene/scene_keys.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "dqanim/scene/suggest.hpp"
+#include "dqanim/scene/trajectory_file.hpp"
+#include "shared_reads.hpp"
+
+namespace tinygltf {
+class Model;
+}
 
 namespace dqanim::scene::parsing {
 
@@ -98,7 +105,13 @@ class Fields {
 class Parser {
  public:
   Parser(std::string display_name, std::filesystem::path base_dir, const policy::Policy& policy)
-      : name_(std::move(display_name)), base_dir_(std::move(base_dir)), policy_(policy) {}
+      : name_(std::move(display_name)),
+        base_dir_(std::move(base_dir)),
+        policy_(policy),
+        gltf_models_(policy.get(policy::Limit::kGltfBytes)),
+        trajectories_(policy::saturatingProduct(policy.get(policy::Limit::kTrajectoryRows),
+                                                sizeof(Keyframe))),
+        tracks_(UINT64_MAX) {}
 
   LoadedScene parse(const json& root);
   /// A `dqanim design` input document {"poses": [...], "parameters": [...], "comment": "..."}
@@ -284,6 +297,23 @@ class Parser {
   KeyframesSpec parseKeyframes(const Fields& fields);
   /// A "trajectory" motion: the file's rows as the keys of a keyframe track (parse_trajectory.cpp).
   KeyframesSpec parseTrajectory(const Fields& fields);
+  /// The rows of a trajectory file, read once per scene (trajectories_).
+  std::shared_ptr<const Trajectory> readTrajectory(const Node& file,
+                                                   const std::filesystem::path& path,
+                                                   TrajectoryFormat format,
+                                                   const std::string& given);
+  /// The glTF model of a "gltf" motion's file, read once per scene (gltf_models_); errors are the
+  /// loader's sentences.
+  Result<std::shared_ptr<const tinygltf::Model>> readGltfModel(const std::filesystem::path& path);
+  /// Refuses a "spline" track (`options`) through more keys than the policy's `spline_keys`:
+  /// its C² solve holds about a kilobyte a key (keyframes, trajectories, a glTF's "resample").
+  void checkSplineKeys(const std::string& pointer, const KeyframeTrackOptions& options,
+                       std::size_t keys) const {
+    if (options.interpolation != KeyframeInterpolation::kSpline) return;
+    if (auto ok = policy_.check(policy::Limit::kSplineKeys, keys, "the \"spline\" track"); !ok) {
+      fail(pointer, ok.error().message + "; or use \"sclerp\" or \"bspline\"");
+    }
+  }
   /// The absolute path of the input file named by the string at `node`, resolved against the
   /// scene file's directory; it must be an existing, non-empty (when `nonempty`), readable regular
   /// file. `noun` names it in messages ("mesh file").
@@ -335,6 +365,15 @@ class Parser {
   std::filesystem::path base_dir_;
   const policy::Policy& policy_;
   std::vector<std::string> warnings_;
+  /// What the motions read from files, shared by the bodies that name the same file
+  /// (shared_reads.hpp): glTF models, trajectory rows (by file and format), and the keyframe
+  /// tracks made of the rows (by file, format, time mapping and options: the scene holds them).
+  SharedReads<FileIdentity, tinygltf::Model> gltf_models_;
+  /// A node's animation by file and "#INDEX" or "=NAME" of the animation, a NUL, the node.
+  SharedReads<std::pair<FileIdentity, std::string>, GltfNodeAnimation> gltf_animations_{UINT64_MAX};
+  SharedReads<std::pair<FileIdentity, int>, Trajectory> trajectories_;
+  using TrackKey = std::tuple<FileIdentity, int, std::optional<double>, double, int, int, bool>;
+  SharedReads<TrackKey, KeyframeTrack> tracks_;
 };
 
 }  // namespace dqanim::scene::parsing

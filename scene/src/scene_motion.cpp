@@ -246,6 +246,8 @@ Result<std::shared_ptr<const Motion>> makeMotion(const MotionSpec& spec, const T
         } else if constexpr (std::is_same_v<S, StaticSpec>) {
           return std::shared_ptr<const Motion>(std::make_shared<ConstantMotion>(s.pose));
         } else if constexpr (std::is_same_v<S, KeyframesSpec>) {
+          // A trajectory's track, made by the parser and shared by the bodies that read its file.
+          if (s.track) return std::shared_ptr<const Motion>(s.track);
           // The parser checked the same preconditions; this keeps a hand-built Scene honest.
           if (const std::string problem = validateKeyframes(s.keys); !problem.empty()) {
             return Error{pointer + ": " + problem};

@@ -115,6 +115,28 @@ def make_case(kind, out):
         write(os.path.join(out, file), json.dumps(gltf(uri="fifo.bin")))
         os.mkfifo(os.path.join(out, "fifo.bin"))
         motion = None
+    elif kind == "glb_bin_chunk_past_end":
+        # A heap over-read: tinygltf's check of the BIN chunk leaves out its 8-byte header, so a
+        # chunk claiming 8 bytes past the end of the file was read from beyond it.
+        file = "motion.glb"
+        motion["file"] = file
+        document = gltf()
+        data = base64.b64decode(document["buffers"][0].pop("uri").split(",", 1)[1])
+        text = json.dumps(document).encode()
+        text += b" " * (-len(text) % 4)
+        length = 12 + 8 + len(text) + 8 + len(data)
+        write(os.path.join(out, file),
+              b"glTF" + struct.pack("<II", 2, length) + struct.pack("<I", len(text)) + b"JSON" +
+              text + struct.pack("<I", len(data) + 8) + b"BIN\0" + data)
+    elif kind == "export_key_times_1e8":
+        # export wrote frame times 1e8 + k/24 as float key times, which collide (floats are 8 s
+        # apart at 1e8): an invalid glTF file that dqanim's own reader refused.
+        motion = {"type": "helix", "alpha": 1, "beta": 0.1, "T": 4}
+        scene = motion_scene(motion)
+        scene["time"] = {"start": 1e8, "end": 1e8 + 1}
+        scene["output"] = {"width": 64, "height": 48, "frames": 25}
+        write(os.path.join(out, "scene.json"), json.dumps(scene) + "\n")
+        return
     else:
         sys.exit("make_motion_cases.py: unknown kind %r" % kind)
     scene = motion_scene(motion)

@@ -26,6 +26,14 @@ dqanim_add_test(export_command_test
   LABELS cli)
 target_compile_definitions(export_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Peak resident memory of `dqanim` on inputs made at test time (one budget per resource; the
+# golden case draws, hence gl).
+dqanim_add_test(memory_budget_test
+  SOURCES memory_budget_test.cpp
+  LIBS dqanim::image dqanim::preview dqanim_test_run_cli
+  LABELS cli gl)
+target_compile_definitions(memory_budget_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # `dqanim render` and `dqanim strobe` (still and --sheet) end to end (GL).
 dqanim_add_test(render_command_test
   SOURCES render_command_test.cpp strobe_sheet_test.cpp

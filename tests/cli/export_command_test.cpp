@@ -101,6 +101,34 @@ TEST_F(ExportCommandTest, PlayingTheExportBackGivesThePosesAtTheFrameTimes) {
   }
 }
 
+// Issue 28: frame times near 1e8 collided as float key times and made an invalid file that
+// dqanim's own reader refused; now such an export is refused, naming the body and the times, and
+// times that stay distinct as floats (50 s apart, floats 8 s apart there) export and read back.
+TEST_F(ExportCommandTest, RegressionKeyTimesThatCollideAsFloatsAreRefused) {
+  const std::string body = R"("bodies": [{"name": "b", "mesh": {"primitive": "cube"},
+      "motion": {"type": "helix", "alpha": 1, "beta": 0.1, "T": 4}}]})";
+  put("dense.json", R"({"time": {"start": 1e8, "end": 100000001},
+      "output": {"width": 64, "height": 48, "frames": 25}, )" +
+                        body);
+  const test::CliRun dense = run({"export", "dense.json", "-o", "dense.glb"});
+  EXPECT_EQ(dense.exit_code, 2);
+  EXPECT_EQ(dense.err.rfind("dqanim: dense.json: body 'b': the key times 100000000 and "
+                            "100000000.04166667 are one key time in glTF, 100000000 (",
+                            0),
+            0u)
+      << dense.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "dense.glb"));
+  put("sparse.json", R"({"time": {"start": 1e8, "end": 100000100},
+      "output": {"width": 64, "height": 48, "frames": 3}, )" +
+                         body);
+  ASSERT_EQ(run({"export", "sparse.json", "-o", "sparse.glb"}).exit_code, 0);
+  put("back.json", R"({"time": {"start": 1e8, "end": 100000100}, "output": {"frames": 3},
+      "bodies": [{"name": "b", "mesh": {"primitive": "cube"},
+      "motion": {"type": "gltf", "file": "sparse.glb", "node": "b"}}]})");
+  const test::CliRun back = run({"poses", "back.json"});
+  EXPECT_EQ(back.exit_code, 0) << back.err;
+}
+
 TEST_F(ExportCommandTest, BadInputIsExit2AndAFailedWriteExit1) {
   const test::CliRun extension =
       run({"export", test::sceneFile("parent_child.json"), "-o", "a.obj"});

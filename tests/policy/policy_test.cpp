@@ -70,6 +70,11 @@ TEST(Policy, TheDefaultsAreTheDocumentedNumbers) {
   EXPECT_EQ(defaultLimit(Limit::kFactorsComputed), 350'000u);
   EXPECT_EQ(defaultLimit(Limit::kTrajectoryFileBytes), 1'073'741'824u);
   EXPECT_EQ(defaultLimit(Limit::kTrajectoryRows), 5'000'000u);
+  EXPECT_EQ(defaultLimit(Limit::kGltfBytes), 1'073'741'824u);
+  EXPECT_EQ(defaultLimit(Limit::kGltfJsonBytes), 134'217'728u);
+  EXPECT_EQ(defaultLimit(Limit::kGltfMeshElements), 10'000'000u);
+  EXPECT_EQ(defaultLimit(Limit::kSplineKeys), 100'000u);
+  EXPECT_EQ(defaultLimit(Limit::kExportKeys), 10'000'000u);
 }
 
 TEST(Policy, TheMessageNamesValueLimitAndHowToRaiseIt) {

@@ -401,7 +401,7 @@ TEST(GltfExport, RoundTripReproducesThePosesAtTheFrameTimes) {
 TEST(GltfExport, ANodesOwnMeshComesBackInTheNodesFrameWithItsColour) {
   const fs::path out = scratch() / "meshes.glb";
   roundTrip(kScenes / "parent_child.json", GltfContainer::kGlb, out);
-  auto propeller = scene::readGltfNodeMesh(out, "propeller", 1 << 24);
+  auto propeller = scene::readGltfNodeMesh(out, "propeller");
   ASSERT_TRUE(propeller.ok()) << propeller.error().message;
   // The box 2.2 × 0.35 × 0.08 about the node's origin, in the file's float coordinates.
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = -lo;
@@ -416,7 +416,7 @@ TEST(GltfExport, ANodesOwnMeshComesBackInTheNodesFrameWithItsColour) {
   // sRGB → glTF's linear factor → sRGB.
   EXPECT_TRUE(propeller->colours[0].isApprox(Eigen::Vector3f(0.87f, 0.45f, 0.2f), 1e-5f))
       << propeller->colours[0].transpose();
-  auto root = scene::readGltfNodeMesh(out, "dqanim", 1 << 24);
+  auto root = scene::readGltfNodeMesh(out, "dqanim");
   ASSERT_FALSE(root.ok());
   EXPECT_EQ(root.error().message, "node 0 \"dqanim\" has no mesh");
 }

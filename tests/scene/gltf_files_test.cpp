@@ -146,7 +146,7 @@ TEST(GltfFiles, ABufferThatIsAFifoIsRefusedForMotionsAndMeshesWithoutWaiting) {
   auto motion = readText("fifo.gltf", text);
   ASSERT_FALSE(motion.ok());
   EXPECT_EQ(motion.error().message, expected);
-  auto mesh = readGltfNodeMesh(dir / "fifo.gltf", "link", std::uint64_t{1} << 30);
+  auto mesh = readGltfNodeMesh(dir / "fifo.gltf", "link");
   ASSERT_FALSE(mesh.ok());
   EXPECT_EQ(mesh.error().message, expected);
 }

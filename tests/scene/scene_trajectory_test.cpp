@@ -88,10 +88,10 @@ const std::string kTum =
 TEST_F(SceneTrajectory, TheFirstRowIsSceneTimeZeroByDefault) {
   write("data/run.txt", kTum);
   const KeyframesSpec spec = keys(R"({"type": "trajectory", "file": "data/run.txt"})");
-  ASSERT_EQ(spec.keys.size(), 3u);
-  EXPECT_EQ(spec.keys[0].time, 0);
-  EXPECT_EQ(spec.keys[1].time, 1);
-  EXPECT_EQ(spec.keys[2].time, 2);
+  ASSERT_EQ(spec.keyframes().size(), 3u);
+  EXPECT_EQ(spec.keyframes()[0].time, 0);
+  EXPECT_EQ(spec.keyframes()[1].time, 1);
+  EXPECT_EQ(spec.keyframes()[2].time, 2);
   EXPECT_EQ(spec.options.interpolation, KeyframeInterpolation::kScLerp);
   EXPECT_TRUE(spec.options.shortest_path);
 }
@@ -100,15 +100,15 @@ TEST_F(SceneTrajectory, TimeOriginAndScaleMapFileTimesToSceneTimes) {
   write("run.tum", kTum);
   const KeyframesSpec file =
       keys(R"({"type": "trajectory", "file": "run.tum", "time_origin": "file"})");
-  EXPECT_EQ(file.keys.at(0).time, 1305031102.5);
+  EXPECT_EQ(file.keyframes().at(0).time, 1305031102.5);
   const KeyframesSpec given = keys(
       R"({"type": "trajectory", "file": "run.tum", "time_origin": 1305031102, "time_scale": 2})");
-  EXPECT_EQ(given.keys.at(0).time, 1);
-  EXPECT_EQ(given.keys.at(2).time, 5);
+  EXPECT_EQ(given.keyframes().at(0).time, 1);
+  EXPECT_EQ(given.keyframes().at(2).time, 5);
   // Issue 26: a fraction, as the design inputs take them: frames at 24 fps.
   const KeyframesSpec fraction =
       keys(R"({"type": "trajectory", "file": "run.tum", "time_scale": "1/24"})");
-  EXPECT_EQ(fraction.keys.at(2).time, 2 * (1.0 / 24));
+  EXPECT_EQ(fraction.keyframes().at(2).time, 2 * (1.0 / 24));
   EXPECT_EQ(errorOf(R"({"type": "trajectory", "file": "run.tum", "time_scale": "-1/24"})"),
             "s.json: /bodies/0/motion/time_scale: expected a positive number or a string such as "
             "\"1/24\", got \"-1/24\"");
@@ -122,14 +122,14 @@ TEST_F(SceneTrajectory, TimeOriginAndScaleMapFileTimesToSceneTimes) {
   const KeyframesSpec ns = keys(R"({"type": "trajectory", "file": "ns.csv", "time_scale": 1e-9})");
   // 1403636579763555584 − 1403636579758555392 ns = 5000192 ns, to the 256 ns spacing of doubles
   // at 1.4e18.
-  EXPECT_NEAR(ns.keys.at(1).time, 0.005000192, 1e-6);
+  EXPECT_NEAR(ns.keyframes().at(1).time, 0.005000192, 1e-6);
 }
 
 TEST_F(SceneTrajectory, TheFormatComesFromTheExtensionUnlessGiven) {
   write("run.csv", "t,x,y,z,qw,qx,qy,qz\n0,1,2,3,1,0,0,0\n");
   write("run.dat", kTum);
-  EXPECT_EQ(keys(R"({"type": "trajectory", "file": "run.csv"})").keys.size(), 1u);
-  EXPECT_EQ(keys(R"({"type": "trajectory", "file": "run.dat", "format": "tum"})").keys.size(), 3u);
+  EXPECT_EQ(keys(R"({"type": "trajectory", "file": "run.csv"})").keyframes().size(), 1u);
+  EXPECT_EQ(keys(R"({"type": "trajectory", "file": "run.dat", "format": "tum"})").keyframes().size(), 3u);
   EXPECT_EQ(errorOf(R"({"type": "trajectory", "file": "run.dat"})"),
             "s.json: /bodies/0/motion: cannot tell the format of \"run.dat\" from its extension: "
             "give \"format\": \"tum\" or \"csv\"");
@@ -188,7 +188,7 @@ TEST_F(SceneTrajectory, ATrajectoryMayMoveTheCamera) {
                  "s.json", dir_);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   ASSERT_TRUE(loaded->scene.camera.motion.has_value());
-  EXPECT_EQ(std::get<KeyframesSpec>(*loaded->scene.camera.motion).keys.size(), 3u);
+  EXPECT_EQ(std::get<KeyframesSpec>(*loaded->scene.camera.motion).keyframes().size(), 3u);
 }
 
 TEST_F(SceneTrajectory, CsvWarningsAreTheScenesWarnings) {
@@ -208,7 +208,7 @@ TEST_F(SceneTrajectory, LagrangeTranslationIsLimitedToAThousandRows) {
             "s.json: /bodies/0/motion: \"translation\": \"lagrange\" takes at most 1000 rows (one "
             "polynomial through all of them), the file has 1001: use \"linear\"");
   EXPECT_EQ(
-      keys(R"({"type": "trajectory", "file": "long.tum", "interpolation": "nlerp"})").keys.size(),
+      keys(R"({"type": "trajectory", "file": "long.tum", "interpolation": "nlerp"})").keyframes().size(),
       1001u);
 }
 
@@ -286,20 +286,20 @@ TEST_F(SceneTrajectory, RoundTripOfASampledHelixThroughTumAndCsv) {
         parse(R"({"type": "trajectory", "file": ")" + file + R"(", "interpolation": "sclerp"})");
     ASSERT_TRUE(loaded.ok()) << loaded.error().message;
     const KeyframesSpec& spec = std::get<KeyframesSpec>(loaded->scene.bodies[0].motion);
-    ASSERT_EQ(spec.keys.size(), static_cast<std::size_t>(kSamples));
+    ASSERT_EQ(spec.keyframes().size(), static_cast<std::size_t>(kSamples));
     const Result<SceneMotion> motion = SceneMotion::build(loaded->scene);
     ASSERT_TRUE(motion.ok());
     // (i·0.1 + 100) − 100 is i·0.1 only to rounding of the file times: compare at the key times.
     for (int i = 0; i < kSamples; ++i) {
-      const double t = spec.keys[static_cast<std::size_t>(i)].time;
+      const double t = spec.keyframes()[static_cast<std::size_t>(i)].time;
       EXPECT_NEAR(t, i * kStep, 1e-12);
       const DualQuaterniond expected = helix.poseAt(i * kStep);
       EXPECT_DQ_NEAR(signedLike(motion->worldPoses(t)[0], expected), expected, 1e-12)
           << file << ", sample " << i;
     }
     for (int i = 0; i + 1 < kSamples; ++i) {
-      const double t0 = spec.keys[static_cast<std::size_t>(i)].time;
-      const double t1 = spec.keys[static_cast<std::size_t>(i) + 1].time;
+      const double t0 = spec.keyframes()[static_cast<std::size_t>(i)].time;
+      const double t1 = spec.keyframes()[static_cast<std::size_t>(i) + 1].time;
       for (const double s : {0.25, 0.5, 0.75}) {
         const DualQuaterniond expected =
             sclerpShortestPath(helix.poseAt(i * kStep), helix.poseAt((i + 1) * kStep), s);

@@ -94,25 +94,27 @@ RunningProgram::~RunningProgram() {
 CliRun RunningProgram::finish() {
   if (finished_) return *finished_;
   int status = 0;
+  rusage usage{};  // the child's (and the children it waited for) peak resident set size
   if (time_limit_s_ > 0) {
     // Wait before joining the collector: a hanging process keeps its pipes open.
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(time_limit_s_);
     pid_t done = 0;
-    while ((done = ::waitpid(pid_, &status, WNOHANG)) == 0 &&
+    while ((done = ::wait4(pid_, &status, WNOHANG, &usage)) == 0 &&
            std::chrono::steady_clock::now() < deadline) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     if (done == 0) {
       ::kill(pid_, SIGKILL);
       run_.timed_out = true;
-      while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      while (::wait4(pid_, &status, 0, &usage) < 0 && errno == EINTR) {
       }
     }
   } else {
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    while (::wait4(pid_, &status, 0, &usage) < 0 && errno == EINTR) {
     }
   }
+  run_.peak_rss_bytes = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;  // Linux: KiB
   if (collector_.joinable()) collector_.join();
   run_.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   finished_ = run_;

@@ -24,6 +24,10 @@ struct CliRun {
   /// Whether the process was killed for running past RunOptions::time_limit_s (exit_code is then
   /// 128 + SIGKILL).
   bool timed_out = false;
+  /// The peak resident set size of the process in bytes (wait4()'s ru_maxrss: the largest of the
+  /// process and the children it waited for, such as the isolated mesh import; it starts from
+  /// the test's own size at the fork).
+  std::uint64_t peak_rss_bytes = 0;
   std::string out;  ///< everything written to standard output
   std::string err;  ///< everything written to standard error
 };

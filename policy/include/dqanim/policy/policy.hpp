@@ -53,10 +53,15 @@ enum class Limit : std::size_t {
   kFactorsComputed,      ///< factors computed by one `factor` run (orderings × degree)
   kTrajectoryFileBytes,  ///< bytes of one trajectory file (a scene's "trajectory" motion)
   kTrajectoryRows,       ///< poses one trajectory file may hold
+  kGltfBytes,            ///< bytes of a glTF file and all the buffer files it references
+  kGltfJsonBytes,        ///< bytes of a glTF file's JSON (its data: URIs included)
+  kGltfMeshElements,     ///< vertices and indices of one glTF node's mesh
+  kSplineKeys,           ///< keys of one "spline" keyframe track (keyframes, trajectory, glTF)
+  kExportKeys,           ///< keys `export` writes: key times × animated nodes
 };
 
 /// How many limits there are.
-inline constexpr std::size_t kLimitCount = 12;
+inline constexpr std::size_t kLimitCount = 17;
 
 /// A limit's name (in policy files and after DQANIM_LIMIT_ in upper case), its built-in default,
 /// what it counts, and why the default is that number.
@@ -78,8 +83,9 @@ inline constexpr std::array<LimitInfo, kLimitCount> kLimits{{
      "each renderer"},
     {Limit::kDrawsPerFrame, "draws_per_frame", 1'000'000, "mesh draws in one frame",
      "every draw is a mesh instance (~100 bytes) in the frame, in each renderer's plan and a "
-     "draw call per band: a million is ~0.3 GB and seconds of llvmpipe time per frame; 10,000 "
-     "bodies × 1,000 ghosts (10^7) took gigabytes before the first frame"},
+     "draw call per band, ~3.4 KB a draw with llvmpipe's state (measured, strobe -n 100: 1,000 "
+     "bodies peaked at 0.79 GB, 10,000 bodies, a million draws, at 3.9 GB and 10 minutes on a "
+     "loaded machine); 10,000 bodies × 1,000 ghosts (10^7) took gigabytes before the first frame"},
     {Limit::kTrailPoints, "trail_points", 3'000'000, "trail points in one frame",
      "each point is copied into the frame and becomes a line segment of several vertices in each "
      "renderer: 3 million (5,000 bodies with trails of 600 points) is ~0.5 GB per frame"},
@@ -113,6 +119,27 @@ inline constexpr std::array<LimitInfo, kLimitCount> kLimits{{
     {Limit::kTrajectoryRows, "trajectory_rows", 5'000'000, "rows",
      "each row becomes a key of a keyframe track, ~450 bytes with its segment (measured): 5 "
      "million rows (14 hours at 100 Hz) are ~2.3 GB"},
+    {Limit::kGltfBytes, "gltf_bytes", std::uint64_t{1} << 30, "bytes",
+     "a glTF file and its buffers are read whole in dqanim's process (motions, node meshes) and "
+     "tinygltf copies a GLB's BIN chunk once more: twice the bytes are resident while the file "
+     "is read (measured, tests/benchmarks/memory_cases.py: a 400 MB GLB peaks at 0.8 GB; a 2.5 "
+     "GB buffer is refused from its size, unread)"},
+    {Limit::kGltfJsonBytes, "gltf_json_bytes", std::uint64_t{1} << 27, "bytes of JSON",
+     "tinygltf parses the JSON into a document and copies and decodes each data: URI: about 5× "
+     "the text is resident (measured: a 120 MB data: URI peaked at 0.61 GB, 300 MB at 1.46 GB); "
+     "a .gltf above the limit is refused from its size, unread"},
+    {Limit::kGltfMeshElements, "gltf_mesh_elements", 10'000'000, "elements (vertices and indices)",
+     "a node's mesh is read in dqanim's process, not in the import child, and copied into the "
+     "renderer's mesh: `export` of 10 million (5 million vertices, their indices made) peaked "
+     "at 0.57 GB; a 400 MB GLB of 33 million vertices took 3.7 GB"},
+    {Limit::kSplineKeys, "spline_keys", 100'000, "keys",
+     "the C² solve of a \"spline\" track holds ~2 KB a key while it runs (measured: 100,000 "
+     "keys peaked at 0.23 GB, 2 million took 4 GB); longer recordings are dense enough for "
+     "\"sclerp\" or \"bspline\""},
+    {Limit::kExportKeys, "export_keys", 10'000'000, "keys (key times × animated nodes)",
+     "each key is held as a pose, as floats in the buffer and in the file being assembled: "
+     "~100 bytes a key (measured: 1,000 bodies × 10,000 frames, 10^7 keys, peaked at 0.98 GB "
+     "and wrote 321 MB)"},
 }};
 
 /// The information of `limit`.

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/policy/policy.hpp"
 #include "dqanim/preview/scene_meshes.hpp"
 #include "dqanim/scene/scene_file.hpp"
 #include "dqanim/scene/scene_motion.hpp"
@@ -40,8 +41,20 @@ enum class GltfContainer { kGlb, kEmbeddedJson };
 /// The container a path's extension names: .glb is GLB, .gltf embedded JSON; empty for others.
 std::optional<GltfContainer> gltfContainerOf(const std::filesystem::path& path);
 
+/// Whether `scene` can be exported within `policy`, before anything is sampled: the keys the
+/// animation holds (key times × animated nodes: each moving body's track keys or the frame
+/// times, and the moving camera's) at most `export_keys`; and every channel's key times distinct
+/// once rounded to float (glTF key times are 32-bit floats: frame times near 1e8, 8 s apart as
+/// floats, would collide and make an invalid file). Errors (kBadInput): "the animation of 1000
+/// moving bodies is 10000000 keys …, above the limit …", "body 'b': the key times 100000000
+/// and 100000000.04 are one key time in glTF, 100000000 (…)". Precondition: `motion` was built
+/// from `scene`.
+Result<void> checkSceneGltfExport(const scene::Scene& scene, const scene::SceneMotion& motion,
+                                  const policy::Policy& policy = {});
+
 /// The glTF file of `scene` moving by `motion` with the bodies' `meshes` (buildSceneMeshes()),
-/// as bytes of the container. Precondition: `motion` and `meshes` were built from `scene`.
+/// as bytes of the container. Preconditions: `motion` and `meshes` were built from `scene`;
+/// checkSceneGltfExport() passed (else the file may be too large or invalid).
 std::vector<std::uint8_t> exportSceneGltf(const scene::Scene& scene,
                                           const scene::SceneMotion& motion,
                                           const SceneMeshes& meshes, GltfContainer container);

@@ -156,6 +156,8 @@ class GoldenSuite {
   /// The frames of entry `entry`, in the entry's order, drawn on the shared pool of its size.
   /// Errors: SceneRenderer::render()'s (a mesh: kBadInput; no GL: kFailure), the entry's
   /// location first ("MANIFEST:3: …"). Precondition: entry < manifest().entries.size().
+  /// Holds all of the entry's frames; check() and update() take each frame as it is drawn and
+  /// hold one at a time.
   Result<std::vector<image::Image>> render(std::size_t entry);
 
   /// Renders every entry and compares each frame with its golden under the entry's bounds
@@ -169,8 +171,10 @@ class GoldenSuite {
 
   /// Renders every entry and writes its golden frames as PNG with zlib (as `dqanim render --png
   /// small`), each atomically and only when its bytes change; golden frames in an entry's folder
-  /// (frame_*.png) that the entry no longer lists are removed. Errors: render()'s (what the
-  /// entries before it wrote stays); a write that fails is GoldenUpdate::write_error.
+  /// (frame_*.png) that the entry no longer lists are removed. Each frame is written as it is
+  /// drawn (one frame held at a time). Errors: render()'s (what was written before it stays:
+  /// the entries before it and the entry's frames before it); a write that fails is
+  /// GoldenUpdate::write_error.
   Result<GoldenUpdate> update(const GoldenCallbacks& callbacks = {});
 
  private:

@@ -31,8 +31,11 @@ namespace dqanim::preview {
 /// when it names a helper) and scaled by FileMesh::scale. Errors: loadMesh()'s ("FILE: could not
 /// be imported: …"), or a mesh that the scale puts out of range ("FILE: scaled by 1e+20, vertex 0
 /// (1e+20, 1e+20, 1e+20) is out of range: coordinates must lie within ±1e+18"; validateMesh()).
+/// A glTF node's own mesh ("node") is read in this process within `policy` (scene/gltf_mesh.hpp:
+/// `gltf_bytes`, `gltf_json_bytes`, `gltf_mesh_elements`).
 Result<renderer::Mesh> buildMesh(const scene::MeshSpec& spec,
-                                 const renderer::MeshImportOptions& import = {});
+                                 const renderer::MeshImportOptions& import = {},
+                                 const policy::Policy& policy = {});
 
 /// The distinct meshes of a scene's bodies, built but not uploaded.
 struct SceneMeshes {
@@ -44,9 +47,11 @@ struct SceneMeshes {
 /// (the same primitive and sizes, or the same file and scale) share one mesh. Errors name the
 /// body: "/bodies/3/mesh: …". The first body whose mesh fails ends it: no mesh is silently left
 /// out (a mesh with a NaN vertex used to blank the whole frame). Needs no GL, so that a bad mesh
-/// is refused before any renderer starts.
+/// is refused before any renderer starts. The node meshes bodies draw from one glTF file are read
+/// with one read of the file.
 Result<SceneMeshes> buildSceneMeshes(const scene::Scene& scene,
-                                     const renderer::MeshImportOptions& import = {});
+                                     const renderer::MeshImportOptions& import = {},
+                                     const policy::Policy& policy = {});
 
 /// What uploadBodyMeshes() gives: the renderer's handle of every body's mesh, in scene order, and
 /// the mesh's body-frame bounds (SceneMeshes is the meshes themselves, before the upload).

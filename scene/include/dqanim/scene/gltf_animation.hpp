@@ -32,6 +32,7 @@
 #include "dqanim/kinematics/dual_quaternion.hpp"
 #include "dqanim/kinematics/motion.hpp"
 #include "dqanim/kinematics/quaternion.hpp"
+#include "dqanim/policy/policy.hpp"
 
 namespace dqanim::scene {
 
@@ -110,7 +111,8 @@ using GltfAnimationSelector = std::variant<std::size_t, std::string>;
 /// Reads the animation `animation` of the glTF 2.0 file `path` (.gltf with embedded or side
 /// buffers, or .glb) for the node named `node` (empty: the one node the animation moves).
 ///
-/// The file is read whole within `max_bytes`. Checked (errors are sentences for the caller to
+/// The file is read whole within `policy` (loadGltfModel(): `gltf_bytes` for the file and its
+/// buffers together, `gltf_json_bytes` for its JSON). Checked (errors are sentences for the caller to
 /// prefix with the file and location): the file parses as glTF 2.0; the animation and the node
 /// exist (names are listed when they do not, the node's name is unique); every sampler feeding
 /// the chain has float key times that increase strictly, outputs of the right type (float, or for
@@ -118,6 +120,12 @@ using GltfAnimationSelector = std::variant<std::size_t, std::string>;
 /// accessors, accessors within their buffers; scales (rest and keyed) are uniform (a rigid body:
 /// non-uniform scale is refused); a node matrix is a rotation times a uniform scale plus a
 /// translation. Warnings (e.g. channels the chain does not use) go to `warnings`.
+Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& path,
+                                                const GltfAnimationSelector& animation,
+                                                const std::string& node,
+                                                const policy::Policy& policy,
+                                                std::vector<std::string>& warnings);
+/// As above with the built-in limits but `gltf_bytes` set to `max_bytes`.
 Result<GltfNodeAnimation> readGltfNodeAnimation(const std::filesystem::path& path,
                                                 const GltfAnimationSelector& animation,
                                                 const std::string& node, std::uintmax_t max_bytes,

@@ -139,8 +139,16 @@ struct KeyframesSpec {
   KeyframeTrackOptions options;
   /// Non-empty, times strictly increasing, poses unit. Each rotation keeps the sign the file gave
   /// (an axis-angle beyond π, a quaternion with negative w), which matters when
-  /// options.shortest_path is false.
+  /// options.shortest_path is false. Empty when `track` is set.
   std::vector<Keyframe> keys;
+  /// For a "trajectory" motion: the keyframe track of the file's rows at their scene times, made
+  /// by the parser once and shared by every body (and the camera) that reads the same file with
+  /// the same time mapping and options — the rows are then held once, in the track, not once per
+  /// body (its keys are track->keys(); makeMotion() uses the track itself). Null otherwise.
+  std::shared_ptr<const KeyframeTrack> track;
+
+  /// The keys: track->keys() when there is a track, else `keys`.
+  const std::vector<Keyframe>& keyframes() const { return track ? track->keys() : keys; }
 };
 
 /// Eight numbers [w, x, y, z, dw, dx, dy, dz] of a dual quaternion in a motion polynomial.

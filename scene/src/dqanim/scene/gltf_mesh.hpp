@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "dqanim/common/result.hpp"
+#include "dqanim/policy/policy.hpp"
 
 namespace dqanim::scene {
 
@@ -25,13 +26,21 @@ struct GltfNodeMesh {
   std::vector<std::uint32_t> indices;  ///< three per triangle
 };
 
-/// Reads the meshes of the node named `node` of the glTF file at `path` (at most `max_bytes`):
+/// Reads the meshes of the node named `node` of the glTF file at `path` (within `policy`:
+/// loadGltfModel()'s `gltf_bytes` and `gltf_json_bytes`, and at most `gltf_mesh_elements`
+/// vertices and indices, judged from the accessors' counts before any is read):
 /// every TRIANGLES primitive of its mesh (other modes are skipped), POSITION and NORMAL (normals
 /// computed from the faces, area-weighted, where the file has none), indices of unsigned bytes,
 /// shorts or ints (or none: consecutive vertices). Errors: the file's (see loadGltfModel()), no
 /// such node or several of that name, "node 3 \"arm\" has no mesh", an accessor out of its
 /// buffer, an index beyond the vertices, no triangles.
 Result<GltfNodeMesh> readGltfNodeMesh(const std::filesystem::path& path, const std::string& node,
-                                      std::uintmax_t max_bytes);
+                                      const policy::Policy& policy = {});
+
+/// The meshes of several nodes of one file, the file read once (the bodies of a scene that draw
+/// nodes of one file): the file's error, or one result per name of `nodes`, in their order.
+Result<std::vector<Result<GltfNodeMesh>>> readGltfNodeMeshes(const std::filesystem::path& path,
+                                                             const std::vector<std::string>& nodes,
+                                                             const policy::Policy& policy = {});
 
 }  // namespace dqanim::scene
