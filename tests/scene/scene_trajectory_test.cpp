@@ -129,7 +129,8 @@ TEST_F(SceneTrajectory, TheFormatComesFromTheExtensionUnlessGiven) {
   write("run.csv", "t,x,y,z,qw,qx,qy,qz\n0,1,2,3,1,0,0,0\n");
   write("run.dat", kTum);
   EXPECT_EQ(keys(R"({"type": "trajectory", "file": "run.csv"})").keyframes().size(), 1u);
-  EXPECT_EQ(keys(R"({"type": "trajectory", "file": "run.dat", "format": "tum"})").keyframes().size(), 3u);
+  EXPECT_EQ(
+      keys(R"({"type": "trajectory", "file": "run.dat", "format": "tum"})").keyframes().size(), 3u);
   EXPECT_EQ(errorOf(R"({"type": "trajectory", "file": "run.dat"})"),
             "s.json: /bodies/0/motion: cannot tell the format of \"run.dat\" from its extension: "
             "give \"format\": \"tum\" or \"csv\"");
@@ -207,9 +208,10 @@ TEST_F(SceneTrajectory, LagrangeTranslationIsLimitedToAThousandRows) {
                     R"( "translation": "lagrange"})"),
             "s.json: /bodies/0/motion: \"translation\": \"lagrange\" takes at most 1000 rows (one "
             "polynomial through all of them), the file has 1001: use \"linear\"");
-  EXPECT_EQ(
-      keys(R"({"type": "trajectory", "file": "long.tum", "interpolation": "nlerp"})").keyframes().size(),
-      1001u);
+  EXPECT_EQ(keys(R"({"type": "trajectory", "file": "long.tum", "interpolation": "nlerp"})")
+                .keyframes()
+                .size(),
+            1001u);
 }
 
 // The pose of body 0 of the scene at scene time t.
