@@ -10,6 +10,7 @@ tests/cli/memory_budget_test.cpp check the refusals and the bounds. N scales a k
 says so (rows, frames, keys, bodies).
 """
 import array
+import base64
 import json
 import os
 import struct
@@ -148,7 +149,6 @@ def make_case(kind, out, n):
         payload = (size * 3 // 4) // 3 * 3
         doc["buffers"][0]["byteLength"] = payload
         prefix = "data:application/octet-stream;base64,"
-        import base64
         encoded = base64.b64encode(data + b"\0" * (payload - len(data))).decode()
         text = json.dumps(doc).replace("@URI@", prefix + encoded)
         write(os.path.join(out, "motion.gltf"), text)
