@@ -11,6 +11,7 @@ add_library(dqanim_common STATIC
   src/read_file.cpp
   src/regular_file.cpp
   src/suggest.cpp
+  src/undoable_writes.cpp
   src/version.cpp
 )
 add_library(dqanim::common ALIAS dqanim_common)
@@ -29,10 +30,13 @@ dqanim_unity_build(dqanim_common)
 # Every module links dqanim::common_internal privately.
 dqanim_internal_headers(common dqanim_common)
 # Public: the result type and the assertion macro every header of the API uses, and the atomic
-# writes whose write-call hook (WriteCall) the frame writer and the render job take.
+# writes whose write-call hook (WriteCall) the frame writer and the render job take, and the
+# input files every output is checked against (input_file.hpp: scene_inputs.hpp and the URDF
+# writers' declarations use it).
 dqanim_install_module(common dqanim_common HEADERS
   assert.hpp
   atomic_file.hpp
+  input_file.hpp
   result.hpp
   version.hpp
 )

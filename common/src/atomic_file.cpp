@@ -1,6 +1,7 @@
 #include "dqanim/common/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -94,6 +95,75 @@ Result<void> writeFileAtomically(const std::filesystem::path& path,
                 error_number);
   }
   return {};
+}
+
+namespace {
+
+/// A decimal number, or nothing.
+std::optional<long> decimal(std::string_view text) {
+  if (text.empty() || text.size() > 18) return std::nullopt;
+  long value = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    value = value * 10 + (c - '0');
+  }
+  return value;
+}
+
+/// Whether process `pid` is gone (or is this one): its temporary files are then stale.
+bool stalePid(long pid) {
+  if (pid <= 0) return false;
+  if (pid == static_cast<long>(::getpid())) return true;
+  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+}  // namespace
+
+std::optional<AtomicTemporaryName> parseAtomicTemporaryName(std::string_view name) {
+  constexpr std::string_view kSuffix = ".tmp";
+  if (name.size() < 1 + kSuffix.size() || name.front() != '.' || !name.ends_with(kSuffix)) {
+    return std::nullopt;
+  }
+  std::string_view rest = name.substr(1, name.size() - 1 - kSuffix.size());  // NAME.PID.N
+  const std::size_t last = rest.rfind('.');
+  if (last == std::string_view::npos || !decimal(rest.substr(last + 1))) return std::nullopt;
+  rest = rest.substr(0, last);
+  const std::size_t middle = rest.rfind('.');
+  if (middle == std::string_view::npos || middle == 0) return std::nullopt;
+  const std::optional<long> pid = decimal(rest.substr(middle + 1));
+  if (!pid) return std::nullopt;
+  return AtomicTemporaryName{std::string(rest.substr(0, middle)), *pid};
+}
+
+Result<int> removeStaleAtomicTemporaries(
+    const std::filesystem::path& directory,
+    const std::function<bool(const std::string& destination)>& ours) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(directory, ec)) return 0;
+  int removed = 0;
+  for (fs::directory_iterator it(directory, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::optional<AtomicTemporaryName> temporary =
+        parseAtomicTemporaryName(it->path().filename().string());
+    if (!temporary || (ours && !ours(temporary->destination)) || !stalePid(temporary->pid)) {
+      continue;
+    }
+    struct stat st {};
+    if (::lstat(it->path().c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
+    if (::unlink(it->path().c_str()) != 0 && errno != ENOENT) {
+      return Error{
+          "cannot remove the stale temporary file " + it->path().string() + ": " + errnoText(errno),
+          ErrorKind::kFailure};
+    }
+    ++removed;
+  }
+  return removed;
+}
+
+Result<int> removeStaleTemporariesOf(const std::filesystem::path& file) {
+  const std::string name = file.filename().string();
+  return removeStaleAtomicTemporaries(file.has_parent_path() ? file.parent_path() : ".",
+                                      [&name](const std::string& d) { return d == name; });
 }
 
 }  // namespace dqanim

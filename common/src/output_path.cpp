@@ -76,6 +76,38 @@ bool isSameOrAncestor(const fs::path& directory, const fs::path& path) {
   }
 }
 
+const InputFile* inputNamed(const std::vector<InputFile>& inputs, const fs::path& output) {
+  for (const InputFile& input : inputs) {
+    if (sameFile(output, input.path)) return &input;
+  }
+  return nullptr;
+}
+
+std::string outputIsInputMessage(const std::string& what, const fs::path& output,
+                                 const InputFile& input, const std::string& detail) {
+  return what + " " + output.string() + ": " + (detail.empty() ? "is" : detail) + " " + input.what +
+         " (" + input.path.string() + "); an output never replaces an input";
+}
+
+Result<void> checkOutputIsNoInput(const std::string& what, const fs::path& output,
+                                  const std::vector<InputFile>& inputs) {
+  if (const InputFile* input = inputNamed(inputs, output)) {
+    return Error{outputIsInputMessage(what, output, *input), ErrorKind::kBadInput};
+  }
+  return {};
+}
+
+Result<void> checkOutputFolderApart(const std::string& what, const fs::path& directory,
+                                    const InputFile& input_dir) {
+  if (directory.empty()) return {};
+  const bool contains = isSameOrAncestor(directory, input_dir.path);
+  if (!contains && !isSameOrAncestor(input_dir.path, directory)) return {};
+  return Error{what + " " + directory.string() + ": " +
+                   (contains ? "is or contains " : "lies in ") + input_dir.what + " (" +
+                   input_dir.path.string() + "); an output never replaces an input",
+               ErrorKind::kBadInput};
+}
+
 Result<void> checkOutputDirectory(const fs::path& directory) {
   struct stat st {};
   if (::lstat(directory.c_str(), &st) == 0) {

@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 #include <span>
 #include <tuple>
 
 #include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
+#include "dqanim/common/undoable_writes.hpp"
 #include "dqanim/image/perceptual_metrics.hpp"
 #include "dqanim/image/png.hpp"
 
@@ -381,40 +383,43 @@ bool reportPassed(const DiffReport& report) {
                      [](const ReportEntry& e) { return e.comparison.passed(); });
 }
 
-/// The files and directories one call has written, removed again on an error.
-class Undo {
- public:
-  explicit Undo(const fs::path& dir) {
-    for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
-      std::error_code ec;
-      if (fs::exists(fs::symlink_status(p, ec))) break;
-      created_.insert(created_.begin(), p);
-      if (p == p.parent_path()) break;
-    }
-  }
-  void created(const fs::path& dir) { created_.push_back(dir); }
-  void wrote(const fs::path& file) { written_.push_back(file); }
-  Error fail(Error error) const {
-    std::error_code ec;
-    for (const fs::path& file : written_) fs::remove(file, ec);
-    for (auto it = created_.rbegin(); it != created_.rend(); ++it) fs::remove(*it, ec);
-    return error;
-  }
-
- private:
-  std::vector<fs::path> written_;
-  std::vector<fs::path> created_;  // the folders that did not exist, the deepest last
+/// The report's writes (common/undoable_writes.hpp: a failure puts the folder back as it was),
+/// each through the caller's write call.
+struct Undo {
+  UndoableWrites writes;
+  WriteCall call;
+  Error fail(Error error) { return writes.undo(std::move(error)); }
 };
 
 Result<void> writeBytes(const fs::path& path, std::span<const std::uint8_t> bytes, Undo& undo) {
-  if (auto ok = writeFileAtomically(path, bytes); !ok) return undo.fail(ok.error());
-  undo.wrote(path);
+  if (auto ok = undo.writes.write(path, bytes, undo.call); !ok) return undo.fail(ok.error());
   return {};
 }
 
 Result<void> writeText(const fs::path& path, const std::string& text, Undo& undo) {
   return writeBytes(
       path, std::span(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()), undo);
+}
+
+/// Refuses a report whose images folder is, or contains, the folder of an image it shows (DIR/images
+/// a link to ACTUAL): the copies written there would replace the compared files. Only the images
+/// folder: a golden check keeps its actual frames under its report folder by design.
+Result<void> reportOutputsUsable(const fs::path& images, const DiffReport& report) {
+  std::set<std::string> folders;
+  for (const ReportEntry& e : report.entries) {
+    for (const fs::path& file :
+         {e.expected_path, e.actual_path, e.diff_path.value_or(fs::path())}) {
+      if (file.empty()) continue;
+      const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+      if (!folders.insert(folder.string()).second) continue;
+      if (isSameOrAncestor(images, folder)) {
+        return Error{images.string() + ": is or contains the folder of the compared image " +
+                         file.string() + "; an output never replaces an input",
+                     ErrorKind::kBadInput};
+      }
+    }
+  }
+  return {};
 }
 
 /// The diff image of a failing entry: encoded, copied or made; false when there is none.
@@ -447,8 +452,9 @@ Result<bool> writeDiffImage(const ReportEntry& e, const DiffReport& report, cons
   if (!actual_image) return undo.fail(actual_image.error());
   const ImageComparison again = compareImages(*expected_image, *actual_image, *options, make);
   if (!again.diff_image) return false;
-  if (auto ok = writePng(out, *again.diff_image); !ok) return undo.fail(ok.error());
-  undo.wrote(out);
+  auto bytes = encodePng(*again.diff_image);
+  if (!bytes) return undo.fail(bytes.error());
+  if (auto ok = writeBytes(out, *bytes, undo); !ok) return ok.error();
   return true;
 }
 
@@ -550,23 +556,34 @@ std::string diffReportHtml(const DiffReport& report, const std::vector<bool>& ha
 
 Result<void> writeDiffReport(const fs::path& dir, const DiffReport& report,
                              const policy::Policy& policy) {
+  return writeDiffReport(dir, report, policy, WriteCall());
+}
+
+Result<void> writeDiffReport(const fs::path& dir, const DiffReport& report,
+                             const policy::Policy& policy, const WriteCall& write) {
   if (auto ok = checkOutputDirectory(dir); !ok) return ok.error();
-  Undo undo(dir);
+  const fs::path images = dir / "images";
+  if (auto ok = reportOutputsUsable(images, report); !ok) return ok.error();
+  // The report's own temporaries a killed run left (writeFileAtomically()'s, of its files).
+  for (const fs::path& folder : {dir, images}) {
+    if (auto removed = removeStaleAtomicTemporaries(folder); !removed) return removed.error();
+  }
+  Undo undo{UndoableWrites(), write};
+  undo.writes.willCreate(dir);
   std::error_code ec;
   if (fs::create_directories(dir, ec); ec) {
     return undo.fail(
         Error{"cannot create the report directory " + dir.string() + ": " + ec.message()});
   }
-  const fs::path images = dir / "images";
   std::vector<bool> has_diff(report.entries.size(), false);
   for (const Row& row : pageRows(report)) {
     if (row.absent || report.entries[row.entry].comparison.passed()) continue;
     const ReportEntry& e = report.entries[row.entry];
     if (!fs::is_directory(images, ec)) {
+      undo.writes.willCreate(images);
       if (fs::create_directory(images, ec); ec) {
         return undo.fail(Error{"cannot create " + images.string() + ": " + ec.message()});
       }
-      undo.created(images);
     }
     auto expected = openPng(e.expected_path, policy);
     if (!expected) return undo.fail(expected.error());
@@ -581,7 +598,11 @@ Result<void> writeDiffReport(const fs::path& dir, const DiffReport& report,
     if (!diff) return diff.error();
     has_diff[row.entry] = *diff;
   }
-  return writeText(dir / "index.html", diffReportHtml(report, has_diff), undo);
+  if (auto ok = writeText(dir / "index.html", diffReportHtml(report, has_diff), undo); !ok) {
+    return ok.error();
+  }
+  undo.writes.commit();
+  return {};
 }
 
 }  // namespace dqanim::image

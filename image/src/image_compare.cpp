@@ -431,7 +431,9 @@ Result<DirectoryComparison> compareDirectories(const std::filesystem::path& expe
                                                const std::filesystem::path& actual_dir,
                                                const CompareOptions& options,
                                                const std::optional<std::filesystem::path>& diff_dir,
-                                               const policy::Policy& policy) {
+                                               const policy::Policy& policy,
+                                               const std::function<bool()>& stop) {
+  const Error interrupted{"interrupted: nothing written", ErrorKind::kFailure};
   auto expected_names = listPngFiles(expected_dir);
   if (!expected_names) return expected_names.error();
   auto actual_names = listPngFiles(actual_dir);
@@ -451,6 +453,7 @@ Result<DirectoryComparison> compareDirectories(const std::filesystem::path& expe
 
   // Every pair first, so that an unusable file is reported before anything is written.
   for (const std::string& name : common) {
+    if (stop && stop()) return interrupted;
     FrameComparison frame;
     frame.name = name;
     frame.expected_path = expected_dir / name;
@@ -470,6 +473,7 @@ Result<DirectoryComparison> compareDirectories(const std::filesystem::path& expe
     frame.comparison = compareImages(*expected, *actual, options, DiffImageRequest::kNone);
     result.frames.push_back(std::move(frame));
   }
+  if (stop && stop()) return interrupted;
   if (diff_dir) {
     if (auto ok = writeDiffImages(result, options, *diff_dir, policy); !ok) return ok.error();
   }

@@ -310,7 +310,8 @@ Result<DesignReport> designMotion(const DesignInput& input, const DesignOptions&
 }
 
 Result<std::vector<std::filesystem::path>> writeDesignUrdfs(const std::filesystem::path& file,
-                                                            const DesignReport& report) {
+                                                            const DesignReport& report,
+                                                            const std::vector<InputFile>& inputs) {
   const PoseInterpolation& design = report.design;
   std::vector<UrdfChain> chains;
   for (std::size_t k = 0; k < design.factorizations.size(); ++k) {
@@ -319,7 +320,7 @@ Result<std::vector<std::filesystem::path>> writeDesignUrdfs(const std::filesyste
                       "The open revolute chain of factorization " + std::to_string(k + 1) +
                           " of the motion polynomial that dqanim design found through the poses."});
   }
-  return writeChainUrdfs(file, chains, design.polynomial.leading().normalized());
+  return writeChainUrdfs(file, chains, design.polynomial.leading().normalized(), inputs);
 }
 
 }  // namespace dqanim::mechanism

@@ -266,7 +266,8 @@ std::string formatFactorText(const FactorReport& report) {
 }
 
 Result<std::vector<std::filesystem::path>> writeFactorUrdfs(const std::filesystem::path& file,
-                                                            const FactorReport& report) {
+                                                            const FactorReport& report,
+                                                            const std::vector<InputFile>& inputs) {
   std::vector<UrdfChain> chains;
   for (std::size_t k = 0; k < report.factorizations.size(); ++k) {
     UrdfChain chain{
@@ -281,7 +282,7 @@ Result<std::vector<std::filesystem::path>> writeFactorUrdfs(const std::filesyste
     }
     chains.push_back(std::move(chain));
   }
-  return writeChainUrdfs(file, chains, DualQuaterniond());
+  return writeChainUrdfs(file, chains, DualQuaterniond(), inputs);
 }
 
 }  // namespace dqanim::mechanism

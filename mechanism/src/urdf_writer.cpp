@@ -96,7 +96,12 @@ std::string openChainUrdf(const std::vector<DualQuaterniond>& factors,
 
 Result<std::vector<std::filesystem::path>> writeChainUrdfs(const std::filesystem::path& file,
                                                            const std::vector<UrdfChain>& chains,
-                                                           const DualQuaterniond& base) {
+                                                           const DualQuaterniond& base,
+                                                           const std::vector<InputFile>& inputs) {
+  for (std::size_t k = 0; k < chains.size(); ++k) {
+    const std::filesystem::path path = urdfPathFor(file, k + 1, chains.size());
+    if (auto ok = checkOutputIsNoInput("--urdf", path, inputs); !ok) return ok.error();
+  }
   std::vector<std::filesystem::path> written;
   for (std::size_t k = 0; k < chains.size(); ++k) {
     const UrdfChain& chain = chains[k];

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <utility>
 
+#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/image/frame_writer.hpp"
 #include "dqanim/image/png.hpp"
@@ -52,25 +53,6 @@ std::optional<long> parseNumber(std::string_view text) {
   return value;
 }
 
-/// The frame index of a temporary's name ".frame_NNNN.png.PID.N.tmp" (any index), when it is one.
-std::optional<int> temporaryFrameIndex(const std::string& name) {
-  constexpr std::string_view kPrefix = ".frame_";
-  if (name.rfind(kPrefix, 0) != 0) return {};
-  const std::size_t dot = name.find(".png.", kPrefix.size());
-  if (dot == std::string::npos) return {};
-  const auto index =
-      parseNumber(std::string_view(name).substr(kPrefix.size(), dot - kPrefix.size()));
-  if (!index || *index > std::numeric_limits<int>::max()) return {};
-  return static_cast<int>(*index);
-}
-
-/// Whether process `pid` is gone (or is this one): its temporary files are then stale.
-bool stalePid(long pid) {
-  if (pid <= 0) return false;
-  if (pid == static_cast<long>(::getpid())) return true;
-  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
-}
-
 }  // namespace
 
 std::optional<int> frameIndex(const std::string& name, int frame_count) {
@@ -109,27 +91,11 @@ bool isFrameTemporary(const std::string& name, int index, int frame_count, long*
 
 Result<int> removeStaleTemporaries(const fs::path& directory, scene::FrameRange range,
                                    int frame_count) {
-  std::error_code ec;
-  if (!fs::is_directory(directory, ec)) return 0;
-  int removed = 0;
-  for (fs::directory_iterator it(directory, ec), end; !ec && it != end; it.increment(ec)) {
-    const std::string name = it->path().filename().string();
-    const std::optional<int> index = temporaryFrameIndex(name);
-    long pid = 0;
-    if (!index || *index < range.first || *index > range.last ||
-        !isFrameTemporary(name, *index, frame_count, &pid) || !stalePid(pid)) {
-      continue;
-    }
-    std::error_code type_ec;
-    if (!it->is_regular_file(type_ec) || it->is_symlink(type_ec)) continue;
-    if (::unlink(it->path().c_str()) != 0 && errno != ENOENT) {
-      return Error{"cannot remove the stale temporary file " + it->path().string() + ": " +
-                       std::strerror(errno),
-                   ErrorKind::kFailure};
-    }
-    ++removed;
-  }
-  return removed;
+  // The one stale-temporary rule (common/atomic_file.hpp), for the frame names of the range.
+  return removeStaleAtomicTemporaries(directory, [&](const std::string& destination) {
+    const std::optional<int> index = frameIndex(destination, frame_count);
+    return index && *index >= range.first && *index <= range.last;
+  });
 }
 
 std::optional<image::Image> readCompleteFrame(const fs::path& path, int width, int height) {

@@ -144,12 +144,61 @@ Result<fs::path> writeReport(const fs::path& dir, const GoldenManifest& manifest
   return dir / "index.html";
 }
 
-/// Refuses a folder of check()'s outputs that is the golden folder or one above it.
-Result<void> outputUsable(const fs::path& dir, const fs::path& golden) {
-  if (dir.empty() || !isSameOrAncestor(dir, golden)) return {};
-  return badInput(dir.string() + ": is or contains the golden folder " + golden.string() +
-                  "; an output never replaces an input");
+/// Refuses a folder check() writes into that is the golden folder, one above it or one in it
+/// (checkOutputFolderApart(): through symbolic links, so OUT/NAME linking into the goldens is
+/// seen), "DIR: is or contains the golden folder G; an output never replaces an input".
+Result<void> folderApart(const fs::path& dir, const fs::path& golden) {
+  auto ok = checkOutputFolderApart("", dir, InputFile{golden, "the golden folder"});
+  if (ok) return {};
+  return badInput(ok.error().message.substr(1));  // no option name: the caller puts its own
 }
+
+/// The inputs of a check: every entry's golden frames and its scene's files.
+std::vector<InputFile> checkInputs(const std::vector<LoadedEntry>& entries) {
+  std::vector<InputFile> inputs;
+  for (const LoadedEntry& entry : entries) {
+    for (const int frame : entry.entry->frames) {
+      inputs.push_back({entry.goldenPath(frame), "a golden frame of " + entry.entry->name});
+    }
+    for (InputFile& file : entry.renderer.inputFiles()) inputs.push_back(std::move(file));
+  }
+  return inputs;
+}
+
+/// Every folder and file keepFailure() may write under `keep`, checked before any rendering:
+/// KEEP/NAME and KEEP/NAME/diff apart from the golden folder, and each frame file there none of
+/// the inputs (a link to a golden frame or a scene is refused, not replaced).
+Result<void> keptFilesUsable(const fs::path& keep, const fs::path& golden,
+                             const std::vector<LoadedEntry>& entries) {
+  if (keep.empty()) return {};
+  const std::vector<InputFile> inputs = checkInputs(entries);
+  for (const LoadedEntry& entry : entries) {
+    const fs::path dir = keep / entry.entry->name;
+    for (const fs::path& folder : {dir, dir / "diff"}) {
+      if (auto ok = folderApart(folder, golden); !ok) return ok.error();
+      for (const int frame : entry.entry->frames) {
+        const fs::path file = folder / entry.goldenPath(frame).filename();
+        if (auto ok = checkOutputIsNoInput("", file, inputs); !ok) {
+          return badInput(ok.error().message.substr(1));
+        }
+      }
+    }
+  }
+  return {};
+}
+
+/// The temporaries a killed run left in `folder` of the entry's frame names (writeFileAtomically()'s
+/// ".frame_NNNN.png.PID.N.tmp" whose PID is gone: removeStaleAtomicTemporaries()).
+Result<int> removeStaleFrameTemporaries(const fs::path& folder, const LoadedEntry& entry) {
+  std::set<std::string> names;
+  for (const int frame : entry.entry->frames) {
+    names.insert(entry.goldenPath(frame).filename().string());
+  }
+  return removeStaleAtomicTemporaries(
+      folder, [&names](const std::string& destination) { return names.contains(destination); });
+}
+
+Error interrupted() { return Error{"interrupted", ErrorKind::kFailure}; }
 
 /// Writes one golden frame when its bytes change; counts it either way.
 Result<void> updateFrame(const fs::path& path, const image::Image& frame, GoldenUpdate& update,
@@ -321,12 +370,24 @@ Result<GoldenCheck> GoldenSuite::check(const GoldenCheckOptions& options,
                                        const GoldenCallbacks& callbacks) {
   const fs::path& golden = impl_->manifest.golden_dir;
   for (const fs::path& dir : {options.keep_failures, options.report}) {
-    if (auto ok = outputUsable(dir, golden); !ok) return ok.error();
+    if (auto ok = folderApart(dir, golden); !ok) return ok.error();
   }
   fs::path keep = options.keep_failures;
   if (keep.empty() && !options.report.empty()) keep = options.report / "frames";
+  if (auto ok = keptFilesUsable(keep, golden, impl_->entries); !ok) return ok.error();
+  if (!keep.empty()) {
+    for (const LoadedEntry& entry : impl_->entries) {
+      const fs::path dir = keep / entry.entry->name;
+      for (const fs::path& folder : {dir, dir / "diff"}) {
+        if (auto removed = removeStaleFrameTemporaries(folder, entry); !removed) {
+          return removed.error();
+        }
+      }
+    }
+  }
   GoldenCheck check;
   for (std::size_t k = 0; k < impl_->entries.size(); ++k) {
+    if (callbacks.stop && callbacks.stop()) return interrupted();
     if (callbacks.entry_started) callbacks.entry_started(k);
     auto entry = impl_->checkEntry(k, keep);
     if (!entry) return entry.error();
@@ -344,13 +405,25 @@ Result<GoldenCheck> GoldenSuite::check(const GoldenCheckOptions& options,
 Result<GoldenUpdate> GoldenSuite::update(const GoldenCallbacks& callbacks) {
   GoldenUpdate update;
   for (std::size_t k = 0; k < impl_->entries.size(); ++k) {
+    if (callbacks.stop && callbacks.stop()) {
+      update.write_error = interrupted();
+      return update;
+    }
     if (callbacks.entry_started) callbacks.entry_started(k);
     auto frames = impl_->render(k);
     if (!frames) return frames.error();
     const LoadedEntry& entry = impl_->entries[k];
     std::error_code ec;
     fs::create_directories(entry.golden_dir, ec);
+    if (auto removed = removeStaleFrameTemporaries(entry.golden_dir, entry); !removed) {
+      update.write_error = removed.error();
+      return update;
+    }
     for (std::size_t i = 0; i < frames->size(); ++i) {
+      if (callbacks.stop && callbacks.stop()) {
+        update.write_error = interrupted();
+        return update;
+      }
       const fs::path path = entry.goldenPath(entry.entry->frames[i]);
       if (auto ok = updateFrame(path, (*frames)[i], update, callbacks); !ok) {
         update.write_error = ok.error();

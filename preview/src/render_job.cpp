@@ -404,7 +404,9 @@ Result<RenderJobStats> RenderJob::run(const RenderJobCallbacks& callbacks) {
   auto resume = keepsExistingFrames(options, job.range, job.scene.output.frames);
   if (!resume) return resume.error();
   job.resume = *resume;
-  if (options.write && (job.resume || options.existing == ExistingFramePolicy::kOverwrite)) {
+  // Every render that writes (a refusing one too: a render killed before its first frame
+  // finished left temporaries and no frame) removes the stale temporaries of its range.
+  if (options.write) {
     auto removed = removeStaleTemporaries(options.directory, job.range, job.scene.output.frames);
     if (!removed) return removed.error();
     job.stats.stale_temporaries_removed = *removed;

@@ -300,6 +300,7 @@ Result<image::Image> SceneRenderer::frame(int i) {
 Result<void> SceneRenderer::writeFrame(int i, const fs::path& path, image::PngCompressor png) {
   const std::lock_guard lock(impl_->mutex);
   if (auto ok = impl_->checkOutput(path); !ok) return ok.error();
+  if (auto removed = removeStaleTemporariesOf(path); !removed) return removed.error();
   auto image = impl_->frame(i);
   if (!image) return image.error();
   image::PngEncodeOptions encode;
@@ -398,7 +399,9 @@ Result<image::Image> SceneRenderer::sheet(int columns, int rows, int tile_width,
   return sheet;
 }
 
-Result<void> SceneRenderer::exportGltf(const fs::path& path) {
+Result<void> SceneRenderer::exportGltf(const fs::path& path) { return exportGltf(path, {}); }
+
+Result<void> SceneRenderer::exportGltf(const fs::path& path, const std::function<bool()>& stop) {
   const std::lock_guard lock(impl_->mutex);
   Impl& impl = *impl_;
   const std::optional<GltfContainer> container = gltfContainerOf(path);
@@ -410,7 +413,11 @@ Result<void> SceneRenderer::exportGltf(const fs::path& path) {
   if (auto ok = impl.checkOutput(path); !ok) return ok.error();
   auto built = impl.builtMeshes();
   if (!built) return built.error();
-  return writeFileAtomically(path, exportSceneGltf(impl.scene, impl.motion, **built, *container));
+  const std::vector<std::uint8_t> bytes =
+      exportSceneGltf(impl.scene, impl.motion, **built, *container);
+  if (stop && stop()) return Error{"interrupted: nothing written", ErrorKind::kFailure};
+  if (auto removed = removeStaleTemporariesOf(path); !removed) return removed.error();
+  return writeFileAtomically(path, bytes);
 }
 
 std::vector<scene::InputFile> SceneRenderer::inputFiles() const {

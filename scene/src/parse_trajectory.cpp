@@ -105,6 +105,7 @@ KeyframesSpec Parser::parseTrajectory(const Fields& fields) {
     }
   }
   spec.keys = std::move(samples);
+  spec.file = path;
   return spec;
 }
 

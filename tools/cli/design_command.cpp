@@ -97,10 +97,14 @@ int runDesign(const DesignOptions& options, std::ostream& out, std::ostream& err
         << mechanism::exactFallbackMessage(*report->exact) << "\n";
   }
   if (!options.urdf.empty()) {
-    const auto written = mechanism::writeDesignUrdfs(options.urdf, *report);
+    // Every numbered file too: chain.urdf writes chain-1.urdf, which may be the input.
+    std::vector<InputFile> inputs;
+    if (options.file != "-") inputs.push_back({options.file, "the input file"});
+    const auto written = mechanism::writeDesignUrdfs(options.urdf, *report, inputs);
     if (!written) {
-      err << "dqanim design: --urdf: " << written.error().message << "\n";
-      return kExitFailure;
+      const bool refused = written.error().kind == ErrorKind::kBadInput;
+      err << "dqanim design: " << (refused ? "" : "--urdf: ") << written.error().message << "\n";
+      return refused ? kExitBadInput : kExitFailure;
     }
     err << "dqanim design: wrote " << countText(written->size(), "URDF file") << ": "
         << pathList(*written) << "\n";

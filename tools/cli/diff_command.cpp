@@ -16,9 +16,12 @@
 #include "cli/commands.hpp"
 #include "cli/compare_options.hpp"
 #include "cli/comparison_output.hpp"
+#include "cli/scene_support.hpp"
+#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/output_path.hpp"
 #include "dqanim/common/suggest.hpp"
+#include "dqanim/common/undoable_writes.hpp"
 #include "dqanim/image/diff_report.hpp"
 #include "dqanim/image/image_compare.hpp"
 #include "dqanim/image/png.hpp"
@@ -253,6 +256,22 @@ Result<void> reportOutputUsable(const DiffArguments& args, const fs::path& dir) 
     message += " (" + *path + "); an output never replaces an input";
     return Error{message};
   }
+  // DIR/images, where the copies of the failing images go, must not lead into an input's folder
+  // (a link to ACTUAL would have them written among its frames).
+  const fs::path images = dir / "images";
+  for (const auto& [role, path] : inputs) {
+    std::error_code ec;
+    const fs::path given(*path);
+    const fs::path folder = fs::is_directory(given, ec) ? given
+                            : given.has_parent_path()   ? given.parent_path()
+                                                        : fs::path(".");
+    if (!isSameOrAncestor(images, folder)) continue;
+    std::string message = "--report " + dir.string() + ": its images folder " + images.string() +
+                          " is or contains the folder of ";
+    message += role;
+    message += " (" + folder.string() + "); an output never replaces an input";
+    return Error{message};
+  }
   if (!args.diff_output.empty() && sameFile(dir, args.diff_output)) {
     return Error{"--report " + dir.string() + ": is also the --diff output"};
   }
@@ -366,8 +385,22 @@ int runDirectories(const DiffArguments& args, const image::CompareOptions& optio
   report.setMode("directory");
   const std::vector<fs::path> diff_folders =
       diff_output ? missingFolders(*diff_output) : std::vector<fs::path>{};
-  auto result =
-      image::compareDirectories(args.expected, args.actual, options, diff_output, commandPolicy());
+  auto result = image::compareDirectories(args.expected, args.actual, options, diff_output,
+                                          commandPolicy(), interrupted);
+  // Nothing is written on exit 2, nor when interrupted: the diff images go again, with the
+  // folders made for them.
+  const auto drop_diff_images = [&] {
+    std::error_code ec;
+    for (const image::FrameComparison& frame : result->frames) {
+      if (frame.diff_path) fs::remove(*frame.diff_path, ec);
+    }
+    for (auto it = diff_folders.rbegin(); it != diff_folders.rend(); ++it) fs::remove(*it, ec);
+  };
+  if (interrupted()) {
+    // Asked before every pair and before the diff images; a signal while they were written.
+    if (result) drop_diff_images();
+    return reportInterrupted("nothing written", "diff");
+  }
   if (!result) return report.error(result.error().message);
   if (!args.report_output.empty()) {
     image::DiffReport page = reportFrame(args, options);
@@ -380,12 +413,7 @@ int runDirectories(const DiffArguments& args, const image::CompareOptions& optio
     for (const std::string& name : result->missing) page.missing.push_back({"", name});
     for (const std::string& name : result->extra) page.extra.push_back({"", name});
     if (auto ok = writeReport(report, args, std::move(page)); !ok) {
-      // Nothing is written on exit 2: the diff images go again, with the folders made for them.
-      std::error_code ec;
-      for (const image::FrameComparison& frame : result->frames) {
-        if (frame.diff_path) fs::remove(*frame.diff_path, ec);
-      }
-      for (auto it = diff_folders.rbegin(); it != diff_folders.rend(); ++it) fs::remove(*it, ec);
+      drop_diff_images();
       return report.error(ok.error().message);
     }
   }
@@ -428,10 +456,16 @@ int runFiles(const DiffArguments& args, const image::CompareOptions& options, Re
   const image::Image& actual_image = images->second;
   image::ImageComparison comparison =
       image::compareImages(expected_image, actual_image, options, request);
+  if (interrupted()) return reportInterrupted("nothing written", "diff");
   std::optional<fs::path> written;
+  UndoableWrites writes;  // a --report that fails puts an earlier --diff file back
   if (diff_output && !comparison.passed() && comparison.diff_image) {
-    auto ok = image::writePng(*diff_output, *comparison.diff_image);
-    if (!ok) return report.error(ok.error().message);
+    auto bytes = image::encodePng(*comparison.diff_image);
+    if (!bytes) return report.error(bytes.error().message);
+    if (auto removed = removeStaleTemporariesOf(*diff_output); !removed) {
+      return report.error(removed.error().message);
+    }
+    if (auto ok = writes.write(*diff_output, *bytes); !ok) return report.error(ok.error().message);
     written = diff_output;
   }
   if (!args.report_output.empty()) {
@@ -439,11 +473,10 @@ int runFiles(const DiffArguments& args, const image::CompareOptions& options, Re
     page.entries.push_back(
         reportEntry(args.actual, expected, actual, comparison, std::nullopt, boundsText(options)));
     if (auto ok = writeReport(report, args, std::move(page)); !ok) {
-      std::error_code ec;
-      if (written) fs::remove(*written, ec);  // nothing is written on exit 2
-      return report.error(ok.error().message);
+      return report.error(writes.undo(ok.error()).message);  // nothing is written on exit 2
     }
   }
+  writes.commit();
   report.image(args.actual, expected, actual, comparison, written);
   return report.finish(comparison.passed(),
                        args.expected + " vs " + args.actual + ": " +
@@ -481,6 +514,9 @@ int runDiff(const DiffArguments& args) {
       return report.error(usable.error().message);
     }
   }
+  // SIGINT/SIGTERM: the comparison stops before its next pair or write, nothing is written
+  // (what was is removed), and the exit status is 1.
+  const InterruptGuard guard;
   if (expected_is_dir) return runDirectories(args, options, report, diff_output);
   return runFiles(args, options, report, diff_output);
 }

@@ -64,7 +64,10 @@ int runExport(const ExportArguments& args) {
     return kExitBadInput;
   }
   if (!outputFileUsable(file, renderer->inputFiles())) return kExitBadInput;
-  if (auto ok = renderer->exportGltf(file); !ok) {
+  // SIGINT/SIGTERM: the glTF is built, not written, and the exit status is 1.
+  const InterruptGuard guard;
+  if (auto ok = renderer->exportGltf(file, interrupted); !ok) {
+    if (interrupted()) return reportInterrupted("nothing written");
     std::cerr << "dqanim: " << ok.error().message << "\n";
     return ok.error().kind == ErrorKind::kBadInput ? kExitBadInput : kExitFailure;
   }

@@ -106,10 +106,14 @@ int runFactor(const FactorOptions& options, std::ostream& out, std::ostream& err
     err << "dqanim factor: " << input->name << ": " << report->exact->fallback << "\n";
   }
   if (!options.urdf.empty()) {
-    const auto written = mechanism::writeFactorUrdfs(options.urdf, *report);
+    // Every numbered file too: chain.urdf writes chain-1.urdf, which may be the input.
+    std::vector<InputFile> inputs;
+    if (options.file != "-") inputs.push_back({options.file, "the input file"});
+    const auto written = mechanism::writeFactorUrdfs(options.urdf, *report, inputs);
     if (!written) {
-      err << "dqanim factor: --urdf: " << written.error().message << "\n";
-      return kExitFailure;
+      const bool refused = written.error().kind == ErrorKind::kBadInput;
+      err << "dqanim factor: " << (refused ? "" : "--urdf: ") << written.error().message << "\n";
+      return refused ? kExitBadInput : kExitFailure;
     }
     err << "dqanim factor: wrote " << countText(written->size(), "URDF file") << ": "
         << pathList(*written) << "\n";

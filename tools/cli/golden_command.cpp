@@ -204,13 +204,14 @@ int finishCheck(const GoldenArguments& args, const preview::GoldenSuite& suite,
   return code;
 }
 
-/// Refuses an --out or --report folder that is the golden folder or one above it: the actual
-/// frames written under it would replace golden frames.
+/// Refuses an --out or --report folder that is the golden folder, one above it or one in it: the
+/// actual frames written under it would replace golden frames. (The library then checks every
+/// entry folder and frame under it: preview::GoldenSuite::check().)
 bool outputsUsable(const GoldenArguments& args, const fs::path& golden) {
   for (const auto& [option, dir] : {std::pair{"--out", args.out}, {"--report", args.report}}) {
-    if (dir.empty() || !isSameOrAncestor(dir, golden)) continue;
-    std::cerr << "dqanim golden: " << option << " " << dir << ": is or contains the golden folder "
-              << golden.string() << "; an output never replaces an input\n";
+    auto ok = checkOutputFolderApart(option, dir, InputFile{golden, "the golden folder"});
+    if (ok) continue;
+    std::cerr << "dqanim golden: " << ok.error().message << "\n";
     return false;
   }
   return true;
@@ -228,7 +229,12 @@ int runCheck(const GoldenArguments& args) {
   options.report = args.report;
   preview::GoldenCallbacks callbacks;
   callbacks.entry_checked = [&args](const preview::GoldenEntryCheck& e) { printEntry(args, e); };
+  // SIGINT/SIGTERM: the entry rendering is finished, then the check ends with exit 1 (every
+  // frame kept under --out is complete; no report is written).
+  const InterruptGuard guard;
+  callbacks.stop = interrupted;
   auto check = suite->check(options, callbacks);
+  if (!check && interrupted()) return reportInterrupted("no report written", "golden");
   if (!check) {
     std::cerr << "dqanim golden: " << check.error().message << "\n";
     return kExitBadInput;
@@ -254,7 +260,15 @@ int runUpdate(const GoldenArguments& args) {
                                                      : "removed: ";
     std::cout << what << file.path.string() << "\n";
   };
+  // SIGINT/SIGTERM: the golden files written so far are complete, the rest keep their old
+  // content, and the exit status is 1.
+  const InterruptGuard guard;
+  callbacks.stop = interrupted;
   auto update = suite->update(callbacks);
+  if (interrupted() && (!update || update->write_error)) {
+    return reportInterrupted("the goldens written before it are complete, the others unchanged",
+                             "golden");
+  }
   if (!update) {
     std::cerr << "dqanim golden: " << update.error().message << "\n";
     return kExitBadInput;

@@ -131,7 +131,14 @@ int runPoses(const PosesArguments& args) {
     out.clear();
     return static_cast<bool>(std::cout);
   };
+  // SIGINT/SIGTERM: the output stops at a whole frame line, unclosed (not JSON), and exit 1.
+  const InterruptGuard guard;
   for (int i = range.first; i <= range.last; ++i) {
+    if (interrupted()) {
+      flush();
+      return reportInterrupted("the poses on standard output stop before frame " +
+                               std::to_string(i) + " (not a complete JSON document)");
+    }
     const double t = scene::frameTime(s, i);
     out += i == range.first ? "\n" : ",\n";
     std::vector<PoseDerivatives> derivatives;

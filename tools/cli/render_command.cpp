@@ -393,7 +393,7 @@ int renderFrames(const RenderArguments& args, preview::SceneRenderer& renderer,
   if (args.stats && stats.wall_s > 0) printStats(stats, out, clock);
   if (failure) return reportRendererError(*failure);
   if (sig != 0) {
-    std::cerr << "dqanim: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " after "
+    std::cerr << "dqanim: interrupted by " << signalName(sig) << " after "
               << countText(static_cast<std::uint64_t>(stats.written), "frame") << " written to "
               << files.directory.string() << "; run again with --resume to finish\n";
     return kExitFailure;

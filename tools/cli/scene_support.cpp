@@ -211,6 +211,14 @@ InterruptGuard::~InterruptGuard() {
 
 int InterruptGuard::signal() { return static_cast<int>(g_signal); }
 
+const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : "SIGTERM"; }
+
+int reportInterrupted(const std::string& what, const std::string& command) {
+  std::cerr << "dqanim" << (command.empty() ? "" : " " + command) << ": interrupted by "
+            << signalName(InterruptGuard::signal()) << "; " << what << "\n";
+  return kExitFailure;
+}
+
 Progress::Progress(int total, bool enabled)
     : total_(total),
       active_(enabled && isatty(STDERR_FILENO) == 1),

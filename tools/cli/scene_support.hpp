@@ -104,6 +104,18 @@ class InterruptGuard {
   static int signal();
 };
 
+/// "SIGINT" or "SIGTERM" (InterruptGuard::signal()'s values), for messages.
+const char* signalName(int sig);
+
+/// Whether a signal arrived while an InterruptGuard lives: the commands that write (render,
+/// strobe, poses, export, diff, golden) ask at each step and stop before the next write.
+inline bool interrupted() { return InterruptGuard::signal() != 0; }
+
+/// Prints "dqanim: interrupted by SIGINT; WHAT" (`command` after "dqanim" when given: "dqanim
+/// golden: …") and returns kExitFailure, the exit status docs/cli.md gives an interrupted command
+/// (the temporaries of its writes are gone and no output is partial: atomic files).
+int reportInterrupted(const std::string& what, const std::string& command = "");
+
 /// A progress bar on stderr when it is a terminal (frames, frames/s, ETA), redrawn at most ten
 /// times a second; nothing otherwise (the caller prints one summary line instead).
 class Progress {

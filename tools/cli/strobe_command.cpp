@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/scene_support.hpp"
 #include "cli/sheet_option.hpp"
+#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/image/png.hpp"
 #include "dqanim/preview/contact_sheet.hpp"
@@ -71,10 +72,16 @@ constexpr const char* kStrobeDescription =
     "  dqanim strobe scenes/sclerp_keyframes.json -n 9 -o keys.png --size 1200x900\n"
     "  dqanim strobe --sheet 4x3              12 frames to out/helix_cube_sheet.png";
 
-/// Writes the still or sheet to `file` (creating its parents); the exit code.
+/// Writes the still or sheet to `file` (creating its parents) unless a signal came while it was
+/// drawn; the exit code.
 int writeImage(const fs::path& file, const image::Image& image) {
+  if (interrupted()) return reportInterrupted("nothing written");
   std::error_code ec;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), ec);
+  if (auto removed = removeStaleTemporariesOf(file); !removed) {
+    std::cerr << "dqanim: " << removed.error().message << "\n";
+    return kExitFailure;
+  }
   if (auto ok = image::writePng(file, image); !ok) {
     std::cerr << "dqanim: " << ok.error().message << "\n";
     return kExitFailure;
@@ -116,6 +123,7 @@ int runSheet(const StrobeArguments& args) {
   }
   auto input = loadSceneInput(args.scene);
   if (!input || !planTiles(input->scene, args, *grid)) return kExitBadInput;
+  const InterruptGuard guard;  // SIGINT/SIGTERM: the sheet is finished and dropped, exit 1
   std::optional<preview::SceneRenderer> renderer = openSceneRenderer(*input, args.gl);
   if (!renderer) return kExitBadInput;
   const std::optional<fs::path> file = imageTarget(args, *input, *renderer, "_sheet.png");
@@ -146,6 +154,7 @@ int runStrobe(const StrobeArguments& args) {
               << "\n";
     return kExitBadInput;
   }
+  const InterruptGuard guard;  // SIGINT/SIGTERM: the still is finished and dropped, exit 1
   std::optional<preview::SceneRenderer> renderer = openSceneRenderer(*input, args.gl);
   if (!renderer) return kExitBadInput;
   const std::optional<fs::path> file = imageTarget(args, *input, *renderer, "_strobe.png");

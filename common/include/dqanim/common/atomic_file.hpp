@@ -21,7 +21,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <span>
+#include <string>
+#include <string_view>
 
 #include "dqanim/common/result.hpp"
 
@@ -60,5 +63,36 @@ using WriteCall = std::function<ssize_t(const std::filesystem::path& destination
 /// the error names `path` and errno's text.
 Result<void> writeFileAtomically(const std::filesystem::path& path,
                                  std::span<const std::uint8_t> bytes, const WriteCall& write);
+
+/// What a temporary file name of writeFileAtomically() says: ".NAME.PID.N.tmp".
+struct AtomicTemporaryName {
+  std::string destination;  ///< NAME, the file name the temporary was to become
+  long pid = 0;             ///< the process that wrote it
+};
+
+/// `name` (a file name, no folder) read as writeFileAtomically()'s temporary, or nothing when it is
+/// not one (PID and N must be decimal numbers, NAME non-empty).
+std::optional<AtomicTemporaryName> parseAtomicTemporaryName(std::string_view name);
+
+/// Removes the temporaries that killed writers left in `directory`: regular files (not links)
+/// named as writeFileAtomically() names them whose destination name `ours` accepts (every name
+/// when empty) and whose process is gone. Every command that writes calls it for the folders it
+/// writes, with the names it writes, before it writes. The number removed; errors: a file that
+/// cannot be removed. A missing `directory` removes nothing.
+///
+/// Stale means: the PID is not a running process (kill(PID, 0) fails with ESRCH), or is this
+/// process's own (none of its writes has begun when it cleans). Not an age: a temporary is
+/// written in one go from bytes already in memory, but a large one on a slow or network disk may
+/// take minutes, and a killed run's temporaries should go at the next run, not after a delay. A
+/// PID reused by an unrelated process keeps its file until that process ends (harmless: a
+/// temporary is never read). A writer on another machine sharing the folder has a PID of that
+/// machine; `ours` restricts the cleaning to names this run is about to replace itself, which two
+/// machines writing the same file would race for anyway.
+Result<int> removeStaleAtomicTemporaries(
+    const std::filesystem::path& directory,
+    const std::function<bool(const std::string& destination)>& ours = {});
+
+/// removeStaleAtomicTemporaries() of the one file `file` in its folder, before it is written.
+Result<int> removeStaleTemporariesOf(const std::filesystem::path& file);
 
 }  // namespace dqanim

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <string>
 
+#include "dqanim/common/input_file.hpp"
 #include "dqanim/common/result.hpp"
 
 namespace dqanim {

@@ -46,6 +46,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/result.hpp"
 #include "dqanim/image/image.hpp"
 #include "dqanim/image/image_compare.hpp"
@@ -129,11 +130,20 @@ std::string diffReportHtml(const DiffReport& report, const std::vector<bool>& ha
 /// that is not a PNG is an error); a diff image is encoded from comparison.diff_image, copied
 /// from diff_path, or made (ReportEntry::diff_options, else DiffReport::diff_options). `policy`
 /// bounds what is read (`png_pixels`, `diff_bytes` for a diff image made here).
-/// Errors (nothing left behind: the files written before and the directories created are
-/// removed): an input that cannot be read or is not a PNG, a file that cannot be written, `dir`
-/// not usable as a directory. Files of an earlier report in `dir` that are not rewritten are
-/// left alone (those rewritten before the error are removed with the rest).
+/// Errors (`dir` left as it was: the files this call created are removed, the files of an earlier
+/// report it replaced get their old content back, the directories it created go;
+/// common/undoable_writes.hpp): an input that cannot be read or is not a PNG, a file that cannot
+/// be written (a full disk), `dir` not usable as a directory, DIR/images being or containing the
+/// folder of a compared image (a link to ACTUAL: "DIR/images: is or contains the folder of the
+/// compared image A/f.png; an output never replaces an input", ErrorKind::kBadInput). Files of an
+/// earlier report that are not rewritten are left alone. The stale temporaries of killed writes
+/// in DIR and DIR/images are removed first (removeStaleAtomicTemporaries()).
 Result<void> writeDiffReport(const std::filesystem::path& dir, const DiffReport& report,
                              const policy::Policy& policy = {});
+
+/// writeDiffReport() with every file's write(2) calls made by `write` (common/atomic_file.hpp:
+/// the test seam of a full disk at a chosen file).
+Result<void> writeDiffReport(const std::filesystem::path& dir, const DiffReport& report,
+                             const policy::Policy& policy, const WriteCall& write);
 
 }  // namespace dqanim::image

@@ -35,6 +35,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -210,12 +211,14 @@ Result<std::vector<std::string>> listPngFiles(const std::filesystem::path& direc
 /// any PNG that cannot be read or decoded (the message names the file), an entry that is not a
 /// regular file (listPngFiles()), or a diff image that cannot be written.
 /// Every pair is judged by the policy's `diff_bytes` (checkComparisonMemory()) before either image
-/// is decoded, and each PNG by its `png_pixels`.
+/// is decoded, and each PNG by its `png_pixels`. `stop` (when given) is asked before each pair
+/// and before the diff images: when it says true, the comparison ends with nothing written and
+/// the error "interrupted: nothing written" (ErrorKind::kFailure) — SIGINT to `dqanim diff`.
 Result<DirectoryComparison> compareDirectories(
     const std::filesystem::path& expected_dir, const std::filesystem::path& actual_dir,
     const CompareOptions& options = {},
     const std::optional<std::filesystem::path>& diff_dir = std::nullopt,
-    const policy::Policy& policy = {});
+    const policy::Policy& policy = {}, const std::function<bool()>& stop = {});
 
 /// The bytes compareImages() holds for two images of these kinds: both decoded images, and for
 /// equal sizes 8 bytes a pixel of working memory (an upper bound: the comparison reads both images

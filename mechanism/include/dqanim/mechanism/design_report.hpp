@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dqanim/common/input_file.hpp"
 #include "dqanim/common/result.hpp"
 #include "dqanim/kinematics/exact/exact_design.hpp"
 #include "dqanim/kinematics/polynomial/pose_interpolation.hpp"
@@ -98,7 +99,9 @@ std::string exactFallbackMessage(const ExactPoseInterpolation& exact);
 /// robots named dqanim_design_factorization_K, based at the leading coefficient C_n so that each
 /// end effector follows C(t) = C_n (t − H_1)⋯(t − H_n) itself, through the given poses. The paths
 /// written, or the first write error.
-Result<std::vector<std::filesystem::path>> writeDesignUrdfs(const std::filesystem::path& file,
-                                                            const DesignReport& report);
+/// Every path is first checked against `inputs` (writeChainUrdfs()).
+Result<std::vector<std::filesystem::path>> writeDesignUrdfs(
+    const std::filesystem::path& file, const DesignReport& report,
+    const std::vector<InputFile>& inputs = {});
 
 }  // namespace dqanim::mechanism

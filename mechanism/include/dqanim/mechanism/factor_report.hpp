@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "dqanim/common/input_file.hpp"
 #include "dqanim/common/result.hpp"
 #include "dqanim/kinematics/exact/exact_factorization.hpp"
 #include "dqanim/kinematics/polynomial/factorization.hpp"
@@ -104,7 +105,9 @@ std::string formatFactorText(const FactorReport& report);
 /// urdf_writer.hpp: `file` for one factorization, FILE-1, FILE-2, … for several), robots named
 /// dqanim_factorization_K; the exact factors (rounded) when report.exact split. The paths
 /// written, or the first write error.
-Result<std::vector<std::filesystem::path>> writeFactorUrdfs(const std::filesystem::path& file,
-                                                            const FactorReport& report);
+/// Every path is first checked against `inputs` (writeChainUrdfs()).
+Result<std::vector<std::filesystem::path>> writeFactorUrdfs(
+    const std::filesystem::path& file, const FactorReport& report,
+    const std::vector<InputFile>& inputs = {});
 
 }  // namespace dqanim::mechanism

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "dqanim/common/input_file.hpp"
 #include "dqanim/common/result.hpp"
 #include "dqanim/kinematics/dual_quaternion.hpp"
 
@@ -44,10 +45,13 @@ struct UrdfChain {
 };
 
 /// Writes each chain to urdfPathFor(file, k, chains.size()), atomically, all on the same `base`;
-/// the paths written, or the first write error.
-Result<std::vector<std::filesystem::path>> writeChainUrdfs(const std::filesystem::path& file,
-                                                           const std::vector<UrdfChain>& chains,
-                                                           const DualQuaterniond& base);
+/// the paths written, or the first write error. Before anything is written every one of those
+/// paths is checked against `inputs` (checkOutputIsNoInput(), common/output_path.hpp: "--urdf
+/// chain-1.urdf: is the input file (chain-1.urdf); an output never replaces an input",
+/// ErrorKind::kBadInput), so that FILE-2 never replaces the input a design was read from.
+Result<std::vector<std::filesystem::path>> writeChainUrdfs(
+    const std::filesystem::path& file, const std::vector<UrdfChain>& chains,
+    const DualQuaterniond& base, const std::vector<InputFile>& inputs = {});
 
 /// The file for factorization k (1-based) of `count`: `file` itself when count is 1, otherwise
 /// the stem with "-k" before the extension (linkage.urdf → linkage-1.urdf, linkage-2.urdf, …).

@@ -128,6 +128,10 @@ struct GoldenCallbacks {
   std::function<void(const GoldenEntryCheck&)> entry_checked;
   /// update(): a golden file added, changed or removed, as it happens.
   std::function<void(const GoldenFileChange&)> file_changed;
+  /// Asked before each entry renders and, by update(), before each golden file it writes: when
+  /// it says true, the run ends there with the error "interrupted" (ErrorKind::kFailure; update()
+  /// as its write_error), every file written so far complete (SIGINT to `dqanim golden`).
+  std::function<bool()> stop;
 };
 
 class GoldenSuite {

@@ -41,6 +41,7 @@
 /// kFailure for what failed while running (no GL context, a full disk).
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -201,9 +202,15 @@ class SceneRenderer {
   /// Writes the scene as glTF 2.0 (gltf_export.hpp) to `path`, atomically: .glb binary, .gltf
   /// JSON with the buffer embedded. What `dqanim export` writes. Errors: kBadInput for another
   /// extension, a path that is an input, a mesh that cannot be imported; kFailure for the write.
+  /// The stale temporaries of `path` a killed export left are removed first
+  /// (removeStaleTemporariesOf(), common/atomic_file.hpp).
   Result<void> exportGltf(const std::filesystem::path& path);
+  /// exportGltf() that asks `stop` once the glTF is built, before anything is written: when it
+  /// says true, nothing is written and the error is "interrupted: nothing written" (kFailure).
+  Result<void> exportGltf(const std::filesystem::path& path, const std::function<bool()>& stop);
 
-  /// The files the scene reads (the scene file, meshes, glTF motions), for output checks.
+  /// The files the scene reads (the scene file, meshes, trajectories, glTF motions, the buffers
+  /// and images glTF files name), for output checks.
   std::vector<scene::InputFile> inputFiles() const;
 
   struct Impl;

@@ -141,6 +141,10 @@ struct KeyframesSpec {
   /// (an axis-angle beyond π, a quaternion with negative w), which matters when
   /// options.shortest_path is false.
   std::vector<Keyframe> keys;
+  /// The file a "trajectory" motion was read from (absolute, resolved like a mesh file); empty
+  /// for "keyframes". Listed among the scene's inputs (scene_inputs.hpp), so that no output
+  /// replaces it.
+  std::filesystem::path file{};
 };
 
 /// Eight numbers [w, x, y, z, dw, dx, dy, dz] of a dual quaternion in a motion polynomial.

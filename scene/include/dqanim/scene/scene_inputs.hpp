@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// The files a scene reads — the scene file itself, every body's mesh file, the glTF files of
-/// "gltf" motions — so that no output of a command or of the library ever replaces one of them.
+/// The files a scene reads — the scene file itself, every body's mesh file, the trajectory files,
+/// the glTF files of "gltf" motions, the buffers and images glTF files name — so that no output
+/// of a command or of the library ever replaces one of them.
 ///
 ///   const auto inputs = sceneInputFiles(scene, "scenes/robot.json");
 ///   if (auto ok = checkOutputIsNoInput("-o", "out/robot.glb", inputs); !ok) return ok.error();
@@ -10,34 +11,24 @@
 #include <string>
 #include <vector>
 
+#include "dqanim/common/input_file.hpp"
 #include "dqanim/common/result.hpp"
 #include "dqanim/scene/scene_file.hpp"
 
 namespace dqanim::scene {
 
-/// One file a scene reads.
-struct InputFile {
-  std::filesystem::path path;
-  std::string what;  ///< "the scene file", "the mesh file of /bodies/2"
-};
+/// One file a scene reads (common/output_path.hpp, where every output is checked against them).
+using dqanim::checkOutputIsNoInput;
+using dqanim::InputFile;
+using dqanim::inputNamed;
+using dqanim::outputIsInputMessage;
 
 /// The files `scene` reads, in this order: `scene_file` (when not empty), then per body its mesh
-/// file and the glTF file of its motion, then the glTF file of the camera's motion.
+/// file with the files a glTF mesh's URIs name (external buffers and images), the trajectory
+/// file or the glTF file of its motion with the files that glTF file's URIs name, then the same
+/// for the camera's motion. A glTF file that cannot be read or parsed adds only itself (its
+/// reader refuses it with the reason); data: URIs name no file.
 std::vector<InputFile> sceneInputFiles(const Scene& scene,
                                        const std::filesystem::path& scene_file = {});
-
-/// The input that `output` names (common/output_path.hpp: sameFile()), or null.
-const InputFile* inputNamed(const std::vector<InputFile>& inputs,
-                            const std::filesystem::path& output);
-
-/// "WHAT PATH: is INPUT (FILE); an output never replaces an input", `what` being how the caller
-/// names the output ("-o", "frame 3's file"), `detail` replacing "is" when given ("its frame
-/// out/frame_0000.png would replace").
-std::string outputIsInputMessage(const std::string& what, const std::filesystem::path& output,
-                                 const InputFile& input, const std::string& detail = "");
-
-/// Refuses an `output` that is one of `inputs` (ErrorKind::kBadInput, outputIsInputMessage()).
-Result<void> checkOutputIsNoInput(const std::string& what, const std::filesystem::path& output,
-                                  const std::vector<InputFile>& inputs);
 
 }  // namespace dqanim::scene

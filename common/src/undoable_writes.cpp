@@ -1,0 +1,102 @@
+// Writes undone as a group (see undoable_writes.hpp).
+#include "dqanim/common/undoable_writes.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+
+#include "dqanim/common/errno_text.hpp"
+
+namespace dqanim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Makes the names of the kept contents of one process distinct (the pid separates processes);
+/// counted from 2^31 so that they never meet writeFileAtomically()'s own counter, which counts
+/// from 0 (a clash would only fail the link with EEXIST, never replace a file).
+std::atomic<unsigned long> kept_counter{1UL << 31};
+
+/// A free name ".NAME.PID.N.tmp" beside `path` (writeFileAtomically()'s scheme).
+fs::path keptName(const fs::path& path) {
+  const fs::path directory = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::string name = ".";
+  name += path.filename().string();
+  name += '.';
+  name += std::to_string(::getpid());
+  name += '.';
+  name += std::to_string(kept_counter.fetch_add(1));
+  name += ".tmp";
+  return directory / name;
+}
+
+}  // namespace
+
+UndoableWrites::~UndoableWrites() {
+  if (!done_) undoAll();
+}
+
+void UndoableWrites::willCreate(const fs::path& dir) {
+  std::vector<fs::path> missing;
+  for (fs::path p = dir; !p.empty(); p = p.parent_path()) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(p, ec))) break;
+    missing.insert(missing.begin(), p);
+    if (p == p.parent_path()) break;
+  }
+  created_folders_.insert(created_folders_.end(), missing.begin(), missing.end());
+}
+
+Result<void> UndoableWrites::write(const fs::path& path, std::span<const std::uint8_t> bytes,
+                                   const WriteCall& call) {
+  struct stat st {};
+  const bool exists = ::lstat(path.c_str(), &st) == 0;
+  fs::path kept;
+  if (exists && !S_ISDIR(st.st_mode)) {
+    kept = keptName(path);
+    // A link keeps the old content where it is; rename() where the file system has no links.
+    if (::link(path.c_str(), kept.c_str()) != 0 &&
+        (errno == EEXIST || ::rename(path.c_str(), kept.c_str()) != 0)) {
+      return Error{"cannot keep the old content of " + path.string() + ": " + errnoText(errno)};
+    }
+  }
+  if (auto ok = writeFileAtomically(path, bytes, call); !ok) {
+    // The destination was not touched by the failed write (or was renamed away: put it back).
+    if (!kept.empty()) ::rename(kept.c_str(), path.c_str());
+    return ok;
+  }
+  if (kept.empty()) {
+    created_files_.push_back(path);
+  } else {
+    replaced_.push_back({path, kept});
+  }
+  return {};
+}
+
+void UndoableWrites::undoAll() {
+  done_ = true;
+  std::error_code ec;
+  for (auto it = replaced_.rbegin(); it != replaced_.rend(); ++it) {
+    ::rename(it->kept.c_str(), it->path.c_str());
+  }
+  for (const fs::path& file : created_files_) fs::remove(file, ec);
+  // Only folders that are empty again: remove() of a folder with entries fails and keeps it.
+  for (auto it = created_folders_.rbegin(); it != created_folders_.rend(); ++it) {
+    fs::remove(*it, ec);
+  }
+}
+
+Error UndoableWrites::undo(Error error) {
+  undoAll();
+  return error;
+}
+
+void UndoableWrites::commit() {
+  done_ = true;
+  for (const Replaced& r : replaced_) ::unlink(r.kept.c_str());
+}
+
+}  // namespace dqanim
