@@ -15,15 +15,42 @@ lie in the source tree, where a regression would overwrite them), so a case's `s
                        DIR/link_b.png -> b.png
     dirs_dangling DIR  DIR/expected/f0.png, f1.png; DIR/actual/f0.png, and f1.png -> nowhere
     dirs_fifo DIR      as dirs_dangling, with DIR/actual/f1.png a FIFO
+    trajectory DIR     DIR/scene.json whose body moves along the TUM trajectory DIR/track.png,
+                       DIR/track.glb a hard link to it, DIR/here -> . (a linked folder); and
+                       DIR/frames.json whose trajectory is DIR/out/frame_0001.png
+    gltf_buffer DIR    DIR/scene.json whose mesh DIR/mesh.gltf keeps its buffer in DIR/buffer.glb
+    design DIR INPUT   DIR/chain-1.urdf, a copy of the design input INPUT
+    golden DIR         DIR/suite/manifest.txt with one entry (DIR/suite/cube.json, frame 0), its
+                       golden DIR/suite/cube/frame_0000.png, and DIR/out/cube -> DIR/suite/cube
+    dirs_report DIR    DIR/expected/f0.png, DIR/actual/f0.png (different), DIR/rep/images ->
+                       DIR/actual
 """
 import json
 import os
+import struct
 import shutil
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 GOOD = os.path.join(HERE, "diff", "good")
 TRIANGLE_OBJ = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+TUM_ROWS = "0 0 0 0 0 0 0 1\n1 1 0 0 0 0 0 1\n"
+SMALL_OUTPUT = {"width": 32, "height": 24, "frames": 3, "samples": 1}
+# A triangle as glTF 2.0: three float positions (36 bytes) in an external buffer.
+TRIANGLE_POSITIONS = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
+TRIANGLE_GLTF = {
+    "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "buffers": [{"uri": "buffer.glb", "byteLength": 36}]}
+
+
+def trajectory_scene(track):
+    return json.dumps({"output": SMALL_OUTPUT, "bodies": [
+        {"name": "box", "mesh": {"primitive": "cube"},
+         "motion": {"type": "trajectory", "file": track, "format": "tum"}}]})
 
 
 def write(path, text):
@@ -64,6 +91,36 @@ def make(kind, out, scene=None):
         os.symlink(os.path.join(out, "nowhere"), frame_dirs(out))
     elif kind == "dirs_fifo":
         os.mkfifo(frame_dirs(out))
+    elif kind == "trajectory":
+        write(os.path.join(out, "track.png"), TUM_ROWS)
+        os.link(os.path.join(out, "track.png"), os.path.join(out, "track.glb"))
+        os.symlink(".", os.path.join(out, "here"))
+        write(os.path.join(out, "scene.json"), trajectory_scene("track.png"))
+        write(os.path.join(out, "out", "frame_0001.png"), TUM_ROWS)
+        write(os.path.join(out, "frames.json"), trajectory_scene("out/frame_0001.png"))
+    elif kind == "gltf_buffer":
+        with open(os.path.join(out, "buffer.glb"), "wb") as f:
+            f.write(TRIANGLE_POSITIONS)
+        write(os.path.join(out, "mesh.gltf"), json.dumps(TRIANGLE_GLTF))
+        write(os.path.join(out, "scene.json"), json.dumps({
+            "output": SMALL_OUTPUT, "bodies": [{"name": "triangle", "mesh": {"file": "mesh.gltf"}}]}))
+    elif kind == "design":
+        shutil.copyfile(scene, os.path.join(out, "chain-1.urdf"))
+    elif kind == "golden":
+        write(os.path.join(out, "suite", "cube.json"), json.dumps({
+            "output": SMALL_OUTPUT, "bodies": [{"name": "cube", "mesh": {"primitive": "cube"}}]}))
+        write(os.path.join(out, "suite", "manifest.txt"), "cube.json 0\n")
+        os.makedirs(os.path.join(out, "suite", "cube"))
+        shutil.copyfile(os.path.join(GOOD, "reference.png"),
+                        os.path.join(out, "suite", "cube", "frame_0000.png"))
+        os.makedirs(os.path.join(out, "out"))
+        os.symlink(os.path.join(out, "suite", "cube"), os.path.join(out, "out", "cube"))
+    elif kind == "dirs_report":
+        for folder, image in (("expected", "reference.png"), ("actual", "different.png")):
+            os.makedirs(os.path.join(out, folder))
+            shutil.copyfile(os.path.join(GOOD, image), os.path.join(out, folder, "f0.png"))
+        os.makedirs(os.path.join(out, "rep"))
+        os.symlink(os.path.join(out, "actual"), os.path.join(out, "rep", "images"))
     else:
         sys.exit(f"make_file_cases.py: unknown kind {kind!r}")
 

@@ -33,6 +33,14 @@ dqanim_add_test(render_command_test
   LABELS cli gl)
 target_compile_definitions(render_command_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# SIGINT/SIGTERM to strobe, poses, export, diff and golden while they work: exit 1, nothing
+# partial, no temporary (GL: strobe and golden draw).
+dqanim_add_test(interrupt_test
+  SOURCES interrupt_test.cpp
+  LIBS dqanim::image dqanim::preview dqanim_test_run_cli
+  LABELS cli gl)
+target_compile_definitions(interrupt_test PRIVATE DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # `dqanim diff` end to end: runs the built binary and checks exit codes, messages and JSON.
 dqanim_add_test(diff_command_test
   SOURCES

@@ -2,6 +2,8 @@
 // plays the export back, and the exit codes of bad input and failed writes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +13,7 @@
 namespace dqanim {
 namespace {
 
+namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
 
@@ -28,6 +31,28 @@ class ExportCommandTest : public ::testing::Test {
   }
   test::ScratchDir dir_;
 };
+
+/// The PID of a process that has ended (a child that exited at once and was waited for).
+pid_t deadPid() {
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);
+  return child;
+}
+
+TEST_F(ExportCommandTest, RegressionTheTemporaryOfAKilledExportIsRemovedByTheNextOne) {
+  // What a SIGKILL during the write leaves: the temporary of a process that is gone. The one of
+  // a live process (this test's) and another file's stay.
+  const std::string stale = ".a.glb." + std::to_string(deadPid()) + ".0.tmp";
+  const std::string live = ".a.glb." + std::to_string(getpid()) + ".0.tmp";
+  const std::string other = ".b.glb." + std::to_string(deadPid()) + ".0.tmp";
+  for (const std::string& name : {stale, live, other}) put(name, "partial");
+  const test::CliRun r = run({"export", test::sceneFile("parent_child.json"), "-q", "-o", "a.glb"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / stale));
+  EXPECT_TRUE(fs::exists(dir_ / live));
+  EXPECT_TRUE(fs::exists(dir_ / other));
+}
 
 TEST_F(ExportCommandTest, GlbAndGltfContainers) {
   const test::CliRun glb = run({"export", test::sceneFile("parent_child.json"), "-o", "a.glb"});

@@ -2,6 +2,8 @@
 // changed golden caught with its frame named, missing goldens, exit codes and the JSON.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <fstream>
@@ -39,6 +41,21 @@ class GoldenCommandTest : public ::testing::Test {
   test::ScratchDir dir_;
   fs::path manifest_;
 };
+
+TEST_F(GoldenCommandTest, RegressionTheTemporaryOfAKilledUpdateIsRemovedByTheNextOne) {
+  // What a SIGKILL during a golden's write leaves: the temporary of a process that is gone.
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);
+  fs::create_directories(dir_.path() / "cube");
+  const fs::path stale =
+      dir_.path() / "cube" / (".frame_0004.png." + std::to_string(child) + ".3.tmp");
+  std::ofstream(stale) << "partial";
+  CliRun update = golden({"update", manifest_.string(), "-j", "1"});
+  ASSERT_EQ(update.exit_code, 0) << update.err;
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::exists(dir_.path() / "cube" / "frame_0004.png"));
+}
 
 TEST_F(GoldenCommandTest, UpdateThenCheckPassesAndAChangedGoldenIsCaught) {
   CliRun update = golden({"update", manifest_.string()});

@@ -6,8 +6,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -231,6 +234,54 @@ TEST_F(DiffReportFilesTest, AnIndexThatCannotBeWrittenRemovesTheImagesButNotAFol
   ASSERT_FALSE(ok.ok());
   EXPECT_THAT(ok.error().message, HasSubstr("index.html"));
   EXPECT_THAT(test::directoryEntries(out), ElementsAre("index.html"));  // images/ removed
+}
+
+TEST_F(DiffReportFilesTest, RegressionAFullDiskHalfWayPutsTheEarlierReportBack) {
+  // A report, then one over it whose page meets a full disk after its images replaced the first
+  // report's: the first report's files come back byte for byte (they were removed), and nothing
+  // of the second one, nor a temporary, stays.
+  const fs::path out = dir_ / "report";
+  DiffReport first;
+  first.diff_options = CompareOptions{};
+  first.entries = {pair("", "a.png", 90)};
+  ASSERT_TRUE(writeDiffReport(out, first).ok());
+  std::map<std::string, std::vector<std::uint8_t>> before;
+  for (const char* file : {"index.html", "images/001-a-expected.png", "images/001-a-actual.png",
+                           "images/001-a-diff.png"}) {
+    before[file] = test::readBytes(out / file);
+  }
+  DiffReport second;
+  second.diff_options = CompareOptions{};
+  second.entries = {pair("", "a.png", 50)};
+  const WriteCall full_at_the_page = [](const fs::path& destination, int fd, const void* data,
+                                        std::size_t size) -> ssize_t {
+    if (destination.filename() == "index.html") {
+      errno = ENOSPC;
+      return -1;
+    }
+    return ::write(fd, data, size);
+  };
+  const auto ok = writeDiffReport(out, second, {}, full_at_the_page);
+  ASSERT_FALSE(ok.ok());
+  EXPECT_THAT(ok.error().message, HasSubstr("No space left on device"));
+  for (const auto& [file, bytes] : before) EXPECT_EQ(test::readBytes(out / file), bytes) << file;
+  EXPECT_THAT(test::directoryEntries(out), ElementsAre("images", "index.html"));
+  EXPECT_THAT(test::directoryEntries(out / "images"),
+              ElementsAre("001-a-actual.png", "001-a-diff.png", "001-a-expected.png"));
+}
+
+TEST_F(DiffReportFilesTest, AnImagesFolderLinkingToAComparedFolderIsRefused) {
+  DiffReport report;
+  report.entries = {pair("", "a.png", 90)};
+  const fs::path out = dir_ / "report";
+  fs::create_directories(out);
+  fs::create_directory_symlink(dir_ / "in" / "plain", out / "images");
+  const auto ok = writeDiffReport(out, report);
+  ASSERT_FALSE(ok.ok());
+  EXPECT_EQ(ok.error().message,
+            (out / "images").string() + ": is or contains the folder of the compared image " +
+                report.entries[0].expected_path.string() + "; an output never replaces an input");
+  EXPECT_THAT(test::directoryEntries(dir_ / "in" / "plain"), ElementsAre("a-a.png", "e-a.png"));
 }
 
 TEST_F(DiffReportFilesTest, APassingReportIsOnlyThePage) {
