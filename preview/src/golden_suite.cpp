@@ -144,13 +144,11 @@ Result<fs::path> writeReport(const fs::path& dir, const GoldenManifest& manifest
   return dir / "index.html";
 }
 
-/// Refuses a folder check() writes into that is the golden folder, one above it or one in it
-/// (checkOutputFolderApart(): through symbolic links, so OUT/NAME linking into the goldens is
-/// seen), "DIR: is or contains the golden folder G; an output never replaces an input".
-Result<void> folderApart(const fs::path& dir, const fs::path& golden) {
-  auto ok = checkOutputFolderApart("", dir, InputFile{golden, "the golden folder"});
-  if (ok) return {};
-  return badInput(ok.error().message.substr(1));  // no option name: the caller puts its own
+/// Refuses a folder of check()'s outputs that is the golden folder or one above it.
+Result<void> outputUsable(const fs::path& dir, const fs::path& golden) {
+  if (dir.empty() || !isSameOrAncestor(dir, golden)) return {};
+  return badInput(dir.string() + ": is or contains the golden folder " + golden.string() +
+                  "; an output never replaces an input");
 }
 
 /// The inputs of a check: every entry's golden frames and its scene's files.
@@ -166,8 +164,9 @@ std::vector<InputFile> checkInputs(const std::vector<LoadedEntry>& entries) {
 }
 
 /// Every folder and file keepFailure() may write under `keep`, checked before any rendering:
-/// KEEP/NAME and KEEP/NAME/diff apart from the golden folder, and each frame file there none of
-/// the inputs (a link to a golden frame or a scene is refused, not replaced).
+/// KEEP/NAME and KEEP/NAME/diff neither the golden folder nor above it, nor an entry's golden
+/// folder, above or in one (checkOutputFolderApart(): through links), and each frame file there
+/// none of the inputs (a link to a golden frame or a scene is refused, not replaced).
 Result<void> keptFilesUsable(const fs::path& keep, const fs::path& golden,
                              const std::vector<LoadedEntry>& entries) {
   if (keep.empty()) return {};
@@ -175,7 +174,14 @@ Result<void> keptFilesUsable(const fs::path& keep, const fs::path& golden,
   for (const LoadedEntry& entry : entries) {
     const fs::path dir = keep / entry.entry->name;
     for (const fs::path& folder : {dir, dir / "diff"}) {
-      if (auto ok = folderApart(folder, golden); !ok) return ok.error();
+      if (auto ok = outputUsable(folder, golden); !ok) return ok.error();
+      // Not an entry's golden folder, above or in one (OUT/NAME a link to GOLDEN/NAME).
+      for (const LoadedEntry& other : entries) {
+        const InputFile goldens{other.golden_dir, "the golden folder of " + other.entry->name};
+        if (auto ok = checkOutputFolderApart("", folder, goldens); !ok) {
+          return badInput(ok.error().message.substr(1));
+        }
+      }
       for (const int frame : entry.entry->frames) {
         const fs::path file = folder / entry.goldenPath(frame).filename();
         if (auto ok = checkOutputIsNoInput("", file, inputs); !ok) {
@@ -370,7 +376,7 @@ Result<GoldenCheck> GoldenSuite::check(const GoldenCheckOptions& options,
                                        const GoldenCallbacks& callbacks) {
   const fs::path& golden = impl_->manifest.golden_dir;
   for (const fs::path& dir : {options.keep_failures, options.report}) {
-    if (auto ok = folderApart(dir, golden); !ok) return ok.error();
+    if (auto ok = outputUsable(dir, golden); !ok) return ok.error();
   }
   fs::path keep = options.keep_failures;
   if (keep.empty() && !options.report.empty()) keep = options.report / "frames";

@@ -2,6 +2,7 @@
 #include "dqanim/preview/render_manifest.hpp"
 
 #include <charconv>
+#include <filesystem>
 #include <sstream>
 #include <vector>
 
@@ -45,6 +46,9 @@ Result<RenderIdentity> renderIdentity(std::string_view scene_name, std::string_v
   hash.add(scene_name);
   hash.add(scene_text);
   for (const scene::InputFile& file : inputs) {
+    // A file a glTF URI names that is not there (a texture assimp draws without) is no input.
+    std::error_code ec;
+    if (!std::filesystem::exists(file.path, ec)) continue;
     // The same limit as the mesh import's: a file it would refuse is refused there anyway.
     auto bytes = readFileBounded(file.path, renderer::kMaxMeshFileBytes, "an input file");
     if (!bytes) return bytes.error();

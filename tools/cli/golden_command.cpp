@@ -204,14 +204,14 @@ int finishCheck(const GoldenArguments& args, const preview::GoldenSuite& suite,
   return code;
 }
 
-/// Refuses an --out or --report folder that is the golden folder, one above it or one in it: the
-/// actual frames written under it would replace golden frames. (The library then checks every
-/// entry folder and frame under it: preview::GoldenSuite::check().)
+/// Refuses an --out or --report folder that is the golden folder or one above it: the actual
+/// frames written under it would replace golden frames. (The library then checks every entry
+/// folder and frame under it: preview::GoldenSuite::check().)
 bool outputsUsable(const GoldenArguments& args, const fs::path& golden) {
   for (const auto& [option, dir] : {std::pair{"--out", args.out}, {"--report", args.report}}) {
-    auto ok = checkOutputFolderApart(option, dir, InputFile{golden, "the golden folder"});
-    if (ok) continue;
-    std::cerr << "dqanim golden: " << ok.error().message << "\n";
+    if (dir.empty() || !isSameOrAncestor(dir, golden)) continue;
+    std::cerr << "dqanim golden: " << option << " " << dir << ": is or contains the golden folder "
+              << golden.string() << "; an output never replaces an input\n";
     return false;
   }
   return true;

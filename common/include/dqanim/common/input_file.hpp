@@ -48,8 +48,9 @@ Result<void> checkOutputIsNoInput(const std::string& what, const std::filesystem
 /// The same check for an output folder that files are written into: refuses `directory` when it
 /// is `input_dir`, lies above it (writing into its tree may reach the inputs) or inside it (the
 /// files written there would lie among the inputs), by identity (isSameOrAncestor() both ways,
-/// so a symbolic link to or into `input_dir` is seen through). "WHAT DIR: is, contains or lies
-/// in INPUT (INPUT_DIR); an output never replaces an input" (ErrorKind::kBadInput).
+/// so a symbolic link to or into `input_dir` is seen through). "WHAT DIR: is or contains INPUT
+/// (INPUT_DIR); an output never replaces an input", or "WHAT DIR: lies in INPUT (INPUT_DIR); …"
+/// (ErrorKind::kBadInput).
 Result<void> checkOutputFolderApart(const std::string& what, const std::filesystem::path& directory,
                                     const InputFile& input_dir);
 
