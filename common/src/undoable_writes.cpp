@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cerrno>
 
-#include "dqanim/common/errno_text.hpp"
 
 namespace dqanim {
 
@@ -55,18 +54,25 @@ Result<void> UndoableWrites::write(const fs::path& path, std::span<const std::ui
   struct stat st {};
   const bool exists = ::lstat(path.c_str(), &st) == 0;
   fs::path kept;
+  bool keep_failed = false;
   if (exists && !S_ISDIR(st.st_mode)) {
     kept = keptName(path);
     // A link keeps the old content where it is; rename() where the file system has no links.
     if (::link(path.c_str(), kept.c_str()) != 0 &&
         (errno == EEXIST || ::rename(path.c_str(), kept.c_str()) != 0)) {
-      return Error{"cannot keep the old content of " + path.string() + ": " + errnoText(errno)};
+      kept.clear();
+      keep_failed = true;  // e.g. a folder that is not writable: the write says so below
     }
   }
   if (auto ok = writeFileAtomically(path, bytes, call); !ok) {
     // The destination was not touched by the failed write (or was renamed away: put it back).
     if (!kept.empty()) ::rename(kept.c_str(), path.c_str());
     return ok;
+  }
+  if (keep_failed) {
+    // Written, but its old content could not be kept: undo() leaves the new one (removing it
+    // would lose the file either way).
+    return {};
   }
   if (kept.empty()) {
     created_files_.push_back(path);

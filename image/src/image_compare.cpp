@@ -8,11 +8,14 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <system_error>
 
 #include "dqanim/common/assert.hpp"
+#include "dqanim/common/atomic_file.hpp"
 #include "dqanim/common/number_format.hpp"
 #include "dqanim/common/regular_file.hpp"
+#include "dqanim/common/undoable_writes.hpp"
 #include "dqanim/image/png.hpp"
 #include "rgba_view.hpp"
 
@@ -331,43 +334,43 @@ std::string notARegularFile(const std::filesystem::path& path) {
 /// so far and the folders created are removed again.
 Result<void> writeDiffImages(DirectoryComparison& result, const CompareOptions& options,
                              const std::filesystem::path& diff_dir, const policy::Policy& policy) {
-  namespace fs = std::filesystem;
-  std::vector<fs::path> written;
-  std::vector<fs::path> created;  // the folders that did not exist, the deepest last
-  for (fs::path p = diff_dir; !p.empty(); p = p.parent_path()) {
-    std::error_code ec;
-    if (fs::exists(fs::symlink_status(p, ec))) break;
-    created.insert(created.begin(), p);
-    if (p == p.parent_path()) break;
-  }
-  auto undo = [&](Error error) -> Result<void> {
-    std::error_code ec;
-    for (const fs::path& path : written) fs::remove(path, ec);
-    for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ec);
-    return error;
-  };
+  // A failure half-way puts the folder back as it was: the diff images this call created go, the
+  // ones of an earlier run it replaced come back, the folders it created go.
+  UndoableWrites writes;
+  writes.willCreate(diff_dir);
+  bool started = false;
   for (FrameComparison& frame : result.frames) {
     if (frame.comparison.passed() || frame.comparison.size_mismatch) continue;
-    if (written.empty()) {
+    if (!started) {
+      started = true;
       std::error_code ec;
-      fs::create_directories(diff_dir, ec);
+      std::filesystem::create_directories(diff_dir, ec);
       if (ec) {
-        return undo(
+        return writes.undo(
             Error{"cannot create the diff directory " + diff_dir.string() + ": " + ec.message()});
       }
+      // The temporaries a killed diff left for the frame names it writes.
+      std::set<std::string> names;
+      for (const FrameComparison& f : result.frames) names.insert(f.name);
+      auto removed = removeStaleAtomicTemporaries(
+          diff_dir,
+          [&names](const std::string& destination) { return names.contains(destination); });
+      if (!removed) return writes.undo(removed.error());
     }
     auto expected = readPng(frame.expected_path, policy);
-    if (!expected) return undo(expected.error());
+    if (!expected) return writes.undo(expected.error());
     auto actual = readPng(frame.actual_path, policy);
-    if (!actual) return undo(actual.error());
+    if (!actual) return writes.undo(actual.error());
     const ImageComparison again =
         compareImages(*expected, *actual, options, DiffImageRequest::kMake);
     if (!again.diff_image) continue;
-    const fs::path out = diff_dir / frame.name;
-    if (auto ok = writePng(out, *again.diff_image); !ok) return undo(ok.error());
-    written.push_back(out);
+    const std::filesystem::path out = diff_dir / frame.name;
+    auto bytes = encodePng(*again.diff_image);
+    if (!bytes) return writes.undo(bytes.error());
+    if (auto ok = writes.write(out, *bytes); !ok) return writes.undo(ok.error());
     frame.diff_path = out;
   }
+  writes.commit();
   return {};
 }
 

@@ -129,7 +129,7 @@ TEST_F(InterruptTest, PosesExitsOneAtAWholeFrame) {
 }
 
 TEST_F(InterruptTest, ExportExitsOneAndWritesNothing) {
-  put("big.json", manyBodies(200, 10000));
+  put("big.json", manyBodies(300, 15000));
   const test::CliRun r =
       interruptWhileWorking({"export", "big.json", "-q", "-o", "big.glb"}, SIGINT);
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -139,13 +139,13 @@ TEST_F(InterruptTest, ExportExitsOneAndWritesNothing) {
 }
 
 TEST_F(InterruptTest, DirectoryDiffExitsOneAndWritesNothing) {
-  // 3000 pairs of frames that differ: hard links to two images, so no disk space is needed.
+  // 20000 pairs of frames that differ: hard links to two images, so no disk space is needed.
   const fs::path good = fs::path(DQANIM_SOURCE_DIR) / "tests" / "bad_inputs" / "diff" / "good";
   fs::create_directories(dir_ / "e");
   fs::create_directories(dir_ / "a");
   fs::copy_file(good / "reference.png", dir_ / "reference.png");
   fs::copy_file(good / "different.png", dir_ / "different.png");
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < 20000; ++i) {
     const std::string name = "f" + std::to_string(10000 + i) + ".png";
     fs::create_hard_link(dir_ / "reference.png", dir_ / "e" / name);
     fs::create_hard_link(dir_ / "different.png", dir_ / "a" / name);

@@ -25,6 +25,37 @@ std::vector<std::uint8_t> someBytes(std::size_t n) {
   return bytes;
 }
 
+TEST(AtomicTemporaryName, ReadsTheDestinationAndThePid) {
+  const auto name = parseAtomicTemporaryName(".robot.urdf.4242.17.tmp");
+  ASSERT_TRUE(name.has_value());
+  EXPECT_EQ(name->destination, "robot.urdf");
+  EXPECT_EQ(name->pid, 4242);
+  for (const char* other : {"robot.urdf.4242.17.tmp", ".robot.urdf.42a.17.tmp", ".4242.17.tmp",
+                            ".robot.urdf.4242.tmp", ".robot.urdf.4242.17.tmpx", ".x..1.tmp"}) {
+    EXPECT_FALSE(parseAtomicTemporaryName(other).has_value()) << other;
+  }
+}
+
+TEST(RemoveStaleAtomicTemporaries, RemovesOnlyThoseOfGoneProcessesForTheNamesGiven) {
+  test::ScratchDir dir;
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);  // a process that is gone
+  const std::string gone = std::to_string(child), live = std::to_string(getppid());
+  for (const std::string& name : {".a.png." + gone + ".0.tmp", ".a.png." + live + ".0.tmp",
+                                  ".b.png." + gone + ".1.tmp", "a.png"}) {
+    test::writeBytes(dir / name, {1});
+  }
+  const auto removed = removeStaleAtomicTemporaries(
+      dir.path(), [](const std::string& destination) { return destination == "a.png"; });
+  ASSERT_TRUE(removed.ok());
+  EXPECT_EQ(*removed, 1);
+  EXPECT_EQ(test::directoryEntries(dir.path()),
+            (std::vector<std::string>{".a.png." + live + ".0.tmp", ".b.png." + gone + ".1.tmp",
+                                      "a.png"}));
+  EXPECT_EQ(*removeStaleTemporariesOf(dir / "b.png"), 1);
+}
+
 TEST(WriteFileAtomically, WritesTheBytesAndLeavesNoTemporary) {
   test::ScratchDir dir;
   const auto bytes = someBytes(100000);

@@ -40,6 +40,36 @@ TEST_F(OutputPathTest, SameFileFollowsLinksAndNormalizes) {
   EXPECT_TRUE(sameFile(dir_ / "sublink" / "b.png", dir_ / "sub" / "b.png"));
 }
 
+TEST_F(OutputPathTest, AnOutputIsCheckedAgainstTheInputsThroughLinksAndALinkedFolder) {
+  fs::create_symlink(dir_ / "file.png", dir_ / "link.png");
+  fs::create_hard_link(dir_ / "file.png", dir_ / "hard.png");
+  fs::create_directory_symlink(dir_.path(), dir_ / "sub" / "up");
+  const std::vector<InputFile> inputs = {{dir_ / "other.json", "the scene file"},
+                                         {dir_ / "file.png", "the trajectory file of /bodies/0"}};
+  for (const fs::path& output : {dir_ / "file.png", dir_ / "link.png", dir_ / "hard.png",
+                                 dir_ / "sub" / "up" / "file.png"}) {
+    EXPECT_EQ(error(checkOutputIsNoInput("-o", output, inputs)),
+              "-o " + output.string() + ": is the trajectory file of /bodies/0 (" +
+                  (dir_ / "file.png").string() + "); an output never replaces an input");
+  }
+  EXPECT_TRUE(checkOutputIsNoInput("-o", dir_ / "new.png", inputs).ok());
+}
+
+TEST_F(OutputPathTest, AnOutputFolderMustLieApartFromAnInputFolder) {
+  fs::create_directories(dir_ / "goldens" / "cube");
+  fs::create_directories(dir_ / "out");
+  fs::create_directory_symlink(dir_ / "goldens" / "cube", dir_ / "out" / "cube");
+  const InputFile goldens{dir_ / "goldens", "the golden folder"};
+  EXPECT_EQ(error(checkOutputFolderApart("--out", dir_ / "out" / "cube", goldens)),
+            "--out " + (dir_ / "out" / "cube").string() + ": lies in the golden folder (" +
+                (dir_ / "goldens").string() + "); an output never replaces an input");
+  EXPECT_EQ(error(checkOutputFolderApart("--out", dir_.path(), goldens)),
+            "--out " + dir_.path().string() + ": is or contains the golden folder (" +
+                (dir_ / "goldens").string() + "); an output never replaces an input");
+  EXPECT_TRUE(checkOutputFolderApart("--out", dir_ / "out" / "sphere", goldens).ok());
+  EXPECT_TRUE(checkOutputFolderApart("--out", "", goldens).ok());
+}
+
 TEST_F(OutputPathTest, AncestorsAreFoundThroughLinks) {
   fs::create_directories(dir_ / "sub" / "deep");
   fs::create_directory_symlink(dir_ / "sub", dir_ / "sublink");

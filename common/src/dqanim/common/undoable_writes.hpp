@@ -42,8 +42,8 @@ class UndoableWrites {
   void willCreate(const std::filesystem::path& dir);
 
   /// writeFileAtomically(path, bytes, call), keeping `path`'s old content first when it exists.
-  /// Errors: that of the write, or "cannot keep the old content of PATH: REASON" (nothing
-  /// written).
+  /// Errors: that of the write (nothing written). When the old content cannot be kept but the
+  /// write succeeds (a file system without links nor renames of it), undo() leaves the new one.
   Result<void> write(const std::filesystem::path& path, std::span<const std::uint8_t> bytes,
                      const WriteCall& call = {});
 
