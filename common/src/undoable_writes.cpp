@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cerrno>
 
-
 namespace dqanim {
 
 namespace fs = std::filesystem;
@@ -65,8 +64,16 @@ Result<void> UndoableWrites::write(const fs::path& path, std::span<const std::ui
     }
   }
   if (auto ok = writeFileAtomically(path, bytes, call); !ok) {
-    // The destination was not touched by the failed write (or was renamed away: put it back).
-    if (!kept.empty()) ::rename(kept.c_str(), path.c_str());
+    // The destination was not touched by the failed write: its extra link goes (rename() of
+    // two links to one file does nothing), or, renamed away, it is put back.
+    struct stat now {};
+    if (!kept.empty()) {
+      if (::lstat(path.c_str(), &now) == 0) {
+        ::unlink(kept.c_str());
+      } else {
+        ::rename(kept.c_str(), path.c_str());
+      }
+    }
     return ok;
   }
   if (keep_failed) {

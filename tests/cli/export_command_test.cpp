@@ -43,9 +43,9 @@ pid_t deadPid() {
 TEST_F(ExportCommandTest, RegressionTheTemporaryOfAKilledExportIsRemovedByTheNextOne) {
   // What a SIGKILL during the write leaves: the temporary of a process that is gone. The one of
   // a live process (this test's) and another file's stay.
-  const std::string stale = ".a.glb." + std::to_string(deadPid()) + ".0.tmp";
-  const std::string live = ".a.glb." + std::to_string(getpid()) + ".0.tmp";
-  const std::string other = ".b.glb." + std::to_string(deadPid()) + ".0.tmp";
+  const std::string stale = (std::string(".a.glb.") += std::to_string(deadPid())) += ".0.tmp";
+  const std::string live = (std::string(".a.glb.") += std::to_string(getpid())) += ".0.tmp";
+  const std::string other = (std::string(".b.glb.") += std::to_string(deadPid())) += ".0.tmp";
   for (const std::string& name : {stale, live, other}) put(name, "partial");
   const test::CliRun r = run({"export", test::sceneFile("parent_child.json"), "-q", "-o", "a.glb"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -49,7 +49,7 @@ TEST_F(GoldenCommandTest, RegressionTheTemporaryOfAKilledUpdateIsRemovedByTheNex
   waitpid(child, nullptr, 0);
   fs::create_directories(dir_.path() / "cube");
   const fs::path stale =
-      dir_.path() / "cube" / (".frame_0004.png." + std::to_string(child) + ".3.tmp");
+      dir_.path() / "cube" / (std::string(".frame_0004.png.") += std::to_string(child) += ".3.tmp");
   std::ofstream(stale) << "partial";
   CliRun update = golden({"update", manifest_.string(), "-j", "1"});
   ASSERT_EQ(update.exit_code, 0) << update.err;

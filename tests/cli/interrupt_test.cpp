@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -26,10 +27,18 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
+/// The parts one after another (appended piece by piece: GCC 12's -Wrestrict misfires on
+/// "literal" + std::string + "literal").
+std::string joined(std::initializer_list<std::string_view> parts) {
+  std::string text;
+  for (const std::string_view part : parts) text += part;
+  return text;
+}
+
 /// Whether process `pid` catches both SIGINT and SIGTERM (the SigCgt mask of /proc/PID/status);
 /// false once it has ended (no status, or a zombie).
 bool catchesInterrupts(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::ifstream status(joined({"/proc/", std::to_string(pid), "/status"}));
   std::string line;
   bool caught = false;
   while (std::getline(status, line)) {
@@ -96,7 +105,7 @@ class InterruptTest : public ::testing::Test {
     put("suite/big.json", manyBodies(100, 3));
     std::string manifest;
     for (int k = 0; k < entries; ++k) {
-      manifest += "big.json 1 --size 640x480 --name e" + std::to_string(k) + "\n";
+      manifest += joined({"big.json 1 --size 640x480 --name e", std::to_string(k), "\n"});
     }
     put("suite/manifest.txt", manifest);
   }
@@ -146,7 +155,7 @@ TEST_F(InterruptTest, DirectoryDiffExitsOneAndWritesNothing) {
   fs::copy_file(good / "reference.png", dir_ / "reference.png");
   fs::copy_file(good / "different.png", dir_ / "different.png");
   for (int i = 0; i < 20000; ++i) {
-    const std::string name = "f" + std::to_string(10000 + i) + ".png";
+    const std::string name = joined({"f", std::to_string(10000 + i), ".png"});
     fs::create_hard_link(dir_ / "reference.png", dir_ / "e" / name);
     fs::create_hard_link(dir_ / "different.png", dir_ / "a" / name);
   }
@@ -167,8 +176,10 @@ TEST_F(InterruptTest, GoldenUpdateExitsOneWithCompleteGoldensOnly) {
   EXPECT_THAT(temporaries(dir_.path()), ::testing::IsEmpty());
   // The goldens written are complete PNGs; the last entries were never reached.
   for (int k = 0; k < 40; ++k) {
-    const fs::path golden = dir_ / "suite" / ("e" + std::to_string(k)) / "frame_0001.png";
-    if (fs::exists(golden)) EXPECT_TRUE(image::readPng(golden).ok()) << golden;
+    const fs::path golden = dir_ / "suite" / joined({"e", std::to_string(k)}) / "frame_0001.png";
+    if (fs::exists(golden)) {
+      EXPECT_TRUE(image::readPng(golden).ok()) << golden;
+    }
   }
   EXPECT_FALSE(fs::exists(dir_ / "suite" / "e39" / "frame_0001.png"));
 }

@@ -43,7 +43,7 @@ TEST(RemoveStaleAtomicTemporaries, RemovesOnlyThoseOfGoneProcessesForTheNamesGiv
   waitpid(child, nullptr, 0);  // a process that is gone
   const std::string gone = std::to_string(child), live = std::to_string(getppid());
   for (const std::string& name : {".a.png." + gone + ".0.tmp", ".a.png." + live + ".0.tmp",
-                                  ".b.png." + gone + ".1.tmp", "a.png"}) {
+                                  ".b.png." + gone + ".1.tmp", std::string("a.png")}) {
     test::writeBytes(dir / name, {1});
   }
   const auto removed = removeStaleAtomicTemporaries(
