@@ -46,9 +46,11 @@ Result<RenderIdentity> renderIdentity(std::string_view scene_name, std::string_v
   hash.add(scene_name);
   hash.add(scene_text);
   for (const scene::InputFile& file : inputs) {
-    // A file a glTF URI names that is not there (a texture assimp draws without) is no input.
+    // Only regular files: one a glTF URI names that is not there (a texture assimp draws
+    // without) changes no frame, and a FIFO or a directory is the mesh import's to refuse, with
+    // its message naming the mesh that references it.
     std::error_code ec;
-    if (!std::filesystem::exists(file.path, ec)) continue;
+    if (!std::filesystem::is_regular_file(file.path, ec)) continue;
     // The same limit as the mesh import's: a file it would refuse is refused there anyway.
     auto bytes = readFileBounded(file.path, renderer::kMaxMeshFileBytes, "an input file");
     if (!bytes) return bytes.error();

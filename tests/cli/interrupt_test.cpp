@@ -50,6 +50,16 @@ bool catchesInterrupts(pid_t pid) {
   return caught;
 }
 
+/// Whether process `pid` (a child not yet waited for) has ended: a zombie.
+bool ended(pid_t pid) {
+  std::ifstream status(joined({"/proc/", std::to_string(pid), "/status"}));
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("State:", 0) == 0) return line.find('Z') != std::string::npos;
+  }
+  return true;
+}
+
 /// Every file under `dir` whose name ends in ".tmp" (an atomic write's temporary).
 std::vector<std::string> temporaries(const fs::path& dir) {
   std::vector<std::string> found;
@@ -89,7 +99,8 @@ class InterruptTest : public ::testing::Test {
                                      const fs::path& stdout_path = {}) {
     const auto running = test::startCli(args, {.cwd = dir_.path(), .stdout_path = stdout_path});
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (!catchesInterrupts(running->pid()) && std::chrono::steady_clock::now() < deadline) {
+    while (!catchesInterrupts(running->pid()) && !ended(running->pid()) &&
+           std::chrono::steady_clock::now() < deadline) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
     }
     const bool working = catchesInterrupts(running->pid());
