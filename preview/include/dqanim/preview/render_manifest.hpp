@@ -56,9 +56,10 @@ struct RenderIdentity {
 
 /// The identity of a render of a scene whose source is `scene_name` with text `scene_text` (for a
 /// scene file, its file name and bytes), reading `inputs` (scene::sceneInputFiles(): each one's
-/// file name and bytes go into the fingerprint — one that is not a regular file is left out, for the mesh import to judge —, read
-/// with readFileBounded() at most renderer::kMaxMeshFileBytes), drawn at `output`'s size, samples and frame count with `png` and
-/// `antialiasing`, by this version of dqanim. Errors: an input that cannot be read (its message).
+/// file name and bytes go into the fingerprint — one that is not a regular file is left out, for
+/// the mesh import to judge —, read with readFileBounded() at most renderer::kMaxMeshFileBytes),
+/// drawn at `output`'s size, samples and frame count with `png` and `antialiasing`, by this
+/// version of dqanim. Errors: an input that cannot be read (its message).
 Result<RenderIdentity> renderIdentity(std::string_view scene_name, std::string_view scene_text,
                                       const std::vector<scene::InputFile>& inputs,
                                       const scene::OutputSettings& output, image::PngCompressor png,
