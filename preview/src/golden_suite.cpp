@@ -153,6 +153,61 @@ Result<void> outputUsable(const fs::path& dir, const fs::path& golden) {
                   "; an output never replaces an input");
 }
 
+/// The inputs of a check: every entry's golden frames and its scene's files.
+std::vector<InputFile> checkInputs(const std::vector<LoadedEntry>& entries) {
+  std::vector<InputFile> inputs;
+  for (const LoadedEntry& entry : entries) {
+    for (const int frame : entry.entry->frames) {
+      inputs.push_back({entry.goldenPath(frame), "a golden frame of " + entry.entry->name});
+    }
+    for (InputFile& file : entry.renderer.inputFiles()) inputs.push_back(std::move(file));
+  }
+  return inputs;
+}
+
+/// Every folder and file keepFailure() may write under `keep`, checked before any rendering:
+/// KEEP/NAME and KEEP/NAME/diff neither the golden folder nor above it, nor an entry's golden
+/// folder, above or in one (checkOutputFolderApart(): through links), and each frame file there
+/// none of the inputs (a link to a golden frame or a scene is refused, not replaced).
+Result<void> keptFilesUsable(const fs::path& keep, const fs::path& golden,
+                             const std::vector<LoadedEntry>& entries) {
+  if (keep.empty()) return {};
+  const std::vector<InputFile> inputs = checkInputs(entries);
+  for (const LoadedEntry& entry : entries) {
+    const fs::path dir = keep / entry.entry->name;
+    for (const fs::path& folder : {dir, dir / "diff"}) {
+      if (auto ok = outputUsable(folder, golden); !ok) return ok.error();
+      // Not an entry's golden folder, above or in one (OUT/NAME a link to GOLDEN/NAME).
+      for (const LoadedEntry& other : entries) {
+        const InputFile goldens{other.golden_dir, "the golden folder of " + other.entry->name};
+        if (auto ok = checkOutputFolderApart("", folder, goldens); !ok) {
+          return badInput(ok.error().message.substr(1));
+        }
+      }
+      for (const int frame : entry.entry->frames) {
+        const fs::path file = folder / entry.goldenPath(frame).filename();
+        if (auto ok = checkOutputIsNoInput("", file, inputs); !ok) {
+          return badInput(ok.error().message.substr(1));
+        }
+      }
+    }
+  }
+  return {};
+}
+
+/// The temporaries a killed run left in `folder` of the entry's frame names (writeFileAtomically()'s
+/// ".frame_NNNN.png.PID.N.tmp" whose PID is gone: removeStaleAtomicTemporaries()).
+Result<int> removeStaleFrameTemporaries(const fs::path& folder, const LoadedEntry& entry) {
+  std::set<std::string> names;
+  for (const int frame : entry.entry->frames) {
+    names.insert(entry.goldenPath(frame).filename().string());
+  }
+  return removeStaleAtomicTemporaries(
+      folder, [&names](const std::string& destination) { return names.contains(destination); });
+}
+
+Error interrupted() { return Error{"interrupted", ErrorKind::kFailure}; }
+
 /// Writes one golden frame when its bytes change; counts it either way.
 Result<void> updateFrame(const fs::path& path, const image::Image& frame, GoldenUpdate& update,
                          const GoldenCallbacks& callbacks) {
@@ -340,8 +395,20 @@ Result<GoldenCheck> GoldenSuite::check(const GoldenCheckOptions& options,
   }
   fs::path keep = options.keep_failures;
   if (keep.empty() && !options.report.empty()) keep = options.report / "frames";
+  if (auto ok = keptFilesUsable(keep, golden, impl_->entries); !ok) return ok.error();
+  if (!keep.empty()) {
+    for (const LoadedEntry& entry : impl_->entries) {
+      const fs::path dir = keep / entry.entry->name;
+      for (const fs::path& folder : {dir, dir / "diff"}) {
+        if (auto removed = removeStaleFrameTemporaries(folder, entry); !removed) {
+          return removed.error();
+        }
+      }
+    }
+  }
   GoldenCheck check;
   for (std::size_t k = 0; k < impl_->entries.size(); ++k) {
+    if (callbacks.stop && callbacks.stop()) return interrupted();
     if (callbacks.entry_started) callbacks.entry_started(k);
     auto entry = impl_->checkEntry(k, keep);
     if (!entry) return entry.error();
@@ -359,15 +426,27 @@ Result<GoldenCheck> GoldenSuite::check(const GoldenCheckOptions& options,
 Result<GoldenUpdate> GoldenSuite::update(const GoldenCallbacks& callbacks) {
   GoldenUpdate update;
   for (std::size_t k = 0; k < impl_->entries.size(); ++k) {
+    if (callbacks.stop && callbacks.stop()) {
+      update.write_error = interrupted();
+      return update;
+    }
     if (callbacks.entry_started) callbacks.entry_started(k);
     const LoadedEntry& entry = impl_->entries[k];
     std::error_code ec;
     fs::create_directories(entry.golden_dir, ec);
+    if (auto removed = removeStaleFrameTemporaries(entry.golden_dir, entry); !removed) {
+      update.write_error = removed.error();
+      return update;
+    }
     // Each frame is written as it comes (never all of an entry's frames at once); a write that
-    // fails ends the update with the frames before it written, as an entry's failure leaves the
-    // entries before it.
+    // fails, or a signal, ends the update with the frames before it written, as an entry's
+    // failure leaves the entries before it.
     std::optional<Error> write_error;
-    auto ran = impl_->renderEach(k, [&](std::size_t i, const image::Image& frame) {
+    auto ran = impl_->renderEach(k, [&](std::size_t i, const image::Image& frame) -> Result<void> {
+      if (callbacks.stop && callbacks.stop()) {
+        write_error = interrupted();
+        return *write_error;
+      }
       auto ok = updateFrame(entry.goldenPath(entry.entry->frames[i]), frame, update, callbacks);
       if (!ok) write_error = ok.error();
       return ok;

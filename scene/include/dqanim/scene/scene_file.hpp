@@ -166,7 +166,9 @@ struct KeyframesSpec {
   /// (an axis-angle beyond π, a quaternion with negative w), which matters when
   /// options.shortest_path is false. Empty when `track` is set.
   std::vector<Keyframe> keys;
-  /// A "trajectory" motion: the file its keys were read from (absolute); empty for "keyframes".
+  /// The file a "trajectory" motion was read from (absolute, resolved like a mesh file); empty
+  /// for "keyframes". Listed among the scene's inputs (scene_inputs.hpp), so that no output
+  /// replaces it.
   std::filesystem::path file{};
   /// For a "trajectory" motion: the keyframe track of the file's rows at their scene times, made
   /// by the parser once and shared by every body (and the camera) that reads the same file with
