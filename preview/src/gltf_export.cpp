@@ -356,7 +356,7 @@ Result<void> checkSceneGltfExport(const scene::Scene& scene, const scene::SceneM
         ErrorKind::kBadInput});
   };
   for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
-    auto ok = collision("body '" + scene::sanitizeForMessage(scene.bodies[i].name) + "'",
+    auto ok = collision("body '" + nameForMessage(scene.bodies[i].name) + "'",
                         bodyKeyTimes(scene, motion, i, frame_times));
     if (!ok) return ok;
   }

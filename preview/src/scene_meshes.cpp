@@ -34,6 +34,12 @@ std::string bodyMeshPointer(const scene::Scene& scene, std::size_t body) {
   return "/bodies/" + std::to_string(body) + "/mesh: ";
 }
 
+/// "/bodies/3/mesh: " where only the body's index is at hand (the upload, after the build named
+/// what a file or a robot link got wrong).
+std::string bodyMeshPointer(std::size_t body) {
+  return "/bodies/" + std::to_string(body) + "/mesh: ";
+}
+
 /// The name of the mesh of a URDF link's visuals.
 constexpr const char* kUrdfVisualsName = "URDF visuals";
 
