@@ -50,7 +50,8 @@ std::string describeMesh(const scene::MeshSpec& mesh) {
 }
 
 std::size_t keyCount(const scene::MotionSpec& motion) {
-  if (const auto* keys = std::get_if<scene::KeyframesSpec>(&motion)) return keys->keyframes().size();
+  if (const auto* keys = std::get_if<scene::KeyframesSpec>(&motion))
+    return keys->keyframes().size();
   if (const auto* gltf = std::get_if<scene::GltfSpec>(&motion); gltf && gltf->animation) {
     return gltf->animation->keyTimes().size();
   }

@@ -279,7 +279,8 @@ Result<void> readNodeMeshesOfFile(const scene::Scene& scene, std::size_t first,
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     Result<scene::GltfNodeMesh>& mesh = (*read)[k];
     if (!mesh) {
-      return Error{bodyMeshPointer(scene, body_of_node[k]) + notImported(file, mesh.error()).message};
+      return Error{bodyMeshPointer(scene, body_of_node[k]) +
+                   notImported(file, mesh.error()).message};
     }
     read_nodes.emplace(std::pair{file.path, nodes[k]}, std::move(*mesh));
   }

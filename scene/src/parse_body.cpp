@@ -63,6 +63,14 @@ MeshSpec Parser::parseMesh(const Node& node) const {
     if (const auto n = fields.get("scale")) mesh.scale = positive(*n);
     if (const auto n = fields.get("up")) mesh.y_up = choice(*n, {"z", "y"}) == 1;
     if (const auto n = fields.get("node")) mesh.node = nonEmptyString(*n);
+    // A node's mesh is drawn in the node's own frame; the file's up axis is the "gltf" motion's
+    // business (its "up" turns the node's world pose). Turning the mesh too turned it twice.
+    if (const auto n = fields.get("up"); n && mesh.y_up && !mesh.node.empty()) {
+      fail(n->pointer,
+           "a glTF node's mesh is drawn in the node's own frame, where the file's up axis does not "
+           "apply: the \"gltf\" motion's \"up\" (\"y\" by default) already turns the node; "
+           "leave \"up\" out here");
+    }
     return mesh;
   }
   if (!has_primitive) {

@@ -31,8 +31,8 @@
 #include "dqanim/scene/scene_keys.hpp"
 #include "dqanim/scene/scene_parser.hpp"
 #include "dqanim/scene/suggest.hpp"
-#include "dqanim/scene/urdf_model.hpp"
 #include "dqanim/scene/trajectory_file.hpp"
+#include "dqanim/scene/urdf_model.hpp"
 #include "shared_reads.hpp"
 
 namespace tinygltf {

@@ -17,7 +17,8 @@ double frameTime(const Scene& scene, int i) {
 
 std::optional<TimeRange> motionTimeSpan(const MotionSpec& motion) {
   // One key is a constant pose: it knows no duration.
-  if (const auto* keys = std::get_if<KeyframesSpec>(&motion); keys && keys->keyframes().size() > 1) {
+  if (const auto* keys = std::get_if<KeyframesSpec>(&motion);
+      keys && keys->keyframes().size() > 1) {
     return TimeRange{keys->keyframes().front().time, keys->keyframes().back().time};
   }
   if (const auto* gltf = std::get_if<GltfSpec>(&motion); gltf && gltf->animation) {
