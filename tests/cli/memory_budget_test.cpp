@@ -39,35 +39,34 @@ class MemoryBudgetTest : public ::testing::Test {
     text = text.substr(0, second) + "}]}";
     test::writeBytes(dir_ / to, std::vector<std::uint8_t>(text.begin(), text.end()));
   }
+  void expectTenBodiesCostAboutOne(const std::string& kind, int rows);
   test::ScratchDir dir_;
 };
 
-// Issue 28: 10 bodies naming one 10^6-row TUM file took 3.8 GB, each body reading and keeping its
-// own copy; now the rows and their track are held once for the scene.
-TEST_F(MemoryBudgetTest, RegressionATrajectoryNamedByTenBodiesIsHeldOnce) {
-  make("tum_shared_by_10_bodies", 200000);
+/// Case `kind` of make_memory_cases.py names one file from ten bodies: `poses` of it must peak
+/// below 1.25 times the same scene with its first body alone.
+void MemoryBudgetTest::expectTenBodiesCostAboutOne(const std::string& kind, int rows) {
+  make(kind, rows);
   keepFirstBody("scene.json", "one.json");
   const test::CliRun one = run({"poses", "one.json", "--frames", "0"});
   ASSERT_EQ(one.exit_code, 0) << one.err;
   const test::CliRun ten = run({"poses", "scene.json", "--frames", "0"});
   ASSERT_EQ(ten.exit_code, 0) << ten.err;
-  // One body's copy is about 90 MB (450 bytes a row); ten copies were 900 MB.
   EXPECT_LT(static_cast<double>(ten.peak_rss_bytes), 1.25 * static_cast<double>(one.peak_rss_bytes))
       << "one body: " << one.peak_rss_bytes / kMegabyte
       << " MB, ten bodies: " << ten.peak_rss_bytes / kMegabyte << " MB";
 }
 
+// Issue 28: 10 bodies naming one 10^6-row TUM file took 3.8 GB, each body reading and keeping its
+// own copy; now the rows and their track are held once for the scene.
+TEST_F(MemoryBudgetTest, RegressionATrajectoryNamedByTenBodiesIsHeldOnce) {
+  // One body's copy is about 90 MB (450 bytes a row); ten copies were 900 MB.
+  expectTenBodiesCostAboutOne("tum_shared_by_10_bodies", 200000);
+}
+
 // The same for a glTF animation: the file is read once, the node's animation shared.
 TEST_F(MemoryBudgetTest, AGltfFileNamedByTenBodiesIsHeldOnce) {
-  make("gltf_shared_by_10_bodies", 500000);
-  keepFirstBody("scene.json", "one.json");
-  const test::CliRun one = run({"poses", "one.json", "--frames", "0"});
-  ASSERT_EQ(one.exit_code, 0) << one.err;
-  const test::CliRun ten = run({"poses", "scene.json", "--frames", "0"});
-  ASSERT_EQ(ten.exit_code, 0) << ten.err;
-  EXPECT_LT(static_cast<double>(ten.peak_rss_bytes), 1.25 * static_cast<double>(one.peak_rss_bytes))
-      << "one body: " << one.peak_rss_bytes / kMegabyte
-      << " MB, ten bodies: " << ten.peak_rss_bytes / kMegabyte << " MB";
+  expectTenBodiesCostAboutOne("gltf_shared_by_10_bodies", 500000);
 }
 
 // Issue 28: golden check / update held every frame of an entry (2000 × 1024×768 took 3.3 GB); a
