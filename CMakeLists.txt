@@ -69,6 +69,12 @@ install(DIRECTORY scenes assets DESTINATION ${CMAKE_INSTALL_DATADIR}/dqanim
         PATTERN make_assets.py EXCLUDE)
 # The scenes' "$schema" is ../docs/scene.schema.json, beside them when installed too.
 install(FILES docs/scene.schema.json DESTINATION ${CMAKE_INSTALL_DATADIR}/dqanim/docs)
+# The prose docs every --help and message points at ("docs/robustness.md, …"): PREFIX/share/doc/
+# dqanim holds README.md and docs/, so that a "docs/NAME.md" of a message is a path from there and
+# the README's links resolve as in the source tree.
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
+        FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "*.svg" PATTERN "*.json")
 
 if(DQANIM_BUILD_TESTS)
   enable_testing()

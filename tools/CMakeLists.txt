@@ -46,11 +46,15 @@ target_link_libraries(dqanim_cli PUBLIC dqanim::common_internal dqanim::scene_in
 # The default scene is found, when the current directory has no scenes/, in the installed data
 # (DQANIM_DATA_DIR, relative to the executable's folder: <prefix>/bin/../share/dqanim), then in the
 # source tree.
+# The docs that messages name ("docs/NAME.md") are found the same way: <prefix>/share/doc/dqanim
+# (DQANIM_DOC_DIR, relative to the executable's folder), then the source tree.
 file(RELATIVE_PATH dqanim_data_from_bin ${CMAKE_INSTALL_FULL_BINDIR}
      ${CMAKE_INSTALL_FULL_DATADIR}/dqanim)
+file(RELATIVE_PATH dqanim_doc_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DOCDIR})
 target_compile_definitions(dqanim_cli PRIVATE DQANIM_VERSION="${PROJECT_VERSION}"
                                               DQANIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                              DQANIM_DATA_DIR="${dqanim_data_from_bin}")
+                                              DQANIM_DATA_DIR="${dqanim_data_from_bin}"
+                                              DQANIM_DOC_DIR="${dqanim_doc_from_bin}")
 target_compile_features(dqanim_cli PUBLIC cxx_std_20)
 dqanim_set_warnings(dqanim_cli)
 dqanim_unity_build(dqanim_cli BATCH 9)

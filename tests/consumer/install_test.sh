@@ -44,6 +44,16 @@ cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log" || {
 [ -f "$prefix/share/dqanim/scenes/helix_cube.json" ] || fail "no installed scenes"
 [ -f "$prefix/share/dqanim/docs/scene.schema.json" ] || fail "no installed scene schema (the scenes name it)"
 [ ! -e "$prefix/include/glad" ] || fail "glad's headers were installed (they are private)"
+# Every "docs/NAME.md" that a --help or a message of the CLI names is installed, as a path from
+# PREFIX/share/doc/dqanim (the footer of `dqanim --help` says so).
+docs_named=$(grep -ohE 'docs/[a-z0-9_-]+\.md' "$source_dir"/tools/cli/*.cpp "$source_dir"/tools/cli/*.hpp | sort -u)
+[ -n "$docs_named" ] || fail "found no docs/*.md named by the CLI's sources"
+for doc in $docs_named; do
+  [ -f "$prefix/share/doc/dqanim/$doc" ] || fail "the CLI names $doc, not installed in $prefix/share/doc/dqanim"
+done
+[ -f "$prefix/share/doc/dqanim/README.md" ] || fail "no installed README.md"
+"$prefix/bin/dqanim" --help | grep -qF "$prefix/share/doc/dqanim" ||
+  fail "dqanim --help does not name the installed docs ($prefix/share/doc/dqanim)"
 
 # configure NAME ARGS...: configures the consumer project into $work/NAME.
 configure() {

@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/mesh_import_mode.hpp"
 #include "cli/process_start.hpp"
+#include "cli/scene_support.hpp"
 #include "cli/standard_streams.hpp"
 
 namespace dqanim::cli {
@@ -70,7 +71,10 @@ int runCommand(int argc, char** argv) {
   app.set_version_flag("--version", "dqanim " DQANIM_VERSION);
   app.formatter(std::make_shared<BriefSubcommands>());
   app.require_subcommand(0, 1);
-  app.footer("Run `dqanim COMMAND --help` for the options of a command.");
+  app.footer(
+      "Run `dqanim COMMAND --help` for the options of a command. The docs that help texts\n"
+      "and messages name (docs/NAME.md) are in " +
+      docsLocation().string() + ".");
 
   int exit_code = kExitSuccess;
   // Subcommands register here, one line each.

@@ -50,6 +50,14 @@ std::optional<SceneInput> loadStandardInputScene() {
 
 }  // namespace
 
+std::filesystem::path docsLocation() {
+  std::error_code ec;
+  const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path installed = (executable.parent_path() / DQANIM_DOC_DIR).lexically_normal();
+  if (!executable.empty() && fs::exists(installed / "docs", ec)) return installed;
+  return fs::path(DQANIM_SOURCE_DIR);
+}
+
 std::optional<SceneInput> loadSceneInput(const std::string& given) {
   if (given == kStandardInputScene) return loadStandardInputScene();
   fs::path path = given.empty() ? fs::path(kDefaultScene) : fs::path(given);

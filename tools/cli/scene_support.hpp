@@ -50,6 +50,11 @@ struct SceneInput {
 /// on stderr and returns nothing (the caller exits with kExitBadInput).
 std::optional<SceneInput> loadSceneInput(const std::string& given);
 
+/// Where the docs that messages name as "docs/NAME.md" are: <prefix>/share/doc/dqanim for an
+/// installed <prefix>/bin/dqanim (README.md and docs/ are installed there), else the source tree
+/// dqanim was built from.
+std::filesystem::path docsLocation();
+
 /// The files `input` reads (scene::sceneInputFiles(): the scene file first).
 std::vector<scene::InputFile> sceneInputFiles(const SceneInput& input);
 
