@@ -489,15 +489,24 @@ fs::path writeNegativeStartScene() {
   return file;
 }
 
+/// The .gltf bytes `dqanim export` writes for `scene` moving by `motion`; empty when its meshes
+/// cannot be built.
+std::vector<std::uint8_t> embeddedGltf(const scene::Scene& scene,
+                                       const scene::SceneMotion& motion) {
+  auto meshes = buildSceneMeshes(scene);
+  EXPECT_TRUE(meshes.ok()) << meshes.error().message;
+  if (!meshes.ok()) return {};
+  return exportSceneGltf(scene, motion, *meshes, GltfContainer::kEmbeddedJson);
+}
+
 TEST(GltfExport, KeyTimesOfASceneStartingBelowZeroAreShiftedToStartAtZero) {
   const fs::path out = scratch() / "negative_start.glb";
   auto loaded = scene::loadSceneFile(writeNegativeStartScene());
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   auto motion = scene::SceneMotion::build(loaded->scene);
-  auto meshes = buildSceneMeshes(loaded->scene);
-  ASSERT_TRUE(motion.ok() && meshes.ok());
-  const std::vector<std::uint8_t> bytes =
-      exportSceneGltf(loaded->scene, *motion, *meshes, GltfContainer::kEmbeddedJson);
+  ASSERT_TRUE(motion.ok()) << motion.error().message;
+  const std::vector<std::uint8_t> bytes = embeddedGltf(loaded->scene, *motion);
+  ASSERT_FALSE(bytes.empty());
   const ordered_json doc = ordered_json::parse(bytes.begin(), bytes.end());
   // The trajectory's first row is the earliest key: scene time 10 − 12 = −2 is key time 0.
   EXPECT_EQ(doc["animations"][0]["extras"]["scene_time_offset"], -2.0);
@@ -528,10 +537,9 @@ TEST(GltfExport, TheCameraLooksDownItsMinusZWithYUp) {
   auto loaded = scene::loadSceneFile(file);
   ASSERT_TRUE(loaded.ok()) << loaded.error().message;
   auto motion = scene::SceneMotion::build(loaded->scene);
-  auto meshes = buildSceneMeshes(loaded->scene);
-  ASSERT_TRUE(motion.ok() && meshes.ok());
-  const std::vector<std::uint8_t> bytes =
-      exportSceneGltf(loaded->scene, *motion, *meshes, GltfContainer::kEmbeddedJson);
+  ASSERT_TRUE(motion.ok()) << motion.error().message;
+  const std::vector<std::uint8_t> bytes = embeddedGltf(loaded->scene, *motion);
+  ASSERT_FALSE(bytes.empty());
   const ordered_json doc = ordered_json::parse(bytes.begin(), bytes.end());
   const ordered_json& node = doc["nodes"].back();
   ASSERT_EQ(node["name"], "camera");
